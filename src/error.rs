@@ -1,0 +1,59 @@
+//! The one error type of symdyn: every failure names what is wrong and where.
+
+use thiserror::Error;
+
+/// Everything that can go wrong, from reading a URDF to exporting code.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// The text is not well-formed URDF XML (the parser's message, with its position when it gives one).
+    #[error("malformed URDF: {0}")]
+    Xml(String),
+    /// The input is larger than symdyn accepts.
+    #[error("input too large: {size} bytes (limit {limit})")]
+    TooLarge { size: usize, limit: usize },
+    /// Two links or two joints share a name.
+    #[error("duplicate {kind} name \"{name}\"")]
+    DuplicateName { kind: &'static str, name: String },
+    /// A joint refers to a link that is not declared.
+    #[error("joint \"{joint}\": {role} link \"{link}\" does not exist")]
+    MissingLink {
+        joint: String,
+        role: &'static str,
+        link: String,
+    },
+    /// The links do not form one tree.
+    #[error("{0}")]
+    Topology(String),
+    /// A number is NaN, infinite or out of its allowed range.
+    #[error("{element}: attribute {attribute} has invalid value {value}")]
+    BadNumber {
+        element: String,
+        attribute: &'static str,
+        value: String,
+    },
+    /// A joint type symdyn does not model.
+    #[error("joint \"{joint}\": type {kind} is not supported (supported: revolute, continuous, prismatic, fixed)")]
+    Unsupported { joint: String, kind: String },
+    /// A mimic joint is inconsistent.
+    #[error("joint \"{joint}\": mimic {reason}")]
+    Mimic { joint: String, reason: String },
+    /// The moving subtree of a joint carries no mass, so the inertia matrix would be singular.
+    #[error("joint \"{joint}\": the bodies it moves have no mass and no inertia (the inertia matrix would be singular)")]
+    Massless { joint: String },
+    /// A size budget was exceeded.
+    #[error("size budget exceeded while developing {expression}: {size} addends (budget {budget}); raise the budget or use the graph form")]
+    Budget {
+        expression: String,
+        size: usize,
+        budget: usize,
+    },
+    /// A caller passed arguments of the wrong shape.
+    #[error("{0}")]
+    Argument(String),
+    /// No expression with that name.
+    #[error("no expression named \"{0}\"")]
+    UnknownExpression(String),
+}
+
+pub type Result<T> = std::result::Result<T, Error>;

@@ -1,0 +1,106 @@
+//! Angles: combinations of joint positions, sum_j a_j q_j + offset, kept in a canonical sign.
+
+use serde::Serialize;
+
+/// Coefficients closer than this to an integer multiple of 1e-12 collapse; sums of angles stay exact for the
+/// small rational multipliers real URDFs use (1, 0.5, -1, ...).
+const ZERO: f64 = 1e-12;
+
+/// `sum coef_j * q_dof_j + offset`, terms sorted by DOF, no zero coefficient, first coefficient positive
+/// (or, for a constant angle, offset >= 0).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Angle {
+    pub terms: Vec<(u16, f64)>,
+    pub offset: f64,
+}
+
+/// The hashable identity of an angle (bit patterns; -0.0 normalised).
+pub type AngleKey = (Vec<(u16, u64)>, u64);
+
+fn bits(x: f64) -> u64 {
+    if x == 0.0 {
+        0
+    } else {
+        x.to_bits()
+    }
+}
+
+impl Angle {
+    pub fn joint(dof: u16, multiplier: f64, offset: f64) -> Angle {
+        Angle {
+            terms: vec![(dof, multiplier)],
+            offset,
+        }
+    }
+
+    pub fn key(&self) -> AngleKey {
+        (
+            self.terms.iter().map(|&(d, c)| (d, bits(c))).collect(),
+            bits(self.offset),
+        )
+    }
+
+    pub fn is_constant(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// self + sign * other, NOT yet canonical.
+    pub fn combine(&self, other: &Angle, sign: f64) -> Angle {
+        let mut terms: Vec<(u16, f64)> = Vec::with_capacity(self.terms.len() + other.terms.len());
+        let (mut i, mut j) = (0, 0);
+        while i < self.terms.len() || j < other.terms.len() {
+            let take_a = j >= other.terms.len()
+                || (i < self.terms.len() && self.terms[i].0 < other.terms[j].0);
+            let take_b = i >= self.terms.len()
+                || (j < other.terms.len() && other.terms[j].0 < self.terms[i].0);
+            let (d, c) = if take_a {
+                i += 1;
+                self.terms[i - 1]
+            } else if take_b {
+                j += 1;
+                (other.terms[j - 1].0, sign * other.terms[j - 1].1)
+            } else {
+                i += 1;
+                j += 1;
+                (
+                    self.terms[i - 1].0,
+                    self.terms[i - 1].1 + sign * other.terms[j - 1].1,
+                )
+            };
+            if c.abs() > ZERO {
+                terms.push((d, c));
+            }
+        }
+        let mut offset = self.offset + sign * other.offset;
+        if offset.abs() <= ZERO {
+            offset = 0.0;
+        }
+        Angle { terms, offset }
+    }
+
+    /// The canonical form and the sign s with sin(self) = s sin(canonical), cos(self) = cos(canonical).
+    pub fn canonical(mut self) -> (Angle, f64) {
+        let negative = match self.terms.first() {
+            Some(&(_, c)) => c < 0.0,
+            None => self.offset < 0.0,
+        };
+        if negative {
+            for t in &mut self.terms {
+                t.1 = -t.1;
+            }
+            self.offset = -self.offset;
+            (self, -1.0)
+        } else {
+            (self, 1.0)
+        }
+    }
+
+    /// Value at joint positions `q` (indexed by DOF).
+    pub fn value(&self, q: &[f64]) -> f64 {
+        self.terms
+            .iter()
+            .map(|&(d, c)| c * q[d as usize])
+            .sum::<f64>()
+            + self.offset
+    }
+}

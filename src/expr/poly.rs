@@ -1,0 +1,302 @@
+//! Polynomials in fully developed form: sum_i k_i * prod_j x_j^e_ij, like addends united as they are formed.
+//!
+//! Coefficients are f64. Floating-point cancellation is the enemy of full development, so whenever like
+//! addends are united the result is dropped if it is below `CANCEL_TOL` times the largest contribution
+//! (a relative test per addend: what is left is rounding noise of the contributions, not a real term).
+//! `Poly::dropped` counts them so the statistics can report it.
+
+use super::fxhash::FxHashMap;
+use super::symbols::VarId;
+use serde::Serialize;
+
+/// Relative tolerance of cancellation when like addends are united (one place for the whole crate).
+pub const CANCEL_TOL: f64 = 1e-11;
+
+/// A monomial: sorted (variable, degree) pairs packed as `var << 8 | degree`.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default, Serialize)]
+pub struct Mono(pub Box<[u32]>);
+
+impl Mono {
+    pub fn one() -> Mono {
+        Mono(Box::new([]))
+    }
+
+    pub fn var(v: VarId, deg: u32) -> Mono {
+        Mono(Box::new([(v << 8) | deg]))
+    }
+
+    pub fn from_factors(mut f: Vec<(VarId, u32)>) -> Mono {
+        f.sort_unstable();
+        let mut out: Vec<u32> = Vec::with_capacity(f.len());
+        for (v, d) in f {
+            if d == 0 {
+                continue;
+            }
+            match out.last_mut() {
+                Some(last) if *last >> 8 == v => *last += d,
+                _ => out.push((v << 8) | d),
+            }
+        }
+        Mono(out.into_boxed_slice())
+    }
+
+    pub fn is_one(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// (variable, degree) pairs in variable order.
+    pub fn factors(&self) -> impl Iterator<Item = (VarId, u32)> + '_ {
+        self.0.iter().map(|&p| (p >> 8, p & 0xff))
+    }
+
+    /// Total degree (number of factors counted with multiplicity).
+    pub fn degree(&self) -> u32 {
+        self.0.iter().map(|&p| p & 0xff).sum()
+    }
+
+    pub fn degree_of(&self, v: VarId) -> u32 {
+        self.factors().find(|&(w, _)| w == v).map_or(0, |(_, d)| d)
+    }
+
+    pub fn mul(&self, other: &Mono) -> Mono {
+        let (a, b) = (&self.0, &other.0);
+        let mut out = Vec::with_capacity(a.len() + b.len());
+        let (mut i, mut j) = (0, 0);
+        while i < a.len() && j < b.len() {
+            let (va, vb) = (a[i] >> 8, b[j] >> 8);
+            if va < vb {
+                out.push(a[i]);
+                i += 1;
+            } else if vb < va {
+                out.push(b[j]);
+                j += 1;
+            } else {
+                out.push(a[i] + (b[j] & 0xff));
+                i += 1;
+                j += 1;
+            }
+        }
+        out.extend_from_slice(&a[i..]);
+        out.extend_from_slice(&b[j..]);
+        Mono(out.into_boxed_slice())
+    }
+
+    /// self with the degree of `v` lowered by `by`; None when the degree is too small.
+    pub fn divide(&self, v: VarId, by: u32) -> Option<Mono> {
+        let mut out = Vec::with_capacity(self.0.len());
+        let mut found = false;
+        for &p in self.0.iter() {
+            if p >> 8 == v {
+                let d = p & 0xff;
+                if d < by {
+                    return None;
+                }
+                found = true;
+                if d > by {
+                    out.push((v << 8) | (d - by));
+                }
+            } else {
+                out.push(p);
+            }
+        }
+        (found || by == 0).then(|| Mono(out.into_boxed_slice()))
+    }
+
+    pub fn eval(&self, values: &[f64]) -> f64 {
+        self.factors()
+            .map(|(v, d)| values[v as usize].powi(d as i32))
+            .product()
+    }
+}
+
+/// A polynomial: addends with distinct monomials, sorted by monomial.
+#[derive(Clone, Debug, PartialEq, Default, Serialize)]
+pub struct Poly {
+    pub terms: Vec<(Mono, f64)>,
+    /// Addends dropped as cancelled (|k| below CANCEL_TOL of the contributions) while this value was formed.
+    pub dropped: usize,
+}
+
+/// Unites like addends, remembering the largest contribution of each to judge cancellation.
+#[derive(Default)]
+pub struct Accumulator {
+    map: FxHashMap<Mono, (f64, f64)>,
+}
+
+impl Accumulator {
+    pub fn with_capacity(n: usize) -> Self {
+        let mut map = FxHashMap::default();
+        map.reserve(n);
+        Accumulator { map }
+    }
+
+    #[inline]
+    pub fn add(&mut self, m: Mono, k: f64) {
+        let e = self.map.entry(m).or_insert((0.0, 0.0));
+        e.0 += k;
+        e.1 = e.1.max(k.abs());
+    }
+
+    pub fn len(&self) -> usize {
+        self.map.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.map.is_empty()
+    }
+
+    pub fn finish(self, dropped_before: usize) -> Poly {
+        let mut dropped = dropped_before;
+        let mut terms: Vec<(Mono, f64)> = Vec::with_capacity(self.map.len());
+        for (m, (k, big)) in self.map {
+            if k == 0.0 || k.abs() <= CANCEL_TOL * big {
+                if big != 0.0 {
+                    dropped += 1;
+                }
+            } else {
+                terms.push((m, k));
+            }
+        }
+        terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+        Poly { terms, dropped }
+    }
+}
+
+impl Poly {
+    pub fn zero() -> Poly {
+        Poly::default()
+    }
+
+    pub fn constant(k: f64) -> Poly {
+        if k == 0.0 {
+            Poly::zero()
+        } else {
+            Poly {
+                terms: vec![(Mono::one(), k)],
+                dropped: 0,
+            }
+        }
+    }
+
+    pub fn var(v: VarId) -> Poly {
+        Poly {
+            terms: vec![(Mono::var(v, 1), 1.0)],
+            dropped: 0,
+        }
+    }
+
+    pub fn from_terms(terms: impl IntoIterator<Item = (Mono, f64)>) -> Poly {
+        let mut acc = Accumulator::default();
+        for (m, k) in terms {
+            acc.add(m, k);
+        }
+        acc.finish(0)
+    }
+
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    pub fn is_zero(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// The constant value, if the polynomial is a constant.
+    pub fn as_constant(&self) -> Option<f64> {
+        match self.terms.as_slice() {
+            [] => Some(0.0),
+            [(m, k)] if m.is_one() => Some(*k),
+            _ => None,
+        }
+    }
+
+    pub fn scale(&self, s: f64) -> Poly {
+        if s == 0.0 {
+            return Poly::zero();
+        }
+        Poly {
+            terms: self.terms.iter().map(|(m, k)| (m.clone(), k * s)).collect(),
+            dropped: self.dropped,
+        }
+    }
+
+    pub fn neg(&self) -> Poly {
+        self.scale(-1.0)
+    }
+
+    /// self + s * other, merging sorted addends.
+    pub fn add_scaled(&self, other: &Poly, s: f64) -> Poly {
+        let (a, b) = (&self.terms, &other.terms);
+        let mut terms = Vec::with_capacity(a.len() + b.len());
+        let mut dropped = self.dropped + other.dropped;
+        let (mut i, mut j) = (0, 0);
+        while i < a.len() && j < b.len() {
+            match a[i].0.cmp(&b[j].0) {
+                std::cmp::Ordering::Less => {
+                    terms.push(a[i].clone());
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    terms.push((b[j].0.clone(), s * b[j].1));
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    let (x, y) = (a[i].1, s * b[j].1);
+                    let k = x + y;
+                    if k.abs() > CANCEL_TOL * x.abs().max(y.abs()) {
+                        terms.push((a[i].0.clone(), k));
+                    } else {
+                        dropped += 1;
+                    }
+                    i += 1;
+                    j += 1;
+                }
+            }
+        }
+        terms.extend(a[i..].iter().cloned());
+        terms.extend(b[j..].iter().map(|(m, k)| (m.clone(), s * k)));
+        Poly { terms, dropped }
+    }
+
+    pub fn add(&self, other: &Poly) -> Poly {
+        self.add_scaled(other, 1.0)
+    }
+
+    pub fn sub(&self, other: &Poly) -> Poly {
+        self.add_scaled(other, -1.0)
+    }
+
+    pub fn mul(&self, other: &Poly) -> Poly {
+        if let Some(k) = self.as_constant() {
+            let mut p = other.scale(k);
+            p.dropped += self.dropped;
+            return p;
+        }
+        if let Some(k) = other.as_constant() {
+            let mut p = self.scale(k);
+            p.dropped += other.dropped;
+            return p;
+        }
+        let mut acc = Accumulator::with_capacity(self.len() * other.len());
+        for (ma, ka) in &self.terms {
+            for (mb, kb) in &other.terms {
+                acc.add(ma.mul(mb), ka * kb);
+            }
+        }
+        acc.finish(self.dropped + other.dropped)
+    }
+
+    pub fn eval(&self, values: &[f64]) -> f64 {
+        self.terms.iter().map(|(m, k)| k * m.eval(values)).sum()
+    }
+
+    /// The largest |k|, the scale that tolerances are relative to.
+    pub fn scale_of(&self) -> f64 {
+        self.terms.iter().fold(0.0, |s, (_, k)| s.max(k.abs()))
+    }
+
+    /// Number of factors summed over addends (with multiplicity).
+    pub fn factor_count(&self) -> usize {
+        self.terms.iter().map(|(m, _)| m.degree() as usize).sum()
+    }
+}

@@ -1,0 +1,191 @@
+//! Interned variables: joint positions, velocities, accelerations, sin and cos of angles, symbolic parameters.
+
+use super::angle::{Angle, AngleKey};
+use serde::Serialize;
+use std::collections::HashMap;
+
+pub type VarId = u32;
+
+/// What a variable stands for.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub enum Var {
+    /// q_i (only prismatic displacements appear as such; revolute angles enter through sin and cos).
+    Q(u16),
+    /// q'_i
+    Dq(u16),
+    /// q''_i
+    Ddq(u16),
+    /// sin of angle number `n` of the table.
+    Sin(u32),
+    /// cos of angle number `n` of the table.
+    Cos(u32),
+    /// A symbolic parameter (index into the model's parameter list).
+    Param(u32),
+}
+
+/// The table of variables and angles of one model. Ids are stable: later phases only append.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Symbols {
+    vars: Vec<Var>,
+    #[serde(skip)]
+    var_index: HashMap<VarKey, VarId>,
+    angles: Vec<Angle>,
+    #[serde(skip)]
+    angle_index: HashMap<AngleKey, u32>,
+    /// Names of the symbolic parameters (XX1 ... M6, g), in parameter order.
+    pub param_names: Vec<String>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum VarKey {
+    Q(u16),
+    Dq(u16),
+    Ddq(u16),
+    Sin(u32),
+    Cos(u32),
+    Param(u32),
+}
+
+fn key(v: &Var) -> VarKey {
+    match *v {
+        Var::Q(i) => VarKey::Q(i),
+        Var::Dq(i) => VarKey::Dq(i),
+        Var::Ddq(i) => VarKey::Ddq(i),
+        Var::Sin(a) => VarKey::Sin(a),
+        Var::Cos(a) => VarKey::Cos(a),
+        Var::Param(p) => VarKey::Param(p),
+    }
+}
+
+/// Either a trigonometric variable (with its sign) or a constant, for sin/cos of an angle that may be constant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Trig {
+    Var(f64, VarId),
+    Const(f64),
+}
+
+impl Symbols {
+    pub fn intern(&mut self, v: Var) -> VarId {
+        let k = key(&v);
+        if let Some(&id) = self.var_index.get(&k) {
+            return id;
+        }
+        let id = self.vars.len() as VarId;
+        self.vars.push(v);
+        self.var_index.insert(k, id);
+        id
+    }
+
+    pub fn var(&self, id: VarId) -> &Var {
+        &self.vars[id as usize]
+    }
+
+    pub fn len(&self) -> usize {
+        self.vars.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.vars.is_empty()
+    }
+
+    pub fn angle(&self, n: u32) -> &Angle {
+        &self.angles[n as usize]
+    }
+
+    /// Intern a canonical angle (the caller canonicalises).
+    pub fn intern_angle(&mut self, a: Angle) -> u32 {
+        let k = a.key();
+        if let Some(&n) = self.angle_index.get(&k) {
+            return n;
+        }
+        let n = self.angles.len() as u32;
+        self.angles.push(a);
+        self.angle_index.insert(k, n);
+        n
+    }
+
+    /// sin of any angle: a signed variable, or a constant when the angle has no joint term.
+    pub fn sin(&mut self, a: Angle) -> Trig {
+        let (a, sign) = a.canonical();
+        if a.is_constant() {
+            return Trig::Const(exact_sin(a.offset));
+        }
+        let n = self.intern_angle(a);
+        Trig::Var(sign, self.intern(Var::Sin(n)))
+    }
+
+    /// cos of any angle.
+    pub fn cos(&mut self, a: Angle) -> Trig {
+        let (a, _) = a.canonical();
+        if a.is_constant() {
+            return Trig::Const(exact_cos(a.offset));
+        }
+        let n = self.intern_angle(a);
+        Trig::Var(1.0, self.intern(Var::Cos(n)))
+    }
+
+    /// The angle of a sin/cos variable, and whether it is a sine.
+    pub fn trig_of(&self, id: VarId) -> Option<(u32, bool)> {
+        match *self.var(id) {
+            Var::Sin(n) => Some((n, true)),
+            Var::Cos(n) => Some((n, false)),
+            _ => None,
+        }
+    }
+
+    /// Rebuild the lookup tables after deserialisation or cloning from parts.
+    pub fn reindex(&mut self) {
+        self.var_index = self
+            .vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (key(v), i as VarId))
+            .collect();
+        self.angle_index = self
+            .angles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| (a.key(), i as u32))
+            .collect();
+    }
+
+    /// Numeric value of every variable at a state (q, dq, ddq by DOF; params by parameter index).
+    pub fn values(&self, q: &[f64], dq: &[f64], ddq: &[f64], params: &[f64]) -> Vec<f64> {
+        self.vars
+            .iter()
+            .map(|v| match *v {
+                Var::Q(i) => q[i as usize],
+                Var::Dq(i) => dq[i as usize],
+                Var::Ddq(i) => ddq[i as usize],
+                Var::Sin(n) => self.angles[n as usize].value(q).sin(),
+                Var::Cos(n) => self.angles[n as usize].value(q).cos(),
+                Var::Param(p) => params.get(p as usize).copied().unwrap_or(f64::NAN),
+            })
+            .collect()
+    }
+}
+
+/// Angles within this distance of a multiple of pi/2 are that multiple (real URDFs write 1.57079632679).
+pub const RIGHT_ANGLE_TOL: f64 = 1e-9;
+
+fn quarter_turns(x: f64) -> Option<i64> {
+    let k = (x / std::f64::consts::FRAC_PI_2).round();
+    ((x - k * std::f64::consts::FRAC_PI_2).abs() <= RIGHT_ANGLE_TOL && k.abs() < 1e12)
+        .then_some(k as i64)
+}
+
+/// sin x, exactly 0 or +-1 when x is (within RIGHT_ANGLE_TOL) a multiple of pi/2.
+pub fn exact_sin(x: f64) -> f64 {
+    match quarter_turns(x) {
+        Some(k) => [0.0, 1.0, 0.0, -1.0][k.rem_euclid(4) as usize],
+        None => x.sin(),
+    }
+}
+
+/// cos x, exactly 0 or +-1 when x is (within RIGHT_ANGLE_TOL) a multiple of pi/2.
+pub fn exact_cos(x: f64) -> f64 {
+    match quarter_turns(x) {
+        Some(k) => [1.0, 0.0, -1.0, 0.0][k.rem_euclid(4) as usize],
+        None => x.cos(),
+    }
+}

@@ -1,0 +1,455 @@
+//! The calculating graph: a hash-consed DAG of scalar operations over basic quantities (egg's flat `RecExpr`
+//! shape: children are indices of earlier nodes). Building a node applies the customisation rules at once:
+//! no operation on a zero, no multiplication by +-1, constants folded, identical nodes shared.
+
+use crate::error::{Error, Result};
+use crate::expr::fxhash::FxHashMap;
+use crate::expr::{Poly, Symbols, Var, VarId};
+use serde::Serialize;
+
+pub type NodeId = u32;
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum Node {
+    Const(f64),
+    Var(VarId),
+    Add(NodeId, NodeId),
+    Sub(NodeId, NodeId),
+    Mul(NodeId, NodeId),
+    Neg(NodeId),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Key {
+    C(u64),
+    V(u32),
+    A(u32, u32),
+    S(u32, u32),
+    M(u32, u32),
+    N(u32),
+}
+
+/// What a node depends on (the *type* of a graph variable).
+pub mod deps {
+    pub const Q: u8 = 1;
+    pub const DQ: u8 = 2;
+    pub const DDQ: u8 = 4;
+    pub const PARAM: u8 = 8;
+}
+
+/// Operation counts by the one counting rule of DESIGN.md.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct OpCounts {
+    pub mul: usize,
+    pub add: usize,
+    pub trig: usize,
+}
+
+impl OpCounts {
+    pub fn total(&self) -> usize {
+        self.mul + self.add
+    }
+}
+
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Graph {
+    pub nodes: Vec<Node>,
+    #[serde(skip)]
+    index: FxHashMap<Key, NodeId>,
+    /// Level: longest path from the basic quantities (leaves are 0).
+    pub level: Vec<u32>,
+    /// Dependency bits (see `deps`).
+    pub deps: Vec<u8>,
+    /// Names of named intermediates (graph variables such as w2z, F3x).
+    pub names: FxHashMap<NodeId, String>,
+}
+
+fn cbits(x: f64) -> u64 {
+    if x == 0.0 {
+        0
+    } else {
+        x.to_bits()
+    }
+}
+
+impl Graph {
+    pub fn new() -> Graph {
+        Graph::default()
+    }
+
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    fn push(&mut self, key: Key, node: Node, level: u32, deps: u8) -> NodeId {
+        if let Some(&id) = self.index.get(&key) {
+            return id;
+        }
+        let id = self.nodes.len() as NodeId;
+        self.nodes.push(node);
+        self.level.push(level);
+        self.deps.push(deps);
+        self.index.insert(key, id);
+        id
+    }
+
+    pub fn constant(&mut self, x: f64) -> NodeId {
+        let x = if x == 0.0 { 0.0 } else { x };
+        self.push(Key::C(cbits(x)), Node::Const(x), 0, 0)
+    }
+
+    pub fn var(&mut self, v: VarId, symbols: &Symbols) -> NodeId {
+        let d = match symbols.var(v) {
+            Var::Q(_) | Var::Sin(_) | Var::Cos(_) => deps::Q,
+            Var::Dq(_) => deps::DQ,
+            Var::Ddq(_) => deps::DDQ,
+            Var::Param(_) => deps::PARAM,
+        };
+        self.push(Key::V(v), Node::Var(v), 0, d)
+    }
+
+    pub fn as_const(&self, a: NodeId) -> Option<f64> {
+        match self.nodes[a as usize] {
+            Node::Const(x) => Some(x),
+            _ => None,
+        }
+    }
+
+    fn op_meta(&self, a: NodeId, b: NodeId) -> (u32, u8) {
+        let (a, b) = (a as usize, b as usize);
+        (
+            1 + self.level[a].max(self.level[b]),
+            self.deps[a] | self.deps[b],
+        )
+    }
+
+    pub fn neg(&mut self, a: NodeId) -> NodeId {
+        match self.nodes[a as usize] {
+            Node::Const(x) => self.constant(-x),
+            Node::Neg(x) => x,
+            Node::Sub(x, y) => self.sub(y, x),
+            _ => {
+                let (l, d) = (self.level[a as usize], self.deps[a as usize]);
+                self.push(Key::N(a), Node::Neg(a), l, d)
+            }
+        }
+    }
+
+    pub fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        match (self.nodes[a as usize], self.nodes[b as usize]) {
+            (Node::Const(x), Node::Const(y)) => self.constant(x + y),
+            (Node::Const(x), _) if x == 0.0 => b,
+            (_, Node::Const(y)) if y == 0.0 => a,
+            (_, Node::Neg(y)) => self.sub(a, y),
+            (Node::Neg(x), _) => self.sub(b, x),
+            _ => {
+                let (a, b) = if a <= b { (a, b) } else { (b, a) };
+                let (l, d) = self.op_meta(a, b);
+                self.push(Key::A(a, b), Node::Add(a, b), l, d)
+            }
+        }
+    }
+
+    pub fn sub(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        if a == b {
+            return self.constant(0.0);
+        }
+        match (self.nodes[a as usize], self.nodes[b as usize]) {
+            (Node::Const(x), Node::Const(y)) => self.constant(x - y),
+            (_, Node::Const(y)) if y == 0.0 => a,
+            (Node::Const(x), _) if x == 0.0 => self.neg(b),
+            (_, Node::Neg(y)) => self.add(a, y),
+            (Node::Neg(x), _) => {
+                let s = self.add(x, b);
+                self.neg(s)
+            }
+            _ => {
+                let (l, d) = self.op_meta(a, b);
+                self.push(Key::S(a, b), Node::Sub(a, b), l, d)
+            }
+        }
+    }
+
+    pub fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        match (self.nodes[a as usize], self.nodes[b as usize]) {
+            (Node::Const(x), Node::Const(y)) => self.constant(x * y),
+            (Node::Const(x), _) | (_, Node::Const(x)) if x == 0.0 => self.constant(0.0),
+            (Node::Const(x), _) if x == 1.0 => b,
+            (_, Node::Const(y)) if y == 1.0 => a,
+            (Node::Const(x), _) if x < 0.0 => {
+                let c = self.constant(-x);
+                let m = self.mul(c, b);
+                self.neg(m)
+            }
+            (_, Node::Const(y)) if y < 0.0 => {
+                let c = self.constant(-y);
+                let m = self.mul(a, c);
+                self.neg(m)
+            }
+            (Node::Neg(x), _) => {
+                let m = self.mul(x, b);
+                self.neg(m)
+            }
+            (_, Node::Neg(y)) => {
+                let m = self.mul(a, y);
+                self.neg(m)
+            }
+            _ => {
+                let (a, b) = if a <= b { (a, b) } else { (b, a) };
+                let (l, d) = self.op_meta(a, b);
+                self.push(Key::M(a, b), Node::Mul(a, b), l, d)
+            }
+        }
+    }
+
+    /// Sum of many nodes.
+    pub fn sum(&mut self, items: &[NodeId]) -> NodeId {
+        let mut acc = self.constant(0.0);
+        for &x in items {
+            acc = self.add(acc, x);
+        }
+        acc
+    }
+
+    /// Give a node a display name (first name wins; leaves and constants keep their own notation).
+    pub fn name(&mut self, a: NodeId, name: String) {
+        if matches!(
+            self.nodes[a as usize],
+            Node::Add(..) | Node::Sub(..) | Node::Mul(..)
+        ) {
+            self.names.entry(a).or_insert(name);
+        }
+    }
+
+    /// Nodes reachable from `outputs`, in index (= topological) order.
+    pub fn reachable(&self, outputs: &[NodeId]) -> Vec<bool> {
+        let mut seen = vec![false; self.nodes.len()];
+        let mut stack: Vec<NodeId> = outputs.to_vec();
+        while let Some(a) = stack.pop() {
+            if std::mem::replace(&mut seen[a as usize], true) {
+                continue;
+            }
+            match self.nodes[a as usize] {
+                Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => stack.extend([x, y]),
+                Node::Neg(x) => stack.push(x),
+                _ => {}
+            }
+        }
+        seen
+    }
+
+    /// Operations needed to compute `outputs` (each node once): the counting rule of DESIGN.md.
+    pub fn counts(&self, outputs: &[NodeId], symbols: &Symbols) -> OpCounts {
+        let seen = self.reachable(outputs);
+        let mut c = OpCounts::default();
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            match *n {
+                Node::Add(..) | Node::Sub(..) => c.add += 1,
+                Node::Mul(..) => c.mul += 1,
+                Node::Var(v) => {
+                    if let Some((a, _)) = symbols.trig_of(v) {
+                        c.trig += 1;
+                        let angle = symbols.angle(a);
+                        c.add += angle.terms.len() - 1 + usize::from(angle.offset != 0.0);
+                        c.mul += angle.terms.iter().filter(|t| t.1.abs() != 1.0).count();
+                    }
+                }
+                _ => {}
+            }
+        }
+        c
+    }
+
+    /// Number of nodes reachable from `outputs` that are operations.
+    pub fn op_nodes(&self, outputs: &[NodeId]) -> usize {
+        let seen = self.reachable(outputs);
+        self.nodes
+            .iter()
+            .enumerate()
+            .filter(|(i, n)| seen[*i] && matches!(n, Node::Add(..) | Node::Sub(..) | Node::Mul(..)))
+            .count()
+    }
+
+    /// Value of every node, given the value of every variable.
+    pub fn eval_all(&self, values: &[f64]) -> Vec<f64> {
+        let mut v: Vec<f64> = Vec::with_capacity(self.nodes.len());
+        for n in &self.nodes {
+            let x = match *n {
+                Node::Const(c) => c,
+                Node::Var(id) => values[id as usize],
+                Node::Add(a, b) => v[a as usize] + v[b as usize],
+                Node::Sub(a, b) => v[a as usize] - v[b as usize],
+                Node::Mul(a, b) => v[a as usize] * v[b as usize],
+                Node::Neg(a) => -v[a as usize],
+            };
+            v.push(x);
+        }
+        v
+    }
+
+    pub fn eval(&self, outputs: &[NodeId], values: &[f64]) -> Vec<f64> {
+        let v = self.eval_all(values);
+        outputs.iter().map(|&o| v[o as usize]).collect()
+    }
+
+    /// Fully develop `outputs` into polynomials over the basic quantities. Every intermediate is kept under
+    /// `budget` addends; the error names the output (and the graph variable) that outgrew it.
+    pub fn develop(
+        &self,
+        outputs: &[NodeId],
+        labels: &[String],
+        budget: usize,
+    ) -> Result<Vec<Poly>> {
+        let seen = self.reachable(outputs);
+        // remaining uses, so an intermediate polynomial is freed after its last consumer
+        let mut uses = vec![0u32; self.nodes.len()];
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            match *n {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                    uses[a as usize] += 1;
+                    uses[b as usize] += 1;
+                }
+                Node::Neg(a) => uses[a as usize] += 1,
+                _ => {}
+            }
+        }
+        for &o in outputs {
+            uses[o as usize] += 1;
+        }
+        // which output first needs each node, for the error message
+        let mut owner = vec![usize::MAX; self.nodes.len()];
+        for (k, &o) in outputs.iter().enumerate() {
+            let r = self.reachable(&[o]);
+            for (i, &x) in r.iter().enumerate() {
+                if x && owner[i] == usize::MAX {
+                    owner[i] = k;
+                }
+            }
+        }
+        let mut polys: Vec<Option<Poly>> = vec![None; self.nodes.len()];
+        let take = |polys: &mut Vec<Option<Poly>>, uses: &mut Vec<u32>, a: NodeId| -> Poly {
+            let a = a as usize;
+            uses[a] -= 1;
+            if uses[a] == 0 {
+                polys[a].take().unwrap_or_default()
+            } else {
+                polys[a].clone().unwrap_or_default()
+            }
+        };
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            let p = match *n {
+                Node::Const(c) => Poly::constant(c),
+                Node::Var(v) => Poly::var(v),
+                Node::Add(a, b) => {
+                    let (x, y) = (
+                        take(&mut polys, &mut uses, a),
+                        take(&mut polys, &mut uses, b),
+                    );
+                    x.add(&y)
+                }
+                Node::Sub(a, b) => {
+                    let (x, y) = (
+                        take(&mut polys, &mut uses, a),
+                        take(&mut polys, &mut uses, b),
+                    );
+                    x.sub(&y)
+                }
+                Node::Mul(a, b) => {
+                    let (x, y) = (
+                        take(&mut polys, &mut uses, a),
+                        take(&mut polys, &mut uses, b),
+                    );
+                    if x.len().saturating_mul(y.len()) > budget.saturating_mul(64) {
+                        return Err(self.budget_error(
+                            i,
+                            &owner,
+                            labels,
+                            x.len() * y.len(),
+                            budget,
+                        ));
+                    }
+                    x.mul(&y)
+                }
+                Node::Neg(a) => take(&mut polys, &mut uses, a).neg(),
+            };
+            if p.len() > budget {
+                return Err(self.budget_error(i, &owner, labels, p.len(), budget));
+            }
+            polys[i] = Some(p);
+        }
+        Ok(outputs
+            .iter()
+            .map(|&o| polys[o as usize].clone().unwrap_or_default())
+            .collect())
+    }
+
+    fn budget_error(
+        &self,
+        node: usize,
+        owner: &[usize],
+        labels: &[String],
+        size: usize,
+        budget: usize,
+    ) -> Error {
+        let out = labels
+            .get(owner[node])
+            .cloned()
+            .unwrap_or_else(|| "an expression".into());
+        let expression = match self.names.get(&(node as NodeId)) {
+            Some(n) => format!("{out} (graph variable {n})"),
+            None => out,
+        };
+        Error::Budget {
+            expression,
+            size,
+            budget,
+        }
+    }
+
+    /// A copy of the graph part that computes `outputs`, with some variables replaced by constants and the
+    /// customisation rules applied again (how h_G, the Coriolis vector and columns of H are cut from P).
+    pub fn specialise(
+        &self,
+        outputs: &[NodeId],
+        symbols: &Symbols,
+        value: impl Fn(VarId) -> Option<f64>,
+    ) -> (Graph, Vec<NodeId>) {
+        let seen = self.reachable(outputs);
+        let mut g = Graph::new();
+        let mut map = vec![0 as NodeId; self.nodes.len()];
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            let m = |x: NodeId| map[x as usize];
+            map[i] = match *n {
+                Node::Const(c) => g.constant(c),
+                Node::Var(v) => match value(v) {
+                    Some(c) => g.constant(c),
+                    None => g.var(v, symbols),
+                },
+                Node::Add(a, b) => g.add(m(a), m(b)),
+                Node::Sub(a, b) => g.sub(m(a), m(b)),
+                Node::Mul(a, b) => g.mul(m(a), m(b)),
+                Node::Neg(a) => g.neg(m(a)),
+            };
+            if let Some(name) = self.names.get(&(i as NodeId)) {
+                g.name(map[i], name.clone());
+            }
+        }
+        (g, outputs.iter().map(|&o| map[o as usize]).collect())
+    }
+}

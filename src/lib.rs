@@ -1,0 +1,18 @@
+//! symdyn: the closed-form symbolic dynamic model of a robot from its URDF,
+//! P = H(q) q'' + q'^T C(q) q' + h_G(q), by Rackovic's method (see DESIGN.md).
+//!
+//! `generate` (URDF -> calculating graph -> fully developed expressions), `reduce` (trigonometric identities,
+//! identical expressions, reduced graph), `export` (LaTeX and code).
+
+pub mod analytic;
+pub mod error;
+pub mod expr;
+pub mod graph;
+pub mod model;
+pub mod newton_euler;
+pub mod reduce;
+pub mod robot;
+
+pub use analytic::{ExprKind, Expression};
+pub use error::{Error, Result};
+pub use model::{generate, generate_graph, Dynamics, Form, Model, Options, State};

@@ -1,0 +1,299 @@
+//! The model: the robot, its calculating graph (phase 1), its fully developed expressions (phase 2) and, after
+//! `reduce`, the reduced expressions and graph (phases 3 and 4); and evaluation of every form at numbers.
+
+use crate::analytic::{self, ExprKind, Expression};
+use crate::error::{Error, Result};
+use crate::expr::{Symbols, Var};
+use crate::graph::{Graph, NodeId};
+use crate::newton_euler;
+use crate::reduce::Reduction;
+use crate::robot::{urdf::robot_from_urdf, Robot};
+use serde::Serialize;
+
+/// Options of `generate`.
+#[derive(Clone, Debug, Serialize)]
+pub struct Options {
+    /// Inertial parameters and g as symbols (the model SYMORO and SymPyBotics generate).
+    pub symbolic: bool,
+    /// Gravity in the root frame.
+    pub gravity: [f64; 3],
+    /// Largest number of addends any developed expression (or intermediate) may reach.
+    pub max_addends: usize,
+    /// Honour `<mimic>` joints (fewer DOF; the mimicked DOF carries the generalized force). When false, a mimic
+    /// joint is an independent DOF (what Pinocchio does without its mimic option).
+    pub mimic: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            symbolic: false,
+            gravity: [0.0, 0.0, -9.81],
+            max_addends: 500_000,
+            mimic: true,
+        }
+    }
+}
+
+/// A state of the mechanism, by DOF.
+#[derive(Clone, Debug, Default)]
+pub struct State {
+    pub q: Vec<f64>,
+    pub dq: Vec<f64>,
+    pub ddq: Vec<f64>,
+}
+
+/// The model's quantities at one state: P = H q'' + C q' + h_G, n = C q'.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Dynamics {
+    pub tau: Vec<f64>,
+    #[serde(rename = "M")]
+    pub m: Vec<Vec<f64>>,
+    #[serde(rename = "C")]
+    pub c: Vec<Vec<f64>>,
+    pub g: Vec<f64>,
+    pub n: Vec<f64>,
+}
+
+/// Which form of the model to evaluate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Form {
+    /// The Newton-Euler calculating graph (phase 1).
+    Graph,
+    /// The fully developed expressions (phase 2).
+    Developed,
+    /// The reduced expressions (phase 3); the developed ones when the model is not reduced.
+    Reduced,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Model {
+    pub robot: Robot,
+    pub options: Options,
+    pub symbols: Symbols,
+    /// Phase 1: the Newton-Euler graph; `tau[i]` is the node of P_i.
+    pub graph: Graph,
+    pub tau: Vec<NodeId>,
+    /// URDF values of the symbolic parameters (empty in numeric mode).
+    pub param_values: Vec<f64>,
+    /// Phase 2 (and 3): empty when only the graph was built.
+    pub expressions: Vec<Expression>,
+    /// Phases 3 and 4, after `reduce`.
+    pub reduction: Option<Reduction>,
+}
+
+/// URDF text -> model through phase 1 only (always works; grows linearly with the number of bodies).
+pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
+    if options.max_addends == 0 {
+        return Err(Error::Argument("max_addends must be positive".into()));
+    }
+    let robot = robot_from_urdf(urdf, options.gravity, options.mimic)?;
+    let mut symbols = Symbols::default();
+    let ne = newton_euler::build(&robot, options.symbolic, &mut symbols);
+    Ok(Model {
+        robot,
+        options: options.clone(),
+        symbols,
+        graph: ne.graph,
+        tau: ne.tau,
+        param_values: ne.param_values,
+        expressions: Vec::new(),
+        reduction: None,
+    })
+}
+
+/// URDF text -> model through phase 2 (graph and fully developed expressions).
+pub fn generate(urdf: &str, options: &Options) -> Result<Model> {
+    let mut model = generate_graph(urdf, options)?;
+    model.develop()?;
+    Ok(model)
+}
+
+impl Model {
+    pub fn dof(&self) -> usize {
+        self.robot.dofs.len()
+    }
+
+    pub fn dof_names(&self) -> Vec<String> {
+        self.robot.dof_names()
+    }
+
+    pub fn is_developed(&self) -> bool {
+        !self.expressions.is_empty()
+    }
+
+    /// Phase 2 on a graph-only model.
+    pub fn develop(&mut self) -> Result<()> {
+        let labels: Vec<String> = (1..=self.dof()).map(|i| format!("P{i}")).collect();
+        let p = self
+            .graph
+            .develop(&self.tau, &labels, self.options.max_addends)?;
+        self.expressions = analytic::split(p, &self.symbols);
+        Ok(())
+    }
+
+    pub fn expression(&self, name: &str) -> Option<&Expression> {
+        self.expressions.iter().find(|e| e.name == name)
+    }
+
+    pub fn expressions_of(&self, kind: ExprKind) -> impl Iterator<Item = &Expression> {
+        self.expressions.iter().filter(move |e| e.kind == kind)
+    }
+
+    /// Addends dropped as cancelled while developing.
+    pub fn dropped_addends(&self) -> usize {
+        self.expressions_of(ExprKind::P)
+            .map(|e| e.developed.dropped)
+            .sum()
+    }
+
+    fn check_state(&self, s: &State, params: &[f64]) -> Result<()> {
+        let n = self.dof();
+        for (name, v) in [("q", &s.q), ("dq", &s.dq), ("ddq", &s.ddq)] {
+            if v.len() != n {
+                return Err(Error::Argument(format!(
+                    "{name} has {} entries, the model has {n} DOF",
+                    v.len()
+                )));
+            }
+            if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+                return Err(Error::Argument(format!(
+                    "{name}[{i}] is not a finite number"
+                )));
+            }
+        }
+        if params.len() != self.symbols.param_names.len() {
+            return Err(Error::Argument(format!(
+                "{} parameters given, the model has {}",
+                params.len(),
+                self.symbols.param_names.len()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Variable values at a state (parameters default to the URDF's values).
+    pub fn values(&self, s: &State, params: Option<&[f64]>) -> Result<Vec<f64>> {
+        let params = params.unwrap_or(&self.param_values);
+        self.check_state(s, params)?;
+        Ok(self.symbols.values(&s.q, &s.dq, &s.ddq, params))
+    }
+
+    /// tau, M, C (Christoffel form), g and n at a state, from the chosen form.
+    pub fn eval(&self, s: &State, params: Option<&[f64]>, form: Form) -> Result<Dynamics> {
+        match form {
+            Form::Graph => self.eval_graph(s, params),
+            Form::Developed | Form::Reduced => {
+                if !self.is_developed() {
+                    return Err(Error::Argument(
+                        "the model has no developed expressions (graph only)".into(),
+                    ));
+                }
+                let values = self.values(s, params)?;
+                fn pick(e: &Expression, reduced: bool) -> &crate::expr::Poly {
+                    if reduced {
+                        e.best()
+                    } else {
+                        &e.developed
+                    }
+                }
+                let n = self.dof();
+                let mut d = Dynamics {
+                    tau: vec![0.0; n],
+                    m: vec![vec![0.0; n]; n],
+                    c: vec![vec![0.0; n]; n],
+                    g: vec![0.0; n],
+                    n: vec![0.0; n],
+                };
+                for e in &self.expressions {
+                    let x = pick(e, form == Form::Reduced).eval(&values);
+                    let ix = &e.index;
+                    match e.kind {
+                        ExprKind::P => d.tau[ix[0]] = x,
+                        ExprKind::H => {
+                            d.m[ix[0]][ix[1]] = x;
+                            d.m[ix[1]][ix[0]] = x;
+                        }
+                        ExprKind::HG => d.g[ix[0]] = x,
+                        ExprKind::C => {
+                            let (i, j, k) = (ix[0], ix[1], ix[2]);
+                            d.n[i] += x * s.dq[j] * s.dq[k];
+                            // Christoffel symbols: c_ijk = c_ikj = coefficient / 2 off the diagonal
+                            if j == k {
+                                d.c[i][j] += x * s.dq[j];
+                            } else {
+                                d.c[i][j] += 0.5 * x * s.dq[k];
+                                d.c[i][k] += 0.5 * x * s.dq[j];
+                            }
+                        }
+                    }
+                }
+                Ok(d)
+            }
+        }
+    }
+
+    /// The same quantities from the recursion alone: M by unit accelerations, the Christoffel symbols by
+    /// polarisation of the quadratic form n(q') (c_ijk = (n(e_j + e_k) - n(e_j) - n(e_k)) / 2).
+    fn eval_graph(&self, s: &State, params: Option<&[f64]>) -> Result<Dynamics> {
+        let n = self.dof();
+        let base = self.values(s, params)?;
+        let run = |dq: &[f64], ddq: &[f64]| -> Vec<f64> {
+            let mut v = base.clone();
+            for (id, x) in v.iter_mut().enumerate() {
+                match *self.symbols.var(id as u32) {
+                    Var::Dq(i) => *x = dq[i as usize],
+                    Var::Ddq(i) => *x = ddq[i as usize],
+                    _ => {}
+                }
+            }
+            self.graph.eval(&self.tau, &v)
+        };
+        let zero = vec![0.0; n];
+        let unit = |j: usize| {
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            e
+        };
+        let tau = run(&s.dq, &s.ddq);
+        let g = run(&zero, &zero);
+        let minus_g = |v: Vec<f64>| -> Vec<f64> { v.iter().zip(&g).map(|(a, b)| a - b).collect() };
+        let mut m = vec![vec![0.0; n]; n];
+        for j in 0..n {
+            let col = minus_g(run(&zero, &unit(j)));
+            for i in 0..n {
+                m[i][j] = col[i];
+            }
+        }
+        let nv = minus_g(run(&s.dq, &zero));
+        let diag: Vec<Vec<f64>> = (0..n).map(|j| minus_g(run(&unit(j), &zero))).collect();
+        let mut c = vec![vec![0.0; n]; n];
+        for j in 0..n {
+            for k in j..n {
+                let gamma: Vec<f64> = if j == k {
+                    diag[j].clone()
+                } else {
+                    let mut e = unit(j);
+                    e[k] = 1.0;
+                    let both = minus_g(run(&e, &zero));
+                    (0..n)
+                        .map(|i| 0.5 * (both[i] - diag[j][i] - diag[k][i]))
+                        .collect()
+                };
+                for i in 0..n {
+                    c[i][j] += gamma[i] * s.dq[k];
+                    if j != k {
+                        c[i][k] += gamma[i] * s.dq[j];
+                    }
+                }
+            }
+        }
+        Ok(Dynamics {
+            tau,
+            m,
+            c,
+            g,
+            n: nv,
+        })
+    }
+}

@@ -1,0 +1,79 @@
+//! The ten standard inertial parameters of a body and how links merge into one.
+
+use super::{Mat3, Vec3};
+use serde::Serialize;
+
+/// Inertia about the body-frame origin (XX..ZZ), first moments (MX, MY, MZ = mass * centre of mass), mass.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Inertia10 {
+    pub xx: f64,
+    pub xy: f64,
+    pub xz: f64,
+    pub yy: f64,
+    pub yz: f64,
+    pub zz: f64,
+    pub mx: f64,
+    pub my: f64,
+    pub mz: f64,
+    pub m: f64,
+}
+
+/// Names of the ten parameters, in the order of `Inertia10::as_array`.
+pub const PARAM_NAMES: [&str; 10] = ["XX", "XY", "XZ", "YY", "YZ", "ZZ", "MX", "MY", "MZ", "M"];
+
+impl Inertia10 {
+    pub fn as_array(&self) -> [f64; 10] {
+        [
+            self.xx, self.xy, self.xz, self.yy, self.yz, self.zz, self.mx, self.my, self.mz, self.m,
+        ]
+    }
+
+    /// A body of mass m with centre of mass c and inertia `ic` about the centre (both in body axes).
+    pub fn from_com(m: f64, c: Vec3, ic: Mat3) -> Inertia10 {
+        let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        // parallel axis theorem: J_origin = I_c + m (|c|^2 1 - c c^T)
+        let j = |a: usize, b: usize| ic[a][b] + m * (if a == b { c2 } else { 0.0 } - c[a] * c[b]);
+        Inertia10 {
+            xx: j(0, 0),
+            xy: j(0, 1),
+            xz: j(0, 2),
+            yy: j(1, 1),
+            yz: j(1, 2),
+            zz: j(2, 2),
+            mx: m * c[0],
+            my: m * c[1],
+            mz: m * c[2],
+            m,
+        }
+    }
+
+    pub fn plus(&self, o: &Inertia10) -> Inertia10 {
+        let (a, b) = (self.as_array(), o.as_array());
+        let s: Vec<f64> = a.iter().zip(b.iter()).map(|(x, y)| x + y).collect();
+        Inertia10 {
+            xx: s[0],
+            xy: s[1],
+            xz: s[2],
+            yy: s[3],
+            yz: s[4],
+            zz: s[5],
+            mx: s[6],
+            my: s[7],
+            mz: s[8],
+            m: s[9],
+        }
+    }
+
+    pub fn is_zero(&self) -> bool {
+        self.as_array().iter().all(|&x| x == 0.0)
+    }
+
+    /// Inertia tensor about the origin as a matrix.
+    pub fn tensor(&self) -> Mat3 {
+        [
+            [self.xx, self.xy, self.xz],
+            [self.xy, self.yy, self.yz],
+            [self.xz, self.yz, self.zz],
+        ]
+    }
+}

@@ -1,0 +1,117 @@
+//! The robot as symdyn sees it: moving bodies in a tree, each attached by one revolute or prismatic joint,
+//! fixed joints already merged, inertial parameters about the body frame, gravity.
+
+pub mod inertia;
+pub mod urdf;
+
+pub use inertia::Inertia10;
+use serde::Serialize;
+
+pub type Mat3 = [[f64; 3]; 3];
+pub type Vec3 = [f64; 3];
+
+/// How a joint moves its body.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum JointKind {
+    Revolute,
+    Prismatic,
+}
+
+/// Which DOF drives a joint: joint value = multiplier * q_dof + offset (1 and 0 unless the joint is a mimic).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Drive {
+    pub dof: usize,
+    pub multiplier: f64,
+    pub offset: f64,
+}
+
+/// One moving body: a link whose parent joint moves, with every link welded to it by fixed joints merged in.
+#[derive(Clone, Debug, Serialize)]
+pub struct Body {
+    /// Name of the link that carries the body frame.
+    pub link: String,
+    /// Name of the moving joint.
+    pub joint: String,
+    /// Index of the parent body, None when the parent is the fixed world (the root and what is welded to it).
+    pub parent: Option<usize>,
+    pub kind: JointKind,
+    /// Joint frame (= body frame at q = 0) in the parent body frame: rotation and position.
+    pub rot: Mat3,
+    pub pos: Vec3,
+    /// Unit joint axis in the joint frame.
+    pub axis: Vec3,
+    pub drive: Drive,
+    /// Inertial parameters about the body frame origin, in body axes (merged links included).
+    pub inertia: Inertia10,
+}
+
+/// A degree of freedom: a moving, non-mimic joint.
+#[derive(Clone, Debug, Serialize)]
+pub struct Dof {
+    pub joint: String,
+    pub kind: JointKind,
+    /// Continuous (unlimited revolute) joint.
+    pub continuous: bool,
+}
+
+/// A URDF joint as declared, for drawing and for the page's tree view.
+#[derive(Clone, Debug, Serialize)]
+pub struct TreeJoint {
+    pub name: String,
+    pub kind: String,
+    pub parent: String,
+    pub child: String,
+    pub xyz: Vec3,
+    pub rpy: Vec3,
+    pub axis: Vec3,
+    pub dof: Option<usize>,
+}
+
+/// A visual primitive of a link, for drawing.
+#[derive(Clone, Debug, Serialize)]
+pub struct Visual {
+    pub kind: String,
+    pub size: Vec<f64>,
+    pub xyz: Vec3,
+    pub rpy: Vec3,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct TreeLink {
+    pub name: String,
+    pub visuals: Vec<Visual>,
+}
+
+/// The robot: DOF order is the depth-first order of the kinematic tree (children in URDF declaration order),
+/// the order Pinocchio uses; `Robot::dof_index` reads any result by joint name.
+#[derive(Clone, Debug, Serialize)]
+pub struct Robot {
+    pub name: String,
+    pub dofs: Vec<Dof>,
+    /// Bodies in depth-first order (a parent always before its children).
+    pub bodies: Vec<Body>,
+    /// Gravity acceleration in the root frame.
+    pub gravity: Vec3,
+    pub links: Vec<TreeLink>,
+    pub joints: Vec<TreeJoint>,
+}
+
+impl Robot {
+    pub fn dof_names(&self) -> Vec<String> {
+        self.dofs.iter().map(|d| d.joint.clone()).collect()
+    }
+
+    pub fn dof_index(&self, joint: &str) -> Option<usize> {
+        self.dofs.iter().position(|d| d.joint == joint)
+    }
+
+    /// Children of each body (and of the world, last entry).
+    pub fn children(&self) -> Vec<Vec<usize>> {
+        let n = self.bodies.len();
+        let mut ch = vec![Vec::new(); n + 1];
+        for (i, b) in self.bodies.iter().enumerate() {
+            ch[b.parent.unwrap_or(n)].push(i);
+        }
+        ch
+    }
+}

@@ -1,0 +1,481 @@
+//! URDF text -> `Robot`. The only module that knows urdf-rs: every check on user input happens here.
+
+use super::{
+    Body, Dof, Drive, Inertia10, JointKind, Mat3, Robot, TreeJoint, TreeLink, Vec3, Visual,
+};
+use crate::error::{Error, Result};
+use crate::expr::symbols::{exact_cos, exact_sin};
+use std::collections::HashMap;
+
+/// Largest URDF accepted (bytes): real robots are well under 1 MB; this keeps a hostile input from exhausting memory.
+pub const MAX_URDF_BYTES: usize = 16 << 20;
+
+/// URDF's R = Rz(yaw) Ry(pitch) Rx(roll), with sin/cos of multiples of pi/2 exact.
+pub fn rpy_matrix(rpy: Vec3) -> Mat3 {
+    let (sr, cr) = (exact_sin(rpy[0]), exact_cos(rpy[0]));
+    let (sp, cp) = (exact_sin(rpy[1]), exact_cos(rpy[1]));
+    let (sy, cy) = (exact_sin(rpy[2]), exact_cos(rpy[2]));
+    [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
+}
+
+pub fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
+    let mut r = [[0.0; 3]; 3];
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    r
+}
+
+pub fn mat_vec(a: &Mat3, v: &Vec3) -> Vec3 {
+    [0, 1, 2].map(|i| a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2])
+}
+
+fn transpose(a: &Mat3) -> Mat3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| a[j][i]))
+}
+
+const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+fn check3(element: String, attribute: &'static str, v: &[f64; 3]) -> Result<Vec3> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(*v)
+    } else {
+        Err(Error::BadNumber {
+            element,
+            attribute,
+            value: format!("{} {} {}", v[0], v[1], v[2]),
+        })
+    }
+}
+
+fn check1(element: &str, attribute: &'static str, x: f64) -> Result<f64> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(Error::BadNumber {
+            element: element.to_string(),
+            attribute,
+            value: x.to_string(),
+        })
+    }
+}
+
+/// urdf-rs reports a number it cannot read as a wrong element count; say which text failed.
+fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
+    let msg = e.to_string();
+    let mut out = msg.clone();
+    if msg.contains("Wrong vector element count") {
+        if let (Some(a), Some(b)) = (msg.find('['), msg.rfind(']')) {
+            let bad = &msg[a + 1..b];
+            if let Some(line) = text.lines().position(|l| l.contains(&format!("\"{bad}\""))) {
+                out = format!(
+                    "line {}: cannot read three numbers from \"{bad}\"",
+                    line + 1
+                );
+            }
+        }
+    }
+    Error::Xml(out)
+}
+
+struct LinkPlace {
+    body: Option<usize>,
+    rot: Mat3,
+    pos: Vec3,
+}
+
+/// Read a URDF into a `Robot` (gravity set to `gravity`). `mimic`: honour `<mimic>` (else mimic joints are DOFs).
+pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> {
+    if text.len() > MAX_URDF_BYTES {
+        return Err(Error::TooLarge {
+            size: text.len(),
+            limit: MAX_URDF_BYTES,
+        });
+    }
+    let u = urdf_rs::read_from_string(text).map_err(|e| xml_error(e, text))?;
+    check3("gravity".into(), "xyz", &gravity)?;
+
+    let mut link_index: HashMap<&str, usize> = HashMap::new();
+    for (i, l) in u.links.iter().enumerate() {
+        if link_index.insert(l.name.as_str(), i).is_some() {
+            return Err(Error::DuplicateName {
+                kind: "link",
+                name: l.name.clone(),
+            });
+        }
+    }
+    let mut joint_names: HashMap<&str, usize> = HashMap::new();
+    for (i, j) in u.joints.iter().enumerate() {
+        if joint_names.insert(j.name.as_str(), i).is_some() {
+            return Err(Error::DuplicateName {
+                kind: "joint",
+                name: j.name.clone(),
+            });
+        }
+    }
+    // Topology: every joint's links exist, each link has at most one parent joint, one root, no cycle.
+    let mut parent_joint: Vec<Option<usize>> = vec![None; u.links.len()];
+    let mut child_joints: Vec<Vec<usize>> = vec![Vec::new(); u.links.len()];
+    for (ji, j) in u.joints.iter().enumerate() {
+        let p = *link_index
+            .get(j.parent.link.as_str())
+            .ok_or_else(|| Error::MissingLink {
+                joint: j.name.clone(),
+                role: "parent",
+                link: j.parent.link.clone(),
+            })?;
+        let c = *link_index
+            .get(j.child.link.as_str())
+            .ok_or_else(|| Error::MissingLink {
+                joint: j.name.clone(),
+                role: "child",
+                link: j.child.link.clone(),
+            })?;
+        if let Some(other) = parent_joint[c] {
+            return Err(Error::Topology(format!(
+                "link \"{}\" is the child of two joints, \"{}\" and \"{}\" (closed chains are not read from URDF)",
+                j.child.link, u.joints[other].name, j.name
+            )));
+        }
+        parent_joint[c] = Some(ji);
+        child_joints[p].push(ji);
+    }
+    let roots: Vec<usize> = (0..u.links.len())
+        .filter(|&l| parent_joint[l].is_none())
+        .collect();
+    match roots.len() {
+        0 if u.links.is_empty() => return Err(Error::Topology("the robot has no links".into())),
+        0 => {
+            return Err(Error::Topology(format!(
+                "the joints form a cycle: every link has a parent (e.g. link \"{}\" through joint \"{}\")",
+                u.links[0].name,
+                u.joints[parent_joint[0].unwrap_or(0)].name
+            )))
+        }
+        1 => {}
+        _ => {
+            let names: Vec<String> = roots.iter().map(|&l| format!("\"{}\"", u.links[l].name)).collect();
+            return Err(Error::Topology(format!("several root links (links without a parent joint): {}", names.join(", "))));
+        }
+    }
+
+    // Depth-first traversal from the root, children in declaration order.
+    let mut place: Vec<Option<LinkPlace>> = (0..u.links.len()).map(|_| None).collect();
+    place[roots[0]] = Some(LinkPlace {
+        body: None,
+        rot: IDENTITY,
+        pos: [0.0; 3],
+    });
+    let mut bodies: Vec<Body> = Vec::new();
+    let mut dofs: Vec<Dof> = Vec::new();
+    let mut tree_joints: Vec<TreeJoint> = Vec::new();
+    let mut mimic_of: Vec<(usize, String, f64, f64)> = Vec::new(); // (body, mimicked joint, multiplier, offset)
+    let mut stack = vec![roots[0]];
+    let mut order = Vec::new();
+    while let Some(l) = stack.pop() {
+        order.push(l);
+        for &ji in child_joints[l].iter().rev() {
+            stack.push(link_index[u.joints[ji].child.link.as_str()]);
+        }
+    }
+    // Bodies and DOFs in depth-first preorder of links, children in declaration order (Pinocchio's order).
+    for &c in &order {
+        let Some(ji) = parent_joint[c] else { continue };
+        {
+            let j = &u.joints[ji];
+            let l = link_index[j.parent.link.as_str()];
+            let jel = format!("joint \"{}\" <origin>", j.name);
+            let xyz = check3(jel.clone(), "xyz", &j.origin.xyz)?;
+            let rpy = check3(jel, "rpy", &j.origin.rpy)?;
+            let lp = place[l]
+                .as_ref()
+                .expect("parent placed before child in depth-first order");
+            let rot = mat_mul(&lp.rot, &rpy_matrix(rpy));
+            let pos = {
+                let v = mat_vec(&lp.rot, &xyz);
+                [lp.pos[0] + v[0], lp.pos[1] + v[1], lp.pos[2] + v[2]]
+            };
+            let parent_body = lp.body;
+            let kind = match j.joint_type {
+                urdf_rs::JointType::Fixed => None,
+                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    Some(JointKind::Revolute)
+                }
+                urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
+                ref other => {
+                    return Err(Error::Unsupported {
+                        joint: j.name.clone(),
+                        kind: format!("{other:?}").to_lowercase(),
+                    })
+                }
+            };
+            let axis_raw = check3(format!("joint \"{}\" <axis>", j.name), "xyz", &j.axis.xyz)?;
+            let mut dof_of_joint = None;
+            match kind {
+                None => {
+                    if j.mimic.is_some() && mimic {
+                        return Err(Error::Mimic {
+                            joint: j.name.clone(),
+                            reason: "on a fixed joint".into(),
+                        });
+                    }
+                    place[c] = Some(LinkPlace {
+                        body: parent_body,
+                        rot,
+                        pos,
+                    });
+                }
+                Some(kind) => {
+                    let n = axis_raw.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    if n < 1e-12 {
+                        return Err(Error::BadNumber {
+                            element: format!("joint \"{}\" <axis>", j.name),
+                            attribute: "xyz",
+                            value: "0 0 0 (the axis must not be zero)".into(),
+                        });
+                    }
+                    let axis = if (n - 1.0).abs() < 1e-15 {
+                        axis_raw
+                    } else {
+                        axis_raw.map(|x| x / n)
+                    };
+                    let body = bodies.len();
+                    let mut drive = Drive {
+                        dof: usize::MAX,
+                        multiplier: 1.0,
+                        offset: 0.0,
+                    };
+                    match j.mimic.as_ref().filter(|_| mimic) {
+                        Some(m) => {
+                            let mult = check1(
+                                &format!("joint \"{}\" <mimic>", j.name),
+                                "multiplier",
+                                m.multiplier.unwrap_or(1.0),
+                            )?;
+                            let off = check1(
+                                &format!("joint \"{}\" <mimic>", j.name),
+                                "offset",
+                                m.offset.unwrap_or(0.0),
+                            )?;
+                            mimic_of.push((body, m.joint.clone(), mult, off));
+                        }
+                        None => {
+                            drive.dof = dofs.len();
+                            dof_of_joint = Some(dofs.len());
+                            dofs.push(Dof {
+                                joint: j.name.clone(),
+                                kind,
+                                continuous: j.joint_type == urdf_rs::JointType::Continuous,
+                            });
+                        }
+                    }
+                    bodies.push(Body {
+                        link: j.child.link.clone(),
+                        joint: j.name.clone(),
+                        parent: parent_body,
+                        kind,
+                        rot,
+                        pos,
+                        axis,
+                        drive,
+                        inertia: Inertia10::default(),
+                    });
+                    place[c] = Some(LinkPlace {
+                        body: Some(body),
+                        rot: IDENTITY,
+                        pos: [0.0; 3],
+                    });
+                }
+            }
+            tree_joints.push(TreeJoint {
+                name: j.name.clone(),
+                kind: format!("{:?}", j.joint_type).to_lowercase(),
+                parent: j.parent.link.clone(),
+                child: j.child.link.clone(),
+                xyz,
+                rpy,
+                axis: axis_raw,
+                dof: dof_of_joint,
+            });
+        }
+    }
+    resolve_mimics(&mut bodies, &mimic_of, &u)?;
+
+    // Inertia of every link, merged into its body.
+    let mut links = Vec::with_capacity(u.links.len());
+    for (li, link) in u.links.iter().enumerate() {
+        let el = format!("link \"{}\" <inertial>", link.name);
+        let ine = &link.inertial;
+        let m = check1(&el, "mass", ine.mass.value)?;
+        if m < 0.0 {
+            return Err(Error::BadNumber {
+                element: el,
+                attribute: "mass",
+                value: m.to_string(),
+            });
+        }
+        let i = &ine.inertia;
+        for (name, x) in [
+            ("ixx", i.ixx),
+            ("ixy", i.ixy),
+            ("ixz", i.ixz),
+            ("iyy", i.iyy),
+            ("iyz", i.iyz),
+            ("izz", i.izz),
+        ] {
+            check1(
+                &format!("link \"{}\" <inertia>", link.name),
+                attr_name(name),
+                x,
+            )?;
+        }
+        let xyz = check3(format!("{el} <origin>"), "xyz", &ine.origin.xyz)?;
+        let rpy = check3(format!("{el} <origin>"), "rpy", &ine.origin.rpy)?;
+        let lp = place[li]
+            .as_ref()
+            .expect("every link is placed: one root and no cycle");
+        if let Some(b) = lp.body {
+            let r = mat_mul(&lp.rot, &rpy_matrix(rpy));
+            let c = {
+                let v = mat_vec(&lp.rot, &xyz);
+                [lp.pos[0] + v[0], lp.pos[1] + v[1], lp.pos[2] + v[2]]
+            };
+            let ic_local = [
+                [i.ixx, i.ixy, i.ixz],
+                [i.ixy, i.iyy, i.iyz],
+                [i.ixz, i.iyz, i.izz],
+            ];
+            let ic = mat_mul(&mat_mul(&r, &ic_local), &transpose(&r));
+            bodies[b].inertia = bodies[b].inertia.plus(&Inertia10::from_com(m, c, ic));
+        }
+        links.push(TreeLink {
+            name: link.name.clone(),
+            visuals: link.visual.iter().map(visual).collect(),
+        });
+    }
+    check_masses(&bodies)?;
+    Ok(Robot {
+        name: u.name.clone(),
+        dofs,
+        bodies,
+        gravity,
+        links,
+        joints: tree_joints,
+    })
+}
+
+fn attr_name(n: &str) -> &'static str {
+    match n {
+        "ixx" => "ixx",
+        "ixy" => "ixy",
+        "ixz" => "ixz",
+        "iyy" => "iyy",
+        "iyz" => "iyz",
+        _ => "izz",
+    }
+}
+
+/// A mimic joint follows its mimicked joint (transitively): value = multiplier * q_dof + offset.
+fn resolve_mimics(
+    bodies: &mut [Body],
+    mimic_of: &[(usize, String, f64, f64)],
+    u: &urdf_rs::Robot,
+) -> Result<()> {
+    let by_name: HashMap<String, usize> = bodies
+        .iter()
+        .enumerate()
+        .map(|(i, b)| (b.joint.clone(), i))
+        .collect();
+    let mimic: HashMap<usize, (&str, f64, f64)> = mimic_of
+        .iter()
+        .map(|(b, j, m, o)| (*b, (j.as_str(), *m, *o)))
+        .collect();
+    for &(b, _, _, _) in mimic_of {
+        let (mut mult, mut off, mut cur) = (1.0, 0.0, b);
+        for _ in 0..=bodies.len() {
+            match mimic.get(&cur) {
+                None => break,
+                Some(&(target, m, o)) => {
+                    let Some(&t) = by_name.get(target) else {
+                        let what = if u.joints.iter().any(|j| j.name == target) {
+                            "is not a moving joint"
+                        } else {
+                            "does not exist"
+                        };
+                        return Err(Error::Mimic {
+                            joint: bodies[cur].joint.clone(),
+                            reason: format!("joint \"{target}\" {what}"),
+                        });
+                    };
+                    off += mult * o;
+                    mult *= m;
+                    cur = t;
+                }
+            }
+        }
+        if mimic.contains_key(&cur) {
+            return Err(Error::Mimic {
+                joint: bodies[b].joint.clone(),
+                reason: "joints mimic each other in a cycle".into(),
+            });
+        }
+        let dof = bodies[cur].drive.dof;
+        bodies[b].drive = Drive {
+            dof,
+            multiplier: mult,
+            offset: off,
+        };
+    }
+    Ok(())
+}
+
+/// A joint whose whole moving subtree has no mass (and, for a revolute joint, no inertia) makes H singular.
+fn check_masses(bodies: &[Body]) -> Result<()> {
+    let mut sub: Vec<Inertia10> = bodies.iter().map(|b| b.inertia).collect();
+    for i in (0..bodies.len()).rev() {
+        if let Some(p) = bodies[i].parent {
+            sub[p] = sub[p].plus(&sub[i]);
+        }
+    }
+    for (b, s) in bodies.iter().zip(&sub) {
+        let massless = match b.kind {
+            JointKind::Prismatic => s.m == 0.0,
+            JointKind::Revolute => s.is_zero(),
+        };
+        if massless {
+            return Err(Error::Massless {
+                joint: b.joint.clone(),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn visual(v: &urdf_rs::Visual) -> Visual {
+    let (kind, size) = match &v.geometry {
+        urdf_rs::Geometry::Box { size } => ("box", size.to_vec()),
+        urdf_rs::Geometry::Cylinder { radius, length } => ("cylinder", vec![*radius, *length]),
+        urdf_rs::Geometry::Capsule { radius, length } => ("cylinder", vec![*radius, *length]),
+        urdf_rs::Geometry::Sphere { radius } => ("sphere", vec![*radius]),
+        urdf_rs::Geometry::Mesh { scale, .. } => (
+            "mesh",
+            scale.as_ref().map_or(vec![1.0, 1.0, 1.0], |s| s.to_vec()),
+        ),
+    };
+    let finite = |a: [f64; 3]| a.map(|x| if x.is_finite() { x } else { 0.0 });
+    Visual {
+        kind: kind.into(),
+        size: size
+            .into_iter()
+            .map(|x| if x.is_finite() { x } else { 0.0 })
+            .collect(),
+        xyz: finite(*v.origin.xyz),
+        rpy: finite(*v.origin.rpy),
+    }
+}

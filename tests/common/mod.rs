@@ -1,0 +1,120 @@
+//! Shared by the integration tests (native and wasm): reference fixtures embedded at compile time, so the
+//! same test runs under `cargo test` and `wasm-pack test --node` (no file system in wasm).
+#![allow(dead_code)]
+
+use serde::Deserialize;
+use symdyn::{Dynamics, State};
+
+#[derive(Deserialize)]
+pub struct Fixture {
+    pub name: String,
+    pub dof_names: Vec<String>,
+    pub states: Vec<RefState>,
+}
+
+#[derive(Deserialize)]
+pub struct RefState {
+    pub q: Vec<f64>,
+    pub dq: Vec<f64>,
+    pub ddq: Vec<f64>,
+    pub tau: Vec<f64>,
+    #[serde(rename = "M")]
+    pub m: Vec<Vec<f64>>,
+    pub g: Vec<f64>,
+    #[serde(rename = "C")]
+    pub c: Vec<Vec<f64>>,
+    pub n: Vec<f64>,
+}
+
+impl RefState {
+    pub fn state(&self) -> State {
+        State {
+            q: self.q.clone(),
+            dq: self.dq.clone(),
+            ddq: self.ddq.clone(),
+        }
+    }
+}
+
+/// (URDF text, fixture) of a reference robot under tests/data.
+#[macro_export]
+macro_rules! reference {
+    ($name:literal) => {
+        (
+            include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/reference/urdf/",
+                $name,
+                ".urdf"
+            )),
+            serde_json::from_str::<common::Fixture>(include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/reference/fixtures/",
+                $name,
+                ".json"
+            )))
+            .expect("fixture parses"),
+        )
+    };
+}
+
+/// (URDF text, fixture) of a robot whose fixture the project's script made (tests/data/fixtures).
+#[macro_export]
+macro_rules! project_fixture {
+    ($urdf:literal, $name:literal) => {
+        (
+            include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/", $urdf)),
+            serde_json::from_str::<common::Fixture>(include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/fixtures/",
+                $name,
+                ".json"
+            )))
+            .expect("fixture parses"),
+        )
+    };
+}
+
+/// |a - b| <= rel * max(|b|, 1e-1 scale) or <= abs: 1e-9 relative, 1e-10 absolute near zero.
+pub fn close(a: f64, b: f64, scale: f64) -> bool {
+    (a - b).abs() <= 1e-9 * b.abs().max(scale * 1e-3) || (a - b).abs() <= 1e-10
+}
+
+fn scale_of(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |s: f64, x| s.max(x.abs()))
+}
+
+pub fn assert_vec(what: &str, got: &[f64], want: &[f64]) {
+    assert_eq!(got.len(), want.len(), "{what}: length");
+    let s = scale_of(want);
+    for (i, (a, b)) in got.iter().zip(want).enumerate() {
+        assert!(
+            close(*a, *b, s),
+            "{what}[{i}]: got {a}, want {b} (diff {:e})",
+            a - b
+        );
+    }
+}
+
+pub fn assert_mat(what: &str, got: &[Vec<f64>], want: &[Vec<f64>]) {
+    assert_eq!(got.len(), want.len(), "{what}: rows");
+    let s = want.iter().map(|r| scale_of(r)).fold(0.0, f64::max);
+    for (i, (ra, rb)) in got.iter().zip(want).enumerate() {
+        for (j, (a, b)) in ra.iter().zip(rb).enumerate() {
+            assert!(
+                close(*a, *b, s),
+                "{what}[{i}][{j}]: got {a}, want {b} (diff {:e})",
+                a - b
+            );
+        }
+    }
+}
+
+/// The model's quantities agree with Pinocchio's at a reference state.
+pub fn assert_dynamics(ctx: &str, d: &Dynamics, r: &RefState) {
+    assert_vec(&format!("{ctx} tau"), &d.tau, &r.tau);
+    assert_vec(&format!("{ctx} g"), &d.g, &r.g);
+    assert_vec(&format!("{ctx} n"), &d.n, &r.n);
+    assert_mat(&format!("{ctx} M"), &d.m, &r.m);
+    assert_mat(&format!("{ctx} C"), &d.c, &r.c);
+}

@@ -1,0 +1,74 @@
+// Shared helpers for the Node tests of the built package (pkg/).
+import { readFileSync, existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+// SYMDYN_PKG=/other/pkg tests another build of the package.
+export const PKG = path.resolve(process.env.SYMDYN_PKG ?? path.join(ROOT, 'pkg'));
+
+/** Import pkg/ through its package.json `exports` and initialise it synchronously with the wasm bytes. */
+export async function loadPackage() {
+  const pj = path.join(PKG, 'package.json');
+  if (!existsSync(pj) || !existsSync(path.join(PKG, 'symdyn_bg.wasm'))) {
+    throw new Error('pkg/ is not built: run scripts/build-wasm.sh first');
+  }
+  const meta = JSON.parse(readFileSync(pj, 'utf8'));
+  const entry = meta.exports?.['.']?.import ?? meta.module ?? meta.main;
+  const mod = await import(path.join(PKG, entry));
+  mod.initSync({ module: readFileSync(path.join(PKG, 'symdyn_bg.wasm')) });
+  return { mod, meta };
+}
+
+/** Deterministic pseudo-random numbers in [lo, hi). */
+export function rng(seed = 1) {
+  let s = seed >>> 0 || 1;
+  return (lo = -1, hi = 1) => {
+    s ^= s << 13;
+    s >>>= 0;
+    s ^= s >>> 17;
+    s ^= s << 5;
+    s >>>= 0;
+    return lo + ((hi - lo) * s) / 4294967296;
+  };
+}
+
+export function randomVec(r, n, lo = -1, hi = 1) {
+  return Float64Array.from({ length: n }, () => r(lo, hi));
+}
+
+/**
+ * Norm-wise relative comparison: max_i |a_i - b_i| <= rel * max(max_i |b_i|, floor).
+ * Returns null when close, else a description of the worst entry.
+ */
+export function compareVec(a, b, rel = 1e-9, floor = 1e-9) {
+  a = Array.from(a);
+  b = Array.from(b);
+  if (a.length !== b.length) return `length ${a.length} != ${b.length}`;
+  let scale = floor;
+  for (const x of b) scale = Math.max(scale, Math.abs(x));
+  let worst = -1;
+  let worstErr = 0;
+  for (let i = 0; i < a.length; i++) {
+    const e = Math.abs(a[i] - b[i]);
+    if (!(e <= worstErr)) {
+      worstErr = e;
+      worst = i;
+    }
+  }
+  if (worst >= 0 && !(worstErr <= rel * scale)) {
+    return `entry ${worst}: ${a[worst]} vs ${b[worst]} (|diff| ${worstErr.toExponential(3)} > ${rel} * ${scale.toExponential(3)})`;
+  }
+  return null;
+}
+
+export function flat(m) {
+  return Array.isArray(m) && Array.isArray(m[0]) ? m.flat() : Array.from(m);
+}
+
+export const TARGETS = ['latex', 'c', 'c-header', 'rust', 'js', 'ts', 'python', 'numpy', 'matlab'];
+
+export function readData(rel) {
+  const p = path.join(ROOT, rel);
+  return existsSync(p) ? readFileSync(p, 'utf8') : null;
+}
