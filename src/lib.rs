@@ -5,6 +5,9 @@
 //! identical expressions, reduced graph), `export` (LaTeX and code).
 
 pub mod analytic;
+pub mod bundled;
+#[cfg(not(target_family = "wasm"))]
+pub mod cli;
 pub mod error;
 pub mod expr;
 pub mod graph;

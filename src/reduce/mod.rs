@@ -5,3 +5,10 @@ use serde::Serialize;
 
 #[derive(Clone, Debug, Serialize, Default)]
 pub struct Reduction {}
+
+#[derive(Clone, Debug, Default)]
+pub struct ReduceOptions {}
+
+pub fn reduce(model: &crate::Model, _o: &ReduceOptions) -> crate::Result<crate::Model> {
+    Ok(model.clone())
+}
