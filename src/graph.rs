@@ -427,8 +427,20 @@ impl Graph {
         symbols: &Symbols,
         value: impl Fn(VarId) -> Option<f64>,
     ) -> (Graph, Vec<NodeId>) {
-        let seen = self.reachable(outputs);
         let mut g = Graph::new();
+        let out = self.specialise_into(&mut g, outputs, symbols, value);
+        (g, out)
+    }
+
+    /// `specialise` into an existing graph (several specialisations then share their common nodes).
+    pub fn specialise_into(
+        &self,
+        g: &mut Graph,
+        outputs: &[NodeId],
+        symbols: &Symbols,
+        value: impl Fn(VarId) -> Option<f64>,
+    ) -> Vec<NodeId> {
+        let seen = self.reachable(outputs);
         let mut map = vec![0 as NodeId; self.nodes.len()];
         for (i, n) in self.nodes.iter().enumerate() {
             if !seen[i] {
@@ -450,6 +462,6 @@ impl Graph {
                 g.name(map[i], name.clone());
             }
         }
-        (g, outputs.iter().map(|&o| map[o as usize]).collect())
+        outputs.iter().map(|&o| map[o as usize]).collect()
     }
 }

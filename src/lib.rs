@@ -9,13 +9,17 @@ pub mod bundled;
 #[cfg(not(target_family = "wasm"))]
 pub mod cli;
 pub mod error;
+pub mod export;
 pub mod expr;
 pub mod graph;
 pub mod model;
 pub mod newton_euler;
 pub mod reduce;
 pub mod robot;
+pub mod stats;
 
 pub use analytic::{ExprKind, Expression};
 pub use error::{Error, Result};
+pub use export::{export, ExportOptions, Target};
 pub use model::{generate, generate_graph, Dynamics, Form, Model, Options, State};
+pub use reduce::{reduce, ReduceOptions};

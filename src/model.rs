@@ -89,7 +89,7 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
     }
     let robot = robot_from_urdf(urdf, options.gravity, options.mimic)?;
     let mut symbols = Symbols::default();
-    let ne = newton_euler::build(&robot, options.symbolic, &mut symbols);
+    let ne = newton_euler::build(&robot, options.symbolic, true, &mut symbols);
     Ok(Model {
         robot,
         options: options.clone(),

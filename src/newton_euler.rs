@@ -130,8 +130,20 @@ fn axis_rotation_parts(a: [f64; 3]) -> (Mat3, Mat3, Mat3) {
     (k0, kc, ks)
 }
 
-/// Build the recursion for `robot`. `symbolic`: inertial parameters and g are variables.
-pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> NewtonEuler {
+/// The index of parameter `name`, registered on first use (so a second recursion over the same symbols, e.g.
+/// without gravity, names the same parameters).
+fn param(symbols: &mut Symbols, values: &mut Vec<f64>, name: String, value: f64) -> u32 {
+    if let Some(i) = symbols.param_names.iter().position(|n| *n == name) {
+        return i as u32;
+    }
+    symbols.param_names.push(name);
+    values.push(value);
+    (symbols.param_names.len() - 1) as u32
+}
+
+/// Build the recursion for `robot`. `symbolic`: inertial parameters and g are variables. `gravity`: false
+/// leaves gravity out (for the Coriolis vector and the columns of H).
+pub fn build(robot: &Robot, symbolic: bool, gravity: bool, symbols: &mut Symbols) -> NewtonEuler {
     let n = robot.bodies.len();
     let mut b = Builder {
         g: Graph::new(),
@@ -140,16 +152,18 @@ pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> NewtonEule
     let mut param_values = Vec::new();
 
     // gravity: v'_0 = -g (in symbolic mode g is a symbol times the direction of the URDF's gravity)
-    let gnorm = robot.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let gvec = if gravity { robot.gravity } else { [0.0; 3] };
+    let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
     let vd0: V = if symbolic && gnorm > 0.0 {
-        let gid = b.s.param_names.len() as u32 + 10 * n as u32;
+        // g comes after the 10 parameters of every body
+        let gid = 10 * n as u32;
         let gv = b.var(Var::Param(gid));
         [0, 1, 2].map(|i| {
-            let k = -robot.gravity[i] / gnorm;
+            let k = -gvec[i] / gnorm;
             b.scale(k, gv)
         })
     } else {
-        b.const_vec(robot.gravity.map(|x| -x))
+        b.const_vec(gvec.map(|x| -x))
     };
 
     // parameters of each body
@@ -159,9 +173,12 @@ pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> NewtonEule
         let p: Vec<NodeId> = if symbolic {
             (0..10)
                 .map(|i| {
-                    let idx = b.s.param_names.len() as u32;
-                    b.s.param_names.push(format!("{}{}", PARAM_NAMES[i], k + 1));
-                    param_values.push(vals[i]);
+                    let idx = param(
+                        b.s,
+                        &mut param_values,
+                        format!("{}{}", PARAM_NAMES[i], k + 1),
+                        vals[i],
+                    );
                     b.var(Var::Param(idx))
                 })
                 .collect()
@@ -172,8 +189,7 @@ pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> NewtonEule
         inertia.push((j, [p[6], p[7], p[8]], p[9]));
     }
     if symbolic && gnorm > 0.0 {
-        b.s.param_names.push("g".into());
-        param_values.push(gnorm);
+        param(b.s, &mut param_values, "g".into(), gnorm);
     }
 
     // forward recursion

@@ -12,10 +12,16 @@ const VALUED: &[&str] = &["max-addends", "state", "from", "lang", "outputs", "o"
 
 impl Args {
     pub fn parse(argv: &[String]) -> Result<Args> {
-        let mut a = Args { positional: Vec::new(), named: Vec::new() };
+        let mut a = Args {
+            positional: Vec::new(),
+            named: Vec::new(),
+        };
         let mut it = argv.iter();
         while let Some(s) = it.next() {
-            if let Some(name) = s.strip_prefix("--").or_else(|| s.strip_prefix('-').filter(|n| *n == "o")) {
+            if let Some(name) = s
+                .strip_prefix("--")
+                .or_else(|| s.strip_prefix('-').filter(|n| *n == "o"))
+            {
                 let (name, inline) = match name.split_once('=') {
                     Some((n, v)) => (n.to_string(), Some(v.to_string())),
                     None => (name.to_string(), None),
@@ -23,7 +29,10 @@ impl Args {
                 if VALUED.contains(&name.as_str()) {
                     let v = match inline {
                         Some(v) => v,
-                        None => it.next().cloned().ok_or_else(|| Error::Argument(format!("--{name} needs a value")))?,
+                        None => it
+                            .next()
+                            .cloned()
+                            .ok_or_else(|| Error::Argument(format!("--{name} needs a value")))?,
                     };
                     a.named.push((name, Some(v)));
                 } else if ["symbolic", "json", "no-mimic"].contains(&name.as_str()) {
@@ -47,6 +56,10 @@ impl Args {
     }
 
     pub fn value(&self, name: &str) -> Option<&str> {
-        self.named.iter().rev().find(|(n, _)| n == name).and_then(|(_, v)| v.as_deref())
+        self.named
+            .iter()
+            .rev()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| v.as_deref())
     }
 }

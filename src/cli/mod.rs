@@ -10,6 +10,7 @@ use std::fmt::Write;
 
 const USAGE: &str = "usage:
   symdyn generate ROBOT [--symbolic] [--max-addends N]
+  symdyn stats ROBOT [--symbolic] [--json]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic]
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
 ";
@@ -22,21 +23,31 @@ pub fn run(argv: &[String]) -> Result<String> {
     match cmd.as_str() {
         "generate" => cmd_generate(&args),
         "eval" => cmd_eval(&args),
+        "stats" => cmd_stats(&args),
         "help" | "--help" | "-h" => Ok(USAGE.to_string()),
-        other => Err(Error::Argument(format!("unknown command \"{other}\"\n{USAGE}"))),
+        other => Err(Error::Argument(format!(
+            "unknown command \"{other}\"\n{USAGE}"
+        ))),
     }
 }
 
 fn options(a: &Args) -> Result<Options> {
-    let mut o = Options { symbolic: a.flag("symbolic"), ..Options::default() };
+    let mut o = Options {
+        symbolic: a.flag("symbolic"),
+        ..Options::default()
+    };
     if let Some(n) = a.value("max-addends") {
-        o.max_addends = n.parse().map_err(|_| Error::Argument(format!("--max-addends: not a number: {n}")))?;
+        o.max_addends = n
+            .parse()
+            .map_err(|_| Error::Argument(format!("--max-addends: not a number: {n}")))?;
     }
     Ok(o)
 }
 
 fn robot_text(a: &Args) -> Result<String> {
-    let path = a.positional(0).ok_or_else(|| Error::Argument(format!("missing ROBOT\n{USAGE}")))?;
+    let path = a
+        .positional(0)
+        .ok_or_else(|| Error::Argument(format!("missing ROBOT\n{USAGE}")))?;
     match std::fs::read_to_string(path) {
         Ok(t) => Ok(t),
         Err(e) => match crate::bundled::robot(path) {
@@ -55,21 +66,63 @@ fn cmd_generate(a: &Args) -> Result<String> {
 }
 
 pub(crate) fn summary(model: &Model, out: &mut String) {
-    let _ = writeln!(out, "robot {}: {} DOF, {} moving bodies, {} mode", model.robot.name, model.dof(), model.robot.bodies.len(), if model.options.symbolic { "symbolic" } else { "numeric" });
+    let _ = writeln!(
+        out,
+        "robot {}: {} DOF, {} moving bodies, {} mode",
+        model.robot.name,
+        model.dof(),
+        model.robot.bodies.len(),
+        if model.options.symbolic {
+            "symbolic"
+        } else {
+            "numeric"
+        }
+    );
     for (i, d) in model.robot.dofs.iter().enumerate() {
-        let _ = writeln!(out, "  q{} = {} ({:?}{})", i + 1, d.joint, d.kind, if d.continuous { ", continuous" } else { "" });
+        let _ = writeln!(
+            out,
+            "  q{} = {} ({:?}{})",
+            i + 1,
+            d.joint,
+            d.kind,
+            if d.continuous { ", continuous" } else { "" }
+        );
     }
     let c = model.graph.counts(&model.tau, &model.symbols);
-    let _ = writeln!(out, "phase 1, Newton-Euler graph: {} nodes, {} operations ({} mul, {} add, {} trig)", model.graph.len(), model.graph.op_nodes(&model.tau), c.mul, c.add, c.trig);
+    let _ = writeln!(
+        out,
+        "phase 1, Newton-Euler graph: {} nodes, {} operations ({} mul, {} add, {} trig)",
+        model.graph.len(),
+        model.graph.op_nodes(&model.tau),
+        c.mul,
+        c.add,
+        c.trig
+    );
     let _ = writeln!(out, "phase 2, fully developed expressions:");
     let _ = writeln!(out, "  {:<8} {:>8} {:>8}", "name", "addends", "factors");
     for e in &model.expressions {
         if !e.developed.is_zero() {
-            let _ = writeln!(out, "  {:<8} {:>8} {:>8}", e.name, e.developed.len(), e.developed.factor_count());
+            let _ = writeln!(
+                out,
+                "  {:<8} {:>8} {:>8}",
+                e.name,
+                e.developed.len(),
+                e.developed.factor_count()
+            );
         }
     }
     let total: usize = model.expressions.iter().map(|e| e.developed.len()).sum();
-    let _ = writeln!(out, "  total {} addends in {} non-zero expressions ({} cancelled addends dropped)", total, model.expressions.iter().filter(|e| !e.developed.is_zero()).count(), model.dropped_addends());
+    let _ = writeln!(
+        out,
+        "  total {} addends in {} non-zero expressions ({} cancelled addends dropped)",
+        total,
+        model
+            .expressions
+            .iter()
+            .filter(|e| !e.developed.is_zero())
+            .count(),
+        model.dropped_addends()
+    );
 }
 
 fn cmd_eval(a: &Args) -> Result<String> {
@@ -94,10 +147,17 @@ fn cmd_eval(a: &Args) -> Result<String> {
             }
             Err(e) => return Err(e),
         },
-        other => return Err(Error::Argument(format!("--from: expected graph, analytic or reduced, got \"{other}\""))),
+        other => {
+            return Err(Error::Argument(format!(
+                "--from: expected graph, analytic or reduced, got \"{other}\""
+            )))
+        }
     };
-    let path = a.value("state").ok_or_else(|| Error::Argument("eval needs --state STATE.json".into()))?;
-    let json = std::fs::read_to_string(path).map_err(|e| Error::Argument(format!("cannot read {path}: {e}")))?;
+    let path = a
+        .value("state")
+        .ok_or_else(|| Error::Argument("eval needs --state STATE.json".into()))?;
+    let json = std::fs::read_to_string(path)
+        .map_err(|e| Error::Argument(format!("cannot read {path}: {e}")))?;
     let state = state::parse(&json, &model)?;
     let d = model.eval(&state, None, form)?;
     if !note.is_empty() {
@@ -109,4 +169,106 @@ fn cmd_eval(a: &Args) -> Result<String> {
         "tau": d.tau, "M": d.m, "C": d.c, "g": d.g, "n": d.n,
     });
     Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
+}
+
+fn cmd_stats(a: &Args) -> Result<String> {
+    let text = robot_text(a)?;
+    let model = generate(&text, &options(a)?)?;
+    let r = crate::reduce::reduce(&model, &Default::default())?;
+    let red = r.reduction.as_ref().expect("reduce fills the reduction");
+    if a.flag("json") {
+        let exprs: Vec<_> = r
+            .expressions
+            .iter()
+            .map(|e| {
+                let before = crate::stats::flat(&e.developed, &r.symbols);
+                let after = crate::stats::flat(e.best(), &r.symbols);
+                serde_json::json!({"name": e.name, "developed": before, "reduced": after})
+            })
+            .collect();
+        let v = serde_json::json!({
+            "robot": r.robot.name, "dof_names": r.dof_names(), "symbolic": r.options.symbolic,
+            "phases": red.phases, "identities": red.identities, "identical_expressions": red.identical_expressions,
+            "newton_euler": red.newton_euler, "dropped_addends": r.dropped_addends(),
+            "outputs": red.outputs.iter().map(|o| serde_json::json!({"output": o.output, "chosen": o.chosen, "closed": o.closed, "recursive": o.recursive})).collect::<Vec<_>>(),
+            "expressions": exprs,
+        });
+        return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
+    }
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "robot {} ({} DOF, {})",
+        r.robot.name,
+        r.dof(),
+        if r.options.symbolic {
+            "symbolic parameters"
+        } else {
+            "numeric parameters"
+        }
+    );
+    let _ = writeln!(
+        out,
+        "\n{:<40} {:>9} {:>8} {:>8} {:>6}",
+        "phase (all expressions)", "addends", "mul", "add", "trig"
+    );
+    for p in &red.phases {
+        let _ = writeln!(
+            out,
+            "{:<40} {:>9} {:>8} {:>8} {:>6}",
+            p.label, p.counts.addends, p.counts.mul, p.counts.add, p.counts.trig
+        );
+    }
+    let _ = writeln!(
+        out,
+        "identities applied: {}; identical expressions: {}; cancelled addends dropped: {}",
+        red.identities,
+        red.identical_expressions,
+        r.dropped_addends()
+    );
+    let ne = red.newton_euler;
+    let _ = writeln!(
+        out,
+        "Newton-Euler graph of P: {} mul, {} add, {} trig",
+        ne.mul, ne.add, ne.trig
+    );
+    let _ = writeln!(
+        out,
+        "\n{:<8} {:>10} {:>18} {:>18}",
+        "output", "chosen", "closed mul/add", "recursive mul/add"
+    );
+    for o in &red.outputs {
+        let rec = o
+            .recursive
+            .map_or("-".to_string(), |c| format!("{}/{}", c.mul, c.add));
+        let _ = writeln!(
+            out,
+            "{:<8} {:>10} {:>18} {:>18}",
+            o.output.name(),
+            format!("{:?}", o.chosen).to_lowercase(),
+            format!("{}/{}", o.closed.mul, o.closed.add),
+            rec
+        );
+    }
+    let _ = writeln!(
+        out,
+        "\n{:<8} {:>9} {:>9} {:>7} {:>7}",
+        "expr", "addends", "reduced", "mul", "add"
+    );
+    for e in &r.expressions {
+        if e.developed.is_zero() {
+            continue;
+        }
+        let after = crate::stats::flat(e.best(), &r.symbols);
+        let _ = writeln!(
+            out,
+            "{:<8} {:>9} {:>9} {:>7} {:>7}",
+            e.name,
+            e.developed.len(),
+            after.addends,
+            after.mul,
+            after.add
+        );
+    }
+    Ok(out)
 }

@@ -1,14 +1,176 @@
 //! Phases 3 and 4: trigonometric identities eliminated, like addends united, identical expressions eliminated,
-//! and the result stored back as a calculating graph.
+//! and the result stored back as a calculating graph; then, for each output the export emits (P, H, h_G, the
+//! Coriolis vector n, the Christoffel matrix C), the cheaper of the closed form and the customised
+//! Newton-Euler recursion is chosen.
 
+pub mod factor;
+pub mod outputs;
+pub mod trig;
+
+use crate::error::Result;
+use crate::expr::fxhash::FxHashMap;
+use crate::expr::Poly;
+use crate::graph::{Graph, NodeId, OpCounts};
+use crate::model::Model;
+use crate::stats::{self, Counts};
+pub use outputs::{Choice, Output, OutputCode};
 use serde::Serialize;
 
-#[derive(Clone, Debug, Serialize, Default)]
-pub struct Reduction {}
+/// Which steps `reduce` runs (all by default), so a page can show before and after each.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReduceOptions {
+    /// Eliminate trigonometric identities.
+    pub trig: bool,
+    /// Compute expressions (and sub-sums) equal up to a constant factor once.
+    pub identical: bool,
+}
 
-#[derive(Clone, Debug, Default)]
-pub struct ReduceOptions {}
+impl Default for ReduceOptions {
+    fn default() -> Self {
+        ReduceOptions {
+            trig: true,
+            identical: true,
+        }
+    }
+}
 
-pub fn reduce(model: &crate::Model, _o: &ReduceOptions) -> crate::Result<crate::Model> {
-    Ok(model.clone())
+/// Totals of one phase over all model expressions.
+#[derive(Clone, Debug, Serialize)]
+pub struct PhaseCounts {
+    pub phase: &'static str,
+    pub label: &'static str,
+    pub counts: Counts,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Reduction {
+    pub options: ReduceOptions,
+    /// developed -> trig -> identical -> graph.
+    pub phases: Vec<PhaseCounts>,
+    /// Identities applied in all.
+    pub identities: usize,
+    /// Expressions equal (up to a constant factor) to an earlier one.
+    pub identical_expressions: usize,
+    /// Phase 4: every reduced expression in one graph; `nodes[i]` computes expression i.
+    pub graph: Graph,
+    pub nodes: Vec<NodeId>,
+    /// The functions export emits, each in its chosen form.
+    pub outputs: Vec<OutputCode>,
+    /// Cost of the Newton-Euler graph of P (phase 1) by the same rule.
+    pub newton_euler: OpCounts,
+}
+
+fn normal_key(p: &Poly) -> Option<Vec<(crate::expr::Mono, u64)>> {
+    let k0 = p.terms.first()?.1;
+    Some(
+        p.terms
+            .iter()
+            .map(|(m, k)| (m.clone(), (k / k0).to_bits()))
+            .collect(),
+    )
+}
+
+/// Reduce a developed model (phases 3 and 4) with progress reports (phase, done, total).
+pub fn reduce_with_progress(
+    model: &Model,
+    o: &ReduceOptions,
+    progress: &mut dyn FnMut(&str, usize, usize),
+) -> Result<Model> {
+    let mut m = model.clone();
+    if !m.is_developed() {
+        m.develop()?;
+    }
+    let developed = stats::flat_total(m.expressions.iter().map(|e| &e.developed), &m.symbols);
+    let total = m.expressions.len();
+    let mut identities = 0;
+    for i in 0..total {
+        progress("trig", i, total);
+        let (p, st) = if o.trig {
+            trig::eliminate(&m.expressions[i].developed, &mut m.symbols)
+        } else {
+            (m.expressions[i].developed.clone(), Default::default())
+        };
+        identities += st.identities;
+        m.expressions[i].reduced = Some(p);
+    }
+    progress("trig", total, total);
+    let after_trig = stats::flat_total(m.expressions.iter().map(|e| e.best()), &m.symbols);
+
+    // identical expressions (up to a constant factor): a copy costs one multiplication (none for +-1)
+    let mut first: FxHashMap<Vec<(crate::expr::Mono, u64)>, usize> = FxHashMap::default();
+    let mut identical = 0;
+    let mut unique_polys = Vec::new();
+    let mut copies = Counts::default();
+    for (i, e) in m.expressions.iter().enumerate() {
+        let p = e.best();
+        match normal_key(p).filter(|_| o.identical) {
+            Some(k) => match first.get(&k) {
+                Some(&j) if j != i => {
+                    identical += 1;
+                    let ratio = p.terms[0].1 / m.expressions[j].best().terms[0].1;
+                    copies.mul += usize::from(ratio.abs() != 1.0);
+                }
+                _ => {
+                    first.insert(k, i);
+                    unique_polys.push(p);
+                }
+            },
+            None => unique_polys.push(p),
+        }
+    }
+    let mut after_identical =
+        stats::flat_total(unique_polys.iter().copied(), &m.symbols).plus(copies);
+    after_identical.trig = after_trig.trig;
+
+    progress("graph", 0, 1);
+    let mut f = factor::Factorer::new(&m.symbols);
+    let nodes: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
+    let graph = f.graph;
+    let gc = graph.counts(&nodes, &m.symbols);
+    let graph_counts = Counts {
+        addends: after_identical.addends,
+        mul: gc.mul,
+        add: gc.add,
+        trig: gc.trig,
+    };
+    let outs = outputs::build_all(&mut m, o)?;
+    progress("graph", 1, 1);
+    let newton_euler = m.graph.counts(&m.tau, &m.symbols);
+    m.reduction = Some(Reduction {
+        options: o.clone(),
+        phases: vec![
+            PhaseCounts {
+                phase: "developed",
+                label: "fully developed",
+                counts: developed,
+            },
+            PhaseCounts {
+                phase: "trig",
+                label: "trigonometric identities eliminated",
+                counts: after_trig,
+            },
+            PhaseCounts {
+                phase: "identical",
+                label: "identical expressions eliminated",
+                counts: after_identical,
+            },
+            PhaseCounts {
+                phase: "graph",
+                label: "reduced calculating graph",
+                counts: graph_counts,
+            },
+        ],
+        identities,
+        identical_expressions: identical,
+        graph,
+        nodes,
+        outputs: outs,
+        newton_euler,
+    });
+    Ok(m)
+}
+
+/// Reduce a model: `reduce(&Model, &ReduceOptions) -> Result<Model>`.
+pub fn reduce(model: &Model, o: &ReduceOptions) -> Result<Model> {
+    reduce_with_progress(model, o, &mut |_, _, _| {})
 }

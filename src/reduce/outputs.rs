@@ -1,0 +1,240 @@
+//! The functions export emits (P, H, h_G, the Coriolis vector n, the Christoffel matrix C), each built in two
+//! forms where both exist: *closed* (the reduced expressions, factored into a graph) and *recursive* (the
+//! customised Newton-Euler graph, specialised: h_G = P(q, 0, 0); columns of H = P without gravity at q' = 0,
+//! q'' = e_j; n = P without gravity at q'' = 0). The cheaper by mul + add is chosen.
+
+use super::factor::Factorer;
+use super::ReduceOptions;
+use crate::analytic::ExprKind;
+use crate::error::Result;
+use crate::expr::{Mono, Poly, Symbols, Var, VarId};
+use crate::graph::{Graph, NodeId, OpCounts};
+use crate::model::Model;
+use crate::newton_euler;
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Output {
+    /// Inverse dynamics P(q, q', q'') (vector).
+    P,
+    /// Inertia matrix H(q) (matrix, row-major; symmetric).
+    H,
+    /// Gravity vector h_G(q).
+    #[serde(rename = "hG")]
+    HG,
+    /// Coriolis/centrifugal vector n(q, q') = C(q, q') q'.
+    #[serde(rename = "n")]
+    N,
+    /// Christoffel matrix C(q, q') (row-major).
+    C,
+}
+
+impl Output {
+    pub const ALL: [Output; 5] = [Output::P, Output::H, Output::HG, Output::N, Output::C];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Output::P => "P",
+            Output::H => "H",
+            Output::HG => "hG",
+            Output::N => "n",
+            Output::C => "C",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Output> {
+        Output::ALL
+            .into_iter()
+            .find(|o| o.name().eq_ignore_ascii_case(s))
+    }
+
+    pub fn is_matrix(self) -> bool {
+        matches!(self, Output::H | Output::C)
+    }
+
+    pub fn uses_dq(self) -> bool {
+        matches!(self, Output::P | Output::N | Output::C)
+    }
+
+    pub fn uses_ddq(self) -> bool {
+        self == Output::P
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Choice {
+    Closed,
+    Recursive,
+}
+
+/// One output function in its chosen form.
+#[derive(Clone, Debug, Serialize)]
+pub struct OutputCode {
+    pub output: Output,
+    pub chosen: Choice,
+    pub closed: OpCounts,
+    pub recursive: Option<OpCounts>,
+    /// The chosen form: `nodes` are the entries (vector, or matrix row-major).
+    pub graph: Graph,
+    pub nodes: Vec<NodeId>,
+}
+
+fn dq_mono(symbols: &mut Symbols, j: usize, k: usize) -> Mono {
+    let a = symbols.intern(Var::Dq(j as u16));
+    let b = symbols.intern(Var::Dq(k as u16));
+    Mono::from_factors(vec![(a, 1), (b, 1)])
+}
+
+/// The closed-form polynomials of an output (entries row-major).
+fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
+    let n = model.dof();
+    let get = |m: &Model, kind: ExprKind, ix: &[usize]| -> Poly {
+        m.expressions
+            .iter()
+            .find(|e| e.kind == kind && e.index == ix)
+            .map(|e| e.best().clone())
+            .unwrap_or_default()
+    };
+    match out {
+        Output::P => (0..n).map(|i| get(model, ExprKind::P, &[i])).collect(),
+        Output::HG => (0..n).map(|i| get(model, ExprKind::HG, &[i])).collect(),
+        Output::H => (0..n * n)
+            .map(|x| {
+                get(
+                    model,
+                    ExprKind::H,
+                    &[(x / n).min(x % n), (x / n).max(x % n)],
+                )
+            })
+            .collect(),
+        Output::N => (0..n)
+            .map(|i| {
+                let mut acc = Poly::zero();
+                for j in 0..n {
+                    for k in j..n {
+                        let c = get(model, ExprKind::C, &[i, j, k]);
+                        if !c.is_zero() {
+                            let m = dq_mono(&mut model.symbols, j, k);
+                            acc = acc.add(&c.mul(&Poly {
+                                terms: vec![(m, 1.0)],
+                                dropped: 0,
+                            }));
+                        }
+                    }
+                }
+                acc
+            })
+            .collect(),
+        Output::C => (0..n * n)
+            .map(|x| {
+                let (i, j) = (x / n, x % n);
+                // C_ij = sum_k c_ijk q'_k with c_ijk = C_ijk (j = k) or C_i(jk)/2
+                let mut acc = Poly::zero();
+                for k in 0..n {
+                    let (a, b) = (j.min(k), j.max(k));
+                    let c = get(model, ExprKind::C, &[i, a, b]);
+                    if c.is_zero() {
+                        continue;
+                    }
+                    let dq = model.symbols.intern(Var::Dq(k as u16));
+                    let half = if j == k { 1.0 } else { 0.5 };
+                    acc = acc.add(&c.mul(&Poly {
+                        terms: vec![(Mono::var(dq, 1), half)],
+                        dropped: 0,
+                    }));
+                }
+                acc
+            })
+            .collect(),
+    }
+}
+
+fn closed_form(model: &mut Model, out: Output) -> (Graph, Vec<NodeId>) {
+    let polys = closed_polys(model, out);
+    let mut f = Factorer::new(&model.symbols);
+    let nodes = polys.iter().map(|p| f.build(p)).collect();
+    (f.graph, nodes)
+}
+
+/// Nodes that must be computed (a symmetric matrix's upper triangle suffices).
+fn needed(out: Output, nodes: &[NodeId], n: usize) -> Vec<NodeId> {
+    if out == Output::H {
+        (0..n * n)
+            .filter(|x| x / n <= x % n)
+            .map(|x| nodes[x])
+            .collect()
+    } else {
+        nodes.to_vec()
+    }
+}
+
+fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)> {
+    let n = model.dof();
+    let is = |v: VarId, s: &Symbols, f: fn(&Var) -> bool| f(s.var(v));
+    match out {
+        Output::P => Some((model.graph.clone(), model.tau.clone())),
+        Output::HG => {
+            let s = model.symbols.clone();
+            Some(model.graph.specialise(&model.tau, &s, |v| {
+                (is(v, &s, |x| matches!(x, Var::Dq(_) | Var::Ddq(_)))).then_some(0.0)
+            }))
+        }
+        Output::H | Output::N => {
+            let ne = newton_euler::build(
+                &model.robot,
+                model.options.symbolic,
+                false,
+                &mut model.symbols,
+            );
+            let s = model.symbols.clone();
+            if out == Output::N {
+                return Some(ne.graph.specialise(&ne.tau, &s, |v| {
+                    (is(v, &s, |x| matches!(x, Var::Ddq(_)))).then_some(0.0)
+                }));
+            }
+            let mut g = Graph::new();
+            let mut cols = Vec::with_capacity(n);
+            for j in 0..n {
+                let col = ne
+                    .graph
+                    .specialise_into(&mut g, &ne.tau, &s, |v| match *s.var(v) {
+                        Var::Dq(_) => Some(0.0),
+                        Var::Ddq(k) => Some(if k as usize == j { 1.0 } else { 0.0 }),
+                        _ => None,
+                    });
+                cols.push(col);
+            }
+            Some((g, (0..n * n).map(|x| cols[x % n][x / n]).collect()))
+        }
+        Output::C => None,
+    }
+}
+
+/// Every output in its chosen form.
+pub fn build_all(model: &mut Model, _o: &ReduceOptions) -> Result<Vec<OutputCode>> {
+    let n = model.dof();
+    let mut res = Vec::new();
+    for out in Output::ALL {
+        let (cg, cn) = closed_form(model, out);
+        let closed = cg.counts(&needed(out, &cn, n), &model.symbols);
+        let rec = recursive_form(model, out);
+        let recursive = rec
+            .as_ref()
+            .map(|(g, nodes)| g.counts(&needed(out, nodes, n), &model.symbols));
+        let use_rec = recursive.is_some_and(|r| r.total() < closed.total());
+        let (graph, nodes, chosen) = match (use_rec, rec) {
+            (true, Some((g, nodes))) => (g, nodes, Choice::Recursive),
+            _ => (cg, cn, Choice::Closed),
+        };
+        res.push(OutputCode {
+            output: out,
+            chosen,
+            closed,
+            recursive,
+            graph,
+            nodes,
+        });
+    }
+    Ok(res)
+}
