@@ -17,6 +17,8 @@ pub mod newton_euler;
 pub mod reduce;
 pub mod robot;
 pub mod stats;
+#[cfg(target_family = "wasm")]
+mod wasm;
 
 pub use analytic::{ExprKind, Expression};
 pub use error::{Error, Result};
