@@ -147,6 +147,9 @@ impl Graph {
             (_, Node::Neg(y)) => self.sub(a, y),
             (Node::Neg(x), _) => self.sub(b, x),
             _ => {
+                if let Some(r) = self.linear(a, b, 1.0) {
+                    return r;
+                }
                 let (a, b) = if a <= b { (a, b) } else { (b, a) };
                 let (l, d) = self.op_meta(a, b);
                 self.push(Key::A(a, b), Node::Add(a, b), l, d)
@@ -168,6 +171,9 @@ impl Graph {
                 self.neg(s)
             }
             _ => {
+                if let Some(r) = self.linear(a, b, -1.0) {
+                    return r;
+                }
                 let (l, d) = self.op_meta(a, b);
                 self.push(Key::S(a, b), Node::Sub(a, b), l, d)
             }
@@ -198,12 +204,71 @@ impl Graph {
                 let m = self.mul(a, y);
                 self.neg(m)
             }
-            _ => {
-                let (a, b) = if a <= b { (a, b) } else { (b, a) };
-                let (l, d) = self.op_meta(a, b);
-                self.push(Key::M(a, b), Node::Mul(a, b), l, d)
-            }
+            // constants move to the top of a product: c (d y) = (cd) y, (c x) y = c (x y), so products of the
+            // same variables share one node whatever constants scale them
+            _ => match (self.scaled(a), self.scaled(b)) {
+                (Some((c, x)), Some((d, y))) => {
+                    let xy = self.mul(x, y);
+                    let k = self.constant(c * d);
+                    self.mul(k, xy)
+                }
+                (Some((c, x)), None) if self.as_const(b).is_none() => {
+                    let xy = self.mul(x, b);
+                    let k = self.constant(c);
+                    self.mul(k, xy)
+                }
+                (None, Some((d, y))) if self.as_const(a).is_none() => {
+                    let xy = self.mul(a, y);
+                    let k = self.constant(d);
+                    self.mul(k, xy)
+                }
+                (None, Some((d, y))) => {
+                    let k = self.constant(self.as_const(a).unwrap_or(1.0) * d);
+                    self.mul(k, y)
+                }
+                (Some((c, x)), None) => {
+                    let k = self.constant(self.as_const(b).unwrap_or(1.0) * c);
+                    self.mul(k, x)
+                }
+                (None, None) => {
+                    let (a, b) = if a <= b { (a, b) } else { (b, a) };
+                    let (l, d) = self.op_meta(a, b);
+                    self.push(Key::M(a, b), Node::Mul(a, b), l, d)
+                }
+            },
         }
+    }
+
+    /// `c * x` with c a constant: Some((c, x)).
+    fn scaled(&self, a: NodeId) -> Option<(f64, NodeId)> {
+        match self.nodes[a as usize] {
+            Node::Mul(x, y) => match (self.as_const(x), self.as_const(y)) {
+                (Some(c), _) => Some((c, y)),
+                (_, Some(c)) => Some((c, x)),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// a + s b by the linear rules: c x + d x = (c + d) x, c x + c y = c (x + y); None when none applies.
+    fn linear(&mut self, a: NodeId, b: NodeId, s: f64) -> Option<NodeId> {
+        let (c, x) = self.scaled(a).unwrap_or((1.0, a));
+        let (d, y) = self.scaled(b).unwrap_or((1.0, b));
+        if x == y {
+            let k = self.constant(c + s * d);
+            return Some(self.mul(k, x));
+        }
+        if c == d && c != 1.0 {
+            let inner = if s > 0.0 {
+                self.add(x, y)
+            } else {
+                self.sub(x, y)
+            };
+            let k = self.constant(c);
+            return Some(self.mul(k, inner));
+        }
+        None
     }
 
     /// Sum of many nodes.

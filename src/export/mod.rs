@@ -1,8 +1,23 @@
-//! Export: LaTeX and code (C, Rust, JavaScript/TypeScript, Python, MATLAB/Octave) from a model.
+//! Export: LaTeX and code (C, Rust, JavaScript/TypeScript, Python/NumPy, MATLAB/Octave) from a model.
+//!
+//! Code comes from the chosen graph of each output (`reduce::OutputCode`) through one shared emitter
+//! (`emit`): sines and cosines computed once at the top, one named intermediate per operation node, so the
+//! operation counts written in each file's header are the counts of its code. URDF names reach the code only
+//! as the sanitised identifier prefix and as escaped text in comments (`names`).
+
+pub mod c;
+pub mod emit;
+pub mod js;
+pub mod latex;
+pub mod matlab;
+pub mod names;
+pub mod python;
+pub mod rust;
 
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::reduce::Output;
+use std::borrow::Cow;
 
 /// What to emit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,6 +34,18 @@ pub enum Target {
 }
 
 impl Target {
+    pub const ALL: [Target; 9] = [
+        Target::Latex,
+        Target::C,
+        Target::CHeader,
+        Target::Rust,
+        Target::Js,
+        Target::Ts,
+        Target::Python,
+        Target::Numpy,
+        Target::Matlab,
+    ];
+
     pub fn parse(s: &str) -> Option<Target> {
         Some(match s {
             "latex" | "tex" => Target::Latex,
@@ -32,6 +59,29 @@ impl Target {
             "matlab" | "octave" | "m" => Target::Matlab,
             _ => return None,
         })
+    }
+
+    /// The usual file name extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Target::Latex => "tex",
+            Target::C => "c",
+            Target::CHeader => "h",
+            Target::Rust => "rs",
+            Target::Js => "mjs",
+            Target::Ts => "ts",
+            Target::Python | Target::Numpy => "py",
+            Target::Matlab => "m",
+        }
+    }
+
+    /// A file name for the robot's export: `<prefix>_dynamics.<ext>` (MATLAB needs exactly this name).
+    pub fn file_name(self, model: &Model) -> String {
+        format!(
+            "{}_dynamics.{}",
+            names::prefix(&model.robot.name),
+            self.extension()
+        )
     }
 }
 
@@ -51,6 +101,36 @@ impl Default for ExportOptions {
 }
 
 /// The model as text in `target` (the model is reduced first if it is not).
-pub fn export(_model: &Model, _target: Target, _options: &ExportOptions) -> Result<String> {
-    Err(Error::Argument("export is not implemented yet".into()))
+pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<String> {
+    let model: Cow<Model> = if model.reduction.is_some() {
+        Cow::Borrowed(model)
+    } else {
+        Cow::Owned(crate::reduce::reduce(model, &Default::default())?)
+    };
+    if target == Target::Latex {
+        return Ok(latex::document(&model));
+    }
+    if options.outputs.is_empty() {
+        return Err(Error::Argument(
+            "export: no outputs selected (choose from P, H, hG, n, C)".into(),
+        ));
+    }
+    let mut outputs: Vec<Output> = Vec::new();
+    for o in &options.outputs {
+        if !outputs.contains(o) {
+            outputs.push(*o);
+        }
+    }
+    let funcs = emit::functions(&model, &outputs);
+    Ok(match target {
+        Target::Latex => unreachable!("handled above"),
+        Target::C => c::source(&model, &funcs),
+        Target::CHeader => c::header(&model, &funcs),
+        Target::Rust => rust::module(&model, &funcs),
+        Target::Js => js::module(&model, &funcs, false),
+        Target::Ts => js::module(&model, &funcs, true),
+        Target::Python => python::module(&model, &funcs, false),
+        Target::Numpy => python::module(&model, &funcs, true),
+        Target::Matlab => matlab::file(&model, &funcs),
+    })
 }

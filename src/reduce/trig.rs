@@ -12,9 +12,10 @@
 //! factors, so the process ends. Iteration is over sorted monomials, so the result is deterministic.
 
 use crate::expr::fxhash::FxHashMap;
-use crate::expr::poly::{Accumulator, CANCEL_TOL};
+use crate::expr::poly::CANCEL_TOL;
 use crate::expr::symbols::Trig;
 use crate::expr::{Mono, Poly, Symbols, VarId};
+use std::collections::VecDeque;
 
 /// Two coefficients are equal (or opposite) when they differ by less than this, relative to the larger.
 pub const COEF_EQ_TOL: f64 = 1e-10;
@@ -34,6 +35,10 @@ struct Work<'a> {
     map: FxHashMap<Mono, f64>,
     symbols: &'a mut Symbols,
     applied: usize,
+    /// Addends to look at in the exact stage.
+    queue: VecDeque<Mono>,
+    cache: FxHashMap<(u32, bool), VarId>,
+    combo_cache: FxHashMap<(u32, u32, bool, bool), (f64, Option<VarId>)>,
 }
 
 /// A trig factor of a monomial: (var, angle number, is sine).
@@ -45,19 +50,24 @@ fn trig_factors(m: &Mono, symbols: &Symbols) -> Vec<(VarId, u32, bool)> {
 
 impl Work<'_> {
     fn sin_cos_var(&mut self, angle: u32, sine: bool) -> VarId {
+        if let Some(&v) = self.cache.get(&(angle, sine)) {
+            return v;
+        }
         let a = self.symbols.angle(angle).clone();
         let t = if sine {
             self.symbols.sin(a)
         } else {
             self.symbols.cos(a)
         };
-        match t {
+        let v = match t {
             Trig::Var(_, id) => id,
             Trig::Const(_) => unreachable!("an interned angle has a joint term"),
-        }
+        };
+        self.cache.insert((angle, sine), v);
+        v
     }
 
-    /// sin or cos of x + sign*y, as (coefficient, monomial factor).
+    /// sin or cos of x + sign*y: (sign of the canonical form, its variable) or (the constant value, None).
     fn trig_of_combination(
         &mut self,
         x: u32,
@@ -65,20 +75,76 @@ impl Work<'_> {
         sign: f64,
         sine: bool,
     ) -> (f64, Option<VarId>) {
+        let key = (x, y, sign > 0.0, sine);
+        if let Some(&r) = self.combo_cache.get(&key) {
+            return r;
+        }
         let a = self.symbols.angle(x).combine(self.symbols.angle(y), sign);
         let t = if sine {
             self.symbols.sin(a)
         } else {
             self.symbols.cos(a)
         };
-        match t {
+        let r = match t {
             Trig::Var(s, id) => (s, Some(id)),
             Trig::Const(c) => (c, None),
-        }
+        };
+        self.combo_cache.insert(key, r);
+        r
     }
 
-    /// Try the identities on the addend `m` with factor pair (f1, f2); `exact`: only the one-addend forms.
-    fn rewrite_for(&mut self, m: &Mono, k1: f64, exact: bool) -> Option<Rewrite> {
+    /// k1 sin²x + k2 cos²x (times rest).
+    fn squares(
+        &mut self,
+        rest: &Mono,
+        x: u32,
+        ks: f64,
+        kc: f64,
+        exact: bool,
+    ) -> Option<Vec<(Mono, f64)>> {
+        if same(ks, kc) {
+            return Some(vec![(rest.clone(), ks)]);
+        }
+        if exact {
+            return None;
+        }
+        // k1 s² + k2 c² = k2 + (k1 - k2) s²
+        let s = self.sin_cos_var(x, true);
+        Some(vec![
+            (rest.clone(), kc),
+            (rest.mul(&Mono::var(s, 2)), ks - kc),
+        ])
+    }
+
+    /// a * f(x + y) + b * f(x - y) (times rest), f = sin or cos.
+    fn sum_difference(
+        &mut self,
+        rest: &Mono,
+        x: u32,
+        y: u32,
+        a: f64,
+        b: f64,
+        sine: bool,
+        scale: f64,
+    ) -> Vec<(Mono, f64)> {
+        let mut add = Vec::new();
+        for (coef, sign) in [(a, 1.0), (b, -1.0)] {
+            if coef.abs() <= COEF_EQ_TOL * scale {
+                continue;
+            }
+            let (s, var) = self.trig_of_combination(x, y, sign, sine);
+            match var {
+                Some(v) => add.push((rest.mul(&Mono::var(v, 1)), s * coef)),
+                None if s != 0.0 => add.push((rest.clone(), s * coef)),
+                None => {}
+            }
+        }
+        add
+    }
+
+    /// The identity that applies to addend `m` (coefficient k) and some partner, from either side of the pair;
+    /// `exact`: only the forms where one addend disappears.
+    fn rewrite_for(&mut self, m: &Mono, k: f64, exact: bool) -> Option<Rewrite> {
         let tf = trig_factors(m, self.symbols);
         for i in 0..tf.len() {
             for j in i..tf.len() {
@@ -87,110 +153,95 @@ impl Work<'_> {
                 if i == j && m.degree_of(v1) < 2 {
                     continue;
                 }
-                // M: the remaining factors
                 let rest = if i == j {
                     m.divide(v1, 2)?
                 } else {
                     m.divide(v1, 1)?.divide(v2, 1)?
                 };
                 if a1 == a2 {
-                    // sin x sin x with partner cos x cos x (only the sin² addend looks, so each pair is seen once)
-                    if !(s1 && s2) {
-                        continue;
+                    if s1 != s2 {
+                        continue; // sin x cos x: no pair identity
                     }
-                    let c = self.sin_cos_var(a1, false);
-                    let partner = rest.mul(&Mono::var(c, 2));
+                    let other = self.sin_cos_var(a1, !s1);
+                    let partner = rest.mul(&Mono::var(other, 2));
                     let Some(&k2) = self.map.get(&partner) else {
                         continue;
                     };
-                    if same(k1, k2) {
+                    let (ks, kc) = if s1 { (k, k2) } else { (k2, k) };
+                    if let Some(add) = self.squares(&rest, a1, ks, kc, exact) {
                         return Some(Rewrite {
                             remove: [m.clone(), partner],
-                            add: vec![(rest, k1)],
-                        });
-                    }
-                    if !exact {
-                        // k1 s² + k2 c² = k2 + (k1 - k2) s²
-                        let s = self.sin_cos_var(a1, true);
-                        return Some(Rewrite {
-                            remove: [m.clone(), partner],
-                            add: vec![(rest.clone(), k2), (rest.mul(&Mono::var(s, 2)), k1 - k2)],
+                            add,
                         });
                     }
                     continue;
                 }
-                // distinct angles: orient so that this addend is sin x cos y (or cos x cos y)
-                let (x, y) = if s1 || !s2 { (a1, a2) } else { (a2, a1) };
-                let (sx, cx) = (self.sin_cos_var(x, true), self.sin_cos_var(x, false));
-                let sy = self.sin_cos_var(y, true);
+                let scale = k.abs();
                 match (s1, s2) {
                     (true, false) | (false, true) => {
-                        // partner cos x sin y
+                        // this addend is sin x cos y; the partner is cos x sin y
+                        let (x, y) = if s1 { (a1, a2) } else { (a2, a1) };
+                        let cx = self.sin_cos_var(x, false);
+                        let sy = self.sin_cos_var(y, true);
                         let partner = rest.mul(&Mono::var(cx, 1)).mul(&Mono::var(sy, 1));
                         let Some(&k2) = self.map.get(&partner) else {
                             continue;
                         };
-                        // k1 sx cy + k2 cx sy = (k1+k2)/2 sin(x+y) + (k1-k2)/2 sin(x-y)
-                        let plus = (k1 + k2) / 2.0;
-                        let minus = (k1 - k2) / 2.0;
-                        let is_one = same(k1, k2) || same(k1, -k2);
-                        if exact && !is_one {
+                        if exact && !(same(k, k2) || same(k, -k2)) {
                             continue;
                         }
-                        let mut add = Vec::new();
-                        for (coef, sign) in [(plus, 1.0), (minus, -1.0)] {
-                            if coef.abs() <= COEF_EQ_TOL * k1.abs().max(k2.abs()) {
-                                continue;
-                            }
-                            let (s, var) = self.trig_of_combination(x, y, sign, true);
-                            if let Some(v) = var {
-                                add.push((rest.mul(&Mono::var(v, 1)), s * coef));
-                            } else if s != 0.0 {
-                                add.push((rest.clone(), s * coef));
-                            }
-                        }
+                        // k1 sx cy + k2 cx sy = (k1+k2)/2 sin(x+y) + (k1-k2)/2 sin(x-y)
+                        let add = self.sum_difference(
+                            &rest,
+                            x,
+                            y,
+                            (k + k2) / 2.0,
+                            (k - k2) / 2.0,
+                            true,
+                            scale.max(k2.abs()),
+                        );
                         return Some(Rewrite {
                             remove: [m.clone(), partner],
                             add,
                         });
                     }
-                    (false, false) => {
-                        // cos x cos y with partner sin x sin y
-                        let partner = rest.mul(&Mono::var(sx, 1)).mul(&Mono::var(sy, 1));
+                    (cos_pair, _) => {
+                        // cos x cos y with partner sin x sin y, or the other way round
+                        let cos_pair = !cos_pair;
+                        let (ox, oy) = (
+                            self.sin_cos_var(a1, cos_pair),
+                            self.sin_cos_var(a2, cos_pair),
+                        );
+                        let partner = rest.mul(&Mono::var(ox, 1)).mul(&Mono::var(oy, 1));
                         let Some(&k2) = self.map.get(&partner) else {
                             continue;
                         };
-                        // k1 cx cy + k2 sx sy = (k1-k2)/2 cos(x+y) + (k1+k2)/2 cos(x-y)
-                        let plus = (k1 - k2) / 2.0;
-                        let minus = (k1 + k2) / 2.0;
-                        let is_one = same(k1, k2) || same(k1, -k2);
-                        if exact && !is_one {
+                        if exact && !(same(k, k2) || same(k, -k2)) {
                             continue;
                         }
-                        let mut add = Vec::new();
-                        for (coef, sign) in [(plus, 1.0), (minus, -1.0)] {
-                            if coef.abs() <= COEF_EQ_TOL * k1.abs().max(k2.abs()) {
-                                continue;
-                            }
-                            let (s, var) = self.trig_of_combination(x, y, sign, false);
-                            if let Some(v) = var {
-                                add.push((rest.mul(&Mono::var(v, 1)), s * coef));
-                            } else if s != 0.0 {
-                                add.push((rest.clone(), s * coef));
-                            }
-                        }
+                        let (kcc, kss) = if cos_pair { (k, k2) } else { (k2, k) };
+                        // kcc cx cy + kss sx sy = (kcc-kss)/2 cos(x+y) + (kcc+kss)/2 cos(x-y)
+                        let add = self.sum_difference(
+                            &rest,
+                            a1,
+                            a2,
+                            (kcc - kss) / 2.0,
+                            (kcc + kss) / 2.0,
+                            false,
+                            scale.max(k2.abs()),
+                        );
                         return Some(Rewrite {
                             remove: [m.clone(), partner],
                             add,
                         });
                     }
-                    (true, true) => continue,
                 }
             }
         }
         None
     }
 
+    /// Apply a rewrite; the addends it creates or changes are queued for another look.
     fn apply(&mut self, r: Rewrite) {
         let big = r
             .remove
@@ -206,33 +257,49 @@ impl Work<'_> {
             *e += k;
             if e.abs() <= CANCEL_TOL * before.abs().max(k.abs()).max(big * COEF_EQ_TOL) {
                 self.map.remove(&m);
+            } else {
+                self.queue.push_back(m);
             }
         }
         self.applied += 1;
     }
 
-    /// One stage to its fixed point.
-    fn run(&mut self, exact: bool) -> bool {
+    /// Exact identities until none applies (every pair is found from either addend, so only addends created
+    /// since need another look).
+    fn run_exact(&mut self) {
+        while let Some(m) = self.queue.pop_front() {
+            let Some(&k) = self.map.get(&m) else { continue };
+            if let Some(r) = self.rewrite_for(&m, k, true) {
+                self.apply(r);
+            }
+        }
+    }
+
+    /// One sorted pass of the unequal-coefficient rewrites; true when any applied.
+    fn run_unequal(&mut self) -> bool {
+        let mut keys: Vec<Mono> = self.map.keys().cloned().collect();
+        keys.sort_unstable();
         let mut any = false;
-        loop {
-            let mut keys: Vec<Mono> = self.map.keys().cloned().collect();
-            keys.sort_unstable();
-            let mut changed = false;
-            for m in keys {
-                let Some(&k) = self.map.get(&m) else { continue };
-                if let Some(r) = self.rewrite_for(&m, k, exact) {
-                    self.apply(r);
-                    changed = true;
-                    if !exact {
-                        // after one unequal rewrite, go back to the exact stage
-                        return true;
-                    }
-                }
+        for m in keys {
+            let Some(&k) = self.map.get(&m) else { continue };
+            if let Some(r) = self.rewrite_for(&m, k, false) {
+                self.apply(r);
+                any = true;
             }
-            if !changed {
-                return any;
-            }
-            any = true;
+        }
+        any
+    }
+
+    fn new<'s>(p: &Poly, symbols: &'s mut Symbols) -> Work<'s> {
+        let mut keys: Vec<Mono> = p.terms.iter().map(|t| t.0.clone()).collect();
+        keys.sort_unstable();
+        Work {
+            map: p.terms.iter().cloned().collect(),
+            symbols,
+            applied: 0,
+            queue: keys.into(),
+            cache: FxHashMap::default(),
+            combo_cache: FxHashMap::default(),
         }
     }
 }
@@ -245,26 +312,21 @@ pub struct TrigStats {
 
 /// Eliminate the identities from `p` to a fixed point.
 pub fn eliminate(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats) {
-    let mut w = Work {
-        map: p.terms.iter().cloned().collect(),
-        symbols,
-        applied: 0,
-    };
+    let mut w = Work::new(p, symbols);
     loop {
-        w.run(true);
-        if !w.run(false) {
+        w.run_exact();
+        if !w.run_unequal() {
             break;
         }
     }
     let applied = w.applied;
-    let mut acc = Accumulator::with_capacity(w.map.len());
-    for (m, k) in w.map {
-        acc.add(m, k);
-    }
-    let mut out = acc.finish(0);
-    out.dropped = p.dropped;
+    let mut terms: Vec<(Mono, f64)> = w.map.into_iter().collect();
+    terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
     (
-        out,
+        Poly {
+            terms,
+            dropped: p.dropped,
+        },
         TrigStats {
             identities: applied,
         },
@@ -273,11 +335,7 @@ pub fn eliminate(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats) {
 
 /// A pair of addends that an identity above still matches (any coefficients), if there is one.
 pub fn applicable(p: &Poly, symbols: &mut Symbols) -> Option<String> {
-    let mut w = Work {
-        map: p.terms.iter().cloned().collect(),
-        symbols,
-        applied: 0,
-    };
+    let mut w = Work::new(p, symbols);
     let mut keys: Vec<Mono> = w.map.keys().cloned().collect();
     keys.sort_unstable();
     for m in keys {

@@ -1,0 +1,443 @@
+//! The shared emitter: each output's chosen graph as a language-neutral function (trig lines, one statement per
+//! operation node, output entries), and the header text every target writes in its own comment syntax.
+//!
+//! Counting: every statement is one operation node, so the binary operators of the emitted body are exactly
+//! the graph's `mul`/`add` counts; a compound angle `q[1] + q[2]` inside `sin(...)` costs its adds (and a
+//! non-unit coefficient its mul), as the counting rule of DESIGN.md says; negation is a free unary minus.
+
+use super::names::comment_text;
+use crate::expr::Var;
+use crate::graph::{Node, NodeId, OpCounts};
+use crate::model::Model;
+use crate::reduce::{Choice, Output, OutputCode};
+
+/// One operand of a statement.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Operand {
+    Const(f64),
+    Q(usize),
+    Dq(usize),
+    Ddq(usize),
+    Param(usize),
+    /// A sine or cosine computed at the top (index into `Func::trig`).
+    Trig(usize),
+    /// An intermediate (index into `Func::stmts`).
+    Tmp(usize),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Op {
+    Add,
+    Sub,
+    Mul,
+}
+
+#[derive(Clone, Debug)]
+pub enum Stmt {
+    Bin(Op, Operand, Operand),
+    Neg(Operand),
+}
+
+/// `sin` or `cos` of `sum coef * q[dof] + offset`, named `s23`/`c23` (unit coefficients) or `s_a7`.
+#[derive(Clone, Debug)]
+pub struct TrigLine {
+    pub name: String,
+    pub sin: bool,
+    pub terms: Vec<(usize, f64)>,
+    pub offset: f64,
+}
+
+/// An input array of a function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    Q,
+    Dq,
+    Ddq,
+    Params,
+}
+
+impl Input {
+    pub fn name(self) -> &'static str {
+        match self {
+            Input::Q => "q",
+            Input::Dq => "dq",
+            Input::Ddq => "ddq",
+            Input::Params => "params",
+        }
+    }
+}
+
+/// One output function, ready for any language.
+#[derive(Clone, Debug)]
+pub struct Func {
+    pub output: Output,
+    pub inputs: Vec<Input>,
+    pub trig: Vec<TrigLine>,
+    pub stmts: Vec<Stmt>,
+    /// Entry k (vector index, or row-major matrix index) and its value.
+    pub entries: Vec<Operand>,
+    pub counts: OpCounts,
+    pub chosen: Choice,
+    pub alternative: Option<(Choice, OpCounts)>,
+}
+
+/// Function name (without prefix) of an output.
+pub fn func_name(o: Output) -> &'static str {
+    match o {
+        Output::P => "inverse_dynamics",
+        Output::H => "inertia_matrix",
+        Output::HG => "gravity",
+        Output::N => "coriolis",
+        Output::C => "christoffel",
+    }
+}
+
+/// Name of the result of an output function.
+pub fn result_name(o: Output) -> &'static str {
+    match o {
+        Output::P => "tau",
+        Output::H => "H",
+        Output::HG => "hG",
+        Output::N => "n",
+        Output::C => "C",
+    }
+}
+
+/// Number of entries of an output (n or n*n).
+pub fn entries(o: Output, n: usize) -> usize {
+    if o.is_matrix() {
+        n * n
+    } else {
+        n
+    }
+}
+
+fn trig_name(terms: &[(usize, f64)], offset: f64, sin: bool, angle: u32, dof: usize) -> String {
+    let c = if sin { 's' } else { 'c' };
+    if offset == 0.0 && terms.iter().all(|t| t.1 == 1.0) {
+        let sep = if dof > 9 { "_" } else { "" };
+        let d: Vec<String> = terms.iter().map(|t| (t.0 + 1).to_string()).collect();
+        format!("{c}{}", d.join(sep))
+    } else {
+        format!("{c}_a{angle}")
+    }
+}
+
+/// The function of one output in its chosen form: only the nodes reachable from the entries it must compute
+/// (the upper triangle of H; the lower triangle repeats those values), in graph order.
+pub fn build(model: &Model, code: &OutputCode) -> Func {
+    let n = model.dof();
+    let out = code.output;
+    let g = &code.graph;
+    let needed: Vec<NodeId> = (0..code.nodes.len())
+        .filter(|&x| out != Output::H || x / n <= x % n)
+        .map(|x| code.nodes[x])
+        .collect();
+    let seen = g.reachable(&needed);
+    let mut map: Vec<Option<Operand>> = vec![None; g.nodes.len()];
+    let mut trig = Vec::new();
+    let mut stmts = Vec::new();
+    for (i, node) in g.nodes.iter().enumerate() {
+        if !seen[i] {
+            continue;
+        }
+        let m = |x: &NodeId, map: &[Option<Operand>]| map[*x as usize].clone().expect("topological");
+        let op = match node {
+            Node::Const(c) => Operand::Const(*c),
+            Node::Var(v) => match *model.symbols.var(*v) {
+                Var::Q(d) => Operand::Q(d as usize),
+                Var::Dq(d) => Operand::Dq(d as usize),
+                Var::Ddq(d) => Operand::Ddq(d as usize),
+                Var::Param(p) => Operand::Param(p as usize),
+                Var::Sin(a) | Var::Cos(a) => {
+                    let sin = matches!(model.symbols.var(*v), Var::Sin(_));
+                    let angle = model.symbols.angle(a);
+                    let terms: Vec<(usize, f64)> =
+                        angle.terms.iter().map(|&(d, c)| (d as usize, c)).collect();
+                    trig.push(TrigLine {
+                        name: trig_name(&terms, angle.offset, sin, a, n),
+                        sin,
+                        terms,
+                        offset: angle.offset,
+                    });
+                    Operand::Trig(trig.len() - 1)
+                }
+            },
+            Node::Add(a, b) => {
+                stmts.push(Stmt::Bin(Op::Add, m(a, &map), m(b, &map)));
+                Operand::Tmp(stmts.len() - 1)
+            }
+            Node::Sub(a, b) => {
+                stmts.push(Stmt::Bin(Op::Sub, m(a, &map), m(b, &map)));
+                Operand::Tmp(stmts.len() - 1)
+            }
+            Node::Mul(a, b) => {
+                // constants first: 0.4318 * s2
+                let (x, y) = (m(a, &map), m(b, &map));
+                let (x, y) = if matches!(y, Operand::Const(_)) { (y, x) } else { (x, y) };
+                stmts.push(Stmt::Bin(Op::Mul, x, y));
+                Operand::Tmp(stmts.len() - 1)
+            }
+            Node::Neg(a) => {
+                stmts.push(Stmt::Neg(m(a, &map)));
+                Operand::Tmp(stmts.len() - 1)
+            }
+        };
+        map[i] = Some(op);
+    }
+    let entries = (0..code.nodes.len())
+        .map(|x| {
+            let src = if out == Output::H && x / n > x % n {
+                (x % n) * n + x / n
+            } else {
+                x
+            };
+            map[code.nodes[src] as usize].clone().expect("entry reachable")
+        })
+        .collect();
+    let mut inputs = vec![Input::Q];
+    if out.uses_dq() {
+        inputs.push(Input::Dq);
+    }
+    if out.uses_ddq() {
+        inputs.push(Input::Ddq);
+    }
+    if !model.symbols.param_names.is_empty() {
+        inputs.push(Input::Params);
+    }
+    let (counts, alternative) = match code.chosen {
+        Choice::Closed => (code.closed, code.recursive.map(|r| (Choice::Recursive, r))),
+        Choice::Recursive => (
+            code.recursive.unwrap_or_default(),
+            Some((Choice::Closed, code.closed)),
+        ),
+    };
+    Func {
+        output: out,
+        inputs,
+        trig,
+        stmts,
+        entries,
+        counts,
+        chosen: code.chosen,
+        alternative,
+    }
+}
+
+/// The functions to emit, in the order of `outputs`.
+pub fn functions(model: &Model, outputs: &[Output]) -> Vec<Func> {
+    let Some(red) = model.reduction.as_ref() else {
+        return Vec::new();
+    };
+    outputs
+        .iter()
+        .filter_map(|o| red.outputs.iter().find(|c| c.output == *o))
+        .map(|c| build(model, c))
+        .collect()
+}
+
+/// Language syntax for the shared statement renderer.
+pub struct Syntax {
+    /// `q[0]` (0) or `q(1)` (1).
+    pub base: usize,
+    pub open: char,
+    pub close: char,
+    /// Number literal.
+    pub num: fn(f64) -> String,
+    /// `sin(x)` in this language, given the argument text.
+    pub sin: fn(&str) -> String,
+    pub cos: fn(&str) -> String,
+}
+
+impl Syntax {
+    pub fn index(&self, array: &str, i: usize) -> String {
+        format!("{array}{}{}{}", self.open, i + self.base, self.close)
+    }
+
+    pub fn operand(&self, f: &Func, o: &Operand) -> String {
+        match o {
+            Operand::Const(c) => {
+                let s = (self.num)(*c);
+                if *c < 0.0 {
+                    format!("({s})")
+                } else {
+                    s
+                }
+            }
+            Operand::Q(d) => self.index("q", *d),
+            Operand::Dq(d) => self.index("dq", *d),
+            Operand::Ddq(d) => self.index("ddq", *d),
+            Operand::Param(p) => self.index("params", *p),
+            Operand::Trig(t) => f.trig[*t].name.clone(),
+            Operand::Tmp(k) => format!("x{k}"),
+        }
+    }
+
+    /// Right-hand side of statement k: `a + b`, `a * b`, `-a` (binary operators spaced, unary minus not).
+    pub fn stmt(&self, f: &Func, s: &Stmt) -> String {
+        match s {
+            Stmt::Bin(op, a, b) => {
+                let o = match op {
+                    Op::Add => "+",
+                    Op::Sub => "-",
+                    Op::Mul => "*",
+                };
+                format!("{} {o} {}", self.operand(f, a), self.operand(f, b))
+            }
+            Stmt::Neg(a) => format!("-{}", self.operand(f, a)),
+        }
+    }
+
+    /// `sin(q[1] + q[2])` of a trig line (angle written with spaced binary operators).
+    pub fn trig(&self, t: &TrigLine) -> String {
+        let mut arg = String::new();
+        for (k, &(d, c)) in t.terms.iter().enumerate() {
+            let q = self.index("q", d);
+            let a = c.abs();
+            if k == 0 {
+                if c < 0.0 {
+                    arg.push('-');
+                }
+            } else {
+                arg.push_str(if c < 0.0 { " - " } else { " + " });
+            }
+            if a == 1.0 {
+                arg.push_str(&q);
+            } else {
+                arg.push_str(&format!("{} * {q}", (self.num)(a)));
+            }
+        }
+        if t.offset != 0.0 {
+            arg.push_str(if t.offset < 0.0 { " - " } else { " + " });
+            arg.push_str(&(self.num)(t.offset.abs()));
+        }
+        if t.sin {
+            (self.sin)(&arg)
+        } else {
+            (self.cos)(&arg)
+        }
+    }
+}
+
+/// Shortest round-trip float literal valid in C, Rust, JS, Python and MATLAB (`0.4318`, `1.0`, `1e-5`).
+pub fn num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:?}")
+    } else {
+        // the graph never holds these for a valid model; keep the code compilable anyway
+        "0.0".into()
+    }
+}
+
+/// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
+/// passed through `comment_text`.
+pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
+    let mut h = Vec::new();
+    h.push(format!(
+        "{what} generated by symdyn {} from the URDF robot {}",
+        env!("CARGO_PKG_VERSION"),
+        comment_text(&model.robot.name)
+    ));
+    h.push(format!(
+        "{} DOF, {} parameters. Units SI: rad, m (positions), rad/s, m/s, rad/s^2, m/s^2; N, N*m (forces); kg, kg*m^2.",
+        model.dof(),
+        if param_names(model).is_empty() { "numeric" } else { "symbolic" }
+    ));
+    h.push("DOF order (index: joint, kind):".into());
+    for (i, d) in model.robot.dofs.iter().enumerate() {
+        h.push(format!(
+            "  q[{i}]: {} ({})",
+            comment_text(&d.joint),
+            match d.kind {
+                crate::robot::JointKind::Revolute => "revolute, rad",
+                crate::robot::JointKind::Prismatic => "prismatic, m",
+            }
+        ));
+    }
+    let params = param_names(model);
+    if !params.is_empty() {
+        h.push(format!("Parameter order (params[0..{}]):", params.len()));
+        for line in params.chunks(10) {
+            h.push(format!("  {}", line.join(" ")));
+        }
+    }
+    h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
+    for f in funcs {
+        let alt = match f.alternative {
+            Some((c, k)) => format!(
+                "; {} form would be {}/{}/{}",
+                choice_name(c),
+                k.mul,
+                k.add,
+                k.trig
+            ),
+            None => String::new(),
+        };
+        h.push(format!(
+            "  {}: {}/{}/{} ({} form{alt})",
+            func_name(f.output),
+            f.counts.mul,
+            f.counts.add,
+            f.counts.trig,
+            choice_name(f.chosen)
+        ));
+    }
+    h.push("Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.".into());
+    h
+}
+
+pub fn choice_name(c: Choice) -> &'static str {
+    match c {
+        Choice::Closed => "closed",
+        Choice::Recursive => "recursive",
+    }
+}
+
+/// Parameter names, sanitised, in parameter order (empty in numeric mode).
+pub fn param_names(model: &Model) -> Vec<String> {
+    model
+        .symbols
+        .param_names
+        .iter()
+        .map(|p| super::names::identifier(p))
+        .collect()
+}
+
+/// Count of `(mul, add, trig)` in an emitted body, by the textual rule the header counts follow: binary
+/// operators are written ` * `, ` + `, ` - ` (spaced; unary minus and number exponents are not), and each
+/// sine or cosine is one `sin(` / `cos(` call.
+pub fn count_text(body: &str) -> OpCounts {
+    OpCounts {
+        mul: body.matches(" * ").count(),
+        add: body.matches(" + ").count() + body.matches(" - ").count(),
+        trig: body.matches("sin(").count() + body.matches("cos(").count(),
+    }
+}
+
+impl Syntax {
+    /// The body lines every target shares: the sines and cosines, then one named intermediate per operation
+    /// node, as `<indent><decl>name = rhs<end>`.
+    pub fn lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
+        let mut s = String::new();
+        for t in &f.trig {
+            s.push_str(&format!("{indent}{decl}{} = {}{end}\n", t.name, self.trig(t)));
+        }
+        for (k, st) in f.stmts.iter().enumerate() {
+            s.push_str(&format!("{indent}{decl}x{k} = {}{end}\n", self.stmt(f, st)));
+        }
+        s
+    }
+
+    /// Entry k of a function's result as text.
+    pub fn entry(&self, f: &Func, k: usize) -> String {
+        self.operand(f, &f.entries[k])
+    }
+}
+
+/// Every header line prefixed by a line-comment marker.
+pub fn line_comment(lines: &[String], marker: &str) -> String {
+    lines
+        .iter()
+        .map(|l| format!("{marker} {l}\n").replace(&format!("{marker} \n"), &format!("{marker}\n")))
+        .collect()
+}

@@ -1,0 +1,531 @@
+//! LaTeX: model expressions (developed or reduced) in standard notation, the calculating graphs as lists of
+//! short named equations, and a standalone document of the whole model.
+//!
+//! Notation: q_i, \dot q_i, \ddot q_i; s_{23} = sin(q_2 + q_3) and c_{23} for sums of joint positions with
+//! unit coefficients (or \sin(q_2 + q_3) with `TrigNotation::Full`); other angles always written out, e.g.
+//! \sin(2 q_{1} - q_{4} + 0.1). Expressions H_{ij}, C_{ijk}, h_{G,i}, P_i; parameters XX_{1} ... M_{6}, g.
+//! Long sums are broken over lines in an `aligned` environment (KaTeX renders it).
+
+use super::names;
+use crate::error::{Error, Result};
+use crate::expr::{Mono, Poly, Var, VarId};
+use crate::graph::{Graph, Node, NodeId};
+use crate::model::{Form, Model};
+use std::fmt::Write;
+
+/// How sines and cosines of sums of joint positions are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TrigNotation {
+    /// s_{23}, c_{1} (angles with non-unit coefficients or offsets are still written out).
+    #[default]
+    Short,
+    /// \sin(q_{2} + q_{3}).
+    Full,
+}
+
+/// Options of the LaTeX output.
+#[derive(Clone, Copy, Debug)]
+pub struct LatexOptions {
+    pub trig: TrigNotation,
+    /// Addends per line of a long sum.
+    pub per_line: usize,
+}
+
+impl Default for LatexOptions {
+    fn default() -> Self {
+        LatexOptions {
+            trig: TrigNotation::Short,
+            per_line: 4,
+        }
+    }
+}
+
+/// Which calculating graph `graph_equations` lists.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Which {
+    /// Phase 1: the Newton-Euler recursion (`model.graph`, named nodes such as w2z, F3x, P1).
+    NewtonEuler,
+    /// Phase 4: the reduced expressions as a factored graph (`reduction.graph`).
+    Reduced,
+}
+
+/// A number, compactly: shortest round-trip digits (0.4318, 2, 9.81); very small or large magnitudes as
+/// `1.5 \cdot 10^{-7}`.
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) {
+        return format!("{x}");
+    }
+    let e = format!("{x:e}");
+    match e.split_once('e') {
+        Some((m, p)) if m == "1" => format!("10^{{{p}}}"),
+        Some((m, p)) if m == "-1" => format!("-10^{{{p}}}"),
+        Some((m, p)) => format!("{m} \\cdot 10^{{{p}}}"),
+        None => e,
+    }
+}
+
+fn q(d: usize) -> String {
+    format!("q_{{{}}}", d + 1)
+}
+
+/// The angle sum_j a_j q_j + offset as LaTeX: `2 q_{1} - q_{4} + 0.1`.
+fn angle_text(terms: &[(u16, f64)], offset: f64) -> String {
+    let mut s = String::new();
+    for (k, &(d, c)) in terms.iter().enumerate() {
+        if k == 0 {
+            if c < 0.0 {
+                s.push('-');
+            }
+        } else {
+            s.push_str(if c < 0.0 { " - " } else { " + " });
+        }
+        if c.abs() != 1.0 {
+            s.push_str(&number(c.abs()));
+            s.push(' ');
+        }
+        s.push_str(&q(d as usize));
+    }
+    if offset != 0.0 {
+        s.push_str(if offset < 0.0 { " - " } else { " + " });
+        s.push_str(&number(offset.abs()));
+    }
+    s
+}
+
+/// A symbolic parameter name: letters then an index subscript (`XX1` -> `XX_{1}`, `g` -> `g`).
+fn param(name: &str) -> String {
+    let clean: String = name.chars().filter(|c| c.is_ascii_alphanumeric()).collect();
+    let split = clean
+        .find(|c: char| c.is_ascii_digit())
+        .unwrap_or(clean.len());
+    let (letters, digits) = clean.split_at(split);
+    let letters = if letters.is_empty() { "p" } else { letters };
+    if digits.is_empty() {
+        letters.to_string()
+    } else {
+        format!("{letters}_{{{digits}}}")
+    }
+}
+
+/// A variable raised to `deg`.
+fn var_pow(model: &Model, v: VarId, deg: u32, o: &LatexOptions) -> String {
+    let pow = |base: String| {
+        if deg == 1 {
+            base
+        } else {
+            format!("{base}^{{{deg}}}")
+        }
+    };
+    match *model.symbols.var(v) {
+        Var::Q(d) => pow(q(d as usize)),
+        Var::Dq(d) => pow(format!("\\dot{{q}}_{{{}}}", d + 1)),
+        Var::Ddq(d) => pow(format!("\\ddot{{q}}_{{{}}}", d + 1)),
+        Var::Param(p) => pow(param(
+            model
+                .symbols
+                .param_names
+                .get(p as usize)
+                .map_or("p", |s| s.as_str()),
+        )),
+        Var::Sin(a) | Var::Cos(a) => {
+            let sin = matches!(model.symbols.var(v), Var::Sin(_));
+            let angle = model.symbols.angle(a);
+            let unit = angle.offset == 0.0 && angle.terms.iter().all(|t| t.1 == 1.0);
+            if unit && o.trig == TrigNotation::Short {
+                let sep = if model.dof() > 9 { "," } else { "" };
+                let d: Vec<String> = angle
+                    .terms
+                    .iter()
+                    .map(|t| (t.0 + 1).to_string())
+                    .collect();
+                pow(format!(
+                    "{}_{{{}}}",
+                    if sin { 's' } else { 'c' },
+                    d.join(sep)
+                ))
+            } else {
+                let f = if sin { "\\sin" } else { "\\cos" };
+                let p = if deg == 1 {
+                    String::new()
+                } else {
+                    format!("^{{{deg}}}")
+                };
+                format!(
+                    "{f}{p}\\left({}\\right)",
+                    angle_text(&angle.terms, angle.offset)
+                )
+            }
+        }
+    }
+}
+
+fn rank(v: &Var) -> u8 {
+    match v {
+        Var::Param(_) => 0,
+        Var::Q(_) => 1,
+        Var::Sin(_) | Var::Cos(_) => 2,
+        Var::Dq(_) => 3,
+        Var::Ddq(_) => 4,
+    }
+}
+
+/// One addend without its sign: `0.4318 s_{2} c_{23} \dot{q}_{1}`.
+fn addend(model: &Model, m: &Mono, k: f64, o: &LatexOptions) -> String {
+    let mut f: Vec<(VarId, u32)> = m.factors().collect();
+    f.sort_by_key(|&(v, _)| (rank(model.symbols.var(v)), v));
+    let mut parts: Vec<String> = Vec::new();
+    let a = k.abs();
+    if a != 1.0 || f.is_empty() {
+        parts.push(number(a));
+    }
+    parts.extend(f.iter().map(|&(v, d)| var_pow(model, v, d, o)));
+    parts.join(" ")
+}
+
+/// A polynomial as signed addends: `["0.5 s_{1}", "- c_{2}", ...]` (first without a leading `+`).
+pub fn addends(model: &Model, p: &Poly, o: &LatexOptions) -> Vec<String> {
+    p.terms
+        .iter()
+        .enumerate()
+        .map(|(i, (m, k))| {
+            let body = addend(model, m, *k, o);
+            match (i, *k < 0.0) {
+                (0, true) => format!("-{body}"),
+                (0, false) => body,
+                (_, true) => format!("- {body}"),
+                (_, false) => format!("+ {body}"),
+            }
+        })
+        .collect()
+}
+
+/// Addends grouped into lines of `per_line`.
+fn lines(parts: &[String], per_line: usize) -> Vec<String> {
+    if parts.is_empty() {
+        return vec!["0".into()];
+    }
+    parts
+        .chunks(per_line.max(1))
+        .map(|c| c.join(" "))
+        .collect()
+}
+
+/// `lhs = rhs` with a long right-hand side broken over lines in `aligned`.
+fn equation(lhs: &str, rhs_lines: &[String]) -> String {
+    if rhs_lines.len() <= 1 {
+        return format!("{lhs} = {}", rhs_lines.first().map_or("0", |s| s.as_str()));
+    }
+    let mut s = format!("\\begin{{aligned}}\n{lhs} ={{}} & {}", rhs_lines[0]);
+    for l in &rhs_lines[1..] {
+        let _ = write!(s, " \\\\\n & {l}");
+    }
+    s.push_str("\n\\end{aligned}");
+    s
+}
+
+/// LaTeX name of a model expression: P_{1}, H_{12}, C_{123}, h_{G,2} (indices comma-separated past 9 DOF).
+pub fn expression_name(model: &Model, e: &crate::analytic::Expression) -> String {
+    let sep = if model.dof() > 9 { "," } else { "" };
+    let ix: Vec<String> = e.index.iter().map(|i| (i + 1).to_string()).collect();
+    let ix = ix.join(sep);
+    match e.kind {
+        crate::analytic::ExprKind::P => format!("P_{{{ix}}}"),
+        crate::analytic::ExprKind::H => format!("H_{{{ix}}}"),
+        crate::analytic::ExprKind::C => format!("C_{{{ix}}}"),
+        crate::analytic::ExprKind::HG => format!("h_{{G,{ix}}}"),
+    }
+}
+
+/// Any polynomial as a right-hand side (lines of a few addends).
+pub fn poly(model: &Model, p: &Poly, o: &LatexOptions) -> Vec<String> {
+    lines(&addends(model, p, o), o.per_line)
+}
+
+/// One expression (`"H12"`, `"hG2"`, ...) as `H_{12} = ...`, developed or reduced (`Form::Graph` is taken as
+/// reduced; an unreduced model gives its developed form).
+pub fn expression(model: &Model, name: &str, form: Form) -> Result<String> {
+    expression_with(model, name, form, &LatexOptions::default())
+}
+
+pub fn expression_with(model: &Model, name: &str, form: Form, o: &LatexOptions) -> Result<String> {
+    let e = model
+        .expression(name)
+        .ok_or_else(|| Error::Argument(format!("no expression named \"{name}\" (names like P1, H12, C123, hG2)")))?;
+    let p = match form {
+        Form::Developed => &e.developed,
+        Form::Reduced | Form::Graph => e.best(),
+    };
+    Ok(equation(&expression_name(model, e), &poly(model, p, o)))
+}
+
+/// LaTeX of a Newton-Euler graph variable name: w2z -> \omega_{2,z}, wd2z -> \dot{\omega}_{2,z},
+/// vd2z -> \dot{v}_{2,z}, F3x -> F_{3,x}, P1 -> P_{1}; anything else letters + subscript.
+fn ne_name(name: &str) -> String {
+    let clean: String = name.chars().filter(|c| c.is_ascii_alphanumeric()).collect();
+    let split = clean
+        .find(|c: char| c.is_ascii_digit())
+        .unwrap_or(clean.len());
+    let (letters, rest) = clean.split_at(split);
+    let sym = match letters {
+        "w" => "\\omega".to_string(),
+        "wd" => "\\dot{\\omega}".to_string(),
+        "vd" => "\\dot{v}".to_string(),
+        "" => "v".to_string(),
+        l if l.len() == 1 => l.to_string(),
+        l => format!("\\mathit{{{l}}}"),
+    };
+    let digits: String = rest.chars().take_while(|c| c.is_ascii_digit()).collect();
+    let axis = &rest[digits.len()..];
+    match (digits.is_empty(), axis.is_empty()) {
+        (true, true) => sym,
+        (false, true) => format!("{sym}_{{{digits}}}"),
+        (true, false) => format!("{sym}_{{{axis}}}"),
+        (false, false) => format!("{sym}_{{{digits},{axis}}}"),
+    }
+}
+
+const PREC_SUM: u8 = 1;
+const PREC_NEG: u8 = 2;
+const PREC_MUL: u8 = 3;
+const PREC_ATOM: u8 = 4;
+
+/// Longest inlined subexpression before it gets its own equation.
+const INLINE_MAX: usize = 120;
+
+/// The graph as equations: one per named node, per node used more than once, per output, and per node whose
+/// text would grow too long; other nodes are inlined into their consumer.
+fn equations(
+    model: &Model,
+    g: &Graph,
+    outputs: &[(NodeId, String, String)],
+    name_of: &dyn Fn(NodeId) -> Option<(String, String)>,
+) -> Vec<(String, String)> {
+    let roots: Vec<NodeId> = outputs.iter().map(|o| o.0).collect();
+    let seen = g.reachable(&roots);
+    let mut out_name: std::collections::HashMap<NodeId, (String, String)> = Default::default();
+    for (node, plain, tex) in outputs {
+        out_name
+            .entry(*node)
+            .or_insert_with(|| (plain.clone(), tex.clone()));
+    }
+    let mut uses = vec![0u32; g.len()];
+    for (i, n) in g.nodes.iter().enumerate() {
+        if !seen[i] {
+            continue;
+        }
+        match *n {
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                uses[a as usize] += 1;
+                uses[b as usize] += 1;
+            }
+            Node::Neg(a) => uses[a as usize] += 1,
+            _ => {}
+        }
+    }
+    let o = LatexOptions::default();
+    // (text, precedence) of each node as an operand
+    let mut text: Vec<(String, u8)> = vec![(String::new(), PREC_ATOM); g.len()];
+    let mut out = Vec::new();
+    let mut tmp = 0usize;
+    let wrap = |t: &(String, u8), min: u8| {
+        if t.1 < min {
+            format!("\\left({}\\right)", t.0)
+        } else {
+            t.0.clone()
+        }
+    };
+    for (i, n) in g.nodes.iter().enumerate() {
+        if !seen[i] {
+            continue;
+        }
+        let t = |x: NodeId| &text[x as usize];
+        let (s, prec) = match *n {
+            Node::Const(c) => {
+                let s = number(c);
+                let p = if c < 0.0 { PREC_NEG } else { PREC_ATOM };
+                (s, p)
+            }
+            Node::Var(v) => (var_pow(model, v, 1, &o), PREC_ATOM),
+            Node::Add(a, b) => {
+                let rhs = t(b);
+                let s = if rhs.1 == PREC_NEG && rhs.0.starts_with('-') {
+                    format!("{} - {}", t(a).0, &rhs.0[1..])
+                } else {
+                    format!("{} + {}", t(a).0, rhs.0)
+                };
+                (s, PREC_SUM)
+            }
+            Node::Sub(a, b) => (
+                format!("{} - {}", t(a).0, wrap(t(b), PREC_NEG + 1)),
+                PREC_SUM,
+            ),
+            Node::Mul(a, b) => {
+                let (x, y) = if matches!(g.nodes[b as usize], Node::Const(_)) {
+                    (b, a)
+                } else {
+                    (a, b)
+                };
+                let (xs, ys) = (wrap(t(x), PREC_MUL), wrap(t(y), PREC_MUL));
+                let sep = if ys.starts_with(|c: char| c.is_ascii_digit()) {
+                    " \\cdot "
+                } else {
+                    " "
+                };
+                (format!("{xs}{sep}{ys}"), PREC_MUL)
+            }
+            Node::Neg(a) => (format!("-{}", wrap(t(a), PREC_MUL)), PREC_NEG),
+        };
+        let id = i as NodeId;
+        let is_op = !matches!(n, Node::Const(_) | Node::Var(_));
+        let named = name_of(id).or_else(|| out_name.get(&id).cloned());
+        let own = is_op && (named.is_some() || uses[i] > 1 || s.len() > INLINE_MAX);
+        if own {
+            let (plain, tex) = named.unwrap_or_else(|| {
+                tmp += 1;
+                (format!("t{tmp}"), format!("t_{{{tmp}}}"))
+            });
+            out.push((plain, format!("{tex} = {s}")));
+            text[i] = (tex, PREC_ATOM);
+        } else {
+            text[i] = (s, prec);
+        }
+    }
+    for (node, plain, tex) in outputs {
+        let t = &text[*node as usize].0;
+        if t != tex {
+            out.push((plain.clone(), format!("{tex} = {t}")));
+        }
+    }
+    out
+}
+
+/// The Newton-Euler graph (phase 1) or the reduced graph (phase 4) as `(name, "lhs = rhs")` equations in
+/// computation order. Empty for `Reduced` when the model is not reduced.
+pub fn graph_equations(model: &Model, which: Which) -> Vec<(String, String)> {
+    match which {
+        Which::NewtonEuler => {
+            let g = &model.graph;
+            let outs: Vec<(NodeId, String, String)> = model
+                .tau
+                .iter()
+                .enumerate()
+                .map(|(i, &t)| (t, format!("P{}", i + 1), format!("P_{{{}}}", i + 1)))
+                .collect();
+            let name_of = |id: NodeId| g.names.get(&id).map(|n| (n.clone(), ne_name(n)));
+            equations(model, g, &outs, &name_of)
+        }
+        Which::Reduced => {
+            let Some(r) = model.reduction.as_ref() else {
+                return Vec::new();
+            };
+            let outs: Vec<(NodeId, String, String)> = model
+                .expressions
+                .iter()
+                .zip(&r.nodes)
+                .filter(|(e, _)| !e.best().is_zero())
+                .map(|(e, &n)| (n, e.name.clone(), expression_name(model, e)))
+                .collect();
+            equations(model, &r.graph, &outs, &|_| None)
+        }
+    }
+}
+
+/// The definitions of the abbreviations used (`s_{23} = \sin(q_{2} + q_{3})`), for the document.
+fn abbreviations(model: &Model, polys: &[&Poly]) -> Vec<String> {
+    let mut vars: Vec<VarId> = polys
+        .iter()
+        .flat_map(|p| p.terms.iter().flat_map(|(m, _)| m.factors().map(|f| f.0)))
+        .filter(|&v| model.symbols.trig_of(v).is_some())
+        .collect();
+    vars.sort_unstable();
+    vars.dedup();
+    let full = LatexOptions {
+        trig: TrigNotation::Full,
+        ..LatexOptions::default()
+    };
+    vars.into_iter()
+        .filter_map(|v| {
+            let short = var_pow(model, v, 1, &LatexOptions::default());
+            let long = var_pow(model, v, 1, &full);
+            (short != long).then(|| format!("{short} = {long}"))
+        })
+        .collect()
+}
+
+/// The whole model as a standalone LaTeX document (amsmath): DOF order, parameters, abbreviations and every
+/// non-zero expression in reduced form (developed when the model is not reduced).
+pub fn document(model: &Model) -> String {
+    let o = LatexOptions::default();
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "% Generated by symdyn {} from the URDF robot {}",
+        env!("CARGO_PKG_VERSION"),
+        names::comment_text(&model.robot.name)
+    );
+    s.push_str("\\documentclass{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\begin{document}\n");
+    let _ = writeln!(
+        s,
+        "\\section*{{Dynamic model of \\texttt{{{}}}}}",
+        names::latex_text(&model.robot.name)
+    );
+    s.push_str("$P = H(q)\\,\\ddot{q} + \\dot{q}^T C(q)\\,\\dot{q} + h_G(q)$; SI units.\n\n");
+    s.push_str("\\paragraph{Degrees of freedom.}\n\\begin{itemize}\n");
+    for (i, d) in model.robot.dofs.iter().enumerate() {
+        let kind = match d.kind {
+            crate::robot::JointKind::Revolute => "revolute",
+            crate::robot::JointKind::Prismatic => "prismatic",
+        };
+        let _ = writeln!(
+            s,
+            "\\item $q_{{{}}}$: joint \\texttt{{{}}} ({kind})",
+            i + 1,
+            names::latex_text(&d.joint)
+        );
+    }
+    s.push_str("\\end{itemize}\n");
+    if !model.symbols.param_names.is_empty() {
+        let ps: Vec<String> = model
+            .symbols
+            .param_names
+            .iter()
+            .map(|p| format!("${}$", param(p)))
+            .collect();
+        let _ = writeln!(s, "\\paragraph{{Parameters.}} {}.", ps.join(", "));
+    }
+    let exprs: Vec<_> = model
+        .expressions
+        .iter()
+        .filter(|e| !e.best().is_zero())
+        .collect();
+    let polys: Vec<&Poly> = exprs.iter().map(|e| e.best()).collect();
+    let ab = abbreviations(model, &polys);
+    if !ab.is_empty() {
+        s.push_str("\\paragraph{Abbreviations.}\n\\begin{align*}\n");
+        for chunk in ab.chunks(3) {
+            let _ = writeln!(s, "{} \\\\", chunk.join(", \\quad "));
+        }
+        s.push_str("\\end{align*}\n");
+    }
+    let form = if model.reduction.is_some() {
+        "reduced"
+    } else {
+        "fully developed"
+    };
+    let _ = writeln!(
+        s,
+        "\\paragraph{{Expressions ({form}; those not listed are zero).}}"
+    );
+    for e in exprs {
+        let l = poly(model, e.best(), &o);
+        s.push_str("\\begin{align*}\n");
+        let _ = write!(s, "{} &= {}", expression_name(model, e), l[0]);
+        for line in &l[1..] {
+            let _ = write!(s, " \\\\\n &\\quad {line}");
+        }
+        s.push_str("\n\\end{align*}\n");
+    }
+    s.push_str("\\end{document}\n");
+    s
+}

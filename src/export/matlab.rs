@@ -1,0 +1,70 @@
+//! MATLAB/Octave: one function file `<prefix>_dynamics.m` whose main function returns a struct of handles to
+//! the local functions (`d = puma560_dynamics(); tau = d.inverse_dynamics(q, dq, ddq);`). Vectors are columns.
+
+use super::emit::{self, func_name, result_name, Func, Syntax};
+use super::names;
+use crate::model::Model;
+
+const SYNTAX: Syntax = Syntax {
+    base: 1,
+    open: '(',
+    close: ')',
+    num: emit::num,
+    sin: |a| format!("sin({a})"),
+    cos: |a| format!("cos({a})"),
+};
+
+/// The file (and main function) name: `<prefix>_dynamics`.
+pub fn function_name(model: &Model) -> String {
+    format!("{}_dynamics", names::prefix(&model.robot.name))
+}
+
+pub fn file(model: &Model, funcs: &[Func]) -> String {
+    let n = model.dof();
+    let main = function_name(model);
+    let mut s = format!("function d = {main}()\n");
+    s.push_str(&emit::line_comment(
+        &emit::header(model, funcs, "MATLAB/Octave function file"),
+        "%",
+    ));
+    s.push_str(&format!("  d = struct();\n  d.dof = {n};\n"));
+    if !model.symbols.param_names.is_empty() {
+        s.push_str(&format!(
+            "  d.nparams = {};\n",
+            model.symbols.param_names.len()
+        ));
+    }
+    for f in funcs {
+        let name = func_name(f.output);
+        s.push_str(&format!("  d.{name} = @{name};\n"));
+    }
+    s.push_str("end\n");
+    for f in funcs {
+        let args: Vec<&str> = f.inputs.iter().map(|i| i.name()).collect();
+        let r = result_name(f.output);
+        s.push_str(&format!(
+            "\nfunction {r} = {}({})\n",
+            func_name(f.output),
+            args.join(", ")
+        ));
+        s.push_str(&SYNTAX.lines(f, "  ", "", ";"));
+        if f.output.is_matrix() {
+            s.push_str(&format!("  {r} = zeros({n}, {n});\n"));
+            for k in 0..f.entries.len() {
+                s.push_str(&format!(
+                    "  {r}({}, {}) = {};\n",
+                    k / n + 1,
+                    k % n + 1,
+                    SYNTAX.entry(f, k)
+                ));
+            }
+        } else {
+            s.push_str(&format!("  {r} = zeros({n}, 1);\n"));
+            for k in 0..f.entries.len() {
+                s.push_str(&format!("  {r}({}) = {};\n", k + 1, SYNTAX.entry(f, k)));
+            }
+        }
+        s.push_str("end\n");
+    }
+    s
+}
