@@ -100,7 +100,8 @@ pub struct JsModel {
 pub fn generate(
     urdf_text: &str,
     #[wasm_bindgen(unchecked_param_type = "GenerateOptions | undefined")] options: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")] on_progress: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")]
+    on_progress: JsValue,
 ) -> Result<JsModel, JsError> {
     let o: JsGenerateOptions = from_js(options, "generate options")?;
     let mut opts = Options::default();
@@ -112,13 +113,17 @@ pub fn generate(
     }
     if let Some(n) = o.max_addends {
         if !(n.is_finite() && n >= 1.0) {
-            return Err(JsError::new(&format!("generate options: maxAddends must be a positive number, got {n}")));
+            return Err(JsError::new(&format!(
+                "generate options: maxAddends must be a positive number, got {n}"
+            )));
         }
         opts.max_addends = n.min(1e9) as usize;
     }
     if let Some(g) = o.gravity {
         if g.len() != 3 {
-            return Err(JsError::new("generate options: gravity must have 3 entries"));
+            return Err(JsError::new(
+                "generate options: gravity must have 3 entries",
+            ));
         }
         opts.gravity = [g[0], g[1], g[2]];
     }
@@ -136,13 +141,18 @@ pub fn generate(
 pub fn reduce(
     model: &JsModel,
     #[wasm_bindgen(unchecked_param_type = "ReduceOptions | undefined")] options: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")] on_progress: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")]
+    on_progress: JsValue,
 ) -> Result<JsModel, JsError> {
     let o: JsReduceOptions = from_js(options, "reduce options")?;
     let d = ReduceOptions::default();
-    let ro = ReduceOptions { trig: o.trig.unwrap_or(d.trig), identical: o.identical.unwrap_or(d.identical) };
+    let ro = ReduceOptions {
+        trig: o.trig.unwrap_or(d.trig),
+        identical: o.identical.unwrap_or(d.identical),
+    };
     let cb = on_progress.dyn_into::<Function>().ok();
-    let m = reduce::reduce_with_progress(&model.inner, &ro, &mut |p, a, b| report(&cb, p, a, b)).map_err(err)?;
+    let m = reduce::reduce_with_progress(&model.inner, &ro, &mut |p, a, b| report(&cb, p, a, b))
+        .map_err(err)?;
     Ok(JsModel { inner: m })
 }
 
@@ -159,7 +169,13 @@ pub fn export_model(
     if let Some(list) = o.outputs {
         eo.outputs = list
             .iter()
-            .map(|s| Output::parse(s).ok_or_else(|| JsError::new(&format!("export options: unknown output \"{s}\" (P, H, hG, n, C)"))))
+            .map(|s| {
+                Output::parse(s).ok_or_else(|| {
+                    JsError::new(&format!(
+                        "export options: unknown output \"{s}\" (P, H, hG, n, C)"
+                    ))
+                })
+            })
             .collect::<Result<_, _>>()?;
     }
     export::export(&model.inner, t, &eo).map_err(err)
@@ -174,7 +190,10 @@ struct Bundled {
 
 #[wasm_bindgen(js_name = bundledRobots, unchecked_return_type = "BundledRobot[]")]
 pub fn bundled_robots() -> Result<JsValue, JsError> {
-    let v: Vec<Bundled> = crate::bundled::ROBOTS.iter().map(|&(id, name, urdf)| Bundled { id, name, urdf }).collect();
+    let v: Vec<Bundled> = crate::bundled::ROBOTS
+        .iter()
+        .map(|&(id, name, urdf)| Bundled { id, name, urdf })
+        .collect();
     to_js(&v)
 }
 
@@ -195,7 +214,11 @@ struct ExprInfo {
 
 fn latex_name(e: &Expression) -> String {
     let idx: Vec<String> = e.index.iter().map(|i| (i + 1).to_string()).collect();
-    let sep = if idx.len() > 1 && e.index.iter().any(|&i| i >= 9) { "," } else { "" };
+    let sep = if idx.len() > 1 && e.index.iter().any(|&i| i >= 9) {
+        ","
+    } else {
+        ""
+    };
     match e.kind {
         crate::ExprKind::HG => format!("h_{{G,{}}}", idx.join(sep)),
         k => format!("{}_{{{}}}", k.prefix(), idx.join(sep)),
@@ -289,7 +312,11 @@ impl JsModel {
         let f = match form {
             "developed" => Form::Developed,
             "reduced" => Form::Reduced,
-            other => return Err(JsError::new(&format!("latex: form must be \"developed\" or \"reduced\", got \"{other}\""))),
+            other => {
+                return Err(JsError::new(&format!(
+                    "latex: form must be \"developed\" or \"reduced\", got \"{other}\""
+                )))
+            }
         };
         export::latex::expression(&self.inner, name, f).map_err(err)
     }
@@ -300,9 +327,16 @@ impl JsModel {
         let w = match which {
             "newton_euler" => export::latex::Which::NewtonEuler,
             "reduced" => export::latex::Which::Reduced,
-            other => return Err(JsError::new(&format!("graphEquations: expected \"newton_euler\" or \"reduced\", got \"{other}\""))),
+            other => {
+                return Err(JsError::new(&format!(
+                    "graphEquations: expected \"newton_euler\" or \"reduced\", got \"{other}\""
+                )))
+            }
         };
-        let v: Vec<Equation> = export::latex::graph_equations(&self.inner, w).into_iter().map(|(name, latex)| Equation { name, latex }).collect();
+        let v: Vec<Equation> = export::latex::graph_equations(&self.inner, w)
+            .into_iter()
+            .map(|(name, latex)| Equation { name, latex })
+            .collect();
         to_js(&v)
     }
 
@@ -313,10 +347,31 @@ impl JsModel {
         let red = m.reduction.as_ref();
         let developed = stats::flat_total(m.expressions.iter().map(|e| &e.developed), &m.symbols);
         let s = JsStats {
-            phases: red.map(|r| r.phases.clone()).unwrap_or_else(|| vec![reduce::PhaseCounts { phase: "developed", label: "fully developed", counts: developed }]),
-            newton_euler: NeCounts { nodes: m.graph.op_nodes(&m.tau), mul: ne.mul, add: ne.add, trig: ne.trig },
+            phases: red.map(|r| r.phases.clone()).unwrap_or_else(|| {
+                vec![reduce::PhaseCounts {
+                    phase: "developed",
+                    label: "fully developed",
+                    counts: developed,
+                }]
+            }),
+            newton_euler: NeCounts {
+                nodes: m.graph.op_nodes(&m.tau),
+                mul: ne.mul,
+                add: ne.add,
+                trig: ne.trig,
+            },
             chosen: red
-                .map(|r| r.outputs.iter().map(|o| Chosen { output: o.output.name(), form: o.chosen, closed: o.closed, recursive: o.recursive }).collect())
+                .map(|r| {
+                    r.outputs
+                        .iter()
+                        .map(|o| Chosen {
+                            output: o.output.name(),
+                            form: o.chosen,
+                            closed: o.closed,
+                            recursive: o.recursive,
+                        })
+                        .collect()
+                })
                 .unwrap_or_default(),
             dropped_addends: m.dropped_addends(),
             identities: red.map_or(0, |r| r.identities),
@@ -327,13 +382,26 @@ impl JsModel {
 
     /// tau, M (row-major), g, n, C (row-major) at a state; `params` defaults to the URDF's values.
     #[wasm_bindgen(unchecked_return_type = "EvalResult")]
-    pub fn eval(&self, q: Vec<f64>, dq: Vec<f64>, ddq: Vec<f64>, params: Option<Vec<f64>>) -> Result<JsValue, JsError> {
+    pub fn eval(
+        &self,
+        q: Vec<f64>,
+        dq: Vec<f64>,
+        ddq: Vec<f64>,
+        params: Option<Vec<f64>>,
+    ) -> Result<JsValue, JsError> {
         let m = &self.inner;
-        let form = if m.is_developed() { Form::Reduced } else { Form::Graph };
-        let d = m.eval(&State { q, dq, ddq }, params.as_deref(), form).map_err(err)?;
+        let form = if m.is_developed() {
+            Form::Reduced
+        } else {
+            Form::Graph
+        };
+        let d = m
+            .eval(&State { q, dq, ddq }, params.as_deref(), form)
+            .map_err(err)?;
         let o = js_sys::Object::new();
         let flat = |rows: &Vec<Vec<f64>>| Float64Array::from(rows.concat().as_slice());
-        let set = |k: &str, v: Float64Array| js_sys::Reflect::set(&o, &k.into(), &v.into()).map(|_| ());
+        let set =
+            |k: &str, v: Float64Array| js_sys::Reflect::set(&o, &k.into(), &v.into()).map(|_| ());
         let r = set("tau", Float64Array::from(d.tau.as_slice()))
             .and_then(|_| set("M", flat(&d.m)))
             .and_then(|_| set("g", Float64Array::from(d.g.as_slice())))
@@ -350,6 +418,9 @@ impl JsModel {
             links: &'a [crate::robot::TreeLink],
             joints: &'a [crate::robot::TreeJoint],
         }
-        to_js(&Tree { links: &self.inner.robot.links, joints: &self.inner.robot.joints })
+        to_js(&Tree {
+            links: &self.inner.robot.links,
+            joints: &self.inner.robot.joints,
+        })
     }
 }
