@@ -12,6 +12,7 @@ const USAGE: &str = "usage:
   symdyn generate ROBOT [--symbolic] [--max-addends N]
   symdyn stats ROBOT [--symbolic] [--json]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic]
+  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C] [-o FILE]
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
 ";
 
@@ -24,6 +25,7 @@ pub fn run(argv: &[String]) -> Result<String> {
         "generate" => cmd_generate(&args),
         "eval" => cmd_eval(&args),
         "stats" => cmd_stats(&args),
+        "export" => cmd_export(&args),
         "help" | "--help" | "-h" => Ok(USAGE.to_string()),
         other => Err(Error::Argument(format!(
             "unknown command \"{other}\"\n{USAGE}"
@@ -271,4 +273,59 @@ fn cmd_stats(a: &Args) -> Result<String> {
         );
     }
     Ok(out)
+}
+
+/// `symdyn export`: the model as code or LaTeX; with `-o foo.c` the header `foo.h` is written beside it.
+fn cmd_export(a: &Args) -> Result<String> {
+    use crate::export::{c, export, ExportOptions, Target};
+    let lang = a.value("lang").unwrap_or("c");
+    let target = Target::parse(lang).ok_or_else(|| {
+        Error::Argument(format!(
+            "--lang: unknown target \"{lang}\" (c, c-header, rust, js, ts, python, numpy, matlab, latex)"
+        ))
+    })?;
+    let mut eo = ExportOptions::default();
+    if let Some(list) = a.value("outputs") {
+        eo.outputs = list
+            .split(',')
+            .filter(|s| !s.trim().is_empty())
+            .map(|s| {
+                crate::reduce::Output::parse(s.trim()).ok_or_else(|| {
+                    Error::Argument(format!(
+                        "--outputs: unknown output \"{s}\" (P, H, hG, n, C)"
+                    ))
+                })
+            })
+            .collect::<Result<_>>()?;
+    }
+    let text = robot_text(a)?;
+    let model = generate(&text, &options(a)?)?;
+    let model = crate::reduce::reduce(&model, &Default::default())?;
+    let mut code = export(&model, target, &eo)?;
+    let Some(path) = a.value("o") else {
+        return Ok(code);
+    };
+    let write = |p: &std::path::Path, s: &str| {
+        std::fs::write(p, s)
+            .map_err(|e| Error::Argument(format!("cannot write {}: {e}", p.display())))
+    };
+    let path = std::path::Path::new(path);
+    let mut written = vec![path.display().to_string()];
+    if target == Target::C {
+        let h = path.with_extension("h");
+        let hname = h
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_else(|| c::header_name(&model));
+        let default = format!("#include \"{}\"", c::header_name(&model));
+        code = code.replacen(
+            &default,
+            &format!("#include \"{}\"", hname.replace(['"', '\\', '\n'], "_")),
+            1,
+        );
+        write(&h, &export(&model, Target::CHeader, &eo)?)?;
+        written.push(h.display().to_string());
+    }
+    write(path, &code)?;
+    Ok(format!("wrote {}\n", written.join(", ")))
 }

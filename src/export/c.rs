@@ -39,11 +39,7 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
         result_name(f.output),
         emit::entries(f.output, n)
     ));
-    format!(
-        "void {prefix}_{}({})",
-        func_name(f.output),
-        args.join(", ")
-    )
+    format!("void {prefix}_{}({})", func_name(f.output), args.join(", "))
 }
 
 /// The header file name for a robot: `<prefix>_dynamics.h`.

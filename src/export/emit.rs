@@ -141,7 +141,8 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         if !seen[i] {
             continue;
         }
-        let m = |x: &NodeId, map: &[Option<Operand>]| map[*x as usize].clone().expect("topological");
+        let m =
+            |x: &NodeId, map: &[Option<Operand>]| map[*x as usize].clone().expect("topological");
         let op = match node {
             Node::Const(c) => Operand::Const(*c),
             Node::Var(v) => match *model.symbols.var(*v) {
@@ -174,7 +175,11 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
             Node::Mul(a, b) => {
                 // constants first: 0.4318 * s2
                 let (x, y) = (m(a, &map), m(b, &map));
-                let (x, y) = if matches!(y, Operand::Const(_)) { (y, x) } else { (x, y) };
+                let (x, y) = if matches!(y, Operand::Const(_)) {
+                    (y, x)
+                } else {
+                    (x, y)
+                };
                 stmts.push(Stmt::Bin(Op::Mul, x, y));
                 Operand::Tmp(stmts.len() - 1)
             }
@@ -192,7 +197,9 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
             } else {
                 x
             };
-            map[code.nodes[src] as usize].clone().expect("entry reachable")
+            map[code.nodes[src] as usize]
+                .clone()
+                .expect("entry reachable")
         })
         .collect();
     let mut inputs = vec![Input::Q];
@@ -382,7 +389,9 @@ pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
             choice_name(f.chosen)
         ));
     }
-    h.push("Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.".into());
+    h.push(
+        "Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.".into(),
+    );
     h
 }
 
@@ -420,7 +429,11 @@ impl Syntax {
     pub fn lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
         let mut s = String::new();
         for t in &f.trig {
-            s.push_str(&format!("{indent}{decl}{} = {}{end}\n", t.name, self.trig(t)));
+            s.push_str(&format!(
+                "{indent}{decl}{} = {}{end}\n",
+                t.name,
+                self.trig(t)
+            ));
         }
         for (k, st) in f.stmts.iter().enumerate() {
             s.push_str(&format!("{indent}{decl}x{k} = {}{end}\n", self.stmt(f, st)));

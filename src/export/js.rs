@@ -14,7 +14,11 @@ pub const SYNTAX: Syntax = Syntax {
 
 pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     let n = model.dof();
-    let what = if typed { "TypeScript module" } else { "JavaScript module" };
+    let what = if typed {
+        "TypeScript module"
+    } else {
+        "JavaScript module"
+    };
     let mut s = emit::line_comment(&emit::header(model, funcs, what), "//");
     let (num_t, arr_t) = if typed {
         (": number", ": ArrayLike<number>")

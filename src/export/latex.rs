@@ -134,11 +134,7 @@ fn var_pow(model: &Model, v: VarId, deg: u32, o: &LatexOptions) -> String {
             let unit = angle.offset == 0.0 && angle.terms.iter().all(|t| t.1 == 1.0);
             if unit && o.trig == TrigNotation::Short {
                 let sep = if model.dof() > 9 { "," } else { "" };
-                let d: Vec<String> = angle
-                    .terms
-                    .iter()
-                    .map(|t| (t.0 + 1).to_string())
-                    .collect();
+                let d: Vec<String> = angle.terms.iter().map(|t| (t.0 + 1).to_string()).collect();
                 pow(format!(
                     "{}_{{{}}}",
                     if sin { 's' } else { 'c' },
@@ -205,10 +201,7 @@ fn lines(parts: &[String], per_line: usize) -> Vec<String> {
     if parts.is_empty() {
         return vec!["0".into()];
     }
-    parts
-        .chunks(per_line.max(1))
-        .map(|c| c.join(" "))
-        .collect()
+    parts.chunks(per_line.max(1)).map(|c| c.join(" ")).collect()
 }
 
 /// `lhs = rhs` with a long right-hand side broken over lines in `aligned`.
@@ -249,9 +242,11 @@ pub fn expression(model: &Model, name: &str, form: Form) -> Result<String> {
 }
 
 pub fn expression_with(model: &Model, name: &str, form: Form, o: &LatexOptions) -> Result<String> {
-    let e = model
-        .expression(name)
-        .ok_or_else(|| Error::Argument(format!("no expression named \"{name}\" (names like P1, H12, C123, hG2)")))?;
+    let e = model.expression(name).ok_or_else(|| {
+        Error::Argument(format!(
+            "no expression named \"{name}\" (names like P1, H12, C123, hG2)"
+        ))
+    })?;
     let p = match form {
         Form::Developed => &e.developed,
         Form::Reduced | Form::Graph => e.best(),

@@ -24,9 +24,17 @@ const NUMPY: Syntax = Syntax {
 pub fn module(model: &Model, funcs: &[Func], numpy: bool) -> String {
     let n = model.dof();
     let syn = if numpy { &NUMPY } else { &PLAIN };
-    let what = if numpy { "Python (NumPy) module" } else { "Python module" };
+    let what = if numpy {
+        "Python (NumPy) module"
+    } else {
+        "Python module"
+    };
     let mut s = emit::line_comment(&emit::header(model, funcs, what), "#");
-    s.push_str(if numpy { "\nimport numpy as np\n" } else { "\nimport math\n" });
+    s.push_str(if numpy {
+        "\nimport numpy as np\n"
+    } else {
+        "\nimport math\n"
+    });
     s.push_str(&format!("\nDOF = {n}\n"));
     if !model.symbols.param_names.is_empty() {
         s.push_str(&format!("NPARAMS = {}\n", model.symbols.param_names.len()));

@@ -17,9 +17,13 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
     let np = model.symbols.param_names.len();
     let mut s = emit::line_comment(&emit::header(model, funcs, "Rust module"), "//");
     s.push_str("#![allow(unused_variables, unused_parens, clippy::all)]\n\n");
-    s.push_str(&format!("/// Number of degrees of freedom.\npub const DOF: usize = {n};\n"));
+    s.push_str(&format!(
+        "/// Number of degrees of freedom.\npub const DOF: usize = {n};\n"
+    ));
     if np > 0 {
-        s.push_str(&format!("/// Number of parameters.\npub const NPARAMS: usize = {np};\n"));
+        s.push_str(&format!(
+            "/// Number of parameters.\npub const NPARAMS: usize = {np};\n"
+        ));
     }
     for f in funcs {
         let args: Vec<String> = f
