@@ -8,6 +8,7 @@ pub mod analytic;
 pub mod bundled;
 #[cfg(not(target_family = "wasm"))]
 pub mod cli;
+pub mod crba;
 pub mod error;
 pub mod export;
 pub mod expr;

@@ -10,7 +10,7 @@ use crate::graph::{Graph, NodeId};
 use crate::robot::inertia::PARAM_NAMES;
 use crate::robot::{JointKind, Mat3, Robot};
 
-type V = [NodeId; 3];
+pub(crate) type V = [NodeId; 3];
 
 /// The graph of the recursion and where its results are.
 pub struct NewtonEuler {
@@ -32,22 +32,22 @@ fn clean(x: f64) -> f64 {
     }
 }
 
-struct Builder<'a> {
-    g: Graph,
-    s: &'a mut Symbols,
+pub(crate) struct Builder<'a> {
+    pub g: Graph,
+    pub s: &'a mut Symbols,
 }
 
 impl Builder<'_> {
-    fn c(&mut self, x: f64) -> NodeId {
+    pub(crate) fn c(&mut self, x: f64) -> NodeId {
         self.g.constant(clean(x))
     }
 
-    fn var(&mut self, v: Var) -> NodeId {
+    pub(crate) fn var(&mut self, v: Var) -> NodeId {
         let id = self.s.intern(v);
         self.g.var(id, self.s)
     }
 
-    fn trig(&mut self, t: Trig) -> NodeId {
+    pub(crate) fn trig(&mut self, t: Trig) -> NodeId {
         match t {
             Trig::Const(x) => self.c(x),
             Trig::Var(sign, id) => {
@@ -61,20 +61,20 @@ impl Builder<'_> {
         }
     }
 
-    fn scale(&mut self, k: f64, x: NodeId) -> NodeId {
+    pub(crate) fn scale(&mut self, k: f64, x: NodeId) -> NodeId {
         let c = self.c(k);
         self.g.mul(c, x)
     }
 
-    fn vadd(&mut self, a: V, b: V) -> V {
+    pub(crate) fn vadd(&mut self, a: V, b: V) -> V {
         [0, 1, 2].map(|i| self.g.add(a[i], b[i]))
     }
 
-    fn vscale(&mut self, a: V, k: NodeId) -> V {
+    pub(crate) fn vscale(&mut self, a: V, k: NodeId) -> V {
         a.map(|x| self.g.mul(x, k))
     }
 
-    fn cross(&mut self, a: V, b: V) -> V {
+    pub(crate) fn cross(&mut self, a: V, b: V) -> V {
         [0, 1, 2].map(|i| {
             let (j, k) = ((i + 1) % 3, (i + 2) % 3);
             let p = self.g.mul(a[j], b[k]);
@@ -83,36 +83,104 @@ impl Builder<'_> {
         })
     }
 
-    fn dot(&mut self, a: V, b: V) -> NodeId {
+    pub(crate) fn dot(&mut self, a: V, b: V) -> NodeId {
         let t: Vec<NodeId> = (0..3).map(|i| self.g.mul(a[i], b[i])).collect();
         self.g.sum(&t)
     }
 
     /// R x
-    fn rot(&mut self, r: &[V; 3], x: V) -> V {
+    pub(crate) fn rot(&mut self, r: &[V; 3], x: V) -> V {
         [0, 1, 2].map(|i| self.dot(r[i], x))
     }
 
     /// R^T x
-    fn rot_t(&mut self, r: &[V; 3], x: V) -> V {
+    pub(crate) fn rot_t(&mut self, r: &[V; 3], x: V) -> V {
         [0, 1, 2].map(|j| {
             let col = [r[0][j], r[1][j], r[2][j]];
             self.dot(col, x)
         })
     }
 
-    fn const_vec(&mut self, v: [f64; 3]) -> V {
+    pub(crate) fn const_vec(&mut self, v: [f64; 3]) -> V {
         v.map(|x| self.c(x))
     }
 
-    fn mat_times(&mut self, m: &[V; 3], x: V) -> V {
+    pub(crate) fn mat_times(&mut self, m: &[V; 3], x: V) -> V {
         self.rot(m, x)
     }
 
-    fn name_vec(&mut self, v: V, prefix: &str) {
+    pub(crate) fn name_vec(&mut self, v: V, prefix: &str) {
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             self.g.name(v[k], format!("{prefix}{axis}"));
         }
+    }
+
+    /// Rotation (as graph nodes) and position of a body's frame in its parent body's frame.
+    pub(crate) fn joint_transform(&mut self, body: &crate::robot::Body) -> ([V; 3], V) {
+        let b = self;
+        let d = body.drive;
+        match body.kind {
+            JointKind::Revolute => {
+                let angle = Angle::joint(d.dof as u16, d.multiplier, d.offset);
+                let sin = b.s.sin(angle.clone());
+                let cos = b.s.cos(angle);
+                let (s, c) = (b.trig(sin), b.trig(cos));
+                let (k0, kc, ks) = axis_rotation_parts(body.axis);
+                let r: [V; 3] = [0, 1, 2].map(|i| {
+                    [0, 1, 2].map(|j| {
+                        let sum = |m: &Mat3| (0..3).map(|l| body.rot[i][l] * m[l][j]).sum::<f64>();
+                        let (a0, ac, as_) = (b.c(sum(&k0)), sum(&kc), sum(&ks));
+                        let tc = b.scale(ac, c);
+                        let ts = b.scale(as_, s);
+                        let t = b.g.add(a0, tc);
+                        b.g.add(t, ts)
+                    })
+                });
+                (r, b.const_vec(body.pos))
+            }
+            JointKind::Prismatic => {
+                let r: [V; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|j| b.c(body.rot[i][j])));
+                let q = b.var(Var::Q(d.dof as u16));
+                let mq = b.scale(d.multiplier, q);
+                let off = b.c(d.offset);
+                let dist = b.g.add(mq, off);
+                let ra = crate::robot::urdf::mat_vec(&body.rot, &body.axis);
+                let p: V = [0, 1, 2].map(|i| {
+                    let base = b.c(body.pos[i]);
+                    let t = b.scale(ra[i], dist);
+                    b.g.add(base, t)
+                });
+                (r, p)
+            }
+        }
+    }
+
+    /// (J about the origin, MS, M) of body k: constants, or the parameters XXk..Mk (indices 10k..10k+9).
+    pub(crate) fn body_inertia(
+        &mut self,
+        k: usize,
+        body: &crate::robot::Body,
+        symbolic: bool,
+        values: &mut Vec<f64>,
+    ) -> ([V; 3], V, NodeId) {
+        let vals = body.inertia.as_array();
+        let p: Vec<NodeId> = if symbolic {
+            (0..10)
+                .map(|i| {
+                    let idx = param(
+                        self.s,
+                        values,
+                        format!("{}{}", PARAM_NAMES[i], k + 1),
+                        vals[i],
+                    );
+                    self.var(Var::Param(idx))
+                })
+                .collect()
+        } else {
+            vals.iter().map(|&x| self.c(x)).collect()
+        };
+        let j = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
+        (j, [p[6], p[7], p[8]], p[9])
     }
 }
 
@@ -169,24 +237,7 @@ pub fn build(robot: &Robot, symbolic: bool, gravity: bool, symbols: &mut Symbols
     // parameters of each body
     let mut inertia: Vec<([V; 3], V, NodeId)> = Vec::with_capacity(n);
     for (k, body) in robot.bodies.iter().enumerate() {
-        let vals = body.inertia.as_array();
-        let p: Vec<NodeId> = if symbolic {
-            (0..10)
-                .map(|i| {
-                    let idx = param(
-                        b.s,
-                        &mut param_values,
-                        format!("{}{}", PARAM_NAMES[i], k + 1),
-                        vals[i],
-                    );
-                    b.var(Var::Param(idx))
-                })
-                .collect()
-        } else {
-            vals.iter().map(|&x| b.c(x)).collect()
-        };
-        let j = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
-        inertia.push((j, [p[6], p[7], p[8]], p[9]));
+        inertia.push(b.body_inertia(k, body, symbolic, &mut param_values));
     }
     if symbolic && gnorm > 0.0 {
         param(b.s, &mut param_values, "g".into(), gnorm);
@@ -206,40 +257,7 @@ pub fn build(robot: &Robot, symbolic: bool, gravity: bool, symbols: &mut Symbols
         let qd = b.scale(d.multiplier, dq);
         let qdd = b.scale(d.multiplier, ddq);
         let axis = b.const_vec(body.axis);
-        let (r, p) = match body.kind {
-            JointKind::Revolute => {
-                let angle = Angle::joint(d.dof as u16, d.multiplier, d.offset);
-                let sin = b.s.sin(angle.clone());
-                let cos = b.s.cos(angle);
-                let (s, c) = (b.trig(sin), b.trig(cos));
-                let (k0, kc, ks) = axis_rotation_parts(body.axis);
-                let r: [V; 3] = [0, 1, 2].map(|i| {
-                    [0, 1, 2].map(|j| {
-                        let sum = |m: &Mat3| (0..3).map(|l| body.rot[i][l] * m[l][j]).sum::<f64>();
-                        let (a0, ac, as_) = (b.c(sum(&k0)), sum(&kc), sum(&ks));
-                        let tc = b.scale(ac, c);
-                        let ts = b.scale(as_, s);
-                        let t = b.g.add(a0, tc);
-                        b.g.add(t, ts)
-                    })
-                });
-                (r, b.const_vec(body.pos))
-            }
-            JointKind::Prismatic => {
-                let r: [V; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|j| b.c(body.rot[i][j])));
-                let q = b.var(Var::Q(d.dof as u16));
-                let mq = b.scale(d.multiplier, q);
-                let off = b.c(d.offset);
-                let dist = b.g.add(mq, off);
-                let ra = crate::robot::urdf::mat_vec(&body.rot, &body.axis);
-                let p: V = [0, 1, 2].map(|i| {
-                    let base = b.c(body.pos[i]);
-                    let t = b.scale(ra[i], dist);
-                    b.g.add(base, t)
-                });
-                (r, p)
-            }
-        };
+        let (r, p) = b.joint_transform(body);
         let (wp, wdp, vdp) = match body.parent {
             Some(pi) => (w[pi], wd[pi], vd[pi]),
             None => ([zero; 3], [zero; 3], vd0),

@@ -16,7 +16,7 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
     let n = model.dof();
     let np = model.symbols.param_names.len();
     let mut s = emit::line_comment(&emit::header(model, funcs, "Rust module"), "//");
-    s.push_str("#![allow(unused_variables, unused_parens, clippy::all)]\n\n");
+    s.push_str("#![allow(dead_code, unused_variables, unused_parens, clippy::all)]\n\n");
     s.push_str(&format!(
         "/// Number of degrees of freedom.\npub const DOF: usize = {n};\n"
     ));

@@ -180,7 +180,12 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
                 (is(v, &s, |x| matches!(x, Var::Dq(_) | Var::Ddq(_)))).then_some(0.0)
             }))
         }
-        Output::H | Output::N => {
+        Output::H => Some(crate::crba::build(
+            &model.robot,
+            model.options.symbolic,
+            &mut model.symbols,
+        )),
+        Output::N => {
             let ne = newton_euler::build(
                 &model.robot,
                 model.options.symbolic,
@@ -188,24 +193,9 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
                 &mut model.symbols,
             );
             let s = model.symbols.clone();
-            if out == Output::N {
-                return Some(ne.graph.specialise(&ne.tau, &s, |v| {
-                    (is(v, &s, |x| matches!(x, Var::Ddq(_)))).then_some(0.0)
-                }));
-            }
-            let mut g = Graph::new();
-            let mut cols = Vec::with_capacity(n);
-            for j in 0..n {
-                let col = ne
-                    .graph
-                    .specialise_into(&mut g, &ne.tau, &s, |v| match *s.var(v) {
-                        Var::Dq(_) => Some(0.0),
-                        Var::Ddq(k) => Some(if k as usize == j { 1.0 } else { 0.0 }),
-                        _ => None,
-                    });
-                cols.push(col);
-            }
-            Some((g, (0..n * n).map(|x| cols[x % n][x / n]).collect()))
+            Some(ne.graph.specialise(&ne.tau, &s, |v| {
+                (is(v, &s, |x| matches!(x, Var::Ddq(_)))).then_some(0.0)
+            }))
         }
         Output::C => None,
     }
@@ -213,15 +203,14 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
 
 /// Every output in its chosen form.
 pub fn build_all(model: &mut Model, _o: &ReduceOptions) -> Result<Vec<OutputCode>> {
-    let n = model.dof();
     let mut res = Vec::new();
     for out in Output::ALL {
         let (cg, cn) = closed_form(model, out);
-        let closed = cg.counts(&needed(out, &cn, n), &model.symbols);
+        let closed = cg.counts(&needed(out, &cn, model.dof()), &model.symbols);
         let rec = recursive_form(model, out);
         let recursive = rec
             .as_ref()
-            .map(|(g, nodes)| g.counts(&needed(out, nodes, n), &model.symbols));
+            .map(|(g, nodes)| g.counts(&needed(out, nodes, model.dof()), &model.symbols));
         let use_rec = recursive.is_some_and(|r| r.total() < closed.total());
         let (graph, nodes, chosen) = match (use_rec, rec) {
             (true, Some((g, nodes))) => (g, nodes, Choice::Recursive),
