@@ -1,0 +1,446 @@
+//! Exported code, compiled or run by the real tools (gcc, rustc, node, python3 + numpy, octave-cli), agrees
+//! with the reference fixtures; the operation counts in each C header match the emitted code.
+//!
+//! Generated code and drivers go to target/export-tests/<lang>/<robot>/. A language whose tool is missing is
+//! skipped with a loud message.
+#![cfg(not(target_family = "wasm"))]
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use symdyn::export::{self, emit, names, ExportOptions, Target};
+use symdyn::{generate, reduce, Model, Options, ReduceOptions};
+
+struct Case {
+    label: &'static str,
+    model: Model,
+    fx: common::Fixture,
+}
+
+fn build(label: &'static str, urdf: &str, fx: common::Fixture, symbolic: bool) -> Case {
+    let o = Options {
+        symbolic,
+        ..Options::default()
+    };
+    let m = generate(urdf, &o).expect("generate");
+    let model = reduce(&m, &ReduceOptions::default()).expect("reduce");
+    assert_eq!(model.dof_names(), fx.dof_names, "{label}: DOF order");
+    Case { label, model, fx }
+}
+
+/// The robots every language is checked on (built once per test binary).
+fn cases() -> &'static [Case] {
+    static CASES: OnceLock<Vec<Case>> = OnceLock::new();
+    CASES.get_or_init(|| {
+        let (u1, f1) = reference!("ur5");
+        let (u2, f2) = reference!("panda_arm");
+        let (u3, f3) = reference!("solo12");
+        let (u4, f4) = project_fixture!("robots/puma560.urdf", "puma560");
+        let (u5, f5) = project_fixture!("robots/planar2r.urdf", "planar2r");
+        let (u6, f6) = project_fixture!("robots/puma560.urdf", "puma560");
+        vec![
+            build("ur5", u1, f1, false),
+            build("panda_arm", u2, f2, false),
+            build("solo12", u3, f3, false),
+            build("puma560", u4, f4, false),
+            build("planar2r", u5, f5, false),
+            build("puma560_symbolic", u6, f6, true),
+        ]
+    })
+}
+
+fn out_dir(lang: &str, label: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("target/export-tests")
+        .join(lang)
+        .join(label);
+    std::fs::create_dir_all(&d).expect("create test dir");
+    d
+}
+
+fn have(tool: &str) -> bool {
+    let ok = Command::new(tool)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        eprintln!("\n!!!!!!!! SKIPPED: `{tool}` not found; this language's export is NOT checked !!!!!!!!\n");
+    }
+    ok
+}
+
+fn run(cmd: &mut Command, what: &str) -> String {
+    let o = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("{what}: cannot run: {e}"));
+    assert!(
+        o.status.success(),
+        "{what} failed:\n{}\n{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+            .chars()
+            .take(4000)
+            .collect::<String>()
+    );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn code(m: &Model, t: Target) -> String {
+    export::export(m, t, &ExportOptions::default()).expect("export")
+}
+
+/// Driver output: per state, lines `tau ...`, `M ...` (row-major), `g ...`, `n ...`, `C ...` (row-major).
+fn check_printed(c: &Case, lang: &str, text: &str) {
+    let lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
+    let labels = ["tau", "M", "g", "n", "C"];
+    assert_eq!(
+        lines.len(),
+        5 * c.fx.states.len(),
+        "{lang} {}: printed lines\n{text}",
+        c.label
+    );
+    let n = c.model.dof();
+    for (k, st) in c.fx.states.iter().enumerate() {
+        let mut got: Vec<Vec<f64>> = Vec::new();
+        for (j, want) in labels.iter().enumerate() {
+            let mut it = lines[5 * k + j].split_whitespace();
+            assert_eq!(it.next(), Some(*want), "{lang} {}: line label", c.label);
+            got.push(
+                it.map(|x| {
+                    x.parse::<f64>()
+                        .unwrap_or_else(|_| panic!("{lang}: not a number: {x}"))
+                })
+                .collect(),
+            );
+        }
+        let ctx = format!("{lang} {} state {k}", c.label);
+        let rows = |v: &[f64]| -> Vec<Vec<f64>> { v.chunks(n).map(|r| r.to_vec()).collect() };
+        common::assert_vec(&format!("{ctx} tau"), &got[0], &st.tau);
+        common::assert_mat(&format!("{ctx} M"), &rows(&got[1]), &st.m);
+        common::assert_vec(&format!("{ctx} g"), &got[2], &st.g);
+        common::assert_vec(&format!("{ctx} n"), &got[3], &st.n);
+        common::assert_mat(&format!("{ctx} C"), &rows(&got[4]), &st.c);
+    }
+}
+
+fn nums(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:?}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// `[[..], [..]]`-style nested literal of the states' q, dq or ddq.
+fn table(c: &Case, pick: fn(&common::RefState) -> &Vec<f64>, open: &str, close: &str) -> String {
+    let rows: Vec<String> =
+        c.fx.states
+            .iter()
+            .map(|s| format!("{open}{}{close}", nums(pick(s))))
+            .collect();
+    format!("{open}{}{close}", rows.join(", "))
+}
+
+fn symbolic(c: &Case) -> bool {
+    !c.model.param_values.is_empty()
+}
+
+#[test]
+fn c_code_matches_fixtures() {
+    if !have("gcc") {
+        return;
+    }
+    for c in cases() {
+        let d = out_dir("c", c.label);
+        let m = &c.model;
+        let p = names::prefix(&m.robot.name);
+        let (n, s) = (m.dof(), c.fx.states.len());
+        std::fs::write(d.join(export::c::header_name(m)), code(m, Target::CHeader)).unwrap();
+        std::fs::write(d.join("dynamics.c"), code(m, Target::C)).unwrap();
+        let pa = if symbolic(c) { ", P" } else { "" };
+        let mut drv = format!(
+            "#include <stdio.h>\n#include \"{}\"\n",
+            export::c::header_name(m)
+        );
+        drv += &format!(
+            "static const double Q[{s}][{n}] = {};\n",
+            table(c, |x| &x.q, "{", "}")
+        );
+        drv += &format!(
+            "static const double DQ[{s}][{n}] = {};\n",
+            table(c, |x| &x.dq, "{", "}")
+        );
+        drv += &format!(
+            "static const double DDQ[{s}][{n}] = {};\n",
+            table(c, |x| &x.ddq, "{", "}")
+        );
+        if symbolic(c) {
+            drv += &format!(
+                "static const double P[{}] = {{{}}};\n",
+                m.param_values.len(),
+                nums(&m.param_values)
+            );
+        }
+        drv += "static void pr(const char *l, const double *v, int m)\n{\n    printf(\"%s\", l);\n    for (int i = 0; i < m; i++) printf(\" %.17g\", v[i]);\n    printf(\"\\n\");\n}\n";
+        drv += &format!(
+            "int main(void)\n{{\n    for (int k = 0; k < {s}; k++) {{\n        double tau[{n}], H[{nn}], g[{n}], n[{n}], C[{nn}];\n        {p}_inverse_dynamics(Q[k], DQ[k], DDQ[k]{pa}, tau);\n        {p}_inertia_matrix(Q[k]{pa}, H);\n        {p}_gravity(Q[k]{pa}, g);\n        {p}_coriolis(Q[k], DQ[k]{pa}, n);\n        {p}_christoffel(Q[k], DQ[k]{pa}, C);\n        pr(\"tau\", tau, {n}); pr(\"M\", H, {nn}); pr(\"g\", g, {n}); pr(\"n\", n, {n}); pr(\"C\", C, {nn});\n    }}\n    return 0;\n}}\n",
+            nn = n * n
+        );
+        std::fs::write(d.join("main.c"), drv).unwrap();
+        run(
+            Command::new("gcc")
+                .current_dir(&d)
+                .args(["-std=c99", "-Wall", "-Werror", "-pedantic", "-O0"])
+                .args(["dynamics.c", "main.c", "-o", "main", "-lm"]),
+            &format!("gcc {}", c.label),
+        );
+        let out = run(&mut Command::new(d.join("main")), "C driver");
+        check_printed(c, "C", &out);
+    }
+}
+
+/// The counts written in the C header (`name: mul/add/trig`) equal the operators of each function body.
+#[test]
+fn c_header_counts_match_the_code() {
+    for c in cases() {
+        let src = code(&c.model, Target::C);
+        let p = names::prefix(&c.model.robot.name);
+        for o in symdyn::reduce::Output::ALL {
+            let f = emit::func_name(o);
+            let line = src
+                .lines()
+                .find(|l| {
+                    l.trim_start().starts_with(&format!("* {f}: "))
+                        || l.starts_with(&format!(" *   {f}: "))
+                })
+                .unwrap_or_else(|| panic!("{}: no count line for {f}", c.label));
+            let stated: Vec<usize> = line
+                .split(": ")
+                .nth(1)
+                .and_then(|r| r.split_whitespace().next())
+                .expect("counts")
+                .split('/')
+                .map(|x| x.parse().expect("count"))
+                .collect();
+            let start = src
+                .find(&format!("void {p}_{f}("))
+                .expect("function present");
+            let body_start = start + src[start..].find("\n{\n").expect("body");
+            let body_end = body_start + src[body_start..].find("\n}\n").expect("end");
+            let counted = emit::count_text(&src[body_start..body_end]);
+            assert_eq!(
+                [counted.mul, counted.add, counted.trig],
+                [stated[0], stated[1], stated[2]],
+                "{} {f}: counts in the code vs the header",
+                c.label
+            );
+        }
+    }
+}
+
+#[test]
+fn rust_code_matches_fixtures() {
+    if !have("rustc") {
+        return;
+    }
+    for c in cases() {
+        let d = out_dir("rust", c.label);
+        let m = &c.model;
+        let (n, s) = (m.dof(), c.fx.states.len());
+        std::fs::write(d.join("dynamics.rs"), code(m, Target::Rust)).unwrap();
+        let pa = if symbolic(c) { ", &P" } else { "" };
+        let mut drv = String::from("mod dynamics;\n");
+        drv += &format!(
+            "const Q: [[f64; {n}]; {s}] = {};\n",
+            table(c, |x| &x.q, "[", "]")
+        );
+        drv += &format!(
+            "const DQ: [[f64; {n}]; {s}] = {};\n",
+            table(c, |x| &x.dq, "[", "]")
+        );
+        drv += &format!(
+            "const DDQ: [[f64; {n}]; {s}] = {};\n",
+            table(c, |x| &x.ddq, "[", "]")
+        );
+        if symbolic(c) {
+            drv += &format!(
+                "const P: [f64; {}] = [{}];\n",
+                m.param_values.len(),
+                nums(&m.param_values)
+            );
+        }
+        drv += "fn pr(l: &str, v: &[f64]) {\n    print!(\"{l}\");\n    for x in v {\n        print!(\" {x:?}\");\n    }\n    println!();\n}\n";
+        drv += &format!(
+            "fn main() {{\n    for k in 0..{s} {{\n        pr(\"tau\", &dynamics::inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]{pa}));\n        pr(\"M\", &dynamics::inertia_matrix(&Q[k]{pa}).concat());\n        pr(\"g\", &dynamics::gravity(&Q[k]{pa}));\n        pr(\"n\", &dynamics::coriolis(&Q[k], &DQ[k]{pa}));\n        pr(\"C\", &dynamics::christoffel(&Q[k], &DQ[k]{pa}).concat());\n    }}\n}}\n"
+        );
+        std::fs::write(d.join("main.rs"), drv).unwrap();
+        run(
+            Command::new("rustc")
+                .current_dir(&d)
+                .args(["--edition", "2021", "-C", "opt-level=0", "-D", "warnings"])
+                .args(["main.rs", "-o", "main"]),
+            &format!("rustc {}", c.label),
+        );
+        let out = run(&mut Command::new(d.join("main")), "Rust driver");
+        check_printed(c, "Rust", &out);
+    }
+}
+
+/// TypeScript minus its type annotations (node 20 cannot run .ts): the annotations symdyn writes.
+fn strip_ts(ts: &str) -> String {
+    ts.replace(": ArrayLike<number>", "")
+        .replace("): number[][] {", ") {")
+        .replace("): number[] {", ") {")
+        .replace(": number =", " =")
+}
+
+fn js_driver(c: &Case, module: &str) -> String {
+    let pa = if symbolic(c) { ", P" } else { "" };
+    let mut drv = format!("import * as d from './{module}';\n");
+    drv += &format!("const Q = {};\n", table(c, |x| &x.q, "[", "]"));
+    drv += &format!("const DQ = {};\n", table(c, |x| &x.dq, "[", "]"));
+    drv += &format!("const DDQ = {};\n", table(c, |x| &x.ddq, "[", "]"));
+    if symbolic(c) {
+        drv += &format!("const P = [{}];\n", nums(&c.model.param_values));
+    }
+    drv += "const pr = (l, v) => console.log([l, ...v.map(String)].join(' '));\n";
+    drv += &format!(
+        "for (let k = 0; k < Q.length; k++) {{\n  pr('tau', d.inverse_dynamics(Q[k], DQ[k], DDQ[k]{pa}));\n  pr('M', d.inertia_matrix(Q[k]{pa}).flat());\n  pr('g', d.gravity(Q[k]{pa}));\n  pr('n', d.coriolis(Q[k], DQ[k]{pa}));\n  pr('C', d.christoffel(Q[k], DQ[k]{pa}).flat());\n}}\n"
+    );
+    drv
+}
+
+#[test]
+fn js_and_ts_code_match_fixtures() {
+    if !have("node") {
+        return;
+    }
+    for c in cases() {
+        let d = out_dir("js", c.label);
+        let m = &c.model;
+        std::fs::write(d.join("dynamics.mjs"), code(m, Target::Js)).unwrap();
+        let ts = code(m, Target::Ts);
+        assert!(ts.contains("q: ArrayLike<number>") && ts.contains("): number[][] {"));
+        std::fs::write(d.join("dynamics.ts"), &ts).unwrap();
+        std::fs::write(d.join("dynamics_ts.mjs"), strip_ts(&ts)).unwrap();
+        for (lang, module) in [("JS", "dynamics.mjs"), ("TS", "dynamics_ts.mjs")] {
+            let drv = format!("driver_{lang}.mjs");
+            std::fs::write(d.join(&drv), js_driver(c, module)).unwrap();
+            let out = run(
+                Command::new("node").current_dir(&d).arg(&drv),
+                &format!("node {lang} {}", c.label),
+            );
+            check_printed(c, lang, &out);
+        }
+    }
+}
+
+fn py_driver(c: &Case, numpy: bool) -> String {
+    let pa = if symbolic(c) { ", P" } else { "" };
+    let mut drv = String::from("import sys\nsys.path.insert(0, '.')\nimport dynamics as d\n");
+    drv += &format!("Q = {}\n", table(c, |x| &x.q, "[", "]"));
+    drv += &format!("DQ = {}\n", table(c, |x| &x.dq, "[", "]"));
+    drv += &format!("DDQ = {}\n", table(c, |x| &x.ddq, "[", "]"));
+    if symbolic(c) {
+        drv += &format!("P = [{}]\n", nums(&c.model.param_values));
+    }
+    if numpy {
+        drv += "import numpy as np\nQ, DQ, DDQ = np.array(Q), np.array(DQ), np.array(DDQ)\n";
+        drv += "flat = lambda v: [float(x) for x in np.asarray(v).ravel()]\n";
+    } else {
+        drv += "flat = lambda v: [x for r in v for x in (r if isinstance(r, list) else [r])]\n";
+    }
+    drv += "pr = lambda l, v: print(l, *[repr(float(x)) for x in flat(v)])\n";
+    drv += &format!(
+        "for k in range(len(Q)):\n    pr('tau', d.inverse_dynamics(Q[k], DQ[k], DDQ[k]{pa}))\n    pr('M', d.inertia_matrix(Q[k]{pa}))\n    pr('g', d.gravity(Q[k]{pa}))\n    pr('n', d.coriolis(Q[k], DQ[k]{pa}))\n    pr('C', d.christoffel(Q[k], DQ[k]{pa}))\n"
+    );
+    drv
+}
+
+#[test]
+fn python_and_numpy_code_match_fixtures() {
+    if !have("python3") {
+        return;
+    }
+    let numpy_ok = Command::new("python3")
+        .args(["-c", "import numpy"])
+        .status()
+        .is_ok_and(|s| s.success());
+    if !numpy_ok {
+        eprintln!(
+            "\n!!!!!!!! SKIPPED: numpy not importable; the NumPy export is NOT checked !!!!!!!!\n"
+        );
+    }
+    for c in cases() {
+        for (lang, target, numpy) in [
+            ("python", Target::Python, false),
+            ("numpy", Target::Numpy, true),
+        ] {
+            if numpy && !numpy_ok {
+                continue;
+            }
+            let d = out_dir(lang, c.label);
+            std::fs::write(d.join("dynamics.py"), code(&c.model, target)).unwrap();
+            std::fs::write(d.join("driver.py"), py_driver(c, numpy)).unwrap();
+            let out = run(
+                Command::new("python3").current_dir(&d).arg("driver.py"),
+                &format!("python3 {lang} {}", c.label),
+            );
+            check_printed(c, lang, &out);
+        }
+    }
+}
+
+#[test]
+fn matlab_code_runs_in_octave_and_matches_fixtures() {
+    if !have("octave-cli") {
+        return;
+    }
+    for c in cases() {
+        let d = out_dir("matlab", c.label);
+        let m = &c.model;
+        let main = export::matlab::function_name(m);
+        std::fs::write(d.join(format!("{main}.m")), code(m, Target::Matlab)).unwrap();
+        let pa = if symbolic(c) { ", P" } else { "" };
+        let mat = |pick: fn(&common::RefState) -> &Vec<f64>| {
+            let rows: Vec<String> = c.fx.states.iter().map(|s| nums(pick(s))).collect();
+            format!("[{}]", rows.join("; "))
+        };
+        let mut drv = String::from("1;\nfunction pr(l, v)\n  fprintf('%s', l);\n  fprintf(' %.17g', v);\n  fprintf('\\n');\nend\n");
+        drv += &format!("d = {main}();\n");
+        drv += &format!(
+            "Q = {};\nDQ = {};\nDDQ = {};\n",
+            mat(|x| &x.q),
+            mat(|x| &x.dq),
+            mat(|x| &x.ddq)
+        );
+        if symbolic(c) {
+            drv += &format!("P = [{}]';\n", nums(&m.param_values));
+        }
+        drv += &format!(
+            "for k = 1:size(Q, 1)\n  q = Q(k, :)'; dq = DQ(k, :)'; ddq = DDQ(k, :)';\n  pr('tau', d.inverse_dynamics(q, dq, ddq{pa}));\n  H = d.inertia_matrix(q{pa}); pr('M', reshape(H.', 1, []));\n  pr('g', d.gravity(q{pa}));\n  pr('n', d.coriolis(q, dq{pa}));\n  C = d.christoffel(q, dq{pa}); pr('C', reshape(C.', 1, []));\nend\n"
+        );
+        std::fs::write(d.join("driver.m"), drv).unwrap();
+        let out = run(
+            Command::new("octave-cli")
+                .current_dir(&d)
+                .args(["--no-gui", "--norc", "--quiet", "driver.m"]),
+            &format!("octave {}", c.label),
+        );
+        check_printed(c, "MATLAB", &out);
+    }
+}
+
+/// `outputs` limits the functions emitted.
+#[test]
+fn outputs_option_limits_functions() {
+    let c = &cases()[4];
+    let o = ExportOptions {
+        outputs: vec![symdyn::reduce::Output::HG],
+    };
+    let src = export::export(&c.model, Target::C, &o).unwrap();
+    assert!(src.contains("_gravity(") && !src.contains("_inverse_dynamics("));
+    let py = export::export(&c.model, Target::Python, &o).unwrap();
+    assert!(py.contains("def gravity(") && !py.contains("def christoffel("));
+}

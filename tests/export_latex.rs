@@ -1,0 +1,131 @@
+//! LaTeX export: every expression string (developed and reduced) and every graph equation renders with KaTeX
+//! (`throwOnError: true`), and the notation is the documented one.
+#![cfg(not(target_family = "wasm"))]
+
+use std::path::Path;
+use std::process::Command;
+use symdyn::export::latex::{self, Which};
+use symdyn::{generate, reduce, Form, Model, Options, ReduceOptions};
+
+fn model(urdf: &str, symbolic: bool) -> Model {
+    let o = Options {
+        symbolic,
+        ..Options::default()
+    };
+    reduce(&generate(urdf, &o).unwrap(), &ReduceOptions::default()).unwrap()
+}
+
+fn strings(m: &Model, label: &str) -> Vec<(String, String)> {
+    let mut v = Vec::new();
+    for e in &m.expressions {
+        for (f, fname) in [(Form::Developed, "developed"), (Form::Reduced, "reduced")] {
+            let s = latex::expression(m, &e.name, f).unwrap();
+            v.push((format!("{label} {} {fname}", e.name), s));
+        }
+    }
+    for (w, wname) in [(Which::NewtonEuler, "ne"), (Which::Reduced, "reduced")] {
+        let eq = latex::graph_equations(m, w);
+        assert!(!eq.is_empty(), "{label}: {wname} graph equations");
+        for (name, s) in eq {
+            v.push((format!("{label} graph {wname} {name}"), s));
+        }
+    }
+    v
+}
+
+const PLANAR: &str = include_str!("../robots/planar2r.urdf");
+const PUMA: &str = include_str!("../robots/puma560.urdf");
+
+#[test]
+fn notation() {
+    let m = model(PUMA, false);
+    let h = latex::expression(&m, "H11", Form::Reduced).unwrap();
+    assert!(h.starts_with("\\begin{aligned}\nH_{11} ={} & "), "{h}");
+    assert!(h.contains("c_{23}") || h.contains("s_{23}"), "{h}");
+    let g = latex::expression(&m, "hG2", Form::Reduced).unwrap();
+    assert!(
+        g.starts_with("h_{G,2} = ") || g.contains("h_{G,2} ={}"),
+        "{g}"
+    );
+    let p = latex::expression(&m, "P1", Form::Developed).unwrap();
+    assert!(p.contains("\\ddot{q}_{1}") && p.contains("\\dot{q}_{2}"));
+    assert!(!p.contains("e-") && !p.contains("NaN"), "compact numbers");
+    let full = latex::expression_with(
+        &m,
+        "H11",
+        Form::Reduced,
+        &latex::LatexOptions {
+            trig: latex::TrigNotation::Full,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(full.contains("\\cos\\left(q_{2} + q_{3}\\right)") || full.contains("\\sin"));
+    assert!(latex::expression(&m, "X9", Form::Reduced).is_err());
+    let s = model(PLANAR, true);
+    let p = latex::expression(&s, "P1", Form::Reduced).unwrap();
+    assert!(p.contains("M_{2}") && p.contains("g"), "{p}");
+    assert_eq!(latex::number(0.4318), "0.4318");
+    assert_eq!(latex::number(2.0), "2");
+    assert_eq!(latex::number(1.5e-7), "1.5 \\cdot 10^{-7}");
+    let doc = symdyn::export(&m, symdyn::Target::Latex, &Default::default()).unwrap();
+    assert!(doc.contains("\\usepackage{amsmath}") && doc.ends_with("\\end{document}\n"));
+}
+
+#[test]
+fn every_latex_string_renders_with_katex() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    if Command::new("node").arg("--version").output().is_err() {
+        eprintln!("\n!!!!!!!! SKIPPED: node not found; KaTeX rendering NOT checked !!!!!!!!\n");
+        return;
+    }
+    if !root.join("node_modules/katex").exists() {
+        let ok = Command::new("npm")
+            .arg("install")
+            .current_dir(root)
+            .status()
+            .is_ok_and(|s| s.success());
+        assert!(ok, "npm install (for KaTeX) failed");
+    }
+    let mut all = strings(&model(PLANAR, false), "planar2r");
+    all.extend(strings(&model(PLANAR, true), "planar2r_symbolic"));
+    all.extend(strings(&model(PUMA, false), "puma560"));
+    let d = root.join("target/export-tests/katex");
+    std::fs::create_dir_all(&d).unwrap();
+    let json: Vec<_> = all
+        .iter()
+        .map(|(n, s)| serde_json::json!({"name": n, "tex": s}))
+        .collect();
+    std::fs::write(
+        d.join("strings.json"),
+        serde_json::to_string(&json).unwrap(),
+    )
+    .unwrap();
+    let script = format!(
+        "const {{ createRequire }} = require('module');\n\
+         const r = createRequire({root:?} + '/package.json');\n\
+         const katex = r('katex');\n\
+         const items = JSON.parse(require('fs').readFileSync('strings.json', 'utf8'));\n\
+         let bad = 0;\n\
+         for (const it of items) {{\n\
+           try {{ katex.renderToString(it.tex, {{ throwOnError: true, displayMode: true }}); }}\n\
+           catch (e) {{ if (bad++ < 10) console.log(it.name + ': ' + e.message + '\\n' + it.tex.slice(0, 300)); }}\n\
+         }}\n\
+         console.log('rendered ' + items.length + ', failed ' + bad);\n\
+         process.exit(bad ? 1 : 0);\n",
+        root = root.display().to_string()
+    );
+    std::fs::write(d.join("render.cjs"), script).unwrap();
+    let o = Command::new("node")
+        .arg("render.cjs")
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    eprintln!("{out}");
+    assert!(
+        o.status.success(),
+        "KaTeX failed:\n{out}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
