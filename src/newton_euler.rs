@@ -115,6 +115,28 @@ impl Builder<'_> {
         }
     }
 
+    /// w' x x + w x (w x x), directly or as U x.
+    pub(crate) fn u_times(&mut self, u_form: bool, w: V, wd: V, x: V) -> V {
+        if !u_form {
+            let t1 = self.cross(wd, x);
+            let t2 = self.cross(w, x);
+            let t3 = self.cross(w, t2);
+            return self.vadd(t1, t3);
+        }
+        let sq = w.map(|a| self.g.mul(a, a));
+        let p = |b: &mut Self, i: usize, j: usize| b.g.mul(w[i], w[j]);
+        let (xy, xz, yz) = (p(self, 0, 1), p(self, 0, 2), p(self, 1, 2));
+        let d0 = self.g.add(sq[1], sq[2]);
+        let d1 = self.g.add(sq[0], sq[2]);
+        let d2 = self.g.add(sq[0], sq[1]);
+        let u = [
+            [self.g.neg(d0), self.g.sub(xy, wd[2]), self.g.add(xz, wd[1])],
+            [self.g.add(xy, wd[2]), self.g.neg(d1), self.g.sub(yz, wd[0])],
+            [self.g.sub(xz, wd[1]), self.g.add(yz, wd[0]), self.g.neg(d2)],
+        ];
+        self.rot(&u, x)
+    }
+
     /// Rotation (as graph nodes) and position of a body's frame in its parent body's frame.
     pub(crate) fn joint_transform(&mut self, body: &crate::robot::Body) -> ([V; 3], V) {
         let b = self;
@@ -212,6 +234,18 @@ fn param(symbols: &mut Symbols, values: &mut Vec<f64>, name: String, value: f64)
 /// Build the recursion for `robot`. `symbolic`: inertial parameters and g are variables. `gravity`: false
 /// leaves gravity out (for the Coriolis vector and the columns of H).
 pub fn build(robot: &Robot, symbolic: bool, gravity: bool, symbols: &mut Symbols) -> NewtonEuler {
+    build_variant(robot, symbolic, gravity, false, symbols)
+}
+
+/// `build` with a choice of formulation: `u_form` computes w' x p + w x (w x p) as U p with Khalil's
+/// U = [w']x + [w]x [w]x (products of w shared by a body's force and its children's accelerations).
+pub fn build_variant(
+    robot: &Robot,
+    symbolic: bool,
+    gravity: bool,
+    u_form: bool,
+    symbols: &mut Symbols,
+) -> NewtonEuler {
     let n = robot.bodies.len();
     let mut b = Builder {
         g: Graph::new(),
@@ -263,11 +297,8 @@ pub fn build(robot: &Robot, symbolic: bool, gravity: bool, symbols: &mut Symbols
             None => ([zero; 3], [zero; 3], vd0),
         };
         // v'_k = R^T (v'_p + w'_p x p + w_p x (w_p x p))
-        let t1 = b.cross(wdp, p);
-        let t2 = b.cross(wp, p);
-        let t3 = b.cross(wp, t2);
-        let acc = b.vadd(vdp, t1);
-        let acc = b.vadd(acc, t3);
+        let up = b.u_times(u_form, wp, wdp, p);
+        let acc = b.vadd(vdp, up);
         let mut vdk = b.rot_t(&r, acc);
         let wi = b.rot_t(&r, wp);
         let wdi = b.rot_t(&r, wdp);
@@ -309,11 +340,8 @@ pub fn build(robot: &Robot, symbolic: bool, gravity: bool, symbols: &mut Symbols
         let (j, ms, mass) = inertia[k];
         // F = M v' + w' x MS + w x (w x MS);  N = J w' + w x (J w) + MS x v'
         let fa = b.vscale(vd[k], mass);
-        let fb = b.cross(wd[k], ms);
-        let wms = b.cross(w[k], ms);
-        let fc = b.cross(w[k], wms);
-        let fsum = b.vadd(fa, fb);
-        let fk = b.vadd(fsum, fc);
+        let ums = b.u_times(u_form, w[k], wd[k], ms);
+        let fk = b.vadd(fa, ums);
         let jwd = b.mat_times(&j, wd[k]);
         let jw = b.mat_times(&j, w[k]);
         let gyro = b.cross(w[k], jw);

@@ -5,7 +5,6 @@
 // a load runs in a separate job worker which becomes the model worker when it succeeds. Cancel
 // terminates the job worker only, so the shown model stays usable. A spare worker is kept warm.
 
-const T_START = performance.now();
 window.symdynTimings = { loadToRendered: null, lastRobotMs: null };
 
 const WORKER_URL = new URL('./worker.js', import.meta.url);
@@ -150,6 +149,15 @@ function currentOptions() {
   return { symbolic: document.querySelector('input[name=mode]:checked')?.value === 'symbolic' };
 }
 
+/** Put the robot menu and the mode switch back to what the shown model is. */
+function syncControls() {
+  if (!shown) return;
+  $('robot-select').value = shown.source.kind === 'bundled' ? shown.source.id : '';
+  const mode = shown.options.symbolic ? 'symbolic' : 'numeric';
+  const r = document.querySelector(`input[name=mode][value=${mode}]`);
+  if (r) r.checked = true;
+}
+
 function cancelJob(quiet) {
   if (!job) return;
   job.cancelled = true;
@@ -157,11 +165,29 @@ function cancelJob(quiet) {
   job = null;
   showProgress(null);
   setState(shown ? 'ready' : 'empty');
-  if (!quiet) showStatus(shown ? `Cancelled. Still showing ${shown.info.robotName}.` : 'Cancelled.');
+  if (!quiet) {
+    syncControls();
+    showStatus(shown ? `Cancelled. Still showing ${shown.info.robotName}.` : 'Cancelled.');
+    markFinished();
+  }
   setTimeout(warmSpare, 0);
 }
 
+let finishedLoads = 0;
+/** Count finished loads in body[data-finished] (success, error or cancel) once nothing is running. */
+function markFinished() {
+  if (!job) document.body.dataset.finished = String(++finishedLoads);
+}
+
 async function loadRobot(source, label) {
+  try {
+    await loadRobotInner(source, label);
+  } finally {
+    markFinished();
+  }
+}
+
+async function loadRobotInner(source, label) {
   cancelJob(true);
   const options = currentOptions();
   const seq = ++seqCounter;
@@ -186,6 +212,7 @@ async function loadRobot(source, label) {
     else if (worker !== spare) worker.terminate();
     setState(shown ? 'ready' : 'error');
     showStatus(shown ? `Still showing ${shown.info.robotName}.` : '');
+    syncControls();
     showError(`Could not load ${label}: ${e.message}`);
     return;
   }
@@ -215,7 +242,7 @@ async function loadRobot(source, label) {
       maybeRender(featured);
     }
     await afterVisibleRendered();
-    window.symdynTimings.loadToRendered = performance.now() - T_START;
+    window.symdynTimings.loadToRendered = performance.now(); // since navigation start
     document.body.dataset.firstRendered = 'true';
   }
 }
@@ -226,6 +253,14 @@ function fmtMs(ms) {
 
 async function loadFile(file) {
   if (!file) return;
+  try {
+    await loadFileInner(file);
+  } finally {
+    markFinished();
+  }
+}
+
+async function loadFileInner(file) {
   if (file.size > MAX_FILE_BYTES) {
     showError(`Could not load ${file.name}: the file is ${(file.size / 1048576).toFixed(1)} MB; the limit is 32 MB.`);
     return;
@@ -533,7 +568,6 @@ function renderExpressionList(info) {
           await renderTex(tex, r.latex);
         },
       });
-      entry.open = false; // graph equations: open on demand
       g.append(entry);
       allEntries.push(entry);
     });

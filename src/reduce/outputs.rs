@@ -170,15 +170,28 @@ fn needed(out: Output, nodes: &[NodeId], n: usize) -> Vec<NodeId> {
 }
 
 fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)> {
-    let n = model.dof();
     let is = |v: VarId, s: &Symbols, f: fn(&Var) -> bool| f(s.var(v));
     match out {
-        Output::P => Some((model.graph.clone(), model.tau.clone())),
-        Output::HG => {
-            let s = model.symbols.clone();
-            Some(model.graph.specialise(&model.tau, &s, |v| {
-                (is(v, &s, |x| matches!(x, Var::Dq(_) | Var::Ddq(_)))).then_some(0.0)
-            }))
+        Output::P | Output::HG => {
+            // the cheaper of the two formulations of the recursion
+            let s0 = model.symbols.clone();
+            let zero_rates = |s: &Symbols, v: VarId| {
+                (out == Output::HG && is(v, s, |x| matches!(x, Var::Dq(_) | Var::Ddq(_))))
+                    .then_some(0.0)
+            };
+            let a = model
+                .graph
+                .specialise(&model.tau, &s0, |v| zero_rates(&s0, v));
+            let ne = newton_euler::build_variant(
+                &model.robot,
+                model.options.symbolic,
+                true,
+                true,
+                &mut model.symbols,
+            );
+            let s1 = model.symbols.clone();
+            let b = ne.graph.specialise(&ne.tau, &s1, |v| zero_rates(&s1, v));
+            Some(cheaper(a, b, &s1))
         }
         Output::H => Some(crate::crba::build(
             &model.robot,
@@ -198,6 +211,14 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
             }))
         }
         Output::C => None,
+    }
+}
+
+fn cheaper(a: (Graph, Vec<NodeId>), b: (Graph, Vec<NodeId>), s: &Symbols) -> (Graph, Vec<NodeId>) {
+    if b.0.counts(&b.1, s).total() < a.0.counts(&a.1, s).total() {
+        b
+    } else {
+        a
     }
 }
 

@@ -85,6 +85,13 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
     page.setDefaultTimeout(LOAD_TIMEOUT);
 
     const robotName = () => page.locator('#robot-name').textContent();
+    const finished = () => page.evaluate(() => Number(document.body.dataset.finished ?? 0));
+    const waitFinished = (before) =>
+      page.waitForFunction((b) => Number(document.body.dataset.finished ?? 0) > b && document.body.dataset.state !== 'busy', before, { timeout: LOAD_TIMEOUT });
+    const waitRendered = async (scope) => {
+      await scope.locator('.katex, .tex-src, .error-inline').first().waitFor({ timeout: 60000 });
+      assert.equal(await scope.locator('.tex-src, .error-inline').count(), 0, `KaTeX rendered without error: ${await scope.locator('.tex-src, .error-inline').allTextContents()}`);
+    };
     const waitReady = (name) =>
       page.waitForFunction(
         (n) => document.body.dataset.state === 'ready' && document.getElementById('robot-name').textContent === n,
@@ -100,8 +107,8 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
       const h11 = page.locator('#expr-list details.expr[data-name="H11"]');
       await h11.scrollIntoViewIfNeeded();
       if (!(await h11.evaluate((d) => d.open))) await h11.locator('summary').click();
-      await h11.locator('.before .katex').first().waitFor();
-      await h11.locator('.after .katex').first().waitFor();
+      await waitRendered(h11.locator('.before'));
+      await waitRendered(h11.locator('.after'));
       assert.ok((await h11.locator('.before .katex').count()) >= 1, 'H11 developed rendered by KaTeX');
       assert.ok((await h11.locator('.after .katex').count()) >= 1, 'H11 reduced rendered by KaTeX');
       assert.equal(await h11.locator('.katex-error, .tex-src').count(), 0, 'no KaTeX errors in H11');
@@ -119,8 +126,10 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
     const haveUr5 = existsSync(UR5_URDF) && fx;
 
     await t.test('upload ur5.urdf via the file input', { skip: !haveUr5 && 'tests/data/reference ur5 files missing' }, async () => {
+      const f0 = await finished();
       const t1 = Date.now();
       await page.setInputFiles('#file-input', UR5_URDF);
+      await waitFinished(f0);
       await waitReady(ur5Name);
       timings.dropUr5ToListedWallMs = Date.now() - t1;
       timings.ur5LastRobotMs = await page.evaluate(() => window.symdynTimings.lastRobotMs);
@@ -139,14 +148,14 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
       const entry = visible.first();
       if (!(await entry.evaluate((d) => d.open))) await entry.locator('summary').click();
       await entry.scrollIntoViewIfNeeded();
-      await entry.locator('.after .katex').first().waitFor();
+      await waitRendered(entry.locator('.after'));
       await page.fill('#filter', '');
       // a graph equation (closed by default) renders when opened
       const g = page.locator('#expr-list .group.graph details.expr').first();
       if (await g.count()) {
         await g.scrollIntoViewIfNeeded();
-        await g.locator('summary').click();
-        await g.locator('.katex').first().waitFor();
+        if (!(await g.evaluate((d) => d.open))) await g.locator('summary').click();
+        await waitRendered(g);
       }
       await page.screenshot({ path: path.join(OUT, 'e2e-ur5.png') });
     });
@@ -201,9 +210,11 @@ int main(void) {
       const bad = existsSync(path.join(ROOT, 'tests/data/bad/malformed.urdf'))
         ? path.join(ROOT, 'tests/data/bad/malformed.urdf')
         : (writeFileSync(path.join(WORK, 'malformed.urdf'), MALFORMED_INLINE), path.join(WORK, 'malformed.urdf'));
+      const f0 = await finished();
       await page.setInputFiles('#file-input', bad);
+      await waitFinished(f0);
       await page.locator('#error').waitFor({ state: 'visible' });
-      await page.waitForFunction(() => document.body.dataset.state === 'ready');
+      assert.equal(await page.evaluate(() => document.body.dataset.state), 'ready');
       const msg = await page.locator('#error').textContent();
       assert.match(msg, /malformed\.urdf/);
       assert.ok(msg.length > 'Could not load malformed.urdf: '.length + 5, `error says something: ${msg}`);
@@ -220,8 +231,9 @@ int main(void) {
         ? path.join(ROOT, 'tests/data/hostile_names.urdf')
         : (writeFileSync(path.join(WORK, 'hostile_names.urdf'), HOSTILE_INLINE), path.join(WORK, 'hostile_names.urdf'));
       const seqBefore = await page.evaluate(() => document.body.dataset.seq);
+      const f0 = await finished();
       await page.setInputFiles('#file-input', file);
-      await page.waitForFunction((s) => document.body.dataset.state === 'ready' && (document.body.dataset.seq !== s || !document.getElementById('error').hidden), seqBefore);
+      await waitFinished(f0);
       const loaded = (await page.evaluate(() => document.body.dataset.seq)) !== seqBefore;
       if (!loaded) t.diagnostic(`hostile file rejected: ${await page.locator('#error').textContent()}`);
       // render everything lazily renderable in view, then look for injected elements
@@ -245,9 +257,11 @@ int main(void) {
 
     await t.test('cancel keeps the page usable', async () => {
       const before = await robotName();
+      const f0 = await finished();
       await page.selectOption('#robot-select', 'puma560');
       await page.locator('#cancel').click({ timeout: 5000 }).catch(() => {});
-      await page.waitForFunction(() => document.body.dataset.state === 'ready');
+      await waitFinished(f0);
+      assert.equal(await page.evaluate(() => document.body.dataset.state), 'ready');
       const now = await robotName();
       assert.ok(now === before || /puma/i.test(now), `after cancel: ${now}`);
       await page.screenshot({ path: path.join(OUT, 'e2e-final.png'), fullPage: false });

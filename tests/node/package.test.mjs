@@ -109,7 +109,7 @@ for (const robot of robots) {
       assert.equal(new Set(ex.map((e) => e.name)).size, ex.length, 'expression names unique');
       const order = ['P', 'H', 'C', 'hG'];
       for (let i = 1; i < ex.length; i++) assert.ok(order.indexOf(ex[i - 1].kind) <= order.indexOf(ex[i].kind), 'order P, H, C, hG');
-      for (const e of ex) assert.equal(e.reduced, null, 'reduced counts null before reduce');
+      for (const e of ex) assert.ok(e.reduced == null, 'reduced counts null before reduce');
       assert.ok(ex.some((e) => e.name === 'H11'));
     });
 
@@ -218,6 +218,14 @@ describe('symbolic parameters', () => {
     const q = randomVec(r, n, -3, 3), dq = randomVec(r, n), ddq = randomVec(r, n);
     assertSameValues(evalAll(red, q, dq, ddq, params), evalAll(m, q, dq, ddq, params), 'symbolic');
     for (const t of ['latex', 'c', 'python']) assert.ok(sym.exportModel(red, t).length > 0);
+    if (typeof red.parameterValues === 'function') {
+      // the symbolic model at the robot's own parameter values equals the numeric model
+      const values = Float64Array.from(red.parameterValues());
+      assert.equal(values.length, names.length);
+      const num = sym.generate(robots[0].urdf);
+      assertSameValues(evalAll(red, q, dq, ddq, values), evalAll(num, q, dq, ddq), 'symbolic at parameterValues() vs numeric');
+      num.free();
+    }
     m.free();
     red.free();
   });
