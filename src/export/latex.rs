@@ -49,9 +49,11 @@ pub enum Which {
     Reduced,
 }
 
-/// A number, compactly: shortest round-trip digits (0.4318, 2, 9.81); very small or large magnitudes as
+/// A number, compactly: rounded to 12 significant digits, then the shortest digits (0.4318, 2, 9.81); very small or large magnitudes as
 /// `1.5 \cdot 10^{-7}`.
 pub fn number(x: f64) -> String {
+    // 12 significant digits: what is below is rounding noise of the coefficients (0.16000000000000003)
+    let x: f64 = format!("{x:.11e}").parse().unwrap_or(x);
     let a = x.abs();
     if a == 0.0 || (1e-4..1e15).contains(&a) {
         return format!("{x}");

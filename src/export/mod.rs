@@ -107,10 +107,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     } else {
         Cow::Owned(crate::reduce::reduce(model, &Default::default())?)
     };
-    if target == Target::Latex {
-        return Ok(latex::document(&model));
-    }
-    if options.outputs.is_empty() {
+    if options.outputs.is_empty() && target != Target::Latex {
         return Err(Error::Argument(
             "export: no outputs selected (choose from P, H, hG, n, C)".into(),
         ));
@@ -123,7 +120,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     }
     let funcs = emit::functions(&model, &outputs);
     Ok(match target {
-        Target::Latex => unreachable!("handled above"),
+        Target::Latex => latex::document(&model),
         Target::C => c::source(&model, &funcs),
         Target::CHeader => c::header(&model, &funcs),
         Target::Rust => rust::module(&model, &funcs),

@@ -9,11 +9,11 @@
  *   q[4]: "joint5" (revolute, rad)
  *   q[5]: "joint6" (revolute, rad)
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 248/180/10 (recursive form; closed form would be 1015/590/23)
+ *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 1015/590/23)
  *   inertia_matrix: 121/98/10 (recursive form; closed form would be 163/106/19)
  *   gravity: 22/14/12 (closed form; recursive form would be 72/43/10)
- *   coriolis: 227/156/10 (recursive form; closed form would be 800/424/21)
- *   christoffel: 993/558/21 (closed form)
+ *   coriolis: 223/156/10 (recursive form; closed form would be 800/424/21)
+ *   christoffel: 994/559/21 (closed form)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #ifndef PUMA560_DYNAMICS_H
