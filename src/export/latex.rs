@@ -60,8 +60,8 @@ pub fn number(x: f64) -> String {
     }
     let e = format!("{x:e}");
     match e.split_once('e') {
-        Some((m, p)) if m == "1" => format!("10^{{{p}}}"),
-        Some((m, p)) if m == "-1" => format!("-10^{{{p}}}"),
+        Some(("1", p)) => format!("10^{{{p}}}"),
+        Some(("-1", p)) => format!("-10^{{{p}}}"),
         Some((m, p)) => format!("{m} \\cdot 10^{{{p}}}"),
         None => e,
     }
