@@ -142,8 +142,8 @@ impl Graph {
     pub fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
         match (self.nodes[a as usize], self.nodes[b as usize]) {
             (Node::Const(x), Node::Const(y)) => self.constant(x + y),
-            (Node::Const(x), _) if x == 0.0 => b,
-            (_, Node::Const(y)) if y == 0.0 => a,
+            (Node::Const(0.0), _) => b,
+            (_, Node::Const(0.0)) => a,
             (_, Node::Neg(y)) => self.sub(a, y),
             (Node::Neg(x), _) => self.sub(b, x),
             _ => {
@@ -163,8 +163,8 @@ impl Graph {
         }
         match (self.nodes[a as usize], self.nodes[b as usize]) {
             (Node::Const(x), Node::Const(y)) => self.constant(x - y),
-            (_, Node::Const(y)) if y == 0.0 => a,
-            (Node::Const(x), _) if x == 0.0 => self.neg(b),
+            (_, Node::Const(0.0)) => a,
+            (Node::Const(0.0), _) => self.neg(b),
             (_, Node::Neg(y)) => self.add(a, y),
             (Node::Neg(x), _) => {
                 let s = self.add(x, b);
@@ -183,9 +183,9 @@ impl Graph {
     pub fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
         match (self.nodes[a as usize], self.nodes[b as usize]) {
             (Node::Const(x), Node::Const(y)) => self.constant(x * y),
-            (Node::Const(x), _) | (_, Node::Const(x)) if x == 0.0 => self.constant(0.0),
-            (Node::Const(x), _) if x == 1.0 => b,
-            (_, Node::Const(y)) if y == 1.0 => a,
+            (Node::Const(0.0), _) | (_, Node::Const(0.0)) => self.constant(0.0),
+            (Node::Const(1.0), _) => b,
+            (_, Node::Const(1.0)) => a,
             (Node::Const(x), _) if x < 0.0 => {
                 let c = self.constant(-x);
                 let m = self.mul(c, b);

@@ -4,6 +4,9 @@
 //! `generate` (URDF -> calculating graph -> fully developed expressions), `reduce` (trigonometric identities,
 //! identical expressions, reduced graph), `export` (LaTeX and code).
 
+// Index loops read like the formulas they implement (H_ij, C_ijk).
+#![allow(clippy::needless_range_loop)]
+
 pub mod analytic;
 pub mod bundled;
 #[cfg(not(target_family = "wasm"))]

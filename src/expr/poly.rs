@@ -197,6 +197,10 @@ impl Poly {
         self.terms.len()
     }
 
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+
     pub fn is_zero(&self) -> bool {
         self.terms.is_empty()
     }

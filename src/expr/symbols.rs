@@ -76,6 +76,11 @@ impl Symbols {
         id
     }
 
+    /// The id of a variable already interned.
+    pub fn intern_lookup(&self, v: Var) -> Option<VarId> {
+        self.var_index.get(&key(&v)).copied()
+    }
+
     pub fn var(&self, id: VarId) -> &Var {
         &self.vars[id as usize]
     }

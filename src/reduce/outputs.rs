@@ -170,6 +170,7 @@ fn needed(out: Output, nodes: &[NodeId], n: usize) -> Vec<NodeId> {
 }
 
 fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)> {
+    let n = model.dof();
     let is = |v: VarId, s: &Symbols, f: fn(&Var) -> bool| f(s.var(v));
     match out {
         Output::P | Output::HG => {
@@ -210,7 +211,61 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
                 (is(v, &s, |x| matches!(x, Var::Ddq(_)))).then_some(0.0)
             }))
         }
-        Output::C => None,
+        Output::C => {
+            // Christoffel symbols by polarisation of n(q') = P without gravity at q'' = 0:
+            // c_ijk = (n(e_j + e_k) - n(e_j) - n(e_k)) / 2, C_ij = sum_k c_ijk q'_k
+            let ne = newton_euler::build(
+                &model.robot,
+                model.options.symbolic,
+                false,
+                &mut model.symbols,
+            );
+            let s = model.symbols.clone();
+            let mut g = Graph::new();
+            let at = |g: &mut Graph, j: usize, k: usize| {
+                ne.graph
+                    .specialise_into(g, &ne.tau, &s, |v| match *s.var(v) {
+                        Var::Ddq(_) => Some(0.0),
+                        Var::Dq(l) => Some(if l as usize == j || l as usize == k {
+                            1.0
+                        } else {
+                            0.0
+                        }),
+                        _ => None,
+                    })
+            };
+            let diag: Vec<Vec<NodeId>> = (0..n).map(|j| at(&mut g, j, j)).collect();
+            let half = g.constant(0.5);
+            let zero = g.constant(0.0);
+            let mut c = vec![zero; n * n];
+            for j in 0..n {
+                for k in j..n {
+                    let gamma: Vec<NodeId> = if j == k {
+                        diag[j].clone()
+                    } else {
+                        let both = at(&mut g, j, k);
+                        (0..n)
+                            .map(|i| {
+                                let d = g.sub(both[i], diag[j][i]);
+                                let d = g.sub(d, diag[k][i]);
+                                g.mul(half, d)
+                            })
+                            .collect()
+                    };
+                    for i in 0..n {
+                        let dqk = g.var(s.intern_lookup(Var::Dq(k as u16))?, &s);
+                        let t = g.mul(gamma[i], dqk);
+                        c[i * n + j] = g.add(c[i * n + j], t);
+                        if j != k {
+                            let dqj = g.var(s.intern_lookup(Var::Dq(j as u16))?, &s);
+                            let t = g.mul(gamma[i], dqj);
+                            c[i * n + k] = g.add(c[i * n + k], t);
+                        }
+                    }
+                }
+            }
+            Some((g, c))
+        }
     }
 }
 

@@ -24,6 +24,9 @@ fn same(a: f64, b: f64) -> bool {
     (a - b).abs() <= COEF_EQ_TOL * a.abs().max(b.abs())
 }
 
+/// (x, y, plus, sine): sin or cos of x +- y.
+type ComboKey = (u32, u32, bool, bool);
+
 /// What an identity does to a pair: the two addends go, these come.
 struct Rewrite {
     remove: [Mono; 2],
@@ -38,7 +41,7 @@ struct Work<'a> {
     /// Addends to look at in the exact stage.
     queue: VecDeque<Mono>,
     cache: FxHashMap<(u32, bool), VarId>,
-    combo_cache: FxHashMap<(u32, u32, bool, bool), (f64, Option<VarId>)>,
+    combo_cache: FxHashMap<ComboKey, (f64, Option<VarId>)>,
 }
 
 /// A trig factor of a monomial: (var, angle number, is sine).
@@ -117,6 +120,7 @@ impl Work<'_> {
     }
 
     /// a * f(x + y) + b * f(x - y) (times rest), f = sin or cos.
+    #[allow(clippy::too_many_arguments)]
     fn sum_difference(
         &mut self,
         rest: &Mono,

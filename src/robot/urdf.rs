@@ -66,22 +66,131 @@ fn check1(element: &str, attribute: &'static str, x: f64) -> Result<f64> {
     }
 }
 
-/// urdf-rs reports a number it cannot read as a wrong element count; say which text failed.
+/// `text` with every XML comment blanked (same byte offsets and lines), so searches skip comments.
+fn blank_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(a) = rest.find("<!--") {
+        out.push_str(&rest[..a]);
+        let end = rest[a..].find("-->").map_or(rest.len(), |b| a + b + 3);
+        for c in rest[a..end].chars() {
+            // one blank per byte, so offsets stay those of `text`
+            let blank = if c == '\n' { "\n" } else { " " };
+            out.push_str(&blank.repeat(c.len_utf8()));
+        }
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+fn line_of(text: &str, pos: usize) -> usize {
+    text[..pos].matches('\n').count() + 1
+}
+
+/// The `<joint name="..">` or `<link name="..">` element enclosing byte `pos`, as `joint "name"`.
+fn enclosing(text: &str, pos: usize) -> Option<(&'static str, String)> {
+    let before = &text[..pos];
+    let (kind, open) = ["joint", "link"]
+        .into_iter()
+        .filter_map(|k| before.rfind(&format!("<{k} ")).map(|i| (k, i)))
+        .max_by_key(|x| x.1)?;
+    if before[open..].contains(&format!("</{kind}>")) {
+        return None;
+    }
+    let tag = &before[open..];
+    let a = tag.find("name=\"")? + 6;
+    let b = tag[a..].find('"')?;
+    Some((kind, tag[a..a + b].to_string()))
+}
+
+/// The first place outside comments where `needle` occurs: (line, enclosing element, byte offset).
+fn locate(text: &str, needle: &str) -> Option<(usize, Option<(&'static str, String)>, usize)> {
+    let clean = blank_comments(text);
+    let pos = clean.find(needle)?;
+    Some((line_of(&clean, pos), enclosing(&clean, pos), pos))
+}
+
+/// Where tags stop nesting: `line N: </x> closes <y ...> opened at line M` (the XML parser gives no position).
+fn nesting_error(text: &str) -> Option<String> {
+    let clean = blank_comments(text);
+    let mut stack: Vec<(String, usize, usize)> = Vec::new(); // (name, line, offset)
+    let mut i = 0;
+    while let Some(a) = clean[i..].find('<').map(|a| a + i) {
+        let end = clean[a..].find('>').map(|b| a + b)?;
+        let tag = &clean[a + 1..end];
+        i = end + 1;
+        if tag.starts_with('?') || tag.starts_with('!') || tag.ends_with('/') {
+            continue;
+        }
+        if let Some(name) = tag.strip_prefix('/') {
+            let name = name.trim();
+            match stack.pop() {
+                Some((open, _, _)) if open == name => {}
+                Some((open, line, off)) => {
+                    let opened = clean[off..].split('>').next().unwrap_or("");
+                    return Some(format!(
+                        "line {}: </{name}> closes {}> (<{open}> opened at line {line} is never closed)",
+                        line_of(&clean, a),
+                        opened.trim_end()
+                    ));
+                }
+                None => {
+                    return Some(format!(
+                        "line {}: </{name}> closes no open element",
+                        line_of(&clean, a)
+                    ))
+                }
+            }
+        } else {
+            let name = tag.split_whitespace().next().unwrap_or("").to_string();
+            stack.push((name, line_of(&clean, a), a));
+        }
+    }
+    stack
+        .last()
+        .map(|(n, line, _)| format!("<{n}> opened at line {line} is never closed"))
+}
+
+/// urdf-rs's messages do not say where; say which line, element and attribute failed where we can.
 fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
     let msg = e.to_string();
-    let mut out = msg.clone();
     if msg.contains("Wrong vector element count") {
         if let (Some(a), Some(b)) = (msg.find('['), msg.rfind(']')) {
             let bad = &msg[a + 1..b];
-            if let Some(line) = text.lines().position(|l| l.contains(&format!("\"{bad}\""))) {
-                out = format!(
-                    "line {}: cannot read three numbers from \"{bad}\"",
-                    line + 1
-                );
+            if let Some((line, el, pos)) = locate(text, &format!("=\"{bad}\"")) {
+                let clean = blank_comments(text);
+                let head = &clean[..pos];
+                let attr_start = head.rfind(|c: char| c.is_whitespace()).map_or(0, |i| i + 1);
+                let attr = &head[attr_start..];
+                let tag_start = head.rfind('<').map_or(0, |i| i + 1);
+                let tag = head[tag_start..].split_whitespace().next().unwrap_or("");
+                let place = match el {
+                    Some((k, n)) => format!("{k} \"{n}\" <{tag}>"),
+                    None => format!("<{tag}>"),
+                };
+                return Error::Xml(format!(
+                    "line {line}: {place}: attribute {attr}: cannot read three numbers from \"{bad}\""
+                ));
             }
         }
     }
-    Error::Xml(out)
+    if let Some(a) = msg.find("unknown variant `") {
+        let v = &msg[a + 17..];
+        let v = &v[..v.find('`').unwrap_or(v.len())];
+        if let Some((line, Some(("joint", joint)), _)) = locate(text, &format!("type=\"{v}\"")) {
+            return Error::Unsupported {
+                joint,
+                kind: format!("\"{v}\" (unknown joint type, line {line})"),
+            };
+        }
+    }
+    if msg.contains("not properly nested") {
+        if let Some(m) = nesting_error(text) {
+            return Error::Xml(format!("{msg}: {m}"));
+        }
+    }
+    Error::Xml(msg)
 }
 
 struct LinkPlace {
@@ -183,6 +292,26 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
         for &ji in child_joints[l].iter().rev() {
             stack.push(link_index[u.joints[ji].child.link.as_str()]);
         }
+    }
+    if order.len() < u.links.len() {
+        // one root, yet links it does not reach: they sit on a cycle of joints (or hang from one)
+        let mut reached = vec![false; u.links.len()];
+        order.iter().for_each(|&l| reached[l] = true);
+        let unreached: Vec<usize> = (0..u.links.len()).filter(|&l| !reached[l]).collect();
+        let links: Vec<String> = unreached
+            .iter()
+            .map(|&l| format!("\"{}\"", u.links[l].name))
+            .collect();
+        let joints: Vec<String> = unreached
+            .iter()
+            .filter_map(|&l| parent_joint[l].map(|j| format!("\"{}\"", u.joints[j].name)))
+            .collect();
+        return Err(Error::Topology(format!(
+            "the joints form a cycle unreachable from the root link \"{}\": links {} (joints {})",
+            u.links[roots[0]].name,
+            links.join(", "),
+            joints.join(", ")
+        )));
     }
     // Bodies and DOFs in depth-first preorder of links, children in declaration order (Pinocchio's order).
     for &c in &order {
