@@ -1,18 +1,20 @@
-//! The `symdyn` command line: generate, eval, stats, export (see README.md).
+//! The `symdyn` command line: generate, stats, eval, export (see README.md).
 
-use std::process::ExitCode;
-use symdyn::cli;
-
-fn main() -> ExitCode {
+#[cfg(not(target_family = "wasm"))]
+fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match cli::run(&args) {
+    match symdyn::cli::run(&args) {
         Ok(out) => {
             print!("{out}");
-            ExitCode::SUCCESS
+            std::process::ExitCode::SUCCESS
         }
         Err(e) => {
             eprintln!("symdyn: {e}");
-            ExitCode::from(2)
+            std::process::ExitCode::from(2)
         }
     }
 }
+
+// The command line is native only (it reads files); the wasm build is the library.
+#[cfg(target_family = "wasm")]
+fn main() {}
