@@ -89,7 +89,7 @@ fn line_of(text: &str, pos: usize) -> usize {
 }
 
 /// The `<joint name="..">` or `<link name="..">` element enclosing byte `pos`, as `joint "name"`.
-fn enclosing(text: &str, pos: usize) -> Option<(&'static str, String)> {
+fn enclosing(text: &str, pos: usize) -> Option<Element> {
     let before = &text[..pos];
     let (kind, open) = ["joint", "link"]
         .into_iter()
@@ -104,8 +104,11 @@ fn enclosing(text: &str, pos: usize) -> Option<(&'static str, String)> {
     Some((kind, tag[a..a + b].to_string()))
 }
 
+/// An element of the URDF: ("joint" or "link", its name).
+type Element = (&'static str, String);
+
 /// The first place outside comments where `needle` occurs: (line, enclosing element, byte offset).
-fn locate(text: &str, needle: &str) -> Option<(usize, Option<(&'static str, String)>, usize)> {
+fn locate(text: &str, needle: &str) -> Option<(usize, Option<Element>, usize)> {
     let clean = blank_comments(text);
     let pos = clean.find(needle)?;
     Some((line_of(&clean, pos), enclosing(&clean, pos), pos))

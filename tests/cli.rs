@@ -1,0 +1,258 @@
+//! The `symdyn` binary (native only): generate, eval --state (array and object forms, every --from) against
+//! Pinocchio's UR5 values, stats --json, and errors (non-zero exit, message on stderr).
+#![cfg(not(target_family = "wasm"))]
+
+mod common;
+
+use serde_json::{json, Value};
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_symdyn");
+
+fn root(p: &str) -> String {
+    format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .output()
+        .expect("the symdyn binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = run(args);
+    assert!(
+        o.status.success(),
+        "symdyn {args:?} failed ({:?}): {}",
+        o.status,
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).expect("UTF-8 output")
+}
+
+fn fails(args: &[&str]) -> String {
+    let o = run(args);
+    assert!(!o.status.success(), "symdyn {args:?} succeeded");
+    assert!(
+        o.stdout.is_empty(),
+        "symdyn {args:?}: output on stdout on failure"
+    );
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert!(
+        err.starts_with("symdyn: "),
+        "symdyn {args:?}: stderr {err:?}"
+    );
+    assert!(!err.contains("panicked"), "symdyn {args:?} panicked: {err}");
+    err
+}
+
+/// A state file under the test tmp dir.
+fn state_file(name: &str, v: &Value) -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{name}.json"));
+    std::fs::write(&p, serde_json::to_string(v).expect("serialises")).expect("writes the state");
+    p
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .expect("array")
+        .iter()
+        .map(|x| x.as_f64().expect("number"))
+        .collect()
+}
+
+fn matrix(v: &Value) -> Vec<Vec<f64>> {
+    v.as_array().expect("rows").iter().map(floats).collect()
+}
+
+const UR5: &str = "tests/data/reference/urdf/ur5.urdf";
+
+#[test]
+fn generate_summarises_the_model() {
+    let out = ok(&["generate", &root(UR5)]);
+    assert!(out.contains("robot ur5: 6 DOF"), "{out}");
+    for j in [
+        "shoulder_pan_joint",
+        "shoulder_lift_joint",
+        "elbow_joint",
+        "wrist_1_joint",
+        "wrist_2_joint",
+        "wrist_3_joint",
+    ] {
+        assert!(out.contains(j), "{j} missing: {out}");
+    }
+    assert!(out.contains("P1") && out.contains("H11"), "{out}");
+    // bundled robots by name, symbolic
+    let out = ok(&["generate", "puma560", "--symbolic"]);
+    assert!(out.contains("6 DOF") && out.contains("symbolic"), "{out}");
+}
+
+#[test]
+fn eval_matches_pinocchio_on_ur5() {
+    let fx: common::Fixture = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/reference/fixtures/ur5.json"
+    )))
+    .expect("fixture parses");
+    for (k, s) in fx.states.iter().enumerate() {
+        let by_name = |v: &[f64]| -> Value {
+            let mut m = serde_json::Map::new();
+            for (n, x) in fx.dof_names.iter().zip(v) {
+                m.insert(n.clone(), json!(x));
+            }
+            Value::Object(m)
+        };
+        let forms = [
+            ("array", json!({"q": s.q, "dq": s.dq, "ddq": s.ddq})),
+            (
+                "object",
+                json!({"q": by_name(&s.q), "dq": by_name(&s.dq), "ddq": by_name(&s.ddq)}),
+            ),
+        ];
+        for (kind, v) in forms {
+            let path = state_file(&format!("ur5-{k}-{kind}"), &v);
+            let path = path.to_str().expect("UTF-8 path");
+            for from in [None, Some("graph"), Some("analytic"), Some("reduced")] {
+                let urdf = root(UR5);
+                let mut args = vec!["eval", urdf.as_str(), "--state", path];
+                if let Some(f) = from {
+                    args.extend(["--from", f]);
+                }
+                let out: Value = serde_json::from_str(&ok(&args)).expect("eval prints JSON");
+                let ctx = format!("ur5 state {k} {kind} --from {from:?}");
+                let names: Vec<String> = out["dof_names"]
+                    .as_array()
+                    .expect("dof_names")
+                    .iter()
+                    .map(|x| x.as_str().expect("name").to_string())
+                    .collect();
+                assert_eq!(names, fx.dof_names, "{ctx}");
+                let want_form = match from {
+                    Some("graph") => "graph",
+                    Some("reduced") => "reduced",
+                    _ => "developed",
+                };
+                assert_eq!(out["form"], want_form, "{ctx}");
+                common::assert_vec(&format!("{ctx} tau"), &floats(&out["tau"]), &s.tau);
+                common::assert_vec(&format!("{ctx} g"), &floats(&out["g"]), &s.g);
+                common::assert_vec(&format!("{ctx} n"), &floats(&out["n"]), &s.n);
+                common::assert_mat(&format!("{ctx} M"), &matrix(&out["M"]), &s.m);
+                common::assert_mat(&format!("{ctx} C"), &matrix(&out["C"]), &s.c);
+            }
+        }
+    }
+}
+
+#[test]
+fn eval_object_state_may_omit_joints() {
+    // joints left out of an object (and fields left out) are zero: at rest tau = h_G and n = 0
+    let v = json!({"q": {"shoulder_lift_joint": 0.5}});
+    let p = state_file("ur5-partial", &v);
+    let out: Value = serde_json::from_str(&ok(&[
+        "eval",
+        &root(UR5),
+        "--state",
+        p.to_str().expect("path"),
+    ]))
+    .expect("JSON");
+    let tau = floats(&out["tau"]);
+    let g = floats(&out["g"]);
+    common::assert_vec("partial state: tau = g at rest", &tau, &g);
+    assert!(
+        floats(&out["n"]).iter().all(|x| *x == 0.0),
+        "n at rest: {:?}",
+        out["n"]
+    );
+}
+
+#[test]
+fn stats_json_parses() {
+    for args in [
+        vec!["stats", "puma560", "--json"],
+        vec!["stats", "puma560", "--symbolic", "--json"],
+    ] {
+        let v: Value = serde_json::from_str(&ok(&args)).expect("stats --json is JSON");
+        assert_eq!(v["dof_names"].as_array().map(Vec::len), Some(6), "{args:?}");
+        let phases: Vec<&str> = v["phases"]
+            .as_array()
+            .expect("phases")
+            .iter()
+            .map(|p| p["phase"].as_str().expect("phase name"))
+            .collect();
+        assert_eq!(
+            phases,
+            ["developed", "trig", "identical", "graph"],
+            "{args:?}"
+        );
+        for p in v["phases"].as_array().expect("phases") {
+            for k in ["addends", "mul", "add", "trig"] {
+                assert!(p["counts"][k].is_u64(), "{args:?}: {k} in {p}");
+            }
+        }
+        let dev = v["phases"][0]["counts"]["addends"].as_u64().expect("count");
+        let trig = v["phases"][1]["counts"]["addends"].as_u64().expect("count");
+        assert!(trig < dev, "{args:?}: trig {trig} developed {dev}");
+        let outs: Vec<&str> = v["outputs"]
+            .as_array()
+            .expect("outputs")
+            .iter()
+            .map(|o| o["output"].as_str().expect("output name"))
+            .collect();
+        assert_eq!(outs, ["P", "H", "hG", "n", "C"], "{args:?}");
+        for o in v["outputs"].as_array().expect("outputs") {
+            let c = o["chosen"].as_str().expect("chosen");
+            assert!(c == "closed" || c == "recursive", "{o}");
+            assert!(o[c]["mul"].is_u64(), "{o}: the chosen form has counts");
+        }
+        assert!(v["newton_euler"]["mul"].as_u64().expect("NE mul") > 0);
+        let exprs = v["expressions"].as_array().expect("expressions");
+        assert!(exprs.iter().any(|e| e["name"] == "H11"));
+        // without --json: a table
+        let text = ok(&args[..args.len() - 1]);
+        assert!(
+            text.contains("trigonometric identities eliminated"),
+            "{text}"
+        );
+    }
+}
+
+#[test]
+fn errors_exit_non_zero_with_the_message_on_stderr() {
+    let err = fails(&["generate", &root("tests/data/bad/dup_joint.urdf")]);
+    assert!(err.contains("\"elbow\""), "{err}");
+    let err = fails(&["generate", &root("tests/data/bad/cycle.urdf")]);
+    assert!(err.contains("cycle"), "{err}");
+    let err = fails(&["generate", "no-such-robot.urdf"]);
+    assert!(err.contains("no-such-robot.urdf"), "{err}");
+    let err = fails(&["frobnicate"]);
+    assert!(err.contains("unknown command"), "{err}");
+    let err = fails(&["generate", "puma560", "--bogus"]);
+    assert!(err.contains("--bogus"), "{err}");
+    let err = fails(&["generate", "puma560", "--max-addends", "x"]);
+    assert!(err.contains("max-addends"), "{err}");
+    let err = fails(&["eval", "puma560"]);
+    assert!(err.contains("--state"), "{err}");
+    let bad = state_file("bad-length", &json!({"q": [1, 2]}));
+    let err = fails(&["eval", "puma560", "--state", bad.to_str().expect("path")]);
+    assert!(err.contains("\"q\"") && err.contains("6 DOF"), "{err}");
+    let bad = state_file("bad-name", &json!({"dq": {"joint9": 1.0}}));
+    let err = fails(&["eval", "puma560", "--state", bad.to_str().expect("path")]);
+    assert!(err.contains("joint9"), "{err}");
+    let bad = state_file("bad-value", &json!({"ddq": [1, 2, "x", 4, 5, 6]}));
+    let err = fails(&["eval", "puma560", "--state", bad.to_str().expect("path")]);
+    assert!(err.contains("ddq"), "{err}");
+    let ok_state = state_file("ok", &json!({"q": [0, 0, 0, 0, 0, 0]}));
+    let err = fails(&[
+        "eval",
+        "puma560",
+        "--state",
+        ok_state.to_str().expect("path"),
+        "--from",
+        "nowhere",
+    ]);
+    assert!(err.contains("--from"), "{err}");
+    let o = run(&["generate", &root("tests/data/bad/cycle.urdf")]);
+    assert_eq!(o.status.code(), Some(2));
+}

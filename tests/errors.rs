@@ -1,0 +1,441 @@
+//! Refused inputs: every bad URDF of tests/data/bad/ (see its README.md) is an `Err` whose message names the
+//! offending element (link, joint, attribute); bad options and bad states are errors, never panics; truncated
+//! and byte-flipped URDFs never panic.
+
+#[cfg(target_family = "wasm")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+use symdyn::{generate, generate_graph, Error, Form, Options, State};
+
+macro_rules! bad {
+    ($name:literal) => {
+        include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/data/bad/",
+            $name,
+            ".urdf"
+        ))
+    };
+}
+
+const PUMA: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/puma560.urdf"));
+const PLANAR: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/planar2r.urdf"));
+
+/// `generate` refuses `urdf`; the message contains every one of `names` (case-insensitive). Returns the message.
+fn refused(file: &str, urdf: &str, names: &[&str]) -> String {
+    let err = match generate(urdf, &Options::default()) {
+        Ok(_) => panic!("{file}: accepted, expected an error"),
+        Err(e) => e,
+    };
+    let msg = err.to_string();
+    let low = msg.to_lowercase();
+    for n in names {
+        assert!(
+            low.contains(&n.to_lowercase()),
+            "{file}: message does not name {n}: {msg}"
+        );
+    }
+    msg
+}
+
+#[test]
+fn malformed_xml_names_the_line() {
+    let msg = refused(
+        "malformed_xml",
+        bad!("malformed_xml"),
+        &["malformed", "line", "arm"],
+    );
+    assert!(
+        msg.contains("line 5") || msg.contains("line 8"),
+        "malformed_xml: the line of the unclosed <link name=\"arm\"> (5) or of the mismatch (8): {msg}"
+    );
+}
+
+#[test]
+fn duplicate_link_names_the_link() {
+    refused(
+        "dup_link",
+        bad!("dup_link"),
+        &["duplicate", "link", "\"arm\""],
+    );
+}
+
+#[test]
+fn duplicate_joint_names_the_joint() {
+    refused(
+        "dup_joint",
+        bad!("dup_joint"),
+        &["duplicate", "joint", "\"elbow\""],
+    );
+}
+
+#[test]
+fn two_roots_names_both() {
+    refused(
+        "two_roots",
+        bad!("two_roots"),
+        &["root", "\"world\"", "\"island\""],
+    );
+}
+
+#[test]
+fn cycle_names_links_and_joints() {
+    refused(
+        "cycle",
+        bad!("cycle"),
+        &[
+            "cycle",
+            "\"a\"",
+            "\"b\"",
+            "\"c\"",
+            "\"a_to_b\"",
+            "\"b_to_c\"",
+            "\"c_to_a\"",
+        ],
+    );
+}
+
+#[test]
+fn two_parents_names_the_link_and_both_joints() {
+    refused(
+        "two_parents",
+        bad!("two_parents"),
+        &["\"b\"", "\"a_to_b\"", "\"base_to_b\""],
+    );
+}
+
+#[test]
+fn missing_parent_names_joint_and_link() {
+    refused(
+        "missing_parent",
+        bad!("missing_parent"),
+        &["joint \"elbow\"", "parent", "\"ghost\""],
+    );
+}
+
+#[test]
+fn missing_child_names_joint_and_link() {
+    refused(
+        "missing_child",
+        bad!("missing_child"),
+        &["joint \"elbow\"", "child", "\"ghost\""],
+    );
+}
+
+#[test]
+fn nan_number_names_joint_origin_xyz() {
+    refused(
+        "nan_number",
+        bad!("nan_number"),
+        &["joint \"shoulder\"", "origin", "xyz", "nan"],
+    );
+}
+
+#[test]
+fn inf_mass_names_link_and_mass() {
+    refused(
+        "inf_mass",
+        bad!("inf_mass"),
+        &["link \"arm\"", "mass", "inf"],
+    );
+}
+
+#[test]
+fn bad_number_names_joint_origin_xyz() {
+    let msg = refused(
+        "bad_number",
+        bad!("bad_number"),
+        &["shoulder", "origin", "xyz", "abc"],
+    );
+    // the number is on line 6; line 2 is the comment that quotes it
+    assert!(
+        !msg.contains("line 2"),
+        "bad_number: points at the comment: {msg}"
+    );
+}
+
+#[test]
+fn zero_axis_names_joint_and_axis() {
+    refused(
+        "zero_axis",
+        bad!("zero_axis"),
+        &["joint \"shoulder\"", "axis"],
+    );
+}
+
+#[test]
+fn massless_subtree_names_the_joint() {
+    refused(
+        "massless_subtree",
+        bad!("massless_subtree"),
+        &["joint \"wrist\"", "mass"],
+    );
+}
+
+#[test]
+fn floating_and_planar_joints_are_not_supported() {
+    refused(
+        "floating_joint",
+        bad!("floating_joint"),
+        &["joint \"free\"", "floating", "not supported"],
+    );
+    refused(
+        "planar_joint",
+        bad!("planar_joint"),
+        &["joint \"slide\"", "planar", "not supported"],
+    );
+}
+
+#[test]
+fn unknown_joint_type_names_the_joint() {
+    let msg = refused(
+        "unknown_joint_type",
+        bad!("unknown_joint_type"),
+        &["joint \"hinge\"", "hinge"],
+    );
+    assert!(
+        msg.contains("unknown") || msg.contains("not supported"),
+        "unknown_joint_type: {msg}"
+    );
+}
+
+#[test]
+fn no_links_is_refused() {
+    refused("no_links", bad!("no_links"), &["no links"]);
+}
+
+#[test]
+fn negative_mass_names_link_and_mass() {
+    refused(
+        "negative_mass",
+        bad!("negative_mass"),
+        &["link \"arm\"", "mass", "-1"],
+    );
+}
+
+#[test]
+fn gravity_must_be_finite() {
+    for g in [
+        [f64::NAN, 0.0, 0.0],
+        [0.0, f64::INFINITY, 0.0],
+        [0.0, 0.0, f64::NEG_INFINITY],
+    ] {
+        let o = Options {
+            gravity: g,
+            ..Options::default()
+        };
+        let msg = match generate(PLANAR, &o) {
+            Ok(_) => panic!("gravity {g:?} accepted"),
+            Err(e) => e.to_string(),
+        };
+        assert!(msg.contains("gravity"), "{msg}");
+    }
+}
+
+#[test]
+fn zero_budget_is_an_argument_error() {
+    let o = Options {
+        max_addends: 0,
+        ..Options::default()
+    };
+    assert!(matches!(generate(PLANAR, &o), Err(Error::Argument(_))));
+}
+
+#[test]
+fn small_budget_stops_with_a_budget_error() {
+    let o = Options {
+        max_addends: 20,
+        ..Options::default()
+    };
+    match generate(PUMA, &o) {
+        Err(Error::Budget { size, budget, .. }) => {
+            assert_eq!(budget, 20);
+            assert!(size > 20);
+        }
+        Err(e) => panic!("expected a budget error, got {e}"),
+        Ok(_) => panic!("PUMA 560 developed within 20 addends"),
+    }
+}
+
+#[test]
+fn huge_input_is_too_large() {
+    let limit = 16usize << 20;
+    // a valid robot padded with whitespace past 16 MiB: refused by size, not by content
+    let mut text = String::with_capacity(limit + PLANAR.len() + 2);
+    text.push_str(PLANAR);
+    text.push_str(&" ".repeat(limit + 1 - PLANAR.len()));
+    assert!(text.len() > limit);
+    match generate(&text, &Options::default()) {
+        Err(Error::TooLarge { size, limit: l }) => {
+            assert_eq!(size, text.len());
+            assert_eq!(l, limit);
+        }
+        Err(e) => panic!("expected TooLarge, got {e}"),
+        Ok(_) => panic!("a {} byte input was accepted", text.len()),
+    }
+    match generate_graph(&text, &Options::default()) {
+        Err(Error::TooLarge { .. }) => {}
+        other => panic!("generate_graph: expected TooLarge, got {:?}", other.err()),
+    }
+}
+
+#[test]
+fn bad_states_are_errors_not_panics() {
+    let model = generate(PLANAR, &Options::default()).expect("planar 2R generates");
+    let reduced = symdyn::reduce(&model, &Default::default()).expect("reduces");
+    let ok = State {
+        q: vec![0.1, 0.2],
+        dq: vec![0.3, 0.4],
+        ddq: vec![0.5, 0.6],
+    };
+    for form in [Form::Graph, Form::Developed, Form::Reduced] {
+        assert!(model.eval(&ok, None, form).is_ok());
+        assert!(reduced.eval(&ok, None, form).is_ok());
+    }
+    let mut bad = Vec::new();
+    for (field, what) in [(0, "q"), (1, "dq"), (2, "ddq")] {
+        for v in [f64::NAN, f64::INFINITY] {
+            let mut s = ok.clone();
+            [&mut s.q, &mut s.dq, &mut s.ddq][field][1] = v;
+            bad.push((format!("{what}[1] = {v}"), s));
+        }
+        for len in [0, 1, 3] {
+            let mut s = ok.clone();
+            [&mut s.q, &mut s.dq, &mut s.ddq][field].resize(len, 0.0);
+            bad.push((format!("{what} of length {len}"), s));
+        }
+    }
+    for (what, s) in &bad {
+        for form in [Form::Graph, Form::Developed, Form::Reduced] {
+            for m in [&model, &reduced] {
+                match m.eval(s, None, form) {
+                    Err(Error::Argument(msg)) => assert!(!msg.is_empty()),
+                    Err(e) => panic!("{what} {form:?}: unexpected error kind {e}"),
+                    Ok(_) => panic!("{what} {form:?}: accepted"),
+                }
+            }
+        }
+        assert!(model.values(s, None).is_err(), "{what}: values accepted");
+    }
+    // wrong number of parameters
+    assert!(model.eval(&ok, Some(&[1.0]), Form::Developed).is_err());
+    let sym = generate(
+        PLANAR,
+        &Options {
+            symbolic: true,
+            ..Options::default()
+        },
+    )
+    .expect("symbolic planar 2R generates");
+    let mut p = sym.param_values.clone();
+    p.pop();
+    assert!(sym.eval(&ok, Some(&p), Form::Developed).is_err());
+    assert!(sym.eval(&ok, Some(&p), Form::Graph).is_err());
+    p.push(1.0);
+    p.push(1.0);
+    assert!(sym.eval(&ok, Some(&p), Form::Developed).is_err());
+    // a graph-only model has no developed form
+    let g = generate_graph(PLANAR, &Options::default()).expect("graph");
+    assert!(g.eval(&ok, None, Form::Developed).is_err());
+    assert!(g.eval(&ok, None, Form::Graph).is_ok());
+}
+
+/// xorshift64*: deterministic, the same natively and in wasm.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+/// Runs `f`; natively a panic is caught and reported with `what`, in wasm a panic aborts the test anyway.
+fn no_panic<T>(what: &str, f: impl FnOnce() -> T) -> T {
+    #[cfg(not(target_family = "wasm"))]
+    {
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
+            Ok(x) => x,
+            Err(e) => {
+                let m = e
+                    .downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                    .unwrap_or_default();
+                panic!("{what}: panicked: {m}")
+            }
+        }
+    }
+    #[cfg(target_family = "wasm")]
+    {
+        let _ = what;
+        f()
+    }
+}
+
+#[test]
+fn truncated_urdfs_never_panic() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut accepted = 0;
+    for _ in 0..200 {
+        let cut = rng.below(PUMA.len());
+        if !PUMA.is_char_boundary(cut) {
+            continue;
+        }
+        let text = &PUMA[..cut];
+        let r = no_panic(&format!("PUMA 560 cut at byte {cut}"), || {
+            generate(text, &Options::default())
+        });
+        match r {
+            Ok(_) => accepted += 1,
+            Err(e) => assert!(!e.to_string().is_empty()),
+        }
+    }
+    // only a cut after the closing </robot> leaves a complete robot
+    assert!(accepted <= 2, "{accepted} truncated URDFs accepted");
+}
+
+#[test]
+fn byte_flipped_urdfs_never_panic() {
+    let mut rng = Rng(0x0123_4567_89ab_cdef);
+    for (name, text, develop) in [("planar2r", PLANAR, true), ("puma560", PUMA, false)] {
+        let bytes = text.as_bytes();
+        for _ in 0..200 {
+            let mut b = bytes.to_vec();
+            for _ in 0..1 + rng.below(3) {
+                let at = rng.below(b.len());
+                // printable ASCII, so the text stays UTF-8 (the URDFs are ASCII)
+                b[at] = b' ' + rng.below(95) as u8;
+            }
+            let Ok(s) = String::from_utf8(b) else {
+                continue;
+            };
+            let what = format!("{name} with flipped bytes");
+            let o = Options {
+                max_addends: 20_000,
+                ..Options::default()
+            };
+            no_panic(&what, || {
+                let r = if develop {
+                    generate(&s, &o)
+                } else {
+                    generate_graph(&s, &o)
+                };
+                if let Ok(m) = r {
+                    let n = m.dof();
+                    let st = State {
+                        q: vec![0.3; n],
+                        dq: vec![0.2; n],
+                        ddq: vec![0.1; n],
+                    };
+                    let _ = m.eval(&st, None, Form::Graph);
+                }
+            });
+        }
+    }
+}

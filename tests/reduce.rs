@@ -1,0 +1,601 @@
+//! Phases 3 and 4 leave every value unchanged: reduced vs developed expressions at random states (1e-10 of
+//! the expression's scale, the sum of its addends' magnitudes) for every ReduceOptions variant, numeric and
+//! symbolic parameters; the phase-4 graph and every output graph (P, H, hG, n, C) evaluate to the same values
+//! and agree with Pinocchio (fixtures); known closed forms come out (planar 2R a + b cos q2, PUMA cos(q2+q3),
+//! the difference identity); and no identity is left to apply.
+
+#[cfg(target_family = "wasm")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+mod common;
+use symdyn::expr::{Angle, Mono, Poly, Symbols, Var};
+use symdyn::reduce::trig;
+use symdyn::reduce::Output;
+use symdyn::{generate, reduce, Form, Model, Options, ReduceOptions, State};
+
+/// xorshift64*.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn sym(&mut self, a: f64) -> f64 {
+        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
+        a * (2.0 * u - 1.0)
+    }
+    fn state(&mut self, n: usize) -> State {
+        let mut v = |a: f64| (0..n).map(|_| self.sym(a)).collect::<Vec<f64>>();
+        State {
+            q: v(std::f64::consts::PI),
+            dq: v(2.0),
+            ddq: v(3.0),
+        }
+    }
+}
+
+/// Sum of |addend| at `values`: the scale against which rounding in an expression is judged.
+fn abs_scale(p: &Poly, values: &[f64]) -> f64 {
+    p.terms
+        .iter()
+        .map(|(m, k)| (k * m.eval(values)).abs())
+        .sum()
+}
+
+const ALL_VARIANTS: [(bool, bool); 4] =
+    [(true, true), (true, false), (false, true), (false, false)];
+/// For the largest models: trig on and off (the identical flag is covered on the others).
+const TRIG_VARIANTS: [(bool, bool); 2] = [(true, true), (false, true)];
+
+fn opts(symbolic: bool) -> Options {
+    Options {
+        symbolic,
+        ..Options::default()
+    }
+}
+
+/// Every check of this file on one robot in one parameter mode.
+fn check_reduce(
+    name: &str,
+    urdf: &str,
+    fx: &common::Fixture,
+    symbolic: bool,
+    variants: &[(bool, bool)],
+) {
+    let model = generate(urdf, &opts(symbolic)).expect("generates");
+    assert_eq!(model.dof_names(), fx.dof_names, "{name}: DOF order");
+    let n = model.dof();
+    let mut reduced_polys: Option<Vec<Poly>> = None;
+    for &(t, i) in variants {
+        let o = ReduceOptions {
+            trig: t,
+            identical: i,
+        };
+        let ctx = format!(
+            "{name} {} trig={t} identical={i}",
+            if symbolic { "symbolic" } else { "numeric" }
+        );
+        let r = reduce(&model, &o).expect("reduces");
+        let red = r.reduction.as_ref().expect("reduction filled");
+        assert_eq!(r.expressions.len(), model.expressions.len(), "{ctx}");
+        assert_eq!(
+            red.nodes.len(),
+            r.expressions.len(),
+            "{ctx}: one node per expression"
+        );
+        if !i {
+            assert_eq!(red.identical_expressions, 0, "{ctx}: identical off");
+        }
+        if !t {
+            assert_eq!(red.identities, 0, "{ctx}: trig off");
+            for e in &r.expressions {
+                assert_eq!(
+                    e.best().terms,
+                    e.developed.terms,
+                    "{ctx} {}: trig off changed it",
+                    e.name
+                );
+            }
+        } else {
+            // the identical flag must not change the reduced expressions
+            let polys: Vec<Poly> = r.expressions.iter().map(|e| e.best().clone()).collect();
+            match &reduced_polys {
+                None => reduced_polys = Some(polys),
+                Some(p) => assert!(
+                    p.iter().zip(&polys).all(|(a, b)| a.terms == b.terms),
+                    "{ctx}: reduced expressions depend on the identical flag"
+                ),
+            }
+        }
+        // never larger
+        for e in &r.expressions {
+            assert!(e.reduced.is_some(), "{ctx} {}: not reduced", e.name);
+            assert!(
+                e.best().len() <= e.developed.len(),
+                "{ctx} {}: {} addends after reduction, {} before",
+                e.name,
+                e.best().len(),
+                e.developed.len()
+            );
+        }
+
+        // reduced == developed, and the phase-4 graph == reduced, at random states
+        let mut rng = Rng(0x7777 ^ n as u64);
+        for k in 0..8 {
+            let s = rng.state(n);
+            let values = r.values(&s, None).expect("values");
+            let g4 = red.graph.eval(&red.nodes, &values);
+            for (e, &gv) in r.expressions.iter().zip(&g4) {
+                let dev = e.developed.eval(&values);
+                let rv = e.best().eval(&values);
+                let sc = abs_scale(&e.developed, &values);
+                assert!(
+                    (rv - dev).abs() <= 1e-10 * sc + 1e-300,
+                    "{ctx} state {k} {}: reduced {rv} developed {dev} (diff {:e}, scale {sc:e})",
+                    e.name,
+                    rv - dev
+                );
+                let sr = abs_scale(e.best(), &values).max(sc);
+                assert!(
+                    (gv - rv).abs() <= 1e-10 * sr + 1e-300,
+                    "{ctx} state {k} {}: phase-4 graph {gv} reduced {rv} (diff {:e})",
+                    e.name,
+                    gv - rv
+                );
+            }
+        }
+
+        // the reduced model and every output graph agree with Pinocchio
+        for (k, st) in fx.states.iter().enumerate() {
+            let s = st.state();
+            let d = r.eval(&s, None, Form::Reduced).expect("evaluates");
+            common::assert_dynamics(&format!("{ctx} fixture state {k} reduced"), &d, st);
+            let values = r.values(&s, None).expect("values");
+            let row_major = |m: &[Vec<f64>]| m.iter().flatten().copied().collect::<Vec<f64>>();
+            for out in &red.outputs {
+                let got = out.graph.eval(&out.nodes, &values);
+                let want = match out.output {
+                    Output::P => st.tau.clone(),
+                    Output::H => row_major(&st.m),
+                    Output::HG => st.g.clone(),
+                    Output::N => st.n.clone(),
+                    Output::C => row_major(&st.c),
+                };
+                common::assert_vec(
+                    &format!(
+                        "{ctx} fixture state {k} output {} ({:?})",
+                        out.output.name(),
+                        out.chosen
+                    ),
+                    &got,
+                    &want,
+                );
+            }
+            let names: Vec<&str> = red.outputs.iter().map(|o| o.output.name()).collect();
+            assert_eq!(names, ["P", "H", "hG", "n", "C"], "{ctx}: outputs");
+        }
+
+        // nothing left to apply
+        if t {
+            let mut symbols: Symbols = r.symbols.clone();
+            for e in &r.expressions {
+                if let Some(pair) = trig::applicable(e.best(), &mut symbols) {
+                    panic!("{ctx} {}: an identity still applies to {pair}", e.name);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn reduce_planar2r() {
+    let (u, f) = project_fixture!("robots/planar2r.urdf", "planar2r");
+    check_reduce("planar2r", u, &f, false, &ALL_VARIANTS);
+    check_reduce("planar2r", u, &f, true, &ALL_VARIANTS);
+}
+
+#[test]
+fn reduce_puma560_numeric() {
+    let (u, f) = project_fixture!("robots/puma560.urdf", "puma560");
+    check_reduce("puma560", u, &f, false, &ALL_VARIANTS);
+}
+
+#[test]
+fn reduce_puma560_symbolic() {
+    let (u, f) = project_fixture!("robots/puma560.urdf", "puma560");
+    check_reduce("puma560", u, &f, true, &ALL_VARIANTS);
+}
+
+#[test]
+fn reduce_stanford() {
+    let (u, f) = project_fixture!("robots/stanford.urdf", "stanford");
+    check_reduce("stanford", u, &f, false, &ALL_VARIANTS);
+    check_reduce("stanford", u, &f, true, &ALL_VARIANTS);
+}
+
+#[test]
+fn reduce_rx90() {
+    let (u, f) = project_fixture!("robots/rx90.urdf", "rx90");
+    check_reduce("rx90", u, &f, false, &ALL_VARIANTS);
+    check_reduce("rx90", u, &f, true, &TRIG_VARIANTS);
+}
+
+#[test]
+fn reduce_ur5_numeric() {
+    let (u, f) = reference!("ur5");
+    check_reduce("ur5", u, &f, false, &ALL_VARIANTS);
+}
+
+#[test]
+fn reduce_ur5_symbolic() {
+    let (u, f) = reference!("ur5");
+    check_reduce("ur5", u, &f, true, &TRIG_VARIANTS);
+}
+
+#[test]
+fn reduce_solo12() {
+    let (u, f) = reference!("solo12");
+    check_reduce("solo12", u, &f, false, &ALL_VARIANTS);
+    check_reduce("solo12", u, &f, true, &ALL_VARIANTS);
+}
+
+#[test]
+fn reduce_stress() {
+    let (u, f) = project_fixture!("tests/data/stress.urdf", "stress");
+    check_reduce("stress", u, &f, false, &ALL_VARIANTS);
+    check_reduce("stress", u, &f, true, &ALL_VARIANTS);
+}
+
+#[test]
+fn reduce_panda_arm() {
+    let (u, f) = reference!("panda_arm");
+    check_reduce("panda_arm", u, &f, false, &TRIG_VARIANTS);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Known closed forms.
+
+/// A sin/cos variable read back: (is sine, [(dof, coefficient)], offset).
+type TrigOf = (bool, Vec<(u16, f64)>, f64);
+
+fn trig_angle(symbols: &Symbols, v: u32) -> Option<TrigOf> {
+    let (a, sine) = symbols.trig_of(v)?;
+    let a = symbols.angle(a);
+    Some((sine, a.terms.clone(), a.offset))
+}
+
+#[test]
+fn planar2r_inertia_is_a_plus_b_cos_q2() {
+    // by hand (Spong): H11 = I1 + I2 + m1 lc1^2 + m2 (l1^2 + lc2^2) + 2 m2 l1 lc2 cos q2,
+    // H12 = I2 + m2 lc2^2 + m2 l1 lc2 cos q2, H22 = I2 + m2 lc2^2, with the URDF's numbers
+    let (l1, lc1, lc2, m1, m2, i1, i2) = (0.5, 0.25, 0.2, 1.2, 0.8, 0.025, 0.0107);
+    let want = [
+        (
+            "H11",
+            i1 + i2 + m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2),
+            2.0 * m2 * l1 * lc2,
+        ),
+        ("H12", i2 + m2 * lc2 * lc2, m2 * l1 * lc2),
+        ("H22", i2 + m2 * lc2 * lc2, 0.0),
+    ];
+    let (u, _) = project_fixture!("robots/planar2r.urdf", "planar2r");
+    let r = reduce(
+        &generate(u, &opts(false)).expect("generates"),
+        &Default::default(),
+    )
+    .expect("reduces");
+    for (name, a, b) in want {
+        let e = r.expression(name).expect("expression exists");
+        let p = e.best();
+        let (mut konst, mut cos) = (0.0, 0.0);
+        for (m, k) in &p.terms {
+            if m.is_one() {
+                konst += k;
+                continue;
+            }
+            let f: Vec<(u32, u32)> = m.factors().collect();
+            assert_eq!(f.len(), 1, "{name}: monomial {m:?} is not 1 or cos q2");
+            let (v, d) = f[0];
+            assert_eq!(d, 1, "{name}: {m:?} has a power (sin^2 / cos^2 left)");
+            assert_eq!(
+                trig_angle(&r.symbols, v),
+                Some((false, vec![(1, 1.0)], 0.0)),
+                "{name}: factor {:?} is not cos q2",
+                r.symbols.var(v)
+            );
+            cos += k;
+        }
+        assert!(
+            (konst - a).abs() <= 1e-12,
+            "{name}: constant {konst}, by hand {a}"
+        );
+        assert!(
+            (cos - b).abs() <= 1e-12,
+            "{name}: cos q2 coefficient {cos}, by hand {b}"
+        );
+        assert!(p.len() <= 2, "{name}: {} addends", p.len());
+    }
+    // gravity: hG1 = g ((m1 lc1 + m2 l1) cos q1 + m2 lc2 cos(q1 + q2)), hG2 = g m2 lc2 cos(q1 + q2)
+    let g = 9.81;
+    for (name, c1, c12) in [
+        ("hG1", g * (m1 * lc1 + m2 * l1), g * m2 * lc2),
+        ("hG2", 0.0, g * m2 * lc2),
+    ] {
+        let p = r.expression(name).expect("exists").best();
+        let (mut a, mut b) = (0.0, 0.0);
+        for (m, k) in &p.terms {
+            let f: Vec<(u32, u32)> = m.factors().collect();
+            assert_eq!(f.len(), 1, "{name}: {m:?}");
+            match trig_angle(&r.symbols, f[0].0) {
+                Some((false, t, o)) if t == [(0, 1.0)] && o == 0.0 => a += k,
+                Some((false, t, o)) if t == [(0, 1.0), (1, 1.0)] && o == 0.0 => b += k,
+                other => panic!("{name}: factor {other:?} is neither cos q1 nor cos(q1+q2)"),
+            }
+        }
+        assert!(
+            (a - c1).abs() <= 1e-12 && (b - c12).abs() <= 1e-12,
+            "{name}: {a} cos q1 + {b} cos(q1+q2)"
+        );
+    }
+}
+
+/// No addend M sin^2 x has a partner M cos^2 x.
+fn assert_no_pythagorean_pair(ctx: &str, p: &Poly, symbols: &Symbols) {
+    let monos: std::collections::HashSet<&Mono> = p.terms.iter().map(|(m, _)| m).collect();
+    for (m, _) in &p.terms {
+        for (v, d) in m.factors() {
+            if d < 2 {
+                continue;
+            }
+            if let Some((a, true)) = symbols.trig_of(v) {
+                let c = (0..symbols.len() as u32).find(|&w| *symbols.var(w) == Var::Cos(a));
+                if let Some(c) = c {
+                    let rest = m.divide(v, 2).expect("degree >= 2");
+                    let partner = rest.mul(&Mono::var(c, 2));
+                    assert!(
+                        !monos.contains(&partner),
+                        "{ctx}: sin^2 + cos^2 pair left in {m:?}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn puma560_has_compound_angles_and_no_pythagorean_pairs() {
+    let (u, _) = project_fixture!("robots/puma560.urdf", "puma560");
+    for symbolic in [false, true] {
+        let r = reduce(
+            &generate(u, &opts(symbolic)).expect("generates"),
+            &Default::default(),
+        )
+        .expect("reduces");
+        let mut compound = 0;
+        let mut q2q3 = false;
+        for e in &r.expressions {
+            assert_no_pythagorean_pair(&format!("puma560 {}", e.name), e.best(), &r.symbols);
+            for (m, _) in &e.best().terms {
+                for (v, _) in m.factors() {
+                    if let Some((false, t, _)) = trig_angle(&r.symbols, v) {
+                        if t.len() == 2 {
+                            compound += 1;
+                            q2q3 |= t == [(1, 1.0), (2, 1.0)];
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            compound > 0,
+            "puma560 symbolic={symbolic}: no cos of a two-joint angle"
+        );
+        assert!(
+            q2q3,
+            "puma560 symbolic={symbolic}: cos(q2 + q3) does not appear"
+        );
+        let red = r.reduction.as_ref().expect("reduced");
+        assert!(red.identities > 0);
+        // reduction shrinks the model
+        let dev = &red.phases[0].counts;
+        let trig = &red.phases[1].counts;
+        assert!(trig.addends < dev.addends, "{trig:?} vs {dev:?}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Identities by hand.
+
+struct Hand {
+    s: Symbols,
+}
+
+impl Hand {
+    fn new() -> Hand {
+        let mut s = Symbols::default();
+        // q1..q4 exist
+        for i in 0..4 {
+            s.intern(Var::Dq(i));
+        }
+        Hand { s }
+    }
+    fn angle(terms: &[(u16, f64)]) -> Angle {
+        Angle {
+            terms: terms.to_vec(),
+            offset: 0.0,
+        }
+    }
+    fn sin(&mut self, t: &[(u16, f64)]) -> u32 {
+        match self.s.sin(Self::angle(t)) {
+            symdyn::expr::symbols::Trig::Var(sign, v) => {
+                assert_eq!(sign, 1.0);
+                v
+            }
+            c => panic!("{c:?}"),
+        }
+    }
+    fn cos(&mut self, t: &[(u16, f64)]) -> u32 {
+        match self.s.cos(Self::angle(t)) {
+            symdyn::expr::symbols::Trig::Var(_, v) => v,
+            c => panic!("{c:?}"),
+        }
+    }
+    fn dq(&mut self, i: u16) -> u32 {
+        self.s.intern(Var::Dq(i))
+    }
+}
+
+fn poly(terms: Vec<(Vec<(u32, u32)>, f64)>) -> Poly {
+    Poly::from_terms(terms.into_iter().map(|(f, k)| (Mono::from_factors(f), k)))
+}
+
+/// p == k * (the one variable of `want`'s single factor), as (coefficient, angle, sine).
+fn single(p: &Poly, s: &Symbols) -> (f64, bool, Vec<(u16, f64)>) {
+    assert_eq!(p.len(), 1, "expected one addend, got {p:?}");
+    let (m, k) = &p.terms[0];
+    let f: Vec<(u32, u32)> = m.factors().collect();
+    let trig: Vec<(u32, u32)> = f
+        .iter()
+        .copied()
+        .filter(|(v, _)| s.trig_of(*v).is_some())
+        .collect();
+    assert_eq!(trig.len(), 1, "expected one trig factor, got {m:?}");
+    assert_eq!(trig[0].1, 1);
+    let (sine, t, _) = trig_angle(s, trig[0].0).expect("trig");
+    (*k, sine, t)
+}
+
+#[test]
+fn difference_identity_gives_back_the_simpler_angle() {
+    // cos(q2+q3) cos q2 + sin(q2+q3) sin q2 = cos q3
+    let mut h = Hand::new();
+    let (c23, s23) = (h.cos(&[(1, 1.0), (2, 1.0)]), h.sin(&[(1, 1.0), (2, 1.0)]));
+    let (c2, s2) = (h.cos(&[(1, 1.0)]), h.sin(&[(1, 1.0)]));
+    let p = poly(vec![
+        (vec![(c23, 1), (c2, 1)], 1.0),
+        (vec![(s23, 1), (s2, 1)], 1.0),
+    ]);
+    let (r, st) = trig::eliminate(&p, &mut h.s);
+    assert_eq!(single(&r, &h.s), (1.0, false, vec![(2, 1.0)]), "{r:?}");
+    assert!(st.identities >= 1);
+    assert!(trig::applicable(&r, &mut h.s).is_none());
+
+    // sin(q2+q3) cos q2 - cos(q2+q3) sin q2 = sin q3, with a common factor 2.5 q'1
+    let mut h = Hand::new();
+    let (c23, s23) = (h.cos(&[(1, 1.0), (2, 1.0)]), h.sin(&[(1, 1.0), (2, 1.0)]));
+    let (c2, s2) = (h.cos(&[(1, 1.0)]), h.sin(&[(1, 1.0)]));
+    let d1 = h.dq(0);
+    let p = poly(vec![
+        (vec![(s23, 1), (c2, 1), (d1, 1)], 2.5),
+        (vec![(c23, 1), (s2, 1), (d1, 1)], -2.5),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s);
+    assert_eq!(single(&r, &h.s), (2.5, true, vec![(2, 1.0)]), "{r:?}");
+    assert_eq!(r.terms[0].0.degree_of(d1), 1);
+
+    // sum forms, then the Pythagorean identity: 3 (s1^2 + c1^2) q'2 = 3 q'2
+    let mut h = Hand::new();
+    let (c1, s1) = (h.cos(&[(0, 1.0)]), h.sin(&[(0, 1.0)]));
+    let d2 = h.dq(1);
+    let p = poly(vec![
+        (vec![(s1, 2), (d2, 1)], 3.0),
+        (vec![(c1, 2), (d2, 1)], 3.0),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s);
+    assert_eq!(r.len(), 1);
+    assert_eq!(r.terms[0].1, 3.0);
+    assert_eq!(r.terms[0].0, Mono::var(d2, 1));
+
+    // cos q1 cos q2 - sin q1 sin q2 = cos(q1+q2); sin q1 cos q2 + cos q1 sin q2 = sin(q1+q2)
+    let mut h = Hand::new();
+    let (c1, s1, c2, s2) = (
+        h.cos(&[(0, 1.0)]),
+        h.sin(&[(0, 1.0)]),
+        h.cos(&[(1, 1.0)]),
+        h.sin(&[(1, 1.0)]),
+    );
+    let p = poly(vec![
+        (vec![(c1, 1), (c2, 1)], 0.7),
+        (vec![(s1, 1), (s2, 1)], -0.7),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s);
+    assert_eq!(single(&r, &h.s), (0.7, false, vec![(0, 1.0), (1, 1.0)]));
+    let p = poly(vec![
+        (vec![(s1, 1), (c2, 1)], -1.5),
+        (vec![(c1, 1), (s2, 1)], -1.5),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s);
+    assert_eq!(single(&r, &h.s), (-1.5, true, vec![(0, 1.0), (1, 1.0)]));
+}
+
+#[test]
+fn identities_chain_to_a_fixed_point_and_keep_values() {
+    // c1 c2 c3 - s1 s2 c3 - c1 s2 s3 - s1 c2 s3 = cos(q1+q2) c3 - sin(q1+q2) s3 = cos(q1+q2+q3)
+    let mut h = Hand::new();
+    let (c1, s1, c2, s2, c3, s3) = (
+        h.cos(&[(0, 1.0)]),
+        h.sin(&[(0, 1.0)]),
+        h.cos(&[(1, 1.0)]),
+        h.sin(&[(1, 1.0)]),
+        h.cos(&[(2, 1.0)]),
+        h.sin(&[(2, 1.0)]),
+    );
+    let p = poly(vec![
+        (vec![(c1, 1), (c2, 1), (c3, 1)], 1.0),
+        (vec![(s1, 1), (s2, 1), (c3, 1)], -1.0),
+        (vec![(c1, 1), (s2, 1), (s3, 1)], -1.0),
+        (vec![(s1, 1), (c2, 1), (s3, 1)], -1.0),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s);
+    assert_eq!(
+        single(&r, &h.s),
+        (1.0, false, vec![(0, 1.0), (1, 1.0), (2, 1.0)]),
+        "{r:?}"
+    );
+    // unequal coefficients: 2 s1^2 + 5 c1^2 + 0.3 s1 c2 + 0.1 c1 s2: values kept, nothing left to apply
+    let p = poly(vec![
+        (vec![(s1, 2)], 2.0),
+        (vec![(c1, 2)], 5.0),
+        (vec![(s1, 1), (c2, 1)], 0.3),
+        (vec![(c1, 1), (s2, 1)], 0.1),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s);
+    assert!(trig::applicable(&r, &mut h.s).is_none(), "{r:?}");
+    let mut rng = Rng(99);
+    for _ in 0..50 {
+        let q: Vec<f64> = (0..4).map(|_| rng.sym(3.0)).collect();
+        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[]);
+        let want = 2.0 * q[0].sin().powi(2)
+            + 5.0 * q[0].cos().powi(2)
+            + 0.3 * q[0].sin() * q[1].cos()
+            + 0.1 * q[0].cos() * q[1].sin();
+        assert!(
+            (r.eval(&v) - want).abs() <= 1e-13,
+            "{} vs {want}",
+            r.eval(&v)
+        );
+        assert!((p.eval(&v) - want).abs() <= 1e-13);
+    }
+}
+
+#[test]
+fn reduced_model_is_a_model() {
+    // reduce is a function of its input: the input is untouched, reducing twice gives the same expressions
+    let (u, _) = project_fixture!("robots/stanford.urdf", "stanford");
+    let m: Model = generate(u, &opts(false)).expect("generates");
+    let r1 = reduce(&m, &Default::default()).expect("reduces");
+    assert!(m.reduction.is_none());
+    assert!(m.expressions.iter().all(|e| e.reduced.is_none()));
+    let r2 = reduce(&m, &Default::default()).expect("reduces");
+    for (a, b) in r1.expressions.iter().zip(&r2.expressions) {
+        assert_eq!(
+            a.best().terms,
+            b.best().terms,
+            "{}: not deterministic",
+            a.name
+        );
+    }
+}
