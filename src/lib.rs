@@ -16,6 +16,7 @@ pub mod error;
 pub mod export;
 pub mod expr;
 pub mod graph;
+pub mod graph_opt;
 pub mod model;
 pub mod newton_euler;
 pub mod reduce;

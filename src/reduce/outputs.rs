@@ -282,8 +282,10 @@ pub fn build_all(model: &mut Model, _o: &ReduceOptions) -> Result<Vec<OutputCode
     let mut res = Vec::new();
     for out in Output::ALL {
         let (cg, cn) = closed_form(model, out);
+        let (cg, cn) = crate::graph_opt::optimise(cg, cn, &model.symbols);
         let closed = cg.counts(&needed(out, &cn, model.dof()), &model.symbols);
-        let rec = recursive_form(model, out);
+        let rec = recursive_form(model, out)
+            .map(|(g, nodes)| crate::graph_opt::optimise(g, nodes, &model.symbols));
         let recursive = rec
             .as_ref()
             .map(|(g, nodes)| g.counts(&needed(out, nodes, model.dof()), &model.symbols));

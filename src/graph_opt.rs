@@ -1,0 +1,185 @@
+//! A rebuilding pass over a calculating graph: every sum whose parts are used nowhere else is read as a sum of
+//! products of *atoms* (nodes that are shared, or leaves) and factored by the same greedy Horner rule as phase 4
+//! (x y + x z -> x (y + z), one multiplication less each time). Rebuilding goes through the customisation rules
+//! and hash-consing of the graph; `optimise` keeps the original when the result is not cheaper.
+
+use crate::expr::Symbols;
+use crate::graph::{Graph, Node, NodeId};
+
+struct Pass<'a> {
+    old: &'a Graph,
+    uses: Vec<u32>,
+    map: Vec<Option<NodeId>>,
+    new: Graph,
+    symbols: &'a Symbols,
+}
+
+impl Pass<'_> {
+    /// The signed addends of the sum at `a`, descending through sums used only here.
+    fn addends(&self, a: NodeId) -> Vec<(f64, NodeId)> {
+        let mut out = Vec::new();
+        let mut stack = vec![(1.0, a, true)];
+        while let Some((sign, x, root)) = stack.pop() {
+            let private = root || self.uses[x as usize] == 1;
+            match self.old.nodes[x as usize] {
+                Node::Add(p, q) if private => stack.extend([(sign, q, false), (sign, p, false)]),
+                Node::Sub(p, q) if private => stack.extend([(-sign, q, false), (sign, p, false)]),
+                Node::Neg(p) if private => stack.push((-sign, p, false)),
+                _ => out.push((sign, x)),
+            }
+        }
+        out
+    }
+
+    /// An addend as coefficient times atoms, descending through products used only here.
+    fn product(&self, sign: f64, a: NodeId) -> (f64, Vec<NodeId>) {
+        let mut coef = sign;
+        let mut atoms = Vec::new();
+        let mut stack = vec![(a, true)];
+        while let Some((x, root)) = stack.pop() {
+            let private = root || self.uses[x as usize] == 1;
+            match self.old.nodes[x as usize] {
+                Node::Const(c) => coef *= c,
+                Node::Mul(p, q) if private => stack.extend([(q, false), (p, false)]),
+                Node::Neg(p) if private => {
+                    coef = -coef;
+                    stack.push((p, false));
+                }
+                _ => atoms.push(x),
+            }
+        }
+        atoms.sort_unstable();
+        (coef, atoms)
+    }
+
+    /// Horner on addends over atoms: take out the atom in most addends, recurse.
+    fn horner(&mut self, terms: Vec<(f64, Vec<NodeId>)>) -> NodeId {
+        let mut count: std::collections::BTreeMap<NodeId, usize> = Default::default();
+        for (_, atoms) in &terms {
+            let mut prev = None;
+            for &x in atoms {
+                if prev != Some(x) {
+                    *count.entry(x).or_insert(0) += 1;
+                }
+                prev = Some(x);
+            }
+        }
+        let best = count
+            .iter()
+            .filter(|(_, &c)| c >= 2)
+            .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+            .map(|(&x, _)| x);
+        let Some(x) = best else {
+            let mut acc = self.new.constant(0.0);
+            for (coef, atoms) in terms {
+                let mut p = self.new.constant(coef);
+                for a in atoms {
+                    let n = self.build(a);
+                    p = self.new.mul(p, n);
+                }
+                acc = self.new.add(acc, p);
+            }
+            return acc;
+        };
+        let (mut with, without): (Vec<_>, Vec<_>) =
+            terms.into_iter().partition(|(_, atoms)| atoms.contains(&x));
+        for (_, atoms) in &mut with {
+            if let Some(i) = atoms.iter().position(|&a| a == x) {
+                atoms.remove(i);
+            }
+        }
+        let inner = self.horner(with);
+        let xn = self.build(x);
+        let head = self.new.mul(xn, inner);
+        if without.is_empty() {
+            head
+        } else {
+            let rest = self.horner(without);
+            self.new.add(head, rest)
+        }
+    }
+
+    fn sum(&mut self, a: NodeId) -> NodeId {
+        let terms: Vec<(f64, Vec<NodeId>)> = self
+            .addends(a)
+            .into_iter()
+            .map(|(s, x)| self.product(s, x))
+            .collect();
+        self.horner(terms)
+    }
+
+    fn build(&mut self, a: NodeId) -> NodeId {
+        if let Some(n) = self.map[a as usize] {
+            return n;
+        }
+        let n = match self.old.nodes[a as usize] {
+            Node::Const(c) => self.new.constant(c),
+            Node::Var(v) => self.new.var(v, self.symbols),
+            Node::Add(..) | Node::Sub(..) => self.sum(a),
+            Node::Mul(x, y) => {
+                let (p, q) = (self.build(x), self.build(y));
+                self.new.mul(p, q)
+            }
+            Node::Neg(x) => {
+                let p = self.build(x);
+                self.new.neg(p)
+            }
+        };
+        if let Some(name) = self.old.names.get(&a) {
+            self.new.name(n, name.clone());
+        }
+        self.map[a as usize] = Some(n);
+        n
+    }
+}
+
+/// Deepest graph (levels) the recursive rebuild accepts (wasm has a small stack).
+const MAX_DEPTH: u32 = 400;
+
+fn uses(g: &Graph, outputs: &[NodeId]) -> Vec<u32> {
+    let seen = g.reachable(outputs);
+    let mut u = vec![0u32; g.len()];
+    for (i, n) in g.nodes.iter().enumerate() {
+        if !seen[i] {
+            continue;
+        }
+        match *n {
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                u[a as usize] += 1;
+                u[b as usize] += 1;
+            }
+            Node::Neg(a) => u[a as usize] += 1,
+            _ => {}
+        }
+    }
+    for &o in outputs {
+        u[o as usize] += 1;
+    }
+    u
+}
+
+/// The graph rebuilt with common factors taken out, repeated while it gets cheaper (at most a few rounds).
+pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Vec<NodeId>) {
+    // the rebuild recurses along paths; very deep graphs (long plain sums) are left as they are
+    if outputs.iter().any(|&o| g.level[o as usize] > MAX_DEPTH) {
+        return (g, outputs);
+    }
+    let mut best = (g, outputs);
+    for _ in 0..4 {
+        let cost = best.0.counts(&best.1, symbols).total();
+        let mut pass = Pass {
+            old: &best.0,
+            uses: uses(&best.0, &best.1),
+            map: vec![None; best.0.len()],
+            new: Graph::new(),
+            symbols,
+        };
+        let outs: Vec<NodeId> = best.1.iter().map(|&o| pass.build(o)).collect();
+        let new = pass.new;
+        if new.counts(&outs, symbols).total() >= cost {
+            break;
+        }
+        best = (new, outs);
+    }
+    best
+}
