@@ -162,6 +162,7 @@ fn check_reduce(
                     Output::H => row_major(&st.m),
                     Output::HG => st.g.clone(),
                     Output::N => st.n.clone(),
+                    Output::Nle => st.n.iter().zip(&st.g).map(|(a, b)| a + b).collect(),
                     Output::C => row_major(&st.c),
                 };
                 common::assert_vec(

@@ -89,6 +89,7 @@ pub fn func_name(o: Output) -> &'static str {
         Output::HG => "gravity",
         Output::N => "coriolis",
         Output::C => "christoffel",
+        Output::Nle => "nonlinear_effects",
     }
 }
 
@@ -100,6 +101,7 @@ pub fn result_name(o: Output) -> &'static str {
         Output::HG => "hG",
         Output::N => "n",
         Output::C => "C",
+        Output::Nle => "h",
     }
 }
 

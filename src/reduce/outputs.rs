@@ -27,10 +27,20 @@ pub enum Output {
     N,
     /// Christoffel matrix C(q, q') (row-major).
     C,
+    /// Nonlinear effects h(q, q') = n + h_G (P at q'' = 0).
+    #[serde(rename = "h")]
+    Nle,
 }
 
 impl Output {
-    pub const ALL: [Output; 5] = [Output::P, Output::H, Output::HG, Output::N, Output::C];
+    pub const ALL: [Output; 6] = [
+        Output::P,
+        Output::H,
+        Output::HG,
+        Output::N,
+        Output::C,
+        Output::Nle,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -39,6 +49,7 @@ impl Output {
             Output::HG => "hG",
             Output::N => "n",
             Output::C => "C",
+            Output::Nle => "h",
         }
     }
 
@@ -53,7 +64,7 @@ impl Output {
     }
 
     pub fn uses_dq(self) -> bool {
-        matches!(self, Output::P | Output::N | Output::C)
+        matches!(self, Output::P | Output::N | Output::C | Output::Nle)
     }
 
     pub fn uses_ddq(self) -> bool {
@@ -108,9 +119,13 @@ fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
                 )
             })
             .collect(),
-        Output::N => (0..n)
+        Output::N | Output::Nle => (0..n)
             .map(|i| {
-                let mut acc = Poly::zero();
+                let mut acc = if out == Output::Nle {
+                    get(model, ExprKind::HG, &[i])
+                } else {
+                    Poly::zero()
+                };
                 for j in 0..n {
                     for k in j..n {
                         let c = get(model, ExprKind::C, &[i, j, k]);
@@ -199,17 +214,26 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
             model.options.symbolic,
             &mut model.symbols,
         )),
-        Output::N => {
-            let ne = newton_euler::build(
-                &model.robot,
-                model.options.symbolic,
-                false,
-                &mut model.symbols,
-            );
-            let s = model.symbols.clone();
-            Some(ne.graph.specialise(&ne.tau, &s, |v| {
-                (is(v, &s, |x| matches!(x, Var::Ddq(_)))).then_some(0.0)
-            }))
+        Output::N | Output::Nle => {
+            // P at q'' = 0, without gravity (n) or with it (n + h_G), in the cheaper formulation
+            let mut forms = Vec::new();
+            for u_form in [false, true] {
+                let gravity = out == Output::Nle;
+                let ne = newton_euler::build_variant(
+                    &model.robot,
+                    model.options.symbolic,
+                    gravity,
+                    u_form,
+                    &mut model.symbols,
+                );
+                let s = model.symbols.clone();
+                forms.push(ne.graph.specialise(&ne.tau, &s, |v| {
+                    (is(v, &s, |x| matches!(x, Var::Ddq(_)))).then_some(0.0)
+                }));
+            }
+            let b = forms.pop()?;
+            let a = forms.pop()?;
+            Some(cheaper(a, b, &model.symbols))
         }
         Output::C => {
             // Christoffel symbols by polarisation of n(q') = P without gravity at q'' = 0:
