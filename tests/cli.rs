@@ -200,7 +200,7 @@ fn stats_json_parses() {
             .iter()
             .map(|o| o["output"].as_str().expect("output name"))
             .collect();
-        assert_eq!(outs, ["P", "H", "hG", "n", "C"], "{args:?}");
+        assert_eq!(outs, ["P", "H", "hG", "n", "C", "h"], "{args:?}");
         for o in v["outputs"].as_array().expect("outputs") {
             let c = o["chosen"].as_str().expect("chosen");
             assert!(c == "closed" || c == "recursive", "{o}");

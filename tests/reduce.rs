@@ -176,7 +176,7 @@ fn check_reduce(
                 );
             }
             let names: Vec<&str> = red.outputs.iter().map(|o| o.output.name()).collect();
-            assert_eq!(names, ["P", "H", "hG", "n", "C"], "{ctx}: outputs");
+            assert_eq!(names, ["P", "H", "hG", "n", "C", "h"], "{ctx}: outputs");
         }
 
         // nothing left to apply

@@ -4,10 +4,40 @@
 // Workers: the model worker holds the Model shown on the page and answers LaTeX / export requests;
 // a load runs in a separate job worker which becomes the model worker when it succeeds. Cancel
 // terminates the job worker only, so the shown model stays usable. A spare worker is kept warm.
+//
+// Start-up (see the boot script in index.html): the wasm module is compiled once by the page and handed to
+// every worker (so each worker only instantiates it, and code tiered up in one is used by all); the first
+// worker is started and asked for the PUMA 560 before CSS, KaTeX and this file are loaded.
+//
+// Timings: window.symdynTimings = { loadToRendered, lastRobotMs, fullyRendered, marks, loads }.
+//   loadToRendered  ms from navigation start until the first model's featured expression (H11) and every other
+//                   open expression on screen show their first screenful (long sums: the first rows; the rest is
+//                   rendered in the background, done at fullyRendered)
+//   lastRobotMs     ms from the start of the last load until its expressions were listed
+//   marks           [{name, start, end}] (ms since navigation start) from the page and the workers
+//   loads           [{label, ms, breakdown: {phase: ms}}] per finished load
 
-window.symdynTimings = { loadToRendered: null, lastRobotMs: null };
+const boot = window.__symdynBoot ?? null;
+window.symdynTimings = { loadToRendered: null, lastRobotMs: null, fullyRendered: null, marks: [], loads: [] };
+const T = window.symdynTimings;
+function measure(name, start, end = performance.now()) {
+  T.marks.push({ name, start, end });
+  try {
+    performance.measure(name, { start, end });
+  } catch {}
+  return end;
+}
+measure('app.js evaluated', 0);
 
 const WORKER_URL = new URL('./worker.js', import.meta.url);
+const WASM_URL = new URL('./pkg/symdyn_bg.wasm', import.meta.url);
+// The compiled module shared by all workers (null: each worker fetches and compiles it itself).
+const wasmModule = boot?.module ?? compileWasm();
+function compileWasm() {
+  const slow = () => fetch(WASM_URL).then((r) => r.arrayBuffer()).then((b) => WebAssembly.compile(b));
+  const p = WebAssembly.compileStreaming ? WebAssembly.compileStreaming(fetch(WASM_URL)).catch(slow) : slow();
+  return p.catch(() => null);
+}
 const LONG_ADDENDS = 60; // collapsed by default above this many addends (developed form)
 const HUGE_ADDENDS = 3000; // rendering asks for confirmation above this many
 const MAX_FILE_BYTES = 32 * 1024 * 1024;
@@ -36,43 +66,93 @@ class Cancelled extends Error {
 // ---------------------------------------------------------------- worker wrapper
 
 let nextReq = 1;
+let workerCount = 0;
 class SymdynWorker {
-  constructor() {
-    this.worker = new Worker(WORKER_URL, { type: 'module' });
+  /** @param {object} [b] the boot object of index.html: adopt its worker, its buffered replies and requests -1, -2 */
+  constructor(b) {
+    this.id = ++workerCount;
     this.pending = new Map();
     this.dead = false;
-    this.worker.onmessage = (ev) => {
-      const m = ev.data;
-      const p = this.pending.get(m.req);
-      if (!p) return;
-      if (m.progress) {
-        p.onProgress?.(m.progress);
-        return;
-      }
-      this.pending.delete(m.req);
-      if (m.ok) p.resolve(m.result);
-      else {
-        if (m.fatal) this.dead = true;
-        p.reject(new Error(m.message));
-      }
+    const workerError = (ev) => {
+      ev?.preventDefault?.();
+      this.fail(new Error(ev?.message ? `worker error: ${ev.message}` : 'the worker failed to start (is pkg/ built?)'));
     };
-    this.worker.onerror = (ev) => {
-      ev.preventDefault?.();
-      this.fail(new Error(ev.message ? `worker error: ${ev.message}` : 'the worker failed to start (is pkg/ built?)'));
-    };
+    if (b) {
+      this.worker = b.worker;
+      this.gate = b.gate;
+      this.early = new Map([-1, -2].map((req) => [req, this.expect(req)]));
+    } else {
+      this.worker = new Worker(WORKER_URL, { type: 'module' });
+      this.gate = wasmModule.then((module) => this.worker.postMessage({ req: 0, op: 'init', module: module ?? undefined }));
+    }
+    this.worker.onmessage = (ev) => this.receive(ev.data);
+    this.worker.onerror = workerError;
+    if (b) {
+      for (const m of b.msgs.splice(0)) this.receive(m);
+      if (b.error) workerError(b.error instanceof Error ? { message: b.error.message } : b.error);
+    }
+  }
+  receive(m) {
+    syncBootMarks();
+    if (m.marks) for (const k of m.marks) measure(`worker ${this.id}: ${k.name}`, k.start - performance.timeOrigin, k.end - performance.timeOrigin);
+    const p = this.pending.get(m.req);
+    if (!p) return;
+    if (m.progress) {
+      p.lastProgress = m.progress;
+      p.onProgress?.(m.progress);
+      return;
+    }
+    this.pending.delete(m.req);
+    if (m.result?.robotName != null) measure(`worker ${this.id}: load reply received`, performance.now());
+    if (m.ok) p.resolve(m.result);
+    else {
+      if (m.fatal) this.dead = true;
+      p.reject(new Error(m.message));
+    }
+  }
+  expect(req) {
+    const p = {};
+    p.promise = new Promise((resolve, reject) => Object.assign(p, { resolve, reject }));
+    p.promise.catch(() => {});
+    this.pending.set(req, p);
+    return p;
+  }
+  /** The reply to a request sent by the boot script (still pending or already arrived). */
+  adopt(req, onProgress) {
+    const p = this.early?.get(req);
+    if (!p) return Promise.reject(new Error(`no early request ${req}`));
+    p.onProgress = onProgress;
+    if (p.lastProgress) onProgress?.(p.lastProgress);
+    return p.promise;
   }
   call(op, args = {}, onProgress) {
     if (this.dead) return Promise.reject(new Error('the worker stopped; reload the robot'));
     const req = nextReq++;
-    return new Promise((resolve, reject) => {
-      this.pending.set(req, { resolve, reject, onProgress });
-      this.worker.postMessage({ req, op, ...args });
-    });
+    const p = this.expect(req);
+    p.onProgress = onProgress;
+    this.gate.then(() => this.worker.postMessage({ req, op, ...args }));
+    return p.promise;
   }
   fail(err) {
     this.dead = true;
     for (const p of this.pending.values()) p.reject(err);
     this.pending.clear();
+  }
+  /** Expression LaTeX: requests made in the same task go to the worker as one message. */
+  latex(name) {
+    if (!this.batch) {
+      const batch = (this.batch = { names: [], waiters: [] });
+      queueMicrotask(() => {
+        this.batch = null;
+        this.call('latex', { names: batch.names }).then(
+          (out) => batch.waiters.forEach((w, i) => (out[i]?.error ? w.reject(new Error(out[i].error)) : w.resolve(out[i]))),
+          (e) => batch.waiters.forEach((w) => w.reject(e)));
+      });
+    }
+    return new Promise((resolve, reject) => {
+      this.batch.names.push(name);
+      this.batch.waiters.push({ resolve, reject });
+    });
   }
   terminate() {
     this.worker.terminate();
@@ -179,20 +259,25 @@ function markFinished() {
   if (!job) document.body.dataset.finished = String(++finishedLoads);
 }
 
-async function loadRobot(source, label) {
+async function loadRobot(source, label, early) {
   try {
-    await loadRobotInner(source, label);
+    await loadRobotInner(source, label, early);
   } finally {
     markFinished();
   }
 }
 
-async function loadRobotInner(source, label) {
+const sameJSON = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+
+/** early: {worker, req, source, options, t0} when the boot script already asked that worker for this load. */
+async function loadRobotInner(source, label, early) {
   cancelJob(true);
   const options = currentOptions();
   const seq = ++seqCounter;
-  const t0 = performance.now();
-  const worker = takeWorker();
+  if (early && !(sameJSON(early.source, source) && sameJSON(early.options, options))) early = null;
+  const t0 = early ? early.t0 : performance.now();
+  const worker = early ? early.worker : takeWorker();
+  if (spare === worker) spare = null;
   const myJob = { worker, seq, cancelled: false };
   job = myJob;
   setState('busy');
@@ -201,9 +286,10 @@ async function loadRobotInner(source, label) {
   showProgress({ stage: 'generate', phase: 'parse', done: 0, total: 0 });
   let info;
   try {
-    info = await worker.call('load', { source, options }, (p) => {
+    const onProgress = (p) => {
       if (job === myJob) showProgress(p);
-    });
+    };
+    info = await (early ? worker.adopt(early.req, onProgress) : worker.call('load', { source, options, latex: ['H11'] }, onProgress));
   } catch (e) {
     if (myJob.cancelled || e instanceof Cancelled) return;
     job = null;
@@ -222,18 +308,24 @@ async function loadRobotInner(source, label) {
   const old = modelWorker;
   modelWorker = worker;
   if (old) old.terminate();
+  const tReply = measure(`load ${seq} (${label}): reply`, t0);
+  pauseBackground(true);
+  background.length = 0; // jobs of the previous model
   shown = { seq, info, source, options, label };
   renderModel(info);
-  const ms = performance.now() - t0;
-  window.symdynTimings.lastRobotMs = ms;
+  const tListed = performance.now();
+  const ms = tListed - t0;
+  measure(`load ${seq}: model and expressions listed`, tReply, tListed);
+  T.lastRobotMs = ms;
+  T.loads.push({ seq, label, ms, breakdown: loadBreakdown(worker, t0, tReply, tListed) });
   $('timing').textContent =
     `generate ${fmtMs(info.timings.generateMs)}, reduce ${fmtMs(info.timings.reduceMs)}, ` +
     `listed ${fmtMs(ms)} after loading started`;
   showStatus(`Loaded ${info.robotName} (${info.dofNames.length} DOF) in ${fmtMs(ms)}.`);
   setState('ready');
   document.body.dataset.seq = String(seq);
-  setTimeout(warmSpare, 50);
-  if (window.symdynTimings.loadToRendered == null) {
+  const first = T.loadToRendered == null;
+  if (first) {
     // The bench measures page load -> first model with H11 (or the first expression) rendered.
     const featured = document.querySelector('#expr-list details.expr[data-name="H11"]') ?? document.querySelector('#expr-list details.expr');
     if (featured) {
@@ -241,10 +333,62 @@ async function loadRobotInner(source, label) {
       featured._visible = true;
       maybeRender(featured);
     }
-    await afterVisibleRendered();
-    window.symdynTimings.loadToRendered = performance.now(); // since navigation start
+  }
+  await afterVisibleRendered();
+  if (shown?.seq !== seq) return;
+  measure(`load ${seq}: visible expressions rendered`, tListed);
+  pauseBackground(false);
+  if (first) {
+    T.loadToRendered = performance.now(); // since navigation start
     document.body.dataset.firstRendered = 'true';
   }
+  // Then, off the critical path: the rest of long expressions, the graph equations, a warm spare worker.
+  addGraphGroups(info, seq, worker);
+  setTimeout(warmSpare, 50);
+  backgroundDone().then(() => {
+    if (shown?.seq !== seq) return;
+    const t = performance.now();
+    measure(`load ${seq}: background rendering done`, tListed, t);
+    if (first) T.fullyRendered = t;
+  });
+}
+
+/** Where the time of one load went: the worker's phases (from its marks) and the page's steps, in ms. */
+function loadBreakdown(worker, t0, tReply, tListed) {
+  syncBootMarks();
+  const out = {};
+  const add = (k, v) => (out[k] = Math.round(((out[k] ?? 0) + v) * 10) / 10);
+  const prefix = `worker ${worker.id}: `;
+  let busyStart = null;
+  let busyEnd = null;
+  for (const m of T.marks) {
+    if (m.start < t0 - 0.5 || m.end > tReply + 0.5) continue;
+    if (m.name.startsWith('boot: ')) add(m.name.slice(6), m.end - m.start);
+    else if (m.name === 'app.js evaluated') add('navigation -> app.js evaluated (in parallel)', m.end - m.start);
+    else if (m.name.startsWith(prefix) && m.end > m.start) {
+      const k = m.name.slice(prefix.length);
+      add(k === 'worker evaluated' ? 'worker created -> evaluated' : k, m.end - m.start);
+      if (k === 'generate') busyStart = m.start;
+      if (busyStart != null) busyEnd = Math.max(busyEnd ?? 0, m.end);
+    }
+  }
+  if (busyStart != null) {
+    add('load request -> generate starts', busyStart - t0);
+    add('reply transfer', tReply - busyEnd);
+  }
+  add('page: model summary and list', tListed - tReply);
+  return out;
+}
+
+let bootMarksCopied = 0;
+function syncBootMarks() {
+  const ms = boot?.marks ?? [];
+  for (; bootMarksCopied < ms.length; bootMarksCopied++) measure(`boot: ${ms[bootMarksCopied].name}`, ms[bootMarksCopied].start, ms[bootMarksCopied].end);
+}
+
+function whenIdle(fn) {
+  if (window.requestIdleCallback) requestIdleCallback(fn, { timeout: 300 });
+  else setTimeout(fn, 30);
 }
 
 function fmtMs(ms) {
@@ -300,7 +444,9 @@ function renderModel(info) {
   renderChart(info.stats);
   renderChosen(info.stats.chosen);
   renderDownloads(info);
+  const t = performance.now();
   renderExpressionList(info);
+  measure('renderExpressionList', t);
 }
 
 function renderChart(stats) {
@@ -407,6 +553,8 @@ const KIND_TITLES = {
   C: 'Coriolis and centrifugal coefficients C_ijk',
   hG: 'Gravity terms hG_i',
 };
+const FIRST_ROWS = 8; // rows of a long aligned sum rendered at once (KaTeX output is costly to lay out); the rest in the background
+const CHUNK_ROWS = 12; // rows per background KaTeX call
 let observer = null;
 let inflight = new Set();
 
@@ -416,6 +564,88 @@ function katexReady() {
     const tick = () => (window.katex ? resolve(window.katex) : document.readyState === 'complete' ? reject(new Error('KaTeX did not load (vendor/katex missing?)')) : setTimeout(tick, 20));
     tick();
   });
+}
+
+const KATEX_OPTIONS = { displayMode: true, throwOnError: true, strict: 'ignore', trust: false, maxExpand: 100000, maxSize: 50 };
+
+/** While the worker computes the first model the page is idle: run KaTeX once on a typical sum so its code is
+ * compiled by the JS engine before the first real expression arrives. */
+function warmKatex() {
+  katexReady().then((katex) => {
+    const t = performance.now();
+    const row = '- 0.0010965653999999998 s_{2} c_{2} s_{3}^{2} c_{4} c_{5}^{2} s_{6}^{2} + 5.8 \\cdot 10^{-5} \\cos\\left(q_{2} - q_{3}\\right) \\dot{q}_{1}';
+    try {
+      for (let i = 0; i < 3; i++) katex.renderToString(`\\begin{aligned}H_{11} ={} & ${row} \\\\\n & ${row}\\end{aligned}`, KATEX_OPTIONS);
+    } catch {}
+    measure('KaTeX warm-up', t);
+  }, () => {});
+}
+
+/** Top-level rows of `\begin{aligned} lhs & row \\ & row ... \end{aligned}`, or null when it is not that simple shape. */
+function alignedRows(tex) {
+  const m = /^\s*\\begin\{aligned\}([\s\S]*)\\end\{aligned\}\s*$/.exec(tex);
+  if (!m || /\\begin\{/.test(m[1])) return null;
+  const rows = m[1].split(/\\\\\s*\n/);
+  for (const r of rows) {
+    let depth = 0;
+    for (let i = 0; i < r.length; i++) {
+      const c = r[i];
+      if (c === '\\') i++;
+      else if (c === '{') depth++;
+      else if (c === '}' && --depth < 0) return null;
+    }
+    if (depth !== 0) return null;
+    if ((r.match(/\\left\b/g) ?? []).length !== (r.match(/\\right\b/g) ?? []).length) return null;
+  }
+  const amp = rows[0].search(/(^|[^\\])&/);
+  if (amp < 0) return null;
+  const lhs = rows[0].slice(0, rows[0][amp] === '&' ? amp : amp + 1);
+  return { rows, lhs };
+}
+
+// Background queue (rest of long sums, graph-equation entries), one job per idle period so the page stays
+// responsive. Paused while a load waits for its visible expressions, so they are painted first.
+const background = [];
+let backgroundRunning = false;
+let backgroundWaiters = [];
+let backgroundPaused = false;
+function runBackground() {
+  if (backgroundRunning || backgroundPaused) return;
+  backgroundRunning = true;
+  const step = () => {
+    if (backgroundPaused) {
+      backgroundRunning = false;
+      return;
+    }
+    const job = background.shift();
+    if (!job) {
+      backgroundRunning = false;
+      backgroundWaiters.splice(0).forEach((r) => r());
+      return;
+    }
+    if (!job.target || job.target.isConnected) job.run();
+    whenIdle(step);
+  };
+  whenIdle(step);
+}
+function pauseBackground(paused) {
+  backgroundPaused = paused;
+  if (!paused) runBackground();
+}
+function backgroundDone() {
+  return new Promise((r) => {
+    backgroundWaiters.push(r);
+    if (!backgroundRunning && !background.length) r();
+    else runBackground();
+  });
+}
+
+function katexInto(katex, target, src, tex) {
+  try {
+    katex.render(src, target, KATEX_OPTIONS);
+  } catch (e) {
+    target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: `KaTeX could not render this: ${e.message}` }));
+  }
 }
 
 async function renderTex(target, tex) {
@@ -428,11 +658,28 @@ async function renderTex(target, tex) {
     target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: e.message }));
     return;
   }
-  try {
-    katex.render(src, target, { displayMode: true, throwOnError: true, strict: 'ignore', trust: false, maxExpand: 100000, maxSize: 50 });
-  } catch (e) {
-    target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: `KaTeX could not render this: ${e.message}` }));
+  const split = src.length > 4000 ? alignedRows(src) : null;
+  if (!split || split.rows.length <= FIRST_ROWS + 4) {
+    katexInto(katex, target, src, tex);
+    return;
   }
+  // A long sum: the first rows now, the others in chunks later; continuation chunks put a \phantom of the
+  // left-hand side before their first '&' so that every chunk aligns on the same column.
+  const { rows, lhs } = split;
+  target.replaceChildren();
+  const chunk = (from, to) => {
+    const div = el('div', { class: from ? 'tex-chunk cont' : 'tex-chunk' });
+    target.append(div);
+    let body = rows.slice(from, to).join(' \\\\\n');
+    if (from) body = `\\phantom{${lhs}}${body}`;
+    return () => katexInto(katex, div, `\\begin{aligned}${body}\\end{aligned}`, tex);
+  };
+  chunk(0, FIRST_ROWS)();
+  for (let from = FIRST_ROWS; from < rows.length; from += CHUNK_ROWS) {
+    const run = chunk(from, from + CHUNK_ROWS);
+    background.push({ target, run });
+  }
+  runBackground();
 }
 
 function makeEntry({ key, title, badge, sub, addends, load }) {
@@ -482,9 +729,15 @@ function isOnScreen(e) {
   return r.bottom >= -200 && r.top <= innerHeight + 200;
 }
 
+/** Resolves when every open entry on screen has rendered (its first screenful) and been painted. */
 async function afterVisibleRendered() {
-  await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-  while (inflight.size) await Promise.allSettled([...inflight]);
+  for (;;) {
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    // Entries the IntersectionObserver has not reported yet (its callbacks may come after the frames).
+    for (const d of document.querySelectorAll('#expr-list details.expr[open]')) if (d._state === 'idle' && !d.hidden && isOnScreen(d)) maybeRender(d);
+    if (!inflight.size) return;
+    while (inflight.size) await Promise.allSettled([...inflight]);
+  }
 }
 
 function texBlock(label, counts, target) {
@@ -497,7 +750,7 @@ function texBlock(label, counts, target) {
   return tex;
 }
 
-function renderExpressionList(info) {
+function newObserver() {
   observer?.disconnect();
   observer = new IntersectionObserver(
     (entries) => {
@@ -507,8 +760,20 @@ function renderExpressionList(info) {
       }
     },
     { rootMargin: '300px 0px' });
-  const list = $('expr-list');
-  list.replaceChildren();
+}
+
+function renderExpressionList(info) {
+  newObserver();
+  let t = performance.now();
+  // Removing the previous model's entries (tens of thousands of KaTeX nodes) takes long: hide them now and
+  // take them out of the document when the page is idle.
+  const old = $('expr-list');
+  const list = el('div', { id: 'expr-list' });
+  old.removeAttribute('id');
+  old.hidden = true;
+  old.before(list);
+  whenIdle(() => old.remove());
+  t = measure('list swapped', t);
   const seq = shown.seq;
   const worker = modelWorker;
   const groups = new Map();
@@ -531,15 +796,19 @@ function renderExpressionList(info) {
         addends,
         load: async (body) => {
           if (addends > HUGE_ADDENDS) await confirmHuge(body, addends);
-          const r = await worker.call('latex', { name: e.name });
+          // LaTeX that came with the load reply (the featured H11), else one batched request per task.
+          const r = info.latex?.[e.name] ?? (await worker.latex(e.name));
+          if (info.latex) delete info.latex[e.name];
           if (shown?.seq !== seq) throw new Cancelled();
           body.replaceChildren();
           const pair = el('div', { class: 'pair' });
           body.append(pair);
           const a = texBlock('developed', e.developed, pair);
           const b = texBlock('reduced', e.reduced, pair);
-          await renderTex(a, r.developed);
+          const t = performance.now();
           await renderTex(b, r.reduced);
+          await renderTex(a, r.developed);
+          measure(`KaTeX ${e.name}`, t);
         },
       });
       entry.dataset.name = e.name;
@@ -548,12 +817,48 @@ function renderExpressionList(info) {
     }
     frag.append(g);
   }
+  t = measure('list built', t);
+  list.append(frag);
+  for (const e of allEntries) observer.observe(e);
+  t = measure('list appended', t);
+  applyFilter();
+  measure('list filtered', t);
+}
+
+/** The graph equations (hundreds of entries) are listed after the expressions have been rendered. */
+async function addGraphGroups(info, seq, worker) {
+  let names;
+  const t = performance.now();
+  try {
+    names = await worker.call('graphNames');
+  } catch (e) {
+    if (shown?.seq === seq && !(e instanceof Cancelled)) $('expr-list').append(el('p', { class: 'error-inline', text: `graph equations: ${e.message}` }));
+    return;
+  }
+  if (shown?.seq !== seq) return;
   const graphTitles = { newton_euler: 'Newton–Euler calculating graph (starting model)', reduced: 'Reduced calculating graph' };
+  const list = $('expr-list');
+  const GRAPH_CHUNK = 100;
   for (const which of ['newton_euler', 'reduced']) {
-    const names = info.graphs[which] ?? [];
-    if (!names.length) continue;
-    const g = el('section', { class: 'group graph', dataset: { kind: which } }, el('h3', { text: `${graphTitles[which]} (${names.length} equations)` }));
-    names.forEach((name, index) => {
+    const ns = names[which] ?? [];
+    if (!ns.length) continue;
+    const g = el('section', { class: 'group graph', dataset: { kind: which } }, el('h3', { text: `${graphTitles[which]} (${ns.length} equations)` }));
+    list.append(g);
+    for (let from = 0; from < ns.length; from += GRAPH_CHUNK) background.push({ target: g, run: () => addGraphEntries(g, which, ns, from, Math.min(ns.length, from + GRAPH_CHUNK), seq, worker) });
+  }
+  if (names.errors?.length) list.append(el('p', { class: 'error-inline', text: names.errors.join('; ') }));
+  background.push({ target: list, run: () => measure(`load ${seq}: graph equations listed`, t) });
+  applyFilter();
+  runBackground();
+}
+
+function addGraphEntries(g, which, ns, from, to, seq, worker) {
+  const frag = document.createDocumentFragment();
+  const allEntries = [];
+  const terms = filterTerms();
+  for (let index = from; index < to; index++) {
+    const name = ns[index];
+    {
       const entry = makeEntry({
         key: `${which}:${name}`,
         title: name,
@@ -568,15 +873,14 @@ function renderExpressionList(info) {
           await renderTex(tex, r.latex);
         },
       });
-      g.append(entry);
+      entry.hidden = !matches(entry, terms);
+      frag.append(entry);
       allEntries.push(entry);
-    });
-    frag.append(g);
+    }
   }
-  if (info.graphs.errors?.length) frag.append(el('p', { class: 'error-inline', text: info.graphs.errors.join('; ') }));
-  list.append(frag);
+  g.append(frag);
   for (const e of allEntries) observer.observe(e);
-  applyFilter();
+  updateFilterCount();
 }
 
 function confirmHuge(body, addends) {
@@ -587,22 +891,32 @@ function confirmHuge(body, addends) {
   });
 }
 
+function filterTerms() {
+  return $('filter').value.trim().toLowerCase().split(/\s+/).filter(Boolean);
+}
+function matches(d, terms) {
+  return !terms.length || terms.some((t) => d.dataset.search.includes(t));
+}
 function applyFilter() {
-  const terms = $('filter').value.trim().toLowerCase().split(/\s+/).filter(Boolean);
+  const terms = filterTerms();
+  for (const d of document.querySelectorAll('#expr-list details.expr')) d.hidden = !matches(d, terms);
+  updateFilterCount(terms);
+}
+/** Hide groups without a matching entry, show "k of n"; graph groups still being filled count as they are. */
+function updateFilterCount(terms = filterTerms()) {
   let shownCount = 0;
   let total = 0;
   for (const g of document.querySelectorAll('#expr-list .group')) {
+    const ds = g.querySelectorAll('details.expr');
     let any = false;
-    for (const d of g.querySelectorAll('details.expr')) {
+    for (const d of ds) {
       total++;
-      const ok = !terms.length || terms.some((t) => d.dataset.search.includes(t));
-      d.hidden = !ok;
-      if (ok) {
+      if (!d.hidden) {
         any = true;
         shownCount++;
       }
     }
-    g.hidden = !any;
+    g.hidden = !any && (ds.length > 0 || terms.length > 0);
   }
   $('filter-count').textContent = terms.length ? `${shownCount} of ${total}` : `${total} entries`;
 }
@@ -661,10 +975,14 @@ async function main() {
     if (opt && opt.value) loadRobot({ kind: 'bundled', id: opt.value }, opt.textContent);
   });
 
-  const first = takeWorker();
+  // The boot script (index.html) started the first worker and asked it for 'hello' and the PUMA 560.
+  const early = boot?.worker ? new SymdynWorker(boot) : null;
+  const first = early ?? takeWorker();
+  warmKatex();
   let hello;
   try {
-    hello = await first.call('hello');
+    hello = await (early ? early.adopt(-1) : first.call('hello'));
+    measure('hello answered', 0);
   } catch (e) {
     setState('error');
     showError(`symdyn could not start: ${e.message}`);
@@ -682,7 +1000,9 @@ async function main() {
     return;
   }
   select.value = initial.id;
-  await loadRobot({ kind: 'bundled', id: initial.id }, initial.name);
+  const e = early && boot.early;
+  await loadRobot({ kind: 'bundled', id: initial.id }, initial.name,
+    e ? { worker: early, req: e.req, source: e.source, options: e.options, t0: 0 } : undefined);
 }
 
 main();

@@ -8,26 +8,30 @@
 use super::fxhash::FxHashMap;
 use super::symbols::VarId;
 use serde::Serialize;
+use smallvec::SmallVec;
 
 /// Relative tolerance of cancellation when like addends are united (one place for the whole crate).
 pub const CANCEL_TOL: f64 = 1e-11;
 
+/// Factors held inline; longer monomials spill to the heap (allocation was most of the time of reduction).
+type Factors = SmallVec<[u32; 10]>;
+
 /// A monomial: sorted (variable, degree) pairs packed as `var << 8 | degree`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default, Serialize)]
-pub struct Mono(pub Box<[u32]>);
+pub struct Mono(pub Factors);
 
 impl Mono {
     pub fn one() -> Mono {
-        Mono(Box::new([]))
+        Mono(Factors::new())
     }
 
     pub fn var(v: VarId, deg: u32) -> Mono {
-        Mono(Box::new([(v << 8) | deg]))
+        Mono(smallvec::smallvec![(v << 8) | deg])
     }
 
     pub fn from_factors(mut f: Vec<(VarId, u32)>) -> Mono {
         f.sort_unstable();
-        let mut out: Vec<u32> = Vec::with_capacity(f.len());
+        let mut out = Factors::new();
         for (v, d) in f {
             if d == 0 {
                 continue;
@@ -37,7 +41,7 @@ impl Mono {
                 _ => out.push((v << 8) | d),
             }
         }
-        Mono(out.into_boxed_slice())
+        Mono(out)
     }
 
     pub fn is_one(&self) -> bool {
@@ -60,7 +64,7 @@ impl Mono {
 
     pub fn mul(&self, other: &Mono) -> Mono {
         let (a, b) = (&self.0, &other.0);
-        let mut out = Vec::with_capacity(a.len() + b.len());
+        let mut out = Factors::new();
         let (mut i, mut j) = (0, 0);
         while i < a.len() && j < b.len() {
             let (va, vb) = (a[i] >> 8, b[j] >> 8);
@@ -78,12 +82,12 @@ impl Mono {
         }
         out.extend_from_slice(&a[i..]);
         out.extend_from_slice(&b[j..]);
-        Mono(out.into_boxed_slice())
+        Mono(out)
     }
 
     /// self with the degree of `v` lowered by `by`; None when the degree is too small.
     pub fn divide(&self, v: VarId, by: u32) -> Option<Mono> {
-        let mut out = Vec::with_capacity(self.0.len());
+        let mut out = Factors::new();
         let mut found = false;
         for &p in self.0.iter() {
             if p >> 8 == v {
@@ -99,7 +103,7 @@ impl Mono {
                 out.push(p);
             }
         }
-        (found || by == 0).then(|| Mono(out.into_boxed_slice()))
+        (found || by == 0).then(|| Mono(out))
     }
 
     pub fn eval(&self, values: &[f64]) -> f64 {

@@ -38,10 +38,32 @@ struct Work<'a> {
     map: FxHashMap<Mono, f64>,
     symbols: &'a mut Symbols,
     applied: usize,
+    /// How many addends share each group key (see `group_key`).
+    groups: FxHashMap<Vec<u32>, u32>,
     /// Addends to look at in the exact stage.
     queue: VecDeque<Mono>,
     cache: FxHashMap<(u32, bool), VarId>,
     combo_cache: FxHashMap<ComboKey, (f64, Option<VarId>)>,
+}
+
+/// The factors an identity leaves alone (non-trigonometric ones) and the angles with their total degree: the
+/// two addends of every identity share it, so an addend alone in its group has no partner.
+fn group_key(m: &Mono, symbols: &Symbols) -> Vec<u32> {
+    let mut base: Vec<u32> = Vec::with_capacity(m.0.len() + 1);
+    let mut angles: Vec<u32> = Vec::new();
+    for (v, d) in m.factors() {
+        match symbols.trig_of(v) {
+            Some((a, _)) => match angles.iter_mut().find(|x| **x >> 8 == a) {
+                Some(x) => *x += d,
+                None => angles.push((a << 8) | d),
+            },
+            None => base.push((v << 8) | d),
+        }
+    }
+    angles.sort_unstable();
+    base.push(u32::MAX);
+    base.extend(angles);
+    base
 }
 
 /// A trig factor of a monomial: (var, angle number, is sine).
@@ -149,6 +171,16 @@ impl Work<'_> {
     /// The identity that applies to addend `m` (coefficient k) and some partner, from either side of the pair;
     /// `exact`: only the forms where one addend disappears.
     fn rewrite_for(&mut self, m: &Mono, k: f64, exact: bool) -> Option<Rewrite> {
+        // a partner has the same group (same other factors, same angles): alone in its group, nothing applies
+        if self
+            .groups
+            .get(&group_key(m, self.symbols))
+            .copied()
+            .unwrap_or(0)
+            < 2
+        {
+            return None;
+        }
         let tf = trig_factors(m, self.symbols);
         for i in 0..tf.len() {
             for j in i..tf.len() {
@@ -253,14 +285,24 @@ impl Work<'_> {
             .map(|m| self.map.get(m).copied().unwrap_or(0.0).abs())
             .fold(0.0, f64::max);
         for m in &r.remove {
-            self.map.remove(m);
+            self.remove(m);
         }
         for (m, k) in r.add {
-            let e = self.map.entry(m.clone()).or_insert(0.0);
-            let before = *e;
-            *e += k;
-            if e.abs() <= CANCEL_TOL * before.abs().max(k.abs()).max(big * COEF_EQ_TOL) {
-                self.map.remove(&m);
+            let before = match self.map.get_mut(&m) {
+                Some(e) => {
+                    let b = *e;
+                    *e += k;
+                    b
+                }
+                None => {
+                    self.map.insert(m.clone(), k);
+                    *self.groups.entry(group_key(&m, self.symbols)).or_insert(0) += 1;
+                    0.0
+                }
+            };
+            let now = self.map[&m];
+            if now.abs() <= CANCEL_TOL * before.abs().max(k.abs()).max(big * COEF_EQ_TOL) {
+                self.remove(&m);
             } else {
                 self.queue.push_back(m);
             }
@@ -294,11 +336,28 @@ impl Work<'_> {
         any
     }
 
+    fn remove(&mut self, m: &Mono) {
+        if self.map.remove(m).is_some() {
+            let g = group_key(m, self.symbols);
+            if let Some(c) = self.groups.get_mut(&g) {
+                *c -= 1;
+                if *c == 0 {
+                    self.groups.remove(&g);
+                }
+            }
+        }
+    }
+
     fn new<'s>(p: &Poly, symbols: &'s mut Symbols) -> Work<'s> {
         let mut keys: Vec<Mono> = p.terms.iter().map(|t| t.0.clone()).collect();
         keys.sort_unstable();
+        let mut groups: FxHashMap<Vec<u32>, u32> = FxHashMap::default();
+        for m in &keys {
+            *groups.entry(group_key(m, symbols)).or_insert(0) += 1;
+        }
         Work {
             map: p.terms.iter().cloned().collect(),
+            groups,
             symbols,
             applied: 0,
             queue: keys.into(),

@@ -52,6 +52,27 @@ function relClose(a, b, rel = 1e-9) {
   return a.length === b.length ? null : `length ${a.length} vs ${b.length}`;
 }
 
+const ms = (x) => (x == null || Number.isNaN(x) ? '—' : `${Math.round(x)} ms`);
+
+/** The two measured timings (window.symdynTimings, wall clock of the test) and where the time went. */
+function timingTable(tm) {
+  const rows = [
+    ['measurement', 'page (symdynTimings)', 'wall (test)', 'target'],
+    ['page load -> PUMA 560 rendered', ms(tm.loadToRendered), ms(tm.loadToPumaRenderedWallMs), '< 1000 ms'],
+    ['upload ur5.urdf -> expressions listed', ms(tm.ur5LastRobotMs), ms(tm.dropUr5ToListedWallMs), '< 1000 ms'],
+  ];
+  const w = rows[0].map((_, i) => Math.max(...rows.map((r) => r[i].length)));
+  const fmt = (r) => `| ${r.map((c, i) => c.padEnd(w[i])).join(' | ')} |`;
+  const out = [fmt(rows[0]), `|${w.map((n) => '-'.repeat(n + 2)).join('|')}|`, ...rows.slice(1).map(fmt)];
+  for (const [title, b] of [['PUMA 560 (from navigation start)', tm.pumaBreakdown], ['ur5 (from the upload)', tm.ur5Breakdown]]) {
+    if (!b) continue;
+    out.push(`  breakdown, ${title}:`);
+    for (const [k, v] of Object.entries(b)) out.push(`    ${k.padEnd(48)} ${ms(v).padStart(8)}`);
+  }
+  if (tm.fullyRendered != null) out.push(`  PUMA 560 long expressions fully rendered (background) at ${ms(tm.fullyRendered)}`);
+  return out.join('\n');
+}
+
 function hasGcc() {
   try {
     execFileSync('gcc', ['--version'], { stdio: 'ignore' });
@@ -114,6 +135,8 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
       assert.equal(await h11.locator('.katex-error, .tex-src').count(), 0, 'no KaTeX errors in H11');
       const st = await page.evaluate(() => window.symdynTimings);
       timings.loadToRendered = st.loadToRendered;
+      timings.pumaListedMs = st.lastRobotMs;
+      timings.pumaBreakdown = st.loads?.[0]?.breakdown ?? null;
       assert.ok(st.loadToRendered > 0 && st.lastRobotMs > 0, 'symdynTimings recorded');
       // phase chart and chosen forms
       assert.equal(await page.locator('#phase-chart .chart-row').count() >= 4, true);
@@ -132,7 +155,9 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
       await waitFinished(f0);
       await waitReady(ur5Name);
       timings.dropUr5ToListedWallMs = Date.now() - t1;
-      timings.ur5LastRobotMs = await page.evaluate(() => window.symdynTimings.lastRobotMs);
+      const st = await page.evaluate(() => window.symdynTimings);
+      timings.ur5LastRobotMs = st.lastRobotMs;
+      timings.ur5Breakdown = st.loads?.at(-1)?.breakdown ?? null;
       const dofs = await page.locator('#dof-names .dof').allTextContents();
       assert.equal(dofs.length, fx.dof_names.length);
       fx.dof_names.forEach((n, i) => assert.ok(dofs[i].endsWith(n), `dof ${i}: ${dofs[i]}`));
@@ -268,14 +293,18 @@ int main(void) {
     });
 
     assert.deepEqual(pageErrors, [], 'no uncaught page errors');
+    timings.fullyRendered = await page.evaluate(() => window.symdynTimings.fullyRendered).catch(() => null);
+    timings.marks = await page.evaluate(() => window.symdynTimings.marks).catch(() => null);
   } finally {
     await browser.close();
     await server.close();
+    // Timings are measurements, printed and saved, never asserted (the machine may be loaded).
     const line = `e2e timings: load->PUMA rendered ${Math.round(timings.loadToPumaRenderedWallMs ?? NaN)} ms wall ` +
       `(page: ${Math.round(timings.loadToRendered ?? NaN)} ms), upload ur5->listed ${Math.round(timings.dropUr5ToListedWallMs ?? NaN)} ms wall ` +
       `(page: ${Math.round(timings.ur5LastRobotMs ?? NaN)} ms)`;
     console.log(line);
     t.diagnostic(line);
+    console.log(timingTable(timings));
     writeFileSync(path.join(OUT, 'e2e-timings.json'), JSON.stringify(timings, null, 2) + '\n');
   }
 });

@@ -6,10 +6,11 @@
  *   q[1]: "joint2" (revolute, rad)
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
  *   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
- *   inertia_matrix: 4/2/1 (closed form; recursive form would be 2/4/1)
+ *   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
  *   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
  *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
- *   christoffel: 6/1/1 (closed form)
+ *   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+ *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #include <math.h>
@@ -60,15 +61,14 @@ void planar2r_inverse_dynamics(const double q[2], const double dq[2], const doub
 void planar2r_inertia_matrix(const double q[2], double H[4])
 {
     const double c2 = cos(q[1]);
-    const double x0 = 0.46688065363291514 * c2;
-    const double x1 = 1.0 + x0;
-    const double x2 = 0.3427 * x1;
-    const double x3 = 1.873536299765808 * c2;
-    const double x4 = 1.0 + x3;
-    const double x5 = 0.04270000000000001 * x4;
+    const double x0 = 0.16000000000000003 * c2;
+    const double x1 = 0.14270000000000002 + x0;
+    const double x2 = x1 + 0.2;
+    const double x3 = 0.08000000000000002 * c2;
+    const double x4 = 0.04270000000000001 + x3;
     H[0] = x2;
-    H[1] = x5;
-    H[2] = x5;
+    H[1] = x4;
+    H[2] = x4;
     H[3] = 0.04270000000000001;
 }
 
@@ -103,17 +103,40 @@ void planar2r_coriolis(const double q[2], const double dq[2], double n[2])
 void planar2r_christoffel(const double q[2], const double dq[2], double C[4])
 {
     const double s2 = sin(q[1]);
-    const double x0 = dq[1] * s2;
+    const double x0 = s2 * dq[1];
     const double x1 = 0.08000000000000002 * x0;
     const double x2 = -x1;
-    const double x3 = dq[1] + dq[0];
-    const double x4 = s2 * x3;
-    const double x5 = 0.08000000000000002 * x4;
-    const double x6 = -x5;
-    const double x7 = s2 * dq[0];
-    const double x8 = 0.08000000000000002 * x7;
+    const double x3 = s2 * dq[0];
+    const double x4 = 0.08000000000000002 * x3;
+    const double x5 = x0 + x3;
+    const double x6 = 0.08000000000000002 * x5;
+    const double x7 = -x6;
     C[0] = x2;
-    C[1] = x6;
-    C[2] = x8;
+    C[1] = x7;
+    C[2] = x4;
     C[3] = 0.0;
+}
+
+void planar2r_nonlinear_effects(const double q[2], const double dq[2], double h[2])
+{
+    const double s2 = sin(q[1]);
+    const double c1 = cos(q[0]);
+    const double c12 = cos(q[0] + q[1]);
+    const double x0 = 0.5 * dq[1];
+    const double x1 = dq[0] + x0;
+    const double x2 = x1 * s2;
+    const double x3 = dq[1] * x2;
+    const double x4 = 0.2285714285714286 * c12;
+    const double x5 = c1 + x4;
+    const double x6 = 42.918749999999996 * x5;
+    const double x7 = x3 - x6;
+    const double x8 = 0.16000000000000003 * x7;
+    const double x9 = -x8;
+    const double x10 = dq[0] * dq[0];
+    const double x11 = s2 * x10;
+    const double x12 = 19.62 * c12;
+    const double x13 = x11 + x12;
+    const double x14 = 0.08000000000000002 * x13;
+    h[0] = x9;
+    h[1] = x14;
 }

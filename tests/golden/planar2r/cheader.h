@@ -6,10 +6,11 @@
  *   q[1]: "joint2" (revolute, rad)
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
  *   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
- *   inertia_matrix: 4/2/1 (closed form; recursive form would be 2/4/1)
+ *   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
  *   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
  *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
- *   christoffel: 6/1/1 (closed form)
+ *   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+ *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #ifndef PLANAR2R_DYNAMICS_H
@@ -26,6 +27,7 @@ void planar2r_inertia_matrix(const double q[2], double H[4]);
 void planar2r_gravity(const double q[2], double hG[2]);
 void planar2r_coriolis(const double q[2], const double dq[2], double n[2]);
 void planar2r_christoffel(const double q[2], const double dq[2], double C[4]);
+void planar2r_nonlinear_effects(const double q[2], const double dq[2], double h[2]);
 
 #ifdef __cplusplus
 }

@@ -6,10 +6,11 @@ function d = planar2r_dynamics()
 %   q[1]: "joint2" (revolute, rad)
 % Operation counts (mul/add/trig; negation free; each sine and cosine once):
 %   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
-%   inertia_matrix: 4/2/1 (closed form; recursive form would be 2/4/1)
+%   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
 %   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
 %   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
-%   christoffel: 6/1/1 (closed form)
+%   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+%   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
 % Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
   d = struct();
   d.dof = 2;
@@ -18,6 +19,7 @@ function d = planar2r_dynamics()
   d.gravity = @gravity;
   d.coriolis = @coriolis;
   d.christoffel = @christoffel;
+  d.nonlinear_effects = @nonlinear_effects;
 end
 
 function tau = inverse_dynamics(q, dq, ddq)
@@ -64,16 +66,15 @@ end
 
 function H = inertia_matrix(q)
   c2 = cos(q(2));
-  x0 = 0.46688065363291514 * c2;
-  x1 = 1.0 + x0;
-  x2 = 0.3427 * x1;
-  x3 = 1.873536299765808 * c2;
-  x4 = 1.0 + x3;
-  x5 = 0.04270000000000001 * x4;
+  x0 = 0.16000000000000003 * c2;
+  x1 = 0.14270000000000002 + x0;
+  x2 = x1 + 0.2;
+  x3 = 0.08000000000000002 * c2;
+  x4 = 0.04270000000000001 + x3;
   H = zeros(2, 2);
   H(1, 1) = x2;
-  H(1, 2) = x5;
-  H(2, 1) = x5;
+  H(1, 2) = x4;
+  H(2, 1) = x4;
   H(2, 2) = 0.04270000000000001;
 end
 
@@ -107,18 +108,41 @@ end
 
 function C = christoffel(q, dq)
   s2 = sin(q(2));
-  x0 = dq(2) * s2;
+  x0 = s2 * dq(2);
   x1 = 0.08000000000000002 * x0;
   x2 = -x1;
-  x3 = dq(2) + dq(1);
-  x4 = s2 * x3;
-  x5 = 0.08000000000000002 * x4;
-  x6 = -x5;
-  x7 = s2 * dq(1);
-  x8 = 0.08000000000000002 * x7;
+  x3 = s2 * dq(1);
+  x4 = 0.08000000000000002 * x3;
+  x5 = x0 + x3;
+  x6 = 0.08000000000000002 * x5;
+  x7 = -x6;
   C = zeros(2, 2);
   C(1, 1) = x2;
-  C(1, 2) = x6;
-  C(2, 1) = x8;
+  C(1, 2) = x7;
+  C(2, 1) = x4;
   C(2, 2) = 0.0;
+end
+
+function h = nonlinear_effects(q, dq)
+  s2 = sin(q(2));
+  c1 = cos(q(1));
+  c12 = cos(q(1) + q(2));
+  x0 = 0.5 * dq(2);
+  x1 = dq(1) + x0;
+  x2 = x1 * s2;
+  x3 = dq(2) * x2;
+  x4 = 0.2285714285714286 * c12;
+  x5 = c1 + x4;
+  x6 = 42.918749999999996 * x5;
+  x7 = x3 - x6;
+  x8 = 0.16000000000000003 * x7;
+  x9 = -x8;
+  x10 = dq(1) * dq(1);
+  x11 = s2 * x10;
+  x12 = 19.62 * c12;
+  x13 = x11 + x12;
+  x14 = 0.08000000000000002 * x13;
+  h = zeros(2, 1);
+  h(1) = x9;
+  h(2) = x14;
 end

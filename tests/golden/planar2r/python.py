@@ -5,10 +5,11 @@
 #   q[1]: "joint2" (revolute, rad)
 # Operation counts (mul/add/trig; negation free; each sine and cosine once):
 #   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
-#   inertia_matrix: 4/2/1 (closed form; recursive form would be 2/4/1)
+#   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
 #   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
 #   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
-#   christoffel: 6/1/1 (closed form)
+#   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+#   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
 # Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
 
 import math
@@ -58,13 +59,12 @@ def inverse_dynamics(q, dq, ddq):
 
 def inertia_matrix(q):
     c2 = math.cos(q[1])
-    x0 = 0.46688065363291514 * c2
-    x1 = 1.0 + x0
-    x2 = 0.3427 * x1
-    x3 = 1.873536299765808 * c2
-    x4 = 1.0 + x3
-    x5 = 0.04270000000000001 * x4
-    return [[x2, x5], [x5, 0.04270000000000001]]
+    x0 = 0.16000000000000003 * c2
+    x1 = 0.14270000000000002 + x0
+    x2 = x1 + 0.2
+    x3 = 0.08000000000000002 * c2
+    x4 = 0.04270000000000001 + x3
+    return [[x2, x4], [x4, 0.04270000000000001]]
 
 
 def gravity(q):
@@ -93,13 +93,34 @@ def coriolis(q, dq):
 
 def christoffel(q, dq):
     s2 = math.sin(q[1])
-    x0 = dq[1] * s2
+    x0 = s2 * dq[1]
     x1 = 0.08000000000000002 * x0
     x2 = -x1
-    x3 = dq[1] + dq[0]
-    x4 = s2 * x3
-    x5 = 0.08000000000000002 * x4
-    x6 = -x5
-    x7 = s2 * dq[0]
-    x8 = 0.08000000000000002 * x7
-    return [[x2, x6], [x8, 0.0]]
+    x3 = s2 * dq[0]
+    x4 = 0.08000000000000002 * x3
+    x5 = x0 + x3
+    x6 = 0.08000000000000002 * x5
+    x7 = -x6
+    return [[x2, x7], [x4, 0.0]]
+
+
+def nonlinear_effects(q, dq):
+    s2 = math.sin(q[1])
+    c1 = math.cos(q[0])
+    c12 = math.cos(q[0] + q[1])
+    x0 = 0.5 * dq[1]
+    x1 = dq[0] + x0
+    x2 = x1 * s2
+    x3 = dq[1] * x2
+    x4 = 0.2285714285714286 * c12
+    x5 = c1 + x4
+    x6 = 42.918749999999996 * x5
+    x7 = x3 - x6
+    x8 = 0.16000000000000003 * x7
+    x9 = -x8
+    x10 = dq[0] * dq[0]
+    x11 = s2 * x10
+    x12 = 19.62 * c12
+    x13 = x11 + x12
+    x14 = 0.08000000000000002 * x13
+    return [x9, x14]

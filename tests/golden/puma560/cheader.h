@@ -9,11 +9,12 @@
  *   q[4]: "joint5" (revolute, rad)
  *   q[5]: "joint6" (revolute, rad)
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 1015/590/23)
- *   inertia_matrix: 121/98/10 (recursive form; closed form would be 163/106/19)
- *   gravity: 22/14/12 (closed form; recursive form would be 72/43/10)
- *   coriolis: 223/156/10 (recursive form; closed form would be 800/424/21)
- *   christoffel: 994/559/21 (closed form)
+ *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 959/574/23)
+ *   inertia_matrix: 118/98/10 (recursive form; closed form would be 158/104/19)
+ *   gravity: 21/13/12 (closed form; recursive form would be 71/42/10)
+ *   coriolis: 208/150/10 (recursive form; closed form would be 752/411/21)
+ *   christoffel: 928/541/21 (closed form; recursive form would be 1502/1267/10)
+ *   nonlinear_effects: 215/156/10 (recursive form; closed form would be 761/425/21)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #ifndef PUMA560_DYNAMICS_H
@@ -30,6 +31,7 @@ void puma560_inertia_matrix(const double q[6], double H[36]);
 void puma560_gravity(const double q[6], double hG[6]);
 void puma560_coriolis(const double q[6], const double dq[6], double n[6]);
 void puma560_christoffel(const double q[6], const double dq[6], double C[36]);
+void puma560_nonlinear_effects(const double q[6], const double dq[6], double h[6]);
 
 #ifdef __cplusplus
 }

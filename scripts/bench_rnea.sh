@@ -1,0 +1,171 @@
+#!/usr/bin/env bash
+# Time per call of symdyn's generated C inverse dynamics (gcc -O2) against Pinocchio's native rnea
+# (pin 4.1.0 wheel, C++), same random states, one run; check that they agree on tau.
+#
+#   scripts/bench_rnea.sh                 robots: ur5, panda_arm, iiwa (tests/data/reference/urdf),
+#                                         puma560 (robots/), g1 29-DOF humanoid (example-robot-data)
+#
+# Environment: BENCH_ITERS (calls per timing run, default 1000000; g1 gets a quarter), BENCH_RUNS (runs,
+# median taken, default 7), SYMDYN_BENCH_NO_BUILD=1 (don't `cargo build --release`), G1_MAX_ADDENDS (default
+# 500000, symdyn's default budget: try the g1 closed form with that budget; 0 skips the attempt).
+# Idempotent: the venv (scripts/pyenv.sh) and pip packages are installed once, the Pinocchio object is rebuilt
+# only when bench/pin_rnea.cpp changes, the generated C only when the symdyn binary or the URDF changes.
+# Work files: target/bench-rnea/.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+ITERS="${BENCH_ITERS:-1000000}"
+RUNS="${BENCH_RUNS:-7}"
+G1_MAX_ADDENDS="${G1_MAX_ADDENDS:-500000}"
+OUT="$ROOT/target/bench-rnea"
+mkdir -p "$OUT"
+log() { echo "bench_rnea: $*" >&2; }
+
+# --- symdyn binary ---
+SYMDYN="$ROOT/target/release/symdyn"
+if [ "${SYMDYN_BENCH_NO_BUILD:-0}" != "1" ]; then
+    flock /tmp/symdyn-cargo.lock cargo build --release --quiet --bin symdyn \
+        || { [ -x "$SYMDYN" ] && log "warning: cargo build failed, using the existing $SYMDYN"; }
+fi
+[ -x "$SYMDYN" ] || { log "$SYMDYN missing"; exit 1; }
+
+# --- Pinocchio (pin wheel: headers and libraries under site-packages/cmeel.prefix) ---
+PY=$(bash scripts/pyenv.sh | tail -n 1)
+if ! "$PY" -c "import importlib.metadata as md; md.version('cmeel-urdfdom-headers')" >/dev/null 2>&1; then
+    log "installing cmeel-urdfdom-headers"
+    "$PY" -m pip install --quiet cmeel-urdfdom-headers >&2
+fi
+PREFIX=$("$PY" -c "import cmeel, sys; print(cmeel.__path__[0])" 2>/dev/null || true)
+if [ -z "$PREFIX" ] || [ ! -d "$PREFIX/include/pinocchio" ]; then
+    PREFIX="$("$PY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
+fi
+[ -f "$PREFIX/include/pinocchio/algorithm/rnea.hpp" ] || { log "no Pinocchio headers under $PREFIX"; exit 1; }
+EIGEN=""
+for d in "$PREFIX/include/eigen3" /usr/include/eigen3; do
+    [ -f "$d/Eigen/Core" ] && { EIGEN="$d"; break; }
+done
+if [ -z "$EIGEN" ]; then
+    log "installing Debian's libeigen3-dev"
+    if [ "$(id -u)" = 0 ]; then apt-get install -y -qq libeigen3-dev >&2; else sudo apt-get install -y -qq libeigen3-dev >&2; fi
+    EIGEN=/usr/include/eigen3
+fi
+TARGETS="$PREFIX/lib/cmake/pinocchio/pinocchioTargets.cmake"
+# Compile definitions of pinocchio::pinocchio_headers, _default and _parsers (without collision: not used here).
+DEFS=()
+for tgt in pinocchio_headers pinocchio_default pinocchio_parsers; do
+    line=$(awk -v t="pinocchio::$tgt" '$0 ~ "add_library\\(" t " " {f=1} f && /INTERFACE_COMPILE_DEFINITIONS/ {print; exit}' "$TARGETS" \
+           | sed -E 's/.*INTERFACE_COMPILE_DEFINITIONS "([^"]*)".*/\1/')
+    IFS=';' read -r -a parts <<< "$line"
+    for p in "${parts[@]}"; do
+        case "$p" in ''|*'$<'*|*'>'*|PINOCCHIO_WITH_COLLISION|PINOCCHIO_WITH_HPP_FCL) ;; *) DEFS+=("-D$p") ;; esac
+    done
+done
+mapfile -t DEFS < <(printf '%s\n' "${DEFS[@]}" | awk '!seen[$0]++')
+CXXFLAGS=(-O3 -DNDEBUG -std=c++17 "${DEFS[@]}" -I"$PREFIX/include" -I"$PREFIX/include/pinocchio/deprecated"
+          -I"$PREFIX/include/urdfdom_headers" -I"$PREFIX/include/urdfdom" -isystem "$EIGEN")
+LIBS=(-L"$PREFIX/lib" -Wl,-rpath,"$PREFIX/lib" -lpinocchio_parsers -lpinocchio_default)
+
+PIN_O="$OUT/pin_rnea.o"
+FLAGS_STAMP="$OUT/pin_rnea.flags"
+if [ ! -f "$PIN_O" ] || [ bench/pin_rnea.cpp -nt "$PIN_O" ] || [ "$(cat "$FLAGS_STAMP" 2>/dev/null)" != "${CXXFLAGS[*]}" ]; then
+    log "compiling bench/pin_rnea.cpp (g++ -O3, Pinocchio headers; ~20 s)"
+    g++ "${CXXFLAGS[@]}" -c bench/pin_rnea.cpp -o "$PIN_O"
+    echo "${CXXFLAGS[*]}" > "$FLAGS_STAMP"
+fi
+
+# --- robots ---
+G1_URDF="$PREFIX/share/example-robot-data/robots/g1_description/urdf/g1_29dof_rev_1_0.urdf"
+ROBOTS=(
+    "ur5 tests/data/reference/urdf/ur5.urdf"
+    "panda_arm tests/data/reference/urdf/panda_arm.urdf"
+    "iiwa tests/data/reference/urdf/iiwa.urdf"
+    "puma560 robots/puma560.urdf"
+)
+if [ -f "$G1_URDF" ]; then ROBOTS+=("g1 $G1_URDF"); else log "example-robot-data has no $G1_URDF; g1 skipped"; fi
+
+RESULTS=()
+NOTES=()
+LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
+for entry in "${ROBOTS[@]}"; do
+    name=${entry%% *}
+    urdf=${entry#* }
+    dir="$OUT/$name"
+    mkdir -p "$dir"
+    c="$dir/$name.c"
+    failed="$dir/export.failed"
+    iters=$ITERS
+    [ "$name" = g1 ] && iters=$((ITERS / 4))
+    have_c=0
+    if [ -f "$c" ] && [ "$c" -nt "$SYMDYN" ] && [ "$c" -nt "$urdf" ]; then
+        have_c=1
+    elif [ -f "$failed" ] && [ "$failed" -nt "$SYMDYN" ] && [ "$failed" -nt "$urdf" ] \
+         && [ "$(head -n 1 "$failed")" = "max_addends=$G1_MAX_ADDENDS" ]; then
+        : # the same binary failed on this robot before
+    elif [ "$name" = g1 ] && [ "$G1_MAX_ADDENDS" = 0 ]; then
+        :
+    else
+        rm -f "$c" "$failed"
+        log "$name: symdyn export --lang c --outputs P"
+        t0=$(date +%s.%N)
+        args=(export "$urdf" --lang c --outputs P -o "$c")
+        [ "$name" = g1 ] && args+=(--max-addends "$G1_MAX_ADDENDS")
+        if (ulimit -v 12000000; "$SYMDYN" "${args[@]}") > "$dir/export.log" 2>&1; then
+            have_c=1
+        else
+            { echo "max_addends=$G1_MAX_ADDENDS"; cat "$dir/export.log"; } > "$failed"
+            rm -f "$c"
+        fi
+        t1=$(date +%s.%N)
+        awk -v a="$t0" -v b="$t1" -v n="$name" 'BEGIN { printf "bench_rnea: %s: export took %.1f s\n", n, b - a }' >&2
+    fi
+    if [ "$have_c" = 1 ]; then
+        h="$dir/$name.h"
+        fn=$(sed -nE 's/^void ([A-Za-z0-9_]+_inverse_dynamics)\(.*/\1/p' "$h" | head -n 1)
+        dof=$(sed -nE 's/^#define [A-Z0-9_]+_DOF ([0-9]+)$/\1/p' "$h" | head -n 1)
+        [ -n "$fn" ] && [ -n "$dof" ] || { log "$name: cannot read the entry point from $h"; exit 1; }
+        gcc -O2 -c "$c" -o "$dir/symdyn.o"
+        gcc -O2 -DSYMDYN_HEADER="\"$h\"" -DSYMDYN_FN="$fn" -DSYMDYN_N="$dof" -c bench/rnea_main.c -o "$dir/main.o"
+        g++ "$dir/main.o" "$dir/symdyn.o" "$PIN_O" "${LIBS[@]}" -lm -o "$dir/rnea_bench"
+        sym_dofs=$(sed -nE 's/^ \*   q\[[0-9]+\]: "([^"]*)".*/\1/p' "$h" | tr '\n' ' ' | sed 's/ $//')
+    else
+        gcc -O2 -DNO_SYMDYN -c bench/rnea_main.c -o "$dir/main.o"
+        g++ "$dir/main.o" "$PIN_O" "${LIBS[@]}" -lm -o "$dir/rnea_bench"
+        sym_dofs=""
+        NOTES+=("$name: no symdyn C: $(grep -m1 'symdyn:' "$failed" 2>/dev/null | sed 's/^symdyn: //' || echo 'export not attempted (G1_MAX_ADDENDS=0)')")
+    fi
+    log "$name: timing ($RUNS runs x $iters calls each)"
+    case "$urdf" in /*) abs="$urdf" ;; *) abs="$ROOT/$urdf" ;; esac
+    "$dir/rnea_bench" "$abs" "$name" "$iters" "$RUNS" "$dir/state0.json" > "$dir/bench.out"
+    pin_dofs=$(sed -n 's/^pin_dofs: //p' "$dir/bench.out")
+    if [ -n "$sym_dofs" ] && [ "$sym_dofs" != "$pin_dofs" ]; then
+        NOTES+=("$name: DOF order differs: symdyn [$sym_dofs], Pinocchio [$pin_dofs]")
+    fi
+    line=$(grep '^RESULT ' "$dir/bench.out")
+    if [ "$have_c" = 0 ]; then
+        # Cross-check symdyn's graph form (the Newton-Euler calculating graph, no full development) at one state.
+        if gtau=$(timeout 600 "$SYMDYN" eval "$urdf" --state "$dir/state0.json" --from graph 2>"$dir/eval.err"); then
+            ptau=$(sed -n 's/^pin_tau0: //p' "$dir/bench.out")
+            diff=$(GT="$gtau" PT="$ptau" "$PY" -c '
+import json, os
+g = json.loads(os.environ["GT"])["tau"]; p = [float(x) for x in os.environ["PT"].split()]
+print("%.3g" % max(abs(a - b) for a, b in zip(g, p)))')
+            line="$line graph:$diff"
+            NOTES+=("$name: symdyn graph form (symdyn eval --from graph) vs Pinocchio at one random state: max |tau diff| $diff")
+        fi
+    fi
+    RESULTS+=("$line")
+done
+
+# --- table ---
+echo
+echo "Inverse dynamics, ns per call (median of $RUNS runs of $ITERS calls; g1 $((ITERS / 4)); $(nproc) cores, $(uname -m); load average at start $LOAD0, at end $(cut -d' ' -f1-3 /proc/loadavg))"
+echo "symdyn: generated C, gcc -O2 ($(gcc -dumpfullversion)); Pinocchio: pin $("$PY" -c 'import pinocchio; print(pinocchio.__version__)') rnea from libpinocchio_default, driver g++ -O3"
+printf '%s\n' "${RESULTS[@]}" | awk '
+BEGIN { printf "%-10s %4s %16s %18s %9s %15s\n", "robot", "DOF", "symdyn C ns/call", "Pinocchio ns/call", "speed-up", "max |tau diff|" }
+{
+    sym = $4; pin = $5; d = $6
+    if (sym == "-") { su = "-"; if ($7 ~ /^graph:/) d = "-" } else su = sprintf("%.2fx", pin / sym)
+    printf "%-10s %4s %16s %18s %9s %15s\n", $2, $3, sym, pin, su, d
+}'
+for n in "${NOTES[@]}"; do echo "note: $n"; done
