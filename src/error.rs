@@ -39,8 +39,8 @@ pub enum Error {
     #[error("joint \"{joint}\": mimic {reason}")]
     Mimic { joint: String, reason: String },
     /// The moving subtree of a joint carries no mass, so the inertia matrix would be singular.
-    #[error("joint \"{joint}\": the bodies it moves have no mass and no inertia (the inertia matrix would be singular)")]
-    Massless { joint: String },
+    #[error("joint \"{joint}\": the bodies it moves (links \"{links}\") have no mass and no inertia (the inertia matrix would be singular)")]
+    Massless { joint: String, links: String },
     /// A size budget was exceeded.
     #[error("size budget exceeded while developing {expression}: {size} addends (budget {budget}); raise the budget or use the graph form")]
     Budget {

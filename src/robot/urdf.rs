@@ -104,6 +104,56 @@ fn enclosing(text: &str, pos: usize) -> Option<Element> {
     Some((kind, tag[a..a + b].to_string()))
 }
 
+/// Attributes that hold one number.
+const NUMBER_ATTRS: &[&str] = &[
+    "value",
+    "ixx",
+    "ixy",
+    "ixz",
+    "iyy",
+    "iyz",
+    "izz",
+    "radius",
+    "length",
+    "multiplier",
+    "offset",
+    "lower",
+    "upper",
+    "effort",
+    "velocity",
+    "damping",
+    "friction",
+];
+
+/// The first single-number attribute (outside comments) that does not read as a number, with its place.
+fn bad_number_attribute(text: &str) -> Option<String> {
+    let clean = blank_comments(text);
+    let mut i = 0;
+    while let Some(eq) = clean[i..].find("=\"").map(|e| e + i) {
+        let start = clean[..eq]
+            .rfind(|c: char| c.is_whitespace() || c == '<')
+            .map_or(0, |k| k + 1);
+        let name = &clean[start..eq];
+        let vstart = eq + 2;
+        let vend = clean[vstart..].find('"').map(|e| e + vstart)?;
+        let value = &clean[vstart..vend];
+        if NUMBER_ATTRS.contains(&name) && value.trim().parse::<f64>().is_err() {
+            let tag_start = clean[..eq].rfind('<').map_or(0, |k| k + 1);
+            let tag = clean[tag_start..].split_whitespace().next().unwrap_or("");
+            let place = match enclosing(&clean, eq) {
+                Some((k, n)) => format!("{k} \"{n}\" <{tag}>"),
+                None => format!("<{tag}>"),
+            };
+            return Some(format!(
+                "line {}: {place}: attribute {name}: \"{value}\" is not a number",
+                line_of(&clean, eq)
+            ));
+        }
+        i = vend + 1;
+    }
+    None
+}
+
 /// An element of the URDF: ("joint" or "link", its name).
 type Element = (&'static str, String);
 
@@ -186,6 +236,11 @@ fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
                 joint,
                 kind: format!("\"{v}\" (unknown joint type, line {line})"),
             };
+        }
+    }
+    if msg.contains("invalid float literal") || msg.contains("invalid digit") {
+        if let Some(m) = bad_number_attribute(text) {
+            return Error::Xml(m);
         }
     }
     if msg.contains("not properly nested") {
@@ -568,6 +623,23 @@ fn resolve_mimics(
 }
 
 /// A joint whose whole moving subtree has no mass (and, for a revolute joint, no inertia) makes H singular.
+/// Links carried by the bodies of the subtree moved by `joint` (depth-first order: descendants follow).
+fn subtree_links(bodies: &[Body], joint: &str) -> Vec<String> {
+    let Some(root) = bodies.iter().position(|b| b.joint == joint) else {
+        return Vec::new();
+    };
+    let mut inside = vec![false; bodies.len()];
+    inside[root] = true;
+    let mut links = vec![bodies[root].link.clone()];
+    for i in root + 1..bodies.len() {
+        if bodies[i].parent.is_some_and(|p| inside[p]) {
+            inside[i] = true;
+            links.push(bodies[i].link.clone());
+        }
+    }
+    links
+}
+
 fn check_masses(bodies: &[Body]) -> Result<()> {
     let mut sub: Vec<Inertia10> = bodies.iter().map(|b| b.inertia).collect();
     for i in (0..bodies.len()).rev() {
@@ -583,6 +655,7 @@ fn check_masses(bodies: &[Body]) -> Result<()> {
         if massless {
             return Err(Error::Massless {
                 joint: b.joint.clone(),
+                links: subtree_links(bodies, &b.joint).join("\", \""),
             });
         }
     }
