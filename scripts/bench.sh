@@ -10,7 +10,7 @@
 #   trig          addends after trigonometric identities were eliminated (phase 3)
 #   NE            mul/add of the Newton-Euler graph of P (phase 1)
 #   P, H, hG+n    the form chosen for each output (c = closed, r = recursive) and its mul/add
-#                 (hG+n: the sum of the chosen h_G and Coriolis-vector n functions)
+#                 (hG+n: the output h = n + h_G, gravity and Coriolis/centrifugal in one function)
 #   ref ...       SymPyBotics / OpenSYMORO mul/add for the same quantity, where published
 #   time          median wall-clock seconds of the whole `stats` command (generate + reduce + outputs)
 # Counting rule (DESIGN.md): one mul per multiplication/division, one add per addition/subtraction, +-1 free.
@@ -65,9 +65,7 @@ def chosen(name):
 def fmt(name):
     f, c = chosen(name)
     return f"{f} {c['mul']}/{c['add']}"
-fg, g = chosen("hG")
-fn, n = chosen("n")
-hgn = f"{fg}{fn} {g['mul'] + n['mul']}/{g['add'] + n['add']}"
+hgn = fmt("h")  # h = n + h_G in one function (P at q'' = 0)
 ne = d["newton_euler"]
 print(f"{id_:<14} {phase['developed']['addends']:>9} {phase['trig']['addends']:>7} "
       f"{str(ne['mul']) + '/' + str(ne['add']):>9} {fmt('P'):>12} {fmt('H'):>12} {hgn:>12} "
@@ -75,6 +73,6 @@ print(f"{id_:<14} {phase['developed']['addends']:>9} {phase['trig']['addends']:>
 EOF
 done
 echo
-echo "forms: c = closed (reduced expressions, factored), r = recursive (customised Newton-Euler); hG+n: both letters."
+echo "forms: c = closed (reduced expressions, factored), r = recursive (customised Newton-Euler)."
 echo "ref: SymPyBotics; OpenSYMORO (PUMA 560 in modified DH). Stanford: one published figure per mode."
 echo "time: median of $RUNS runs of 'symdyn stats ROBOT [--symbolic] --json' (generate + reduce + both output forms)."
