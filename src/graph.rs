@@ -307,6 +307,29 @@ impl Graph {
         seen
     }
 
+    /// How many times each node is used by the part that computes `outputs` (parents, plus 1 per output).
+    pub fn use_counts(&self, outputs: &[NodeId]) -> Vec<u32> {
+        let seen = self.reachable(outputs);
+        let mut uses = vec![0u32; self.nodes.len()];
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            match *n {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                    uses[a as usize] += 1;
+                    uses[b as usize] += 1;
+                }
+                Node::Neg(a) => uses[a as usize] += 1,
+                _ => {}
+            }
+        }
+        for &o in outputs {
+            uses[o as usize] += 1;
+        }
+        uses
+    }
+
     /// Operations needed to compute `outputs` (each node once): the counting rule of DESIGN.md.
     pub fn counts(&self, outputs: &[NodeId], symbols: &Symbols) -> OpCounts {
         let seen = self.reachable(outputs);
@@ -374,23 +397,7 @@ impl Graph {
     ) -> Result<Vec<Poly>> {
         let seen = self.reachable(outputs);
         // remaining uses, so an intermediate polynomial is freed after its last consumer
-        let mut uses = vec![0u32; self.nodes.len()];
-        for (i, n) in self.nodes.iter().enumerate() {
-            if !seen[i] {
-                continue;
-            }
-            match *n {
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
-                    uses[a as usize] += 1;
-                    uses[b as usize] += 1;
-                }
-                Node::Neg(a) => uses[a as usize] += 1,
-                _ => {}
-            }
-        }
-        for &o in outputs {
-            uses[o as usize] += 1;
-        }
+        let mut uses = self.use_counts(outputs);
         // which output first needs each node, for the error message
         let mut owner = vec![usize::MAX; self.nodes.len()];
         for (k, &o) in outputs.iter().enumerate() {

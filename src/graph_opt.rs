@@ -136,28 +136,6 @@ impl Pass<'_> {
 /// Deepest graph (levels) the recursive rebuild accepts (wasm has a small stack).
 const MAX_DEPTH: u32 = 400;
 
-fn uses(g: &Graph, outputs: &[NodeId]) -> Vec<u32> {
-    let seen = g.reachable(outputs);
-    let mut u = vec![0u32; g.len()];
-    for (i, n) in g.nodes.iter().enumerate() {
-        if !seen[i] {
-            continue;
-        }
-        match *n {
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
-                u[a as usize] += 1;
-                u[b as usize] += 1;
-            }
-            Node::Neg(a) => u[a as usize] += 1,
-            _ => {}
-        }
-    }
-    for &o in outputs {
-        u[o as usize] += 1;
-    }
-    u
-}
-
 /// The graph rebuilt with common factors taken out, repeated while it gets cheaper (at most a few rounds).
 pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Vec<NodeId>) {
     // the rebuild recurses along paths; very deep graphs (long plain sums) are left as they are
@@ -169,7 +147,7 @@ pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Ve
         let cost = best.0.counts(&best.1, symbols).total();
         let mut pass = Pass {
             old: &best.0,
-            uses: uses(&best.0, &best.1),
+            uses: best.0.use_counts(&best.1),
             map: vec![None; best.0.len()],
             new: Graph::new(),
             symbols,

@@ -7,6 +7,9 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use symdyn::{generate, generate_graph, Error, Form, Options, State};
 
+mod common;
+use common::Rng;
+
 macro_rules! bad {
     ($name:literal) => {
         include_str!(concat!(
@@ -338,21 +341,6 @@ fn bad_states_are_errors_not_panics() {
     let g = generate_graph(PLANAR, &Options::default()).expect("graph");
     assert!(g.eval(&ok, None, Form::Developed).is_err());
     assert!(g.eval(&ok, None, Form::Graph).is_ok());
-}
-
-/// xorshift64*: deterministic, the same natively and in wasm.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
 }
 
 /// Runs `f`; natively a panic is caught and reported with `what`, in wasm a panic aborts the test anyway.

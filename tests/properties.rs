@@ -11,6 +11,9 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 use symdyn::{generate, Dynamics, Form, Model, Options, State};
 
+mod common;
+use common::Rng;
+
 macro_rules! urdf {
     ($path:literal) => {
         include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/", $path))
@@ -24,33 +27,6 @@ const UR5: &str = urdf!("tests/data/reference/urdf/ur5.urdf");
 const PANDA: &str = urdf!("tests/data/reference/urdf/panda_arm.urdf");
 const SOLO: &str = urdf!("tests/data/reference/urdf/solo12.urdf");
 const STRESS: &str = urdf!("tests/data/stress.urdf");
-
-/// xorshift64*.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    /// Uniform in [-a, a).
-    fn sym(&mut self, a: f64) -> f64 {
-        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
-        a * (2.0 * u - 1.0)
-    }
-    fn vec(&mut self, n: usize, a: f64) -> Vec<f64> {
-        (0..n).map(|_| self.sym(a)).collect()
-    }
-    fn state(&mut self, n: usize) -> State {
-        State {
-            q: self.vec(n, std::f64::consts::PI),
-            dq: self.vec(n, 2.0),
-            ddq: self.vec(n, 3.0),
-        }
-    }
-}
 
 fn numeric(urdf: &str) -> Model {
     generate(urdf, &Options::default()).expect("generates")

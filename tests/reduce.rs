@@ -8,34 +8,11 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 mod common;
+use common::Rng;
 use symdyn::expr::{Angle, Mono, Poly, Symbols, Var};
 use symdyn::reduce::trig;
 use symdyn::reduce::Output;
-use symdyn::{generate, reduce, Form, Model, Options, ReduceOptions, State};
-
-/// xorshift64*.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn sym(&mut self, a: f64) -> f64 {
-        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
-        a * (2.0 * u - 1.0)
-    }
-    fn state(&mut self, n: usize) -> State {
-        let mut v = |a: f64| (0..n).map(|_| self.sym(a)).collect::<Vec<f64>>();
-        State {
-            q: v(std::f64::consts::PI),
-            dq: v(2.0),
-            ddq: v(3.0),
-        }
-    }
-}
+use symdyn::{generate, reduce, Form, Model, Options, ReduceOptions};
 
 /// Sum of |addend| at `values`: the scale against which rounding in an expression is judged.
 fn abs_scale(p: &Poly, values: &[f64]) -> f64 {

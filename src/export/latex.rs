@@ -306,19 +306,10 @@ fn equations(
             .entry(*node)
             .or_insert_with(|| (plain.clone(), tex.clone()));
     }
-    let mut uses = vec![0u32; g.len()];
-    for (i, n) in g.nodes.iter().enumerate() {
-        if !seen[i] {
-            continue;
-        }
-        match *n {
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
-                uses[a as usize] += 1;
-                uses[b as usize] += 1;
-            }
-            Node::Neg(a) => uses[a as usize] += 1,
-            _ => {}
-        }
+    // parents only: an output's own use is not counted (it is named anyway)
+    let mut uses = g.use_counts(&roots);
+    for &r in &roots {
+        uses[r as usize] -= 1;
     }
     let o = LatexOptions::default();
     // (text, precedence) of each node as an operand

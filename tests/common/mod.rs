@@ -118,3 +118,38 @@ pub fn assert_dynamics(ctx: &str, d: &Dynamics, r: &RefState) {
     assert_mat(&format!("{ctx} M"), &d.m, &r.m);
     assert_mat(&format!("{ctx} C"), &d.c, &r.c);
 }
+
+/// xorshift64*: deterministic random numbers, the same natively and in wasm (no proptest there).
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+
+    /// Uniform in [-a, a).
+    pub fn sym(&mut self, a: f64) -> f64 {
+        let u = (self.next() >> 11) as f64 / (1u64 << 53) as f64;
+        a * (2.0 * u - 1.0)
+    }
+
+    pub fn vec(&mut self, n: usize, a: f64) -> Vec<f64> {
+        (0..n).map(|_| self.sym(a)).collect()
+    }
+
+    /// q in [-pi, pi), q' in [-2, 2), q'' in [-3, 3).
+    pub fn state(&mut self, n: usize) -> State {
+        State {
+            q: self.vec(n, std::f64::consts::PI),
+            dq: self.vec(n, 2.0),
+            ddq: self.vec(n, 3.0),
+        }
+    }
+}
