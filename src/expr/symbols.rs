@@ -7,7 +7,7 @@ use std::collections::HashMap;
 pub type VarId = u32;
 
 /// What a variable stands for.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 pub enum Var {
     /// q_i (only prismatic displacements appear as such; revolute angles enter through sin and cos).
     Q(u16),
@@ -28,33 +28,12 @@ pub enum Var {
 pub struct Symbols {
     vars: Vec<Var>,
     #[serde(skip)]
-    var_index: HashMap<VarKey, VarId>,
+    var_index: HashMap<Var, VarId>,
     angles: Vec<Angle>,
     #[serde(skip)]
     angle_index: HashMap<AngleKey, u32>,
     /// Names of the symbolic parameters (XX1 ... M6, g), in parameter order.
     pub param_names: Vec<String>,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-enum VarKey {
-    Q(u16),
-    Dq(u16),
-    Ddq(u16),
-    Sin(u32),
-    Cos(u32),
-    Param(u32),
-}
-
-fn key(v: &Var) -> VarKey {
-    match *v {
-        Var::Q(i) => VarKey::Q(i),
-        Var::Dq(i) => VarKey::Dq(i),
-        Var::Ddq(i) => VarKey::Ddq(i),
-        Var::Sin(a) => VarKey::Sin(a),
-        Var::Cos(a) => VarKey::Cos(a),
-        Var::Param(p) => VarKey::Param(p),
-    }
 }
 
 /// Either a trigonometric variable (with its sign) or a constant, for sin/cos of an angle that may be constant.
@@ -66,7 +45,7 @@ pub enum Trig {
 
 impl Symbols {
     pub fn intern(&mut self, v: Var) -> VarId {
-        let k = key(&v);
+        let k = v;
         if let Some(&id) = self.var_index.get(&k) {
             return id;
         }
@@ -78,7 +57,7 @@ impl Symbols {
 
     /// The id of a variable already interned.
     pub fn intern_lookup(&self, v: Var) -> Option<VarId> {
-        self.var_index.get(&key(&v)).copied()
+        self.var_index.get(&v).copied()
     }
 
     pub fn var(&self, id: VarId) -> &Var {
@@ -144,7 +123,7 @@ impl Symbols {
             .vars
             .iter()
             .enumerate()
-            .map(|(i, v)| (key(v), i as VarId))
+            .map(|(i, v)| (*v, i as VarId))
             .collect();
         self.angle_index = self
             .angles
