@@ -4,7 +4,7 @@
 use crate::expr::{Mono, Poly, Symbols, Var};
 use serde::Serialize;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 pub enum ExprKind {
     /// P_i: joint force (inverse dynamics).
     P,

@@ -10,7 +10,7 @@ pub enum Error {
     #[error("malformed URDF: {0}")]
     Xml(String),
     /// The input is larger than symdyn accepts.
-    #[error("input too large: {size} bytes (limit {limit})")]
+    #[error("input too large: {size} (bytes, or moving joints; limit {limit})")]
     TooLarge { size: usize, limit: usize },
     /// Two links or two joints share a name.
     #[error("duplicate {kind} name \"{name}\"")]
@@ -48,6 +48,9 @@ pub enum Error {
         size: usize,
         budget: usize,
     },
+    /// A variable's degree would exceed what a monomial holds.
+    #[error("developing {expression}: a variable's degree exceeds 255; use the graph form")]
+    Degree { expression: String },
     /// A caller passed arguments of the wrong shape.
     #[error("{0}")]
     Argument(String),

@@ -444,6 +444,12 @@ impl Graph {
                         take(&mut polys, &mut uses, a),
                         take(&mut polys, &mut uses, b),
                     );
+                    // degrees are packed in 8 bits
+                    if x.max_degree() + y.max_degree() > crate::expr::poly::MAX_DEGREE {
+                        return Err(Error::Degree {
+                            expression: labels.get(owner[i]).cloned().unwrap_or_default(),
+                        });
+                    }
                     if x.len().saturating_mul(y.len()) > budget.saturating_mul(64) {
                         return Err(self.budget_error(
                             i,

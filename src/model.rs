@@ -10,6 +10,9 @@ use crate::reduce::Reduction;
 use crate::robot::{urdf::robot_from_urdf, Robot};
 use serde::Serialize;
 
+/// Most DOF for which the fully developed expressions are formed (the graph has no such limit).
+pub const MAX_DEVELOPED_DOF: usize = 64;
+
 /// Options of `generate`.
 #[derive(Clone, Debug, Serialize)]
 pub struct Options {
@@ -124,6 +127,17 @@ impl Model {
 
     /// Phase 2 on a graph-only model.
     pub fn develop(&mut self) -> Result<()> {
+        // C alone has n^2 (n + 1) / 2 expressions
+        if self.dof() > MAX_DEVELOPED_DOF {
+            return Err(Error::Budget {
+                expression: format!(
+                    "the model of {} DOF (phase 2 is limited to {MAX_DEVELOPED_DOF} DOF)",
+                    self.dof()
+                ),
+                size: self.dof() * self.dof() * (self.dof() + 1) / 2,
+                budget: MAX_DEVELOPED_DOF * MAX_DEVELOPED_DOF * (MAX_DEVELOPED_DOF + 1) / 2,
+            });
+        }
         let labels: Vec<String> = (1..=self.dof()).map(|i| format!("P{i}")).collect();
         let p = self
             .graph

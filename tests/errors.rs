@@ -427,3 +427,66 @@ fn byte_flipped_urdfs_never_panic() {
         }
     }
 }
+
+#[test]
+fn robot_without_moving_joints_is_refused() {
+    let urdf = r#"<robot name="statue"><link name="a"/><link name="b"><inertial><mass value="1"/>
+        <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+        <joint name="weld" type="fixed"><parent link="a"/><child link="b"/></joint></robot>"#;
+    let e = generate(urdf, &Options::default())
+        .expect_err("no DOF")
+        .to_string();
+    assert!(e.contains("statue") && e.contains("no moving joint"), "{e}");
+}
+
+#[test]
+fn every_export_of_every_accepted_fuzzed_urdf_works_or_errs() {
+    // byte flips of the planar arm that still generate must also reduce and export without a panic
+    let mut rng = Rng(0x5151_2020);
+    let bytes = PLANAR.as_bytes();
+    for _ in 0..60 {
+        let mut b = bytes.to_vec();
+        let at = rng.below(b.len());
+        b[at] = b' ' + (rng.below(95) as u8);
+        let Ok(text) = String::from_utf8(b) else {
+            continue;
+        };
+        let Ok(m) = no_panic("generate", || generate(&text, &Options::default())) else {
+            continue;
+        };
+        let r = no_panic("reduce", || symdyn::reduce(&m, &Default::default()))
+            .expect("a generated model reduces");
+        for t in symdyn::Target::ALL {
+            let out = no_panic("export", || symdyn::export(&r, t, &Default::default()));
+            assert!(out.is_ok(), "{t:?}: {out:?}");
+        }
+    }
+}
+
+#[test]
+fn degree_beyond_what_a_monomial_holds_is_an_error() {
+    // 140 links about x all mimicking the first joint: sin q1 and cos q1 reach degrees above 255
+    let mut links = String::from(r#"<link name="l0"/>"#);
+    let mut joints = String::new();
+    for i in 1..=140 {
+        links.push_str(&format!(
+            r#"<link name="l{i}"><inertial><origin xyz="0 0.1 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>"#
+        ));
+        let mimic = if i > 1 { r#"<mimic joint="j1"/>"# } else { "" };
+        joints.push_str(&format!(
+            r#"<joint name="j{i}" type="revolute"><parent link="l{}"/><child link="l{i}"/><origin xyz="0 0.2 0"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>{mimic}</joint>"#,
+            i - 1
+        ));
+    }
+    let urdf = format!(r#"<robot name="coil">{links}{joints}</robot>"#);
+    match generate(&urdf, &Options::default()) {
+        Err(e) => assert!(
+            e.to_string().contains("degree") || e.to_string().contains("budget"),
+            "{e}"
+        ),
+        Ok(m) => panic!(
+            "{} expressions developed past degree 255",
+            m.expressions.len()
+        ),
+    }
+}

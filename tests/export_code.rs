@@ -66,6 +66,11 @@ fn have(tool: &str) -> bool {
         .output()
         .is_ok_and(|o| o.status.success());
     if !ok {
+        // CI sets SYMDYN_REQUIRE_TOOLS: there a missing tool is a failure, not a skip
+        assert!(
+            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+            "`{tool}` not found (SYMDYN_REQUIRE_TOOLS is set)"
+        );
         eprintln!("\n!!!!!!!! SKIPPED: `{tool}` not found; this language's export is NOT checked !!!!!!!!\n");
     }
     ok

@@ -5,7 +5,9 @@ fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match symdyn::cli::run(&args) {
         Ok(out) => {
-            print!("{out}");
+            // a closed pipe (symdyn ... | head) is not an error of ours
+            use std::io::Write;
+            let _ = std::io::stdout().write_all(out.as_bytes());
             std::process::ExitCode::SUCCESS
         }
         Err(e) => {

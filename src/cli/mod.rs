@@ -9,7 +9,7 @@ use args::Args;
 use std::fmt::Write;
 
 const USAGE: &str = "usage:
-  symdyn generate ROBOT [--symbolic] [--max-addends N]
+  symdyn generate ROBOT [--symbolic] [--max-addends N] [--no-mimic]
   symdyn stats ROBOT [--symbolic] [--json]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic]
   symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C] [-o FILE]
@@ -36,6 +36,7 @@ pub fn run(argv: &[String]) -> Result<String> {
 fn options(a: &Args) -> Result<Options> {
     let mut o = Options {
         symbolic: a.flag("symbolic"),
+        mimic: !a.flag("no-mimic"),
         ..Options::default()
     };
     if let Some(n) = a.value("max-addends") {

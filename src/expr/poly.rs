@@ -10,6 +10,9 @@ use super::symbols::VarId;
 use serde::Serialize;
 use smallvec::SmallVec;
 
+/// Largest degree of one variable in a monomial (degrees are packed in 8 bits).
+pub const MAX_DEGREE: u32 = 255;
+
 /// Relative tolerance of cancellation when like addends are united (one place for the whole crate).
 pub const CANCEL_TOL: f64 = 1e-11;
 
@@ -301,6 +304,15 @@ impl Poly {
     /// The largest |k|, the scale that tolerances are relative to.
     pub fn scale_of(&self) -> f64 {
         self.terms.iter().fold(0.0, |s, (_, k)| s.max(k.abs()))
+    }
+
+    /// The largest degree of any one variable in any addend.
+    pub fn max_degree(&self) -> u32 {
+        self.terms
+            .iter()
+            .flat_map(|(m, _)| m.factors().map(|(_, d)| d))
+            .max()
+            .unwrap_or(0)
     }
 
     /// Number of factors summed over addends (with multiplicity).

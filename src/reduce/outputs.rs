@@ -100,11 +100,17 @@ fn dq_mono(symbols: &mut Symbols, j: usize, k: usize) -> Mono {
 /// The closed-form polynomials of an output (entries row-major).
 fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
     let n = model.dof();
+    // expressions by (kind, index), so the loops below are not quadratic in the number of expressions
+    let index: std::collections::HashMap<(ExprKind, Vec<usize>), usize> = model
+        .expressions
+        .iter()
+        .enumerate()
+        .map(|(i, e)| ((e.kind, e.index.clone()), i))
+        .collect();
     let get = |m: &Model, kind: ExprKind, ix: &[usize]| -> Poly {
-        m.expressions
-            .iter()
-            .find(|e| e.kind == kind && e.index == ix)
-            .map(|e| e.best().clone())
+        index
+            .get(&(kind, ix.to_vec()))
+            .map(|&i| m.expressions[i].best().clone())
             .unwrap_or_default()
     };
     match out {

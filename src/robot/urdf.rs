@@ -10,6 +10,9 @@ use std::collections::HashMap;
 /// Largest URDF accepted (bytes): real robots are well under 1 MB; this keeps a hostile input from exhausting memory.
 pub const MAX_URDF_BYTES: usize = 16 << 20;
 
+/// Most moving joints accepted (DOF indices are 16-bit in the expression algebra).
+pub const MAX_BODIES: usize = 4096;
+
 /// URDF's R = Rz(yaw) Ry(pitch) Rx(roll), with sin/cos of multiples of pi/2 exact.
 pub fn rpy_matrix(rpy: Vec3) -> Mat3 {
     let (sr, cr) = (exact_sin(rpy[0]), exact_cos(rpy[0]));
@@ -544,6 +547,18 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
         links.push(TreeLink {
             name: link.name.clone(),
             visuals: link.visual.iter().map(visual).collect(),
+        });
+    }
+    if dofs.is_empty() {
+        return Err(Error::Topology(format!(
+            "robot \"{}\" has no moving joint (only fixed ones): there is no dynamic model to build",
+            u.name
+        )));
+    }
+    if bodies.len() > MAX_BODIES {
+        return Err(Error::TooLarge {
+            size: bodies.len(),
+            limit: MAX_BODIES,
         });
     }
     check_masses(&bodies)?;

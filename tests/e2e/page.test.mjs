@@ -86,6 +86,8 @@ const missing = [];
 if (!existsSync(path.join(ROOT, 'www/pkg/symdyn_bg.wasm'))) missing.push('www/pkg (run scripts/build-wasm.sh)');
 if (!existsSync(path.join(ROOT, 'www/vendor/katex/katex.min.js'))) missing.push('www/vendor/katex (run scripts/build-wasm.sh)');
 if (!existsSync(CHROMIUM)) missing.push(`chromium at ${CHROMIUM}`);
+// CI sets SYMDYN_REQUIRE_TOOLS: there a missing piece fails the test instead of skipping it
+if (missing.length && process.env.SYMDYN_REQUIRE_TOOLS) throw new Error(`e2e test cannot run: missing ${missing.join(', ')}`);
 
 test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async (t) => {
   const { chromium } = await import('playwright-core');
@@ -260,7 +262,7 @@ int main(void) {
       await page.setInputFiles('#file-input', file);
       await waitFinished(f0);
       const loaded = (await page.evaluate(() => document.body.dataset.seq)) !== seqBefore;
-      if (!loaded) t.diagnostic(`hostile file rejected: ${await page.locator('#error').textContent()}`);
+      assert.ok(loaded, `the hostile-names robot loads (it is valid): ${await page.locator('#error').textContent()}`);
       // render everything lazily renderable in view, then look for injected elements
       await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
       await page.waitForTimeout(800);
@@ -272,7 +274,8 @@ int main(void) {
       assert.ok(!requests.some((u) => new URL(u).pathname === '/x'), 'no request for img src=x');
       if (loaded) {
         const name = await robotName();
-        assert.ok(name.includes('<') || file.endsWith('hostile_names.urdf'), `name shown as text: ${name}`);
+        // the URDF's robot name is `</title><script>alert("robot")</script>`: it must show as that text
+        assert.ok(name.includes('<script>') || name.includes('<img'), `name shown as text: ${name}`);
         if (!existsSync(path.join(ROOT, 'tests/data/hostile_names.urdf'))) assert.equal(name, '<img src=x onerror="window.__pwned=1">bot');
         const files = await page.locator('#downloads .dl-file').allTextContents();
         for (const f of files) assert.match(f, /^[A-Za-z0-9_]+\.[a-z]+$/, `sanitised file name ${f}`);

@@ -179,14 +179,10 @@ for (const robot of robots) {
         try {
           m = await import(pathToFileURL(file).href);
         } catch (e) {
-          t.diagnostic(`exported js is not an importable ES module: ${e.message}`);
-          return;
+          assert.fail(`exported js is not an importable ES module: ${e.message}`);
         }
         const name = Object.keys(m).find((k) => /inverse_?dynamics/i.test(k) && typeof m[k] === 'function');
-        if (!name) {
-          t.diagnostic(`no inverse dynamics function among exports ${Object.keys(m).join(', ')}`);
-          return;
-        }
+        assert.ok(name, `an inverse dynamics function among exports ${Object.keys(m).join(', ')}`);
         const n = reduced.dofNames.length;
         const r = rng(99);
         const q = randomVec(r, n, -3, 3), dq = randomVec(r, n), ddq = randomVec(r, n);
