@@ -7,7 +7,7 @@ use super::factor::Factorer;
 use super::ReduceOptions;
 use crate::analytic::ExprKind;
 use crate::error::Result;
-use crate::expr::{Mono, Poly, Symbols, Var, VarId};
+use crate::expr::{Mono, Poly, Symbols, Var};
 use crate::graph::{Graph, NodeId, OpCounts};
 use crate::model::Model;
 use crate::newton_euler;
@@ -192,28 +192,12 @@ fn needed(out: Output, nodes: &[NodeId], n: usize) -> Vec<NodeId> {
 
 fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)> {
     let n = model.dof();
-    let is = |v: VarId, s: &Symbols, f: fn(&Var) -> bool| f(s.var(v));
     match out {
         Output::P | Output::HG => {
-            // the cheaper of the two formulations of the recursion
-            let s0 = model.symbols.clone();
-            let zero_rates = |s: &Symbols, v: VarId| {
-                (out == Output::HG && is(v, s, |x| matches!(x, Var::Dq(_) | Var::Ddq(_))))
-                    .then_some(0.0)
-            };
-            let a = model
-                .graph
-                .specialise(&model.tau, &s0, |v| zero_rates(&s0, v));
-            let ne = newton_euler::build_variant(
-                &model.robot,
-                model.options.symbolic,
-                true,
-                true,
-                &mut model.symbols,
-            );
-            let s1 = model.symbols.clone();
-            let b = ne.graph.specialise(&ne.tau, &s1, |v| zero_rates(&s1, v));
-            Some(cheaper(a, b, &s1))
+            let rates_zero = out == Output::HG;
+            Some(best_recursion(model, true, move |v: &Var| {
+                rates_zero && matches!(v, Var::Dq(_) | Var::Ddq(_))
+            }))
         }
         Output::H => Some(crate::crba::build(
             &model.robot,
@@ -221,25 +205,10 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
             &mut model.symbols,
         )),
         Output::N | Output::Nle => {
-            // P at q'' = 0, without gravity (n) or with it (n + h_G), in the cheaper formulation
-            let mut forms = Vec::new();
-            for u_form in [false, true] {
-                let gravity = out == Output::Nle;
-                let ne = newton_euler::build_variant(
-                    &model.robot,
-                    model.options.symbolic,
-                    gravity,
-                    u_form,
-                    &mut model.symbols,
-                );
-                let s = model.symbols.clone();
-                forms.push(ne.graph.specialise(&ne.tau, &s, |v| {
-                    (is(v, &s, |x| matches!(x, Var::Ddq(_)))).then_some(0.0)
-                }));
-            }
-            let b = forms.pop()?;
-            let a = forms.pop()?;
-            Some(cheaper(a, b, &model.symbols))
+            // P at q'' = 0, without gravity (n) or with it (n + h_G)
+            Some(best_recursion(model, out == Output::Nle, |v: &Var| {
+                matches!(v, Var::Ddq(_))
+            }))
         }
         Output::C => {
             // Christoffel symbols by polarisation of n(q') = P without gravity at q'' = 0:
@@ -299,12 +268,37 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
     }
 }
 
-fn cheaper(a: (Graph, Vec<NodeId>), b: (Graph, Vec<NodeId>), s: &Symbols) -> (Graph, Vec<NodeId>) {
-    if b.0.counts(&b.1, s).total() < a.0.counts(&a.1, s).total() {
-        b
-    } else {
-        a
-    }
+/// mul + add, then mul (a multiplication costs more than an addition): the order in which forms are compared.
+fn cost(g: &Graph, nodes: &[NodeId], s: &Symbols) -> (usize, usize) {
+    let c = g.counts(nodes, s);
+    (c.total(), c.mul)
+}
+
+/// The recursion (with or without gravity, the variables `zero` set to 0) in the cheaper of its two
+/// formulations (direct, or with the U matrix).
+fn best_recursion(
+    model: &mut Model,
+    gravity: bool,
+    zero: impl Fn(&Var) -> bool,
+) -> (Graph, Vec<NodeId>) {
+    let mut forms = [false, true].map(|u_form| {
+        let ne = newton_euler::build_variant(
+            &model.robot,
+            model.options.symbolic,
+            gravity,
+            u_form,
+            &mut model.symbols,
+        );
+        let s = &model.symbols;
+        let g = ne
+            .graph
+            .specialise(&ne.tau, s, |v| zero(s.var(v)).then_some(0.0));
+        let c = cost(&g.0, &g.1, s);
+        (g, c)
+    });
+    forms.sort_by_key(|f| f.1);
+    let [(best, _), _] = forms;
+    best
 }
 
 /// Every output in its chosen form.
