@@ -16,6 +16,15 @@
 //! | 2026-12-13 | 6034ec3+ | phase2/ur5 numeric               | 21.3 ms   |
 //! | 2026-12-13 | 6034ec3+ | generate+reduce/puma560 numeric  | 84.5 ms   |
 //! | 2026-12-13 | 6034ec3+ | generate+reduce/puma560 symbolic | 697 ms    |
+//! | 2026-12-14 | e036fd6  | phase1/puma560 numeric (quiet)   | 1.08 ms   |
+//! | 2026-12-14 | e036fd6  | phase1/puma560 symbolic          | 1.02 ms   |
+//! | 2026-12-14 | e036fd6  | phase1/ur5 numeric               | 1.35 ms   |
+//! | 2026-12-14 | e036fd6  | phase1/solo12 numeric            | 3.27 ms   |
+//! | 2026-12-14 | e036fd6  | phase2/puma560 numeric           | 9.15 ms   |
+//! | 2026-12-14 | e036fd6  | phase2/puma560 symbolic          | 47.2 ms   |
+//! | 2026-12-14 | e036fd6  | phase2/ur5 numeric               | 7.97 ms   |
+//! | 2026-12-14 | e036fd6  | generate+reduce/puma560 numeric  | 60.6 ms   |
+//! | 2026-12-14 | e036fd6  | generate+reduce/puma560 symbolic | 293 ms    |
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use std::hint::black_box;
