@@ -265,6 +265,13 @@ impl JsModel {
         self.inner.robot.name.clone()
     }
 
+    /// The identifier the generated code is named after (`<fileStem>_inverse_dynamics`, `<fileStem>_dynamics.h`):
+    /// the page names downloads with it so file and function names agree.
+    #[wasm_bindgen(getter, js_name = fileStem)]
+    pub fn file_stem(&self) -> String {
+        export::names::prefix(&self.inner.robot.name)
+    }
+
     #[wasm_bindgen(getter, js_name = dofNames)]
     pub fn dof_names(&self) -> Vec<String> {
         self.inner.dof_names()

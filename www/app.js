@@ -516,7 +516,8 @@ export function sanitizeName(name) {
 function renderDownloads(info) {
   const box = $('downloads');
   box.replaceChildren();
-  const stem = sanitizeName(info.robotName);
+  // the same identifier the generated code uses (its #include and function names), when the module gives it
+  const stem = info.fileStem || sanitizeName(info.robotName);
   for (const t of TARGETS) {
     const fileName = stem + t.suffix;
     const b = el('button', { type: 'button', class: 'download', dataset: { target: t.target }, title: fileName },

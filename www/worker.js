@@ -127,6 +127,7 @@ function load({ req, source, options, latex }) {
   const result = {
     fileName,
     robotName: model.robotName,
+    fileStem: model.fileStem,
     dofNames: Array.from(model.dofNames),
     symbolic: model.symbolic,
     parameterNames: Array.from(model.parameterNames()),
