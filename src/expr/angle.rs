@@ -2,9 +2,23 @@
 
 use serde::Serialize;
 
-/// Coefficients closer than this to an integer multiple of 1e-12 collapse; sums of angles stay exact for the
-/// small rational multipliers real URDFs use (1, 0.5, -1, ...).
-const ZERO: f64 = 1e-12;
+/// A coefficient or offset within rounding noise of a multiple of this is that multiple, so that sums of
+/// angles built in different orders (0.1 + 0.2 and 0.3) are the same angle; other values are kept as they are.
+const GRID: f64 = 1e-12;
+
+fn snap(x: f64) -> f64 {
+    let r = (x / GRID).round() * GRID;
+    let r = if (x - r).abs() <= 1e-15 * x.abs().max(1.0) {
+        r
+    } else {
+        x
+    };
+    if r.abs() < GRID / 2.0 {
+        0.0
+    } else {
+        r
+    }
+}
 
 /// `sum coef_j * q_dof_j + offset`, terms sorted by DOF, no zero coefficient, first coefficient positive
 /// (or, for a constant angle, offset >= 0).
@@ -67,15 +81,15 @@ impl Angle {
                     self.terms[i - 1].1 + sign * other.terms[j - 1].1,
                 )
             };
-            if c.abs() > ZERO {
+            let c = snap(c);
+            if c != 0.0 {
                 terms.push((d, c));
             }
         }
-        let mut offset = self.offset + sign * other.offset;
-        if offset.abs() <= ZERO {
-            offset = 0.0;
+        Angle {
+            terms,
+            offset: snap(self.offset + sign * other.offset),
         }
-        Angle { terms, offset }
     }
 
     /// The canonical form and the sign s with sin(self) = s sin(canonical), cos(self) = cos(canonical).
