@@ -105,10 +105,6 @@ impl Builder<'_> {
         v.map(|x| self.c(x))
     }
 
-    pub(crate) fn mat_times(&mut self, m: &[V; 3], x: V) -> V {
-        self.rot(m, x)
-    }
-
     pub(crate) fn name_vec(&mut self, v: V, prefix: &str) {
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             self.g.name(v[k], format!("{prefix}{axis}"));
@@ -342,8 +338,8 @@ pub fn build_variant(
         let fa = b.vscale(vd[k], mass);
         let ums = b.u_times(u_form, w[k], wd[k], ms);
         let fk = b.vadd(fa, ums);
-        let jwd = b.mat_times(&j, wd[k]);
-        let jw = b.mat_times(&j, w[k]);
+        let jwd = b.rot(&j, wd[k]);
+        let jw = b.rot(&j, w[k]);
         let gyro = b.cross(w[k], jw);
         let msv = b.cross(ms, vd[k]);
         let nsum = b.vadd(jwd, gyro);

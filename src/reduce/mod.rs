@@ -133,7 +133,7 @@ pub fn reduce_with_progress(
         add: gc.add,
         trig: gc.trig,
     };
-    let outs = outputs::build_all(&mut m, o)?;
+    let outs = outputs::build_all(&mut m)?;
     progress("graph", 1, 1);
     let newton_euler = m.graph.counts(&m.tau, &m.symbols);
     m.reduction = Some(Reduction {

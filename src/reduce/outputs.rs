@@ -4,7 +4,6 @@
 //! q'' = e_j; n = P without gravity at q'' = 0). The cheaper by mul + add is chosen.
 
 use super::factor::Factorer;
-use super::ReduceOptions;
 use crate::analytic::ExprKind;
 use crate::error::Result;
 use crate::expr::{Mono, Poly, Symbols, Var};
@@ -302,7 +301,7 @@ fn best_recursion(
 }
 
 /// Every output in its chosen form.
-pub fn build_all(model: &mut Model, _o: &ReduceOptions) -> Result<Vec<OutputCode>> {
+pub fn build_all(model: &mut Model) -> Result<Vec<OutputCode>> {
     let mut res = Vec::new();
     for out in Output::ALL {
         let (cg, cn) = closed_form(model, out);
