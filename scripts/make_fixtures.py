@@ -6,6 +6,10 @@
     "$PY" scripts/make_fixtures.py                 # writes tests/data/fixtures/NAME.json
     "$PY" scripts/make_fixtures.py --check-reference   # regenerates the reference fixtures in memory and
                                                        # compares them with tests/data/reference/fixtures
+    "$PY" scripts/make_fixtures.py --write-reference g1 tiago_dual
+                                # (re)writes tests/data/reference/fixtures/NAME.json from urdf/NAME.urdf for
+                                # the named REFERENCE robots that have a description below (the eight older
+                                # reference fixtures came from the shared reference set and are only checked)
 
 Needs pin 4.1.0 and numpy. Conventions (DOF order, continuous joints, mimic projection, C, Mdot) are the
 reference fixtures' `doc` block, copied verbatim. Extra checks per robot:
@@ -58,7 +62,19 @@ REFERENCE = [
     ("twodofs", "qbmove 2-DOF arm (asr_twodof), 2 revolute"),
     ("ur5", "Universal Robots UR5, 6 revolute"),
     ("panda_arm", ""), ("panda", ""), ("solo12", ""), ("iiwa", ""),
+    # written by --write-reference (the URDFs are verbatim copies from example-robot-data 6.0.0)
+    ("g1", "Unitree G1 humanoid, 29-DOF variant (g1_29dof_rev_1_0.urdf), base (pelvis) fixed: tree of 29 "
+           "revolute (legs 2 x 6, waist 3, arms 2 x 7), 9 fixed; no <mimic> elements, so symdyn's default "
+           "(mimic honoured) and --no-mimic give the same model"),
+    ("tiago_dual", "PAL TIAGo dual (tiago_dual.urdf), base_footprint fixed: tree of 88 revolute + 10 continuous "
+                   "(2 wheels, 8 caster joints; Pinocchio nq=111, nv=101) + 3 prismatic (2 wheel suspensions, "
+                   "torso lift), 28 fixed: mobile base, torso, head, 2 x 7-DOF arms, 2 x 36-joint Hey5 hands; no "
+                   "<mimic> elements (the hands' coupling is only in Gazebo plugins and transmissions), so symdyn's default "
+                   "and --no-mimic give the same model; DOF order is Pinocchio's (children visited by joint "
+                   "name), not the URDF declaration order; 3 states only (file size)"),
 ]
+# states per reference fixture (NSTATES unless listed)
+REFERENCE_NSTATES = {"tiago_dual": 3}
 
 
 # ------------------------------------------------------------------------------------------------------
@@ -195,7 +211,7 @@ def puma_std_dh_model():
 
 
 # ------------------------------------------------------------------------------------------------------
-def make_fixture(name, urdf_rel, description, mimic, urdf_abs=None):
+def make_fixture(name, urdf_rel, description, mimic, urdf_abs=None, nstates=NSTATES):
     urdf_abs = urdf_abs or os.path.join(ROOT, urdf_rel)
     robot_name, ujoints = parse_urdf_joints(urdf_abs)
     model = pin.buildModelFromUrdf(urdf_abs, mimic=True) if mimic else pin.buildModelFromUrdf(urdf_abs)
@@ -261,7 +277,7 @@ def make_fixture(name, urdf_rel, description, mimic, urdf_abs=None):
     ck = {"tau": 0.0, "taurel": 0.0, "Cdq": 0.0, "Mdot": 0.0, "Cchr": 0.0, "chrdq": 0.0, "asym": 0.0,
           "mineig": float("inf"), "proj_tau": 0.0, "proj_M": 0.0, "proj_g": 0.0, "proj_n": 0.0, "rawC": 0.0}
     qs = []
-    for _ in range(NSTATES):
+    for _ in range(nstates):
         q = rng.uniform(lo, hi)
         dq = rng.uniform(-2, 2, nv)
         ddq = rng.uniform(-2, 2, nv)
@@ -383,10 +399,11 @@ def check_reference():
     worst_all = 0.0
     for name, _ in REFERENCE:
         ref = json.load(open(os.path.join(refdir, "fixtures", name + ".json")))
+        nstates = REFERENCE_NSTATES.get(name, NSTATES)
         fx = make_fixture(name, ref["urdf"], ref["description"], False,
-                          os.path.join(refdir, ref["urdf"]))
+                          os.path.join(refdir, ref["urdf"]), nstates)
         fx = json.loads(json.dumps(fx))
-        worst = 0.0
+        worst = 0.0 if len(ref["states"]) == nstates else float("inf")
         for a, b in zip(fx["states"], ref["states"]):
             for k in ("q", "dq", "ddq", "tau", "M", "g", "C", "n", "Mdot"):
                 worst = max(worst, float(np.max(np.abs(np.array(a[k]) - np.array(b[k])))))
@@ -398,10 +415,38 @@ def check_reference():
     return worst_all
 
 
+def write_reference(names):
+    """Writes tests/data/reference/fixtures/NAME.json for REFERENCE robots that have a description here."""
+    refdir = os.path.join(ROOT, "tests", "data", "reference")
+    descriptions = dict(REFERENCE)
+    failed = []
+    for name in names:
+        if not descriptions.get(name):
+            sys.exit(f"{name}: not a REFERENCE robot with a description in make_fixtures.py")
+        urdf_rel = "urdf/" + name + ".urdf"
+        fx = make_fixture(name, urdf_rel, descriptions[name], False, os.path.join(refdir, urdf_rel),
+                          REFERENCE_NSTATES.get(name, NSTATES))
+        path = os.path.join(refdir, "fixtures", name + ".json")
+        dump(fx, path)
+        c = fx["checks"]
+        print(f"wrote {path}: nv={fx['nv']} states={len(fx['states'])} passed={c['passed']} "
+              f"tau_res={c['max_abs_tau_residual']:.2e} Cdq-n={c['max_abs_Cdq_minus_n']:.2e} "
+              f"Mdot-(C+CT)={c['max_abs_Mdot_minus_C_plus_CT']:.2e} min_eig_M={c['min_eig_M']:.3e} "
+              f"{os.path.getsize(path)} bytes")
+        if not c["passed"]:
+            failed.append(name)
+    if failed:
+        print("FAILED:", failed)
+        sys.exit(1)
+
+
 def main():
     if "--check-reference" in sys.argv:
         w = check_reference()
         sys.exit(0 if w < 1e-12 else 1)
+    if "--write-reference" in sys.argv:
+        write_reference(sys.argv[sys.argv.index("--write-reference") + 1:])
+        return
     outdir = os.path.join(ROOT, "tests", "data", "fixtures")
     os.makedirs(outdir, exist_ok=True)
     failed = []

@@ -42,15 +42,27 @@ pub enum Error {
     #[error("joint \"{joint}\": the bodies it moves (links \"{links}\") have no mass and no inertia (the inertia matrix would be singular)")]
     Massless { joint: String, links: String },
     /// A size budget was exceeded.
-    #[error("size budget exceeded while developing {expression}: {size} addends (budget {budget}); raise the budget or use the graph form")]
+    #[error("size budget exceeded while developing {expression}: {size} addends (budget {budget}; raise it with --max-addends or the option maxAddends); the graph form stands in for it")]
     Budget {
         expression: String,
         size: usize,
         budget: usize,
     },
+    /// The work bound of one development was reached (term products, 64 per addend of the budget).
+    #[error("work limit reached while developing {expression}: {work} term products (limit {limit}, 64 per addend of the budget; raise it with --max-addends or the option maxAddends); the graph form stands in for it")]
+    WorkLimit {
+        expression: String,
+        work: u64,
+        limit: u64,
+    },
     /// A variable's degree would exceed what a monomial holds.
-    #[error("developing {expression}: a variable's degree exceeds 255; use the graph form")]
+    #[error(
+        "developing {expression}: a variable's degree exceeds 255; the graph form stands in for it"
+    )]
     Degree { expression: String },
+    /// The caller stopped the work (a progress callback returned false or threw).
+    #[error("cancelled while developing {0}")]
+    Cancelled(String),
     /// A caller passed arguments of the wrong shape.
     #[error("{0}")]
     Argument(String),

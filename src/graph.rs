@@ -5,6 +5,7 @@
 use crate::error::{Error, Result};
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Poly, Symbols, Var, VarId};
+use crate::limits::Limits;
 use serde::Serialize;
 
 pub type NodeId = u32;
@@ -387,15 +388,19 @@ impl Graph {
         outputs.iter().map(|&o| v[o as usize]).collect()
     }
 
-    /// Fully develop `outputs` into polynomials over the basic quantities. Every intermediate is kept under
-    /// `budget` addends; the error names the output (and the graph variable) that outgrew it.
+    /// Fully develop `outputs` into polynomials over the basic quantities, under `limits` (every intermediate
+    /// at most `max_addends` addends, at most `max_work` term products in all). `progress(done, total)` is
+    /// called every few hundred nodes and stops the work when it returns false. Returns the polynomials and
+    /// the work spent; the error names the output (and the graph variable) that outgrew a limit.
     pub fn develop(
         &self,
         outputs: &[NodeId],
         labels: &[String],
-        budget: usize,
-    ) -> Result<Vec<Poly>> {
+        limits: &Limits,
+        progress: &mut dyn FnMut(usize, usize) -> bool,
+    ) -> Result<(Vec<Poly>, u64)> {
         let seen = self.reachable(outputs);
+        let total = seen.iter().filter(|&&x| x).count();
         // remaining uses, so an intermediate polynomial is freed after its last consumer
         let mut uses = self.use_counts(outputs);
         // which output first needs each node, for the error message
@@ -408,6 +413,7 @@ impl Graph {
                 }
             }
         }
+        let label = |i: usize| labels.get(owner[i]).cloned().unwrap_or_default();
         let mut polys: Vec<Option<Poly>> = vec![None; self.nodes.len()];
         let take = |polys: &mut Vec<Option<Poly>>, uses: &mut Vec<u32>, a: NodeId| -> Poly {
             let a = a as usize;
@@ -418,9 +424,15 @@ impl Graph {
                 polys[a].clone().unwrap_or_default()
             }
         };
+        let mut work: u64 = 0;
+        let mut done = 0;
         for (i, n) in self.nodes.iter().enumerate() {
             if !seen[i] {
                 continue;
+            }
+            done += 1;
+            if done % 256 == 0 && !progress(done, total) {
+                return Err(Error::Cancelled(label(i)));
             }
             let p = match *n {
                 Node::Const(c) => Poly::constant(c),
@@ -430,6 +442,7 @@ impl Graph {
                         take(&mut polys, &mut uses, a),
                         take(&mut polys, &mut uses, b),
                     );
+                    work += (x.len() + y.len()) as u64;
                     x.add(&y)
                 }
                 Node::Sub(a, b) => {
@@ -437,6 +450,7 @@ impl Graph {
                         take(&mut polys, &mut uses, a),
                         take(&mut polys, &mut uses, b),
                     );
+                    work += (x.len() + y.len()) as u64;
                     x.sub(&y)
                 }
                 Node::Mul(a, b) => {
@@ -447,54 +461,93 @@ impl Graph {
                     // degrees are packed in 8 bits
                     if x.max_degree() + y.max_degree() > crate::expr::poly::MAX_DEGREE {
                         return Err(Error::Degree {
-                            expression: labels.get(owner[i]).cloned().unwrap_or_default(),
+                            expression: label(i),
                         });
                     }
-                    if x.len().saturating_mul(y.len()) > budget.saturating_mul(64) {
-                        return Err(self.budget_error(
-                            i,
-                            &owner,
-                            labels,
-                            x.len() * y.len(),
-                            budget,
-                        ));
+                    // the work bound is checked before the product is formed (nothing is sized by it)
+                    let products = (x.len() as u64).saturating_mul(y.len() as u64);
+                    if work.saturating_add(products) > limits.max_work {
+                        return Err(Error::WorkLimit {
+                            expression: self.node_label(i, label(i)),
+                            work: work.saturating_add(products),
+                            limit: limits.max_work,
+                        });
                     }
-                    x.mul(&y)
+                    work += products;
+                    x.mul_limited(&y, limits.max_addends)
+                        .map_err(|size| Error::Budget {
+                            expression: self.node_label(i, label(i)),
+                            size,
+                            budget: limits.max_addends,
+                        })?
                 }
                 Node::Neg(a) => take(&mut polys, &mut uses, a).neg(),
             };
-            if p.len() > budget {
-                return Err(self.budget_error(i, &owner, labels, p.len(), budget));
+            if p.len() > limits.max_addends {
+                return Err(Error::Budget {
+                    expression: self.node_label(i, label(i)),
+                    size: p.len(),
+                    budget: limits.max_addends,
+                });
             }
             polys[i] = Some(p);
         }
-        Ok(outputs
+        progress(total, total);
+        let out = outputs
             .iter()
             .map(|&o| polys[o as usize].clone().unwrap_or_default())
-            .collect())
+            .collect();
+        Ok((out, work))
     }
 
-    fn budget_error(
-        &self,
-        node: usize,
-        owner: &[usize],
-        labels: &[String],
-        size: usize,
-        budget: usize,
-    ) -> Error {
-        let out = labels
-            .get(owner[node])
-            .cloned()
-            .unwrap_or_else(|| "an expression".into());
-        let expression = match self.names.get(&(node as NodeId)) {
+    /// "P3 (graph variable w2z)": an output label with the name of the intermediate, when it has one.
+    fn node_label(&self, node: usize, out: String) -> String {
+        let out = if out.is_empty() {
+            "an expression".to_string()
+        } else {
+            out
+        };
+        match self.names.get(&(node as NodeId)) {
             Some(n) => format!("{out} (graph variable {n})"),
             None => out,
-        };
-        Error::Budget {
-            expression,
-            size,
-            budget,
         }
+    }
+
+    /// Forward-mode derivative of `outputs` with respect to the variable `v`, as new nodes of this graph
+    /// (customisation rules applied, so the parts that do not depend on `v` cost nothing).
+    pub fn derivative(&mut self, outputs: &[NodeId], v: VarId, symbols: &Symbols) -> Vec<NodeId> {
+        let leaf = self.var(v, symbols);
+        let class = self.deps[leaf as usize];
+        let seen = self.reachable(outputs);
+        let len = seen.len();
+        let zero = self.constant(0.0);
+        let one = self.constant(1.0);
+        let mut d = vec![zero; len];
+        for i in 0..len {
+            if !seen[i] || self.deps[i] & class == 0 {
+                continue;
+            }
+            d[i] = match self.nodes[i] {
+                Node::Const(_) => zero,
+                Node::Var(x) => {
+                    if x == v {
+                        one
+                    } else {
+                        zero
+                    }
+                }
+                Node::Add(a, b) => self.add(d[a as usize], d[b as usize]),
+                Node::Sub(a, b) => self.sub(d[a as usize], d[b as usize]),
+                Node::Mul(a, b) => {
+                    let (da, db) = (d[a as usize], d[b as usize]);
+                    let x = self.mul(da, b);
+                    let y = self.mul(a, db);
+                    self.add(x, y)
+                }
+                Node::Neg(a) => self.neg(d[a as usize]),
+            };
+        }
+        outputs.iter().map(|&o| d[o as usize]).collect()
     }
 
     /// A copy of the graph part that computes `outputs`, with some variables replaced by constants and the

@@ -12,11 +12,13 @@ pub mod bundled;
 #[cfg(not(target_family = "wasm"))]
 pub mod cli;
 pub mod crba;
+pub mod develop;
 pub mod error;
 pub mod export;
 pub mod expr;
 pub mod graph;
 pub mod graph_opt;
+pub mod limits;
 pub mod model;
 pub mod newton_euler;
 pub mod reduce;
@@ -26,7 +28,12 @@ pub mod stats;
 mod wasm;
 
 pub use analytic::{ExprKind, Expression};
+pub use develop::{NotDeveloped, Selection};
 pub use error::{Error, Result};
 pub use export::{export, ExportOptions, Target};
-pub use model::{generate, generate_graph, Dynamics, Form, Model, Options, State};
+pub use limits::Limits;
+pub use model::{
+    generate, generate_developed, generate_graph, generate_with_progress, Dynamics, Form, Model,
+    Options, State,
+};
 pub use reduce::{reduce, ReduceOptions};

@@ -1,17 +1,16 @@
 //! The model: the robot, its calculating graph (phase 1), its fully developed expressions (phase 2) and, after
 //! `reduce`, the reduced expressions and graph (phases 3 and 4); and evaluation of every form at numbers.
 
-use crate::analytic::{self, ExprKind, Expression};
+use crate::analytic::{ExprKind, Expression};
+use crate::develop::NotDeveloped;
 use crate::error::{Error, Result};
 use crate::expr::{Symbols, Var};
 use crate::graph::{Graph, NodeId};
+use crate::limits::Spent;
 use crate::newton_euler;
-use crate::reduce::Reduction;
+use crate::reduce::{OutputCode, Reduction};
 use crate::robot::{urdf::robot_from_urdf, Robot};
 use serde::Serialize;
-
-/// Most DOF for which the fully developed expressions are formed (the graph has no such limit).
-pub const MAX_DEVELOPED_DOF: usize = 64;
 
 /// Options of `generate`.
 #[derive(Clone, Debug, Serialize)]
@@ -20,7 +19,8 @@ pub struct Options {
     pub symbolic: bool,
     /// Gravity in the root frame.
     pub gravity: [f64; 3],
-    /// Largest number of addends any developed expression (or intermediate) may reach.
+    /// Largest number of addends any developed expression (or intermediate) may reach; it also sets the work
+    /// limits of development (see `limits::Limits::from_budget`).
     pub max_addends: usize,
     /// Honour `<mimic>` joints (fewer DOF; the mimicked DOF carries the generalized force). When false, a mimic
     /// joint is an independent DOF (what Pinocchio does without its mimic option).
@@ -77,15 +77,54 @@ pub struct Model {
     /// Phase 1: the Newton-Euler graph; `tau[i]` is the node of P_i.
     pub graph: Graph,
     pub tau: Vec<NodeId>,
+    /// The same recursion without gravity (what H_ij and C_ijk are developed from).
+    pub graph_nog: Graph,
+    pub tau_nog: Vec<NodeId>,
     /// URDF values of the symbolic parameters (empty in numeric mode).
     pub param_values: Vec<f64>,
-    /// Phase 2 (and 3): empty when only the graph was built.
+    /// Every output function (P, H, h_G, n, C, h): the customised recursion from `generate`; after `reduce`,
+    /// the cheaper of it and the closed form where the closed form's expressions are developed.
+    pub outputs: Vec<OutputCode>,
+    /// Phase 2 (and 3): the expressions developed so far, in the model's order (P, H, C, h_G).
     pub expressions: Vec<Expression>,
+    /// Expressions whose development was tried and did not complete, with the reason.
+    pub undeveloped: Vec<NotDeveloped>,
+    /// Work and addends spent by the developments so far (bounded by `limits()`).
+    pub spent: Spent,
     /// Phases 3 and 4, after `reduce`.
     pub reduction: Option<Reduction>,
 }
 
-/// URDF text -> model through phase 1 only (always works; grows linearly with the number of bodies).
+/// URDF text -> model: the robot, the calculating graph and every output's customised recursion (no full
+/// development; time and size linear in the number of bodies, C aside).
+pub fn generate(urdf: &str, options: &Options) -> Result<Model> {
+    generate_with_progress(urdf, options, &mut |_, _, _| true)
+}
+
+/// `generate` and then phase 2 in full (`Model::develop`): the model of Racković's method for a robot small
+/// enough to develop whole.
+pub fn generate_developed(urdf: &str, options: &Options) -> Result<Model> {
+    let mut model = generate(urdf, options)?;
+    model.develop()?;
+    Ok(model)
+}
+
+/// `generate` with progress reports (step, done, total); returning false cancels.
+pub fn generate_with_progress(
+    urdf: &str,
+    options: &Options,
+    progress: crate::develop::Progress,
+) -> Result<Model> {
+    let mut model = generate_graph(urdf, options)?;
+    if !progress("recursive forms", 1, 2) {
+        return Err(Error::Cancelled("the model".into()));
+    }
+    model.outputs = crate::reduce::outputs::recursive_all(&mut model);
+    progress("recursive forms", 2, 2);
+    Ok(model)
+}
+
+/// URDF text -> model through phase 1 only: robot and calculating graphs, no output functions.
 pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
     if options.max_addends == 0 {
         return Err(Error::Argument("max_addends must be positive".into()));
@@ -93,23 +132,22 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
     let robot = robot_from_urdf(urdf, options.gravity, options.mimic)?;
     let mut symbols = Symbols::default();
     let ne = newton_euler::build(&robot, options.symbolic, true, &mut symbols);
+    let nog = newton_euler::build(&robot, options.symbolic, false, &mut symbols);
     Ok(Model {
         robot,
         options: options.clone(),
         symbols,
         graph: ne.graph,
         tau: ne.tau,
+        graph_nog: nog.graph,
+        tau_nog: nog.tau,
         param_values: ne.param_values,
+        outputs: Vec::new(),
         expressions: Vec::new(),
+        undeveloped: Vec::new(),
+        spent: Spent::default(),
         reduction: None,
     })
-}
-
-/// URDF text -> model through phase 2 (graph and fully developed expressions).
-pub fn generate(urdf: &str, options: &Options) -> Result<Model> {
-    let mut model = generate_graph(urdf, options)?;
-    model.develop()?;
-    Ok(model)
 }
 
 impl Model {
@@ -121,29 +159,20 @@ impl Model {
         self.robot.dof_names()
     }
 
+    /// Whether every expression (the C tensor included) is developed.
     pub fn is_developed(&self) -> bool {
-        !self.expressions.is_empty()
+        [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
+            .into_iter()
+            .all(|k| self.has_all(k))
     }
 
-    /// Phase 2 on a graph-only model.
+    /// Phase 2 in full, in one pass over the graph: every expression developed, or the limit it outgrew as the
+    /// error (`develop_selection` develops what it can instead).
     pub fn develop(&mut self) -> Result<()> {
-        // C alone has n^2 (n + 1) / 2 expressions
-        if self.dof() > MAX_DEVELOPED_DOF {
-            return Err(Error::Budget {
-                expression: format!(
-                    "the model of {} DOF (phase 2 is limited to {MAX_DEVELOPED_DOF} DOF)",
-                    self.dof()
-                ),
-                size: self.dof() * self.dof() * (self.dof() + 1) / 2,
-                budget: MAX_DEVELOPED_DOF * MAX_DEVELOPED_DOF * (MAX_DEVELOPED_DOF + 1) / 2,
-            });
+        if self.is_developed() {
+            return Ok(());
         }
-        let labels: Vec<String> = (1..=self.dof()).map(|i| format!("P{i}")).collect();
-        let p = self
-            .graph
-            .develop(&self.tau, &labels, self.options.max_addends)?;
-        self.expressions = analytic::split(p, &self.symbols);
-        Ok(())
+        self.develop_shared(&mut |_, _, _| true)
     }
 
     pub fn expression(&self, name: &str) -> Option<&Expression> {
@@ -199,9 +228,14 @@ impl Model {
             Form::Graph => self.eval_graph(s, params),
             Form::Developed | Form::Reduced => {
                 if !self.is_developed() {
-                    return Err(Error::Argument(
-                        "the model has no developed expressions (graph only)".into(),
-                    ));
+                    let why = self
+                        .undeveloped
+                        .first()
+                        .map(|u| format!(": {}", u.message))
+                        .unwrap_or_else(|| " (develop them first)".into());
+                    return Err(Error::Argument(format!(
+                        "not every expression of the model is developed{why}; evaluate the graph form instead"
+                    )));
                 }
                 let values = self.values(s, params)?;
                 fn pick(e: &Expression, reduced: bool) -> &crate::expr::Poly {

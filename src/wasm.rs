@@ -18,17 +18,17 @@ fn start() {
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r#"
 export interface GenerateOptions { symbolic?: boolean; maxAddends?: number; gravity?: [number, number, number]; mimic?: boolean }
-export interface ReduceOptions { trig?: boolean; identical?: boolean }
-export interface ExportOptions { outputs?: ("P" | "H" | "hG" | "C" | "n")[] }
+export interface ReduceOptions { trig?: boolean; identical?: boolean; develop?: "none" | "default" | "all" | string[] }
+export interface ExportOptions { outputs?: ("P" | "H" | "hG" | "C" | "n" | "h")[] }
 export type Target = "latex" | "c" | "c-header" | "rust" | "js" | "ts" | "python" | "numpy" | "matlab";
 export interface Progress { phase: string; done: number; total: number }
 export interface Counts { addends: number; mul: number; add: number; trig: number }
 export interface OpCounts { mul: number; add: number; trig: number }
-export interface ExprInfo { name: string; kind: "P" | "H" | "C" | "hG"; latexName: string; developed: Counts; reduced: Counts | null }
+export interface ExprInfo { name: string; kind: "P" | "H" | "C" | "hG"; latexName: string; status: "developed" | "not developed" | "pending"; developed?: Counts; reduced?: Counts; reason?: string; message?: string }
 export interface Stats {
   phases: { phase: "developed" | "trig" | "identical" | "graph"; label: string; counts: Counts }[];
   newtonEuler: { nodes: number; mul: number; add: number; trig: number };
-  chosen: { output: "P" | "H" | "hG" | "C" | "n"; form: "closed" | "recursive"; closed: OpCounts; recursive: OpCounts | null }[];
+  chosen: { output: "P" | "H" | "hG" | "C" | "n" | "h"; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
   droppedAddends: number;
   identities: number;
   identicalExpressions: number;
@@ -71,6 +71,38 @@ struct JsGenerateOptions {
 struct JsReduceOptions {
     trig: Option<bool>,
     identical: Option<bool>,
+    /// "none" | "default" | "all" | names of outputs or expressions
+    develop: Option<JsDevelop>,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum JsDevelop {
+    Word(String),
+    List(Vec<String>),
+}
+
+fn selection(d: Option<JsDevelop>) -> Result<crate::Selection, JsError> {
+    use crate::Selection;
+    Ok(match d {
+        None => Selection::Default,
+        Some(JsDevelop::Word(w)) => match w.as_str() {
+            "none" => Selection::None,
+            "default" => Selection::Default,
+            "all" => Selection::All,
+            other => {
+                return Err(JsError::new(&format!(
+                    "reduce options: develop must be \"none\", \"default\", \"all\" or a list of names, got \"{other}\""
+                )))
+            }
+        },
+        Some(JsDevelop::List(items)) => {
+            match items.iter().map(|s| Output::parse(s)).collect::<Option<Vec<_>>>() {
+                Some(outs) => Selection::Outputs(outs),
+                None => Selection::Names(items),
+            }
+        }
+    })
 }
 
 #[derive(Deserialize, Default)]
@@ -79,14 +111,29 @@ struct JsExportOptions {
     outputs: Option<Vec<String>>,
 }
 
-fn report(cb: &Option<Function>, phase: &str, done: usize, total: usize) {
-    if let Some(f) = cb {
-        let o = js_sys::Object::new();
-        let _ = js_sys::Reflect::set(&o, &"phase".into(), &phase.into());
-        let _ = js_sys::Reflect::set(&o, &"done".into(), &(done as f64).into());
-        let _ = js_sys::Reflect::set(&o, &"total".into(), &(total as f64).into());
-        let _ = f.call1(&JsValue::NULL, &o);
+/// Call the progress callback; false (stop the work) when it throws or returns `false`.
+fn report(cb: &Option<Function>, phase: &str, done: usize, total: usize) -> bool {
+    let Some(f) = cb else {
+        return true;
+    };
+    let o = js_sys::Object::new();
+    let _ = js_sys::Reflect::set(&o, &"phase".into(), &phase.into());
+    let _ = js_sys::Reflect::set(&o, &"done".into(), &(done as f64).into());
+    let _ = js_sys::Reflect::set(&o, &"total".into(), &(total as f64).into());
+    match f.call1(&JsValue::NULL, &o) {
+        Ok(v) => v.as_bool() != Some(false),
+        Err(_) => false,
     }
+}
+
+/// The progress callback argument: a function, or nothing.
+fn callback(v: JsValue, what: &str) -> Result<Option<Function>, JsError> {
+    if v.is_undefined() || v.is_null() {
+        return Ok(None);
+    }
+    v.dyn_into::<Function>()
+        .map(Some)
+        .map_err(|_| JsError::new(&format!("{what}: onProgress must be a function")))
 }
 
 /// A model kept in wasm memory; call `free()` when done.
@@ -127,12 +174,9 @@ pub fn generate(
         }
         opts.gravity = [g[0], g[1], g[2]];
     }
-    let cb = on_progress.dyn_into::<Function>().ok();
-    report(&cb, "robot", 0, 3);
-    let mut m = model::generate_graph(urdf_text, &opts).map_err(err)?;
-    report(&cb, "graph", 1, 3);
-    m.develop().map_err(err)?;
-    report(&cb, "developed", 3, 3);
+    let cb = callback(on_progress, "generate")?;
+    let m = model::generate_with_progress(urdf_text, &opts, &mut |p, a, b| report(&cb, p, a, b))
+        .map_err(err)?;
     Ok(JsModel { inner: m })
 }
 
@@ -149,8 +193,9 @@ pub fn reduce(
     let ro = ReduceOptions {
         trig: o.trig.unwrap_or(d.trig),
         identical: o.identical.unwrap_or(d.identical),
+        develop: selection(o.develop)?,
     };
-    let cb = on_progress.dyn_into::<Function>().ok();
+    let cb = callback(on_progress, "reduce")?;
     let m = reduce::reduce_with_progress(&model.inner, &ro, &mut |p, a, b| report(&cb, p, a, b))
         .map_err(err)?;
     Ok(JsModel { inner: m })
@@ -172,7 +217,7 @@ pub fn export_model(
             .map(|s| {
                 Output::parse(s).ok_or_else(|| {
                     JsError::new(&format!(
-                        "export options: unknown output \"{s}\" (P, H, hG, n, C)"
+                        "export options: unknown output \"{s}\" (P, H, hG, n, C, h)"
                     ))
                 })
             })
@@ -208,20 +253,47 @@ struct ExprInfo {
     name: String,
     kind: &'static str,
     latex_name: String,
-    developed: stats::Counts,
+    status: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    developed: Option<stats::Counts>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     reduced: Option<stats::Counts>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reason: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    message: Option<String>,
 }
 
-fn latex_name(e: &Expression) -> String {
-    let idx: Vec<String> = e.index.iter().map(|i| (i + 1).to_string()).collect();
-    let sep = if idx.len() > 1 && e.index.iter().any(|&i| i >= 9) {
+fn latex_name(kind: crate::ExprKind, index: &[usize]) -> String {
+    let idx: Vec<String> = index.iter().map(|i| (i + 1).to_string()).collect();
+    let sep = if idx.len() > 1 && index.iter().any(|&i| i >= 9) {
         ","
     } else {
         ""
     };
-    match e.kind {
+    match kind {
         crate::ExprKind::HG => format!("h_{{G,{}}}", idx.join(sep)),
         k => format!("{}_{{{}}}", k.prefix(), idx.join(sep)),
+    }
+}
+
+fn expr_info(m: &model::Model, kind: crate::ExprKind, index: &[usize]) -> ExprInfo {
+    let name = crate::analytic::expr_name(kind, index, m.dof());
+    let e: Option<&Expression> = m.developed_index(kind, index).map(|i| &m.expressions[i]);
+    let u = m.not_developed(&name);
+    ExprInfo {
+        latex_name: latex_name(kind, index),
+        kind: kind.prefix(),
+        status: match (e, u) {
+            (Some(_), _) => "developed",
+            (None, Some(_)) => "not developed",
+            _ => "pending",
+        },
+        developed: e.map(|e| stats::flat(&e.developed, &m.symbols)),
+        reduced: e.and_then(|e| e.reduced.as_ref().map(|p| stats::flat(p, &m.symbols))),
+        reason: u.map(|u| u.reason),
+        message: u.map(|u| u.message.clone()),
+        name,
     }
 }
 
@@ -248,7 +320,9 @@ struct NeCounts {
 struct Chosen {
     output: &'static str,
     form: reduce::Choice,
-    closed: crate::graph::OpCounts,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    closed: Option<crate::graph::OpCounts>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     recursive: Option<crate::graph::OpCounts>,
 }
 
@@ -297,21 +371,47 @@ impl JsModel {
         Float64Array::from(self.inner.param_values.as_slice())
     }
 
+    /// Every expression of the model's default set (P, H, h_G, and C up to 12 DOF, or more once developed)
+    /// with its status: developed (with counts), not developed (with the reason) or pending.
     #[wasm_bindgen(unchecked_return_type = "ExprInfo[]")]
     pub fn expressions(&self) -> Result<JsValue, JsError> {
         let m = &self.inner;
-        let v: Vec<ExprInfo> = m
-            .expressions
-            .iter()
-            .map(|e| ExprInfo {
-                name: e.name.clone(),
-                kind: e.kind.prefix(),
-                latex_name: latex_name(e),
-                developed: stats::flat(&e.developed, &m.symbols),
-                reduced: e.reduced.as_ref().map(|p| stats::flat(p, &m.symbols)),
-            })
-            .collect();
+        let mut keys = m.selected(&crate::Selection::Default).map_err(err)?;
+        for e in &m.expressions {
+            if !keys.iter().any(|(k, ix)| *k == e.kind && *ix == e.index) {
+                keys.push((e.kind, e.index.clone()));
+            }
+        }
+        keys.sort_by_key(|(k, ix)| crate::develop::order(*k, ix));
+        let v: Vec<ExprInfo> = keys.iter().map(|(k, ix)| expr_info(m, *k, ix)).collect();
         to_js(&v)
+    }
+
+    /// Develop (and, on a reduced model, reduce) one expression, with progress over the graph's nodes;
+    /// throws when it is over the size budget or the work limit (then its graph form stands in).
+    #[wasm_bindgen(unchecked_return_type = "ExprInfo")]
+    pub fn develop(
+        &mut self,
+        name: &str,
+        #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")]
+        on_progress: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let cb = callback(on_progress, "develop")?;
+        let m = &mut self.inner;
+        m.develop_expression(name, &mut |p, a, b| report(&cb, p, a, b))
+            .map_err(err)?;
+        let (kind, index) = crate::analytic::parse_name(name, m.dof())
+            .ok_or_else(|| JsError::new(&format!("no expression named \"{name}\"")))?;
+        if m.reduction.is_some() {
+            if let Some(i) = m.developed_index(kind, &index) {
+                if m.expressions[i].reduced.is_none() {
+                    let p = m.expressions[i].developed.clone();
+                    let (r, _) = crate::reduce::trig::eliminate(&p, &mut m.symbols);
+                    m.expressions[i].reduced = Some(r);
+                }
+            }
+        }
+        to_js(&expr_info(m, kind, &index))
     }
 
     /// KaTeX-ready LaTeX of one expression, `form` "developed" or "reduced".
@@ -367,19 +467,16 @@ impl JsModel {
                 add: ne.add,
                 trig: ne.trig,
             },
-            chosen: red
-                .map(|r| {
-                    r.outputs
-                        .iter()
-                        .map(|o| Chosen {
-                            output: o.output.name(),
-                            form: o.chosen,
-                            closed: o.closed,
-                            recursive: o.recursive,
-                        })
-                        .collect()
+            chosen: m
+                .outputs
+                .iter()
+                .map(|o| Chosen {
+                    output: o.output.name(),
+                    form: o.chosen,
+                    closed: o.closed,
+                    recursive: o.recursive,
                 })
-                .unwrap_or_default(),
+                .collect(),
             dropped_addends: m.dropped_addends(),
             identities: red.map_or(0, |r| r.identities),
             identical_expressions: red.map_or(0, |r| r.identical_expressions),

@@ -250,7 +250,7 @@ fn small_budget_stops_with_a_budget_error() {
         max_addends: 20,
         ..Options::default()
     };
-    match generate(PUMA, &o) {
+    match symdyn::generate_developed(PUMA, &o) {
         Err(Error::Budget { size, budget, .. }) => {
             assert_eq!(budget, 20);
             assert!(size > 20);
@@ -284,7 +284,8 @@ fn huge_input_is_too_large() {
 
 #[test]
 fn bad_states_are_errors_not_panics() {
-    let model = generate(PLANAR, &Options::default()).expect("planar 2R generates");
+    let model =
+        symdyn::generate_developed(PLANAR, &Options::default()).expect("planar 2R generates");
     let reduced = symdyn::reduce(&model, &Default::default()).expect("reduces");
     let ok = State {
         q: vec![0.1, 0.2],
@@ -322,7 +323,7 @@ fn bad_states_are_errors_not_panics() {
     }
     // wrong number of parameters
     assert!(model.eval(&ok, Some(&[1.0]), Form::Developed).is_err());
-    let sym = generate(
+    let sym = symdyn::generate_developed(
         PLANAR,
         &Options {
             symbolic: true,
@@ -479,7 +480,7 @@ fn degree_beyond_what_a_monomial_holds_is_an_error() {
         ));
     }
     let urdf = format!(r#"<robot name="coil">{links}{joints}</robot>"#);
-    match generate(&urdf, &Options::default()) {
+    match symdyn::generate_developed(&urdf, &Options::default()) {
         Err(e) => assert!(
             e.to_string().contains("degree") || e.to_string().contains("budget"),
             "{e}"

@@ -5,14 +5,14 @@
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 mod common;
-use symdyn::{generate, Form, Options};
+use symdyn::{generate_developed, Form, Options};
 
 fn check(urdf: &str, fx: &common::Fixture) {
     check_with(urdf, fx, &Options::default())
 }
 
 fn check_with(urdf: &str, fx: &common::Fixture, options: &Options) {
-    let model = generate(urdf, options).expect("generates");
+    let model = generate_developed(urdf, options).expect("generates");
     assert_eq!(model.dof_names(), fx.dof_names, "{}: DOF order", fx.name);
     for (k, s) in fx.states.iter().enumerate() {
         for form in [Form::Graph, Form::Developed] {

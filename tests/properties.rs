@@ -9,7 +9,7 @@
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-use symdyn::{generate, Dynamics, Form, Model, Options, State};
+use symdyn::{generate_developed, Dynamics, Form, Model, Options, State};
 
 mod common;
 use common::Rng;
@@ -29,7 +29,7 @@ const SOLO: &str = urdf!("tests/data/reference/urdf/solo12.urdf");
 const STRESS: &str = urdf!("tests/data/stress.urdf");
 
 fn numeric(urdf: &str) -> Model {
-    generate(urdf, &Options::default()).expect("generates")
+    generate_developed(urdf, &Options::default()).expect("generates")
 }
 
 fn scale(v: &[f64]) -> f64 {
@@ -113,7 +113,7 @@ fn planar_closed_form(q: &[f64], dq: &[f64]) -> (Vec<Vec<f64>>, Vec<Vec<f64>>, V
 #[test]
 fn planar_2r_matches_the_textbook_closed_form() {
     let numeric = numeric(PLANAR);
-    let symbolic = generate(
+    let symbolic = generate_developed(
         PLANAR,
         &Options {
             symbolic: true,
@@ -325,7 +325,7 @@ fn christoffel_properties_panda_arm() {
 
 fn check_symbolic(name: &str, urdf: &str, states: usize) {
     let num = numeric(urdf);
-    let sym = generate(
+    let sym = generate_developed(
         urdf,
         &Options {
             symbolic: true,
@@ -414,7 +414,7 @@ fn symbolic_equals_numeric_stress() {
 // The Newton-Euler graph (phase 1) equals the developed expressions (phase 2).
 
 fn check_graph_vs_developed(name: &str, urdf: &str, symbolic: bool, states: usize) {
-    let model = generate(
+    let model = generate_developed(
         urdf,
         &Options {
             symbolic,

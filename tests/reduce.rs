@@ -12,7 +12,7 @@ use common::Rng;
 use symdyn::expr::{Angle, Mono, Poly, Symbols, Var};
 use symdyn::reduce::trig;
 use symdyn::reduce::Output;
-use symdyn::{generate, reduce, Form, Model, Options, ReduceOptions};
+use symdyn::{generate_developed, reduce, Form, Model, Options, ReduceOptions};
 
 /// Sum of |addend| at `values`: the scale against which rounding in an expression is judged.
 fn abs_scale(p: &Poly, values: &[f64]) -> f64 {
@@ -42,7 +42,7 @@ fn check_reduce(
     symbolic: bool,
     variants: &[(bool, bool)],
 ) {
-    let model = generate(urdf, &opts(symbolic)).expect("generates");
+    let model = generate_developed(urdf, &opts(symbolic)).expect("generates");
     assert_eq!(model.dof_names(), fx.dof_names, "{name}: DOF order");
     let n = model.dof();
     let mut reduced_polys: Option<Vec<Poly>> = None;
@@ -50,6 +50,7 @@ fn check_reduce(
         let o = ReduceOptions {
             trig: t,
             identical: i,
+            ..ReduceOptions::default()
         };
         let ctx = format!(
             "{name} {} trig={t} identical={i}",
@@ -132,7 +133,7 @@ fn check_reduce(
             common::assert_dynamics(&format!("{ctx} fixture state {k} reduced"), &d, st);
             let values = r.values(&s, None).expect("values");
             let row_major = |m: &[Vec<f64>]| m.iter().flatten().copied().collect::<Vec<f64>>();
-            for out in &red.outputs {
+            for out in &r.outputs {
                 let got = out.graph.eval(&out.nodes, &values);
                 let want = match out.output {
                     Output::P => st.tau.clone(),
@@ -152,7 +153,7 @@ fn check_reduce(
                     &want,
                 );
             }
-            let names: Vec<&str> = red.outputs.iter().map(|o| o.output.name()).collect();
+            let names: Vec<&str> = r.outputs.iter().map(|o| o.output.name()).collect();
             assert_eq!(names, ["P", "H", "hG", "n", "C", "h"], "{ctx}: outputs");
         }
 
@@ -261,7 +262,7 @@ fn planar2r_inertia_is_a_plus_b_cos_q2() {
     ];
     let (u, _) = project_fixture!("robots/planar2r.urdf", "planar2r");
     let r = reduce(
-        &generate(u, &opts(false)).expect("generates"),
+        &generate_developed(u, &opts(false)).expect("generates"),
         &Default::default(),
     )
     .expect("reduces");
@@ -348,7 +349,7 @@ fn puma560_has_compound_angles_and_no_pythagorean_pairs() {
     let (u, _) = project_fixture!("robots/puma560.urdf", "puma560");
     for symbolic in [false, true] {
         let r = reduce(
-            &generate(u, &opts(symbolic)).expect("generates"),
+            &generate_developed(u, &opts(symbolic)).expect("generates"),
             &Default::default(),
         )
         .expect("reduces");
@@ -563,7 +564,7 @@ fn identities_chain_to_a_fixed_point_and_keep_values() {
 fn reduced_model_is_a_model() {
     // reduce is a function of its input: the input is untouched, reducing twice gives the same expressions
     let (u, _) = project_fixture!("robots/stanford.urdf", "stanford");
-    let m: Model = generate(u, &opts(false)).expect("generates");
+    let m: Model = generate_developed(u, &opts(false)).expect("generates");
     let r1 = reduce(&m, &Default::default()).expect("reduces");
     assert!(m.reduction.is_none());
     assert!(m.expressions.iter().all(|e| e.reduced.is_none()));

@@ -8,7 +8,15 @@ pub struct Args {
 }
 
 /// Options that take a value.
-const VALUED: &[&str] = &["max-addends", "state", "from", "lang", "outputs", "o"];
+const VALUED: &[&str] = &[
+    "max-addends",
+    "state",
+    "from",
+    "lang",
+    "outputs",
+    "o",
+    "develop",
+];
 
 impl Args {
     pub fn parse(argv: &[String]) -> Result<Args> {

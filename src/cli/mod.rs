@@ -3,17 +3,23 @@
 mod args;
 mod state;
 
+use crate::develop::Selection;
 use crate::error::{Error, Result};
 use crate::model::{generate, generate_graph, Form, Model, Options};
+use crate::reduce::{reduce, Output, ReduceOptions};
 use args::Args;
 use std::fmt::Write;
 
 const USAGE: &str = "usage:
-  symdyn generate ROBOT [--symbolic] [--max-addends N] [--no-mimic]
-  symdyn stats ROBOT [--symbolic] [--json]
+  symdyn generate ROBOT [--symbolic] [--max-addends N] [--no-mimic] [--develop WHAT]
+  symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic]
-  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C] [-o FILE]
+  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h] [--develop WHAT] [-o FILE]
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
+WHAT (which expressions are fully developed, each under --max-addends; the rest use the recursion):
+  none, default (P, H, hG, and C up to 12 DOF), all, outputs (P,H,hG,n,C,h), or expression names (H11,C123).
+  Defaults: generate and stats `default`; latex export `default`; code export develops h_G under a budget
+  tied to its recursion's cost, so its closed form competes only where it can win.
 ";
 
 pub fn run(argv: &[String]) -> Result<String> {
@@ -60,9 +66,50 @@ fn robot_text(a: &Args) -> Result<String> {
     }
 }
 
+/// `--develop WHAT` (see USAGE), or `default` when not given.
+fn selection(a: &Args, default: Selection) -> Result<Selection> {
+    let Some(v) = a.value("develop") else {
+        return Ok(default);
+    };
+    Ok(match v {
+        "none" => Selection::None,
+        "default" => Selection::Default,
+        "all" => Selection::All,
+        list => {
+            let items: Vec<&str> = list
+                .split(',')
+                .map(str::trim)
+                .filter(|s| !s.is_empty())
+                .collect();
+            if items.is_empty() {
+                return Err(Error::Argument("--develop: empty list".into()));
+            }
+            match items
+                .iter()
+                .map(|s| Output::parse(s))
+                .collect::<Option<Vec<_>>>()
+            {
+                Some(outs) => Selection::Outputs(outs),
+                None => Selection::Names(items.iter().map(|s| s.to_string()).collect()),
+            }
+        }
+    })
+}
+
+fn reduced(model: &Model, develop: Selection) -> Result<Model> {
+    reduce(
+        model,
+        &ReduceOptions {
+            develop,
+            ..ReduceOptions::default()
+        },
+    )
+}
+
 fn cmd_generate(a: &Args) -> Result<String> {
     let text = robot_text(a)?;
-    let model = generate(&text, &options(a)?)?;
+    let mut model = generate(&text, &options(a)?)?;
+    model.develop_selection(&selection(a, Selection::Default)?, &mut |_, _, _| true)?;
     let mut out = String::new();
     summary(&model, &mut out);
     Ok(out)
@@ -101,6 +148,18 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
         c.add,
         c.trig
     );
+    let _ = writeln!(out, "output functions (customised recursion):");
+    for o in &model.outputs {
+        let c = o.recursive.unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "  {:<4} {} mul, {} add, {} trig",
+            o.output.name(),
+            c.mul,
+            c.add,
+            c.trig
+        );
+    }
     let _ = writeln!(out, "phase 2, fully developed expressions:");
     let _ = writeln!(out, "  {:<8} {:>8} {:>8}", "name", "addends", "factors");
     for e in &model.expressions {
@@ -126,6 +185,30 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
             .count(),
         model.dropped_addends()
     );
+    not_developed(model, out);
+}
+
+/// The expressions whose development was tried and did not complete, with the reason (first few in text).
+fn not_developed(model: &Model, out: &mut String) {
+    const SHOWN: usize = 12;
+    if model.undeveloped.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        out,
+        "  not developed ({}; their graph form stands in):",
+        model.undeveloped.len()
+    );
+    for u in model.undeveloped.iter().take(SHOWN) {
+        let _ = writeln!(out, "    {}: {}", u.name, u.message);
+    }
+    if model.undeveloped.len() > SHOWN {
+        let _ = writeln!(
+            out,
+            "    ... and {} more (symdyn stats --json lists them all)",
+            model.undeveloped.len() - SHOWN
+        );
+    }
 }
 
 fn cmd_eval(a: &Args) -> Result<String> {
@@ -135,21 +218,28 @@ fn cmd_eval(a: &Args) -> Result<String> {
     let mut note = String::new();
     let (model, form) = match from {
         "graph" => (generate_graph(&text, &opts)?, Form::Graph),
-        "analytic" | "reduced" => match generate(&text, &opts) {
-            Ok(mut m) => {
-                if from == "reduced" {
-                    m = crate::reduce::reduce(&m, &Default::default())?;
-                    (m, Form::Reduced)
+        "analytic" | "reduced" => {
+            let mut m = generate_graph(&text, &opts)?;
+            if m.dof() > crate::develop::C_TENSOR_DOF {
+                note = format!(
+                    "the developed form of a model over {} DOF is not formed (its C tensor alone has {} \
+                     expressions); evaluating the graph instead",
+                    crate::develop::C_TENSOR_DOF,
+                    crate::analytic::count(crate::ExprKind::C, m.dof())
+                );
+                (m, Form::Graph)
+            } else {
+                m.develop_selection(&Selection::All, &mut |_, _, _| true)?;
+                if let Some(u) = m.undeveloped.first() {
+                    note = format!("{}; evaluating the graph instead", u.message);
+                    (m, Form::Graph)
+                } else if from == "reduced" {
+                    (reduced(&m, Selection::All)?, Form::Reduced)
                 } else {
                     (m, Form::Developed)
                 }
             }
-            Err(e @ Error::Budget { .. }) => {
-                note = format!("{e}; evaluating the graph instead");
-                (generate_graph(&text, &opts)?, Form::Graph)
-            }
-            Err(e) => return Err(e),
-        },
+        }
         other => {
             return Err(Error::Argument(format!(
                 "--from: expected graph, analytic or reduced, got \"{other}\""
@@ -177,26 +267,12 @@ fn cmd_eval(a: &Args) -> Result<String> {
 fn cmd_stats(a: &Args) -> Result<String> {
     let text = robot_text(a)?;
     let model = generate(&text, &options(a)?)?;
-    let r = crate::reduce::reduce(&model, &Default::default())?;
+    let r = reduced(&model, selection(a, Selection::Default)?)?;
     let red = r.reduction.as_ref().expect("reduce fills the reduction");
     if a.flag("json") {
-        let exprs: Vec<_> = r
-            .expressions
-            .iter()
-            .map(|e| {
-                let before = crate::stats::flat(&e.developed, &r.symbols);
-                let after = crate::stats::flat(e.best(), &r.symbols);
-                serde_json::json!({"name": e.name, "developed": before, "reduced": after})
-            })
-            .collect();
-        let v = serde_json::json!({
-            "robot": r.robot.name, "dof_names": r.dof_names(), "symbolic": r.options.symbolic,
-            "phases": red.phases, "identities": red.identities, "identical_expressions": red.identical_expressions,
-            "newton_euler": red.newton_euler, "dropped_addends": r.dropped_addends(),
-            "outputs": red.outputs.iter().map(|o| serde_json::json!({"output": o.output, "chosen": o.chosen, "closed": o.closed, "recursive": o.recursive})).collect::<Vec<_>>(),
-            "expressions": exprs,
-        });
-        return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
+        return Ok(
+            serde_json::to_string_pretty(&crate::stats::report(&r)).unwrap_or_default() + "\n",
+        );
     }
     let mut out = String::new();
     let _ = writeln!(
@@ -240,17 +316,19 @@ fn cmd_stats(a: &Args) -> Result<String> {
         "\n{:<8} {:>10} {:>18} {:>18}",
         "output", "chosen", "closed mul/add", "recursive mul/add"
     );
-    for o in &red.outputs {
-        let rec = o
-            .recursive
-            .map_or("-".to_string(), |c| format!("{}/{}", c.mul, c.add));
+    for o in &r.outputs {
+        let show = |c: Option<crate::graph::OpCounts>| {
+            c.map_or("not developed".to_string(), |c| {
+                format!("{}/{}", c.mul, c.add)
+            })
+        };
         let _ = writeln!(
             out,
             "{:<8} {:>10} {:>18} {:>18}",
             o.output.name(),
             format!("{:?}", o.chosen).to_lowercase(),
-            format!("{}/{}", o.closed.mul, o.closed.add),
-            rec
+            show(o.closed),
+            show(o.recursive)
         );
     }
     let _ = writeln!(
@@ -273,6 +351,7 @@ fn cmd_stats(a: &Args) -> Result<String> {
             after.add
         );
     }
+    not_developed(&r, &mut out);
     Ok(out)
 }
 
@@ -291,9 +370,9 @@ fn cmd_export(a: &Args) -> Result<String> {
             .split(',')
             .filter(|s| !s.trim().is_empty())
             .map(|s| {
-                crate::reduce::Output::parse(s.trim()).ok_or_else(|| {
+                Output::parse(s.trim()).ok_or_else(|| {
                     Error::Argument(format!(
-                        "--outputs: unknown output \"{s}\" (P, H, hG, n, C)"
+                        "--outputs: unknown output \"{s}\" (P, H, hG, n, C, h)"
                     ))
                 })
             })
@@ -301,7 +380,16 @@ fn cmd_export(a: &Args) -> Result<String> {
     }
     let text = robot_text(a)?;
     let model = generate(&text, &options(a)?)?;
-    let model = crate::reduce::reduce(&model, &Default::default())?;
+    // code: the recursion, with the closed forms that are cheap to develop competing (h_G by default);
+    // LaTeX: the expressions
+    let model = match (target, a.value("develop")) {
+        (Target::Latex, _) | (_, Some(_)) => reduced(&model, selection(a, Selection::Default)?)?,
+        _ => {
+            let mut m = model;
+            m.develop_competitive(&[Output::HG], &mut |_, _, _| true)?;
+            reduced(&m, Selection::None)?
+        }
+    };
     let mut code = export(&model, target, &eo)?;
     let Some(path) = a.value("o") else {
         return Ok(code);

@@ -215,10 +215,13 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         inputs.push(Input::Params);
     }
     let (counts, alternative) = match code.chosen {
-        Choice::Closed => (code.closed, code.recursive.map(|r| (Choice::Recursive, r))),
+        Choice::Closed => (
+            code.closed.unwrap_or_default(),
+            code.recursive.map(|r| (Choice::Recursive, r)),
+        ),
         Choice::Recursive => (
             code.recursive.unwrap_or_default(),
-            Some((Choice::Closed, code.closed)),
+            code.closed.map(|c| (Choice::Closed, c)),
         ),
     };
     Func {
@@ -235,12 +238,9 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
 
 /// The functions to emit, in the order of `outputs`.
 pub fn functions(model: &Model, outputs: &[Output]) -> Vec<Func> {
-    let Some(red) = model.reduction.as_ref() else {
-        return Vec::new();
-    };
     outputs
         .iter()
-        .filter_map(|o| red.outputs.iter().find(|c| c.output == *o))
+        .filter_map(|o| model.outputs.iter().find(|c| c.output == *o))
         .map(|c| build(model, c))
         .collect()
 }

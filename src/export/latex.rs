@@ -501,10 +501,32 @@ pub fn document(model: &Model) -> String {
     } else {
         "fully developed"
     };
-    let _ = writeln!(
-        s,
-        "\\paragraph{{Expressions ({form}; those not listed are zero).}}"
-    );
+    if model.is_developed() {
+        let _ = writeln!(
+            s,
+            "\\paragraph{{Expressions ({form}; those not listed are zero).}}"
+        );
+    } else {
+        let _ = writeln!(
+            s,
+            "\\paragraph{{Expressions ({form}; those not listed are zero or not developed).}} {} of the \
+             model's expressions are developed; the others are computed by the calculating graph of the \
+             exported code.",
+            model.expressions.len()
+        );
+        if !model.undeveloped.is_empty() {
+            s.push_str("Not developed:\n\\begin{itemize}\n");
+            for u in &model.undeveloped {
+                let _ = writeln!(
+                    s,
+                    "\\item \\texttt{{{}}}: {}",
+                    names::latex_text(&u.name),
+                    names::latex_text(&u.message)
+                );
+            }
+            s.push_str("\\end{itemize}\n");
+        }
+    }
     for e in exprs {
         let l = poly(model, e.best(), &o);
         s.push_str("\\begin{align*}\n");

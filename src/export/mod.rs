@@ -100,16 +100,20 @@ impl Default for ExportOptions {
     }
 }
 
-/// The model as text in `target` (the model is reduced first if it is not).
+/// The model as text in `target`: code from each output's chosen form (the recursion, or the closed form
+/// where `reduce` found it cheaper); LaTeX from the expressions developed so far.
 pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<String> {
-    let model: Cow<Model> = if model.reduction.is_some() {
-        Cow::Borrowed(model)
+    let model: Cow<Model> = if model.outputs.is_empty() {
+        // a graph-only model (`generate_graph`): its recursions first
+        let mut m = model.clone();
+        m.outputs = crate::reduce::outputs::recursive_all(&mut m);
+        Cow::Owned(m)
     } else {
-        Cow::Owned(crate::reduce::reduce(model, &Default::default())?)
+        Cow::Borrowed(model)
     };
     if options.outputs.is_empty() && target != Target::Latex {
         return Err(Error::Argument(
-            "export: no outputs selected (choose from P, H, hG, n, C)".into(),
+            "export: no outputs selected (choose from P, H, hG, n, C, h)".into(),
         ));
     }
     let mut outputs: Vec<Output> = Vec::new();

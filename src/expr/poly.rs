@@ -278,23 +278,38 @@ impl Poly {
     }
 
     pub fn mul(&self, other: &Poly) -> Poly {
+        // with no limit the product always completes
+        self.mul_limited(other, usize::MAX).unwrap_or_default()
+    }
+
+    /// The product, or `Err(size)` as soon as it holds more than `max_len` addends (the accumulator never
+    /// reserves more than the limit, whatever the operands' sizes).
+    pub fn mul_limited(&self, other: &Poly, max_len: usize) -> std::result::Result<Poly, usize> {
         if let Some(k) = self.as_constant() {
             let mut p = other.scale(k);
             p.dropped += self.dropped;
-            return p;
+            return Ok(p);
         }
         if let Some(k) = other.as_constant() {
             let mut p = self.scale(k);
             p.dropped += other.dropped;
-            return p;
+            return Ok(p);
         }
-        let mut acc = Accumulator::with_capacity(self.len() * other.len());
+        let reserve = self
+            .len()
+            .saturating_mul(other.len())
+            .min(max_len)
+            .min(1 << 16);
+        let mut acc = Accumulator::with_capacity(reserve);
         for (ma, ka) in &self.terms {
             for (mb, kb) in &other.terms {
                 acc.add(ma.mul(mb), ka * kb);
             }
+            if acc.len() > max_len {
+                return Err(acc.len());
+            }
         }
-        acc.finish(self.dropped + other.dropped)
+        Ok(acc.finish(self.dropped + other.dropped))
     }
 
     pub fn eval(&self, values: &[f64]) -> f64 {

@@ -7,13 +7,15 @@ pub mod factor;
 pub mod outputs;
 pub mod trig;
 
-use crate::error::Result;
+use crate::develop::{Progress, Selection};
+use crate::error::{Error, Result};
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::Poly;
 use crate::graph::{Graph, NodeId, OpCounts};
 use crate::model::Model;
 use crate::stats::{self, Counts};
 pub use outputs::{Choice, Output, OutputCode};
+
 use serde::Serialize;
 
 /// Which steps `reduce` runs (all by default), so a page can show before and after each.
@@ -23,6 +25,8 @@ pub struct ReduceOptions {
     pub trig: bool,
     /// Compute expressions (and sub-sums) equal up to a constant factor once.
     pub identical: bool,
+    /// Which expressions to develop first (those not developed yet, each under the model's limits).
+    pub develop: Selection,
 }
 
 impl Default for ReduceOptions {
@@ -30,6 +34,7 @@ impl Default for ReduceOptions {
         ReduceOptions {
             trig: true,
             identical: true,
+            develop: Selection::Default,
         }
     }
 }
@@ -54,8 +59,6 @@ pub struct Reduction {
     /// Phase 4: every reduced expression in one graph; `nodes[i]` computes expression i.
     pub graph: Graph,
     pub nodes: Vec<NodeId>,
-    /// The functions export emits, each in its chosen form.
-    pub outputs: Vec<OutputCode>,
     /// Cost of the Newton-Euler graph of P (phase 1) by the same rule.
     pub newton_euler: OpCounts,
 }
@@ -71,20 +74,16 @@ fn normal_key(p: &Poly) -> Option<Vec<(crate::expr::Mono, u64)>> {
 }
 
 /// Reduce a developed model (phases 3 and 4) with progress reports (phase, done, total).
-pub fn reduce_with_progress(
-    model: &Model,
-    o: &ReduceOptions,
-    progress: &mut dyn FnMut(&str, usize, usize),
-) -> Result<Model> {
+pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress) -> Result<Model> {
     let mut m = model.clone();
-    if !m.is_developed() {
-        m.develop()?;
-    }
+    m.develop_selection(&o.develop, &mut |what, d, t| progress(what, d, t))?;
     let developed = stats::flat_total(m.expressions.iter().map(|e| &e.developed), &m.symbols);
     let total = m.expressions.len();
     let mut identities = 0;
     for i in 0..total {
-        progress("trig", i, total);
+        if !progress("trig", i, total) {
+            return Err(Error::Cancelled(m.expressions[i].name.clone()));
+        }
         let (p, st) = if o.trig {
             trig::eliminate(&m.expressions[i].developed, &mut m.symbols)
         } else {
@@ -133,7 +132,7 @@ pub fn reduce_with_progress(
         add: gc.add,
         trig: gc.trig,
     };
-    let outs = outputs::build_all(&mut m)?;
+    outputs::choose_all(&mut m)?;
     progress("graph", 1, 1);
     let newton_euler = m.graph.counts(&m.tau, &m.symbols);
     m.reduction = Some(Reduction {
@@ -164,7 +163,6 @@ pub fn reduce_with_progress(
         identical_expressions: identical,
         graph,
         nodes,
-        outputs: outs,
         newton_euler,
     });
     Ok(m)
@@ -172,5 +170,5 @@ pub fn reduce_with_progress(
 
 /// Reduce a model: `reduce(&Model, &ReduceOptions) -> Result<Model>`.
 pub fn reduce(model: &Model, o: &ReduceOptions) -> Result<Model> {
-    reduce_with_progress(model, o, &mut |_, _, _| {})
+    reduce_with_progress(model, o, &mut |_, _, _| true)
 }

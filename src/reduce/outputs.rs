@@ -52,10 +52,9 @@ impl Output {
         }
     }
 
+    /// The output of a name, exactly as written (`h` and `H` are different outputs).
     pub fn parse(s: &str) -> Option<Output> {
-        Output::ALL
-            .into_iter()
-            .find(|o| o.name().eq_ignore_ascii_case(s))
+        Output::ALL.into_iter().find(|o| o.name() == s)
     }
 
     pub fn is_matrix(self) -> bool {
@@ -83,11 +82,26 @@ pub enum Choice {
 pub struct OutputCode {
     pub output: Output,
     pub chosen: Choice,
-    pub closed: OpCounts,
+    /// Cost of the closed form, when its expressions are developed.
+    pub closed: Option<OpCounts>,
+    /// Cost of the customised recursion (every output has one).
     pub recursive: Option<OpCounts>,
     /// The chosen form: `nodes` are the entries (vector, or matrix row-major).
     pub graph: Graph,
     pub nodes: Vec<NodeId>,
+    /// The recursion, kept when the closed form is chosen (so the choice can be made again).
+    #[serde(skip)]
+    pub recursion: Option<(Graph, Vec<NodeId>)>,
+}
+
+impl OutputCode {
+    /// The recursive form of the output (graph and entries).
+    pub fn recursive_form(&self) -> (&Graph, &[NodeId]) {
+        match (&self.recursion, self.chosen) {
+            (Some((g, n)), _) => (g, n),
+            _ => (&self.graph, &self.nodes),
+        }
+    }
 }
 
 fn dq_mono(symbols: &mut Symbols, j: usize, k: usize) -> Mono {
@@ -209,6 +223,7 @@ fn recursive_form(model: &mut Model, out: Output) -> Option<(Graph, Vec<NodeId>)
                 matches!(v, Var::Ddq(_))
             }))
         }
+        Output::C if n > crate::develop::C_TENSOR_DOF => None,
         Output::C => {
             // Christoffel symbols by polarisation of n(q') = P without gravity at q'' = 0:
             // c_ijk = (n(e_j + e_k) - n(e_j) - n(e_k)) / 2, C_ij = sum_k c_ijk q'_k
@@ -300,31 +315,115 @@ fn best_recursion(
     best
 }
 
-/// Every output in its chosen form.
-pub fn build_all(model: &mut Model) -> Result<Vec<OutputCode>> {
-    let mut res = Vec::new();
+/// C = (1/2) dn/dq' from the graph of n (n is quadratic in q', so C q' = n and C_ij = sum_k c_ijk q'_k with the
+/// Christoffel symbols c_ijk): one forward derivative per q'_j, each touching only what depends on q'_j.
+fn christoffel_by_derivative(
+    model: &Model,
+    n_graph: &(Graph, Vec<NodeId>),
+) -> (Graph, Vec<NodeId>) {
+    let n = model.dof();
+    let s = &model.symbols;
+    let (mut g, nodes) = n_graph.clone();
+    let half = g.constant(0.5);
+    let mut c = vec![half; n * n];
+    for j in 0..n {
+        let Some(v) = s.intern_lookup(Var::Dq(j as u16)) else {
+            continue;
+        };
+        let d = g.derivative(&nodes, v, s);
+        for i in 0..n {
+            c[i * n + j] = g.mul(half, d[i]);
+        }
+    }
+    (g, c)
+}
+
+/// Every output's customised recursion (what `generate` builds; linear in the number of bodies except C).
+pub fn recursive_all(model: &mut Model) -> Vec<OutputCode> {
+    let mut res: Vec<OutputCode> = Vec::new();
     for out in Output::ALL {
+        let form = match out {
+            Output::C => {
+                let n_graph = res
+                    .iter()
+                    .find(|o| o.output == Output::N)
+                    .map(|o| (o.graph.clone(), o.nodes.clone()))
+                    .expect("n comes before C");
+                let by_derivative = christoffel_by_derivative(model, &n_graph);
+                let d =
+                    crate::graph_opt::optimise(by_derivative.0, by_derivative.1, &model.symbols);
+                match recursive_form(model, out)
+                    .map(|(g, nodes)| crate::graph_opt::optimise(g, nodes, &model.symbols))
+                {
+                    Some(p)
+                        if cost(&p.0, &p.1, &model.symbols) < cost(&d.0, &d.1, &model.symbols) =>
+                    {
+                        p
+                    }
+                    _ => d,
+                }
+            }
+            _ => {
+                let (g, nodes) =
+                    recursive_form(model, out).expect("every output but C has a recursion");
+                crate::graph_opt::optimise(g, nodes, &model.symbols)
+            }
+        };
+        let counts = form
+            .0
+            .counts(&needed(out, &form.1, model.dof()), &model.symbols);
+        res.push(OutputCode {
+            output: out,
+            chosen: Choice::Recursive,
+            closed: None,
+            recursive: Some(counts),
+            graph: form.0,
+            nodes: form.1,
+            recursion: None,
+        });
+    }
+    res
+}
+
+/// Whether the closed form of `out` can be built (every expression it needs is developed).
+pub fn closed_available(model: &Model, out: Output) -> bool {
+    match out {
+        Output::P => model.has_all(ExprKind::P),
+        Output::H => model.has_all(ExprKind::H),
+        Output::HG => model.has_all(ExprKind::HG),
+        Output::N | Output::C => model.has_all(ExprKind::C),
+        Output::Nle => model.has_all(ExprKind::C) && model.has_all(ExprKind::HG),
+    }
+}
+
+/// Every output in its chosen form: the closed form competes where its expressions are developed (and
+/// reduced), the recursion (already in `model.outputs`) otherwise stands.
+pub fn choose_all(model: &mut Model) -> Result<()> {
+    let mut outputs = std::mem::take(&mut model.outputs);
+    for code in &mut outputs {
+        let out = code.output;
+        // back to the recursion first, so choosing again starts from both forms
+        if let Some((g, nodes)) = code.recursion.take() {
+            code.graph = g;
+            code.nodes = nodes;
+            code.chosen = Choice::Recursive;
+        }
+        code.closed = None;
+        if !closed_available(model, out) {
+            continue;
+        }
         let (cg, cn) = closed_form(model, out);
         let (cg, cn) = crate::graph_opt::optimise(cg, cn, &model.symbols);
         let closed = cg.counts(&needed(out, &cn, model.dof()), &model.symbols);
-        let rec = recursive_form(model, out)
-            .map(|(g, nodes)| crate::graph_opt::optimise(g, nodes, &model.symbols));
-        let recursive = rec
-            .as_ref()
-            .map(|(g, nodes)| g.counts(&needed(out, nodes, model.dof()), &model.symbols));
-        let use_rec = recursive.is_some_and(|r| r.total() < closed.total());
-        let (graph, nodes, chosen) = match (use_rec, rec) {
-            (true, Some((g, nodes))) => (g, nodes, Choice::Recursive),
-            _ => (cg, cn, Choice::Closed),
-        };
-        res.push(OutputCode {
-            output: out,
-            chosen,
-            closed,
-            recursive,
-            graph,
-            nodes,
-        });
+        code.closed = Some(closed);
+        let rec = code.recursive.unwrap_or_default();
+        if closed.total() <= rec.total() {
+            let g = std::mem::replace(&mut code.graph, cg);
+            let nodes = std::mem::replace(&mut code.nodes, cn);
+            code.recursion = Some((g, nodes));
+            code.chosen = Choice::Closed;
+        }
     }
-    Ok(res)
+    model.outputs = outputs;
+    Ok(())
 }

@@ -13,7 +13,7 @@
  *   inertia_matrix: 118/98/10 (recursive form; closed form would be 158/104/19)
  *   gravity: 21/13/12 (closed form; recursive form would be 71/42/10)
  *   coriolis: 208/150/10 (recursive form; closed form would be 752/411/21)
- *   christoffel: 928/541/21 (closed form; recursive form would be 1502/1267/10)
+ *   christoffel: 631/420/10 (recursive form; closed form would be 928/541/21)
  *   nonlinear_effects: 215/156/10 (recursive form; closed form would be 761/425/21)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */

@@ -1,0 +1,480 @@
+//! Phase 2 on demand: full development of the model expressions, each under the limits, lazily.
+//!
+//! The unit of work is one expression, developed from the Newton-Euler graph specialised to it: h_G,i is P_i at
+//! q' = q'' = 0; H_ij is the coefficient of q''_j in P_i without gravity, with every other rate zero; C_ijk that
+//! of q'_j q'_k with only q'_j and q'_k kept. Setting variables to constants commutes with developing, so these
+//! are the same polynomials as the parts of the developed P_i. P_i is assembled from its parts when they all
+//! exist, else developed itself. A small model whose every expression is wanted is developed in one pass that
+//! shares intermediates across all P_i (then split by degree, as Racković's phase 2 does).
+//!
+//! A failure (size budget, work limit, degree, the model's bound) is recorded for that expression only; its
+//! graph form stands in and the rest of the model is unaffected.
+
+use crate::analytic::{self, expr_name, ExprKind, Expression};
+use crate::error::{Error, Result};
+use crate::expr::{Poly, Var};
+use crate::graph::{Graph, NodeId};
+use crate::limits::Limits;
+use crate::model::Model;
+use crate::reduce::Output;
+use serde::Serialize;
+
+/// The C tensor (n^2 (n + 1) / 2 expressions) is developed without being asked for up to this many DOF.
+pub const C_TENSOR_DOF: usize = 12;
+
+/// Budget of a competing closed form, per operation of the recursion it competes with.
+const COMPETITIVE_FACTOR: usize = 16;
+/// The smallest such budget (addends).
+const COMPETITIVE_MIN: usize = 2000;
+
+/// Which expressions to develop.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub enum Selection {
+    /// Nothing (the model works from its recursive forms).
+    None,
+    /// P, H, h_G, and C up to `C_TENSOR_DOF` DOF.
+    Default,
+    /// Every expression, the C tensor included.
+    All,
+    /// The expressions the closed forms of these outputs need.
+    Outputs(Vec<Output>),
+    /// These expressions, by name.
+    Names(Vec<String>),
+}
+
+/// Why an expression has no developed form.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct NotDeveloped {
+    pub name: String,
+    /// `budget`, `work`, `degree`, `bound` (the model's total work or memory), `cancelled`.
+    pub reason: &'static str,
+    /// The error text, naming the expression and the limit.
+    pub message: String,
+    /// Addends reached when the budget stopped it (a lower bound of its size).
+    pub size: Option<usize>,
+}
+
+/// Progress of a development: (what, done, total); returning false cancels.
+pub type Progress<'a> = &'a mut dyn FnMut(&str, usize, usize) -> bool;
+
+fn kinds_of(o: Output) -> &'static [ExprKind] {
+    match o {
+        Output::P => &[ExprKind::P],
+        Output::H => &[ExprKind::H],
+        Output::HG => &[ExprKind::HG],
+        Output::N | Output::C => &[ExprKind::C],
+        Output::Nle => &[ExprKind::C, ExprKind::HG],
+    }
+}
+
+/// Every (kind, index) of a kind, in the model's order.
+fn keys(kind: ExprKind, n: usize) -> Vec<Vec<usize>> {
+    match kind {
+        ExprKind::P | ExprKind::HG => (0..n).map(|i| vec![i]).collect(),
+        ExprKind::H => (0..n)
+            .flat_map(|i| (i..n).map(move |j| vec![i, j]))
+            .collect(),
+        ExprKind::C => (0..n)
+            .flat_map(|i| (0..n).flat_map(move |j| (j..n).map(move |k| vec![i, j, k])))
+            .collect(),
+    }
+}
+
+fn rank(kind: ExprKind) -> u8 {
+    match kind {
+        ExprKind::P => 0,
+        ExprKind::H => 1,
+        ExprKind::C => 2,
+        ExprKind::HG => 3,
+    }
+}
+
+/// The model's order of expressions: P, H, C, h_G, each by index.
+pub fn order(kind: ExprKind, index: &[usize]) -> (u8, Vec<usize>) {
+    (rank(kind), index.to_vec())
+}
+
+fn reason(e: &Error) -> (&'static str, Option<usize>) {
+    match e {
+        Error::Budget { size, .. } => ("budget", Some(*size)),
+        Error::WorkLimit { .. } => ("work", None),
+        Error::Degree { .. } => ("degree", None),
+        Error::Cancelled(_) => ("cancelled", None),
+        _ => ("error", None),
+    }
+}
+
+impl Model {
+    /// The limits of this model's developments (from `Options::max_addends`).
+    pub fn limits(&self) -> Limits {
+        Limits::from_budget(self.options.max_addends)
+    }
+
+    /// The (kind, index) pairs a selection names; an unknown name is an error.
+    pub fn selected(&self, sel: &Selection) -> Result<Vec<(ExprKind, Vec<usize>)>> {
+        let n = self.dof();
+        let of_kinds = |kinds: &[ExprKind]| -> Vec<(ExprKind, Vec<usize>)> {
+            [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
+                .into_iter()
+                .filter(|k| kinds.contains(k))
+                .flat_map(|k| keys(k, n).into_iter().map(move |ix| (k, ix)))
+                .collect()
+        };
+        Ok(match sel {
+            Selection::None => Vec::new(),
+            Selection::All => of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]),
+            Selection::Default => {
+                if n <= C_TENSOR_DOF {
+                    of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG])
+                } else {
+                    of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::HG])
+                }
+            }
+            Selection::Outputs(outs) => {
+                let kinds: Vec<ExprKind> =
+                    outs.iter().flat_map(|o| kinds_of(*o)).copied().collect();
+                of_kinds(&kinds)
+            }
+            Selection::Names(names) => names
+                .iter()
+                .map(|name| {
+                    analytic::parse_name(name, n)
+                        .ok_or_else(|| Error::UnknownExpression(name.clone()))
+                })
+                .collect::<Result<_>>()?,
+        })
+    }
+
+    /// Index into `expressions` of a developed expression.
+    pub fn developed_index(&self, kind: ExprKind, index: &[usize]) -> Option<usize> {
+        self.expressions
+            .binary_search_by(|e| order(e.kind, &e.index).cmp(&order(kind, index)))
+            .ok()
+    }
+
+    /// Why an expression is not developed, when its development was tried.
+    pub fn not_developed(&self, name: &str) -> Option<&NotDeveloped> {
+        self.undeveloped.iter().find(|u| u.name == name)
+    }
+
+    /// Whether every expression of a kind is developed.
+    pub fn has_all(&self, kind: ExprKind) -> bool {
+        self.expressions.iter().filter(|e| e.kind == kind).count()
+            == analytic::count(kind, self.dof())
+    }
+
+    fn insert(&mut self, e: Expression) {
+        self.undeveloped.retain(|u| u.name != e.name);
+        self.spent.addends += e.developed.len();
+        match self
+            .expressions
+            .binary_search_by(|x| order(x.kind, &x.index).cmp(&order(e.kind, &e.index)))
+        {
+            Ok(i) => self.expressions[i] = e,
+            Err(i) => self.expressions.insert(i, e),
+        }
+    }
+
+    fn record(&mut self, name: String, e: &Error) {
+        let (reason, size) = reason(e);
+        self.undeveloped.retain(|u| u.name != name);
+        self.undeveloped.push(NotDeveloped {
+            name,
+            reason,
+            message: e.to_string(),
+            size,
+        });
+    }
+
+    /// Develop every expression of `sel` that is not developed yet, each under the limits; failures are
+    /// recorded in `undeveloped` (an error is returned only for a selection naming no expression, or when
+    /// `progress` cancels).
+    pub fn develop_selection(&mut self, sel: &Selection, progress: Progress) -> Result<()> {
+        let mut want: Vec<(ExprKind, Vec<usize>)> = self
+            .selected(sel)?
+            .into_iter()
+            .filter(|(k, ix)| self.developed_index(*k, ix).is_none())
+            .collect();
+        if want.is_empty() {
+            return Ok(());
+        }
+        let n = self.dof();
+        let everything = want.len()
+            == [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
+                .iter()
+                .map(|&k| analytic::count(k, n))
+                .sum::<usize>();
+        if everything && self.spent.work == 0 {
+            match self.develop_shared(progress) {
+                Ok(()) => return Ok(()),
+                Err(e @ Error::Cancelled(_)) => return Err(e),
+                Err(_) => {} // one expression outgrew a limit: develop them one by one
+            }
+        }
+        // cheap first (gravity, then inertia, Coriolis, then P; distal joints first), so a bound reached
+        // leaves the large ones undeveloped
+        want.sort_by_key(|(k, ix)| {
+            let r = match k {
+                ExprKind::HG => 0,
+                ExprKind::H => 1,
+                ExprKind::C => 2,
+                ExprKind::P => 3,
+            };
+            (r, std::cmp::Reverse(ix.clone()))
+        });
+        let total = want.len();
+        for (done, (kind, index)) in want.into_iter().enumerate() {
+            let name = expr_name(kind, &index, n);
+            if !progress(&name, done, total) {
+                return Err(Error::Cancelled(name));
+            }
+            if self.developed_index(kind, &index).is_some() {
+                continue; // came with a P row developed whole
+            }
+            if let Err(e) = self.develop_one(kind, &index, &mut |_, _, _| true) {
+                if matches!(e, Error::Cancelled(_)) {
+                    return Err(e);
+                }
+                self.record(name, &e);
+            }
+        }
+        progress("", total, total);
+        Ok(())
+    }
+
+    /// Develop the expressions of `outputs` whose closed forms could compete with the recursion (what export
+    /// does by default): each under a budget of `COMPETITIVE_FACTOR` times the addends-equivalent of the
+    /// recursion's operation count (a developed sum that large stays more expensive after reduction), the
+    /// proximal ones first, giving up on an output at its first failure (its closed form cannot exist then).
+    pub fn develop_competitive(&mut self, outputs: &[Output], progress: Progress) -> Result<()> {
+        let saved = self.options.max_addends;
+        for &out in outputs {
+            let Some(rec) = self
+                .outputs
+                .iter()
+                .find(|o| o.output == out)
+                .and_then(|o| o.recursive)
+            else {
+                continue;
+            };
+            let budget = rec
+                .total()
+                .saturating_mul(COMPETITIVE_FACTOR)
+                .max(COMPETITIVE_MIN);
+            self.options.max_addends = saved.min(budget);
+            let want = self.selected(&Selection::Outputs(vec![out]))?;
+            let total = want.len();
+            for (done, (kind, index)) in want.into_iter().enumerate() {
+                let name = expr_name(kind, &index, self.dof());
+                if !progress(&name, done, total) {
+                    self.options.max_addends = saved;
+                    return Err(Error::Cancelled(name));
+                }
+                if self.developed_index(kind, &index).is_some() {
+                    continue;
+                }
+                if let Err(e) = self.develop_one(kind, &index, &mut |_, _, _| true) {
+                    self.record(name, &e);
+                    break;
+                }
+                if self.not_developed(&name).is_some() {
+                    break; // the model's bound
+                }
+            }
+        }
+        self.options.max_addends = saved;
+        Ok(())
+    }
+
+    /// Develop one expression by name (already developed: nothing to do), reporting node progress.
+    pub fn develop_expression(&mut self, name: &str, progress: Progress) -> Result<&Expression> {
+        let (kind, index) = analytic::parse_name(name, self.dof())
+            .ok_or_else(|| Error::UnknownExpression(name.to_string()))?;
+        if self.developed_index(kind, &index).is_none() {
+            if let Err(e) = self.develop_one(kind, &index, progress) {
+                self.record(name.to_string(), &e);
+                return Err(e);
+            }
+        }
+        let i = self
+            .developed_index(kind, &index)
+            .ok_or_else(|| Error::UnknownExpression(name.to_string()))?;
+        Ok(&self.expressions[i])
+    }
+
+    /// The limits left for one more development (the model's totals taken into account).
+    fn remaining(&self) -> Result<Limits> {
+        let l = self.limits();
+        if self.spent.work >= l.total_work || self.spent.addends >= l.total_addends {
+            return Err(Error::Argument(format!(
+                "the model's development bound is reached ({} term products of {}, {} addends held of {}); \
+                 the graph form stands in (raise --max-addends or the option maxAddends)",
+                self.spent.work, l.total_work, self.spent.addends, l.total_addends
+            )));
+        }
+        Ok(Limits {
+            max_work: l.max_work.min(l.total_work - self.spent.work),
+            max_addends: l.max_addends.min(l.total_addends - self.spent.addends),
+            ..l
+        })
+    }
+
+    /// Every P_i developed in one pass over the graph (shared intermediates), then split by degree.
+    pub(crate) fn develop_shared(&mut self, progress: Progress) -> Result<()> {
+        let limits = self.remaining()?;
+        let labels: Vec<String> = (0..self.dof())
+            .map(|i| expr_name(ExprKind::P, &[i], self.dof()))
+            .collect();
+        let (p, work) = self
+            .graph
+            .develop(&self.tau, &labels, &limits, &mut |d, t| progress("P", d, t))?;
+        self.spent.work += work;
+        for e in analytic::split(p, &self.symbols) {
+            self.insert(e);
+        }
+        Ok(())
+    }
+
+    fn develop_one(&mut self, kind: ExprKind, index: &[usize], progress: Progress) -> Result<()> {
+        let n = self.dof();
+        let name = expr_name(kind, index, n);
+        let limits = match self.remaining() {
+            Ok(l) => l,
+            Err(e) => {
+                self.undeveloped.retain(|u| u.name != name);
+                self.undeveloped.push(NotDeveloped {
+                    name,
+                    reason: "bound",
+                    message: e.to_string(),
+                    size: None,
+                });
+                return Ok(());
+            }
+        };
+        if kind == ExprKind::P {
+            if let Some(p) = self.assemble_p(index[0]) {
+                self.insert(Expression {
+                    name,
+                    kind,
+                    index: index.to_vec(),
+                    developed: p,
+                    reduced: None,
+                });
+                return Ok(());
+            }
+        }
+        let i = index[0];
+        let s = &self.symbols;
+        // the graph of the expression: P_i with the rates that do not occur in it set to zero
+        let (graph, out) = match kind {
+            ExprKind::P => (None, self.tau[i]),
+            ExprKind::HG => {
+                let (g, o) = self.graph.specialise(&[self.tau[i]], s, |v| {
+                    matches!(s.var(v), Var::Dq(_) | Var::Ddq(_)).then_some(0.0)
+                });
+                (Some(g), o[0])
+            }
+            ExprKind::H => {
+                let j = index[1] as u16;
+                let (g, o) =
+                    self.graph_nog
+                        .specialise(&[self.tau_nog[i]], s, |v| match *s.var(v) {
+                            Var::Dq(_) => Some(0.0),
+                            Var::Ddq(l) if l != j => Some(0.0),
+                            _ => None,
+                        });
+                (Some(g), o[0])
+            }
+            ExprKind::C => {
+                let (j, k) = (index[1] as u16, index[2] as u16);
+                let (g, o) =
+                    self.graph_nog
+                        .specialise(&[self.tau_nog[i]], s, |v| match *s.var(v) {
+                            Var::Ddq(_) => Some(0.0),
+                            Var::Dq(l) if l != j && l != k => Some(0.0),
+                            _ => None,
+                        });
+                (Some(g), o[0])
+            }
+        };
+        let g: &Graph = graph.as_ref().unwrap_or(&self.graph);
+        let (mut p, work) = develop_node(g, out, &name, &limits, progress)?;
+        self.spent.work += work;
+        if kind == ExprKind::P {
+            // the whole row comes with it
+            for e in analytic::split_row(i, p.pop().unwrap_or_default(), n, &self.symbols) {
+                if self.developed_index(e.kind, &e.index).is_none() {
+                    self.insert(e);
+                }
+            }
+            return Ok(());
+        }
+        let p = p.pop().unwrap_or_default();
+        let developed = match kind {
+            ExprKind::H => analytic::rate_part(&p, &self.symbols, Some(index[1]), &[]),
+            ExprKind::C => {
+                let dq: Vec<(usize, u32)> = if index[1] == index[2] {
+                    vec![(index[1], 2)]
+                } else {
+                    vec![(index[1], 1), (index[2], 1)]
+                };
+                analytic::rate_part(&p, &self.symbols, None, &dq)
+            }
+            _ => p,
+        };
+        self.insert(Expression {
+            name,
+            kind,
+            index: index.to_vec(),
+            developed,
+            reduced: None,
+        });
+        Ok(())
+    }
+
+    /// P_i = sum_j H_ij q''_j + sum_{j<=k} C_ijk q'_j q'_k + h_G,i from its developed parts, if they all exist.
+    fn assemble_p(&mut self, i: usize) -> Option<Poly> {
+        let n = self.dof();
+        let mut parts: Vec<(Poly, Vec<Var>)> = Vec::new();
+        for j in 0..n {
+            let h = &self.expressions[self.developed_index(ExprKind::H, &[i.min(j), i.max(j)])?];
+            parts.push((h.developed.clone(), vec![Var::Ddq(j as u16)]));
+        }
+        for j in 0..n {
+            for k in j..n {
+                let c = &self.expressions[self.developed_index(ExprKind::C, &[i, j, k])?];
+                parts.push((
+                    c.developed.clone(),
+                    vec![Var::Dq(j as u16), Var::Dq(k as u16)],
+                ));
+            }
+        }
+        let g = &self.expressions[self.developed_index(ExprKind::HG, &[i])?];
+        parts.push((g.developed.clone(), Vec::new()));
+        let mut acc = Poly::zero();
+        for (p, vars) in parts {
+            if p.is_zero() {
+                continue;
+            }
+            let mut factor = Poly::constant(1.0);
+            for v in vars {
+                factor = factor.mul(&Poly::var(self.symbols.intern(v)));
+            }
+            acc = acc.add(&p.mul(&factor));
+        }
+        Some(acc)
+    }
+}
+
+/// Develop one node of a graph under the limits.
+fn develop_node(
+    g: &Graph,
+    out: NodeId,
+    name: &str,
+    limits: &Limits,
+    progress: Progress,
+) -> Result<(Vec<Poly>, u64)> {
+    g.develop(&[out], &[name.to_string()], limits, &mut |d, t| {
+        progress(name, d, t)
+    })
+}
