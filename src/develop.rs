@@ -32,7 +32,7 @@ const COMPETITIVE_MIN: usize = 2000;
 pub enum Selection {
     /// Nothing (the model works from its recursive forms).
     None,
-    /// P, H, h_G, and C up to `C_TENSOR_DOF` DOF.
+    /// Every expression up to `C_TENSOR_DOF` DOF; H and h_G above.
     Default,
     /// Every expression, the C tensor included.
     All,
@@ -123,11 +123,12 @@ impl Model {
         Ok(match sel {
             Selection::None => Vec::new(),
             Selection::All => of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]),
+            // above C_TENSOR_DOF, P_i is about as large as the C row it contains: developed when asked for
             Selection::Default => {
                 if n <= C_TENSOR_DOF {
                     of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG])
                 } else {
-                    of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::HG])
+                    of_kinds(&[ExprKind::H, ExprKind::HG])
                 }
             }
             Selection::Outputs(outs) => {
@@ -401,9 +402,10 @@ impl Model {
         let (mut p, work) = develop_node(g, out, &name, &limits, progress)?;
         self.spent.work += work;
         if kind == ExprKind::P {
-            // the whole row comes with it
+            // the row's parts come with it (its C row only where the C tensor is materialised)
             for e in analytic::split_row(i, p.pop().unwrap_or_default(), n, &self.symbols) {
-                if self.developed_index(e.kind, &e.index).is_none() {
+                let wanted = e.kind != ExprKind::C || n <= C_TENSOR_DOF;
+                if wanted && self.developed_index(e.kind, &e.index).is_none() {
                     self.insert(e);
                 }
             }

@@ -256,3 +256,107 @@ fn errors_exit_non_zero_with_the_message_on_stderr() {
     let o = run(&["generate", &root("tests/data/bad/cycle.urdf")]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+const G1: &str = "tests/data/reference/urdf/g1.urdf";
+
+#[test]
+fn eval_of_the_g1_uses_the_graph_and_matches_pinocchio() {
+    let fx: common::Fixture = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/reference/fixtures/g1.json"
+    )))
+    .expect("fixture parses");
+    let s = &fx.states[1];
+    // by joint name, so the DOF order does not matter
+    let by_name = |v: &[f64]| -> Value {
+        let m: serde_json::Map<String, Value> = fx
+            .dof_names
+            .iter()
+            .zip(v)
+            .map(|(n, x)| (n.clone(), json!(x)))
+            .collect();
+        Value::Object(m)
+    };
+    let path = state_file(
+        "g1",
+        &json!({"q": by_name(&s.q), "dq": by_name(&s.dq), "ddq": by_name(&s.ddq)}),
+    );
+    let o = run(&["eval", &root(G1), "--state", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("evaluating the graph"), "{err}");
+    let out: Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(out["form"], "graph");
+    let names: Vec<String> = out["dof_names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap().to_string())
+        .collect();
+    let fx = fx.reordered(&names);
+    let s = &fx.states[1];
+    common::assert_vec("g1 eval tau", &floats(&out["tau"]), &s.tau);
+    common::assert_vec("g1 eval g", &floats(&out["g"]), &s.g);
+    common::assert_mat("g1 eval M", &matrix(&out["M"]), &s.m);
+    common::assert_mat("g1 eval C", &matrix(&out["C"]), &s.c);
+}
+
+#[test]
+fn stats_json_of_the_g1_says_per_expression_whether_developed() {
+    let out: Value = serde_json::from_str(&ok(&[
+        "stats",
+        &root(G1),
+        "--json",
+        "--max-addends",
+        "20000",
+    ]))
+    .expect("JSON");
+    assert_eq!(out["dof"], 29);
+    let exprs = out["expressions"].as_array().expect("expressions");
+    // H (435) and h_G (29) are attempted, each developed or not with a reason
+    assert_eq!(exprs.len(), 435 + 29, "H and hG attempted");
+    let find = |n: &str| exprs.iter().find(|e| e["name"] == n).cloned();
+    let wrist = find("hG29").expect("hG29 listed");
+    assert_eq!(wrist["status"], "developed");
+    let waist = find("hG13").expect("hG13 listed");
+    assert_eq!(waist["status"], "not developed", "{waist}");
+    assert!(
+        ["budget", "work"].contains(&waist["reason"].as_str().unwrap()),
+        "{waist}"
+    );
+    assert!(waist["message"].as_str().unwrap().contains("--max-addends"));
+    // the C tensor (29^2 * 30 / 2 = 12615 expressions) and P are not materialised
+    let nr = out["not_requested"].as_array().expect("not_requested");
+    let count = |k: &str| {
+        nr.iter()
+            .find(|x| x["kind"] == k)
+            .map(|x| x["count"].as_u64().unwrap())
+    };
+    assert_eq!(count("C"), Some(12615));
+    assert_eq!(count("P"), Some(29));
+    // every output still has its recursion, and it is chosen where no closed form exists
+    for o in out["outputs"].as_array().unwrap() {
+        assert!(o["recursive"]["mul"].as_u64().unwrap() > 0, "{o}");
+        if o["closed"].is_null() {
+            assert_eq!(o["chosen"], "recursive", "{o}");
+        }
+    }
+}
+
+#[test]
+fn export_works_for_a_101_dof_robot() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let c = dir.join("tiago_dual_cli.c");
+    let msg = ok(&[
+        "export",
+        &root("tests/data/reference/urdf/tiago_dual.urdf"),
+        "--lang",
+        "c",
+        "-o",
+        c.to_str().unwrap(),
+    ]);
+    assert!(msg.contains("wrote"), "{msg}");
+    let text = std::fs::read_to_string(&c).expect("C written");
+    assert!(text.contains("tiago_dual_inverse_dynamics(const double q[101]"));
+    assert!(c.with_extension("h").exists());
+}

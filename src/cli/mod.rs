@@ -17,7 +17,8 @@ const USAGE: &str = "usage:
   symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h] [--develop WHAT] [-o FILE]
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
 WHAT (which expressions are fully developed, each under --max-addends; the rest use the recursion):
-  none, default (P, H, hG, and C up to 12 DOF), all, outputs (P,H,hG,n,C,h), or expression names (H11,C123).
+  none, default (every expression up to 12 DOF, H and hG above), all, outputs (P,H,hG,n,C,h), or expression
+  names (H11, C123).
   Defaults: generate and stats `default`; latex export `default`; code export develops h_G under a budget
   tied to its recursion's cost, so its closed form competes only where it can win.
 ";

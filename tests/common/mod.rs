@@ -153,3 +153,40 @@ impl Rng {
         }
     }
 }
+
+impl Fixture {
+    /// The fixture in another DOF order (`names`, e.g. symdyn's), matched by joint name: Pinocchio visits a
+    /// link's children in alphabetical order of joint name, symdyn in declaration order.
+    pub fn reordered(mut self, names: &[String]) -> Fixture {
+        let p: Vec<usize> = names
+            .iter()
+            .map(|n| {
+                self.dof_names
+                    .iter()
+                    .position(|m| m == n)
+                    .unwrap_or_else(|| panic!("{}: DOF {n} not in the fixture", self.name))
+            })
+            .collect();
+        assert_eq!(p.len(), self.dof_names.len(), "{}: DOF count", self.name);
+        let v = |x: &Vec<f64>| p.iter().map(|&i| x[i]).collect::<Vec<f64>>();
+        let m = |x: &Vec<Vec<f64>>| {
+            p.iter()
+                .map(|&i| p.iter().map(|&j| x[i][j]).collect())
+                .collect::<Vec<Vec<f64>>>()
+        };
+        for s in &mut self.states {
+            *s = RefState {
+                q: v(&s.q),
+                dq: v(&s.dq),
+                ddq: v(&s.ddq),
+                tau: v(&s.tau),
+                m: m(&s.m),
+                g: v(&s.g),
+                c: m(&s.c),
+                n: v(&s.n),
+            };
+        }
+        self.dof_names = names.to_vec();
+        self
+    }
+}
