@@ -4,7 +4,7 @@
 
 use crate::expr::Symbols;
 use crate::graph::{Graph, NodeId};
-use crate::newton_euler::{Builder, V};
+use crate::kinematics::{Builder, V};
 use crate::robot::{JointKind, Robot};
 
 /// H as graph nodes, row-major n x n over the DOFs (symmetric entries share nodes).

@@ -13,10 +13,10 @@
 use crate::analytic::{self, expr_name, ExprKind, Expression};
 use crate::error::{Error, Result};
 use crate::expr::{Poly, Var};
+use crate::forms::Output;
 use crate::graph::{Graph, NodeId};
 use crate::limits::Limits;
 use crate::model::Model;
-use crate::reduce::Output;
 use serde::Serialize;
 
 /// The C tensor (n^2 (n + 1) / 2 expressions) is developed without being asked for up to this many DOF.

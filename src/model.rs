@@ -5,10 +5,10 @@ use crate::analytic::{ExprKind, Expression};
 use crate::develop::NotDeveloped;
 use crate::error::{Error, Result};
 use crate::expr::{Symbols, Var};
+use crate::forms::{OutputCode, Reduction};
 use crate::graph::{Graph, NodeId};
 use crate::limits::Spent;
 use crate::newton_euler;
-use crate::reduce::{OutputCode, Reduction};
 use crate::robot::{urdf::robot_from_urdf, Robot};
 use serde::Serialize;
 
@@ -119,7 +119,7 @@ pub fn generate_with_progress(
     if !progress("recursive forms", 1, 2) {
         return Err(Error::Cancelled("the model".into()));
     }
-    model.outputs = crate::reduce::outputs::recursive_all(&mut model);
+    model.outputs = model.recursive_forms();
     progress("recursive forms", 2, 2);
     Ok(model)
 }
@@ -153,6 +153,15 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
 impl Model {
     pub fn dof(&self) -> usize {
         self.robot.dofs.len()
+    }
+
+    /// Every output's customised recursion.
+    pub fn recursive_forms(&mut self) -> Vec<OutputCode> {
+        crate::recursive::recursive_all(&mut crate::recursive::Source {
+            robot: &self.robot,
+            symbolic: self.options.symbolic,
+            symbols: &mut self.symbols,
+        })
     }
 
     pub fn dof_names(&self) -> Vec<String> {

@@ -106,7 +106,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     let model: Cow<Model> = if model.outputs.is_empty() {
         // a graph-only model (`generate_graph`): its recursions first
         let mut m = model.clone();
-        m.outputs = crate::reduce::outputs::recursive_all(&mut m);
+        m.outputs = m.recursive_forms();
         Cow::Owned(m)
     } else {
         Cow::Borrowed(model)

@@ -11,10 +11,10 @@ use crate::develop::{Progress, Selection};
 use crate::error::{Error, Result};
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::Poly;
-use crate::graph::{Graph, NodeId, OpCounts};
+pub use crate::forms::{Choice, Output, OutputCode, PhaseCounts, Reduction};
+use crate::graph::NodeId;
 use crate::model::Model;
 use crate::stats::{self, Counts};
-pub use outputs::{Choice, Output, OutputCode};
 
 use serde::Serialize;
 
@@ -37,30 +37,6 @@ impl Default for ReduceOptions {
             develop: Selection::Default,
         }
     }
-}
-
-/// Totals of one phase over all model expressions.
-#[derive(Clone, Debug, Serialize)]
-pub struct PhaseCounts {
-    pub phase: &'static str,
-    pub label: &'static str,
-    pub counts: Counts,
-}
-
-#[derive(Clone, Debug, Serialize)]
-pub struct Reduction {
-    pub options: ReduceOptions,
-    /// developed -> trig -> identical -> graph.
-    pub phases: Vec<PhaseCounts>,
-    /// Identities applied in all.
-    pub identities: usize,
-    /// Expressions equal (up to a constant factor) to an earlier one.
-    pub identical_expressions: usize,
-    /// Phase 4: every reduced expression in one graph; `nodes[i]` computes expression i.
-    pub graph: Graph,
-    pub nodes: Vec<NodeId>,
-    /// Cost of the Newton-Euler graph of P (phase 1) by the same rule.
-    pub newton_euler: OpCounts,
 }
 
 fn normal_key(p: &Poly) -> Option<Vec<(crate::expr::Mono, u64)>> {
@@ -122,9 +98,31 @@ pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress
     after_identical.trig = after_trig.trig;
 
     progress("graph", 0, 1);
+    // phase 4: one graph for the reduced expressions and the closed form of every output whose expressions
+    // are all developed (their entries are those expressions, or sums of them times rates)
+    let mut closed: Vec<(Output, Vec<Poly>)> = Vec::new();
+    for o in Output::ALL {
+        if outputs::closed_available(&m, o) {
+            closed.push((o, outputs::closed_polys(&mut m, o)));
+        }
+    }
     let mut f = factor::Factorer::new(&m.symbols);
-    let nodes: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
-    let graph = f.graph;
+    let mut roots: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
+    let n_expr = roots.len();
+    for (_, polys) in &closed {
+        roots.extend(polys.iter().map(|p| f.build(p)));
+    }
+    let (graph, roots) = crate::graph_opt::optimise(f.graph, roots, &m.symbols);
+    let nodes: Vec<NodeId> = roots[..n_expr].to_vec();
+    let mut at = n_expr;
+    let closed_nodes: Vec<(Output, Vec<NodeId>)> = closed
+        .iter()
+        .map(|(o, polys)| {
+            let entries = roots[at..at + polys.len()].to_vec();
+            at += polys.len();
+            (*o, entries)
+        })
+        .collect();
     let gc = graph.counts(&nodes, &m.symbols);
     let graph_counts = Counts {
         addends: after_identical.addends,
@@ -132,7 +130,7 @@ pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress
         add: gc.add,
         trig: gc.trig,
     };
-    outputs::choose_all(&mut m)?;
+    outputs::choose_all(&mut m, &graph, &closed_nodes)?;
     progress("graph", 1, 1);
     let newton_euler = m.graph.counts(&m.tau, &m.symbols);
     m.reduction = Some(Reduction {

@@ -89,14 +89,14 @@ void planar2r_coriolis(const double q[2], const double dq[2], double n[2])
     const double s2 = sin(q[1]);
     const double x0 = 0.5 * dq[1];
     const double x1 = dq[0] + x0;
-    const double x2 = dq[1] * s2;
-    const double x3 = x1 * x2;
-    const double x4 = 0.16000000000000003 * x3;
-    const double x5 = -x4;
-    const double x6 = dq[0] * dq[0];
-    const double x7 = s2 * x6;
-    const double x8 = 0.08000000000000002 * x7;
-    n[0] = x5;
+    const double x2 = dq[0] * dq[0];
+    const double x3 = s2 * x2;
+    const double x4 = dq[1] * s2;
+    const double x5 = x1 * x4;
+    const double x6 = 0.16000000000000003 * x5;
+    const double x7 = -x6;
+    const double x8 = 0.08000000000000002 * x3;
+    n[0] = x7;
     n[1] = x8;
 }
 
@@ -128,15 +128,15 @@ void planar2r_nonlinear_effects(const double q[2], const double dq[2], double h[
     const double x3 = dq[1] * x2;
     const double x4 = 0.2285714285714286 * c12;
     const double x5 = c1 + x4;
-    const double x6 = 42.918749999999996 * x5;
-    const double x7 = x3 - x6;
-    const double x8 = 0.16000000000000003 * x7;
-    const double x9 = -x8;
-    const double x10 = dq[0] * dq[0];
-    const double x11 = s2 * x10;
-    const double x12 = 19.62 * c12;
-    const double x13 = x11 + x12;
+    const double x6 = dq[0] * dq[0];
+    const double x7 = s2 * x6;
+    const double x8 = 19.62 * c12;
+    const double x9 = 42.918749999999996 * x5;
+    const double x10 = x3 - x9;
+    const double x11 = 0.16000000000000003 * x10;
+    const double x12 = -x11;
+    const double x13 = x7 + x8;
     const double x14 = 0.08000000000000002 * x13;
-    h[0] = x9;
+    h[0] = x12;
     h[1] = x14;
 }

@@ -9,12 +9,12 @@
  *   q[4]: "joint5" (revolute, rad)
  *   q[5]: "joint6" (revolute, rad)
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 959/574/23)
- *   inertia_matrix: 118/98/10 (recursive form; closed form would be 158/104/19)
+ *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 969/575/23)
+ *   inertia_matrix: 118/98/10 (recursive form; closed form would be 158/105/19)
  *   gravity: 21/13/12 (closed form; recursive form would be 71/42/10)
- *   coriolis: 208/150/10 (recursive form; closed form would be 752/411/21)
- *   christoffel: 631/420/10 (recursive form; closed form would be 928/541/21)
- *   nonlinear_effects: 215/156/10 (recursive form; closed form would be 761/425/21)
+ *   coriolis: 208/150/10 (recursive form; closed form would be 761/412/21)
+ *   christoffel: 631/420/10 (recursive form; closed form would be 938/541/21)
+ *   nonlinear_effects: 215/156/10 (recursive form; closed form would be 770/426/21)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #include <math.h>
@@ -718,54 +718,54 @@ void puma560_inertia_matrix(const double q[6], double H[36])
 
 void puma560_gravity(const double q[6], double hG[6])
 {
-    const double c5 = cos(q[4]);
-    const double s23 = sin(q[1] + q[2]);
-    const double c4 = cos(q[3]);
     const double s5 = sin(q[4]);
-    const double c23 = cos(q[1] + q[2]);
+    const double c4 = cos(q[3]);
     const double s2 = sin(q[1]);
+    const double s3 = sin(q[2]);
+    const double c5 = cos(q[4]);
     const double c3 = cos(q[2]);
+    const double s4 = sin(q[3]);
+    const double c23 = cos(q[1] + q[2]);
+    const double s23 = sin(q[1] + q[2]);
+    const double c2 = cos(q[1]);
     const double c_a7 = cos(q[1] - q[2]);
     const double c_a12 = cos(q[1] + 2.0 * q[2]);
-    const double s3 = sin(q[2]);
-    const double c2 = cos(q[1]);
-    const double s4 = sin(q[3]);
-    const double x0 = 309.48958333333337 + c5;
-    const double x1 = x0 * s23;
-    const double x2 = c4 * s5;
-    const double x3 = (-8.81076388888889) + x2;
-    const double x4 = x3 * c23;
-    const double x5 = x1 + x4;
-    const double x6 = 0.02758620689655172 * x5;
-    const double x7 = x6 + s2;
-    const double x8 = c3 * c_a7;
-    const double x9 = 9.926436781609196 * x8;
-    const double x10 = x7 - x9;
-    const double x11 = 4.963218390804596 * c_a12;
-    const double x12 = x10 - x11;
-    const double x13 = s3 * s3;
-    const double x14 = 0.9248274292649624 * x13;
-    const double x15 = 1.0 + x14;
-    const double x16 = x15 * c2;
-    const double x17 = 21.466570881226055 * x16;
-    const double x18 = x12 - x17;
-    const double x19 = 1.024164 * x18;
-    const double x20 = -x19;
-    const double x21 = 0.028252799999999998 * x5;
-    const double x22 = -x21;
-    const double x23 = s5 * s4;
-    const double x24 = s23 * x23;
-    const double x25 = 0.028252799999999998 * x24;
-    const double x26 = c5 * s23;
-    const double x27 = c4 * x26;
-    const double x28 = s5 * c23;
-    const double x29 = x27 + x28;
-    const double x30 = 0.028252799999999998 * x29;
+    const double x0 = s5 * s4;
+    const double x1 = s3 * s3;
+    const double x2 = x0 * s23;
+    const double x3 = s5 * c4;
+    const double x4 = c3 * c_a7;
+    const double x5 = s5 * c23;
+    const double x6 = 9.926436781609196 * x4;
+    const double x7 = s2 - x6;
+    const double x8 = 4.963218390804596 * c_a12;
+    const double x9 = 0.9248274292649624 * x1;
+    const double x10 = 1.0 + x9;
+    const double x11 = c2 * x10;
+    const double x12 = c5 + 309.48958333333337;
+    const double x13 = s23 * x12;
+    const double x14 = c4 * c5;
+    const double x15 = s23 * x14;
+    const double x16 = x5 + x15;
+    const double x17 = x3 + (-8.81076388888889);
+    const double x18 = c23 * x17;
+    const double x19 = x13 + x18;
+    const double x20 = 0.02758620689655172 * x19;
+    const double x21 = x7 + x20;
+    const double x22 = x21 - x8;
+    const double x23 = 21.466570881226055 * x11;
+    const double x24 = x22 - x23;
+    const double x25 = 1.024164 * x24;
+    const double x26 = -x25;
+    const double x27 = 0.028252799999999998 * x19;
+    const double x28 = -x27;
+    const double x29 = 0.028252799999999998 * x2;
+    const double x30 = 0.028252799999999998 * x16;
     const double x31 = -x30;
     hG[0] = 0.0;
-    hG[1] = x20;
-    hG[2] = x22;
-    hG[3] = x25;
+    hG[1] = x26;
+    hG[2] = x28;
+    hG[3] = x29;
     hG[4] = x31;
     hG[5] = 0.0;
 }

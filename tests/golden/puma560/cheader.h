@@ -9,12 +9,12 @@
  *   q[4]: "joint5" (revolute, rad)
  *   q[5]: "joint6" (revolute, rad)
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 959/574/23)
- *   inertia_matrix: 118/98/10 (recursive form; closed form would be 158/104/19)
+ *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 969/575/23)
+ *   inertia_matrix: 118/98/10 (recursive form; closed form would be 158/105/19)
  *   gravity: 21/13/12 (closed form; recursive form would be 71/42/10)
- *   coriolis: 208/150/10 (recursive form; closed form would be 752/411/21)
- *   christoffel: 631/420/10 (recursive form; closed form would be 928/541/21)
- *   nonlinear_effects: 215/156/10 (recursive form; closed form would be 761/425/21)
+ *   coriolis: 208/150/10 (recursive form; closed form would be 761/412/21)
+ *   christoffel: 631/420/10 (recursive form; closed form would be 938/541/21)
+ *   nonlinear_effects: 215/156/10 (recursive form; closed form would be 770/426/21)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #ifndef PUMA560_DYNAMICS_H

@@ -1,0 +1,123 @@
+//! The forms of a model that export and statistics read: the output functions (each in its chosen form, with
+//! the costs of both) and the reduction's phases. Types only, so `model` and `reduce` can both use them.
+
+use crate::graph::{Graph, NodeId, OpCounts};
+use crate::reduce::ReduceOptions;
+use crate::stats::Counts;
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Output {
+    /// Inverse dynamics P(q, q', q'') (vector).
+    P,
+    /// Inertia matrix H(q) (matrix, row-major; symmetric).
+    H,
+    /// Gravity vector h_G(q).
+    #[serde(rename = "hG")]
+    HG,
+    /// Coriolis/centrifugal vector n(q, q') = C(q, q') q'.
+    #[serde(rename = "n")]
+    N,
+    /// Christoffel matrix C(q, q') (row-major).
+    C,
+    /// Nonlinear effects h(q, q') = n + h_G (P at q'' = 0).
+    #[serde(rename = "h")]
+    Nle,
+}
+
+impl Output {
+    pub const ALL: [Output; 6] = [
+        Output::P,
+        Output::H,
+        Output::HG,
+        Output::N,
+        Output::C,
+        Output::Nle,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Output::P => "P",
+            Output::H => "H",
+            Output::HG => "hG",
+            Output::N => "n",
+            Output::C => "C",
+            Output::Nle => "h",
+        }
+    }
+
+    /// The output of a name, exactly as written (`h` and `H` are different outputs).
+    pub fn parse(s: &str) -> Option<Output> {
+        Output::ALL.into_iter().find(|o| o.name() == s)
+    }
+
+    pub fn is_matrix(self) -> bool {
+        matches!(self, Output::H | Output::C)
+    }
+
+    pub fn uses_dq(self) -> bool {
+        matches!(self, Output::P | Output::N | Output::C | Output::Nle)
+    }
+
+    pub fn uses_ddq(self) -> bool {
+        self == Output::P
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Choice {
+    Closed,
+    Recursive,
+}
+
+/// One output function in its chosen form.
+#[derive(Clone, Debug, Serialize)]
+pub struct OutputCode {
+    pub output: Output,
+    pub chosen: Choice,
+    /// Cost of the closed form, when its expressions are developed.
+    pub closed: Option<OpCounts>,
+    /// Cost of the customised recursion (every output has one).
+    pub recursive: Option<OpCounts>,
+    /// The chosen form: `nodes` are the entries (vector, or matrix row-major).
+    pub graph: Graph,
+    pub nodes: Vec<NodeId>,
+    /// The recursion, kept when the closed form is chosen (so the choice can be made again).
+    #[serde(skip)]
+    pub recursion: Option<(Graph, Vec<NodeId>)>,
+}
+
+impl OutputCode {
+    /// The recursive form of the output (graph and entries).
+    pub fn recursive_form(&self) -> (&Graph, &[NodeId]) {
+        match (&self.recursion, self.chosen) {
+            (Some((g, n)), _) => (g, n),
+            _ => (&self.graph, &self.nodes),
+        }
+    }
+}
+
+/// Totals of one phase over all model expressions.
+#[derive(Clone, Debug, Serialize)]
+pub struct PhaseCounts {
+    pub phase: &'static str,
+    pub label: &'static str,
+    pub counts: Counts,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Reduction {
+    pub options: ReduceOptions,
+    /// developed -> trig -> identical -> graph.
+    pub phases: Vec<PhaseCounts>,
+    /// Identities applied in all.
+    pub identities: usize,
+    /// Expressions equal (up to a constant factor) to an earlier one.
+    pub identical_expressions: usize,
+    /// Phase 4: every reduced expression in one graph; `nodes[i]` computes expression i.
+    pub graph: Graph,
+    pub nodes: Vec<NodeId>,
+    /// Cost of the Newton-Euler graph of P (phase 1) by the same rule.
+    pub newton_euler: OpCounts,
+}

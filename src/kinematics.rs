@@ -1,0 +1,250 @@
+//! Rigid-body kinematics shared by the recursions: numeric frame algebra on URDF values (rotations from rpy,
+//! products) and `Builder`, which writes vector and frame operations as calculating-graph nodes (joint
+//! transforms, inertial parameters, w' x p + w x (w x p)) for `newton_euler` and `crba`.
+
+use crate::expr::symbols::{exact_cos, exact_sin, Trig};
+use crate::expr::{Angle, Symbols, Var};
+use crate::graph::{Graph, NodeId};
+use crate::robot::inertia::PARAM_NAMES;
+use crate::robot::{JointKind, Mat3, Vec3};
+
+/// A 3-vector of graph nodes.
+pub(crate) type V = [NodeId; 3];
+
+/// URDF's R = Rz(yaw) Ry(pitch) Rx(roll), with sin/cos of multiples of pi/2 exact.
+pub fn rpy_matrix(rpy: Vec3) -> Mat3 {
+    let (sr, cr) = (exact_sin(rpy[0]), exact_cos(rpy[0]));
+    let (sp, cp) = (exact_sin(rpy[1]), exact_cos(rpy[1]));
+    let (sy, cy) = (exact_sin(rpy[2]), exact_cos(rpy[2]));
+    [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
+}
+
+pub fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
+    let mut r = [[0.0; 3]; 3];
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    r
+}
+
+pub fn mat_vec(a: &Mat3, v: &Vec3) -> Vec3 {
+    [0, 1, 2].map(|i| a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2])
+}
+
+pub fn transpose(a: &Mat3) -> Mat3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| a[j][i]))
+}
+
+pub const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// Numbers this small in a constant rotation matrix are rounding residue of exact zeros.
+const ROUND_ZERO: f64 = 1e-15;
+
+fn clean(x: f64) -> f64 {
+    if x.abs() < ROUND_ZERO {
+        0.0
+    } else {
+        x
+    }
+}
+
+pub(crate) struct Builder<'a> {
+    pub g: Graph,
+    pub s: &'a mut Symbols,
+}
+
+impl Builder<'_> {
+    pub(crate) fn c(&mut self, x: f64) -> NodeId {
+        self.g.constant(clean(x))
+    }
+
+    pub(crate) fn var(&mut self, v: Var) -> NodeId {
+        let id = self.s.intern(v);
+        self.g.var(id, self.s)
+    }
+
+    pub(crate) fn trig(&mut self, t: Trig) -> NodeId {
+        match t {
+            Trig::Const(x) => self.c(x),
+            Trig::Var(sign, id) => {
+                let v = self.g.var(id, self.s);
+                if sign < 0.0 {
+                    self.g.neg(v)
+                } else {
+                    v
+                }
+            }
+        }
+    }
+
+    pub(crate) fn scale(&mut self, k: f64, x: NodeId) -> NodeId {
+        let c = self.c(k);
+        self.g.mul(c, x)
+    }
+
+    pub(crate) fn vadd(&mut self, a: V, b: V) -> V {
+        [0, 1, 2].map(|i| self.g.add(a[i], b[i]))
+    }
+
+    pub(crate) fn vscale(&mut self, a: V, k: NodeId) -> V {
+        a.map(|x| self.g.mul(x, k))
+    }
+
+    pub(crate) fn cross(&mut self, a: V, b: V) -> V {
+        [0, 1, 2].map(|i| {
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let p = self.g.mul(a[j], b[k]);
+            let q = self.g.mul(a[k], b[j]);
+            self.g.sub(p, q)
+        })
+    }
+
+    pub(crate) fn dot(&mut self, a: V, b: V) -> NodeId {
+        let t: Vec<NodeId> = (0..3).map(|i| self.g.mul(a[i], b[i])).collect();
+        self.g.sum(&t)
+    }
+
+    /// R x
+    pub(crate) fn rot(&mut self, r: &[V; 3], x: V) -> V {
+        [0, 1, 2].map(|i| self.dot(r[i], x))
+    }
+
+    /// R^T x
+    pub(crate) fn rot_t(&mut self, r: &[V; 3], x: V) -> V {
+        [0, 1, 2].map(|j| {
+            let col = [r[0][j], r[1][j], r[2][j]];
+            self.dot(col, x)
+        })
+    }
+
+    pub(crate) fn const_vec(&mut self, v: [f64; 3]) -> V {
+        v.map(|x| self.c(x))
+    }
+
+    pub(crate) fn name_vec(&mut self, v: V, prefix: &str) {
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            self.g.name(v[k], format!("{prefix}{axis}"));
+        }
+    }
+
+    /// w' x x + w x (w x x), directly or as U x.
+    pub(crate) fn u_times(&mut self, u_form: bool, w: V, wd: V, x: V) -> V {
+        if !u_form {
+            let t1 = self.cross(wd, x);
+            let t2 = self.cross(w, x);
+            let t3 = self.cross(w, t2);
+            return self.vadd(t1, t3);
+        }
+        let sq = w.map(|a| self.g.mul(a, a));
+        let p = |b: &mut Self, i: usize, j: usize| b.g.mul(w[i], w[j]);
+        let (xy, xz, yz) = (p(self, 0, 1), p(self, 0, 2), p(self, 1, 2));
+        let d0 = self.g.add(sq[1], sq[2]);
+        let d1 = self.g.add(sq[0], sq[2]);
+        let d2 = self.g.add(sq[0], sq[1]);
+        let u = [
+            [self.g.neg(d0), self.g.sub(xy, wd[2]), self.g.add(xz, wd[1])],
+            [self.g.add(xy, wd[2]), self.g.neg(d1), self.g.sub(yz, wd[0])],
+            [self.g.sub(xz, wd[1]), self.g.add(yz, wd[0]), self.g.neg(d2)],
+        ];
+        self.rot(&u, x)
+    }
+
+    /// Rotation (as graph nodes) and position of a body's frame in its parent body's frame.
+    pub(crate) fn joint_transform(&mut self, body: &crate::robot::Body) -> ([V; 3], V) {
+        let b = self;
+        let d = body.drive;
+        match body.kind {
+            JointKind::Revolute => {
+                let angle = Angle::joint(d.dof as u16, d.multiplier, d.offset);
+                let sin = b.s.sin(angle.clone());
+                let cos = b.s.cos(angle);
+                let (s, c) = (b.trig(sin), b.trig(cos));
+                let (k0, kc, ks) = axis_rotation_parts(body.axis);
+                let r: [V; 3] = [0, 1, 2].map(|i| {
+                    [0, 1, 2].map(|j| {
+                        let sum = |m: &Mat3| (0..3).map(|l| body.rot[i][l] * m[l][j]).sum::<f64>();
+                        let (a0, ac, as_) = (b.c(sum(&k0)), sum(&kc), sum(&ks));
+                        let tc = b.scale(ac, c);
+                        let ts = b.scale(as_, s);
+                        let t = b.g.add(a0, tc);
+                        b.g.add(t, ts)
+                    })
+                });
+                (r, b.const_vec(body.pos))
+            }
+            JointKind::Prismatic => {
+                let r: [V; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|j| b.c(body.rot[i][j])));
+                let q = b.var(Var::Q(d.dof as u16));
+                let mq = b.scale(d.multiplier, q);
+                let off = b.c(d.offset);
+                let dist = b.g.add(mq, off);
+                let ra = mat_vec(&body.rot, &body.axis);
+                let p: V = [0, 1, 2].map(|i| {
+                    let base = b.c(body.pos[i]);
+                    let t = b.scale(ra[i], dist);
+                    b.g.add(base, t)
+                });
+                (r, p)
+            }
+        }
+    }
+
+    /// (J about the origin, MS, M) of body k: constants, or the parameters XXk..Mk (indices 10k..10k+9).
+    pub(crate) fn body_inertia(
+        &mut self,
+        k: usize,
+        body: &crate::robot::Body,
+        symbolic: bool,
+        values: &mut Vec<f64>,
+    ) -> ([V; 3], V, NodeId) {
+        let vals = body.inertia.as_array();
+        let p: Vec<NodeId> = if symbolic {
+            (0..10)
+                .map(|i| {
+                    let idx = param(
+                        self.s,
+                        values,
+                        format!("{}{}", PARAM_NAMES[i], k + 1),
+                        vals[i],
+                    );
+                    self.var(Var::Param(idx))
+                })
+                .collect()
+        } else {
+            vals.iter().map(|&x| self.c(x)).collect()
+        };
+        let j = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
+        (j, [p[6], p[7], p[8]], p[9])
+    }
+}
+
+/// Rotation by `angle` about unit axis a: a a^T + (1 - a a^T) c + [a]x s, as three constant matrices.
+fn axis_rotation_parts(a: [f64; 3]) -> (Mat3, Mat3, Mat3) {
+    let mut k0 = [[0.0; 3]; 3];
+    let mut kc = [[0.0; 3]; 3];
+    let ks = [[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]];
+    for i in 0..3 {
+        for j in 0..3 {
+            k0[i][j] = a[i] * a[j];
+            kc[i][j] = if i == j { 1.0 } else { 0.0 } - a[i] * a[j];
+        }
+    }
+    (k0, kc, ks)
+}
+
+/// The index of parameter `name`, registered on first use (so a second recursion over the same symbols, e.g.
+/// without gravity, names the same parameters).
+pub(crate) fn param(symbols: &mut Symbols, values: &mut Vec<f64>, name: String, value: f64) -> u32 {
+    if let Some(i) = symbols.param_names.iter().position(|n| *n == name) {
+        return i as u32;
+    }
+    symbols.param_names.push(name);
+    values.push(value);
+    (symbols.param_names.len() - 1) as u32
+}

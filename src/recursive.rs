@@ -1,0 +1,218 @@
+//! The customised recursion of every output (what `generate` builds, linear in the number of bodies but for C):
+//! h_G = P(q, 0, 0); H by the composite-rigid-body algorithm; n = P without gravity at q'' = 0; h = P(q, q', 0);
+//! C = (1/2) dn/dq' (or, up to `C_TENSOR_DOF` DOF, by polarisation of n when that is cheaper). Each in the cheaper
+//! of the recursion's two formulations, refactored by `graph_opt`.
+
+use crate::expr::{Symbols, Var};
+use crate::forms::{Choice, Output, OutputCode};
+use crate::graph::{Graph, NodeId, OpCounts};
+use crate::newton_euler;
+use crate::robot::Robot;
+
+/// What the recursions are built from.
+pub struct Source<'a> {
+    pub robot: &'a Robot,
+    pub symbolic: bool,
+    pub symbols: &'a mut Symbols,
+}
+
+impl Source<'_> {
+    fn dof(&self) -> usize {
+        self.robot.dofs.len()
+    }
+}
+
+/// The one rule by which two forms are compared: mul + add, then mul (a multiplication costs more than an
+/// addition); on a tie the first (closed, or the direct formulation) is kept.
+pub fn cheaper(a: OpCounts, b: OpCounts) -> bool {
+    (a.total(), a.mul) <= (b.total(), b.mul)
+}
+
+/// Nodes that must be computed (a symmetric matrix's upper triangle suffices).
+pub fn needed(out: Output, nodes: &[NodeId], n: usize) -> Vec<NodeId> {
+    if out == Output::H {
+        (0..n * n)
+            .filter(|x| x / n <= x % n)
+            .map(|x| nodes[x])
+            .collect()
+    } else {
+        nodes.to_vec()
+    }
+}
+
+fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>)> {
+    let n = model.dof();
+    match out {
+        Output::P | Output::HG => {
+            let rates_zero = out == Output::HG;
+            Some(best_recursion(model, true, move |v: &Var| {
+                rates_zero && matches!(v, Var::Dq(_) | Var::Ddq(_))
+            }))
+        }
+        Output::H => Some(crate::crba::build(
+            model.robot,
+            model.symbolic,
+            model.symbols,
+        )),
+        Output::N | Output::Nle => {
+            // P at q'' = 0, without gravity (n) or with it (n + h_G)
+            Some(best_recursion(model, out == Output::Nle, |v: &Var| {
+                matches!(v, Var::Ddq(_))
+            }))
+        }
+        Output::C if n > crate::develop::C_TENSOR_DOF => None,
+        Output::C => {
+            // Christoffel symbols by polarisation of n(q') = P without gravity at q'' = 0:
+            // c_ijk = (n(e_j + e_k) - n(e_j) - n(e_k)) / 2, C_ij = sum_k c_ijk q'_k
+            let ne = newton_euler::build(model.robot, model.symbolic, false, model.symbols);
+            let s = model.symbols.clone();
+            let mut g = Graph::new();
+            let at = |g: &mut Graph, j: usize, k: usize| {
+                ne.graph
+                    .specialise_into(g, &ne.tau, &s, |v| match *s.var(v) {
+                        Var::Ddq(_) => Some(0.0),
+                        Var::Dq(l) => Some(if l as usize == j || l as usize == k {
+                            1.0
+                        } else {
+                            0.0
+                        }),
+                        _ => None,
+                    })
+            };
+            let diag: Vec<Vec<NodeId>> = (0..n).map(|j| at(&mut g, j, j)).collect();
+            let half = g.constant(0.5);
+            let zero = g.constant(0.0);
+            let mut c = vec![zero; n * n];
+            for j in 0..n {
+                for k in j..n {
+                    let gamma: Vec<NodeId> = if j == k {
+                        diag[j].clone()
+                    } else {
+                        let both = at(&mut g, j, k);
+                        (0..n)
+                            .map(|i| {
+                                let d = g.sub(both[i], diag[j][i]);
+                                let d = g.sub(d, diag[k][i]);
+                                g.mul(half, d)
+                            })
+                            .collect()
+                    };
+                    for i in 0..n {
+                        let dqk = g.var(s.intern_lookup(Var::Dq(k as u16))?, &s);
+                        let t = g.mul(gamma[i], dqk);
+                        c[i * n + j] = g.add(c[i * n + j], t);
+                        if j != k {
+                            let dqj = g.var(s.intern_lookup(Var::Dq(j as u16))?, &s);
+                            let t = g.mul(gamma[i], dqj);
+                            c[i * n + k] = g.add(c[i * n + k], t);
+                        }
+                    }
+                }
+            }
+            Some((g, c))
+        }
+    }
+}
+
+/// The recursion (with or without gravity, the variables `zero` set to 0) in the cheaper of its two
+/// formulations (direct, or with the U matrix).
+fn best_recursion(
+    model: &mut Source,
+    gravity: bool,
+    zero: impl Fn(&Var) -> bool,
+) -> (Graph, Vec<NodeId>) {
+    let forms = [false, true].map(|u_form| {
+        let ne = newton_euler::build_variant(
+            model.robot,
+            model.symbolic,
+            gravity,
+            u_form,
+            model.symbols,
+        );
+        let s = &*model.symbols;
+        let g = ne
+            .graph
+            .specialise(&ne.tau, s, |v| zero(s.var(v)).then_some(0.0));
+        let c = g.0.counts(&g.1, s);
+        (g, c)
+    });
+    let [(direct, dc), (u, uc)] = forms;
+    if cheaper(dc, uc) {
+        direct
+    } else {
+        u
+    }
+}
+
+/// C = (1/2) dn/dq' from the graph of n (n is quadratic in q', so C q' = n and C_ij = sum_k c_ijk q'_k with the
+/// Christoffel symbols c_ijk): one forward derivative per q'_j, each touching only what depends on q'_j.
+fn christoffel_by_derivative(
+    model: &Source,
+    n_graph: &(Graph, Vec<NodeId>),
+) -> (Graph, Vec<NodeId>) {
+    let n = model.dof();
+    let s = &*model.symbols;
+    let (mut g, nodes) = n_graph.clone();
+    let half = g.constant(0.5);
+    let mut c = vec![half; n * n];
+    for j in 0..n {
+        let Some(v) = s.intern_lookup(Var::Dq(j as u16)) else {
+            continue;
+        };
+        let d = g.derivative(&nodes, v, s);
+        for i in 0..n {
+            c[i * n + j] = g.mul(half, d[i]);
+        }
+    }
+    (g, c)
+}
+
+/// Every output's customised recursion (what `generate` builds; linear in the number of bodies except C).
+pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
+    let mut res: Vec<OutputCode> = Vec::new();
+    for out in Output::ALL {
+        let form = match out {
+            Output::C => {
+                let n_graph = res
+                    .iter()
+                    .find(|o| o.output == Output::N)
+                    .map(|o| (o.graph.clone(), o.nodes.clone()))
+                    .expect("n comes before C");
+                let by_derivative = christoffel_by_derivative(model, &n_graph);
+                let d =
+                    crate::graph_opt::optimise(by_derivative.0, by_derivative.1, &*model.symbols);
+                match recursive_form(model, out)
+                    .map(|(g, nodes)| crate::graph_opt::optimise(g, nodes, &*model.symbols))
+                {
+                    Some(p)
+                        if !cheaper(
+                            d.0.counts(&d.1, &*model.symbols),
+                            p.0.counts(&p.1, &*model.symbols),
+                        ) =>
+                    {
+                        p
+                    }
+                    _ => d,
+                }
+            }
+            _ => {
+                let (g, nodes) =
+                    recursive_form(model, out).expect("every output but C has a recursion");
+                crate::graph_opt::optimise(g, nodes, &*model.symbols)
+            }
+        };
+        let counts = form
+            .0
+            .counts(&needed(out, &form.1, model.dof()), &*model.symbols);
+        res.push(OutputCode {
+            output: out,
+            chosen: Choice::Recursive,
+            closed: None,
+            recursive: Some(counts),
+            graph: form.0,
+            nodes: form.1,
+            recursion: None,
+        });
+    }
+    res
+}
