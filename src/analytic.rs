@@ -14,6 +14,8 @@ pub enum ExprKind {
     C,
     /// h_G,i: gravity term (P at q' = q'' = 0).
     HG,
+    /// B_ir: matrix of chain closure (closed chains), DOF i, constraint row r: B = -J^T.
+    B,
 }
 
 impl ExprKind {
@@ -23,6 +25,7 @@ impl ExprKind {
             ExprKind::H => "H",
             ExprKind::C => "C",
             ExprKind::HG => "hG",
+            ExprKind::B => "B",
         }
     }
 }
@@ -55,9 +58,15 @@ pub fn expr_name(kind: ExprKind, index: &[usize], dof: usize) -> String {
 /// Expression name back to kind and 0-based indices (the inverse of `expr_name`); None when it names no
 /// expression of a model with `dof` DOF.
 pub fn parse_name(name: &str, dof: usize) -> Option<(ExprKind, Vec<usize>)> {
-    let (kind, rest) = [ExprKind::HG, ExprKind::P, ExprKind::H, ExprKind::C]
-        .into_iter()
-        .find_map(|k| name.strip_prefix(k.prefix()).map(|r| (k, r)))?;
+    let (kind, rest) = [
+        ExprKind::HG,
+        ExprKind::P,
+        ExprKind::H,
+        ExprKind::C,
+        ExprKind::B,
+    ]
+    .into_iter()
+    .find_map(|k| name.strip_prefix(k.prefix()).map(|r| (k, r)))?;
     let parts: Vec<&str> = if dof > 9 {
         rest.split('_').collect()
     } else {
@@ -76,13 +85,17 @@ pub fn parse_name(name: &str, dof: usize) -> Option<(ExprKind, Vec<usize>)> {
         ExprKind::P | ExprKind::HG => index.len() == 1,
         ExprKind::H => index.len() == 2 && index[0] <= index[1],
         ExprKind::C => index.len() == 3 && index[1] <= index[2],
+        // the row index is checked against the closure by the model
+        ExprKind::B => index.len() == 2,
     };
     ok.then_some((kind, index))
 }
 
-/// Number of expressions of each kind for `dof` DOF: P and h_G n, H n(n+1)/2, C n^2(n+1)/2.
+/// Number of expressions of each kind for `dof` DOF: P and h_G n, H n(n+1)/2, C n^2(n+1)/2 (B: see
+/// `Model::count`, it depends on the closure's rows).
 pub fn count(kind: ExprKind, dof: usize) -> usize {
     match kind {
+        ExprKind::B => 0,
         ExprKind::P | ExprKind::HG => dof,
         ExprKind::H => dof * (dof + 1) / 2,
         ExprKind::C => dof * dof * (dof + 1) / 2,

@@ -68,8 +68,11 @@ fn kinds_of(o: Output) -> &'static [ExprKind] {
 }
 
 /// Every (kind, index) of a kind, in the model's order.
-fn keys(kind: ExprKind, n: usize) -> Vec<Vec<usize>> {
+fn keys(kind: ExprKind, n: usize, rows: usize) -> Vec<Vec<usize>> {
     match kind {
+        ExprKind::B => (0..n)
+            .flat_map(|i| (0..rows).map(move |r| vec![i, r]))
+            .collect(),
         ExprKind::P | ExprKind::HG => (0..n).map(|i| vec![i]).collect(),
         ExprKind::H => (0..n)
             .flat_map(|i| (i..n).map(move |j| vec![i, j]))
@@ -86,6 +89,7 @@ fn rank(kind: ExprKind) -> u8 {
         ExprKind::H => 1,
         ExprKind::C => 2,
         ExprKind::HG => 3,
+        ExprKind::B => 4,
     }
 }
 
@@ -113,22 +117,41 @@ impl Model {
     /// The (kind, index) pairs a selection names; an unknown name is an error.
     pub fn selected(&self, sel: &Selection) -> Result<Vec<(ExprKind, Vec<usize>)>> {
         let n = self.dof();
+        let rows = self.closure.as_ref().map_or(0, |c| c.rows.len());
         let of_kinds = |kinds: &[ExprKind]| -> Vec<(ExprKind, Vec<usize>)> {
-            [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
-                .into_iter()
-                .filter(|k| kinds.contains(k))
-                .flat_map(|k| keys(k, n).into_iter().map(move |ix| (k, ix)))
-                .collect()
+            [
+                ExprKind::P,
+                ExprKind::H,
+                ExprKind::C,
+                ExprKind::HG,
+                ExprKind::B,
+            ]
+            .into_iter()
+            .filter(|k| kinds.contains(k))
+            .flat_map(|k| keys(k, n, rows).into_iter().map(move |ix| (k, ix)))
+            .collect()
         };
         Ok(match sel {
             Selection::None => Vec::new(),
-            Selection::All => of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]),
+            Selection::All => of_kinds(&[
+                ExprKind::P,
+                ExprKind::H,
+                ExprKind::C,
+                ExprKind::HG,
+                ExprKind::B,
+            ]),
             // above C_TENSOR_DOF, P_i is about as large as the C row it contains: developed when asked for
             Selection::Default => {
                 if n <= C_TENSOR_DOF {
-                    of_kinds(&[ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG])
+                    of_kinds(&[
+                        ExprKind::P,
+                        ExprKind::H,
+                        ExprKind::C,
+                        ExprKind::HG,
+                        ExprKind::B,
+                    ])
                 } else {
-                    of_kinds(&[ExprKind::H, ExprKind::HG])
+                    of_kinds(&[ExprKind::H, ExprKind::HG, ExprKind::B])
                 }
             }
             Selection::Outputs(outs) => {
@@ -140,6 +163,7 @@ impl Model {
                 .iter()
                 .map(|name| {
                     analytic::parse_name(name, n)
+                        .filter(|(k, ix)| *k != ExprKind::B || ix[1] < rows)
                         .ok_or_else(|| Error::UnknownExpression(name.clone()))
                 })
                 .collect::<Result<_>>()?,
@@ -207,7 +231,10 @@ impl Model {
                 .sum::<usize>();
         if everything && self.spent.work == 0 {
             match self.develop_shared(progress) {
-                Ok(()) => return Ok(()),
+                Ok(()) if self.closure.is_none() => return Ok(()),
+                Ok(()) => {
+                    want.retain(|(k, ix)| self.developed_index(*k, ix).is_none());
+                }
                 Err(e @ Error::Cancelled(_)) => return Err(e),
                 Err(_) => {} // one expression outgrew a limit: develop them one by one
             }
@@ -216,7 +243,7 @@ impl Model {
         // leaves the large ones undeveloped
         want.sort_by_key(|(k, ix)| {
             let r = match k {
-                ExprKind::HG => 0,
+                ExprKind::HG | ExprKind::B => 0,
                 ExprKind::H => 1,
                 ExprKind::C => 2,
                 ExprKind::P => 3,
@@ -364,6 +391,9 @@ impl Model {
                 return Ok(());
             }
         }
+        if kind == ExprKind::B {
+            return self.develop_b(index, &name, &limits, progress);
+        }
         let i = index[0];
         let s = &self.symbols;
         // the graph of the expression: P_i with the rates that do not occur in it set to zero
@@ -386,6 +416,7 @@ impl Model {
                         });
                 (Some(g), o[0])
             }
+            ExprKind::B => unreachable!("developed above"),
             ExprKind::C => {
                 let (j, k) = (index[1] as u16, index[2] as u16);
                 let (g, o) =
@@ -427,6 +458,36 @@ impl Model {
         self.insert(Expression {
             name,
             kind,
+            index: index.to_vec(),
+            developed,
+            reduced: None,
+        });
+        Ok(())
+    }
+
+    /// B_ir = -J_ri from the closure graph.
+    fn develop_b(
+        &mut self,
+        index: &[usize],
+        name: &str,
+        limits: &Limits,
+        progress: Progress,
+    ) -> Result<()> {
+        let c = self
+            .closure
+            .as_ref()
+            .ok_or_else(|| Error::UnknownExpression(name.to_string()))?;
+        let (i, r) = (index[0], index[1]);
+        if r >= c.rows.len() {
+            return Err(Error::UnknownExpression(name.to_string()));
+        }
+        let node = c.jacobian[r * self.dof() + i];
+        let (mut p, work) = develop_node(&c.graph, node, name, limits, progress)?;
+        self.spent.work += work;
+        let developed = p.pop().unwrap_or_default().neg();
+        self.insert(Expression {
+            name: name.to_string(),
+            kind: ExprKind::B,
             index: index.to_vec(),
             developed,
             reduced: None,

@@ -11,6 +11,8 @@ pub mod analytic;
 pub mod bundled;
 #[cfg(not(target_family = "wasm"))]
 pub mod cli;
+pub mod closed_eval;
+pub mod closure;
 pub mod crba;
 pub mod develop;
 pub mod error;

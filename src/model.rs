@@ -25,6 +25,8 @@ pub struct Options {
     /// Honour `<mimic>` joints (fewer DOF; the mimicked DOF carries the generalized force). When false, a mimic
     /// joint is an independent DOF (what Pinocchio does without its mimic option).
     pub mimic: bool,
+    /// The driven joints of a closed chain (overrides the URDF's `<transmission>` elements).
+    pub active: Option<Vec<String>>,
 }
 
 impl Default for Options {
@@ -34,6 +36,7 @@ impl Default for Options {
             gravity: [0.0, 0.0, -9.81],
             max_addends: 500_000,
             mimic: true,
+            active: None,
         }
     }
 }
@@ -93,6 +96,8 @@ pub struct Model {
     pub spent: Spent,
     /// Phases 3 and 4, after `reduce`.
     pub reduction: Option<Reduction>,
+    /// The loop-closure constraints of a closed chain (None for a tree).
+    pub closure: Option<crate::closure::Closure>,
 }
 
 /// URDF text -> model: the robot, the calculating graph and every output's customised recursion (no full
@@ -133,6 +138,12 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
     let mut symbols = Symbols::default();
     let ne = newton_euler::build(&robot, options.symbolic, true, &mut symbols);
     let nog = newton_euler::build(&robot, options.symbolic, false, &mut symbols);
+    let closure = crate::closure::build(
+        &robot,
+        options.symbolic,
+        options.active.as_deref(),
+        &mut symbols,
+    )?;
     Ok(Model {
         robot,
         options: options.clone(),
@@ -147,6 +158,7 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
         undeveloped: Vec::new(),
         spent: Spent::default(),
         reduction: None,
+        closure,
     })
 }
 
@@ -170,9 +182,15 @@ impl Model {
 
     /// Whether every expression (the C tensor included) is developed.
     pub fn is_developed(&self) -> bool {
-        [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
-            .into_iter()
-            .all(|k| self.has_all(k))
+        [
+            ExprKind::P,
+            ExprKind::H,
+            ExprKind::C,
+            ExprKind::HG,
+            ExprKind::B,
+        ]
+        .into_iter()
+        .all(|k| self.has_all(k))
     }
 
     /// Phase 2 in full, in one pass over the graph: every expression developed, or the limit it outgrew as the
@@ -272,6 +290,7 @@ impl Model {
                             d.m[ix[1]][ix[0]] = x;
                         }
                         ExprKind::HG => d.g[ix[0]] = x,
+                        ExprKind::B => {}
                         ExprKind::C => {
                             let (i, j, k) = (ix[0], ix[1], ix[2]);
                             d.n[i] += x * s.dq[j] * s.dq[k];

@@ -1,229 +1,740 @@
 //! The JavaScript interface (wasm-bindgen): the only module that knows about `JsValue`. A thin shell over
 //! `generate`, `reduce` and `export`; the contract is docs/wasm-api.md.
+//!
+//! Every argument but a `Model` arrives as a `JsValue` and is checked here, type first, then value: nothing a
+//! caller passes reaches the glue's memory copies unchecked (a number where a string belongs used to corrupt
+//! the allocator). A wrong type is a `TypeError`, a value outside its set or range a `RangeError`, each naming
+//! the function and the parameter; a failure of the model itself is an `Error`. The package's entry module
+//! (`npm/symdyn.js`) adds what only JS can see: a `Model` that was freed or is not one, loading the module, an
+//! instance that trapped.
 
-use crate::analytic::Expression;
+use crate::analytic::{self, ExprKind, Expression};
 use crate::export::{self, ExportOptions, Target};
 use crate::model::{self, Form, Options, State};
 use crate::reduce::{self, Output, ReduceOptions};
 use crate::stats;
-use js_sys::{Float64Array, Function};
-use serde::{Deserialize, Serialize};
+use crate::Selection;
+use js_sys::{Array, ArrayBuffer, Float64Array, Function, JsString, Object, Reflect};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
-
-#[wasm_bindgen(start)]
-fn start() {
-    console_error_panic_hook::set_once();
-}
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &'static str = r#"
-export interface GenerateOptions { symbolic?: boolean; maxAddends?: number; gravity?: [number, number, number]; mimic?: boolean }
-export interface ReduceOptions { trig?: boolean; identical?: boolean; develop?: "none" | "default" | "all" | string[] }
-export interface ExportOptions { outputs?: ("P" | "H" | "hG" | "C" | "n" | "h")[] }
+/** Options of `generate`; every key is optional, an unknown key is a `TypeError`. */
+export interface GenerateOptions {
+  /** The 10 inertial parameters of each moving body and g as symbols (default false: the URDF's numbers). */
+  symbolic?: boolean;
+  /** Most addends one developed expression (or intermediate) may reach, an integer from 1 to 1e9 (default 500000); it also sets the work limits of development. */
+  maxAddends?: number;
+  /** Gravity in the root frame (default [0, 0, -9.81]). */
+  gravity?: [number, number, number] | Float64Array;
+  /** Honour `<mimic>` joints (default true); false makes them independent DOF. */
+  mimic?: boolean;
+}
+/** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
+export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
+/** Options of `reduce`; every key is optional, an unknown key is a `TypeError`. */
+export interface ReduceOptions {
+  /** Eliminate trigonometric identities (default true). */
+  trig?: boolean;
+  /** Compute expressions equal up to a constant factor once (default true). */
+  identical?: boolean;
+  /** What to develop before reducing (default "default"). */
+  develop?: DevelopSelection;
+}
+/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG). */
+export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h";
+/** Options of `exportModel`; an unknown key is a `TypeError`. */
+export interface ExportOptions {
+  /** The functions to emit (default all; at least one). */
+  outputs?: OutputName[];
+}
+/** The languages `exportModel` writes. */
 export type Target = "latex" | "c" | "c-header" | "rust" | "js" | "ts" | "python" | "numpy" | "matlab";
+/** Which form of an expression `Model.latex` writes. */
+export type ExpressionForm = "developed" | "reduced";
+/** Which calculating graph `Model.graphEquations` lists: phase 1 (Newton-Euler) or phase 4 (the reduced expressions). */
+export type GraphForm = "newton_euler" | "reduced";
+/** The kinds of model expressions: P_i, H_ij, C_ijk (coefficient of q'_j q'_k in P_i) and h_G,i. */
+export type ExprKind = "P" | "H" | "C" | "hG";
+/** One progress report: `done` of `total` units of the step `phase`. */
 export interface Progress { phase: string; done: number; total: number }
+/** Called with each progress report; returning `false` or throwing stops the work (the call then throws: the callback's exception, or an `Error` saying it was cancelled). */
+export type ProgressCallback = (p: Progress) => boolean | void;
+/** Operation counts of an expression or phase. */
 export interface Counts { addends: number; mul: number; add: number; trig: number }
+/** Operation counts of a function. */
 export interface OpCounts { mul: number; add: number; trig: number }
-export interface ExprInfo { name: string; kind: "P" | "H" | "C" | "hG"; latexName: string; status: "developed" | "not developed" | "pending"; developed?: Counts; reduced?: Counts; reason?: string; message?: string }
+/** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, cancelled, or another error. */
+export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "cancelled" | "error";
+/** One expression of the model and its state. */
+export interface ExprInfo {
+  /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12). */
+  name: string;
+  kind: ExprKind;
+  /** The name as LaTeX: H_{12}, h_{G,2}. */
+  latexName: string;
+  /** developed (counts present), not developed (reason and message present) or pending (not tried yet). */
+  status: "developed" | "not developed" | "pending";
+  /** Counts of the fully developed form, when developed. */
+  developed?: Counts;
+  /** Counts after reduction, when developed and the model is reduced. */
+  reduced?: Counts;
+  reason?: NotDevelopedReason;
+  /** The error that stopped its development. */
+  message?: string;
+}
+/** Statistics of a model: the reduction phases, the Newton-Euler graph and the form export chooses per output. */
 export interface Stats {
   phases: { phase: "developed" | "trig" | "identical" | "graph"; label: string; counts: Counts }[];
   newtonEuler: { nodes: number; mul: number; add: number; trig: number };
-  chosen: { output: "P" | "H" | "hG" | "C" | "n" | "h"; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
+  chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
   droppedAddends: number;
   identities: number;
   identicalExpressions: number;
 }
+/** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. */
 export interface EvalResult { tau: Float64Array; M: Float64Array; g: Float64Array; n: Float64Array; C: Float64Array }
+/** One named equation of a calculating graph. */
+export interface GraphEquation { name: string; latex: string }
+/** The geometry of the robot, for drawing. */
 export interface RobotTree {
-  links: { name: string, visuals: { kind: "box" | "cylinder" | "sphere" | "mesh", size: number[], xyz: number[], rpy: number[] }[] }[];
-  joints: { name: string, kind: string, parent: string, child: string, xyz: number[], rpy: number[], axis: number[], dof: number | null }[];
+  links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: number[]; xyz: number[]; rpy: number[] }[] }[];
+  joints: { name: string; kind: "revolute" | "continuous" | "prismatic" | "fixed"; parent: string; child: string;
+            xyz: number[]; rpy: number[]; axis: number[]; dof: number | null }[];
 }
+/** A robot shipped inside the module. */
 export interface BundledRobot { id: string; name: string; urdf: string }
 "#;
 
-fn err(e: crate::Error) -> JsError {
-    JsError::new(&e.to_string())
+// ---- JS operations that may run the caller's code --------------------------------------------------------
+//
+// A getter, a Proxy trap or an iterator can throw. An imported function that throws without `catch` unwinds
+// through the Rust frames, skipping their destructors (borrows of a Model left taken, allocations and shadow
+// stack leaked), so every operation on a caller's value that can run its code goes through one of these
+// (`catch`: the exception comes back as an `Err` and is rethrown once Rust has returned), or through js-sys
+// functions that are `catch` already (`Reflect::get`, `Function::call1`). typeof checks (`is_string`,
+// `as_f64`, `is_object`, ...) and `ArrayBuffer.isView` run no code of the caller.
+
+#[wasm_bindgen]
+extern "C" {
+    /// `Array.isArray` (throws for a revoked Proxy).
+    #[wasm_bindgen(catch, js_namespace = Array, js_name = isArray)]
+    fn js_is_array(v: &JsValue) -> Result<bool, JsValue>;
+    /// `Array.from`: a plain array copied from an array (or Proxy of one), whose elements are then plain data.
+    #[wasm_bindgen(catch, js_namespace = Array, js_name = from)]
+    fn js_array_from(v: &JsValue) -> Result<Array, JsValue>;
+    /// `Object.keys` (Proxy traps).
+    #[wasm_bindgen(catch, js_namespace = Object, js_name = keys)]
+    fn js_object_keys(v: &JsValue) -> Result<Array, JsValue>;
+    /// `Float64Array.from` of a typed array (throws for BigInt arrays).
+    #[wasm_bindgen(catch, js_namespace = Float64Array, js_name = from)]
+    fn js_f64_from(v: &JsValue) -> Result<Float64Array, JsValue>;
 }
 
-fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
+// ---- errors and descriptions -------------------------------------------------------------------------------
+
+fn type_error(msg: String) -> JsValue {
+    js_sys::TypeError::new(&msg).into()
+}
+
+fn range_error(msg: String) -> JsValue {
+    js_sys::RangeError::new(&msg).into()
+}
+
+fn error(msg: String) -> JsValue {
+    js_sys::Error::new(&msg).into()
+}
+
+fn panic_hook() {
+    console_error_panic_hook::set_once();
+}
+
+/// A failure of the model itself (URDF errors, limits), prefixed with the function.
+fn core_err(func: &str) -> impl Fn(crate::Error) -> JsValue + '_ {
+    move |e| error(format!("{func}: {e}"))
+}
+
+fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
     v.serialize(&serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true))
-        .map_err(|e| JsError::new(&format!("internal: cannot convert result: {e}")))
+        .map_err(|e| error(format!("internal: cannot convert a result: {e}")))
 }
 
-fn from_js<T: for<'de> Deserialize<'de> + Default>(v: JsValue, what: &str) -> Result<T, JsError> {
-    if v.is_undefined() || v.is_null() {
-        return Ok(T::default());
+fn number_text(n: f64) -> String {
+    if n.is_nan() {
+        "NaN".into()
+    } else if n.is_infinite() {
+        if n > 0.0 { "Infinity" } else { "-Infinity" }.into()
+    } else {
+        format!("{n}")
     }
-    serde_wasm_bindgen::from_value(v).map_err(|e| JsError::new(&format!("{what}: {e}")))
 }
 
-#[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct JsGenerateOptions {
-    symbolic: Option<bool>,
-    max_addends: Option<f64>,
-    gravity: Option<Vec<f64>>,
-    mimic: Option<bool>,
+/// What a value is, for messages ("the number 42", "a Buffer", "undefined"), without copying large strings.
+fn describe(v: &JsValue) -> String {
+    if v.is_undefined() {
+        return "undefined".into();
+    }
+    if v.is_null() {
+        return "null".into();
+    }
+    if v.is_string() {
+        let s: &JsString = v.unchecked_ref();
+        let n = s.length();
+        if n <= 40 {
+            return format!("the string {:?}", String::from(s));
+        }
+        return format!("a string of {n} characters");
+    }
+    if let Some(n) = v.as_f64() {
+        return format!("the number {}", number_text(n));
+    }
+    if let Some(b) = v.as_bool() {
+        return format!("the boolean {b}");
+    }
+    if v.is_function() {
+        return "a function".into();
+    }
+    if v.is_bigint() {
+        return "a bigint".into();
+    }
+    if v.is_symbol() {
+        return "a symbol".into();
+    }
+    if js_is_array(v).unwrap_or(false) {
+        return match Reflect::get(v, &"length".into())
+            .ok()
+            .and_then(|n| n.as_f64())
+        {
+            Some(n) => format!("an array of {} items", number_text(n)),
+            None => "an array".into(),
+        };
+    }
+    let ctor = Reflect::get(v, &"constructor".into())
+        .ok()
+        .and_then(|c| Reflect::get(&c, &"name".into()).ok())
+        .and_then(|n| n.as_string())
+        .unwrap_or_default();
+    match ctor.as_str() {
+        "" | "Object" => "an object".into(),
+        c => {
+            let vowel = c.chars().next().is_some_and(|x| "AEIOU".contains(x));
+            format!("{} {c}", if vowel { "an" } else { "a" })
+        }
+    }
 }
 
-#[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct JsReduceOptions {
-    trig: Option<bool>,
-    identical: Option<bool>,
-    /// "none" | "default" | "all" | names of outputs or expressions
-    develop: Option<JsDevelop>,
-}
-
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum JsDevelop {
-    Word(String),
-    List(Vec<String>),
-}
-
-fn selection(d: Option<JsDevelop>) -> Result<crate::Selection, JsError> {
-    use crate::Selection;
-    Ok(match d {
-        None => Selection::Default,
-        Some(JsDevelop::Word(w)) => match w.as_str() {
-            "none" => Selection::None,
-            "default" => Selection::Default,
-            "all" => Selection::All,
-            other => {
-                return Err(JsError::new(&format!(
-                    "reduce options: develop must be \"none\", \"default\", \"all\" or a list of names, got \"{other}\""
-                )))
-            }
-        },
-        Some(JsDevelop::List(items)) => {
-            match items.iter().map(|s| Output::parse(s)).collect::<Option<Vec<_>>>() {
-                Some(outs) => Selection::Outputs(outs),
-                None => Selection::Names(items),
+/// The closest of `valid` to `key` (case-insensitive edit distance at most 2), for "did you mean".
+fn closest<'a>(key: &str, valid: &[&'a str]) -> Option<&'a str> {
+    fn distance(a: &[char], b: &[char]) -> usize {
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.iter().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, cb) in b.iter().enumerate() {
+                let cur = row[j + 1];
+                row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+                prev = cur;
             }
         }
+        row[b.len()]
+    }
+    let k: Vec<char> = key.to_lowercase().chars().collect();
+    valid
+        .iter()
+        .map(|v| {
+            (
+                distance(&k, &v.to_lowercase().chars().collect::<Vec<_>>()),
+                *v,
+            )
+        })
+        .filter(|(d, _)| *d <= 2 && 2 * d < k.len())
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, v)| v)
+}
+
+/// A name from the caller, shortened for a message.
+fn short(s: &str) -> String {
+    if s.chars().count() <= 40 {
+        s.to_string()
+    } else {
+        format!("{}…", s.chars().take(40).collect::<String>())
+    }
+}
+
+fn entries(n: usize) -> String {
+    format!("{n} {}", if n == 1 { "entry" } else { "entries" })
+}
+
+fn quoted_list(items: &[&str]) -> String {
+    items
+        .iter()
+        .map(|s| format!("\"{s}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+// ---- argument checks ---------------------------------------------------------------------------------------
+
+/// Longest name (expression, output, target, form) worth copying out of JS: longer ones are refused unread.
+const MAX_NAME_CHARS: u32 = 64;
+
+/// A short string argument, a name (`what` says what it should hold).
+fn string_arg(func: &str, param: &str, v: &JsValue, what: &str) -> Result<String, JsValue> {
+    if !v.is_string() {
+        return Err(type_error(format!(
+            "{func}: {param} must be a string ({what}), got {}",
+            describe(v)
+        )));
+    }
+    if v.unchecked_ref::<JsString>().length() > MAX_NAME_CHARS {
+        return Err(range_error(format!(
+            "{func}: {param} must be {what}, got {}",
+            describe(v)
+        )));
+    }
+    Ok(v.as_string().unwrap_or_default())
+}
+
+/// A string argument from a closed set.
+fn choice_arg<'a>(
+    func: &str,
+    param: &str,
+    v: &JsValue,
+    valid: &[&'a str],
+) -> Result<&'a str, JsValue> {
+    let list = quoted_list(valid);
+    if !v.is_string() {
+        return Err(type_error(format!(
+            "{func}: {param} must be one of {list}, got {}",
+            describe(v)
+        )));
+    }
+    let s = string_arg(func, param, v, &format!("one of {list}"))?;
+    valid.iter().find(|x| **x == s).copied().ok_or_else(|| {
+        let hint = closest(&s, valid)
+            .map(|c| format!(" (did you mean \"{c}\"?)"))
+            .unwrap_or_default();
+        range_error(format!(
+            "{func}: {param} must be one of {list}, got {}{hint}",
+            describe(v)
+        ))
     })
 }
 
-#[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct JsExportOptions {
-    outputs: Option<Vec<String>>,
-}
-
-/// Call the progress callback; false (stop the work) when it throws or returns `false`.
-fn report(cb: &Option<Function>, phase: &str, done: usize, total: usize) -> bool {
-    let Some(f) = cb else {
-        return true;
-    };
-    let o = js_sys::Object::new();
-    let _ = js_sys::Reflect::set(&o, &"phase".into(), &phase.into());
-    let _ = js_sys::Reflect::set(&o, &"done".into(), &(done as f64).into());
-    let _ = js_sys::Reflect::set(&o, &"total".into(), &(total as f64).into());
-    match f.call1(&JsValue::NULL, &o) {
-        Ok(v) => v.as_bool() != Some(false),
-        Err(_) => false,
-    }
-}
-
-/// The progress callback argument: a function, or nothing.
-fn callback(v: JsValue, what: &str) -> Result<Option<Function>, JsError> {
+/// An options object: undefined or null (no options), or a plain object whose own keys are all in `valid`.
+fn options_arg(func: &str, v: &JsValue, valid: &[&str]) -> Result<Option<Object>, JsValue> {
     if v.is_undefined() || v.is_null() {
         return Ok(None);
     }
-    v.dyn_into::<Function>()
-        .map(Some)
-        .map_err(|_| JsError::new(&format!("{what}: onProgress must be a function")))
+    if !v.is_object() || js_is_array(v)? {
+        return Err(type_error(format!(
+            "{func}: options must be an object with the keys {}, got {}",
+            valid.join(", "),
+            describe(v)
+        )));
+    }
+    let obj: Object = v.clone().unchecked_into();
+    for key in js_object_keys(&obj)?.iter() {
+        let k = short(&key.as_string().unwrap_or_default());
+        if !valid.contains(&k.as_str()) {
+            let hint = closest(&k, valid)
+                .map(|c| format!("did you mean \"{c}\"? "))
+                .unwrap_or_default();
+            return Err(type_error(format!(
+                "{func}: unknown option \"{k}\" ({hint}valid options: {})",
+                valid.join(", ")
+            )));
+        }
+    }
+    Ok(Some(obj))
 }
 
-/// A model kept in wasm memory; call `free()` when done.
+/// One option's value; `undefined` counts as absent.
+fn option(obj: &Option<Object>, key: &str) -> Result<Option<JsValue>, JsValue> {
+    let Some(o) = obj else {
+        return Ok(None);
+    };
+    let v = Reflect::get(o, &key.into())?;
+    Ok((!v.is_undefined()).then_some(v))
+}
+
+fn bool_option(func: &str, obj: &Option<Object>, key: &str) -> Result<Option<bool>, JsValue> {
+    option(obj, key)?
+        .map(|v| {
+            v.as_bool().ok_or_else(|| {
+                type_error(format!(
+                    "{func}: options.{key} must be a boolean, got {}",
+                    describe(&v)
+                ))
+            })
+        })
+        .transpose()
+}
+
+/// Numbers from an array of numbers or a Float64Array / Float32Array, each finite.
+fn numbers_arg(func: &str, param: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
+    let values: Vec<f64> = if ArrayBuffer::is_view(v) {
+        js_f64_from(v)?.to_vec()
+    } else if js_is_array(v)? {
+        let a = js_array_from(v)?;
+        let mut out = Vec::with_capacity(a.length() as usize);
+        for (i, x) in a.iter().enumerate() {
+            out.push(x.as_f64().ok_or_else(|| {
+                type_error(format!(
+                    "{func}: {param}[{i}] must be a number, got {}",
+                    describe(&x)
+                ))
+            })?);
+        }
+        out
+    } else {
+        return Err(type_error(format!(
+            "{func}: {param} must be a Float64Array or an array of numbers, got {}",
+            describe(v)
+        )));
+    };
+    if let Some(i) = values.iter().position(|x| !x.is_finite()) {
+        return Err(range_error(format!(
+            "{func}: {param}[{i}] must be a finite number, got {}",
+            number_text(values[i])
+        )));
+    }
+    Ok(values)
+}
+
+/// The progress callback of one call: reports go to it; it cancels by returning false or throwing, and its
+/// exception is what the call then throws.
+struct Progress {
+    func: &'static str,
+    f: Option<Function>,
+    thrown: Option<JsValue>,
+    stopped: bool,
+}
+
+impl Progress {
+    fn new(func: &'static str, v: JsValue) -> Result<Progress, JsValue> {
+        let f = if v.is_undefined() || v.is_null() {
+            None
+        } else {
+            if !v.is_function() {
+                return Err(type_error(format!(
+                    "{func}: onProgress must be a function, got {}",
+                    describe(&v)
+                )));
+            }
+            Some(v.unchecked_into::<Function>())
+        };
+        Ok(Progress {
+            func,
+            f,
+            thrown: None,
+            stopped: false,
+        })
+    }
+
+    fn report(&mut self, phase: &str, done: usize, total: usize) -> bool {
+        if self.thrown.is_some() || self.stopped {
+            return false;
+        }
+        let Some(f) = &self.f else {
+            return true;
+        };
+        let o = Object::new();
+        let _ = Reflect::set(&o, &"phase".into(), &phase.into());
+        let _ = Reflect::set(&o, &"done".into(), &(done as f64).into());
+        let _ = Reflect::set(&o, &"total".into(), &(total as f64).into());
+        match f.call1(&JsValue::NULL, &o) {
+            Ok(v) if v.as_bool() == Some(false) => {
+                self.stopped = true;
+                false
+            }
+            Ok(_) => true,
+            Err(e) => {
+                self.thrown = Some(e);
+                false
+            }
+        }
+    }
+
+    /// The call's result: the callback's exception or the cancellation first, then the work's own result.
+    fn finish<T>(self, r: crate::Result<T>) -> Result<T, JsValue> {
+        if let Some(e) = self.thrown {
+            return Err(e);
+        }
+        if self.stopped {
+            return Err(error(format!(
+                "{}: cancelled (onProgress returned false)",
+                self.func
+            )));
+        }
+        r.map_err(core_err(self.func))
+    }
+}
+
+// ---- the API ------------------------------------------------------------------------------------------------
+
+const GENERATE_KEYS: [&str; 4] = ["symbolic", "maxAddends", "gravity", "mimic"];
+const REDUCE_KEYS: [&str; 3] = ["trig", "identical", "develop"];
+const EXPORT_KEYS: [&str; 1] = ["outputs"];
+const TARGETS: [&str; 9] = [
+    "latex", "c", "c-header", "rust", "js", "ts", "python", "numpy", "matlab",
+];
+const MAX_ADDENDS_LIMIT: f64 = 1e9;
+
+fn output_names() -> Vec<&'static str> {
+    Output::ALL.iter().map(|o| o.name()).collect()
+}
+
+/// A model kept in WebAssembly memory: the robot, its calculating graph and every output's recursion, the
+/// expressions developed so far and, after `reduce`, their reduced forms. Call `free()` when done with it
+/// (a second `free()` does nothing; any other use of a freed model throws "model was freed").
 #[wasm_bindgen(js_name = Model)]
 pub struct JsModel {
     inner: model::Model,
 }
 
-/// URDF text -> model (calculating graph and fully developed expressions).
-#[wasm_bindgen]
-pub fn generate(
-    urdf_text: &str,
-    #[wasm_bindgen(unchecked_param_type = "GenerateOptions | undefined")] options: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")]
-    on_progress: JsValue,
-) -> Result<JsModel, JsError> {
-    let o: JsGenerateOptions = from_js(options, "generate options")?;
+fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
+    const F: &str = "generate";
     let mut opts = Options::default();
-    if let Some(s) = o.symbolic {
+    if let Some(s) = bool_option(F, o, "symbolic")? {
         opts.symbolic = s;
     }
-    if let Some(m) = o.mimic {
+    if let Some(m) = bool_option(F, o, "mimic")? {
         opts.mimic = m;
     }
-    if let Some(n) = o.max_addends {
-        if !(n.is_finite() && n >= 1.0) {
-            return Err(JsError::new(&format!(
-                "generate options: maxAddends must be a positive number, got {n}"
+    if let Some(v) = option(o, "maxAddends")? {
+        let n = v.as_f64().ok_or_else(|| {
+            type_error(format!(
+                "{F}: options.maxAddends must be a number (an integer from 1 to 1e9), got {}",
+                describe(&v)
+            ))
+        })?;
+        if !(n.fract() == 0.0 && (1.0..=MAX_ADDENDS_LIMIT).contains(&n)) {
+            return Err(range_error(format!(
+                "{F}: options.maxAddends must be an integer from 1 to 1e9, got {}",
+                number_text(n)
             )));
         }
-        opts.max_addends = n.min(1e9) as usize;
+        opts.max_addends = n as usize;
     }
-    if let Some(g) = o.gravity {
+    if let Some(v) = option(o, "gravity")? {
+        let g = numbers_arg(F, "options.gravity", &v)?;
         if g.len() != 3 {
-            return Err(JsError::new(
-                "generate options: gravity must have 3 entries",
-            ));
+            return Err(range_error(format!(
+                "{F}: options.gravity must have 3 entries (x, y, z in the root frame), got {}",
+                entries(g.len())
+            )));
         }
         opts.gravity = [g[0], g[1], g[2]];
     }
-    let cb = callback(on_progress, "generate")?;
-    let m = model::generate_with_progress(urdf_text, &opts, &mut |p, a, b| report(&cb, p, a, b))
-        .map_err(err)?;
-    Ok(JsModel { inner: m })
+    Ok(opts)
 }
 
-/// Phases 3 and 4 (a new model; the input stays valid).
+/// URDF text -> model: the robot, its calculating graph and every output's recursion (no full development;
+/// fast for any size). Develop and reduce expressions with `reduce` or `Model.develop`.
+///
+/// @throws {TypeError} when an argument has the wrong type or `options` has an unknown key.
+/// @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
+/// @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
+#[wasm_bindgen]
+pub fn generate(
+    #[wasm_bindgen(
+        js_name = urdfText,
+        unchecked_param_type = "string",
+        param_description = "the URDF XML text"
+    )]
+    urdf_text: JsValue,
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "GenerateOptions",
+        param_description = "symbolic, maxAddends, gravity, mimic"
+    )]
+    options: JsValue,
+    #[wasm_bindgen(
+        js_name = onProgress,
+        unchecked_optional_param_type = "ProgressCallback",
+        param_description = "progress reports; return false or throw to stop"
+    )]
+    on_progress: JsValue,
+) -> Result<JsModel, JsValue> {
+    panic_hook();
+    const F: &str = "generate";
+    if !urdf_text.is_string() {
+        let what = describe(&urdf_text);
+        let hint = if ArrayBuffer::is_view(&urdf_text) || what.ends_with("ArrayBuffer") {
+            " (decode bytes first: new TextDecoder().decode(bytes), or buffer.toString(\"utf8\") in Node)"
+        } else {
+            ""
+        };
+        return Err(type_error(format!(
+            "{F}: urdfText must be a string (the URDF XML text), got {what}{hint}"
+        )));
+    }
+    // A UTF-16 length over the byte limit is over it in UTF-8 too: refuse before copying it into wasm memory.
+    let len = urdf_text.unchecked_ref::<JsString>().length() as usize;
+    let limit = crate::robot::urdf::MAX_URDF_BYTES;
+    if len > limit {
+        return Err(range_error(format!(
+            "{F}: urdfText has {len} characters, more than the {limit} bytes a URDF may have"
+        )));
+    }
+    let opts = generate_options(&options_arg(F, &options, &GENERATE_KEYS)?)?;
+    let mut cb = Progress::new(F, on_progress)?;
+    let text = urdf_text.as_string().unwrap_or_default();
+    let r = model::generate_with_progress(&text, &opts, &mut |p, a, b| cb.report(p, a, b));
+    Ok(JsModel {
+        inner: cb.finish(r)?,
+    })
+}
+
+/// The names in a `develop` list: output names (P, H, hG, n, C, h) or expression names of the model.
+fn develop_list(f: &str, m: &model::Model, v: &JsValue) -> Result<Selection, JsValue> {
+    let a = js_array_from(v)?;
+    let mut outputs = Vec::new();
+    let mut names = Vec::new();
+    for (i, v) in a.iter().enumerate() {
+        let s = string_arg(
+            f,
+            &format!("options.develop[{i}]"),
+            &v,
+            "an output or expression name",
+        )?;
+        if let Some(o) = Output::parse(&s) {
+            outputs.push(o);
+        } else if analytic::parse_name(&s, m.dof()).is_some() {
+            names.push(s);
+        } else {
+            return Err(range_error(format!(
+                "{f}: options.develop[{i}] is \"{}\", which names no output ({}) and no expression of this {}-DOF model (P1, H12, C123, hG2{})",
+                short(&s),
+                output_names().join(", "),
+                m.dof(),
+                if m.dof() > 9 { "; with more than 9 DOF: H1_12" } else { "" }
+            )));
+        }
+    }
+    match (outputs.is_empty(), names.is_empty()) {
+        (false, false) => {
+            Err(range_error(format!(
+            "{f}: options.develop mixes output names ({}) and expression names ({}): give one kind",
+            outputs.iter().map(|o| o.name()).collect::<Vec<_>>().join(", "),
+            names.join(", ")
+        )))
+        }
+        (false, true) => Ok(Selection::Outputs(outputs)),
+        _ => Ok(Selection::Names(names)),
+    }
+}
+
+/// Develop (under the model's limits) and reduce: trigonometric identities and identical expressions
+/// eliminated, the reduced calculating graph built, and per output the cheaper of closed form and recursion
+/// chosen. Returns a new model; the input stays valid. An expression over its budget is recorded in
+/// `expressions()` (status "not developed", with the reason) and its graph form stands in.
+///
+/// @throws {TypeError} when an argument has the wrong type or `options` has an unknown key.
+/// @throws {RangeError} when `options.develop` names no output or expression.
+/// @throws {Error} when `model` was freed, or `onProgress` cancelled (its exception is rethrown).
 #[wasm_bindgen]
 pub fn reduce(
-    model: &JsModel,
-    #[wasm_bindgen(unchecked_param_type = "ReduceOptions | undefined")] options: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")]
+    #[wasm_bindgen(param_description = "a model from generate or reduce")] model: &JsModel,
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "ReduceOptions",
+        param_description = "trig, identical, develop"
+    )]
+    options: JsValue,
+    #[wasm_bindgen(
+        js_name = onProgress,
+        unchecked_optional_param_type = "ProgressCallback",
+        param_description = "progress reports; return false or throw to stop"
+    )]
     on_progress: JsValue,
-) -> Result<JsModel, JsError> {
-    let o: JsReduceOptions = from_js(options, "reduce options")?;
+) -> Result<JsModel, JsValue> {
+    panic_hook();
+    const F: &str = "reduce";
+    let o = options_arg(F, &options, &REDUCE_KEYS)?;
     let d = ReduceOptions::default();
-    let ro = ReduceOptions {
-        trig: o.trig.unwrap_or(d.trig),
-        identical: o.identical.unwrap_or(d.identical),
-        develop: selection(o.develop)?,
+    let develop = match option(&o, "develop")? {
+        None => Selection::Default,
+        Some(v) if js_is_array(&v)? => develop_list(F, &model.inner, &v)?,
+        Some(v) if v.is_string() => match choice_arg(F, "options.develop", &v, &["none", "default", "all"])? {
+            "none" => Selection::None,
+            "all" => Selection::All,
+            _ => Selection::Default,
+        },
+        Some(v) => {
+            return Err(type_error(format!(
+                "{F}: options.develop must be \"none\", \"default\", \"all\" or an array of output or expression names, got {}",
+                describe(&v)
+            )))
+        }
     };
-    let cb = callback(on_progress, "reduce")?;
-    let m = reduce::reduce_with_progress(&model.inner, &ro, &mut |p, a, b| report(&cb, p, a, b))
-        .map_err(err)?;
-    Ok(JsModel { inner: m })
+    let ro = ReduceOptions {
+        trig: bool_option(F, &o, "trig")?.unwrap_or(d.trig),
+        identical: bool_option(F, &o, "identical")?.unwrap_or(d.identical),
+        develop,
+    };
+    let mut cb = Progress::new(F, on_progress)?;
+    let r = reduce::reduce_with_progress(&model.inner, &ro, &mut |p, a, b| cb.report(p, a, b));
+    Ok(JsModel {
+        inner: cb.finish(r)?,
+    })
 }
 
-/// The model as text in a target language (`export` is reserved in JS).
+/// The model as source text in a target language: code of the chosen form of each output (functions
+/// `inverse_dynamics`, `inertia_matrix`, `gravity`, `coriolis`, `christoffel`, `nonlinear_effects`), or a
+/// LaTeX document. (`export` is reserved in JavaScript.)
+///
+/// @throws {TypeError} when an argument has the wrong type or `options` has an unknown key.
+/// @throws {RangeError} when `target` or an output name is not one of the listed ones.
+/// @throws {Error} when `model` was freed.
 #[wasm_bindgen(js_name = exportModel)]
 pub fn export_model(
-    model: &JsModel,
-    #[wasm_bindgen(unchecked_param_type = "Target")] target: &str,
-    #[wasm_bindgen(unchecked_param_type = "ExportOptions | undefined")] options: JsValue,
-) -> Result<String, JsError> {
-    let t = Target::parse(target).ok_or_else(|| JsError::new(&format!("unknown export target \"{target}\" (latex, c, c-header, rust, js, ts, python, numpy, matlab)")))?;
-    let o: JsExportOptions = from_js(options, "export options")?;
+    #[wasm_bindgen(param_description = "a model from generate or reduce")] model: &JsModel,
+    #[wasm_bindgen(
+        unchecked_param_type = "Target",
+        param_description = "latex, c, c-header, rust, js, ts, python, numpy or matlab"
+    )]
+    target: JsValue,
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "ExportOptions",
+        param_description = "outputs: the functions to emit (default all)"
+    )]
+    options: JsValue,
+) -> Result<String, JsValue> {
+    panic_hook();
+    const F: &str = "exportModel";
+    let t = choice_arg(F, "target", &target, &TARGETS)?;
+    let t = Target::parse(t).ok_or_else(|| error(format!("internal: target {t}")))?;
+    let o = options_arg(F, &options, &EXPORT_KEYS)?;
     let mut eo = ExportOptions::default();
-    if let Some(list) = o.outputs {
-        eo.outputs = list
-            .iter()
-            .map(|s| {
-                Output::parse(s).ok_or_else(|| {
-                    JsError::new(&format!(
-                        "export options: unknown output \"{s}\" (P, H, hG, n, C, h)"
-                    ))
-                })
-            })
-            .collect::<Result<_, _>>()?;
+    if let Some(v) = option(&o, "outputs")? {
+        let names = output_names();
+        if !js_is_array(&v)? {
+            return Err(type_error(format!(
+                "{F}: options.outputs must be an array of output names ({}), got {}",
+                quoted_list(&names),
+                describe(&v)
+            )));
+        }
+        let a = js_array_from(&v)?;
+        if a.length() == 0 {
+            return Err(range_error(format!(
+                "{F}: options.outputs is empty: name at least one of {}",
+                quoted_list(&names)
+            )));
+        }
+        let mut outs = Vec::new();
+        for (i, x) in a.iter().enumerate() {
+            let s = choice_arg(F, &format!("options.outputs[{i}]"), &x, &names)?;
+            if let Some(out) = Output::parse(s) {
+                if !outs.contains(&out) {
+                    outs.push(out);
+                }
+            }
+        }
+        eo.outputs = outs;
     }
-    export::export(&model.inner, t, &eo).map_err(err)
+    export::export(&model.inner, t, &eo).map_err(core_err(F))
 }
 
 #[derive(Serialize)]
@@ -233,8 +744,9 @@ struct Bundled {
     urdf: &'static str,
 }
 
+/// The robots shipped inside the module (`robots/`), the PUMA 560 first: id, display name and URDF text.
 #[wasm_bindgen(js_name = bundledRobots, unchecked_return_type = "BundledRobot[]")]
-pub fn bundled_robots() -> Result<JsValue, JsError> {
+pub fn bundled_robots() -> Result<JsValue, JsValue> {
     let v: Vec<Bundled> = crate::bundled::ROBOTS
         .iter()
         .map(|&(id, name, urdf)| Bundled { id, name, urdf })
@@ -242,6 +754,7 @@ pub fn bundled_robots() -> Result<JsValue, JsError> {
     to_js(&v)
 }
 
+/// The version of symdyn (the crate's), e.g. "0.1.0".
 #[wasm_bindgen]
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
@@ -264,7 +777,7 @@ struct ExprInfo {
     message: Option<String>,
 }
 
-fn latex_name(kind: crate::ExprKind, index: &[usize]) -> String {
+fn latex_name(kind: ExprKind, index: &[usize]) -> String {
     let idx: Vec<String> = index.iter().map(|i| (i + 1).to_string()).collect();
     let sep = if idx.len() > 1 && index.iter().any(|&i| i >= 9) {
         ","
@@ -272,13 +785,13 @@ fn latex_name(kind: crate::ExprKind, index: &[usize]) -> String {
         ""
     };
     match kind {
-        crate::ExprKind::HG => format!("h_{{G,{}}}", idx.join(sep)),
+        ExprKind::HG => format!("h_{{G,{}}}", idx.join(sep)),
         k => format!("{}_{{{}}}", k.prefix(), idx.join(sep)),
     }
 }
 
-fn expr_info(m: &model::Model, kind: crate::ExprKind, index: &[usize]) -> ExprInfo {
-    let name = crate::analytic::expr_name(kind, index, m.dof());
+fn expr_info(m: &model::Model, kind: ExprKind, index: &[usize]) -> ExprInfo {
+    let name = analytic::expr_name(kind, index, m.dof());
     let e: Option<&Expression> = m.developed_index(kind, index).map(|i| &m.expressions[i]);
     let u = m.not_developed(&name);
     ExprInfo {
@@ -332,8 +845,27 @@ struct Equation {
     latex: String,
 }
 
+/// An expression name of the model, checked.
+fn expression_arg(
+    func: &str,
+    m: &model::Model,
+    v: &JsValue,
+) -> Result<(String, ExprKind, Vec<usize>), JsValue> {
+    let name = string_arg(func, "name", v, "an expression name like \"H11\"")?;
+    let n = m.dof();
+    let (kind, index) = analytic::parse_name(&name, n).ok_or_else(|| {
+        range_error(format!(
+            "{func}: no expression named \"{}\" in this {n}-DOF model (names like {}; see expressions())",
+            short(&name),
+            if n > 9 { "P1, H1_12, C1_2_3, hG2" } else { "P1, H12, C123, hG2" }
+        ))
+    })?;
+    Ok((name, kind, index))
+}
+
 #[wasm_bindgen(js_class = Model)]
 impl JsModel {
+    /// The robot's name (the URDF's `<robot name>`).
     #[wasm_bindgen(getter, js_name = robotName)]
     pub fn robot_name(&self) -> String {
         self.inner.robot.name.clone()
@@ -346,37 +878,45 @@ impl JsModel {
         export::names::prefix(&self.inner.robot.name)
     }
 
+    /// The DOF in the model's order: moving, non-mimic joints depth-first, children in URDF order (Pinocchio's).
     #[wasm_bindgen(getter, js_name = dofNames)]
     pub fn dof_names(&self) -> Vec<String> {
         self.inner.dof_names()
     }
 
+    /// Whether inertial parameters and g are symbols (`generate` with `symbolic: true`).
     #[wasm_bindgen(getter)]
     pub fn symbolic(&self) -> bool {
         self.inner.options.symbolic
     }
 
+    /// Whether this model came from `reduce`.
     #[wasm_bindgen(getter)]
     pub fn reduced(&self) -> bool {
         self.inner.reduction.is_some()
     }
 
+    /// Names of the symbolic parameters, XX1 … M1, XX2 … M_n, g (empty for a numeric model).
     #[wasm_bindgen(js_name = parameterNames)]
     pub fn parameter_names(&self) -> Vec<String> {
         self.inner.symbols.param_names.clone()
     }
 
+    /// The URDF's values of `parameterNames()`, in that order (empty for a numeric model).
     #[wasm_bindgen(js_name = parameterValues)]
     pub fn parameter_values(&self) -> Float64Array {
         Float64Array::from(self.inner.param_values.as_slice())
     }
 
-    /// Every expression of the model's default set (P, H, h_G, and C up to 12 DOF, or more once developed)
-    /// with its status: developed (with counts), not developed (with the reason) or pending.
+    /// Every expression of the model's default set (P, H, h_G, and C up to 12 DOF, or more once developed),
+    /// in the order P, H, C, h_G, with its status: developed (with counts), not developed (with the reason) or
+    /// pending.
     #[wasm_bindgen(unchecked_return_type = "ExprInfo[]")]
-    pub fn expressions(&self) -> Result<JsValue, JsError> {
+    pub fn expressions(&self) -> Result<JsValue, JsValue> {
         let m = &self.inner;
-        let mut keys = m.selected(&crate::Selection::Default).map_err(err)?;
+        let mut keys = m
+            .selected(&Selection::Default)
+            .map_err(core_err("Model.expressions"))?;
         for e in &m.expressions {
             if !keys.iter().any(|(k, ix)| *k == e.kind && *ix == e.index) {
                 keys.push((e.kind, e.index.clone()));
@@ -387,21 +927,36 @@ impl JsModel {
         to_js(&v)
     }
 
-    /// Develop (and, on a reduced model, reduce) one expression, with progress over the graph's nodes;
-    /// throws when it is over the size budget or the work limit (then its graph form stands in).
+    /// Develop (and, on a reduced model, reduce) one expression, with progress over the graph's nodes; its
+    /// `ExprInfo` afterwards. Already developed: returns at once.
+    ///
+    /// @throws {TypeError} when `name` is not a string or `onProgress` not a function.
+    /// @throws {RangeError} when `name` names no expression of the model.
+    /// @throws {Error} when the expression is over the size budget or the work limit (it is then recorded as not developed and its graph form stands in), or `onProgress` cancelled (its exception is rethrown).
     #[wasm_bindgen(unchecked_return_type = "ExprInfo")]
     pub fn develop(
         &mut self,
-        name: &str,
-        #[wasm_bindgen(unchecked_param_type = "((p: Progress) => void) | undefined")]
+        #[wasm_bindgen(
+            unchecked_param_type = "string",
+            param_description = "an expression name: P1, H12, C123, hG2 (H1_12 above 9 DOF)"
+        )]
+        name: JsValue,
+        #[wasm_bindgen(
+            js_name = onProgress,
+            unchecked_optional_param_type = "ProgressCallback",
+            param_description = "progress reports; return false or throw to stop"
+        )]
         on_progress: JsValue,
-    ) -> Result<JsValue, JsError> {
-        let cb = callback(on_progress, "develop")?;
+    ) -> Result<JsValue, JsValue> {
+        panic_hook();
+        const F: &str = "Model.develop";
+        let (name, kind, index) = expression_arg(F, &self.inner, &name)?;
+        let mut cb = Progress::new(F, on_progress)?;
         let m = &mut self.inner;
-        m.develop_expression(name, &mut |p, a, b| report(&cb, p, a, b))
-            .map_err(err)?;
-        let (kind, index) = crate::analytic::parse_name(name, m.dof())
-            .ok_or_else(|| JsError::new(&format!("no expression named \"{name}\"")))?;
+        let r = m
+            .develop_expression(&name, &mut |p, a, b| cb.report(p, a, b))
+            .map(|_| ());
+        cb.finish(r)?;
         if m.reduction.is_some() {
             if let Some(i) = m.developed_index(kind, &index) {
                 if m.expressions[i].reduced.is_none() {
@@ -414,31 +969,77 @@ impl JsModel {
         to_js(&expr_info(m, kind, &index))
     }
 
-    /// KaTeX-ready LaTeX of one expression, `form` "developed" or "reduced".
-    pub fn latex(&self, name: &str, form: &str) -> Result<String, JsError> {
-        let f = match form {
-            "developed" => Form::Developed,
+    /// KaTeX-ready LaTeX of one developed expression (`H_{12} = …`; long sums in `\begin{aligned}`), in its
+    /// developed form or, on a reduced model, its reduced form.
+    ///
+    /// @throws {TypeError} when an argument is not a string.
+    /// @throws {RangeError} when `name` names no expression or `form` is not "developed" or "reduced".
+    /// @throws {Error} when the expression is not developed (call `develop(name)`), or `form` is "reduced" and the model is not reduced (call `reduce(model)` first).
+    pub fn latex(
+        &self,
+        #[wasm_bindgen(
+            unchecked_param_type = "string",
+            param_description = "an expression name: P1, H12, C123, hG2"
+        )]
+        name: JsValue,
+        #[wasm_bindgen(
+            unchecked_param_type = "ExpressionForm",
+            param_description = "\"developed\" or \"reduced\""
+        )]
+        form: JsValue,
+    ) -> Result<String, JsValue> {
+        const F: &str = "Model.latex";
+        let m = &self.inner;
+        let (name, kind, index) = expression_arg(F, m, &name)?;
+        let form = match choice_arg(F, "form", &form, &["developed", "reduced"])? {
             "reduced" => Form::Reduced,
-            other => {
-                return Err(JsError::new(&format!(
-                    "latex: form must be \"developed\" or \"reduced\", got \"{other}\""
-                )))
-            }
+            _ => Form::Developed,
         };
-        export::latex::expression(&self.inner, name, f).map_err(err)
+        if form == Form::Reduced && m.reduction.is_none() {
+            return Err(error(format!(
+                "{F}: this model is not reduced, so {name} has no reduced form: call reduce(model) first and use the model it returns (or ask for \"developed\")"
+            )));
+        }
+        if m.developed_index(kind, &index).is_none() {
+            return Err(error(match m.not_developed(&name) {
+                Some(u) => format!(
+                    "{F}: {name} is not developed ({}: {}); its graph form stands in (graphEquations)",
+                    u.reason, u.message
+                ),
+                None => format!(
+                    "{F}: {name} is not developed yet: call model.develop(\"{name}\") first"
+                ),
+            }));
+        }
+        export::latex::expression(m, &name, form).map_err(core_err(F))
     }
 
-    /// The graph as named equations: "newton_euler" (phase 1) or "reduced" (phase 4).
-    #[wasm_bindgen(js_name = graphEquations, unchecked_return_type = "{ name: string, latex: string }[]")]
-    pub fn graph_equations(&self, which: &str) -> Result<JsValue, JsError> {
-        let w = match which {
-            "newton_euler" => export::latex::Which::NewtonEuler,
-            "reduced" => export::latex::Which::Reduced,
-            other => {
-                return Err(JsError::new(&format!(
-                    "graphEquations: expected \"newton_euler\" or \"reduced\", got \"{other}\""
-                )))
+    /// A calculating graph as named equations (KaTeX-ready): "newton_euler" (phase 1, the recursion of P) or
+    /// "reduced" (phase 4, the reduced expressions; a reduced model only).
+    ///
+    /// @throws {TypeError} when `which` is not a string.
+    /// @throws {RangeError} when `which` is not "newton_euler" or "reduced".
+    /// @throws {Error} when `which` is "reduced" and the model is not reduced.
+    #[wasm_bindgen(js_name = graphEquations, unchecked_return_type = "GraphEquation[]")]
+    pub fn graph_equations(
+        &self,
+        #[wasm_bindgen(
+            unchecked_param_type = "GraphForm",
+            param_description = "\"newton_euler\" or \"reduced\""
+        )]
+        which: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        const F: &str = "Model.graphEquations";
+        let w = match choice_arg(F, "which", &which, &["newton_euler", "reduced"])? {
+            "reduced" => {
+                if self.inner.reduction.is_none() {
+                    return Err(error(format!(
+                        "{F}: this model is not reduced, so it has no reduced graph: call reduce(model) first and use the model it returns"
+                    )));
+                }
+                export::latex::Which::Reduced
             }
+            _ => export::latex::Which::NewtonEuler,
         };
         let v: Vec<Equation> = export::latex::graph_equations(&self.inner, w)
             .into_iter()
@@ -447,8 +1048,10 @@ impl JsModel {
         to_js(&v)
     }
 
+    /// Statistics: counts per reduction phase, the Newton-Euler graph's cost, and per output the form export
+    /// chooses with the counts of both forms.
     #[wasm_bindgen(unchecked_return_type = "Stats")]
-    pub fn stats(&self) -> Result<JsValue, JsError> {
+    pub fn stats(&self) -> Result<JsValue, JsValue> {
         let m = &self.inner;
         let ne = m.graph.counts(&m.tau, &m.symbols);
         let red = m.reduction.as_ref();
@@ -484,16 +1087,70 @@ impl JsModel {
         to_js(&s)
     }
 
-    /// tau, M (row-major), g, n, C (row-major) at a state; `params` defaults to the URDF's values.
+    /// tau, M (row-major), g, n, C (row-major) at a state, from the developed expressions when all are
+    /// developed, else from the calculating graph; `params` defaults to the URDF's values.
+    ///
+    /// @throws {TypeError} when a vector is not a Float64Array or an array of numbers.
+    /// @throws {RangeError} when a vector's length is not the DOF (parameters: `parameterNames().length`) or an entry is not finite.
     #[wasm_bindgen(unchecked_return_type = "EvalResult")]
     pub fn eval(
         &self,
-        q: Vec<f64>,
-        dq: Vec<f64>,
-        ddq: Vec<f64>,
-        params: Option<Vec<f64>>,
-    ) -> Result<JsValue, JsError> {
+        #[wasm_bindgen(
+            unchecked_param_type = "Float64Array | number[]",
+            param_description = "joint positions, in dofNames order"
+        )]
+        q: JsValue,
+        #[wasm_bindgen(
+            unchecked_param_type = "Float64Array | number[]",
+            param_description = "joint velocities"
+        )]
+        dq: JsValue,
+        #[wasm_bindgen(
+            unchecked_param_type = "Float64Array | number[]",
+            param_description = "joint accelerations"
+        )]
+        ddq: JsValue,
+        #[wasm_bindgen(
+            unchecked_optional_param_type = "Float64Array | number[]",
+            param_description = "symbolic parameters (default parameterValues())"
+        )]
+        params: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        const F: &str = "Model.eval";
         let m = &self.inner;
+        let n = m.dof();
+        let mut v = Vec::with_capacity(3);
+        for (name, x) in [("q", &q), ("dq", &dq), ("ddq", &ddq)] {
+            let x = numbers_arg(F, name, x)?;
+            if x.len() != n {
+                return Err(range_error(format!(
+                    "{F}: {name} has {}; the model has {n} DOF (dofNames)",
+                    entries(x.len())
+                )));
+            }
+            v.push(x);
+        }
+        let params = if params.is_undefined() || params.is_null() {
+            None
+        } else {
+            let p = numbers_arg(F, "params", &params)?;
+            let want = m.symbols.param_names.len();
+            if p.len() != want {
+                return Err(range_error(format!(
+                    "{F}: params has {}; the model has {want} parameters (parameterNames){}",
+                    entries(p.len()),
+                    if want == 0 {
+                        ": leave params out for a numeric model"
+                    } else {
+                        ""
+                    }
+                )));
+            }
+            Some(p)
+        };
+        let ddq = v.pop().unwrap_or_default();
+        let dq = v.pop().unwrap_or_default();
+        let q = v.pop().unwrap_or_default();
         let form = if m.is_developed() {
             Form::Reduced
         } else {
@@ -501,22 +1158,21 @@ impl JsModel {
         };
         let d = m
             .eval(&State { q, dq, ddq }, params.as_deref(), form)
-            .map_err(err)?;
-        let o = js_sys::Object::new();
+            .map_err(core_err(F))?;
+        let o = Object::new();
         let flat = |rows: &Vec<Vec<f64>>| Float64Array::from(rows.concat().as_slice());
-        let set =
-            |k: &str, v: Float64Array| js_sys::Reflect::set(&o, &k.into(), &v.into()).map(|_| ());
-        let r = set("tau", Float64Array::from(d.tau.as_slice()))
-            .and_then(|_| set("M", flat(&d.m)))
-            .and_then(|_| set("g", Float64Array::from(d.g.as_slice())))
-            .and_then(|_| set("n", Float64Array::from(d.n.as_slice())))
-            .and_then(|_| set("C", flat(&d.c)));
-        r.map_err(|_| JsError::new("internal: cannot build the result object"))?;
+        let set = |k: &str, v: Float64Array| Reflect::set(&o, &k.into(), &v.into()).map(|_| ());
+        set("tau", Float64Array::from(d.tau.as_slice()))?;
+        set("M", flat(&d.m))?;
+        set("g", Float64Array::from(d.g.as_slice()))?;
+        set("n", Float64Array::from(d.n.as_slice()))?;
+        set("C", flat(&d.c))?;
         Ok(o.into())
     }
 
+    /// The robot's links (with their visuals) and joints, for drawing.
     #[wasm_bindgen(unchecked_return_type = "RobotTree")]
-    pub fn tree(&self) -> Result<JsValue, JsError> {
+    pub fn tree(&self) -> Result<JsValue, JsValue> {
         #[derive(Serialize)]
         struct Tree<'a> {
             links: &'a [crate::robot::TreeLink],

@@ -16,6 +16,7 @@ const VALUED: &[&str] = &[
     "outputs",
     "o",
     "develop",
+    "active",
 ];
 
 impl Args {

@@ -13,9 +13,11 @@ use std::fmt::Write;
 const USAGE: &str = "usage:
   symdyn generate ROBOT [--symbolic] [--max-addends N] [--no-mimic] [--develop WHAT]
   symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT]
-  symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic]
+  symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic] [--active NAME,NAME]
   symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h] [--develop WHAT] [-o FILE]
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
+A closed chain is its spanning tree plus <loop_joint> (or <drake:ball_constraint>) elements; its driven joints
+are those a <transmission> names, or --active NAME,NAME (every command takes it).
 WHAT (which expressions are fully developed, each under --max-addends; the rest use the recursion):
   none, default (every expression up to 12 DOF, H and hG above), all, outputs (P,H,hG,n,C,h), or expression
   names (H11, C123).
@@ -46,6 +48,15 @@ fn options(a: &Args) -> Result<Options> {
         mimic: !a.flag("no-mimic"),
         ..Options::default()
     };
+    if let Some(list) = a.value("active") {
+        o.active = Some(
+            list.split(',')
+                .map(str::trim)
+                .filter(|s| !s.is_empty())
+                .map(str::to_string)
+                .collect(),
+        );
+    }
     if let Some(n) = a.value("max-addends") {
         o.max_addends = n
             .parse()
@@ -139,6 +150,39 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
             if d.continuous { ", continuous" } else { "" }
         );
     }
+    if let Some(cl) = &model.closure {
+        let names = |ix: &[usize]| {
+            ix.iter()
+                .map(|&i| model.robot.dofs[i].joint.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let _ = writeln!(
+            out,
+            "closed chain: {} loops ({}), {} constraint rows ({}){}; driven: {}; passive: {}",
+            model.robot.loops.len(),
+            model
+                .robot
+                .loops
+                .iter()
+                .map(|l| format!("{} {:?}", l.name, l.kind).to_lowercase())
+                .collect::<Vec<_>>()
+                .join(", "),
+            cl.rows.len(),
+            cl.rows
+                .iter()
+                .map(|r| r.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+            if cl.dropped.is_empty() {
+                String::new()
+            } else {
+                format!("; identically zero, dropped: {}", cl.dropped.join(", "))
+            },
+            names(&cl.active),
+            names(&cl.passive)
+        );
+    }
     let c = model.graph.counts(&model.tau, &model.symbols);
     let _ = writeln!(
         out,
@@ -216,6 +260,10 @@ fn cmd_eval(a: &Args) -> Result<String> {
     let text = robot_text(a)?;
     let opts = options(a)?;
     let from = a.value("from").unwrap_or("analytic");
+    let closed = generate_graph(&text, &opts)?;
+    if closed.closure.is_some() {
+        return eval_closed(a, &closed);
+    }
     let mut note = String::new();
     let (model, form) = match from {
         "graph" => (generate_graph(&text, &opts)?, Form::Graph),
@@ -261,6 +309,26 @@ fn cmd_eval(a: &Args) -> Result<String> {
         "dof_names": model.dof_names(),
         "form": format!("{form:?}").to_lowercase(),
         "tau": d.tau, "M": d.m, "C": d.c, "g": d.g, "n": d.n,
+    });
+    Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
+}
+
+/// `eval` of a closed chain: the state completed, P at the driven joints, B and sigma, and the tree's model.
+fn eval_closed(a: &Args, model: &Model) -> Result<String> {
+    let path = a
+        .value("state")
+        .ok_or_else(|| Error::Argument("eval needs --state STATE.json".into()))?;
+    let json = std::fs::read_to_string(path)
+        .map_err(|e| Error::Argument(format!("cannot read {path}: {e}")))?;
+    let state = state::parse(&json, model)?;
+    let d = model.eval_closed(&state)?;
+    let v = serde_json::json!({
+        "dof_names": model.dof_names(),
+        "form": "graph",
+        "active": d.active, "q": d.q, "dq": d.dq, "ddq": d.ddq,
+        "tau": d.tau, "B": d.b, "constraint_rows": d.constraint_rows, "sigma": d.sigma,
+        "closure_residual": d.residual,
+        "M": d.tree.m, "C": d.tree.c, "g": d.tree.g, "n": d.tree.n, "tree_tau": d.tree.tau,
     });
     Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
 }

@@ -229,6 +229,7 @@ pub fn expression_name(model: &Model, e: &crate::analytic::Expression) -> String
         crate::analytic::ExprKind::H => format!("H_{{{ix}}}"),
         crate::analytic::ExprKind::C => format!("C_{{{ix}}}"),
         crate::analytic::ExprKind::HG => format!("h_{{G,{ix}}}"),
+        crate::analytic::ExprKind::B => format!("B_{{{ix}}}"),
     }
 }
 

@@ -2,6 +2,7 @@
 //! fixed joints already merged, inertial parameters about the body frame, gravity.
 
 pub mod inertia;
+pub mod loops;
 pub mod urdf;
 
 pub use inertia::Inertia10;
@@ -15,6 +16,38 @@ pub type Vec3 = [f64; 3];
 pub enum JointKind {
     Revolute,
     Prismatic,
+}
+
+/// How a loop-closing joint constrains its two anchor frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LoopKind {
+    /// The anchor points coincide (3 rows).
+    Spherical,
+    /// The anchor points coincide and the axes agree (5 rows).
+    Revolute,
+    /// The anchor frames agree (6 rows).
+    Fixed,
+}
+
+/// An anchor frame fixed on a body (or on the world, the root link's frame): pose in the body frame.
+#[derive(Clone, Debug, Serialize)]
+pub struct Anchor {
+    pub link: String,
+    pub body: Option<usize>,
+    pub rot: Mat3,
+    pub pos: Vec3,
+}
+
+/// A loop-closing joint between two anchors.
+#[derive(Clone, Debug, Serialize)]
+pub struct Loop {
+    pub name: String,
+    pub kind: LoopKind,
+    pub a: Anchor,
+    pub b: Anchor,
+    /// Unit axis in the anchor-a frame (revolute).
+    pub axis: Vec3,
 }
 
 /// Which DOF drives a joint: joint value = multiplier * q_dof + offset (1 and 0 unless the joint is a mimic).
@@ -94,6 +127,10 @@ pub struct Robot {
     pub gravity: Vec3,
     pub links: Vec<TreeLink>,
     pub joints: Vec<TreeJoint>,
+    /// Loop-closing joints (the mechanism is the tree plus these).
+    pub loops: Vec<Loop>,
+    /// Joints a `<transmission>` drives (the ROS convention for the active joints of a closed chain).
+    pub transmissions: Vec<String>,
 }
 
 impl Robot {

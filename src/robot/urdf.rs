@@ -1,7 +1,8 @@
 //! URDF text -> `Robot`. The only module that knows urdf-rs: every check on user input happens here.
 
 use super::{
-    Body, Dof, Drive, Inertia10, JointKind, Mat3, Robot, TreeJoint, TreeLink, Vec3, Visual,
+    Anchor, Body, Dof, Drive, Inertia10, JointKind, Loop, Mat3, Robot, TreeJoint, TreeLink, Vec3,
+    Visual,
 };
 use crate::error::{Error, Result};
 use crate::kinematics::{mat_mul, mat_vec, rpy_matrix, transpose, IDENTITY};
@@ -530,6 +531,8 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
         });
     }
     check_masses(&bodies)?;
+    let elements = super::loops::read(text)?;
+    let loops = resolve_loops(&elements.loops, &link_index, &place)?;
     Ok(Robot {
         name: u.name.clone(),
         dofs,
@@ -537,7 +540,76 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
         gravity,
         links,
         joints: tree_joints,
+        loops,
+        transmissions: elements.transmissions,
     })
+}
+
+/// Loop specs -> loops with anchors on bodies; every loop names two existing links on different bodies.
+fn resolve_loops(
+    specs: &[super::loops::LoopSpec],
+    link_index: &HashMap<&str, usize>,
+    place: &[Option<LinkPlace>],
+) -> Result<Vec<Loop>> {
+    let mut out: Vec<Loop> = Vec::new();
+    for l in specs {
+        let what = format!("loop \"{}\"", l.name);
+        if out.iter().any(|o| o.name == l.name) {
+            return Err(Error::DuplicateName {
+                kind: "loop",
+                name: l.name.clone(),
+            });
+        }
+        let anchor = |role: &str, link: &str, xyz: Vec3, rpy: Vec3| -> Result<Anchor> {
+            let li = link_index.get(link).ok_or_else(|| {
+                Error::Topology(format!("{what}: {role} link \"{link}\" does not exist"))
+            })?;
+            let lp = place[*li].as_ref().expect("every link is placed");
+            let v = mat_vec(&lp.rot, &xyz);
+            Ok(Anchor {
+                link: link.to_string(),
+                body: lp.body,
+                rot: mat_mul(&lp.rot, &rpy_matrix(rpy)),
+                pos: [lp.pos[0] + v[0], lp.pos[1] + v[1], lp.pos[2] + v[2]],
+            })
+        };
+        if l.link1 == l.link2 {
+            return Err(Error::Topology(format!(
+                "{what} connects link \"{}\" to itself: a loop joins two different links",
+                l.link1
+            )));
+        }
+        let a = anchor("link1", &l.link1, l.xyz1, l.rpy1)?;
+        let b = anchor("link2", &l.link2, l.xyz2, l.rpy2)?;
+        if a.body == b.body {
+            return Err(Error::Topology(format!(
+                "{what}: links \"{}\" and \"{}\" are welded together (fixed joints), so the loop closes nothing",
+                l.link1, l.link2
+            )));
+        }
+        let axis = match l.axis {
+            Some(ax) => {
+                let n = ax.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if n < 1e-12 {
+                    return Err(Error::BadNumber {
+                        element: format!("{what} <axis>"),
+                        attribute: "xyz",
+                        value: "0 0 0 (the axis must not be zero)".into(),
+                    });
+                }
+                ax.map(|x| x / n)
+            }
+            None => [0.0, 0.0, 1.0],
+        };
+        out.push(Loop {
+            name: l.name.clone(),
+            kind: l.kind,
+            a,
+            b,
+            axis,
+        });
+    }
+    Ok(out)
 }
 
 fn attr_name(n: &str) -> &'static str {

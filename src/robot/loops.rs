@@ -1,0 +1,242 @@
+//! The loop-closing elements of a URDF, which URDF itself (and urdf-rs) ignores: Isaac Sim's `<loop_joint>`
+//! (spherical, revolute, fixed), Drake's `<drake:ball_constraint>` (spherical), and the joints that ROS
+//! `<transmission>` elements drive. Part of the URDF door: only `urdf.rs` calls it, on text urdf-rs accepted.
+
+use super::{LoopKind, Vec3};
+use crate::error::{Error, Result};
+
+/// A loop as written: anchor frames (pose in the link's frame) on two links.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoopSpec {
+    pub name: String,
+    pub kind: LoopKind,
+    pub link1: String,
+    pub xyz1: Vec3,
+    pub rpy1: Vec3,
+    pub link2: String,
+    pub xyz2: Vec3,
+    pub rpy2: Vec3,
+    /// Revolute only: the axis in the link1 anchor frame.
+    pub axis: Option<Vec3>,
+}
+
+/// What the loop elements of a URDF say.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LoopElements {
+    pub loops: Vec<LoopSpec>,
+    /// Joints named by a `<transmission>` (driven), in document order.
+    pub transmissions: Vec<String>,
+}
+
+/// A small element tree (names with their prefix, attributes, children), enough for these elements.
+struct El {
+    name: String,
+    attrs: Vec<(String, String)>,
+    children: Vec<El>,
+}
+
+impl El {
+    fn attr(&self, a: &str) -> Option<&str> {
+        self.attrs
+            .iter()
+            .find(|(k, _)| k == a)
+            .map(|(_, v)| v.as_str())
+    }
+
+    fn child(&self, n: &str) -> Option<&El> {
+        self.children.iter().find(|c| c.name == n)
+    }
+}
+
+fn qualified(n: &xml::name::OwnedName) -> String {
+    match &n.prefix {
+        Some(p) => format!("{p}:{}", n.local_name),
+        None => n.local_name.clone(),
+    }
+}
+
+fn tree(text: &str) -> Result<El> {
+    use xml::reader::{EventReader, XmlEvent};
+    let mut stack: Vec<El> = vec![El {
+        name: String::new(),
+        attrs: Vec::new(),
+        children: Vec::new(),
+    }];
+    for ev in EventReader::from_str(text) {
+        match ev.map_err(|e| Error::Xml(e.to_string()))? {
+            XmlEvent::StartElement {
+                name, attributes, ..
+            } => stack.push(El {
+                name: qualified(&name),
+                attrs: attributes
+                    .into_iter()
+                    .map(|a| (qualified(&a.name), a.value))
+                    .collect(),
+                children: Vec::new(),
+            }),
+            XmlEvent::EndElement { .. } => {
+                let el = stack.pop().expect("balanced");
+                stack
+                    .last_mut()
+                    .ok_or_else(|| Error::Xml("unbalanced elements".into()))?
+                    .children
+                    .push(el);
+            }
+            _ => {}
+        }
+    }
+    stack
+        .pop()
+        .and_then(|mut doc| doc.children.pop())
+        .ok_or_else(|| Error::Xml("no root element".into()))
+}
+
+fn numbers(el: &str, attr: &'static str, v: Option<&str>) -> Result<Vec3> {
+    let Some(v) = v else {
+        return Ok([0.0; 3]);
+    };
+    let xs: Vec<f64> = v
+        .split_whitespace()
+        .map(str::parse::<f64>)
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| bad(el, attr, v))?;
+    match xs.as_slice() {
+        [a, b, c] if xs.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
+        _ => Err(bad(el, attr, v)),
+    }
+}
+
+fn bad(el: &str, attribute: &'static str, v: &str) -> Error {
+    Error::BadNumber {
+        element: el.to_string(),
+        attribute,
+        value: format!("\"{v}\" (three finite numbers expected)"),
+    }
+}
+
+fn loop_joint(e: &El, index: usize) -> Result<LoopSpec> {
+    let name = e
+        .attr("name")
+        .map(str::to_string)
+        .unwrap_or_else(|| format!("loop_joint {}", index + 1));
+    let what = format!("loop_joint \"{name}\"");
+    let kind = match e.attr("type") {
+        Some("spherical") => LoopKind::Spherical,
+        Some("revolute") => LoopKind::Revolute,
+        Some("fixed") => LoopKind::Fixed,
+        other => {
+            return Err(Error::Topology(format!(
+                "{what}: type {} is not supported (spherical, revolute or fixed)",
+                other.map_or("missing".to_string(), |t| format!("\"{t}\""))
+            )))
+        }
+    };
+    let anchor = |tag: &str| -> Result<(String, Vec3, Vec3)> {
+        let a = e
+            .child(tag)
+            .ok_or_else(|| Error::Topology(format!("{what}: <{tag} link=\"...\"/> is missing")))?;
+        let link = a
+            .attr("link")
+            .ok_or_else(|| Error::Topology(format!("{what}: <{tag}> has no link attribute")))?;
+        let el = format!("{what} <{tag}>");
+        Ok((
+            link.to_string(),
+            numbers(&el, "xyz", a.attr("xyz"))?,
+            numbers(&el, "rpy", a.attr("rpy"))?,
+        ))
+    };
+    let (link1, xyz1, rpy1) = anchor("link1")?;
+    let (link2, xyz2, rpy2) = anchor("link2")?;
+    let axis = match kind {
+        LoopKind::Revolute => {
+            let a = e.child("axis").ok_or_else(|| {
+                Error::Topology(format!("{what}: a revolute loop needs <axis xyz=\"...\"/>"))
+            })?;
+            Some(numbers(&format!("{what} <axis>"), "xyz", a.attr("xyz"))?)
+        }
+        _ => None,
+    };
+    Ok(LoopSpec {
+        name,
+        kind,
+        link1,
+        xyz1,
+        rpy1,
+        link2,
+        xyz2,
+        rpy2,
+        axis,
+    })
+}
+
+/// Drake: `<drake:ball_constraint>` with `drake:ball_constraint_body_A name=`, `..._body_B name=`,
+/// `..._p_AP value=`, `..._p_BQ value=`.
+fn ball_constraint(e: &El, index: usize) -> Result<LoopSpec> {
+    let name = format!("ball_constraint_{}", index + 1);
+    let what = format!("drake:ball_constraint {}", index + 1);
+    let part = |tag: &str, attr: &str| -> Result<String> {
+        e.child(&format!("drake:ball_constraint_{tag}"))
+            .and_then(|c| c.attr(attr))
+            .map(str::to_string)
+            .ok_or_else(|| {
+                Error::Topology(format!(
+                    "{what}: <drake:ball_constraint_{tag} {attr}=\"...\"/> is missing"
+                ))
+            })
+    };
+    let (a, b) = (part("body_A", "name")?, part("body_B", "name")?);
+    let p = |tag: &str| -> Result<Vec3> {
+        let v = e
+            .child(&format!("drake:ball_constraint_{tag}"))
+            .and_then(|c| c.attr("value"));
+        numbers(&format!("{what} <drake:ball_constraint_{tag}>"), "value", v)
+    };
+    Ok(LoopSpec {
+        name,
+        kind: LoopKind::Spherical,
+        link1: a,
+        xyz1: p("p_AP")?,
+        rpy1: [0.0; 3],
+        link2: b,
+        xyz2: p("p_BQ")?,
+        rpy2: [0.0; 3],
+        axis: None,
+    })
+}
+
+/// The loop elements and transmissions of a URDF (its text already accepted by urdf-rs).
+pub fn read(text: &str) -> Result<LoopElements> {
+    // most URDFs have none: skip the second parse
+    if !["loop_joint", "ball_constraint", "transmission"]
+        .iter()
+        .any(|t| text.contains(t))
+    {
+        return Ok(LoopElements::default());
+    }
+    let robot = tree(text)?;
+    let mut out = LoopElements::default();
+    let (mut nl, mut nb) = (0, 0);
+    for e in &robot.children {
+        match e.name.as_str() {
+            "loop_joint" => {
+                out.loops.push(loop_joint(e, nl)?);
+                nl += 1;
+            }
+            "drake:ball_constraint" => {
+                out.loops.push(ball_constraint(e, nb)?);
+                nb += 1;
+            }
+            "transmission" => {
+                for j in e.children.iter().filter(|c| c.name == "joint") {
+                    if let Some(n) = j.attr("name") {
+                        if !out.transmissions.iter().any(|t| t == n) {
+                            out.transmissions.push(n.to_string());
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok(out)
+}
