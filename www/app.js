@@ -1,24 +1,47 @@
 // symdyn page. No framework. All text that can come from a URDF is inserted with textContent;
 // the only HTML inserted is KaTeX's output for LaTeX produced (and escaped) by the Rust side.
 //
-// Workers: the model worker holds the Model shown on the page and answers LaTeX / export requests;
-// a load runs in a separate job worker which becomes the model worker when it succeeds. Cancel
-// terminates the job worker only, so the shown model stays usable. A spare worker is kept warm.
+// Flow of a load (any size of robot):
+//   1. the load worker runs `generate` only (robot, calculating graph, every output's recursion: fast for any
+//      size) and replies with the summary: name, DOF list, the expression list (model.expressions(), nothing
+//      developed yet), the operation counts of the recursion. The page shows all of it and every download at
+//      once; that worker becomes the model worker.
+//   2. right after its reply the model worker computes every export text (code of every target + LaTeX) and
+//      pushes them as Blobs; a download uses them, so it never waits behind a develop in the worker.
+//   3. small robots (<= SMALL_DOF): a second worker develops every expression (progress per expression and per
+//      graph node) and reduces the model in the background; when done it becomes the model worker (the counts,
+//      the phase chart, the chosen forms and the downloads are updated). Cancel stops it.
+//   4. opening an expression develops it in the model worker (progress per graph node, a Cancel button that
+//      terminates that worker and starts a fresh one regenerating the model), then renders its LaTeX; over the
+//      size budget / work limit, the entry says it is too large and shows the calculating graph instead.
+//
+// Workers: the model worker holds the Model shown on the page and answers develop / LaTeX requests; a load runs
+// in a separate job worker which becomes the model worker when it succeeds. Cancel terminates the job worker
+// only, so the shown model stays usable. A spare worker is kept warm.
 //
 // Start-up (see the boot script in index.html): the wasm module is compiled once by the page and handed to
 // every worker (so each worker only instantiates it, and code tiered up in one is used by all); the first
 // worker is started and asked for the PUMA 560 before CSS, KaTeX and this file are loaded.
 //
-// Timings: window.symdynTimings = { loadToRendered, lastRobotMs, fullyRendered, marks, loads }.
+// Timings: window.symdynTimings = { loadToRendered, lastRobotMs, lastSummaryMs, lastDownloadsReadyMs,
+//                                   fullyRendered, marks, loads, reductions, develops, downloads }.
 //   loadToRendered  ms from navigation start until the first model's featured expression (H11) and every other
-//                   open expression on screen show their first screenful (long sums: the first rows; the rest is
-//                   rendered in the background, done at fullyRendered)
-//   lastRobotMs     ms from the start of the last load until its expressions were listed
+//                   open expression on screen show their first screenful
+//   lastSummaryMs   ms from the start of the last load until its summary, DOF list, downloads and expression
+//                   list were on the page (lastRobotMs: the same, older name)
+//   lastDownloadsReadyMs  ms from the start of the last load until every export text had arrived
 //   marks           [{name, start, end}] (ms since navigation start) from the page and the workers
-//   loads           [{label, ms, breakdown: {phase: ms}}] per finished load
+//   loads           [{seq, label, dof, ms, summaryMs, paintedMs, downloadsReadyMs, breakdown: {phase: ms}}] per finished
+//                   load, from the file input's change event (or the drop, the menu); paintedMs: the first frame
+//                   after the summary was built
+//   reductions      [{seq, label, ms, outcome}] background reductions;  develops [{name, ms, outcome}]
+//   downloads       [{target, ms, waited}] from the click until the file was handed to the browser
 
 const boot = window.__symdynBoot ?? null;
-window.symdynTimings = { loadToRendered: null, lastRobotMs: null, fullyRendered: null, marks: [], loads: [] };
+window.symdynTimings = {
+  loadToRendered: null, lastRobotMs: null, lastSummaryMs: null, lastDownloadsReadyMs: null, fullyRendered: null,
+  marks: [], loads: [], reductions: [], develops: [], downloads: [],
+};
 const T = window.symdynTimings;
 function measure(name, start, end = performance.now()) {
   T.marks.push({ name, start, end });
@@ -38,8 +61,10 @@ function compileWasm() {
   const p = WebAssembly.compileStreaming ? WebAssembly.compileStreaming(fetch(WASM_URL)).catch(slow) : slow();
   return p.catch(() => null);
 }
-const LONG_ADDENDS = 60; // collapsed by default above this many addends (developed form)
+const SMALL_DOF = 7; // up to this many DOF the whole model is developed and reduced in the background
 const HUGE_ADDENDS = 3000; // rendering asks for confirmation above this many
+const MAX_RENDER_ADDENDS = 20000; // above this many addends an expression is offered as a .tex file, not typeset
+const GRAPH_PREVIEW = 200; // graph equations shown in place of an expression too large to develop
 const MAX_FILE_BYTES = 32 * 1024 * 1024;
 
 const $ = (id) => document.getElementById(id);
@@ -63,6 +88,13 @@ class Cancelled extends Error {
   }
 }
 
+function deferred() {
+  const p = {};
+  p.promise = new Promise((resolve, reject) => Object.assign(p, { resolve, reject }));
+  p.promise.catch(() => {});
+  return p;
+}
+
 // ---------------------------------------------------------------- worker wrapper
 
 let nextReq = 1;
@@ -72,7 +104,9 @@ class SymdynWorker {
   constructor(b) {
     this.id = ++workerCount;
     this.pending = new Map();
+    this.events = new Map(); // req -> deferred of the event pushed after that request's reply (exports)
     this.dead = false;
+    this.retiring = false;
     const workerError = (ev) => {
       ev?.preventDefault?.();
       this.fail(new Error(ev?.message ? `worker error: ${ev.message}` : 'the worker failed to start (is pkg/ built?)'));
@@ -95,6 +129,14 @@ class SymdynWorker {
   receive(m) {
     syncBootMarks();
     if (m.marks) for (const k of m.marks) measure(`worker ${this.id}: ${k.name}`, k.start - performance.timeOrigin, k.end - performance.timeOrigin);
+    if (m.event) {
+      const d = this.event(m.req);
+      if (m.error) {
+        if (m.fatal) this.dead = true;
+        d.reject(new Error(m.error));
+      } else d.resolve(m);
+      return;
+    }
     const p = this.pending.get(m.req);
     if (!p) return;
     if (m.progress) {
@@ -109,13 +151,19 @@ class SymdynWorker {
       if (m.fatal) this.dead = true;
       p.reject(new Error(m.message));
     }
+    if (this.retiring && !this.pending.size) this.terminate();
   }
   expect(req) {
-    const p = {};
-    p.promise = new Promise((resolve, reject) => Object.assign(p, { resolve, reject }));
-    p.promise.catch(() => {});
+    const p = deferred();
     this.pending.set(req, p);
     return p;
+  }
+  /** The event pushed after the reply to request `req` (already arrived or still to come). */
+  event(req) {
+    let d = this.events.get(req);
+    if (!d) this.events.set(req, (d = deferred()));
+    if (this.dead) d.reject(new Cancelled());
+    return d;
   }
   /** The reply to a request sent by the boot script (still pending or already arrived). */
   adopt(req, onProgress) {
@@ -125,46 +173,41 @@ class SymdynWorker {
     if (p.lastProgress) onProgress?.(p.lastProgress);
     return p.promise;
   }
+  /** A request; the promise has the request number as `.req`. */
   call(op, args = {}, onProgress) {
     if (this.dead) return Promise.reject(new Error('the worker stopped; reload the robot'));
     const req = nextReq++;
     const p = this.expect(req);
     p.onProgress = onProgress;
     this.gate.then(() => this.worker.postMessage({ req, op, ...args }));
-    return p.promise;
+    const out = p.promise;
+    out.req = req;
+    return out;
   }
   fail(err) {
     this.dead = true;
     for (const p of this.pending.values()) p.reject(err);
     this.pending.clear();
-  }
-  /** Expression LaTeX: requests made in the same task go to the worker as one message. */
-  latex(name) {
-    if (!this.batch) {
-      const batch = (this.batch = { names: [], waiters: [] });
-      queueMicrotask(() => {
-        this.batch = null;
-        this.call('latex', { names: batch.names }).then(
-          (out) => batch.waiters.forEach((w, i) => (out[i]?.error ? w.reject(new Error(out[i].error)) : w.resolve(out[i]))),
-          (e) => batch.waiters.forEach((w) => w.reject(e)));
-      });
-    }
-    return new Promise((resolve, reject) => {
-      this.batch.names.push(name);
-      this.batch.waiters.push({ resolve, reject });
-    });
+    for (const d of this.events.values()) d.reject(err);
   }
   terminate() {
     this.worker.terminate();
     this.fail(new Cancelled());
   }
+  /** Terminate once the requests already sent have been answered. */
+  retire() {
+    if (!this.pending.size) this.terminate();
+    else this.retiring = true;
+  }
 }
 
 let modelWorker = null; // holds the displayed model
 let spare = null; // warm worker with no model
-let job = null; // { worker, seq, cancelled }
+let job = null; // { worker, seq, cancelled }: a load in progress
+let reducer = null; // { worker, seq, cancelled, t0 }: the background reduction of a small robot
 let seqCounter = 0;
-let shown = null; // { seq, info, source, options }
+let shown = null; // { seq, info, source, options, label, t0, rec }
+let exportsState = null; // { seq, files: {target: Blob | {error}} | null, promise }
 
 function takeWorker() {
   if (spare && !spare.dead) {
@@ -186,9 +229,10 @@ function warmSpare() {
 const PHASE_NAMES = {
   parse: 'reading URDF',
   robot: 'reading URDF',
+  'recursive forms': 'recursive forms of the outputs',
   newton_euler: 'Newton–Euler graph',
-  graph: 'calculating graph',
-  develop: 'full development',
+  graph: 'reduced calculating graph',
+  develop: 'developing',
   developed: 'full development',
   analytic: 'full development',
   christoffel: 'Christoffel symbols',
@@ -208,6 +252,14 @@ function showError(text) {
   box.textContent = text;
   box.hidden = !text;
 }
+
+/** Fill a progress bar; a step without a count (or the one-step graph phase) shows a moving stripe. */
+function setBar(track, bar, frac, indeterminate) {
+  track.classList.toggle('indeterminate', !!indeterminate);
+  bar.style.width = indeterminate ? '' : `${(Math.min(1, Math.max(0, frac)) * 100).toFixed(1)}%`;
+  track.setAttribute('aria-valuenow', String(Math.round(indeterminate ? 0 : frac * 100)));
+}
+
 function showProgress(p) {
   const box = $('progress');
   if (!p) {
@@ -215,12 +267,31 @@ function showProgress(p) {
     return;
   }
   box.hidden = false;
+  let label;
+  let count = '';
+  let frac = p.total > 0 ? p.done / p.total : 0;
+  let indeterminate = !(p.total > 1) && !(p.done >= p.total && p.total > 0);
   const phase = PHASE_NAMES[p.phase] ?? p.phase ?? '';
-  $('progress-phase').textContent = `${p.stage === 'reduce' ? 'reduce' : 'generate'}: ${phase}`;
-  const frac = p.total > 0 ? Math.min(1, p.done / p.total) : 0;
-  $('progress-count').textContent = p.total > 0 ? `${p.done} / ${p.total}` : '';
-  $('progress-bar').style.width = `${(frac * 100).toFixed(1)}%`;
-  box.querySelector('[role=progressbar]').setAttribute('aria-valuenow', String(Math.round(frac * 100)));
+  if (p.background) {
+    if (p.stage === 'reduce' && p.phase === 'develop') {
+      label = `background reduction: developing ${p.expr ?? ''}`;
+      count = `${Math.min(p.exprTotal, Math.floor(p.done) + 1)} / ${p.exprTotal} expressions`;
+      indeterminate = false;
+    } else if (p.stage === 'reduce') {
+      label = `background reduction: ${phase}`;
+      count = p.total > 1 ? `${p.done} / ${p.total}` : '';
+      if (p.phase === 'graph') indeterminate = p.done < p.total;
+    } else {
+      label = `background reduction: generate (${phase})`;
+      indeterminate = true;
+    }
+  } else {
+    label = `${p.stage === 'reduce' ? 'reduce' : 'generate'}: ${phase}`;
+    count = p.total > 0 ? `${p.done} / ${p.total}` : '';
+  }
+  $('progress-phase').textContent = label;
+  $('progress-count').textContent = count;
+  setBar(box.querySelector('[role=progressbar]'), $('progress-bar'), frac, indeterminate);
 }
 
 // ---------------------------------------------------------------- loading
@@ -253,15 +324,22 @@ function cancelJob(quiet) {
   setTimeout(warmSpare, 0);
 }
 
+/** The Cancel button: the load in progress, else the background reduction. */
+function cancelClicked() {
+  if (job) cancelJob(false);
+  else if (reducer) stopReduction(false);
+}
+
 let finishedLoads = 0;
 /** Count finished loads in body[data-finished] (success, error or cancel) once nothing is running. */
 function markFinished() {
   if (!job) document.body.dataset.finished = String(++finishedLoads);
 }
 
-async function loadRobot(source, label, early) {
+/** tStart: when the user asked for it (the file input's change event, the drop), default now. */
+async function loadRobot(source, label, early, tStart) {
   try {
-    await loadRobotInner(source, label, early);
+    await loadRobotInner(source, label, early, tStart);
   } finally {
     markFinished();
   }
@@ -270,12 +348,13 @@ async function loadRobot(source, label, early) {
 const sameJSON = (a, b) => JSON.stringify(a) === JSON.stringify(b);
 
 /** early: {worker, req, source, options, t0} when the boot script already asked that worker for this load. */
-async function loadRobotInner(source, label, early) {
+async function loadRobotInner(source, label, early, tStart) {
   cancelJob(true);
+  stopReduction(true);
   const options = currentOptions();
   const seq = ++seqCounter;
   if (early && !(sameJSON(early.source, source) && sameJSON(early.options, options))) early = null;
-  const t0 = early ? early.t0 : performance.now();
+  const t0 = early ? early.t0 : tStart ?? performance.now();
   const worker = early ? early.worker : takeWorker();
   if (spare === worker) spare = null;
   const myJob = { worker, seq, cancelled: false };
@@ -284,12 +363,22 @@ async function loadRobotInner(source, label, early) {
   showError('');
   showStatus(`Loading ${label}…`);
   showProgress({ stage: 'generate', phase: 'parse', done: 0, total: 0 });
+  const featured = T.loadToRendered == null ? 'H11' : null; // the first model shows H11 at once
   let info;
+  let req;
   try {
     const onProgress = (p) => {
       if (job === myJob) showProgress(p);
     };
-    info = await (early ? worker.adopt(early.req, onProgress) : worker.call('load', { source, options, latex: ['H11'] }, onProgress));
+    let p;
+    if (early) {
+      p = worker.adopt(early.req, onProgress);
+      req = early.req;
+    } else {
+      p = worker.call('load', { source, options, exports: true, latex: featured ? [featured] : undefined }, onProgress);
+      req = p.req;
+    }
+    info = await p;
   } catch (e) {
     if (myJob.cancelled || e instanceof Cancelled) return;
     job = null;
@@ -311,27 +400,32 @@ async function loadRobotInner(source, label, early) {
   const tReply = measure(`load ${seq} (${label}): reply`, t0);
   pauseBackground(true);
   background.length = 0; // jobs of the previous model
-  shown = { seq, info, source, options, label };
+  const rec = { seq, label, dof: info.dofNames.length, ms: null, summaryMs: null, paintedMs: null, downloadsReadyMs: null, breakdown: null };
+  shown = { seq, info, source, options, label, t0, rec };
+  exportsState = trackExports(seq, worker, req, t0, true);
   renderModel(info);
   const tListed = performance.now();
   const ms = tListed - t0;
-  measure(`load ${seq}: model and expressions listed`, tReply, tListed);
-  T.lastRobotMs = ms;
-  T.loads.push({ seq, label, ms, breakdown: loadBreakdown(worker, t0, tReply, tListed) });
-  $('timing').textContent =
-    `generate ${fmtMs(info.timings.generateMs)}, reduce ${fmtMs(info.timings.reduceMs)}, ` +
-    `listed ${fmtMs(ms)} after loading started`;
+  measure(`load ${seq}: summary, downloads and expressions listed`, tReply, tListed);
+  T.lastRobotMs = T.lastSummaryMs = ms;
+  Object.assign(rec, { ms, summaryMs: ms, breakdown: loadBreakdown(worker, t0, tReply, tListed) });
+  T.loads.push(rec);
+  renderTiming();
   showStatus(`Loaded ${info.robotName} (${info.dofNames.length} DOF) in ${fmtMs(ms)}.`);
   setState('ready');
   document.body.dataset.seq = String(seq);
+  // the summary on screen: the first frame after it was built (style, layout and paint included)
+  requestAnimationFrame(() => setTimeout(() => {
+    if (shown?.seq !== seq) return;
+    rec.paintedMs = measure(`load ${seq}: summary painted`, tListed) - t0;
+  }, 0));
   const first = T.loadToRendered == null;
-  if (first) {
-    // The bench measures page load -> first model with H11 (or the first expression) rendered.
-    const featured = document.querySelector('#expr-list details.expr[data-name="H11"]') ?? document.querySelector('#expr-list details.expr');
-    if (featured) {
-      featured.open = true;
-      featured._visible = true;
-      maybeRender(featured);
+  if (first && featured && info.latex?.[featured]) {
+    const entry = document.querySelector(`#expr-list details.expr[data-name="${featured}"]`);
+    if (entry) {
+      entry.open = true;
+      entry._visible = true;
+      maybeRender(entry);
     }
   }
   await afterVisibleRendered();
@@ -342,8 +436,9 @@ async function loadRobotInner(source, label, early) {
     T.loadToRendered = performance.now(); // since navigation start
     document.body.dataset.firstRendered = 'true';
   }
-  // Then, off the critical path: the rest of long expressions, the graph equations, a warm spare worker.
-  addGraphGroups(info, seq, worker);
+  // Then, off the critical path: the graph equations, the background reduction of a small robot, a spare.
+  addGraphGroups(seq, info.reduced ? ['newton_euler', 'reduced'] : ['newton_euler']);
+  if (!info.reduced && info.dofNames.length <= SMALL_DOF) startReduction();
   setTimeout(warmSpare, 50);
   backgroundDone().then(() => {
     if (shown?.seq !== seq) return;
@@ -351,6 +446,27 @@ async function loadRobotInner(source, label, early) {
     measure(`load ${seq}: background rendering done`, tListed, t);
     if (first) T.fullyRendered = t;
   });
+}
+
+/** The export texts (Blobs) the worker pushes after its load reply; `adopt` makes them the downloads at once. */
+function trackExports(seq, worker, req, t0, adopt) {
+  const st = { seq, files: null, promise: null };
+  st.promise = worker.event(req).promise.then((m) => {
+    st.files = m.files;
+    if (shown?.seq !== seq) return m.files;
+    if (!adopt) exportsState = st;
+    const ms = performance.now() - t0;
+    measure(`load ${seq}: export texts received`, t0);
+    if (adopt) {
+      shown.rec.downloadsReadyMs = ms;
+      T.lastDownloadsReadyMs = ms;
+      renderTiming();
+    }
+    $('downloads').dataset.ready = 'true';
+    return m.files;
+  });
+  st.promise.catch(() => {}); // a replaced worker: download() asks the model worker instead
+  return st;
 }
 
 /** Where the time of one load went: the worker's phases (from its marks) and the page's steps, in ms. */
@@ -365,6 +481,7 @@ function loadBreakdown(worker, t0, tReply, tListed) {
     if (m.start < t0 - 0.5 || m.end > tReply + 0.5) continue;
     if (m.name.startsWith('boot: ')) add(m.name.slice(6), m.end - m.start);
     else if (m.name === 'app.js evaluated') add('navigation -> app.js evaluated (in parallel)', m.end - m.start);
+    else if (m.name.startsWith('file ') && m.name.endsWith(' read')) add('page: read the file', m.end - m.start);
     else if (m.name.startsWith(prefix) && m.end > m.start) {
       const k = m.name.slice(prefix.length);
       add(k === 'worker evaluated' ? 'worker created -> evaluated' : k, m.end - m.start);
@@ -376,7 +493,7 @@ function loadBreakdown(worker, t0, tReply, tListed) {
     add('load request -> generate starts', busyStart - t0);
     add('reply transfer', tReply - busyEnd);
   }
-  add('page: model summary and list', tListed - tReply);
+  add('page: summary, downloads and list', tListed - tReply);
   return out;
 }
 
@@ -395,16 +512,121 @@ function fmtMs(ms) {
   return ms < 1000 ? `${Math.round(ms)} ms` : `${(ms / 1000).toFixed(2)} s`;
 }
 
-async function loadFile(file) {
+function renderTiming() {
+  if (!shown) return;
+  const { info, rec } = shown;
+  const parts = [`generate ${fmtMs(info.timings.generateMs)}`, `summary shown ${fmtMs(rec.summaryMs)} after loading started`];
+  if (rec.downloadsReadyMs != null) parts.push(`downloads ready after ${fmtMs(rec.downloadsReadyMs)}`);
+  if (rec.reductionMs != null) parts.push(`background development and reduction ${fmtMs(rec.reductionMs)}`);
+  $('timing').textContent = parts.join('; ');
+}
+
+// ---------------------------------------------------------------- background reduction (small robots)
+
+function startReduction() {
+  const seq = shown.seq;
+  const w = takeWorker();
+  if (spare === w) spare = null;
+  const r = { worker: w, seq, cancelled: false, t0: performance.now() };
+  reducer = r;
+  document.body.dataset.reducing = 'true';
+  showProgress({ background: true, stage: 'generate', phase: '', done: 0, total: 0 });
+  const onProgress = (p) => {
+    if (reducer === r && !job) showProgress({ ...p, background: true });
+  };
+  const p = w.call('load', { source: shown.source, options: shown.options, reduce: true, exports: true }, onProgress);
+  const end = () => {
+    if (reducer === r) reducer = null;
+    if (!reducer) {
+      delete document.body.dataset.reducing;
+      if (!job) showProgress(null);
+    }
+  };
+  p.then(
+    (info) => {
+      if (r.cancelled || shown?.seq !== seq) {
+        w.terminate();
+        return;
+      }
+      end();
+      const ms = performance.now() - r.t0;
+      measure(`load ${seq}: background development and reduction`, r.t0);
+      const old = modelWorker;
+      modelWorker = w;
+      old?.retire();
+      // the same robot, now developed and reduced: counts, chart, chosen forms; downloads when their texts come
+      shown.info = { ...info, latex: shown.info.latex };
+      shown.rec.reductionMs = ms;
+      renderChart(info.stats, true);
+      renderChosen(info.stats.chosen);
+      updateEntries(info.expressions);
+      trackExports(seq, w, p.req, r.t0, false);
+      addGraphGroups(seq, ['reduced']);
+      renderTiming();
+      const failed = info.expressions.filter((e) => e.status === 'not developed').length;
+      T.reductions.push({ seq, label: shown.label, ms, outcome: failed ? `${failed} too large` : 'done' });
+      document.body.dataset.reducedSeq = String(seq);
+      if (!job) showStatus(`Loaded ${info.robotName} (${info.dofNames.length} DOF); developed and reduced in the background in ${fmtMs(ms)}` +
+        (failed ? ` (${failed} expressions too large to develop).` : '.'));
+    },
+    (e) => {
+      end();
+      if (r.cancelled || e instanceof Cancelled) return;
+      w.terminate();
+      T.reductions.push({ seq, label: shown?.label, ms: performance.now() - r.t0, outcome: `failed: ${e.message}` });
+      if (shown?.seq === seq) showStatus(`The background reduction failed (${e.message}); expressions are developed when opened.`);
+    });
+  p.catch(() => {}).then(() => setTimeout(warmSpare, 50));
+}
+
+function stopReduction(quiet) {
+  if (!reducer) return;
+  const r = reducer;
+  r.cancelled = true;
+  reducer = null;
+  r.worker.terminate();
+  delete document.body.dataset.reducing;
+  if (!job) showProgress(null);
+  T.reductions.push({ seq: r.seq, label: shown?.label, ms: performance.now() - r.t0, outcome: 'cancelled' });
+  if (!quiet) showStatus('Background reduction stopped: expressions are developed when opened.');
+  setTimeout(warmSpare, 0);
+}
+
+// ---------------------------------------------------------------- the model worker: restart after a cancel
+
+/** Terminate the busy model worker and start a fresh one that regenerates the shown model. */
+function restartModelWorker() {
+  const old = modelWorker;
+  const fresh = takeWorker();
+  if (spare === fresh) spare = null;
+  modelWorker = fresh; // before old.terminate(): requests it rejects are asked again of the fresh worker
+  const seq = shown.seq;
+  const t = performance.now();
+  fresh.call('load', { source: shown.source, options: shown.options }).then(
+    () => measure(`load ${seq}: model worker restarted (model regenerated)`, t),
+    (e) => {
+      if (!(e instanceof Cancelled) && shown?.seq === seq) showError(`Could not restart the model worker: ${e.message}`);
+    });
+  old?.terminate();
+  setTimeout(warmSpare, 50);
+}
+
+function cancelDevelop(w, name) {
+  showStatus(`Cancelled developing ${name}.`);
+  if (w === modelWorker) restartModelWorker();
+  else w.terminate(); // a retired worker (the reduced model has replaced it)
+}
+
+async function loadFile(file, tStart = performance.now()) {
   if (!file) return;
   try {
-    await loadFileInner(file);
+    await loadFileInner(file, tStart);
   } finally {
     markFinished();
   }
 }
 
-async function loadFileInner(file) {
+async function loadFileInner(file, tStart) {
   if (file.size > MAX_FILE_BYTES) {
     showError(`Could not load ${file.name}: the file is ${(file.size / 1048576).toFixed(1)} MB; the limit is 32 MB.`);
     return;
@@ -417,7 +639,8 @@ async function loadFileInner(file) {
     return;
   }
   $('robot-select').value = '';
-  await loadRobot({ kind: 'text', text, fileName: file.name }, file.name);
+  measure(`file ${file.name} read`, tStart);
+  await loadRobot({ kind: 'text', text, fileName: file.name }, file.name, undefined, tStart);
 }
 
 // ---------------------------------------------------------------- rendering: model summary
@@ -441,16 +664,18 @@ function renderModel(info) {
   $('params-dt').hidden = !hasParams;
   $('param-names').hidden = !hasParams;
   $('param-names').textContent = hasParams ? info.parameterNames.join(', ') : '';
-  renderChart(info.stats);
-  renderChosen(info.stats.chosen);
   renderDownloads(info);
+  renderChart(info.stats, info.reduced);
+  renderChosen(info.stats.chosen);
   const t = performance.now();
   renderExpressionList(info);
   measure('renderExpressionList', t);
 }
 
-function renderChart(stats) {
-  const rows = stats.phases.map((p) => ({ label: p.label || p.phase, key: p.phase, ...p.counts }));
+function renderChart(stats, reduced) {
+  // Before the reduction the model has only the recursion (nothing developed): show that row alone.
+  const phases = reduced ? stats.phases : [];
+  const rows = phases.map((p) => ({ label: p.label || p.phase, key: p.phase, ...p.counts }));
   const ne = stats.newtonEuler;
   if (ne) rows.push({ label: 'Newton–Euler graph (starting model)', key: 'newton_euler', addends: null, nodes: ne.nodes, mul: ne.mul, add: ne.add, trig: ne.trig });
   const max = Math.max(1, ...rows.map((r) => r.mul + r.add + r.trig));
@@ -472,9 +697,11 @@ function renderChart(stats) {
         el('div', { class: 'chart-num', text: `${extra}${r.mul} mul + ${r.add} add + ${r.trig} trig = ${total}` }))
     );
   }
-  $('dropped').textContent = stats.droppedAddends
-    ? `${stats.droppedAddends} addends were dropped as cancelled within the coefficient tolerance.`
-    : '';
+  const notes = [];
+  if (!reduced) notes.push('Nothing is developed yet: an expression is developed when you open it' +
+    (reducer ? '; this robot is being developed and reduced in the background.' : '.'));
+  if (stats.droppedAddends) notes.push(`${stats.droppedAddends} addends were dropped as cancelled within the coefficient tolerance.`);
+  $('dropped').textContent = notes.join(' ');
 }
 
 function renderChosen(chosen) {
@@ -513,9 +740,14 @@ export function sanitizeName(name) {
   return s.slice(0, 64);
 }
 
+function fileStem() {
+  return shown ? shown.info.fileStem || sanitizeName(shown.info.robotName) : 'robot';
+}
+
 function renderDownloads(info) {
   const box = $('downloads');
   box.replaceChildren();
+  box.dataset.ready = 'false';
   // the same identifier the generated code uses (its #include and function names), when the module gives it
   const stem = info.fileStem || sanitizeName(info.robotName);
   for (const t of TARGETS) {
@@ -527,18 +759,44 @@ function renderDownloads(info) {
   }
 }
 
+function saveBlob(blob, fileName) {
+  const url = URL.createObjectURL(blob);
+  const a = el('a', { href: url, download: fileName });
+  a.style.display = 'none';
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 30000);
+}
+
 async function download(t, fileName, button) {
-  if (!modelWorker) return;
+  if (!shown) return;
+  const t0 = performance.now();
   button.disabled = true;
+  let waited = false;
   try {
-    const { text } = await modelWorker.call('export', { target: t.target });
-    const url = URL.createObjectURL(new Blob([text], { type: `${t.mime};charset=utf-8` }));
-    const a = el('a', { href: url, download: fileName });
-    a.style.display = 'none';
-    document.body.append(a);
-    a.click();
-    a.remove();
-    setTimeout(() => URL.revokeObjectURL(url), 30000);
+    let blob = null;
+    const st = exportsState;
+    if (st && st.seq === shown.seq) {
+      let files = st.files;
+      if (!files) {
+        waited = true;
+        files = await st.promise.catch((e) => {
+          if (e instanceof Cancelled) return null; // that worker was replaced: ask the model worker
+          throw e;
+        });
+      }
+      const f = files?.[t.target];
+      if (f && f.error) throw new Error(f.error);
+      if (f instanceof Blob) blob = f;
+    }
+    if (!blob) {
+      waited = true;
+      const { text } = await modelWorker.call('export', { target: t.target });
+      blob = new Blob([text], { type: `${t.mime};charset=utf-8` });
+    }
+    saveBlob(blob, fileName);
+    T.downloads.push({ target: t.target, ms: performance.now() - t0, waited });
   } catch (e) {
     if (!(e instanceof Cancelled)) showError(`Export to ${t.label} failed: ${e.message}`);
   } finally {
@@ -546,7 +804,7 @@ async function download(t, fileName, button) {
   }
 }
 
-// ---------------------------------------------------------------- expressions list (lazy KaTeX)
+// ---------------------------------------------------------------- expressions list (lazy development and KaTeX)
 
 const KIND_TITLES = {
   P: 'Joint forces P_i',
@@ -554,10 +812,18 @@ const KIND_TITLES = {
   C: 'Coriolis and centrifugal coefficients C_ijk',
   hG: 'Gravity terms hG_i',
 };
+const REASONS = {
+  budget: 'over the size budget',
+  work: 'over the work limit',
+  bound: "over the model's total budget",
+  degree: 'degree too high',
+  cancelled: 'cancelled',
+};
 const FIRST_ROWS = 8; // rows of a long aligned sum rendered at once (KaTeX output is costly to lay out); the rest in the background
 const CHUNK_ROWS = 12; // rows per background KaTeX call
 let observer = null;
 let inflight = new Set();
+let entryMap = new Map(); // expression name -> its <details> in the shown list
 
 function katexReady() {
   if (window.katex) return Promise.resolve(window.katex);
@@ -683,29 +949,30 @@ async function renderTex(target, tex) {
   runBackground();
 }
 
-function makeEntry({ key, title, badge, sub, addends, load }) {
+function makeEntry({ key, title, badge, sub, open, load }) {
   const d = el('details', { class: 'expr', dataset: { key, search: `${key} ${title}`.toLowerCase() } });
-  const long = addends > LONG_ADDENDS;
-  d.open = !long;
-  if (long) d.classList.add('long');
+  d.open = !!open;
   d.append(
     el('summary', {},
       el('span', { class: 'expr-name', text: title }),
       badge ? el('span', { class: 'kind', text: badge }) : null,
-      el('span', { class: 'expr-counts', text: sub })));
+      el('span', { class: 'expr-counts', text: sub }),
+      el('span', { class: 'expr-note' })));
   const body = el('div', { class: 'expr-body' });
   d.append(body);
   d._state = 'idle'; // idle | loading | done
   d._load = load;
   d._visible = false;
+  d._seq = shown?.seq;
   d.addEventListener('toggle', () => maybeRender(d));
   return d;
 }
 
 function maybeRender(d) {
-  if (d._state !== 'idle' || !d.open || d.hidden) return;
+  if (d._state !== 'idle' || !d.open || d.hidden || !d.isConnected || d._seq !== shown?.seq) return;
   if (!d._visible && !isOnScreen(d)) return;
   d._state = 'loading';
+  d.querySelector('.expr-note').textContent = '';
   const body = d.lastChild;
   body.replaceChildren(el('p', { class: 'note', text: 'rendering…' }));
   const p = d._load(body).then(
@@ -716,6 +983,12 @@ function maybeRender(d) {
     (e) => {
       if (e instanceof Cancelled) {
         d._state = 'idle';
+        if (d._userCancelled) {
+          d._userCancelled = false;
+          body.replaceChildren();
+          d.open = false;
+          d.querySelector('.expr-note').textContent = 'cancelled: open to try again';
+        } else setTimeout(() => maybeRender(d), 0); // its worker was replaced: ask the current one
         return;
       }
       d._state = 'done';
@@ -763,6 +1036,37 @@ function newObserver() {
     { rootMargin: '300px 0px' });
 }
 
+/** The line under an expression's name: its counts once developed, else what opening it does. */
+function exprSub(e) {
+  if (e.status === 'not developed') return `too large to develop (${REASONS[e.reason] ?? e.reason ?? 'over a limit'})`;
+  if (e.status !== 'developed' || !e.developed) {
+    return e.onDemand ? 'not developed yet (above 12 DOF, P_i only when asked): open to develop' : 'not developed yet: open to develop';
+  }
+  const d = e.developed;
+  const r = e.reduced;
+  return r ? `${d.addends} → ${r.addends} addends, ${d.mul} → ${r.mul} mul` : `${d.addends} addends, ${d.mul} mul (developed)`;
+}
+
+function setEntryInfo(d, info) {
+  d._info = info;
+  d.dataset.status = info.status;
+  d.querySelector('.expr-counts').textContent = exprSub(info);
+}
+
+/** New counts for the shown entries (the background reduction has finished). */
+function updateEntries(exprs) {
+  for (const e of exprs) {
+    const d = entryMap.get(e.name);
+    if (!d) continue;
+    // an entry that came from the shadow model (developed and reduced alone) keeps its reduced counts if the
+    // full reduction has none for it
+    setEntryInfo(d, e.reduced || !d._info?.reduced ? e : { ...e, reduced: d._info.reduced });
+  }
+}
+
+const FIRST_ENTRIES = 600; // expression entries built with the summary; the rest (a 101-DOF robot has 5353) in the background
+const ENTRY_CHUNK = 400; // entries per background step
+
 function renderExpressionList(info) {
   newObserver();
   let t = performance.now();
@@ -775,63 +1079,199 @@ function renderExpressionList(info) {
   old.before(list);
   whenIdle(() => old.remove());
   t = measure('list swapped', t);
-  const seq = shown.seq;
-  const worker = modelWorker;
+  entryMap = new Map();
   const groups = new Map();
   for (const e of info.expressions) {
     if (!groups.has(e.kind)) groups.set(e.kind, []);
     groups.get(e.kind).push(e);
   }
   const frag = document.createDocumentFragment();
-  const allEntries = [];
+  const todo = []; // [section, expression info] in list order
   for (const [kind, exprs] of groups) {
     const g = el('section', { class: 'group', dataset: { kind } }, el('h3', { text: `${KIND_TITLES[kind] ?? kind} (${exprs.length})` }));
-    for (const e of exprs) {
-      const addends = Math.max(e.developed?.addends ?? 0, e.reduced?.addends ?? 0);
-      const sub = `${e.developed?.addends ?? '?'} → ${e.reduced?.addends ?? '?'} addends, ${e.developed?.mul ?? '?'} → ${e.reduced?.mul ?? '?'} mul`;
-      const entry = makeEntry({
-        key: e.name,
-        title: e.name,
-        badge: e.kind,
-        sub,
-        addends,
-        load: async (body) => {
-          if (addends > HUGE_ADDENDS) await confirmHuge(body, addends);
-          // LaTeX that came with the load reply (the featured H11), else one batched request per task.
-          const r = info.latex?.[e.name] ?? (await worker.latex(e.name));
-          if (info.latex) delete info.latex[e.name];
-          if (shown?.seq !== seq) throw new Cancelled();
-          body.replaceChildren();
-          const pair = el('div', { class: 'pair' });
-          body.append(pair);
-          const a = texBlock('developed', e.developed, pair);
-          const b = texBlock('reduced', e.reduced, pair);
-          const t = performance.now();
-          await renderTex(b, r.reduced);
-          await renderTex(a, r.developed);
-          measure(`KaTeX ${e.name}`, t);
-        },
-      });
-      entry.dataset.name = e.name;
-      g.append(entry);
-      allEntries.push(entry);
-    }
+    for (const e of exprs) todo.push([g, e]);
     frag.append(g);
   }
+  const build = (from, to) => {
+    const made = [];
+    for (const [g, e] of todo.slice(from, to)) {
+      const latest = shown?.info.expressions === info.expressions ? e : shown?.info.expressions.find((x) => x.name === e.name) ?? e;
+      const entry = makeEntry({ key: e.name, title: e.name, badge: e.kind, sub: exprSub(latest), open: false, load: (body) => openExpression(entry, e.name, body) });
+      entry.dataset.name = e.name;
+      setEntryInfo(entry, latest);
+      entryMap.set(e.name, entry);
+      g.append(entry);
+      made.push(entry);
+    }
+    return made;
+  };
+  const first = build(0, FIRST_ENTRIES);
   t = measure('list built', t);
   list.append(frag);
-  for (const e of allEntries) observer.observe(e);
+  for (const e of first) observer.observe(e);
   t = measure('list appended', t);
   applyFilter();
   measure('list filtered', t);
+  for (let from = FIRST_ENTRIES; from < todo.length; from += ENTRY_CHUNK) {
+    background.push({
+      target: list,
+      run: () => {
+        const terms = filterTerms();
+        for (const e of build(from, from + ENTRY_CHUNK)) {
+          e.hidden = !matches(e, terms);
+          observer.observe(e);
+        }
+        updateFilterCount(terms);
+      },
+    });
+  }
+}
+
+function fmtSec(ms) {
+  return `${(ms / 1000).toFixed(1)} s`;
+}
+
+/** Ask the model worker to develop one expression; a progress bar and a Cancel button in the entry meanwhile. */
+function developInEntry(d, name, body) {
+  const w = modelWorker;
+  const t0 = performance.now();
+  const bar = el('div', { class: 'progress-bar' });
+  const track = el('div', { class: 'progress-track indeterminate', role: 'progressbar', 'aria-valuemin': '0', 'aria-valuemax': '100', 'aria-valuenow': '0' }, bar);
+  const label = el('span', { class: 'dev-phase', text: `waiting for the worker to develop ${name}…` });
+  const time = el('span', { class: 'dev-time' });
+  const cancel = el('button', { type: 'button', class: 'cancel-develop', text: 'Cancel' });
+  body.replaceChildren(el('div', { class: 'progress develop-progress' }, el('div', { class: 'progress-label' }, label, ' ', time), track, cancel));
+  const tick = setInterval(() => (time.textContent = fmtSec(performance.now() - t0)), 200);
+  cancel.addEventListener('click', () => {
+    d._userCancelled = true;
+    T.develops.push({ name, ms: performance.now() - t0, outcome: 'cancelled' });
+    cancelDevelop(w, name);
+  }, { once: true });
+  const onProgress = (p) => {
+    const frac = p.total > 0 ? p.done / p.total : 0;
+    if (p.stage === 'develop') {
+      label.textContent = `developing ${name}: graph node ${p.done} / ${p.total}`;
+      setBar(track, bar, frac, false);
+    } else if (p.done < p.total) {
+      label.textContent = `reducing ${name}: developing it on the reduced model, node ${p.done} / ${p.total}`;
+      setBar(track, bar, frac, false);
+    } else {
+      label.textContent = `reducing ${name}: trigonometric identities…`;
+      setBar(track, bar, 0, true);
+    }
+  };
+  d.dataset.developing = 'true';
+  const p = w.call('expr', { name, maxLatexAddends: HUGE_ADDENDS }, onProgress);
+  return p.then(
+    (r) => {
+      T.develops.push({ name, ms: performance.now() - t0, outcome: r.tooLarge ? 'too large' : 'developed', addends: r.info?.developed?.addends ?? null });
+      return r;
+    },
+    (e) => {
+      if (!(e instanceof Cancelled)) T.develops.push({ name, ms: performance.now() - t0, outcome: `error: ${e.message}` });
+      throw e;
+    }).finally(() => {
+    clearInterval(tick);
+    delete d.dataset.developing;
+  });
+}
+
+async function openExpression(d, name, body) {
+  const seq = shown.seq;
+  const info = shown.info;
+  let r = null;
+  if (info.latex?.[name]) {
+    // LaTeX that came with the load reply (the featured H11)
+    r = { info: info.expressions.find((e) => e.name === name) ?? d._info, latex: info.latex[name] };
+    delete info.latex[name];
+  } else r = await developInEntry(d, name, body);
+  if (shown?.seq !== seq) throw new Cancelled();
+  setEntryInfo(d, r.info);
+  if (r.tooLarge) return renderTooLarge(d, name, body, r.message, seq);
+  const addends = Math.max(r.info.developed?.addends ?? 0, r.info.reduced?.addends ?? 0);
+  let latex = r.latex;
+  if (!latex) {
+    if (addends > MAX_RENDER_ADDENDS) return renderTooLong(name, body, r.info);
+    await confirmHuge(body, addends);
+    body.replaceChildren(el('p', { class: 'note', text: 'fetching the LaTeX…' }));
+    latex = await modelWorker.call('latex', { name });
+    if (shown?.seq !== seq) throw new Cancelled();
+  }
+  body.replaceChildren();
+  const pair = el('div', { class: 'pair' });
+  body.append(pair);
+  const a = texBlock('developed', r.info.developed, pair);
+  const b = texBlock('reduced', r.info.reduced, pair);
+  const t = performance.now();
+  if (latex.reduced) await renderTex(b, latex.reduced);
+  else {
+    b.append(el('p', { class: 'note', text: (r.info.developed?.addends ?? 0) > 20000
+      ? 'Not reduced here: it is too long to reduce on its own in the page.'
+      : 'The reduced form comes with the reduction of the whole model.' }));
+  }
+  await renderTex(a, latex.developed);
+  measure(`KaTeX ${name}`, t);
+}
+
+/** Over the size budget / work limit: say so, with the message, and show the calculating graph instead. */
+async function renderTooLarge(d, name, body, message, seq) {
+  d.dataset.status = 'not developed';
+  const eqs = el('div', { class: 'graph-eqs' });
+  const note = el('p', { class: 'note graph-eqs-note', text: 'loading the graph equations…' });
+  body.replaceChildren(
+    el('div', { class: 'too-large', role: 'status' },
+      el('p', { class: 'too-large-title', text: `${name} is too large to develop.` }),
+      el('p', { class: 'too-large-message', text: message })),
+    el('h4', { text: 'Its graph form stands in for it (in the code and the LaTeX downloads too): the Newton–Euler calculating graph' }),
+    note, eqs);
+  const g = await modelWorker.call('graphSlice', { which: 'newton_euler', from: 0, to: GRAPH_PREVIEW, name });
+  if (shown?.seq !== seq) throw new Cancelled();
+  const list = g.own ? [g.own, ...g.equations.filter((e) => e.name !== g.own.name)] : g.equations;
+  note.textContent = g.total > g.equations.length
+    ? `The first ${g.equations.length} of ${g.total} equations${g.own ? ` (and ${g.own.name} itself first)` : ''}; ` +
+      'all of them are listed under “Newton–Euler calculating graph” below the expressions.'
+    : `All ${g.total} equations${g.own ? ` (${g.own.name} itself first)` : ''}.`;
+  const katex = await katexReady();
+  const CHUNK = 25;
+  const chunk = (from) => () => {
+    const frag = document.createDocumentFragment();
+    for (const e of list.slice(from, from + CHUNK)) {
+      const div = el('div', { class: 'graph-eq', dataset: { name: e.name } });
+      katexInto(katex, div, e.latex, e.latex);
+      frag.append(div);
+    }
+    eqs.append(frag);
+  };
+  chunk(0)();
+  for (let from = CHUNK; from < list.length; from += CHUNK) background.push({ target: eqs, run: chunk(from) });
+  runBackground();
+}
+
+/** Developed, but too long to typeset: offer its LaTeX as a file. */
+function renderTooLong(name, body, info) {
+  const b = el('button', { type: 'button', class: 'tex-download', text: `Download ${name} as LaTeX (.tex)` });
+  b.addEventListener('click', async () => {
+    b.disabled = true;
+    try {
+      const r = await modelWorker.call('latex', { name });
+      const text = r.reduced ? `% ${name}, fully developed\n${r.developed}\n\n% ${name}, reduced\n${r.reduced}\n` : `% ${name}, fully developed\n${r.developed}\n`;
+      saveBlob(new Blob([text], { type: 'application/x-tex;charset=utf-8' }), `${fileStem()}_${sanitizeName(name)}.tex`);
+    } catch (e) {
+      if (!(e instanceof Cancelled)) showError(`LaTeX of ${name}: ${e.message}`);
+    } finally {
+      b.disabled = false;
+    }
+  });
+  body.replaceChildren(
+    el('p', { class: 'note', text: `${name} is developed (${countsText(info.developed)}) but too long to typeset here.` }), b);
 }
 
 /** The graph equations (hundreds of entries) are listed after the expressions have been rendered. */
-async function addGraphGroups(info, seq, worker) {
+async function addGraphGroups(seq, whichList) {
   let names;
   const t = performance.now();
   try {
-    names = await worker.call('graphNames');
+    names = await modelWorker.call('graphNames');
   } catch (e) {
     if (shown?.seq === seq && !(e instanceof Cancelled)) $('expr-list').append(el('p', { class: 'error-inline', text: `graph equations: ${e.message}` }));
     return;
@@ -840,44 +1280,42 @@ async function addGraphGroups(info, seq, worker) {
   const graphTitles = { newton_euler: 'Newton–Euler calculating graph (starting model)', reduced: 'Reduced calculating graph' };
   const list = $('expr-list');
   const GRAPH_CHUNK = 100;
-  for (const which of ['newton_euler', 'reduced']) {
+  for (const which of whichList) {
     const ns = names[which] ?? [];
-    if (!ns.length) continue;
+    if (!ns.length || list.querySelector(`.group.graph[data-kind="${which}"]`)) continue;
     const g = el('section', { class: 'group graph', dataset: { kind: which } }, el('h3', { text: `${graphTitles[which]} (${ns.length} equations)` }));
     list.append(g);
-    for (let from = 0; from < ns.length; from += GRAPH_CHUNK) background.push({ target: g, run: () => addGraphEntries(g, which, ns, from, Math.min(ns.length, from + GRAPH_CHUNK), seq, worker) });
+    for (let from = 0; from < ns.length; from += GRAPH_CHUNK) background.push({ target: g, run: () => addGraphEntries(g, which, ns, from, Math.min(ns.length, from + GRAPH_CHUNK), seq) });
   }
   if (names.errors?.length) list.append(el('p', { class: 'error-inline', text: names.errors.join('; ') }));
-  background.push({ target: list, run: () => measure(`load ${seq}: graph equations listed`, t) });
+  background.push({ target: list, run: () => measure(`load ${seq}: graph equations listed (${whichList.join(', ')})`, t) });
   applyFilter();
   runBackground();
 }
 
-function addGraphEntries(g, which, ns, from, to, seq, worker) {
+function addGraphEntries(g, which, ns, from, to, seq) {
   const frag = document.createDocumentFragment();
   const allEntries = [];
   const terms = filterTerms();
   for (let index = from; index < to; index++) {
     const name = ns[index];
-    {
-      const entry = makeEntry({
-        key: `${which}:${name}`,
-        title: name,
-        badge: which === 'reduced' ? 'reduced graph' : 'NE graph',
-        sub: '',
-        addends: 0,
-        load: async (body) => {
-          const r = await worker.call('graph', { which, index });
-          if (shown?.seq !== seq) throw new Cancelled();
-          const tex = el('div', { class: 'tex' });
-          body.replaceChildren(tex);
-          await renderTex(tex, r.latex);
-        },
-      });
-      entry.hidden = !matches(entry, terms);
-      frag.append(entry);
-      allEntries.push(entry);
-    }
+    const entry = makeEntry({
+      key: `${which}:${name}`,
+      title: name,
+      badge: which === 'reduced' ? 'reduced graph' : 'NE graph',
+      sub: '',
+      open: false,
+      load: async (body) => {
+        const r = await modelWorker.call('graph', { which, index });
+        if (shown?.seq !== seq) throw new Cancelled();
+        const tex = el('div', { class: 'tex' });
+        body.replaceChildren(tex);
+        await renderTex(tex, r.latex);
+      },
+    });
+    entry.hidden = !matches(entry, terms);
+    frag.append(entry);
+    allEntries.push(entry);
   }
   g.append(frag);
   for (const e of allEntries) observer.observe(e);
@@ -885,6 +1323,7 @@ function addGraphEntries(g, which, ns, from, to, seq, worker) {
 }
 
 function confirmHuge(body, addends) {
+  if (addends <= HUGE_ADDENDS) return Promise.resolve();
   return new Promise((resolve) => {
     const b = el('button', { type: 'button', text: `Render ${addends} addends (may take a while)` });
     b.addEventListener('click', () => resolve(), { once: true });
@@ -948,17 +1387,17 @@ function setupDrop() {
     ev.preventDefault();
     depth = 0;
     overlay.classList.remove('on');
-    loadFile(ev.dataTransfer.files[0]);
+    loadFile(ev.dataTransfer.files[0], performance.now());
   });
 }
 
 async function main() {
   setupDrop();
-  $('cancel').addEventListener('click', () => cancelJob(false));
+  $('cancel').addEventListener('click', cancelClicked);
   $('file-input').addEventListener('change', (ev) => {
     const f = ev.target.files?.[0];
     ev.target.value = '';
-    loadFile(f);
+    loadFile(f, performance.now());
   });
   let filterTimer = 0;
   $('filter').addEventListener('input', () => {

@@ -7,21 +7,47 @@
 //                                                                      and compiles pkg/symdyn_bg.wasm itself
 //                   {req, op: 'hello'}
 //                   {req, op: 'load', source: {kind: 'bundled', id} | {kind: 'text', text, fileName}, options: {symbolic},
-//                         latex?: [name]}                      latex: expressions whose LaTeX comes with the reply
-//                   {req, op: 'latex', names: [name]}          expression LaTeX, developed and reduced, for each name
-//                   {req, op: 'latex', name}                   (single name; result {developed, reduced})
+//                         latex?: [name], exports?: boolean, reduce?: boolean}
+//                        generate only (the robot, the calculating graph, the recursion of every output: fast for
+//                        any size). latex: expressions developed at once whose LaTeX comes with the reply.
+//                        exports: after the reply, every export target is computed and pushed as an event (below),
+//                        before any later request is handled, so downloads never wait behind a long job.
+//                        reduce: develop every expression of the default set (per expression, progress per graph
+//                        node) and reduce the model (phases 3 and 4) before replying.
+//                   {req, op: 'expr', name, maxLatexAddends}   develop one expression (progress per graph node) and,
+//                        when small enough, its reduced form; result {info, latex?: {developed, reduced?}} or
+//                        {info, tooLarge: true, message} when it is over the size budget / work limit
+//                   {req, op: 'latex', name}                   {developed, reduced?} of a developed expression
 //                   {req, op: 'graphNames'}                    {newton_euler: [name], reduced: [name], errors: [msg]}
 //                   {req, op: 'graph', which: 'newton_euler' | 'reduced', index}
+//                   {req, op: 'graphSlice', which, from, to, name?}   {total, equations: [{name, latex}], own?}
+//                        own: the equation named `name` (an output P_i is a variable of the Newton–Euler graph)
 //                   {req, op: 'export', target}
 //   worker -> page  {req, progress: {stage, phase, done, total}}
 //                   {req, ok: true, result, marks}
 //                   {req, ok: false, message, fatal, marks}
+//                   {req, event: 'exports', files: {target: Blob}, ms, marks}   after the reply to a load with exports
 //   marks: [{name, start, end}] in epoch milliseconds (performance.timeOrigin + performance.now()), the worker's
 //   measurements since its previous reply; the page rebases them onto its own clock (window.symdynTimings).
 // The model is replaced only when a load succeeds, so a bad file leaves the previous model usable.
 // Messages are handled strictly in arrival order.
 
 import init, { generate, reduce, exportModel, bundledRobots, version } from './pkg/symdyn.js';
+
+const EXPORT_TARGETS = {
+  c: 'text/x-c',
+  'c-header': 'text/x-c',
+  rust: 'text/x-rust',
+  js: 'text/javascript',
+  ts: 'text/plain',
+  python: 'text/x-python',
+  numpy: 'text/x-python',
+  matlab: 'text/plain',
+  latex: 'application/x-tex',
+};
+// An expression developed on a model that is not reduced gets its reduced form (trigonometric identities) only up
+// to this many addends: that step reports no progress and grows faster than linearly (300,000 addends: ~30 s).
+const REDUCE_ONE_MAX_ADDENDS = 20000;
 
 const epoch = () => performance.timeOrigin + performance.now();
 let marks = [];
@@ -41,7 +67,9 @@ const workerStart = epoch();
 measure('worker evaluated', performance.timeOrigin, workerStart);
 
 let ready = null; // init promise, made by the first message
-let model = null; // reduced Model shown by the page
+let model = null; // the Model shown by the page: generated only, or reduced (load with reduce)
+let shadow = null; // reduce(model, {develop: 'none'}) of a generated-only model: develop there also reduces
+let infos = null; // Map name -> ExprInfo (the default set and whatever was developed since)
 let graphs = null; // { newton_euler: [{name, latex}], reduced: [...] }, filled lazily
 
 function startWasm(module) {
@@ -55,8 +83,10 @@ function errorMessage(e) {
   if (e instanceof Error) return e.message || String(e);
   return String(e);
 }
+const isTrap = (e) => typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
 
-function progressPoster(req, stage) {
+/** A throttled progress callback: at most one message per 40 ms, always the first and the last of a phase. */
+function progressPoster(req, stage, extra) {
   let last = 0;
   let lastPhase = '';
   return (p) => {
@@ -67,7 +97,7 @@ function progressPoster(req, stage) {
     if (phase !== lastPhase || done >= total || now - last > 40) {
       last = now;
       lastPhase = phase;
-      postMessage({ req, progress: { stage, phase, done, total } });
+      postMessage({ req, progress: { stage, phase, done, total, ...(extra ? extra() : null) } });
     }
   };
 }
@@ -75,13 +105,43 @@ function progressPoster(req, stage) {
 function counts(c) {
   return c ? { addends: c.addends, mul: c.mul, add: c.add, trig: c.trig } : null;
 }
+function plainInfo(e) {
+  const o = { name: e.name, kind: e.kind, latexName: e.latexName, status: e.status, developed: counts(e.developed), reduced: counts(e.reduced) };
+  if (e.reason) o.reason = e.reason;
+  if (e.message) o.message = e.message;
+  return o;
+}
+// Above 12 DOF the default set has no P_i (each is about as large as the C row it contains): the page lists
+// them anyway, developed only when opened; their state is kept here until the model reports it.
+let extraP = null; // Map name -> ExprInfo of those P_i
+
+function refreshInfos() {
+  const list = model.expressions().map(plainInfo);
+  if (!extraP) {
+    extraP = new Map();
+    if (!list.some((e) => e.kind === 'P')) {
+      for (let i = 1; i <= model.dofNames.length; i++) {
+        extraP.set(`P${i}`, { name: `P${i}`, kind: 'P', latexName: `P_{${i}}`, status: 'pending', developed: null, reduced: null, onDemand: true });
+      }
+    }
+  }
+  infos = new Map();
+  const byName = new Map(list.map((e) => [e.name, e]));
+  for (const [name, e] of extraP) infos.set(name, byName.get(name) ? { ...byName.get(name), onDemand: true } : e);
+  for (const e of list) if (!infos.has(e.name)) infos.set(e.name, e);
+}
+function setInfo(name, info) {
+  if (extraP.has(name)) extraP.set(name, (info = { ...info, onDemand: true }));
+  infos.set(name, info);
+  return info;
+}
 
 function getGraph(which) {
   graphs ??= {};
   if (!graphs[which]) {
     const t = epoch();
     try {
-      graphs[which] = model.graphEquations(which);
+      graphs[which] = which === 'reduced' && !model.reduced ? [] : model.graphEquations(which);
     } catch (e) {
       graphs[which] = [];
       graphs[which + 'Error'] = errorMessage(e);
@@ -91,67 +151,193 @@ function getGraph(which) {
   return graphs[which];
 }
 
-function latexOf(name) {
-  return { developed: model.latex(name, 'developed'), reduced: model.latex(name, 'reduced') };
+/** Develop every expression of the default set, one at a time (progress per expression and per graph node). */
+function developAll(req) {
+  const names = [...infos.values()].filter((e) => e.status === 'pending').map((e) => e.name);
+  let i = 0;
+  let current = '';
+  const post = progressPoster(req, 'reduce', () => ({ expr: current, exprDone: i, exprTotal: names.length }));
+  for (; i < names.length; i++) {
+    current = names[i];
+    post({ phase: 'develop', done: i, total: names.length });
+    try {
+      model.develop(current, (p) => post({ phase: 'develop', done: i + (p.total > 0 ? p.done / p.total : 0), total: names.length }));
+    } catch (e) {
+      if (isTrap(e)) throw e;
+      // over the size budget or the work limit: recorded in the model, the graph form stands in
+    }
+  }
+  post({ phase: 'develop', done: names.length, total: names.length });
 }
 
-function load({ req, source, options, latex }) {
-  let urdf;
-  let fileName;
+function sourceText(source) {
   if (source.kind === 'bundled') {
     const r = bundledRobots().find((b) => b.id === source.id);
     if (!r) throw new Error(`no bundled robot with id "${source.id}"`);
-    urdf = r.urdf;
-    fileName = r.name;
-  } else {
-    urdf = source.text;
-    fileName = source.fileName;
+    return { urdf: r.urdf, fileName: r.name };
   }
-  const symbolic = !!(options && options.symbolic);
-  const t0 = epoch();
-  const developed = generate(urdf, { symbolic }, progressPoster(req, 'generate'));
-  const t1 = measure('generate', t0);
-  let reduced;
-  try {
-    reduced = reduce(developed, {}, progressPoster(req, 'reduce'));
-  } finally {
-    developed.free();
-  }
-  const t2 = measure('reduce', t1);
-  if (model) model.free();
-  model = reduced;
-  graphs = null; // graph equations are asked for separately (graphNames), after the page has rendered
+  return { urdf: source.text, fileName: source.fileName };
+}
+
+function summary(fileName, timings) {
   const st = model.stats();
-  const exprs = model.expressions();
-  const known = new Set(exprs.map((e) => e.name));
-  const result = {
+  return {
     fileName,
     robotName: model.robotName,
     fileStem: model.fileStem,
     dofNames: Array.from(model.dofNames),
     symbolic: model.symbolic,
+    reduced: model.reduced,
     parameterNames: Array.from(model.parameterNames()),
-    expressions: exprs.map((e) => ({
-      name: e.name,
-      kind: e.kind,
-      latexName: e.latexName,
-      developed: counts(e.developed),
-      reduced: counts(e.reduced),
-    })),
+    expressions: [...infos.values()],
     stats: {
       phases: st.phases.map((p) => ({ phase: p.phase, label: p.label, counts: counts(p.counts) })),
       newtonEuler: { ...st.newtonEuler },
       chosen: st.chosen.map((c) => ({ output: c.output, form: c.form, closed: counts(c.closed), recursive: counts(c.recursive) })),
       droppedAddends: st.droppedAddends,
+      identities: st.identities,
+      identicalExpressions: st.identicalExpressions,
     },
     latex: {},
-    timings: { generateMs: t1 - t0, reduceMs: t2 - t1 },
+    timings,
   };
-  const t3 = measure('stats+expressions', t2);
-  for (const name of latex ?? []) if (known.has(name)) result.latex[name] = latexOf(name);
-  if (latex?.length) measure(`latex(${latex.join(',')})`, t3);
+}
+
+function load(msg) {
+  const { req, source, options, latex } = msg;
+  const { urdf, fileName } = sourceText(source);
+  const symbolic = !!(options && options.symbolic);
+  const t0 = epoch();
+  let m = generate(urdf, { symbolic }, progressPoster(req, 'generate'));
+  const t1 = measure('generate', t0);
+  const timings = { generateMs: t1 - t0 };
+  // Adopt the new model only now (a bad file leaves the previous one usable).
+  if (shadow) shadow.free();
+  if (model) model.free();
+  shadow = null;
+  model = m;
+  graphs = null;
+  extraP = null;
+  refreshInfos();
+  let t = measure('expressions', t1);
+  if (msg.reduce) {
+    developAll(req);
+    t = measure('develop every expression', t);
+    timings.developMs = t - t1;
+    const r = reduce(model, { develop: 'none' }, progressPoster(req, 'reduce'));
+    model.free();
+    model = r;
+    refreshInfos();
+    const t2 = measure('reduce', t);
+    timings.reduceMs = t2 - t;
+    t = t2;
+  }
+  const result = summary(fileName, timings);
+  if (latex?.length) ensureShadow();
+  for (const name of latex ?? []) {
+    if (!infos.has(name)) continue;
+    const r = expr({ req, name, maxLatexAddends: 3000 });
+    if (r.latex) result.latex[name] = r.latex;
+    result.expressions = [...infos.values()];
+  }
+  if (latex?.length) measure(`latex(${latex.join(',')})`, t);
+  afterReply = () => {
+    if (msg.exports) pushExports(req);
+    ensureShadow();
+  };
   return result;
 }
+
+/** The shadow of a generated-only model, made while nothing is developed yet (so making it reduces nothing). */
+function ensureShadow() {
+  if (shadow || !model || model.reduced) return;
+  const t = epoch();
+  shadow = reduce(model, { develop: 'none' });
+  measure('shadow (reduce, develop none)', t);
+}
+
+/** Every export target as a Blob, pushed to the page right after the load reply. */
+function pushExports(req) {
+  const t0 = epoch();
+  const files = {};
+  for (const [target, mime] of Object.entries(EXPORT_TARGETS)) {
+    const t = epoch();
+    try {
+      files[target] = new Blob([exportModel(model, target)], { type: `${mime};charset=utf-8` });
+    } catch (e) {
+      if (isTrap(e)) throw e;
+      files[target] = { error: errorMessage(e) };
+    }
+    measure(`export ${target}`, t);
+  }
+  const end = measure('every export', t0);
+  postMessage({ req, event: 'exports', files, ms: end - t0, marks: takeMarks() });
+}
+
+const TOO_LARGE = /budget|work limit|too large|bound/i;
+
+function expr({ req, name, maxLatexAddends }) {
+  if (!model) throw new Error('no model loaded');
+  let info = infos.get(name);
+  if (!info) throw new Error(`no expression named "${name}"`);
+  if (info.status === 'pending') {
+    const t = epoch();
+    try {
+      info = setInfo(name, plainInfo(model.develop(name, progressPoster(req, 'develop'))));
+    } catch (e) {
+      if (isTrap(e)) throw e;
+      const message = errorMessage(e);
+      const fresh = model.expressions().find((x) => x.name === name);
+      if (fresh) info = setInfo(name, plainInfo(fresh));
+      measure(`develop ${name} (failed)`, t);
+      if (info.status === 'not developed' || TOO_LARGE.test(message)) {
+        if (info.status !== 'not developed') {
+          const reason = /work limit/i.test(message) ? 'work' : /bound/i.test(message) ? 'bound' : 'budget';
+          info = setInfo(name, { ...info, status: 'not developed', reason, message });
+        }
+        return { info, tooLarge: true, message: info.message ?? message };
+      }
+      throw e;
+    }
+    measure(`develop ${name}`, t);
+  }
+  if (info.status === 'not developed') return { info, tooLarge: true, message: info.message ?? 'over the size budget' };
+  const addends = info.developed?.addends ?? 0;
+  let reducedFrom = info.reduced ? model : null;
+  if (!info.reduced && !model.reduced && addends <= REDUCE_ONE_MAX_ADDENDS) {
+    // the reduced form of this expression alone, on the shadow (a reduced model with nothing developed)
+    const t = epoch();
+    try {
+      ensureShadow();
+      const r = shadow.develop(name, progressPoster(req, 'reduce'));
+      if (r.reduced) {
+        info = setInfo(name, { ...info, reduced: counts(r.reduced) });
+        reducedFrom = shadow;
+      }
+    } catch (e) {
+      if (isTrap(e)) throw e;
+    }
+    measure(`reduce ${name}`, t);
+  } else if (info.reduced && !model.reduced && shadow) reducedFrom = shadow;
+  const out = { info };
+  if (addends <= (maxLatexAddends ?? 3000)) {
+    const t = epoch();
+    out.latex = latexOf(name, reducedFrom);
+    measure(`latex ${name}`, t);
+  }
+  return out;
+}
+
+function latexOf(name, reducedFrom) {
+  const info = infos.get(name);
+  if (reducedFrom === undefined) reducedFrom = info?.reduced ? (model.reduced ? model : shadow) : null;
+  return {
+    developed: model.latex(name, 'developed'),
+    reduced: reducedFrom ? reducedFrom.latex(name, 'reduced') : null,
+  };
+}
+
+let afterReply = null;
 
 function handle(msg) {
   const { op } = msg;
@@ -162,20 +348,11 @@ function handle(msg) {
       return { version: version(), robots: bundledRobots().map((r) => ({ id: r.id, name: r.name })) };
     case 'load':
       return load(msg);
+    case 'expr':
+      return expr(msg);
     case 'latex': {
       if (!model) throw new Error('no model loaded');
-      if (!Array.isArray(msg.names)) return latexOf(msg.name);
-      const t = epoch();
-      const out = msg.names.map((n) => {
-        try {
-          return latexOf(n);
-        } catch (e) {
-          if (typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError) throw e;
-          return { error: errorMessage(e) };
-        }
-      });
-      measure(`latex ×${msg.names.length}`, t);
-      return out;
+      return latexOf(msg.name);
     }
     case 'graphNames': {
       if (!model) throw new Error('no model loaded');
@@ -192,6 +369,14 @@ function handle(msg) {
       const g = getGraph(msg.which)[msg.index];
       if (!g) throw new Error(`no graph equation ${msg.which}[${msg.index}]`);
       return { name: g.name, latex: g.latex };
+    }
+    case 'graphSlice': {
+      if (!model) throw new Error('no model loaded');
+      const all = getGraph(msg.which);
+      const err = graphs[msg.which + 'Error'];
+      if (err) throw new Error(err);
+      const own = msg.name ? all.find((g) => g.name === msg.name) : undefined;
+      return { total: all.length, equations: all.slice(msg.from ?? 0, msg.to ?? all.length), own };
     }
     case 'export': {
       if (!model) throw new Error('no model loaded');
@@ -215,13 +400,23 @@ self.onmessage = async (ev) => {
     return;
   }
   let reply;
+  afterReply = null;
   try {
     reply = { req: msg.req, ok: true, result: handle(msg) };
   } catch (e) {
     // A wasm trap (RuntimeError) leaves the instance unusable: tell the page to drop this worker.
-    const fatal = typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError;
-    reply = { req: msg.req, ok: false, fatal, message: errorMessage(e) };
+    reply = { req: msg.req, ok: false, fatal: isTrap(e), message: errorMessage(e) };
+    afterReply = null;
   }
   reply.marks = takeMarks();
   postMessage(reply);
+  const after = afterReply;
+  afterReply = null;
+  if (after) {
+    try {
+      after();
+    } catch (e) {
+      postMessage({ req: msg.req, event: 'exports', error: errorMessage(e), fatal: isTrap(e), marks: takeMarks() });
+    }
+  }
 };

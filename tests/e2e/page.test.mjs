@@ -8,6 +8,7 @@ import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startServer } from '../../scripts/serve.mjs';
+import { missingTools } from './helpers.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const OUT = path.join(ROOT, 'test-output');
@@ -82,12 +83,9 @@ function hasGcc() {
   }
 }
 
-const missing = [];
-if (!existsSync(path.join(ROOT, 'www/pkg/symdyn_bg.wasm'))) missing.push('www/pkg (run scripts/build-wasm.sh)');
-if (!existsSync(path.join(ROOT, 'www/vendor/katex/katex.min.js'))) missing.push('www/vendor/katex (run scripts/build-wasm.sh)');
-if (!existsSync(CHROMIUM)) missing.push(`chromium at ${CHROMIUM}`);
-// CI sets SYMDYN_REQUIRE_TOOLS: there a missing piece fails the test instead of skipping it
-if (missing.length && process.env.SYMDYN_REQUIRE_TOOLS) throw new Error(`e2e test cannot run: missing ${missing.join(', ')}`);
+// CI sets SYMDYN_REQUIRE_TOOLS: there a missing piece (pkg, KaTeX, chromium, playwright-core) fails the test
+// instead of skipping it
+const missing = missingTools();
 
 test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async (t) => {
   const { chromium } = await import('playwright-core');
@@ -140,7 +138,8 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
       timings.pumaListedMs = st.lastRobotMs;
       timings.pumaBreakdown = st.loads?.[0]?.breakdown ?? null;
       assert.ok(st.loadToRendered > 0 && st.lastRobotMs > 0, 'symdynTimings recorded');
-      // phase chart and chosen forms
+      // phase chart and chosen forms: the PUMA 560 (6 DOF) is developed and reduced in the background
+      await page.waitForSelector('body[data-reduced-seq]', { timeout: LOAD_TIMEOUT });
       assert.equal(await page.locator('#phase-chart .chart-row').count() >= 4, true);
       assert.ok((await page.locator('#chosen tbody tr').count()) >= 1);
       await page.screenshot({ path: path.join(OUT, 'e2e-puma560.png') });

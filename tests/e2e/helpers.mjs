@@ -1,0 +1,65 @@
+// Shared by the page tests (tests/e2e/*.test.mjs): what they need, the browser, the server.
+// Not a test file itself (node --test runs *.test.mjs only).
+import { existsSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const OUT = path.join(ROOT, 'test-output');
+export const CHROMIUM = process.env.SYMDYN_CHROMIUM ?? '/usr/bin/chromium';
+export const LOAD_TIMEOUT = Number(process.env.SYMDYN_E2E_TIMEOUT_MS ?? 300000);
+export const LAUNCH_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+  '--disable-component-update', '--no-first-run', '--disable-quic', '--disable-sync'];
+
+function resolves(spec) {
+  try {
+    import.meta.resolve(spec);
+    return true;
+  } catch {
+    return false;
+  }
+}
+
+/**
+ * What the page tests cannot run without. With SYMDYN_REQUIRE_TOOLS set (CI) a missing piece throws, so the
+ * test file fails loudly instead of being skipped.
+ */
+export function missingTools({ gcc = false } = {}) {
+  const missing = [];
+  if (!existsSync(path.join(ROOT, 'www/pkg/symdyn_bg.wasm'))) missing.push('www/pkg (run scripts/build-wasm.sh)');
+  if (!existsSync(path.join(ROOT, 'www/vendor/katex/katex.min.js'))) missing.push('www/vendor/katex (run scripts/build-wasm.sh)');
+  if (!existsSync(CHROMIUM)) missing.push(`chromium at ${CHROMIUM}`);
+  if (!resolves('playwright-core')) missing.push('the npm package playwright-core (npm ci)');
+  if (gcc && !hasGcc()) missing.push('gcc');
+  if (missing.length && process.env.SYMDYN_REQUIRE_TOOLS) throw new Error(`e2e test cannot run: missing ${missing.join(', ')}`);
+  return missing;
+}
+
+export function hasGcc() {
+  try {
+    execFileSync('gcc', ['--version'], { stdio: 'ignore' });
+    return true;
+  } catch {
+    return false;
+  }
+}
+
+/** Largest relative difference description, or null when a and b agree within rel (of b's largest entry). */
+export function relClose(a, b, rel = 1e-9) {
+  let scale = 1e-9;
+  for (const x of b) scale = Math.max(scale, Math.abs(x));
+  for (let i = 0; i < b.length; i++) {
+    if (!(Math.abs(a[i] - b[i]) <= rel * scale)) return `entry ${i}: ${a[i]} vs ${b[i]}`;
+  }
+  return a.length === b.length ? null : `length ${a.length} vs ${b.length}`;
+}
+
+export const ms = (x) => (x == null || Number.isNaN(x) ? '—' : `${Math.round(x)} ms`);
+
+/** A markdown-ish table of rows (arrays of strings), the first row the header. */
+export function table(rows) {
+  const w = rows[0].map((_, i) => Math.max(...rows.map((r) => String(r[i]).length)));
+  const fmt = (r) => `| ${r.map((c, i) => String(c).padEnd(w[i])).join(' | ')} |`;
+  return [fmt(rows[0]), `|${w.map((n) => '-'.repeat(n + 2)).join('|')}|`, ...rows.slice(1).map(fmt)].join('\n');
+}
