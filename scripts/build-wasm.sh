@@ -2,7 +2,9 @@
 # Build the symdyn WebAssembly package and the static page's build outputs. Idempotent.
 #
 #   1. wasm-pack build --target web --release --out-dir pkg   (wasm-opt from npm `binaryen` on PATH)
-#   2. patch pkg/package.json so the package works from Node ESM and from a browser without a bundler
+#   2. the package's JS layer from npm/ (entries symdyn.js and symdyn.node.js over the generated glue, now
+#      symdyn_glue.js; README; LICENSE-*), init/initSync in symdyn.d.ts, and pkg/package.json (exports map with
+#      a "node" condition, metadata)
 #   3. copy pkg/ to www/pkg/ and KaTeX (katex.min.js, katex.min.css, fonts/) to www/vendor/katex/
 #   4. print the .wasm size, raw and gzip
 #
@@ -29,35 +31,79 @@ fi
 
 [ -f pkg/symdyn_bg.wasm ] || { echo "build-wasm.sh: pkg/symdyn_bg.wasm missing" >&2; exit 1; }
 
-# Patch pkg/package.json: ES module, exports map usable by Node and by import maps / plain browsers.
-node --input-type=module - "$ROOT/pkg/package.json" <<'EOF'
-import { readFileSync, writeFileSync, existsSync } from 'node:fs';
+# The package's own JS layer (npm/): the generated glue becomes symdyn_glue.js (internal); npm/symdyn.js is the
+# entry (browsers, bundlers), npm/symdyn.node.js the Node entry (loads the wasm on import); the generated
+# symdyn.d.ts gets npm/symdyn.init.d.ts for init/initSync and a sentence on free(). Idempotent: with
+# SYMDYN_SKIP_WASM_PACK=1 an already patched pkg/ is left as it is.
+node --input-type=module - "$ROOT" <<'EOF'
+import { readFileSync, writeFileSync, existsSync, copyFileSync } from 'node:fs';
 import path from 'node:path';
-const file = process.argv[2];
-const dir = path.dirname(file);
+const root = process.argv[2];
+const pkgDir = path.join(root, 'pkg');
+const npm = path.join(root, 'npm');
+const at = (f) => path.join(pkgDir, f);
+const die = (msg) => { console.error(`build-wasm.sh: ${msg}`); process.exit(1); };
+
+// 1. glue -> symdyn_glue.js
+const entry = readFileSync(at('symdyn.js'), 'utf8');
+if (entry.includes('function __wbg_get_imports')) {
+  writeFileSync(at('symdyn_glue.js'), entry.replace(/^\/\* @ts-self-types=.*\*\/\n/, ''));
+} else if (!existsSync(at('symdyn_glue.js'))) {
+  die('pkg/symdyn.js is neither the wasm-bindgen glue nor accompanied by symdyn_glue.js: rebuild without SYMDYN_SKIP_WASM_PACK');
+}
+for (const f of ['symdyn.js', 'symdyn.node.js', 'README.md']) copyFileSync(path.join(npm, f), at(f));
+for (const f of ['LICENSE-MIT', 'LICENSE-APACHE']) if (existsSync(path.join(root, f))) copyFileSync(path.join(root, f), at(f));
+
+// 2. types: the package's init/initSync, a sentence on free()
+const MARK = '// symdyn: patched by scripts/build-wasm.sh';
+let dts = readFileSync(at('symdyn.d.ts'), 'utf8');
+if (!dts.includes(MARK)) {
+  const cut = dts.indexOf('export type InitInput');
+  if (cut < 0) die('pkg/symdyn.d.ts: no "export type InitInput" (wasm-bindgen output changed?)');
+  const FREE = '    free(): void;\n    [Symbol.dispose](): void;\n';
+  if (!dts.includes(FREE)) die('pkg/symdyn.d.ts: Model.free() not where expected (wasm-bindgen output changed?)');
+  dts = dts.slice(0, cut).replace(FREE,
+    '    /** Release the model\'s WebAssembly memory; a second call does nothing; any other use afterwards throws "model was freed". (Also `model[Symbol.dispose]()` where the runtime has it; not declared, so that the types need no esnext lib.) */\n' +
+    '    free(): void;\n');
+  dts = dts.replace('/* eslint-disable */\n', `/* eslint-disable */\n${MARK}\n`) + readFileSync(path.join(npm, 'symdyn.init.d.ts'), 'utf8');
+  writeFileSync(at('symdyn.d.ts'), dts);
+}
+if (/\bstart\(\)/.test(dts)) die('pkg/symdyn.d.ts still declares start()');
+
+// 3. package.json: ES module; Node takes the entry that loads the wasm itself, everything else init()
+const file = at('package.json');
 const pkg = JSON.parse(readFileSync(file, 'utf8'));
 pkg.name ??= 'symdyn';
 pkg.type = 'module';
-pkg.main = './symdyn.js';
+pkg.main = './symdyn.node.js';
 pkg.module = './symdyn.js';
+pkg.browser = './symdyn.js';
 pkg.types = './symdyn.d.ts';
 pkg.exports = {
-  '.': { types: './symdyn.d.ts', import: './symdyn.js', default: './symdyn.js' },
+  '.': { types: './symdyn.d.ts', browser: './symdyn.js', node: './symdyn.node.js', default: './symdyn.js' },
   './symdyn_bg.wasm': './symdyn_bg.wasm',
   './symdyn.js': './symdyn.js',
   './package.json': './package.json',
 };
-const files = ['symdyn_bg.wasm', 'symdyn.js', 'symdyn.d.ts', 'symdyn_bg.wasm.d.ts', 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE'];
-pkg.files = files.filter((f) => existsSync(path.join(dir, f)));
-pkg.sideEffects = ['./snippets/*'];
-delete pkg.browser;
+const files = ['symdyn_bg.wasm', 'symdyn.js', 'symdyn.node.js', 'symdyn_glue.js', 'symdyn.d.ts', 'symdyn_bg.wasm.d.ts',
+  'README.md', 'LICENSE-MIT', 'LICENSE-APACHE'];
+pkg.files = files.filter((f) => existsSync(at(f)));
+for (const f of ['symdyn.js', 'symdyn.node.js', 'symdyn_glue.js']) if (!pkg.files.includes(f)) die(`pkg/${f} missing`);
+pkg.sideEffects = ['./symdyn.js', './symdyn.node.js', './symdyn_glue.js', './snippets/*'];
+pkg.description = 'Symbolic dynamic models of robots from URDF (Newton-Euler graph, fully developed and reduced expressions) and fast code in C, Rust, JS/TS, Python and MATLAB, in WebAssembly';
+pkg.keywords = ['robotics', 'urdf', 'dynamics', 'inverse-dynamics', 'symbolic', 'code-generation', 'newton-euler', 'webassembly', 'wasm'];
+pkg.engines = { node: '>=18' };
+pkg.license ??= 'MIT OR Apache-2.0';
+// no placeholder addresses in a published package (Cargo.toml's repository is one until the project has its own)
+if (/example\.invalid/.test(JSON.stringify(pkg.repository ?? ''))) delete pkg.repository;
+if (/example\.invalid/.test(String(pkg.homepage ?? ''))) delete pkg.homepage;
 writeFileSync(file, JSON.stringify(pkg, null, 2) + '\n');
 EOF
 
 # Copy the package into the page.
 rm -rf www/pkg
 mkdir -p www/pkg
-cp pkg/symdyn.js pkg/symdyn_bg.wasm pkg/package.json www/pkg/
+cp pkg/symdyn.js pkg/symdyn_glue.js pkg/symdyn_bg.wasm pkg/package.json www/pkg/
 for f in symdyn.d.ts symdyn_bg.wasm.d.ts; do [ -f "pkg/$f" ] && cp "pkg/$f" www/pkg/; done
 [ -d pkg/snippets ] && cp -r pkg/snippets www/pkg/
 

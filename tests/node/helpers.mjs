@@ -1,23 +1,42 @@
 // Shared helpers for the Node tests of the built package (pkg/).
 import { readFileSync, existsSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import path from 'node:path';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 // SYMDYN_PKG=/other/pkg tests another build of the package.
 export const PKG = path.resolve(process.env.SYMDYN_PKG ?? path.join(ROOT, 'pkg'));
 
-/** Import pkg/ through its package.json `exports` and initialise it synchronously with the wasm bytes. */
+/**
+ * Import pkg/ the way Node resolves `import ... from 'symdyn'` (the "node" condition of its exports map, which
+ * loads the wasm on import). `instance` is the loaded instance's exports (`instance.memory` its memory).
+ */
 export async function loadPackage() {
   const pj = path.join(PKG, 'package.json');
   if (!existsSync(pj) || !existsSync(path.join(PKG, 'symdyn_bg.wasm'))) {
     throw new Error('pkg/ is not built: run scripts/build-wasm.sh first');
   }
   const meta = JSON.parse(readFileSync(pj, 'utf8'));
-  const entry = meta.exports?.['.']?.import ?? meta.module ?? meta.main;
-  const mod = await import(path.join(PKG, entry));
-  mod.initSync({ module: readFileSync(path.join(PKG, 'symdyn_bg.wasm')) });
-  return { mod, meta };
+  const entry = meta.exports?.['.']?.node;
+  if (!entry) throw new Error('pkg/package.json: exports["."].node missing');
+  const mod = await import(pathToFileURL(path.join(PKG, entry)).href);
+  const instance = mod.initSync(); // already loaded: returns the instance
+  return { mod, meta, instance };
+}
+
+/** The instance's memory in MiB. */
+export function memoryMiB(instance) {
+  return instance.memory.buffer.byteLength / 2 ** 20;
+}
+
+/** The error `f` throws (fails the test when it returns). */
+export function thrown(f) {
+  try {
+    f();
+  } catch (e) {
+    return e;
+  }
+  throw new Error(`expected ${f} to throw`);
 }
 
 /** Deterministic pseudo-random numbers in [lo, hi). */

@@ -1,10 +1,9 @@
-// Tests of the built npm package pkg/ used the way a user would (ESM, initSync with the wasm bytes).
+// Tests of the built npm package pkg/ used the way a user would (ESM, `import ... from 'symdyn'` in Node).
 // Run: scripts/build-wasm.sh && node --test tests/node/
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, mkdirSync, symlinkSync, writeFileSync, rmSync, existsSync, readFileSync } from 'node:fs';
+import { mkdtempSync, writeFileSync, rmSync, existsSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { loadPackage, rng, randomVec, compareVec, flat, TARGETS, readData, PKG } from './helpers.mjs';
@@ -28,39 +27,33 @@ function assertSameValues(a, b, what) {
 }
 
 describe('package layout', () => {
-  test('package.json is an ES module with exports, types and files', () => {
+  test('package.json: ES module, a "node" entry that loads the wasm, types, files, metadata', () => {
     assert.equal(meta.type, 'module');
-    assert.ok(meta.exports['.'].import, 'exports["."].import');
+    const dot = meta.exports['.'];
+    assert.equal(dot.node, './symdyn.node.js', 'exports["."].node');
+    assert.equal(dot.default, './symdyn.js', 'exports["."].default');
+    assert.equal(Object.keys(dot)[0], 'types', 'types first');
     assert.ok(meta.exports['./symdyn_bg.wasm'], 'exports wasm');
     assert.ok(meta.types && existsSync(path.join(PKG, meta.types)), 'types file exists');
-    assert.ok(meta.files.includes('symdyn_bg.wasm') && meta.files.includes('symdyn.js'));
+    for (const f of ['symdyn_bg.wasm', 'symdyn.js', 'symdyn.node.js', 'symdyn_glue.js', 'symdyn.d.ts', 'README.md', 'LICENSE-MIT', 'LICENSE-APACHE']) {
+      assert.ok(meta.files.includes(f), `files has ${f}`);
+      assert.ok(existsSync(path.join(PKG, f)), `pkg/${f} exists`);
+    }
+    assert.equal(meta.license, 'MIT OR Apache-2.0');
+    assert.ok(meta.engines?.node, 'engines.node');
+    assert.ok(meta.keywords?.length > 0, 'keywords');
+    assert.doesNotMatch(JSON.stringify(meta), /example\.invalid/, 'no placeholder addresses');
+    const readme = readFileSync(path.join(PKG, 'README.md'), 'utf8');
+    assert.match(readme, /npm install symdyn/);
+    assert.match(readme, /--loader:\.wasm=file/, 'README documents the esbuild loader');
+    assert.doesNotMatch(readme, /cargo build/, 'the JS README, not the repository\'s');
   });
 
-  test('a Node user can `import ... from "symdyn"` and initSync as in docs/wasm-api.md', () => {
-    const dir = mkdtempSync(path.join(tmpdir(), 'symdyn-user-'));
-    try {
-      mkdirSync(path.join(dir, 'node_modules'));
-      symlinkSync(PKG, path.join(dir, 'node_modules', 'symdyn'), 'dir');
-      writeFileSync(path.join(dir, 'package.json'), '{"type":"module"}\n');
-      writeFileSync(
-        path.join(dir, 'user.mjs'),
-        `import { initSync, generate, reduce, exportModel, bundledRobots, version } from 'symdyn';
-import { readFileSync } from 'node:fs';
-initSync({ module: readFileSync(new URL('symdyn_bg.wasm', import.meta.resolve('symdyn'))) });
-const r = bundledRobots()[0];
-const m = generate(r.urdf);
-const red = reduce(m);
-const c = exportModel(red, 'c');
-console.log(JSON.stringify({ version: version(), id: r.id, dofs: red.dofNames.length, c: c.length }));
-`);
-      const out = execFileSync(process.execPath, ['user.mjs'], { cwd: dir, encoding: 'utf8', timeout: 300000 });
-      const res = JSON.parse(out.trim().split('\n').pop());
-      assert.equal(typeof res.version, 'string');
-      assert.ok(res.dofs > 0);
-      assert.ok(res.c > 0);
-    } finally {
-      rmSync(dir, { recursive: true, force: true });
-    }
+  test('the module exports only the documented API (no start())', () => {
+    assert.deepEqual(Object.keys(sym).sort(), ['Model', 'bundledRobots', 'default', 'exportModel', 'generate', 'initSync', 'reduce', 'version']);
+    const dts = readFileSync(path.join(PKG, 'symdyn.d.ts'), 'utf8');
+    assert.doesNotMatch(dts, /\bstart\(/);
+    assert.doesNotMatch(dts, /urdf_text|on_progress/, 'camelCase parameters');
   });
 });
 

@@ -1,0 +1,334 @@
+// Issue 10: every exported function and method checks its arguments; bad calls throw a TypeError/RangeError/Error
+// naming the function and the parameter, and never crash or corrupt the module. One test per reported item.
+// Run: scripts/build-wasm.sh && node --test tests/node/
+import { test, describe } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { pathToFileURL } from 'node:url';
+import path from 'node:path';
+import { loadPackage, thrown, PKG } from './helpers.mjs';
+
+const { mod: sym } = await loadPackage();
+const PUMA = sym.bundledRobots()[0].urdf;
+const ZERO6 = () => new Float64Array(6);
+
+/** Messages are plain: one "Error:" at most (the name JS prints), no Rust type names, no panics. */
+function assertPlain(e, ...patterns) {
+  assert.ok(e instanceof Error, `an Error, got ${e}`);
+  assert.doesNotMatch(e.message, /Error:|Js[A-Z]\w+Options|struct |invalid type|panicked|unreachable|null pointer|memory access/);
+  for (const p of patterns) assert.match(e.message, p);
+}
+
+describe('generate: urdfText of the wrong type', () => {
+  const cases = [
+    ['42', 42, /number 42/],
+    ['{}', {}, /an object/],
+    ['undefined', undefined, /undefined/],
+    ['a Buffer', Buffer.from(PUMA), /Buffer.*toString\("utf8"\)/],
+    ['a Uint8Array', new TextEncoder().encode(PUMA), /Uint8Array.*TextDecoder/],
+    ['null', null, /null/],
+    ['an array', [PUMA], /array/],
+    ['a function', () => PUMA, /function/],
+    ['a symbol', Symbol('x'), /symbol/],
+    ['a bigint', 10n, /bigint/],
+  ];
+  for (const [what, value, detail] of cases) {
+    test(`generate(${what}) is a TypeError naming urdfText`, () => {
+      const e = thrown(() => sym.generate(value));
+      assert.ok(e instanceof TypeError, `${e}`);
+      assertPlain(e, /^generate: urdfText must be a string/, detail);
+    });
+  }
+
+  test('alternating bad and good calls thousands of times: no crash, right results', () => {
+    const ref = sym.generate(PUMA);
+    const q = Float64Array.from([0.1, -0.2, 0.3, -0.4, 0.5, -0.6]);
+    const tau0 = Array.from(ref.eval(q, q, q).tau);
+    ref.free();
+    const bad = [42, {}, undefined, Buffer.from('x'), null, [], 1.5, true];
+    for (let i = 0; i < 2000; i++) {
+      const m = sym.generate(PUMA);
+      if (i % 250 === 0) assert.deepEqual(Array.from(m.eval(q, q, q).tau), tau0, `iteration ${i}`);
+      m.free();
+      assert.throws(() => sym.generate(bad[i % bad.length]), TypeError);
+    }
+  });
+
+  test('a string longer than a URDF may be is refused before it is copied', () => {
+    const e = thrown(() => sym.generate('x'.repeat(17 << 20)));
+    assert.ok(e instanceof RangeError, `${e}`);
+    assertPlain(e, /^generate: urdfText has \d+ characters/);
+  });
+});
+
+describe('options', () => {
+  test('unknown option keys name the key and list the valid ones', () => {
+    const e = thrown(() => sym.generate(PUMA, { symbolc: true }));
+    assert.ok(e instanceof TypeError);
+    assertPlain(e, /^generate: unknown option "symbolc"/, /did you mean "symbolic"/, /symbolic, maxAddends, gravity, mimic/);
+    assertPlain(thrown(() => sym.reduce(sym.generate(PUMA), { unite: true })), /^reduce: unknown option "unite"/, /trig, identical, develop/);
+    const m = sym.generate(PUMA);
+    assertPlain(thrown(() => sym.exportModel(m, 'c', { output: ['P'] })), /^exportModel: unknown option "output"/, /did you mean "outputs"/);
+    m.free();
+  });
+
+  test('maxAddends: 1.5 is a RangeError, a string a TypeError', () => {
+    for (const v of [1.5, 0, -3, NaN, Infinity, 2e9]) {
+      const e = thrown(() => sym.generate(PUMA, { maxAddends: v }));
+      assert.ok(e instanceof RangeError, `${v}: ${e}`);
+      assertPlain(e, /^generate: options\.maxAddends must be an integer from 1 to 1e9/);
+    }
+    assert.ok(thrown(() => sym.generate(PUMA, { maxAddends: '100' })) instanceof TypeError);
+    sym.generate(PUMA, { maxAddends: 1000 }).free();
+  });
+
+  test('wrongly typed options name the key', () => {
+    const cases = [
+      [{ symbolic: 1 }, /options\.symbolic must be a boolean, got the number 1/],
+      [{ mimic: 'yes' }, /options\.mimic must be a boolean/],
+      [{ gravity: 'down' }, /options\.gravity must be a Float64Array or an array of numbers/],
+      [{ gravity: [0, 0] }, /options\.gravity must have 3 entries/],
+      [{ gravity: [0, 0, 'g'] }, /options\.gravity\[2\] must be a number/],
+      [5, /options must be an object/],
+      [[], /options must be an object/],
+      ['symbolic', /options must be an object/],
+    ];
+    for (const [o, re] of cases) assertPlain(thrown(() => sym.generate(PUMA, o)), /^generate: /, re);
+    // undefined values and null options are "not given"
+    sym.generate(PUMA, { symbolic: undefined }).free();
+    sym.generate(PUMA, null).free();
+    sym.generate(PUMA, { gravity: new Float64Array([0, 0, -9.81]) }).free();
+  });
+
+  test('reduce options are checked', () => {
+    const m = sym.generate(PUMA);
+    const cases = [
+      [{ trig: 'no' }, TypeError, /options\.trig must be a boolean/],
+      [{ develop: 'some' }, RangeError, /options\.develop must be one of "none", "default", "all"/],
+      [{ develop: 3 }, TypeError, /options\.develop must be "none", "default", "all" or an array/],
+      [{ develop: ['P1', 'Q7'] }, RangeError, /options\.develop\[1\] is "Q7", which names no output/],
+      [{ develop: ['P', 'H11'] }, RangeError, /mixes output names/],
+      [{ develop: [1] }, TypeError, /options\.develop\[0\] must be a string/],
+    ];
+    for (const [o, type, re] of cases) {
+      const e = thrown(() => sym.reduce(m, o));
+      assert.ok(e instanceof type, `${JSON.stringify(o)}: ${e}`);
+      assertPlain(e, /^reduce: /, re);
+    }
+    const r = sym.reduce(m, { develop: ['H11', 'hG2'] });
+    assert.deepEqual(r.expressions().filter((e) => e.status === 'developed').map((e) => e.name).sort(), ['H11', 'hG2']);
+    r.free();
+    m.free();
+  });
+
+  test('onProgress: 5 is a TypeError', () => {
+    const m = sym.generate(PUMA);
+    for (const [what, f] of [
+      ['generate', () => sym.generate(PUMA, {}, 5)],
+      ['reduce', () => sym.reduce(m, {}, 5)],
+      ['Model.develop', () => m.develop('H11', 5)],
+    ]) {
+      const e = thrown(f);
+      assert.ok(e instanceof TypeError, `${what}: ${e}`);
+      assertPlain(e, new RegExp(`^${what}: onProgress must be a function, got the number 5`));
+    }
+    m.free();
+  });
+});
+
+describe('progress callbacks cancel', () => {
+  test('an exception thrown in onProgress aborts generate, reduce and develop and propagates unchanged', () => {
+    class Stop extends Error {}
+    const stop = new Stop('user stopped');
+    assert.equal(thrown(() => sym.generate(PUMA, {}, () => { throw stop; })), stop);
+    const m = sym.generate(PUMA);
+    let calls = 0;
+    const e = thrown(() => sym.reduce(m, {}, () => { if (++calls === 3) throw stop; }));
+    assert.equal(e, stop);
+    assert.equal(calls, 3, 'no report after the throw');
+    assert.equal(thrown(() => m.develop('P1', () => { throw stop; })), stop);
+    // a thrown non-Error value propagates as well
+    assert.equal(thrown(() => sym.generate(PUMA, {}, () => { throw 'plain'; })), 'plain');
+    // the model is still usable, and P1 can be developed afterwards
+    assert.equal(m.develop('P1').status, 'developed');
+    m.free();
+  });
+
+  test('returning false cancels with an Error that says so', () => {
+    assertPlain(thrown(() => sym.generate(PUMA, {}, () => false)), /^generate: cancelled \(onProgress returned false\)/);
+    const m = sym.generate(PUMA);
+    assertPlain(thrown(() => sym.reduce(m, {}, () => false)), /^reduce: cancelled/);
+    // returning anything else (undefined, true, 0) goes on
+    sym.reduce(m, {}, () => 0).free();
+    m.free();
+  });
+
+  test('a progress callback may free models, and may not develop the model it is reducing', () => {
+    const m = sym.generate(PUMA);
+    let inner;
+    const r = sym.reduce(m, {}, () => {
+      if (!inner) inner = thrown(() => m.develop('H11'));
+      m.free(); // while reduce still uses it: released when reduce returns
+    });
+    assertPlain(inner, /^Model\.develop: the model is in use by a call that has not returned/);
+    assert.equal(r.reduced, true);
+    assertPlain(thrown(() => m.stats()), /model was freed/);
+    const d = sym.generate(PUMA);
+    let during;
+    d.develop('P1', () => {
+      during ??= thrown(() => d.stats());
+    });
+    assertPlain(during, /^Model\.stats: the model is being changed by its develop\(\) call/);
+    d.free();
+    // the module is fine afterwards
+    assert.ok(sym.exportModel(r, 'c').length > 1000);
+    r.free();
+  });
+});
+
+describe('free', () => {
+  test('a second free() is a no-op; any use after free says "model was freed"', () => {
+    const m = sym.generate(PUMA);
+    m.free();
+    m.free();
+    m[Symbol.dispose]?.();
+    const uses = {
+      'Model.stats': () => m.stats(),
+      'Model.expressions': () => m.expressions(),
+      'Model.dofNames': () => m.dofNames,
+      'Model.robotName': () => m.robotName,
+      'Model.latex': () => m.latex('H11', 'developed'),
+      'Model.develop': () => m.develop('H11'),
+      'Model.eval': () => m.eval(ZERO6(), ZERO6(), ZERO6()),
+      'Model.tree': () => m.tree(),
+      reduce: () => sym.reduce(m),
+      exportModel: () => sym.exportModel(m, 'c'),
+    };
+    for (const [fn, use] of Object.entries(uses)) {
+      const e = thrown(use);
+      assertPlain(e, new RegExp(`^${fn.replace('.', '\\.')}: model was freed`));
+    }
+  });
+
+  test('something else than a Model where one belongs is a TypeError', () => {
+    for (const v of [42, {}, undefined, null, 'model']) {
+      assertPlain(thrown(() => sym.reduce(v)), /^reduce: model must be a Model/);
+      assertPlain(thrown(() => sym.exportModel(v, 'c')), /^exportModel: model must be a Model/);
+    }
+    const m = sym.generate(PUMA);
+    assertPlain(thrown(() => m.stats.call({})), /^Model\.stats: this must be a Model/);
+    m.free();
+  });
+});
+
+describe('exportModel', () => {
+  const FUNCS = {
+    P: 'inverse_dynamics',
+    H: 'inertia_matrix',
+    hG: 'gravity',
+    n: 'coriolis',
+    C: 'christoffel',
+    h: 'nonlinear_effects',
+  };
+  const m = sym.generate(PUMA);
+  for (const [out, fn] of Object.entries(FUNCS)) {
+    test(`outputs ['${out}'] exports ${fn} alone`, () => {
+      const c = sym.exportModel(m, 'c', { outputs: [out] });
+      const defined = [...c.matchAll(/^void (\w+)\(/gm)].map((x) => x[1].replace(/^puma560_/, ''));
+      assert.deepEqual(defined, [fn]);
+    });
+  }
+  test('output names are exact (HG, N, x are errors) and the list is not empty', () => {
+    for (const bad of ['HG', 'N', 'x', 'hg']) {
+      const e = thrown(() => sym.exportModel(m, 'c', { outputs: [bad] }));
+      assert.ok(e instanceof RangeError, `${bad}: ${e}`);
+      assertPlain(e, /^exportModel: options\.outputs\[0\] must be one of "P", "H", "hG", "n", "C", "h"/);
+    }
+    assert.ok(thrown(() => sym.exportModel(m, 'c', { outputs: [] })) instanceof RangeError);
+    assert.ok(thrown(() => sym.exportModel(m, 'c', { outputs: 'P' })) instanceof TypeError);
+  });
+  test('targets are checked: unknown (RangeError), wrong type (TypeError), missing', () => {
+    assertPlain(thrown(() => sym.exportModel(m, 'cobol')), /^exportModel: target must be one of "latex", "c"/);
+    assert.ok(thrown(() => sym.exportModel(m, 'cobol')) instanceof RangeError);
+    assert.ok(thrown(() => sym.exportModel(m, 42)) instanceof TypeError);
+    assert.ok(thrown(() => sym.exportModel(m)) instanceof TypeError);
+  });
+});
+
+describe('Model methods', () => {
+  test("latex('P1', 'reduced') on an unreduced model says to reduce first", () => {
+    const m = sym.generate(PUMA);
+    m.develop('P1');
+    const e = thrown(() => m.latex('P1', 'reduced'));
+    assertPlain(e, /^Model\.latex: this model is not reduced/, /call reduce\(model\) first/);
+    assert.match(m.latex('P1', 'developed'), /P_\{1\}/);
+    assertPlain(thrown(() => m.latex('P2', 'developed')), /P2 is not developed yet: call model\.develop\("P2"\) first/);
+    assertPlain(thrown(() => m.graphEquations('reduced')), /not reduced/);
+    const r = sym.reduce(m);
+    assert.match(r.latex('P1', 'reduced'), /P_\{1\}/);
+    r.free();
+    m.free();
+  });
+
+  test('string arguments from closed sets, and names of expressions, are checked', () => {
+    const m = sym.generate(PUMA);
+    const cases = [
+      [() => m.latex('H11', 'reduce'), RangeError, /^Model\.latex: form must be one of "developed", "reduced", got the string "reduce" \(did you mean "reduced"\?\)/],
+      [() => m.latex('H11'), TypeError, /^Model\.latex: form must be one of/],
+      [() => m.latex(11, 'developed'), TypeError, /^Model\.latex: name must be a string/],
+      [() => m.latex('H21', 'developed'), RangeError, /^Model\.latex: no expression named "H21" in this 6-DOF model/],
+      [() => m.develop('P7'), RangeError, /^Model\.develop: no expression named "P7"/],
+      [() => m.graphEquations('newton'), RangeError, /^Model\.graphEquations: which must be one of "newton_euler", "reduced"/],
+      [() => m.graphEquations(), TypeError, /^Model\.graphEquations: which must be one of/],
+    ];
+    for (const [f, type, re] of cases) {
+      const e = thrown(f);
+      assert.ok(e instanceof type, `${f}: ${e}`);
+      assertPlain(e, re);
+    }
+    m.free();
+  });
+
+  test('eval checks its vectors', () => {
+    const m = sym.generate(PUMA);
+    const z = ZERO6();
+    const cases = [
+      [() => m.eval(1, z, z), TypeError, /^Model\.eval: q must be a Float64Array or an array of numbers, got the number 1/],
+      [() => m.eval(z, 'x', z), TypeError, /^Model\.eval: dq must be/],
+      [() => m.eval(z, z, [0, 0, 0, 0, 0, '1']), TypeError, /^Model\.eval: ddq\[5\] must be a number/],
+      [() => m.eval([1], z, z), RangeError, /^Model\.eval: q has 1 entry; the model has 6 DOF/],
+      [() => m.eval(z, z, Float64Array.of(0, 0, 0, 0, 0, NaN)), RangeError, /^Model\.eval: ddq\[5\] must be a finite number, got NaN/],
+      [() => m.eval(z, z, z, [1]), RangeError, /^Model\.eval: params has 1 entry; the model has 0 parameters/],
+      [() => m.eval(), TypeError, /^Model\.eval: q must be/],
+    ];
+    for (const [f, type, re] of cases) {
+      const e = thrown(f);
+      assert.ok(e instanceof type, `${f}: ${e}`);
+      assertPlain(e, re);
+    }
+    assert.equal(m.eval([0, 0, 0, 0, 0, 0], z, z).tau.length, 6, 'plain arrays work');
+    assert.equal(m.eval(new Float32Array(6), z, z, null).tau.length, 6, 'Float32Array and null params work');
+    m.free();
+  });
+});
+
+describe('loading', () => {
+  function runScript(code) {
+    return execFileSync(process.execPath, ['--input-type=module', '-e', code], { encoding: 'utf8', timeout: 120000 });
+  }
+  const browserEntry = pathToFileURL(path.join(PKG, 'symdyn.js')).href;
+
+  test('the browser entry before init() says to call init()', () => {
+    const out = runScript(`import { generate, bundledRobots } from ${JSON.stringify(browserEntry)};
+try { bundledRobots(); } catch (e) { console.log(e.constructor.name + ': ' + e.message); }`);
+    assert.match(out, /^Error: bundledRobots: the WebAssembly module is not loaded: call `await init\(\)`/);
+  });
+
+  test('await init() and initSync() without arguments work in Node with the browser entry too', () => {
+    const out = runScript(`import init, { initSync, bundledRobots } from ${JSON.stringify(browserEntry)};
+const a = await init();
+const b = initSync();
+console.log(a === b, a.memory instanceof WebAssembly.Memory, bundledRobots()[0].id);`);
+    assert.equal(out.trim(), 'true true puma560');
+  });
+});
