@@ -31,7 +31,7 @@
 //                   list were on the page (lastRobotMs: the same, older name)
 //   lastDownloadsReadyMs  ms from the start of the last load until every export text had arrived
 //   marks           [{name, start, end}] (ms since navigation start) from the page and the workers
-//   loads           [{seq, label, dof, ms, summaryMs, paintedMs, downloadsReadyMs, breakdown: {phase: ms}}] per finished
+//   loads           [{seq, label, dof, startEpoch, ms, summaryMs, paintedMs, downloadsReadyMs, breakdown}] per finished
 //                   load, from the file input's change event (or the drop, the menu); paintedMs: the first frame
 //                   after the summary was built
 //   reductions      [{seq, label, ms, outcome}] background reductions;  develops [{name, ms, outcome}]
@@ -400,7 +400,7 @@ async function loadRobotInner(source, label, early, tStart) {
   const tReply = measure(`load ${seq} (${label}): reply`, t0);
   pauseBackground(true);
   background.length = 0; // jobs of the previous model
-  const rec = { seq, label, dof: info.dofNames.length, ms: null, summaryMs: null, paintedMs: null, downloadsReadyMs: null, breakdown: null };
+  const rec = { seq, label, dof: info.dofNames.length, startEpoch: performance.timeOrigin + t0, ms: null, summaryMs: null, paintedMs: null, downloadsReadyMs: null, breakdown: null };
   shown = { seq, info, source, options, label, t0, rec };
   exportsState = trackExports(seq, worker, req, t0, true);
   renderModel(info);
@@ -555,7 +555,7 @@ function startReduction() {
       modelWorker = w;
       old?.retire();
       // the same robot, now developed and reduced: counts, chart, chosen forms; downloads when their texts come
-      shown.info = { ...info, latex: shown.info.latex };
+      shown.info = { ...info, latex: shown.info.latex, timings: { ...shown.info.timings, background: info.timings } };
       shown.rec.reductionMs = ms;
       renderChart(info.stats, true);
       renderChosen(info.stats.chosen);
@@ -588,7 +588,10 @@ function stopReduction(quiet) {
   delete document.body.dataset.reducing;
   if (!job) showProgress(null);
   T.reductions.push({ seq: r.seq, label: shown?.label, ms: performance.now() - r.t0, outcome: 'cancelled' });
-  if (!quiet) showStatus('Background reduction stopped: expressions are developed when opened.');
+  if (!quiet) {
+    showStatus('Background reduction stopped: expressions are developed when opened.');
+    if (shown) renderChart(shown.info.stats, shown.info.reduced);
+  }
   setTimeout(warmSpare, 0);
 }
 
@@ -602,7 +605,11 @@ function restartModelWorker() {
   modelWorker = fresh; // before old.terminate(): requests it rejects are asked again of the fresh worker
   const seq = shown.seq;
   const t = performance.now();
-  fresh.call('load', { source: shown.source, options: shown.options }).then(
+  // the export texts come again only if the replaced worker had not delivered them yet
+  const needExports = !exportsState?.files;
+  const p = fresh.call('load', { source: shown.source, options: shown.options, exports: needExports });
+  if (needExports) trackExports(seq, fresh, p.req, t, false);
+  p.then(
     () => measure(`load ${seq}: model worker restarted (model regenerated)`, t),
     (e) => {
       if (!(e instanceof Cancelled) && shown?.seq === seq) showError(`Could not restart the model worker: ${e.message}`);

@@ -58,7 +58,8 @@ test('any size: summary and downloads at once, expressions on demand', { timeout
       const downloadsWall = Date.now() - t0;
       await page.waitForFunction(() => window.symdynTimings.loads.at(-1)?.paintedMs != null, null, { timeout: LOAD_TIMEOUT });
       const rec = await page.evaluate(() => window.symdynTimings.loads.at(-1));
-      const r = { robot: name, summaryWall, downloadsWall, summaryPage: rec.summaryMs, paintedPage: rec.paintedMs, downloadsPage: rec.downloadsReadyMs, breakdown: rec.breakdown };
+      // eventDelay: from the test's setInputFiles call to the page's change event (CDP, a busy main thread)
+      const r = { robot: name, summaryWall, downloadsWall, eventDelay: rec.startEpoch - t0, summaryPage: rec.summaryMs, paintedPage: rec.paintedMs, downloadsPage: rec.downloadsReadyMs, breakdown: rec.breakdown };
       report.uploads.push(r);
       return r;
     }
@@ -225,11 +226,11 @@ int main(void) {
     await browser.close();
     await server.close();
     // Measurements, printed and saved; only the generous BOUND_MS is asserted (the machine may be loaded).
-    const rows = [['robot', 'run', 'upload -> summary with downloads: wall (test) / page built / page painted', 'export texts ready: wall / page', 'target']];
+    const rows = [['robot', 'run', 'upload -> summary with downloads: wall (test) / page built / page painted', 'of which before the change event', 'export texts ready: wall / page', 'target']];
     const runs = {};
     for (const u of report.uploads) {
       runs[u.robot] = (runs[u.robot] ?? 0) + 1;
-      rows.push([u.robot, String(runs[u.robot]), `${ms(u.summaryWall)} / ${ms(u.summaryPage)} / ${ms(u.paintedPage)}`, `${ms(u.downloadsWall)} / ${ms(u.downloadsPage)}`, u.robot === 'g1' ? '< 1000 ms' : '< 500 ms']);
+      rows.push([u.robot, String(runs[u.robot]), `${ms(u.summaryWall)} / ${ms(u.summaryPage)} / ${ms(u.paintedPage)}`, ms(u.eventDelay), `${ms(u.downloadsWall)} / ${ms(u.downloadsPage)}`, u.robot === 'g1' ? '< 1000 ms' : '< 500 ms']);
     }
     const lines = [table(rows)];
     for (const d of report.develops) lines.push(`  develop ${d.name}: ${ms(d.ms)} (${d.outcome})`);
@@ -243,7 +244,6 @@ int main(void) {
     }
     const text = lines.join('\n');
     console.log(text);
-    t.diagnostic(text.replace(/\n/g, '\n# '));
     writeFileSync(path.join(OUT, 'e2e-any-size-timings.json'), JSON.stringify(report, null, 2) + '\n');
   }
 });
