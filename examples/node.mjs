@@ -3,14 +3,10 @@
 //   scripts/build-wasm.sh          (builds pkg/)
 //   node examples/node.mjs [lines] (prints statistics and the first lines of the C code; default 40)
 //
-// In your own project, after `npm install symdyn` (or a path to pkg/):
-//   import { initSync, generate, reduce, exportModel, bundledRobots } from 'symdyn';
-//   initSync({ module: readFileSync(new URL('symdyn_bg.wasm', import.meta.resolve('symdyn'))) });
-import { readFileSync } from 'node:fs';
-
-const pkgUrl = new URL('../pkg/', import.meta.url);
-const { initSync, generate, reduce, exportModel, bundledRobots, version } = await import(new URL('symdyn.js', pkgUrl));
-initSync({ module: readFileSync(new URL('symdyn_bg.wasm', pkgUrl)) });
+// In your own project, after `npm install symdyn` (or a path to pkg/), no init call is needed in Node:
+//   import { generate, reduce, exportModel, bundledRobots } from 'symdyn';
+// (here the package is imported by path: pkg/symdyn.node.js is what `'symdyn'` resolves to in Node.)
+const { generate, reduce, exportModel, bundledRobots, version } = await import(new URL('../pkg/symdyn.node.js', import.meta.url));
 
 const lines = Number(process.argv[2] ?? 40);
 const puma = bundledRobots().find((r) => r.id === 'puma560');

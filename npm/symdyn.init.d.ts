@@ -1,15 +1,29 @@
 // Loading the module (appended to the generated symdyn.d.ts by scripts/build-wasm.sh, replacing wasm-bindgen's
 // declarations of the same names: the package's init and initSync also work without an argument in Node).
 
-/** What `init` loads from: the URL of symdyn_bg.wasm, a Response, its bytes or a compiled WebAssembly.Module. */
-export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
+// The web types where the environment's lib declares them (lib "dom" or "webworker", @types/node), structural
+// stand-ins where it does not: these declarations compile with any lib, under skipLibCheck false too.
+type GlobalInstance<K extends string> = typeof globalThis extends { [P in K]: { prototype: infer T } } ? T : never;
+type WasmNamespace = typeof globalThis extends { WebAssembly: infer W } ? W : never;
+type WasmInstance<K extends string, Fallback> = [WasmNamespace] extends [never]
+    ? Fallback
+    : WasmNamespace extends { [P in K]: { prototype: infer T } } ? T : Fallback;
 
-/** What `initSync` loads from: the bytes of symdyn_bg.wasm or a compiled WebAssembly.Module. */
-export type SyncInitInput = BufferSource | WebAssembly.Module;
+/** A compiled module (`WebAssembly.Module`). */
+export type WasmModule = WasmInstance<"Module", object>;
+
+/** The instance's memory (`WebAssembly.Memory`). */
+export type WasmMemory = WasmInstance<"Memory", { readonly buffer: ArrayBuffer; grow(delta: number): number }>;
+
+/** What `init` loads from: the URL of symdyn_bg.wasm (a string, URL or Request), a Response, its bytes or a compiled module. */
+export type InitInput = string | GlobalInstance<"URL"> | GlobalInstance<"Request"> | GlobalInstance<"Response"> | ArrayBuffer | ArrayBufferView | WasmModule;
+
+/** What `initSync` loads from: the bytes of symdyn_bg.wasm or a compiled module. */
+export type SyncInitInput = ArrayBuffer | ArrayBufferView | WasmModule;
 
 /** The loaded instance's exports; `memory` is its WebAssembly.Memory (the rest is internal to the package). */
 export interface InitOutput {
-    readonly memory: WebAssembly.Memory;
+    readonly memory: WasmMemory;
     readonly [name: string]: unknown;
 }
 

@@ -159,17 +159,20 @@ export async function usage(): Promise<string> {
 `;
 
 describe('TypeScript 5 --strict', () => {
+  // a web project (lib dom), a bundler project, a Node project (@types/node, no dom) and bare ES2022
   const configs = {
-    nodenext: { module: 'nodenext', moduleResolution: 'nodenext' },
-    bundler: { module: 'esnext', moduleResolution: 'bundler' },
+    'nodenext, lib dom': { module: 'nodenext', moduleResolution: 'nodenext', lib: ['es2022', 'dom'], types: [] },
+    'bundler, lib dom': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022', 'dom'], types: [] },
+    'nodenext, @types/node without dom': { module: 'nodenext', moduleResolution: 'nodenext', lib: ['es2022'], types: ['node'], typeRoots: [path.join(ROOT, 'node_modules', '@types')] },
+    'bundler, bare es2022': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022'], types: [] },
   };
-  for (const [name, resolution] of Object.entries(configs)) {
-    test(`typical usage compiles and misuse is rejected (moduleResolution ${name})`, { skip: !existsSync(path.join(BIN, 'tsc')) && 'typescript not installed (npm ci)' }, () => {
-      const sub = path.join(dir, `ts-${name}`);
+  for (const [name, options] of Object.entries(configs)) {
+    test(`typical usage compiles and misuse is rejected (${name})`, { skip: !existsSync(path.join(BIN, 'tsc')) && 'typescript not installed (npm ci)' }, () => {
+      const sub = path.join(dir, `ts-${name.replace(/\W+/g, "-")}`);
       mkdirSync(sub, { recursive: true });
       writeFileSync(path.join(sub, 'usage.ts'), USAGE_TS);
       writeFileSync(path.join(sub, 'tsconfig.json'), JSON.stringify({
-        compilerOptions: { ...resolution, target: 'es2022', lib: ['es2022', 'dom'], strict: true, noEmit: true, skipLibCheck: false, types: [] },
+        compilerOptions: { target: 'es2022', strict: true, noEmit: true, skipLibCheck: false, ...options },
         files: ['usage.ts'],
       }, null, 2));
       run(process.execPath, [path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc'), '-p', sub, '--noEmit', '--strict']);

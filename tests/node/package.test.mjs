@@ -4,9 +4,10 @@ import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdtempSync, writeFileSync, rmSync, existsSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
+import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { loadPackage, rng, randomVec, compareVec, flat, TARGETS, readData, PKG } from './helpers.mjs';
+import { loadPackage, rng, randomVec, compareVec, flat, TARGETS, readData, PKG, ROOT } from './helpers.mjs';
 
 const { mod: sym, meta } = await loadPackage();
 const robots = sym.bundledRobots();
@@ -54,6 +55,13 @@ describe('package layout', () => {
     const dts = readFileSync(path.join(PKG, 'symdyn.d.ts'), 'utf8');
     assert.doesNotMatch(dts, /\bstart\(/);
     assert.doesNotMatch(dts, /urdf_text|on_progress/, 'camelCase parameters');
+  });
+});
+
+describe('examples', () => {
+  test('examples/node.mjs runs and prints the C entry point', { skip: process.env.SYMDYN_PKG && 'SYMDYN_PKG set: the example imports pkg/' }, () => {
+    const out = execFileSync(process.execPath, [path.join(ROOT, 'examples', 'node.mjs'), '3'], { encoding: 'utf8', timeout: 120000, stdio: ['ignore', 'pipe', 'pipe'] });
+    assert.match(out, /C entry point: void puma560_inverse_dynamics\(/);
   });
 });
 
