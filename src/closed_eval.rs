@@ -41,7 +41,11 @@ fn solve(a: DMatrix<f64>, b: DVector<f64>) -> Option<DVector<f64>> {
     let lu = a.lu();
     let u = lu.u();
     let pivots = (0..u.nrows()).map(|i| u[(i, i)].abs());
-    if scale == 0.0 || pivots.clone().any(|p| p.is_nan() || p <= SINGULAR_TOL * scale) {
+    if scale == 0.0
+        || pivots
+            .clone()
+            .any(|p| p.is_nan() || p <= SINGULAR_TOL * scale)
+    {
         return None;
     }
     lu.solve(&b)

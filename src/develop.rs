@@ -64,6 +64,8 @@ fn kinds_of(o: Output) -> &'static [ExprKind] {
         Output::HG => &[ExprKind::HG],
         Output::N | Output::C => &[ExprKind::C],
         Output::Nle => &[ExprKind::C, ExprKind::HG],
+        Output::B => &[ExprKind::B],
+        Output::Phi | Output::J | Output::Pc => &[],
     }
 }
 

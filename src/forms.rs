@@ -23,6 +23,16 @@ pub enum Output {
     /// Nonlinear effects h(q, q') = n + h_G (P at q'' = 0).
     #[serde(rename = "h")]
     Nle,
+    /// Closed chains: the matrix of chain closure B(q) = -J^T (DOF x constraint rows, row-major).
+    B,
+    /// Closed chains: the closure residual phi(q) (one entry per constraint row).
+    #[serde(rename = "phi")]
+    Phi,
+    /// Closed chains: the constraint Jacobian J(q) (constraint rows x DOF, row-major).
+    J,
+    /// Closed chains: the closed-chain inverse dynamics (q, q', q'') -> (P, sigma), with its linear solve.
+    #[serde(rename = "Pc")]
+    Pc,
 }
 
 impl Output {
@@ -35,6 +45,9 @@ impl Output {
         Output::Nle,
     ];
 
+    /// The outputs of a closed chain's closure (exported for mechanisms with loops).
+    pub const CLOSURE: [Output; 4] = [Output::B, Output::Phi, Output::J, Output::Pc];
+
     pub fn name(self) -> &'static str {
         match self {
             Output::P => "P",
@@ -43,24 +56,38 @@ impl Output {
             Output::N => "n",
             Output::C => "C",
             Output::Nle => "h",
+            Output::B => "B",
+            Output::Phi => "phi",
+            Output::J => "J",
+            Output::Pc => "Pc",
         }
     }
 
     /// The output of a name, exactly as written (`h` and `H` are different outputs).
     pub fn parse(s: &str) -> Option<Output> {
-        Output::ALL.into_iter().find(|o| o.name() == s)
+        Output::ALL
+            .into_iter()
+            .chain(Output::CLOSURE)
+            .find(|o| o.name() == s)
     }
 
     pub fn is_matrix(self) -> bool {
-        matches!(self, Output::H | Output::C)
+        matches!(self, Output::H | Output::C | Output::B | Output::J)
+    }
+
+    pub fn is_closure(self) -> bool {
+        Output::CLOSURE.contains(&self)
     }
 
     pub fn uses_dq(self) -> bool {
-        matches!(self, Output::P | Output::N | Output::C | Output::Nle)
+        matches!(
+            self,
+            Output::P | Output::N | Output::C | Output::Nle | Output::Pc
+        )
     }
 
     pub fn uses_ddq(self) -> bool {
-        self == Output::P
+        matches!(self, Output::P | Output::Pc)
     }
 }
 

@@ -169,11 +169,19 @@ impl Model {
 
     /// Every output's customised recursion.
     pub fn recursive_forms(&mut self) -> Vec<OutputCode> {
-        crate::recursive::recursive_all(&mut crate::recursive::Source {
+        let mut out = crate::recursive::recursive_all(&mut crate::recursive::Source {
             robot: &self.robot,
             symbolic: self.options.symbolic,
             symbols: &mut self.symbols,
-        })
+        });
+        if let Some(c) = &self.closure {
+            out.extend(crate::recursive::closure_codes(
+                c,
+                self.dof(),
+                &self.symbols,
+            ));
+        }
+        out
     }
 
     pub fn dof_names(&self) -> Vec<String> {

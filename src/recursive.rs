@@ -43,6 +43,8 @@ pub fn needed(out: Output, nodes: &[NodeId], n: usize) -> Vec<NodeId> {
 fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>)> {
     let n = model.dof();
     match out {
+        // the closure's outputs come from its own graph (`closure_codes`)
+        Output::B | Output::Phi | Output::J | Output::Pc => None,
         Output::P | Output::HG => {
             let rates_zero = out == Output::HG;
             Some(best_recursion(model, true, move |v: &Var| {
@@ -215,4 +217,35 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
         });
     }
     res
+}
+
+/// The closure outputs of a closed chain, from its constraint graph: B = -J^T, phi, J (Pc is emitted from P
+/// and J by the export).
+pub fn closure_codes(c: &crate::closure::Closure, n: usize, symbols: &Symbols) -> Vec<OutputCode> {
+    let m = c.rows.len();
+    let mut g = c.graph.clone();
+    let b: Vec<NodeId> = (0..n * m)
+        .map(|x| g.neg(c.jacobian[(x % m) * n + x / m]))
+        .collect();
+    [
+        (Output::B, b),
+        (Output::Phi, c.residual.clone()),
+        (Output::J, c.jacobian.clone()),
+    ]
+    .into_iter()
+    .map(|(out, nodes)| {
+        let (graph, nodes) = g.specialise(&nodes, symbols, |_| None);
+        let (graph, nodes) = crate::graph_opt::optimise(graph, nodes, symbols);
+        let counts = graph.counts(&nodes, symbols);
+        OutputCode {
+            output: out,
+            chosen: Choice::Recursive,
+            closed: None,
+            recursive: Some(counts),
+            graph,
+            nodes,
+            recursion: None,
+        }
+    })
+    .collect()
 }

@@ -58,11 +58,27 @@ export type GraphForm = "newton_euler" | "reduced";
 /** The kinds of model expressions: P_i, H_ij, C_ijk (coefficient of q'_j q'_k in P_i) and h_G,i. */
 export type ExprKind = "P" | "H" | "C" | "hG";
 /** One progress report: `done` of `total` units of the step `phase`. */
-export interface Progress { phase: string; done: number; total: number }
+export interface Progress {
+  /** The step: "recursive forms", an expression name while developing, "trig", "graph", or a phase of one development. */
+  phase: string;
+  /** Units of the step done so far. */
+  done: number;
+  /** Units of the step in all. */
+  total: number;
+}
 /** Called with each progress report; returning `false` or throwing stops the work (the call then throws: the callback's exception, or an `Error` saying it was cancelled). */
 export type ProgressCallback = (p: Progress) => boolean | void;
 /** Operation counts of an expression or phase. */
-export interface Counts { addends: number; mul: number; add: number; trig: number }
+export interface Counts {
+  /** Addends of the sum. */
+  addends: number;
+  /** Multiplications (x^k costs k-1; factors of ±1 free). */
+  mul: number;
+  /** Additions and subtractions. */
+  add: number;
+  /** sin and cos evaluations. */
+  trig: number;
+}
 /** Operation counts of a function. */
 export interface OpCounts { mul: number; add: number; trig: number }
 /** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, cancelled, or another error. */
@@ -86,15 +102,32 @@ export interface ExprInfo {
 }
 /** Statistics of a model: the reduction phases, the Newton-Euler graph and the form export chooses per output. */
 export interface Stats {
+  /** Totals over the developed expressions per phase: fully developed; after reduce also trig identities, identical expressions, the reduced graph. */
   phases: { phase: "developed" | "trig" | "identical" | "graph"; label: string; counts: Counts }[];
+  /** The Newton-Euler calculating graph of P (phase 1): operation nodes and their cost. */
   newtonEuler: { nodes: number; mul: number; add: number; trig: number };
+  /** Per output function, the form export emits and the cost of both forms (closed only where its expressions are developed). */
   chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
+  /** Addends that cancelled while developing. */
   droppedAddends: number;
+  /** Trigonometric identities applied by reduce. */
   identities: number;
+  /** Expressions equal (up to a constant factor) to an earlier one. */
   identicalExpressions: number;
 }
 /** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. */
-export interface EvalResult { tau: Float64Array; M: Float64Array; g: Float64Array; n: Float64Array; C: Float64Array }
+export interface EvalResult {
+  /** The generalized forces P (inverse dynamics). */
+  tau: Float64Array;
+  /** The inertia matrix H, row-major n*n. */
+  M: Float64Array;
+  /** The gravity vector h_G. */
+  g: Float64Array;
+  /** The Coriolis/centrifugal vector n = C dq. */
+  n: Float64Array;
+  /** The Christoffel matrix C, row-major n*n. */
+  C: Float64Array;
+}
 /** One named equation of a calculating graph. */
 export interface GraphEquation { name: string; latex: string }
 /** The geometry of the robot, for drawing. */

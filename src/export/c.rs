@@ -37,8 +37,11 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
     args.push(format!(
         "double {}[{}]",
         result_name(f.output),
-        emit::entries(f.output, n)
+        f.rows * f.cols
     ));
+    if f.output == crate::reduce::Output::Pc {
+        args.push(format!("double sigma[{}]", emit::closure_rows(model)));
+    }
     format!("void {prefix}_{}({})", func_name(f.output), args.join(", "))
 }
 
@@ -73,6 +76,28 @@ pub fn header(model: &Model, funcs: &[Func]) -> String {
     s
 }
 
+/// The closed-chain inverse dynamics: the tree's inverse dynamics and constraint Jacobian, then
+/// J_p^T sigma = tau_p by Gaussian elimination with partial pivoting, P = tau - J^T sigma (0 at passive joints).
+fn closed_id(model: &Model, prefix: &str, f: &Func) -> String {
+    let c = emit::ClosedId::of(model);
+    let (n, m, p) = (c.n, c.m, c.p());
+    let mut s = format!("\n{}\n{{\n", signature(model, prefix, f));
+    s += &format!(
+        "    static const int passive[{m}] = {{{}}};\n",
+        c.passive_list(0)
+    );
+    s += &format!(
+        "    double J[{}], A[{m}][{m}], b[{m}];\n    int i, j, k, r;\n",
+        m * n
+    );
+    s += &format!("    {prefix}_inverse_dynamics(q, dq, ddq{p}, P);\n    {prefix}_closure_jacobian(q{p}, J);\n");
+    s += &format!("    for (r = 0; r < {m}; r++) {{\n        for (k = 0; k < {m}; k++) A[r][k] = J[k * {n} + passive[r]];\n        b[r] = P[passive[r]];\n    }}\n");
+    s += &format!("    for (k = 0; k < {m}; k++) {{\n        int piv = k;\n        for (i = k + 1; i < {m}; i++) if (fabs(A[i][k]) > fabs(A[piv][k])) piv = i;\n        for (j = 0; j < {m}; j++) {{ double t = A[k][j]; A[k][j] = A[piv][j]; A[piv][j] = t; }}\n        {{ double t = b[k]; b[k] = b[piv]; b[piv] = t; }}\n        for (i = k + 1; i < {m}; i++) {{\n            double f = A[i][k] / A[k][k];\n            for (j = k; j < {m}; j++) A[i][j] -= f * A[k][j];\n            b[i] -= f * b[k];\n        }}\n    }}\n");
+    s += &format!("    for (k = {m} - 1; k >= 0; k--) {{\n        double t = b[k];\n        for (j = k + 1; j < {m}; j++) t -= A[k][j] * sigma[j];\n        sigma[k] = t / A[k][k];\n    }}\n");
+    s += &format!("    for (i = 0; i < {n}; i++)\n        for (k = 0; k < {m}; k++) P[i] -= J[k * {n} + i] * sigma[k];\n    for (r = 0; r < {m}; r++) P[passive[r]] = 0.0;\n}}\n");
+    s
+}
+
 pub fn source(model: &Model, funcs: &[Func]) -> String {
     let prefix = names::prefix(&model.robot.name);
     let mut s = block_comment(&emit::header(model, funcs, "C source"));
@@ -81,6 +106,10 @@ pub fn source(model: &Model, funcs: &[Func]) -> String {
         header_name(model)
     ));
     for f in funcs {
+        if f.output == crate::reduce::Output::Pc {
+            s.push_str(&closed_id(model, &prefix, f));
+            continue;
+        }
         s.push_str(&format!("\n{}\n{{\n", signature(model, &prefix, f)));
         s.push_str(&SYNTAX.lines(f, "    ", "const double ", ";"));
         let r = result_name(f.output);

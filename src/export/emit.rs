@@ -79,6 +79,9 @@ pub struct Func {
     pub counts: OpCounts,
     pub chosen: Choice,
     pub alternative: Option<(Choice, OpCounts)>,
+    /// Shape of the result (a vector is `(len, 1)`); matrices are row-major.
+    pub rows: usize,
+    pub cols: usize,
 }
 
 /// Function name (without prefix) of an output.
@@ -90,6 +93,10 @@ pub fn func_name(o: Output) -> &'static str {
         Output::N => "coriolis",
         Output::C => "christoffel",
         Output::Nle => "nonlinear_effects",
+        Output::B => "closure_matrix",
+        Output::Phi => "closure_residual",
+        Output::J => "closure_jacobian",
+        Output::Pc => "closed_inverse_dynamics",
     }
 }
 
@@ -102,15 +109,21 @@ pub fn result_name(o: Output) -> &'static str {
         Output::N => "n",
         Output::C => "C",
         Output::Nle => "h",
+        Output::B => "B",
+        Output::Phi => "phi",
+        Output::J => "J",
+        Output::Pc => "P",
     }
 }
 
-/// Number of entries of an output (n or n*n).
-pub fn entries(o: Output, n: usize) -> usize {
-    if o.is_matrix() {
-        n * n
-    } else {
-        n
+/// (rows, columns) of an output's result for a model with n DOF and m constraint rows.
+pub fn shape(o: Output, n: usize, m: usize) -> (usize, usize) {
+    match o {
+        Output::H | Output::C => (n, n),
+        Output::B => (n, m),
+        Output::J => (m, n),
+        Output::Phi => (m, 1),
+        _ => (n, 1),
     }
 }
 
@@ -224,6 +237,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
             code.closed.map(|c| (Choice::Closed, c)),
         ),
     };
+    let (rows, cols) = shape(out, n, closure_rows(model));
     Func {
         output: out,
         inputs,
@@ -233,16 +247,85 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         counts,
         chosen: code.chosen,
         alternative,
+        rows,
+        cols,
     }
 }
 
-/// The functions to emit, in the order of `outputs`.
+/// Constraint rows of a closed chain (0 for a tree).
+pub fn closure_rows(model: &Model) -> usize {
+    model.closure.as_ref().map_or(0, |c| c.rows.len())
+}
+
+/// Operation counts of an m x m solve by Gaussian elimination and back substitution (divisions as mul).
+pub fn solve_counts(m: usize) -> OpCounts {
+    let mut c = OpCounts::default();
+    for k in 0..m {
+        let rest = m - k - 1;
+        // eliminate below the pivot: one division and (rest + 1) products and differences per row
+        c.mul += rest * (rest + 2);
+        c.add += rest * (rest + 1);
+        // back substitution of row k
+        c.mul += rest + 1;
+        c.add += rest;
+    }
+    c
+}
+
+/// The closed-chain inverse dynamics: tau of the tree, J, the m x m solve J_p^T sigma = tau_p, P = tau - J^T sigma.
+fn closed_id(model: &Model, p: &Func, j: &Func) -> Func {
+    let (n, m) = (model.dof(), closure_rows(model));
+    let solve = solve_counts(m);
+    let counts = OpCounts {
+        mul: p.counts.mul + j.counts.mul + solve.mul + n * m,
+        add: p.counts.add + j.counts.add + solve.add + n * m,
+        trig: p.counts.trig.max(j.counts.trig),
+    };
+    Func {
+        output: Output::Pc,
+        inputs: p.inputs.clone(),
+        trig: Vec::new(),
+        stmts: Vec::new(),
+        entries: Vec::new(),
+        counts,
+        chosen: Choice::Recursive,
+        alternative: None,
+        rows: n,
+        cols: 1,
+    }
+}
+
+/// The functions to emit, in the order of `outputs` (the closed-chain inverse dynamics brings the tree's
+/// inverse dynamics and the constraint Jacobian it calls).
 pub fn functions(model: &Model, outputs: &[Output]) -> Vec<Func> {
-    outputs
-        .iter()
-        .filter_map(|o| model.outputs.iter().find(|c| c.output == *o))
-        .map(|c| build(model, c))
-        .collect()
+    let mut want: Vec<Output> = Vec::new();
+    for &o in outputs {
+        if o == Output::Pc {
+            for dep in [Output::P, Output::J] {
+                if !want.contains(&dep) && !outputs.contains(&dep) {
+                    want.push(dep);
+                }
+            }
+        }
+        if !want.contains(&o) {
+            want.push(o);
+        }
+    }
+    let mut funcs: Vec<Func> = Vec::new();
+    for o in want {
+        if o == Output::Pc {
+            let find = |x: Output, fs: &[Func]| fs.iter().position(|f| f.output == x);
+            if let (Some(p), Some(j)) = (find(Output::P, &funcs), find(Output::J, &funcs)) {
+                let f = closed_id(model, &funcs[p], &funcs[j]);
+                funcs.push(f);
+            }
+            continue;
+        }
+        if let Some(c) = model.outputs.iter().find(|c| c.output == o) {
+            funcs.push(build(model, c));
+        }
+    }
+    funcs
 }
 
 /// Language syntax for the shared statement renderer.
@@ -455,4 +538,44 @@ pub fn line_comment(lines: &[String], marker: &str) -> String {
         .iter()
         .map(|l| format!("{marker} {l}\n").replace(&format!("{marker} \n"), &format!("{marker}\n")))
         .collect()
+}
+
+/// What the closed-chain inverse dynamics of every language needs: DOF, constraint rows, passive DOFs (0-based)
+/// and whether the functions take `params`.
+pub struct ClosedId {
+    pub n: usize,
+    pub m: usize,
+    pub passive: Vec<usize>,
+    pub params: bool,
+}
+
+impl ClosedId {
+    pub fn of(model: &Model) -> ClosedId {
+        ClosedId {
+            n: model.dof(),
+            m: closure_rows(model),
+            passive: model
+                .closure
+                .as_ref()
+                .map_or(Vec::new(), |c| c.passive.clone()),
+            params: !model.symbols.param_names.is_empty(),
+        }
+    }
+
+    /// `, params` when the functions take parameters.
+    pub fn p(&self) -> &'static str {
+        if self.params {
+            ", params"
+        } else {
+            ""
+        }
+    }
+
+    pub fn passive_list(&self, base: usize) -> String {
+        self.passive
+            .iter()
+            .map(|i| (i + base).to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
 }

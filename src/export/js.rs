@@ -12,6 +12,27 @@ pub const SYNTAX: Syntax = Syntax {
     cos: |a| format!("Math.cos({a})"),
 };
 
+/// The closed-chain inverse dynamics (see `c::closed_id`), returning `{ P, sigma }`.
+fn closed_id(model: &Model, args: &[String], typed: bool) -> String {
+    let c = emit::ClosedId::of(model);
+    let (n, m, p) = (c.n, c.m, c.p());
+    let (ret, mat) = if typed {
+        (": { P: number[]; sigma: number[] }", ": number[][]")
+    } else {
+        ("", "")
+    };
+    let mut s = format!("\n// Closed-chain inverse dynamics: P (zero at the passive joints) and sigma.\nexport function closed_inverse_dynamics({}){ret} {{\n", args.join(", "));
+    s += &format!("  const PASSIVE = [{}];\n", c.passive_list(0));
+    s += &format!(
+        "  const P = inverse_dynamics(q, dq, ddq{p});\n  const J{mat} = closure_jacobian(q{p});\n"
+    );
+    s += "  const A = PASSIVE.map((pi) => J.map((row) => row[pi]));\n  const b = PASSIVE.map((pi) => P[pi]);\n";
+    s += &format!("  for (let k = 0; k < {m}; k++) {{\n    let piv = k;\n    for (let i = k + 1; i < {m}; i++) if (Math.abs(A[i][k]) > Math.abs(A[piv][k])) piv = i;\n    [A[k], A[piv]] = [A[piv], A[k]];\n    [b[k], b[piv]] = [b[piv], b[k]];\n    for (let i = k + 1; i < {m}; i++) {{\n      const f = A[i][k] / A[k][k];\n      for (let j = k; j < {m}; j++) A[i][j] -= f * A[k][j];\n      b[i] -= f * b[k];\n    }}\n  }}\n");
+    s += &format!("  const sigma = new Array({m}).fill(0);\n  for (let k = {m} - 1; k >= 0; k--) {{\n    let t = b[k];\n    for (let j = k + 1; j < {m}; j++) t -= A[k][j] * sigma[j];\n    sigma[k] = t / A[k][k];\n  }}\n");
+    s += &format!("  for (let i = 0; i < {n}; i++) for (let k = 0; k < {m}; k++) P[i] -= J[k][i] * sigma[k];\n  for (const pi of PASSIVE) P[pi] = 0;\n  return {{ P, sigma }};\n}}\n");
+    s
+}
+
 pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     let n = model.dof();
     let what = if typed {
@@ -38,6 +59,10 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
             .iter()
             .map(|i| format!("{}{arr_t}", i.name()))
             .collect();
+        if f.output == crate::reduce::Output::Pc {
+            s.push_str(&closed_id(model, &args, typed));
+            continue;
+        }
         let ret = match (typed, f.output.is_matrix()) {
             (false, _) => "",
             (true, true) => ": number[][]",
@@ -51,7 +76,10 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
         s.push_str(&SYNTAX.lines(f, "  ", "const ", ";"));
         let e: Vec<String> = (0..f.entries.len()).map(|k| SYNTAX.entry(f, k)).collect();
         if f.output.is_matrix() {
-            let rows: Vec<String> = e.chunks(n).map(|r| format!("[{}]", r.join(", "))).collect();
+            let rows: Vec<String> = e
+                .chunks(f.cols)
+                .map(|r| format!("[{}]", r.join(", ")))
+                .collect();
             s.push_str(&format!("  return [{}];\n}}\n", rows.join(", ")));
         } else {
             s.push_str(&format!("  return [{}];\n}}\n", e.join(", ")));

@@ -41,6 +41,16 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
     s.push_str("end\n");
     for f in funcs {
         let args: Vec<&str> = f.inputs.iter().map(|i| i.name()).collect();
+        if f.output == crate::reduce::Output::Pc {
+            let c = emit::ClosedId::of(model);
+            let p = c.p();
+            s.push_str(&format!(
+                "\nfunction [P, sigma] = closed_inverse_dynamics({})\n  % Closed-chain inverse dynamics: P (zero at the passive joints) and sigma.\n  passive = [{}];\n  P = inverse_dynamics(q, dq, ddq{p});\n  J = closure_jacobian(q{p});\n  sigma = J(:, passive).' \\ P(passive);\n  P = P - J.' * sigma;\n  P(passive) = 0;\nend\n",
+                args.join(", "),
+                c.passive_list(1)
+            ));
+            continue;
+        }
         let r = result_name(f.output);
         s.push_str(&format!(
             "\nfunction {r} = {}({})\n",
@@ -49,17 +59,17 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
         ));
         s.push_str(&SYNTAX.lines(f, "  ", "", ";"));
         if f.output.is_matrix() {
-            s.push_str(&format!("  {r} = zeros({n}, {n});\n"));
+            s.push_str(&format!("  {r} = zeros({}, {});\n", f.rows, f.cols));
             for k in 0..f.entries.len() {
                 s.push_str(&format!(
                     "  {r}({}, {}) = {};\n",
-                    k / n + 1,
-                    k % n + 1,
+                    k / f.cols + 1,
+                    k % f.cols + 1,
                     SYNTAX.entry(f, k)
                 ));
             }
         } else {
-            s.push_str(&format!("  {r} = zeros({n}, 1);\n"));
+            s.push_str(&format!("  {r} = zeros({}, 1);\n", f.rows));
             for k in 0..f.entries.len() {
                 s.push_str(&format!("  {r}({}) = {};\n", k + 1, SYNTAX.entry(f, k)));
             }

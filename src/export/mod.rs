@@ -117,7 +117,19 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
         ));
     }
     let mut outputs: Vec<Output> = Vec::new();
-    for o in &options.outputs {
+    let mut wanted = options.outputs.clone();
+    // by default a closed chain also exports its closure (B, phi, J, the closed-chain inverse dynamics)
+    if model.closure.is_some() && wanted == Output::ALL.to_vec() {
+        wanted.extend(Output::CLOSURE);
+    }
+    for o in &wanted {
+        if o.is_closure() && model.closure.is_none() {
+            return Err(Error::Argument(format!(
+                "export: output {} is for closed chains, and robot \"{}\" has no loop_joint",
+                o.name(),
+                model.robot.name
+            )));
+        }
         if !outputs.contains(o) {
             outputs.push(*o);
         }

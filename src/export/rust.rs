@@ -12,6 +12,26 @@ pub const SYNTAX: Syntax = Syntax {
     cos: |a| format!("f64::cos({a})"),
 };
 
+/// The closed-chain inverse dynamics (see `c::closed_id`), returning (P, sigma).
+fn closed_id(model: &Model, args: &[String]) -> String {
+    let c = emit::ClosedId::of(model);
+    let (n, m, p) = (c.n, c.m, c.p());
+    let mut s = format!("\n/// Closed-chain inverse dynamics: (P, sigma), P zero at the passive joints.\npub fn closed_inverse_dynamics({}) -> ([f64; {n}], [f64; {m}]) {{\n", args.join(", "));
+    s += &format!(
+        "    const PASSIVE: [usize; {m}] = [{}];\n",
+        c.passive_list(0)
+    );
+    s += &format!(
+        "    let mut p = inverse_dynamics(q, dq, ddq{p});\n    let jac = closure_jacobian(q{p});\n"
+    );
+    s += &format!("    let mut a = [[0.0f64; {m}]; {m}];\n    let mut b = [0.0f64; {m}];\n");
+    s += &format!("    for r in 0..{m} {{\n        for k in 0..{m} {{\n            a[r][k] = jac[k][PASSIVE[r]];\n        }}\n        b[r] = p[PASSIVE[r]];\n    }}\n");
+    s += &format!("    for k in 0..{m} {{\n        let mut piv = k;\n        for i in k + 1..{m} {{\n            if a[i][k].abs() > a[piv][k].abs() {{\n                piv = i;\n            }}\n        }}\n        a.swap(k, piv);\n        b.swap(k, piv);\n        for i in k + 1..{m} {{\n            let f = a[i][k] / a[k][k];\n            for j in k..{m} {{\n                a[i][j] -= f * a[k][j];\n            }}\n            b[i] -= f * b[k];\n        }}\n    }}\n");
+    s += &format!("    let mut sigma = [0.0f64; {m}];\n    for k in (0..{m}).rev() {{\n        let mut t = b[k];\n        for j in k + 1..{m} {{\n            t -= a[k][j] * sigma[j];\n        }}\n        sigma[k] = t / a[k][k];\n    }}\n");
+    s += &format!("    for i in 0..{n} {{\n        for k in 0..{m} {{\n            p[i] -= jac[k][i] * sigma[k];\n        }}\n    }}\n    for r in 0..{m} {{\n        p[PASSIVE[r]] = 0.0;\n    }}\n    (p, sigma)\n}}\n");
+    s
+}
+
 pub fn module(model: &Model, funcs: &[Func]) -> String {
     let n = model.dof();
     let np = model.symbols.param_names.len();
@@ -34,10 +54,14 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
                 i => format!("{}: &[f64; {n}]", i.name()),
             })
             .collect();
+        if f.output == crate::reduce::Output::Pc {
+            s.push_str(&closed_id(model, &args));
+            continue;
+        }
         let ret = if f.output.is_matrix() {
-            format!("[[f64; {n}]; {n}]")
+            format!("[[f64; {}]; {}]", f.cols, f.rows)
         } else {
-            format!("[f64; {n}]")
+            format!("[f64; {}]", f.rows)
         };
         s.push_str(&format!(
             "\n/// {} ({}).\npub fn {}({}) -> {ret} {{\n",
@@ -49,7 +73,10 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
         s.push_str(&SYNTAX.lines(f, "    ", "let ", ";"));
         let e: Vec<String> = (0..f.entries.len()).map(|k| SYNTAX.entry(f, k)).collect();
         if f.output.is_matrix() {
-            let rows: Vec<String> = e.chunks(n).map(|r| format!("[{}]", r.join(", "))).collect();
+            let rows: Vec<String> = e
+                .chunks(f.cols)
+                .map(|r| format!("[{}]", r.join(", ")))
+                .collect();
             s.push_str(&format!("    [{}]\n}}\n", rows.join(", ")));
         } else {
             s.push_str(&format!("    [{}]\n}}\n", e.join(", ")));
