@@ -90,17 +90,35 @@ function checkModel(fn, param, m) {
   }
 }
 
+/** Exceptions thrown by progress callbacks during the current call (propagated unchanged, not traps). */
+const callbackErrors = new Set();
+let depth = 0;
+
+/** A progress callback whose exceptions are remembered as the caller's (anything else is left to the module to check). */
+function tracked(onProgress) {
+  if (typeof onProgress !== 'function') return onProgress;
+  return (p) => {
+    try {
+      return onProgress(p);
+    } catch (e) {
+      callbackErrors.add(e);
+      throw e;
+    }
+  };
+}
+
 /** Run a call into the module: marks the models it uses, and the instance as trapped when it traps. */
 function run(models, fn, f) {
   for (const m of models) inUse.set(m, (inUse.get(m) ?? 0) + 1);
+  depth++;
   try {
     return f();
   } catch (e) {
-    if (e instanceof WebAssembly.RuntimeError || (e instanceof RangeError && /call stack/i.test(e.message))) {
-      trapped ??= e;
-    }
+    const trap = e instanceof WebAssembly.RuntimeError || (e instanceof RangeError && /call stack/i.test(e.message));
+    if (trap && !callbackErrors.has(e)) trapped ??= e;
     throw e;
   } finally {
+    if (--depth === 0) callbackErrors.clear();
     for (const m of models) {
       const n = inUse.get(m) - 1;
       if (n) inUse.set(m, n);
@@ -124,6 +142,7 @@ for (const [key, d] of Object.entries(Object.getOwnPropertyDescriptors(Model.pro
           throw new Error(`${fn}: the model is in use by a call that has not returned (develop was called from its onProgress); call it afterwards`);
         }
         if (!mutating) return run([this], fn, () => method.apply(this, args));
+        args[1] = tracked(args[1]);
         changing.add(this);
         try {
           return run([this], fn, () => method.apply(this, args));
@@ -160,13 +179,13 @@ export { Model };
 
 export function generate(urdfText, options, onProgress) {
   checkLoaded('generate');
-  return run([], 'generate', () => glue.generate(urdfText, options, onProgress));
+  return run([], 'generate', () => glue.generate(urdfText, options, tracked(onProgress)));
 }
 
 export function reduce(model, options, onProgress) {
   checkLoaded('reduce');
   checkModel('reduce', 'model', model);
-  return run([model], 'reduce', () => glue.reduce(model, options, onProgress));
+  return run([model], 'reduce', () => glue.reduce(model, options, tracked(onProgress)));
 }
 
 export function exportModel(model, target, options) {

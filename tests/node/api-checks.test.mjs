@@ -154,6 +154,14 @@ describe('progress callbacks cancel', () => {
     m.free();
   });
 
+  test('a RuntimeError thrown by onProgress is the caller\'s, not a trap: the module stays usable', () => {
+    const mine = new WebAssembly.RuntimeError('thrown by the callback');
+    assert.equal(thrown(() => sym.generate(PUMA, {}, () => { throw mine; })), mine);
+    const m = sym.generate(PUMA);
+    assert.equal(m.dofNames.length, 6);
+    m.free();
+  });
+
   test('returning false cancels with an Error that says so', () => {
     assertPlain(thrown(() => sym.generate(PUMA, {}, () => false)), /^generate: cancelled \(onProgress returned false\)/);
     const m = sym.generate(PUMA);
