@@ -51,6 +51,7 @@ fn outputs_agree(label: &str, m: &Model, fx: &common::Fixture) {
                     let h: Vec<f64> = st.n.iter().zip(&st.g).map(|(a, b)| a + b).collect();
                     common::assert_vec(&ctx, &got, &h)
                 }
+                other => panic!("{label}: a tree has no {} output", other.name()),
             }
         }
     }

@@ -154,12 +154,13 @@ fn completed_states_and_driven_torques_match_pinocchio() {
             // power balance: the reactions do no work (J q' = 0)
             let n = m.dof();
             let power_in: f64 = (0..n).map(|i| d.tau[i] * d.dq[i]).sum();
-            let mut hq = vec![0.0; n];
-            for i in 0..n {
-                hq[i] = (0..n).map(|j| d.tree.m[i][j] * d.ddq[j]).sum::<f64>()
-                    + (0..n).map(|j| d.tree.c[i][j] * d.dq[j]).sum::<f64>()
-                    + d.tree.g[i];
-            }
+            let hq: Vec<f64> = (0..n)
+                .map(|i| {
+                    (0..n).map(|j| d.tree.m[i][j] * d.ddq[j]).sum::<f64>()
+                        + (0..n).map(|j| d.tree.c[i][j] * d.dq[j]).sum::<f64>()
+                        + d.tree.g[i]
+                })
+                .collect();
             let power_tree: f64 = (0..n).map(|i| hq[i] * d.dq[i]).sum();
             let scale: f64 = (0..n).map(|i| (hq[i] * d.dq[i]).abs()).sum();
             close(&format!("{ctx} power"), power_in, power_tree, scale, 1e-9);
@@ -425,7 +426,7 @@ fn exported_closed_chain_inverse_dynamics_in_every_language() {
         let c = m.closure.as_ref().unwrap();
         let st = &fx.states[0];
         let (q, dq, ddq) = (by_dof(&m, &st.q), by_dof(&m, &st.dq), by_dof(&m, &st.ddq));
-        for (tool, t) in &langs {
+        for (_, t) in &langs {
             let d = Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join("target/export-tests/loops")
                 .join(format!("{name}-{t:?}"));

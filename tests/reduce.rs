@@ -142,6 +142,7 @@ fn check_reduce(
                     Output::N => st.n.clone(),
                     Output::Nle => st.n.iter().zip(&st.g).map(|(a, b)| a + b).collect(),
                     Output::C => row_major(&st.c),
+                    other => panic!("a tree has no {} output", other.name()),
                 };
                 common::assert_vec(
                     &format!(
