@@ -26,6 +26,8 @@ pub const C_TENSOR_DOF: usize = 12;
 const COMPETITIVE_FACTOR: usize = 16;
 /// The smallest such budget (addends).
 const COMPETITIVE_MIN: usize = 2000;
+/// Term products per addend of that budget (a competing form that needs more work is far from winning).
+const COMPETITIVE_WORK: u64 = 8;
 
 /// Which expressions to develop.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -292,12 +294,17 @@ impl Model {
                 .saturating_mul(COMPETITIVE_FACTOR)
                 .max(COMPETITIVE_MIN);
             self.options.max_addends = saved.min(budget);
-            let want = self.selected(&Selection::Outputs(vec![out]))?;
+            self.work_cap = Some((budget as u64).saturating_mul(COMPETITIVE_WORK));
+            // the rows of joints that move the most bodies are the largest: tried first, they fail fast
+            let moved = self.robot.moved_bodies();
+            let mut want = self.selected(&Selection::Outputs(vec![out]))?;
+            want.sort_by_key(|(_, ix)| std::cmp::Reverse(moved[ix[0]]));
             let total = want.len();
             for (done, (kind, index)) in want.into_iter().enumerate() {
                 let name = expr_name(kind, &index, self.dof());
                 if !progress(&name, done, total) {
                     self.options.max_addends = saved;
+                    self.work_cap = None;
                     return Err(Error::Cancelled(name));
                 }
                 if self.developed_index(kind, &index).is_some() {
@@ -313,6 +320,7 @@ impl Model {
             }
         }
         self.options.max_addends = saved;
+        self.work_cap = None;
         Ok(())
     }
 
@@ -343,7 +351,10 @@ impl Model {
             )));
         }
         Ok(Limits {
-            max_work: l.max_work.min(l.total_work - self.spent.work),
+            max_work: l
+                .max_work
+                .min(l.total_work - self.spent.work)
+                .min(self.work_cap.unwrap_or(u64::MAX)),
             max_addends: l.max_addends.min(l.total_addends - self.spent.addends),
             ..l
         })

@@ -98,6 +98,9 @@ pub struct Model {
     pub reduction: Option<Reduction>,
     /// The loop-closure constraints of a closed chain (None for a tree).
     pub closure: Option<crate::closure::Closure>,
+    /// A tighter work limit while closed forms are only tried for competition (`develop_competitive`).
+    #[serde(skip)]
+    pub(crate) work_cap: Option<u64>,
 }
 
 /// URDF text -> model: the robot, the calculating graph and every output's customised recursion (no full
@@ -159,6 +162,7 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
         spent: Spent::default(),
         reduction: None,
         closure,
+        work_cap: None,
     })
 }
 

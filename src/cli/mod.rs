@@ -451,13 +451,11 @@ fn cmd_export(a: &Args) -> Result<String> {
     let model = generate(&text, &options(a)?)?;
     // code: the recursion, with the closed forms that are cheap to develop competing (h_G by default);
     // LaTeX: the expressions
+    // code from an unreduced model: the recursion, with h_G's closed form competing (see `export`);
+    // LaTeX: the expressions
     let model = match (target, a.value("develop")) {
         (Target::Latex, _) | (_, Some(_)) => reduced(&model, selection(a, Selection::Default)?)?,
-        _ => {
-            let mut m = model;
-            m.develop_competitive(&[Output::HG], &mut |_, _, _| true)?;
-            reduced(&m, Selection::None)?
-        }
+        _ => model,
     };
     let mut code = export(&model, target, &eo)?;
     let Some(path) = a.value("o") else {

@@ -103,13 +103,24 @@ impl Default for ExportOptions {
 /// The model as text in `target`: code from each output's chosen form (the recursion, or the closed form
 /// where `reduce` found it cheaper); LaTeX from the expressions developed so far.
 pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<String> {
-    let model: Cow<Model> = if model.outputs.is_empty() {
-        // a graph-only model (`generate_graph`): its recursions first
-        let mut m = model.clone();
-        m.outputs = m.recursive_forms();
-        Cow::Owned(m)
-    } else {
+    let model: Cow<Model> = if model.reduction.is_some() {
         Cow::Borrowed(model)
+    } else {
+        // not reduced: the recursions (a graph-only model has none yet), with the closed forms that are cheap
+        // to develop competing (h_G, under a budget tied to its recursion's cost), so that every caller of an
+        // unreduced model gets the same code
+        let mut m = model.clone();
+        if m.outputs.is_empty() {
+            m.outputs = m.recursive_forms();
+        }
+        m.develop_competitive(&[Output::HG], &mut |_, _, _| true)?;
+        Cow::Owned(crate::reduce::reduce(
+            &m,
+            &crate::reduce::ReduceOptions {
+                develop: crate::develop::Selection::None,
+                ..Default::default()
+            },
+        )?)
     };
     if options.outputs.is_empty() && target != Target::Latex {
         return Err(Error::Argument(

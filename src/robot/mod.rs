@@ -142,6 +142,21 @@ impl Robot {
         self.dofs.iter().position(|d| d.joint == joint)
     }
 
+    /// Number of bodies each DOF moves (its bodies and their descendants).
+    pub fn moved_bodies(&self) -> Vec<usize> {
+        let mut below = vec![1usize; self.bodies.len()];
+        for k in (0..self.bodies.len()).rev() {
+            if let Some(p) = self.bodies[k].parent {
+                below[p] += below[k];
+            }
+        }
+        let mut out = vec![0; self.dofs.len()];
+        for (k, b) in self.bodies.iter().enumerate() {
+            out[b.drive.dof] = out[b.drive.dof].max(below[k]);
+        }
+        out
+    }
+
     /// Children of each body (and of the world, last entry).
     pub fn children(&self) -> Vec<Vec<usize>> {
         let n = self.bodies.len();
