@@ -389,8 +389,9 @@ impl Graph {
     }
 
     /// Fully develop `outputs` into polynomials over the basic quantities, under `limits` (every intermediate
-    /// at most `max_addends` addends, at most `max_work` term products in all). `progress(done, total)` is
-    /// called every few hundred nodes and stops the work when it returns false. Returns the polynomials and
+    /// at most `max_addends` addends, at most `max_work` term products in all). `progress(done, total)` counts
+    /// work (nodes developed plus term products, against the nodes plus the work limit), called every few
+    /// hundred nodes and every few milliseconds inside a long product; it stops the work when it returns false. Returns the polynomials and
     /// the work spent; the error names the output (and the graph variable) that outgrew a limit.
     pub fn develop(
         &self,
@@ -426,12 +427,16 @@ impl Graph {
         };
         let mut work: u64 = 0;
         let mut done = 0;
+        // progress in work units: nodes, plus term products scaled so the work limit spans 1000 x the nodes
+        let scale = (limits.max_work / (1000 * total.max(1) as u64)).max(1);
+        let units = |done: usize, work: u64| done * 1000 + (work / scale) as usize;
+        let all = total * 1000 + (limits.max_work / scale) as usize;
         for (i, n) in self.nodes.iter().enumerate() {
             if !seen[i] {
                 continue;
             }
             done += 1;
-            if done % 256 == 0 && !progress(done, total) {
+            if done % 256 == 0 && !progress(units(done, work), all) {
                 return Err(Error::Cancelled(label(i)));
             }
             let p = match *n {
@@ -473,13 +478,20 @@ impl Graph {
                             limit: limits.max_work,
                         });
                     }
+                    let before = work;
                     work += products;
-                    x.mul_limited(&y, limits.max_addends)
-                        .map_err(|size| Error::Budget {
-                            expression: self.node_label(i, label(i)),
-                            size,
-                            budget: limits.max_addends,
-                        })?
+                    let tick = &mut |d: u64| progress(units(done, before + d), all);
+                    match x.mul_ticking(&y, limits.max_addends, tick) {
+                        Ok(p) => p,
+                        Err(Some(size)) => {
+                            return Err(Error::Budget {
+                                expression: self.node_label(i, label(i)),
+                                size,
+                                budget: limits.max_addends,
+                            })
+                        }
+                        Err(None) => return Err(Error::Cancelled(label(i))),
+                    }
                 }
                 Node::Neg(a) => take(&mut polys, &mut uses, a).neg(),
             };
@@ -492,7 +504,7 @@ impl Graph {
             }
             polys[i] = Some(p);
         }
-        progress(total, total);
+        progress(all, all);
         let out = outputs
             .iter()
             .map(|&o| polys[o as usize].clone().unwrap_or_default())

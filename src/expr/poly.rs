@@ -13,6 +13,9 @@ use smallvec::SmallVec;
 /// Largest degree of one variable in a monomial (degrees are packed in 8 bits).
 pub const MAX_DEGREE: u32 = 255;
 
+/// Term products between two progress ticks of a long multiplication (a few milliseconds).
+const TICK: u64 = 1 << 17;
+
 /// Relative tolerance of cancellation when like addends are united (one place for the whole crate).
 pub const CANCEL_TOL: f64 = 1e-11;
 
@@ -285,6 +288,18 @@ impl Poly {
     /// The product, or `Err(size)` as soon as it holds more than `max_len` addends (the accumulator never
     /// reserves more than the limit, whatever the operands' sizes).
     pub fn mul_limited(&self, other: &Poly, max_len: usize) -> std::result::Result<Poly, usize> {
+        self.mul_ticking(other, max_len, &mut |_| true)
+            .map_err(|e| e.unwrap_or(0))
+    }
+
+    /// `mul_limited` that calls `tick(products done)` every `TICK` term products; `Err(None)` when a tick
+    /// returns false (cancelled), `Err(Some(size))` over `max_len`.
+    pub fn mul_ticking(
+        &self,
+        other: &Poly,
+        max_len: usize,
+        tick: &mut dyn FnMut(u64) -> bool,
+    ) -> std::result::Result<Poly, Option<usize>> {
         if let Some(k) = self.as_constant() {
             let mut p = other.scale(k);
             p.dropped += self.dropped;
@@ -301,12 +316,20 @@ impl Poly {
             .min(max_len)
             .min(1 << 16);
         let mut acc = Accumulator::with_capacity(reserve);
+        let (mut done, mut next) = (0u64, TICK);
         for (ma, ka) in &self.terms {
             for (mb, kb) in &other.terms {
                 acc.add(ma.mul(mb), ka * kb);
             }
             if acc.len() > max_len {
-                return Err(acc.len());
+                return Err(Some(acc.len()));
+            }
+            done += other.len() as u64;
+            if done >= next {
+                next = done + TICK;
+                if !tick(done) {
+                    return Err(None);
+                }
             }
         }
         Ok(acc.finish(self.dropped + other.dropped))
