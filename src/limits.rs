@@ -21,9 +21,9 @@ pub struct Limits {
 /// Term products allowed per addend of the budget (one product of two 500-addend sums is 250,000).
 const WORK_PER_ADDEND: u64 = 64;
 /// Expressions' worth of work one model may spend in all.
-const TOTAL_WORK_FACTOR: u64 = 4;
+const TOTAL_WORK_FACTOR: u64 = 3;
 /// Budgets' worth of addends one model may hold in all.
-const TOTAL_ADDENDS_FACTOR: usize = 8;
+const TOTAL_ADDENDS_FACTOR: usize = 3;
 
 impl Limits {
     /// The limits that follow from a per-expression addend budget (`--max-addends`, `maxAddends`).

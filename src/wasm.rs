@@ -30,6 +30,8 @@ export interface GenerateOptions {
   gravity?: [number, number, number] | Float64Array;
   /** Honour `<mimic>` joints (default true); false makes them independent DOF. */
   mimic?: boolean;
+  /** The driven joints of a closed chain, by name (overrides the URDF's `<transmission>` elements). */
+  active?: string[];
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -42,8 +44,8 @@ export interface ReduceOptions {
   /** What to develop before reducing (default "default"). */
   develop?: DevelopSelection;
 }
-/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG). */
-export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h";
+/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma). */
+export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc";
 /** Options of `exportModel`; an unknown key is a `TypeError`. */
 export interface ExportOptions {
   /** The functions to emit (default all; at least one). */
@@ -56,7 +58,7 @@ export type ExpressionForm = "developed" | "reduced";
 /** Which calculating graph `Model.graphEquations` lists: phase 1 (Newton-Euler) or phase 4 (the reduced expressions). */
 export type GraphForm = "newton_euler" | "reduced";
 /** The kinds of model expressions: P_i, H_ij, C_ijk (coefficient of q'_j q'_k in P_i) and h_G,i. */
-export type ExprKind = "P" | "H" | "C" | "hG";
+export type ExprKind = "P" | "H" | "C" | "hG" | "B";
 /** One progress report: `done` of `total` units of the step `phase`. */
 export interface Progress {
   /** The step: "recursive forms", an expression name while developing, "trig", "graph", or a phase of one development. */
@@ -127,6 +129,42 @@ export interface EvalResult {
   n: Float64Array;
   /** The Christoffel matrix C, row-major n*n. */
   C: Float64Array;
+}
+/** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult). */
+export interface ClosedEval {
+  /** Driven joints, in DOF order. */
+  active: string[];
+  /** The completed state: passive q closed by Newton, passive dq and ddq from the constraints. */
+  q: Float64Array; dq: Float64Array; ddq: Float64Array;
+  /** The tree's inverse dynamics at that state (tau is the closed chain's P, zero at passive joints). */
+  treeTau: Float64Array;
+  /** B = -J^T, row-major DOF x constraint rows. */
+  B: Float64Array;
+  /** Constraint row names (loop.x, loop.u, loop.rx, ...). */
+  constraintRows: string[];
+  /** Reactions of chain closure. */
+  sigma: Float64Array;
+  /** Largest closure residual at the completed state. */
+  residual: number;
+}
+/** The loops of a closed chain. */
+export interface ClosureInfo {
+  loops: { name: string; kind: "spherical" | "revolute" | "fixed"; link1: string; link2: string }[];
+  rows: string[];
+  /** Rows dropped as identically zero (planar loops). */
+  dropped: string[];
+  active: string[];
+  passive: string[];
+}
+/** How phase 3 reduced one expression, step by step (addends as KaTeX-ready LaTeX). */
+export interface Trace {
+  name: string;
+  steps: { identity: string; compared: [string, string]; produced: string[]; united: string[] }[];
+  counts: { [identity: string]: number };
+  developed_addends: number;
+  reduced_addends: number;
+  truncated: boolean;
+  identities: number;
 }
 /** One named equation of a calculating graph. */
 export interface GraphEquation { name: string; latex: string }
@@ -507,7 +545,7 @@ impl Progress {
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 4] = ["symbolic", "maxAddends", "gravity", "mimic"];
+const GENERATE_KEYS: [&str; 5] = ["symbolic", "maxAddends", "gravity", "mimic", "active"];
 const REDUCE_KEYS: [&str; 3] = ["trig", "identical", "develop"];
 const EXPORT_KEYS: [&str; 1] = ["outputs"];
 const TARGETS: [&str; 9] = [
@@ -516,7 +554,11 @@ const TARGETS: [&str; 9] = [
 const MAX_ADDENDS_LIMIT: f64 = 1e9;
 
 fn output_names() -> Vec<&'static str> {
-    Output::ALL.iter().map(|o| o.name()).collect()
+    Output::ALL
+        .iter()
+        .chain(Output::CLOSURE.iter())
+        .map(|o| o.name())
+        .collect()
 }
 
 /// A model kept in WebAssembly memory: the robot, its calculating graph and every output's recursion, the
@@ -560,6 +602,24 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
             )));
         }
         opts.gravity = [g[0], g[1], g[2]];
+    }
+    if let Some(v) = option(o, "active")? {
+        let a = js_array_from(&v).map_err(|_| {
+            type_error(format!(
+                "{F}: options.active must be an array of joint names, got {}",
+                describe(&v)
+            ))
+        })?;
+        let mut names = Vec::new();
+        for (i, x) in a.iter().enumerate() {
+            names.push(string_arg(
+                F,
+                &format!("options.active[{i}]"),
+                &x,
+                "a joint name",
+            )?);
+        }
+        opts.active = Some(names);
     }
     Ok(opts)
 }
@@ -1184,6 +1244,7 @@ impl JsModel {
         let ddq = v.pop().unwrap_or_default();
         let dq = v.pop().unwrap_or_default();
         let q = v.pop().unwrap_or_default();
+        let (v0, v1, v2) = (q.clone(), dq.clone(), ddq.clone());
         let form = if m.is_developed() {
             Form::Reduced
         } else {
@@ -1195,12 +1256,86 @@ impl JsModel {
         let o = Object::new();
         let flat = |rows: &Vec<Vec<f64>>| Float64Array::from(rows.concat().as_slice());
         let set = |k: &str, v: Float64Array| Reflect::set(&o, &k.into(), &v.into()).map(|_| ());
+        if m.closure.is_some() {
+            // a closed chain: complete the state, then P (zero at the passive joints), B and sigma
+            let c = m
+                .eval_closed(&State {
+                    q: v0.clone(),
+                    dq: v1.clone(),
+                    ddq: v2.clone(),
+                })
+                .map_err(core_err(F))?;
+            set("tau", Float64Array::from(c.tau.as_slice()))?;
+            set("treeTau", Float64Array::from(c.tree.tau.as_slice()))?;
+            set("M", flat(&c.tree.m))?;
+            set("g", Float64Array::from(c.tree.g.as_slice()))?;
+            set("n", Float64Array::from(c.tree.n.as_slice()))?;
+            set("C", flat(&c.tree.c))?;
+            set("q", Float64Array::from(c.q.as_slice()))?;
+            set("dq", Float64Array::from(c.dq.as_slice()))?;
+            set("ddq", Float64Array::from(c.ddq.as_slice()))?;
+            set("B", flat(&c.b))?;
+            set("sigma", Float64Array::from(c.sigma.as_slice()))?;
+            Reflect::set(&o, &"residual".into(), &c.residual.into())?;
+            Reflect::set(&o, &"active".into(), &to_js(&c.active)?)?;
+            Reflect::set(&o, &"constraintRows".into(), &to_js(&c.constraint_rows)?)?;
+            return Ok(o.into());
+        }
         set("tau", Float64Array::from(d.tau.as_slice()))?;
         set("M", flat(&d.m))?;
         set("g", Float64Array::from(d.g.as_slice()))?;
         set("n", Float64Array::from(d.n.as_slice()))?;
         set("C", flat(&d.c))?;
         Ok(o.into())
+    }
+
+    /// The loops of a closed chain (null for a tree): loop joints, constraint rows kept and dropped, driven and
+    /// passive joints.
+    #[wasm_bindgen(unchecked_return_type = "ClosureInfo | null")]
+    pub fn closure(&self) -> Result<JsValue, JsValue> {
+        let m = &self.inner;
+        let Some(c) = &m.closure else {
+            return Ok(JsValue::NULL);
+        };
+        let names = |ix: &[usize]| -> Vec<String> {
+            ix.iter().map(|&i| m.robot.dofs[i].joint.clone()).collect()
+        };
+        let loops: Vec<serde_json::Value> = m
+            .robot
+            .loops
+            .iter()
+            .map(|l| {
+                serde_json::json!({"name": l.name, "kind": l.kind, "link1": l.a.link, "link2": l.b.link})
+            })
+            .collect();
+        to_js(&serde_json::json!({
+            "loops": loops,
+            "rows": c.rows.iter().map(|r| r.name.clone()).collect::<Vec<_>>(),
+            "dropped": c.dropped,
+            "active": names(&c.active),
+            "passive": names(&c.passive),
+        }))
+    }
+
+    /// How phase 3 reduced one expression: every identity application (the two addends compared, the
+    /// identity, the addends produced and those united with existing ones), with counts per identity. The
+    /// expression is developed first if needed.
+    ///
+    /// @throws {TypeError} when `name` is not a string.
+    /// @throws {Error} when no expression has that name or it is over its budget.
+    #[wasm_bindgen(unchecked_return_type = "Trace")]
+    pub fn trace(
+        &mut self,
+        #[wasm_bindgen(
+            unchecked_param_type = "string",
+            param_description = "an expression name such as H11"
+        )]
+        name: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        const F: &str = "Model.trace";
+        let name = string_arg(F, "name", &name, "an expression name")?;
+        let t = crate::export::trace::trace(&mut self.inner, &name).map_err(core_err(F))?;
+        to_js(&t)
     }
 
     /// The robot's links (with their visuals) and joints, for drawing.

@@ -15,6 +15,7 @@ const USAGE: &str = "usage:
   symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic] [--active NAME,NAME]
   symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h] [--develop WHAT] [-o FILE]
+  symdyn trace ROBOT EXPRESSION [--symbolic] [--json]      (how phase 3 reduced it, step by step)
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
 A closed chain is its spanning tree plus <loop_joint> (or <drake:ball_constraint>) elements; its driven joints
 are those a <transmission> names, or --active NAME,NAME (every command takes it).
@@ -35,6 +36,7 @@ pub fn run(argv: &[String]) -> Result<String> {
         "eval" => cmd_eval(&args),
         "stats" => cmd_stats(&args),
         "export" => cmd_export(&args),
+        "trace" => cmd_trace(&args),
         "help" | "--help" | "-h" => Ok(USAGE.to_string()),
         other => Err(Error::Argument(format!(
             "unknown command \"{other}\"\n{USAGE}"
@@ -331,6 +333,54 @@ fn eval_closed(a: &Args, model: &Model) -> Result<String> {
         "M": d.tree.m, "C": d.tree.c, "g": d.tree.g, "n": d.tree.n, "tree_tau": d.tree.tau,
     });
     Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
+}
+
+/// `symdyn trace ROBOT NAME`: the identity applications that reduced one expression.
+fn cmd_trace(a: &Args) -> Result<String> {
+    let text = robot_text(a)?;
+    let name = a.positional(1).ok_or_else(|| {
+        Error::Argument(format!(
+            "trace needs an EXPRESSION name (P1, H11, ...)\n{USAGE}"
+        ))
+    })?;
+    let mut model = generate(&text, &options(a)?)?;
+    let t = crate::export::trace::trace(&mut model, name)?;
+    if a.flag("json") {
+        return Ok(serde_json::to_string_pretty(&t).unwrap_or_default() + "\n");
+    }
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{}: {} addends developed, {} after {} identity applications",
+        t.name, t.developed_addends, t.reduced_addends, t.identities
+    );
+    for (k, c) in &t.counts {
+        let _ = writeln!(out, "  {k}: {c}");
+    }
+    for (i, s) in t.steps.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "{:>5}. {}: {}  and  {}  ->  {}{}",
+            i + 1,
+            s.identity,
+            s.compared[0],
+            s.compared[1],
+            if s.produced.is_empty() {
+                "0".to_string()
+            } else {
+                s.produced.join(" ")
+            },
+            if s.united.is_empty() {
+                String::new()
+            } else {
+                format!("  (united: {})", s.united.join(", "))
+            }
+        );
+    }
+    if t.truncated {
+        let _ = writeln!(out, "  ... (the first {} steps shown)", t.steps.len());
+    }
+    Ok(out)
 }
 
 fn cmd_stats(a: &Args) -> Result<String> {

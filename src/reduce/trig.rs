@@ -29,9 +29,27 @@ type ComboKey = (u32, u32, bool, bool);
 
 /// What an identity does to a pair: the two addends go, these come.
 struct Rewrite {
+    identity: &'static str,
     remove: [Mono; 2],
     add: Vec<(Mono, f64)>,
 }
+
+/// One identity application, for the trace of an elimination.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// Which identity: `sin^2 + cos^2 = 1`, `k1 sin^2 + k2 cos^2`, `sin(x+y)`, `sin(x-y)`, `cos(x+y)`,
+    /// `cos(x-y)`, `sin sum/difference split`, `cos sum/difference split`.
+    pub identity: &'static str,
+    /// The two addends compared (and removed).
+    pub pair: [(Mono, f64); 2],
+    /// The addends the identity produced.
+    pub produced: Vec<(Mono, f64)>,
+    /// Produced addends united with one already present: (monomial, coefficient after; 0 when cancelled).
+    pub united: Vec<(Mono, f64)>,
+}
+
+/// Most steps a trace keeps (the elimination goes on; the trace says it was cut).
+pub const MAX_TRACE: usize = 20_000;
 
 /// The working set: monomial -> coefficient.
 struct Work<'a> {
@@ -44,6 +62,8 @@ struct Work<'a> {
     queue: VecDeque<Mono>,
     cache: FxHashMap<(u32, bool), VarId>,
     combo_cache: FxHashMap<ComboKey, (f64, Option<VarId>)>,
+    /// The steps, when traced.
+    trace: Option<Vec<Step>>,
 }
 
 /// The factors an identity leaves alone (non-trigonometric ones) and the angles with their total degree: the
@@ -204,8 +224,14 @@ impl Work<'_> {
                         continue;
                     };
                     let (ks, kc) = if s1 { (k, k2) } else { (k2, k) };
+                    let identity = if same(ks, kc) {
+                        "sin^2 + cos^2 = 1"
+                    } else {
+                        "k1 sin^2 + k2 cos^2"
+                    };
                     if let Some(add) = self.squares(&rest, a1, ks, kc, exact) {
                         return Some(Rewrite {
+                            identity,
                             remove: [m.clone(), partner],
                             add,
                         });
@@ -227,6 +253,13 @@ impl Work<'_> {
                             continue;
                         }
                         // k1 sx cy + k2 cx sy = (k1+k2)/2 sin(x+y) + (k1-k2)/2 sin(x-y)
+                        let identity = if same(k, k2) {
+                            "sin(x+y)"
+                        } else if same(k, -k2) {
+                            "sin(x-y)"
+                        } else {
+                            "sin sum/difference split"
+                        };
                         let add = self.sum_difference(
                             &rest,
                             x,
@@ -237,6 +270,7 @@ impl Work<'_> {
                             scale.max(k2.abs()),
                         );
                         return Some(Rewrite {
+                            identity,
                             remove: [m.clone(), partner],
                             add,
                         });
@@ -257,6 +291,13 @@ impl Work<'_> {
                         }
                         let (kcc, kss) = if cos_pair { (k, k2) } else { (k2, k) };
                         // kcc cx cy + kss sx sy = (kcc-kss)/2 cos(x+y) + (kcc+kss)/2 cos(x-y)
+                        let identity = if same(kss, -kcc) {
+                            "cos(x+y)"
+                        } else if same(kss, kcc) {
+                            "cos(x-y)"
+                        } else {
+                            "cos sum/difference split"
+                        };
                         let add = self.sum_difference(
                             &rest,
                             a1,
@@ -267,6 +308,7 @@ impl Work<'_> {
                             scale.max(k2.abs()),
                         );
                         return Some(Rewrite {
+                            identity,
                             remove: [m.clone(), partner],
                             add,
                         });
@@ -284,6 +326,19 @@ impl Work<'_> {
             .iter()
             .map(|m| self.map.get(m).copied().unwrap_or(0.0).abs())
             .fold(0.0, f64::max);
+        let mut step = self
+            .trace
+            .as_ref()
+            .filter(|t| t.len() < MAX_TRACE)
+            .map(|_| Step {
+                identity: r.identity,
+                pair: r.remove.clone().map(|m| {
+                    let k = self.map.get(&m).copied().unwrap_or(0.0);
+                    (m, k)
+                }),
+                produced: r.add.clone(),
+                united: Vec::new(),
+            });
         for m in &r.remove {
             self.remove(m);
         }
@@ -301,11 +356,20 @@ impl Work<'_> {
                 }
             };
             let now = self.map[&m];
-            if now.abs() <= CANCEL_TOL * before.abs().max(k.abs()).max(big * COEF_EQ_TOL) {
+            let cancelled =
+                now.abs() <= CANCEL_TOL * before.abs().max(k.abs()).max(big * COEF_EQ_TOL);
+            if let Some(st) = step.as_mut().filter(|_| before != 0.0) {
+                st.united
+                    .push((m.clone(), if cancelled { 0.0 } else { now }));
+            }
+            if cancelled {
                 self.remove(&m);
             } else {
                 self.queue.push_back(m);
             }
+        }
+        if let (Some(st), Some(t)) = (step, self.trace.as_mut()) {
+            t.push(st);
         }
         self.applied += 1;
     }
@@ -363,6 +427,7 @@ impl Work<'_> {
             queue: keys.into(),
             cache: FxHashMap::default(),
             combo_cache: FxHashMap::default(),
+            trace: None,
         }
     }
 }
@@ -375,7 +440,20 @@ pub struct TrigStats {
 
 /// Eliminate the identities from `p` to a fixed point.
 pub fn eliminate(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats) {
+    let (r, s, _) = run(p, symbols, false);
+    (r, s)
+}
+
+/// `eliminate` with the sequence of identity applications (at most `MAX_TRACE` kept).
+pub fn eliminate_traced(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats, Vec<Step>) {
+    run(p, symbols, true)
+}
+
+fn run(p: &Poly, symbols: &mut Symbols, traced: bool) -> (Poly, TrigStats, Vec<Step>) {
     let mut w = Work::new(p, symbols);
+    if traced {
+        w.trace = Some(Vec::new());
+    }
     loop {
         w.run_exact();
         if !w.run_unequal() {
@@ -383,6 +461,7 @@ pub fn eliminate(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats) {
         }
     }
     let applied = w.applied;
+    let trace = w.trace.take().unwrap_or_default();
     let mut terms: Vec<(Mono, f64)> = w.map.into_iter().collect();
     terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
     (
@@ -393,6 +472,7 @@ pub fn eliminate(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats) {
         TrigStats {
             identities: applied,
         },
+        trace,
     )
 }
 
