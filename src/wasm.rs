@@ -604,12 +604,16 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
         opts.gravity = [g[0], g[1], g[2]];
     }
     if let Some(v) = option(o, "active")? {
-        let a = js_array_from(&v).map_err(|_| {
+        let not_array = || {
             type_error(format!(
                 "{F}: options.active must be an array of joint names, got {}",
                 describe(&v)
             ))
-        })?;
+        };
+        if !js_is_array(&v)? {
+            return Err(not_array());
+        }
+        let a = js_array_from(&v).map_err(|_| not_array())?;
         let mut names = Vec::new();
         for (i, x) in a.iter().enumerate() {
             names.push(string_arg(

@@ -1,0 +1,67 @@
+// Closed chains through the npm package: Model.closure() lists the loops; eval completes a state from guesses
+// a few degrees off and returns the driven torques Pinocchio's constrained dynamics used (fixtures of
+// scripts/make_loop_fixtures.py), B and sigma; the `active` option overrides <transmission>; the closure
+// outputs export; Model.trace shows the planar 2R's sin^2 + cos^2 = 1 step.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { ROOT, loadPackage, thrown } from './helpers.mjs';
+
+const { mod } = await loadPackage();
+const read = (p) => readFileSync(path.join(ROOT, p), 'utf8');
+
+for (const name of ['fourbar', 'slider_crank', 'spatial', 'delta']) {
+  test(`${name}: eval completes the state and gives Pinocchio's driven torques`, () => {
+    const fx = JSON.parse(read(`tests/data/fixtures/loops/${name}.json`));
+    const m = mod.generate(read(`tests/data/loops/${name}.urdf`));
+    try {
+      const c = m.closure();
+      assert.deepEqual([...c.active].sort(), [...fx.active].sort());
+      assert.deepEqual(c.rows, fx.constraint_rows);
+      const names = m.dofNames;
+      for (const st of fx.states) {
+        const v = (o) => Float64Array.from(names, (j) => o[j] ?? 0);
+        const r = m.eval(v(st.q_guess), v(st.dq), v(st.ddq));
+        assert.ok(r.residual <= 1e-12, `residual ${r.residual}`);
+        names.forEach((j, i) => assert.ok(Math.abs(r.q[i] - st.q[j]) < 1e-10, `${j}: q ${r.q[i]} vs ${st.q[j]}`));
+        const scale = Math.max(1, ...Object.values(st.tau_active).map(Math.abs));
+        for (const [j, want] of Object.entries(st.tau_active)) {
+          const got = r.tau[names.indexOf(j)];
+          assert.ok(Math.abs(got - want) <= 1e-9 * scale, `${j}: P ${got} vs ${want}`);
+        }
+        for (const j of c.passive) assert.equal(r.tau[names.indexOf(j)], 0);
+        assert.equal(r.B.length, names.length * c.rows.length);
+        assert.equal(r.sigma.length, c.rows.length);
+      }
+      const code = mod.exportModel(m, 'c', { outputs: ['Pc'] });
+      assert.match(code, /_closed_inverse_dynamics\(/);
+      assert.match(code, /_closure_jacobian\(/);
+    } finally {
+      m.free();
+    }
+  });
+}
+
+test('the active option overrides <transmission>, and names moving joints', () => {
+  const urdf = read('tests/data/loops/fourbar.urdf');
+  const m = mod.generate(urdf, { active: ['rocker'] });
+  assert.deepEqual(m.closure().active, ['rocker']);
+  m.free();
+  assert.match(thrown(() => mod.generate(urdf, { active: ['nosuch'] })).message, /nosuch/);
+  assert.match(thrown(() => mod.generate(urdf, { active: 'crank' })).message, /options\.active/);
+  const tree = mod.generate(read('robots/planar2r.urdf'));
+  assert.equal(tree.closure(), null);
+  assert.match(thrown(() => mod.exportModel(tree, 'c', { outputs: ['B'] })).message, /closed chains/);
+  tree.free();
+});
+
+test('Model.trace: the planar 2R H11 reduced by sin^2 + cos^2 = 1', () => {
+  const m = mod.generate(read('robots/planar2r.urdf'));
+  const t = m.trace('H11');
+  assert.ok(t.steps.some((s) => s.identity === 'sin^2 + cos^2 = 1'));
+  assert.equal(t.counts['sin^2 + cos^2 = 1'], 1);
+  assert.equal(t.steps[0].compared.length, 2);
+  assert.match(thrown(() => m.trace('H9')).message, /H9/);
+  m.free();
+});
