@@ -120,3 +120,4 @@ RAW=$(wc -c < pkg/symdyn_bg.wasm)
 GZ=$(gzip -9 -c pkg/symdyn_bg.wasm | wc -c)
 awk -v r="$RAW" -v g="$GZ" 'BEGIN { printf "symdyn_bg.wasm: %d bytes raw (%.1f KiB), %d bytes gzip -9 (%.1f KiB)\n", r, r/1024, g, g/1024 }'
 echo "pkg/ and www/pkg/ ready; serve the page with: node scripts/serve.mjs"
+bash "$ROOT/scripts/vendor-page.sh"

@@ -37,6 +37,9 @@
 //   reductions      [{seq, label, ms, outcome}] background reductions;  develops [{name, ms, outcome}]
 //   downloads       [{target, ms, waited}] from the click until the file was handed to the browser
 
+import { initClassroom, showRobot, refreshDigits } from './classroom.js';
+import { renderFlow, roundLatex, setDigits, getDigits } from './texflow.js';
+
 const boot = window.__symdynBoot ?? null;
 window.symdynTimings = {
   loadToRendered: null, lastRobotMs: null, lastSummaryMs: null, lastDownloadsReadyMs: null, fullyRendered: null,
@@ -363,7 +366,7 @@ async function loadRobotInner(source, label, early, tStart) {
   showError('');
   showStatus(`Loading ${label}…`);
   showProgress({ stage: 'generate', phase: 'parse', done: 0, total: 0 });
-  const featured = T.loadToRendered == null ? 'H11' : null; // the first model shows H11 at once
+  const featured = T.loadToRendered == null ? openExpr : null; // the first model shows its featured expression (H11) at once
   let info;
   let req;
   try {
@@ -401,10 +404,21 @@ async function loadRobotInner(source, label, early, tStart) {
   pauseBackground(true);
   background.length = 0; // jobs of the previous model
   const rec = { seq, label, dof: info.dofNames.length, startEpoch: performance.timeOrigin + t0, ms: null, summaryMs: null, paintedMs: null, downloadsReadyMs: null, breakdown: null };
+  const place = shown ? savePlace() : null; // a mode switch or a new robot keeps the scroll and the open entries
   shown = { seq, info, source, options, label, t0, rec };
   exportsState = trackExports(seq, worker, req, t0, true);
   renderModel(info);
   const tListed = performance.now();
+  const firstEq = deferred();
+  showRobot({
+    key: JSON.stringify(source.kind === 'bundled' ? source : { kind: 'text', name: source.fileName, n: source.text.length, h: hashText(source.text) }),
+    source, urdf: source.kind === 'bundled' ? bundledUrdf.get(source.id) : source.text, dofNames: info.dofNames, robotName: info.robotName,
+    deferHeavy: T.loadToRendered == null ? firstEq.promise : null,
+  });
+  if (place) restorePlace(place);
+  else if (!info.expressions.some((e) => e.name === openExpr)) openExpr = info.expressions.find((e) => e.kind === 'H')?.name ?? info.expressions[0]?.name ?? null;
+  writeHash();
+  showFeatured(seq, info.latex?.[openExpr] ? { info: info.expressions.find((e) => e.name === openExpr), latex: info.latex[openExpr] } : null, true).then(() => firstEq.resolve());
   const ms = tListed - t0;
   measure(`load ${seq}: summary, downloads and expressions listed`, tReply, tListed);
   T.lastRobotMs = T.lastSummaryMs = ms;
@@ -436,6 +450,7 @@ async function loadRobotInner(source, label, early, tStart) {
     T.loadToRendered = performance.now(); // since navigation start
     document.body.dataset.firstRendered = 'true';
   }
+  firstEq.resolve();
   // Then, off the critical path: the graph equations, the background reduction of a small robot, a spare.
   addGraphGroups(seq, info.reduced ? ['newton_euler', 'reduced'] : ['newton_euler']);
   if (!info.reduced && info.dofNames.length <= SMALL_DOF) startReduction();
@@ -922,7 +937,10 @@ function katexInto(katex, target, src, tex) {
   }
 }
 
-async function renderTex(target, tex) {
+async function renderTex(target, rawTex) {
+  target._tex = rawTex; // kept for a change of the digits (rerenderDigits)
+  target.classList.add('tex-rendered');
+  const tex = roundLatex(rawTex);
   // Alignment markers need an environment; the Rust side normally provides \begin{aligned}.
   const src = /(^|[^\\])&|\\\\/.test(tex) && !/\\begin\{/.test(tex) ? `\\begin{aligned}${tex}\\end{aligned}` : tex;
   let katex;
@@ -930,6 +948,17 @@ async function renderTex(target, tex) {
     katex = await katexReady();
   } catch (e) {
     target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: e.message }));
+    return;
+  }
+  // a sum of addends: one inline block per addend, wrapped at the container's width (texflow.js)
+  const later = (run) => {
+    background.push({ target, run });
+    runBackground();
+  };
+  try {
+    if (renderFlow(katex, target, rawTex, { schedule: later })) return;
+  } catch (e) {
+    target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: `KaTeX could not render this: ${e.message}` }));
     return;
   }
   const split = src.length > 4000 ? alignedRows(src) : null;
@@ -956,8 +985,8 @@ async function renderTex(target, tex) {
   runBackground();
 }
 
-function makeEntry({ key, title, badge, sub, open, load }) {
-  const d = el('details', { class: 'expr', dataset: { key, search: `${key} ${title}`.toLowerCase() } });
+function makeEntry({ key, title, badge, sub, open, load, group }) {
+  const d = el('details', { class: 'expr', dataset: { key, search: `${key} ${title} ${group ?? ''} ${badge ?? ''}`.toLowerCase() } });
   d.open = !!open;
   d.append(
     el('summary', {},
@@ -972,6 +1001,11 @@ function makeEntry({ key, title, badge, sub, open, load }) {
   d._visible = false;
   d._seq = shown?.seq;
   d.addEventListener('toggle', () => maybeRender(d));
+  // opened by the user (a click, Enter or Space on the summary): the open expression of the URL hash and the
+  // featured box, with its trace
+  d.firstChild.addEventListener('click', () => setTimeout(() => {
+    if (d.open && d.dataset.name) setOpenExpression(d.dataset.name);
+  }, 0));
   return d;
 }
 
@@ -1103,7 +1137,7 @@ function renderExpressionList(info) {
     const made = [];
     for (const [g, e] of todo.slice(from, to)) {
       const latest = shown?.info.expressions === info.expressions ? e : shown?.info.expressions.find((x) => x.name === e.name) ?? e;
-      const entry = makeEntry({ key: e.name, title: e.name, badge: e.kind, sub: exprSub(latest), open: false, load: (body) => openExpression(entry, e.name, body) });
+      const entry = makeEntry({ key: e.name, title: e.name, badge: e.kind, sub: exprSub(latest), open: false, group: KIND_TITLES[e.kind], load: (body) => openExpression(entry, e.name, body) });
       entry.dataset.name = e.name;
       setEntryInfo(entry, latest);
       entryMap.set(e.name, entry);
@@ -1244,7 +1278,7 @@ async function renderTooLarge(d, name, body, message, seq) {
     const frag = document.createDocumentFragment();
     for (const e of list.slice(from, from + CHUNK)) {
       const div = el('div', { class: 'graph-eq', dataset: { name: e.name } });
-      katexInto(katex, div, e.latex, e.latex);
+      katexInto(katex, div, roundLatex(e.latex), e.latex);
       frag.append(div);
     }
     eqs.append(frag);
@@ -1291,6 +1325,7 @@ async function addGraphGroups(seq, whichList) {
     const ns = names[which] ?? [];
     if (!ns.length || list.querySelector(`.group.graph[data-kind="${which}"]`)) continue;
     const g = el('section', { class: 'group graph', dataset: { kind: which } }, el('h3', { text: `${graphTitles[which]} (${ns.length} equations)` }));
+    g._title = graphTitles[which];
     list.append(g);
     for (let from = 0; from < ns.length; from += GRAPH_CHUNK) background.push({ target: g, run: () => addGraphEntries(g, which, ns, from, Math.min(ns.length, from + GRAPH_CHUNK), seq) });
   }
@@ -1310,6 +1345,7 @@ function addGraphEntries(g, which, ns, from, to, seq) {
       key: `${which}:${name}`,
       title: name,
       badge: which === 'reduced' ? 'reduced graph' : 'NE graph',
+      group: g._title,
       sub: '',
       open: false,
       load: async (body) => {
@@ -1368,6 +1404,246 @@ function updateFilterCount(terms = filterTerms()) {
   $('filter-count').textContent = terms.length ? `${shownCount} of ${total}` : `${total} entries`;
 }
 
+
+// ---------------------------------------------------------------- the student's place, the URL hash, the featured expression
+
+let openExpr = boot?.hash?.expr ?? 'H11'; // the open expression: in the hash, the featured box and the trace
+const bundledUrdf = new Map(); // bundled robot id -> URDF text (for the 3D view)
+
+function hashText(t) {
+  let h = 0;
+  for (let i = 0; i < t.length; i += Math.max(1, t.length >> 12)) h = (h * 31 + t.charCodeAt(i)) | 0;
+  return h;
+}
+
+/** Scroll position and open entries, so a mode switch, a new robot or the filter keeps the student's place. */
+function savePlace() {
+  const open = [...document.querySelectorAll('#expr-list details.expr[open]')].map((d) => d.dataset.name).filter(Boolean);
+  return { y: window.scrollY, open };
+}
+function restorePlace(place) {
+  for (const name of place.open) {
+    const d = entryMap.get(name);
+    if (d && !d.open) d.open = true;
+  }
+  const y = place.y;
+  window.scrollTo(0, y);
+  requestAnimationFrame(() => window.scrollTo(0, y));
+}
+
+function writeHash() {
+  if (!shown) return;
+  const h = new URLSearchParams();
+  if (shown.source.kind === 'bundled') h.set('robot', shown.source.id);
+  h.set('mode', shown.options.symbolic ? 'symbolic' : 'numeric');
+  if (openExpr) h.set('expr', openExpr);
+  const text = `#${h.toString()}`;
+  if (location.hash !== text) history.replaceState(null, '', text);
+}
+
+function setOpenExpression(name) {
+  if (!shown || name === openExpr) return;
+  openExpr = name;
+  writeHash();
+  showFeatured(shown.seq, null);
+}
+
+const FEATURED_MAX_ADDENDS = 400;
+const KIND_WORDS = { P: 'joint force', H: 'inertia matrix entry', C: 'Coriolis/centrifugal coefficient', hG: 'gravity term' };
+
+/** The open expression near the top of the page (the first equation on the first screen), then its trace. */
+async function showFeatured(seq, given, auto = false) {
+  const name = openExpr;
+  const box = $('featured-tex');
+  const note = $('featured-note');
+  if (!name || !shown) return;
+  const info0 = shown.info.expressions.find((e) => e.name === name);
+  $('featured-title').textContent = `${name}: ${KIND_WORDS[info0?.kind] ?? 'expression'} of ${shown.info.robotName}`;
+  box.dataset.name = name;
+  let r = given;
+  if (!r && auto && (shown.info.dofNames.length > SMALL_DOF || info0?.status === 'not developed')) {
+    // a big robot: nothing is developed unasked (the model worker stays free for what the student opens)
+    box.replaceChildren();
+    delete box.dataset.rendered;
+    note.textContent = `Open any expression below to show it here with the identities that reduced it.`;
+    $('trace').replaceChildren();
+    $('trace-counts').replaceChildren();
+    $('trace-controls').hidden = true;
+    $('trace-note').textContent = '';
+    return;
+  }
+  try {
+    if (!r) {
+      box.replaceChildren(el('p', { class: 'note', text: `developing ${name}…` }));
+      note.textContent = '';
+      r = await modelWorker.call('expr', { name, maxLatexAddends: FEATURED_MAX_ADDENDS });
+    }
+    if (shown?.seq !== seq || openExpr !== name) return;
+    if (r.tooLarge) {
+      box.replaceChildren();
+      note.textContent = `${name} is too large to develop; its entry below shows the calculating graph instead.`;
+    } else if (!r.latex) {
+      box.replaceChildren();
+      note.textContent = `${name} is long (${r.info?.developed?.addends ?? '?'} addends): open it in the list below to see it.`;
+    } else {
+      const reduced = r.latex.reduced;
+      await renderTex(box, reduced ?? r.latex.developed);
+      const d = r.info?.developed;
+      const red = r.info?.reduced;
+      note.textContent = reduced
+        ? `Reduced form (${d?.addends ?? '?'} addends fully developed → ${red?.addends ?? '?'} reduced). Open any expression below to show it here.`
+        : 'Fully developed form. Open any expression below to show it here.';
+      box.dataset.rendered = 'true';
+    }
+  } catch (e) {
+    if (e instanceof Cancelled) return;
+    box.replaceChildren(el('p', { class: 'error-inline', text: e.message }));
+  }
+  if (shown?.seq === seq && openExpr === name && !r?.tooLarge && (r?.info?.developed?.addends ?? 0) <= TRACE_MAX_ADDENDS) showTrace(seq, name);
+  else if (shown?.seq === seq && openExpr === name) {
+    $('trace').replaceChildren();
+    $('trace-counts').replaceChildren();
+    $('trace-controls').hidden = true;
+    $('trace-note').textContent = `${name} is too long to trace here.`;
+  }
+}
+const TRACE_MAX_ADDENDS = 20000;
+
+// ---------------------------------------------------------------- the trace of phase 3 (model.trace)
+
+let traceState = null; // { name, steps, pos, timer }
+const IDENTITY_WORDS = {
+  'sin^2 + cos^2 = 1': 'sin² + cos² = 1',
+  'k1 sin^2 + k2 cos^2': 'k₁ sin² + k₂ cos² = k₂ + (k₁ − k₂) sin²',
+  'sin(x+y)': 'sin x cos y + cos x sin y = sin(x + y)',
+  'sin(x-y)': 'sin x cos y − cos x sin y = sin(x − y)',
+  'cos(x+y)': 'cos x cos y − sin x sin y = cos(x + y)',
+  'cos(x-y)': 'cos x cos y + sin x sin y = cos(x − y)',
+  'sin sum/difference split': 'sin(x ± y) split into its products',
+  'cos sum/difference split': 'cos(x ± y) split into its products',
+};
+
+async function showTrace(seq, name) {
+  const list = $('trace');
+  const note = $('trace-note');
+  const counts = $('trace-counts');
+  clearInterval(traceState?.timer);
+  traceState = null;
+  list.replaceChildren();
+  counts.replaceChildren();
+  $('trace-controls').hidden = true;
+  list.dataset.name = name;
+  delete list.dataset.ready;
+  note.textContent = `tracing ${name}…`;
+  let r;
+  try {
+    r = await modelWorker.call('trace', { name });
+  } catch (e) {
+    if (e instanceof Cancelled) return;
+    if (shown?.seq === seq && openExpr === name) note.textContent = `No trace for ${name}: ${e.message}`;
+    return;
+  }
+  if (shown?.seq !== seq || openExpr !== name) return;
+  if (r?.unavailable) {
+    note.textContent = 'The step-by-step trace of the identities needs a newer symdyn module (model.trace); this build has none.';
+    list.dataset.ready = 'unavailable';
+    return;
+  }
+  const steps = Array.from(r.steps ?? []);
+  const cnt = r.counts instanceof Map ? Object.fromEntries(r.counts) : r.counts ?? {};
+  const katex = await katexReady().catch(() => null);
+  const tex = (t) => {
+    const span = el('span', { class: 'trace-tex' });
+    try {
+      if (katex) katex.render(`\\displaystyle ${roundLatex(String(t))}`, span, { ...KATEX_OPTIONS, displayMode: false });
+      else span.textContent = String(t);
+    } catch {
+      span.textContent = String(t);
+    }
+    return span;
+  };
+  const kinds = Object.entries(cnt).filter(([, k]) => k > 0);
+  for (const [id, k] of kinds) counts.append(el('span', { class: 'trace-count', dataset: { identity: id } }, el('strong', { text: String(k) }), ` × ${IDENTITY_WORDS[id] ?? id}`));
+  if (!steps.length) {
+    note.textContent = `No identity applies to ${name}: its reduced form is its developed form${r.truncated ? '' : ''}.`;
+    list.dataset.ready = 'true';
+    return;
+  }
+  const frag = document.createDocumentFragment();
+  steps.forEach((s, i) => {
+    const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
+    li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
+    const cmp = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'compared ' }));
+    (s.compared ?? []).forEach((c, k) => {
+      if (k) cmp.append(el('span', { class: 'trace-label', text: ' and ' }));
+      cmp.append(tex(c));
+    });
+    li.append(cmp);
+    if (s.produced?.length) {
+      const p = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'produced ' }));
+      s.produced.forEach((c, k) => p.append(k ? ', ' : '', tex(c)));
+      li.append(p);
+    }
+    if (s.united?.length) {
+      const u = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'united with ' }));
+      s.united.forEach((c, k) => u.append(k ? ', ' : '', tex(c)));
+      li.append(u);
+    }
+    frag.append(li);
+  });
+  list.append(frag);
+  note.textContent = `${steps.length} identity application${steps.length === 1 ? '' : 's'} turned ${name} from its fully developed form into its reduced form${r.truncated ? ' (the first ones listed; the counts are complete)' : ''}. Step through them:`;
+  list.dataset.ready = 'true';
+  traceState = { name, steps: [...list.children], pos: -1, timer: 0 };
+  $('trace-controls').hidden = false;
+  traceGo(-1);
+}
+
+function traceGo(pos) {
+  const st = traceState;
+  if (!st) return;
+  st.pos = Math.max(-1, Math.min(st.steps.length - 1, pos));
+  st.steps.forEach((li, i) => {
+    li.classList.toggle('current', i === st.pos);
+    li.classList.toggle('future', st.pos >= 0 && i > st.pos);
+  });
+  $('trace-pos').textContent = st.pos < 0 ? `${st.steps.length} steps (all shown)` : `step ${st.pos + 1} of ${st.steps.length}`;
+  if (st.pos >= 0) st.steps[st.pos].scrollIntoView({ block: 'nearest' });
+}
+
+function setupTrace() {
+  $('trace-prev').addEventListener('click', () => traceState && traceGo(traceState.pos <= 0 ? traceState.steps.length - 1 : traceState.pos - 1));
+  $('trace-next').addEventListener('click', () => traceState && traceGo(traceState.pos + 1 >= traceState.steps.length ? 0 : traceState.pos + 1));
+  $('trace-play').addEventListener('click', () => {
+    const st = traceState;
+    if (!st) return;
+    if (st.timer) {
+      clearInterval(st.timer);
+      st.timer = 0;
+      $('trace-play').textContent = '▶ Play';
+      return;
+    }
+    $('trace-play').textContent = '⏸ Pause';
+    if (st.pos >= st.steps.length - 1) traceGo(-1);
+    st.timer = setInterval(() => {
+      if (st.pos >= st.steps.length - 1) {
+        clearInterval(st.timer);
+        st.timer = 0;
+        $('trace-play').textContent = '▶ Play';
+        return;
+      }
+      traceGo(st.pos + 1);
+    }, 900);
+  });
+}
+
+/** The digits selector: every rendered expression again at the new precision. */
+function rerenderDigits() {
+  setDigits($('digits').value);
+  refreshDigits();
+  for (const t of document.querySelectorAll('.tex-rendered')) if (t._tex && t.isConnected) renderTex(t, t._tex);
+}
+
 // ---------------------------------------------------------------- wiring
 
 function setupDrop() {
@@ -1400,6 +1676,10 @@ function setupDrop() {
 
 async function main() {
   setupDrop();
+  setupTrace();
+  initClassroom({ makeWorker: () => new SymdynWorker(), measure, timings: T });
+  $('digits').addEventListener('change', rerenderDigits);
+  if (boot?.hash?.mode === 'symbolic') document.querySelector('input[name=mode][value=symbolic]').checked = true;
   $('cancel').addEventListener('click', cancelClicked);
   $('file-input').addEventListener('change', (ev) => {
     const f = ev.target.files?.[0];
@@ -1413,7 +1693,7 @@ async function main() {
   });
   for (const r of document.querySelectorAll('input[name=mode]')) {
     r.addEventListener('change', () => {
-      if (shown) loadRobot(shown.source, shown.label);
+      if (shown) loadRobot(shown.source, shown.label); // the same robot: its place is kept (savePlace)
     });
   }
   const select = $('robot-select');
@@ -1438,9 +1718,13 @@ async function main() {
   spare = first; // loadRobot takes it
   $('version').textContent = `symdyn ${hello.version}`;
   select.replaceChildren(el('option', { value: '', text: '(uploaded file)', disabled: true }));
-  for (const r of hello.robots) select.append(el('option', { value: r.id, text: r.name }));
+  for (const r of hello.robots) {
+    select.append(el('option', { value: r.id, text: r.name }));
+    if (r.urdf) bundledUrdf.set(r.id, r.urdf);
+  }
   select.disabled = false;
-  const initial = hello.robots.find((r) => r.id === 'puma560') ?? hello.robots[0];
+  // the robot of the URL hash, else the planar 2R: the first robot a newcomer sees
+  const initial = hello.robots.find((r) => r.id === boot?.hash?.robot) ?? hello.robots.find((r) => r.id === 'planar2r') ?? hello.robots[0];
   if (!initial) {
     setState('empty');
     showStatus('Open or drop a URDF file.');

@@ -23,6 +23,9 @@
 //                   {req, op: 'graphSlice', which, from, to, name?}   {total, equations: [{name, latex}], own?}
 //                        own: the equation named `name` (an output P_i is a variable of the Newton–Euler graph)
 //                   {req, op: 'export', target}
+//                   {req, op: 'eval', q, dq, ddq}            {tau, M, g, n, C} (Float64Array; M and C row-major)
+//                   {req, op: 'trace', name}                 model.trace(name), or {unavailable: true} without it
+//                   a load with evalOnly: true makes no shadow model (the page's eval worker)
 //   worker -> page  {req, progress: {stage, phase, done, total}}
 //                   {req, ok: true, result, marks}
 //                   {req, ok: false, message, fatal, marks}
@@ -243,7 +246,7 @@ function load(msg) {
   if (latex?.length) measure(`latex(${latex.join(',')})`, t);
   afterReply = () => {
     if (msg.exports) pushExports(req);
-    ensureShadow();
+    if (!msg.evalOnly) ensureShadow();
   };
   return result;
 }
@@ -345,7 +348,8 @@ function handle(msg) {
     case 'init':
       return { ok: true };
     case 'hello':
-      return { version: version(), robots: bundledRobots().map((r) => ({ id: r.id, name: r.name })) };
+      // the URDF text too: the page's 3D view draws the bundled robots from it
+      return { version: version(), robots: bundledRobots().map((r) => ({ id: r.id, name: r.name, urdf: r.urdf })) };
     case 'load':
       return load(msg);
     case 'expr':
@@ -377,6 +381,21 @@ function handle(msg) {
       if (err) throw new Error(err);
       const own = msg.name ? all.find((g) => g.name === msg.name) : undefined;
       return { total: all.length, equations: all.slice(msg.from ?? 0, msg.to ?? all.length), own };
+    }
+    case 'eval': {
+      // the live numbers at the sliders' state: tau, M (row-major), g, n, C as Float64Arrays
+      if (!model) throw new Error('no model loaded');
+      const r = model.eval(Float64Array.from(msg.q), Float64Array.from(msg.dq), Float64Array.from(msg.ddq));
+      return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C };
+    }
+    case 'trace': {
+      // phase 3 replayed on one expression (model.trace, when the module has it)
+      if (!model) throw new Error('no model loaded');
+      if (typeof model.trace !== 'function') return { unavailable: true };
+      const t = epoch();
+      const r = model.trace(msg.name);
+      measure(`trace ${msg.name}`, t);
+      return r;
     }
     case 'export': {
       if (!model) throw new Error('no model loaded');

@@ -11,6 +11,10 @@ export const CHROMIUM = process.env.SYMDYN_CHROMIUM ?? '/usr/bin/chromium';
 export const LOAD_TIMEOUT = Number(process.env.SYMDYN_E2E_TIMEOUT_MS ?? 300000);
 export const LAUNCH_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--no-first-run', '--disable-quic', '--disable-sync'];
+/** With WebGL2 on the CPU (SwiftShader through ANGLE), for the 3D view. */
+export const LAUNCH_ARGS_WEBGL = ['--headless', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  '--ignore-gpu-blocklist', '--disable-background-networking', '--disable-component-update', '--no-first-run',
+  '--disable-quic', '--disable-sync'];
 
 function resolves(spec) {
   try {
@@ -25,8 +29,10 @@ function resolves(spec) {
  * What the page tests cannot run without. With SYMDYN_REQUIRE_TOOLS set (CI) a missing piece throws, so the
  * test file fails loudly instead of being skipped.
  */
-export function missingTools({ gcc = false } = {}) {
+export function missingTools({ gcc = false, vendor3d = false } = {}) {
   const missing = [];
+  if (vendor3d && !existsSync(path.join(ROOT, 'www/vendor/three/build/three.module.js'))) missing.push('www/vendor/three (run scripts/build-wasm.sh or scripts/vendor-page.sh)');
+  if (vendor3d && !existsSync(path.join(ROOT, 'www/vendor/urdf-loader/src/URDFLoader.js'))) missing.push('www/vendor/urdf-loader (run scripts/vendor-page.sh)');
   if (!existsSync(path.join(ROOT, 'www/pkg/symdyn_bg.wasm'))) missing.push('www/pkg (run scripts/build-wasm.sh)');
   if (!existsSync(path.join(ROOT, 'www/vendor/katex/katex.min.js'))) missing.push('www/vendor/katex (run scripts/build-wasm.sh)');
   if (!existsSync(CHROMIUM)) missing.push(`chromium at ${CHROMIUM}`);

@@ -120,7 +120,8 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
 
     await t.test('PUMA 560 is shown at once with H11 rendered before and after', async () => {
       const t0 = Date.now();
-      await page.goto(server.url);
+      // the planar 2R is the first robot a newcomer sees; the URL hash picks the PUMA 560 (a lecturer's link)
+      await page.goto(`${server.url}#robot=puma560`);
       await page.waitForSelector('body[data-first-rendered="true"]', { timeout: LOAD_TIMEOUT });
       timings.loadToPumaRenderedWallMs = Date.now() - t0;
       assert.equal(await page.locator('#robot-select').inputValue(), 'puma560');

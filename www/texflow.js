@@ -1,0 +1,118 @@
+// Readable LaTeX for the page: coefficients at a chosen number of significant digits, and long sums broken at
+// the container's width. The Rust side writes an expression as
+//   \begin{aligned} LHS ={} & a_1 + a_2 + a_3 + a_4 \\ & - a_5 ... \end{aligned}
+// (four addends a row). Here it is cut into its addends and each is typeset on its own (inline KaTeX in
+// \displaystyle) as an inline block: the browser wraps them at the container's width, so no row is wider than
+// its container at any width (a phone included), and a row never hides addends to the right.
+
+/** Significant digits of displayed coefficients: 6 by default; 0 = full precision. */
+let digits = 6;
+export function getDigits() {
+  return digits;
+}
+export function setDigits(d) {
+  digits = Math.max(0, Math.min(17, Math.round(Number(d) || 0)));
+}
+
+/** A number written by the Rust side (decimal notation) at `d` significant digits, LaTeX. */
+export function roundNumber(text, d = digits) {
+  if (!d) return text;
+  const x = Number(text);
+  if (!Number.isFinite(x)) return text;
+  let s = x.toPrecision(d);
+  let exp = '';
+  const e = s.indexOf('e');
+  if (e >= 0) {
+    exp = s.slice(e + 1).replace(/^\+/, '');
+    s = s.slice(0, e);
+  }
+  if (s.includes('.')) s = s.replace(/0+$/, '').replace(/\.$/, '');
+  return exp ? `${s} \\cdot 10^{${exp}}` : s;
+}
+
+/** Every decimal number of a LaTeX string at `d` significant digits (integers, indices, are left alone). */
+export function roundLatex(tex, d = digits) {
+  if (!d) return tex;
+  return tex.replace(/(?<![\w.])\d+\.\d+(?![\w.])/g, (m) => roundNumber(m, d));
+}
+
+/** A number for the page's text (live values): `d` significant digits, no trailing zeros. */
+export function fmtNumber(x, d = digits) {
+  if (!Number.isFinite(x)) return String(x);
+  if (x === 0) return '0';
+  if (!d) return String(x);
+  return String(Number(x.toPrecision(d)));
+}
+
+/** Split `\begin{aligned} LHS ={} & ... \end{aligned}` into {lhs, addends} (each addend with its sign), or null. */
+export function splitAddends(tex) {
+  const m = /^\s*\\begin\{aligned\}([\s\S]*)\\end\{aligned\}\s*$/.exec(tex);
+  if (!m || /\\begin\{/.test(m[1])) return null;
+  const rows = m[1].split(/\\\\\s*\n?/);
+  const first = rows[0];
+  const amp = first.indexOf('&');
+  if (amp < 0) return null;
+  const lhs = first.slice(0, amp).replace(/=\s*\{\}\s*$/, '').replace(/=\s*$/, '').trim();
+  const body = [first.slice(amp + 1), ...rows.slice(1).map((r) => r.replace(/^\s*&\s*(\\quad)?/, ''))].join(' ');
+  const addends = [];
+  let depth = 0;
+  let start = 0;
+  const s = body;
+  for (let i = 0; i < s.length; i++) {
+    const c = s[i];
+    if (c === '\\') {
+      if (s.startsWith('\\left', i) && !/[a-zA-Z]/.test(s[i + 5] ?? '')) depth++;
+      else if (s.startsWith('\\right', i) && !/[a-zA-Z]/.test(s[i + 6] ?? '')) depth--;
+      i++;
+      continue;
+    }
+    if (c === '{') depth++;
+    else if (c === '}') depth--;
+    else if (depth === 0 && (c === '+' || c === '-') && s[i - 1] === ' ' && s[i + 1] === ' ' && s.slice(start, i).trim()) {
+      addends.push(s.slice(start, i).trim());
+      start = i;
+    }
+    if (depth < 0) return null;
+  }
+  if (depth !== 0) return null;
+  if (s.slice(start).trim()) addends.push(s.slice(start).trim());
+  if (!addends.length) return null;
+  return { lhs, addends };
+}
+
+const INLINE = { displayMode: false, throwOnError: true, strict: 'ignore', trust: false, maxExpand: 100000, maxSize: 50 };
+
+/** HTML of one piece (KaTeX output only: the LaTeX comes from the Rust side, which escapes names). */
+export function pieceHtml(katex, tex) {
+  return katex.renderToString(`\\displaystyle ${tex}`, INLINE);
+}
+
+/**
+ * Render an expression as addends that wrap at the container's width. Returns false when the LaTeX is not the
+ * aligned-sum shape (the caller renders it whole). `schedule(fn)` runs later chunks (the page's idle queue).
+ */
+export function renderFlow(katex, target, tex, { first = 60, chunk = 200, schedule } = {}) {
+  const split = splitAddends(tex);
+  if (!split) return false;
+  const { lhs, addends } = split;
+  const box = document.createElement('div');
+  box.className = 'tex-flow';
+  box.dataset.addends = String(addends.length);
+  const head = document.createElement('span');
+  head.className = 'tex-lhs';
+  head.innerHTML = pieceHtml(katex, `${roundLatex(lhs)} =`);
+  box.append(head);
+  target.replaceChildren(box);
+  const add = (from, to) => {
+    let html = '';
+    for (const a of addends.slice(from, to)) html += `<span class="tex-addend">${pieceHtml(katex, roundLatex(a))}</span> `;
+    box.insertAdjacentHTML('beforeend', html);
+  };
+  add(0, first);
+  for (let from = first; from < addends.length; from += chunk) {
+    const f = from;
+    if (schedule) schedule(() => add(f, f + chunk));
+    else add(f, f + chunk);
+  }
+  return true;
+}

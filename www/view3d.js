@@ -1,0 +1,226 @@
+// The 3D view of #view3d: three.js + urdf-loader (vendored by scripts/vendor-page.sh, resolved by the import
+// map of index.html). Loaded on demand (dynamic import from classroom.js) so the first equation never waits
+// for it. Draws boxes, cylinders and spheres of the URDF; a link with nothing drawable (meshes are never
+// fetched: the page has the URDF text only) gets a stand-in capsule from its origin to each child joint (or to
+// its centre of mass, a small sphere when neither exists), so every URDF shows a robot. Frames (axes) and
+// labels on demand; labels are HTML elements over the canvas, filled with textContent.
+// Renders on demand only (a change of joint values, of the camera, of the size): SwiftShader is slow.
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import URDFLoader from 'urdf-loader';
+
+const BACKGROUND = 0xeef1f5;
+const STAND_IN = 0x8a96a3;
+
+/** A WebGL2 (or WebGL) context can be made here; false where the browser has none. */
+export function webglAvailable() {
+  try {
+    const c = document.createElement('canvas');
+    return !!(c.getContext('webgl2') || c.getContext('webgl'));
+  } catch {
+    return false;
+  }
+}
+
+function capsule(a, b, radius, material) {
+  const d = new THREE.Vector3().subVectors(b, a);
+  const len = d.length();
+  const geo = new THREE.CapsuleGeometry(radius, Math.max(0, len), 4, 12);
+  const m = new THREE.Mesh(geo, material);
+  m.position.copy(a).addScaledVector(d, 0.5);
+  if (len > 1e-9) m.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), d.divideScalar(len));
+  m.userData.standIn = true;
+  return m;
+}
+
+function tuple(s) {
+  const v = String(s ?? '').trim().split(/\s+/).map(Number);
+  return v.length === 3 && v.every(Number.isFinite) ? v : null;
+}
+
+export class RobotView {
+  /**
+   * @param {HTMLElement} host  the element that receives the canvas and the label layer
+   * @param {string} urdf       the URDF text
+   */
+  constructor(host, urdf) {
+    this.host = host;
+    this.frames = false;
+    this.pending = false;
+    this.disposed = false;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.canvas = this.renderer.domElement;
+    this.canvas.setAttribute('aria-label', '3D view of the robot (drag to orbit, wheel to zoom)');
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.tabIndex = 0;
+    this.canvas.classList.add('view3d-canvas');
+    this.labels = document.createElement('div');
+    this.labels.className = 'labels3d';
+    host.append(this.canvas, this.labels);
+    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(BACKGROUND);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 2.2));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(3, 5, 4);
+    this.scene.add(sun);
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 100);
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.addEventListener('change', () => this.requestRender());
+
+    const loader = new URDFLoader();
+    loader.parseCollision = false;
+    // meshes are never fetched (the page has the URDF text only): their links get stand-ins below
+    loader.loadMeshCb = (path, manager, material, done) => done(null);
+    this.robot = loader.parse(urdf);
+    // URDF is z-up, three.js y-up
+    this.root = new THREE.Group();
+    this.root.rotation.x = -Math.PI / 2;
+    this.root.add(this.robot);
+    this.scene.add(this.root);
+    this.robot.updateMatrixWorld(true);
+    this.addStandIns();
+    this.addFrames();
+    this.fit();
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(host);
+    this.resize();
+  }
+
+  /** Characteristic length of the robot: the spread of its joint origins (at least 0.1 m). */
+  robotSize() {
+    const box = new THREE.Box3();
+    const p = new THREE.Vector3();
+    box.expandByPoint(this.robot.getWorldPosition(p));
+    for (const j of Object.values(this.robot.joints)) box.expandByPoint(j.getWorldPosition(p));
+    const s = box.getSize(new THREE.Vector3());
+    return Math.max(0.1, s.x, s.y, s.z);
+  }
+
+  addStandIns() {
+    this.size = this.robotSize();
+    const radius = this.size * 0.025;
+    const material = new THREE.MeshPhongMaterial({ color: STAND_IN, shininess: 20 });
+    this.standIns = 0;
+    for (const link of Object.values(this.robot.links)) {
+      const drawn = link.children.some((c) => c.isURDFVisual && c.children.some((m) => m.isMesh));
+      if (drawn) continue;
+      const o = new THREE.Vector3();
+      const ends = link.children.filter((c) => c.isURDFJoint).map((j) => j.position.clone()).filter((v) => v.length() > 1e-6);
+      if (!ends.length) {
+        // a leaf: towards its centre of mass when the URDF gives one
+        const io = link.urdfNode?.querySelector?.(':scope > inertial > origin');
+        const com = tuple(io?.getAttribute('xyz'));
+        if (com && Math.hypot(...com) > 1e-6) ends.push(new THREE.Vector3(...com));
+      }
+      const hasMass = !!link.urdfNode?.querySelector?.(':scope > inertial');
+      if (!ends.length) {
+        if (!hasMass && link === this.robot) continue; // an empty world link
+        const s = new THREE.Mesh(new THREE.SphereGeometry(radius * 1.4, 16, 12), material);
+        s.userData.standIn = true;
+        link.add(s);
+        this.standIns++;
+        continue;
+      }
+      for (const e of ends) {
+        link.add(capsule(o, e, radius, material));
+        this.standIns++;
+      }
+    }
+  }
+
+  addFrames() {
+    this.frameObjects = [];
+    this.labelItems = [];
+    const axesSize = this.size * 0.12;
+    const add = (obj, text, kind) => {
+      const axes = new THREE.AxesHelper(axesSize);
+      axes.visible = this.frames;
+      obj.add(axes);
+      this.frameObjects.push(axes);
+      const label = document.createElement('span');
+      label.className = `label3d ${kind}`;
+      label.textContent = text; // names from the URDF: text, never HTML
+      label.hidden = !this.frames;
+      this.labels.append(label);
+      this.labelItems.push({ obj, label });
+    };
+    for (const j of Object.values(this.robot.joints)) if (j.jointType !== 'fixed') add(j, j.name, 'joint');
+    for (const l of Object.values(this.robot.links)) add(l, l.name, 'link');
+  }
+
+  setFrames(on) {
+    this.frames = !!on;
+    for (const a of this.frameObjects) a.visible = this.frames;
+    for (const { label } of this.labelItems) label.hidden = !this.frames;
+    this.requestRender();
+  }
+
+  fit() {
+    const box = new THREE.Box3().setFromObject(this.root);
+    if (box.isEmpty()) box.setFromCenterAndSize(new THREE.Vector3(), new THREE.Vector3(1, 1, 1));
+    const c = box.getCenter(new THREE.Vector3());
+    const r = Math.max(0.15, box.getSize(new THREE.Vector3()).length() / 2);
+    const d = r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 0.9;
+    this.camera.position.copy(c).add(new THREE.Vector3(0.55, 0.45, 0.7).normalize().multiplyScalar(d));
+    this.camera.near = d / 100;
+    this.camera.far = d * 20;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(c);
+    this.controls.update();
+  }
+
+  resize() {
+    const w = Math.max(1, this.host.clientWidth);
+    const h = Math.max(1, this.host.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  /** Joint values by URDF joint name (mimic joints follow their joint, urdf-loader does that). */
+  setJoints(values) {
+    let changed = false;
+    for (const [name, v] of Object.entries(values)) if (this.robot.joints[name]) changed = this.robot.setJointValue(name, v) || changed;
+    if (changed) this.requestRender();
+  }
+
+  requestRender() {
+    if (this.pending || this.disposed) return;
+    this.pending = true;
+    requestAnimationFrame(() => {
+      this.pending = false;
+      if (!this.disposed) this.render();
+    });
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+    this.host.dataset.rendered = String((Number(this.host.dataset.rendered) || 0) + 1);
+    if (!this.frames) return;
+    const w = this.host.clientWidth;
+    const h = this.host.clientHeight;
+    const p = new THREE.Vector3();
+    for (const { obj, label } of this.labelItems) {
+      obj.getWorldPosition(p).project(this.camera);
+      const off = p.z > 1 || Math.abs(p.x) > 1.05 || Math.abs(p.y) > 1.05;
+      label.style.visibility = off ? 'hidden' : '';
+      label.style.transform = `translate(${((p.x + 1) / 2) * w}px, ${((1 - p.y) / 2) * h}px)`;
+    }
+  }
+
+  dispose() {
+    this.disposed = true;
+    this.resizeObserver.disconnect();
+    this.controls.dispose();
+    this.scene.traverse((o) => {
+      o.geometry?.dispose?.();
+    });
+    this.renderer.dispose();
+    this.renderer.forceContextLoss?.();
+    this.canvas.remove();
+    this.labels.remove();
+  }
+}
