@@ -2,6 +2,7 @@
 // Tiny static file server for the symdyn page (www/). No dependencies.
 //
 //   node scripts/serve.mjs [port] [root]      port from argv, else $PORT, else 8080; 0 = any free port
+//   SYMDYN_SERVE_READY_FILE=F                 once listening, write the URL to F (scripts/start.sh waits on it)
 //
 // Tests start it in-process:
 //   import { startServer } from './scripts/serve.mjs';
@@ -138,7 +139,11 @@ if (isMain) {
   }
   const root = process.argv[3] ?? DEFAULT_ROOT;
   startServer({ port, root })
-    .then(({ url }) => console.log(`symdyn page: serving ${root} at ${url}`))
+    .then(async ({ url }) => {
+      console.log(`symdyn page: serving ${root} at ${url}`);
+      const ready = process.env.SYMDYN_SERVE_READY_FILE;
+      if (ready) await fs.writeFile(ready, url + '\n');
+    })
     .catch((e) => {
       console.error(`serve.mjs: ${e.message}`);
       process.exit(1);

@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
-# scripts/setup.sh — install everything symdyn's build and tests need, idempotently.
+# scripts/setup.sh — install what symdyn's build and tests need, idempotently.
 #
-#   scripts/setup.sh                    install what is missing (prints "ok X" / "installing X")
-#   source scripts/setup.sh             same, then exports PATH (node_modules/.bin for wasm-opt,
+#   scripts/setup.sh                    everything the tests need (scripts/test.sh runs this); prints
+#                                       "ok X" / "installing X"
+#   scripts/setup.sh --main             only what the main job needs (scripts/start.sh with the committed
+#                                       pkg/): the npm devDependencies (katex, three, urdf-loader for the page);
+#                                       seconds to ~1 minute on a fresh machine
+#   scripts/setup.sh --wasm             --main plus what building pkg/ needs: rustup target wasm32,
+#                                       wasm-pack, wasm-bindgen-cli (~10 minutes of cargo install when missing)
+#   source scripts/setup.sh [--main|--wasm]  same, then exports PATH (node_modules/.bin for wasm-opt,
 #                                       ~/.cargo/bin) into the calling shell
 #   source scripts/setup.sh --env-only  only export PATH, install nothing
 #
-# Items: rustup target wasm32-unknown-unknown, rustfmt + clippy, wasm-pack,
+# Items (all): rustup target wasm32-unknown-unknown, rustfmt + clippy, wasm-pack,
 # wasm-bindgen-cli 0.2.130, apt chromium/octave/libeigen3-dev, npm devDependencies
-# (binaryen 132 = wasm-opt, katex, playwright-core), python3 numpy, the Pinocchio venv
-# (scripts/pyenv.sh) + cmeel-urdfdom-headers. When everything is present it takes seconds.
+# (binaryen 132 = wasm-opt, katex, three, urdf-loader, playwright-core, ...), python3 numpy, the Pinocchio
+# venv (scripts/pyenv.sh) + cmeel-urdfdom-headers. When everything is present it takes seconds.
 #
 # Every cargo command is serialised with `flock /tmp/symdyn-cargo.lock`.
 # Install logs go to ${SYMDYN_SETUP_LOGS:-/tmp/symdyn-setup-logs}; the tail is printed on failure.
@@ -28,6 +34,21 @@ _symdyn_setup() (
     set -euo pipefail
     cd "$_symdyn_root"
     _symdyn_env
+
+    # what to install: main (page + CLI), wasm (main + the wasm build tools), all (everything for tests)
+    local mode=all
+    case "${1:-}" in
+        "") ;;
+        --main) mode=main ;;
+        --wasm) mode=wasm ;;
+        *) echo "setup.sh: unknown option $1 (--main, --wasm, --env-only)" >&2; return 2 ;;
+    esac
+    want() { # want wasm|tests: is this group of items installed in this mode?
+        case "$1" in
+            wasm) [ "$mode" != main ] ;;
+            tests) [ "$mode" = all ] ;;
+        esac
+    }
 
     local t0 logs lock
     t0=$(date +%s.%N)
@@ -60,16 +81,21 @@ _symdyn_setup() (
     }
 
     # --- Rust toolchain pieces (rustup) -------------------------------------------------
-    if rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
+    if ! want wasm; then
+        :
+    elif rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
         echo "ok rustup target wasm32-unknown-unknown"
     else
         echo "installing rustup target wasm32-unknown-unknown"
         run_logged rustup-target-wasm32 rustup target add wasm32-unknown-unknown
     fi
 
-    local comps comp
-    comps=$(rustup component list --installed 2>/dev/null || true)
-    for comp in rustfmt clippy; do
+    local comps comp comp_list=()
+    if want tests; then
+        comps=$(rustup component list --installed 2>/dev/null || true)
+        comp_list=(rustfmt clippy)
+    fi
+    for comp in ${comp_list[@]+"${comp_list[@]}"}; do
         if grep -q "^$comp" <<<"$comps"; then
             echo "ok rustup component $comp"
         else
@@ -79,14 +105,18 @@ _symdyn_setup() (
     done
 
     # --- cargo-installed tools ----------------------------------------------------------
-    if command -v wasm-pack >/dev/null 2>&1; then
+    if ! want wasm; then
+        :
+    elif command -v wasm-pack >/dev/null 2>&1; then
         echo "ok wasm-pack ($(wasm-pack --version 2>/dev/null | head -n1))"
     else
         echo "installing wasm-pack (cargo install, several minutes; log $logs/wasm-pack.log)"
         run_logged wasm-pack flock "$lock" cargo install wasm-pack
     fi
 
-    if wasm-bindgen --version 2>/dev/null | grep -q " $WASM_BINDGEN_VERSION\$"; then
+    if ! want wasm; then
+        :
+    elif wasm-bindgen --version 2>/dev/null | grep -q " $WASM_BINDGEN_VERSION\$"; then
         echo "ok wasm-bindgen-cli $WASM_BINDGEN_VERSION"
     else
         echo "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (cargo install, several minutes; log $logs/wasm-bindgen-cli.log)"
@@ -95,7 +125,8 @@ _symdyn_setup() (
 
     # --- Debian packages ----------------------------------------------------------------
     local pkg missing=()
-    for pkg in "${APT_PACKAGES[@]}"; do
+    want tests || APT_PACKAGES=()
+    for pkg in ${APT_PACKAGES[@]+"${APT_PACKAGES[@]}"}; do
         if dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
             echo "ok apt $pkg"
         else
@@ -127,12 +158,16 @@ _symdyn_setup() (
         fi
         echo "$stamp" >"$stamp_file"
     fi
-    if ! wasm-opt --version 2>/dev/null | grep -q "version 132"; then
+    if want wasm && ! wasm-opt --version 2>/dev/null | grep -q "version 132"; then
         echo "setup: wasm-opt on PATH is not binaryen 132: $(command -v wasm-opt || echo none)" >&2
         return 1
     fi
 
     # --- Python -------------------------------------------------------------------------
+    if ! want tests; then
+        echo "setup ($mode): done in $(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN{printf "%.1f", b-a}')s"
+        return 0
+    fi
     export PIP_ROOT_USER_ACTION=ignore PIP_DISABLE_PIP_VERSION_CHECK=1
     if python3 -c 'import numpy' >/dev/null 2>&1; then
         echo "ok python3 numpy"
@@ -172,9 +207,9 @@ if [ "${BASH_SOURCE[0]}" != "$0" ]; then
     # The install runs as its own bash process so that `set -e` holds even when the caller
     # sources this file in an `if`/`||` context (where bash would silently disable it).
     if [ "${1:-}" != "--env-only" ]; then
-        bash "$_symdyn_root/scripts/setup.sh" || return $?
+        bash "$_symdyn_root/scripts/setup.sh" "$@" || return $?
     fi
     _symdyn_env
 else
-    _symdyn_setup
+    _symdyn_setup "$@"
 fi

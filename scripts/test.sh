@@ -10,6 +10,11 @@
 #   scripts/build-wasm.sh                    (when present: builds pkg/ and www/)
 #   node --test tests/node/                  (when present)
 #   node --test tests/e2e/                   (when present)
+#   committed pkg/ matches the sources       (scripts/pkg-stamp.sh verify: the pkg/ this tree had before the
+#                                            run — in CI the committed one, which scripts/start.sh serves — has
+#                                            the stamp of the sources now and equals the fresh build; last, so
+#                                            that a stale pkg/ still lets every other test run; the fix it prints:
+#                                            bash scripts/refresh-pkg.sh --commit)
 # and prints the seconds each step took, a summary table and the total test counts.
 # Every cargo invocation is serialised with `flock /tmp/symdyn-cargo.lock` (other sessions
 # on this 2-core machine use the same lock). Step logs: target/test-logs/<step>.log.
@@ -99,6 +104,11 @@ skip() {
     STEP_NAMES+=("$1"); STEP_STATUS+=("skip"); STEP_SECS+=("-")
 }
 
+# The pkg/ of this tree as it is before anything builds (in CI: the committed one), for the last step.
+PKG_BEFORE="$ROOT/target/pkg-before-test"
+rm -rf "$PKG_BEFORE"
+[ -d pkg ] && cp -a pkg "$PKG_BEFORE"
+
 # setup.sh runs as its own process (so its set -e holds); then take its PATH
 # (node_modules/.bin for wasm-opt, ~/.cargo/bin) into this shell.
 step "setup (scripts/setup.sh)" bash scripts/setup.sh
@@ -134,6 +144,12 @@ if [ -d tests/e2e ]; then
     step "node --test tests/e2e/" node --test tests/e2e/
 else
     skip "node --test tests/e2e/" "no tests/e2e/"
+fi
+
+if [ -f scripts/build-wasm.sh ]; then
+    step "committed pkg/ matches the sources" bash scripts/pkg-stamp.sh verify "$PKG_BEFORE" pkg
+else
+    skip "committed pkg/ matches the sources" "no scripts/build-wasm.sh"
 fi
 
 summary
