@@ -186,10 +186,17 @@ impl Model {
         self.undeveloped.iter().find(|u| u.name == name)
     }
 
+    /// Number of expressions of a kind in this model (B: DOF times constraint rows).
+    pub fn count(&self, kind: ExprKind) -> usize {
+        match kind {
+            ExprKind::B => self.dof() * self.closure.as_ref().map_or(0, |c| c.rows.len()),
+            k => analytic::count(k, self.dof()),
+        }
+    }
+
     /// Whether every expression of a kind is developed.
     pub fn has_all(&self, kind: ExprKind) -> bool {
-        self.expressions.iter().filter(|e| e.kind == kind).count()
-            == analytic::count(kind, self.dof())
+        self.expressions.iter().filter(|e| e.kind == kind).count() == self.count(kind)
     }
 
     fn insert(&mut self, e: Expression) {
@@ -229,10 +236,16 @@ impl Model {
         }
         let n = self.dof();
         let everything = want.len()
-            == [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
-                .iter()
-                .map(|&k| analytic::count(k, n))
-                .sum::<usize>();
+            == [
+                ExprKind::P,
+                ExprKind::H,
+                ExprKind::C,
+                ExprKind::HG,
+                ExprKind::B,
+            ]
+            .iter()
+            .map(|&k| self.count(k))
+            .sum::<usize>();
         if everything && self.spent.work == 0 {
             match self.develop_shared(progress) {
                 Ok(()) if self.closure.is_none() => return Ok(()),

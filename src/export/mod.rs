@@ -114,7 +114,12 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
         if m.outputs.is_empty() {
             m.outputs = m.recursive_forms();
         }
-        m.develop_competitive(&[Output::HG], &mut |_, _, _| true)?;
+        let competing: &[Output] = if m.closure.is_some() {
+            &[Output::HG, Output::B]
+        } else {
+            &[Output::HG]
+        };
+        m.develop_competitive(competing, &mut |_, _, _| true)?;
         Cow::Owned(crate::reduce::reduce(
             &m,
             &crate::reduce::ReduceOptions {

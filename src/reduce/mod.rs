@@ -101,7 +101,7 @@ pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress
     // phase 4: one graph for the reduced expressions and the closed form of every output whose expressions
     // are all developed (their entries are those expressions, or sums of them times rates)
     let mut closed: Vec<(Output, Vec<Poly>)> = Vec::new();
-    for o in Output::ALL {
+    for o in Output::ALL.into_iter().chain(Output::CLOSURE) {
         if outputs::closed_available(&m, o) {
             closed.push((o, outputs::closed_polys(&mut m, o)));
         }

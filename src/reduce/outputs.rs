@@ -37,7 +37,10 @@ pub(crate) fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
         Output::B => (0..n * m)
             .map(|x| get(model, ExprKind::B, &[x / m, x % m]))
             .collect(),
-        Output::Phi | Output::J | Output::Pc => Vec::new(),
+        Output::J => (0..m * n)
+            .map(|x| get(model, ExprKind::B, &[x % n, x / n]).neg())
+            .collect(),
+        Output::Phi | Output::Pc => Vec::new(),
         Output::P => (0..n).map(|i| get(model, ExprKind::P, &[i])).collect(),
         Output::HG => (0..n).map(|i| get(model, ExprKind::HG, &[i])).collect(),
         Output::H => (0..n * n)
@@ -103,8 +106,9 @@ pub fn closed_available(model: &Model, out: Output) -> bool {
         Output::HG => model.has_all(ExprKind::HG),
         Output::N | Output::C => model.has_all(ExprKind::C),
         Output::Nle => model.has_all(ExprKind::C) && model.has_all(ExprKind::HG),
-        Output::B => model.closure.is_some() && model.has_all(ExprKind::B),
-        Output::Phi | Output::J | Output::Pc => false,
+        // J = -B^T: the same developed expressions
+        Output::B | Output::J => model.closure.is_some() && model.has_all(ExprKind::B),
+        Output::Phi | Output::Pc => false,
     }
 }
 
