@@ -445,6 +445,7 @@ fn every_export_of_every_accepted_fuzzed_urdf_works_or_errs() {
     // byte flips of the planar arm that still generate must also reduce and export without a panic
     let mut rng = Rng(0x5151_2020);
     let bytes = PLANAR.as_bytes();
+    let mut exported = 0;
     for _ in 0..60 {
         let mut b = bytes.to_vec();
         let at = rng.below(b.len());
@@ -455,6 +456,7 @@ fn every_export_of_every_accepted_fuzzed_urdf_works_or_errs() {
         let Ok(m) = no_panic("generate", || generate(&text, &Options::default())) else {
             continue;
         };
+        exported += 1;
         let r = no_panic("reduce", || symdyn::reduce(&m, &Default::default()))
             .expect("a generated model reduces");
         for t in symdyn::Target::ALL {
@@ -462,6 +464,11 @@ fn every_export_of_every_accepted_fuzzed_urdf_works_or_errs() {
             assert!(out.is_ok(), "{t:?}: {out:?}");
         }
     }
+    // most single-byte flips land in numbers, names or whitespace and leave a valid robot
+    assert!(
+        exported >= 10,
+        "only {exported} of 60 fuzzed URDFs were exported"
+    );
 }
 
 #[test]
@@ -480,14 +487,17 @@ fn degree_beyond_what_a_monomial_holds_is_an_error() {
         ));
     }
     let urdf = format!(r#"<robot name="coil">{links}{joints}</robot>"#);
-    match symdyn::generate_developed(&urdf, &Options::default()) {
-        Err(e) => assert!(
-            e.to_string().contains("degree") || e.to_string().contains("budget"),
-            "{e}"
-        ),
-        Ok(m) => panic!(
-            "{} expressions developed past degree 255",
-            m.expressions.len()
-        ),
+    // h_G,1 alone stays small (polynomials in s1, c1), so the degree guard is what stops it, not the budget
+    let mut m = generate(&urdf, &Options::default()).expect("the coil generates");
+    match m.develop_expression("hG1", &mut |_, _, _| true) {
+        Err(e @ Error::Degree { .. }) => {
+            assert!(
+                e.to_string().contains("hG1") && e.to_string().contains("255"),
+                "{e}"
+            )
+        }
+        Err(e) => panic!("expected the degree error, got {e}"),
+        Ok(e) => panic!("{} developed past degree 255", e.name),
     }
+    assert_eq!(m.not_developed("hG1").map(|u| u.reason), Some("degree"));
 }

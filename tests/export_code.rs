@@ -373,6 +373,10 @@ fn python_and_numpy_code_match_fixtures() {
         .status()
         .is_ok_and(|s| s.success());
     if !numpy_ok {
+        assert!(
+            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+            "numpy is not importable by python3 (SYMDYN_REQUIRE_TOOLS is set)"
+        );
         eprintln!(
             "\n!!!!!!!! SKIPPED: numpy not importable; the NumPy export is NOT checked !!!!!!!!\n"
         );

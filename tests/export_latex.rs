@@ -76,6 +76,10 @@ fn notation() {
 fn every_latex_string_renders_with_katex() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     if Command::new("node").arg("--version").output().is_err() {
+        assert!(
+            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+            "node not found (SYMDYN_REQUIRE_TOOLS is set)"
+        );
         eprintln!("\n!!!!!!!! SKIPPED: node not found; KaTeX rendering NOT checked !!!!!!!!\n");
         return;
     }

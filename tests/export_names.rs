@@ -22,6 +22,10 @@ fn tool(t: &str) -> bool {
         .output()
         .is_ok_and(|o| o.status.success());
     if !ok {
+        assert!(
+            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+            "`{t}` not found (SYMDYN_REQUIRE_TOOLS is set)"
+        );
         eprintln!("\n!!!!!!!! SKIPPED: `{t}` not found; that check is NOT done !!!!!!!!\n");
     }
     ok

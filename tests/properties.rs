@@ -356,9 +356,14 @@ fn check_symbolic(name: &str, urdf: &str, states: usize) {
                 &want,
                 1e-9,
             );
-            // parameters default to the URDF values
+            // parameters default to the URDF values: the symbolic model without parameters is the numeric one
             let b = sym.eval(&s, None, form).expect("symbolic evaluates");
-            assert_eq!(a, b, "{name}: default parameters are not param_values");
+            assert_dynamics(
+                &format!("{name} symbolic {form:?} state {k}, default parameters"),
+                &b,
+                &want,
+                1e-9,
+            );
         }
     }
     // and the parameters really are parameters: P is linear in the inertial parameters (for a fixed g), so

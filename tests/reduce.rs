@@ -160,11 +160,20 @@ fn check_reduce(
 
         // nothing left to apply
         if t {
-            let mut symbols: Symbols = r.symbols.clone();
+            let symbols: Symbols = r.symbols.clone();
+            let mut before = 0;
             for e in &r.expressions {
-                if let Some(pair) = trig::applicable(e.best(), &mut symbols) {
+                if let Some(pair) = common::identity_pair_left(e.best(), &symbols) {
                     panic!("{ctx} {}: an identity still applies to {pair}", e.name);
                 }
+                before += usize::from(common::identity_pair_left(&e.developed, &symbols).is_some());
+            }
+            // the search finds pairs where there are some: in the developed forms (before reduction)
+            if red.identities > 0 {
+                assert!(
+                    before > 0,
+                    "{ctx}: the brute-force search finds nothing even before reduction"
+                );
             }
         }
     }
@@ -461,7 +470,7 @@ fn difference_identity_gives_back_the_simpler_angle() {
     let (r, st) = trig::eliminate(&p, &mut h.s);
     assert_eq!(single(&r, &h.s), (1.0, false, vec![(2, 1.0)]), "{r:?}");
     assert!(st.identities >= 1);
-    assert!(trig::applicable(&r, &mut h.s).is_none());
+    assert!(common::identity_pair_left(&r, &h.s).is_none());
 
     // sin(q2+q3) cos q2 - cos(q2+q3) sin q2 = sin q3, with a common factor 2.5 q'1
     let mut h = Hand::new();
@@ -543,7 +552,7 @@ fn identities_chain_to_a_fixed_point_and_keep_values() {
         (vec![(c1, 1), (s2, 1)], 0.1),
     ]);
     let (r, _) = trig::eliminate(&p, &mut h.s);
-    assert!(trig::applicable(&r, &mut h.s).is_none(), "{r:?}");
+    assert!(common::identity_pair_left(&r, &h.s).is_none(), "{r:?}");
     let mut rng = Rng(99);
     for _ in 0..50 {
         let q: Vec<f64> = (0..4).map(|_| rng.sym(3.0)).collect();

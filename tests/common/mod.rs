@@ -98,6 +98,9 @@ pub fn assert_vec(what: &str, got: &[f64], want: &[f64]) {
 
 pub fn assert_mat(what: &str, got: &[Vec<f64>], want: &[Vec<f64>]) {
     assert_eq!(got.len(), want.len(), "{what}: rows");
+    for (i, (ra, rb)) in got.iter().zip(want).enumerate() {
+        assert_eq!(ra.len(), rb.len(), "{what}: columns of row {i}");
+    }
     let s = want.iter().map(|r| scale_of(r)).fold(0.0, f64::max);
     for (i, (ra, rb)) in got.iter().zip(want).enumerate() {
         for (j, (a, b)) in ra.iter().zip(rb).enumerate() {
@@ -189,4 +192,49 @@ impl Fixture {
         self.dof_names = names.to_vec();
         self
     }
+}
+
+/// An identity pair left in `p`, found by brute force over every pair of addends (independent of the matcher
+/// under test): after the factors both addends share are divided out, the rest is {sin²x, cos²x},
+/// {sin x cos y, cos x sin y} or {cos x cos y, sin x sin y} for angles x != y (any coefficients).
+pub fn identity_pair_left(p: &symdyn::expr::Poly, s: &symdyn::expr::Symbols) -> Option<String> {
+    use std::collections::BTreeMap;
+    let split = |m: &symdyn::expr::Mono| -> BTreeMap<u32, u32> { m.factors().collect() };
+    let monos: Vec<BTreeMap<u32, u32>> = p.terms.iter().map(|(m, _)| split(m)).collect();
+    for a in 0..monos.len() {
+        for b in a + 1..monos.len() {
+            let (x, y) = (&monos[a], &monos[b]);
+            // the parts that differ: factor -> degree beyond the common part
+            let rest = |x: &BTreeMap<u32, u32>, y: &BTreeMap<u32, u32>| -> Vec<(u32, u32)> {
+                x.iter()
+                    .filter_map(|(v, d)| {
+                        let e = y.get(v).copied().unwrap_or(0);
+                        (*d > e).then_some((*v, d - e))
+                    })
+                    .collect()
+            };
+            let (ra, rb) = (rest(x, y), rest(y, x));
+            let trig = |r: &[(u32, u32)]| -> Option<Vec<(u32, bool, u32)>> {
+                r.iter()
+                    .map(|&(v, d)| s.trig_of(v).map(|(angle, sine)| (angle, sine, d)))
+                    .collect()
+            };
+            let (Some(ta), Some(tb)) = (trig(&ra), trig(&rb)) else {
+                continue;
+            };
+            let hit = match (ta.as_slice(), tb.as_slice()) {
+                // sin²x and cos²x of the same angle
+                ([(x1, s1, 2)], [(x2, s2, 2)]) => x1 == x2 && s1 != s2,
+                // two factors each, on the same two angles, each angle switching sin <-> cos
+                ([(x1, s1, 1), (y1, t1, 1)], [(x2, s2, 1), (y2, t2, 1)]) => {
+                    x1 != y1 && x1 == x2 && y1 == y2 && s1 != s2 && t1 != t2
+                }
+                _ => false,
+            };
+            if hit {
+                return Some(format!("{:?} and {:?}", p.terms[a], p.terms[b]));
+            }
+        }
+    }
+    None
 }
