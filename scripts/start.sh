@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: serve the page on localhost (PUMA 560 preselected), then show the PUMA 560's model statistics
+# The main job: serve the page on localhost, then show the PUMA 560's model statistics
 # from the CLI; the page stays up until Ctrl-C.
 #   scripts/start.sh [PORT]        (default 8080; 0 = any free port)
 #
