@@ -1231,9 +1231,11 @@ async function openExpression(d, name, body) {
   if (r.tooLarge) return renderTooLarge(d, name, body, r.message, seq);
   const addends = Math.max(r.info.developed?.addends ?? 0, r.info.reduced?.addends ?? 0);
   let latex = r.latex;
+  const reducedAddends = r.info.reduced?.addends ?? 0;
+  const developedAddends = r.info.developed?.addends ?? 0;
   if (!latex) {
-    if (addends > MAX_RENDER_ADDENDS) return renderTooLong(name, body, r.info);
-    await confirmHuge(body, addends);
+    // long: the reduced form (usually far shorter) is shown at once, the developed one when asked
+    if (addends > MAX_RENDER_ADDENDS && !(r.info.reduced && reducedAddends <= MAX_RENDER_ADDENDS)) return renderTooLong(name, body, r.info);
     body.replaceChildren(el('p', { class: 'note', text: 'fetching the LaTeX…' }));
     latex = await modelWorker.call('latex', { name });
     if (shown?.seq !== seq) throw new Cancelled();
@@ -1244,11 +1246,24 @@ async function openExpression(d, name, body) {
   const a = texBlock('developed', r.info.developed, pair);
   const b = texBlock('reduced', r.info.reduced, pair);
   const t = performance.now();
-  if (latex.reduced) await renderTex(b, latex.reduced);
-  else {
+  if (latex.reduced) {
+    await renderTex(b, latex.reduced);
+  } else {
     b.append(el('p', { class: 'note', text: (r.info.developed?.addends ?? 0) > 20000
       ? 'Not reduced here: it is too long to reduce on its own in the page.'
       : 'The reduced form comes with the reduction of the whole model.' }));
+  }
+  measure(`KaTeX ${name} reduced`, t);
+  if (developedAddends > MAX_RENDER_ADDENDS) {
+    a.append(el('p', { class: 'note', text: `${developedAddends} addends: too long to typeset here (the LaTeX download has it).` }));
+    return;
+  }
+  if (developedAddends > HUGE_ADDENDS) {
+    // on request only (the entry counts as rendered: a load never waits for this click)
+    const btn = el('button', { type: 'button', class: 'render-developed', text: `Render the ${developedAddends} developed addends (may take a while)` });
+    btn.addEventListener('click', () => renderTex(a, latex.developed), { once: true });
+    a.append(btn);
+    return;
   }
   await renderTex(a, latex.developed);
   measure(`KaTeX ${name}`, t);
@@ -1419,9 +1434,16 @@ function hashText(t) {
 /** Scroll position and open entries, so a mode switch, a new robot or the filter keeps the student's place. */
 function savePlace() {
   const open = [...document.querySelectorAll('#expr-list details.expr[open]')].map((d) => d.dataset.name).filter(Boolean);
-  return { y: window.scrollY, open };
+  return { y: window.scrollY, open, listHeight: $('expressions').offsetHeight };
 }
+let placeTimer = 0;
 function restorePlace(place) {
+  // the new list keeps the old one's height until its open entries have rendered again, so the scroll position
+  // stays where it was
+  const section = $('expressions');
+  section.style.minHeight = `${place.listHeight}px`;
+  clearTimeout(placeTimer);
+  placeTimer = setTimeout(() => (section.style.minHeight = ''), 20000);
   for (const name of place.open) {
     const d = entryMap.get(name);
     if (d && !d.open) d.open = true;
@@ -1479,6 +1501,12 @@ async function showFeatured(seq, given, auto = false) {
       r = await modelWorker.call('expr', { name, maxLatexAddends: FEATURED_MAX_ADDENDS });
     }
     if (shown?.seq !== seq || openExpr !== name) return;
+    if (!r.tooLarge && !r.latex && r.info?.reduced && r.info.reduced.addends <= FEATURED_MAX_ADDENDS) {
+      // a long developed form with a short reduced one: the reduced one is shown
+      const l = await modelWorker.call('latex', { name });
+      if (shown?.seq !== seq || openExpr !== name) return;
+      r = { ...r, latex: l };
+    }
     if (r.tooLarge) {
       box.replaceChildren();
       note.textContent = `${name} is too large to develop; its entry below shows the calculating graph instead.`;
@@ -1512,6 +1540,7 @@ const TRACE_MAX_ADDENDS = 20000;
 // ---------------------------------------------------------------- the trace of phase 3 (model.trace)
 
 let traceState = null; // { name, steps, pos, timer }
+let traceObserver = null;
 const IDENTITY_WORDS = {
   'sin^2 + cos^2 = 1': 'sin² + cos² = 1',
   'k1 sin^2 + k2 cos^2': 'k₁ sin² + k₂ cos² = k₂ + (k₁ − k₂) sin²',
@@ -1569,10 +1598,11 @@ async function showTrace(seq, name) {
     list.dataset.ready = 'true';
     return;
   }
-  const frag = document.createDocumentFragment();
-  steps.forEach((s, i) => {
-    const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
-    li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
+  // one li per step; its addends are typeset when it scrolls into the list's view (a trace can have thousands)
+  const fill = (li) => {
+    if (li._filled) return;
+    li._filled = true;
+    const s = steps[Number(li.dataset.step) - 1];
     const cmp = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'compared ' }));
     (s.compared ?? []).forEach((c, k) => {
       if (k) cmp.append(el('span', { class: 'trace-label', text: ' and ' }));
@@ -1589,6 +1619,22 @@ async function showTrace(seq, name) {
       s.united.forEach((c, k) => u.append(k ? ', ' : '', tex(c)));
       li.append(u);
     }
+  };
+  traceObserver?.disconnect();
+  traceObserver = new IntersectionObserver((entries) => {
+    for (const en of entries) {
+      if (!en.isIntersecting) continue;
+      fill(en.target);
+      traceObserver.unobserve(en.target);
+    }
+  }, { root: list, rootMargin: '200px 0px' });
+  const frag = document.createDocumentFragment();
+  steps.forEach((s, i) => {
+    const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
+    li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
+    li._fill = () => fill(li);
+    if (i < 8) fill(li);
+    else traceObserver.observe(li);
     frag.append(li);
   });
   list.append(frag);
@@ -1608,7 +1654,13 @@ function traceGo(pos) {
     li.classList.toggle('future', st.pos >= 0 && i > st.pos);
   });
   $('trace-pos').textContent = st.pos < 0 ? `${st.steps.length} steps (all shown)` : `step ${st.pos + 1} of ${st.steps.length}`;
-  if (st.pos >= 0) st.steps[st.pos].scrollIntoView({ block: 'nearest' });
+  if (st.pos >= 0) {
+    st.steps[st.pos]._fill?.();
+    const li = st.steps[st.pos];
+    const list = li.parentElement;
+    // scroll the list only (never the page)
+    if (list && (li.offsetTop < list.scrollTop || li.offsetTop + li.offsetHeight > list.scrollTop + list.clientHeight)) list.scrollTop = li.offsetTop - list.offsetTop - 8;
+  }
 }
 
 function setupTrace() {

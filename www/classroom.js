@@ -2,7 +2,8 @@
 // sliders, and the live numbers (#live-tau: tau; #live-hg: h_G; #live-H: H(q)) from the wasm model's eval at
 // that state. Evaluation runs in a worker of its own (the eval worker: the robot generated again there, numeric
 // parameters), never behind a develop in the model worker, so dragging stays live for robots of any size.
-// At most one eval is in flight; a slider moved meanwhile is evaluated on the next animation frame.
+// At most one eval is in flight; slider moves meanwhile are coalesced into one eval of the latest state; the 3D
+// view renders once per animation frame.
 //
 // Test hooks: `#view3d canvas`; `input[type=range][data-joint="JOINT"]` one per DOF (the model's DOF names);
 // `#live-tau [data-joint="JOINT"]` whose text is tau of that joint at 12 significant digits (data-value holds
@@ -238,15 +239,13 @@ function mark() {
 function schedule() {
   if (!st) return;
   if (view) view.setJoints(Object.fromEntries(st.dofNames.map((n, i) => [n, st.q[i]])));
+  // throttled: at most one eval in flight (a reply takes well under a frame); moves meanwhile are coalesced
+  // into one eval of the latest state when the reply comes
   if (evalBusy) {
     evalDirty = true;
     return;
   }
-  if (st.frame) return;
-  st.frame = requestAnimationFrame(() => {
-    st.frame = 0;
-    runEval();
-  });
+  runEval();
 }
 
 function startEval() {
@@ -282,7 +281,7 @@ async function runEval() {
     showLive(r, q, dq, ddq);
     const now = performance.now();
     if (t0 != null) {
-      const rec = { ms: now - t0, evalRoundTripMs: now - t, dof: q.length };
+      const rec = { ms: now - t0, evalRoundTripMs: now - t, evalMs: r.evalMs, dof: q.length };
       ctx.timings.live.push(rec);
       if (ctx.timings.live.length > 500) ctx.timings.live.shift();
     }
@@ -347,6 +346,8 @@ function startView() {
   const note = $('view3d-note');
   view?.dispose();
   view = null;
+  delete $('view3d').dataset.ready;
+  delete host.dataset.rendered;
   if (!st.urdf) {
     note.textContent = 'No URDF text for the 3D view.';
     return;
@@ -361,6 +362,7 @@ function startView() {
     }
     try {
       view = new m.RobotView(host, st.urdf);
+      window.symdynView = view; // test hook: symdynView.sample()
       view.setFrames($('frames').checked);
       view.setJoints(Object.fromEntries(st.dofNames.map((n, i) => [n, st.q[i]])));
       note.textContent = view.standIns ? `Links without drawable geometry (meshes are not loaded) are drawn as grey capsules (${view.standIns}).` : '';

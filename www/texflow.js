@@ -104,8 +104,13 @@ export function renderFlow(katex, target, tex, { first = 60, chunk = 200, schedu
   box.append(head);
   target.replaceChildren(box);
   const add = (from, to) => {
+    if (!box.isConnected && from) return;
     let html = '';
-    for (const a of addends.slice(from, to)) html += `<span class="tex-addend">${pieceHtml(katex, roundLatex(a))}</span> `;
+    // after the first addend a sign is binary ({} + a): KaTeX spaces it as in the whole sum
+    addends.slice(from, to).forEach((a, k) => {
+      const tex = from + k > 0 && /^[+-]/.test(a) ? `{}${a}` : a;
+      html += `<span class="tex-addend">${pieceHtml(katex, roundLatex(tex))}</span> `;
+    });
     box.insertAdjacentHTML('beforeend', html);
   };
   add(0, first);

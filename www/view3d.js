@@ -23,6 +23,21 @@ export function webglAvailable() {
   }
 }
 
+let software = null;
+function softwareGL() {
+  if (software != null) return software;
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    const ext = gl?.getExtension('WEBGL_debug_renderer_info');
+    const name = ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : gl?.getParameter(gl.RENDERER);
+    software = /swiftshader|llvmpipe|software/i.test(String(name ?? ''));
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  } catch {
+    software = false;
+  }
+  return software;
+}
+
 function capsule(a, b, radius, material) {
   const d = new THREE.Vector3().subVectors(b, a);
   const len = d.length();
@@ -32,6 +47,45 @@ function capsule(a, b, radius, material) {
   if (len > 1e-9) m.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), d.divideScalar(len));
   m.userData.standIn = true;
   return m;
+}
+
+/** The URDF as a Document whose links, joints and materials are named l0, j0, m0 …, with the maps back. */
+function safeNames(urdf) {
+  const doc = new DOMParser().parseFromString(urdf, 'application/xml');
+  const err = doc.querySelector('parsererror');
+  if (err) throw new Error(`the URDF is not well-formed XML: ${err.textContent.slice(0, 200)}`);
+  const root = doc.documentElement;
+  const kids = (e, tag) => [...e.children].filter((c) => c.nodeName === tag);
+  const linkIds = new Map();
+  const jointIds = new Map();
+  const matIds = new Map();
+  const linkNames = new Map();
+  const jointNames = new Map();
+  kids(root, 'link').forEach((l, i) => {
+    const n = l.getAttribute('name');
+    linkIds.set(n, `l${i}`);
+    linkNames.set(`l${i}`, n);
+  });
+  kids(root, 'joint').forEach((j, i) => {
+    const n = j.getAttribute('name');
+    jointIds.set(n, `j${i}`);
+    jointNames.set(`j${i}`, n);
+  });
+  let m = 0;
+  const matId = (n) => {
+    if (!matIds.has(n)) matIds.set(n, `m${m++}`);
+    return matIds.get(n);
+  };
+  for (const l of kids(root, 'link')) l.setAttribute('name', linkIds.get(l.getAttribute('name')));
+  for (const j of kids(root, 'joint')) {
+    j.setAttribute('name', jointIds.get(j.getAttribute('name')));
+    for (const tag of ['parent', 'child']) for (const e of kids(j, tag)) e.setAttribute('link', linkIds.get(e.getAttribute('link')) ?? 'missing');
+    for (const e of kids(j, 'mimic')) e.setAttribute('joint', jointIds.get(e.getAttribute('joint')) ?? 'missing');
+  }
+  for (const e of doc.getElementsByTagName('material')) if (e.hasAttribute('name')) e.setAttribute('name', matId(e.getAttribute('name')));
+  // only what the 3D view needs: links, joints, materials (closed-chain elements and others are left out)
+  for (const c of [...root.children]) if (!['link', 'joint', 'material'].includes(c.nodeName)) c.remove();
+  return { doc, jointNames, linkNames };
 }
 
 function tuple(s) {
@@ -49,7 +103,9 @@ export class RobotView {
     this.frames = false;
     this.pending = false;
     this.disposed = false;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // a software renderer (SwiftShader: headless, no GPU) draws without antialiasing at pixel ratio 1
+    this.software = softwareGL();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, powerPreference: 'high-performance' });
     this.canvas = this.renderer.domElement;
     this.canvas.setAttribute('aria-label', '3D view of the robot (drag to orbit, wheel to zoom)');
     this.canvas.setAttribute('role', 'img');
@@ -58,7 +114,7 @@ export class RobotView {
     this.labels = document.createElement('div');
     this.labels.className = 'labels3d';
     host.append(this.canvas, this.labels);
-    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    this.renderer.setPixelRatio(this.software ? 1 : Math.min(2, window.devicePixelRatio || 1));
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(BACKGROUND);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 2.2));
@@ -73,7 +129,12 @@ export class RobotView {
     loader.parseCollision = false;
     // meshes are never fetched (the page has the URDF text only): their links get stand-ins below
     loader.loadMeshCb = (path, manager, material, done) => done(null);
-    this.robot = loader.parse(urdf);
+    // urdf-loader finds elements with selectors built from the names (a quote or a newline in a name breaks
+    // them): it gets the URDF with every link, joint and material renamed, and the page keeps the real names
+    const { doc, jointNames, linkNames } = safeNames(urdf);
+    this.jointId = new Map([...jointNames].map(([id, name]) => [name, id]));
+    this.realName = new Map([...jointNames, ...linkNames]);
+    this.robot = loader.parse(doc);
     // URDF is z-up, three.js y-up
     this.root = new THREE.Group();
     this.root.rotation.x = -Math.PI / 2;
@@ -146,8 +207,9 @@ export class RobotView {
       this.labels.append(label);
       this.labelItems.push({ obj, label });
     };
-    for (const j of Object.values(this.robot.joints)) if (j.jointType !== 'fixed') add(j, j.name, 'joint');
-    for (const l of Object.values(this.robot.links)) add(l, l.name, 'link');
+    const real = (o) => this.realName.get(o.name) ?? o.name;
+    for (const j of Object.values(this.robot.joints)) if (j.jointType !== 'fixed') add(j, real(j), 'joint');
+    for (const l of Object.values(this.robot.links)) add(l, real(l), 'link');
   }
 
   setFrames(on) {
@@ -183,7 +245,10 @@ export class RobotView {
   /** Joint values by URDF joint name (mimic joints follow their joint, urdf-loader does that). */
   setJoints(values) {
     let changed = false;
-    for (const [name, v] of Object.entries(values)) if (this.robot.joints[name]) changed = this.robot.setJointValue(name, v) || changed;
+    for (const [name, v] of Object.entries(values)) {
+      const id = this.jointId.get(name);
+      if (id && this.robot.joints[id]) changed = this.robot.setJointValue(id, v) || changed;
+    }
     if (changed) this.requestRender();
   }
 
@@ -209,6 +274,23 @@ export class RobotView {
       label.style.visibility = off ? 'hidden' : '';
       label.style.transform = `translate(${((p.x + 1) / 2) * w}px, ${((1 - p.y) / 2) * h}px)`;
     }
+  }
+
+  /** Render now and count the pixels that differ from the background (a test hook: no preserveDrawingBuffer). */
+  sample() {
+    this.render();
+    const c = this.canvas;
+    const k = document.createElement('canvas');
+    k.width = c.width;
+    k.height = c.height;
+    const g = k.getContext('2d');
+    g.drawImage(c, 0, 0);
+    const px = g.getImageData(0, 0, k.width, k.height).data;
+    const bg = new THREE.Color(BACKGROUND);
+    const b = [bg.r * 255, bg.g * 255, bg.b * 255];
+    let diff = 0;
+    for (let i = 0; i < px.length; i += 4) if (Math.abs(px[i] - b[0]) + Math.abs(px[i + 1] - b[1]) + Math.abs(px[i + 2] - b[2]) > 30) diff++;
+    return { diff, total: px.length / 4, width: k.width, height: k.height };
   }
 
   dispose() {

@@ -385,8 +385,9 @@ function handle(msg) {
     case 'eval': {
       // the live numbers at the sliders' state: tau, M (row-major), g, n, C as Float64Arrays
       if (!model) throw new Error('no model loaded');
+      const t = performance.now();
       const r = model.eval(Float64Array.from(msg.q), Float64Array.from(msg.dq), Float64Array.from(msg.ddq));
-      return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C };
+      return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C, evalMs: performance.now() - t };
     }
     case 'trace': {
       // phase 3 replayed on one expression (model.trace, when the module has it)
