@@ -33,6 +33,11 @@ pub enum Output {
     /// Closed chains: the closed-chain inverse dynamics (q, q', q'') -> (P, sigma), with its linear solve.
     #[serde(rename = "Pc")]
     Pc,
+    /// Identification: the regressor Y(q, q', q'') with P = Y theta (DOF x standard parameters, row-major).
+    Y,
+    /// Identification: the base regressor Y_b with P = Y_b theta_b (DOF x base parameters).
+    #[serde(rename = "Yb")]
+    Yb,
 }
 
 impl Output {
@@ -48,6 +53,9 @@ impl Output {
     /// The outputs of a closed chain's closure (exported for mechanisms with loops).
     pub const CLOSURE: [Output; 4] = [Output::B, Output::Phi, Output::J, Output::Pc];
 
+    /// The identification outputs (exported when asked for: `--outputs Y,Yb`).
+    pub const IDENTIFICATION: [Output; 2] = [Output::Y, Output::Yb];
+
     pub fn name(self) -> &'static str {
         match self {
             Output::P => "P",
@@ -60,6 +68,8 @@ impl Output {
             Output::Phi => "phi",
             Output::J => "J",
             Output::Pc => "Pc",
+            Output::Y => "Y",
+            Output::Yb => "Yb",
         }
     }
 
@@ -68,11 +78,15 @@ impl Output {
         Output::ALL
             .into_iter()
             .chain(Output::CLOSURE)
+            .chain(Output::IDENTIFICATION)
             .find(|o| o.name() == s)
     }
 
     pub fn is_matrix(self) -> bool {
-        matches!(self, Output::H | Output::C | Output::B | Output::J)
+        matches!(
+            self,
+            Output::H | Output::C | Output::B | Output::J | Output::Y | Output::Yb
+        )
     }
 
     pub fn is_closure(self) -> bool {
@@ -82,12 +96,12 @@ impl Output {
     pub fn uses_dq(self) -> bool {
         matches!(
             self,
-            Output::P | Output::N | Output::C | Output::Nle | Output::Pc
+            Output::P | Output::N | Output::C | Output::Nle | Output::Pc | Output::Y | Output::Yb
         )
     }
 
     pub fn uses_ddq(self) -> bool {
-        matches!(self, Output::P | Output::Pc)
+        matches!(self, Output::P | Output::Pc | Output::Y | Output::Yb)
     }
 }
 

@@ -44,7 +44,7 @@ impl Args {
                             .ok_or_else(|| Error::Argument(format!("--{name} needs a value")))?,
                     };
                     a.named.push((name, Some(v)));
-                } else if ["symbolic", "json", "no-mimic"].contains(&name.as_str()) {
+                } else if ["symbolic", "json", "no-mimic", "base-params"].contains(&name.as_str()) {
                     a.named.push((name, None));
                 } else {
                     return Err(Error::Argument(format!("unknown option {s}")));

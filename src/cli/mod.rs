@@ -12,9 +12,9 @@ use std::fmt::Write;
 
 const USAGE: &str = "usage:
   symdyn generate ROBOT [--symbolic] [--max-addends N] [--no-mimic] [--develop WHAT]
-  symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT]
+  symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT] [--base-params]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic] [--active NAME,NAME]
-  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h] [--develop WHAT] [-o FILE]
+  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h,B,phi,J,Pc,Y,Yb] [--develop WHAT] [-o FILE]
   symdyn trace ROBOT EXPRESSION [--symbolic] [--json]      (how phase 3 reduced it, step by step)
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
 A closed chain is its spanning tree plus <loop_joint> (or <drake:ball_constraint>) elements; its driven joints
@@ -388,10 +388,24 @@ fn cmd_stats(a: &Args) -> Result<String> {
     let model = generate(&text, &options(a)?)?;
     let r = reduced(&model, selection(a, Selection::Default)?)?;
     let red = r.reduction.as_ref().expect("reduce fills the reduction");
+    let ident = if a.flag("base-params") {
+        Some(crate::identification::identify(&r)?)
+    } else {
+        None
+    };
     if a.flag("json") {
-        return Ok(
-            serde_json::to_string_pretty(&crate::stats::report(&r)).unwrap_or_default() + "\n",
-        );
+        let mut v = crate::stats::report(&r);
+        if let Some(id) = &ident {
+            v["base_parameters"] = serde_json::json!({
+                "rank": id.rank, "standard": id.params, "unidentifiable": id.unidentifiable,
+                "base": id.base.iter().map(|b| serde_json::json!({
+                    "name": b.name, "text": b.text,
+                    "terms": b.terms.iter().map(|(j, k)| serde_json::json!([id.params[*j], k])).collect::<Vec<_>>(),
+                })).collect::<Vec<_>>(),
+                "values": id.base_values(&id.values),
+            });
+        }
+        return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
     }
     let mut out = String::new();
     let _ = writeln!(
@@ -471,6 +485,19 @@ fn cmd_stats(a: &Args) -> Result<String> {
         );
     }
     not_developed(&r, &mut out);
+    if let Some(id) = &ident {
+        let _ = writeln!(
+            out,
+            "\nbase parameters: {} of {} standard (numerical rank of the regressor over {} random states); not identifiable: {}",
+            id.rank,
+            id.params.len(),
+            crate::identification::RANK_STATES,
+            if id.unidentifiable.is_empty() { "none".to_string() } else { id.unidentifiable.join(" ") }
+        );
+        for (b, v) in id.base.iter().zip(id.base_values(&id.values)) {
+            let _ = writeln!(out, "  {}    (= {v:.6})", b.text);
+        }
+    }
     Ok(out)
 }
 

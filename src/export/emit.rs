@@ -97,6 +97,8 @@ pub fn func_name(o: Output) -> &'static str {
         Output::Phi => "closure_residual",
         Output::J => "closure_jacobian",
         Output::Pc => "closed_inverse_dynamics",
+        Output::Y => "regressor",
+        Output::Yb => "base_regressor",
     }
 }
 
@@ -113,6 +115,8 @@ pub fn result_name(o: Output) -> &'static str {
         Output::Phi => "phi",
         Output::J => "J",
         Output::Pc => "P",
+        Output::Y => "Y",
+        Output::Yb => "Yb",
     }
 }
 
@@ -237,7 +241,10 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
             code.closed.map(|c| (Choice::Closed, c)),
         ),
     };
-    let (rows, cols) = shape(out, n, closure_rows(model));
+    let (rows, cols) = match out {
+        Output::Y | Output::Yb => (n, code.nodes.len() / n.max(1)),
+        _ => shape(out, n, closure_rows(model)),
+    };
     Func {
         output: out,
         inputs,

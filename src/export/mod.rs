@@ -151,6 +151,16 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
             outputs.push(*o);
         }
     }
+    // identification outputs are built when asked for (a derivative per inertial parameter)
+    let mut model = model;
+    if outputs.iter().any(|o| Output::IDENTIFICATION.contains(o))
+        && !model.outputs.iter().any(|c| c.output == Output::Y)
+    {
+        let id = crate::identification::identify(&model)?;
+        let m = model.to_mut();
+        m.outputs.push(id.regressor);
+        m.outputs.push(id.base_regressor);
+    }
     let funcs = emit::functions(&model, &outputs);
     Ok(match target {
         Target::Latex => latex::document(&model),

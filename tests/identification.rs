@@ -1,0 +1,231 @@
+//! Identification against Pinocchio (scripts/make_regressor_fixtures.py): the regressor equals
+//! `computeJointTorqueRegressor` after mapping Pinocchio's 10 parameters per joint to symdyn's (a permutation:
+//! both take the inertia about the joint-frame origin in the joint frame), Y theta = tau; the number of base
+//! parameters is the numerical rank Pinocchio's stacked regressor has (planar 2R: 6 with gravity in its plane,
+//! 4 with gravity along its axes), Y_b theta_b = Y theta; the exported C regressor computes the same.
+#![cfg(not(target_family = "wasm"))]
+
+use serde::Deserialize;
+use std::process::Command;
+use symdyn::export::{self, names, ExportOptions, Target};
+use symdyn::identification::identify;
+use symdyn::reduce::Output;
+use symdyn::{generate, Options};
+
+#[derive(Deserialize)]
+struct Fx {
+    dof_names: Vec<String>,
+    symdyn_to_pinocchio_index: Vec<usize>,
+    symdyn_param_names: Vec<String>,
+    theta_symdyn: Vec<f64>,
+    base_rank: usize,
+    base_rank_gravity_normal: Option<usize>,
+    gravity_normal: Option<Vec<f64>>,
+    states: Vec<St>,
+}
+
+#[derive(Deserialize)]
+struct St {
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+    tau: Vec<f64>,
+    #[serde(rename = "Y")]
+    y: Vec<Vec<f64>>,
+}
+
+fn robots() -> Vec<(&'static str, &'static str, Fx)> {
+    macro_rules! r {
+        ($name:literal, $urdf:literal) => {
+            (
+                $name,
+                include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/", $urdf)),
+                serde_json::from_str::<Fx>(include_str!(concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/tests/data/fixtures/regressor/",
+                    $name,
+                    ".json"
+                )))
+                .expect("fixture parses"),
+            )
+        };
+    }
+    vec![
+        r!("planar2r", "robots/planar2r.urdf"),
+        r!("puma560", "robots/puma560.urdf"),
+        r!("ur5", "tests/data/reference/urdf/ur5.urdf"),
+        r!("panda_arm", "tests/data/reference/urdf/panda_arm.urdf"),
+    ]
+}
+
+fn close(what: &str, a: f64, b: f64, scale: f64) {
+    assert!(
+        (a - b).abs() <= 1e-9 * scale.max(1.0),
+        "{what}: {a} vs {b} (diff {:e})",
+        a - b
+    );
+}
+
+#[test]
+fn regressor_equals_pinocchio_and_reproduces_tau() {
+    for (name, urdf, fx) in robots() {
+        let m = generate(urdf, &Options::default()).expect("generates");
+        assert_eq!(m.dof_names(), fx.dof_names, "{name}: DOF order");
+        let id = identify(&m).expect("identifies");
+        assert_eq!(
+            id.params, fx.symdyn_param_names,
+            "{name}: parameter names and order"
+        );
+        let np = id.params.len();
+        for (j, (a, b)) in id.values.iter().zip(&fx.theta_symdyn).enumerate() {
+            close(&format!("{name} theta[{j}] from the URDF"), *a, *b, b.abs());
+        }
+        let n = m.dof();
+        for (k, st) in fx.states.iter().enumerate() {
+            let s = symdyn::State {
+                q: st.q.clone(),
+                dq: st.dq.clone(),
+                ddq: st.ddq.clone(),
+            };
+            let vals = m.values(&s, None).unwrap();
+            let y = id.regressor.graph.eval(&id.regressor.nodes, &vals);
+            assert_eq!(y.len(), n * np);
+            let scale = st.y.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+            for i in 0..n {
+                for j in 0..np {
+                    // symdyn parameter j of body b is Pinocchio parameter map[j % 10] of joint b
+                    let pj = 10 * (j / 10) + fx.symdyn_to_pinocchio_index[j % 10];
+                    close(
+                        &format!("{name} state {k} Y[{i}][{}]", id.params[j]),
+                        y[i * np + j],
+                        st.y[i][pj],
+                        scale,
+                    );
+                }
+                let tau: f64 = (0..np).map(|j| y[i * np + j] * id.values[j]).sum();
+                close(
+                    &format!("{name} state {k} (Y theta)[{i}]"),
+                    tau,
+                    st.tau[i],
+                    st.tau[i].abs(),
+                );
+            }
+            // the base regressor with the base parameters gives the same torques
+            let yb = id
+                .base_regressor
+                .graph
+                .eval(&id.base_regressor.nodes, &vals);
+            let tb = id.base_values(&id.values);
+            for i in 0..n {
+                let t: f64 = (0..id.rank).map(|c| yb[i * id.rank + c] * tb[c]).sum();
+                close(
+                    &format!("{name} state {k} (Y_b theta_b)[{i}]"),
+                    t,
+                    st.tau[i],
+                    st.tau[i].abs(),
+                );
+            }
+        }
+        assert_eq!(
+            id.rank, fx.base_rank,
+            "{name}: base parameters = numerical rank"
+        );
+        assert_eq!(id.base.len(), id.rank);
+    }
+}
+
+#[test]
+fn planar_2r_base_parameters_with_gravity_in_and_normal_to_its_plane() {
+    let (_, urdf, fx) = robots().into_iter().next().unwrap();
+    let id = identify(&generate(urdf, &Options::default()).unwrap()).unwrap();
+    assert_eq!(id.rank, 6);
+    let texts: Vec<&str> = id.base.iter().map(|b| b.text.as_str()).collect();
+    assert!(texts.contains(&"ZZ1R = ZZ1 + 0.25 M2"), "{texts:?}");
+    assert!(texts.contains(&"MX1R = MX1 + 0.5 M2"), "{texts:?}");
+    let g = fx.gravity_normal.expect("gravity along the axes");
+    let normal = Options {
+        gravity: [g[0], g[1], g[2]],
+        ..Options::default()
+    };
+    let id = identify(&generate(urdf, &normal).unwrap()).unwrap();
+    assert_eq!(Some(id.rank), fx.base_rank_gravity_normal);
+    assert_eq!(id.rank, 4);
+}
+
+#[test]
+fn exported_c_regressor_computes_tau() {
+    let ok = Command::new("gcc")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(
+        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+        "gcc missing"
+    );
+    if !ok {
+        return;
+    }
+    for (name, urdf, fx) in robots() {
+        let m = generate(urdf, &Options::default()).unwrap();
+        let id = identify(&m).unwrap();
+        let opts = ExportOptions {
+            outputs: vec![Output::Y, Output::Yb],
+        };
+        let d = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("target/export-tests/regressor")
+            .join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::write(
+            d.join(export::c::header_name(&m)),
+            export::export(&m, Target::CHeader, &opts).unwrap(),
+        )
+        .unwrap();
+        std::fs::write(d.join("y.c"), export::export(&m, Target::C, &opts).unwrap()).unwrap();
+        let p = names::prefix(&m.robot.name);
+        let (n, np, r) = (m.dof(), id.params.len(), id.rank);
+        let nums = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x:?}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let st = &fx.states[0];
+        let drv = format!(
+            "#include <stdio.h>\n#include \"{h}\"\nint main(void) {{\n  const double q[{n}] = {{{}}}, dq[{n}] = {{{}}}, ddq[{n}] = {{{}}};\n  const double th[{np}] = {{{}}}, tb[{r}] = {{{}}};\n  static double Y[{}], Yb[{}];\n  int i, j;\n  {p}_regressor(q, dq, ddq, Y);\n  {p}_base_regressor(q, dq, ddq, Yb);\n  for (i = 0; i < {n}; i++) {{\n    double t = 0, u = 0;\n    for (j = 0; j < {np}; j++) t += Y[i * {np} + j] * th[j];\n    for (j = 0; j < {r}; j++) u += Yb[i * {r} + j] * tb[j];\n    printf(\"%.17g %.17g\\n\", t, u);\n  }}\n  return 0;\n}}\n",
+            nums(&st.q), nums(&st.dq), nums(&st.ddq), nums(&id.values), nums(&id.base_values(&id.values)),
+            n * np, n * r, h = export::c::header_name(&m)
+        );
+        std::fs::write(d.join("main.c"), drv).unwrap();
+        let o = Command::new("gcc")
+            .current_dir(&d)
+            .args([
+                "-std=c99", "-Wall", "-Werror", "y.c", "main.c", "-o", "main", "-lm",
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let out = Command::new(d.join("main")).output().unwrap();
+        for (i, line) in String::from_utf8_lossy(&out.stdout).lines().enumerate() {
+            let v: Vec<f64> = line
+                .split_whitespace()
+                .map(|x| x.parse().unwrap())
+                .collect();
+            close(
+                &format!("{name} C Y theta [{i}]"),
+                v[0],
+                st.tau[i],
+                st.tau[i].abs(),
+            );
+            close(
+                &format!("{name} C Y_b theta_b [{i}]"),
+                v[1],
+                st.tau[i],
+                st.tau[i].abs(),
+            );
+        }
+    }
+}
