@@ -1463,6 +1463,26 @@ function writeHash() {
   if (location.hash !== text) history.replaceState(null, '', text);
 }
 
+/** A link edited or followed on the open page (#robot=…&mode=…&expr=…): show what it names. */
+function onHashChange() {
+  if (!shown) return;
+  const h = new URLSearchParams(location.hash.slice(1));
+  const mode = h.get('mode') === 'symbolic' ? 'symbolic' : 'numeric';
+  const robot = h.get('robot');
+  const expr = h.get('expr');
+  if (expr && /^[A-Za-z]{1,2}[0-9_]{1,12}$/.test(expr)) openExpr = expr;
+  const radio = document.querySelector(`input[name=mode][value=${mode}]`);
+  const sameMode = (mode === 'symbolic') === !!shown.options.symbolic;
+  const option = robot ? [...$('robot-select').options].find((o) => o.value === robot) : null;
+  const sameRobot = !option || (shown.source.kind === 'bundled' && shown.source.id === robot);
+  if (!sameMode) radio.checked = true;
+  if (!sameRobot || !sameMode) {
+    const source = option ? { kind: 'bundled', id: option.value } : shown.source;
+    if (option) $('robot-select').value = option.value;
+    loadRobot(source, option ? option.textContent : shown.label);
+  } else showFeatured(shown.seq, null);
+}
+
 function setOpenExpression(name) {
   if (!shown || name === openExpr) return;
   openExpr = name;
@@ -1653,7 +1673,7 @@ function traceGo(pos) {
     li.classList.toggle('current', i === st.pos);
     li.classList.toggle('future', st.pos >= 0 && i > st.pos);
   });
-  $('trace-pos').textContent = st.pos < 0 ? `${st.steps.length} steps (all shown)` : `step ${st.pos + 1} of ${st.steps.length}`;
+  $('trace-pos').textContent = st.pos < 0 ? `${st.steps.length} step${st.steps.length === 1 ? '' : 's'} (all shown)` : `step ${st.pos + 1} of ${st.steps.length}`;
   if (st.pos >= 0) {
     st.steps[st.pos]._fill?.();
     const li = st.steps[st.pos];
@@ -1731,6 +1751,7 @@ async function main() {
   setupTrace();
   initClassroom({ makeWorker: () => new SymdynWorker(), measure, timings: T });
   $('digits').addEventListener('change', rerenderDigits);
+  window.addEventListener('hashchange', onHashChange);
   if (boot?.hash?.mode === 'symbolic') document.querySelector('input[name=mode][value=symbolic]').checked = true;
   $('cancel').addEventListener('click', cancelClicked);
   $('file-input').addEventListener('change', (ev) => {

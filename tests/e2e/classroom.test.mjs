@@ -124,7 +124,7 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
     });
 
     await t.test('planar 2R H11: the trace has a sin^2 + cos^2 = 1 step, playable', async () => {
-      await page.waitForSelector('#trace[data-ready]');
+      await page.waitForSelector('#trace[data-ready]', { state: 'attached' });
       const ready = await page.locator('#trace').getAttribute('data-ready');
       assert.equal(ready, 'true', `the trace is there (${await page.locator('#trace-note').textContent()})`);
       assert.equal(await page.locator('#trace').getAttribute('data-name'), 'H11');
@@ -151,7 +151,7 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       for (const n of dofs) assert.ok(l3.includes(n), `3D label ${JSON.stringify(n)} as text`);
       await page.waitForFunction(() => Number(document.getElementById('live').dataset.evals ?? 0) > 0);
       await setSlider(dofs[1], 0.5);
-      await page.waitForSelector('#trace[data-ready]');
+      await page.waitForSelector('#trace[data-ready]', { state: 'attached' });
       assert.equal(await page.locator('main img, main script, #trace img, #view3d img').count(), 0, 'no element injected');
       assert.equal(await page.evaluate(() => window.__pwned), undefined);
       await page.screenshot({ path: path.join(SHOTS, 'laptop-hostile-frames.png') });
@@ -226,6 +226,14 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       const y1 = await page.evaluate(() => window.scrollY);
       assert.ok(Math.abs(y1 - y0) < 200, `scroll kept: ${y0} -> ${y1}`);
       assert.match(await page.evaluate(() => location.hash), /mode=symbolic/);
+    });
+
+    await t.test('a link edited on the open page: the URL hash picks robot, mode and expression', async () => {
+      await page.evaluate(() => (location.hash = '#robot=planar2r&mode=numeric&expr=H12'));
+      await page.waitForFunction(() => document.getElementById('robot-name').textContent === 'planar2r' && document.body.dataset.state === 'ready');
+      await page.waitForSelector('#featured-tex[data-name="H12"][data-rendered="true"] .katex');
+      assert.equal(await page.locator('input[name=mode]:checked').getAttribute('value'), 'numeric');
+      await page.waitForSelector('#trace[data-name="H12"][data-ready]', { state: 'attached' });
     });
 
     await t.test('phone, 390 x 844: no horizontal scroll, the first equation on the first screen', async () => {
