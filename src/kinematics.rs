@@ -43,8 +43,8 @@ pub fn transpose(a: &Mat3) -> Mat3 {
 
 pub const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
-/// Numbers this small in a constant rotation matrix are rounding residue of exact zeros.
-const ROUND_ZERO: f64 = 1e-15;
+// Numbers this small in a constant rotation matrix are rounding residue of exact zeros.
+use crate::numeric::ROUND_ZERO;
 
 fn clean(x: f64) -> f64 {
     if x.abs() < ROUND_ZERO {

@@ -26,6 +26,7 @@ pub mod kinematics;
 pub mod limits;
 pub mod model;
 pub mod newton_euler;
+pub mod numeric;
 pub mod recursive;
 pub mod reduce;
 pub mod robot;

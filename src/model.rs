@@ -9,7 +9,7 @@ use crate::forms::{OutputCode, Reduction};
 use crate::graph::{Graph, NodeId};
 use crate::limits::Spent;
 use crate::newton_euler;
-use crate::robot::{urdf::robot_from_urdf, Robot};
+use crate::robot::Robot;
 use serde::Serialize;
 
 /// Options of `generate`.
@@ -27,6 +27,8 @@ pub struct Options {
     pub mimic: bool,
     /// The driven joints of a closed chain (overrides the URDF's `<transmission>` elements).
     pub active: Option<Vec<String>>,
+    /// rpy angles within this of a multiple of pi/2 are taken as that multiple (`numeric::RIGHT_ANGLE_TOL`).
+    pub snap_angles: f64,
 }
 
 impl Default for Options {
@@ -37,6 +39,7 @@ impl Default for Options {
             max_addends: 500_000,
             mimic: true,
             active: None,
+            snap_angles: crate::numeric::RIGHT_ANGLE_TOL,
         }
     }
 }
@@ -137,7 +140,18 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
     if options.max_addends == 0 {
         return Err(Error::Argument("max_addends must be positive".into()));
     }
-    let robot = robot_from_urdf(urdf, options.gravity, options.mimic)?;
+    if !(options.snap_angles.is_finite() && (0.0..=0.1).contains(&options.snap_angles)) {
+        return Err(Error::Argument(format!(
+            "snap_angles must be a tolerance from 0 to 0.1 rad, got {}",
+            options.snap_angles
+        )));
+    }
+    let robot = crate::robot::urdf::robot_from_urdf_snapped(
+        urdf,
+        options.gravity,
+        options.mimic,
+        options.snap_angles,
+    )?;
     let mut symbols = Symbols::default();
     let ne = newton_euler::build(&robot, options.symbolic, true, &mut symbols);
     let nog = newton_euler::build(&robot, options.symbolic, false, &mut symbols);

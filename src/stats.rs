@@ -135,5 +135,6 @@ pub fn report(m: &crate::Model) -> serde_json::Value {
         })).collect::<Vec<_>>(),
         "expressions": developed.into_iter().chain(undeveloped).collect::<Vec<_>>(),
         "not_requested": not_requested,
+        "near_right_angles": m.robot.near_right_angles,
     })
 }

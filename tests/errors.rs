@@ -501,3 +501,48 @@ fn degree_beyond_what_a_monomial_holds_is_an_error() {
     }
     assert_eq!(m.not_developed("hG1").map(|u| u.reason), Some("degree"));
 }
+
+#[test]
+fn near_right_angles_are_reported_and_snapped_on_request() {
+    // the PUMA 560 with its right angles written 1.5708 (3.7e-6 off): reported, not snapped by default
+    let text = PUMA.replace("1.5707963267948966", "1.5708");
+    assert_ne!(text, PUMA);
+    let m = generate(&text, &Options::default()).expect("generates");
+    let near = &m.robot.near_right_angles;
+    assert!(!near.is_empty(), "no near right angle reported");
+    assert!(
+        near.iter().all(|n| n.distance > 1e-6 && n.distance < 1e-5),
+        "{near:?}"
+    );
+    assert!(near[0].element.contains("joint"), "{near:?}");
+    // snapped, it is the bundled PUMA 560: the same model as Corke's exact right angles (Pinocchio's values)
+    let snapped = generate(
+        &text,
+        &Options {
+            snap_angles: 1e-4,
+            ..Options::default()
+        },
+    )
+    .expect("generates");
+    assert!(snapped.robot.near_right_angles.is_empty());
+    let (_, fx) = project_fixture!("robots/puma560.urdf", "puma560");
+    for (k, st) in fx.states.iter().enumerate() {
+        let d = snapped.eval(&st.state(), None, Form::Graph).unwrap();
+        common::assert_vec(&format!("snapped PUMA state {k} tau"), &d.tau, &st.tau);
+        let u = m.eval(&st.state(), None, Form::Graph).unwrap();
+        let off = u
+            .tau
+            .iter()
+            .zip(&st.tau)
+            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+        assert!(
+            off > 1e-9,
+            "the unsnapped model should differ from the exact one (by {off:e})"
+        );
+    }
+    let bad = Options {
+        snap_angles: f64::NAN,
+        ..Options::default()
+    };
+    assert!(generate(&text, &bad).is_err());
+}

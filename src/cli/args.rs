@@ -17,6 +17,7 @@ const VALUED: &[&str] = &[
     "o",
     "develop",
     "active",
+    "snap-angles",
 ];
 
 impl Args {

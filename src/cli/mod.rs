@@ -12,7 +12,7 @@ use std::fmt::Write;
 
 const USAGE: &str = "usage:
   symdyn generate ROBOT [--symbolic] [--max-addends N] [--no-mimic] [--develop WHAT]
-  symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT] [--base-params]
+  symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT] [--base-params] [--snap-angles TOL]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic] [--active NAME,NAME]
   symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h,B,phi,J,Pc,Y,Yb] [--develop WHAT] [-o FILE]
   symdyn trace ROBOT EXPRESSION [--symbolic] [--json]      (how phase 3 reduced it, step by step)
@@ -58,6 +58,13 @@ fn options(a: &Args) -> Result<Options> {
                 .map(str::to_string)
                 .collect(),
         );
+    }
+    if let Some(t) = a.value("snap-angles") {
+        o.snap_angles = t.parse().map_err(|_| {
+            Error::Argument(format!(
+                "--snap-angles: not a number: {t} (a tolerance in rad, e.g. 1e-4)"
+            ))
+        })?;
     }
     if let Some(n) = a.value("max-addends") {
         o.max_addends = n
@@ -152,6 +159,7 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
             if d.continuous { ", continuous" } else { "" }
         );
     }
+    near_right_angles(model, out);
     if let Some(cl) = &model.closure {
         let names = |ix: &[usize]| {
             ix.iter()
@@ -233,6 +241,29 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
         model.dropped_addends()
     );
     not_developed(model, out);
+}
+
+/// rpy angles probably meant as right angles, which keep the model from being the customised one.
+fn near_right_angles(model: &Model, out: &mut String) {
+    let near = &model.robot.near_right_angles;
+    if near.is_empty() {
+        return;
+    }
+    let worst = near.iter().fold(0.0f64, |a, n| a.max(n.distance));
+    let _ = writeln!(
+        out,
+        "warning: {} rpy angles are near a multiple of pi/2 but not taken as one (sin/cos not exact, so the model \
+         is larger than the customised one); snap them with --snap-angles {:.0e}:",
+        near.len(),
+        (worst * 2.0).max(1e-8)
+    );
+    for n in near.iter().take(8) {
+        let _ = writeln!(
+            out,
+            "  {}: {} is {:.3e} from {}",
+            n.element, n.value, n.distance, n.nearest
+        );
+    }
 }
 
 /// The expressions whose development was tried and did not complete, with the reason (first few in text).
@@ -408,6 +439,7 @@ fn cmd_stats(a: &Args) -> Result<String> {
         return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
     }
     let mut out = String::new();
+    near_right_angles(&r, &mut out);
     let _ = writeln!(
         out,
         "robot {} ({} DOF, {})",
@@ -526,8 +558,11 @@ fn cmd_export(a: &Args) -> Result<String> {
     }
     let text = robot_text(a)?;
     let model = generate(&text, &options(a)?)?;
-    // code: the recursion, with the closed forms that are cheap to develop competing (h_G by default);
-    // LaTeX: the expressions
+    let mut warning = String::new();
+    near_right_angles(&model, &mut warning);
+    if !warning.is_empty() {
+        eprint!("symdyn: {warning}");
+    }
     // code from an unreduced model: the recursion, with h_G's closed form competing (see `export`);
     // LaTeX: the expressions
     let model = match (target, a.value("develop")) {

@@ -2,9 +2,9 @@
 
 use serde::Serialize;
 
-/// A coefficient or offset within rounding noise of a multiple of this is that multiple, so that sums of
-/// angles built in different orders (0.1 + 0.2 and 0.3) are the same angle; other values are kept as they are.
-const GRID: f64 = 1e-12;
+// A coefficient or offset within rounding noise of a multiple of the grid is that multiple, so that sums of
+// angles built in different orders (0.1 + 0.2 and 0.3) are the same angle; other values are kept as they are.
+use crate::numeric::ANGLE_GRID as GRID;
 
 fn snap(x: f64) -> f64 {
     let r = (x / GRID).round() * GRID;

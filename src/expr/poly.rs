@@ -17,7 +17,7 @@ pub const MAX_DEGREE: u32 = 255;
 const TICK: u64 = 1 << 17;
 
 /// Relative tolerance of cancellation when like addends are united (one place for the whole crate).
-pub const CANCEL_TOL: f64 = 1e-11;
+pub use crate::numeric::CANCEL_TOL;
 
 /// Factors held inline; longer monomials spill to the heap (allocation was most of the time of reduction).
 type Factors = SmallVec<[u32; 10]>;

@@ -149,8 +149,7 @@ impl Symbols {
     }
 }
 
-/// Angles within this distance of a multiple of pi/2 are that multiple (real URDFs write 1.57079632679).
-pub const RIGHT_ANGLE_TOL: f64 = 1e-9;
+pub use crate::numeric::RIGHT_ANGLE_TOL;
 
 fn quarter_turns(x: f64) -> Option<i64> {
     let k = (x / std::f64::consts::FRAC_PI_2).round();

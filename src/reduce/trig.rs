@@ -17,8 +17,7 @@ use crate::expr::symbols::Trig;
 use crate::expr::{Mono, Poly, Symbols, VarId};
 use std::collections::VecDeque;
 
-/// Two coefficients are equal (or opposite) when they differ by less than this, relative to the larger.
-pub const COEF_EQ_TOL: f64 = 1e-10;
+pub use crate::numeric::COEF_EQ_TOL;
 
 fn same(a: f64, b: f64) -> bool {
     (a - b).abs() <= COEF_EQ_TOL * a.abs().max(b.abs())

@@ -131,6 +131,17 @@ pub struct Robot {
     pub loops: Vec<Loop>,
     /// Joints a `<transmission>` drives (the ROS convention for the active joints of a closed chain).
     pub transmissions: Vec<String>,
+    /// rpy angles that are close to, but not within `RIGHT_ANGLE_TOL` of, a multiple of pi/2 (not snapped).
+    pub near_right_angles: Vec<NearRightAngle>,
+}
+
+/// An rpy angle probably meant as a right angle: where, its value, the multiple of pi/2 and the distance.
+#[derive(Clone, Debug, Serialize)]
+pub struct NearRightAngle {
+    pub element: String,
+    pub value: f64,
+    pub nearest: f64,
+    pub distance: f64,
 }
 
 impl Robot {

@@ -231,6 +231,36 @@ struct LinkPlace {
 
 /// Read a URDF into a `Robot` (gravity set to `gravity`). `mimic`: honour `<mimic>` (else mimic joints are DOFs).
 pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> {
+    robot_from_urdf_snapped(text, gravity, mimic, crate::numeric::RIGHT_ANGLE_TOL)
+}
+
+/// An rpy angle within `snap` of a multiple of pi/2 becomes it; one merely near (within `NEAR_RIGHT_ANGLE`) is
+/// recorded for the report.
+fn snap_rpy(rpy: Vec3, snap: f64, element: &str, near: &mut Vec<super::NearRightAngle>) -> Vec3 {
+    let mut out = rpy;
+    for (k, x) in out.iter_mut().enumerate() {
+        let (r, d) = crate::numeric::nearest_right_angle(*x);
+        if d == 0.0 {
+            continue;
+        }
+        if d <= snap {
+            *x = r;
+        } else if d <= crate::numeric::NEAR_RIGHT_ANGLE {
+            near.push(super::NearRightAngle {
+                element: format!("{element} rpy[{k}]"),
+                value: rpy[k],
+                nearest: r,
+                distance: d,
+            });
+        }
+    }
+    out
+}
+
+/// `robot_from_urdf` with rpy angles within `snap` of a multiple of pi/2 taken as that multiple (the default is
+/// `RIGHT_ANGLE_TOL`; `--snap-angles TOL` raises it for URDFs that write 1.5708).
+pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64) -> Result<Robot> {
+    let mut near: Vec<super::NearRightAngle> = Vec::new();
     if text.len() > MAX_URDF_BYTES {
         return Err(Error::TooLarge {
             size: text.len(),
@@ -352,6 +382,12 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
             let jel = format!("joint \"{}\" <origin>", j.name);
             let xyz = check3(jel.clone(), "xyz", &j.origin.xyz)?;
             let rpy = check3(jel, "rpy", &j.origin.rpy)?;
+            let rpy = snap_rpy(
+                rpy,
+                snap,
+                &format!("joint \"{}\" <origin>", j.name),
+                &mut near,
+            );
             let lp = place[l]
                 .as_ref()
                 .expect("parent placed before child in depth-first order");
@@ -496,6 +532,7 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
         }
         let xyz = check3(format!("{el} <origin>"), "xyz", &ine.origin.xyz)?;
         let rpy = check3(format!("{el} <origin>"), "rpy", &ine.origin.rpy)?;
+        let rpy = snap_rpy(rpy, snap, &format!("{el} <origin>"), &mut near);
         let lp = place[li]
             .as_ref()
             .expect("every link is placed: one root and no cycle");
@@ -542,6 +579,7 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
         joints: tree_joints,
         loops,
         transmissions: elements.transmissions,
+        near_right_angles: near,
     })
 }
 
