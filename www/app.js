@@ -36,9 +36,15 @@
 //                   after the summary was built
 //   reductions      [{seq, label, ms, outcome}] background reductions;  develops [{name, ms, outcome}]
 //   downloads       [{target, ms, waited}] from the click until the file was handed to the browser
+//   firstEquation   ms from navigation start until the featured expression (the first equation) was typeset;
+//                   firstEquationPainted: the first frame after it
+//   live            [{ms, evalRoundTripMs, evalMs, dof}] per live update: from the slider's input event to the
+//                   numbers on the page (classroom.js)
 
 import { initClassroom, showRobot, refreshDigits } from './classroom.js';
-import { renderFlow, roundLatex, setDigits, getDigits } from './texflow.js';
+import { renderFlow, roundLatex, setDigits } from './texflow.js';
+import { setupTrace, showTrace } from './trace.js';
+import { $, el } from './dom.js';
 
 const boot = window.__symdynBoot ?? null;
 window.symdynTimings = {
@@ -69,20 +75,6 @@ const HUGE_ADDENDS = 3000; // rendering asks for confirmation above this many
 const MAX_RENDER_ADDENDS = 20000; // above this many addends an expression is offered as a .tex file, not typeset
 const GRAPH_PREVIEW = 200; // graph equations shown in place of an expression too large to develop
 const MAX_FILE_BYTES = 32 * 1024 * 1024;
-
-const $ = (id) => document.getElementById(id);
-const el = (tag, props = {}, ...children) => {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(props)) {
-    if (k === 'class') e.className = v;
-    else if (k === 'text') e.textContent = v;
-    else if (k === 'dataset') Object.assign(e.dataset, v);
-    else if (k in e) e[k] = v;
-    else e.setAttribute(k, v);
-  }
-  for (const c of children) if (c != null) e.append(c);
-  return e;
-};
 
 class Cancelled extends Error {
   constructor() {
@@ -1542,6 +1534,11 @@ async function showFeatured(seq, given, auto = false) {
         ? `Reduced form (${d?.addends ?? '?'} addends fully developed → ${red?.addends ?? '?'} reduced). Open any expression below to show it here.`
         : 'Fully developed form. Open any expression below to show it here.';
       box.dataset.rendered = 'true';
+      // ms from navigation start to the first equation typeset (the featured expression of the first load)
+      if (T.firstEquation == null) {
+        T.firstEquation = measure('first equation typeset', 0);
+        requestAnimationFrame(() => setTimeout(() => (T.firstEquationPainted = measure('first equation painted', 0)), 0));
+      }
     }
   } catch (e) {
     if (e instanceof Cancelled) return;
@@ -1556,158 +1553,6 @@ async function showFeatured(seq, given, auto = false) {
   }
 }
 const TRACE_MAX_ADDENDS = 20000;
-
-// ---------------------------------------------------------------- the trace of phase 3 (model.trace)
-
-let traceState = null; // { name, steps, pos, timer }
-let traceObserver = null;
-const IDENTITY_WORDS = {
-  'sin^2 + cos^2 = 1': 'sin² + cos² = 1',
-  'k1 sin^2 + k2 cos^2': 'k₁ sin² + k₂ cos² = k₂ + (k₁ − k₂) sin²',
-  'sin(x+y)': 'sin x cos y + cos x sin y = sin(x + y)',
-  'sin(x-y)': 'sin x cos y − cos x sin y = sin(x − y)',
-  'cos(x+y)': 'cos x cos y − sin x sin y = cos(x + y)',
-  'cos(x-y)': 'cos x cos y + sin x sin y = cos(x − y)',
-  'sin sum/difference split': 'sin(x ± y) split into its products',
-  'cos sum/difference split': 'cos(x ± y) split into its products',
-};
-
-async function showTrace(seq, name) {
-  const list = $('trace');
-  const note = $('trace-note');
-  const counts = $('trace-counts');
-  clearInterval(traceState?.timer);
-  traceState = null;
-  list.replaceChildren();
-  counts.replaceChildren();
-  $('trace-controls').hidden = true;
-  list.dataset.name = name;
-  delete list.dataset.ready;
-  note.textContent = `tracing ${name}…`;
-  let r;
-  try {
-    r = await modelWorker.call('trace', { name });
-  } catch (e) {
-    if (e instanceof Cancelled) return;
-    if (shown?.seq === seq && openExpr === name) note.textContent = `No trace for ${name}: ${e.message}`;
-    return;
-  }
-  if (shown?.seq !== seq || openExpr !== name) return;
-  if (r?.unavailable) {
-    note.textContent = 'The step-by-step trace of the identities needs a newer symdyn module (model.trace); this build has none.';
-    list.dataset.ready = 'unavailable';
-    return;
-  }
-  const steps = Array.from(r.steps ?? []);
-  const cnt = r.counts instanceof Map ? Object.fromEntries(r.counts) : r.counts ?? {};
-  const katex = await katexReady().catch(() => null);
-  const tex = (t) => {
-    const span = el('span', { class: 'trace-tex' });
-    try {
-      if (katex) katex.render(`\\displaystyle ${roundLatex(String(t))}`, span, { ...KATEX_OPTIONS, displayMode: false });
-      else span.textContent = String(t);
-    } catch {
-      span.textContent = String(t);
-    }
-    return span;
-  };
-  const kinds = Object.entries(cnt).filter(([, k]) => k > 0);
-  for (const [id, k] of kinds) counts.append(el('span', { class: 'trace-count', dataset: { identity: id } }, el('strong', { text: String(k) }), ` × ${IDENTITY_WORDS[id] ?? id}`));
-  if (!steps.length) {
-    note.textContent = `No identity applies to ${name}: its reduced form is its developed form${r.truncated ? '' : ''}.`;
-    list.dataset.ready = 'true';
-    return;
-  }
-  // one li per step; its addends are typeset when it scrolls into the list's view (a trace can have thousands)
-  const fill = (li) => {
-    if (li._filled) return;
-    li._filled = true;
-    const s = steps[Number(li.dataset.step) - 1];
-    const cmp = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'compared ' }));
-    (s.compared ?? []).forEach((c, k) => {
-      if (k) cmp.append(el('span', { class: 'trace-label', text: ' and ' }));
-      cmp.append(tex(c));
-    });
-    li.append(cmp);
-    if (s.produced?.length) {
-      const p = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'produced ' }));
-      s.produced.forEach((c, k) => p.append(k ? ', ' : '', tex(c)));
-      li.append(p);
-    }
-    if (s.united?.length) {
-      const u = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'united with ' }));
-      s.united.forEach((c, k) => u.append(k ? ', ' : '', tex(c)));
-      li.append(u);
-    }
-  };
-  traceObserver?.disconnect();
-  traceObserver = new IntersectionObserver((entries) => {
-    for (const en of entries) {
-      if (!en.isIntersecting) continue;
-      fill(en.target);
-      traceObserver.unobserve(en.target);
-    }
-  }, { root: list, rootMargin: '200px 0px' });
-  const frag = document.createDocumentFragment();
-  steps.forEach((s, i) => {
-    const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
-    li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
-    li._fill = () => fill(li);
-    if (i < 8) fill(li);
-    else traceObserver.observe(li);
-    frag.append(li);
-  });
-  list.append(frag);
-  note.textContent = `${steps.length} identity application${steps.length === 1 ? '' : 's'} turned ${name} from its fully developed form into its reduced form${r.truncated ? ' (the first ones listed; the counts are complete)' : ''}. Step through them:`;
-  list.dataset.ready = 'true';
-  traceState = { name, steps: [...list.children], pos: -1, timer: 0 };
-  $('trace-controls').hidden = false;
-  traceGo(-1);
-}
-
-function traceGo(pos) {
-  const st = traceState;
-  if (!st) return;
-  st.pos = Math.max(-1, Math.min(st.steps.length - 1, pos));
-  st.steps.forEach((li, i) => {
-    li.classList.toggle('current', i === st.pos);
-    li.classList.toggle('future', st.pos >= 0 && i > st.pos);
-  });
-  $('trace-pos').textContent = st.pos < 0 ? `${st.steps.length} step${st.steps.length === 1 ? '' : 's'} (all shown)` : `step ${st.pos + 1} of ${st.steps.length}`;
-  if (st.pos >= 0) {
-    st.steps[st.pos]._fill?.();
-    const li = st.steps[st.pos];
-    const list = li.parentElement;
-    // scroll the list only (never the page)
-    if (list && (li.offsetTop < list.scrollTop || li.offsetTop + li.offsetHeight > list.scrollTop + list.clientHeight)) list.scrollTop = li.offsetTop - list.offsetTop - 8;
-  }
-}
-
-function setupTrace() {
-  $('trace-prev').addEventListener('click', () => traceState && traceGo(traceState.pos <= 0 ? traceState.steps.length - 1 : traceState.pos - 1));
-  $('trace-next').addEventListener('click', () => traceState && traceGo(traceState.pos + 1 >= traceState.steps.length ? 0 : traceState.pos + 1));
-  $('trace-play').addEventListener('click', () => {
-    const st = traceState;
-    if (!st) return;
-    if (st.timer) {
-      clearInterval(st.timer);
-      st.timer = 0;
-      $('trace-play').textContent = '▶ Play';
-      return;
-    }
-    $('trace-play').textContent = '⏸ Pause';
-    if (st.pos >= st.steps.length - 1) traceGo(-1);
-    st.timer = setInterval(() => {
-      if (st.pos >= st.steps.length - 1) {
-        clearInterval(st.timer);
-        st.timer = 0;
-        $('trace-play').textContent = '▶ Play';
-        return;
-      }
-      traceGo(st.pos + 1);
-    }, 900);
-  });
-}
 
 /** The digits selector: every rendered expression again at the new precision. */
 function rerenderDigits() {
@@ -1748,7 +1593,13 @@ function setupDrop() {
 
 async function main() {
   setupDrop();
-  setupTrace();
+  setupTrace({
+    call: (op, args) => modelWorker.call(op, args),
+    current: (seq, name) => shown?.seq === seq && openExpr === name,
+    katexReady,
+    katexOptions: KATEX_OPTIONS,
+    isCancelled: (e) => e instanceof Cancelled,
+  });
   initClassroom({ makeWorker: () => new SymdynWorker(), measure, timings: T });
   $('digits').addEventListener('change', rerenderDigits);
   window.addEventListener('hashchange', onHashChange);

@@ -10,20 +10,7 @@
 // every digit); `#live` has data-evals, the number of evaluations shown.
 
 import { fmtNumber } from './texflow.js';
-
-const $ = (id) => document.getElementById(id);
-const el = (tag, props = {}, ...children) => {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(props)) {
-    if (k === 'class') e.className = v;
-    else if (k === 'text') e.textContent = v;
-    else if (k === 'dataset') Object.assign(e.dataset, v);
-    else if (k in e) e[k] = v;
-    else e.setAttribute(k, v);
-  }
-  for (const c of children) if (c != null) e.append(c);
-  return e;
-};
+import { $, el } from './dom.js';
 
 const PRESETS = {
   rest: { label: 'at rest: q̇ = 0, q̈ = 0', dq: 0, ddq: 0 },

@@ -54,7 +54,8 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       const t0 = Date.now();
       await page.goto(url);
       await page.waitForSelector('#featured-tex[data-rendered="true"] .katex', { timeout: Math.min(LOAD_TIMEOUT, 120000) });
-      const pageMs = await page.evaluate(() => performance.now());
+      await page.waitForFunction(() => window.symdynTimings.firstEquationPainted != null);
+      const pageMs = await page.evaluate(() => window.symdynTimings.firstEquationPainted);
       const box = await page.locator('#featured-tex').boundingBox();
       return { pageMs, wallMs: Date.now() - t0, top: box.y, bottom: box.y + box.height };
     }
@@ -261,8 +262,8 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
     await server.close();
     const L = report.pandaLatency;
     const rows = [['measurement', 'value', 'target'],
-      ['page load -> first equation, planar 2R (page / wall)', `${ms(report.firstEquationPlanar2r?.pageMs)} / ${ms(report.firstEquationPlanar2r?.wallMs)}`, 'first screen'],
-      ['page load -> first equation, PUMA 560 (page / wall)', `${ms(report.firstEquationPuma?.pageMs)} / ${ms(report.firstEquationPuma?.wallMs)}`, 'first screen'],
+      ['page load -> first equation painted, planar 2R (page / wall)', `${ms(report.firstEquationPlanar2r?.pageMs)} / ${ms(report.firstEquationPlanar2r?.wallMs)}`, 'first screen'],
+      ['page load -> first equation painted, PUMA 560 (page / wall)', `${ms(report.firstEquationPuma?.pageMs)} / ${ms(report.firstEquationPuma?.wallMs)}`, 'first screen'],
       ['slider -> numbers, panda_arm (median / p90 / max)', L ? `${L.median?.toFixed(1)} / ${L.p90?.toFixed(1)} / ${L.max?.toFixed(1)} ms (${L.n} updates)` : '—', '< 16 ms'],
       ['PUMA P1 reduced rendered (click -> every addend)', ms(report.pumaP1ReducedMs), ''],
     ];

@@ -1,0 +1,164 @@
+// The trace of phase 3 for the open expression (#trace): model.trace(name) from the model worker, one li per
+// identity application (the two addends compared, the identity, the addends produced and those united), the
+// count of each identity, and a player (previous / play / next). Each step's addends are typeset when the step
+// scrolls into the list's view (a trace can have thousands of steps).
+//
+// setupTrace(deps) once: deps = { call(op, args) -> Promise (the model worker), current(seq, name) -> bool (still
+// the shown model and the open expression), katexReady() -> Promise<katex>, katexOptions, isCancelled(e) }.
+
+import { roundLatex } from './texflow.js';
+import { $, el } from './dom.js';
+
+let deps = null;
+
+let traceState = null; // { name, steps, pos, timer }
+let traceObserver = null;
+const IDENTITY_WORDS = {
+  'sin^2 + cos^2 = 1': 'sin² + cos² = 1',
+  'k1 sin^2 + k2 cos^2': 'k₁ sin² + k₂ cos² = k₂ + (k₁ − k₂) sin²',
+  'sin(x+y)': 'sin x cos y + cos x sin y = sin(x + y)',
+  'sin(x-y)': 'sin x cos y − cos x sin y = sin(x − y)',
+  'cos(x+y)': 'cos x cos y − sin x sin y = cos(x + y)',
+  'cos(x-y)': 'cos x cos y + sin x sin y = cos(x − y)',
+  'sin sum/difference split': 'sin(x ± y) split into its products',
+  'cos sum/difference split': 'cos(x ± y) split into its products',
+};
+
+export async function showTrace(seq, name) {
+  const list = $('trace');
+  const note = $('trace-note');
+  const counts = $('trace-counts');
+  clearInterval(traceState?.timer);
+  traceState = null;
+  list.replaceChildren();
+  counts.replaceChildren();
+  $('trace-controls').hidden = true;
+  list.dataset.name = name;
+  delete list.dataset.ready;
+  note.textContent = `tracing ${name}…`;
+  let r;
+  try {
+    r = await deps.call('trace', { name });
+  } catch (e) {
+    if (deps.isCancelled(e)) return;
+    if (deps.current(seq, name)) note.textContent = `No trace for ${name}: ${e.message}`;
+    return;
+  }
+  if (!deps.current(seq, name)) return;
+  if (r?.unavailable) {
+    note.textContent = 'The step-by-step trace of the identities needs a newer symdyn module (model.trace); this build has none.';
+    list.dataset.ready = 'unavailable';
+    return;
+  }
+  const steps = Array.from(r.steps ?? []);
+  const cnt = r.counts instanceof Map ? Object.fromEntries(r.counts) : r.counts ?? {};
+  const katex = await deps.katexReady().catch(() => null);
+  const tex = (t) => {
+    const span = el('span', { class: 'trace-tex' });
+    try {
+      if (katex) katex.render(`\\displaystyle ${roundLatex(String(t))}`, span, { ...deps.katexOptions, displayMode: false });
+      else span.textContent = String(t);
+    } catch {
+      span.textContent = String(t);
+    }
+    return span;
+  };
+  const kinds = Object.entries(cnt).filter(([, k]) => k > 0);
+  for (const [id, k] of kinds) counts.append(el('span', { class: 'trace-count', dataset: { identity: id } }, el('strong', { text: String(k) }), ` × ${IDENTITY_WORDS[id] ?? id}`));
+  if (!steps.length) {
+    note.textContent = `No identity applies to ${name}: its reduced form is its developed form${r.truncated ? '' : ''}.`;
+    list.dataset.ready = 'true';
+    return;
+  }
+  // one li per step; its addends are typeset when it scrolls into the list's view (a trace can have thousands)
+  const fill = (li) => {
+    if (li._filled) return;
+    li._filled = true;
+    const s = steps[Number(li.dataset.step) - 1];
+    const cmp = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'compared ' }));
+    (s.compared ?? []).forEach((c, k) => {
+      if (k) cmp.append(el('span', { class: 'trace-label', text: ' and ' }));
+      cmp.append(tex(c));
+    });
+    li.append(cmp);
+    if (s.produced?.length) {
+      const p = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'produced ' }));
+      s.produced.forEach((c, k) => p.append(k ? ', ' : '', tex(c)));
+      li.append(p);
+    }
+    if (s.united?.length) {
+      const u = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'united with ' }));
+      s.united.forEach((c, k) => u.append(k ? ', ' : '', tex(c)));
+      li.append(u);
+    }
+  };
+  traceObserver?.disconnect();
+  traceObserver = new IntersectionObserver((entries) => {
+    for (const en of entries) {
+      if (!en.isIntersecting) continue;
+      fill(en.target);
+      traceObserver.unobserve(en.target);
+    }
+  }, { root: list, rootMargin: '200px 0px' });
+  const frag = document.createDocumentFragment();
+  steps.forEach((s, i) => {
+    const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
+    li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
+    li._fill = () => fill(li);
+    if (i < 8) fill(li);
+    else traceObserver.observe(li);
+    frag.append(li);
+  });
+  list.append(frag);
+  note.textContent = `${steps.length} identity application${steps.length === 1 ? '' : 's'} turned ${name} from its fully developed form into its reduced form${r.truncated ? ' (the first ones listed; the counts are complete)' : ''}. Step through them:`;
+  list.dataset.ready = 'true';
+  traceState = { name, steps: [...list.children], pos: -1, timer: 0 };
+  $('trace-controls').hidden = false;
+  traceGo(-1);
+}
+
+function traceGo(pos) {
+  const st = traceState;
+  if (!st) return;
+  st.pos = Math.max(-1, Math.min(st.steps.length - 1, pos));
+  st.steps.forEach((li, i) => {
+    li.classList.toggle('current', i === st.pos);
+    li.classList.toggle('future', st.pos >= 0 && i > st.pos);
+  });
+  $('trace-pos').textContent = st.pos < 0 ? `${st.steps.length} step${st.steps.length === 1 ? '' : 's'} (all shown)` : `step ${st.pos + 1} of ${st.steps.length}`;
+  if (st.pos >= 0) {
+    st.steps[st.pos]._fill?.();
+    const li = st.steps[st.pos];
+    const list = li.parentElement;
+    // scroll the list only (never the page)
+    if (list && (li.offsetTop < list.scrollTop || li.offsetTop + li.offsetHeight > list.scrollTop + list.clientHeight)) list.scrollTop = li.offsetTop - list.offsetTop - 8;
+  }
+}
+
+export function setupTrace(d) {
+  deps = d;
+  $('trace-prev').addEventListener('click', () => traceState && traceGo(traceState.pos <= 0 ? traceState.steps.length - 1 : traceState.pos - 1));
+  $('trace-next').addEventListener('click', () => traceState && traceGo(traceState.pos + 1 >= traceState.steps.length ? 0 : traceState.pos + 1));
+  $('trace-play').addEventListener('click', () => {
+    const st = traceState;
+    if (!st) return;
+    if (st.timer) {
+      clearInterval(st.timer);
+      st.timer = 0;
+      $('trace-play').textContent = '▶ Play';
+      return;
+    }
+    $('trace-play').textContent = '⏸ Pause';
+    if (st.pos >= st.steps.length - 1) traceGo(-1);
+    st.timer = setInterval(() => {
+      if (st.pos >= st.steps.length - 1) {
+        clearInterval(st.timer);
+        st.timer = 0;
+        $('trace-play').textContent = '▶ Play';
+        return;
+      }
+      traceGo(st.pos + 1);
+    }, 900);
+  });
+}
+
