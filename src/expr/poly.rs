@@ -339,11 +339,6 @@ impl Poly {
         self.terms.iter().map(|(m, k)| k * m.eval(values)).sum()
     }
 
-    /// The largest |k|, the scale that tolerances are relative to.
-    pub fn scale_of(&self) -> f64 {
-        self.terms.iter().fold(0.0, |s, (_, k)| s.max(k.abs()))
-    }
-
     /// The largest degree of any one variable in any addend.
     pub fn max_degree(&self) -> u32 {
         self.terms

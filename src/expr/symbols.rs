@@ -117,22 +117,6 @@ impl Symbols {
         }
     }
 
-    /// Rebuild the lookup tables after deserialisation or cloning from parts.
-    pub fn reindex(&mut self) {
-        self.var_index = self
-            .vars
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (*v, i as VarId))
-            .collect();
-        self.angle_index = self
-            .angles
-            .iter()
-            .enumerate()
-            .map(|(i, a)| (a.key(), i as u32))
-            .collect();
-    }
-
     /// Numeric value of every variable at a state (q, dq, ddq by DOF; params by parameter index).
     pub fn values(&self, q: &[f64], dq: &[f64], ddq: &[f64], params: &[f64]) -> Vec<f64> {
         self.vars

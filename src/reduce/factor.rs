@@ -7,12 +7,18 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Mono, Poly, Symbols, VarId};
 use crate::graph::{Graph, NodeId};
 
+/// Deepest nesting of the Horner scheme (wasm has a small stack).
+const MAX_HORNER_DEPTH: usize = 256;
+/// Most normalised sub-sums remembered (a memory bound; beyond it equal sub-sums still share nodes by
+/// hash-consing).
+const MAX_MEMO: usize = 1 << 20;
+
 pub struct Factorer<'a> {
     pub graph: Graph,
     symbols: &'a Symbols,
     memo: FxHashMap<Vec<(Mono, u64)>, NodeId>,
-    /// Sub-polynomials found again (up to a constant factor) and not rebuilt.
-    pub shared: usize,
+    /// Depth of the Horner recursion now (guarded: deeper sums are built plainly).
+    depth: usize,
 }
 
 fn key(p: &[(Mono, f64)]) -> Vec<(Mono, u64)> {
@@ -27,7 +33,7 @@ impl<'a> Factorer<'a> {
             graph: Graph::new(),
             symbols,
             memo: FxHashMap::default(),
-            shared: 0,
+            depth: 0,
         }
     }
 
@@ -100,7 +106,6 @@ impl<'a> Factorer<'a> {
     fn core(&mut self, terms: Vec<(Mono, f64)>) -> NodeId {
         let k = key(&terms);
         if let Some(&n) = self.memo.get(&k) {
-            self.shared += 1;
             return n;
         }
         // the variable in most addends (ties: the smallest id, for determinism)
@@ -115,6 +120,9 @@ impl<'a> Factorer<'a> {
             .filter(|(_, &c)| c >= 2)
             .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
             .map(|(&v, _)| v);
+        // the recursion nests once per variable taken out; past the guard the sum is built plainly
+        let best = best.filter(|_| self.depth < MAX_HORNER_DEPTH);
+        self.depth += 1;
         let node = match best {
             None => {
                 // no variable shared by two addends: a plain sum of products
@@ -138,7 +146,10 @@ impl<'a> Factorer<'a> {
                 self.graph.add(vq, r)
             }
         };
-        self.memo.insert(k, node);
+        self.depth -= 1;
+        if self.memo.len() < MAX_MEMO {
+            self.memo.insert(k, node);
+        }
         node
     }
 }

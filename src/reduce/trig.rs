@@ -47,6 +47,9 @@ pub struct Step {
     pub united: Vec<(Mono, f64)>,
 }
 
+/// Most alternations of the exact and the unequal-coefficient stages.
+pub const MAX_ROUNDS: usize = 10_000;
+
 /// Most steps a trace keeps (the elimination goes on; the trace says it was cut).
 pub const MAX_TRACE: usize = 20_000;
 
@@ -453,7 +456,8 @@ fn run(p: &Poly, symbols: &mut Symbols, traced: bool) -> (Poly, TrigStats, Vec<S
     if traced {
         w.trace = Some(Vec::new());
     }
-    loop {
+    // every rewrite removes factors, so the loop ends; the rounds are bounded anyway (egg-style limits)
+    for _ in 0..MAX_ROUNDS {
         w.run_exact();
         if !w.run_unequal() {
             break;

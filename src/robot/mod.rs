@@ -167,14 +167,4 @@ impl Robot {
         }
         out
     }
-
-    /// Children of each body (and of the world, last entry).
-    pub fn children(&self) -> Vec<Vec<usize>> {
-        let n = self.bodies.len();
-        let mut ch = vec![Vec::new(); n + 1];
-        for (i, b) in self.bodies.iter().enumerate() {
-            ch[b.parent.unwrap_or(n)].push(i);
-        }
-        ch
-    }
 }
