@@ -32,6 +32,8 @@ export interface GenerateOptions {
   mimic?: boolean;
   /** The driven joints of a closed chain, by name (overrides the URDF's `<transmission>` elements). */
   active?: string[];
+  /** rpy angles within this many rad of a multiple of pi/2 are taken as that multiple (default 1e-9; 0 to 0.1). */
+  snapAngles?: number;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -165,6 +167,16 @@ export interface Trace {
   reduced_addends: number;
   truncated: boolean;
   identities: number;
+}
+/** The base inertial parameters: combinations of the standard ones (10 per moving body) that P depends on. */
+export interface BaseParameters {
+  /** Numerical rank of the regressor stacked over 200 random states = the number of base parameters. */
+  rank: number;
+  /** Standard parameters, in order (XX1 ... M1, XX2 ...). */
+  standard: string[];
+  unidentifiable: string[];
+  /** `ZZ2R = ZZ2 + 0.186451 M3 + ...`, with their terms and their values from the URDF. */
+  base: { name: string; text: string; terms: [string, number][]; value: number }[];
 }
 /** One named equation of a calculating graph. */
 export interface GraphEquation { name: string; latex: string }
@@ -545,7 +557,14 @@ impl Progress {
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 5] = ["symbolic", "maxAddends", "gravity", "mimic", "active"];
+const GENERATE_KEYS: [&str; 6] = [
+    "symbolic",
+    "maxAddends",
+    "gravity",
+    "mimic",
+    "active",
+    "snapAngles",
+];
 const REDUCE_KEYS: [&str; 3] = ["trig", "identical", "develop"];
 const EXPORT_KEYS: [&str; 1] = ["outputs"];
 const TARGETS: [&str; 9] = [
@@ -603,6 +622,21 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
             )));
         }
         opts.gravity = [g[0], g[1], g[2]];
+    }
+    if let Some(v) = option(o, "snapAngles")? {
+        let t = v.as_f64().ok_or_else(|| {
+            type_error(format!(
+                "{F}: options.snapAngles must be a number (rad), got {}",
+                describe(&v)
+            ))
+        })?;
+        if !(t.is_finite() && (0.0..=0.1).contains(&t)) {
+            return Err(range_error(format!(
+                "{F}: options.snapAngles must be from 0 to 0.1 rad, got {}",
+                number_text(t)
+            )));
+        }
+        opts.snap_angles = t;
     }
     if let Some(v) = option(o, "active")? {
         let not_array = || {
@@ -1341,6 +1375,30 @@ impl JsModel {
         let name = string_arg(F, "name", &name, "an expression name")?;
         let t = crate::export::trace::trace(&mut self.inner, &name).map_err(core_err(F))?;
         to_js(&t)
+    }
+
+    /// The base inertial parameters (identification): their number is the numerical rank of the regressor,
+    /// each a combination of standard parameters with its URDF value. The code of the regressor and base
+    /// regressor comes from `exportModel(model, target, { outputs: ["Y", "Yb"] })`.
+    #[wasm_bindgen(js_name = baseParameters, unchecked_return_type = "BaseParameters")]
+    pub fn base_parameters(&self) -> Result<JsValue, JsValue> {
+        const F: &str = "Model.baseParameters";
+        let id = crate::identification::identify(&self.inner).map_err(core_err(F))?;
+        let values = id.base_values(&id.values);
+        let base: Vec<serde_json::Value> = id
+            .base
+            .iter()
+            .zip(values)
+            .map(|(b, v)| {
+                serde_json::json!({
+                    "name": b.name, "text": b.text, "value": v,
+                    "terms": b.terms.iter().map(|(j, k)| serde_json::json!([id.params[*j], k])).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        to_js(&serde_json::json!({
+            "rank": id.rank, "standard": id.params, "unidentifiable": id.unidentifiable, "base": base,
+        }))
     }
 
     /// The robot's links (with their visuals) and joints, for drawing.

@@ -65,3 +65,27 @@ test('Model.trace: the planar 2R H11 reduced by sin^2 + cos^2 = 1', () => {
   assert.match(thrown(() => m.trace('H9')).message, /H9/);
   m.free();
 });
+
+test('identification through the package: base parameters and the regressor code', () => {
+  const fx = JSON.parse(read('tests/data/fixtures/regressor/puma560.json'));
+  const m = mod.generate(read('robots/puma560.urdf'));
+  const b = m.baseParameters();
+  assert.equal(b.rank, fx.base_rank);
+  assert.equal(b.base.length, b.rank);
+  assert.ok(b.base.some((p) => p.text.startsWith('ZZ1R = ZZ1')), b.base.map((p) => p.text).join('\n'));
+  const code = mod.exportModel(m, 'js', { outputs: ['Y', 'Yb'] });
+  assert.match(code, /export function regressor\(q, dq, ddq\)/);
+  assert.match(code, /export function base_regressor\(q, dq, ddq\)/);
+  m.free();
+});
+
+test('snapAngles: 1.5708 taken as a right angle on request', () => {
+  const urdf = read('robots/puma560.urdf').replaceAll('1.5707963267948966', '1.5708');
+  const plain = mod.generate(urdf);
+  const snapped = mod.generate(urdf, { snapAngles: 1e-4 });
+  const cost = (m) => m.stats().chosen.find((c) => c.output === 'P').recursive.mul;
+  assert.ok(cost(snapped) < cost(plain), `${cost(snapped)} vs ${cost(plain)}`);
+  assert.match(thrown(() => mod.generate(urdf, { snapAngles: 1 })).message, /snapAngles/);
+  plain.free();
+  snapped.free();
+});
