@@ -14,6 +14,8 @@ export interface GenerateOptions {
     mimic?: boolean;
     /** The driven joints of a closed chain, by name (overrides the URDF's `<transmission>` elements). */
     active?: string[];
+    /** rpy angles within this many rad of a multiple of pi/2 are taken as that multiple (default 1e-9; 0 to 0.1). */
+    snapAngles?: number;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -26,8 +28,8 @@ export interface ReduceOptions {
     /** What to develop before reducing (default "default"). */
     develop?: DevelopSelection;
 }
-/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma). */
-export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc";
+/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma); identification Y (regressor, P = Y theta) and Yb (base regressor), exported when asked for. */
+export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb";
 /** Options of `exportModel`; an unknown key is a `TypeError`. */
 export interface ExportOptions {
     /** The functions to emit (default all; at least one). */
@@ -148,6 +150,16 @@ export interface Trace {
     truncated: boolean;
     identities: number;
 }
+/** The base inertial parameters: combinations of the standard ones (10 per moving body) that P depends on. */
+export interface BaseParameters {
+    /** Numerical rank of the regressor stacked over 200 random states = the number of base parameters. */
+    rank: number;
+    /** Standard parameters, in order (XX1 ... M1, XX2 ...). */
+    standard: string[];
+    unidentifiable: string[];
+    /** `ZZ2R = ZZ2 + 0.186451 M3 + ...`, with their terms and their values from the URDF. */
+    base: { name: string; text: string; terms: [string, number][]; value: number }[];
+}
 /** One named equation of a calculating graph. */
 export interface GraphEquation { name: string; latex: string }
 /** The geometry of the robot, for drawing. */
@@ -170,6 +182,12 @@ export class Model {
     private constructor();
     /** Release the model's WebAssembly memory; a second call does nothing; any other use afterwards throws "model was freed". (Also `model[Symbol.dispose]()` where the runtime has it; not declared, so that the types need no esnext lib.) */
     free(): void;
+    /**
+     * The base inertial parameters (identification): their number is the numerical rank of the regressor,
+     * each a combination of standard parameters with its URDF value. The code of the regressor and base
+     * regressor comes from `exportModel(model, target, { outputs: ["Y", "Yb"] })`.
+     */
+    baseParameters(): BaseParameters;
     /**
      * The loops of a closed chain (null for a tree): loop joints, constraint rows kept and dropped, driven and
      * passive joints.

@@ -22,6 +22,19 @@ export class Model {
         wasm.__wbg_model_free(ptr, 0);
     }
     /**
+     * The base inertial parameters (identification): their number is the numerical rank of the regressor,
+     * each a combination of standard parameters with its URDF value. The code of the regressor and base
+     * regressor comes from `exportModel(model, target, { outputs: ["Y", "Yb"] })`.
+     * @returns {BaseParameters}
+     */
+    baseParameters() {
+        const ret = wasm.model_baseParameters(this.__wbg_ptr);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        return takeFromExternrefTable0(ret[0]);
+    }
+    /**
      * The loops of a closed chain (null for a tree): loop joints, constraint rows kept and dropped, driven and
      * passive joints.
      * @returns {ClosureInfo | null}
