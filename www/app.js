@@ -44,6 +44,7 @@
 import { initClassroom, showRobot, refreshDigits } from './classroom.js';
 import { renderFlow, roundLatex, setDigits } from './texflow.js';
 import { setupTrace, showTrace } from './trace.js';
+import { showMatrices } from './matrices.js';
 import { $, el } from './dom.js';
 
 const boot = window.__symdynBoot ?? null;
@@ -411,6 +412,7 @@ async function loadRobotInner(source, label, early, tStart) {
   else if (!info.expressions.some((e) => e.name === openExpr)) openExpr = info.expressions.find((e) => e.kind === 'H')?.name ?? info.expressions[0]?.name ?? null;
   writeHash();
   showFeatured(seq, info.latex?.[openExpr] ? { info: info.expressions.find((e) => e.name === openExpr), latex: info.latex[openExpr] } : null, true).then(() => firstEq.resolve());
+  firstEq.promise.then(() => matricesOf(seq));
   const ms = tListed - t0;
   measure(`load ${seq}: summary, downloads and expressions listed`, tReply, tListed);
   T.lastRobotMs = T.lastSummaryMs = ms;
@@ -567,6 +569,7 @@ function startReduction() {
       renderChart(info.stats, true);
       renderChosen(info.stats.chosen);
       updateEntries(info.expressions);
+      matricesOf(seq);
       trackExports(seq, w, p.req, r.t0, false);
       addGraphGroups(seq, ['reduced']);
       renderTiming();
@@ -1473,6 +1476,18 @@ function onHashChange() {
     if (option) $('robot-select').value = option.value;
     loadRobot(source, option ? option.textContent : shown.label);
   } else showFeatured(shown.seq, null);
+}
+
+/** H(q) and h_G(q) as matrices (their entries written out for a small reduced robot). */
+function matricesOf(seq) {
+  if (shown?.seq !== seq) return;
+  showMatrices({
+    dofNames: shown.info.dofNames,
+    expressions: shown.info.expressions,
+    call: (op, args) => modelWorker.call(op, args),
+    katexReady,
+    current: () => shown?.seq === seq,
+  }).catch(() => {});
 }
 
 function setOpenExpression(name) {

@@ -47,13 +47,24 @@ export function fmtNumber(x, d = digits) {
 /** Split `\begin{aligned} LHS ={} & ... \end{aligned}` into {lhs, addends} (each addend with its sign), or null. */
 export function splitAddends(tex) {
   const m = /^\s*\\begin\{aligned\}([\s\S]*)\\end\{aligned\}\s*$/.exec(tex);
-  if (!m || /\\begin\{/.test(m[1])) return null;
-  const rows = m[1].split(/\\\\\s*\n?/);
-  const first = rows[0];
-  const amp = first.indexOf('&');
-  if (amp < 0) return null;
-  const lhs = first.slice(0, amp).replace(/=\s*\{\}\s*$/, '').replace(/=\s*$/, '').trim();
-  const body = [first.slice(amp + 1), ...rows.slice(1).map((r) => r.replace(/^\s*&\s*(\\quad)?/, ''))].join(' ');
+  let lhs;
+  let body;
+  if (m) {
+    if (/\\begin\{/.test(m[1])) return null;
+    const rows = m[1].split(/\\\\\s*\n?/);
+    const first = rows[0];
+    const amp = first.indexOf('&');
+    if (amp < 0) return null;
+    lhs = first.slice(0, amp).replace(/=\s*\{\}\s*$/, '').replace(/=\s*$/, '').trim();
+    body = [first.slice(amp + 1), ...rows.slice(1).map((r) => r.replace(/^\s*&\s*(\\quad)?/, ''))].join(' ');
+  } else {
+    // a short expression on one line: LHS = a_1 + a_2
+    if (/\\begin\{|\\\\|&/.test(tex)) return null;
+    const eq = tex.indexOf(' = ');
+    if (eq < 0 || tex.indexOf(' = ', eq + 1) >= 0) return null;
+    lhs = tex.slice(0, eq).trim();
+    body = tex.slice(eq + 3);
+  }
   const addends = [];
   let depth = 0;
   let start = 0;

@@ -133,6 +133,9 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       assert.ok(ids.includes('sin^2 + cos^2 = 1'), `a sin^2 + cos^2 = 1 step: ${ids}`);
       assert.ok((await page.locator('#trace li .katex').count()) > 0, 'addends typeset');
       assert.match(await page.locator('#trace-counts').textContent(), /sin² \+ cos² = 1/);
+      // H(q) and h_G(q) shown as matrices, their reduced entries written out once the model is reduced
+      await page.waitForSelector('#matrices[data-written="entries"] .katex', { state: 'attached' });
+      assert.match(await page.locator('#matrices .katex-mathml annotation').first().textContent(), /bmatrix/);
       await page.locator('#trace-next').click();
       assert.equal(await page.locator('#trace li.current').count(), 1, 'one current step');
     });
