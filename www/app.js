@@ -946,12 +946,17 @@ async function renderTex(target, rawTex) {
     return;
   }
   // a sum of addends: one inline block per addend, wrapped at the container's width (texflow.js)
+  // the rest of a long sum right after the first screenful, a chunk per task (ahead of the background queue,
+  // which holds graph entries)
+  let chain = Promise.resolve();
   const later = (run) => {
-    background.push({ target, run });
-    runBackground();
+    chain = chain.then(() => new Promise((resolve) => setTimeout(() => {
+      if (target.isConnected) run();
+      resolve();
+    }, 0)));
   };
   try {
-    if (renderFlow(katex, target, rawTex, { schedule: later })) return;
+    if (renderFlow(katex, target, rawTex, { schedule: later, first: 60, chunk: 40 })) return;
   } catch (e) {
     target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: `KaTeX could not render this: ${e.message}` }));
     return;
@@ -1498,6 +1503,7 @@ function setOpenExpression(name) {
 }
 
 const FEATURED_MAX_ADDENDS = 400;
+const FEATURED_REDUCED_MAX = 60; // a longer expression opened in the list is not typeset a second time up here
 const KIND_WORDS = { P: 'joint force', H: 'inertia matrix entry', C: 'Coriolis/centrifugal coefficient', hG: 'gravity term' };
 
 /** The open expression near the top of the page (the first equation on the first screen), then its trace. */
@@ -1528,7 +1534,7 @@ async function showFeatured(seq, given, auto = false) {
       r = await modelWorker.call('expr', { name, maxLatexAddends: FEATURED_MAX_ADDENDS });
     }
     if (shown?.seq !== seq || openExpr !== name) return;
-    if (!r.tooLarge && !r.latex && r.info?.reduced && r.info.reduced.addends <= FEATURED_MAX_ADDENDS) {
+    if (!r.tooLarge && !r.latex && r.info?.reduced && r.info.reduced.addends <= FEATURED_REDUCED_MAX) {
       // a long developed form with a short reduced one: the reduced one is shown
       const l = await modelWorker.call('latex', { name });
       if (shown?.seq !== seq || openExpr !== name) return;
@@ -1537,9 +1543,9 @@ async function showFeatured(seq, given, auto = false) {
     if (r.tooLarge) {
       box.replaceChildren();
       note.textContent = `${name} is too large to develop; its entry below shows the calculating graph instead.`;
-    } else if (!r.latex) {
+    } else if (!r.latex || (given == null && (r.info?.reduced?.addends ?? r.info?.developed?.addends ?? 0) > FEATURED_REDUCED_MAX && !auto)) {
       box.replaceChildren();
-      note.textContent = `${name} is long (${r.info?.developed?.addends ?? '?'} addends): open it in the list below to see it.`;
+      note.textContent = `${name} is long (${r.info?.developed?.addends ?? '?'} addends developed${r.info?.reduced ? `, ${r.info.reduced.addends} reduced` : ''}): it is shown in its entry in the list below; how it was reduced is here.`;
     } else {
       const reduced = r.latex.reduced;
       await renderTex(box, reduced ?? r.latex.developed);

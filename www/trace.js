@@ -12,7 +12,6 @@ import { $, el } from './dom.js';
 let deps = null;
 
 let traceState = null; // { name, steps, pos, timer }
-let traceObserver = null;
 const IDENTITY_WORDS = {
   'sin^2 + cos^2 = 1': 'sin² + cos² = 1',
   'k1 sin^2 + k2 cos^2': 'k₁ sin² + k₂ cos² = k₂ + (k₁ − k₂) sin²',
@@ -92,21 +91,32 @@ export async function showTrace(seq, name) {
       li.append(u);
     }
   };
-  traceObserver?.disconnect();
-  traceObserver = new IntersectionObserver((entries) => {
-    for (const en of entries) {
-      if (!en.isIntersecting) continue;
-      fill(en.target);
-      traceObserver.unobserve(en.target);
+  // the steps in view are typeset (a scroll of the list; one handler, no observer per step)
+  let pending = 0;
+  const fillVisible = () => {
+    pending = 0;
+    const top = list.scrollTop;
+    const bottom = top + list.clientHeight + 200;
+    const items = list.children;
+    // items are in offsetTop order: binary search the first one in view
+    let lo = 0;
+    let hi = items.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (items[mid].offsetTop - list.offsetTop + items[mid].offsetHeight < top - 200) lo = mid + 1;
+      else hi = mid;
     }
-  }, { root: list, rootMargin: '200px 0px' });
+    for (let i = lo; i < items.length && items[i].offsetTop - list.offsetTop <= bottom; i++) fill(items[i]);
+  };
+  list.onscroll = () => {
+    if (!pending) pending = requestAnimationFrame(fillVisible);
+  };
   const frag = document.createDocumentFragment();
   steps.forEach((s, i) => {
     const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
     li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
     li._fill = () => fill(li);
     if (i < 8) fill(li);
-    else traceObserver.observe(li);
     frag.append(li);
   });
   list.append(frag);
