@@ -97,6 +97,14 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       const drawn = await page.evaluate(() => window.symdynView.sample());
       assert.ok(drawn.diff > 0.005 * drawn.total, `the canvas draws the robot: ${drawn.diff} of ${drawn.total} pixels differ from the background`);
       assert.equal(await page.locator('#sliders input[type=range][data-joint]').count(), 2, 'one slider per DOF');
+      // keyboard: the first Tab shows the skip link, Enter moves to the equations
+      await page.evaluate(() => document.activeElement?.blur());
+      await page.keyboard.press('Tab');
+      const skip = await page.evaluate(() => ({ cls: document.activeElement.className, top: document.activeElement.getBoundingClientRect().top }));
+      assert.equal(skip.cls, 'skip-link', 'the first Tab stop is the skip link');
+      assert.ok(skip.top >= 0, 'the focused skip link is on screen');
+      await page.keyboard.press('Enter');
+      assert.equal(await page.evaluate(() => document.activeElement.id), 'featured', 'the skip link moves the focus to the equations');
       await page.screenshot({ path: path.join(SHOTS, 'laptop-planar2r.png') });
     });
 
