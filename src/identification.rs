@@ -5,11 +5,12 @@
 //! rules), with Y_b = the base columns of Y and theta_b = theta_base + K theta_dependent.
 
 use crate::error::{Error, Result};
-use crate::expr::{Symbols, Var};
-use crate::forms::{Choice, Output, OutputCode};
+use crate::expr::Var;
+use crate::forms::{Output, OutputCode};
 use crate::graph::{Graph, NodeId};
 use crate::model::Model;
 use crate::newton_euler;
+use crate::recursive::recursive_code;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
@@ -57,21 +58,6 @@ impl Identification {
             .iter()
             .map(|b| b.terms.iter().map(|&(j, k)| k * theta[j]).sum())
             .collect()
-    }
-}
-
-fn code(out: Output, g: &Graph, nodes: &[NodeId], s: &Symbols) -> OutputCode {
-    let (graph, nodes) = g.specialise(nodes, s, |_| None);
-    let (graph, nodes) = crate::graph_opt::optimise(graph, nodes, s);
-    let counts = graph.counts(&nodes, s);
-    OutputCode {
-        output: out,
-        chosen: Choice::Recursive,
-        closed: None,
-        recursive: Some(counts),
-        graph,
-        nodes,
-        recursion: None,
     }
 }
 
@@ -252,8 +238,8 @@ pub fn identify(model: &Model) -> Result<Identification> {
         .collect();
     Ok(Identification {
         rank: kept.len(),
-        regressor: code(Output::Y, &g, &entries, &model.symbols),
-        base_regressor: code(Output::Yb, &g, &yb_nodes, &model.symbols),
+        regressor: recursive_code(Output::Y, &g, &entries, &model.symbols),
+        base_regressor: recursive_code(Output::Yb, &g, &yb_nodes, &model.symbols),
         params: names,
         values,
         base,

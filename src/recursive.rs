@@ -233,19 +233,22 @@ pub fn closure_codes(c: &crate::closure::Closure, n: usize, symbols: &Symbols) -
         (Output::J, c.jacobian.clone()),
     ]
     .into_iter()
-    .map(|(out, nodes)| {
-        let (graph, nodes) = g.specialise(&nodes, symbols, |_| None);
-        let (graph, nodes) = crate::graph_opt::optimise(graph, nodes, symbols);
-        let counts = graph.counts(&nodes, symbols);
-        OutputCode {
-            output: out,
-            chosen: Choice::Recursive,
-            closed: None,
-            recursive: Some(counts),
-            graph,
-            nodes,
-            recursion: None,
-        }
-    })
+    .map(|(out, nodes)| recursive_code(out, &g, &nodes, symbols))
     .collect()
+}
+
+/// An output function in its recursive form: the part of `g` computing `nodes`, refactored by `graph_opt`.
+pub fn recursive_code(out: Output, g: &Graph, nodes: &[NodeId], symbols: &Symbols) -> OutputCode {
+    let (graph, nodes) = g.specialise(nodes, symbols, |_| None);
+    let (graph, nodes) = crate::graph_opt::optimise(graph, nodes, symbols);
+    let counts = graph.counts(&nodes, symbols);
+    OutputCode {
+        output: out,
+        chosen: Choice::Recursive,
+        closed: None,
+        recursive: Some(counts),
+        graph,
+        nodes,
+        recursion: None,
+    }
 }

@@ -79,23 +79,6 @@ fn tiago_dual_recursion_matches_pinocchio() {
     common::assert_dynamics("tiago_dual state 0 graph", &d, st);
 }
 
-fn have_gcc() -> bool {
-    let ok = Command::new("gcc")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    assert!(
-        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-        "`gcc` not found (SYMDYN_REQUIRE_TOOLS is set)"
-    );
-    if !ok {
-        eprintln!(
-            "\n!!!!!!!! SKIPPED: `gcc` not found; the big robots' C is NOT checked !!!!!!!!\n"
-        );
-    }
-    ok
-}
-
 fn out_dir(label: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("target/export-tests/big")
@@ -185,7 +168,7 @@ fn c_code_agrees(label: &str, m: &Model, fx: &common::Fixture) {
 
 #[test]
 fn g1_c_code_compiles_and_matches_pinocchio() {
-    if !have_gcc() {
+    if !common::have_tool("gcc") {
         return;
     }
     let (m, fx) = g1();
@@ -194,7 +177,7 @@ fn g1_c_code_compiles_and_matches_pinocchio() {
 
 #[test]
 fn tiago_dual_c_code_compiles_and_matches_pinocchio() {
-    if !have_gcc() {
+    if !common::have_tool("gcc") {
         return;
     }
     let (m, fx) = tiago();

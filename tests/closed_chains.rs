@@ -223,23 +223,6 @@ fn b_expressions_are_minus_j_transpose_developed_and_reduced() {
     }
 }
 
-fn have(tool: &str) -> bool {
-    let ok = Command::new(tool)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    assert!(
-        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-        "`{tool}` not found (SYMDYN_REQUIRE_TOOLS is set)"
-    );
-    if !ok {
-        eprintln!(
-            "\n!!!!!!!! SKIPPED: `{tool}` not found; closed-chain code NOT checked !!!!!!!!\n"
-        );
-    }
-    ok
-}
-
 fn nums(v: &[f64]) -> String {
     v.iter()
         .map(|x| format!("{x:?}"))
@@ -249,7 +232,7 @@ fn nums(v: &[f64]) -> String {
 
 #[test]
 fn exported_c_closed_chain_inverse_dynamics_matches_pinocchio() {
-    if !have("gcc") {
+    if !common::have_tool("gcc") {
         return;
     }
     for (name, urdf, fx) in all() {
@@ -419,7 +402,7 @@ fn exported_closed_chain_inverse_dynamics_in_every_language() {
         ("octave-cli", Target::Matlab),
     ]
     .into_iter()
-    .filter(|(tool, _)| have(tool))
+    .filter(|(tool, _)| common::have_tool(tool))
     .collect();
     for (name, urdf, fx) in all() {
         let m = generate(urdf, &Options::default()).expect("generates");

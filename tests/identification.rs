@@ -5,6 +5,8 @@
 //! 4 with gravity along its axes), Y_b theta_b = Y theta; the exported C regressor computes the same.
 #![cfg(not(target_family = "wasm"))]
 
+mod common;
+
 use serde::Deserialize;
 use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};

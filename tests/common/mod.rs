@@ -238,3 +238,23 @@ pub fn identity_pair_left(p: &symdyn::expr::Poly, s: &symdyn::expr::Symbols) -> 
     }
     None
 }
+
+/// Whether `tool --version` runs. A missing tool fails the test when SYMDYN_REQUIRE_TOOLS is set (CI) and is
+/// reported loudly otherwise.
+#[cfg(not(target_family = "wasm"))]
+pub fn have_tool(tool: &str) -> bool {
+    let ok = std::process::Command::new(tool)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(
+        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+        "`{tool}` not found (SYMDYN_REQUIRE_TOOLS is set)"
+    );
+    if !ok {
+        eprintln!(
+            "\n!!!!!!!! SKIPPED: `{tool}` not found; what it checks is NOT checked !!!!!!!!\n"
+        );
+    }
+    ok
+}
