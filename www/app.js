@@ -406,6 +406,7 @@ async function loadRobotInner(source, label, early, tStart) {
   showRobot({
     key: JSON.stringify(source.kind === 'bundled' ? source : { kind: 'text', name: source.fileName, n: source.text.length, h: hashText(source.text) }),
     source, urdf: source.kind === 'bundled' ? bundledUrdf.get(source.id) : source.text, dofNames: info.dofNames, robotName: info.robotName,
+    generateMs: info.timings?.generateMs,
     deferHeavy: T.loadToRendered == null ? firstEq.promise : null,
   });
   if (place) restorePlace(place);

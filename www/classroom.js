@@ -1,9 +1,11 @@
 // The classroom part of the page: the 3D view (#view3d), a slider per DOF, velocity/acceleration presets or
 // sliders, and the live numbers (#live-tau: tau; #live-hg: h_G; #live-H: H(q)) from the wasm model's eval at
-// that state. Evaluation runs in a worker of its own (the eval worker: the robot generated again there, numeric
-// parameters), never behind a develop in the model worker, so dragging stays live for robots of any size.
-// At most one eval is in flight; slider moves meanwhile are coalesced into one eval of the latest state; the 3D
-// view renders once per animation frame.
+// that state. Small robots (up to 7 DOF, generated fast): the same wasm model generated once more in the page
+// when it is idle, evaluated synchronously in the slider's input handler (microseconds). Until then, and for
+// big robots: a worker of its own (the eval worker: the robot generated again there, numeric parameters), never
+// behind a develop in the model worker, at most one eval in flight, moves meanwhile coalesced into one eval of
+// the latest state. The 3D view renders once per animation frame. #live[data-where] says which ('page' or
+// 'worker').
 //
 // Test hooks: `#view3d canvas`; `input[type=range][data-joint="JOINT"]` one per DOF (the model's DOF names);
 // `#live-tau [data-joint="JOINT"]` whose text is tau of that joint at 12 significant digits (data-value holds
@@ -19,12 +21,16 @@ const PRESETS = {
   both: { label: 'q̇ = 1, q̈ = 1', dq: 1, ddq: 1 },
   custom: { label: 'sliders for q̇ and q̈', dq: null, ddq: null },
 };
+const MAIN_THREAD_MAX_DOF = 7; // up to this many DOF the live numbers come from a model in the page itself
+const MAIN_THREAD_MAX_GENERATE_MS = 2000; // ... unless the worker took longer than this to generate it (a one-off pause when idle)
 const LIVE_DIGITS = 12; // the live values' text (tests compare it with `symdyn eval` within 1e-9)
 const H_MAX_DOF = 30; // H(q) shown as a matrix up to this size
 
 let ctx = null; // { makeWorker, measure, timings }
 let st = null; // the robot shown: { key, dofNames, joints: Map name -> {lower, upper, kind}, q, dq, ddq, ... }
 let evalWorker = null;
+let local = null; // { st, model }: the same wasm model in the page (small robots): eval synchronously in the input handler
+let wasmPage = null; // promise of the page's own wasm instance (the module compiled once, see index.html)
 let evalLoad = null; // promise of the eval worker's load of the current robot
 let evalBusy = false;
 let evalDirty = false;
@@ -81,11 +87,15 @@ function jointLimits(urdf, dofNames) {
  * A robot is shown (a load succeeded). `key` identifies the robot itself (the same robot in the other mode keeps
  * the sliders and the view).
  */
-export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy }) {
+export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, generateMs }) {
   $('classroom').hidden = false;
   if (st && st.key === key && st.dofNames.join('\n') === dofNames.join('\n')) return;
   const n = dofNames.length;
-  st = { key, source, urdf, dofNames, robotName, limits: jointLimits(urdf ?? '', dofNames), q: new Float64Array(n), dq: new Float64Array(n), ddq: new Float64Array(n) };
+  if (local) {
+    local.model.free();
+    local = null;
+  }
+  st = { key, source, urdf, dofNames, robotName, generateMs, limits: jointLimits(urdf ?? '', dofNames), q: new Float64Array(n), dq: new Float64Array(n), ddq: new Float64Array(n) };
   for (let i = 0; i < n; i++) st.q[i] = clampTo(st, i, 0);
   scale = { tau: 1e-9, hg: 1e-9 };
   buildSliders();
@@ -226,6 +236,10 @@ function mark() {
 function schedule() {
   if (!st) return;
   if (view) view.setJoints(Object.fromEntries(st.dofNames.map((n, i) => [n, st.q[i]])));
+  if (local?.st === st) {
+    runLocal();
+    return;
+  }
   // throttled: at most one eval in flight (a reply takes well under a frame); moves meanwhile are coalesced
   // into one eval of the latest state when the reply comes
   if (evalBusy) {
@@ -235,7 +249,52 @@ function schedule() {
   runEval();
 }
 
+/** Small robots: the model generated once more in the page (when idle), so a slider move is evaluated at once. */
+function startLocal() {
+  const mine = st;
+  if (!st.urdf || st.dofNames.length > MAIN_THREAD_MAX_DOF || !(st.generateMs <= MAIN_THREAD_MAX_GENERATE_MS)) return;
+  wasmPage ??= import('./pkg/symdyn.js').then(async (m) => {
+    const module = await (window.__symdynBoot?.module ?? null);
+    await m.default(module ? { module_or_path: module } : undefined);
+    return m;
+  });
+  wasmPage.then((m) => new Promise((resolve) => (window.requestIdleCallback ?? setTimeout)(() => resolve(m), { timeout: 1000 }))).then((m) => {
+    if (st !== mine) return;
+    const t = performance.now();
+    const model = m.generate(mine.urdf, { symbolic: false });
+    ctx.measure('page: live model generated', t);
+    if (st !== mine || model.dofNames.join('\n') !== mine.dofNames.join('\n')) {
+      model.free();
+      return;
+    }
+    local = { st: mine, model };
+    $('live').dataset.where = 'page';
+  }).catch((e) => ctx.measure(`page: live model unavailable (${e.message})`, performance.now()));
+}
+
+function runLocal() {
+  const t0 = inputT ?? performance.now();
+  inputT = null;
+  const q = Array.from(st.q);
+  const dq = Array.from(st.dq);
+  const ddq = Array.from(st.ddq);
+  try {
+    const t = performance.now();
+    const r = local.model.eval(st.q, st.dq, st.ddq);
+    const evalMs = performance.now() - t;
+    showLive(r, q, dq, ddq);
+    const now = performance.now();
+    ctx.timings.live.push({ ms: now - t0, evalRoundTripMs: 0, evalMs, dof: q.length, where: 'page' });
+    if (ctx.timings.live.length > 500) ctx.timings.live.shift();
+    $('live-status').textContent = '';
+  } catch (e) {
+    $('live-status').textContent = `Live numbers: ${e.message}`;
+  }
+}
+
 function startEval() {
+  startLocal();
+  $('live').dataset.where = 'worker';
   if (!evalWorker || evalWorker.dead) evalWorker = ctx.makeWorker();
   const mine = st;
   const t = performance.now();

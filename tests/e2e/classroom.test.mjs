@@ -19,17 +19,18 @@ const WORK = path.join(OUT, 'e2e-classroom');
 const CLI = path.join(ROOT, 'target/release/symdyn');
 const HOSTILE = path.join(ROOT, 'tests/data/hostile_names.urdf');
 const PANDA = path.join(ROOT, 'tests/data/reference/urdf/panda_arm.urdf');
+const G1 = path.join(ROOT, 'tests/data/reference/urdf/g1.urdf');
 
 const missing = missingTools({ vendor3d: true });
 if (!existsSync(CLI)) missing.push('target/release/symdyn (cargo build --release)');
-for (const f of [HOSTILE, PANDA]) if (!existsSync(f)) missing.push(path.relative(ROOT, f));
+for (const f of [HOSTILE, PANDA, G1]) if (!existsSync(f)) missing.push(path.relative(ROOT, f));
 if (missing.length && process.env.SYMDYN_REQUIRE_TOOLS) throw new Error(`e2e test cannot run: missing ${missing.join(', ')}`);
 
 /** `symdyn eval ROBOT --state` at the page's state (the JSON the page used, in #live[data-state]). */
-function cliEval(robot, state, name) {
+function cliEval(robot, state, name, extra = []) {
   const file = path.join(WORK, `${name}.state.json`);
   writeFileSync(file, JSON.stringify(state));
-  return JSON.parse(execFileSync(CLI, ['eval', robot, '--state', file], { encoding: 'utf8', maxBuffer: 64 << 20 }));
+  return JSON.parse(execFileSync(CLI, ['eval', robot, '--state', file, ...extra], { encoding: 'utf8', maxBuffer: 64 << 20 }));
 }
 
 test('classroom page: 3D view, live numbers, trace, readable output, phone layout', { timeout: 10 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async (t) => {
@@ -71,9 +72,9 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       // the last eval is of the last state
       await page.waitForTimeout(50);
     }
-    async function compareWithCli(robot, name) {
+    async function compareWithCli(robot, name, extra) {
       const state = JSON.parse(await page.evaluate(() => document.getElementById('live').dataset.state));
-      const ref = cliEval(robot, state, name);
+      const ref = cliEval(robot, state, name, extra);
       const texts = await liveTexts();
       assert.deepEqual(texts.map((x) => x[0]), ref.dof_names, 'one #live-tau entry per DOF, in the DOF order');
       const tau = texts.map((x) => Number(x[1]));
@@ -175,6 +176,12 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       await page.setInputFiles('#file-input', PANDA);
       await page.waitForFunction((s) => document.body.dataset.seq !== s && document.body.dataset.state === 'ready', seq);
       await page.waitForFunction(() => Number(document.getElementById('live').dataset.evals ?? 0) > 0);
+      // small robot: the live model in the page (generated when idle); big ones use the eval worker
+      await page.waitForSelector('#live[data-where="page"]', { state: 'attached' });
+      report.pandaPageGenerateMs = await page.evaluate(() => {
+        const m = window.symdynTimings.marks.filter((x) => x.name === 'page: live model generated').at(-1);
+        return m ? m.end - m.start : null;
+      });
       const joint = await page.locator('#sliders input[type=range][data-joint]').nth(1).getAttribute('data-joint');
       await page.evaluate(() => (window.symdynTimings.live.length = 0));
       // a drag: 40 moves, one per animation frame
@@ -192,6 +199,22 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       report.pandaLatency = { n: lat.length, median: lat[lat.length >> 1], p90: lat[Math.floor(lat.length * 0.9)], max: lat.at(-1) };
       assert.ok(lat.length >= 10, `numbers updated while dragging (${lat.length} updates for 40 moves)`);
       await compareWithCli(PANDA, 'panda');
+    });
+
+    await t.test('G1 (29 DOF): live numbers from the eval worker, equal to symdyn eval (graph)', async () => {
+      const seq = await page.evaluate(() => document.body.dataset.seq);
+      await page.setInputFiles('#file-input', G1);
+      await page.waitForFunction((s) => document.body.dataset.seq !== s && document.body.dataset.state === 'ready', seq);
+      assert.equal(await page.locator('#sliders input[type=range][data-joint]').count(), 29);
+      await page.waitForFunction(() => Number(document.getElementById('live').dataset.evals ?? 0) > 0);
+      assert.equal(await page.locator('#live').getAttribute('data-where'), 'worker');
+      const joints = await page.locator('#sliders input[type=range][data-joint]').evaluateAll((is) => is.map((i) => i.dataset.joint));
+      await setSlider(joints[3], 0.4);
+      await setSlider(joints[15], -0.3);
+      await page.selectOption('#motion-preset', 'both');
+      await page.waitForTimeout(300);
+      await compareWithCli(G1, 'g1', ['--from', 'graph']);
+      await page.selectOption('#motion-preset', 'rest');
     });
 
     await t.test('PUMA 560: the first equation at load; P1 reduced wraps inside its container', async () => {
@@ -277,6 +300,7 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       ['page load -> first equation painted, PUMA 560 (page / wall)', `${ms(report.firstEquationPuma?.pageMs)} / ${ms(report.firstEquationPuma?.wallMs)}`, 'first screen'],
       ['slider -> numbers, panda_arm (median / p90 / max)', L ? `${L.median?.toFixed(1)} / ${L.p90?.toFixed(1)} / ${L.max?.toFixed(1)} ms (${L.n} updates)` : '—', '< 16 ms'],
       ['PUMA P1 reduced rendered (click -> every addend)', ms(report.pumaP1ReducedMs), ''],
+      ['panda_arm live model generated in the page (once, when idle)', ms(report.pandaPageGenerateMs), ''],
     ];
     const text = table(rows);
     console.log(text);
