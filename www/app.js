@@ -1,6 +1,15 @@
 // symdyn page. No framework. All text that can come from a URDF is inserted with textContent;
 // the only HTML inserted is KaTeX's output for LaTeX produced (and escaped) by the Rust side.
 //
+// Modules (ES modules, no bundler; three.js and urdf-loader through the import map of index.html):
+//   app.js        loading (workers, background reduction), the summary, downloads, the expression list, the
+//                 featured (open) expression, the URL hash and the student's place
+//   classroom.js  the sliders, velocity/acceleration presets, live tau / h_G / H(q) (page model or eval worker)
+//   view3d.js     the 3D view (three.js + urdf-loader; stand-ins, frames and names), loaded on demand
+//   texflow.js    readable LaTeX: significant digits, addends wrapped at the container's width
+//   trace.js      the phase-3 trace (model.trace) with its player;  matrices.js  H(q), h_G(q) as matrices
+//   dom.js        DOM helpers;  worker.js  the module worker (wasm instance, one Model)
+//
 // Flow of a load (any size of robot):
 //   1. the load worker runs `generate` only (robot, calculating graph, every output's recursion: fast for any
 //      size) and replies with the summary: name, DOF list, the expression list (model.expressions(), nothing
