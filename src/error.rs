@@ -63,6 +63,10 @@ pub enum Error {
     /// The caller stopped the work (a progress callback returned false or threw).
     #[error("cancelled while developing {0}")]
     Cancelled(String),
+    /// A link's inertia cannot belong to a rigid body (not positive semi-definite, or principal moments that
+    /// break the triangle inequality).
+    #[error("link \"{link}\" <inertial>: the inertia is not that of a rigid body: {reason}")]
+    Inertia { link: String, reason: String },
     /// A caller passed arguments of the wrong shape.
     #[error("{0}")]
     Argument(String),

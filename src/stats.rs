@@ -136,5 +136,6 @@ pub fn report(m: &crate::Model) -> serde_json::Value {
         "expressions": developed.into_iter().chain(undeveloped).collect::<Vec<_>>(),
         "not_requested": not_requested,
         "near_right_angles": m.robot.near_right_angles,
+        "inertia_warnings": m.robot.inertia_warnings,
     })
 }

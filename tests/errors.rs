@@ -546,3 +546,24 @@ fn near_right_angles_are_reported_and_snapped_on_request() {
     };
     assert!(generate(&text, &bad).is_err());
 }
+
+#[test]
+fn an_inertia_no_body_has_is_an_error_naming_the_link() {
+    // a negative principal moment: refused
+    let bad = PLANAR.replacen("ixx=\"", "ixx=\"-", 1);
+    assert_ne!(bad, PLANAR);
+    match generate(&bad, &Options::default()) {
+        Err(e @ Error::Inertia { .. }) => assert!(e.to_string().contains("link"), "{e}"),
+        other => panic!("expected an inertia error, got {:?}", other.err()),
+    }
+    // textbook data that break only the triangle inequality (Corke's PUMA 560 link 1: Izz alone): reported
+    let m = generate(PUMA, &Options::default()).expect("the PUMA 560 generates");
+    assert!(
+        m.robot
+            .inertia_warnings
+            .iter()
+            .any(|w| w.contains("link1") && w.contains("triangle")),
+        "{:?}",
+        m.robot.inertia_warnings
+    );
+}

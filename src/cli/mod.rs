@@ -245,6 +245,9 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
 
 /// rpy angles probably meant as right angles, which keep the model from being the customised one.
 fn near_right_angles(model: &Model, out: &mut String) {
+    for w in &model.robot.inertia_warnings {
+        let _ = writeln!(out, "warning: {w}");
+    }
     let near = &model.robot.near_right_angles;
     if near.is_empty() {
         return;

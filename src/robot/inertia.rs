@@ -77,3 +77,34 @@ impl Inertia10 {
         ]
     }
 }
+
+/// Rounding allowed in the physical checks, relative to the largest principal moment.
+const PHYSICAL_TOL: f64 = 1e-9;
+
+/// The rotational inertia about the centre of mass of a link: an error when it is not positive semi-definite
+/// (no body has it); `Some(warning)` when its principal moments break the triangle inequality (a + b >= c), as
+/// textbook data that give only the moment that matters do (Corke's PUMA 560 link 1: Izz alone).
+pub fn check_physical(link: &str, ic: &[[f64; 3]; 3]) -> crate::Result<Option<String>> {
+    let m = nalgebra::Matrix3::from_fn(|i, j| ic[i][j]);
+    let e = m.symmetric_eigen().eigenvalues;
+    let (a, b, c) = (e[0], e[1], e[2]);
+    let scale = a.abs().max(b.abs()).max(c.abs());
+    let tol = PHYSICAL_TOL * scale;
+    if a.min(b).min(c) < -tol {
+        return Err(crate::Error::Inertia {
+            link: link.to_string(),
+            reason: format!(
+                "a principal moment is negative (principal moments {a:e}, {b:e}, {c:e})"
+            ),
+        });
+    }
+    for (x, y, z) in [(a, b, c), (b, c, a), (c, a, b)] {
+        if x + y < z - tol {
+            return Ok(Some(format!(
+                "link \"{link}\": principal moments {a:e}, {b:e}, {c:e} break the triangle inequality \
+                 ({x:e} + {y:e} < {z:e}): no rigid body has this inertia"
+            )));
+        }
+    }
+    Ok(None)
+}

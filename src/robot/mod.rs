@@ -133,6 +133,8 @@ pub struct Robot {
     pub transmissions: Vec<String>,
     /// rpy angles that are close to, but not within `RIGHT_ANGLE_TOL` of, a multiple of pi/2 (not snapped).
     pub near_right_angles: Vec<NearRightAngle>,
+    /// Moving links whose inertia breaks the triangle inequality (kept; reported).
+    pub inertia_warnings: Vec<String>,
 }
 
 /// An rpy angle probably meant as a right angle: where, its value, the multiple of pi/2 and the distance.

@@ -261,6 +261,7 @@ fn snap_rpy(rpy: Vec3, snap: f64, element: &str, near: &mut Vec<super::NearRight
 /// `RIGHT_ANGLE_TOL`; `--snap-angles TOL` raises it for URDFs that write 1.5708).
 pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64) -> Result<Robot> {
     let mut near: Vec<super::NearRightAngle> = Vec::new();
+    let mut inertia_warnings: Vec<String> = Vec::new();
     if text.len() > MAX_URDF_BYTES {
         return Err(Error::TooLarge {
             size: text.len(),
@@ -537,6 +538,17 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
             .as_ref()
             .expect("every link is placed: one root and no cycle");
         if let Some(b) = lp.body {
+            // links welded to the world do not move: only moving ones must be rigid bodies
+            if let Some(w) = super::inertia::check_physical(
+                &link.name,
+                &[
+                    [i.ixx, i.ixy, i.ixz],
+                    [i.ixy, i.iyy, i.iyz],
+                    [i.ixz, i.iyz, i.izz],
+                ],
+            )? {
+                inertia_warnings.push(w);
+            }
             let r = mat_mul(&lp.rot, &rpy_matrix(rpy));
             let c = {
                 let v = mat_vec(&lp.rot, &xyz);
@@ -580,6 +592,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
         loops,
         transmissions: elements.transmissions,
         near_right_angles: near,
+        inertia_warnings,
     })
 }
 
