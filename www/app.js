@@ -677,6 +677,25 @@ function countsText(c) {
   return `${c.addends} addends · ${c.mul} mul · ${c.add} add · ${c.trig} trig`;
 }
 
+/** The loops of a closed chain (names from the URDF, shown as text): kind, the two links, the constraint rows
+ * kept and dropped, and the driven and passive joints; B's expressions are in the expression list. */
+function renderLoops(c) {
+  const has = !!(c && c.loops && c.loops.length);
+  $('loops-dt').hidden = !has;
+  const dd = $('loops');
+  dd.hidden = !has;
+  dd.replaceChildren();
+  if (!has) return;
+  const list = el('ul', { class: 'loops' });
+  for (const l of c.loops) {
+    list.append(el('li', { text: `${l.name}: ${l.kind} loop joining ${l.link1} and ${l.link2}` }));
+  }
+  dd.append(list);
+  const rows = `constraint rows: ${c.rows.join(', ')}` + (c.dropped.length ? ` (identically zero, dropped: ${c.dropped.join(', ')})` : '');
+  dd.append(el('p', { text: rows }));
+  dd.append(el('p', { text: `driven: ${c.active.join(', ')}; passive: ${c.passive.join(', ')}. P = H q'' + q'ᵀ C q' + h_G + B σ with P = 0 at the passive joints; B = −Jᵀ (expressions B_ir below).` }));
+}
+
 function renderModel(info) {
   $('model').hidden = false;
   $('expressions').hidden = false;
@@ -691,6 +710,7 @@ function renderModel(info) {
   $('params-dt').hidden = !hasParams;
   $('param-names').hidden = !hasParams;
   $('param-names').textContent = hasParams ? info.parameterNames.join(', ') : '';
+  renderLoops(info.closure);
   renderDownloads(info);
   renderChart(info.stats, info.reduced);
   renderChosen(info.stats.chosen);

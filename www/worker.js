@@ -192,6 +192,8 @@ function summary(fileName, timings) {
     symbolic: model.symbolic,
     reduced: model.reduced,
     parameterNames: Array.from(model.parameterNames()),
+    // a closed chain's loops, rows and driven joints (null for a tree)
+    closure: typeof model.closure === 'function' ? model.closure() : null,
     expressions: [...infos.values()],
     stats: {
       phases: st.phases.map((p) => ({ phase: p.phase, label: p.label, counts: counts(p.counts) })),
