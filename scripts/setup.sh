@@ -57,7 +57,7 @@ _symdyn_setup() (
     mkdir -p "$logs"
 
     WASM_BINDGEN_VERSION=0.2.130
-    APT_PACKAGES=(chromium octave libeigen3-dev)
+    APT_PACKAGES=(chromium octave libeigen3-dev texlive-latex-base texlive-latex-recommended)
 
     # run_logged NAME CMD...: run CMD with output in $logs/NAME.log; on failure show its tail.
     run_logged() {

@@ -198,6 +198,74 @@ pub fn addends(model: &Model, p: &Poly, o: &LatexOptions) -> Vec<String> {
         .collect()
 }
 
+/// Widest row of an expression in the document, in em of the article class's 10 pt text (its text is about
+/// 34.5 em wide; the left-hand side and the indent take the rest).
+const ROW_EM: f64 = 27.0;
+
+/// Estimated typeset width of a LaTeX math fragment in em: digits and letters half an em, sub- and superscripts
+/// at 70 %, a binary operator with its spacing about 0.8 em, a command about one em; braces nothing.
+fn width_em(t: &str) -> f64 {
+    let (mut w, mut scale, mut depth) = (0.0, 1.0, 0usize);
+    let mut script_depth: Vec<usize> = Vec::new();
+    let mut chars = t.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '\\' => {
+                let mut name = String::new();
+                while let Some(&d) = chars.peek() {
+                    if d.is_ascii_alphabetic() {
+                        name.push(d);
+                        chars.next();
+                    } else {
+                        break;
+                    }
+                }
+                w += scale * if name == "cdot" { 0.6 } else { 1.0 };
+            }
+            '_' | '^' => {
+                script_depth.push(depth + 1);
+                scale = 0.7;
+            }
+            '{' => depth += 1,
+            '}' => {
+                if script_depth.last() == Some(&depth) {
+                    script_depth.pop();
+                    scale = if script_depth.is_empty() { 1.0 } else { 0.7 };
+                }
+                depth = depth.saturating_sub(1);
+            }
+            ' ' => w += 0.17,
+            '+' | '-' | '=' => w += 0.8,
+            _ => w += 0.5 * scale,
+        }
+    }
+    w
+}
+
+/// Addends grouped greedily into rows no wider than `max_em` (a single wider addend is a row of its own).
+fn lines_by_width(parts: &[String], max_em: f64) -> Vec<String> {
+    if parts.is_empty() {
+        return vec!["0".into()];
+    }
+    let mut rows: Vec<String> = Vec::new();
+    let mut cur = String::new();
+    let mut cur_w = 0.0;
+    for p in parts {
+        let w = width_em(p) + 0.3;
+        if !cur.is_empty() && cur_w + w > max_em {
+            rows.push(std::mem::take(&mut cur));
+            cur_w = 0.0;
+        }
+        if !cur.is_empty() {
+            cur.push(' ');
+        }
+        cur.push_str(p);
+        cur_w += w;
+    }
+    rows.push(cur);
+    rows
+}
+
 /// Addends grouped into lines of `per_line`.
 fn lines(parts: &[String], per_line: usize) -> Vec<String> {
     if parts.is_empty() {
@@ -529,7 +597,7 @@ pub fn document(model: &Model) -> String {
         }
     }
     for e in exprs {
-        let l = poly(model, e.best(), &o);
+        let l = lines_by_width(&addends(model, e.best(), &o), ROW_EM);
         s.push_str("\\begin{align*}\n");
         let _ = write!(s, "{} &= {}", expression_name(model, e), l[0]);
         for line in &l[1..] {
