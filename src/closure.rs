@@ -318,11 +318,9 @@ fn driven(robot: &Robot, active: Option<&[String]>) -> Result<Vec<usize>> {
 /// The closure of a mechanism (None for a tree). `active` overrides the URDF's transmissions.
 pub fn build(
     robot: &Robot,
-    symbolic: bool,
     active: Option<&[String]>,
     symbols: &mut Symbols,
 ) -> Result<Option<Closure>> {
-    let _ = symbolic; // kinematics needs no inertial parameters
     if robot.loops.is_empty() {
         if let Some(a) = active.filter(|a| !a.is_empty()) {
             return Err(Error::Argument(format!(

@@ -98,8 +98,8 @@ fn rank(kind: ExprKind) -> u8 {
 }
 
 /// The model's order of expressions: P, H, C, h_G, each by index.
-pub fn order(kind: ExprKind, index: &[usize]) -> (u8, Vec<usize>) {
-    (rank(kind), index.to_vec())
+pub fn order(kind: ExprKind, index: &[usize]) -> (u8, &[usize]) {
+    (rank(kind), index)
 }
 
 fn reason(e: &Error) -> (&'static str, Option<usize>) {

@@ -76,12 +76,13 @@ fn regressor_graph(model: &Model) -> Result<RegressorGraph> {
     let start = if model.options.symbolic { 0 } else { first };
     let np = 10 * model.robot.bodies.len();
     let names: Vec<String> = s.param_names[start..start + np].to_vec();
-    let values = ne.param_values[..np.min(ne.param_values.len())].to_vec();
-    let values = if values.len() == np {
-        values
-    } else {
-        model.param_values[..np].to_vec()
-    };
+    // the URDF values, straight from the bodies (the same numbers the symbolic recursion registered)
+    let values: Vec<f64> = model
+        .robot
+        .bodies
+        .iter()
+        .flat_map(|b| b.inertia.as_array())
+        .collect();
     let gnorm = model
         .robot
         .gravity

@@ -155,12 +155,7 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
     let mut symbols = Symbols::default();
     let ne = newton_euler::build(&robot, options.symbolic, true, &mut symbols);
     let nog = newton_euler::build(&robot, options.symbolic, false, &mut symbols);
-    let closure = crate::closure::build(
-        &robot,
-        options.symbolic,
-        options.active.as_deref(),
-        &mut symbols,
-    )?;
+    let closure = crate::closure::build(&robot, options.active.as_deref(), &mut symbols)?;
     Ok(Model {
         robot,
         options: options.clone(),
