@@ -1,109 +1,91 @@
-// The classroom part of the page: the 3D view (#view3d), a slider per DOF, velocity/acceleration presets or
-// sliders, and the live numbers (#live-tau: tau; #live-hg: h_G; #live-H: H(q)) from the wasm model's eval at
-// that state. Small robots (up to 7 DOF, generated fast): the same wasm model generated once more in the page
-// when it is idle, evaluated synchronously in the slider's input handler (microseconds). Until then, and for
-// big robots: a worker of its own (the eval worker: the robot generated again there, numeric parameters), never
-// behind a develop in the model worker, at most one eval in flight, moves meanwhile coalesced into one eval of
-// the latest state. The 3D view renders once per animation frame. #live[data-where] says which ('page' or
-// 'worker').
+// The classroom part of the page: the 3D view (#view3d), the sliders (sliders.js) and the live numbers (live.js)
+// from the wasm model's eval at the sliders' state. Small robots (up to 7 DOF, generated fast): the same wasm
+// model generated once more in the page when it is idle, evaluated synchronously in the slider's input handler
+// (microseconds). Until then, and for big robots: a worker of its own (the eval worker: the robot generated
+// again there, numeric parameters), never behind a develop in the model worker, at most one eval in flight,
+// moves meanwhile coalesced into one eval of the latest state. The 3D view renders once per animation frame.
+// #live[data-where] says which ('page' or 'worker').
 //
-// Test hooks: `#view3d canvas`; `input[type=range][data-joint="JOINT"]` one per DOF (the model's DOF names);
-// `#live-tau [data-joint="JOINT"]` whose text is tau of that joint at 12 significant digits (data-value holds
-// every digit); `#live` has data-evals, the number of evaluations shown.
+// A closed chain (a model with loops): the sliders are its driven joints; each update completes the pose
+// through Model.eval's closed-chain completion (closedchain.js: continuation from the last pose that closed),
+// and the 3D view, the passive joints' values and the numbers show that completed pose. When the loops cannot
+// close at a slider's value the page says so next to that slider and keeps the last pose that closed
+// (#live[data-closure] is 'ok' or 'failed').
 
-import { fmtNumber } from './texflow.js';
+import { closedSpec, closedStep } from './closedchain.js';
+import { buildSliders, jointLimits, clampTo, setSlider, showPassive, closureMessage, applyPreset, PRESETS, fmtJoint } from './sliders.js';
+import { buildLive, showLive, refreshLiveDigits } from './live.js';
+import { page } from './state.js';
 import { $, el } from './dom.js';
 
-const PRESETS = {
-  rest: { label: 'at rest: q̇ = 0, q̈ = 0', dq: 0, ddq: 0 },
-  swing: { label: 'moving: q̇ = 1, q̈ = 0', dq: 1, ddq: 0 },
-  accel: { label: 'accelerating: q̇ = 0, q̈ = 1', dq: 0, ddq: 1 },
-  both: { label: 'q̇ = 1, q̈ = 1', dq: 1, ddq: 1 },
-  custom: { label: 'sliders for q̇ and q̈', dq: null, ddq: null },
-};
 const MAIN_THREAD_MAX_DOF = 7; // up to this many DOF the live numbers come from a model in the page itself
 const MAIN_THREAD_MAX_GENERATE_MS = 2000; // ... unless the worker took longer than this to generate it (a one-off pause when idle)
-const LIVE_DIGITS = 12; // the live values' text (tests compare it with `symdyn eval` within 1e-9)
-const H_MAX_DOF = 30; // H(q) shown as a matrix up to this size
 
-let ctx = null; // { makeWorker, measure, timings }
-let st = null; // the robot shown: { key, dofNames, joints: Map name -> {lower, upper, kind}, q, dq, ddq, ... }
-let evalWorker = null;
-let local = null; // { st, model }: the same wasm model in the page (small robots): eval synchronously in the input handler
-let wasmPage = null; // promise of the page's own wasm instance (the module compiled once, see index.html)
-let evalLoad = null; // promise of the eval worker's load of the current robot
-let evalBusy = false;
-let evalDirty = false;
-let inputT = null; // performance.now() of the oldest input not yet shown
-let view = null; // RobotView
-let viewModule = null; // promise of view3d.js
-let scale = { tau: 1e-9, hg: 1e-9 };
+const C = page.classroom;
 
+/** Once at start-up: c = { makeWorker, measure, timings }. */
 export function initClassroom(c) {
-  ctx = c;
-  ctx.timings.live = [];
+  C.ctx = c;
+  C.ctx.timings.live = [];
   $('motion-preset').replaceChildren(...Object.entries(PRESETS).map(([k, p]) => el('option', { value: k, text: p.label })));
   $('motion-preset').addEventListener('change', () => {
-    applyPreset();
+    applyPreset(C.robot);
+    mark();
     schedule();
   });
-  $('frames').addEventListener('change', (ev) => view?.setFrames(ev.target.checked));
+  $('frames').addEventListener('change', (ev) => C.view?.setFrames(ev.target.checked));
   $('reset-pose').addEventListener('click', () => {
-    if (!st) return;
-    st.q.fill(0);
-    for (let i = 0; i < st.dofNames.length; i++) st.q[i] = clampTo(st, i, 0);
-    syncSliders();
+    const robot = C.robot;
+    if (!robot) return;
+    const driven = robot.closed ? robot.closed.active : robot.dofNames.map((_, i) => i);
+    for (const i of driven) {
+      robot.q[i] = clampTo(robot, i, 0);
+      setSlider(robot, i);
+    }
+    robot.lastMoved = driven[0];
+    mark();
     schedule();
   });
-}
-
-function clampTo(s, i, v) {
-  const j = s.limits[i];
-  return Math.min(j.upper, Math.max(j.lower, v));
-}
-
-/** Joint limits from the URDF text (DOMParser: names stay text); continuous and unlimited joints get ±π. */
-function jointLimits(urdf, dofNames) {
-  const map = new Map();
-  try {
-    const doc = new DOMParser().parseFromString(urdf, 'application/xml');
-    for (const j of doc.querySelectorAll('robot > joint')) {
-      const name = j.getAttribute('name');
-      const kind = j.getAttribute('type');
-      const lim = j.querySelector(':scope > limit');
-      let lower = Number(lim?.getAttribute('lower'));
-      let upper = Number(lim?.getAttribute('upper'));
-      if (kind === 'continuous' || !lim || !Number.isFinite(lower) || !Number.isFinite(upper) || !(upper > lower)) {
-        lower = kind === 'prismatic' ? -0.5 : -Math.PI;
-        upper = kind === 'prismatic' ? 0.5 : Math.PI;
-      }
-      map.set(name, { lower, upper, kind });
-    }
-  } catch {}
-  return dofNames.map((n) => map.get(n) ?? { lower: -Math.PI, upper: Math.PI, kind: 'revolute' });
 }
 
 /**
  * A robot is shown (a load succeeded). `key` identifies the robot itself (the same robot in the other mode keeps
- * the sliders and the view).
+ * the sliders and the view). `closure`: Model.closure() (null for a tree).
  */
-export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, generateMs }) {
+export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, generateMs, closure }) {
   $('classroom').hidden = false;
-  if (st && st.key === key && st.dofNames.join('\n') === dofNames.join('\n')) return;
+  const old = C.robot;
+  if (old && old.key === key && old.dofNames.join('\n') === dofNames.join('\n')) return;
   const n = dofNames.length;
-  if (local) {
-    local.model.free();
-    local = null;
+  if (C.local) {
+    C.local.model.free();
+    C.local = null;
   }
-  st = { key, source, urdf, dofNames, robotName, generateMs, limits: jointLimits(urdf ?? '', dofNames), q: new Float64Array(n), dq: new Float64Array(n), ddq: new Float64Array(n) };
-  for (let i = 0; i < n; i++) st.q[i] = clampTo(st, i, 0);
-  scale = { tau: 1e-9, hg: 1e-9 };
-  buildSliders();
-  buildLive();
-  applyPreset();
+  const limits = jointLimits(urdf ?? '', dofNames);
+  const robot = {
+    key, source, urdf, dofNames, robotName, generateMs, limits,
+    q: new Float64Array(n), dq: new Float64Array(n), ddq: new Float64Array(n),
+    closed: closure?.active?.length ? closedSpec(dofNames, closure, limits) : null,
+    good: null, // a closed chain: the last completed q (the pose on the screen)
+    lastMoved: null, // a closed chain: the driven joint moved last (where a closure failure is said)
+  };
+  C.robot = robot;
+  for (let i = 0; i < n; i++) robot.q[i] = clampTo(robot, i, 0);
+  C.scale = { tau: 1e-9, hg: 1e-9 };
+  const live = $('live');
+  delete live.dataset.closure;
+  delete live.dataset.state;
+  buildSliders(robot, (i) => {
+    robot.lastMoved = i;
+    mark();
+    schedule();
+  });
+  buildLive(robot);
+  applyPreset(robot);
+  mark();
   // the eval worker and the 3D view: after the first equation is on screen
   const heavy = () => {
-    if (!st || st.key !== key) return;
+    if (C.robot !== robot) return;
     startEval();
     startView();
   };
@@ -111,139 +93,27 @@ export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, 
   else heavy();
 }
 
-function buildSliders() {
-  const box = $('sliders');
-  box.replaceChildren();
-  const motion = $('motion-sliders');
-  motion.replaceChildren();
-  st.dofNames.forEach((name, i) => {
-    const lim = st.limits[i];
-    const unit = lim.kind === 'prismatic' ? 'm' : 'rad';
-    const id = `q-slider-${i}`;
-    const input = el('input', { type: 'range', id, min: String(lim.lower), max: String(lim.upper), step: 'any', value: String(st.q[i]) });
-    input.dataset.joint = name;
-    input.dataset.index = String(i);
-    const out = el('output', { class: 'slider-value', htmlFor: id, text: `${st.q[i].toFixed(3)} ${unit}` });
-    input.addEventListener('input', () => {
-      st.q[i] = Number(input.value);
-      out.textContent = `${st.q[i].toFixed(3)} ${unit}`;
-      mark();
-      schedule();
-    });
-    box.append(el('div', { class: 'slider-row' },
-      el('label', { htmlFor: id }, el('span', { class: 'q-sym', text: `q${i + 1}` }), ' ', el('span', { class: 'joint-name', text: name })),
-      input, out));
-    // q̇ and q̈ sliders (shown with the "sliders" preset); data-joint-dq / data-joint-ddq, not data-joint
-    for (const [arr, key, sym, max] of [[st.dq, 'dq', 'q̇', 3], [st.ddq, 'ddq', 'q̈', 10]]) {
-      const mid = `${key}-slider-${i}`;
-      const mi = el('input', { type: 'range', id: mid, min: String(-max), max: String(max), step: 'any', value: '0' });
-      mi.dataset[key === 'dq' ? 'jointDq' : 'jointDdq'] = name;
-      const mo = el('output', { class: 'slider-value', htmlFor: mid, text: '0' });
-      mi.addEventListener('input', () => {
-        arr[i] = Number(mi.value);
-        mo.textContent = arr[i].toFixed(2);
-        mark();
-        schedule();
-      });
-      motion.append(el('div', { class: 'slider-row' }, el('label', { htmlFor: mid }, el('span', { class: 'q-sym', text: `${sym}${i + 1}` }), ' ', el('span', { class: 'joint-name', text: name })), mi, mo));
-    }
-  });
-}
-
-function syncSliders() {
-  for (const input of $('sliders').querySelectorAll('input[type=range]')) {
-    const i = Number(input.dataset.index);
-    input.value = String(st.q[i]);
-    input.dispatchEvent(new Event('input'));
-  }
-}
-
-function applyPreset() {
-  if (!st) return;
-  const p = PRESETS[$('motion-preset').value] ?? PRESETS.rest;
-  const custom = p.dq == null;
-  $('motion-sliders').hidden = !custom;
-  if (!custom) {
-    st.dq.fill(p.dq);
-    st.ddq.fill(p.ddq);
-  } else {
-    for (const mi of $('motion-sliders').querySelectorAll('input[type=range]')) {
-      const i = st.dofNames.indexOf(mi.dataset.jointDq ?? mi.dataset.jointDdq);
-      (mi.dataset.jointDq != null ? st.dq : st.ddq)[i] = Number(mi.value);
-    }
-  }
-  mark();
-}
-
-function barRow(kind, name, i) {
-  const fill = el('span', { class: 'live-fill' });
-  const num = el('span', { class: 'live-num', text: '…' });
-  num.dataset.joint = name;
-  return {
-    row: el('div', { class: `live-row ${kind}` },
-      el('span', { class: 'live-name' }, el('span', { class: 'q-sym', text: `${kind === 'tau' ? 'τ' : 'hG'}${i + 1}` }), ' ', el('span', { class: 'joint-name', text: name })),
-      el('span', { class: 'live-bar', 'aria-hidden': 'true' }, el('span', { class: 'live-zero' }), fill),
-      num),
-    fill,
-    num,
-  };
-}
-
-function buildLive() {
-  const tau = $('live-tau');
-  const hg = $('live-hg');
-  st.rows = { tau: [], hg: [] };
-  tau.replaceChildren();
-  hg.replaceChildren();
-  st.dofNames.forEach((name, i) => {
-    const a = barRow('tau', name, i);
-    tau.append(a.row);
-    st.rows.tau.push(a);
-    const b = barRow('hg', name, i);
-    hg.append(b.row);
-    st.rows.hg.push(b);
-  });
-  const H = $('live-H');
-  H.replaceChildren();
-  st.cells = null;
-  const n = st.dofNames.length;
-  if (n > H_MAX_DOF) {
-    H.append(el('p', { class: 'note', text: `H(q) is ${n}×${n}: too large to show here; its entries are the expressions H_ij below.` }));
-    return;
-  }
-  const table = el('table', { class: 'matrix', 'aria-label': 'H(q) at the sliders’ position' });
-  const tbody = el('tbody');
-  st.cells = [];
-  for (let r = 0; r < n; r++) {
-    const tr = el('tr');
-    for (let c = 0; c < n; c++) {
-      const td = el('td', { text: '…' });
-      td.dataset.row = String(r + 1);
-      td.dataset.col = String(c + 1);
-      tr.append(td);
-      st.cells.push(td);
-    }
-    tbody.append(tr);
-  }
-  table.append(tbody);
-  H.append(el('div', { class: 'matrix-wrap' }, table));
-}
-
 function mark() {
-  inputT ??= performance.now();
+  C.inputT ??= performance.now();
 }
 
+/** Joint values by name for the 3D view. */
+const jointValues = (robot, q) => Object.fromEntries(robot.dofNames.map((n, i) => [n, q[i]]));
+
+/** The state changed: show it (at once with the page's model, else through the eval worker). */
 function schedule() {
-  if (!st) return;
-  if (view) view.setJoints(Object.fromEntries(st.dofNames.map((n, i) => [n, st.q[i]])));
-  if (local?.st === st) {
+  const robot = C.robot;
+  if (!robot) return;
+  // a tree moves at once; a closed chain when its pose is completed
+  if (C.view && !robot.closed) C.view.setJoints(jointValues(robot, robot.q));
+  if (C.local?.robot === robot) {
     runLocal();
     return;
   }
   // throttled: at most one eval in flight (a reply takes well under a frame); moves meanwhile are coalesced
   // into one eval of the latest state when the reply comes
-  if (evalBusy) {
-    evalDirty = true;
+  if (C.evalBusy) {
+    C.evalDirty = true;
     return;
   }
   runEval();
@@ -251,41 +121,54 @@ function schedule() {
 
 /** Small robots: the model generated once more in the page (when idle), so a slider move is evaluated at once. */
 function startLocal() {
-  const mine = st;
-  if (!st.urdf || st.dofNames.length > MAIN_THREAD_MAX_DOF || !(st.generateMs <= MAIN_THREAD_MAX_GENERATE_MS)) return;
-  wasmPage ??= import('./pkg/symdyn.js').then(async (m) => {
+  const mine = C.robot;
+  if (!mine.urdf || mine.dofNames.length > MAIN_THREAD_MAX_DOF || !(mine.generateMs <= MAIN_THREAD_MAX_GENERATE_MS)) return;
+  C.wasmPage ??= import('./pkg/symdyn.js').then(async (m) => {
     const module = await (window.__symdynBoot?.module ?? null);
     await m.default(module ? { module_or_path: module } : undefined);
     return m;
   });
-  wasmPage.then((m) => new Promise((resolve) => (window.requestIdleCallback ?? setTimeout)(() => resolve(m), { timeout: 1000 }))).then((m) => {
-    if (st !== mine) return;
+  C.wasmPage.then((m) => new Promise((resolve) => (window.requestIdleCallback ?? setTimeout)(() => resolve(m), { timeout: 1000 }))).then((m) => {
+    if (C.robot !== mine) return;
     const t = performance.now();
     const model = m.generate(mine.urdf, { symbolic: false });
-    ctx.measure('page: live model generated', t);
-    if (st !== mine || model.dofNames.join('\n') !== mine.dofNames.join('\n')) {
+    C.ctx.measure('page: live model generated', t);
+    if (C.robot !== mine || model.dofNames.join('\n') !== mine.dofNames.join('\n')) {
       model.free();
       return;
     }
-    local = { st: mine, model };
+    C.local = { robot: mine, model };
     $('live').dataset.where = 'page';
-  }).catch((e) => ctx.measure(`page: live model unavailable (${e.message})`, performance.now()));
+  }).catch((e) => C.ctx.measure(`page: live model unavailable (${e.message})`, performance.now()));
+}
+
+/** The state handed to Model.eval (copies: the sliders may move before the numbers are shown). */
+const snapshot = (robot) => ({ q: Float64Array.from(robot.q), dq: Float64Array.from(robot.dq), ddq: Float64Array.from(robot.ddq) });
+
+function record(t0, rec) {
+  if (t0 == null) return;
+  C.ctx.timings.live.push({ ms: performance.now() - t0, ...rec });
+  if (C.ctx.timings.live.length > 500) C.ctx.timings.live.shift();
 }
 
 function runLocal() {
-  const t0 = inputT ?? performance.now();
-  inputT = null;
-  const q = Array.from(st.q);
-  const dq = Array.from(st.dq);
-  const ddq = Array.from(st.ddq);
+  const robot = C.robot;
+  const t0 = C.inputT ?? performance.now();
+  C.inputT = null;
+  const s = snapshot(robot);
   try {
     const t = performance.now();
-    const r = local.model.eval(st.q, st.dq, st.ddq);
+    if (robot.closed) {
+      const out = closedStep(C.local.model, robot.closed, robot.good, s.q, s.dq, s.ddq);
+      const evalMs = performance.now() - t;
+      showClosed(robot, out, s);
+      record(t0, { evalRoundTripMs: 0, evalMs, dof: s.q.length, where: 'page' });
+      return;
+    }
+    const r = C.local.model.eval(s.q, s.dq, s.ddq);
     const evalMs = performance.now() - t;
-    showLive(r, q, dq, ddq);
-    const now = performance.now();
-    ctx.timings.live.push({ ms: now - t0, evalRoundTripMs: 0, evalMs, dof: q.length, where: 'page' });
-    if (ctx.timings.live.length > 500) ctx.timings.live.shift();
+    showLive(robot, r, s);
+    record(t0, { evalRoundTripMs: 0, evalMs, dof: s.q.length, where: 'page' });
     $('live-status').textContent = '';
   } catch (e) {
     $('live-status').textContent = `Live numbers: ${e.message}`;
@@ -295,122 +178,121 @@ function runLocal() {
 function startEval() {
   startLocal();
   $('live').dataset.where = 'worker';
-  if (!evalWorker || evalWorker.dead) evalWorker = ctx.makeWorker();
-  const mine = st;
+  if (!C.evalWorker || C.evalWorker.dead) C.evalWorker = C.ctx.makeWorker();
+  const mine = C.robot;
   const t = performance.now();
-  evalLoad = evalWorker.call('load', { source: st.source, options: { symbolic: false }, evalOnly: true });
-  evalLoad.then(() => {
-    ctx.measure('eval worker: robot generated', t);
-    if (st === mine) schedule();
+  C.evalLoad = C.evalWorker.call('load', { source: mine.source, options: { symbolic: false }, evalOnly: true });
+  C.evalLoad.then(() => {
+    C.ctx.measure('eval worker: robot generated', t);
+    if (C.robot === mine) schedule();
   }, (e) => {
-    if (st === mine) $('live-status').textContent = `Live numbers unavailable: ${e.message}`;
+    if (C.robot === mine) $('live-status').textContent = `Live numbers unavailable: ${e.message}`;
   });
 }
 
 async function runEval() {
-  if (!st || !evalLoad) return;
-  const mine = st;
-  evalBusy = true;
-  evalDirty = false;
-  const q = Array.from(st.q);
-  const dq = Array.from(st.dq);
-  const ddq = Array.from(st.ddq);
-  const t0 = inputT;
-  inputT = null;
-  let r;
+  const robot = C.robot;
+  if (!robot || !C.evalLoad) return;
+  C.evalBusy = true;
+  C.evalDirty = false;
+  const s = snapshot(robot);
+  const t0 = C.inputT;
+  C.inputT = null;
   try {
-    await evalLoad;
-    if (st !== mine) return;
+    await C.evalLoad;
+    if (C.robot !== robot) return;
     const t = performance.now();
-    r = await evalWorker.call('eval', { q, dq, ddq });
-    if (st !== mine) return;
-    showLive(r, q, dq, ddq);
-    const now = performance.now();
-    if (t0 != null) {
-      const rec = { ms: now - t0, evalRoundTripMs: now - t, evalMs: r.evalMs, dof: q.length };
-      ctx.timings.live.push(rec);
-      if (ctx.timings.live.length > 500) ctx.timings.live.shift();
+    if (robot.closed) {
+      const out = await C.evalWorker.call('evalClosed', { spec: robot.closed, good: robot.good, q: s.q, dq: s.dq, ddq: s.ddq });
+      if (C.robot !== robot) return;
+      showClosed(robot, out, s);
+      record(t0, { evalRoundTripMs: performance.now() - t, evalMs: out.evalMs, dof: s.q.length });
+      return;
     }
+    const r = await C.evalWorker.call('eval', { q: s.q, dq: s.dq, ddq: s.ddq });
+    if (C.robot !== robot) return;
+    showLive(robot, r, s);
+    record(t0, { evalRoundTripMs: performance.now() - t, evalMs: r.evalMs, dof: s.q.length });
     $('live-status').textContent = '';
   } catch (e) {
-    if (st === mine) $('live-status').textContent = `Live numbers: ${e.message}`;
+    if (C.robot === robot) $('live-status').textContent = `Live numbers: ${e.message}`;
   } finally {
-    if (st === mine) {
-      evalBusy = false;
-      if (evalDirty) schedule();
-    } else evalBusy = false;
+    C.evalBusy = false;
+    if (C.robot === robot && C.evalDirty) schedule();
   }
 }
 
-function setBar(row, v, s) {
-  const f = Math.min(1, Math.abs(v) / s) * 50;
-  row.fill.style.width = `${f}%`;
-  row.fill.style.left = v >= 0 ? '50%' : `${50 - f}%`;
-  row.fill.classList.toggle('neg', v < 0);
-}
-
-function showLive(r, q, dq, ddq) {
-  const n = st.dofNames.length;
-  let mt = 0;
-  let mg = 0;
-  for (let i = 0; i < n; i++) {
-    mt = Math.max(mt, Math.abs(r.tau[i]));
-    mg = Math.max(mg, Math.abs(r.g[i]));
-  }
-  // bars on a common scale that only grows (so a bar's length means the same while dragging)
-  scale.tau = Math.max(scale.tau, mt, mg);
-  scale.hg = scale.tau;
-  for (let i = 0; i < n; i++) {
-    const a = st.rows.tau[i];
-    a.num.textContent = fmtNumber(r.tau[i], LIVE_DIGITS);
-    a.num.dataset.value = String(r.tau[i]);
-    setBar(a, r.tau[i], scale.tau);
-    const b = st.rows.hg[i];
-    b.num.textContent = fmtNumber(r.g[i], LIVE_DIGITS);
-    b.num.dataset.value = String(r.g[i]);
-    setBar(b, r.g[i], scale.hg);
-  }
-  if (st.cells) {
-    for (let k = 0; k < st.cells.length; k++) {
-      st.cells[k].textContent = fmtNumber(r.M[k]);
-      st.cells[k].dataset.value = String(r.M[k]);
+/**
+ * A closed chain's update: out = closedStep(...) ({r, guess} of the last pose that closed, and error/at when the
+ * target did not close). The completed pose goes to the view, the passive joints and the numbers; a failure is
+ * said next to the slider moved last, and the last good pose stays.
+ */
+function showClosed(robot, out, s) {
+  const live = $('live');
+  const first = !robot.good;
+  if (out.r) {
+    robot.good = Float64Array.from(out.r.q);
+    showLive(robot, out.r, { q: out.guess, dq: s.dq, ddq: s.ddq });
+    showPassive(robot, robot.good);
+    C.view?.setJoints(jointValues(robot, robot.good));
+    if (first) {
+      // the first pose that closed may have moved the driven joints from where the sliders were
+      for (const i of robot.closed.active) {
+        robot.q[i] = robot.good[i];
+        setSlider(robot, i);
+      }
     }
   }
-  const live = $('live');
-  live.dataset.evals = String((Number(live.dataset.evals) || 0) + 1);
-  live.dataset.state = JSON.stringify({ q, dq, ddq });
+  $('live-status').textContent = '';
+  if (!out.error) {
+    live.dataset.closure = 'ok';
+    closureMessage(robot, null, null);
+    return;
+  }
+  live.dataset.closure = 'failed';
+  const i = robot.lastMoved ?? robot.closed.active[0];
+  const name = robot.dofNames[i];
+  if (!robot.good) {
+    closureMessage(robot, i, `The loops do not close near this pose, so there is nothing to show: ${out.error}`);
+    return;
+  }
+  // the driven joint asked for, and where on the way there the loops stopped closing
+  const stop = out.at && Math.abs(out.at[i] - s.q[i]) > 1e-12 ? ` (they stop closing between ${fmtJoint(robot, i, robot.good[i])} and ${fmtJoint(robot, i, out.at[i])})` : '';
+  closureMessage(robot, i, `The loops cannot close at ${name} = ${fmtJoint(robot, i, s.q[i])}${stop}; showing the last pose that closes ` +
+    `(${name} = ${fmtJoint(robot, i, robot.good[i])}). ${out.error}`);
 }
 
 /** Digits changed: the matrix follows (tau and h_G keep 12 digits). */
 export function refreshDigits() {
-  if (!st?.cells) return;
-  for (const td of st.cells) if (td.dataset.value != null) td.textContent = fmtNumber(Number(td.dataset.value));
+  refreshLiveDigits(C.robot);
 }
 
 function startView() {
   const host = $('view3d-canvas');
   const note = $('view3d-note');
-  view?.dispose();
-  view = null;
+  const robot = C.robot;
+  C.view?.dispose();
+  C.view = null;
   delete $('view3d').dataset.ready;
   delete host.dataset.rendered;
-  if (!st.urdf) {
+  if (!robot.urdf) {
     note.textContent = 'No URDF text for the 3D view.';
     return;
   }
-  viewModule ??= import('./view3d.js');
-  const mine = st;
-  viewModule.then((m) => {
-    if (st !== mine) return;
+  C.viewModule ??= import('./view3d.js');
+  C.viewModule.then((m) => {
+    if (C.robot !== robot) return;
     if (!m.webglAvailable()) {
       note.textContent = 'This browser has no WebGL: the 3D view is off (the sliders and live numbers still work).';
       return;
     }
     try {
-      view = new m.RobotView(host, st.urdf);
+      const view = new m.RobotView(host, robot.urdf);
+      C.view = view;
       window.symdynView = view; // test hook: symdynView.sample()
       view.setFrames($('frames').checked);
-      view.setJoints(Object.fromEntries(st.dofNames.map((n, i) => [n, st.q[i]])));
+      // a closed chain shows its completed pose (none yet: the tree at the sliders until the first completion)
+      view.setJoints(jointValues(robot, robot.good ?? robot.q));
       note.textContent = view.standIns ? `Links without drawable geometry (meshes are not loaded) are drawn as grey capsules (${view.standIns}).` : '';
       $('view3d').dataset.ready = 'true';
     } catch (e) {

@@ -5,17 +5,18 @@
 // \displaystyle) as an inline block: the browser wraps them at the container's width, so no row is wider than
 // its container at any width (a phone included), and a row never hides addends to the right.
 
-/** Significant digits of displayed coefficients: 6 by default; 0 = full precision. */
-let digits = 6;
+import { page } from './state.js';
+
+/** Significant digits of displayed coefficients (page.settings.digits): 6 by default; 0 = full precision. */
 export function getDigits() {
-  return digits;
+  return page.settings.digits;
 }
 export function setDigits(d) {
-  digits = Math.max(0, Math.min(17, Math.round(Number(d) || 0)));
+  page.settings.digits = Math.max(0, Math.min(17, Math.round(Number(d) || 0)));
 }
 
 /** A number written by the Rust side (decimal notation) at `d` significant digits, LaTeX. */
-export function roundNumber(text, d = digits) {
+export function roundNumber(text, d = getDigits()) {
   if (!d) return text;
   const x = Number(text);
   if (!Number.isFinite(x)) return text;
@@ -31,13 +32,13 @@ export function roundNumber(text, d = digits) {
 }
 
 /** Every decimal number of a LaTeX string at `d` significant digits (integers, indices, are left alone). */
-export function roundLatex(tex, d = digits) {
+export function roundLatex(tex, d = getDigits()) {
   if (!d) return tex;
   return tex.replace(/(?<![\w.])\d+\.\d+(?![\w.])/g, (m) => roundNumber(m, d));
 }
 
 /** A number for the page's text (live values): `d` significant digits, no trailing zeros. */
-export function fmtNumber(x, d = digits) {
+export function fmtNumber(x, d = getDigits()) {
   if (!Number.isFinite(x)) return String(x);
   if (x === 0) return '0';
   if (!d) return String(x);

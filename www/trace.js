@@ -7,11 +7,11 @@
 // the shown model and the open expression), katexReady() -> Promise<katex>, katexOptions, isCancelled(e) }.
 
 import { roundLatex } from './texflow.js';
+import { page } from './state.js';
 import { $, el } from './dom.js';
 
-let deps = null;
+const TR = page.trace; // { deps, shown: { name, steps, pos, timer } }
 
-let traceState = null; // { name, steps, pos, timer }
 const IDENTITY_WORDS = {
   'sin^2 + cos^2 = 1': 'sin² + cos² = 1',
   'k1 sin^2 + k2 cos^2': 'k₁ sin² + k₂ cos² = k₂ + (k₁ − k₂) sin²',
@@ -27,8 +27,8 @@ export async function showTrace(seq, name) {
   const list = $('trace');
   const note = $('trace-note');
   const counts = $('trace-counts');
-  clearInterval(traceState?.timer);
-  traceState = null;
+  clearInterval(TR.shown?.timer);
+  TR.shown = null;
   list.replaceChildren();
   counts.replaceChildren();
   $('trace-controls').hidden = true;
@@ -37,13 +37,13 @@ export async function showTrace(seq, name) {
   note.textContent = `tracing ${name}…`;
   let r;
   try {
-    r = await deps.call('trace', { name });
+    r = await TR.deps.call('trace', { name });
   } catch (e) {
-    if (deps.isCancelled(e)) return;
-    if (deps.current(seq, name)) note.textContent = `No trace for ${name}: ${e.message}`;
+    if (TR.deps.isCancelled(e)) return;
+    if (TR.deps.current(seq, name)) note.textContent = `No trace for ${name}: ${e.message}`;
     return;
   }
-  if (!deps.current(seq, name)) return;
+  if (!TR.deps.current(seq, name)) return;
   if (r?.unavailable) {
     note.textContent = 'The step-by-step trace of the identities needs a newer symdyn module (model.trace); this build has none.';
     list.dataset.ready = 'unavailable';
@@ -51,11 +51,11 @@ export async function showTrace(seq, name) {
   }
   const steps = Array.from(r.steps ?? []);
   const cnt = r.counts instanceof Map ? Object.fromEntries(r.counts) : r.counts ?? {};
-  const katex = await deps.katexReady().catch(() => null);
+  const katex = await TR.deps.katexReady().catch(() => null);
   const tex = (t) => {
     const span = el('span', { class: 'trace-tex' });
     try {
-      if (katex) katex.render(`\\displaystyle ${roundLatex(String(t))}`, span, { ...deps.katexOptions, displayMode: false });
+      if (katex) katex.render(`\\displaystyle ${roundLatex(String(t))}`, span, { ...TR.deps.katexOptions, displayMode: false });
       else span.textContent = String(t);
     } catch {
       span.textContent = String(t);
@@ -122,13 +122,13 @@ export async function showTrace(seq, name) {
   list.append(frag);
   note.textContent = `${steps.length} identity application${steps.length === 1 ? '' : 's'} turned ${name} from its fully developed form into its reduced form${r.truncated ? ' (the first ones listed; the counts are complete)' : ''}. Step through them:`;
   list.dataset.ready = 'true';
-  traceState = { name, steps: [...list.children], pos: -1, timer: 0 };
+  TR.shown = { name, steps: [...list.children], pos: -1, timer: 0 };
   $('trace-controls').hidden = false;
   traceGo(-1);
 }
 
 function traceGo(pos) {
-  const st = traceState;
+  const st = TR.shown;
   if (!st) return;
   st.pos = Math.max(-1, Math.min(st.steps.length - 1, pos));
   st.steps.forEach((li, i) => {
@@ -146,11 +146,11 @@ function traceGo(pos) {
 }
 
 export function setupTrace(d) {
-  deps = d;
-  $('trace-prev').addEventListener('click', () => traceState && traceGo(traceState.pos <= 0 ? traceState.steps.length - 1 : traceState.pos - 1));
-  $('trace-next').addEventListener('click', () => traceState && traceGo(traceState.pos + 1 >= traceState.steps.length ? 0 : traceState.pos + 1));
+  TR.deps = d;
+  $('trace-prev').addEventListener('click', () => TR.shown && traceGo(TR.shown.pos <= 0 ? TR.shown.steps.length - 1 : TR.shown.pos - 1));
+  $('trace-next').addEventListener('click', () => TR.shown && traceGo(TR.shown.pos + 1 >= TR.shown.steps.length ? 0 : TR.shown.pos + 1));
   $('trace-play').addEventListener('click', () => {
-    const st = traceState;
+    const st = TR.shown;
     if (!st) return;
     if (st.timer) {
       clearInterval(st.timer);

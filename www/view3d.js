@@ -276,7 +276,8 @@ export class RobotView {
     }
   }
 
-  /** Render now and count the pixels that differ from the background (a test hook: no preserveDrawingBuffer). */
+  /** Render now, count the pixels that differ from the background and hash them all (a test hook: no
+   * preserveDrawingBuffer). */
   sample() {
     this.render();
     const c = this.canvas;
@@ -289,8 +290,12 @@ export class RobotView {
     const bg = new THREE.Color(BACKGROUND);
     const b = [bg.r * 255, bg.g * 255, bg.b * 255];
     let diff = 0;
-    for (let i = 0; i < px.length; i += 4) if (Math.abs(px[i] - b[0]) + Math.abs(px[i + 1] - b[1]) + Math.abs(px[i + 2] - b[2]) > 30) diff++;
-    return { diff, total: px.length / 4, width: k.width, height: k.height };
+    let hash = 0x811c9dc5; // FNV-1a of the pixels: tells a changed picture from the same one
+    for (let i = 0; i < px.length; i += 4) {
+      if (Math.abs(px[i] - b[0]) + Math.abs(px[i + 1] - b[1]) + Math.abs(px[i + 2] - b[2]) > 30) diff++;
+      hash = Math.imul(hash ^ (px[i] | (px[i + 1] << 8) | (px[i + 2] << 16)), 16777619) >>> 0;
+    }
+    return { diff, hash, total: px.length / 4, width: k.width, height: k.height };
   }
 
   dispose() {

@@ -24,6 +24,8 @@
 //                        own: the equation named `name` (an output P_i is a variable of the Newton–Euler graph)
 //                   {req, op: 'export', target}
 //                   {req, op: 'eval', q, dq, ddq}            {tau, M, g, n, C} (Float64Array; M and C row-major)
+//                   {req, op: 'evalClosed', spec, good, q, dq, ddq}   a closed chain's live update (closedchain.js
+//                        closedStep: assemble, or follow from the completed pose `good`): {r, guess, error?, at?}
 //                   {req, op: 'trace', name}                 model.trace(name), or {unavailable: true} without it
 //                   a load with evalOnly: true makes no shadow model (the page's eval worker)
 //   worker -> page  {req, progress: {stage, phase, done, total}}
@@ -36,6 +38,7 @@
 // Messages are handled strictly in arrival order.
 
 import init, { generate, reduce, exportModel, bundledRobots, version } from './pkg/symdyn.js';
+import { closedStep } from './closedchain.js';
 
 const EXPORT_TARGETS = {
   c: 'text/x-c',
@@ -390,6 +393,13 @@ function handle(msg) {
       const t = performance.now();
       const r = model.eval(Float64Array.from(msg.q), Float64Array.from(msg.dq), Float64Array.from(msg.ddq));
       return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C, evalMs: performance.now() - t };
+    }
+    case 'evalClosed': {
+      // a closed chain's live numbers at its completed pose (never throws for a loop that cannot close)
+      if (!model) throw new Error('no model loaded');
+      const t = performance.now();
+      const out = closedStep(model, msg.spec, msg.good, Float64Array.from(msg.q), Float64Array.from(msg.dq), Float64Array.from(msg.ddq));
+      return { ...out, evalMs: performance.now() - t };
     }
     case 'trace': {
       // phase 3 replayed on one expression (model.trace, when the module has it)

@@ -1,0 +1,117 @@
+// The live numbers of the classroom: #live-tau (τ = P), #live-hg (h_G) per joint as bars and numbers, and
+// #live-H (H(q)) as a matrix, at the state the sliders set. Test hooks: `#live-tau [data-joint="JOINT"]` whose
+// text is τ of that joint at 12 significant digits (data-value holds every digit); `#live` has data-evals (the
+// number of evaluations shown) and data-state (the {q, dq, ddq} given to Model.eval for the numbers shown).
+
+import { fmtNumber } from './texflow.js';
+import { page } from './state.js';
+import { $, el } from './dom.js';
+
+const LIVE_DIGITS = 12; // the live values' text (tests compare it with `symdyn eval` within 1e-9)
+const H_MAX_DOF = 30; // H(q) shown as a matrix up to this size
+
+function barRow(kind, name, i, passive) {
+  const fill = el('span', { class: 'live-fill' });
+  const num = el('span', { class: 'live-num', text: '…' });
+  num.dataset.joint = name;
+  const label = el('span', { class: 'live-name' }, el('span', { class: 'q-sym', text: `${kind === 'tau' ? 'τ' : 'hG'}${i + 1}` }), ' ', el('span', { class: 'joint-name', text: name }));
+  // τ at a passive joint is 0 by definition (no actuator): said, not only shown
+  if (passive && kind === 'tau') label.append(' ', el('span', { class: 'passive-tag', text: '(passive)' }));
+  return {
+    row: el('div', { class: `live-row ${kind}${passive ? ' passive' : ''}` },
+      label,
+      el('span', { class: 'live-bar', 'aria-hidden': 'true' }, el('span', { class: 'live-zero' }), fill),
+      num),
+    fill,
+    num,
+  };
+}
+
+/** Rows for τ and h_G and the cells of H(q) for `robot` (numbers come with showLive). */
+export function buildLive(robot) {
+  const tau = $('live-tau');
+  const hg = $('live-hg');
+  robot.rows = { tau: [], hg: [] };
+  tau.replaceChildren();
+  hg.replaceChildren();
+  const passive = new Set(robot.closed?.passive ?? []);
+  robot.dofNames.forEach((name, i) => {
+    const a = barRow('tau', name, i, passive.has(i));
+    tau.append(a.row);
+    robot.rows.tau.push(a);
+    const b = barRow('hg', name, i, passive.has(i));
+    hg.append(b.row);
+    robot.rows.hg.push(b);
+  });
+  const H = $('live-H');
+  H.replaceChildren();
+  robot.cells = null;
+  const n = robot.dofNames.length;
+  if (n > H_MAX_DOF) {
+    H.append(el('p', { class: 'note', text: `H(q) is ${n}×${n}: too large to show here; its entries are the expressions H_ij below.` }));
+    return;
+  }
+  const table = el('table', { class: 'matrix', 'aria-label': 'H(q) at the sliders’ position' });
+  const tbody = el('tbody');
+  robot.cells = [];
+  for (let r = 0; r < n; r++) {
+    const tr = el('tr');
+    for (let c = 0; c < n; c++) {
+      const td = el('td', { text: '…' });
+      td.dataset.row = String(r + 1);
+      td.dataset.col = String(c + 1);
+      tr.append(td);
+      robot.cells.push(td);
+    }
+    tbody.append(tr);
+  }
+  table.append(tbody);
+  H.append(el('div', { class: 'matrix-wrap' }, table));
+}
+
+function setBar(row, v, s) {
+  const f = Math.min(1, Math.abs(v) / s) * 50;
+  row.fill.style.width = `${f}%`;
+  row.fill.style.left = v >= 0 ? '50%' : `${50 - f}%`;
+  row.fill.classList.toggle('neg', v < 0);
+}
+
+/** The numbers of an eval result r ({tau, g, M}) at `state` ({q, dq, ddq}: what Model.eval was given). */
+export function showLive(robot, r, state) {
+  const scale = page.classroom.scale;
+  const n = robot.dofNames.length;
+  let mt = 0;
+  let mg = 0;
+  for (let i = 0; i < n; i++) {
+    mt = Math.max(mt, Math.abs(r.tau[i]));
+    mg = Math.max(mg, Math.abs(r.g[i]));
+  }
+  // bars on a common scale that only grows (so a bar's length means the same while dragging)
+  scale.tau = Math.max(scale.tau, mt, mg);
+  scale.hg = scale.tau;
+  for (let i = 0; i < n; i++) {
+    const a = robot.rows.tau[i];
+    a.num.textContent = fmtNumber(r.tau[i], LIVE_DIGITS);
+    a.num.dataset.value = String(r.tau[i]);
+    setBar(a, r.tau[i], scale.tau);
+    const b = robot.rows.hg[i];
+    b.num.textContent = fmtNumber(r.g[i], LIVE_DIGITS);
+    b.num.dataset.value = String(r.g[i]);
+    setBar(b, r.g[i], scale.hg);
+  }
+  if (robot.cells) {
+    for (let k = 0; k < robot.cells.length; k++) {
+      robot.cells[k].textContent = fmtNumber(r.M[k]);
+      robot.cells[k].dataset.value = String(r.M[k]);
+    }
+  }
+  const live = $('live');
+  live.dataset.evals = String((Number(live.dataset.evals) || 0) + 1);
+  live.dataset.state = JSON.stringify({ q: Array.from(state.q), dq: Array.from(state.dq), ddq: Array.from(state.ddq) });
+}
+
+/** Digits changed: the matrix follows (tau and h_G keep 12 digits). */
+export function refreshLiveDigits(robot) {
+  if (!robot?.cells) return;
+  for (const td of robot.cells) if (td.dataset.value != null) td.textContent = fmtNumber(Number(td.dataset.value));
+}

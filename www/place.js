@@ -1,0 +1,64 @@
+// Keeping the student's place: the scroll position and the open entries across a mode switch, a new robot or
+// the filter; the URL hash (#robot=…&mode=…&expr=…) holds robot, mode and the open expression, so a lecturer
+// can share a link, and a hash edited on the open page shows what it names.
+
+import { showFeatured } from './featured.js';
+import { loadRobot } from './loading.js';
+import { page } from './state.js';
+import { $ } from './dom.js';
+
+const loads = page.load;
+
+/** Scroll position and open entries, so a mode switch, a new robot or the filter keeps the student's place. */
+export function savePlace() {
+  const open = [...document.querySelectorAll('#expr-list details.expr[open]')].map((d) => d.dataset.name).filter(Boolean);
+  return { y: window.scrollY, open, listHeight: $('expressions').offsetHeight };
+}
+
+/** Back to a place from savePlace(), in the new list. */
+export function restorePlace(place) {
+  // the new list keeps the old one's height until its open entries have rendered again, so the scroll position
+  // stays where it was
+  const section = $('expressions');
+  section.style.minHeight = `${place.listHeight}px`;
+  clearTimeout(page.place.minHeightTimer);
+  page.place.minHeightTimer = setTimeout(() => (section.style.minHeight = ''), 20000);
+  for (const name of place.open) {
+    const d = page.list.entries.get(name);
+    if (d && !d.open) d.open = true;
+  }
+  const y = place.y;
+  window.scrollTo(0, y);
+  requestAnimationFrame(() => window.scrollTo(0, y));
+}
+
+/** The shown robot, mode and open expression into the URL hash (no history entry). */
+export function writeHash() {
+  if (!loads.shown) return;
+  const h = new URLSearchParams();
+  if (loads.shown.source.kind === 'bundled') h.set('robot', loads.shown.source.id);
+  h.set('mode', loads.shown.options.symbolic ? 'symbolic' : 'numeric');
+  if (page.place.openExpr) h.set('expr', page.place.openExpr);
+  const text = `#${h.toString()}`;
+  if (location.hash !== text) history.replaceState(null, '', text);
+}
+
+/** A link edited or followed on the open page (#robot=…&mode=…&expr=…): show what it names. */
+export function onHashChange() {
+  if (!loads.shown) return;
+  const h = new URLSearchParams(location.hash.slice(1));
+  const mode = h.get('mode') === 'symbolic' ? 'symbolic' : 'numeric';
+  const robot = h.get('robot');
+  const expr = h.get('expr');
+  if (expr && /^[A-Za-z]{1,2}[0-9_]{1,12}$/.test(expr)) page.place.openExpr = expr;
+  const radio = document.querySelector(`input[name=mode][value=${mode}]`);
+  const sameMode = (mode === 'symbolic') === !!loads.shown.options.symbolic;
+  const option = robot ? [...$('robot-select').options].find((o) => o.value === robot) : null;
+  const sameRobot = !option || (loads.shown.source.kind === 'bundled' && loads.shown.source.id === robot);
+  if (!sameMode) radio.checked = true;
+  if (!sameRobot || !sameMode) {
+    const source = option ? { kind: 'bundled', id: option.value } : loads.shown.source;
+    if (option) $('robot-select').value = option.value;
+    loadRobot(source, option ? option.textContent : loads.shown.label);
+  } else showFeatured(loads.shown.seq, null);
+}
