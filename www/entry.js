@@ -85,7 +85,8 @@ export async function openExpression(d, name, body) {
     // long: the reduced form (usually far shorter) is shown at once, the developed one when asked
     if (addends > MAX_RENDER_ADDENDS && !(r.info.reduced && reducedAddends <= MAX_RENDER_ADDENDS)) return renderTooLong(name, body, r.info);
     body.replaceChildren(el('p', { class: 'note', text: 'fetching the LaTeX…' }));
-    latex = await workers.model.call('latex', { name });
+    // a developed form typeset on request only is fetched then (the PUMA's P1: 3,820 addends, 0.4 MB)
+    latex = await workers.model.call('latex', { name, parts: developedAddends > HUGE_ADDENDS ? ['reduced'] : ['developed', 'reduced'] });
     if (loads.shown?.seq !== seq) throw new Cancelled();
   }
   body.replaceChildren();
@@ -109,7 +110,15 @@ export async function openExpression(d, name, body) {
   if (developedAddends > HUGE_ADDENDS) {
     // on request only (the entry counts as rendered: a load never waits for this click)
     const btn = el('button', { type: 'button', class: 'render-developed', text: `Render the ${developedAddends} developed addends (may take a while)` });
-    btn.addEventListener('click', () => renderTex(a, latex.developed), { once: true });
+    btn.addEventListener('click', async () => {
+      btn.disabled = true;
+      try {
+        const developed = latex.developed ?? (await workers.model.call('latex', { name, parts: ['developed'] })).developed;
+        await renderTex(a, developed);
+      } catch (e) {
+        if (!(e instanceof Cancelled)) a.replaceChildren(el('p', { class: 'error-inline', text: e.message }));
+      }
+    }, { once: true });
     a.append(btn);
     return;
   }

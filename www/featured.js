@@ -4,7 +4,7 @@
 import { SMALL_DOF, FEATURED_MAX_ADDENDS, FEATURED_REDUCED_MAX, TRACE_MAX_ADDENDS } from './limits.js';
 import { showMatrices } from './matrices.js';
 import { writeHash } from './place.js';
-import { katexReady, renderTex } from './tex.js';
+import { katexReady, renderTex, typesetComplete } from './tex.js';
 import { T, measure } from './timings.js';
 import { showTrace } from './trace.js';
 import { Cancelled } from './workers.js';
@@ -66,7 +66,7 @@ export async function showFeatured(seq, given, auto = false) {
     if (loads.shown?.seq !== seq || page.place.openExpr !== name) return;
     if (!r.tooLarge && !r.latex && r.info?.reduced && r.info.reduced.addends <= FEATURED_REDUCED_MAX) {
       // a long developed form with a short reduced one: the reduced one is shown
-      const l = await workers.model.call('latex', { name });
+      const l = await workers.model.call('latex', { name, parts: ['reduced'] });
       if (loads.shown?.seq !== seq || page.place.openExpr !== name) return;
       r = { ...r, latex: l };
     }
@@ -95,8 +95,18 @@ export async function showFeatured(seq, given, auto = false) {
     if (e instanceof Cancelled) return;
     box.replaceChildren(el('p', { class: 'error-inline', text: e.message }));
   }
-  if (loads.shown?.seq === seq && page.place.openExpr === name && !r?.tooLarge && (r?.info?.developed?.addends ?? 0) <= TRACE_MAX_ADDENDS) showTrace(seq, name);
-  else if (loads.shown?.seq === seq && page.place.openExpr === name) {
+  const current = () => loads.shown?.seq === seq && page.place.openExpr === name;
+  if (current() && !r?.tooLarge && (r?.info?.developed?.addends ?? 0) <= TRACE_MAX_ADDENDS) {
+    // an expression opened in the list is typeset there first: the trace wants the main thread too, and its
+    // reply is large (2,748 steps for the PUMA's P1)
+    const entry = page.list.entries.get(name);
+    if (entry?.open) {
+      await Promise.allSettled([...page.list.inflight]);
+      await typesetComplete(entry);
+      if (!current()) return;
+    }
+    showTrace(seq, name);
+  } else if (loads.shown?.seq === seq && page.place.openExpr === name) {
     $('trace').replaceChildren();
     $('trace-counts').replaceChildren();
     $('trace-controls').hidden = true;

@@ -49,7 +49,7 @@ export const page = {
   /** The phase-3 trace of the open expression (trace.js). */
   trace: {
     deps: null, // { call, current, katexReady, katexOptions, isCancelled }
-    shown: null, // { name, steps, pos, timer }
+    shown: null, // { name, total, items (the li listed so far), more(n), pos, timer }
   },
   /** The classroom: sliders, live numbers, 3D view (classroom.js, sliders.js, live.js). */
   classroom: {

@@ -62,7 +62,8 @@ export function katexInto(katex, target, src, tex) {
   }
 }
 
-/** Typeset rawTex into target (at the chosen significant digits; kept for a change of them). */
+/** Typeset rawTex into target (at the chosen significant digits; kept for a change of them). Returns when the
+ * first screenful is in; target._complete when all of it is. */
 export async function renderTex(target, rawTex) {
   target._tex = rawTex; // kept for a change of the digits (rerenderDigits)
   target.classList.add('tex-rendered');
@@ -79,15 +80,18 @@ export async function renderTex(target, rawTex) {
   // a sum of addends: one inline block per addend, wrapped at the container's width (texflow.js)
   // the rest of a long sum right after the first screenful, a chunk per task (ahead of the background queue,
   // which holds graph entries)
+  // target._complete: resolves when the last slice is in (renderTex itself returns after the first screenful)
   let chain = Promise.resolve();
   const later = (run) => {
     chain = chain.then(() => new Promise((resolve) => setTimeout(() => {
       if (target.isConnected) run();
       resolve();
     }, 0)));
+    target._complete = chain;
   };
+  target._complete = chain;
   try {
-    if (renderFlow(katex, target, rawTex, { schedule: later, first: 60, chunk: 40 })) return;
+    if (renderFlow(katex, target, rawTex, { schedule: later, first: 60 })) return;
   } catch (e) {
     target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: `KaTeX could not render this: ${e.message}` }));
     return;
@@ -114,4 +118,16 @@ export async function renderTex(target, rawTex) {
     queueBackground(target, run);
   }
   runBackground();
+}
+
+/** Resolves when every typesetting in `el` (renderTex, its later slices included) is complete. */
+export async function typesetComplete(el) {
+  for (;;) {
+    const pending = [...(el?.querySelectorAll('.tex-rendered') ?? [])].map((t) => t._complete).filter(Boolean);
+    if (!pending.length) return;
+    await Promise.allSettled(pending);
+    // a slice may have scheduled another: done when nothing changed
+    const again = [...el.querySelectorAll('.tex-rendered')].map((t) => t._complete).filter(Boolean);
+    if (again.every((p, i) => p === pending[i]) && again.length === pending.length) return;
+  }
 }

@@ -101,9 +101,12 @@ export function pieceHtml(katex, tex) {
 
 /**
  * Render an expression as addends that wrap at the container's width. Returns false when the LaTeX is not the
- * aligned-sum shape (the caller renders it whole). `schedule(fn)` runs later chunks (the page's idle queue).
+ * aligned-sum shape (the caller renders it whole). The first `first` addends (a screenful) now; the rest by
+ * `schedule(fn)` (a later task) in slices of up to `sliceMs` of typesetting each, every slice inserted at once.
+ * Each insertion costs a style, layout and paint of the page (~50-170 ms for the PUMA's page in SwiftShader,
+ * far more than typesetting 40 addends), so the rest comes in as few insertions as the slice allows.
  */
-export function renderFlow(katex, target, tex, { first = 60, chunk = 200, schedule } = {}) {
+export function renderFlow(katex, target, tex, { first = 60, sliceMs = 200, schedule } = {}) {
   const split = splitAddends(tex);
   if (!split) return false;
   const { lhs, addends } = split;
@@ -115,21 +118,23 @@ export function renderFlow(katex, target, tex, { first = 60, chunk = 200, schedu
   head.innerHTML = pieceHtml(katex, `${roundLatex(lhs)} =`);
   box.append(head);
   target.replaceChildren(box);
-  const add = (from, to) => {
-    if (!box.isConnected && from) return;
-    let html = '';
-    // after the first addend a sign is binary ({} + a): KaTeX spaces it as in the whole sum
-    addends.slice(from, to).forEach((a, k) => {
-      const tex = from + k > 0 && /^[+-]/.test(a) ? `{}${a}` : a;
-      html += `<span class="tex-addend">${pieceHtml(katex, roundLatex(tex))}</span> `;
-    });
-    box.insertAdjacentHTML('beforeend', html);
+  // after the first addend a sign is binary ({} + a): KaTeX spaces it as in the whole sum
+  const piece = (k) => {
+    const a = addends[k];
+    return `<span class="tex-addend">${pieceHtml(katex, roundLatex(k > 0 && /^[+-]/.test(a) ? `{}${a}` : a))}</span> `;
   };
-  add(0, first);
-  for (let from = first; from < addends.length; from += chunk) {
-    const f = from;
-    if (schedule) schedule(() => add(f, f + chunk));
-    else add(f, f + chunk);
-  }
+  let next = 0;
+  const add = (budgetMs, upTo) => {
+    if (!box.isConnected && next) return;
+    const t = performance.now();
+    let html = '';
+    while (next < upTo && (performance.now() - t < budgetMs || !html)) html += piece(next++);
+    box.insertAdjacentHTML('beforeend', html);
+    if (next < addends.length) {
+      if (schedule) schedule(() => add(sliceMs, addends.length));
+      else add(Infinity, addends.length);
+    }
+  };
+  add(Infinity, Math.min(first, addends.length));
   return true;
 }

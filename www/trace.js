@@ -10,7 +10,8 @@ import { roundLatex } from './texflow.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
 
-const TR = page.trace; // { deps, shown: { name, steps, pos, timer } }
+const TR = page.trace; // { deps, shown: { name, total, items (the li made so far), more(n), pos, timer } }
+const LI_BATCH = 200; // steps listed at once; more as the list is scrolled to its end or played
 
 const IDENTITY_WORDS = {
   'sin^2 + cos^2 = 1': 'sin² + cos² = 1',
@@ -34,6 +35,7 @@ export async function showTrace(seq, name) {
   $('trace-controls').hidden = true;
   list.dataset.name = name;
   delete list.dataset.ready;
+  delete list.dataset.steps;
   note.textContent = `tracing ${name}…`;
   let r;
   try {
@@ -107,22 +109,36 @@ export async function showTrace(seq, name) {
       else hi = mid;
     }
     for (let i = lo; i < items.length && items[i].offsetTop - list.offsetTop <= bottom; i++) fill(items[i]);
+    // the list grows as it is scrolled to its end (a trace can have thousands of steps)
+    if (top + list.clientHeight > list.scrollHeight - 600) more(LI_BATCH);
   };
   list.onscroll = () => {
     if (!pending) pending = requestAnimationFrame(fillVisible);
   };
-  const frag = document.createDocumentFragment();
-  steps.forEach((s, i) => {
-    const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
-    li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
-    li._fill = () => fill(li);
-    if (i < 8) fill(li);
-    frag.append(li);
-  });
-  list.append(frag);
+  const items = [];
+  const more = (n) => {
+    const from = items.length;
+    const to = Math.min(steps.length, from + n);
+    if (from >= to) return;
+    const frag = document.createDocumentFragment();
+    const pos = TR.shown?.pos ?? -1;
+    for (let i = from; i < to; i++) {
+      const s = steps[i];
+      const li = el('li', { class: 'trace-step', dataset: { identity: s.identity, step: String(i + 1) } });
+      li.append(el('div', { class: 'trace-id' }, el('span', { class: 'trace-n', text: `${i + 1}.` }), ' ', el('strong', { text: IDENTITY_WORDS[s.identity] ?? s.identity })));
+      li._fill = () => fill(li);
+      if (i < 8) fill(li);
+      if (pos >= 0 && i > pos) li.classList.add('future');
+      frag.append(li);
+      items.push(li);
+    }
+    list.append(frag);
+  };
+  more(LI_BATCH);
+  list.dataset.steps = String(steps.length);
   note.textContent = `${steps.length} identity application${steps.length === 1 ? '' : 's'} turned ${name} from its fully developed form into its reduced form${r.truncated ? ' (the first ones listed; the counts are complete)' : ''}. Step through them:`;
   list.dataset.ready = 'true';
-  TR.shown = { name, steps: [...list.children], pos: -1, timer: 0 };
+  TR.shown = { name, total: steps.length, items, more, pos: -1, timer: 0 };
   $('trace-controls').hidden = false;
   traceGo(-1);
 }
@@ -130,15 +146,16 @@ export async function showTrace(seq, name) {
 function traceGo(pos) {
   const st = TR.shown;
   if (!st) return;
-  st.pos = Math.max(-1, Math.min(st.steps.length - 1, pos));
-  st.steps.forEach((li, i) => {
+  st.pos = Math.max(-1, Math.min(st.total - 1, pos));
+  if (st.pos >= st.items.length) st.more(st.pos + 1 - st.items.length + LI_BATCH);
+  st.items.forEach((li, i) => {
     li.classList.toggle('current', i === st.pos);
     li.classList.toggle('future', st.pos >= 0 && i > st.pos);
   });
-  $('trace-pos').textContent = st.pos < 0 ? `${st.steps.length} step${st.steps.length === 1 ? '' : 's'} (all shown)` : `step ${st.pos + 1} of ${st.steps.length}`;
+  $('trace-pos').textContent = st.pos < 0 ? `${st.total} step${st.total === 1 ? '' : 's'} (all shown)` : `step ${st.pos + 1} of ${st.total}`;
   if (st.pos >= 0) {
-    st.steps[st.pos]._fill?.();
-    const li = st.steps[st.pos];
+    const li = st.items[st.pos];
+    li._fill?.();
     const list = li.parentElement;
     // scroll the list only (never the page)
     if (list && (li.offsetTop < list.scrollTop || li.offsetTop + li.offsetHeight > list.scrollTop + list.clientHeight)) list.scrollTop = li.offsetTop - list.offsetTop - 8;
@@ -147,8 +164,8 @@ function traceGo(pos) {
 
 export function setupTrace(d) {
   TR.deps = d;
-  $('trace-prev').addEventListener('click', () => TR.shown && traceGo(TR.shown.pos <= 0 ? TR.shown.steps.length - 1 : TR.shown.pos - 1));
-  $('trace-next').addEventListener('click', () => TR.shown && traceGo(TR.shown.pos + 1 >= TR.shown.steps.length ? 0 : TR.shown.pos + 1));
+  $('trace-prev').addEventListener('click', () => TR.shown && traceGo(TR.shown.pos <= 0 ? TR.shown.total - 1 : TR.shown.pos - 1));
+  $('trace-next').addEventListener('click', () => TR.shown && traceGo(TR.shown.pos + 1 >= TR.shown.total ? 0 : TR.shown.pos + 1));
   $('trace-play').addEventListener('click', () => {
     const st = TR.shown;
     if (!st) return;
@@ -159,9 +176,9 @@ export function setupTrace(d) {
       return;
     }
     $('trace-play').textContent = '⏸ Pause';
-    if (st.pos >= st.steps.length - 1) traceGo(-1);
+    if (st.pos >= st.total - 1) traceGo(-1);
     st.timer = setInterval(() => {
-      if (st.pos >= st.steps.length - 1) {
+      if (st.pos >= st.total - 1) {
         clearInterval(st.timer);
         st.timer = 0;
         $('trace-play').textContent = '▶ Play';

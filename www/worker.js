@@ -17,7 +17,8 @@
 //                   {req, op: 'expr', name, maxLatexAddends}   develop one expression (progress per graph node) and,
 //                        when small enough, its reduced form; result {info, latex?: {developed, reduced?}} or
 //                        {info, tooLarge: true, message} when it is over the size budget / work limit
-//                   {req, op: 'latex', name}                   {developed, reduced?} of a developed expression
+//                   {req, op: 'latex', name, parts?}           {developed, reduced?} of a developed expression
+//                        (parts: ['developed'] or ['reduced'] leaves the other out, null)
 //                   {req, op: 'graphNames'}                    {newton_euler: [name], reduced: [name], errors: [msg]}
 //                   {req, op: 'graph', which: 'newton_euler' | 'reduced', index}
 //                   {req, op: 'graphSlice', which, from, to, name?}   {total, equations: [{name, latex}], own?}
@@ -336,12 +337,13 @@ function expr({ req, name, maxLatexAddends }) {
   return out;
 }
 
-function latexOf(name, reducedFrom) {
+/** {developed, reduced} LaTeX of an expression; `parts` leaves out what the page will not typeset (null). */
+function latexOf(name, reducedFrom, parts = ['developed', 'reduced']) {
   const info = infos.get(name);
   if (reducedFrom === undefined) reducedFrom = info?.reduced ? (model.reduced ? model : shadow) : null;
   return {
-    developed: model.latex(name, 'developed'),
-    reduced: reducedFrom ? reducedFrom.latex(name, 'reduced') : null,
+    developed: parts.includes('developed') ? model.latex(name, 'developed') : null,
+    reduced: reducedFrom && parts.includes('reduced') ? reducedFrom.latex(name, 'reduced') : null,
   };
 }
 
@@ -361,7 +363,7 @@ function handle(msg) {
       return expr(msg);
     case 'latex': {
       if (!model) throw new Error('no model loaded');
-      return latexOf(msg.name);
+      return latexOf(msg.name, undefined, msg.parts);
     }
     case 'graphNames': {
       if (!model) throw new Error('no model loaded');
