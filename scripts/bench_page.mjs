@@ -12,8 +12,8 @@
 //           click -> every addend typeset -> the next frame painted; with where the time went: the worker's
 //           develop, KaTeX calls (count, ms), style recalculations and layouts (count, ms, from the DevTools
 //           protocol's Performance.getMetrics), script time, and the trace's steps
-//   shots   screenshots of the laptop (1366 x 768) and phone (390 x 844) layouts, planar 2R, into
-//           docs/screenshots/ (PNG)
+//   shots   screenshots of the laptop (1366 x 768) and phone (390 x 844) layouts, planar 2R, and of the
+//           classroom with the four-bar (its crank at 1.2 rad), into docs/screenshots/ (PNG)
 // N runs per figure (default 3; or $BENCH_N). --www serves another copy of the page (a 'before' of a change:
 // `git archive REV www | tar -x -C DIR`, then copy www/pkg and www/vendor into DIR/www). Needs: scripts/build-wasm.sh done (www/pkg, www/vendor),
 // /usr/bin/chromium (or $SYMDYN_CHROMIUM), npm ci (playwright-core).
@@ -186,6 +186,22 @@ async function screenshots(browser, url) {
     const file = path.join(SHOTS, `${name}.png`);
     await page.screenshot({ path: file });
     out.push(path.relative(ROOT, file));
+    if (name.startsWith('laptop')) {
+      // a closed chain: the four-bar's crank moved, its passive joints completed
+      const seq = await page.evaluate(() => document.body.dataset.seq);
+      await page.setInputFiles('#file-input', path.join(ROOT, 'tests/data/loops/fourbar.urdf'));
+      await page.waitForFunction((s) => document.body.dataset.seq !== s && document.getElementById('live').dataset.closure === 'ok', seq, { timeout: TIMEOUT });
+      await page.waitForSelector('#view3d[data-ready="true"]', { timeout: TIMEOUT });
+      await page.locator('#sliders input[data-joint="crank"]').evaluate((i) => {
+        i.value = '1.2';
+        i.dispatchEvent(new Event('input', { bubbles: true }));
+      });
+      await page.waitForTimeout(800);
+      await page.locator('#classroom').scrollIntoViewIfNeeded();
+      const f2 = path.join(SHOTS, 'laptop-fourbar.png');
+      await page.locator('#classroom').screenshot({ path: f2 });
+      out.push(path.relative(ROOT, f2));
+    }
     await ctx.close();
   }
   return out;

@@ -236,6 +236,7 @@ function showClosed(robot, out, s) {
     showPassive(robot, robot.good);
     C.view?.setJoints(jointValues(robot, robot.good));
     if (first) {
+      C.view?.fit(); // framed on the closed pose, not the tree's zero pose
       // the first pose that closed may have moved the driven joints from where the sliders were
       for (const i of robot.closed.active) {
         robot.q[i] = robot.good[i];
@@ -293,6 +294,7 @@ function startView() {
       view.setFrames($('frames').checked);
       // a closed chain shows its completed pose (none yet: the tree at the sliders until the first completion)
       view.setJoints(jointValues(robot, robot.good ?? robot.q));
+      if (robot.good) view.fit();
       note.textContent = view.standIns ? `Links without drawable geometry (meshes are not loaded) are drawn as grey capsules (${view.standIns}).` : '';
       $('view3d').dataset.ready = 'true';
     } catch (e) {

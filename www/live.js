@@ -15,8 +15,6 @@ function barRow(kind, name, i, passive) {
   const num = el('span', { class: 'live-num', text: '…' });
   num.dataset.joint = name;
   const label = el('span', { class: 'live-name' }, el('span', { class: 'q-sym', text: `${kind === 'tau' ? 'τ' : 'hG'}${i + 1}` }), ' ', el('span', { class: 'joint-name', text: name }));
-  // τ at a passive joint is 0 by definition (no actuator): said, not only shown
-  if (passive && kind === 'tau') label.append(' ', el('span', { class: 'passive-tag', text: '(passive)' }));
   return {
     row: el('div', { class: `live-row ${kind}${passive ? ' passive' : ''}` },
       label,
@@ -35,6 +33,10 @@ export function buildLive(robot) {
   tau.replaceChildren();
   hg.replaceChildren();
   const passive = new Set(robot.closed?.passive ?? []);
+  // τ at a passive joint is 0 by definition (no actuator): said under the bars, the rows marked
+  const note = $('live-tau-note');
+  note.hidden = !passive.size;
+  note.textContent = passive.size ? `τ = 0 at the passive joints (${[...passive].map((i) => robot.dofNames[i]).join(', ')}, in italics): they have no actuator; the loop closure carries their load (σ).` : '';
   robot.dofNames.forEach((name, i) => {
     const a = barRow('tau', name, i, passive.has(i));
     tau.append(a.row);

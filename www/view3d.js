@@ -135,6 +135,9 @@ export class RobotView {
     this.jointId = new Map([...jointNames].map(([id, name]) => [name, id]));
     this.realName = new Map([...jointNames, ...linkNames]);
     this.robot = loader.parse(doc);
+    // the page clamps the sliders itself; a closed chain's passive joints may leave [lower, upper] (a rocker
+    // past -π after a turn of the crank) and must be drawn where the completion put them
+    for (const j of Object.values(this.robot.joints)) j.ignoreLimits = true;
     // URDF is z-up, three.js y-up
     this.root = new THREE.Group();
     this.root.rotation.x = -Math.PI / 2;
@@ -274,6 +277,16 @@ export class RobotView {
       label.style.visibility = off ? 'hidden' : '';
       label.style.transform = `translate(${((p.x + 1) / 2) * w}px, ${((1 - p.y) / 2) * h}px)`;
     }
+  }
+
+  /** A point given in a link's frame (URDF link name, metres), in the scene: a test hook (the loops close). */
+  linkPoint(linkName, xyz) {
+    const id = [...this.realName].find(([i, n]) => n === linkName && this.robot.links[i])?.[0];
+    const link = id && this.robot.links[id];
+    if (!link) return null;
+    link.updateMatrixWorld(true);
+    const p = link.localToWorld(new THREE.Vector3(...xyz));
+    return [p.x, p.y, p.z];
   }
 
   /** Render now, count the pixels that differ from the background and hash them all (a test hook: no

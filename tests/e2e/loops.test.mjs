@@ -134,6 +134,18 @@ test('closed chains in the classroom: the driven sliders move the passive joints
       await page.waitForTimeout(100);
       const px1 = await page.evaluate(() => window.symdynView.sample());
       assert.notEqual(px1.hash, px0.hash, 'the canvas pixels changed');
+      // the 3D view draws the closed pose: the loop's two anchors coincide, also past -π (crank at 2.5 rad turns
+      // the coupler to about -3.8 rad, outside its URDF limits)
+      for (const v of [1.2, 2.5, -2]) {
+        await setSlider('crank', v);
+        const gap = await page.evaluate(() => {
+          const a = window.symdynView.linkPoint('coupler_tip', [0.02, 0, 0]);
+          const b = window.symdynView.linkPoint('rocker', [0.25, 0, 0]);
+          return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        });
+        assert.ok(gap < 1e-9, `crank ${v}: the loop is closed in the 3D view (anchors ${gap} m apart)`);
+        checkAgainstCli('fourbar', await read(), `fourbar-view-${v}`);
+      }
       // a velocity preset: the passive rates come from the completion too
       const e0 = await evals();
       await page.selectOption('#motion-preset', 'both');
