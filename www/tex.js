@@ -80,13 +80,14 @@ export async function renderTex(target, rawTex) {
   // a sum of addends: one inline block per addend, wrapped at the container's width (texflow.js)
   // the rest of a long sum right after the first screenful, a chunk per task (ahead of the background queue,
   // which holds graph entries)
-  // target._complete: resolves when the last slice is in (renderTex itself returns after the first screenful)
+  // each slice after a frame has been painted (so the first screenful, and the first equation of the page, are on
+  // screen before the rest is typeset); target._complete resolves when the last slice is in
   let chain = Promise.resolve();
   const later = (run) => {
-    chain = chain.then(() => new Promise((resolve) => setTimeout(() => {
+    chain = chain.then(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(() => {
       if (target.isConnected) run();
       resolve();
-    }, 0)));
+    }, 0))));
     target._complete = chain;
   };
   target._complete = chain;
