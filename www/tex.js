@@ -77,17 +77,23 @@ export async function renderTex(target, rawTex) {
     target.replaceChildren(el('pre', { class: 'tex-src', text: tex }), el('p', { class: 'error-inline', text: e.message }));
     return;
   }
-  // a sum of addends: one inline block per addend, wrapped at the container's width (texflow.js)
-  // the rest of a long sum right after the first screenful, a chunk per task (ahead of the background queue,
-  // which holds graph entries)
-  // each slice after a frame has been painted (so the first screenful, and the first equation of the page, are on
-  // screen before the rest is typeset); target._complete resolves when the last slice is in
+  // a sum of addends: one inline block per addend, wrapped at the container's width (texflow.js); the rest of a
+  // long sum in slices, one per task (ahead of the background queue, which holds graph entries), the first after
+  // a frame has been painted (so the first screenful, and the page's first equation, are on screen before it);
+  // target._complete resolves when the last slice is in
   let chain = Promise.resolve();
+  let slices = 0;
   const later = (run) => {
-    chain = chain.then(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(() => {
-      if (target.isConnected) run();
-      resolve();
-    }, 0))));
+    const afterFrame = slices++ === 0;
+    chain = chain.then(() => new Promise((resolve) => {
+      const go = () => setTimeout(() => {
+        if (target.isConnected) run();
+        resolve();
+      }, 0);
+      // two frames: a timer posted in the first frame's callbacks (the first-equation-painted mark) runs first
+      if (afterFrame) requestAnimationFrame(() => requestAnimationFrame(go));
+      else go();
+    }));
     target._complete = chain;
   };
   target._complete = chain;

@@ -106,7 +106,7 @@ export function pieceHtml(katex, tex) {
  * Each insertion costs a style, layout and paint of the page (~50-170 ms for the PUMA's page in SwiftShader,
  * far more than typesetting 40 addends), so the rest comes in as few insertions as the slice allows.
  */
-export function renderFlow(katex, target, tex, { first = 60, sliceMs = 200, schedule } = {}) {
+export function renderFlow(katex, target, tex, { first = 60, sliceMs = 250, schedule } = {}) {
   const split = splitAddends(tex);
   if (!split) return false;
   const { lhs, addends } = split;
