@@ -16,7 +16,8 @@
 //           classroom with the four-bar (its crank at 1.2 rad), into docs/screenshots/ (PNG)
 // N runs per figure (default 3; or $BENCH_N). --www serves another copy of the page (a 'before' of a change:
 // `git archive REV www | tar -x -C DIR`, then copy www/pkg and www/vendor into DIR/www). Needs: scripts/build-wasm.sh done (www/pkg, www/vendor),
-// /usr/bin/chromium (or $SYMDYN_CHROMIUM), npm ci (playwright-core).
+// /usr/bin/chromium (or $SYMDYN_CHROMIUM), npm ci (playwright-core). $BENCH_MARKS=1 prints the page's timing marks
+// after the click (p1).
 //
 // Results (this 2-core machine, other builds running; see README "The page"):
 //   see the table printed by the last run, copied into README.md.
@@ -129,10 +130,21 @@ async function pumaP1(browser, url) {
   });
   const d = page.locator('#expr-list details.expr[data-name="P1"]');
   await d.scrollIntoViewIfNeeded();
+  // the scroll's frames done: two frames and 500 ms without a long task
+  await page.evaluate(() => new Promise((resolve) => {
+    let last = performance.now();
+    new PerformanceObserver((l) => (last = Math.max(last, ...l.getEntries().map((e) => e.startTime + e.duration)))).observe({ type: 'longtask' });
+    requestAnimationFrame(() => requestAnimationFrame(() => {
+      const tick = () => (performance.now() - last > 500 ? resolve() : setTimeout(tick, 50));
+      tick();
+    }));
+  }));
   const metrics = async () => Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
   const m0 = await metrics();
   const t0 = await page.evaluate(() => performance.now());
   await d.locator('summary').click();
+  await page.waitForFunction(() => document.querySelector('#expr-list details.expr[data-name="P1"] .after .tex-flow .tex-addend'), null, { timeout: TIMEOUT, polling: 'raf' });
+  const tFirst = await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(() => r(performance.now()), 0))));
   await page.waitForFunction(() => {
     const f = document.querySelector('#expr-list details.expr[data-name="P1"] .after .tex-flow');
     return f && f.querySelectorAll('.tex-addend').length === Number(f.dataset.addends);
@@ -142,6 +154,7 @@ async function pumaP1(browser, url) {
   await page.waitForSelector('#trace[data-name="P1"][data-ready]', { state: 'attached', timeout: TIMEOUT });
   const tTrace = await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(() => r(performance.now()), 0))));
   const m1 = await metrics();
+  if (process.env.BENCH_MARKS) console.log((await page.evaluate((t) => window.symdynTimings.marks.filter((m) => m.end >= t).map((m) => `${Math.round(m.start - t)}..${Math.round(m.end - t)} ${m.name}`), t0)).join('\n'));
   const info = await page.evaluate(() => ({
     katex: window.__katexCalls,
     develop: window.symdynTimings.develops.filter((x) => x.name === 'P1').map((x) => x.ms)[0] ?? null,
@@ -154,6 +167,7 @@ async function pumaP1(browser, url) {
   const dm = (k) => (m1[k] ?? 0) - (m0[k] ?? 0);
   return {
     ms: tAll - t0,
+    firstMs: tFirst - t0,
     traceMs: tTrace - t0,
     developMs: info.develop,
     katexCalls: info.katex.n,
@@ -236,6 +250,7 @@ async function main() {
       console.log(`\nPUMA 560 P1 reduced (${runs[0].addends} addends), click -> every addend painted; median (min–max) of ${N}:\n`);
       console.log(table([
         ['figure', 'value'],
+        ['click -> the first screenful painted, ms', col('firstMs')],
         ['click -> every addend painted, ms', col('ms')],
         ['click -> the trace listed too, ms', col('traceMs')],
         ['develop in the worker (lookup after the background reduction), ms', col('developMs')],
