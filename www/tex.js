@@ -87,7 +87,11 @@ export async function renderTex(target, rawTex) {
     const afterFrame = slices++ === 0;
     chain = chain.then(() => new Promise((resolve) => {
       const go = () => setTimeout(() => {
-        if (target.isConnected) run();
+        try {
+          if (target.isConnected) run();
+        } catch (e) {
+          target.append(el('p', { class: 'error-inline', text: `KaTeX could not render the rest of this: ${e.message}` }));
+        }
         resolve();
       }, 0);
       // two frames: a timer posted in the first frame's callbacks (the first-equation-painted mark) runs first
