@@ -12,15 +12,18 @@
 //           click -> every addend typeset -> the next frame painted; with where the time went: the worker's
 //           develop, KaTeX calls (count, ms), style recalculations and layouts (count, ms, from the DevTools
 //           protocol's Performance.getMetrics), script time, and the trace's steps
-//   shots   screenshots of the laptop (1366 x 768) and phone (390 x 844) layouts, planar 2R, and of the
-//           classroom with the four-bar (its crank at 1.2 rad), into docs/screenshots/ (PNG)
+//   shots   screenshots of the laptop (1366 x 768, light and dark) and phone (390 x 844) layouts, planar 2R, and of
+//           the classroom with the four-bar (its crank at 1.2 rad), into docs/screenshots/ (PNG)
 // N runs per figure (default 3; or $BENCH_N). --www serves another copy of the page (a 'before' of a change:
 // `git archive REV www | tar -x -C DIR`, then copy www/pkg and www/vendor into DIR/www). Needs: scripts/build-wasm.sh done (www/pkg, www/vendor),
 // /usr/bin/chromium (or $SYMDYN_CHROMIUM), npm ci (playwright-core). $BENCH_MARKS=1 prints the page's timing marks
 // after the click (p1).
 //
-// Results (this 2-core machine, other builds running; see README "The page"):
-//   see the table printed by the last run, copied into README.md.
+// Results (this 2-core machine, load average 5-7 from other builds; medians; README "The page"):
+//   load -> first equation painted: planar 2R 1.0 s, PUMA 560 1.8 s
+//   slider -> numbers, Panda arm: median 1.1 ms, p90 2.4 ms, max 10.8 ms (300 moves)
+//   PUMA P1 reduced, click -> first screenful / every addend: 0.6-1.5 s / 1.5-1.8 s
+//     (before the P1 work, same runs, --www of commit 766c64e: 1.7-2.7 s / 2.7-3.6 s)
 import { mkdirSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -188,7 +191,8 @@ async function pumaP1(browser, url) {
 async function screenshots(browser, url) {
   mkdirSync(SHOTS, { recursive: true });
   const out = [];
-  for (const [name, viewport, extra] of [['laptop-1366x768', { width: 1366, height: 768 }, {}], ['phone-390x844', { width: 390, height: 844 }, { isMobile: true, hasTouch: true }]]) {
+  for (const [name, viewport, extra] of [['laptop-1366x768', { width: 1366, height: 768 }, {}], ['phone-390x844', { width: 390, height: 844 }, { isMobile: true, hasTouch: true }],
+    ['laptop-dark-1366x768', { width: 1366, height: 768 }, { colorScheme: 'dark' }]]) {
     const ctx = await browser.newContext({ viewport, deviceScaleFactor: 1, ...extra });
     const page = await ctx.newPage();
     await page.goto(url);
@@ -200,7 +204,7 @@ async function screenshots(browser, url) {
     const file = path.join(SHOTS, `${name}.png`);
     await page.screenshot({ path: file });
     out.push(path.relative(ROOT, file));
-    if (name.startsWith('laptop')) {
+    if (name === 'laptop-1366x768') {
       // a closed chain: the four-bar's crank moved, its passive joints completed
       const seq = await page.evaluate(() => document.body.dataset.seq);
       await page.setInputFiles('#file-input', path.join(ROOT, 'tests/data/loops/fourbar.urdf'));

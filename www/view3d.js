@@ -10,7 +10,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import URDFLoader from 'urdf-loader';
 
-const BACKGROUND = 0xeef1f5;
+const BACKGROUND = 0xeef1f5; // when the host has no background colour (style.css sets --view-bg)
 const STAND_IN = 0x8a96a3;
 
 /** A WebGL2 (or WebGL) context can be made here; false where the browser has none. */
@@ -116,7 +116,14 @@ export class RobotView {
     host.append(this.canvas, this.labels);
     this.renderer.setPixelRatio(this.software ? 1 : Math.min(2, window.devicePixelRatio || 1));
     this.scene = new THREE.Scene();
-    this.scene.background = new THREE.Color(BACKGROUND);
+    // the host's background (style.css: --view-bg, light or dark), again when the colour scheme changes
+    this.scheme = window.matchMedia?.('(prefers-color-scheme: dark)');
+    this.onScheme = () => {
+      this.scene.background = this.backgroundColor();
+      this.requestRender();
+    };
+    this.scheme?.addEventListener?.('change', this.onScheme);
+    this.scene.background = this.backgroundColor();
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 5, 4);
@@ -150,6 +157,12 @@ export class RobotView {
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(host);
     this.resize();
+  }
+
+  /** The host's computed background colour (the scene's), BACKGROUND when it has none. */
+  backgroundColor() {
+    const m = /rgba?\((\d+)[,\s]+(\d+)[,\s]+(\d+)/.exec(getComputedStyle(this.host).backgroundColor);
+    return m ? new THREE.Color(`rgb(${m[1]}, ${m[2]}, ${m[3]})`) : new THREE.Color(BACKGROUND);
   }
 
   /** Characteristic length of the robot: the spread of its joint origins (at least 0.1 m). */
@@ -300,7 +313,7 @@ export class RobotView {
     const g = k.getContext('2d');
     g.drawImage(c, 0, 0);
     const px = g.getImageData(0, 0, k.width, k.height).data;
-    const bg = new THREE.Color(BACKGROUND);
+    const bg = this.scene.background;
     const b = [bg.r * 255, bg.g * 255, bg.b * 255];
     let diff = 0;
     let hash = 0x811c9dc5; // FNV-1a of the pixels: tells a changed picture from the same one
@@ -313,6 +326,7 @@ export class RobotView {
 
   dispose() {
     this.disposed = true;
+    this.scheme?.removeEventListener?.('change', this.onScheme);
     this.resizeObserver.disconnect();
     this.controls.dispose();
     this.scene.traverse((o) => {
