@@ -72,8 +72,9 @@ fn motions(b: &mut Builder, robot: &Robot) -> Vec<Motion> {
     let mut out: Vec<Motion> = Vec::with_capacity(robot.bodies.len());
     let zero = b.c(0.0);
     let z3 = [zero; 3];
+    // the root frame, in the URDF's root link frame (where loop rows and world anchors are)
     let world = Motion {
-        r: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(|row| b.const_vec(row)),
+        r: robot.base_rot.map(|row| b.const_vec(row)),
         p: z3,
         w: z3,
         v: z3,

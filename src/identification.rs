@@ -81,7 +81,7 @@ fn regressor_graph(model: &Model) -> Result<RegressorGraph> {
         .robot
         .bodies
         .iter()
-        .flat_map(|b| b.inertia.as_array())
+        .flat_map(|b| b.parameters().as_array())
         .collect();
     let gnorm = model
         .robot

@@ -203,9 +203,9 @@ impl Builder<'_> {
         symbolic: bool,
         values: &mut Vec<f64>,
     ) -> ([V; 3], V, NodeId) {
-        let vals = body.inertia.as_array();
         let p: Vec<NodeId> = if symbolic {
-            (0..10)
+            let vals = body.parameters().as_array();
+            let vars: Vec<NodeId> = (0..10)
                 .map(|i| {
                     let idx = param(
                         self.s,
@@ -215,9 +215,24 @@ impl Builder<'_> {
                     );
                     self.var(Var::Param(idx))
                 })
-                .collect()
+                .collect();
+            match &body.frame {
+                // the URDF frame's parameters, moved into the internal frame (a constant linear map)
+                Some(change) if change.urdf_parameters => change
+                    .parameter_map()
+                    .iter()
+                    .map(|row| {
+                        let terms: Vec<NodeId> = (0..10)
+                            .filter(|&t| row[t] != 0.0)
+                            .map(|t| self.scale(row[t], vars[t]))
+                            .collect();
+                        self.g.sum(&terms)
+                    })
+                    .collect(),
+                _ => vars,
+            }
         } else {
-            vals.iter().map(|&x| self.c(x)).collect()
+            body.inertia.as_array().iter().map(|&x| self.c(x)).collect()
         };
         let j = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
         (j, [p[6], p[7], p[8]], p[9])

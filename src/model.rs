@@ -29,6 +29,34 @@ pub struct Options {
     pub active: Option<Vec<String>>,
     /// rpy angles within this of a multiple of pi/2 are taken as that multiple (`numeric::RIGHT_ANGLE_TOL`).
     pub snap_angles: f64,
+    /// The body frames the model is built in (joint-space results are the same in every choice).
+    pub frames: Frames,
+    /// In a symbolic model in internal frames, the parameters are the internal frames' (otherwise the URDF
+    /// frames', moved into the internal frames by a constant linear map in the graph).
+    pub internal_parameters: bool,
+}
+
+/// Which body frames the recursion uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Frames {
+    /// The cheaper (P and H recursions, mul + add) of symdyn's internal frames and the URDF's link frames.
+    Auto,
+    /// symdyn's own frames from the joint axes (`robot::frames`).
+    Internal,
+    /// The URDF's link frames.
+    Urdf,
+}
+
+impl Frames {
+    pub fn parse(s: &str) -> Option<Frames> {
+        match s {
+            "auto" => Some(Frames::Auto),
+            "internal" => Some(Frames::Internal),
+            "urdf" => Some(Frames::Urdf),
+            _ => None,
+        }
+    }
 }
 
 impl Default for Options {
@@ -40,6 +68,8 @@ impl Default for Options {
             mimic: true,
             active: None,
             snap_angles: crate::numeric::RIGHT_ANGLE_TOL,
+            frames: Frames::Auto,
+            internal_parameters: false,
         }
     }
 }
@@ -104,6 +134,9 @@ pub struct Model {
     /// A tighter work limit while closed forms are only tried for competition (`develop_competitive`).
     #[serde(skip)]
     pub(crate) work_cap: Option<u64>,
+    /// The robot in other body frames whose recursions compete output by output (`recursive::framed`).
+    #[serde(skip)]
+    pub(crate) frame_alternatives: Vec<Robot>,
 }
 
 /// URDF text -> model: the robot, the calculating graph and every output's customised recursion (no full
@@ -152,6 +185,7 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
         options.mimic,
         options.snap_angles,
     )?;
+    let (robot, frame_alternatives) = crate::recursive::framed(robot, options);
     let mut symbols = Symbols::default();
     let ne = newton_euler::build(&robot, options.symbolic, true, &mut symbols);
     let nog = newton_euler::build(&robot, options.symbolic, false, &mut symbols);
@@ -172,6 +206,7 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
         reduction: None,
         closure,
         work_cap: None,
+        frame_alternatives,
     })
 }
 
@@ -187,6 +222,21 @@ impl Model {
             symbolic: self.options.symbolic,
             symbols: &mut self.symbols,
         });
+        // the same outputs in other frames: each output keeps its cheapest recursion
+        for robot in &self.frame_alternatives {
+            let alt = crate::recursive::recursive_all(&mut crate::recursive::Source {
+                robot,
+                symbolic: self.options.symbolic,
+                symbols: &mut self.symbols,
+            });
+            for (o, a) in out.iter_mut().zip(alt) {
+                if let (Some(oc), Some(ac)) = (o.recursive, a.recursive) {
+                    if !crate::recursive::cheaper(oc, ac) {
+                        *o = a;
+                    }
+                }
+            }
+        }
         if let Some(c) = &self.closure {
             out.extend(crate::recursive::closure_codes(
                 c,

@@ -18,6 +18,20 @@ pub const ANGLE_GRID: f64 = 1e-12;
 /// at most 1 in magnitude, so this is relative too).
 pub const ROUND_ZERO: f64 = 1e-15;
 
+/// Two joint axes are parallel when the sine of their angle is below this, and a common normal this short
+/// (relative to the robot's size) has length zero: where symdyn's internal frames take the convention's
+/// special cases (`robot::frames`).
+pub const FRAME_LINE_TOL: f64 = 1e-9;
+
+/// Entries of internal-frame rotations and positions within this of 0 or +-1 (positions: of 0, in metres) are
+/// those values: rounding residue of the frame algebra.
+pub const FRAME_ROUND: f64 = 1e-12;
+
+/// Numbers the internal frames' algebra computes (rotation entries, positions, moved inertial parameters)
+/// are rounded to this many significant digits (a relative change below 5e-13), so that values equal in exact
+/// arithmetic are one constant of the graph whichever frames the URDF used.
+pub const FRAME_DIGITS: usize = 12;
+
 /// An rpy angle within this of a multiple of pi/2 is that multiple (URDFs write 1.57079632679): its sine and
 /// cosine are exactly 0 or +-1, which is what makes the model customised.
 pub const RIGHT_ANGLE_TOL: f64 = 1e-9;

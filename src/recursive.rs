@@ -22,6 +22,68 @@ impl Source<'_> {
     }
 }
 
+/// Bodies up to which the internal frames' choices are searched for the cheapest (each try builds P and H).
+pub const FRAME_SEARCH_BODIES: usize = 16;
+
+/// The robot in the body frames `options` ask for — the URDF's, symdyn's internal frames (their choices
+/// searched for the cheapest P and H up to `FRAME_SEARCH_BODIES` bodies), or the cheaper of the two — and, for
+/// `Frames::Auto` on a small tree, other framings whose recursions compete output by output
+/// (`Model::recursive_forms`): joint-space outputs do not depend on the frames they are computed in.
+pub fn framed(robot: Robot, options: &crate::model::Options) -> (Robot, Vec<Robot>) {
+    use crate::model::Frames;
+    use crate::robot::frames;
+    let keep = !options.internal_parameters;
+    let small = robot.bodies.len() <= FRAME_SEARCH_BODIES;
+    let symbolic = options.symbolic;
+    let search = |r: &Robot, p: bool, h: bool| {
+        if small {
+            frames::internal_cheapest(r, keep, |x| frame_cost(x, symbolic, p, h))
+        } else {
+            frames::internal(r, keep)
+        }
+    };
+    match options.frames {
+        Frames::Urdf => (robot, Vec::new()),
+        Frames::Internal => (search(&robot, true, true), Vec::new()),
+        Frames::Auto => {
+            let own = search(&robot, true, true);
+            let both = |r: &Robot| frame_cost(r, symbolic, true, true);
+            let (main, other) = if both(&own) <= both(&robot) {
+                (own, robot.clone())
+            } else {
+                (robot.clone(), own)
+            };
+            // the parameters of other framings mean the same only when they are the URDF's
+            if !small || !robot.loops.is_empty() || (symbolic && options.internal_parameters) {
+                return (main, Vec::new());
+            }
+            let alternatives = vec![
+                other,
+                search(&robot, true, false),
+                search(&robot, false, true),
+            ];
+            (main, alternatives)
+        }
+    }
+}
+
+/// What a choice of frames costs: mul + add of the recursions of P (direct formulation) and/or H.
+pub fn frame_cost(robot: &Robot, symbolic: bool, with_p: bool, with_h: bool) -> usize {
+    let mut s = Symbols::default();
+    let mut total = 0;
+    if with_p {
+        let ne = newton_euler::build(robot, symbolic, true, &mut s);
+        total += ne.graph.counts(&ne.tau, &s).total();
+    }
+    if with_h {
+        let (g, h) = crate::crba::build(robot, symbolic, &mut s);
+        total += g
+            .counts(&needed(Output::H, &h, robot.dofs.len()), &s)
+            .total();
+    }
+    total
+}
+
 /// The one rule by which two forms are compared: mul + add, then mul (a multiplication costs more than an
 /// addition); on a tie the first (closed, or the direct formulation) is kept.
 pub fn cheaper(a: OpCounts, b: OpCounts) -> bool {

@@ -34,6 +34,10 @@ export interface GenerateOptions {
   active?: string[];
   /** rpy angles within this many rad of a multiple of pi/2 are taken as that multiple (default 1e-9; 0 to 0.1). */
   snapAngles?: number;
+  /** Body frames of the model: "auto" (default: each output in the cheaper of symdyn's internal frames and the URDF's), "internal" or "urdf"; joint-space results are the same in all. */
+  frames?: "auto" | "internal" | "urdf";
+  /** In a symbolic model in internal frames, the parameters are the internal frames' (default false: the URDF frames'). */
+  internalParameters?: boolean;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -557,13 +561,15 @@ impl Progress {
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 6] = [
+const GENERATE_KEYS: [&str; 8] = [
     "symbolic",
     "maxAddends",
     "gravity",
     "mimic",
     "active",
     "snapAngles",
+    "frames",
+    "internalParameters",
 ];
 const REDUCE_KEYS: [&str; 3] = ["trig", "identical", "develop"];
 const EXPORT_KEYS: [&str; 1] = ["outputs"];
@@ -622,6 +628,19 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
             )));
         }
         opts.gravity = [g[0], g[1], g[2]];
+    }
+    if let Some(p) = bool_option(F, o, "internalParameters")? {
+        opts.internal_parameters = p;
+    }
+    if let Some(v) = option(o, "frames")? {
+        let wrong = || {
+            type_error(format!(
+                "{F}: options.frames must be \"auto\", \"internal\" or \"urdf\", got {}",
+                describe(&v)
+            ))
+        };
+        let name = v.as_string().ok_or_else(wrong)?;
+        opts.frames = model::Frames::parse(&name).ok_or_else(wrong)?;
     }
     if let Some(v) = option(o, "snapAngles")? {
         let t = v.as_f64().ok_or_else(|| {

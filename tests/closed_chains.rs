@@ -14,7 +14,7 @@ use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};
 use symdyn::{generate, Error, Model, Options, State};
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 struct LoopFixture {
     tree_joints: Vec<String>,
     active: Vec<String>,
@@ -22,7 +22,7 @@ struct LoopFixture {
     states: Vec<LoopState>,
 }
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 struct LoopState {
     q: HashMap<String, f64>,
     q_guess: HashMap<String, f64>,
@@ -82,8 +82,18 @@ fn max_abs(v: &[f64]) -> f64 {
 
 #[test]
 fn completed_states_and_driven_torques_match_pinocchio() {
-    for (name, urdf, fx) in all() {
-        let m = generate(urdf, &Options::default()).expect("generates");
+    // in symdyn's internal frames (the loop anchors and the base moved with them) and in the URDF's
+    let framings = [symdyn::model::Frames::Internal, symdyn::model::Frames::Urdf];
+    for ((name, urdf, fx), frames) in all()
+        .into_iter()
+        .flat_map(|x| framings.map(|f| (x.clone(), f)))
+    {
+        let opts = Options {
+            frames,
+            ..Options::default()
+        };
+        let m = generate(urdf, &opts).expect("generates");
+        let name = format!("{name} {frames:?}");
         let c = m.closure.as_ref().expect("a closed chain");
         let mut names = m.dof_names();
         names.sort();

@@ -18,6 +18,7 @@ const VALUED: &[&str] = &[
     "develop",
     "active",
     "snap-angles",
+    "frames",
 ];
 
 impl Args {
@@ -45,7 +46,15 @@ impl Args {
                             .ok_or_else(|| Error::Argument(format!("--{name} needs a value")))?,
                     };
                     a.named.push((name, Some(v)));
-                } else if ["symbolic", "json", "no-mimic", "base-params"].contains(&name.as_str()) {
+                } else if [
+                    "symbolic",
+                    "json",
+                    "no-mimic",
+                    "base-params",
+                    "internal-parameters",
+                ]
+                .contains(&name.as_str())
+                {
                     a.named.push((name, None));
                 } else {
                     return Err(Error::Argument(format!("unknown option {s}")));

@@ -66,6 +66,12 @@ fn options(a: &Args) -> Result<Options> {
             ))
         })?;
     }
+    if let Some(f) = a.value("frames") {
+        o.frames = crate::model::Frames::parse(f).ok_or_else(|| {
+            Error::Argument(format!("--frames: {f} is not one of auto, internal, urdf"))
+        })?;
+    }
+    o.internal_parameters = a.flag("internal-parameters");
     if let Some(n) = a.value("max-addends") {
         o.max_addends = n
             .parse()

@@ -460,6 +460,7 @@ pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
             h.push(format!("  {}", line.join(" ")));
         }
     }
+    h.extend(frames_lines(model, &params));
     h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
     for f in funcs {
         let alt = match f.alternative {
@@ -484,6 +485,52 @@ pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
     h.push(
         "Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.".into(),
     );
+    h
+}
+
+/// Which body frames the model was computed in and, in a symbolic model, which frames its parameters are
+/// about (with the linear map from the URDF frames' parameters when they are the internal frames').
+fn frames_lines(model: &Model, params: &[String]) -> Vec<String> {
+    let bodies = &model.robot.bodies;
+    let moved: Vec<(usize, &crate::robot::frames::FrameChange)> = bodies
+        .iter()
+        .enumerate()
+        .filter_map(|(k, b)| b.frame.as_ref().map(|f| (k, f)))
+        .collect();
+    if moved.is_empty() {
+        return vec!["Computed in the URDF's link frames.".into()];
+    }
+    let mut h = vec![format!(
+        "Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; \
+         {} of {} bodies moved){}; joint-space results do not depend on them.",
+        moved.len(),
+        bodies.len(),
+        if model.frame_alternatives.is_empty() {
+            ""
+        } else {
+            ", each function in the frames (these, the URDF's or a variant) where it costs least"
+        }
+    )];
+    if params.is_empty() {
+        return h;
+    }
+    if moved.iter().all(|(_, f)| f.urdf_parameters) {
+        h.push("Parameters XXk..Mk are about the URDF's link frames.".into());
+        return h;
+    }
+    h.push(
+        "Parameters XXk..Mk are about symdyn's internal frames; from the URDF frames' (suffix _urdf):".into(),
+    );
+    const NAMES: [&str; 10] = crate::robot::inertia::PARAM_NAMES;
+    for (k, f) in moved {
+        for (s, row) in f.parameter_map().iter().enumerate() {
+            let terms: Vec<String> = (0..10)
+                .filter(|&t| row[t] != 0.0)
+                .map(|t| format!("{} {}{}_urdf", num(row[t]), NAMES[t], k + 1))
+                .collect();
+            h.push(format!("  {}{} = {}", NAMES[s], k + 1, terms.join(" + ")));
+        }
+    }
     h
 }
 

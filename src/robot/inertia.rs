@@ -28,6 +28,21 @@ impl Inertia10 {
         ]
     }
 
+    pub fn from_array(a: [f64; 10]) -> Inertia10 {
+        Inertia10 {
+            xx: a[0],
+            xy: a[1],
+            xz: a[2],
+            yy: a[3],
+            yz: a[4],
+            zz: a[5],
+            mx: a[6],
+            my: a[7],
+            mz: a[8],
+            m: a[9],
+        }
+    }
+
     /// A body of mass m with centre of mass c and inertia `ic` about the centre (both in body axes).
     pub fn from_com(m: f64, c: Vec3, ic: Mat3) -> Inertia10 {
         let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];

@@ -1,6 +1,7 @@
 //! The robot as symdyn sees it: moving bodies in a tree, each attached by one revolute or prismatic joint,
 //! fixed joints already merged, inertial parameters about the body frame, gravity.
 
+pub mod frames;
 pub mod inertia;
 pub mod loops;
 pub mod urdf;
@@ -68,7 +69,8 @@ pub struct Body {
     /// Index of the parent body, None when the parent is the fixed world (the root and what is welded to it).
     pub parent: Option<usize>,
     pub kind: JointKind,
-    /// Joint frame (= body frame at q = 0) in the parent body frame: rotation and position.
+    /// Body frame at joint value 0 in the parent body frame (the URDF joint frame, or symdyn's internal frame
+    /// after `frames::internal`): rotation and position.
     pub rot: Mat3,
     pub pos: Vec3,
     /// Unit joint axis in the joint frame.
@@ -76,6 +78,9 @@ pub struct Body {
     pub drive: Drive,
     /// Inertial parameters about the body frame origin, in body axes (merged links included).
     pub inertia: Inertia10,
+    /// When the body frame is symdyn's internal frame: where it sits in the URDF frame, and the URDF frame's
+    /// parameters (what a symbolic model's parameters mean). None: the body frame is the URDF's.
+    pub frame: Option<frames::FrameChange>,
 }
 
 /// A degree of freedom: a moving, non-mimic joint.
@@ -125,6 +130,9 @@ pub struct Robot {
     pub bodies: Vec<Body>,
     /// Gravity acceleration in the root frame.
     pub gravity: Vec3,
+    /// The root frame's orientation in the URDF's root link frame (identity unless `frames::internal` turned
+    /// it; closure rows and world anchors are in the URDF's frame).
+    pub base_rot: Mat3,
     pub links: Vec<TreeLink>,
     pub joints: Vec<TreeJoint>,
     /// Loop-closing joints (the mechanism is the tree plus these).

@@ -481,6 +481,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
                         axis,
                         drive,
                         inertia: Inertia10::default(),
+                        frame: None,
                     });
                     place[c] = Some(LinkPlace {
                         body: Some(body),
@@ -587,6 +588,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
         dofs,
         bodies,
         gravity,
+        base_rot: crate::kinematics::IDENTITY,
         links,
         joints: tree_joints,
         loops,

@@ -4,6 +4,7 @@
  * DOF order (index: joint, kind):
  *   q[0]: "joint1" (revolute, rad)
  *   q[1]: "joint2" (revolute, rad)
+ * Computed in the URDF's link frames.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
  *   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
  *   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)

@@ -8,13 +8,14 @@
  *   q[3]: "joint4" (revolute, rad)
  *   q[4]: "joint5" (revolute, rad)
  *   q[5]: "joint6" (revolute, rad)
+ * Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; 3 of 6 bodies moved), each function in the frames (these, the URDF's or a variant) where it costs least; joint-space results do not depend on them.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 229/180/10 (recursive form; closed form would be 969/575/23)
- *   inertia_matrix: 118/98/10 (recursive form; closed form would be 158/105/19)
+ *   inverse_dynamics: 220/174/10 (recursive form; closed form would be 1003/597/23)
+ *   inertia_matrix: 118/98/10 (recursive form; closed form would be 156/105/19)
  *   gravity: 21/13/12 (closed form; recursive form would be 71/42/10)
- *   coriolis: 208/150/10 (recursive form; closed form would be 761/412/21)
- *   christoffel: 631/420/10 (recursive form; closed form would be 938/541/21)
- *   nonlinear_effects: 215/156/10 (recursive form; closed form would be 770/426/21)
+ *   coriolis: 203/147/10 (recursive form; closed form would be 790/432/21)
+ *   christoffel: 631/420/10 (recursive form; closed form would be 960/557/21)
+ *   nonlinear_effects: 209/153/10 (recursive form; closed form would be 800/446/21)
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #ifndef PUMA560_DYNAMICS_H

@@ -1,0 +1,171 @@
+//! Issue 13: the model's cost does not depend on the URDF's link frames. tests/data/reframed/ holds the PUMA 560,
+//! ur5, panda_arm and iiwa with every moving link's frame turned about its joint axis by a random angle and
+//! shifted along it (scripts/make_reframed_robots.py). Their dynamics must equal Pinocchio's values for the
+//! original robots (the fixtures), in every choice of frames, and their exported P and H must cost at most 10%
+//! more than the original's.
+
+mod common;
+use symdyn::model::{generate, generate_graph, Frames, Options};
+use symdyn::robot::frames::internal;
+use symdyn::{export, ExportOptions, Form, Target};
+
+/// (name, original URDF, re-framed URDF, Pinocchio fixture of the original)
+fn robots() -> Vec<(&'static str, &'static str, &'static str, common::Fixture)> {
+    macro_rules! reframed {
+        ($n:literal) => {
+            include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/reframed/",
+                $n,
+                ".urdf"
+            ))
+        };
+    }
+    let (puma, puma_fx) = project_fixture!("robots/puma560.urdf", "puma560");
+    let (ur5, ur5_fx) = reference!("ur5");
+    let (panda, panda_fx) = reference!("panda_arm");
+    let (iiwa, iiwa_fx) = reference!("iiwa");
+    vec![
+        ("puma560", puma, reframed!("puma560"), puma_fx),
+        ("ur5", ur5, reframed!("ur5"), ur5_fx),
+        ("panda_arm", panda, reframed!("panda_arm"), panda_fx),
+        ("iiwa", iiwa, reframed!("iiwa"), iiwa_fx),
+    ]
+}
+
+fn options(frames: Frames) -> Options {
+    Options {
+        frames,
+        ..Options::default()
+    }
+}
+
+#[test]
+fn reframed_robots_match_pinocchio_in_every_choice_of_frames() {
+    for (name, original, reframed, fx) in robots() {
+        for (which, urdf) in [("original", original), ("re-framed", reframed)] {
+            for frames in [Frames::Auto, Frames::Internal, Frames::Urdf] {
+                let m = generate_graph(urdf, &options(frames)).expect("generates");
+                assert_eq!(m.dof_names(), fx.dof_names, "{name}: DOF order");
+                for (k, s) in fx.states.iter().enumerate() {
+                    let d = m.eval(&s.state(), None, Form::Graph).expect("evaluates");
+                    common::assert_dynamics(&format!("{name} {which} {frames:?} state {k}"), &d, s);
+                }
+            }
+        }
+    }
+}
+
+/// (mul, add) of an exported function, read from the C header's operation counts.
+fn counts(code: &str, function: &str) -> (usize, usize) {
+    let line = code
+        .lines()
+        .find(|l| {
+            l.trim_start_matches([' ', '*'])
+                .starts_with(&format!("{function}:"))
+        })
+        .unwrap_or_else(|| panic!("no count line for {function}"));
+    let nums: Vec<usize> = line
+        .split(':')
+        .nth(1)
+        .unwrap()
+        .split_whitespace()
+        .next()
+        .unwrap()
+        .split('/')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    (nums[0], nums[1])
+}
+
+fn exported(urdf: &str, frames: Frames) -> String {
+    let m = generate(urdf, &options(frames)).expect("generates");
+    export(&m, Target::C, &ExportOptions::default()).expect("exports")
+}
+
+#[test]
+fn reframed_robots_cost_at_most_ten_percent_more() {
+    for (name, original, reframed, _) in robots() {
+        let a = exported(original, Frames::Auto);
+        let b = exported(reframed, Frames::Auto);
+        let in_urdf_frames = exported(reframed, Frames::Urdf);
+        for f in ["inverse_dynamics", "inertia_matrix"] {
+            let (om, oa) = counts(&a, f);
+            let (rm, ra) = counts(&b, f);
+            assert!(
+                rm as f64 <= 1.1 * om as f64 && ra as f64 <= 1.1 * oa as f64,
+                "{name} {f}: re-framed {rm}/{ra} against the original's {om}/{oa}"
+            );
+            // the re-framing is not harmless by itself: in its URDF frames the same robot costs far more
+            let (um, ua) = counts(&in_urdf_frames, f);
+            assert!(
+                (um + ua) as f64 > 1.25 * (rm + ra) as f64,
+                "{name} {f}: in the re-framed URDF's own frames {um}/{ua}, internal {rm}/{ra}"
+            );
+        }
+    }
+}
+
+#[test]
+fn internal_frames_do_not_depend_on_the_urdf_frames() {
+    for (name, original, reframed, _) in robots() {
+        // the convention itself (the cost search after it may break ties differently on rounding)
+        let o = options(Frames::Urdf);
+        let a = internal(&generate_graph(original, &o).unwrap().robot, true);
+        let b = internal(&generate_graph(reframed, &o).unwrap().robot, true);
+        for (x, y) in a.bodies.iter().zip(&b.bodies) {
+            let close = |p: f64, q: f64| (p - q).abs() <= 1e-9;
+            let same = (0..3).all(|i| {
+                close(x.pos[i], y.pos[i]) && (0..3).all(|j| close(x.rot[i][j], y.rot[i][j]))
+            });
+            assert!(
+                same,
+                "{name} {}: {:?} {:?} against {:?} {:?}",
+                x.joint, x.rot, x.pos, y.rot, y.pos
+            );
+            assert_eq!(
+                x.axis,
+                [0.0, 0.0, 1.0],
+                "{name} {}: joint axis is z",
+                x.joint
+            );
+        }
+    }
+}
+
+#[test]
+fn symbolic_parameters_stay_the_urdf_frames_unless_asked() {
+    for (name, _, reframed, fx) in robots() {
+        for internal_parameters in [false, true] {
+            let o = Options {
+                symbolic: true,
+                frames: Frames::Internal,
+                internal_parameters,
+                ..Options::default()
+            };
+            let m = generate_graph(reframed, &o).expect("generates");
+            // at the parameters' own values (the URDF's, or the internal frames'), the same dynamics
+            let s = &fx.states[0];
+            let d = m.eval(&s.state(), None, Form::Graph).expect("evaluates");
+            common::assert_dynamics(
+                &format!("{name} symbolic internal={internal_parameters}"),
+                &d,
+                s,
+            );
+            // the URDF frames' values are the URDF's numbers: a moved body's XX differs between the two
+            let urdf = generate_graph(reframed, &options(Frames::Urdf)).unwrap();
+            let urdf_xx: Vec<f64> = urdf.robot.bodies.iter().map(|b| b.inertia.xx).collect();
+            let xx: Vec<f64> = (0..m.robot.bodies.len())
+                .map(|k| m.param_values[10 * k])
+                .collect();
+            if internal_parameters {
+                assert_ne!(
+                    xx, urdf_xx,
+                    "{name}: internal parameters are the internal frames'"
+                );
+            } else {
+                assert_eq!(xx, urdf_xx, "{name}: parameters are the URDF frames'");
+            }
+        }
+    }
+}
