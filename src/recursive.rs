@@ -46,23 +46,23 @@ pub fn framed(robot: Robot, options: &crate::model::Options) -> (Robot, Vec<Robo
         Frames::Urdf => (robot, Vec::new()),
         Frames::Internal => (search(&robot, true, true), Vec::new()),
         Frames::Auto => {
-            let own = search(&robot, true, true);
             let both = |r: &Robot| frame_cost(r, symbolic, true, true);
-            let (main, other) = if both(&own) <= both(&robot) {
-                (own, robot.clone())
-            } else {
-                (robot.clone(), own)
-            };
             // the parameters of other framings mean the same only when they are the URDF's
             if !small || !robot.loops.is_empty() || (symbolic && options.internal_parameters) {
-                return (main, Vec::new());
+                let own = search(&robot, true, true);
+                return if both(&own) <= both(&robot) {
+                    (own, Vec::new())
+                } else {
+                    (robot, Vec::new())
+                };
             }
-            let alternatives = vec![
-                other,
-                search(&robot, true, false),
-                search(&robot, false, true),
-            ];
-            (main, alternatives)
+            // internal frames searched for P and for H, and the URDF's: the cheapest in P + H builds the
+            // graph, the others compete output by output
+            let mut all = vec![search(&robot, true, false), search(&robot, false, true), robot];
+            let costs: Vec<usize> = all.iter().map(both).collect();
+            let best = (0..all.len()).min_by_key(|&i| (costs[i], i)).unwrap_or(0);
+            let main = all.swap_remove(best);
+            (main, all)
         }
     }
 }
