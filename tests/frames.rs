@@ -169,3 +169,51 @@ fn symbolic_parameters_stay_the_urdf_frames_unless_asked() {
         }
     }
 }
+
+#[test]
+fn the_parameter_map_takes_any_urdf_parameters_to_the_internal_frames() {
+    // for random parameter vectors (not only the URDF's), the model in internal parameters at A theta equals
+    // the model in URDF parameters at theta: A is the map the header prints
+    let mut rng = common::Rng(7);
+    for (name, _, reframed, fx) in robots() {
+        let o = |internal_parameters| Options {
+            symbolic: true,
+            frames: Frames::Internal,
+            internal_parameters,
+            ..Options::default()
+        };
+        let urdf = generate_graph(reframed, &o(false)).unwrap();
+        let internal = generate_graph(reframed, &o(true)).unwrap();
+        let theta: Vec<f64> = urdf
+            .param_values
+            .iter()
+            .map(|v| v * (1.0 + rng.sym(0.5)))
+            .collect();
+        let mut mapped = theta.clone();
+        for (k, b) in internal.robot.bodies.iter().enumerate() {
+            if let Some(f) = &b.frame {
+                for (s, row) in f.parameter_map().iter().enumerate() {
+                    mapped[10 * k + s] = (0..10).map(|t| row[t] * theta[10 * k + t]).sum();
+                }
+            }
+        }
+        let s = fx.states[1].state();
+        let a = urdf.eval(&s, Some(&theta), Form::Graph).unwrap();
+        let b = internal.eval(&s, Some(&mapped), Form::Graph).unwrap();
+        let scale = a.tau.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        for i in 0..a.tau.len() {
+            assert!(
+                (a.tau[i] - b.tau[i]).abs() <= 1e-9 * scale,
+                "{name} tau[{i}]: {} against {}",
+                a.tau[i],
+                b.tau[i]
+            );
+        }
+        let code = export(&internal, Target::C, &ExportOptions::default()).unwrap();
+        assert!(
+            code.contains("about symdyn's internal frames"),
+            "{name}: header says which"
+        );
+        assert!(code.contains("_urdf"), "{name}: header lists the map");
+    }
+}
