@@ -85,7 +85,7 @@ export async function openExpression(d, name, body) {
     // long: the reduced form (usually far shorter) is shown at once, the developed one when asked
     if (addends > MAX_RENDER_ADDENDS && !(r.info.reduced && reducedAddends <= MAX_RENDER_ADDENDS)) return renderTooLong(name, body, r.info);
     body.replaceChildren(el('p', { class: 'note', text: 'fetching the LaTeX…' }));
-    // a developed form typeset on request only is fetched then (the PUMA's P1: 3,820 addends, 0.4 MB)
+    // a developed form typeset on request only is fetched then (the PUMA's P1: thousands of addends, ~0.4 MB)
     latex = await workers.model.call('latex', { name, parts: developedAddends > HUGE_ADDENDS ? ['reduced'] : ['developed', 'reduced'] });
     if (loads.shown?.seq !== seq) throw new Cancelled();
   }

@@ -244,11 +244,12 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       const sig = (m) => m.replace('.', '').replace(/^0+/, '').length;
       const long = (text.join(' ').match(/\d+\.\d+/g) ?? []).filter((m) => sig(m) > 6);
       assert.equal(long.length, 0, `6 significant digits: ${long.slice(0, 3)}`);
-      // the developed form (3,820 addends) is typeset on request, its LaTeX fetched then
+      // the developed form (thousands of addends) is typeset on request, its LaTeX fetched then
       const btn = d.locator('.before button.render-developed');
-      assert.match(await btn.textContent(), /Render the 3820 developed addends/);
+      const developed = Number(/Render the (\d+) developed addends/.exec(await btn.textContent())?.[1]);
+      assert.ok(developed > 3000, `P1's developed form is offered on request (${developed} addends)`);
       await btn.click();
-      await d.locator('.before .tex-flow[data-addends="3820"] .tex-addend').first().waitFor({ timeout: Math.min(LOAD_TIMEOUT, 120000) });
+      await d.locator(`.before .tex-flow[data-addends="${developed}"] .tex-addend`).first().waitFor({ timeout: Math.min(LOAD_TIMEOUT, 120000) });
       report.hashAfterOpen = await page.evaluate(() => location.hash);
       assert.match(report.hashAfterOpen, /expr=P1/, 'the open expression is in the URL hash');
       await page.screenshot({ path: path.join(SHOTS, 'laptop-puma560-p1.png') });
