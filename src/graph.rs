@@ -147,6 +147,9 @@ impl Graph {
             (_, Node::Const(0.0)) => a,
             (_, Node::Neg(y)) => self.sub(a, y),
             (Node::Neg(x), _) => self.sub(b, x),
+            // a + (p - a) = p: the U-matrix form writes such sums (w'x p + w x (w x p) share terms)
+            (_, Node::Sub(p, q)) if q == a => p,
+            (Node::Sub(p, q), _) if q == b => p,
             _ => {
                 if let Some(r) = self.linear(a, b, 1.0) {
                     return r;
@@ -171,6 +174,11 @@ impl Graph {
                 let s = self.add(x, b);
                 self.neg(s)
             }
+            // (p + q) - p = q, a - (a - q) = q, (p - q) - p = -q
+            (Node::Add(p, q), _) if p == b => q,
+            (Node::Add(p, q), _) if q == b => p,
+            (_, Node::Sub(p, q)) if p == a => q,
+            (Node::Sub(p, q), _) if p == b => self.neg(q),
             _ => {
                 if let Some(r) = self.linear(a, b, -1.0) {
                     return r;

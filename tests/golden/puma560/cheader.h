@@ -10,7 +10,7 @@
  *   q[5]: "joint6" (revolute, rad)
  * Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; 3 of 6 bodies moved), each function in the frames (these, the URDF's or a variant) where it costs least; joint-space results do not depend on them.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 220/174/10 (recursive form; closed form would be 1003/597/23)
+ *   inverse_dynamics: 220/173/10 (recursive form; closed form would be 1003/597/23)
  *   inertia_matrix: 118/98/10 (recursive form; closed form would be 156/105/19)
  *   gravity: 21/13/12 (closed form; recursive form would be 71/42/10)
  *   coriolis: 203/147/10 (recursive form; closed form would be 790/432/21)
