@@ -2,7 +2,8 @@
 //! XZ, YY, YZ, ZZ about the body-frame origin, MX, MY, MZ, M per moving body, in that order), and the base
 //! parameters: the identifiable combinations, found by the numerical rank of Y stacked over random states
 //! (greedy in parameter order, so a later body's parameters are grouped into earlier ones as in Gautier-Khalil's
-//! rules), with Y_b = the base columns of Y and theta_b = theta_base + K theta_dependent.
+//! rules), with Y_b = the base columns of Y and theta_b = theta_base + K theta_dependent; and the substitution
+//! that writes the model in base parameters (`Options::base_params`).
 
 use crate::error::{Error, Result};
 use crate::expr::Var;
@@ -20,6 +21,9 @@ pub const RANK_STATES: usize = 200;
 const RANK_TOL: f64 = 1e-8;
 /// Coefficients of a grouping this small are rounding.
 const COEF_TOL: f64 = 1e-10;
+/// A dependent column must be its grouping's combination of the kept columns to this (relative residual over
+/// the stacked states); above it the grouping would not be exact and is refused.
+const GROUPING_TOL: f64 = 1e-7;
 
 /// One base parameter: `name` = sum of coefficient x standard parameter.
 #[derive(Clone, Debug, Serialize)]
@@ -45,13 +49,49 @@ pub struct Identification {
     pub unidentifiable: Vec<String>,
     /// Numerical rank of the stacked regressor (= the number of base parameters).
     pub rank: usize,
+    /// Largest relative residual of a dependent column against its combination of kept columns, over the
+    /// stacked states (rounding, ~1e-13: the groupings are exact).
+    pub grouping_residual: f64,
     #[serde(skip)]
     pub regressor: OutputCode,
     #[serde(skip)]
     pub base_regressor: OutputCode,
 }
 
+/// How a model in base parameters reads its inertial parameters. By the greedy selection, base parameter k's
+/// column of Y_b is the column of the standard parameter it keeps, and every other column of Y is a combination
+/// of those (Y_dep = Y_b K, checked to `GROUPING_TOL`), so P = Y theta = Y_b theta_b for every theta with
+/// theta_b = theta_kept + K theta_dep. Y does not depend on theta, so the recursion with each kept standard
+/// parameter renamed to its base parameter and every other inertial parameter set to zero computes
+/// Y_b theta_b exactly: that is the model in base parameters.
+#[derive(Clone, Debug, Serialize)]
+pub struct BaseSubstitution {
+    /// For each standard parameter (10 per moving body, in order): the base parameter in its place, or None
+    /// (the parameter is grouped into a base one, or does not affect P, and is set to zero).
+    pub slot: Vec<Option<usize>>,
+    /// The base parameters, with their definitions.
+    pub base: Vec<BaseParam>,
+    /// Their values from the URDF (theta_b).
+    pub values: Vec<f64>,
+    /// The standard parameters' names (what the definitions refer to).
+    pub standard: Vec<String>,
+}
+
 impl Identification {
+    /// The substitution that writes a model in these base parameters.
+    pub fn substitution(&self) -> BaseSubstitution {
+        let mut slot = vec![None; self.params.len()];
+        for (k, b) in self.base.iter().enumerate() {
+            slot[b.keeps] = Some(k);
+        }
+        BaseSubstitution {
+            slot,
+            base: self.base.clone(),
+            values: self.base_values(&self.values),
+            standard: self.params.clone(),
+        }
+    }
+
     /// theta_b from the standard parameters.
     pub fn base_values(&self, theta: &[f64]) -> Vec<f64> {
         self.base
@@ -69,13 +109,14 @@ type RegressorGraph = (Graph, Vec<NodeId>, Vec<String>, Vec<f64>);
 
 fn regressor_graph(model: &Model) -> Result<RegressorGraph> {
     let n = model.dof();
+    // the standard parameters, 0..10 n then g, whatever the model's own parameters are (none, the standard
+    // ones under the same indices, or base ones); they are all specialised away below
     let mut s = model.symbols.clone();
-    let first = s.param_names.len();
+    s.param_names.clear();
+    s.base = None;
     let ne = newton_euler::build(&model.robot, true, true, &mut s);
-    // in a symbolic model the parameters exist already (the same names, so the same indices)
-    let start = if model.options.symbolic { 0 } else { first };
     let np = 10 * model.robot.bodies.len();
-    let names: Vec<String> = s.param_names[start..start + np].to_vec();
+    let names: Vec<String> = s.param_names[..np].to_vec();
     // the URDF values, straight from the bodies (the same numbers the symbolic recursion registered)
     let values: Vec<f64> = model
         .robot
@@ -93,7 +134,7 @@ fn regressor_graph(model: &Model) -> Result<RegressorGraph> {
     let mut g = ne.graph;
     let mut entries = vec![0 as NodeId; n * np];
     for j in 0..np {
-        let v = s.intern(Var::Param((start + j) as u32));
+        let v = s.intern(Var::Param(j as u32));
         let d = g.derivative(&ne.tau, v, &s);
         for i in 0..n {
             entries[i * np + j] = d[i];
@@ -116,6 +157,26 @@ fn regressor_graph(model: &Model) -> Result<RegressorGraph> {
         }
     }
     Ok((g, entries, names, values))
+}
+
+/// The model written in base parameters (what `generate` gives with `Options::base_params`): its robot's
+/// recursions over the base parameters of its own regressor, unreduced. A model in base parameters already is
+/// returned as it is.
+pub fn in_base_parameters(model: &Model) -> Result<Model> {
+    if model.symbols.base.is_some() {
+        return Ok(model.clone());
+    }
+    let id = identify(model)?;
+    let mut symbols = crate::expr::Symbols::default();
+    symbols.base = Some(std::sync::Arc::new(id.substitution()));
+    let options = crate::model::Options {
+        base_params: true,
+        ..model.options.clone()
+    };
+    let alternatives = crate::model::alternatives_for(model.frame_alternatives.clone(), &options);
+    let mut m = crate::model::graph_of(model.robot.clone(), alternatives, &options, symbols)?;
+    m.outputs = m.recursive_forms();
+    Ok(m)
 }
 
 /// Deterministic states for the rank (xorshift).
@@ -191,6 +252,7 @@ pub fn identify(model: &Model) -> Result<Identification> {
     let yb = DMatrix::from_fn(w.nrows(), kept.len(), |r, c| w[(r, kept[c])]);
     let qr = yb.clone().qr();
     let mut terms: Vec<Vec<(usize, f64)>> = kept.iter().map(|&j| vec![(j, 1.0)]).collect();
+    let mut grouping_residual = 0.0f64;
     for j in 0..np {
         if kept.contains(&j) || norms[j] <= RANK_TOL * big {
             continue;
@@ -201,6 +263,16 @@ pub fn identify(model: &Model) -> Result<Identification> {
             .r()
             .solve_upper_triangular(&rhs)
             .ok_or_else(|| Error::Argument("internal: base regressor is singular".into()))?;
+        // the grouping is exact only if the column is that combination of the kept ones
+        let residual = (&yb * &k - &col).norm() / norms[j];
+        if residual > GROUPING_TOL {
+            return Err(Error::Argument(format!(
+                "identification: parameter {} is not a combination of the base parameters (residual {residual:.1e}); the \
+                 regressor is ill-conditioned at the random states",
+                names[j]
+            )));
+        }
+        grouping_residual = grouping_residual.max(residual);
         for (c, &kc) in k.iter().enumerate() {
             if kc.abs() > COEF_TOL * (1.0 + norms[j] / norms[kept[c]]) {
                 terms[c].push((j, kc));
@@ -239,6 +311,7 @@ pub fn identify(model: &Model) -> Result<Identification> {
         .collect();
     Ok(Identification {
         rank: kept.len(),
+        grouping_residual,
         regressor: recursive_code(Output::Y, &g, &entries, &model.symbols),
         base_regressor: recursive_code(Output::Yb, &g, &yb_nodes, &model.symbols),
         params: names,

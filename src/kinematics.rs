@@ -195,7 +195,8 @@ impl Builder<'_> {
         }
     }
 
-    /// (J about the origin, MS, M) of body k: constants, or the parameters XXk..Mk (indices 10k..10k+9).
+    /// (J about the origin, MS, M) of body k: constants, or the parameters XXk..Mk (indices 10k..10k+9); in a
+    /// model in base parameters, the base parameter that keeps each standard one, and zero for the others.
     pub(crate) fn body_inertia(
         &mut self,
         k: usize,
@@ -203,40 +204,79 @@ impl Builder<'_> {
         symbolic: bool,
         values: &mut Vec<f64>,
     ) -> ([V; 3], V, NodeId) {
-        let p: Vec<NodeId> = if symbolic {
+        let base = self.s.base.clone();
+        let p: Vec<NodeId> = if !symbolic && base.is_none() {
+            body.inertia.as_array().iter().map(|&x| self.c(x)).collect()
+        } else {
+            // the parameters the model's symbols stand for (the URDF frame's unless the model asked for the
+            // internal frames'); in a model in base parameters, the base parameter that keeps each one, and
+            // zero for the others
             let vals = body.parameters().as_array();
-            let vars: Vec<NodeId> = (0..10)
-                .map(|i| {
-                    let idx = param(
-                        self.s,
-                        values,
-                        format!("{}{}", PARAM_NAMES[i], k + 1),
-                        vals[i],
-                    );
-                    self.var(Var::Param(idx))
+            let own: Vec<Option<(String, f64)>> = (0..10)
+                .map(|i| match &base {
+                    None => Some((format!("{}{}", PARAM_NAMES[i], k + 1), vals[i])),
+                    Some(b) => b
+                        .slot
+                        .get(10 * k + i)
+                        .copied()
+                        .flatten()
+                        .map(|j| (b.base[j].name.clone(), b.values[j])),
                 })
                 .collect();
-            match &body.frame {
-                // the URDF frame's parameters, moved into the internal frame (a constant linear map)
-                Some(change) if change.urdf_parameters => change
-                    .parameter_map()
-                    .iter()
-                    .map(|row| {
-                        let terms: Vec<NodeId> = (0..10)
-                            .filter(|&t| row[t] != 0.0)
-                            .map(|t| self.scale(row[t], vars[t]))
-                            .collect();
-                        self.g.sum(&terms)
+            let map = match &body.frame {
+                Some(change) if change.urdf_parameters => Some(change.parameter_map()),
+                _ => None,
+            };
+            if symbolic {
+                let vars: Vec<NodeId> = own
+                    .into_iter()
+                    .map(|o| match o {
+                        Some((name, value)) => {
+                            let idx = param(self.s, values, name, value);
+                            self.var(Var::Param(idx))
+                        }
+                        None => self.c(0.0),
                     })
-                    .collect(),
-                _ => vars,
+                    .collect();
+                match map {
+                    // the URDF frame's parameters, moved into the internal frame (a constant linear map)
+                    Some(map) => map
+                        .iter()
+                        .map(|row| {
+                            let terms: Vec<NodeId> = (0..10)
+                                .filter(|&t| row[t] != 0.0)
+                                .map(|t| self.scale(row[t], vars[t]))
+                                .collect();
+                            self.g.sum(&terms)
+                        })
+                        .collect(),
+                    None => vars,
+                }
+            } else {
+                // numeric in base parameters: the base values (zero where grouped), moved into the body frame
+                let v: Vec<f64> = own
+                    .iter()
+                    .map(|o| o.as_ref().map_or(0.0, |x| x.1))
+                    .collect();
+                (0..10)
+                    .map(|s| {
+                        let x = match &map {
+                            Some(m) => (0..10).map(|t| m[s][t] * v[t]).sum(),
+                            None => v[s],
+                        };
+                        self.c(x)
+                    })
+                    .collect()
             }
-        } else {
-            body.inertia.as_array().iter().map(|&x| self.c(x)).collect()
         };
         let j = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
         (j, [p[6], p[7], p[8]], p[9])
     }
+}
+
+/// The index of the symbolic parameter g: after the inertial ones (10 per body, or the base parameters).
+pub(crate) fn gravity_index(symbols: &Symbols, bodies: usize) -> u32 {
+    symbols.base.as_ref().map_or(10 * bodies, |b| b.base.len()) as u32
 }
 
 /// Rotation by `angle` about unit axis a: a a^T + (1 - a a^T) c + [a]x s, as three constant matrices.

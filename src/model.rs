@@ -34,6 +34,9 @@ pub struct Options {
     /// In a symbolic model in internal frames, the parameters are the internal frames' (otherwise the URDF
     /// frames', moved into the internal frames by a constant linear map in the graph).
     pub internal_parameters: bool,
+    /// The model in base parameters (`identification::BaseSubstitution`): with `symbolic`, its parameters are
+    /// the base parameters (ZZ2R ...) and g; numeric, the same constants (zeros where a parameter is grouped).
+    pub base_params: bool,
 }
 
 /// Which body frames the recursion uses.
@@ -70,6 +73,7 @@ impl Default for Options {
             snap_angles: crate::numeric::RIGHT_ANGLE_TOL,
             frames: Frames::Auto,
             internal_parameters: false,
+            base_params: false,
         }
     }
 }
@@ -187,6 +191,46 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
     )?;
     let (robot, frame_alternatives) = crate::recursive::framed(robot, options);
     let mut symbols = Symbols::default();
+    if options.base_params {
+        // the base parameters come from the standard model's regressor
+        let standard = Options {
+            base_params: false,
+            ..options.clone()
+        };
+        let id = crate::identification::identify(&graph_of(
+            robot.clone(),
+            Vec::new(),
+            &standard,
+            Symbols::default(),
+        )?)?;
+        symbols.base = Some(std::sync::Arc::new(id.substitution()));
+    }
+    graph_of(
+        robot,
+        alternatives_for(frame_alternatives, options),
+        options,
+        symbols,
+    )
+}
+
+/// The other framings whose recursions may compete: in base parameters only while their parameters mean the
+/// same as the main framing's (the URDF frames', not each framing's own).
+pub(crate) fn alternatives_for(alternatives: Vec<Robot>, options: &Options) -> Vec<Robot> {
+    if options.base_params && options.internal_parameters {
+        Vec::new()
+    } else {
+        alternatives
+    }
+}
+
+/// Phase 1 of a parsed robot (in its frames, with the other framings that compete) over `symbols` (which may
+/// hold a base-parameter substitution).
+pub(crate) fn graph_of(
+    robot: Robot,
+    frame_alternatives: Vec<Robot>,
+    options: &Options,
+    mut symbols: Symbols,
+) -> Result<Model> {
     let ne = newton_euler::build(&robot, options.symbolic, true, &mut symbols);
     let nog = newton_euler::build(&robot, options.symbolic, false, &mut symbols);
     let closure = crate::closure::build(&robot, options.active.as_deref(), &mut symbols)?;

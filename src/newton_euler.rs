@@ -44,8 +44,8 @@ pub fn build_variant(
     let gvec = if gravity { robot.gravity } else { [0.0; 3] };
     let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
     let vd0: V = if symbolic && gnorm > 0.0 {
-        // g comes after the 10 parameters of every body
-        let gid = 10 * n as u32;
+        // g comes after the inertial parameters of every body
+        let gid = crate::kinematics::gravity_index(b.s, n);
         let gv = b.var(Var::Param(gid));
         [0, 1, 2].map(|i| {
             let k = -gvec[i] / gnorm;

@@ -38,6 +38,8 @@ export interface GenerateOptions {
   frames?: "auto" | "internal" | "urdf";
   /** In a symbolic model in internal frames, the parameters are the internal frames' (default false: the URDF frames'). */
   internalParameters?: boolean;
+  /** The model in base parameters (default false): with `symbolic`, its parameters are the base parameters (`ZZ2R` ...; `Model.baseParameters()` defines them) and g; numeric, the same torques from fewer operations. */
+  baseParams?: boolean;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -56,6 +58,8 @@ export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" 
 export interface ExportOptions {
   /** The functions to emit (default all; at least one). */
   outputs?: OutputName[];
+  /** Write the code in base parameters, as for a model generated with `baseParams` (default false: the model's own parameters). */
+  baseParams?: boolean;
 }
 /** The languages `exportModel` writes. */
 export type Target = "latex" | "c" | "c-header" | "rust" | "js" | "ts" | "python" | "numpy" | "matlab";
@@ -561,7 +565,7 @@ impl Progress {
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 8] = [
+const GENERATE_KEYS: [&str; 9] = [
     "symbolic",
     "maxAddends",
     "gravity",
@@ -570,9 +574,10 @@ const GENERATE_KEYS: [&str; 8] = [
     "snapAngles",
     "frames",
     "internalParameters",
+    "baseParams",
 ];
 const REDUCE_KEYS: [&str; 3] = ["trig", "identical", "develop"];
-const EXPORT_KEYS: [&str; 1] = ["outputs"];
+const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
 const TARGETS: [&str; 9] = [
     "latex", "c", "c-header", "rust", "js", "ts", "python", "numpy", "matlab",
 ];
@@ -603,6 +608,9 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
     }
     if let Some(m) = bool_option(F, o, "mimic")? {
         opts.mimic = m;
+    }
+    if let Some(b) = bool_option(F, o, "baseParams")? {
+        opts.base_params = b;
     }
     if let Some(v) = option(o, "maxAddends")? {
         let n = v.as_f64().ok_or_else(|| {
@@ -698,7 +706,7 @@ pub fn generate(
     urdf_text: JsValue,
     #[wasm_bindgen(
         unchecked_optional_param_type = "GenerateOptions",
-        param_description = "symbolic, maxAddends, gravity, mimic"
+        param_description = "symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams"
     )]
     options: JsValue,
     #[wasm_bindgen(
@@ -848,7 +856,7 @@ pub fn export_model(
     target: JsValue,
     #[wasm_bindgen(
         unchecked_optional_param_type = "ExportOptions",
-        param_description = "outputs: the functions to emit (default all)"
+        param_description = "outputs: the functions to emit (default all); baseParams: the code in base parameters"
     )]
     options: JsValue,
 ) -> Result<String, JsValue> {
@@ -884,6 +892,10 @@ pub fn export_model(
             }
         }
         eo.outputs = outs;
+    }
+    if bool_option(F, &o, "baseParams")? == Some(true) {
+        let m = crate::identification::in_base_parameters(&model.inner).map_err(core_err(F))?;
+        return export::export(&m, t, &eo).map_err(core_err(F));
     }
     export::export(&model.inner, t, &eo).map_err(core_err(F))
 }
@@ -1047,7 +1059,14 @@ impl JsModel {
         self.inner.reduction.is_some()
     }
 
-    /// Names of the symbolic parameters, XX1 … M1, XX2 … M_n, g (empty for a numeric model).
+    /// Whether the model is written in base parameters (`generate` with `baseParams: true`).
+    #[wasm_bindgen(getter, js_name = baseParams)]
+    pub fn base_params(&self) -> bool {
+        self.inner.symbols.base.is_some()
+    }
+
+    /// Names of the symbolic parameters, XX1 … M1, XX2 … M_n, g (empty for a numeric model); in base
+    /// parameters, the base parameters (ZZ2R …) and g.
     #[wasm_bindgen(js_name = parameterNames)]
     pub fn parameter_names(&self) -> Vec<String> {
         self.inner.symbols.param_names.clone()

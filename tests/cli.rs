@@ -360,3 +360,40 @@ fn export_works_for_a_101_dof_robot() {
     assert!(text.contains("tiago_dual_inverse_dynamics(const double q[101]"));
     assert!(c.with_extension("h").exists());
 }
+
+/// `--base-params`: eval of the UR5 in base parameters (symbolic, and numeric) gives Pinocchio's values; export
+/// writes code whose parameters are the base ones; stats lists their definitions.
+#[test]
+fn base_params_flag_on_eval_export_and_stats() {
+    let fx: common::Fixture = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/reference/fixtures/ur5.json"
+    )))
+    .expect("fixture parses");
+    let s = &fx.states[0];
+    let path = state_file("ur5-base", &json!({"q": s.q, "dq": s.dq, "ddq": s.ddq}));
+    let (urdf, path) = (root(UR5), path.to_str().unwrap().to_string());
+    for extra in [&["--symbolic"][..], &[]] {
+        let mut args = vec!["eval", &urdf, "--state", &path, "--base-params"];
+        args.extend(extra);
+        let out: Value = serde_json::from_str(&ok(&args)).unwrap();
+        let ctx = format!("ur5 --base-params {extra:?}");
+        common::assert_vec(&format!("{ctx} tau"), &floats(&out["tau"]), &s.tau);
+        common::assert_mat(&format!("{ctx} M"), &matrix(&out["M"]), &s.m);
+    }
+    let c = ok(&[
+        "export",
+        "planar2r",
+        "--symbolic",
+        "--base-params",
+        "--lang",
+        "c",
+    ]);
+    assert!(c.contains("2 DOF, symbolic base parameters."), "{c}");
+    // planar 2R, gravity in its plane: 6 base parameters (and g)
+    assert!(c.contains("const double params[7]"), "{c}");
+    assert!(c.contains("ZZ1R = ZZ1 + 0.25 M2"), "{c}");
+    let st = ok(&["stats", "planar2r", "--symbolic", "--base-params"]);
+    assert!(st.contains("base parameters: 6 of 20 standard"), "{st}");
+    assert!(st.contains("MX1R = MX1 + 0.5 M2"), "{st}");
+}

@@ -20,8 +20,20 @@ struct Case {
 }
 
 fn build(label: &'static str, urdf: &str, fx: common::Fixture, symbolic: bool) -> Case {
+    build_with(label, urdf, fx, symbolic, false)
+}
+
+/// `base_params`: the model in base parameters (symbolic, the code takes theta_b and g).
+fn build_with(
+    label: &'static str,
+    urdf: &str,
+    fx: common::Fixture,
+    symbolic: bool,
+    base_params: bool,
+) -> Case {
     let o = Options {
         symbolic,
+        base_params,
         ..Options::default()
     };
     let m = generate(urdf, &o).expect("generate");
@@ -40,6 +52,9 @@ fn cases() -> &'static [Case] {
         let (u4, f4) = project_fixture!("robots/puma560.urdf", "puma560");
         let (u5, f5) = project_fixture!("robots/planar2r.urdf", "planar2r");
         let (u6, f6) = project_fixture!("robots/puma560.urdf", "puma560");
+        let (u7, f7) = project_fixture!("robots/puma560.urdf", "puma560");
+        let (u8, f8) = reference!("ur5");
+        let (u9, f9) = project_fixture!("robots/puma560.urdf", "puma560");
         vec![
             build("ur5", u1, f1, false),
             build("panda_arm", u2, f2, false),
@@ -47,6 +62,10 @@ fn cases() -> &'static [Case] {
             build("puma560", u4, f4, false),
             build("planar2r", u5, f5, false),
             build("puma560_symbolic", u6, f6, true),
+            // in base parameters: the code's parameters are theta_b (fewer than 10 per body) and g
+            build_with("puma560_symbolic_base", u7, f7, true, true),
+            build_with("ur5_symbolic_base", u8, f8, true, true),
+            build_with("puma560_base", u9, f9, false, true),
         ]
     })
 }
@@ -452,4 +471,25 @@ fn outputs_option_limits_functions() {
     assert!(src.contains("_gravity(") && !src.contains("_inverse_dynamics("));
     let py = export::export(&c.model, Target::Python, &o).unwrap();
     assert!(py.contains("def gravity(") && !py.contains("def christoffel("));
+}
+
+/// The code of a model in base parameters says so in its header and defines each base parameter there.
+#[test]
+fn base_parameter_code_header_lists_the_definitions() {
+    let c = cases()
+        .iter()
+        .find(|c| c.label == "puma560_symbolic_base")
+        .unwrap();
+    let id = symdyn::identification::identify(&c.model).unwrap();
+    let src = code(&c.model, Target::C);
+    assert!(src.contains("6 DOF, symbolic base parameters."), "{src}");
+    assert!(src.contains(&format!(
+        "The parameters are base parameters: the {} identifiable combinations of the 60 standard ones",
+        id.rank
+    )));
+    for b in &id.base {
+        assert!(src.contains(&format!(" *   {}\n", b.text)), "{}", b.text);
+    }
+    assert!(src.contains(&format!("const double params[{}]", id.rank + 1)));
+    assert!(src.contains("ZZ2R"));
 }

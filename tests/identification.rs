@@ -231,3 +231,160 @@ fn exported_c_regressor_computes_tau() {
         }
     }
 }
+
+fn base_options(symbolic: bool) -> Options {
+    Options {
+        symbolic,
+        base_params: true,
+        ..Options::default()
+    }
+}
+
+/// The model in base parameters (symbolic: its parameters are theta_b and g; numeric: the same constants)
+/// gives Pinocchio's tau at the fixture states, from the graph and, for the small robots, from the reduced
+/// expressions.
+#[test]
+fn model_in_base_parameters_gives_pinocchio_tau() {
+    for (name, urdf, fx) in robots() {
+        let id = identify(&generate(urdf, &Options::default()).unwrap()).unwrap();
+        let base = generate(urdf, &base_options(true)).expect("base-parameter model");
+        let mut want: Vec<String> = id.base.iter().map(|b| b.name.clone()).collect();
+        want.push("g".into());
+        assert_eq!(base.symbols.param_names, want, "{name}: parameters");
+        assert!(
+            id.rank < 10 * base.robot.bodies.len(),
+            "{name}: fewer base than standard parameters"
+        );
+        let tb = id.base_values(&id.values);
+        for (k, (a, b)) in base.param_values.iter().zip(&tb).enumerate() {
+            close(&format!("{name} theta_b[{k}]"), *a, *b, b.abs());
+        }
+        let numeric = generate(urdf, &base_options(false)).unwrap();
+        let reduced = (base.dof() <= 6)
+            .then(|| symdyn::reduce(&base, &symdyn::ReduceOptions::default()).expect("reduces"));
+        for (k, st) in fx.states.iter().enumerate() {
+            let s = symdyn::State {
+                q: st.q.clone(),
+                dq: st.dq.clone(),
+                ddq: st.ddq.clone(),
+            };
+            let mut forms = vec![
+                (
+                    "symbolic graph",
+                    base.eval(&s, None, symdyn::Form::Graph).unwrap(),
+                ),
+                (
+                    "numeric graph",
+                    numeric.eval(&s, None, symdyn::Form::Graph).unwrap(),
+                ),
+            ];
+            if let Some(r) = &reduced {
+                forms.push(("reduced", r.eval(&s, None, symdyn::Form::Reduced).unwrap()));
+            }
+            for (form, d) in forms {
+                for i in 0..base.dof() {
+                    close(
+                        &format!("{name} {form} state {k} tau[{i}]"),
+                        d.tau[i],
+                        st.tau[i],
+                        st.tau[i].abs(),
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The substitution is exact for every theta, not only the URDF's: each base parameter stands in the place of
+/// the standard parameter it keeps (its Y_b column is that parameter's Y column), the others are zero, and the
+/// model in base parameters at theta_b(theta) equals the standard model at theta, for random theta and states.
+#[test]
+fn base_substitution_is_exact_for_any_parameters() {
+    for (name, urdf, _) in robots() {
+        let std_model = generate(
+            urdf,
+            &Options {
+                symbolic: true,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        let id = identify(&std_model).unwrap();
+        assert!(
+            id.grouping_residual < 1e-10,
+            "{name}: grouping residual {:e}",
+            id.grouping_residual
+        );
+        let sub = id.substitution();
+        for (k, b) in id.base.iter().enumerate() {
+            assert_eq!(b.terms[0], (b.keeps, 1.0), "{name} {}: keeps first", b.name);
+            assert_eq!(sub.slot[b.keeps], Some(k));
+            // the grouped parameters come after the one kept (greedy in parameter order)
+            assert!(
+                b.terms[1..].iter().all(|&(j, _)| j > b.keeps),
+                "{name} {}",
+                b.text
+            );
+        }
+        assert_eq!(sub.slot.iter().flatten().count(), id.rank);
+        let base = generate(urdf, &base_options(true)).unwrap();
+        let mut rng = common::Rng(0x9e37_79b9_7f4a_7c15);
+        for k in 0..5 {
+            // theta: each URDF value scaled by a random factor, plus noise (any theta, physical or not)
+            let theta: Vec<f64> = id
+                .values
+                .iter()
+                .map(|v| v * (1.0 + rng.sym(0.5)) + rng.sym(0.1))
+                .collect();
+            let mut p_std = theta.clone();
+            p_std.push(9.81);
+            let mut p_base = id.base_values(&theta);
+            p_base.push(9.81);
+            let s = rng.state(base.dof());
+            let a = std_model
+                .eval(&s, Some(&p_std), symdyn::Form::Graph)
+                .unwrap();
+            let b = base.eval(&s, Some(&p_base), symdyn::Form::Graph).unwrap();
+            let scale = a.tau.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            for i in 0..base.dof() {
+                close(
+                    &format!("{name} draw {k} tau[{i}]"),
+                    b.tau[i],
+                    a.tau[i],
+                    scale,
+                );
+                for j in 0..base.dof() {
+                    close(
+                        &format!("{name} draw {k} M[{i}][{j}]"),
+                        b.m[i][j],
+                        a.m[i][j],
+                        scale,
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// P in base parameters is cheaper than P in standard parameters (PUMA 560, symbolic; and the numeric model
+/// written with the base values, whose zeros the customisation drops).
+#[test]
+fn p_in_base_parameters_costs_less() {
+    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    for symbolic in [true, false] {
+        let p = |o: &Options| {
+            let m = generate(urdf, o).unwrap();
+            let c = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
+            c.graph.counts(&c.nodes, &m.symbols)
+        };
+        let std_counts = p(&Options {
+            symbolic,
+            ..Options::default()
+        });
+        let base_counts = p(&base_options(symbolic));
+        assert!(
+            base_counts.mul < std_counts.mul && base_counts.add < std_counts.add,
+            "symbolic {symbolic}: P in base parameters {base_counts:?}, standard {std_counts:?}"
+        );
+    }
+}

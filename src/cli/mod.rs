@@ -11,10 +11,10 @@ use args::Args;
 use std::fmt::Write;
 
 const USAGE: &str = "usage:
-  symdyn generate ROBOT [--symbolic] [--max-addends N] [--no-mimic] [--develop WHAT]
+  symdyn generate ROBOT [--symbolic] [--base-params] [--max-addends N] [--no-mimic] [--develop WHAT]
   symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT] [--base-params] [--snap-angles TOL]
   symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic] [--active NAME,NAME]
-  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--outputs P,H,hG,n,C,h,B,phi,J,Pc,Y,Yb] [--develop WHAT] [-o FILE]
+  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--base-params] [--outputs P,H,hG,n,C,h,B,phi,J,Pc,Y,Yb] [--develop WHAT] [-o FILE]
   symdyn trace ROBOT EXPRESSION [--symbolic] [--json]      (how phase 3 reduced it, step by step)
 ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
 A closed chain is its spanning tree plus <loop_joint> (or <drake:ball_constraint>) elements; its driven joints
@@ -24,6 +24,8 @@ WHAT (which expressions are fully developed, each under --max-addends; the rest 
   names (H11, C123).
   Defaults: generate and stats `default`; latex export `default`; code export develops h_G under a budget
   tied to its recursion's cost, so its closed form competes only where it can win.
+--base-params: the model in base parameters (the identifiable combinations, ZZ2R = ZZ2 + ...; with --symbolic
+  the code's parameters are those and g); stats --base-params also lists their definitions.
 ";
 
 pub fn run(argv: &[String]) -> Result<String> {
@@ -48,6 +50,7 @@ fn options(a: &Args) -> Result<Options> {
     let mut o = Options {
         symbolic: a.flag("symbolic"),
         mimic: !a.flag("no-mimic"),
+        base_params: a.flag("base-params"),
         ..Options::default()
     };
     if let Some(list) = a.value("active") {
@@ -559,7 +562,7 @@ fn cmd_export(a: &Args) -> Result<String> {
             .map(|s| {
                 Output::parse(s.trim()).ok_or_else(|| {
                     Error::Argument(format!(
-                        "--outputs: unknown output \"{s}\" (P, H, hG, n, C, h)"
+                        "--outputs: unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb)"
                     ))
                 })
             })

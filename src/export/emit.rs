@@ -440,7 +440,12 @@ pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
     h.push(format!(
         "{} DOF, {} parameters. Units SI: rad, m (positions), rad/s, m/s, rad/s^2, m/s^2; N, N*m (forces); kg, kg*m^2.",
         model.dof(),
-        if param_names(model).is_empty() { "numeric" } else { "symbolic" }
+        match (param_names(model).is_empty(), model.symbols.base.is_some()) {
+            (true, false) => "numeric",
+            (true, true) => "numeric base",
+            (false, false) => "symbolic",
+            (false, true) => "symbolic base",
+        }
     ));
     h.push("DOF order (index: joint, kind):".into());
     for (i, d) in model.robot.dofs.iter().enumerate() {
@@ -461,6 +466,9 @@ pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
         }
     }
     h.extend(frames_lines(model, &params));
+    if let Some(b) = &model.symbols.base {
+        h.extend(base_lines(b, !params.is_empty()));
+    }
     h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
     for f in funcs {
         let alt = match f.alternative {
@@ -531,6 +539,28 @@ fn frames_lines(model: &Model, params: &[String]) -> Vec<String> {
             h.push(format!("  {}{} = {}", NAMES[s], k + 1, terms.join(" + ")));
         }
     }
+    h
+}
+
+/// What a model in base parameters computes with: each base parameter's definition over the standard ones
+/// (the parameters XXk..Mk the frames line describes), which the texts name only by symdyn's own names.
+fn base_lines(b: &crate::identification::BaseSubstitution, symbolic: bool) -> Vec<String> {
+    let mut h = vec![if symbolic {
+        format!(
+            "The parameters are base parameters: the {} identifiable combinations of the {} standard ones \
+             (XXk..Mk per body); P = Y_b(q, dq, ddq) theta_b. Their definitions:",
+            b.base.len(),
+            b.standard.len()
+        )
+    } else {
+        format!(
+            "Written in base parameters: the URDF's {} standard parameters grouped into {} identifiable \
+             combinations, whose values are the constants; the same P. Their definitions:",
+            b.standard.len(),
+            b.base.len()
+        )
+    }];
+    h.extend(b.base.iter().map(|p| format!("  {}", p.text)));
     h
 }
 

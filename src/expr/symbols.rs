@@ -34,6 +34,10 @@ pub struct Symbols {
     angle_index: HashMap<AngleKey, u32>,
     /// Names of the symbolic parameters (XX1 ... M6, g), in parameter order.
     pub param_names: Vec<String>,
+    /// In a model in base parameters: the base parameters standing in for the standard ones (every recursion
+    /// built over these symbols reads its inertial parameters through it).
+    #[serde(skip)]
+    pub base: Option<std::sync::Arc<crate::identification::BaseSubstitution>>,
 }
 
 /// Either a trigonometric variable (with its sign) or a constant, for sin/cos of an angle that may be constant.
