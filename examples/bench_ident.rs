@@ -1,0 +1,92 @@
+//! Identification figures (run by scripts/bench_ident.sh): per robot the number of base parameters, the time
+//! to compute them (`identification::identify`: the regressor graph, 200 stacked states, the greedy rank and
+//! the groupings; median of N runs after one warm-up), the operation counts of the regressor Y and the base
+//! regressor Y_b, and of P in standard and in base parameters (symbolic and numeric), mul/add.
+//!
+//!   cargo run --release --example bench_ident [N] [URDF...]
+
+use std::time::Instant;
+use symdyn::forms::Output;
+use symdyn::identification::identify;
+use symdyn::{generate, Model, Options};
+
+fn p_counts(urdf: &str, symbolic: bool, base_params: bool) -> String {
+    let m = generate(
+        urdf,
+        &Options {
+            symbolic,
+            base_params,
+            ..Options::default()
+        },
+    )
+    .expect("generates");
+    let c = m
+        .outputs
+        .iter()
+        .find(|c| c.output == Output::P)
+        .expect("P");
+    let k = c.graph.counts(&c.nodes, &m.symbols);
+    format!("{}/{}", k.mul, k.add)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v[v.len() / 2]
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1).peekable();
+    let n: usize = match args.peek().and_then(|a| a.parse().ok()) {
+        Some(n) => {
+            args.next();
+            n
+        }
+        None => 5,
+    };
+    let mut robots: Vec<(String, String)> = args
+        .map(|p| {
+            let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{p}: {e}"));
+            (p, text)
+        })
+        .collect();
+    if robots.is_empty() {
+        robots.push((
+            "puma560".into(),
+            symdyn::bundled::robot("puma560").unwrap().into(),
+        ));
+    }
+    println!(
+        "| robot | DOF | standard | base | identify ms (median of {n}) | Y mul/add | Y_b mul/add | P standard sym | P base sym | P standard num | P base num |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for (name, urdf) in robots {
+        let m: Model = generate(&urdf, &Options::default()).expect("generates");
+        let mut times = Vec::new();
+        let mut id = identify(&m).expect("identifies"); // warm-up
+        for _ in 0..n {
+            let t = Instant::now();
+            id = identify(&m).expect("identifies");
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+        let y = id.regressor.recursive.unwrap_or_default();
+        let yb = id.base_regressor.recursive.unwrap_or_default();
+        let short = std::path::Path::new(&name)
+            .file_stem()
+            .map_or(name.clone(), |s| s.to_string_lossy().into_owned());
+        println!(
+            "| {short} | {} | {} | {} | {:.1} | {}/{} | {}/{} | {} | {} | {} | {} |",
+            m.dof(),
+            id.params.len(),
+            id.rank,
+            median(times),
+            y.mul,
+            y.add,
+            yb.mul,
+            yb.add,
+            p_counts(&urdf, true, false),
+            p_counts(&urdf, true, true),
+            p_counts(&urdf, false, false),
+            p_counts(&urdf, false, true),
+        );
+    }
+}
