@@ -8,7 +8,7 @@
 //   loading.js      loading a robot (bundled, file, drop), the model worker's restart after a cancel
 //   reduction.js    the background development and reduction of a small robot
 //   summary.js      the model summary, its loops, the operations per phase, the chosen forms
-//   downloads.js    the code and LaTeX downloads
+//   downloads.js    the code and LaTeX downloads;  identification.js  the base parameters, the regressor download
 //   expressions.js  the expression list; entry.js one opened entry; graphlist.js the graph equations;
 //   filter.js       the list's filter
 //   featured.js     the open expression near the top, the matrices (matrices.js), the trace (trace.js)

@@ -14,6 +14,7 @@
 import { pauseBackground, backgroundDone, clearBackground } from './background.js';
 import { showRobot } from './classroom.js';
 import { renderDownloads, trackExports } from './downloads.js';
+import { renderIdentification } from './identification.js';
 import { maybeRender, afterVisibleRendered, renderExpressionList } from './expressions.js';
 import { matricesOf, showFeatured } from './featured.js';
 import { addGraphGroups } from './graphlist.js';
@@ -137,6 +138,7 @@ async function loadRobotInner(source, label, early, tStart) {
   loads.exports = trackExports(seq, worker, req, t0, true);
   renderModel(info);
   renderDownloads(info);
+  renderIdentification(info);
   const tList = performance.now();
   renderExpressionList(info);
   measure('renderExpressionList', tList);

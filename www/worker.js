@@ -23,7 +23,8 @@
 //                   {req, op: 'graph', which: 'newton_euler' | 'reduced', index}
 //                   {req, op: 'graphSlice', which, from, to, name?}   {total, equations: [{name, latex}], own?}
 //                        own: the equation named `name` (an output P_i is a variable of the Newton–Euler graph)
-//                   {req, op: 'export', target}
+//                   {req, op: 'export', target, outputs?}    outputs: e.g. ['Y', 'Yb'] (the regressor code)
+//                   {req, op: 'baseParameters'}            model.baseParameters(): rank, standard, unidentifiable, base
 //                   {req, op: 'eval', q, dq, ddq}            {tau, M, g, n, C} (Float64Array; M and C row-major)
 //                   {req, op: 'evalClosed', spec, good, q, dq, ddq}   a closed chain's live update (closedchain.js
 //                        closedStep: assemble, or follow from the completed pose `good`): {r, guess, error?, at?}
@@ -415,9 +416,16 @@ function handle(msg) {
     case 'export': {
       if (!model) throw new Error('no model loaded');
       const t = epoch();
-      const text = exportModel(model, msg.target);
-      measure(`export ${msg.target}`, t);
+      const text = exportModel(model, msg.target, msg.outputs ? { outputs: msg.outputs } : undefined);
+      measure(`export ${msg.target}${msg.outputs ? ` (${msg.outputs.join(',')})` : ''}`, t);
       return { text };
+    }
+    case 'baseParameters': {
+      if (!model) throw new Error('no model loaded');
+      const t = epoch();
+      const b = model.baseParameters();
+      measure('baseParameters', t);
+      return b;
     }
     default:
       throw new Error(`unknown request ${op}`);

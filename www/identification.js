@@ -1,0 +1,99 @@
+// Identification (#identification): the base parameters of the shown robot (Model.baseParameters(): their
+// number is the numerical rank of the regressor, each a combination of standard parameters with its URDF value)
+// and a download of the regressor Y and the base regressor Y_b as code in a chosen language
+// (exportModel(model, target, { outputs: ['Y', 'Yb'] }): functions `regressor` and `base_regressor`).
+// Every text goes in with textContent (dom.js `el`), like everything else that derives from a URDF.
+
+import { saveBlob, fileStem, TARGETS } from './downloads.js';
+import { showError } from './status.js';
+import { Cancelled } from './workers.js';
+import { page } from './state.js';
+import { $, el } from './dom.js';
+
+const workers = page.workers;
+const loads = page.load;
+
+/** Robots up to this many DOF get their base parameters computed at once; larger ones on request. */
+const AUTO_DOF = 12;
+
+/** The languages the regressor downloads in (the code targets; the C source's include names its header). */
+const CODE_TARGETS = TARGETS.filter((t) => t.target !== 'latex');
+
+/** File name of the regressor download in target `t`. */
+function regressorFile(t) {
+  return fileStem() + t.suffix.replace('_dynamics', '_regressor');
+}
+
+/** The section for a newly shown model `info`: its base parameters (now, or on request) and the download. */
+export function renderIdentification(info) {
+  const box = $('identification');
+  if (!box) return;
+  const list = $('base-params');
+  const count = $('base-count');
+  list.replaceChildren();
+  box.dataset.ready = 'false';
+  const seq = loads.shown?.seq;
+  const compute = $('base-compute');
+  const run = () => {
+    compute.hidden = true;
+    count.textContent = 'Computing the base parameters…';
+    showBaseParameters(seq);
+  };
+  compute.onclick = run;
+  if (info.dofNames.length <= AUTO_DOF) run();
+  else {
+    count.textContent = `${info.dofNames.length} DOF: the rank of the regressor takes a moment.`;
+    compute.hidden = false;
+  }
+  const select = $('regressor-lang');
+  if (!select.options.length) {
+    for (const t of CODE_TARGETS) select.append(el('option', { value: t.target, text: t.label }));
+  }
+  $('regressor-download').onclick = () => downloadRegressor(CODE_TARGETS.find((t) => t.target === select.value));
+}
+
+async function showBaseParameters(seq) {
+  let b;
+  try {
+    b = await workers.model.call('baseParameters');
+  } catch (e) {
+    if (!(e instanceof Cancelled) && loads.shown?.seq === seq) {
+      $('base-count').textContent = `The base parameters could not be computed: ${e.message}`;
+    }
+    return;
+  }
+  if (loads.shown?.seq !== seq) return; // another robot is shown now
+  $('base-count').textContent =
+    `${b.rank} base parameters of ${b.standard.length} standard ones (numerical rank of the regressor over 200 random states)` +
+    (b.unidentifiable.length ? `; not identifiable: ${b.unidentifiable.join(' ')}` : '') + '.';
+  const list = $('base-params');
+  list.replaceChildren(
+    ...b.base.map((p) =>
+      el('li', { dataset: { name: p.name } }, el('code', { text: p.text }), el('span', { class: 'base-value', text: ` = ${formatValue(p.value)}` })),
+    ),
+  );
+  $('identification').dataset.ready = 'true';
+}
+
+function formatValue(v) {
+  return Number.isFinite(v) ? Number(v.toPrecision(6)).toString() : String(v);
+}
+
+async function downloadRegressor(t) {
+  if (!loads.shown || !t) return;
+  const button = $('regressor-download');
+  button.disabled = true;
+  try {
+    let { text } = await workers.model.call('export', { target: t.target, outputs: ['Y', 'Yb'] });
+    if (t.target === 'c') {
+      // the source includes the header under the name the header download gets
+      const stem = fileStem();
+      text = text.replace(`#include "${stem}_dynamics.h"`, `#include "${stem}_regressor.h"`);
+    }
+    saveBlob(new Blob([text], { type: `${t.mime};charset=utf-8` }), regressorFile(t));
+  } catch (e) {
+    if (!(e instanceof Cancelled)) showError(`Export of the regressor to ${t.label} failed: ${e.message}`);
+  } finally {
+    button.disabled = false;
+  }
+}
