@@ -29,6 +29,7 @@ pub mod newton_euler;
 pub mod numeric;
 pub mod recursive;
 pub mod reduce;
+pub mod regressor;
 pub mod robot;
 pub mod stats;
 #[cfg(target_family = "wasm")]

@@ -388,3 +388,110 @@ fn p_in_base_parameters_costs_less() {
         );
     }
 }
+
+/// Y's entries as expressions (`symdyn::regressor`): developed and reduced, each equals Pinocchio's regressor
+/// entry at the fixture states (the zero entries too); the planar 2R's MX2 column is the hand derivation,
+/// Y_1,MX2 = l1 (2 c2 q1'' + c2 q2'' - 2 s2 q1' q2' - s2 q2'^2) + g c12 and Y_2,MX2 = l1 (c2 q1'' + s2 q1'^2)
+/// + g c12 (l1 = 0.5, g = 9.81, gravity in the plane along -y of the base: the URDF's axes).
+#[test]
+fn regressor_entries_developed_and_reduced_equal_pinocchio() {
+    for (name, urdf, fx) in robots().into_iter().take(3) {
+        let m = generate(urdf, &Options::default()).unwrap();
+        let id = identify(&m).unwrap();
+        let rx = symdyn::regressor::develop(&m, &id).unwrap();
+        assert!(rx.not_developed.is_none(), "{name}: {:?}", rx.not_developed);
+        let np = id.params.len();
+        assert_eq!(rx.entries.len() + rx.zero, m.dof() * np);
+        let st = rx.stats(&id, m.dof());
+        assert!(
+            st.reduced.addends <= st.developed.addends && st.reduced.mul < st.developed.mul,
+            "{name}: {st:?}"
+        );
+        for (k, s) in fx.states.iter().enumerate() {
+            let vals = rx.symbols.values(&s.q, &s.dq, &s.ddq, &m.param_values);
+            let scale = s.y.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+            let mut got = vec![0.0; m.dof() * np];
+            for e in &rx.entries {
+                let (d, r) = (e.developed.eval(&vals), e.reduced.eval(&vals));
+                close(&format!("{name} state {k} {} reduced", e.name), r, d, scale);
+                got[e.row * np + e.param] = r;
+            }
+            for i in 0..m.dof() {
+                for j in 0..np {
+                    let pj = 10 * (j / 10) + fx.symdyn_to_pinocchio_index[j % 10];
+                    close(
+                        &format!("{name} state {k} Y[{i}][{}]", id.params[j]),
+                        got[i * np + j],
+                        s.y[i][pj],
+                        scale,
+                    );
+                }
+            }
+            if name == "planar2r" {
+                let (q, dq, ddq) = (&s.q, &s.dq, &s.ddq);
+                let (s2, c2, c12) = (q[1].sin(), q[1].cos(), (q[0] + q[1]).cos());
+                let (l1, g) = (0.5, 9.81);
+                let mx2 = id.params.iter().position(|p| p == "MX2").unwrap();
+                let y1 = l1
+                    * (2.0 * c2 * ddq[0] + c2 * ddq[1]
+                        - 2.0 * s2 * dq[0] * dq[1]
+                        - s2 * dq[1] * dq[1])
+                    + g * c12;
+                let y2 = l1 * (c2 * ddq[0] + s2 * dq[0] * dq[0]) + g * c12;
+                close("planar2r Y_1,MX2 by hand", got[mx2], y1, 10.0);
+                close("planar2r Y_2,MX2 by hand", got[np + mx2], y2, 10.0);
+            }
+        }
+    }
+}
+
+/// `export --lang latex --outputs Y,Yb`: the document has the base parameters and the regressor's entries, and
+/// compiles with pdflatex with no row off the page (PUMA 560).
+#[test]
+fn latex_document_with_the_regressor_compiles() {
+    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let m = generate(urdf, &Options::default()).unwrap();
+    let opts = ExportOptions {
+        outputs: vec![Output::Y, Output::Yb],
+    };
+    let doc = export::export(&m, Target::Latex, &opts).unwrap();
+    assert!(
+        doc.contains("\\paragraph{Base parameters.} The 36 identifiable combinations of the 60")
+    );
+    assert!(doc.contains("ZZ_{2R} &= ZZ_{2} "), "ZZ2R's definition");
+    assert!(doc.contains("\\paragraph{Regressor.}"));
+    assert!(doc.contains("Y_{2,MX_{3}} &="), "an entry of Y");
+    // the default document stays as it was
+    assert!(
+        !export::export(&m, Target::Latex, &ExportOptions::default())
+            .unwrap()
+            .contains("Regressor")
+    );
+    if !common::have_tool("pdflatex") {
+        return;
+    }
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/export-tests/pdflatex");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("puma_regressor.tex"), &doc).unwrap();
+    let o = Command::new("pdflatex")
+        .current_dir(&dir)
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "puma_regressor.tex",
+        ])
+        .output()
+        .unwrap();
+    let log = std::fs::read_to_string(dir.join("puma_regressor.log")).unwrap_or_default();
+    assert!(
+        o.status.success(),
+        "pdflatex failed:\n{}",
+        &log[log.len().saturating_sub(3000)..]
+    );
+    let widest = log
+        .lines()
+        .filter_map(|l| l.strip_prefix("Overfull \\hbox ("))
+        .filter_map(|l| l.split("pt").next()?.parse::<f64>().ok())
+        .fold(0.0f64, f64::max);
+    assert!(widest <= 1.0, "a row runs {widest} pt off the page");
+}

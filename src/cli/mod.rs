@@ -447,6 +447,8 @@ fn cmd_stats(a: &Args) -> Result<String> {
                 })).collect::<Vec<_>>(),
                 "values": id.base_values(&id.values),
             });
+            let rx = crate::regressor::develop(&r, id)?;
+            v["regressor"] = serde_json::to_value(rx.stats(id, r.dof())).unwrap_or_default();
         }
         return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
     }
@@ -540,6 +542,27 @@ fn cmd_stats(a: &Args) -> Result<String> {
         );
         for (b, v) in id.base.iter().zip(id.base_values(&id.values)) {
             let _ = writeln!(out, "  {}    (= {v:.6})", b.text);
+        }
+        let rs = crate::regressor::develop(&r, id)?.stats(id, r.dof());
+        match &rs.not_developed {
+            Some(why) => {
+                let _ = writeln!(out, "regressor entries not developed: {why}");
+            }
+            None => {
+                let c = |k: crate::stats::Counts| {
+                    format!("{} addends ({} mul, {} add)", k.addends, k.mul, k.add)
+                };
+                let _ = writeln!(
+                    out,
+                    "regressor Y: {} of {} entries non-zero; developed {}, reduced {}; its Y_b columns: developed {}, reduced {}",
+                    rs.non_zero,
+                    rs.entries,
+                    c(rs.developed),
+                    c(rs.reduced),
+                    c(rs.base_developed),
+                    c(rs.base_reduced)
+                );
+            }
         }
     }
     Ok(out)

@@ -513,6 +513,11 @@ fn abbreviations(model: &Model, polys: &[&Poly]) -> Vec<String> {
 /// The whole model as a standalone LaTeX document (amsmath): DOF order, parameters, abbreviations and every
 /// non-zero expression in reduced form (developed when the model is not reduced).
 pub fn document(model: &Model) -> String {
+    document_with(model, &[])
+}
+
+/// `document` with more sections (already LaTeX) before its end.
+pub fn document_with(model: &Model, sections: &[String]) -> String {
     let o = LatexOptions::default();
     let mut s = String::new();
     let _ = writeln!(
@@ -605,6 +610,51 @@ pub fn document(model: &Model) -> String {
         }
         s.push_str("\n\\end{align*}\n");
     }
+    for x in sections {
+        s.push_str(x);
+    }
     s.push_str("\\end{document}\n");
     s
+}
+
+/// Equations `lhs = p` (rows broken by width, as in `document`) under a paragraph title and an introduction
+/// (both LaTeX), with the abbreviations they use; `model` gives the symbols of the polynomials.
+pub fn equations_section(
+    model: &Model,
+    title: &str,
+    intro: &str,
+    rows: &[(String, &Poly)],
+) -> String {
+    let o = LatexOptions::default();
+    let mut s = format!("\\paragraph{{{title}}} {intro}\n");
+    let polys: Vec<&Poly> = rows.iter().map(|r| r.1).collect();
+    let ab = abbreviations(model, &polys);
+    if !ab.is_empty() {
+        s.push_str("Abbreviations:\n\\begin{align*}\n");
+        for chunk in ab.chunks(3) {
+            let _ = writeln!(s, "{} \\\\", chunk.join(", \\quad "));
+        }
+        s.push_str("\\end{align*}\n");
+    }
+    for (lhs, p) in rows {
+        s.push_str(&broken_equation(lhs, &addends(model, p, &o)));
+    }
+    s
+}
+
+/// `lhs = parts...` as an `align*` whose rows are broken by their estimated width (as in `document`); `parts`
+/// are the addends, each with its sign.
+pub fn broken_equation(lhs: &str, parts: &[String]) -> String {
+    let l = lines_by_width(parts, ROW_EM);
+    let mut s = format!("\\begin{{align*}}\n{lhs} &= {}", l[0]);
+    for line in &l[1..] {
+        let _ = write!(s, " \\\\\n &\\quad {line}");
+    }
+    s.push_str("\n\\end{align*}\n");
+    s
+}
+
+/// A parameter name in LaTeX (`ZZ2R` -> `ZZ_{2R}`).
+pub fn param_name(name: &str) -> String {
+    param(name)
 }

@@ -153,16 +153,25 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     }
     // identification outputs are built when asked for (a derivative per inertial parameter)
     let mut model = model;
-    if outputs.iter().any(|o| Output::IDENTIFICATION.contains(o))
-        && !model.outputs.iter().any(|c| c.output == Output::Y)
-    {
-        let id = crate::identification::identify(&model)?;
+    let identification = outputs.iter().any(|o| Output::IDENTIFICATION.contains(o));
+    let mut id = None;
+    if identification && !model.outputs.iter().any(|c| c.output == Output::Y) {
+        let i = crate::identification::identify(&model)?;
         let m = model.to_mut();
-        m.outputs.push(id.regressor);
-        m.outputs.push(id.base_regressor);
+        m.outputs.push(i.regressor.clone());
+        m.outputs.push(i.base_regressor.clone());
+        id = Some(i);
     }
     let funcs = emit::functions(&model, &outputs);
     Ok(match target {
+        // with Y or Yb asked for, the base parameters and the regressor's entries too
+        Target::Latex if identification => {
+            let id = match id {
+                Some(i) => i,
+                None => crate::identification::identify(&model)?,
+            };
+            latex::document_with(&model, &crate::regressor::latex_sections(&model, &id)?)
+        }
         Target::Latex => latex::document(&model),
         Target::C => c::source(&model, &funcs),
         Target::CHeader => c::header(&model, &funcs),

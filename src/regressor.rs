@@ -1,0 +1,219 @@
+//! The regressor's entries as expressions (issue 15, deliverable 1): each Y_ij = dP_i/dtheta_j fully developed
+//! from the regressor graph and reduced by the trigonometric identities, like the model's own expressions, with
+//! their counts (stats) and LaTeX. They are kept apart from `Model::expressions` (P, H, C, h_G, B): Y has 10 n^2
+//! entries, is built only when identification is asked for, and its graph is identification's, not the
+//! model's; the entries of Y_b are the entries of Y in the columns of the kept parameters.
+
+use crate::error::Result;
+use crate::expr::{Poly, Symbols};
+use crate::identification::Identification;
+use crate::model::Model;
+use crate::stats::{self, Counts};
+use serde::Serialize;
+
+/// Above this many DOF the entries are not developed (as for the C tensor, `develop::C_TENSOR_DOF`).
+pub const MAX_DOF: usize = crate::develop::C_TENSOR_DOF;
+
+/// One non-zero entry of Y.
+#[derive(Clone, Debug)]
+pub struct Entry {
+    /// `Y2_ZZ3`: row (DOF, from 1) and standard parameter.
+    pub name: String,
+    pub row: usize,
+    /// Index of the standard parameter (the column).
+    pub param: usize,
+    /// Whether the column is one of Y_b's (its parameter is kept by a base parameter).
+    pub base: bool,
+    pub developed: Poly,
+    pub reduced: Poly,
+}
+
+/// The developed and reduced entries of Y, over symbols that extend the model's with the compound angles the
+/// identities introduced.
+#[derive(Clone, Debug)]
+pub struct RegressorExpressions {
+    pub symbols: Symbols,
+    pub entries: Vec<Entry>,
+    /// Entries identically zero after development.
+    pub zero: usize,
+    /// Why the entries were not developed (too many DOF, or a limit), when they were not.
+    pub not_developed: Option<String>,
+}
+
+/// Totals and per-entry counts (what `stats --base-params --json` reports under `regressor`).
+#[derive(Clone, Debug, Serialize)]
+pub struct RegressorStats {
+    pub entries: usize,
+    pub non_zero: usize,
+    pub developed: Counts,
+    pub reduced: Counts,
+    /// The same over the columns of Y_b.
+    pub base_developed: Counts,
+    pub base_reduced: Counts,
+    pub not_developed: Option<String>,
+    pub per_entry: Vec<EntryStats>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct EntryStats {
+    pub name: String,
+    pub base: bool,
+    pub developed: Counts,
+    pub reduced: Counts,
+}
+
+/// Develop (under the model's limits, all entries in one shared pass) and reduce every entry of Y.
+pub fn develop(model: &Model, id: &Identification) -> Result<RegressorExpressions> {
+    let n = model.dof();
+    let np = id.params.len();
+    let mut out = RegressorExpressions {
+        symbols: model.symbols.clone(),
+        entries: Vec::new(),
+        zero: 0,
+        not_developed: None,
+    };
+    if n > MAX_DOF {
+        out.not_developed = Some(format!(
+            "the regressor's {} entries are developed up to {MAX_DOF} DOF; this robot has {n}",
+            n * np
+        ));
+        return Ok(out);
+    }
+    let kept: Vec<bool> = (0..np)
+        .map(|j| id.base.iter().any(|b| b.keeps == j))
+        .collect();
+    let code = &id.regressor;
+    let labels: Vec<String> = (0..n * np)
+        .map(|x| format!("Y{}_{}", x / np + 1, id.params[x % np]))
+        .collect();
+    let polys = match code
+        .graph
+        .develop(&code.nodes, &labels, &model.limits(), &mut |_, _| true)
+    {
+        Ok((p, _work)) => p,
+        Err(e) => {
+            out.not_developed = Some(e.to_string());
+            return Ok(out);
+        }
+    };
+    for (x, p) in polys.into_iter().enumerate() {
+        if p.is_zero() {
+            out.zero += 1;
+            continue;
+        }
+        let (reduced, _) = crate::reduce::trig::eliminate(&p, &mut out.symbols);
+        out.entries.push(Entry {
+            name: labels[x].clone(),
+            row: x / np,
+            param: x % np,
+            base: kept[x % np],
+            developed: p,
+            reduced,
+        });
+    }
+    Ok(out)
+}
+
+impl RegressorExpressions {
+    pub fn stats(&self, id: &Identification, dof: usize) -> RegressorStats {
+        let s = &self.symbols;
+        let total = |base_only: bool, reduced: bool| {
+            stats::flat_total(
+                self.entries
+                    .iter()
+                    .filter(|e| !base_only || e.base)
+                    .map(|e| if reduced { &e.reduced } else { &e.developed }),
+                s,
+            )
+        };
+        RegressorStats {
+            entries: dof * id.params.len(),
+            non_zero: self.entries.len(),
+            developed: total(false, false),
+            reduced: total(false, true),
+            base_developed: total(true, false),
+            base_reduced: total(true, true),
+            not_developed: self.not_developed.clone(),
+            per_entry: self
+                .entries
+                .iter()
+                .map(|e| EntryStats {
+                    name: e.name.clone(),
+                    base: e.base,
+                    developed: stats::flat(&e.developed, s),
+                    reduced: stats::flat(&e.reduced, s),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The LaTeX sections of the identification model: the base parameters' definitions and the entries of Y
+/// (reduced), for the document of `export --lang latex --outputs Y,Yb`.
+pub fn latex_sections(model: &Model, id: &Identification) -> Result<Vec<String>> {
+    use crate::export::latex::{broken_equation, equations_section, number, param_name};
+    let rx = develop(model, id)?;
+    let mut defs = String::from("\\paragraph{Base parameters.} ");
+    defs += &format!(
+        "The {} identifiable combinations of the {} standard parameters (numerical rank of the regressor over {} \
+         random states), with $P = Y\\,\\theta = Y_b\\,\\theta_b$:\n",
+        id.rank,
+        id.params.len(),
+        crate::identification::RANK_STATES
+    );
+    for b in &id.base {
+        let mut parts = vec![param_name(&id.params[b.keeps])];
+        for &(j, k) in &b.terms[1..] {
+            let sign = if k < 0.0 { "-" } else { "+" };
+            let c = if (k.abs() - 1.0).abs() < 1e-12 {
+                String::new()
+            } else {
+                format!("{}\\,", number(k.abs()))
+            };
+            parts.push(format!("{sign} {c}{}", param_name(&id.params[j])));
+        }
+        defs += &broken_equation(&param_name(&b.name), &parts);
+    }
+    if !id.unidentifiable.is_empty() {
+        let u: Vec<String> = id
+            .unidentifiable
+            .iter()
+            .map(|p| format!("${}$", param_name(p)))
+            .collect();
+        defs += &format!("Not identifiable (no effect on $P$): {}.\n\n", u.join(", "));
+    }
+    let mut sections = vec![defs];
+    if let Some(why) = &rx.not_developed {
+        sections.push(format!(
+            "\\paragraph{{Regressor.}} Its entries are not developed: {}.\n",
+            crate::export::names::latex_text(why)
+        ));
+        return Ok(sections);
+    }
+    let mut m = model.clone();
+    m.symbols = rx.symbols.clone();
+    let rows: Vec<(String, &Poly)> = rx
+        .entries
+        .iter()
+        .map(|e| {
+            (
+                format!("Y_{{{},{}}}", e.row + 1, param_name(&id.params[e.param])),
+                &e.reduced,
+            )
+        })
+        .collect();
+    let kept: Vec<String> = id
+        .base
+        .iter()
+        .map(|b| format!("${}$", param_name(&id.params[b.keeps])))
+        .collect();
+    let intro = format!(
+        "The entries $Y_{{i,\\,p}} = \\partial P_i / \\partial p$ of $P = Y\\,\\theta$, developed and reduced \
+         ({} of {} non-zero; those not listed are zero). $Y_b$ is made of the columns of {}.",
+        rx.entries.len(),
+        rx.entries.len() + rx.zero,
+        kept.join(", ")
+    );
+    sections.push(equations_section(&m, "Regressor.", &intro, &rows));
+    Ok(sections)
+}
