@@ -20,11 +20,7 @@ fn p_counts(urdf: &str, symbolic: bool, base_params: bool) -> String {
         },
     )
     .expect("generates");
-    let c = m
-        .outputs
-        .iter()
-        .find(|c| c.output == Output::P)
-        .expect("P");
+    let c = m.outputs.iter().find(|c| c.output == Output::P).expect("P");
     let k = c.graph.counts(&c.nodes, &m.symbols);
     format!("{}/{}", k.mul, k.add)
 }
