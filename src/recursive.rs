@@ -58,7 +58,11 @@ pub fn framed(robot: Robot, options: &crate::model::Options) -> (Robot, Vec<Robo
             }
             // internal frames searched for P and for H, and the URDF's: the cheapest in P + H builds the
             // graph, the others compete output by output
-            let mut all = vec![search(&robot, true, false), search(&robot, false, true), robot];
+            let mut all = vec![
+                search(&robot, true, false),
+                search(&robot, false, true),
+                robot,
+            ];
             let costs: Vec<usize> = all.iter().map(both).collect();
             let best = (0..all.len()).min_by_key(|&i| (costs[i], i)).unwrap_or(0);
             let main = all.swap_remove(best);
