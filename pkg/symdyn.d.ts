@@ -16,6 +16,12 @@ export interface GenerateOptions {
     active?: string[];
     /** rpy angles within this many rad of a multiple of pi/2 are taken as that multiple (default 1e-9; 0 to 0.1). */
     snapAngles?: number;
+    /** Body frames of the model: "auto" (default: each output in the cheaper of symdyn's internal frames and the URDF's), "internal" or "urdf"; joint-space results are the same in all. */
+    frames?: "auto" | "internal" | "urdf";
+    /** In a symbolic model in internal frames, the parameters are the internal frames' (default false: the URDF frames'). */
+    internalParameters?: boolean;
+    /** The model in base parameters (default false): with `symbolic`, its parameters are the base parameters (`ZZ2R` ...; `Model.baseParameters()` defines them) and g; numeric, the same torques from fewer operations. */
+    baseParams?: boolean;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -34,6 +40,8 @@ export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" 
 export interface ExportOptions {
     /** The functions to emit (default all; at least one). */
     outputs?: OutputName[];
+    /** Write the code in base parameters, as for a model generated with `baseParams` (default false: the model's own parameters). */
+    baseParams?: boolean;
 }
 /** The languages `exportModel` writes. */
 export type Target = "latex" | "c" | "c-header" | "rust" | "js" | "ts" | "python" | "numpy" | "matlab";
@@ -244,7 +252,8 @@ export class Model {
      */
     latex(name: string, form: ExpressionForm): string;
     /**
-     * Names of the symbolic parameters, XX1 … M1, XX2 … M_n, g (empty for a numeric model).
+     * Names of the symbolic parameters, XX1 … M1, XX2 … M_n, g (empty for a numeric model); in base
+     * parameters, the base parameters (ZZ2R …) and g.
      */
     parameterNames(): string[];
     /**
@@ -270,6 +279,10 @@ export class Model {
      * The robot's links (with their visuals) and joints, for drawing.
      */
     tree(): RobotTree;
+    /**
+     * Whether the model is written in base parameters (`generate` with `baseParams: true`).
+     */
+    readonly baseParams: boolean;
     /**
      * The DOF in the model's order: moving, non-mimic joints depth-first, children in URDF order (Pinocchio's).
      */
@@ -308,7 +321,7 @@ export function bundledRobots(): BundledRobot[];
  * @throws {Error} when `model` was freed.
  * @param model - a model from generate or reduce
  * @param target - latex, c, c-header, rust, js, ts, python, numpy or matlab
- * @param options - outputs: the functions to emit (default all)
+ * @param options - outputs: the functions to emit (default all); baseParams: the code in base parameters
  */
 export function exportModel(model: Model, target: Target, options?: ExportOptions): string;
 
@@ -320,7 +333,7 @@ export function exportModel(model: Model, target: Target, options?: ExportOption
  * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param urdfText - the URDF XML text
- * @param options - symbolic, maxAddends, gravity, mimic
+ * @param options - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams
  * @param onProgress - progress reports; return false or throw to stop
  */
 export function generate(urdfText: string, options?: GenerateOptions, onProgress?: ProgressCallback): Model;

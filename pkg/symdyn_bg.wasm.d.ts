@@ -6,6 +6,7 @@ export const bundledRobots: () => [number, number, number];
 export const exportModel: (a: number, b: any, c: any) => [number, number, number, number];
 export const generate: (a: any, b: any, c: any) => [number, number, number];
 export const model_baseParameters: (a: number) => [number, number, number];
+export const model_baseParams: (a: number) => number;
 export const model_closure: (a: number) => [number, number, number];
 export const model_develop: (a: number, b: any, c: any) => [number, number, number];
 export const model_dofNames: (a: number) => [number, number];

@@ -35,6 +35,14 @@ export class Model {
         return takeFromExternrefTable0(ret[0]);
     }
     /**
+     * Whether the model is written in base parameters (`generate` with `baseParams: true`).
+     * @returns {boolean}
+     */
+    get baseParams() {
+        const ret = wasm.model_baseParams(this.__wbg_ptr);
+        return ret !== 0;
+    }
+    /**
      * The loops of a closed chain (null for a tree): loop joints, constraint rows kept and dropped, driven and
      * passive joints.
      * @returns {ClosureInfo | null}
@@ -170,7 +178,8 @@ export class Model {
         }
     }
     /**
-     * Names of the symbolic parameters, XX1 … M1, XX2 … M_n, g (empty for a numeric model).
+     * Names of the symbolic parameters, XX1 … M1, XX2 … M_n, g (empty for a numeric model); in base
+     * parameters, the base parameters (ZZ2R …) and g.
      * @returns {string[]}
      */
     parameterNames() {
@@ -284,7 +293,7 @@ export function bundledRobots() {
  * @throws {Error} when `model` was freed.
  * @param {Model} model - a model from generate or reduce
  * @param {Target} target - latex, c, c-header, rust, js, ts, python, numpy or matlab
- * @param {ExportOptions} [options] - outputs: the functions to emit (default all)
+ * @param {ExportOptions} [options] - outputs: the functions to emit (default all); baseParams: the code in base parameters
  * @returns {string}
  */
 export function exportModel(model, target, options) {
@@ -315,7 +324,7 @@ export function exportModel(model, target, options) {
  * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param {string} urdfText - the URDF XML text
- * @param {GenerateOptions} [options] - symbolic, maxAddends, gravity, mimic
+ * @param {GenerateOptions} [options] - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams
  * @param {ProgressCallback} [onProgress] - progress reports; return false or throw to stop
  * @returns {Model}
  */
