@@ -343,6 +343,7 @@ impl Graph {
     pub fn counts(&self, outputs: &[NodeId], symbols: &Symbols) -> OpCounts {
         let seen = self.reachable(outputs);
         let mut c = OpCounts::default();
+        let mut trig: Vec<VarId> = Vec::new();
         for (i, n) in self.nodes.iter().enumerate() {
             if !seen[i] {
                 continue;
@@ -350,17 +351,15 @@ impl Graph {
             match *n {
                 Node::Add(..) | Node::Sub(..) => c.add += 1,
                 Node::Mul(..) => c.mul += 1,
-                Node::Var(v) => {
-                    if let Some((a, _)) = symbols.trig_of(v) {
-                        c.trig += 1;
-                        let angle = symbols.angle(a);
-                        c.add += angle.terms.len() - 1 + usize::from(angle.offset != 0.0);
-                        c.mul += angle.terms.iter().filter(|t| t.1.abs() != 1.0).count();
-                    }
-                }
+                Node::Var(v) if symbols.trig_of(v).is_some() => trig.push(v),
                 _ => {}
             }
         }
+        // sines and cosines as the code computes them: evaluated, or formed by the sum formulas
+        let t = crate::trig_plan::plan(symbols, &trig).counts();
+        c.mul += t.mul;
+        c.add += t.add;
+        c.trig = t.trig;
         c
     }
 

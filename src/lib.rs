@@ -32,6 +32,7 @@ pub mod reduce;
 pub mod regressor;
 pub mod robot;
 pub mod stats;
+pub mod trig_plan;
 #[cfg(target_family = "wasm")]
 mod wasm;
 

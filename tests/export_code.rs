@@ -215,7 +215,14 @@ fn c_code_matches_fixtures() {
         run(
             Command::new("gcc")
                 .current_dir(&d)
-                .args(["-std=c99", "-Wall", "-Werror", "-pedantic", "-O0"])
+                .args([
+                    "-std=c99",
+                    "-Wall",
+                    "-Wextra",
+                    "-Werror",
+                    "-pedantic",
+                    "-O0",
+                ])
                 .args(["dynamics.c", "main.c", "-o", "main", "-lm"]),
             &format!("gcc {}", c.label),
         );

@@ -3,6 +3,7 @@
 
 use super::emit::{self, func_name, result_name, Func, Input, Syntax};
 use super::names;
+use super::sincos;
 use crate::model::Model;
 
 pub const SYNTAX: Syntax = Syntax {
@@ -53,7 +54,12 @@ pub fn header_name(model: &Model) -> String {
 pub fn header(model: &Model, funcs: &[Func]) -> String {
     let prefix = names::prefix(&model.robot.name);
     let guard = format!("{}_DYNAMICS_H", prefix.to_ascii_uppercase());
-    let mut s = block_comment(&emit::header(model, funcs, "C header"));
+    let mut s = block_comment(&emit::header(
+        model,
+        funcs,
+        "C header",
+        Some(&format!("{prefix}_trig")),
+    ));
     s.push_str(&format!("#ifndef {guard}\n#define {guard}\n\n"));
     s.push_str(&format!(
         "#define {}_DOF {}\n",
@@ -98,20 +104,58 @@ fn closed_id(model: &Model, prefix: &str, f: &Func) -> String {
     s
 }
 
+/// The sines and cosines of a function: its evaluated angles through the kernel in one call, each value read
+/// from the kernel's results (`const double s2 = sn[0];`).
+fn trig_lines(prefix: &str, f: &Func) -> String {
+    if f.angles.is_empty() {
+        return String::new();
+    }
+    let l = sincos::lanes(f.angles.len());
+    let mut args: Vec<String> = f.angles.iter().map(|a| SYNTAX.angle(a)).collect();
+    args.resize(l, "0.0".into());
+    let mut s = format!(
+        "    const double ang[{l}] = {{{}}};\n    double sn[{l}], cs[{l}];\n    {prefix}_trig({l}, ang, sn, cs);\n",
+        args.join(", ")
+    );
+    for t in &f.trig {
+        let arr = if t.sin { "sn" } else { "cs" };
+        s.push_str(&format!(
+            "    const double {} = {arr}[{}];\n",
+            t.name, t.angle
+        ));
+    }
+    s
+}
+
 pub fn source(model: &Model, funcs: &[Func]) -> String {
     let prefix = names::prefix(&model.robot.name);
-    let mut s = block_comment(&emit::header(model, funcs, "C source"));
-    s.push_str(&format!(
-        "#include <math.h>\n#include \"{}\"\n",
-        header_name(model)
+    let mut s = block_comment(&emit::header(
+        model,
+        funcs,
+        "C source",
+        Some(&format!("{prefix}_trig")),
     ));
+    let lanes = funcs
+        .iter()
+        .map(|f| sincos::lanes(f.angles.len()))
+        .max()
+        .unwrap_or(0);
+    s.push_str("#include <math.h>\n");
+    if lanes > 0 {
+        s.push_str("#include <stdint.h>\n#include <string.h>\n");
+    }
+    s.push_str(&format!("#include \"{}\"\n", header_name(model)));
+    if lanes > 0 {
+        s.push_str(&sincos::c_kernel(&prefix, lanes));
+    }
     for f in funcs {
         if f.output == crate::reduce::Output::Pc {
             s.push_str(&closed_id(model, &prefix, f));
             continue;
         }
         s.push_str(&format!("\n{}\n{{\n", signature(model, &prefix, f)));
-        s.push_str(&SYNTAX.lines(f, "    ", "const double ", ";"));
+        s.push_str(&trig_lines(&prefix, f));
+        s.push_str(&SYNTAX.body_lines(f, "    ", "const double ", ";"));
         let r = result_name(f.output);
         for k in 0..f.entries.len() {
             s.push_str(&format!("    {r}[{k}] = {};\n", SYNTAX.entry(f, k)));

@@ -19,8 +19,10 @@ pub enum Operand {
     Dq(usize),
     Ddq(usize),
     Param(usize),
-    /// A sine or cosine computed at the top (index into `Func::trig`).
+    /// A sine or cosine evaluated at the top (index into `Func::trig`).
     Trig(usize),
+    /// A sine or cosine formed by the sum formulas, or one of their products (index into `Func::formed`).
+    Formed(usize),
     /// An intermediate (index into `Func::stmts`).
     Tmp(usize),
 }
@@ -38,13 +40,36 @@ pub enum Stmt {
     Neg(Operand),
 }
 
-/// `sin` or `cos` of `sum coef * q[dof] + offset`, named `s23`/`c23` (unit coefficients) or `s_a7`.
+/// An angle `sum coef * q[dof] + offset` whose sine and cosine are evaluated (not formed).
+#[derive(Clone, Debug)]
+pub struct EvalAngle {
+    pub terms: Vec<(usize, f64)>,
+    pub offset: f64,
+    /// Name of the argument when it is written once for both functions (`ang3`).
+    pub arg_name: String,
+}
+
+impl EvalAngle {
+    /// A bare `q[i]`: nothing to compute for the argument.
+    pub fn is_joint(&self) -> bool {
+        self.offset == 0.0 && self.terms.len() == 1 && self.terms[0].1 == 1.0
+    }
+}
+
+/// An evaluated `sin` or `cos` of angle `angle` (index into `Func::angles`), named `s23`/`c23` (unit
+/// coefficients) or `s_a7`.
 #[derive(Clone, Debug)]
 pub struct TrigLine {
     pub name: String,
     pub sin: bool,
-    pub terms: Vec<(usize, f64)>,
-    pub offset: f64,
+    pub angle: usize,
+}
+
+/// One line of the sum formulas: a product (`t4`) or a formed sine or cosine (`s23`, `c_a8`).
+#[derive(Clone, Debug)]
+pub struct FormLine {
+    pub name: String,
+    pub stmt: Stmt,
 }
 
 /// An input array of a function.
@@ -72,7 +97,10 @@ impl Input {
 pub struct Func {
     pub output: Output,
     pub inputs: Vec<Input>,
+    /// Angles evaluated, their sines and cosines, and the sum formulas forming the compound ones.
+    pub angles: Vec<EvalAngle>,
     pub trig: Vec<TrigLine>,
+    pub formed: Vec<FormLine>,
     pub stmts: Vec<Stmt>,
     /// Entry k (vector index, or row-major matrix index) and its value.
     pub entries: Vec<Operand>,
@@ -131,15 +159,100 @@ pub fn shape(o: Output, n: usize, m: usize) -> (usize, usize) {
     }
 }
 
-fn trig_name(terms: &[(usize, f64)], offset: f64, sin: bool, angle: u32, dof: usize) -> String {
+/// `s23` (unit coefficients), else `s_<tag>` (`tag`: the angle's number in the model, or `f3` for an
+/// angle only the sum formulas use).
+fn trig_name(terms: &[(u16, f64)], offset: f64, sin: bool, tag: &str, dof: usize) -> String {
     let c = if sin { 's' } else { 'c' };
     if offset == 0.0 && terms.iter().all(|t| t.1 == 1.0) {
         let sep = if dof > 9 { "_" } else { "" };
         let d: Vec<String> = terms.iter().map(|t| (t.0 + 1).to_string()).collect();
         format!("{c}{}", d.join(sep))
     } else {
-        format!("{c}_a{angle}")
+        format!("{c}_{tag}")
     }
+}
+
+/// The evaluated angles, their sines and cosines and the sum formulas of a function, from the plan of its
+/// trigonometric variables `vars` (in graph order); returns the operand of each variable.
+fn trig_part(
+    model: &Model,
+    vars: &[crate::expr::VarId],
+) -> (Vec<EvalAngle>, Vec<TrigLine>, Vec<FormLine>, Vec<Operand>) {
+    use crate::trig_plan::{Step, Val};
+    let n = model.dof();
+    let plan = crate::trig_plan::plan(&model.symbols, vars);
+    // names of the model's own angles: by their number in the symbol table
+    let mut tags: Vec<(crate::expr::Angle, String)> = Vec::new();
+    for &v in vars {
+        if let Some((a, _)) = model.symbols.trig_of(v) {
+            tags.push((model.symbols.angle(a).clone(), format!("a{a}")));
+        }
+    }
+    let mut extra = 0usize;
+    let mut tag = |a: &crate::expr::Angle| -> String {
+        if let Some(t) = tags.iter().find(|t| t.0 == *a) {
+            return t.1.clone();
+        }
+        let t = format!("f{extra}");
+        extra += 1;
+        tags.push((a.clone(), t.clone()));
+        t
+    };
+    let mut angles = Vec::new();
+    let mut trig = Vec::new();
+    let mut eval_op: Vec<[Option<Operand>; 2]> = Vec::new();
+    for (k, e) in plan.evaluated.iter().enumerate() {
+        let t = tag(&e.angle);
+        angles.push(EvalAngle {
+            terms: e
+                .angle
+                .terms
+                .iter()
+                .map(|&(d, c)| (d as usize, c))
+                .collect(),
+            offset: e.angle.offset,
+            arg_name: format!("ang{k}"),
+        });
+        let mut ops = [None, None];
+        for (i, sin) in [(0, true), (1, false)] {
+            if (sin && e.sin) || (!sin && e.cos) {
+                trig.push(TrigLine {
+                    name: trig_name(&e.angle.terms, e.angle.offset, sin, &t, n),
+                    sin,
+                    angle: k,
+                });
+                ops[i] = Some(Operand::Trig(trig.len() - 1));
+            }
+        }
+        eval_op.push(ops);
+    }
+    let mut formed: Vec<FormLine> = Vec::new();
+    let op = |v: &Val, eval_op: &[[Option<Operand>; 2]]| -> Operand {
+        match *v {
+            Val::Sin(k) => eval_op[k][0].clone().expect("planned sine"),
+            Val::Cos(k) => eval_op[k][1].clone().expect("planned cosine"),
+            Val::Step(k) => Operand::Formed(k),
+        }
+    };
+    let mut products = 0usize;
+    for (k, st) in plan.steps.iter().enumerate() {
+        let stmt = match st {
+            Step::Mul(a, b) => Stmt::Bin(Op::Mul, op(a, &eval_op), op(b, &eval_op)),
+            Step::Add(a, b) => Stmt::Bin(Op::Add, op(a, &eval_op), op(b, &eval_op)),
+            Step::Sub(a, b) => Stmt::Bin(Op::Sub, op(a, &eval_op), op(b, &eval_op)),
+            Step::Neg(a) => Stmt::Neg(op(a, &eval_op)),
+        };
+        let name = match &plan.labels[k] {
+            Some((a, sin)) => trig_name(&a.terms, a.offset, *sin, &tag(a), n),
+            None => {
+                products += 1;
+                format!("t{}", products - 1)
+            }
+        };
+        formed.push(FormLine { name, stmt });
+    }
+    let ops = plan.values.iter().map(|v| op(v, &eval_op)).collect();
+    (angles, trig, formed, ops)
 }
 
 /// The function of one output in its chosen form: only the nodes reachable from the entries it must compute
@@ -154,7 +267,18 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         .collect();
     let seen = g.reachable(&needed);
     let mut map: Vec<Option<Operand>> = vec![None; g.nodes.len()];
-    let mut trig = Vec::new();
+    // the sines and cosines first, as the plan computes them (the one `Graph::counts` counts)
+    let trig_vars: Vec<crate::expr::VarId> = g
+        .nodes
+        .iter()
+        .enumerate()
+        .filter_map(|(i, node)| match node {
+            Node::Var(v) if seen[i] && model.symbols.trig_of(*v).is_some() => Some(*v),
+            _ => None,
+        })
+        .collect();
+    let (angles, trig, formed, trig_ops) = trig_part(model, &trig_vars);
+    let mut next_trig = trig_ops.into_iter();
     let mut stmts = Vec::new();
     for (i, node) in g.nodes.iter().enumerate() {
         if !seen[i] {
@@ -169,19 +293,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
                 Var::Dq(d) => Operand::Dq(d as usize),
                 Var::Ddq(d) => Operand::Ddq(d as usize),
                 Var::Param(p) => Operand::Param(p as usize),
-                Var::Sin(a) | Var::Cos(a) => {
-                    let sin = matches!(model.symbols.var(*v), Var::Sin(_));
-                    let angle = model.symbols.angle(a);
-                    let terms: Vec<(usize, f64)> =
-                        angle.terms.iter().map(|&(d, c)| (d as usize, c)).collect();
-                    trig.push(TrigLine {
-                        name: trig_name(&terms, angle.offset, sin, a, n),
-                        sin,
-                        terms,
-                        offset: angle.offset,
-                    });
-                    Operand::Trig(trig.len() - 1)
-                }
+                Var::Sin(_) | Var::Cos(_) => next_trig.next().expect("planned"),
             },
             Node::Add(a, b) => {
                 stmts.push(Stmt::Bin(Op::Add, m(a, &map), m(b, &map)));
@@ -248,7 +360,9 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
     Func {
         output: out,
         inputs,
+        angles,
         trig,
+        formed,
         stmts,
         entries,
         counts,
@@ -291,7 +405,9 @@ fn closed_id(model: &Model, p: &Func, j: &Func) -> Func {
     Func {
         output: Output::Pc,
         inputs: p.inputs.clone(),
+        angles: Vec::new(),
         trig: Vec::new(),
+        formed: Vec::new(),
         stmts: Vec::new(),
         entries: Vec::new(),
         counts,
@@ -368,6 +484,7 @@ impl Syntax {
             Operand::Ddq(d) => self.index("ddq", *d),
             Operand::Param(p) => self.index("params", *p),
             Operand::Trig(t) => f.trig[*t].name.clone(),
+            Operand::Formed(k) => f.formed[*k].name.clone(),
             Operand::Tmp(k) => format!("x{k}"),
         }
     }
@@ -387,8 +504,8 @@ impl Syntax {
         }
     }
 
-    /// `sin(q[1] + q[2])` of a trig line (angle written with spaced binary operators).
-    pub fn trig(&self, t: &TrigLine) -> String {
+    /// The argument of an evaluated angle, `q[1] + q[2]` (spaced binary operators).
+    pub fn angle(&self, t: &EvalAngle) -> String {
         let mut arg = String::new();
         for (k, &(d, c)) in t.terms.iter().enumerate() {
             let q = self.index("q", d);
@@ -407,14 +524,14 @@ impl Syntax {
             }
         }
         if t.offset != 0.0 {
-            arg.push_str(if t.offset < 0.0 { " - " } else { " + " });
-            arg.push_str(&(self.num)(t.offset.abs()));
+            if t.terms.is_empty() {
+                arg.push_str(&(self.num)(t.offset));
+            } else {
+                arg.push_str(if t.offset < 0.0 { " - " } else { " + " });
+                arg.push_str(&(self.num)(t.offset.abs()));
+            }
         }
-        if t.sin {
-            (self.sin)(&arg)
-        } else {
-            (self.cos)(&arg)
-        }
+        arg
     }
 }
 
@@ -429,8 +546,9 @@ pub fn num(x: f64) -> String {
 }
 
 /// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
-/// passed through `comment_text`.
-pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
+/// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
+/// (else each sine and cosine is a library call).
+pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -> Vec<String> {
     let mut h = Vec::new();
     h.push(format!(
         "{what} generated by symdyn {} from the URDF robot {}",
@@ -470,6 +588,7 @@ pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
         h.extend(base_lines(b, !params.is_empty()));
     }
     h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
+    let formed = |f: &Func| f.formed.iter().filter(|l| !l.name.starts_with('t')).count();
     for f in funcs {
         let alt = match f.alternative {
             Some((c, k)) => format!(
@@ -481,14 +600,27 @@ pub fn header(model: &Model, funcs: &[Func], what: &str) -> Vec<String> {
             ),
             None => String::new(),
         };
+        let sums = match formed(f) {
+            0 => String::new(),
+            k => format!("; {k} sines/cosines of compound angles by the sum formulas"),
+        };
         h.push(format!(
-            "  {}: {}/{}/{} ({} form{alt})",
+            "  {}: {}/{}/{} ({} form{alt}{sums})",
             func_name(f.output),
             f.counts.mul,
             f.counts.add,
             f.counts.trig,
             choice_name(f.chosen)
         ));
+    }
+    h.push(match kernel {
+        Some(k) => format!(
+            "trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel {k} (no libm call for |angle| <= 102943 rad)."
+        ),
+        None => "trig: sines and cosines evaluated, one library call each.".into(),
+    });
+    if funcs.iter().any(|f| formed(f) > 0) {
+        h.push("Compound angles whose joints' sines and cosines are at hand are formed by the sum formulas, their mul/add counted.".into());
     }
     h.push(
         "Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.".into(),
@@ -583,25 +715,56 @@ pub fn param_names(model: &Model) -> Vec<String> {
 
 /// Count of `(mul, add, trig)` in an emitted body, by the textual rule the header counts follow: binary
 /// operators are written ` * `, ` + `, ` - ` (spaced; unary minus and number exponents are not), and each
-/// sine or cosine is one `sin(` / `cos(` call.
+/// sine or cosine is one `sin(` / `cos(` call or one read of the kernel's results (` = sn[`, ` = cs[`).
 pub fn count_text(body: &str) -> OpCounts {
     OpCounts {
         mul: body.matches(" * ").count(),
         add: body.matches(" + ").count() + body.matches(" - ").count(),
-        trig: body.matches("sin(").count() + body.matches("cos(").count(),
+        trig: body.matches("sin(").count()
+            + body.matches("cos(").count()
+            + body.matches(" = sn[").count()
+            + body.matches(" = cs[").count(),
     }
 }
 
 impl Syntax {
-    /// The body lines every target shares: the sines and cosines, then one named intermediate per operation
-    /// node, as `<indent><decl>name = rhs<end>`.
+    /// The body lines of a target that calls its library's sine and cosine: those calls (an angle's argument
+    /// written once, as `ang3`, when both functions take it), then `body_lines`.
     pub fn lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
         let mut s = String::new();
-        for t in &f.trig {
+        for (k, a) in f.angles.iter().enumerate() {
+            let uses = f.trig.iter().filter(|t| t.angle == k).count();
+            let arg = if a.is_joint() || uses < 2 {
+                self.angle(a)
+            } else {
+                s.push_str(&format!(
+                    "{indent}{decl}{} = {}{end}\n",
+                    a.arg_name,
+                    self.angle(a)
+                ));
+                a.arg_name.clone()
+            };
+            for t in f.trig.iter().filter(|t| t.angle == k) {
+                let call = if t.sin {
+                    (self.sin)(&arg)
+                } else {
+                    (self.cos)(&arg)
+                };
+                s.push_str(&format!("{indent}{decl}{} = {call}{end}\n", t.name));
+            }
+        }
+        s + &self.body_lines(f, indent, decl, end)
+    }
+
+    /// The body lines every target shares after its sines and cosines: the sum formulas forming the compound
+    /// angles, then one named intermediate per operation node, as `<indent><decl>name = rhs<end>`.
+    pub fn body_lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
+        let mut s = String::new();
+        for l in &f.formed {
             s.push_str(&format!(
                 "{indent}{decl}{} = {}{end}\n",
-                t.name,
-                self.trig(t)
+                l.name,
+                self.stmt(f, &l.stmt)
             ));
         }
         for (k, st) in f.stmts.iter().enumerate() {

@@ -40,7 +40,7 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     } else {
         "JavaScript module"
     };
-    let mut s = emit::line_comment(&emit::header(model, funcs, what), "//");
+    let mut s = emit::line_comment(&emit::header(model, funcs, what, None), "//");
     let (num_t, arr_t) = if typed {
         (": number", ": ArrayLike<number>")
     } else {

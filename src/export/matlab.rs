@@ -24,7 +24,7 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
     let main = function_name(model);
     let mut s = format!("function d = {main}()\n");
     s.push_str(&emit::line_comment(
-        &emit::header(model, funcs, "MATLAB/Octave function file"),
+        &emit::header(model, funcs, "MATLAB/Octave function file", None),
         "%",
     ));
     s.push_str(&format!("  d = struct();\n  d.dof = {n};\n"));

@@ -13,6 +13,7 @@ pub mod matlab;
 pub mod names;
 pub mod python;
 pub mod rust;
+pub mod sincos;
 pub mod trace;
 
 use crate::error::{Error, Result};

@@ -50,7 +50,7 @@ pub fn module(model: &Model, funcs: &[Func], numpy: bool) -> String {
     } else {
         "Python module"
     };
-    let mut s = emit::line_comment(&emit::header(model, funcs, what), "#");
+    let mut s = emit::line_comment(&emit::header(model, funcs, what, None), "#");
     s.push_str(if numpy {
         "\nimport numpy as np\n"
     } else {

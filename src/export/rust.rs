@@ -1,6 +1,7 @@
 //! Rust: one module of free functions over fixed-size arrays (`[[f64; N]; N]` for matrices).
 
 use super::emit::{self, func_name, result_name, Func, Input, Syntax};
+use super::sincos;
 use crate::model::Model;
 
 pub const SYNTAX: Syntax = Syntax {
@@ -32,10 +33,30 @@ fn closed_id(model: &Model, args: &[String]) -> String {
     s
 }
 
+/// The sines and cosines of a function: its evaluated angles through the kernel in one call
+/// (`let s2 = sn[0];`).
+fn trig_lines(f: &Func) -> String {
+    if f.angles.is_empty() {
+        return String::new();
+    }
+    let l = sincos::lanes(f.angles.len());
+    let mut args: Vec<String> = f.angles.iter().map(|a| SYNTAX.angle(a)).collect();
+    args.resize(l, "0.0".into());
+    let mut s = format!("    let (sn, cs) = trig(&[{}]);\n", args.join(", "));
+    for t in &f.trig {
+        let arr = if t.sin { "sn" } else { "cs" };
+        s.push_str(&format!("    let {} = {arr}[{}];\n", t.name, t.angle));
+    }
+    s
+}
+
 pub fn module(model: &Model, funcs: &[Func]) -> String {
     let n = model.dof();
     let np = model.symbols.param_names.len();
-    let mut s = emit::line_comment(&emit::header(model, funcs, "Rust module"), "//");
+    let mut s = emit::line_comment(
+        &emit::header(model, funcs, "Rust module", Some("trig")),
+        "//",
+    );
     s.push_str("#![allow(dead_code, unused_variables, unused_parens, clippy::all)]\n\n");
     s.push_str(&format!(
         "/// Number of degrees of freedom.\npub const DOF: usize = {n};\n"
@@ -44,6 +65,9 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
         s.push_str(&format!(
             "/// Number of parameters.\npub const NPARAMS: usize = {np};\n"
         ));
+    }
+    if funcs.iter().any(|f| !f.angles.is_empty()) {
+        s.push_str(&sincos::rust_kernel());
     }
     for f in funcs {
         let args: Vec<String> = f
@@ -70,7 +94,8 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
             func_name(f.output),
             args.join(", ")
         ));
-        s.push_str(&SYNTAX.lines(f, "    ", "let ", ";"));
+        s.push_str(&trig_lines(f));
+        s.push_str(&SYNTAX.body_lines(f, "    ", "let ", ";"));
         let e: Vec<String> = (0..f.entries.len()).map(|k| SYNTAX.entry(f, k)).collect();
         if f.output.is_matrix() {
             let rows: Vec<String> = e

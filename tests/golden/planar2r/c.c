@@ -12,17 +12,78 @@
  *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
  *   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
  *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
+ * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 #include "planar2r_dynamics.h"
+
+/* Sines and cosines of n angles at once (n even, at most 4): one Cody-Waite reduction by pi/2 and
+ * fdlibm's minimax kernels (__kernel_sin, __kernel_cos on [-pi/4, pi/4]; constants from fdlibm's
+ * __ieee754_rem_pio2, k_sin.c, k_cos.c, Sun Microsystems 1993), the quadrant chosen by bit operations, so
+ * the loop has no branch and gcc -O2 vectorises it. Within 1 ulp of libm; lanes with |x| > 102943 rad, inf,
+ * NaN, or a reduced angle within 2^-16 of 0 (beyond pi/4) are recomputed by libm. */
+static void planar2r_trig(int n, const double *restrict x, double *restrict s, double *restrict c)
+{
+    int i;
+#ifdef __FAST_MATH__
+    /* the rounding constant and the error terms need IEEE arithmetic */
+    for (i = 0; i < n; i++) {
+        s[i] = sin(x[i]);
+        c[i] = cos(x[i]);
+    }
+#else
+    uint64_t bad[4], any = 0;
+    for (i = 0; i < n; i++) {
+        const double xi = x[i];
+        const double t = xi * 6.36619772367581382433e-01 + 6755399441055744.0;
+        const double fn = t - 6755399441055744.0;
+        const double r = xi - fn * 1.57079632673412561417e+00;
+        const double w = fn * 6.07710050650619224932e-11;
+        const double y = r - w;
+        const double yl = (r - y) - w;
+        const double z = y * y, zz = z * z, v = z * y;
+        const double rs = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04 + z * 2.75573137070700676789e-06) + z * zz * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10);
+        const double sn = y - ((z * (0.5 * yl - v * rs) - yl) - v * (-1.66666666666666324348e-01));
+        const double rc = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05)) + zz * zz * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * (-1.13596475577881948265e-11)));
+        const double hz = 0.5 * z, w1 = 1.0 - hz;
+        const double cn = w1 + (((1.0 - w1) - hz) + (z * rc - y * yl));
+        uint64_t nb, yb, sb, cb, odd, d;
+        memcpy(&nb, &t, 8);
+        memcpy(&yb, &y, 8);
+        memcpy(&sb, &sn, 8);
+        memcpy(&cb, &cn, 8);
+        /* n = the low bits of t; out of range: |n| >= 2^16 (or t not an integer: inf, NaN, huge x) */
+        d = nb - 0x4338000000000000u;
+        bad[i] = ((d + 0x10000u) >> 17) | ((((yb >> 52) & 0x7ffu) - 1007u) >> 63 & (d | (0u - d)) >> 63);
+        odd = 0u - (nb & 1u);
+        d = ((sb & ~odd) | (cb & odd)) ^ ((nb & 2u) << 62);
+        cb = ((cb & ~odd) | (sb & odd)) ^ (((nb + 1u) & 2u) << 62);
+        memcpy(&s[i], &d, 8);
+        memcpy(&c[i], &cb, 8);
+    }
+    for (i = 0; i < n; i++)
+        any |= bad[i];
+    if (any)
+        for (i = 0; i < n; i++)
+            if (bad[i]) {
+                s[i] = sin(x[i]);
+                c[i] = cos(x[i]);
+            }
+#endif
+}
 
 void planar2r_inverse_dynamics(const double q[2], const double dq[2], const double ddq[2], double tau[2])
 {
-    const double c2 = cos(q[1]);
-    const double s2 = sin(q[1]);
-    const double c1 = cos(q[0]);
-    const double c12 = cos(q[0] + q[1]);
+    const double ang[4] = {q[1], q[0], q[0] + q[1], 0.0};
+    double sn[4], cs[4];
+    planar2r_trig(4, ang, sn, cs);
+    const double s2 = sn[0];
+    const double c2 = cs[0];
+    const double c1 = cs[1];
+    const double c12 = cs[2];
     const double x0 = 0.46688065363291514 * c2;
     const double x1 = 1.0 + x0;
     const double x2 = x1 * ddq[0];
@@ -61,7 +122,10 @@ void planar2r_inverse_dynamics(const double q[2], const double dq[2], const doub
 
 void planar2r_inertia_matrix(const double q[2], double H[4])
 {
-    const double c2 = cos(q[1]);
+    const double ang[2] = {q[1], 0.0};
+    double sn[2], cs[2];
+    planar2r_trig(2, ang, sn, cs);
+    const double c2 = cs[0];
     const double x0 = 0.16000000000000003 * c2;
     const double x1 = 0.14270000000000002 + x0;
     const double x2 = x1 + 0.2;
@@ -75,8 +139,11 @@ void planar2r_inertia_matrix(const double q[2], double H[4])
 
 void planar2r_gravity(const double q[2], double hG[2])
 {
-    const double c1 = cos(q[0]);
-    const double c12 = cos(q[0] + q[1]);
+    const double ang[2] = {q[0], q[0] + q[1]};
+    double sn[2], cs[2];
+    planar2r_trig(2, ang, sn, cs);
+    const double c1 = cs[0];
+    const double c12 = cs[1];
     const double x0 = 0.2285714285714286 * c12;
     const double x1 = c1 + x0;
     const double x2 = 6.867000000000001 * x1;
@@ -87,7 +154,10 @@ void planar2r_gravity(const double q[2], double hG[2])
 
 void planar2r_coriolis(const double q[2], const double dq[2], double n[2])
 {
-    const double s2 = sin(q[1]);
+    const double ang[2] = {q[1], 0.0};
+    double sn[2], cs[2];
+    planar2r_trig(2, ang, sn, cs);
+    const double s2 = sn[0];
     const double x0 = 0.5 * dq[1];
     const double x1 = dq[0] + x0;
     const double x2 = dq[0] * dq[0];
@@ -103,7 +173,10 @@ void planar2r_coriolis(const double q[2], const double dq[2], double n[2])
 
 void planar2r_christoffel(const double q[2], const double dq[2], double C[4])
 {
-    const double s2 = sin(q[1]);
+    const double ang[2] = {q[1], 0.0};
+    double sn[2], cs[2];
+    planar2r_trig(2, ang, sn, cs);
+    const double s2 = sn[0];
     const double x0 = s2 * dq[1];
     const double x1 = 0.08000000000000002 * x0;
     const double x2 = -x1;
@@ -120,9 +193,12 @@ void planar2r_christoffel(const double q[2], const double dq[2], double C[4])
 
 void planar2r_nonlinear_effects(const double q[2], const double dq[2], double h[2])
 {
-    const double s2 = sin(q[1]);
-    const double c1 = cos(q[0]);
-    const double c12 = cos(q[0] + q[1]);
+    const double ang[4] = {q[1], q[0], q[0] + q[1], 0.0};
+    double sn[4], cs[4];
+    planar2r_trig(4, ang, sn, cs);
+    const double s2 = sn[0];
+    const double c1 = cs[1];
+    const double c12 = cs[2];
     const double x0 = 0.5 * dq[1];
     const double x1 = dq[0] + x0;
     const double x2 = x1 * s2;

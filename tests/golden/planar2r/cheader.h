@@ -12,6 +12,7 @@
  *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
  *   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
  *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
+ * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #ifndef PLANAR2R_DYNAMICS_H

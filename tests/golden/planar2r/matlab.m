@@ -12,6 +12,7 @@ function d = planar2r_dynamics()
 %   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
 %   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
 %   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
+% trig: sines and cosines evaluated, one library call each.
 % Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
   d = struct();
   d.dof = 2;
@@ -24,8 +25,8 @@ function d = planar2r_dynamics()
 end
 
 function tau = inverse_dynamics(q, dq, ddq)
-  c2 = cos(q(2));
   s2 = sin(q(2));
+  c2 = cos(q(2));
   c1 = cos(q(1));
   c12 = cos(q(1) + q(2));
   x0 = 0.46688065363291514 * c2;

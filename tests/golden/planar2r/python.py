@@ -11,6 +11,7 @@
 #   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
 #   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
 #   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
+# trig: sines and cosines evaluated, one library call each.
 # Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
 
 import math
@@ -19,8 +20,8 @@ DOF = 2
 
 
 def inverse_dynamics(q, dq, ddq):
-    c2 = math.cos(q[1])
     s2 = math.sin(q[1])
+    c2 = math.cos(q[1])
     c1 = math.cos(q[0])
     c12 = math.cos(q[0] + q[1])
     x0 = 0.46688065363291514 * c2
