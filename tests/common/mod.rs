@@ -209,7 +209,7 @@ pub fn identity_pair_left(p: &symdyn::expr::Poly, s: &symdyn::expr::Symbols) -> 
                 x.iter()
                     .filter_map(|(v, d)| {
                         let e = y.get(v).copied().unwrap_or(0);
-                        (*d > e).then_some((*v, d - e))
+                        (*d > e).then(|| (*v, d - e))
                     })
                     .collect()
             };
