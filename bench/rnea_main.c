@@ -8,7 +8,11 @@
  * -DNO_SYMDYN for Pinocchio only. Prints the Pinocchio DOF order, optionally writes state 0 as JSON
  * (for `symdyn eval --state`) with Pinocchio's tau of it, and one line
  *   RESULT NAME DOF SYMDYN_NS PIN_NS MAX_ABS_TAU_DIFF      ("-" where there is no symdyn code)
- * Times are medians over `runs` runs (symdyn and Pinocchio runs interleaved) of `iters` calls each. */
+ * Times are medians over `runs` runs (symdyn and Pinocchio runs interleaved) of `iters` calls each.
+ * With -DSYMDYN_BASE_FN=<name> a second generated function (another symdyn's code for the same robot, its
+ * symbol renamed) is timed in the same runs and checked against the first, and a line
+ *   BASELINE NAME BASE_NS MAX_ABS_TAU_DIFF_TO_SYMDYN
+ * follows. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -55,17 +59,24 @@ static double median(double *v, int n) {
 volatile double symdyn_sink;
 
 #ifndef NO_SYMDYN
-static double symdyn_time(const double *q, const double *dq, const double *ddq, int n, long iters) {
+typedef void (*symdyn_fn)(const double *, const double *, const double *, double *);
+#ifdef SYMDYN_BASE_FN
+void SYMDYN_BASE_FN(const double *q, const double *dq, const double *ddq, double *tau);
+#endif
+static double symdyn_time_fn(symdyn_fn fn, const double *q, const double *dq, const double *ddq, int n, long iters) {
     double tau[SYMDYN_N], acc = 0.0;
     double t0 = now_ns();
     for (long it = 0, s = 0; it < iters; ++it) {
-        SYMDYN_FN(q + s * n, dq + s * n, ddq + s * n, tau);
+        fn(q + s * n, dq + s * n, ddq + s * n, tau);
         acc += tau[0];
         if (++s == POOL) s = 0;
     }
     double t1 = now_ns();
     symdyn_sink = acc;
     return (t1 - t0) / (double)iters;
+}
+static double symdyn_time(const double *q, const double *dq, const double *ddq, int n, long iters) {
+    return symdyn_time_fn(SYMDYN_FN, q, dq, ddq, n, iters);
 }
 #endif
 
@@ -139,6 +150,19 @@ int main(int argc, char **argv) {
     }
 
     double *sym_ns = malloc(sizeof(double) * runs), *pin_ns = malloc(sizeof(double) * runs);
+#ifdef SYMDYN_BASE_FN
+    double *base_ns = malloc(sizeof(double) * runs), basediff = 0.0;
+    for (int s = 0; s < POOL; ++s) {
+        double tb[SYMDYN_N];
+        SYMDYN_FN(q + s * n, dq + s * n, ddq + s * n, ts);
+        SYMDYN_BASE_FN(q + s * n, dq + s * n, ddq + s * n, tb);
+        for (int i = 0; i < n; ++i) {
+            double d = fabs(ts[i] - tb[i]);
+            if (!(d <= basediff)) basediff = d;
+        }
+    }
+    symdyn_time_fn(SYMDYN_BASE_FN, q, dq, ddq, n, iters / 10 + 1);
+#endif
     /* warm-up (caches, branch predictors, CPU frequency) */
 #ifndef NO_SYMDYN
     symdyn_time(q, dq, ddq, n, iters / 10 + 1);
@@ -148,12 +172,18 @@ int main(int argc, char **argv) {
 #ifndef NO_SYMDYN
         sym_ns[r] = symdyn_time(q, dq, ddq, n, iters);
 #endif
+#ifdef SYMDYN_BASE_FN
+        base_ns[r] = symdyn_time_fn(SYMDYN_BASE_FN, q, dq, ddq, n, iters);
+#endif
         pin_ns[r] = pin_time(pin, iters);
     }
     double pm = median(pin_ns, runs);
 #ifndef NO_SYMDYN
     double sm = median(sym_ns, runs);
     printf("RESULT %s %d %.1f %.1f %.3g\n", name, n, sm, pm, maxdiff);
+#ifdef SYMDYN_BASE_FN
+    printf("BASELINE %s %.1f %.3g\n", name, median(base_ns, runs), basediff);
+#endif
 #else
     printf("RESULT %s %d - %.1f -\n", name, n, pm);
 #endif

@@ -7,7 +7,9 @@
 #
 # Environment: BENCH_ITERS (calls per timing run, default 1000000; g1 gets a quarter), BENCH_RUNS (runs,
 # median taken, default 7), SYMDYN_BENCH_NO_BUILD=1 (don't `cargo build --release`), G1_MAX_ADDENDS (default
-# 500000, symdyn's default budget: try the g1 closed form with that budget; 0 skips the attempt).
+# 500000, symdyn's default budget: try the g1 closed form with that budget; 0 skips the attempt),
+# BENCH_BASELINE=path/to/another/symdyn (its C for each robot timed in the same runs, e.g. a build of an older
+# commit: the table gains its ns/call and the speed-up of this symdyn's code over it).
 # Idempotent: the venv (scripts/pyenv.sh) and pip packages are installed once, the Pinocchio object is rebuilt
 # only when bench/pin_rnea.cpp changes, the generated C only when the symdyn binary or the URDF changes.
 # Work files: target/bench-rnea/.
@@ -125,8 +127,18 @@ for entry in "${ROBOTS[@]}"; do
         dof=$(sed -nE 's/^#define [A-Z0-9_]+_DOF ([0-9]+)$/\1/p' "$h" | head -n 1)
         [ -n "$fn" ] && [ -n "$dof" ] || { log "$name: cannot read the entry point from $h"; exit 1; }
         gcc -O2 -c "$c" -o "$dir/symdyn.o"
-        gcc -O2 -DSYMDYN_HEADER="\"$h\"" -DSYMDYN_FN="$fn" -DSYMDYN_N="$dof" -c bench/rnea_main.c -o "$dir/main.o"
-        g++ "$dir/main.o" "$dir/symdyn.o" "$PIN_O" "${LIBS[@]}" -lm -o "$dir/rnea_bench"
+        base=()
+        if [ -n "${BENCH_BASELINE:-}" ]; then
+            # the same robot's C from the other symdyn, its entry point renamed
+            mkdir -p "$dir/baseline"
+            "$BENCH_BASELINE" export "$urdf" --lang c --outputs P -o "$dir/baseline/$name.c" > "$dir/baseline/export.log" 2>&1
+            gcc -O2 -c "$dir/baseline/$name.c" -o "$dir/baseline/base.o"
+            objcopy --redefine-sym "$fn=symdyn_baseline_fn" "$dir/baseline/base.o"
+            base=(-DSYMDYN_BASE_FN=symdyn_baseline_fn)
+        fi
+        gcc -O2 -DSYMDYN_HEADER="\"$h\"" -DSYMDYN_FN="$fn" -DSYMDYN_N="$dof" "${base[@]}" -c bench/rnea_main.c -o "$dir/main.o"
+        if [ ${#base[@]} -gt 0 ]; then base=("$dir/baseline/base.o"); fi
+        g++ "$dir/main.o" "$dir/symdyn.o" "${base[@]}" "$PIN_O" "${LIBS[@]}" -lm -o "$dir/rnea_bench"
         sym_dofs=$(sed -nE 's/^ \*   q\[[0-9]+\]: "([^"]*)".*/\1/p' "$h" | tr '\n' ' ' | sed 's/ $//')
     else
         gcc -O2 -DNO_SYMDYN -c bench/rnea_main.c -o "$dir/main.o"
@@ -154,6 +166,9 @@ print("%.3g" % max(abs(a - b) for a, b in zip(g, p)))')
             NOTES+=("$name: symdyn graph form (symdyn eval --from graph) vs Pinocchio at one random state: max |tau diff| $diff")
         fi
     fi
+    b=$(grep '^BASELINE ' "$dir/bench.out" || true)
+    [ -n "$b" ] && line="$line base:$(echo "$b" | awk '{print $3}')" \
+        && NOTES+=("$name: baseline C vs this C: max |tau diff| $(echo "$b" | awk '{print $4}')")
     RESULTS+=("$line")
 done
 
@@ -161,11 +176,21 @@ done
 echo
 echo "Inverse dynamics, ns per call (median of $RUNS runs of $ITERS calls; g1 $((ITERS / 4)); $(nproc) cores, $(uname -m); load average at start $LOAD0, at end $(cut -d' ' -f1-3 /proc/loadavg))"
 echo "symdyn: generated C, gcc -O2 ($(gcc -dumpfullversion)); Pinocchio: pin $("$PY" -c 'import pinocchio; print(pinocchio.__version__)') rnea from libpinocchio_default, driver g++ -O3"
-printf '%s\n' "${RESULTS[@]}" | awk '
-BEGIN { printf "%-10s %4s %16s %18s %9s %15s\n", "robot", "DOF", "symdyn C ns/call", "Pinocchio ns/call", "speed-up", "max |tau diff|" }
+printf '%s\n' "${RESULTS[@]}" | awk -v withbase="${BENCH_BASELINE:+1}" '
+BEGIN {
+    printf "%-10s %4s %16s %18s %9s %15s", "robot", "DOF", "symdyn C ns/call", "Pinocchio ns/call", "speed-up", "max |tau diff|"
+    if (withbase) printf " %18s %14s %14s", "baseline ns/call", "base speed-up", "this vs base"
+    printf "\n"
+}
 {
-    sym = $4; pin = $5; d = $6
+    sym = $4; pin = $5; d = $6; base = "-"
+    for (i = 7; i <= NF; i++) if ($i ~ /^base:/) base = substr($i, 6)
     if (sym == "-") { su = "-"; if ($7 ~ /^graph:/) d = "-" } else su = sprintf("%.2fx", pin / sym)
-    printf "%-10s %4s %16s %18s %9s %15s\n", $2, $3, sym, pin, su, d
+    printf "%-10s %4s %16s %18s %9s %15s", $2, $3, sym, pin, su, d
+    if (withbase) {
+        if (base == "-" || sym == "-") printf " %18s %14s %14s", "-", "-", "-"
+        else printf " %18s %14s %14s", base, sprintf("%.2fx", pin / base), sprintf("%.2fx", base / sym)
+    }
+    printf "\n"
 }'
 for n in "${NOTES[@]}"; do echo "note: $n"; done
