@@ -10,29 +10,91 @@
  *   q[5]: "joint6" (revolute, rad)
  * Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; 3 of 6 bodies moved), each function in the frames (these, the URDF's or a variant) where it costs least; joint-space results do not depend on them.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 220/173/10 (recursive form; closed form would be 1003/597/23)
- *   inertia_matrix: 118/98/10 (recursive form; closed form would be 156/105/19)
- *   gravity: 21/13/12 (closed form; recursive form would be 71/42/10)
- *   coriolis: 203/147/10 (recursive form; closed form would be 790/432/21)
- *   christoffel: 631/420/10 (recursive form; closed form would be 960/557/21)
- *   nonlinear_effects: 209/153/10 (recursive form; closed form would be 800/446/21)
+ *   inverse_dynamics: 220/173/10 (recursive form; closed form would be 1023/596/8)
+ *   inertia_matrix: 118/98/10 (recursive form; closed form would be 167/101/8)
+ *   gravity: 26/13/8 (closed form; recursive form would be 71/42/10; 4 sines/cosines of compound angles by the sum formulas)
+ *   coriolis: 203/147/10 (recursive form; closed form would be 808/431/8)
+ *   christoffel: 631/420/10 (recursive form; closed form would be 978/556/8)
+ *   nonlinear_effects: 209/153/10 (recursive form; closed form would be 818/445/8)
+ * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel puma560_trig (no libm call for |angle| <= 102943 rad).
+ * Compound angles whose joints' sines and cosines are at hand are formed by the sum formulas, their mul/add counted.
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 #include "puma560_dynamics.h"
+
+/* Sines and cosines of n angles at once (n even, at most 6): one Cody-Waite reduction by pi/2 and
+ * fdlibm's minimax kernels (__kernel_sin, __kernel_cos on [-pi/4, pi/4]; constants from fdlibm's
+ * __ieee754_rem_pio2, k_sin.c, k_cos.c, Sun Microsystems 1993), the quadrant chosen by bit operations, so
+ * the loop has no branch and gcc -O2 vectorises it. Within 1 ulp of libm; lanes with |x| > 102943 rad, inf,
+ * NaN, or a reduced angle within 2^-16 of 0 (beyond pi/4) are recomputed by libm. */
+static void puma560_trig(int n, const double *restrict x, double *restrict s, double *restrict c)
+{
+    int i;
+#ifdef __FAST_MATH__
+    /* the rounding constant and the error terms need IEEE arithmetic */
+    for (i = 0; i < n; i++) {
+        s[i] = sin(x[i]);
+        c[i] = cos(x[i]);
+    }
+#else
+    uint64_t bad[6], any = 0;
+    for (i = 0; i < n; i++) {
+        const double xi = x[i];
+        const double t = xi * 6.36619772367581382433e-01 + 6755399441055744.0;
+        const double fn = t - 6755399441055744.0;
+        const double r = xi - fn * 1.57079632673412561417e+00;
+        const double w = fn * 6.07710050650619224932e-11;
+        const double y = r - w;
+        const double yl = (r - y) - w;
+        const double z = y * y, zz = z * z, v = z * y;
+        const double rs = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04 + z * 2.75573137070700676789e-06) + z * zz * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10);
+        const double sn = y - ((z * (0.5 * yl - v * rs) - yl) - v * (-1.66666666666666324348e-01));
+        const double rc = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05)) + zz * zz * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * (-1.13596475577881948265e-11)));
+        const double hz = 0.5 * z, w1 = 1.0 - hz;
+        const double cn = w1 + (((1.0 - w1) - hz) + (z * rc - y * yl));
+        uint64_t nb, yb, sb, cb, odd, d;
+        memcpy(&nb, &t, 8);
+        memcpy(&yb, &y, 8);
+        memcpy(&sb, &sn, 8);
+        memcpy(&cb, &cn, 8);
+        /* n = the low bits of t; out of range: |n| >= 2^16 (or t not an integer: inf, NaN, huge x) */
+        d = nb - 0x4338000000000000u;
+        bad[i] = ((d + 0x10000u) >> 17) | ((((yb >> 52) & 0x7ffu) - 1007u) >> 63 & (d | (0u - d)) >> 63);
+        odd = 0u - (nb & 1u);
+        d = ((sb & ~odd) | (cb & odd)) ^ ((nb & 2u) << 62);
+        cb = ((cb & ~odd) | (sb & odd)) ^ (((nb + 1u) & 2u) << 62);
+        memcpy(&s[i], &d, 8);
+        memcpy(&c[i], &cb, 8);
+    }
+    for (i = 0; i < n; i++)
+        any |= bad[i];
+    if (any)
+        for (i = 0; i < n; i++)
+            if (bad[i]) {
+                s[i] = sin(x[i]);
+                c[i] = cos(x[i]);
+            }
+#endif
+}
 
 void puma560_inverse_dynamics(const double q[6], const double dq[6], const double ddq[6], double tau[6])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
+    const double ang[6] = {q[1], q[2], q[3], q[4], q[5], 0.0};
+    double sn[6], cs[6];
+    puma560_trig(6, ang, sn, cs);
+    const double s2 = sn[0];
+    const double c2 = cs[0];
+    const double s3 = sn[1];
+    const double c3 = cs[1];
+    const double s4 = sn[2];
+    const double c4 = cs[2];
+    const double s5 = sn[3];
+    const double c5 = cs[3];
+    const double s6 = sn[4];
+    const double c6 = cs[4];
     const double x0 = 9.81 * s2;
     const double x1 = 9.81 * c2;
     const double x2 = dq[0] * s2;
@@ -436,16 +498,19 @@ void puma560_inverse_dynamics(const double q[6], const double dq[6], const doubl
 
 void puma560_inertia_matrix(const double q[6], double H[36])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double c5 = cos(q[4]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c6 = cos(q[5]);
-    const double s6 = sin(q[5]);
-    const double s4 = sin(q[3]);
+    const double ang[6] = {q[1], q[2], q[4], q[3], q[5], 0.0};
+    double sn[6], cs[6];
+    puma560_trig(6, ang, sn, cs);
+    const double s2 = sn[0];
+    const double c2 = cs[0];
+    const double s3 = sn[1];
+    const double c3 = cs[1];
+    const double s5 = sn[2];
+    const double c5 = cs[2];
+    const double s4 = sn[3];
+    const double c4 = cs[3];
+    const double s6 = sn[4];
+    const double c6 = cs[4];
     const double x0 = 0.0028799999999999997 * c5;
     const double x1 = 0.015579999999999998 + x0;
     const double x2 = 0.4318 * x1;
@@ -703,18 +768,27 @@ void puma560_inertia_matrix(const double q[6], double H[36])
 
 void puma560_gravity(const double q[6], double hG[6])
 {
-    const double s5 = sin(q[4]);
-    const double s4 = sin(q[3]);
-    const double c3 = cos(q[2]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double c23 = cos(q[1] + q[2]);
-    const double s3 = sin(q[2]);
-    const double c_a7 = cos(q[1] - q[2]);
-    const double s23 = sin(q[1] + q[2]);
-    const double c5 = cos(q[4]);
-    const double c4 = cos(q[3]);
-    const double c_a12 = cos(q[1] + 2.0 * q[2]);
+    const double ang[4] = {q[4], q[3], q[2], q[1]};
+    double sn[4], cs[4];
+    puma560_trig(4, ang, sn, cs);
+    const double s5 = sn[0];
+    const double c5 = cs[0];
+    const double s4 = sn[1];
+    const double c4 = cs[1];
+    const double s3 = sn[2];
+    const double c3 = cs[2];
+    const double s2 = sn[3];
+    const double c2 = cs[3];
+    const double t0 = c3 * c2;
+    const double t1 = s3 * s2;
+    const double c23 = t0 - t1;
+    const double c_a7 = t0 + t1;
+    const double t2 = s3 * c2;
+    const double t3 = s2 * c3;
+    const double s23 = t2 + t3;
+    const double t4 = c3 * c23;
+    const double t5 = s3 * s23;
+    const double c_a12 = t4 - t5;
     const double x0 = s3 * s3;
     const double x1 = s5 * s4;
     const double x2 = s23 * x1;
@@ -757,16 +831,19 @@ void puma560_gravity(const double q[6], double hG[6])
 
 void puma560_coriolis(const double q[6], const double dq[6], double n[6])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
+    const double ang[6] = {q[1], q[2], q[3], q[4], q[5], 0.0};
+    double sn[6], cs[6];
+    puma560_trig(6, ang, sn, cs);
+    const double s2 = sn[0];
+    const double c2 = cs[0];
+    const double s3 = sn[1];
+    const double c3 = cs[1];
+    const double s4 = sn[2];
+    const double c4 = cs[2];
+    const double s5 = sn[3];
+    const double c5 = cs[3];
+    const double s6 = sn[4];
+    const double c6 = cs[4];
     const double x0 = dq[0] * s2;
     const double x1 = dq[0] * c2;
     const double x2 = dq[1] * x1;
@@ -1129,16 +1206,19 @@ void puma560_coriolis(const double q[6], const double dq[6], double n[6])
 
 void puma560_christoffel(const double q[6], const double dq[6], double C[36])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double c3 = cos(q[2]);
-    const double c4 = cos(q[3]);
-    const double s4 = sin(q[3]);
-    const double s3 = sin(q[2]);
-    const double c6 = cos(q[5]);
-    const double s6 = sin(q[5]);
-    const double c5 = cos(q[4]);
-    const double s5 = sin(q[4]);
+    const double ang[6] = {q[1], q[2], q[3], q[5], q[4], 0.0};
+    double sn[6], cs[6];
+    puma560_trig(6, ang, sn, cs);
+    const double s2 = sn[0];
+    const double c2 = cs[0];
+    const double s3 = sn[1];
+    const double c3 = cs[1];
+    const double s4 = sn[2];
+    const double c4 = cs[2];
+    const double s6 = sn[3];
+    const double c6 = cs[3];
+    const double s5 = sn[4];
+    const double c5 = cs[4];
     const double x0 = dq[1] * c2;
     const double x1 = 1.0311851499999998 * x0;
     const double x2 = s2 * dq[1];
@@ -2234,16 +2314,19 @@ void puma560_christoffel(const double q[6], const double dq[6], double C[36])
 
 void puma560_nonlinear_effects(const double q[6], const double dq[6], double h[6])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
+    const double ang[6] = {q[1], q[2], q[3], q[4], q[5], 0.0};
+    double sn[6], cs[6];
+    puma560_trig(6, ang, sn, cs);
+    const double s2 = sn[0];
+    const double c2 = cs[0];
+    const double s3 = sn[1];
+    const double c3 = cs[1];
+    const double s4 = sn[2];
+    const double c4 = cs[2];
+    const double s5 = sn[3];
+    const double c5 = cs[3];
+    const double s6 = sn[4];
+    const double c6 = cs[4];
     const double x0 = 9.81 * s2;
     const double x1 = 9.81 * c2;
     const double x2 = dq[0] * s2;
