@@ -1,5 +1,6 @@
 //! The `symdyn` binary (native only): generate, eval --state (array and object forms, every --from) against
-//! Pinocchio's UR5 values, stats --json, and errors (non-zero exit, message on stderr).
+//! Pinocchio's UR5 values, stats --json, errors (non-zero exit, message on stderr), and the parser's help,
+//! version, suggestions and shell completions.
 #![cfg(not(target_family = "wasm"))]
 
 mod common;
@@ -396,4 +397,161 @@ fn base_params_flag_on_eval_export_and_stats() {
     let st = ok(&["stats", "planar2r", "--symbolic", "--base-params"]);
     assert!(st.contains("base parameters: 6 of 20 standard"), "{st}");
     assert!(st.contains("MX1R = MX1 + 0.5 M2"), "{st}");
+}
+
+/// Each command's flags, as README's command table documents them (the CLI's contract).
+const FLAGS: &[(&str, &[&str])] = &[
+    (
+        "generate",
+        &[
+            "--symbolic",
+            "--max-addends",
+            "--no-mimic",
+            "--develop",
+            "--active",
+            "--snap-angles",
+        ],
+    ),
+    (
+        "stats",
+        &[
+            "--symbolic",
+            "--json",
+            "--max-addends",
+            "--develop",
+            "--base-params",
+            "--snap-angles",
+            "--active",
+            "--no-mimic",
+        ],
+    ),
+    ("eval", &["--state", "--from", "--symbolic", "--active"]),
+    (
+        "export",
+        &[
+            "--lang",
+            "--symbolic",
+            "--outputs",
+            "--develop",
+            "-o",
+            "--max-addends",
+            "--base-params",
+        ],
+    ),
+    ("trace", &["--symbolic", "--json", "<EXPRESSION>"]),
+];
+
+#[test]
+fn help_per_subcommand_lists_its_flags() {
+    let top = ok(&["--help"]);
+    for (cmd, flags) in FLAGS {
+        assert!(
+            top.contains(cmd),
+            "symdyn --help does not list {cmd}: {top}"
+        );
+        // `symdyn CMD --help`, `symdyn CMD ROBOT --help` (the example) and `symdyn help CMD` agree
+        let help = ok(&[cmd, "--help"]);
+        assert_eq!(ok(&[cmd, "puma560", "--help"]), help, "{cmd}");
+        assert_eq!(ok(&["help", cmd]), help, "{cmd}");
+        assert!(help.contains("Usage: symdyn"), "{cmd}: {help}");
+        for f in *flags {
+            // each flag on a line of its own, described on it or on the lines below before the next flag
+            let lines: Vec<&str> = help.lines().map(str::trim).collect();
+            let at = lines
+                .iter()
+                .position(|l| l.starts_with(f))
+                .unwrap_or_else(|| panic!("symdyn {cmd} --help: no line for {f}:\n{help}"));
+            let described: String = lines[at..]
+                .iter()
+                .enumerate()
+                .take_while(|(k, l)| *k == 0 || !(l.starts_with('-') || l.starts_with('<')))
+                .map(|(_, l)| *l)
+                .collect::<Vec<_>>()
+                .join(" ");
+            let words = described.split_whitespace().count();
+            assert!(
+                words >= 4,
+                "symdyn {cmd} --help: {f} undocumented: {described:?}"
+            );
+        }
+    }
+    // no command: the help, successfully
+    assert_eq!(ok(&[]), top);
+    assert!(
+        ok(&["export", "--help"]).contains("latex"),
+        "--lang's values"
+    );
+}
+
+#[test]
+fn version_prints_the_cargo_version() {
+    let want = format!("symdyn {}\n", env!("CARGO_PKG_VERSION"));
+    assert_eq!(ok(&["--version"]), want);
+    assert_eq!(ok(&["-V"]), want);
+}
+
+#[test]
+fn mistyped_flags_commands_and_values_get_a_suggestion() {
+    let err = fails(&["stats", "puma560", "--jsn"]);
+    assert!(
+        err.contains("'--jsn'") && err.contains("similar argument exists: '--json'"),
+        "{err}"
+    );
+    let err = fails(&["genrate", "puma560"]);
+    assert!(
+        err.contains("unknown command") && err.contains("'generate'"),
+        "{err}"
+    );
+    let err = fails(&["export", "puma560", "--lang", "pyhton"]);
+    assert!(err.contains("--lang") && err.contains("'python'"), "{err}");
+    // a flag of another command is not silently taken
+    let err = fails(&["generate", "puma560", "--state", "x.json"]);
+    assert!(err.contains("--state"), "{err}");
+    assert_eq!(run(&["stats", "puma560", "--jsn"]).status.code(), Some(2));
+}
+
+#[test]
+fn completions_are_scripts_naming_the_subcommands() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let script = ok(&["completions", shell]);
+        for cmd in ["generate", "stats", "eval", "export", "trace"] {
+            assert!(script.contains(cmd), "{shell} completions lack {cmd}");
+        }
+        assert!(script.contains("snap-angles"), "{shell}: flags");
+    }
+    // the bash script is valid bash, and completes `symdyn ex` to export
+    let script = ok(&["completions", "bash"]);
+    let file = dir.join("symdyn.bash");
+    std::fs::write(&file, &script).expect("writes the script");
+    let probe = format!(
+        "source {}; COMP_WORDS=(symdyn ex); COMP_CWORD=1; _symdyn symdyn ex symdyn; echo \"${{COMPREPLY[@]}}\"",
+        file.display()
+    );
+    let o = Command::new("bash")
+        .args(["-c", &probe])
+        .output()
+        .expect("bash runs (the completion script is for it)");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(String::from_utf8_lossy(&o.stdout).trim(), "export");
+    let err = fails(&["completions", "tcsh"]);
+    assert!(err.contains("tcsh") && err.contains("bash"), "{err}");
+}
+
+#[test]
+fn an_unknown_robot_is_neither_a_file_nor_bundled() {
+    let err = fails(&["stats", "nosuchrobot"]);
+    let names: Vec<&str> = symdyn::bundled::ROBOTS.iter().map(|r| r.0).collect();
+    assert_eq!(
+        names,
+        ["puma560", "stanford", "rx90", "planar2r"],
+        "the bundled robots"
+    );
+    assert_eq!(
+        err.trim_end(),
+        "symdyn: nosuchrobot is neither a file nor a bundled robot (puma560, stanford, rx90, planar2r)"
+    );
+    // a file that exists but cannot be read says why
+    let err = fails(&["stats", env!("CARGO_TARGET_TMPDIR")]);
+    assert!(err.contains("cannot read"), "{err}");
 }

@@ -1,84 +1,295 @@
-//! Minimal argument parsing: positionals, `--flag`, `--key value`, `-o value`.
+//! The command line's grammar on clap's derive API: the subcommands, their flags and help, and the parsers of
+//! flag values (so that a bad value is reported by clap, naming the flag, with a suggestion where it has one).
 
-use crate::error::{Error, Result};
+use crate::develop::Selection;
+use crate::export::Target;
+use crate::model::Frames;
+use crate::reduce::Output;
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
 
-pub struct Args {
-    positional: Vec<String>,
-    named: Vec<(String, Option<String>)>,
+const ABOUT: &str = "Symbolic dynamic models of robots from URDF (Rackovic's method): the Newton-Euler calculating \
+graph, fully developed expressions, trigonometric reduction, LaTeX and code.";
+
+/// The bundled robots' names, from the bundled-robots module: "puma560, stanford, rx90, planar2r".
+pub fn bundled_names() -> String {
+    crate::bundled::ROBOTS
+        .iter()
+        .map(|r| r.0)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
-/// Options that take a value.
-const VALUED: &[&str] = &[
-    "max-addends",
-    "state",
-    "from",
-    "lang",
-    "outputs",
-    "o",
-    "develop",
-    "active",
-    "snap-angles",
-    "frames",
+fn robot_help() -> String {
+    format!("A URDF file or a bundled robot ({})", bundled_names())
+}
+
+fn after_help() -> String {
+    format!(
+        "ROBOT is a URDF file or the name of a bundled robot ({}). A closed chain is its spanning tree plus \
+         <loop_joint> (or <drake:ball_constraint>) elements; its driven joints are those a <transmission> names, \
+         or --active NAME,NAME (every command takes it).\n\n`symdyn COMMAND --help` lists a command's flags.",
+        bundled_names()
+    )
+}
+
+const DEVELOP_HELP: &str = "Which expressions are fully developed, each under --max-addends; the rest use the \
+recursion: none, default (every expression up to 12 DOF, H and hG above), all, outputs (P,H,hG,n,C,h,B), or \
+expression names (H11,C123). Default: `default` for generate, stats and the LaTeX export; the code export \
+develops h_G under a budget tied to its recursion's cost, so its closed form competes only where it can win";
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "symdyn",
+    version,
+    about = ABOUT,
+    after_help = after_help(),
+    args_override_self = true,
+    subcommand_required = false
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Summarise the model: DOF and joints, loops, graph size and cost, each output's recursion, the addends
+    /// of every developed expression and why the others are not
+    #[command(after_help = after_help())]
+    Generate {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        develop: DevelopArg,
+    },
+    /// Reduction table per phase (addends, mul, add, trig), closed vs recursive per output, addends before and
+    /// after per expression
+    #[command(after_help = after_help())]
+    Stats {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        develop: DevelopArg,
+        /// Print JSON (per expression `developed` or `not developed` with the reason, `not_requested`, ...)
+        #[arg(long)]
+        json: bool,
+    },
+    /// Evaluate tau, M, C, g and n at a state, as JSON (a closed chain adds active, the completed state, B,
+    /// constraint_rows and sigma)
+    #[command(after_help = after_help())]
+    Eval {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The state: `q`, `dq`, `ddq`, each an array in DOF order or an object keyed by joint name (missing
+        /// entries are 0)
+        #[arg(long, value_name = "STATE.json")]
+        state: PathBuf,
+        /// Which form evaluates: the graph, the fully developed expressions, or the reduced ones (a robot over
+        /// 12 DOF, or one whose development exceeds the budget, falls back to the graph and says so)
+        #[arg(long, value_enum, default_value_t = Source::Analytic)]
+        from: Source,
+    },
+    /// Write the model as code or LaTeX (C with `-o x.c` also writes `x.h`)
+    #[command(after_help = after_help())]
+    Export {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        develop: DevelopArg,
+        /// The target language
+        #[arg(long, value_name = "LANG", default_value = "c", value_parser = lang_parser())]
+        lang: Target,
+        /// The functions to write, comma-separated: P,H,hG,n,C,h; closed chains B,phi,J,Pc; identification
+        /// Y,Yb (default: P,H,hG,n,C,h, and a closed chain's B,phi,J,Pc)
+        #[arg(long, value_name = "LIST", value_parser = outputs)]
+        outputs: Option<OutputList>,
+        /// Write to FILE instead of standard output
+        #[arg(short = 'o', value_name = "FILE")]
+        output: Option<PathBuf>,
+    },
+    /// How phase 3 reduced one expression, step by step: every identity application (the two addends compared,
+    /// the identity, what it produced, what it united with) and the count of each identity
+    #[command(after_help = after_help())]
+    Trace {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The expression's name (P1, H11, C123, hG2, ...)
+        #[arg(value_name = "EXPRESSION")]
+        expression: String,
+        /// Print the trace as JSON (its steps, and the count of each identity)
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print a shell completion script (e.g. `symdyn completions bash > /etc/bash_completion.d/symdyn`)
+    Completions {
+        /// The shell
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+}
+
+/// What every command takes: the robot and how its model is built.
+#[derive(Args, Debug)]
+pub struct ModelArgs {
+    #[arg(value_name = "ROBOT", help = robot_help())]
+    pub robot: String,
+    /// Inertial parameters and g as symbols (otherwise the URDF's numbers)
+    #[arg(long)]
+    pub symbolic: bool,
+    /// The model in base parameters (the identifiable combinations, ZZ2R = ZZ2 + ...; with --symbolic the
+    /// code's parameters are those and g); stats also lists their definitions and values
+    #[arg(long)]
+    pub base_params: bool,
+    /// Largest number of addends a developed expression (or intermediate) may reach [default: 500000]
+    #[arg(long, value_name = "N")]
+    pub max_addends: Option<usize>,
+    /// Treat <mimic> joints as independent DOF (what Pinocchio does without its mimic option)
+    #[arg(long)]
+    pub no_mimic: bool,
+    /// The driven joints of a closed chain, comma-separated (overrides the URDF's <transmission> elements)
+    #[arg(long, value_name = "NAME,NAME")]
+    pub active: Option<String>,
+    /// Take rpy angles within TOL rad of a multiple of pi/2 as that multiple (URDFs write 1.5708)
+    /// [default: 1e-9]
+    #[arg(long, value_name = "TOL", value_parser = tolerance)]
+    pub snap_angles: Option<f64>,
+    /// The body frames of the recursion: auto (each output's cheaper of the two), internal (symdyn's, from
+    /// the joint axes) or urdf (the URDF's link frames); joint-space results are the same in every one
+    #[arg(long, value_name = "FRAMES", default_value = "auto", value_parser = frames_parser())]
+    pub frames: Frames,
+    /// In a symbolic model in internal frames, the parameters are the internal frames' (otherwise the URDF
+    /// frames', moved by a constant linear map)
+    #[arg(long)]
+    pub internal_parameters: bool,
+}
+
+/// `--develop WHAT`.
+#[derive(Args, Debug)]
+pub struct DevelopArg {
+    #[arg(long, value_name = "WHAT", help = DEVELOP_HELP, value_parser = develop)]
+    pub develop: Option<Selection>,
+}
+
+/// `--from`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Source {
+    /// The Newton-Euler calculating graph
+    Graph,
+    /// The fully developed expressions
+    Analytic,
+    /// The reduced expressions
+    Reduced,
+}
+
+/// `--outputs P,H`: one value, a list (a newtype, since clap reads `Vec` as a repeated flag).
+#[derive(Clone, Debug)]
+pub struct OutputList(pub Vec<Output>);
+
+/// The targets by their names in `--help`, with the aliases `Target::parse` also takes.
+const LANGS: &[(&str, &[&str])] = &[
+    ("c", &[]),
+    ("c-header", &["h"]),
+    ("rust", &["rs"]),
+    ("js", &["javascript"]),
+    ("ts", &["typescript"]),
+    ("python", &["py"]),
+    ("numpy", &[]),
+    ("matlab", &["octave", "m"]),
+    ("latex", &["tex"]),
 ];
 
-impl Args {
-    pub fn parse(argv: &[String]) -> Result<Args> {
-        let mut a = Args {
-            positional: Vec::new(),
-            named: Vec::new(),
-        };
-        let mut it = argv.iter();
-        while let Some(s) = it.next() {
-            if let Some(name) = s
-                .strip_prefix("--")
-                .or_else(|| s.strip_prefix('-').filter(|n| *n == "o"))
+/// `--lang`: the names listed (for help, completions and suggestions), read by `Target::parse`.
+fn lang_parser() -> impl TypedValueParser<Value = Target> {
+    PossibleValuesParser::new(
+        LANGS
+            .iter()
+            .map(|(name, aliases)| PossibleValue::new(*name).aliases(aliases.iter().copied())),
+    )
+    .try_map(|s| Target::parse(&s).ok_or_else(|| format!("unknown target \"{s}\"")))
+}
+
+/// `--frames`: the names listed (help, completions, suggestions), read by `Frames::parse`.
+fn frames_parser() -> impl TypedValueParser<Value = Frames> {
+    PossibleValuesParser::new(["auto", "internal", "urdf"])
+        .try_map(|s| Frames::parse(&s).ok_or_else(|| format!("unknown frames \"{s}\"")))
+}
+
+fn outputs(s: &str) -> Result<OutputList, String> {
+    s.split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(|s| {
+            Output::parse(s).ok_or_else(|| {
+                format!("unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb)")
+            })
+        })
+        .collect::<Result<_, _>>()
+        .map(OutputList)
+}
+
+fn tolerance(s: &str) -> Result<f64, String> {
+    s.parse()
+        .map_err(|_| "not a number (a tolerance in rad, e.g. 1e-4)".to_string())
+}
+
+/// `--develop WHAT`: a keyword, a list of outputs, or a list of expression names.
+fn develop(v: &str) -> Result<Selection, String> {
+    Ok(match v {
+        "none" => Selection::None,
+        "default" => Selection::Default,
+        "all" => Selection::All,
+        list => {
+            let items: Vec<&str> = list
+                .split(',')
+                .map(str::trim)
+                .filter(|s| !s.is_empty())
+                .collect();
+            if items.is_empty() {
+                return Err("empty list".into());
+            }
+            match items
+                .iter()
+                .map(|s| Output::parse(s))
+                .collect::<Option<Vec<_>>>()
             {
-                let (name, inline) = match name.split_once('=') {
-                    Some((n, v)) => (n.to_string(), Some(v.to_string())),
-                    None => (name.to_string(), None),
-                };
-                if VALUED.contains(&name.as_str()) {
-                    let v = match inline {
-                        Some(v) => v,
-                        None => it
-                            .next()
-                            .cloned()
-                            .ok_or_else(|| Error::Argument(format!("--{name} needs a value")))?,
-                    };
-                    a.named.push((name, Some(v)));
-                } else if [
-                    "symbolic",
-                    "json",
-                    "no-mimic",
-                    "base-params",
-                    "internal-parameters",
-                ]
-                .contains(&name.as_str())
-                {
-                    a.named.push((name, None));
-                } else {
-                    return Err(Error::Argument(format!("unknown option {s}")));
-                }
-            } else {
-                a.positional.push(s.clone());
+                Some(outs) => Selection::Outputs(outs),
+                None => Selection::Names(items.iter().map(|s| s.to_string()).collect()),
             }
         }
-        Ok(a)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_grammar_is_consistent() {
+        Cli::command().debug_assert();
     }
 
-    pub fn positional(&self, i: usize) -> Option<&str> {
-        self.positional.get(i).map(String::as_str)
+    #[test]
+    fn every_listed_language_is_a_target_and_every_target_is_listed() {
+        let mut seen = Vec::new();
+        for (name, aliases) in LANGS {
+            let t = Target::parse(name).unwrap_or_else(|| panic!("{name} is no target"));
+            for a in *aliases {
+                assert_eq!(Target::parse(a), Some(t), "alias {a} of {name}");
+            }
+            seen.push(t);
+        }
+        for t in Target::ALL {
+            assert!(seen.contains(&t), "{t:?} has no name in LANGS");
+        }
     }
 
-    pub fn flag(&self, name: &str) -> bool {
-        self.named.iter().any(|(n, _)| n == name)
-    }
-
-    pub fn value(&self, name: &str) -> Option<&str> {
-        self.named
-            .iter()
-            .rev()
-            .find(|(n, _)| n == name)
-            .and_then(|(_, v)| v.as_deref())
+    #[test]
+    fn every_listed_frames_name_parses() {
+        for name in ["auto", "internal", "urdf"] {
+            assert!(Frames::parse(name).is_some(), "{name}");
+        }
     }
 }

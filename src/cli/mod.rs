@@ -6,124 +6,124 @@ mod state;
 use crate::develop::Selection;
 use crate::error::{Error, Result};
 use crate::model::{generate, generate_graph, Form, Model, Options};
-use crate::reduce::{reduce, Output, ReduceOptions};
-use args::Args;
+use crate::reduce::{reduce, ReduceOptions};
+use args::{Cli, Command, ModelArgs, Source};
+use clap::{CommandFactory, Parser};
 use std::fmt::Write;
+use std::path::Path;
 
-const USAGE: &str = "usage:
-  symdyn generate ROBOT [--symbolic] [--base-params] [--max-addends N] [--no-mimic] [--develop WHAT]
-  symdyn stats ROBOT [--symbolic] [--json] [--max-addends N] [--develop WHAT] [--base-params] [--snap-angles TOL]
-  symdyn eval ROBOT --state STATE.json [--from graph|analytic|reduced] [--symbolic] [--active NAME,NAME]
-  symdyn export ROBOT --lang c|c-header|rust|js|ts|python|numpy|matlab|latex [--symbolic] [--base-params] [--outputs P,H,hG,n,C,h,B,phi,J,Pc,Y,Yb] [--develop WHAT] [-o FILE]
-  symdyn trace ROBOT EXPRESSION [--symbolic] [--json]      (how phase 3 reduced it, step by step)
-ROBOT is a URDF file or the name of a bundled robot (puma560, stanford, rx90, planar2r).
-A closed chain is its spanning tree plus <loop_joint> (or <drake:ball_constraint>) elements; its driven joints
-are those a <transmission> names, or --active NAME,NAME (every command takes it).
-WHAT (which expressions are fully developed, each under --max-addends; the rest use the recursion):
-  none, default (every expression up to 12 DOF, H and hG above), all, outputs (P,H,hG,n,C,h), or expression
-  names (H11, C123).
-  Defaults: generate and stats `default`; latex export `default`; code export develops h_G under a budget
-  tied to its recursion's cost, so its closed form competes only where it can win.
---base-params: the model in base parameters (the identifiable combinations, ZZ2R = ZZ2 + ...; with --symbolic
-  the code's parameters are those and g); stats --base-params also lists their definitions.
-";
-
+/// Runs `symdyn ARGV...` (ARGV without the program name): the text for standard output, or the error for
+/// standard error. Help and `--version` are output; clap's usage errors are errors (exit code 2, like ours).
 pub fn run(argv: &[String]) -> Result<String> {
-    let Some((cmd, rest)) = argv.split_first() else {
-        return Ok(USAGE.to_string());
+    let argv = std::iter::once("symdyn".to_string()).chain(argv.iter().cloned());
+    let cli = match Cli::try_parse_from(argv) {
+        Ok(cli) => cli,
+        Err(e) => return clap_outcome(e),
     };
-    let args = Args::parse(rest)?;
-    match cmd.as_str() {
-        "generate" => cmd_generate(&args),
-        "eval" => cmd_eval(&args),
-        "stats" => cmd_stats(&args),
-        "export" => cmd_export(&args),
-        "trace" => cmd_trace(&args),
-        "help" | "--help" | "-h" => Ok(USAGE.to_string()),
-        other => Err(Error::Argument(format!(
-            "unknown command \"{other}\"\n{USAGE}"
-        ))),
+    let Some(command) = cli.command else {
+        return Ok(with_newline(Cli::command().render_help().to_string()));
+    };
+    match command {
+        Command::Generate { model, develop } => {
+            cmd_generate(&model, develop.develop.unwrap_or(Selection::Default))
+        }
+        Command::Stats {
+            model,
+            develop,
+            json,
+        } => cmd_stats(&model, develop.develop.unwrap_or(Selection::Default), json),
+        Command::Eval { model, state, from } => cmd_eval(&model, &state, from),
+        Command::Export {
+            model,
+            develop,
+            lang,
+            outputs,
+            output,
+        } => cmd_export(
+            &model,
+            develop.develop,
+            lang,
+            outputs.map(|o| o.0),
+            output.as_deref(),
+        ),
+        Command::Trace {
+            model,
+            expression,
+            json,
+        } => cmd_trace(&model, &expression, json),
+        Command::Completions { shell } => {
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "symdyn", &mut script);
+            Ok(String::from_utf8_lossy(&script).into_owned())
+        }
     }
 }
 
-fn options(a: &Args) -> Result<Options> {
-    let mut o = Options {
-        symbolic: a.flag("symbolic"),
-        mimic: !a.flag("no-mimic"),
-        base_params: a.flag("base-params"),
-        ..Options::default()
-    };
-    if let Some(list) = a.value("active") {
-        o.active = Some(
+/// What clap's "error" means: help and version are the output asked for; the rest are usage errors, in
+/// clap's words (with its suggestion), the subcommand case worded as before ("unknown command").
+fn clap_outcome(e: clap::Error) -> Result<String> {
+    use clap::error::ErrorKind;
+    let text = e.render().to_string();
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => Ok(with_newline(text)),
+        kind => {
+            let text = text.strip_prefix("error: ").unwrap_or(&text).trim_end();
+            let text = match kind {
+                ErrorKind::InvalidSubcommand => {
+                    text.replacen("unrecognized subcommand", "unknown command", 1)
+                }
+                _ => text.to_string(),
+            };
+            Err(Error::Argument(text))
+        }
+    }
+}
+
+fn with_newline(mut s: String) -> String {
+    if !s.ends_with('\n') {
+        s.push('\n');
+    }
+    s
+}
+
+fn options(a: &ModelArgs) -> Options {
+    let d = Options::default();
+    Options {
+        symbolic: a.symbolic,
+        base_params: a.base_params,
+        mimic: !a.no_mimic,
+        active: a.active.as_ref().map(|list| {
             list.split(',')
                 .map(str::trim)
                 .filter(|s| !s.is_empty())
                 .map(str::to_string)
-                .collect(),
-        );
+                .collect()
+        }),
+        snap_angles: a.snap_angles.unwrap_or(d.snap_angles),
+        max_addends: a.max_addends.unwrap_or(d.max_addends),
+        frames: a.frames,
+        internal_parameters: a.internal_parameters,
+        ..d
     }
-    if let Some(t) = a.value("snap-angles") {
-        o.snap_angles = t.parse().map_err(|_| {
-            Error::Argument(format!(
-                "--snap-angles: not a number: {t} (a tolerance in rad, e.g. 1e-4)"
-            ))
-        })?;
-    }
-    if let Some(f) = a.value("frames") {
-        o.frames = crate::model::Frames::parse(f).ok_or_else(|| {
-            Error::Argument(format!("--frames: {f} is not one of auto, internal, urdf"))
-        })?;
-    }
-    o.internal_parameters = a.flag("internal-parameters");
-    if let Some(n) = a.value("max-addends") {
-        o.max_addends = n
-            .parse()
-            .map_err(|_| Error::Argument(format!("--max-addends: not a number: {n}")))?;
-    }
-    Ok(o)
 }
 
-fn robot_text(a: &Args) -> Result<String> {
-    let path = a
-        .positional(0)
-        .ok_or_else(|| Error::Argument(format!("missing ROBOT\n{USAGE}")))?;
-    match std::fs::read_to_string(path) {
+/// The URDF text of ROBOT: the file of that name, else the bundled robot of that name.
+fn robot_text(robot: &str) -> Result<String> {
+    match std::fs::read_to_string(robot) {
         Ok(t) => Ok(t),
-        Err(e) => match crate::bundled::robot(path) {
+        Err(e) => match crate::bundled::robot(robot) {
             Some(t) => Ok(t.to_string()),
-            None => Err(Error::Argument(format!("cannot read {path}: {e}"))),
+            None if Path::new(robot).exists() => {
+                Err(Error::Argument(format!("cannot read {robot}: {e}")))
+            }
+            None => Err(Error::Argument(format!(
+                "{robot} is neither a file nor a bundled robot ({})",
+                args::bundled_names()
+            ))),
         },
     }
-}
-
-/// `--develop WHAT` (see USAGE), or `default` when not given.
-fn selection(a: &Args, default: Selection) -> Result<Selection> {
-    let Some(v) = a.value("develop") else {
-        return Ok(default);
-    };
-    Ok(match v {
-        "none" => Selection::None,
-        "default" => Selection::Default,
-        "all" => Selection::All,
-        list => {
-            let items: Vec<&str> = list
-                .split(',')
-                .map(str::trim)
-                .filter(|s| !s.is_empty())
-                .collect();
-            if items.is_empty() {
-                return Err(Error::Argument("--develop: empty list".into()));
-            }
-            match items
-                .iter()
-                .map(|s| Output::parse(s))
-                .collect::<Option<Vec<_>>>()
-            {
-                Some(outs) => Selection::Outputs(outs),
-                None => Selection::Names(items.iter().map(|s| s.to_string()).collect()),
-            }
-        }
-    })
 }
 
 fn reduced(model: &Model, develop: Selection) -> Result<Model> {
@@ -136,10 +136,10 @@ fn reduced(model: &Model, develop: Selection) -> Result<Model> {
     )
 }
 
-fn cmd_generate(a: &Args) -> Result<String> {
-    let text = robot_text(a)?;
-    let mut model = generate(&text, &options(a)?)?;
-    model.develop_selection(&selection(a, Selection::Default)?, &mut |_, _, _| true)?;
+fn cmd_generate(a: &ModelArgs, develop: Selection) -> Result<String> {
+    let text = robot_text(&a.robot)?;
+    let mut model = generate(&text, &options(a))?;
+    model.develop_selection(&develop, &mut |_, _, _| true)?;
     let mut out = String::new();
     summary(&model, &mut out);
     Ok(out)
@@ -301,18 +301,17 @@ fn not_developed(model: &Model, out: &mut String) {
     }
 }
 
-fn cmd_eval(a: &Args) -> Result<String> {
-    let text = robot_text(a)?;
-    let opts = options(a)?;
-    let from = a.value("from").unwrap_or("analytic");
+fn cmd_eval(a: &ModelArgs, state: &Path, from: Source) -> Result<String> {
+    let text = robot_text(&a.robot)?;
+    let opts = options(a);
     let closed = generate_graph(&text, &opts)?;
     if closed.closure.is_some() {
-        return eval_closed(a, &closed);
+        return eval_closed(state, &closed);
     }
     let mut note = String::new();
     let (model, form) = match from {
-        "graph" => (generate_graph(&text, &opts)?, Form::Graph),
-        "analytic" | "reduced" => {
+        Source::Graph => (generate_graph(&text, &opts)?, Form::Graph),
+        Source::Analytic | Source::Reduced => {
             let mut m = generate_graph(&text, &opts)?;
             if m.dof() > crate::develop::C_TENSOR_DOF {
                 note = format!(
@@ -327,25 +326,15 @@ fn cmd_eval(a: &Args) -> Result<String> {
                 if let Some(u) = m.undeveloped.first() {
                     note = format!("{}; evaluating the graph instead", u.message);
                     (m, Form::Graph)
-                } else if from == "reduced" {
+                } else if from == Source::Reduced {
                     (reduced(&m, Selection::All)?, Form::Reduced)
                 } else {
                     (m, Form::Developed)
                 }
             }
         }
-        other => {
-            return Err(Error::Argument(format!(
-                "--from: expected graph, analytic or reduced, got \"{other}\""
-            )))
-        }
     };
-    let path = a
-        .value("state")
-        .ok_or_else(|| Error::Argument("eval needs --state STATE.json".into()))?;
-    let json = std::fs::read_to_string(path)
-        .map_err(|e| Error::Argument(format!("cannot read {path}: {e}")))?;
-    let state = state::parse(&json, &model)?;
+    let state = read_state(state, &model)?;
     let d = model.eval(&state, None, form)?;
     if !note.is_empty() {
         eprintln!("symdyn: {note}");
@@ -359,13 +348,8 @@ fn cmd_eval(a: &Args) -> Result<String> {
 }
 
 /// `eval` of a closed chain: the state completed, P at the driven joints, B and sigma, and the tree's model.
-fn eval_closed(a: &Args, model: &Model) -> Result<String> {
-    let path = a
-        .value("state")
-        .ok_or_else(|| Error::Argument("eval needs --state STATE.json".into()))?;
-    let json = std::fs::read_to_string(path)
-        .map_err(|e| Error::Argument(format!("cannot read {path}: {e}")))?;
-    let state = state::parse(&json, model)?;
+fn eval_closed(state: &Path, model: &Model) -> Result<String> {
+    let state = read_state(state, model)?;
     let d = model.eval_closed(&state)?;
     let v = serde_json::json!({
         "dof_names": model.dof_names(),
@@ -378,17 +362,19 @@ fn eval_closed(a: &Args, model: &Model) -> Result<String> {
     Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
 }
 
+/// STATE.json (see `state`).
+fn read_state(path: &Path, model: &Model) -> Result<crate::model::State> {
+    let json = std::fs::read_to_string(path)
+        .map_err(|e| Error::Argument(format!("cannot read {}: {e}", path.display())))?;
+    state::parse(&json, model)
+}
+
 /// `symdyn trace ROBOT NAME`: the identity applications that reduced one expression.
-fn cmd_trace(a: &Args) -> Result<String> {
-    let text = robot_text(a)?;
-    let name = a.positional(1).ok_or_else(|| {
-        Error::Argument(format!(
-            "trace needs an EXPRESSION name (P1, H11, ...)\n{USAGE}"
-        ))
-    })?;
-    let mut model = generate(&text, &options(a)?)?;
+fn cmd_trace(a: &ModelArgs, name: &str, json: bool) -> Result<String> {
+    let text = robot_text(&a.robot)?;
+    let mut model = generate(&text, &options(a))?;
     let t = crate::export::trace::trace(&mut model, name)?;
-    if a.flag("json") {
+    if json {
         return Ok(serde_json::to_string_pretty(&t).unwrap_or_default() + "\n");
     }
     let mut out = String::new();
@@ -426,17 +412,17 @@ fn cmd_trace(a: &Args) -> Result<String> {
     Ok(out)
 }
 
-fn cmd_stats(a: &Args) -> Result<String> {
-    let text = robot_text(a)?;
-    let model = generate(&text, &options(a)?)?;
-    let r = reduced(&model, selection(a, Selection::Default)?)?;
+fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
+    let text = robot_text(&a.robot)?;
+    let model = generate(&text, &options(a))?;
+    let r = reduced(&model, develop)?;
     let red = r.reduction.as_ref().expect("reduce fills the reduction");
-    let ident = if a.flag("base-params") {
+    let ident = if a.base_params {
         Some(crate::identification::identify(&r)?)
     } else {
         None
     };
-    if a.flag("json") {
+    if json {
         let mut v = crate::stats::report(&r);
         if let Some(id) = &ident {
             v["base_parameters"] = serde_json::json!({
@@ -569,30 +555,20 @@ fn cmd_stats(a: &Args) -> Result<String> {
 }
 
 /// `symdyn export`: the model as code or LaTeX; with `-o foo.c` the header `foo.h` is written beside it.
-fn cmd_export(a: &Args) -> Result<String> {
+fn cmd_export(
+    a: &ModelArgs,
+    develop: Option<Selection>,
+    target: crate::export::Target,
+    outputs: Option<Vec<crate::reduce::Output>>,
+    path: Option<&Path>,
+) -> Result<String> {
     use crate::export::{c, export, ExportOptions, Target};
-    let lang = a.value("lang").unwrap_or("c");
-    let target = Target::parse(lang).ok_or_else(|| {
-        Error::Argument(format!(
-            "--lang: unknown target \"{lang}\" (c, c-header, rust, js, ts, python, numpy, matlab, latex)"
-        ))
-    })?;
     let mut eo = ExportOptions::default();
-    if let Some(list) = a.value("outputs") {
-        eo.outputs = list
-            .split(',')
-            .filter(|s| !s.trim().is_empty())
-            .map(|s| {
-                Output::parse(s.trim()).ok_or_else(|| {
-                    Error::Argument(format!(
-                        "--outputs: unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb)"
-                    ))
-                })
-            })
-            .collect::<Result<_>>()?;
+    if let Some(outputs) = outputs {
+        eo.outputs = outputs;
     }
-    let text = robot_text(a)?;
-    let model = generate(&text, &options(a)?)?;
+    let text = robot_text(&a.robot)?;
+    let model = generate(&text, &options(a))?;
     let mut warning = String::new();
     near_right_angles(&model, &mut warning);
     if !warning.is_empty() {
@@ -600,19 +576,19 @@ fn cmd_export(a: &Args) -> Result<String> {
     }
     // code from an unreduced model: the recursion, with h_G's closed form competing (see `export`);
     // LaTeX: the expressions
-    let model = match (target, a.value("develop")) {
-        (Target::Latex, _) | (_, Some(_)) => reduced(&model, selection(a, Selection::Default)?)?,
+    let model = match (target, develop) {
+        (Target::Latex, None) => reduced(&model, Selection::Default)?,
+        (_, Some(develop)) => reduced(&model, develop)?,
         _ => model,
     };
     let mut code = export(&model, target, &eo)?;
-    let Some(path) = a.value("o") else {
+    let Some(path) = path else {
         return Ok(code);
     };
     let write = |p: &std::path::Path, s: &str| {
         std::fs::write(p, s)
             .map_err(|e| Error::Argument(format!("cannot write {}: {e}", p.display())))
     };
-    let path = std::path::Path::new(path);
     let mut written = vec![path.display().to_string()];
     if target == Target::C {
         let h = path.with_extension("h");
