@@ -3,10 +3,12 @@
 //! Coefficients are f64. Floating-point cancellation is the enemy of full development, so whenever like
 //! addends are united the result is dropped if it is below `CANCEL_TOL` times the largest contribution
 //! (a relative test per addend: what is left is rounding noise of the contributions, not a real term).
-//! `Poly::dropped` counts them so the statistics can report it.
+//! Each drop is counted where it happens (`numeric::note_dropped`; and `numeric::Rule::Cancelled` when the
+//! residue was not an exact 0), so a shared intermediate's drops count once.
 
 use super::fxhash::FxHashMap;
 use super::symbols::VarId;
+use crate::numeric::Rule;
 use serde::Serialize;
 use smallvec::SmallVec;
 
@@ -123,8 +125,6 @@ impl Mono {
 #[derive(Clone, Debug, PartialEq, Default, Serialize)]
 pub struct Poly {
     pub terms: Vec<(Mono, f64)>,
-    /// Addends dropped as cancelled (|k| below CANCEL_TOL of the contributions) while this value was formed.
-    pub dropped: usize,
 }
 
 /// Unites like addends, remembering the largest contribution of each to judge cancellation.
@@ -155,20 +155,23 @@ impl Accumulator {
         self.map.is_empty()
     }
 
-    pub fn finish(self, dropped_before: usize) -> Poly {
-        let mut dropped = dropped_before;
+    pub fn finish(self) -> Poly {
+        let (mut dropped, mut residue) = (0, 0);
         let mut terms: Vec<(Mono, f64)> = Vec::with_capacity(self.map.len());
         for (m, (k, big)) in self.map {
             if k == 0.0 || k.abs() <= CANCEL_TOL * big {
                 if big != 0.0 {
                     dropped += 1;
+                    residue += usize::from(k != 0.0);
                 }
             } else {
                 terms.push((m, k));
             }
         }
+        crate::numeric::note_dropped(dropped);
+        crate::numeric::note(Rule::Cancelled, residue);
         terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
-        Poly { terms, dropped }
+        Poly { terms }
     }
 }
 
@@ -183,7 +186,6 @@ impl Poly {
         } else {
             Poly {
                 terms: vec![(Mono::one(), k)],
-                dropped: 0,
             }
         }
     }
@@ -191,7 +193,6 @@ impl Poly {
     pub fn var(v: VarId) -> Poly {
         Poly {
             terms: vec![(Mono::var(v, 1), 1.0)],
-            dropped: 0,
         }
     }
 
@@ -200,7 +201,7 @@ impl Poly {
         for (m, k) in terms {
             acc.add(m, k);
         }
-        acc.finish(0)
+        acc.finish()
     }
 
     pub fn len(&self) -> usize {
@@ -230,7 +231,6 @@ impl Poly {
         }
         Poly {
             terms: self.terms.iter().map(|(m, k)| (m.clone(), k * s)).collect(),
-            dropped: self.dropped,
         }
     }
 
@@ -242,7 +242,7 @@ impl Poly {
     pub fn add_scaled(&self, other: &Poly, s: f64) -> Poly {
         let (a, b) = (&self.terms, &other.terms);
         let mut terms = Vec::with_capacity(a.len() + b.len());
-        let mut dropped = self.dropped + other.dropped;
+        let (mut dropped, mut residue) = (0, 0);
         let (mut i, mut j) = (0, 0);
         while i < a.len() && j < b.len() {
             match a[i].0.cmp(&b[j].0) {
@@ -261,6 +261,7 @@ impl Poly {
                         terms.push((a[i].0.clone(), k));
                     } else {
                         dropped += 1;
+                        residue += usize::from(k != 0.0);
                     }
                     i += 1;
                     j += 1;
@@ -269,7 +270,9 @@ impl Poly {
         }
         terms.extend(a[i..].iter().cloned());
         terms.extend(b[j..].iter().map(|(m, k)| (m.clone(), s * k)));
-        Poly { terms, dropped }
+        crate::numeric::note_dropped(dropped);
+        crate::numeric::note(Rule::Cancelled, residue);
+        Poly { terms }
     }
 
     pub fn add(&self, other: &Poly) -> Poly {
@@ -301,14 +304,10 @@ impl Poly {
         tick: &mut dyn FnMut(u64) -> bool,
     ) -> std::result::Result<Poly, Option<usize>> {
         if let Some(k) = self.as_constant() {
-            let mut p = other.scale(k);
-            p.dropped += self.dropped;
-            return Ok(p);
+            return Ok(other.scale(k));
         }
         if let Some(k) = other.as_constant() {
-            let mut p = self.scale(k);
-            p.dropped += other.dropped;
-            return Ok(p);
+            return Ok(self.scale(k));
         }
         let reserve = self
             .len()
@@ -332,7 +331,7 @@ impl Poly {
                 }
             }
         }
-        Ok(acc.finish(self.dropped + other.dropped))
+        Ok(acc.finish())
     }
 
     pub fn eval(&self, values: &[f64]) -> f64 {
