@@ -186,9 +186,7 @@ pub fn rate_part(p: &Poly, symbols: &Symbols, ddq: Option<usize>, dq: &[(usize, 
             (d2 == ddq && d1 == want).then_some((rest, *k))
         })
         .collect();
-    let mut out = Poly::from_terms(terms);
-    out.dropped = p.dropped;
-    out
+    Poly::from_terms(terms)
 }
 
 /// The expressions of row i read off a developed P_i: P_i itself, H_ij (named with i <= j), C_ijk, h_G,i.

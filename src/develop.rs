@@ -373,8 +373,17 @@ impl Model {
         })
     }
 
-    /// Every P_i developed in one pass over the graph (shared intermediates), then split by degree.
+    /// Every P_i developed in one pass over the graph (shared intermediates), then split by degree; what it
+    /// dropped and approximated is the model's when it succeeds.
     pub(crate) fn develop_shared(&mut self, progress: Progress) -> Result<()> {
+        let (r, tally) = crate::numeric::tallied(|| self.develop_shared_untallied(progress));
+        if r.is_ok() {
+            self.tally = self.tally.plus(tally);
+        }
+        r
+    }
+
+    fn develop_shared_untallied(&mut self, progress: Progress) -> Result<()> {
         let limits = self.remaining()?;
         let labels: Vec<String> = (0..self.dof())
             .map(|i| expr_name(ExprKind::P, &[i], self.dof()))
@@ -389,7 +398,22 @@ impl Model {
         Ok(())
     }
 
+    /// One expression developed (`develop_one_untallied`), its tally the model's when it succeeds.
     fn develop_one(&mut self, kind: ExprKind, index: &[usize], progress: Progress) -> Result<()> {
+        let (r, tally) =
+            crate::numeric::tallied(|| self.develop_one_untallied(kind, index, progress));
+        if r.is_ok() {
+            self.tally = self.tally.plus(tally);
+        }
+        r
+    }
+
+    fn develop_one_untallied(
+        &mut self,
+        kind: ExprKind,
+        index: &[usize],
+        progress: Progress,
+    ) -> Result<()> {
         let n = self.dof();
         let name = expr_name(kind, index, n);
         let limits = match self.remaining() {

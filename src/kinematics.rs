@@ -48,6 +48,9 @@ use crate::numeric::ROUND_ZERO;
 
 fn clean(x: f64) -> f64 {
     if x.abs() < ROUND_ZERO {
+        if x != 0.0 {
+            crate::numeric::note(crate::numeric::Rule::Rounded, 1);
+        }
         0.0
     } else {
         x

@@ -131,6 +131,8 @@ pub struct Model {
     pub undeveloped: Vec<NotDeveloped>,
     /// Work and addends spent by the developments so far (bounded by `limits()`).
     pub spent: Spent,
+    /// Addends dropped and numbers taken exact by a tolerance in the work this model kept (`numeric`).
+    pub tally: crate::numeric::Tally,
     /// Phases 3 and 4, after `reduce`.
     pub reduction: Option<Reduction>,
     /// The loop-closure constraints of a closed chain (None for a tree).
@@ -167,13 +169,20 @@ pub fn generate_with_progress(
     if !progress("recursive forms", 1, 2) {
         return Err(Error::Cancelled("the model".into()));
     }
-    model.outputs = model.recursive_forms();
+    let (outputs, tally) = crate::numeric::tallied(|| model.recursive_forms());
+    model.outputs = outputs;
+    model.tally = model.tally.plus(tally);
     progress("recursive forms", 2, 2);
     Ok(model)
 }
 
 /// URDF text -> model through phase 1 only: robot and calculating graphs, no output functions.
 pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
+    let (model, tally) = crate::numeric::tallied(|| build_graph(urdf, options));
+    model.map(|m| Model { tally, ..m })
+}
+
+fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
     if options.max_addends == 0 {
         return Err(Error::Argument("max_addends must be positive".into()));
     }
@@ -247,6 +256,7 @@ pub(crate) fn graph_of(
         expressions: Vec::new(),
         undeveloped: Vec::new(),
         spent: Spent::default(),
+        tally: Default::default(),
         reduction: None,
         closure,
         work_cap: None,
@@ -325,11 +335,9 @@ impl Model {
         self.expressions.iter().filter(move |e| e.kind == kind)
     }
 
-    /// Addends dropped as cancelled while developing.
+    /// Addends dropped as cancelled while developing (each once, where it cancelled).
     pub fn dropped_addends(&self) -> usize {
-        self.expressions_of(ExprKind::P)
-            .map(|e| e.developed.dropped)
-            .sum()
+        self.tally.dropped
     }
 
     fn check_state(&self, s: &State, params: &[f64]) -> Result<()> {

@@ -46,3 +46,126 @@ pub fn nearest_right_angle(x: f64) -> (f64, f64) {
     let r = k * std::f64::consts::FRAC_PI_2;
     (r, (x - r).abs())
 }
+
+/// Which tolerance a number was taken exact by (one counter each in `Approximations`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    /// `CANCEL_TOL`: a coefficient that was rounding residue taken for 0 (not an exact 0).
+    Cancelled,
+    /// `COEF_EQ_TOL`: two different coefficients taken as equal or opposite, or one taken for 0, by an identity.
+    Equated,
+    /// `ANGLE_GRID`: a compound angle's coefficient or offset moved onto the grid.
+    Gridded,
+    /// `ROUND_ZERO`: a non-zero constant written into a calculating graph as 0.
+    Rounded,
+    /// `RIGHT_ANGLE_TOL` or `--snap-angles`: an angle that is not a multiple of pi/2 in f64 taken as one.
+    Snapped,
+}
+
+/// How many numbers were taken for an exact zero, an exact equality or an exact right angle, by tolerance.
+/// Exact zeros and equalities are not counted: only where a tolerance decided.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Approximations {
+    /// Addends whose coefficient, after like addends were united (developing, or an identity's product
+    /// meeting an addend already there), was non-zero rounding residue and was dropped (`CANCEL_TOL`).
+    pub cancelled: usize,
+    /// Identity applications that took unequal coefficients as equal or opposite, and parts of a
+    /// sum/difference split dropped as negligible (`COEF_EQ_TOL`).
+    pub equated: usize,
+    /// Compound-angle coefficients and offsets that were moved onto the grid (`ANGLE_GRID`).
+    pub gridded: usize,
+    /// Non-zero constants written into a calculating graph as 0, each time (`ROUND_ZERO`).
+    pub rounded: usize,
+    /// Angles taken as a multiple of pi/2 that are not one in f64: rpy angles within `--snap-angles`, sines
+    /// and cosines of constant angles within `RIGHT_ANGLE_TOL` (`RIGHT_ANGLE_TOL`).
+    pub snapped: usize,
+}
+
+impl Approximations {
+    pub fn plus(self, o: Approximations) -> Approximations {
+        Approximations {
+            cancelled: self.cancelled + o.cancelled,
+            equated: self.equated + o.equated,
+            gridded: self.gridded + o.gridded,
+            rounded: self.rounded + o.rounded,
+            snapped: self.snapped + o.snapped,
+        }
+    }
+
+    fn count(&mut self, rule: Rule, n: usize) {
+        let c = match rule {
+            Rule::Cancelled => &mut self.cancelled,
+            Rule::Equated => &mut self.equated,
+            Rule::Gridded => &mut self.gridded,
+            Rule::Rounded => &mut self.rounded,
+            Rule::Snapped => &mut self.snapped,
+        };
+        *c += n;
+    }
+}
+
+/// What one piece of work dropped and approximated: a model adds up the tallies of the work it keeps.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Tally {
+    /// Addends dropped as cancelled while developing, exact cancellations included (each where it
+    /// happened, once, however many expressions share the intermediate).
+    pub dropped: usize,
+    pub approximations: Approximations,
+}
+
+impl Tally {
+    pub fn plus(self, o: Tally) -> Tally {
+        Tally {
+            dropped: self.dropped + o.dropped,
+            approximations: self.approximations.plus(o.approximations),
+        }
+    }
+}
+
+// The numbers are decided deep in arithmetic that knows no model (polynomial sums, angle sums, rotation
+// entries), so they are counted on the thread and collected by `tallied` around the work a model keeps.
+thread_local! {
+    static TALLY: std::cell::Cell<Tally> = const {
+        std::cell::Cell::new(Tally {
+            dropped: 0,
+            approximations: Approximations {
+                cancelled: 0,
+                equated: 0,
+                gridded: 0,
+                rounded: 0,
+                snapped: 0,
+            },
+        })
+    };
+}
+
+/// Count `n` numbers taken exact by `rule`.
+pub fn note(rule: Rule, n: usize) {
+    if n > 0 {
+        TALLY.with(|t| {
+            let mut v = t.get();
+            v.approximations.count(rule, n);
+            t.set(v);
+        });
+    }
+}
+
+/// Count `n` addends dropped as cancelled (exactly or within `CANCEL_TOL`) while developing.
+pub fn note_dropped(n: usize) {
+    if n > 0 {
+        TALLY.with(|t| {
+            let mut v = t.get();
+            v.dropped += n;
+            t.set(v);
+        });
+    }
+}
+
+/// Run `f` and return what it counted. The innermost `tallied` takes the counts of its work (an enclosing one
+/// does not see them again), so each number is counted once, by the work that keeps its result.
+pub fn tallied<R>(f: impl FnOnce() -> R) -> (R, Tally) {
+    let outer = TALLY.with(|t| t.replace(Tally::default()));
+    let r = f();
+    let inner = TALLY.with(|t| t.replace(outer));
+    (r, inner)
+}

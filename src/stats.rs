@@ -130,6 +130,7 @@ pub fn report(m: &crate::Model) -> serde_json::Value {
         "identical_expressions": red.map_or(0, |r| r.identical_expressions),
         "newton_euler": json!({"nodes": m.graph.op_nodes(&m.tau), "mul": ne.mul, "add": ne.add, "trig": ne.trig}),
         "dropped_addends": m.dropped_addends(),
+        "approximations": m.tally.approximations,
         "outputs": m.outputs.iter().map(|o| json!({
             "output": o.output, "chosen": o.chosen, "closed": o.closed, "recursive": o.recursive,
         })).collect::<Vec<_>>(),

@@ -208,12 +208,24 @@ fn stats_json_parses() {
             assert!(o[c]["mul"].is_u64(), "{o}: the chosen form has counts");
         }
         assert!(v["newton_euler"]["mul"].as_u64().expect("NE mul") > 0);
+        // every tolerance's count (tests/approximations.rs checks the values)
+        for k in ["cancelled", "equated", "gridded", "rounded", "snapped"] {
+            assert!(
+                v["approximations"][k].is_u64(),
+                "{args:?}: approximations.{k}"
+            );
+        }
         let exprs = v["expressions"].as_array().expect("expressions");
         assert!(exprs.iter().any(|e| e["name"] == "H11"));
         // without --json: a table
         let text = ok(&args[..args.len() - 1]);
         assert!(
             text.contains("trigonometric identities eliminated"),
+            "{text}"
+        );
+        let cancelled = v["approximations"]["cancelled"].as_u64().expect("count");
+        assert!(
+            text.contains(&format!("{cancelled} cancelled addends, ")),
             "{text}"
         );
     }

@@ -470,6 +470,13 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         red.identical_expressions,
         r.dropped_addends()
     );
+    let ap = r.tally.approximations;
+    let _ = writeln!(
+        out,
+        "numbers taken as exact by a tolerance (src/numeric.rs): {} cancelled addends, {} coefficients equated, \
+         {} angle numbers gridded, {} constants rounded to 0, {} angles snapped to a multiple of pi/2",
+        ap.cancelled, ap.equated, ap.gridded, ap.rounded, ap.snapped
+    );
     let ne = red.newton_euler;
     let _ = writeln!(
         out,

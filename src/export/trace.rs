@@ -35,7 +35,6 @@ pub struct Trace {
 fn one(model: &Model, m: &Mono, k: f64) -> String {
     let p = Poly {
         terms: vec![(m.clone(), k)],
-        dropped: 0,
     };
     addends(model, &p, &LatexOptions::default())
         .pop()

@@ -6,18 +6,16 @@ use serde::Serialize;
 // angles built in different orders (0.1 + 0.2 and 0.3) are the same angle; other values are kept as they are.
 use crate::numeric::ANGLE_GRID as GRID;
 
-fn snap(x: f64) -> f64 {
+/// `x` on the grid where it is within rounding noise of it, and whether that moved it.
+fn snap(x: f64) -> (f64, bool) {
     let r = (x / GRID).round() * GRID;
     let r = if (x - r).abs() <= 1e-15 * x.abs().max(1.0) {
         r
     } else {
         x
     };
-    if r.abs() < GRID / 2.0 {
-        0.0
-    } else {
-        r
-    }
+    let r = if r.abs() < GRID / 2.0 { 0.0 } else { r };
+    (r, r != x)
 }
 
 /// `sum coef_j * q_dof_j + offset`, terms sorted by DOF, no zero coefficient, first coefficient positive
@@ -58,8 +56,9 @@ impl Angle {
         self.terms.is_empty()
     }
 
-    /// self + sign * other, NOT yet canonical.
-    pub fn combine(&self, other: &Angle, sign: f64) -> Angle {
+    /// self + sign * other, NOT yet canonical, and how many of its numbers were moved onto the grid.
+    pub fn combine(&self, other: &Angle, sign: f64) -> (Angle, usize) {
+        let mut gridded = 0;
         let mut terms: Vec<(u16, f64)> = Vec::with_capacity(self.terms.len() + other.terms.len());
         let (mut i, mut j) = (0, 0);
         while i < self.terms.len() || j < other.terms.len() {
@@ -81,15 +80,14 @@ impl Angle {
                     self.terms[i - 1].1 + sign * other.terms[j - 1].1,
                 )
             };
-            let c = snap(c);
+            let (c, moved) = snap(c);
+            gridded += usize::from(moved);
             if c != 0.0 {
                 terms.push((d, c));
             }
         }
-        Angle {
-            terms,
-            offset: snap(self.offset + sign * other.offset),
-        }
+        let (offset, moved) = snap(self.offset + sign * other.offset);
+        (Angle { terms, offset }, gridded + usize::from(moved))
     }
 
     /// The canonical form and the sign s with sin(self) = s sin(canonical), cos(self) = cos(canonical).

@@ -80,6 +80,11 @@ impl Symbols {
         &self.angles[n as usize]
     }
 
+    /// Whether a canonical angle is interned already.
+    pub fn knows_angle(&self, a: &Angle) -> bool {
+        self.angle_index.contains_key(&a.key())
+    }
+
     /// Intern a canonical angle (the caller canonicalises).
     pub fn intern_angle(&mut self, a: Angle) -> u32 {
         let k = a.key();
@@ -139,10 +144,16 @@ impl Symbols {
 
 pub use crate::numeric::RIGHT_ANGLE_TOL;
 
+/// The multiple of pi/2 that x is within RIGHT_ANGLE_TOL of (counted as snapped unless x is that multiple's
+/// f64 exactly).
 fn quarter_turns(x: f64) -> Option<i64> {
     let k = (x / std::f64::consts::FRAC_PI_2).round();
-    ((x - k * std::f64::consts::FRAC_PI_2).abs() <= RIGHT_ANGLE_TOL && k.abs() < 1e12)
-        .then_some(k as i64)
+    let d = (x - k * std::f64::consts::FRAC_PI_2).abs();
+    let near = d <= RIGHT_ANGLE_TOL && k.abs() < 1e12;
+    if near && d != 0.0 {
+        crate::numeric::note(crate::numeric::Rule::Snapped, 1);
+    }
+    near.then_some(k as i64)
 }
 
 /// sin x, exactly 0 or +-1 when x is (within RIGHT_ANGLE_TOL) a multiple of pi/2.

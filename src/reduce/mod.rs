@@ -49,8 +49,17 @@ fn normal_key(p: &Poly) -> Option<Vec<(crate::expr::Mono, u64)>> {
     )
 }
 
-/// Reduce a developed model (phases 3 and 4) with progress reports (phase, done, total).
+/// Reduce a developed model (phases 3 and 4) with progress reports (phase, done, total). What its developments
+/// approximate they count themselves; the rest of the tally (identities, angles) is the reduction's.
 pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress) -> Result<Model> {
+    let (m, tally) = crate::numeric::tallied(|| reduce_untallied(model, o, progress));
+    m.map(|m| Model {
+        tally: m.tally.plus(tally),
+        ..m
+    })
+}
+
+fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Result<Model> {
     let mut m = model.clone();
     m.develop_selection(&o.develop, &mut |what, d, t| progress(what, d, t))?;
     let developed = stats::flat_total(m.expressions.iter().map(|e| &e.developed), &m.symbols);

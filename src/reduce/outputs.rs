@@ -66,7 +66,6 @@ pub(crate) fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
                             let m = dq_mono(&mut model.symbols, j, k);
                             acc = acc.add(&c.mul(&Poly {
                                 terms: vec![(m, 1.0)],
-                                dropped: 0,
                             }));
                         }
                     }
@@ -89,7 +88,6 @@ pub(crate) fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
                     let half = if j == k { 1.0 } else { 0.5 };
                     acc = acc.add(&c.mul(&Poly {
                         terms: vec![(Mono::var(dq, 1), half)],
-                        dropped: 0,
                     }));
                 }
                 acc

@@ -15,6 +15,7 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::poly::CANCEL_TOL;
 use crate::expr::symbols::Trig;
 use crate::expr::{Mono, Poly, Symbols, VarId};
+use crate::numeric::Rule;
 use std::collections::VecDeque;
 
 pub use crate::numeric::COEF_EQ_TOL;
@@ -31,6 +32,8 @@ struct Rewrite {
     identity: &'static str,
     remove: [Mono; 2],
     add: Vec<(Mono, f64)>,
+    /// Unequal coefficients it took as equal or opposite, or parts it dropped as negligible (`COEF_EQ_TOL`).
+    equated: usize,
 }
 
 /// One identity application, for the trace of an elimination.
@@ -66,6 +69,8 @@ struct Work<'a> {
     combo_cache: FxHashMap<ComboKey, (f64, Option<VarId>)>,
     /// The steps, when traced.
     trace: Option<Vec<Step>>,
+    /// `Rewrite::equated` of the rewrite being formed.
+    equated: usize,
 }
 
 /// The factors an identity leaves alone (non-trigonometric ones) and the angles with their total degree: the
@@ -126,7 +131,11 @@ impl Work<'_> {
         if let Some(&r) = self.combo_cache.get(&key) {
             return r;
         }
-        let a = self.symbols.angle(x).combine(self.symbols.angle(y), sign);
+        let (a, gridded) = self.symbols.angle(x).combine(self.symbols.angle(y), sign);
+        // an angle moved onto the grid is counted once, when it first becomes a variable
+        if gridded > 0 && (a.is_constant() || !self.symbols.knows_angle(&a.clone().canonical().0)) {
+            crate::numeric::note(crate::numeric::Rule::Gridded, gridded);
+        }
         let t = if sine {
             self.symbols.sin(a)
         } else {
@@ -150,6 +159,7 @@ impl Work<'_> {
         exact: bool,
     ) -> Option<Vec<(Mono, f64)>> {
         if same(ks, kc) {
+            self.equated += usize::from(ks != kc);
             return Some(vec![(rest.clone(), ks)]);
         }
         if exact {
@@ -178,6 +188,7 @@ impl Work<'_> {
         let mut add = Vec::new();
         for (coef, sign) in [(a, 1.0), (b, -1.0)] {
             if coef.abs() <= COEF_EQ_TOL * scale {
+                self.equated += usize::from(coef != 0.0);
                 continue;
             }
             let (s, var) = self.trig_of_combination(x, y, sign, sine);
@@ -236,6 +247,7 @@ impl Work<'_> {
                             identity,
                             remove: [m.clone(), partner],
                             add,
+                            equated: std::mem::take(&mut self.equated),
                         });
                     }
                     continue;
@@ -275,6 +287,7 @@ impl Work<'_> {
                             identity,
                             remove: [m.clone(), partner],
                             add,
+                            equated: std::mem::take(&mut self.equated),
                         });
                     }
                     (cos_pair, _) => {
@@ -313,6 +326,7 @@ impl Work<'_> {
                             identity,
                             remove: [m.clone(), partner],
                             add,
+                            equated: std::mem::take(&mut self.equated),
                         });
                     }
                 }
@@ -341,6 +355,7 @@ impl Work<'_> {
                 produced: r.add.clone(),
                 united: Vec::new(),
             });
+        crate::numeric::note(Rule::Equated, r.equated);
         for m in &r.remove {
             self.remove(m);
         }
@@ -365,6 +380,7 @@ impl Work<'_> {
                     .push((m.clone(), if cancelled { 0.0 } else { now }));
             }
             if cancelled {
+                crate::numeric::note(Rule::Cancelled, usize::from(now != 0.0));
                 self.remove(&m);
             } else {
                 self.queue.push_back(m);
@@ -430,6 +446,7 @@ impl Work<'_> {
             cache: FxHashMap::default(),
             combo_cache: FxHashMap::default(),
             trace: None,
+            equated: 0,
         }
     }
 }
@@ -468,10 +485,7 @@ fn run(p: &Poly, symbols: &mut Symbols, traced: bool) -> (Poly, TrigStats, Vec<S
     let mut terms: Vec<(Mono, f64)> = w.map.into_iter().collect();
     terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
     (
-        Poly {
-            terms,
-            dropped: p.dropped,
-        },
+        Poly { terms },
         TrigStats {
             identities: applied,
         },

@@ -245,6 +245,7 @@ fn snap_rpy(rpy: Vec3, snap: f64, element: &str, near: &mut Vec<super::NearRight
         }
         if d <= snap {
             *x = r;
+            crate::numeric::note(crate::numeric::Rule::Snapped, 1);
         } else if d <= crate::numeric::NEAR_RIGHT_ANGLE {
             near.push(super::NearRightAngle {
                 element: format!("{element} rpy[{k}]"),
