@@ -144,7 +144,7 @@ impl Builder<'_> {
         let split = |j: usize| {
             let (d, c) = a.terms[j];
             let sigma = c.signum();
-            let (alpha, eps) = a.combine(&Angle::joint(d, sigma, 0.0), -1.0).canonical();
+            let (alpha, eps) = a.combine(&Angle::joint(d, sigma, 0.0), -1.0).0.canonical();
             (alpha, eps, sigma, d)
         };
         let j = (0..a.terms.len())
