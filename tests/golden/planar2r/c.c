@@ -24,7 +24,7 @@
  * fdlibm's minimax kernels (__kernel_sin, __kernel_cos on [-pi/4, pi/4]; constants from fdlibm's
  * __ieee754_rem_pio2, k_sin.c, k_cos.c, Sun Microsystems 1993), the quadrant chosen by bit operations, so
  * the loop has no branch and gcc -O2 vectorises it. Within 1 ulp of libm; lanes with |x| > 102943 rad, inf,
- * NaN, or a reduced angle within 2^-16 of 0 (beyond pi/4) are recomputed by libm. */
+ * not-a-number, or a reduced angle within 2^-16 of 0 (beyond pi/4) are recomputed by libm. */
 static void planar2r_trig(int n, const double *restrict x, double *restrict s, double *restrict c)
 {
     int i;
@@ -55,7 +55,7 @@ static void planar2r_trig(int n, const double *restrict x, double *restrict s, d
         memcpy(&yb, &y, 8);
         memcpy(&sb, &sn, 8);
         memcpy(&cb, &cn, 8);
-        /* n = the low bits of t; out of range: |n| >= 2^16 (or t not an integer: inf, NaN, huge x) */
+        /* n = the low bits of t; out of range: |n| >= 2^16 (or t not an integer: inf, not-a-number, huge x) */
         d = nb - 0x4338000000000000u;
         bad[i] = ((d + 0x10000u) >> 17) | ((((yb >> 52) & 0x7ffu) - 1007u) >> 63 & (d | (0u - d)) >> 63);
         odd = 0u - (nb & 1u);
