@@ -75,6 +75,19 @@ export interface Counts {
 }
 /** Operation counts of a function. */
 export interface OpCounts { mul: number; add: number; trig: number }
+/** Numbers taken as exact by a tolerance (src/numeric.rs), by tolerance; exact zeros and equalities are not counted. */
+export interface Approximations {
+    /** Addends whose coefficient was non-zero rounding residue after like addends were united, dropped (CANCEL_TOL). */
+    cancelled: number;
+    /** Identity applications that took unequal coefficients as equal or opposite, and negligible split parts dropped (COEF_EQ_TOL). */
+    equated: number;
+    /** Compound-angle coefficients and offsets moved onto the grid (ANGLE_GRID). */
+    gridded: number;
+    /** Non-zero constants written into a calculating graph as 0, each time (ROUND_ZERO). */
+    rounded: number;
+    /** Angles taken as a multiple of pi/2 that are not one in f64 (--snap-angles / snapAngles, RIGHT_ANGLE_TOL). */
+    snapped: number;
+}
 /** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, cancelled, or another error. */
 export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "cancelled" | "error";
 /** One expression of the model and its state. */
@@ -102,8 +115,10 @@ export interface Stats {
     newtonEuler: { nodes: number; mul: number; add: number; trig: number };
     /** Per output function, the form export emits and the cost of both forms (closed only where its expressions are developed). */
     chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
-    /** Addends that cancelled while developing. */
+    /** Addends that cancelled while developing (each once, where it cancelled). */
     droppedAddends: number;
+    /** Numbers taken as exact by a tolerance (the same fields as `symdyn stats --json`'s approximations). */
+    approximations: Approximations;
     /** Trigonometric identities applied by reduce. */
     identities: number;
     /** Expressions equal (up to a constant factor) to an earlier one. */
