@@ -44,7 +44,6 @@ function renderLoops(c) {
 /** The summary of a model (the downloads and the expression list are built by their own modules). */
 export function renderModel(info) {
   $('model').hidden = false;
-  $('identification').hidden = false;
   $('expressions').hidden = false;
   $('robot-name').textContent = info.robotName;
   $('robot-mode').textContent = info.symbolic ? 'symbolic parameters' : 'numeric parameters';
