@@ -12,7 +12,7 @@ const loads = page.load;
 /** Scroll position and open entries, so a mode switch, a new robot or the filter keeps the student's place. */
 export function savePlace() {
   const open = [...document.querySelectorAll('#expr-list details.expr[open]')].map((d) => d.dataset.name).filter(Boolean);
-  return { y: window.scrollY, open, listHeight: $('expressions').offsetHeight };
+  return { y: window.scrollY, open, listHeight: $('expressions').offsetHeight, identHeight: $('identification').offsetHeight };
 }
 
 /** Back to a place from savePlace(), in the new list. */
@@ -21,8 +21,15 @@ export function restorePlace(place) {
   // stays where it was
   const section = $('expressions');
   section.style.minHeight = `${place.listHeight}px`;
+  // the base parameters below the list refill later; keeping their height keeps the page from getting shorter
+  // than the place (the browser would clamp the scroll position)
+  const ident = $('identification');
+  ident.style.minHeight = `${place.identHeight}px`;
   clearTimeout(page.place.minHeightTimer);
-  page.place.minHeightTimer = setTimeout(() => (section.style.minHeight = ''), 20000);
+  page.place.minHeightTimer = setTimeout(() => {
+    section.style.minHeight = '';
+    ident.style.minHeight = '';
+  }, 20000);
   for (const name of place.open) {
     const d = page.list.entries.get(name);
     if (d && !d.open) d.open = true;
