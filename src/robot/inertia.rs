@@ -64,19 +64,7 @@ impl Inertia10 {
 
     pub fn plus(&self, o: &Inertia10) -> Inertia10 {
         let (a, b) = (self.as_array(), o.as_array());
-        let s: Vec<f64> = a.iter().zip(b.iter()).map(|(x, y)| x + y).collect();
-        Inertia10 {
-            xx: s[0],
-            xy: s[1],
-            xz: s[2],
-            yy: s[3],
-            yz: s[4],
-            zz: s[5],
-            mx: s[6],
-            my: s[7],
-            mz: s[8],
-            m: s[9],
-        }
+        Inertia10::from_array(std::array::from_fn(|i| a[i] + b[i]))
     }
 
     pub fn is_zero(&self) -> bool {
