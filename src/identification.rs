@@ -12,6 +12,7 @@ use crate::graph::{Graph, NodeId};
 use crate::model::Model;
 use crate::newton_euler;
 use crate::recursive::recursive_code;
+use crate::robot::Robot;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
@@ -101,36 +102,30 @@ impl Identification {
     }
 }
 
-/// Y as a graph over the model's variables: entries row-major (DOF x 10 per body), its parameter names and
-/// values. Built on a symbolic copy of the recursion, differentiated by each inertial parameter (P is linear
-/// in them), with g at its value.
 /// The regressor graph, its entries (row-major), the parameter names and their URDF values.
 type RegressorGraph = (Graph, Vec<NodeId>, Vec<String>, Vec<f64>);
 
-fn regressor_graph(model: &Model) -> Result<RegressorGraph> {
+/// Y as a graph over the model's variables, computed in the body frames of `robot` (the model's own or another
+/// of its framings): entries row-major (DOF x 10 per body), the parameter names and values. Built on a
+/// symbolic copy of the recursion, differentiated by each inertial parameter (P is linear in them), with g at
+/// its value. None when that framing needs a variable the model's symbols do not have.
+fn regressor_graph(model: &Model, robot: &Robot) -> Option<RegressorGraph> {
     let n = model.dof();
     // the standard parameters, 0..10 n then g, whatever the model's own parameters are (none, the standard
     // ones under the same indices, or base ones); they are all specialised away below
     let mut s = model.symbols.clone();
     s.param_names.clear();
     s.base = None;
-    let ne = newton_euler::build(&model.robot, true, true, &mut s);
-    let np = 10 * model.robot.bodies.len();
+    let ne = newton_euler::build(robot, true, true, &mut s);
+    let np = 10 * robot.bodies.len();
     let names: Vec<String> = s.param_names[..np].to_vec();
     // the URDF values, straight from the bodies (the same numbers the symbolic recursion registered)
-    let values: Vec<f64> = model
-        .robot
+    let values: Vec<f64> = robot
         .bodies
         .iter()
         .flat_map(|b| b.parameters().as_array())
         .collect();
-    let gnorm = model
-        .robot
-        .gravity
-        .iter()
-        .map(|x| x * x)
-        .sum::<f64>()
-        .sqrt();
+    let gnorm = robot.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
     let mut g = ne.graph;
     let mut entries = vec![0 as NodeId; n * np];
     for j in 0..np {
@@ -146,17 +141,63 @@ fn regressor_graph(model: &Model) -> Result<RegressorGraph> {
         _ => None,
     });
     // every variable left must mean the same in the model's own symbols
-    for node in &g.nodes {
-        if let crate::graph::Node::Var(v) = node {
-            let same = (*v as usize) < model.symbols.len() && model.symbols.var(*v) == s.var(*v);
-            if !same {
-                return Err(Error::Argument(
-                    "internal: the regressor uses a variable the model does not have".into(),
-                ));
-            }
+    let same = g.nodes.iter().all(|node| match node {
+        crate::graph::Node::Var(v) => {
+            (*v as usize) < model.symbols.len() && model.symbols.var(*v) == s.var(*v)
+        }
+        _ => true,
+    });
+    same.then_some((g, entries, names, values))
+}
+
+/// The framings Y may be computed in: the model's own, then those of its other framings whose parameters are
+/// the same (every body's the URDF frame's, as in the model), so that each column means the same parameter.
+fn framings(model: &Model) -> Vec<&Robot> {
+    let urdf_params = |r: &Robot| {
+        r.bodies
+            .iter()
+            .all(|b| b.frame.as_ref().is_none_or(|f| f.urdf_parameters))
+    };
+    let mut out = vec![&model.robot];
+    if urdf_params(&model.robot) {
+        out.extend(model.frame_alternatives.iter().filter(|r| urdf_params(r)));
+    }
+    out
+}
+
+/// The columns `cols` of Y (all of them: None) in whichever framing computes them with the fewest operations
+/// (`recursive::cheaper`); `graphs` are Y in each framing.
+fn cheapest(
+    out: Output,
+    graphs: &[RegressorGraph],
+    cols: Option<&[usize]>,
+    model: &Model,
+) -> OutputCode {
+    let n = model.dof();
+    let mut best: Option<OutputCode> = None;
+    for (g, entries, names, _) in graphs {
+        let np = names.len();
+        let nodes: Vec<NodeId> = match cols {
+            None => entries.clone(),
+            Some(c) => (0..n)
+                .flat_map(|i| c.iter().map(move |&j| entries[i * np + j]))
+                .collect(),
+        };
+        let code = recursive_code(out, g, &nodes, &model.symbols);
+        let better = match (
+            &best,
+            code.recursive,
+            best.as_ref().and_then(|b| b.recursive),
+        ) {
+            (None, _, _) => true,
+            (Some(_), Some(c), Some(b)) => !crate::recursive::cheaper(b, c),
+            _ => false,
+        };
+        if better {
+            best = Some(code);
         }
     }
-    Ok((g, entries, names, values))
+    best.expect("the model's own framing always gives Y")
 }
 
 /// The model written in base parameters (what `generate` gives with `Options::base_params`): its robot's
@@ -212,14 +253,22 @@ fn coef_text(k: f64) -> String {
 /// The regressor, the base parameters and the base regressor of a model.
 pub fn identify(model: &Model) -> Result<Identification> {
     let n = model.dof();
-    let (g, entries, names, values) = regressor_graph(model)?;
+    let graphs: Vec<RegressorGraph> = framings(model)
+        .into_iter()
+        .filter_map(|r| regressor_graph(model, r))
+        .collect();
+    let Some((g, entries, names, values)) = graphs.first() else {
+        return Err(Error::Argument(
+            "internal: the regressor uses a variable the model does not have".into(),
+        ));
+    };
     let np = names.len();
     // stacked regressor over random states, columns normalised
     let sts = states(n, RANK_STATES);
     let mut w = DMatrix::<f64>::zeros(n * sts.len(), np);
     for (k, [q, dq, ddq]) in sts.iter().enumerate() {
         let vals = model.symbols.values(q, dq, ddq, &model.param_values);
-        let y = g.eval(&entries, &vals);
+        let y = g.eval(entries, &vals);
         for i in 0..n {
             for j in 0..np {
                 w[(k * n + i, j)] = y[i * np + j];
@@ -305,17 +354,13 @@ pub fn identify(model: &Model) -> Result<Identification> {
             }
         })
         .collect();
-    let yb_nodes: Vec<NodeId> = (0..n)
-        .flat_map(|i| kept.iter().map(move |&j| (i, j)))
-        .map(|(i, j)| entries[i * np + j])
-        .collect();
     Ok(Identification {
         rank: kept.len(),
         grouping_residual,
-        regressor: recursive_code(Output::Y, &g, &entries, &model.symbols),
-        base_regressor: recursive_code(Output::Yb, &g, &yb_nodes, &model.symbols),
-        params: names,
-        values,
+        regressor: cheapest(Output::Y, &graphs, None, model),
+        base_regressor: cheapest(Output::Yb, &graphs, Some(&kept), model),
+        params: names.clone(),
+        values: values.clone(),
         base,
         unidentifiable,
     })

@@ -389,6 +389,47 @@ fn p_in_base_parameters_costs_less() {
     }
 }
 
+/// Y and Y_b are computed in the cheapest of the model's framings (`Frames::Auto`: the internal frames searched
+/// for P, for H, and the URDF's), with the URDF frames' parameters in each: never dearer than in the URDF's
+/// frames or in the internal frames alone, and the same columns (Y theta = tau is checked above on the
+/// chosen code).
+#[test]
+fn regressor_is_computed_in_the_cheapest_framing() {
+    use symdyn::model::Frames;
+    for (name, urdf, _) in robots() {
+        let id = |frames: Frames| {
+            let m = generate(
+                urdf,
+                &Options {
+                    frames,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            identify(&m).unwrap()
+        };
+        let auto = id(Frames::Auto);
+        for other in [Frames::Urdf, Frames::Internal] {
+            let o = id(other);
+            assert_eq!(
+                auto.params, o.params,
+                "{name} {other:?}: the same parameters"
+            );
+            assert_eq!(auto.rank, o.rank, "{name} {other:?}");
+            for (what, a, b) in [
+                ("Y", &auto.regressor, &o.regressor),
+                ("Y_b", &auto.base_regressor, &o.base_regressor),
+            ] {
+                let (a, b) = (a.recursive.unwrap(), b.recursive.unwrap());
+                assert!(
+                    (a.mul + a.add, a.mul) <= (b.mul + b.add, b.mul),
+                    "{name}: {what} in the chosen framing {a:?} is dearer than in {other:?} {b:?}"
+                );
+            }
+        }
+    }
+}
+
 /// Y's entries as expressions (`symdyn::regressor`): developed and reduced, each equals Pinocchio's regressor
 /// entry at the fixture states (the zero entries too); the planar 2R's MX2 column is the hand derivation,
 /// Y_1,MX2 = l1 (2 c2 q1'' + c2 q2'' - 2 s2 q1' q2' - s2 q2'^2) + g c12 and Y_2,MX2 = l1 (c2 q1'' + s2 q1'^2)
