@@ -50,9 +50,24 @@ impl Expression {
 
 /// Expression name from kind and 1-based indices: H12, C123; with more than 9 DOF the indices are separated (H1_12).
 pub fn expr_name(kind: ExprKind, index: &[usize], dof: usize) -> String {
+    format!("{}{}", kind.prefix(), indices(index, dof, "_"))
+}
+
+/// The LaTeX of an expression name: P_{1}, H_{12}, C_{123}, h_{G,2}; past 9 DOF the indices are separated
+/// (H_{1,12}) exactly where `expr_name` separates them (H1_12), whatever the indices' values.
+pub fn latex_name(kind: ExprKind, index: &[usize], dof: usize) -> String {
+    let ix = indices(index, dof, ",");
+    match kind {
+        ExprKind::HG => format!("h_{{G,{ix}}}"),
+        k => format!("{}_{{{ix}}}", k.prefix()),
+    }
+}
+
+/// The 1-based indices of a name, joined by `sep` past 9 DOF (where "H123" would be ambiguous), else run
+/// together: the one rule of every name formatter.
+fn indices(index: &[usize], dof: usize, sep: &str) -> String {
     let parts: Vec<String> = index.iter().map(|i| (i + 1).to_string()).collect();
-    let sep = if dof > 9 { "_" } else { "" };
-    format!("{}{}", kind.prefix(), parts.join(sep))
+    parts.join(if dof > 9 { sep } else { "" })
 }
 
 /// Expression name back to kind and 0-based indices (the inverse of `expr_name`); None when it names no

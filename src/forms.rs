@@ -1,9 +1,9 @@
 //! The forms of a model that export and statistics read: the output functions (each in its chosen form, with
 //! the costs of both) and the reduction's phases. Types only, so `model` and `reduce` can both use them.
 
-use crate::graph::{Graph, NodeId, OpCounts};
+use crate::graph::{Graph, NodeId};
 use crate::reduce::ReduceOptions;
-use crate::stats::Counts;
+use crate::stats::{Counts, OpCounts};
 use serde::Serialize;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

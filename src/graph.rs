@@ -6,6 +6,7 @@ use crate::error::{Error, Result};
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Poly, Symbols, Var, VarId};
 use crate::limits::Limits;
+use crate::stats::OpCounts;
 use serde::Serialize;
 
 pub type NodeId = u32;
@@ -36,20 +37,6 @@ pub mod deps {
     pub const DQ: u8 = 2;
     pub const DDQ: u8 = 4;
     pub const PARAM: u8 = 8;
-}
-
-/// Operation counts by the one counting rule of DESIGN.md.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-pub struct OpCounts {
-    pub mul: usize,
-    pub add: usize,
-    pub trig: usize,
-}
-
-impl OpCounts {
-    pub fn total(&self) -> usize {
-        self.mul + self.add
-    }
 }
 
 #[derive(Clone, Debug, Default, Serialize)]

@@ -1,10 +1,11 @@
 //! A rebuilding pass over a calculating graph: every sum whose parts are used nowhere else is read as a sum of
-//! products of *atoms* (nodes that are shared, or leaves) and factored by the same greedy Horner rule as phase 4
-//! (x y + x z -> x (y + z), one multiplication less each time). Rebuilding goes through the customisation rules
+//! products of *atoms* (nodes that are shared, or leaves) and factored by phase 4's greedy Horner rule
+//! (`horner`: x y + x z -> x (y + z)). Rebuilding goes through the customisation rules
 //! and hash-consing of the graph; `optimise` keeps the original when the result is not cheaper.
 
 use crate::expr::Symbols;
 use crate::graph::{Graph, Node, NodeId};
+use crate::horner::{horner, Sum};
 
 struct Pass<'a> {
     old: &'a Graph,
@@ -52,60 +53,13 @@ impl Pass<'_> {
         (coef, atoms)
     }
 
-    /// Horner on addends over atoms: take out the atom in most addends, recurse.
-    fn horner(&mut self, terms: Vec<(f64, Vec<NodeId>)>) -> NodeId {
-        let mut count: std::collections::BTreeMap<NodeId, usize> = Default::default();
-        for (_, atoms) in &terms {
-            let mut prev = None;
-            for &x in atoms {
-                if prev != Some(x) {
-                    *count.entry(x).or_insert(0) += 1;
-                }
-                prev = Some(x);
-            }
-        }
-        let best = count
-            .iter()
-            .filter(|(_, &c)| c >= 2)
-            .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
-            .map(|(&x, _)| x);
-        let Some(x) = best else {
-            let mut acc = self.new.constant(0.0);
-            for (coef, atoms) in terms {
-                let mut p = self.new.constant(coef);
-                for a in atoms {
-                    let n = self.build(a);
-                    p = self.new.mul(p, n);
-                }
-                acc = self.new.add(acc, p);
-            }
-            return acc;
-        };
-        let (mut with, without): (Vec<_>, Vec<_>) =
-            terms.into_iter().partition(|(_, atoms)| atoms.contains(&x));
-        for (_, atoms) in &mut with {
-            if let Some(i) = atoms.iter().position(|&a| a == x) {
-                atoms.remove(i);
-            }
-        }
-        let inner = self.horner(with);
-        let xn = self.build(x);
-        let head = self.new.mul(xn, inner);
-        if without.is_empty() {
-            head
-        } else {
-            let rest = self.horner(without);
-            self.new.add(head, rest)
-        }
-    }
-
     fn sum(&mut self, a: NodeId) -> NodeId {
         let terms: Vec<(f64, Vec<NodeId>)> = self
             .addends(a)
             .into_iter()
             .map(|(s, x)| self.product(s, x))
             .collect();
-        self.horner(terms)
+        horner(self, terms, 0)
     }
 
     fn build(&mut self, a: NodeId) -> NodeId {
@@ -130,6 +84,52 @@ impl Pass<'_> {
         }
         self.map[a as usize] = Some(n);
         n
+    }
+}
+
+impl Sum for Pass<'_> {
+    type Atom = NodeId;
+    type Term = (f64, Vec<NodeId>);
+
+    fn atoms(t: &Self::Term, mut each: impl FnMut(NodeId)) {
+        let mut prev = None;
+        for &x in &t.1 {
+            if prev != Some(x) {
+                each(x);
+            }
+            prev = Some(x);
+        }
+    }
+
+    fn take_out(mut t: Self::Term, x: NodeId) -> Result<Self::Term, Self::Term> {
+        match t.1.iter().position(|&a| a == x) {
+            Some(i) => {
+                t.1.remove(i);
+                Ok(t)
+            }
+            None => Err(t),
+        }
+    }
+
+    fn graph(&mut self) -> &mut Graph {
+        &mut self.new
+    }
+
+    fn atom(&mut self, x: NodeId) -> NodeId {
+        self.build(x)
+    }
+
+    fn plain(&mut self, terms: Vec<Self::Term>) -> NodeId {
+        let mut acc = self.new.constant(0.0);
+        for (coef, atoms) in terms {
+            let mut p = self.new.constant(coef);
+            for a in atoms {
+                let n = self.build(a);
+                p = self.new.mul(p, n);
+            }
+            acc = self.new.add(acc, p);
+        }
+        acc
     }
 }
 

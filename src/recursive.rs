@@ -5,9 +5,10 @@
 
 use crate::expr::{Symbols, Var};
 use crate::forms::{Choice, Output, OutputCode};
-use crate::graph::{Graph, NodeId, OpCounts};
+use crate::graph::{Graph, NodeId};
 use crate::newton_euler;
 use crate::robot::Robot;
+use crate::stats::OpCounts;
 
 /// What the recursions are built from.
 pub struct Source<'a> {

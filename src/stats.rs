@@ -3,25 +3,50 @@
 //! distinct one once).
 
 use crate::expr::{Poly, Symbols, VarId};
+use crate::forms::{Choice, Output, PhaseCounts};
+use crate::limits::{Limits, Spent};
+use crate::model::Model;
+use crate::numeric::Approximations;
+use crate::robot::NearRightAngle;
 use serde::Serialize;
 use std::collections::BTreeSet;
 
-/// Size and cost of an expression or a group of them.
+/// Cost of a computation (a graph, a function, a sum) by the counting rule: the one counts type.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-pub struct Counts {
-    pub addends: usize,
+pub struct OpCounts {
     pub mul: usize,
     pub add: usize,
     pub trig: usize,
+}
+
+impl OpCounts {
+    pub fn total(&self) -> usize {
+        self.mul + self.add
+    }
+
+    pub fn plus(self, o: OpCounts) -> OpCounts {
+        OpCounts {
+            mul: self.mul + o.mul,
+            add: self.add + o.add,
+            trig: self.trig + o.trig,
+        }
+    }
+}
+
+/// Size and cost of an expression or a group of them: its addends and the cost of evaluating it (serialised
+/// flat, `{addends, mul, add, trig}`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Counts {
+    pub addends: usize,
+    #[serde(flatten)]
+    pub ops: OpCounts,
 }
 
 impl Counts {
     pub fn plus(self, o: Counts) -> Counts {
         Counts {
             addends: self.addends + o.addends,
-            mul: self.mul + o.mul,
-            add: self.add + o.add,
-            trig: self.trig + o.trig,
+            ops: self.ops.plus(o.ops),
         }
     }
 }
@@ -30,13 +55,15 @@ impl Counts {
 pub fn flat_counts(p: &Poly, symbols: &Symbols, trig: &mut BTreeSet<VarId>) -> Counts {
     let mut c = Counts {
         addends: p.len(),
-        add: p.len().saturating_sub(1),
-        ..Counts::default()
+        ops: OpCounts {
+            add: p.len().saturating_sub(1),
+            ..OpCounts::default()
+        },
     };
     for (m, k) in &p.terms {
         let d = m.degree() as usize;
         let coef = usize::from(k.abs() != 1.0 && d > 0);
-        c.mul += d.saturating_sub(1) + coef;
+        c.ops.mul += d.saturating_sub(1) + coef;
         for (v, _) in m.factors() {
             if symbols.trig_of(v).is_some() {
                 trig.insert(v);
@@ -53,7 +80,7 @@ pub fn flat_total<'a>(polys: impl IntoIterator<Item = &'a Poly>, symbols: &Symbo
     for p in polys {
         c = c.plus(flat_counts(p, symbols, &mut trig));
     }
-    c.trig = trig.len();
+    c.ops.trig = trig.len();
     c
 }
 
@@ -62,81 +89,162 @@ pub fn flat(p: &Poly, symbols: &Symbols) -> Counts {
     flat_total([p], symbols)
 }
 
-/// The model's statistics as one JSON value (what `symdyn stats --json` prints and the page shows): phases,
-/// the Newton-Euler graph, each output's forms and choice, and per expression whether it is developed and
-/// why not.
-pub fn report(m: &crate::Model) -> serde_json::Value {
+/// The Newton-Euler calculating graph of P (phase 1): operation nodes and their cost.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct GraphCounts {
+    pub nodes: usize,
+    #[serde(flatten)]
+    pub ops: OpCounts,
+}
+
+/// One output function: the form export emits and the cost of both forms.
+#[derive(Clone, Debug, Serialize)]
+pub struct OutputStats {
+    pub output: Output,
+    pub chosen: Choice,
+    /// Closed form's cost, when its expressions are developed.
+    pub closed: Option<OpCounts>,
+    pub recursive: Option<OpCounts>,
+}
+
+/// One model expression: developed (with its counts before and after reduction) or not, and why.
+#[derive(Clone, Debug, Serialize)]
+#[serde(untagged)]
+pub enum ExprStats {
+    Developed {
+        name: String,
+        status: &'static str,
+        developed: Counts,
+        reduced: Option<Counts>,
+    },
+    NotDeveloped {
+        name: String,
+        status: &'static str,
+        reason: &'static str,
+        message: String,
+        size_at_least: Option<usize>,
+    },
+}
+
+/// Expressions of a kind nobody asked to develop (the C tensor of a big robot): counted, not listed.
+#[derive(Clone, Debug, Serialize)]
+pub struct NotRequested {
+    pub kind: &'static str,
+    pub count: usize,
+    pub reason: String,
+}
+
+/// The model's statistics, assembled once: what `symdyn stats` prints (as text, and as JSON with these field
+/// names) and what the page's `stats()` returns (a camelCase view of the same value).
+#[derive(Clone, Debug, Serialize)]
+pub struct Stats {
+    pub robot: String,
+    pub dof: usize,
+    pub dof_names: Vec<String>,
+    pub symbolic: bool,
+    pub limits: Limits,
+    pub spent: Spent,
+    /// Totals over the developed expressions per phase (only "developed" before `reduce`).
+    pub phases: Vec<PhaseCounts>,
+    pub identities: usize,
+    pub identical_expressions: usize,
+    pub newton_euler: GraphCounts,
+    /// Addends that cancelled while developing (each once, where it cancelled).
+    pub dropped_addends: usize,
+    pub approximations: Approximations,
+    pub outputs: Vec<OutputStats>,
+    /// The developed expressions, then those whose development was tried and failed.
+    pub expressions: Vec<ExprStats>,
+    pub not_requested: Vec<NotRequested>,
+    pub near_right_angles: Vec<NearRightAngle>,
+    pub inertia_warnings: Vec<String>,
+}
+
+impl Stats {
+    pub fn of(m: &Model) -> Stats {
+        let red = m.reduction.as_ref();
+        let developed = m.expressions.iter().map(|e| ExprStats::Developed {
+            name: e.name.clone(),
+            status: "developed",
+            developed: flat(&e.developed, &m.symbols),
+            reduced: e.reduced.as_ref().map(|p| flat(p, &m.symbols)),
+        });
+        let undeveloped = m.undeveloped.iter().map(|u| ExprStats::NotDeveloped {
+            name: u.name.clone(),
+            status: "not developed",
+            reason: u.reason,
+            message: u.message.clone(),
+            size_at_least: u.size,
+        });
+        Stats {
+            robot: m.robot.name.clone(),
+            dof: m.dof(),
+            dof_names: m.dof_names(),
+            symbolic: m.options.symbolic,
+            limits: m.limits(),
+            spent: m.spent,
+            phases: red.map(|r| r.phases.clone()).unwrap_or_else(|| {
+                vec![PhaseCounts {
+                    phase: "developed",
+                    label: "fully developed",
+                    counts: flat_total(m.expressions.iter().map(|e| &e.developed), &m.symbols),
+                }]
+            }),
+            identities: red.map_or(0, |r| r.identities),
+            identical_expressions: red.map_or(0, |r| r.identical_expressions),
+            newton_euler: GraphCounts {
+                nodes: m.graph.op_nodes(&m.tau),
+                ops: m.graph.counts(&m.tau, &m.symbols),
+            },
+            dropped_addends: m.dropped_addends(),
+            approximations: m.tally.approximations,
+            outputs: m
+                .outputs
+                .iter()
+                .map(|o| OutputStats {
+                    output: o.output,
+                    chosen: o.chosen,
+                    closed: o.closed,
+                    recursive: o.recursive,
+                })
+                .collect(),
+            expressions: developed.chain(undeveloped).collect(),
+            not_requested: not_requested(m),
+            near_right_angles: m.robot.near_right_angles.clone(),
+            inertia_warnings: m.robot.inertia_warnings.clone(),
+        }
+    }
+}
+
+fn not_requested(m: &Model) -> Vec<NotRequested> {
     use crate::analytic::{self, ExprKind};
-    use serde_json::json;
-    let red = m.reduction.as_ref();
-    let ne = m.graph.counts(&m.tau, &m.symbols);
-    let developed: Vec<_> = m
-        .expressions
-        .iter()
-        .map(|e| {
-            json!({
-                "name": e.name, "status": "developed",
-                "developed": flat(&e.developed, &m.symbols),
-                "reduced": e.reduced.as_ref().map(|p| flat(p, &m.symbols)),
-            })
-        })
-        .collect();
-    let undeveloped: Vec<_> = m
-        .undeveloped
-        .iter()
-        .map(|u| {
-            json!({
-                "name": u.name, "status": "not developed", "reason": u.reason,
-                "message": u.message, "size_at_least": u.size,
-            })
-        })
-        .collect();
-    // kinds nobody asked to develop (the C tensor of a big robot): counted, not listed
-    let not_requested: Vec<_> = [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
+    [ExprKind::P, ExprKind::H, ExprKind::C, ExprKind::HG]
         .into_iter()
         .filter_map(|k| {
             let total = analytic::count(k, m.dof());
             let seen = m.expressions.iter().filter(|e| e.kind == k).count()
-                + m
-                    .undeveloped
+                + m.undeveloped
                     .iter()
                     .filter(|u| analytic::parse_name(&u.name, m.dof()).is_some_and(|p| p.0 == k))
                     .count();
-            (seen < total).then(|| {
-                json!({
-                    "kind": k.prefix(), "count": total - seen,
-                    "reason": if k == ExprKind::C && m.dof() > crate::develop::C_TENSOR_DOF {
-                        format!(
-                            "not requested: above {} DOF the C tensor is developed only when asked for \
-                             (--develop C, --develop all or by name)",
-                            crate::develop::C_TENSOR_DOF
-                        )
-                    } else {
-                        "not requested (--develop default, all, an output or names)".to_string()
-                    },
-                })
+            (seen < total).then(|| NotRequested {
+                kind: k.prefix(),
+                count: total - seen,
+                reason: if k == ExprKind::C && m.dof() > crate::develop::C_TENSOR_DOF {
+                    format!(
+                        "not requested: above {} DOF the C tensor is developed only when asked for \
+                         (--develop C, --develop all or by name)",
+                        crate::develop::C_TENSOR_DOF
+                    )
+                } else {
+                    "not requested (--develop default, all, an output or names)".to_string()
+                },
             })
         })
-        .collect();
-    json!({
-        "robot": m.robot.name,
-        "dof": m.dof(),
-        "dof_names": m.dof_names(),
-        "symbolic": m.options.symbolic,
-        "limits": m.limits(),
-        "spent": m.spent,
-        "phases": red.map(|r| &r.phases),
-        "identities": red.map_or(0, |r| r.identities),
-        "identical_expressions": red.map_or(0, |r| r.identical_expressions),
-        "newton_euler": json!({"nodes": m.graph.op_nodes(&m.tau), "mul": ne.mul, "add": ne.add, "trig": ne.trig}),
-        "dropped_addends": m.dropped_addends(),
-        "approximations": m.tally.approximations,
-        "outputs": m.outputs.iter().map(|o| json!({
-            "output": o.output, "chosen": o.chosen, "closed": o.closed, "recursive": o.recursive,
-        })).collect::<Vec<_>>(),
-        "expressions": developed.into_iter().chain(undeveloped).collect::<Vec<_>>(),
-        "not_requested": not_requested,
-        "near_right_angles": m.robot.near_right_angles,
-        "inertia_warnings": m.robot.inertia_warnings,
-    })
+        .collect()
+}
+
+/// The model's statistics as one JSON value (what `symdyn stats --json` prints).
+pub fn report(m: &Model) -> serde_json::Value {
+    serde_json::to_value(Stats::of(m)).unwrap_or_default()
 }

@@ -9,7 +9,7 @@
 
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Angle, Symbols, VarId};
-use crate::graph::OpCounts;
+use crate::stats::OpCounts;
 
 /// A compound angle is formed when its coefficients are integers summing (in absolute value) to at most
 /// this, so at most 3 sum-formula steps (each at most 4 mul + 2 add, against a kernel lane of ~60

@@ -47,8 +47,6 @@ export type DevelopSelection = "none" | "default" | "all" | OutputName[] | strin
 export interface ReduceOptions {
   /** Eliminate trigonometric identities (default true). */
   trig?: boolean;
-  /** Compute expressions equal up to a constant factor once (default true). */
-  identical?: boolean;
   /** What to develop before reducing (default "default"). */
   develop?: DevelopSelection;
 }
@@ -113,7 +111,7 @@ export interface ExprInfo {
   /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12). */
   name: string;
   kind: ExprKind;
-  /** The name as LaTeX: H_{12}, h_{G,2}. */
+  /** The name as LaTeX: H_{12}, h_{G,2} (separated where `name` is: H_{1,12}). */
   latexName: string;
   /** developed (counts present), not developed (reason and message present) or pending (not tried yet). */
   status: "developed" | "not developed" | "pending";
@@ -591,7 +589,7 @@ const GENERATE_KEYS: [&str; 9] = [
     "internalParameters",
     "baseParams",
 ];
-const REDUCE_KEYS: [&str; 3] = ["trig", "identical", "develop"];
+const REDUCE_KEYS: [&str; 2] = ["trig", "develop"];
 const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
 const TARGETS: [&str; 9] = [
     "latex", "c", "c-header", "rust", "js", "ts", "python", "numpy", "matlab",
@@ -813,7 +811,7 @@ pub fn reduce(
     #[wasm_bindgen(param_description = "a model from generate or reduce")] model: &JsModel,
     #[wasm_bindgen(
         unchecked_optional_param_type = "ReduceOptions",
-        param_description = "trig, identical, develop"
+        param_description = "trig, develop"
     )]
     options: JsValue,
     #[wasm_bindgen(
@@ -844,7 +842,6 @@ pub fn reduce(
     };
     let ro = ReduceOptions {
         trig: bool_option(F, &o, "trig")?.unwrap_or(d.trig),
-        identical: bool_option(F, &o, "identical")?.unwrap_or(d.identical),
         develop,
     };
     let mut cb = Progress::new(F, on_progress)?;
@@ -955,25 +952,12 @@ struct ExprInfo {
     message: Option<String>,
 }
 
-fn latex_name(kind: ExprKind, index: &[usize]) -> String {
-    let idx: Vec<String> = index.iter().map(|i| (i + 1).to_string()).collect();
-    let sep = if idx.len() > 1 && index.iter().any(|&i| i >= 9) {
-        ","
-    } else {
-        ""
-    };
-    match kind {
-        ExprKind::HG => format!("h_{{G,{}}}", idx.join(sep)),
-        k => format!("{}_{{{}}}", k.prefix(), idx.join(sep)),
-    }
-}
-
 fn expr_info(m: &model::Model, kind: ExprKind, index: &[usize]) -> ExprInfo {
     let name = analytic::expr_name(kind, index, m.dof());
     let e: Option<&Expression> = m.developed_index(kind, index).map(|i| &m.expressions[i]);
     let u = m.not_developed(&name);
     ExprInfo {
-        latex_name: latex_name(kind, index),
+        latex_name: analytic::latex_name(kind, index, m.dof()),
         kind: kind.prefix(),
         status: match (e, u) {
             (Some(_), _) => "developed",
@@ -988,24 +972,17 @@ fn expr_info(m: &model::Model, kind: ExprKind, index: &[usize]) -> ExprInfo {
     }
 }
 
+/// `stats::Stats` under the names of the JS API (camelCase; `chosen` for `outputs`, `form` for `chosen`).
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
-struct JsStats {
-    phases: Vec<reduce::PhaseCounts>,
-    newton_euler: NeCounts,
+struct JsStats<'a> {
+    phases: &'a [reduce::PhaseCounts],
+    newton_euler: &'a stats::GraphCounts,
     chosen: Vec<Chosen>,
     dropped_addends: usize,
-    approximations: crate::numeric::Approximations,
+    approximations: &'a crate::numeric::Approximations,
     identities: usize,
     identical_expressions: usize,
-}
-
-#[derive(Serialize)]
-struct NeCounts {
-    nodes: usize,
-    mul: usize,
-    add: usize,
-    trig: usize,
 }
 
 #[derive(Serialize)]
@@ -1013,9 +990,9 @@ struct Chosen {
     output: &'static str,
     form: reduce::Choice,
     #[serde(skip_serializing_if = "Option::is_none")]
-    closed: Option<crate::graph::OpCounts>,
+    closed: Option<crate::stats::OpCounts>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    recursive: Option<crate::graph::OpCounts>,
+    recursive: Option<crate::stats::OpCounts>,
 }
 
 #[derive(Serialize)]
@@ -1240,25 +1217,11 @@ impl JsModel {
     /// chooses with the counts of both forms.
     #[wasm_bindgen(unchecked_return_type = "Stats")]
     pub fn stats(&self) -> Result<JsValue, JsValue> {
-        let m = &self.inner;
-        let ne = m.graph.counts(&m.tau, &m.symbols);
-        let red = m.reduction.as_ref();
-        let developed = stats::flat_total(m.expressions.iter().map(|e| &e.developed), &m.symbols);
-        let s = JsStats {
-            phases: red.map(|r| r.phases.clone()).unwrap_or_else(|| {
-                vec![reduce::PhaseCounts {
-                    phase: "developed",
-                    label: "fully developed",
-                    counts: developed,
-                }]
-            }),
-            newton_euler: NeCounts {
-                nodes: m.graph.op_nodes(&m.tau),
-                mul: ne.mul,
-                add: ne.add,
-                trig: ne.trig,
-            },
-            chosen: m
+        let st = stats::Stats::of(&self.inner);
+        to_js(&JsStats {
+            phases: &st.phases,
+            newton_euler: &st.newton_euler,
+            chosen: st
                 .outputs
                 .iter()
                 .map(|o| Chosen {
@@ -1268,12 +1231,11 @@ impl JsModel {
                     recursive: o.recursive,
                 })
                 .collect(),
-            dropped_addends: m.dropped_addends(),
-            approximations: m.tally.approximations,
-            identities: red.map_or(0, |r| r.identities),
-            identical_expressions: red.map_or(0, |r| r.identical_expressions),
-        };
-        to_js(&s)
+            dropped_addends: st.dropped_addends,
+            approximations: &st.approximations,
+            identities: st.identities,
+            identical_expressions: st.identical_expressions,
+        })
     }
 
     /// tau, M (row-major), g, n, C (row-major) at a state, from the developed expressions when all are

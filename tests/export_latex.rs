@@ -182,3 +182,41 @@ fn the_latex_document_compiles_with_rows_that_fit_the_page() {
         assert!(widest <= 1.0, "{name}: a row runs {widest} pt off the page");
     }
 }
+
+/// One naming rule for the expression names and their LaTeX: past 9 DOF the indices are separated whatever
+/// their values (H1_2 is H_{1,2}, not H_{12}, which would read as H12 of a small robot), below they run
+/// together; the page's `latexName` is the same function (`analytic::latex_name`).
+#[test]
+fn names_separate_indices_past_nine_dof() {
+    use symdyn::analytic::{expr_name, latex_name, ExprKind};
+    let solo = include_str!("data/reference/urdf/solo12.urdf");
+    let g = generate(solo, &Options::default()).unwrap();
+    assert_eq!(g.dof(), 12);
+    let names = ["H1_2", "hG3", "H2_11"];
+    let o = ReduceOptions {
+        develop: symdyn::Selection::Names(names.iter().map(|s| s.to_string()).collect()),
+        ..ReduceOptions::default()
+    };
+    let m = reduce(&g, &o).unwrap();
+    for (name, tex) in [
+        ("H1_2", "H_{1,2}"),
+        ("hG3", "h_{G,3}"),
+        ("H2_11", "H_{2,11}"),
+    ] {
+        let s = latex::expression(&m, name, Form::Reduced).unwrap();
+        assert!(
+            s.starts_with(&format!("{tex} =")) || s.contains(&format!("{tex} ={{}}")),
+            "{name}: {s}"
+        );
+    }
+    assert_eq!(expr_name(ExprKind::H, &[0, 1], 12), "H1_2");
+    assert_eq!(latex_name(ExprKind::H, &[0, 1], 12), "H_{1,2}");
+    assert_eq!(latex_name(ExprKind::C, &[0, 1, 10], 12), "C_{1,2,11}");
+    assert_eq!(latex_name(ExprKind::HG, &[9], 12), "h_{G,10}");
+    // 9 DOF and fewer: run together (no index can reach 10)
+    assert_eq!(expr_name(ExprKind::C, &[0, 1, 8], 9), "C129");
+    assert_eq!(latex_name(ExprKind::C, &[0, 1, 8], 9), "C_{129}");
+    assert_eq!(latex_name(ExprKind::HG, &[1], 6), "h_{G,2}");
+    let p = latex::expression(&model(PUMA, false), "H23", Form::Reduced).unwrap();
+    assert!(p.contains("H_{23} ="), "{p}");
+}

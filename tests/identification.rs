@@ -445,7 +445,7 @@ fn regressor_entries_developed_and_reduced_equal_pinocchio() {
         assert_eq!(rx.entries.len() + rx.zero, m.dof() * np);
         let st = rx.stats(&id, m.dof());
         assert!(
-            st.reduced.addends <= st.developed.addends && st.reduced.mul < st.developed.mul,
+            st.reduced.addends <= st.developed.addends && st.reduced.ops.mul < st.developed.ops.mul,
             "{name}: {st:?}"
         );
         for (k, s) in fx.states.iter().enumerate() {

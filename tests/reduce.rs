@@ -22,10 +22,8 @@ fn abs_scale(p: &Poly, values: &[f64]) -> f64 {
         .sum()
 }
 
-const ALL_VARIANTS: [(bool, bool); 4] =
-    [(true, true), (true, false), (false, true), (false, false)];
-/// For the largest models: trig on and off (the identical flag is covered on the others).
-const TRIG_VARIANTS: [(bool, bool); 2] = [(true, true), (false, true)];
+/// Trigonometric identities on and off.
+const TRIG_VARIANTS: [bool; 2] = [true, false];
 
 fn opts(symbolic: bool) -> Options {
     Options {
@@ -35,25 +33,17 @@ fn opts(symbolic: bool) -> Options {
 }
 
 /// Every check of this file on one robot in one parameter mode.
-fn check_reduce(
-    name: &str,
-    urdf: &str,
-    fx: &common::Fixture,
-    symbolic: bool,
-    variants: &[(bool, bool)],
-) {
+fn check_reduce(name: &str, urdf: &str, fx: &common::Fixture, symbolic: bool, variants: &[bool]) {
     let model = generate_developed(urdf, &opts(symbolic)).expect("generates");
     assert_eq!(model.dof_names(), fx.dof_names, "{name}: DOF order");
     let n = model.dof();
-    let mut reduced_polys: Option<Vec<Poly>> = None;
-    for &(t, i) in variants {
+    for &t in variants {
         let o = ReduceOptions {
             trig: t,
-            identical: i,
             ..ReduceOptions::default()
         };
         let ctx = format!(
-            "{name} {} trig={t} identical={i}",
+            "{name} {} trig={t}",
             if symbolic { "symbolic" } else { "numeric" }
         );
         let r = reduce(&model, &o).expect("reduces");
@@ -64,9 +54,6 @@ fn check_reduce(
             r.expressions.len(),
             "{ctx}: one node per expression"
         );
-        if !i {
-            assert_eq!(red.identical_expressions, 0, "{ctx}: identical off");
-        }
         if !t {
             assert_eq!(red.identities, 0, "{ctx}: trig off");
             for e in &r.expressions {
@@ -76,16 +63,6 @@ fn check_reduce(
                     "{ctx} {}: trig off changed it",
                     e.name
                 );
-            }
-        } else {
-            // the identical flag must not change the reduced expressions
-            let polys: Vec<Poly> = r.expressions.iter().map(|e| e.best().clone()).collect();
-            match &reduced_polys {
-                None => reduced_polys = Some(polys),
-                Some(p) => assert!(
-                    p.iter().zip(&polys).all(|(a, b)| a.terms == b.terms),
-                    "{ctx}: reduced expressions depend on the identical flag"
-                ),
             }
         }
         // never larger
@@ -182,40 +159,40 @@ fn check_reduce(
 #[test]
 fn reduce_planar2r() {
     let (u, f) = project_fixture!("robots/planar2r.urdf", "planar2r");
-    check_reduce("planar2r", u, &f, false, &ALL_VARIANTS);
-    check_reduce("planar2r", u, &f, true, &ALL_VARIANTS);
+    check_reduce("planar2r", u, &f, false, &TRIG_VARIANTS);
+    check_reduce("planar2r", u, &f, true, &TRIG_VARIANTS);
 }
 
 #[test]
 fn reduce_puma560_numeric() {
     let (u, f) = project_fixture!("robots/puma560.urdf", "puma560");
-    check_reduce("puma560", u, &f, false, &ALL_VARIANTS);
+    check_reduce("puma560", u, &f, false, &TRIG_VARIANTS);
 }
 
 #[test]
 fn reduce_puma560_symbolic() {
     let (u, f) = project_fixture!("robots/puma560.urdf", "puma560");
-    check_reduce("puma560", u, &f, true, &ALL_VARIANTS);
+    check_reduce("puma560", u, &f, true, &TRIG_VARIANTS);
 }
 
 #[test]
 fn reduce_stanford() {
     let (u, f) = project_fixture!("robots/stanford.urdf", "stanford");
-    check_reduce("stanford", u, &f, false, &ALL_VARIANTS);
-    check_reduce("stanford", u, &f, true, &ALL_VARIANTS);
+    check_reduce("stanford", u, &f, false, &TRIG_VARIANTS);
+    check_reduce("stanford", u, &f, true, &TRIG_VARIANTS);
 }
 
 #[test]
 fn reduce_rx90() {
     let (u, f) = project_fixture!("robots/rx90.urdf", "rx90");
-    check_reduce("rx90", u, &f, false, &ALL_VARIANTS);
+    check_reduce("rx90", u, &f, false, &TRIG_VARIANTS);
     check_reduce("rx90", u, &f, true, &TRIG_VARIANTS);
 }
 
 #[test]
 fn reduce_ur5_numeric() {
     let (u, f) = reference!("ur5");
-    check_reduce("ur5", u, &f, false, &ALL_VARIANTS);
+    check_reduce("ur5", u, &f, false, &TRIG_VARIANTS);
 }
 
 #[test]
@@ -227,15 +204,15 @@ fn reduce_ur5_symbolic() {
 #[test]
 fn reduce_solo12() {
     let (u, f) = reference!("solo12");
-    check_reduce("solo12", u, &f, false, &ALL_VARIANTS);
-    check_reduce("solo12", u, &f, true, &ALL_VARIANTS);
+    check_reduce("solo12", u, &f, false, &TRIG_VARIANTS);
+    check_reduce("solo12", u, &f, true, &TRIG_VARIANTS);
 }
 
 #[test]
 fn reduce_stress() {
     let (u, f) = project_fixture!("tests/data/stress.urdf", "stress");
-    check_reduce("stress", u, &f, false, &ALL_VARIANTS);
-    check_reduce("stress", u, &f, true, &ALL_VARIANTS);
+    check_reduce("stress", u, &f, false, &TRIG_VARIANTS);
+    check_reduce("stress", u, &f, true, &TRIG_VARIANTS);
 }
 
 #[test]

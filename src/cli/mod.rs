@@ -416,14 +416,14 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
     let text = robot_text(&a.robot)?;
     let model = generate(&text, &options(a))?;
     let r = reduced(&model, develop)?;
-    let red = r.reduction.as_ref().expect("reduce fills the reduction");
+    let st = crate::stats::Stats::of(&r);
     let ident = if a.base_params {
         Some(crate::identification::identify(&r)?)
     } else {
         None
     };
     if json {
-        let mut v = crate::stats::report(&r);
+        let mut v = serde_json::to_value(&st).unwrap_or_default();
         if let Some(id) = &ident {
             v["base_parameters"] = serde_json::json!({
                 "rank": id.rank, "standard": id.params, "unidentifiable": id.unidentifiable,
@@ -456,28 +456,26 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         "\n{:<40} {:>9} {:>8} {:>8} {:>6}",
         "phase (all expressions)", "addends", "mul", "add", "trig"
     );
-    for p in &red.phases {
+    for p in &st.phases {
         let _ = writeln!(
             out,
             "{:<40} {:>9} {:>8} {:>8} {:>6}",
-            p.label, p.counts.addends, p.counts.mul, p.counts.add, p.counts.trig
+            p.label, p.counts.addends, p.counts.ops.mul, p.counts.ops.add, p.counts.ops.trig
         );
     }
     let _ = writeln!(
         out,
         "identities applied: {}; identical expressions: {}; cancelled addends dropped: {}",
-        red.identities,
-        red.identical_expressions,
-        r.dropped_addends()
+        st.identities, st.identical_expressions, st.dropped_addends
     );
-    let ap = r.tally.approximations;
+    let ap = st.approximations;
     let _ = writeln!(
         out,
         "numbers taken as exact by a tolerance (src/numeric.rs): {} cancelled addends, {} coefficients equated, \
          {} angle numbers gridded, {} constants rounded to 0, {} angles snapped to a multiple of pi/2",
         ap.cancelled, ap.equated, ap.gridded, ap.rounded, ap.snapped
     );
-    let ne = red.newton_euler;
+    let ne = st.newton_euler.ops;
     let _ = writeln!(
         out,
         "Newton-Euler graph of P: {} mul, {} add, {} trig",
@@ -488,8 +486,8 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         "\n{:<8} {:>10} {:>18} {:>18}",
         "output", "chosen", "closed mul/add", "recursive mul/add"
     );
-    for o in &r.outputs {
-        let show = |c: Option<crate::graph::OpCounts>| {
+    for o in &st.outputs {
+        let show = |c: Option<crate::stats::OpCounts>| {
             c.map_or("not developed".to_string(), |c| {
                 format!("{}/{}", c.mul, c.add)
             })
@@ -508,19 +506,24 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         "\n{:<8} {:>9} {:>9} {:>7} {:>7}",
         "expr", "addends", "reduced", "mul", "add"
     );
-    for e in &r.expressions {
-        if e.developed.is_zero() {
+    for e in &st.expressions {
+        let crate::stats::ExprStats::Developed {
+            name,
+            developed,
+            reduced,
+            ..
+        } = e
+        else {
+            continue;
+        };
+        if developed.addends == 0 {
             continue;
         }
-        let after = crate::stats::flat(e.best(), &r.symbols);
+        let after = reduced.unwrap_or(*developed);
         let _ = writeln!(
             out,
             "{:<8} {:>9} {:>9} {:>7} {:>7}",
-            e.name,
-            e.developed.len(),
-            after.addends,
-            after.mul,
-            after.add
+            name, developed.addends, after.addends, after.ops.mul, after.ops.add
         );
     }
     not_developed(&r, &mut out);
@@ -543,7 +546,10 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
             }
             None => {
                 let c = |k: crate::stats::Counts| {
-                    format!("{} addends ({} mul, {} add)", k.addends, k.mul, k.add)
+                    format!(
+                        "{} addends ({} mul, {} add)",
+                        k.addends, k.ops.mul, k.ops.add
+                    )
                 };
                 let _ = writeln!(
                     out,

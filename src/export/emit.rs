@@ -7,9 +7,10 @@
 
 use super::names::comment_text;
 use crate::expr::Var;
-use crate::graph::{Node, NodeId, OpCounts};
+use crate::graph::{Node, NodeId};
 use crate::model::Model;
 use crate::reduce::{Choice, Output, OutputCode};
+use crate::stats::OpCounts;
 
 /// One operand of a statement.
 #[derive(Clone, Debug, PartialEq)]

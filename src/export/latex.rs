@@ -287,18 +287,9 @@ fn equation(lhs: &str, rhs_lines: &[String]) -> String {
     s
 }
 
-/// LaTeX name of a model expression: P_{1}, H_{12}, C_{123}, h_{G,2} (indices comma-separated past 9 DOF).
+/// LaTeX name of a model expression (`analytic::latex_name`).
 pub fn expression_name(model: &Model, e: &crate::analytic::Expression) -> String {
-    let sep = if model.dof() > 9 { "," } else { "" };
-    let ix: Vec<String> = e.index.iter().map(|i| (i + 1).to_string()).collect();
-    let ix = ix.join(sep);
-    match e.kind {
-        crate::analytic::ExprKind::P => format!("P_{{{ix}}}"),
-        crate::analytic::ExprKind::H => format!("H_{{{ix}}}"),
-        crate::analytic::ExprKind::C => format!("C_{{{ix}}}"),
-        crate::analytic::ExprKind::HG => format!("h_{{G,{ix}}}"),
-        crate::analytic::ExprKind::B => format!("B_{{{ix}}}"),
-    }
+    crate::analytic::latex_name(e.kind, &e.index, model.dof())
 }
 
 /// Any polynomial as a right-hand side (lines of a few addends).

@@ -1,14 +1,12 @@
-//! Phase 4: reduced polynomials stored back as a calculating graph. Each polynomial is factored by a greedy
-//! multivariate Horner scheme (take out the common monomial and constant factor, split on the variable that
-//! occurs in most addends, recurse); sub-polynomials equal up to a constant factor are built once (memo on
+//! Phase 4: reduced polynomials stored back as a calculating graph. Each polynomial is factored by the greedy
+//! multivariate Horner rule (`horner`: split on the variable that occurs in most addends, recurse), each part
+//! first cleared of its common monomial and constant factor; sub-polynomials equal up to a constant factor are built once (memo on
 //! the normalised polynomial), and the graph's hash-consing shares every identical node across expressions.
 
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Mono, Poly, Symbols, VarId};
 use crate::graph::{Graph, NodeId};
-
-/// Deepest nesting of the Horner scheme (wasm has a small stack).
-const MAX_HORNER_DEPTH: usize = 256;
+use crate::horner::{horner, Sum};
 /// Most normalised sub-sums remembered (a memory bound; beyond it equal sub-sums still share nodes by
 /// hash-consing).
 const MAX_MEMO: usize = 1 << 20;
@@ -17,8 +15,6 @@ pub struct Factorer<'a> {
     pub graph: Graph,
     symbols: &'a Symbols,
     memo: FxHashMap<Vec<(Mono, u64)>, NodeId>,
-    /// Depth of the Horner recursion now (guarded: deeper sums are built plainly).
-    depth: usize,
 }
 
 fn key(p: &[(Mono, f64)]) -> Vec<(Mono, u64)> {
@@ -33,7 +29,6 @@ impl<'a> Factorer<'a> {
             graph: Graph::new(),
             symbols,
             memo: FxHashMap::default(),
-            depth: 0,
         }
     }
 
@@ -57,10 +52,11 @@ impl<'a> Factorer<'a> {
 
     /// A node computing `p`.
     pub fn build(&mut self, p: &Poly) -> NodeId {
-        self.build_terms(&p.terms)
+        self.build_terms(&p.terms, 0)
     }
 
-    fn build_terms(&mut self, terms: &[(Mono, f64)]) -> NodeId {
+    /// A node computing the sum `terms`, `depth` Horner rules deep.
+    fn build_terms(&mut self, terms: &[(Mono, f64)], depth: usize) -> NodeId {
         match terms {
             [] => return self.graph.constant(0.0),
             [(m, k)] => {
@@ -95,7 +91,7 @@ impl<'a> Factorer<'a> {
             })
             .collect();
         rest.sort_unstable_by(|a, b| a.0.cmp(&b.0));
-        let core = self.core(rest);
+        let core = self.core(rest, depth);
         let c = self.graph.constant(k0);
         let scaled = self.graph.mul(c, core);
         let cm = self.monomial(&Mono::from_factors(common));
@@ -103,53 +99,51 @@ impl<'a> Factorer<'a> {
     }
 
     /// A sum with no common factor and first coefficient 1.
-    fn core(&mut self, terms: Vec<(Mono, f64)>) -> NodeId {
+    fn core(&mut self, terms: Vec<(Mono, f64)>, depth: usize) -> NodeId {
         let k = key(&terms);
         if let Some(&n) = self.memo.get(&k) {
             return n;
         }
-        // the variable in most addends (ties: the smallest id, for determinism)
-        let mut count: FxHashMap<VarId, usize> = FxHashMap::default();
-        for (m, _) in &terms {
-            for (v, _) in m.factors() {
-                *count.entry(v).or_insert(0) += 1;
-            }
-        }
-        let best = count
-            .iter()
-            .filter(|(_, &c)| c >= 2)
-            .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
-            .map(|(&v, _)| v);
-        // the recursion nests once per variable taken out; past the guard the sum is built plainly
-        let best = best.filter(|_| self.depth < MAX_HORNER_DEPTH);
-        self.depth += 1;
-        let node = match best {
-            None => {
-                // no variable shared by two addends: a plain sum of products
-                let parts: Vec<NodeId> = terms
-                    .iter()
-                    .map(|t| self.build_terms(std::slice::from_ref(t)))
-                    .collect();
-                self.graph.sum(&parts)
-            }
-            Some(v) => {
-                let (with, without): (Vec<_>, Vec<_>) =
-                    terms.into_iter().partition(|(m, _)| m.degree_of(v) > 0);
-                let quotient: Vec<(Mono, f64)> = with
-                    .into_iter()
-                    .map(|(m, k)| (m.divide(v, 1).unwrap_or(m), k))
-                    .collect();
-                let q = self.build_terms(&quotient);
-                let x = self.graph.var(v, self.symbols);
-                let vq = self.graph.mul(x, q);
-                let r = self.build_terms(&without);
-                self.graph.add(vq, r)
-            }
-        };
-        self.depth -= 1;
+        let node = horner(self, terms, depth);
         if self.memo.len() < MAX_MEMO {
             self.memo.insert(k, node);
         }
         node
+    }
+}
+
+impl Sum for Factorer<'_> {
+    type Atom = VarId;
+    type Term = (Mono, f64);
+
+    fn atoms(t: &Self::Term, mut each: impl FnMut(VarId)) {
+        t.0.factors().for_each(|(v, _)| each(v));
+    }
+
+    fn take_out(t: Self::Term, v: VarId) -> Result<Self::Term, Self::Term> {
+        match t.0.divide(v, 1) {
+            Some(m) => Ok((m, t.1)),
+            None => Err(t),
+        }
+    }
+
+    fn graph(&mut self) -> &mut Graph {
+        &mut self.graph
+    }
+
+    fn atom(&mut self, v: VarId) -> NodeId {
+        self.graph.var(v, self.symbols)
+    }
+
+    fn plain(&mut self, terms: Vec<Self::Term>) -> NodeId {
+        let parts: Vec<NodeId> = terms
+            .iter()
+            .map(|t| self.build_terms(std::slice::from_ref(t), 0))
+            .collect();
+        self.graph.sum(&parts)
+    }
+
+    fn part(&mut self, terms: Vec<Self::Term>, depth: usize) -> NodeId {
+        self.build_terms(&terms, depth)
     }
 }

@@ -21,10 +21,9 @@ use serde::Serialize;
 /// Which steps `reduce` runs (all by default), so a page can show before and after each.
 #[derive(Clone, Debug, Serialize)]
 pub struct ReduceOptions {
-    /// Eliminate trigonometric identities.
+    /// Eliminate trigonometric identities. (Identical expressions and sub-sums are always computed once:
+    /// the phase-4 graph shares equal nodes by construction, so there is no switch for it.)
     pub trig: bool,
-    /// Compute expressions (and sub-sums) equal up to a constant factor once.
-    pub identical: bool,
     /// Which expressions to develop first (those not developed yet, each under the model's limits).
     pub develop: Selection,
 }
@@ -33,7 +32,6 @@ impl Default for ReduceOptions {
     fn default() -> Self {
         ReduceOptions {
             trig: true,
-            identical: true,
             develop: Selection::Default,
         }
     }
@@ -87,12 +85,12 @@ fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Res
     let mut copies = Counts::default();
     for (i, e) in m.expressions.iter().enumerate() {
         let p = e.best();
-        match normal_key(p).filter(|_| o.identical) {
+        match normal_key(p) {
             Some(k) => match first.get(&k) {
                 Some(&j) if j != i => {
                     identical += 1;
                     let ratio = p.terms[0].1 / m.expressions[j].best().terms[0].1;
-                    copies.mul += usize::from(ratio.abs() != 1.0);
+                    copies.ops.mul += usize::from(ratio.abs() != 1.0);
                 }
                 _ => {
                     first.insert(k, i);
@@ -104,7 +102,7 @@ fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Res
     }
     let mut after_identical =
         stats::flat_total(unique_polys.iter().copied(), &m.symbols).plus(copies);
-    after_identical.trig = after_trig.trig;
+    after_identical.ops.trig = after_trig.ops.trig;
 
     progress("graph", 0, 1);
     // phase 4: one graph for the reduced expressions and the closed form of every output whose expressions
@@ -135,9 +133,7 @@ fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Res
     let gc = graph.counts(&nodes, &m.symbols);
     let graph_counts = Counts {
         addends: after_identical.addends,
-        mul: gc.mul,
-        add: gc.add,
-        trig: gc.trig,
+        ops: gc,
     };
     outputs::choose_all(&mut m, &graph, &closed_nodes)?;
     progress("graph", 1, 1);

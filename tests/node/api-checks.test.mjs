@@ -66,7 +66,9 @@ describe('options', () => {
     const e = thrown(() => sym.generate(PUMA, { symbolc: true }));
     assert.ok(e instanceof TypeError);
     assertPlain(e, /^generate: unknown option "symbolc"/, /did you mean "symbolic"/, /symbolic, maxAddends, gravity, mimic/);
-    assertPlain(thrown(() => sym.reduce(sym.generate(PUMA), { unite: true })), /^reduce: unknown option "unite"/, /trig, identical, develop/);
+    assertPlain(thrown(() => sym.reduce(sym.generate(PUMA), { unite: true })), /^reduce: unknown option "unite"/, /valid options: trig, develop\)/);
+    // identical expressions are always computed once (the graph shares equal nodes): no switch
+    assertPlain(thrown(() => sym.reduce(sym.generate(PUMA), { identical: false })), /^reduce: unknown option "identical"/);
     const m = sym.generate(PUMA);
     assertPlain(thrown(() => sym.exportModel(m, 'c', { output: ['P'] })), /^exportModel: unknown option "output"/, /did you mean "outputs"/);
     m.free();

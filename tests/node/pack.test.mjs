@@ -107,7 +107,7 @@ export async function usage(): Promise<string> {
   const m2 = generate(urdf, opts, (p: Progress) => p.done < p.total);
   const m3 = generate(urdf, undefined, () => {});
   const r = reduce(m);
-  const ro: ReduceOptions = { trig: false, identical: true, develop: ['P', 'h'] };
+  const ro: ReduceOptions = { trig: false, develop: ['P', 'h'] };
   const r2 = reduce(m2, ro, (p) => { if (p.phase === 'stop') return false; });
   const r3 = reduce(m3, { develop: 'none' });
   const c: string = exportModel(r, 'c');
