@@ -263,7 +263,7 @@ fn vanishes(g: &Graph, node: NodeId, symbols: &mut Symbols, n: usize) -> bool {
     }
     let limits = Limits::from_budget(20_000);
     if let Ok((p, _)) = g.develop(&[node], &[String::new()], &limits, &mut |_, _| true) {
-        let (r, _) = crate::reduce::trig::eliminate(&p[0], symbols);
+        let (r, _) = crate::reduce::trig::eliminate(&p[0], symbols, &limits);
         return r.terms.iter().all(|(_, k)| k.abs() < 1e-12);
     }
     let mut seed = 0x9e37_79b9_7f4a_7c15u64;

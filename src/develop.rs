@@ -48,7 +48,7 @@ pub enum Selection {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct NotDeveloped {
     pub name: String,
-    /// `budget`, `work`, `degree`, `bound` (the model's total work or memory), `cancelled`.
+    /// `budget`, `work`, `degree`, `bound` (the model's total work or memory), `deadline`, `cancelled`.
     pub reason: &'static str,
     /// The error text, naming the expression and the limit.
     pub message: String,
@@ -108,6 +108,7 @@ fn reason(e: &Error) -> (&'static str, Option<usize>) {
         Error::WorkLimit { .. } => ("work", None),
         Error::Degree { .. } => ("degree", None),
         Error::Cancelled(_) => ("cancelled", None),
+        Error::Deadline { .. } => ("deadline", None),
         _ => ("error", None),
     }
 }
@@ -115,7 +116,11 @@ fn reason(e: &Error) -> (&'static str, Option<usize>) {
 impl Model {
     /// The limits of this model's developments (from `Options::max_addends`).
     pub fn limits(&self) -> Limits {
-        Limits::from_budget(self.options.max_addends)
+        Limits {
+            deadline_ms: self.options.deadline_ms,
+            deadline: self.deadline,
+            ..Limits::from_budget(self.options.max_addends)
+        }
     }
 
     /// The (kind, index) pairs a selection names; an unknown name is an error.
@@ -226,6 +231,10 @@ impl Model {
     /// recorded in `undeveloped` (an error is returned only for a selection naming no expression, or when
     /// `progress` cancels).
     pub fn develop_selection(&mut self, sel: &Selection, progress: Progress) -> Result<()> {
+        self.timed(|m| m.develop_selection_untimed(sel, progress))
+    }
+
+    fn develop_selection_untimed(&mut self, sel: &Selection, progress: Progress) -> Result<()> {
         let mut want: Vec<(ExprKind, Vec<usize>)> = self
             .selected(sel)?
             .into_iter()
@@ -292,6 +301,14 @@ impl Model {
     /// recursion's operation count (a developed sum that large stays more expensive after reduction), the
     /// proximal ones first, giving up on an output at its first failure (its closed form cannot exist then).
     pub fn develop_competitive(&mut self, outputs: &[Output], progress: Progress) -> Result<()> {
+        self.timed(|m| m.develop_competitive_untimed(outputs, progress))
+    }
+
+    fn develop_competitive_untimed(
+        &mut self,
+        outputs: &[Output],
+        progress: Progress,
+    ) -> Result<()> {
         let saved = self.options.max_addends;
         for &out in outputs {
             let Some(rec) = self
@@ -342,7 +359,7 @@ impl Model {
         let (kind, index) = analytic::parse_name(name, self.dof())
             .ok_or_else(|| Error::UnknownExpression(name.to_string()))?;
         if self.developed_index(kind, &index).is_none() {
-            if let Err(e) = self.develop_one(kind, &index, progress) {
+            if let Err(e) = self.timed(|m| m.develop_one(kind, &index, progress)) {
                 self.record(name.to_string(), &e);
                 return Err(e);
             }
@@ -354,8 +371,14 @@ impl Model {
     }
 
     /// The limits left for one more development (the model's totals taken into account).
-    fn remaining(&self) -> Result<Limits> {
+    fn remaining(&self, name: &str) -> Result<Limits> {
         let l = self.limits();
+        if l.past_deadline() {
+            return Err(Error::Deadline {
+                expression: name.to_string(),
+                ms: l.deadline_ms.unwrap_or(0),
+            });
+        }
         if self.spent.work >= l.total_work || self.spent.addends >= l.total_addends {
             return Err(Error::Argument(format!(
                 "the model's development bound is reached ({} term products of {}, {} addends held of {}); \
@@ -384,7 +407,7 @@ impl Model {
     }
 
     fn develop_shared_untallied(&mut self, progress: Progress) -> Result<()> {
-        let limits = self.remaining()?;
+        let limits = self.remaining("P")?;
         let labels: Vec<String> = (0..self.dof())
             .map(|i| expr_name(ExprKind::P, &[i], self.dof()))
             .collect();
@@ -416,13 +439,17 @@ impl Model {
     ) -> Result<()> {
         let n = self.dof();
         let name = expr_name(kind, index, n);
-        let limits = match self.remaining() {
+        let limits = match self.remaining(&name) {
             Ok(l) => l,
             Err(e) => {
                 self.undeveloped.retain(|u| u.name != name);
                 self.undeveloped.push(NotDeveloped {
                     name,
-                    reason: "bound",
+                    reason: if matches!(e, Error::Deadline { .. }) {
+                        "deadline"
+                    } else {
+                        "bound"
+                    },
                     message: e.to_string(),
                     size: None,
                 });

@@ -55,6 +55,9 @@ pub enum Error {
         work: u64,
         limit: u64,
     },
+    /// The call's deadline (`--deadline`, `deadlineMs`) passed.
+    #[error("deadline of {ms} ms reached before {expression} was developed (raise it with --deadline or the option deadlineMs); the graph form stands in for it")]
+    Deadline { expression: String, ms: u64 },
     /// A variable's degree would exceed what a monomial holds.
     #[error(
         "developing {expression}: a variable's degree exceeds 255; the graph form stands in for it"

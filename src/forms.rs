@@ -147,6 +147,14 @@ pub struct PhaseCounts {
     pub counts: Counts,
 }
 
+/// An expression whose reduction a limit cut short (`trig::TrigStats::limited`): still right, less reduced.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Limited {
+    pub name: String,
+    /// "rounds", "angles" or "deadline".
+    pub limit: &'static str,
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Reduction {
     pub options: ReduceOptions,
@@ -156,6 +164,8 @@ pub struct Reduction {
     pub identities: usize,
     /// Expressions equal (up to a constant factor) to an earlier one.
     pub identical_expressions: usize,
+    /// Expressions whose identities stopped short of their fixed point, and the limit that stopped them.
+    pub limited: Vec<Limited>,
     /// Phase 4: every reduced expression in one graph; `nodes[i]` computes expression i.
     pub graph: Graph,
     pub nodes: Vec<NodeId>,

@@ -433,6 +433,13 @@ impl Graph {
             if done % 256 == 0 && !progress(units(done, work), all) {
                 return Err(Error::Cancelled(label(i)));
             }
+            let past_deadline = || Error::Deadline {
+                expression: self.node_label(i, label(i)),
+                ms: limits.deadline_ms.unwrap_or(0),
+            };
+            if limits.past_deadline() {
+                return Err(past_deadline());
+            }
             let p = match *n {
                 Node::Const(c) => Poly::constant(c),
                 Node::Var(v) => Poly::var(v),
@@ -474,7 +481,9 @@ impl Graph {
                     }
                     let before = work;
                     work += products;
-                    let tick = &mut |d: u64| progress(units(done, before + d), all);
+                    let tick = &mut |d: u64| {
+                        !limits.past_deadline() && progress(units(done, before + d), all)
+                    };
                     match x.mul_ticking(&y, limits.max_addends, tick) {
                         Ok(p) => p,
                         Err(Some(size)) => {
@@ -484,6 +493,7 @@ impl Graph {
                                 budget: limits.max_addends,
                             })
                         }
+                        Err(None) if limits.past_deadline() => return Err(past_deadline()),
                         Err(None) => return Err(Error::Cancelled(label(i))),
                     }
                 }

@@ -7,9 +7,6 @@
 use crate::graph::{Graph, NodeId};
 use std::collections::BTreeMap;
 
-/// Deepest nesting of the rule (wasm has a small stack): deeper sums are built plainly.
-pub const MAX_DEPTH: usize = 256;
-
 /// A sum to factor: how its addends are read and how its parts are built.
 pub trait Sum {
     /// A factor that can be taken out (a variable, a shared node).
@@ -25,8 +22,13 @@ pub trait Sum {
     fn atom(&mut self, a: Self::Atom) -> NodeId;
     /// A sum in which no atom occurs in two addends (or one past the depth guard), as written.
     fn plain(&mut self, terms: Vec<Self::Term>) -> NodeId;
+
     /// A part left after an atom is taken out, `depth` rules deep: the rule again by default (phase 4
     /// normalises and memoises first).
+    /// Deepest nesting of the rule (wasm has a small stack): deeper sums are built plainly.
+    fn max_depth(&self) -> usize {
+        crate::limits::MAX_DEPTH
+    }
     fn part(&mut self, terms: Vec<Self::Term>, depth: usize) -> NodeId
     where
         Self: Sized,
@@ -46,7 +48,7 @@ pub fn horner<S: Sum>(s: &mut S, terms: Vec<S::Term>, depth: usize) -> NodeId {
         .filter(|(_, &c)| c >= 2)
         .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
         .map(|(&a, _)| a);
-    let Some(x) = best.filter(|_| depth < MAX_DEPTH) else {
+    let Some(x) = best.filter(|_| depth < s.max_depth()) else {
         return s.plain(terms);
     };
     let (mut with, mut without) = (Vec::new(), Vec::new());

@@ -37,6 +37,9 @@ pub struct Options {
     /// The model in base parameters (`identification::BaseSubstitution`): with `symbolic`, its parameters are
     /// the base parameters (ZZ2R ...) and g; numeric, the same constants (zeros where a parameter is grouped).
     pub base_params: bool,
+    /// Wall-clock time one call may spend developing and reducing, in ms (None: no deadline). What it stops
+    /// is recorded (expressions not developed, reason "deadline"; reductions cut short), never an abort.
+    pub deadline_ms: Option<u64>,
 }
 
 /// Which body frames the recursion uses.
@@ -67,13 +70,14 @@ impl Default for Options {
         Options {
             symbolic: false,
             gravity: [0.0, 0.0, -9.81],
-            max_addends: 500_000,
+            max_addends: crate::limits::DEFAULT_BUDGET,
             mimic: true,
             active: None,
             snap_angles: crate::numeric::RIGHT_ANGLE_TOL,
             frames: Frames::Auto,
             internal_parameters: false,
             base_params: false,
+            deadline_ms: None,
         }
     }
 }
@@ -140,6 +144,9 @@ pub struct Model {
     /// A tighter work limit while closed forms are only tried for competition (`develop_competitive`).
     #[serde(skip)]
     pub(crate) work_cap: Option<u64>,
+    /// When the running call's time is up (`Options::deadline_ms`; set by `timed`).
+    #[serde(skip)]
+    pub(crate) deadline: Option<crate::limits::Deadline>,
     /// The robot in other body frames whose recursions compete output by output (`recursive::framed`).
     #[serde(skip)]
     pub(crate) frame_alternatives: Vec<Robot>,
@@ -260,6 +267,7 @@ pub(crate) fn graph_of(
         reduction: None,
         closure,
         work_cap: None,
+        deadline: None,
         frame_alternatives,
     })
 }
@@ -324,7 +332,18 @@ impl Model {
         if self.is_developed() {
             return Ok(());
         }
-        self.develop_shared(&mut |_, _, _| true)
+        self.timed(|m| m.develop_shared(&mut |_, _, _| true))
+    }
+
+    /// Run `f` under this call's deadline: the clock starts here unless an enclosing call started it.
+    pub(crate) fn timed<T>(&mut self, f: impl FnOnce(&mut Model) -> T) -> T {
+        if self.deadline.is_some() {
+            return f(self);
+        }
+        self.deadline = self.options.deadline_ms.map(crate::limits::Deadline::after);
+        let r = f(self);
+        self.deadline = None;
+        r
     }
 
     pub fn expression(&self, name: &str) -> Option<&Expression> {

@@ -86,9 +86,10 @@ pub fn develop(model: &Model, id: &Identification) -> Result<RegressorExpression
     let labels: Vec<String> = (0..n * np)
         .map(|x| format!("Y{}_{}", x / np + 1, id.params[x % np]))
         .collect();
+    let limits = model.limits();
     let polys = match code
         .graph
-        .develop(&code.nodes, &labels, &model.limits(), &mut |_, _| true)
+        .develop(&code.nodes, &labels, &limits, &mut |_, _| true)
     {
         Ok((p, _work)) => p,
         Err(e) => {
@@ -101,7 +102,7 @@ pub fn develop(model: &Model, id: &Identification) -> Result<RegressorExpression
             out.zero += 1;
             continue;
         }
-        let (reduced, _) = crate::reduce::trig::eliminate(&p, &mut out.symbols);
+        let (reduced, _) = crate::reduce::trig::eliminate(&p, &mut out.symbols, &limits);
         out.entries.push(Entry {
             name: labels[x].clone(),
             row: x / np,

@@ -3,7 +3,7 @@
 //! distinct one once).
 
 use crate::expr::{Poly, Symbols, VarId};
-use crate::forms::{Choice, Output, PhaseCounts};
+use crate::forms::{Choice, Limited, Output, PhaseCounts};
 use crate::limits::{Limits, Spent};
 use crate::model::Model;
 use crate::numeric::Approximations;
@@ -148,6 +148,8 @@ pub struct Stats {
     pub phases: Vec<PhaseCounts>,
     pub identities: usize,
     pub identical_expressions: usize,
+    /// Expressions whose identities a limit cut short (`Reduction::limited`).
+    pub reduction_limited: Vec<Limited>,
     pub newton_euler: GraphCounts,
     /// Addends that cancelled while developing (each once, where it cancelled).
     pub dropped_addends: usize,
@@ -192,6 +194,7 @@ impl Stats {
             }),
             identities: red.map_or(0, |r| r.identities),
             identical_expressions: red.map_or(0, |r| r.identical_expressions),
+            reduction_limited: red.map(|r| r.limited.clone()).unwrap_or_default(),
             newton_euler: GraphCounts {
                 nodes: m.graph.op_nodes(&m.tau),
                 ops: m.graph.counts(&m.tau, &m.symbols),

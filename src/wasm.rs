@@ -38,6 +38,8 @@ export interface GenerateOptions {
   frames?: "auto" | "internal" | "urdf";
   /** In a symbolic model in internal frames, the parameters are the internal frames' (default false: the URDF frames'). */
   internalParameters?: boolean;
+  /** Wall-clock milliseconds each call on this model (generate's developments, reduce, developExpression) may spend developing and reducing, an integer from 0 to 1e12 (default: no deadline). What it stops is reported: expressions with status "not developed" and reason "deadline", reductions cut short in `Stats.reductionLimited`. */
+  deadlineMs?: number;
   /** The model in base parameters (default false): with `symbolic`, its parameters are the base parameters (`ZZ2R` ...; `Model.baseParameters()` defines them) and g; numeric, the same torques from fewer operations. */
   baseParams?: boolean;
 }
@@ -104,8 +106,8 @@ export interface Approximations {
   /** Angles taken as a multiple of pi/2 that are not one in f64 (--snap-angles / snapAngles, RIGHT_ANGLE_TOL). */
   snapped: number;
 }
-/** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, cancelled, or another error. */
-export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "cancelled" | "error";
+/** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, the deadline (`deadlineMs`), cancelled, or another error. */
+export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "deadline" | "cancelled" | "error";
 /** One expression of the model and its state. */
 export interface ExprInfo {
   /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12). */
@@ -139,6 +141,8 @@ export interface Stats {
   identities: number;
   /** Expressions equal (up to a constant factor) to an earlier one. */
   identicalExpressions: number;
+  /** Expressions whose identities a limit stopped short of their fixed point (still exact, less reduced): "rounds", "angles" (the angle table is full) or "deadline". */
+  reductionLimited: { name: string; limit: "rounds" | "angles" | "deadline" }[];
 }
 /** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. */
 export interface EvalResult {
@@ -578,7 +582,7 @@ impl Progress {
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 9] = [
+const GENERATE_KEYS: [&str; 10] = [
     "symbolic",
     "maxAddends",
     "gravity",
@@ -588,6 +592,7 @@ const GENERATE_KEYS: [&str; 9] = [
     "frames",
     "internalParameters",
     "baseParams",
+    "deadlineMs",
 ];
 const REDUCE_KEYS: [&str; 2] = ["trig", "develop"];
 const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
@@ -639,6 +644,21 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
             )));
         }
         opts.max_addends = n as usize;
+    }
+    if let Some(v) = option(o, "deadlineMs")? {
+        let t = v.as_f64().ok_or_else(|| {
+            type_error(format!(
+                "{F}: options.deadlineMs must be a number (an integer of milliseconds from 0 to 1e12), got {}",
+                describe(&v)
+            ))
+        })?;
+        if !(t.fract() == 0.0 && (0.0..=1e12).contains(&t)) {
+            return Err(range_error(format!(
+                "{F}: options.deadlineMs must be an integer of milliseconds from 0 to 1e12, got {}",
+                number_text(t)
+            )));
+        }
+        opts.deadline_ms = Some(t as u64);
     }
     if let Some(v) = option(o, "gravity")? {
         let g = numbers_arg(F, "options.gravity", &v)?;
@@ -719,7 +739,7 @@ pub fn generate(
     urdf_text: JsValue,
     #[wasm_bindgen(
         unchecked_optional_param_type = "GenerateOptions",
-        param_description = "symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams"
+        param_description = "symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs"
     )]
     options: JsValue,
     #[wasm_bindgen(
@@ -983,6 +1003,7 @@ struct JsStats<'a> {
     approximations: &'a crate::numeric::Approximations,
     identities: usize,
     identical_expressions: usize,
+    reduction_limited: &'a [reduce::Limited],
 }
 
 #[derive(Serialize)]
@@ -1126,7 +1147,8 @@ impl JsModel {
             if let Some(i) = m.developed_index(kind, &index) {
                 if m.expressions[i].reduced.is_none() {
                     let p = m.expressions[i].developed.clone();
-                    let (r, _) = crate::reduce::trig::eliminate(&p, &mut m.symbols);
+                    let limits = m.limits();
+                    let (r, _) = crate::reduce::trig::eliminate(&p, &mut m.symbols, &limits);
                     m.expressions[i].reduced = Some(r);
                 }
             }
@@ -1235,6 +1257,7 @@ impl JsModel {
             approximations: &st.approximations,
             identities: st.identities,
             identical_expressions: st.identical_expressions,
+            reduction_limited: &st.reduction_limited,
         })
     }
 

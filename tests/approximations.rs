@@ -272,7 +272,7 @@ fn identities_on_near_equal_coefficients_are_counted() {
     for (kc, want) in [(0.3, 0), (0.3 * (1.0 + 1e-13), 1)] {
         // k sin^2 q + kc cos^2 q: kc within COEF_EQ_TOL of k is taken as k (counted), k exactly is not
         let p = Poly::from_terms([(Mono::var(sin, 2), k), (Mono::var(cos, 2), kc)]);
-        let ((r, st), t) = tallied(|| eliminate(&p, &mut s));
+        let ((r, st), t) = tallied(|| eliminate(&p, &mut s, &symdyn::Limits::default()));
         assert_eq!(st.identities, 1);
         assert_eq!(r.len(), 1, "{r:?}");
         assert_eq!(t.approximations.equated, want, "kc = {kc}");

@@ -12,7 +12,7 @@ use common::Rng;
 use symdyn::expr::{Angle, Mono, Poly, Symbols, Var};
 use symdyn::reduce::trig;
 use symdyn::reduce::Output;
-use symdyn::{generate_developed, reduce, Form, Model, Options, ReduceOptions};
+use symdyn::{generate_developed, reduce, Form, Limits, Model, Options, ReduceOptions};
 
 /// Sum of |addend| at `values`: the scale against which rounding in an expression is judged.
 fn abs_scale(p: &Poly, values: &[f64]) -> f64 {
@@ -444,7 +444,7 @@ fn difference_identity_gives_back_the_simpler_angle() {
         (vec![(c23, 1), (c2, 1)], 1.0),
         (vec![(s23, 1), (s2, 1)], 1.0),
     ]);
-    let (r, st) = trig::eliminate(&p, &mut h.s);
+    let (r, st) = trig::eliminate(&p, &mut h.s, &Limits::default());
     assert_eq!(single(&r, &h.s), (1.0, false, vec![(2, 1.0)]), "{r:?}");
     assert!(st.identities >= 1);
     assert!(common::identity_pair_left(&r, &h.s).is_none());
@@ -458,7 +458,7 @@ fn difference_identity_gives_back_the_simpler_angle() {
         (vec![(s23, 1), (c2, 1), (d1, 1)], 2.5),
         (vec![(c23, 1), (s2, 1), (d1, 1)], -2.5),
     ]);
-    let (r, _) = trig::eliminate(&p, &mut h.s);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
     assert_eq!(single(&r, &h.s), (2.5, true, vec![(2, 1.0)]), "{r:?}");
     assert_eq!(r.terms[0].0.degree_of(d1), 1);
 
@@ -470,7 +470,7 @@ fn difference_identity_gives_back_the_simpler_angle() {
         (vec![(s1, 2), (d2, 1)], 3.0),
         (vec![(c1, 2), (d2, 1)], 3.0),
     ]);
-    let (r, _) = trig::eliminate(&p, &mut h.s);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
     assert_eq!(r.len(), 1);
     assert_eq!(r.terms[0].1, 3.0);
     assert_eq!(r.terms[0].0, Mono::var(d2, 1));
@@ -487,13 +487,13 @@ fn difference_identity_gives_back_the_simpler_angle() {
         (vec![(c1, 1), (c2, 1)], 0.7),
         (vec![(s1, 1), (s2, 1)], -0.7),
     ]);
-    let (r, _) = trig::eliminate(&p, &mut h.s);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
     assert_eq!(single(&r, &h.s), (0.7, false, vec![(0, 1.0), (1, 1.0)]));
     let p = poly(vec![
         (vec![(s1, 1), (c2, 1)], -1.5),
         (vec![(c1, 1), (s2, 1)], -1.5),
     ]);
-    let (r, _) = trig::eliminate(&p, &mut h.s);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
     assert_eq!(single(&r, &h.s), (-1.5, true, vec![(0, 1.0), (1, 1.0)]));
 }
 
@@ -515,7 +515,7 @@ fn identities_chain_to_a_fixed_point_and_keep_values() {
         (vec![(c1, 1), (s2, 1), (s3, 1)], -1.0),
         (vec![(s1, 1), (c2, 1), (s3, 1)], -1.0),
     ]);
-    let (r, _) = trig::eliminate(&p, &mut h.s);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
     assert_eq!(
         single(&r, &h.s),
         (1.0, false, vec![(0, 1.0), (1, 1.0), (2, 1.0)]),
@@ -528,7 +528,7 @@ fn identities_chain_to_a_fixed_point_and_keep_values() {
         (vec![(s1, 1), (c2, 1)], 0.3),
         (vec![(c1, 1), (s2, 1)], 0.1),
     ]);
-    let (r, _) = trig::eliminate(&p, &mut h.s);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
     assert!(common::identity_pair_left(&r, &h.s).is_none(), "{r:?}");
     let mut rng = Rng(99);
     for _ in 0..50 {

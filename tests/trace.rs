@@ -12,7 +12,8 @@ fn replay(robot: &str, name: &str) -> usize {
     let urdf = symdyn::bundled::robot(robot).expect("bundled");
     let mut m = generate_developed(urdf, &Options::default()).expect("develops");
     let e = m.expression(name).expect("expression").clone();
-    let (reduced, stats, steps) = trig::eliminate_traced(&e.developed, &mut m.symbols);
+    let (reduced, stats, steps) =
+        trig::eliminate_traced(&e.developed, &mut m.symbols, &symdyn::Limits::default());
     assert_eq!(
         steps.len(),
         stats.identities,

@@ -163,6 +163,10 @@ pub struct ModelArgs {
     /// frames', moved by a constant linear map)
     #[arg(long)]
     pub internal_parameters: bool,
+    /// Stop developing and reducing after SECONDS of wall-clock time: what is left is reported (expressions
+    /// "not developed: deadline", reductions cut short) and their graph form stands in [default: none]
+    #[arg(long, value_name = "SECONDS", value_parser = seconds)]
+    pub deadline: Option<f64>,
 }
 
 /// `--develop WHAT`.
@@ -232,6 +236,14 @@ fn outputs(s: &str) -> Result<OutputList, String> {
 fn tolerance(s: &str) -> Result<f64, String> {
     s.parse()
         .map_err(|_| "not a number (a tolerance in rad, e.g. 1e-4)".to_string())
+}
+
+/// `--deadline SECONDS`: a finite non-negative number of seconds, to the millisecond.
+fn seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t.is_finite() && (0.0..=1e9).contains(&t) => Ok(t),
+        _ => Err("not a number of seconds from 0 to 1e9 (e.g. 2.5)".to_string()),
+    }
 }
 
 /// `--develop WHAT`: a keyword, a list of outputs, or a list of expression names.

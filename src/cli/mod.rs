@@ -105,6 +105,7 @@ fn options(a: &ModelArgs) -> Options {
         max_addends: a.max_addends.unwrap_or(d.max_addends),
         frames: a.frames,
         internal_parameters: a.internal_parameters,
+        deadline_ms: a.deadline.map(|s| (s * 1000.0).round() as u64),
         ..d
     }
 }
@@ -468,6 +469,17 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         "identities applied: {}; identical expressions: {}; cancelled addends dropped: {}",
         st.identities, st.identical_expressions, st.dropped_addends
     );
+    if !st.reduction_limited.is_empty() {
+        let _ = writeln!(
+            out,
+            "reductions cut short by a limit (still exact, less reduced): {}",
+            st.reduction_limited
+                .iter()
+                .map(|l| format!("{} ({})", l.name, l.limit))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
     let ap = st.approximations;
     let _ = writeln!(
         out,

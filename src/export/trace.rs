@@ -48,7 +48,8 @@ pub fn trace(model: &mut Model, name: &str) -> Result<Trace> {
         .expression(name)
         .ok_or_else(|| Error::UnknownExpression(name.to_string()))?;
     let developed = e.developed.clone();
-    let (reduced, stats, steps) = trig::eliminate_traced(&developed, &mut model.symbols);
+    let limits = model.limits();
+    let (reduced, stats, steps) = trig::eliminate_traced(&developed, &mut model.symbols, &limits);
     let mut counts: BTreeMap<&'static str, usize> = BTreeMap::new();
     let m: &Model = model;
     let steps: Vec<TraceStep> = steps

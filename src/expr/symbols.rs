@@ -80,6 +80,11 @@ impl Symbols {
         &self.angles[n as usize]
     }
 
+    /// Angles interned so far (the angle table's size).
+    pub fn angle_count(&self) -> usize {
+        self.angles.len()
+    }
+
     /// Whether a canonical angle is interned already.
     pub fn knows_angle(&self, a: &Angle) -> bool {
         self.angle_index.contains_key(&a.key())

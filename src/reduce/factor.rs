@@ -7,14 +7,15 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Mono, Poly, Symbols, VarId};
 use crate::graph::{Graph, NodeId};
 use crate::horner::{horner, Sum};
-/// Most normalised sub-sums remembered (a memory bound; beyond it equal sub-sums still share nodes by
-/// hash-consing).
-const MAX_MEMO: usize = 1 << 20;
+use crate::limits::Limits;
 
 pub struct Factorer<'a> {
     pub graph: Graph,
     symbols: &'a Symbols,
     memo: FxHashMap<Vec<(Mono, u64)>, NodeId>,
+    /// `Limits::max_memo` (past it equal sub-sums still share nodes by hash-consing) and `max_depth`.
+    max_memo: usize,
+    max_depth: usize,
 }
 
 fn key(p: &[(Mono, f64)]) -> Vec<(Mono, u64)> {
@@ -24,11 +25,13 @@ fn key(p: &[(Mono, f64)]) -> Vec<(Mono, u64)> {
 }
 
 impl<'a> Factorer<'a> {
-    pub fn new(symbols: &'a Symbols) -> Self {
+    pub fn new(symbols: &'a Symbols, limits: &Limits) -> Self {
         Factorer {
             graph: Graph::new(),
             symbols,
             memo: FxHashMap::default(),
+            max_memo: limits.max_memo,
+            max_depth: limits.max_depth,
         }
     }
 
@@ -105,7 +108,7 @@ impl<'a> Factorer<'a> {
             return n;
         }
         let node = horner(self, terms, depth);
-        if self.memo.len() < MAX_MEMO {
+        if self.memo.len() < self.max_memo {
             self.memo.insert(k, node);
         }
         node
@@ -141,6 +144,10 @@ impl Sum for Factorer<'_> {
             .map(|t| self.build_terms(std::slice::from_ref(t), 0))
             .collect();
         self.graph.sum(&parts)
+    }
+
+    fn max_depth(&self) -> usize {
+        self.max_depth
     }
 
     fn part(&mut self, terms: Vec<Self::Term>, depth: usize) -> NodeId {

@@ -11,7 +11,7 @@ use crate::develop::{Progress, Selection};
 use crate::error::{Error, Result};
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::Poly;
-pub use crate::forms::{Choice, Output, OutputCode, PhaseCounts, Reduction};
+pub use crate::forms::{Choice, Limited, Output, OutputCode, PhaseCounts, Reduction};
 use crate::graph::NodeId;
 use crate::model::Model;
 use crate::stats::{self, Counts};
@@ -59,20 +59,40 @@ pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress
 
 fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Result<Model> {
     let mut m = model.clone();
+    m.timed(|m| reduce_timed(m, o, progress))?;
+    Ok(m)
+}
+
+/// The reduction of `m` in place, under its limits and this call's deadline.
+fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<()> {
     m.develop_selection(&o.develop, &mut |what, d, t| progress(what, d, t))?;
     let developed = stats::flat_total(m.expressions.iter().map(|e| &e.developed), &m.symbols);
     let total = m.expressions.len();
     let mut identities = 0;
+    let mut limited = Vec::new();
+    let limits = m.limits();
     for i in 0..total {
         if !progress("trig", i, total) {
             return Err(Error::Cancelled(m.expressions[i].name.clone()));
         }
-        let (p, st) = if o.trig {
-            trig::eliminate(&m.expressions[i].developed, &mut m.symbols)
+        let (p, st) = if o.trig && !limits.past_deadline() {
+            trig::eliminate(&m.expressions[i].developed, &mut m.symbols, &limits)
+        } else if o.trig {
+            let st = trig::TrigStats {
+                limited: Some("deadline"),
+                ..Default::default()
+            };
+            (m.expressions[i].developed.clone(), st)
         } else {
             (m.expressions[i].developed.clone(), Default::default())
         };
         identities += st.identities;
+        if let Some(limit) = st.limited {
+            limited.push(Limited {
+                name: m.expressions[i].name.clone(),
+                limit,
+            });
+        }
         m.expressions[i].reduced = Some(p);
     }
     progress("trig", total, total);
@@ -109,11 +129,11 @@ fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Res
     // are all developed (their entries are those expressions, or sums of them times rates)
     let mut closed: Vec<(Output, Vec<Poly>)> = Vec::new();
     for o in Output::ALL.into_iter().chain(Output::CLOSURE) {
-        if outputs::closed_available(&m, o) {
-            closed.push((o, outputs::closed_polys(&mut m, o)));
+        if outputs::closed_available(m, o) {
+            closed.push((o, outputs::closed_polys(m, o)));
         }
     }
-    let mut f = factor::Factorer::new(&m.symbols);
+    let mut f = factor::Factorer::new(&m.symbols, &limits);
     let mut roots: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
     let n_expr = roots.len();
     for (_, polys) in &closed {
@@ -135,7 +155,7 @@ fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Res
         addends: after_identical.addends,
         ops: gc,
     };
-    outputs::choose_all(&mut m, &graph, &closed_nodes)?;
+    outputs::choose_all(m, &graph, &closed_nodes)?;
     progress("graph", 1, 1);
     let newton_euler = m.graph.counts(&m.tau, &m.symbols);
     m.reduction = Some(Reduction {
@@ -164,11 +184,12 @@ fn reduce_untallied(model: &Model, o: &ReduceOptions, progress: Progress) -> Res
         ],
         identities,
         identical_expressions: identical,
+        limited,
         graph,
         nodes,
         newton_euler,
     });
-    Ok(m)
+    Ok(())
 }
 
 /// Reduce a model: `reduce(&Model, &ReduceOptions) -> Result<Model>`.

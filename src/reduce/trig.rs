@@ -15,6 +15,7 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::poly::CANCEL_TOL;
 use crate::expr::symbols::Trig;
 use crate::expr::{Mono, Poly, Symbols, VarId};
+use crate::limits::Limits;
 use crate::numeric::Rule;
 use std::collections::VecDeque;
 
@@ -50,9 +51,6 @@ pub struct Step {
     pub united: Vec<(Mono, f64)>,
 }
 
-/// Most alternations of the exact and the unequal-coefficient stages.
-pub const MAX_ROUNDS: usize = 10_000;
-
 /// Most steps a trace keeps (the elimination goes on; the trace says it was cut).
 pub const MAX_TRACE: usize = 20_000;
 
@@ -71,6 +69,12 @@ struct Work<'a> {
     trace: Option<Vec<Step>>,
     /// `Rewrite::equated` of the rewrite being formed.
     equated: usize,
+    /// Rounds, angle-table size and deadline (`Limits`).
+    limits: Limits,
+    /// An identity was not applied because its angle would outgrow the angle table.
+    refused: bool,
+    /// The deadline passed: no more rewrites (what is done stays, every rewrite keeps the value).
+    stopped: bool,
 }
 
 /// The factors an identity leaves alone (non-trigonometric ones) and the angles with their total degree: the
@@ -126,14 +130,19 @@ impl Work<'_> {
         y: u32,
         sign: f64,
         sine: bool,
-    ) -> (f64, Option<VarId>) {
+    ) -> Option<(f64, Option<VarId>)> {
         let key = (x, y, sign > 0.0, sine);
         if let Some(&r) = self.combo_cache.get(&key) {
-            return r;
+            return Some(r);
         }
         let (a, gridded) = self.symbols.angle(x).combine(self.symbols.angle(y), sign);
+        let new = !a.is_constant() && !self.symbols.knows_angle(&a.clone().canonical().0);
+        if new && self.symbols.angle_count() >= self.limits.max_angles {
+            self.refused = true;
+            return None;
+        }
         // an angle moved onto the grid is counted once, when it first becomes a variable
-        if gridded > 0 && (a.is_constant() || !self.symbols.knows_angle(&a.clone().canonical().0)) {
+        if gridded > 0 && (a.is_constant() || new) {
             crate::numeric::note(crate::numeric::Rule::Gridded, gridded);
         }
         let t = if sine {
@@ -146,7 +155,7 @@ impl Work<'_> {
             Trig::Const(c) => (c, None),
         };
         self.combo_cache.insert(key, r);
-        r
+        Some(r)
     }
 
     /// k1 sin²x + k2 cos²x (times rest).
@@ -173,7 +182,7 @@ impl Work<'_> {
         ])
     }
 
-    /// a * f(x + y) + b * f(x - y) (times rest), f = sin or cos.
+    /// a * f(x + y) + b * f(x - y) (times rest), f = sin or cos; None when an angle would outgrow the table.
     #[allow(clippy::too_many_arguments)]
     fn sum_difference(
         &mut self,
@@ -184,21 +193,24 @@ impl Work<'_> {
         b: f64,
         sine: bool,
         scale: f64,
-    ) -> Vec<(Mono, f64)> {
+    ) -> Option<Vec<(Mono, f64)>> {
         let mut add = Vec::new();
         for (coef, sign) in [(a, 1.0), (b, -1.0)] {
             if coef.abs() <= COEF_EQ_TOL * scale {
                 self.equated += usize::from(coef != 0.0);
                 continue;
             }
-            let (s, var) = self.trig_of_combination(x, y, sign, sine);
+            let Some((s, var)) = self.trig_of_combination(x, y, sign, sine) else {
+                self.equated = 0;
+                return None;
+            };
             match var {
                 Some(v) => add.push((rest.mul(&Mono::var(v, 1)), s * coef)),
                 None if s != 0.0 => add.push((rest.clone(), s * coef)),
                 None => {}
             }
         }
-        add
+        Some(add)
     }
 
     /// The identity that applies to addend `m` (coefficient k) and some partner, from either side of the pair;
@@ -274,7 +286,7 @@ impl Work<'_> {
                         } else {
                             "sin sum/difference split"
                         };
-                        let add = self.sum_difference(
+                        let Some(add) = self.sum_difference(
                             &rest,
                             x,
                             y,
@@ -282,7 +294,9 @@ impl Work<'_> {
                             (k - k2) / 2.0,
                             true,
                             scale.max(k2.abs()),
-                        );
+                        ) else {
+                            continue;
+                        };
                         return Some(Rewrite {
                             identity,
                             remove: [m.clone(), partner],
@@ -313,7 +327,7 @@ impl Work<'_> {
                         } else {
                             "cos sum/difference split"
                         };
-                        let add = self.sum_difference(
+                        let Some(add) = self.sum_difference(
                             &rest,
                             a1,
                             a2,
@@ -321,7 +335,9 @@ impl Work<'_> {
                             (kcc + kss) / 2.0,
                             false,
                             scale.max(k2.abs()),
-                        );
+                        ) else {
+                            continue;
+                        };
                         return Some(Rewrite {
                             identity,
                             remove: [m.clone(), partner],
@@ -395,7 +411,13 @@ impl Work<'_> {
     /// Exact identities until none applies (every pair is found from either addend, so only addends created
     /// since need another look).
     fn run_exact(&mut self) {
+        let mut looked = 0usize;
         while let Some(m) = self.queue.pop_front() {
+            looked += 1;
+            if looked.is_multiple_of(DEADLINE_EVERY) && self.limits.past_deadline() {
+                self.stopped = true;
+                return;
+            }
             let Some(&k) = self.map.get(&m) else { continue };
             if let Some(r) = self.rewrite_for(&m, k, true) {
                 self.apply(r);
@@ -408,7 +430,11 @@ impl Work<'_> {
         let mut keys: Vec<Mono> = self.map.keys().cloned().collect();
         keys.sort_unstable();
         let mut any = false;
-        for m in keys {
+        for (looked, m) in keys.into_iter().enumerate() {
+            if looked % DEADLINE_EVERY == DEADLINE_EVERY - 1 && self.limits.past_deadline() {
+                self.stopped = true;
+                return false;
+            }
             let Some(&k) = self.map.get(&m) else { continue };
             if let Some(r) = self.rewrite_for(&m, k, false) {
                 self.apply(r);
@@ -430,7 +456,7 @@ impl Work<'_> {
         }
     }
 
-    fn new<'s>(p: &Poly, symbols: &'s mut Symbols) -> Work<'s> {
+    fn new<'s>(p: &Poly, symbols: &'s mut Symbols, limits: &Limits) -> Work<'s> {
         let mut keys: Vec<Mono> = p.terms.iter().map(|t| t.0.clone()).collect();
         keys.sort_unstable();
         let mut groups: FxHashMap<Vec<u32>, u32> = FxHashMap::default();
@@ -447,6 +473,9 @@ impl Work<'_> {
             combo_cache: FxHashMap::default(),
             trace: None,
             equated: 0,
+            limits: *limits,
+            refused: false,
+            stopped: false,
         }
     }
 }
@@ -455,31 +484,58 @@ impl Work<'_> {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct TrigStats {
     pub identities: usize,
+    /// The limit that kept the elimination from its fixed point: "rounds" (`Limits::max_rounds`), "angles"
+    /// (an identity not applied, `Limits::max_angles`) or "deadline"; None when it reached it. The result is
+    /// right either way (every rewrite keeps the value), only possibly less reduced.
+    pub limited: Option<&'static str>,
 }
 
-/// Eliminate the identities from `p` to a fixed point.
-pub fn eliminate(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats) {
-    let (r, s, _) = run(p, symbols, false);
+/// Addends looked at between two looks at the clock.
+const DEADLINE_EVERY: usize = 1024;
+
+/// Eliminate the identities from `p` to a fixed point, under `limits` (rounds, angle table, deadline).
+pub fn eliminate(p: &Poly, symbols: &mut Symbols, limits: &Limits) -> (Poly, TrigStats) {
+    let (r, s, _) = run(p, symbols, limits, false);
     (r, s)
 }
 
 /// `eliminate` with the sequence of identity applications (at most `MAX_TRACE` kept).
-pub fn eliminate_traced(p: &Poly, symbols: &mut Symbols) -> (Poly, TrigStats, Vec<Step>) {
-    run(p, symbols, true)
+pub fn eliminate_traced(
+    p: &Poly,
+    symbols: &mut Symbols,
+    limits: &Limits,
+) -> (Poly, TrigStats, Vec<Step>) {
+    run(p, symbols, limits, true)
 }
 
-fn run(p: &Poly, symbols: &mut Symbols, traced: bool) -> (Poly, TrigStats, Vec<Step>) {
-    let mut w = Work::new(p, symbols);
+fn run(
+    p: &Poly,
+    symbols: &mut Symbols,
+    limits: &Limits,
+    traced: bool,
+) -> (Poly, TrigStats, Vec<Step>) {
+    let mut w = Work::new(p, symbols, limits);
     if traced {
         w.trace = Some(Vec::new());
     }
     // every rewrite removes factors, so the loop ends; the rounds are bounded anyway (egg-style limits)
-    for _ in 0..MAX_ROUNDS {
+    let mut fixed = false;
+    for _ in 0..limits.max_rounds {
         w.run_exact();
-        if !w.run_unequal() {
+        if w.stopped || !w.run_unequal() {
+            fixed = !w.stopped;
             break;
         }
     }
+    let limited = if w.stopped {
+        Some("deadline")
+    } else if !fixed {
+        Some("rounds")
+    } else if w.refused {
+        Some("angles")
+    } else {
+        None
+    };
     let applied = w.applied;
     let trace = w.trace.take().unwrap_or_default();
     let mut terms: Vec<(Mono, f64)> = w.map.into_iter().collect();
@@ -488,6 +544,7 @@ fn run(p: &Poly, symbols: &mut Symbols, traced: bool) -> (Poly, TrigStats, Vec<S
         Poly { terms },
         TrigStats {
             identities: applied,
+            limited,
         },
         trace,
     )
@@ -495,7 +552,7 @@ fn run(p: &Poly, symbols: &mut Symbols, traced: bool) -> (Poly, TrigStats, Vec<S
 
 /// A pair of addends that an identity above still matches (any coefficients), if there is one.
 pub fn applicable(p: &Poly, symbols: &mut Symbols) -> Option<String> {
-    let mut w = Work::new(p, symbols);
+    let mut w = Work::new(p, symbols, &Limits::default());
     let mut keys: Vec<Mono> = w.map.keys().cloned().collect();
     keys.sort_unstable();
     for m in keys {

@@ -84,6 +84,27 @@ describe('options', () => {
     sym.generate(PUMA, { maxAddends: 1000 }).free();
   });
 
+  test('deadlineMs: a deadline of 0 ms leaves every expression "not developed" with reason "deadline"', () => {
+    for (const v of [1.5, -1, NaN, Infinity, 2e12]) {
+      const e = thrown(() => sym.generate(PUMA, { deadlineMs: v }));
+      assert.ok(e instanceof RangeError, `${v}: ${e}`);
+      assertPlain(e, /^generate: options\.deadlineMs must be an integer of milliseconds from 0 to 1e12/);
+    }
+    assert.ok(thrown(() => sym.generate(PUMA, { deadlineMs: '5' })) instanceof TypeError);
+    const m = sym.generate(PUMA, { deadlineMs: 0 });
+    const r = sym.reduce(m);
+    const ex = r.expressions();
+    assert.ok(ex.length > 0 && ex.every((e) => e.status === 'not developed' && e.reason === 'deadline'), JSON.stringify(ex.slice(0, 3)));
+    assert.match(ex[0].message, /deadline of 0 ms reached before/);
+    assert.deepEqual(r.stats().reductionLimited, []);
+    // the recursion stands in: the same torques as the model without a deadline
+    const free = sym.generate(PUMA);
+    const q = Float64Array.from([0.1, -0.4, 0.7, 0.2, -0.3, 0.5]);
+    const a = r.eval(q, q, q).tau, b = free.eval(q, q, q).tau;
+    for (let i = 0; i < 6; i++) assert.ok(Math.abs(a[i] - b[i]) <= 1e-9 * Math.max(1, Math.abs(b[i])), `tau ${i}`);
+    for (const x of [m, r, free]) x.free();
+  });
+
   test('wrongly typed options name the key', () => {
     const cases = [
       [{ symbolic: 1 }, /options\.symbolic must be a boolean, got the number 1/],
