@@ -144,18 +144,48 @@ impl Builder<'_> {
             let t3 = self.cross(w, t2);
             return self.vadd(t1, t3);
         }
+        let u = self.u_matrix(w, wd);
+        self.rot(&u, x)
+    }
+
+    /// Khalil's U = [w']x + [w]x [w]x: U_ij = w_i w_j - d_ij |w|^2 + [w']x_ij.
+    pub(crate) fn u_matrix(&mut self, w: V, wd: V) -> [V; 3] {
         let sq = w.map(|a| self.g.mul(a, a));
         let p = |b: &mut Self, i: usize, j: usize| b.g.mul(w[i], w[j]);
         let (xy, xz, yz) = (p(self, 0, 1), p(self, 0, 2), p(self, 1, 2));
         let d0 = self.g.add(sq[1], sq[2]);
         let d1 = self.g.add(sq[0], sq[2]);
         let d2 = self.g.add(sq[0], sq[1]);
-        let u = [
+        [
             [self.g.neg(d0), self.g.sub(xy, wd[2]), self.g.add(xz, wd[1])],
             [self.g.add(xy, wd[2]), self.g.neg(d1), self.g.sub(yz, wd[0])],
             [self.g.sub(xz, wd[1]), self.g.add(yz, wd[0]), self.g.neg(d2)],
-        ];
-        self.rot(&u, x)
+        ]
+    }
+
+    /// J w' + w x (J w) written linear in J's entries (i, j, k cyclic):
+    /// N_i = J_ii w'_i - J_ij U_ki + J_ik U_ji + J_jk (w_j^2 - w_k^2) + (J_kk - J_jj) w_j w_k,
+    /// over the entries of U (shared with the body's force and its children's accelerations) and products of w.
+    /// For a full symbolic J: 15 multiplications and 18 additions instead of 24 and 18.
+    pub(crate) fn euler_linear(&mut self, w: V, wd: V, j: &[V; 3]) -> V {
+        let u = self.u_matrix(w, wd);
+        [0, 1, 2].map(|i| {
+            let (jj, k) = ((i + 1) % 3, (i + 2) % 3);
+            let t0 = self.g.mul(j[i][i], wd[i]);
+            let t1 = self.g.mul(j[i][jj], u[k][i]);
+            let t2 = self.g.mul(j[i][k], u[jj][i]);
+            let sj = self.g.mul(w[jj], w[jj]);
+            let sk = self.g.mul(w[k], w[k]);
+            let dsq = self.g.sub(sj, sk);
+            let t3 = self.g.mul(j[jj][k], dsq);
+            let dj = self.g.sub(j[k][k], j[jj][jj]);
+            let wjk = self.g.mul(w[jj], w[k]);
+            let t4 = self.g.mul(dj, wjk);
+            let a = self.g.sub(t0, t1);
+            let a = self.g.add(a, t2);
+            let a = self.g.add(a, t3);
+            self.g.add(a, t4)
+        })
     }
 
     /// Rotation (as graph nodes) and position of a body's frame in its parent body's frame.

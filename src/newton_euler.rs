@@ -21,18 +21,74 @@ pub struct NewtonEuler {
 /// Build the recursion for `robot`. `symbolic`: inertial parameters and g are variables. `gravity`: false
 /// leaves gravity out (for the Coriolis vector and the columns of H).
 pub fn build(robot: &Robot, symbolic: bool, gravity: bool, symbols: &mut Symbols) -> NewtonEuler {
-    build_variant(robot, symbolic, gravity, false, symbols)
+    build_variant(
+        robot,
+        symbolic,
+        gravity,
+        Formulation::DIRECT,
+        &|_| false,
+        symbols,
+    )
 }
 
-/// `build` with a choice of formulation: `u_form` computes w' x p + w x (w x p) as U p with Khalil's
-/// U = [w']x + [w]x [w]x (products of w shared by a body's force and its children's accelerations).
+/// How the recursion writes its products (every formulation computes the same values; the cheapest is kept
+/// per output).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Formulation {
+    /// w' x p + w x (w x p) as U p with Khalil's U = [w']x + [w]x [w]x (products of w shared by a body's
+    /// force and its children's accelerations).
+    pub u_form: bool,
+    /// How each body's J w' + w x (J w) is written.
+    pub moment: Moment,
+}
+
+/// The form of a body's moment J w' + w x (J w).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Moment {
+    /// J w' and J w, then a cross product.
+    Classic,
+    /// Linear in J's entries over U's entries and products of w (`Builder::euler_linear`): 15 multiplications
+    /// instead of 24 for a full J, the same additions.
+    Linear,
+    /// Per body, the cheaper of the two given what the recursion computes anyway (where J is sparse or w has
+    /// zeros, the classic form can need fewer additions).
+    PerBody,
+}
+
+impl Formulation {
+    pub const DIRECT: Formulation = Formulation {
+        u_form: false,
+        moment: Moment::Classic,
+    };
+    /// The formulations that compete, the direct one first (it wins ties).
+    pub const ALL: [Formulation; 4] = [
+        Formulation::DIRECT,
+        Formulation {
+            u_form: true,
+            moment: Moment::Classic,
+        },
+        Formulation {
+            u_form: false,
+            moment: Moment::PerBody,
+        },
+        Formulation {
+            u_form: true,
+            moment: Moment::PerBody,
+        },
+    ];
+}
+
+/// `build` in a chosen formulation, with the joint rates `is_zero` says are zero left out (h_G at q' = q'' = 0,
+/// n and h at q'' = 0), so the choices of `Moment::PerBody` are made on the graph the output needs.
 pub fn build_variant(
     robot: &Robot,
     symbolic: bool,
     gravity: bool,
-    u_form: bool,
+    form: Formulation,
+    is_zero: &dyn Fn(&Var) -> bool,
     symbols: &mut Symbols,
 ) -> NewtonEuler {
+    let u_form = form.u_form;
     let n = robot.bodies.len();
     let mut b = Builder {
         g: Graph::new(),
@@ -73,8 +129,9 @@ pub fn build_variant(
     let mut vd: Vec<V> = Vec::with_capacity(n);
     for (k, body) in robot.bodies.iter().enumerate() {
         let d = body.drive;
-        let dq = b.var(Var::Dq(d.dof as u16));
-        let ddq = b.var(Var::Ddq(d.dof as u16));
+        let rate = |b: &mut Builder, v: Var| if is_zero(&v) { zero } else { b.var(v) };
+        let dq = rate(&mut b, Var::Dq(d.dof as u16));
+        let ddq = rate(&mut b, Var::Ddq(d.dof as u16));
         let qd = b.scale(d.multiplier, dq);
         let qdd = b.scale(d.multiplier, ddq);
         let axis = b.const_vec(body.axis);
@@ -120,24 +177,57 @@ pub fn build_variant(
         vd.push(vdk);
     }
 
-    // backward recursion
+    // backward recursion: F = M v' + w' x MS + w x (w x MS);  N = J w' + w x (J w) + MS x v'
     let mut f: Vec<V> = vec![[zero; 3]; n];
     let mut m: Vec<V> = vec![[zero; 3]; n];
     for k in 0..n {
-        let (j, ms, mass) = inertia[k];
-        // F = M v' + w' x MS + w x (w x MS);  N = J w' + w x (J w) + MS x v'
+        let (_, ms, mass) = inertia[k];
         let fa = b.vscale(vd[k], mass);
         let ums = b.u_times(u_form, w[k], wd[k], ms);
-        let fk = b.vadd(fa, ums);
-        let jwd = b.rot(&j, wd[k]);
-        let jw = b.rot(&j, w[k]);
-        let gyro = b.cross(w[k], jw);
+        f[k] = b.vadd(fa, ums);
+    }
+    let force_used = forces_used(robot);
+    for k in 0..n {
+        let (j, ms, _) = inertia[k];
+        let classic = |b: &mut Builder| {
+            let jwd = b.rot(&j, wd[k]);
+            let jw = b.rot(&j, w[k]);
+            let gyro = b.cross(w[k], jw);
+            b.vadd(jwd, gyro)
+        };
+        let nsum = match form.moment {
+            Moment::Classic => classic(&mut b),
+            Moment::Linear => b.euler_linear(w[k], wd[k], &j),
+            Moment::PerBody => {
+                // what each form adds to the nodes the joint forces need anyway (the rejected form stays
+                // unreachable); the linear one only where it costs no addition more
+                let a = classic(&mut b);
+                let l = b.euler_linear(w[k], wd[k], &j);
+                let forces = (0..n).filter(|&i| force_used[i]).map(|i| &f[i]);
+                let mut known: Vec<NodeId> = [&w[..], &wd[..], &vd[..], &m[..k]]
+                    .into_iter()
+                    .flatten()
+                    .chain(forces)
+                    .flatten()
+                    .copied()
+                    .collect();
+                let base = known.len();
+                known.extend(a);
+                let ca = b.g.counts(&known, b.s);
+                known.truncate(base);
+                known.extend(l);
+                let cl = b.g.counts(&known, b.s);
+                if cl.add <= ca.add && !crate::recursive::cheaper(ca, cl) {
+                    l
+                } else {
+                    a
+                }
+            }
+        };
         let msv = b.cross(ms, vd[k]);
-        let nsum = b.vadd(jwd, gyro);
         let nk = b.vadd(nsum, msv);
-        b.name_vec(fk, &format!("F{}", k + 1));
+        b.name_vec(f[k], &format!("F{}", k + 1));
         b.name_vec(nk, &format!("N{}", k + 1));
-        f[k] = fk;
         m[k] = nk;
     }
     let mut tau_body = vec![zero; n];
@@ -174,4 +264,16 @@ pub fn build_variant(
         tau,
         param_values,
     }
+}
+
+/// Which bodies' total forces f the joint forces depend on: a prismatic joint's own, and every force that reaches
+/// its parent's moment through a non-zero joint offset (p x R f) or its parent's force when that is used.
+fn forces_used(robot: &Robot) -> Vec<bool> {
+    let mut used: Vec<bool> = Vec::with_capacity(robot.bodies.len());
+    // children come after their parents, so a parent's answer is known first
+    for body in &robot.bodies {
+        let through_parent = body.parent.is_some_and(|p| body.pos != [0.0; 3] || used[p]);
+        used.push(body.kind == JointKind::Prismatic || through_parent);
+    }
+    used
 }

@@ -183,19 +183,21 @@ fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>
     }
 }
 
-/// The recursion (with or without gravity, the variables `zero` set to 0) in the cheaper of its two
-/// formulations (direct, or with the U matrix).
+/// The recursion (with or without gravity, the variables `zero` set to 0) in the cheapest of its
+/// formulations (`newton_euler::Formulation::ALL`; the first wins ties).
 fn best_recursion(
     model: &mut Source,
     gravity: bool,
     zero: impl Fn(&Var) -> bool,
 ) -> (Graph, Vec<NodeId>) {
-    let forms = [false, true].map(|u_form| {
+    let mut best: Option<((Graph, Vec<NodeId>), OpCounts)> = None;
+    for form in newton_euler::Formulation::ALL {
         let ne = newton_euler::build_variant(
             model.robot,
             model.symbolic,
             gravity,
-            u_form,
+            form,
+            &zero,
             model.symbols,
         );
         let s = &*model.symbols;
@@ -203,14 +205,11 @@ fn best_recursion(
             .graph
             .specialise(&ne.tau, s, |v| zero(s.var(v)).then_some(0.0));
         let c = g.0.counts(&g.1, s);
-        (g, c)
-    });
-    let [(direct, dc), (u, uc)] = forms;
-    if cheaper(dc, uc) {
-        direct
-    } else {
-        u
+        if best.as_ref().is_none_or(|(_, bc)| !cheaper(*bc, c)) {
+            best = Some((g, c));
+        }
     }
+    best.expect("at least one formulation").0
 }
 
 /// C = (1/2) dn/dq' from the graph of n (n is quadratic in q', so C q' = n and C_ij = sum_k c_ijk q'_k with the

@@ -1,0 +1,81 @@
+//! Where the operations of a robot's Newton-Euler recursion go, stage by stage (a measurement aid for
+//! `scripts/bench.sh`'s figures): `cargo run --release --example ops_by_stage -- puma560 [--symbolic]`.
+//!
+//! For each framing that competes (`recursive::framed`) and each formulation (direct, U matrix) it prints the
+//! mul/add added by each stage of the graph: angular velocity and acceleration (w, w'),
+//! linear acceleration (v'), the body's force F and moment N, the backward recursion (f, n), and the projection
+//! on the joint axis (P). A stage's figure is what computing it adds to the stages above it. `--opt`: after
+//! `graph_opt` (names follow the rebuilt nodes); `--no-gravity`: the recursion without gravity.
+
+use symdyn::expr::Symbols;
+use symdyn::graph::NodeId;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let name = args.first().map(String::as_str).unwrap_or("puma560");
+    let symbolic = args.iter().any(|a| a == "--symbolic");
+    let gravity = !args.iter().any(|a| a == "--no-gravity");
+    let optimised = args.iter().any(|a| a == "--opt");
+    let text = match symdyn::bundled::robot(name) {
+        Some(t) => t.to_string(),
+        None => std::fs::read_to_string(name).unwrap_or_else(|e| panic!("{name}: {e}")),
+    };
+    let options = symdyn::Options {
+        symbolic,
+        ..Default::default()
+    };
+    let robot = symdyn::robot::urdf::robot_from_urdf_snapped(
+        &text,
+        options.gravity,
+        options.mimic,
+        options.snap_angles,
+    )
+    .expect("robot");
+    let (main, alts) = symdyn::recursive::framed(robot, &options);
+    let stages: [(&str, &[&str]); 6] = [
+        ("w, w'", &["w", "wd"]),
+        ("v'", &["vd"]),
+        ("F", &["F"]),
+        ("N", &["N"]),
+        ("f, n", &["f", "n"]),
+        ("P", &["P"]),
+    ];
+    for (fi, r) in std::iter::once(&main).chain(alts.iter()).enumerate() {
+        for form in symdyn::newton_euler::Formulation::ALL {
+            let mut s = Symbols::default();
+            let ne =
+                symdyn::newton_euler::build_variant(r, symbolic, gravity, form, &|_| false, &mut s);
+            let (opt, tau) = if optimised {
+                symdyn::graph_opt::optimise(ne.graph.clone(), ne.tau.clone(), &s)
+            } else {
+                (ne.graph.clone(), ne.tau.clone())
+            };
+            let g = &opt;
+            // only what the joint forces need (a named node may be computed for nothing, e.g. f1)
+            let needed = g.reachable(&tau);
+            let mut acc: Vec<NodeId> = Vec::new();
+            let mut prev = (0, 0);
+            let mut line = format!(
+                "framing {fi} {:<15}",
+                format!("{}{:?}", if form.u_form { "U " } else { "" }, form.moment)
+            );
+            for (label, prefixes) in stages {
+                for (&id, n) in &g.names {
+                    let stem = n.trim_end_matches(['x', 'y', 'z']);
+                    let stem = stem.trim_end_matches(|c: char| c.is_ascii_digit());
+                    if prefixes.contains(&stem) && needed[id as usize] {
+                        acc.push(id);
+                    }
+                }
+                if label == "P" {
+                    acc.extend(&tau);
+                }
+                let c = g.counts(&acc, &s);
+                line += &format!(" | {label} {}/{}", c.mul - prev.0, c.add - prev.1);
+                prev = (c.mul, c.add);
+            }
+            line += &format!(" | total {}/{}", prev.0, prev.1);
+            println!("{line}");
+        }
+    }
+}
