@@ -206,6 +206,8 @@ fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
         options.snap_angles,
     )?;
     let (robot, frame_alternatives) = crate::recursive::framed(robot, options);
+    // the frames' approximations, once, for the framing the graph is built in
+    crate::numeric::note_all(robot.frame_approximations);
     let mut symbols = Symbols::default();
     if options.base_params {
         // the base parameters come from the standard model's regressor

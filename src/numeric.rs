@@ -60,6 +60,12 @@ pub enum Rule {
     Rounded,
     /// `RIGHT_ANGLE_TOL` or `--snap-angles`: an angle that is not a multiple of pi/2 in f64 taken as one.
     Snapped,
+    /// `FRAME_LINE_TOL` or `FRAME_ROUND`: in the internal frames' algebra, axes that are not parallel taken as
+    /// parallel, a common normal that is not zero taken as zero, a rotation entry or position that is not 0 or
+    /// +-1 taken as one.
+    FrameSnapped,
+    /// `FRAME_DIGITS`: a number of the internal frames' algebra changed by rounding to 12 significant digits.
+    FrameRounded,
 }
 
 /// How many numbers were taken for an exact zero, an exact equality or an exact right angle, by tolerance.
@@ -79,6 +85,13 @@ pub struct Approximations {
     /// Angles taken as a multiple of pi/2 that are not one in f64: rpy angles within `--snap-angles`, sines
     /// and cosines of constant angles within `RIGHT_ANGLE_TOL` (`RIGHT_ANGLE_TOL`).
     pub snapped: usize,
+    /// Numbers of the internal frames taken as exact: near-parallel axes as parallel, near-zero normals as
+    /// zero, rotation entries and positions within `FRAME_ROUND` of 0 or +-1 as those (`FRAME_LINE_TOL`,
+    /// `FRAME_ROUND`), in the framing the model keeps.
+    pub frames_snapped: usize,
+    /// Numbers of the internal frames (rotations, positions, moved inertial parameters, the parameter map)
+    /// changed by rounding to `FRAME_DIGITS` significant digits, in the framing the model keeps.
+    pub frames_rounded: usize,
 }
 
 impl Approximations {
@@ -89,6 +102,8 @@ impl Approximations {
             gridded: self.gridded + o.gridded,
             rounded: self.rounded + o.rounded,
             snapped: self.snapped + o.snapped,
+            frames_snapped: self.frames_snapped + o.frames_snapped,
+            frames_rounded: self.frames_rounded + o.frames_rounded,
         }
     }
 
@@ -99,6 +114,8 @@ impl Approximations {
             Rule::Gridded => &mut self.gridded,
             Rule::Rounded => &mut self.rounded,
             Rule::Snapped => &mut self.snapped,
+            Rule::FrameSnapped => &mut self.frames_snapped,
+            Rule::FrameRounded => &mut self.frames_rounded,
         };
         *c += n;
     }
@@ -134,6 +151,8 @@ thread_local! {
                 gridded: 0,
                 rounded: 0,
                 snapped: 0,
+                frames_snapped: 0,
+                frames_rounded: 0,
             },
         })
     };
@@ -148,6 +167,16 @@ pub fn note(rule: Rule, n: usize) {
             t.set(v);
         });
     }
+}
+
+/// Count what an earlier, separately tallied piece of work approximated (the internal frames of the robot
+/// a model keeps: computed once per framing tried, counted for the one kept).
+pub fn note_all(a: Approximations) {
+    TALLY.with(|t| {
+        let mut v = t.get();
+        v.approximations = v.approximations.plus(a);
+        t.set(v);
+    });
 }
 
 /// Count `n` addends dropped as cancelled (exactly or within `CANCEL_TOL`) while developing.

@@ -74,6 +74,11 @@ pub fn framed(robot: Robot, options: &crate::model::Options) -> (Robot, Vec<Robo
 
 /// What a choice of frames costs: mul + add of the recursions of P (direct formulation) and/or H.
 pub fn frame_cost(robot: &Robot, symbolic: bool, with_p: bool, with_h: bool) -> usize {
+    // a trial: what its graphs approximate is not the model's
+    crate::numeric::tallied(|| frame_cost_untallied(robot, symbolic, with_p, with_h)).0
+}
+
+fn frame_cost_untallied(robot: &Robot, symbolic: bool, with_p: bool, with_h: bool) -> usize {
     let mut s = Symbols::default();
     let mut total = 0;
     if with_p {

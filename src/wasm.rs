@@ -93,7 +93,7 @@ export interface Counts {
 }
 /** Operation counts of a function. */
 export interface OpCounts { mul: number; add: number; trig: number }
-/** Numbers taken as exact by a tolerance (src/numeric.rs), by tolerance; exact zeros and equalities are not counted. */
+/** Numbers taken as exact by a tolerance (src/numeric.rs), by tolerance; exact zeros and equalities are not counted (`symdyn stats --json` writes frames_snapped, frames_rounded). */
 export interface Approximations {
   /** Addends whose coefficient was non-zero rounding residue after like addends were united, dropped (CANCEL_TOL). */
   cancelled: number;
@@ -105,6 +105,10 @@ export interface Approximations {
   rounded: number;
   /** Angles taken as a multiple of pi/2 that are not one in f64 (--snap-angles / snapAngles, RIGHT_ANGLE_TOL). */
   snapped: number;
+  /** Internal frames: near-parallel axes taken as parallel, near-zero normals as zero, rotation entries and positions within FRAME_ROUND of 0 or ±1 as those (FRAME_LINE_TOL, FRAME_ROUND). */
+  framesSnapped: number;
+  /** Internal frames: numbers changed by rounding to FRAME_DIGITS = 12 significant digits. */
+  framesRounded: number;
 }
 /** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, the deadline (`deadlineMs`), cancelled, or another error. */
 export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "deadline" | "cancelled" | "error";
@@ -135,7 +139,7 @@ export interface Stats {
   chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
   /** Addends that cancelled while developing (each once, where it cancelled). */
   droppedAddends: number;
-  /** Numbers taken as exact by a tolerance (the same fields as `symdyn stats --json`'s approximations). */
+  /** Numbers taken as exact by a tolerance (the fields of `symdyn stats --json`'s approximations, camelCase). */
   approximations: Approximations;
   /** Trigonometric identities applied by reduce. */
   identities: number;
@@ -1000,10 +1004,37 @@ struct JsStats<'a> {
     newton_euler: &'a stats::GraphCounts,
     chosen: Vec<Chosen>,
     dropped_addends: usize,
-    approximations: &'a crate::numeric::Approximations,
+    approximations: JsApproximations,
     identities: usize,
     identical_expressions: usize,
     reduction_limited: &'a [reduce::Limited],
+}
+
+/// `numeric::Approximations` under the JS API's names.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct JsApproximations {
+    cancelled: usize,
+    equated: usize,
+    gridded: usize,
+    rounded: usize,
+    snapped: usize,
+    frames_snapped: usize,
+    frames_rounded: usize,
+}
+
+impl From<crate::numeric::Approximations> for JsApproximations {
+    fn from(a: crate::numeric::Approximations) -> Self {
+        JsApproximations {
+            cancelled: a.cancelled,
+            equated: a.equated,
+            gridded: a.gridded,
+            rounded: a.rounded,
+            snapped: a.snapped,
+            frames_snapped: a.frames_snapped,
+            frames_rounded: a.frames_rounded,
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -1254,7 +1285,7 @@ impl JsModel {
                 })
                 .collect(),
             dropped_addends: st.dropped_addends,
-            approximations: &st.approximations,
+            approximations: st.approximations.into(),
             identities: st.identities,
             identical_expressions: st.identical_expressions,
             reduction_limited: &st.reduction_limited,

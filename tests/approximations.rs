@@ -161,6 +161,8 @@ fn zero_except(name: &str, a: Approximations, nonzero: &[&str]) {
         ("gridded", a.gridded),
         ("rounded", a.rounded),
         ("snapped", a.snapped),
+        ("frames_snapped", a.frames_snapped),
+        ("frames_rounded", a.frames_rounded),
     ];
     for (k, v) in all {
         if nonzero.contains(&k) {
@@ -186,11 +188,24 @@ fn the_numeric_puma_cancels_residue_and_equates_coefficients() {
     // Corke's parameters multiply into coefficients that cancel to rounding residue and identity pairs whose
     // coefficients agree to 1e-16 relative but not bit for bit; its right angles are the f64 of pi/2 exactly
     let r = reduced(PUMA, &Options::default());
-    zero_except("puma560", r.tally.approximations, &["cancelled", "equated"]);
+    // (its internal frames, placed from its axes, round a few numbers of their algebra)
+    zero_except(
+        "puma560",
+        r.tally.approximations,
+        &["cancelled", "equated", "frames_snapped", "frames_rounded"],
+    );
     // the same counts in stats --json
     let json = symdyn::stats::report(&r);
     let a = &json["approximations"];
-    for k in ["cancelled", "equated", "gridded", "rounded", "snapped"] {
+    for k in [
+        "cancelled",
+        "equated",
+        "gridded",
+        "rounded",
+        "snapped",
+        "frames_snapped",
+        "frames_rounded",
+    ] {
         assert!(a[k].is_u64(), "approximations.{k}: {a}");
     }
     assert_eq!(a["equated"], r.tally.approximations.equated);
@@ -277,4 +292,53 @@ fn identities_on_near_equal_coefficients_are_counted() {
         assert_eq!(r.len(), 1, "{r:?}");
         assert_eq!(t.approximations.equated, want, "kc = {kc}");
     }
+}
+
+/// The PUMA 560 with joint 3's axis (parallel to joint 2's) written off by `tilt` rad.
+fn puma_tilted(tilt: &str) -> String {
+    let axis = "<axis xyz=\"0 0 1\"/>";
+    let third = PUMA.match_indices(axis).nth(2).expect("joint 3's axis").0;
+    format!(
+        "{}<axis xyz=\"0 {tilt} 1\"/>{}",
+        &PUMA[..third],
+        &PUMA[third + axis.len()..]
+    )
+}
+
+#[test]
+fn internal_frames_of_axes_off_by_a_tiny_amount_are_counted() {
+    let exact = reduced(PUMA, &Options::default());
+    let tilted = reduced(&puma_tilted("1e-13"), &Options::default());
+    let (a, e) = (tilted.tally.approximations, exact.tally.approximations);
+    // joints 2 and 3 taken as parallel, and the rotation residue of the tilt taken as 0 and 1
+    assert!(a.frames_snapped > e.frames_snapped, "{a:?} against {e:?}");
+    // which makes it the customised model of the exact PUMA: the same developed expressions
+    for (x, y) in tilted.expressions.iter().zip(&exact.expressions) {
+        assert_eq!(x.developed.len(), y.developed.len(), "{}", x.name);
+    }
+    let json = symdyn::stats::report(&tilted);
+    assert_eq!(json["approximations"]["frames_snapped"], a.frames_snapped);
+    // a tilt the tolerances do not take (1e-6 rad) is counted by neither, and the model is larger
+    let real = reduced(&puma_tilted("1e-6"), &Options::default());
+    let r = real.tally.approximations;
+    assert!(r.frames_snapped <= e.frames_snapped, "{r:?} against {e:?}");
+    let size = |m: &Model| {
+        m.expressions
+            .iter()
+            .map(|x| x.developed.len())
+            .sum::<usize>()
+    };
+    assert!(
+        size(&real) > size(&exact),
+        "{} against {}",
+        size(&real),
+        size(&exact)
+    );
+    // in the URDF's frames there is no frame algebra to count
+    let urdf = Options {
+        frames: symdyn::model::Frames::Urdf,
+        ..Options::default()
+    };
+    let u = reduced(&puma_tilted("1e-13"), &urdf).tally.approximations;
+    assert_eq!((u.frames_snapped, u.frames_rounded), (0, 0), "{u:?}");
 }

@@ -484,8 +484,15 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
     let _ = writeln!(
         out,
         "numbers taken as exact by a tolerance (src/numeric.rs): {} cancelled addends, {} coefficients equated, \
-         {} angle numbers gridded, {} constants rounded to 0, {} angles snapped to a multiple of pi/2",
-        ap.cancelled, ap.equated, ap.gridded, ap.rounded, ap.snapped
+         {} angle numbers gridded, {} constants rounded to 0, {} angles snapped to a multiple of pi/2; \
+         internal frames: {} numbers snapped (parallel axes, zero normals, 0 and 1 entries), {} rounded to 12 digits",
+        ap.cancelled,
+        ap.equated,
+        ap.gridded,
+        ap.rounded,
+        ap.snapped,
+        ap.frames_snapped,
+        ap.frames_rounded
     );
     let ne = st.newton_euler.ops;
     let _ = writeln!(

@@ -15,7 +15,7 @@
 
 use super::{Body, Inertia10, Mat3, Robot, Vec3};
 use crate::kinematics::{mat_mul, mat_vec, transpose, IDENTITY};
-use crate::numeric::{FRAME_DIGITS, FRAME_LINE_TOL, FRAME_ROUND};
+use crate::numeric::{note, tallied, Rule, FRAME_DIGITS, FRAME_LINE_TOL, FRAME_ROUND};
 use serde::Serialize;
 
 /// How a body's internal frame sits in its URDF frame, and the URDF frame's inertial parameters.
@@ -47,6 +47,20 @@ impl FrameChange {
         }
         map
     }
+
+    /// Count what `parameter_map` takes as exact (once, for the framing a model keeps: the map itself is
+    /// formed each time a recursion is built).
+    fn note_map(&self) {
+        for t in 0..10 {
+            let mut unit = [0.0; 10];
+            unit[t] = 1.0;
+            let moved =
+                moved_inertia(&Inertia10::from_array(unit), &self.rot, &self.pos).as_array();
+            for x in moved {
+                note_round(x);
+            }
+        }
+    }
 }
 
 /// A line: a point and a unit direction.
@@ -74,12 +88,33 @@ const CONVENTION: Choice = Choice {
 /// frame's parameters are the model's parameters.
 pub fn internal(robot: &Robot, keep_urdf_parameters: bool) -> Robot {
     let geo = Geometry::of(robot);
-    apply(
+    placed(
         robot,
         &geo,
-        &geo.frames(robot, &vec![CONVENTION; robot.bodies.len()]),
+        &vec![CONVENTION; robot.bodies.len()],
         keep_urdf_parameters,
     )
+}
+
+/// The robot in the frames of `choices`, with what their algebra took as exact (`Robot::frame_approximations`;
+/// counted by the model only for the framing it keeps).
+fn placed(robot: &Robot, geo: &Geometry, choices: &[Choice], keep_urdf_parameters: bool) -> Robot {
+    let (mut r, tally) = tallied(|| {
+        let r = apply(
+            robot,
+            geo,
+            &geo.frames(robot, choices),
+            keep_urdf_parameters,
+        );
+        for b in &r.bodies {
+            if let Some(f) = b.frame.as_ref().filter(|f| f.urdf_parameters) {
+                f.note_map();
+            }
+        }
+        r
+    });
+    r.frame_approximations = tally.approximations;
+    r
 }
 
 /// `internal`, then each body's frame choice changed (origin and x at the centre of mass) wherever that lowers
@@ -92,7 +127,7 @@ pub fn internal_cheapest(
     let geo = Geometry::of(robot);
     let n = robot.bodies.len();
     let mut choices = vec![CONVENTION; n];
-    let build = |c: &[Choice]| apply(robot, &geo, &geo.frames(robot, c), keep_urdf_parameters);
+    let build = |c: &[Choice]| placed(robot, &geo, c, keep_urdf_parameters);
     let mut best_robot = build(&choices);
     let mut best = cost(&best_robot);
     for k in 0..n {
@@ -178,7 +213,7 @@ impl Geometry {
                     match common_normal(&parent, &l, size) {
                         Normal::Unique { from, to } => {
                             let d = sub(to, from);
-                            let x = if norm(d) > FRAME_LINE_TOL * size {
+                            let x = if long(norm(d), size) {
                                 unit(d)
                             } else {
                                 unit(cross(parent.a, l.a))
@@ -188,7 +223,7 @@ impl Geometry {
                         Normal::Parallel => {
                             let at = project(&l, po);
                             let d = sub(at, po);
-                            let x = if norm(d) > FRAME_LINE_TOL * size {
+                            let x = if long(norm(d), size) {
                                 unit(d)
                             } else {
                                 column(&pr, 0)
@@ -204,7 +239,7 @@ impl Geometry {
                 Some(c) => match common_normal(&here, &lines[c], size) {
                     Normal::Unique { from, to } => {
                         let d = sub(to, from);
-                        let x = if norm(d) > FRAME_LINE_TOL * size {
+                        let x = if long(norm(d), size) {
                             unit(d)
                         } else {
                             unit(cross(l.a, lines[c].a))
@@ -213,7 +248,7 @@ impl Geometry {
                     }
                     Normal::Parallel => {
                         let d = perpendicular(sub(lines[c].p, arrive), l.a);
-                        if norm(d) > FRAME_LINE_TOL * size {
+                        if long(norm(d), size) {
                             (arrive, unit(d))
                         } else {
                             (arrive, perpendicular_unit(x_in, l.a))
@@ -227,7 +262,7 @@ impl Geometry {
                     origin = project(&l, c);
                 }
                 let d = perpendicular(sub(c, origin), l.a);
-                if choices[k].x_to_com && norm(d) > FRAME_LINE_TOL * size {
+                if choices[k].x_to_com && long(norm(d), size) {
                     x = unit(d);
                 }
             }
@@ -336,6 +371,7 @@ fn common_normal(l1: &Line, l2: &Line, size: f64) -> Normal {
     let c = cross(l1.a, l2.a);
     let s2: f64 = c.iter().map(|x| x * x).sum();
     if s2.sqrt() < FRAME_LINE_TOL {
+        note(Rule::FrameSnapped, usize::from(s2 != 0.0));
         return Normal::Parallel;
     }
     // closest points p1 + t1 a1, p2 + t2 a2
@@ -419,13 +455,44 @@ fn relative(a: &(Mat3, Vec3), b: &(Mat3, Vec3)) -> (Mat3, Vec3) {
     (mat_mul(&at, &b.0), mat_vec(&at, &sub(b.1, a.1)))
 }
 
+/// `x` within `FRAME_ROUND` of 0 or +-1 taken as that, otherwise to `FRAME_DIGITS` digits.
 fn round(x: f64) -> f64 {
+    round_rule(x).0
+}
+
+fn round_rule(x: f64) -> (f64, Rule) {
     let r = x.round();
     if (x - r).abs() < FRAME_ROUND && r.abs() <= 1.0 {
-        r
+        (r, Rule::FrameSnapped)
     } else {
-        digits(x)
+        (digits(x), Rule::FrameRounded)
     }
+}
+
+/// `round`, counting the number when it changes it.
+fn note_round(x: f64) -> f64 {
+    let (y, rule) = round_rule(x);
+    note(rule, usize::from(y != x));
+    y
+}
+
+/// `x` within `tol` of 0 taken as 0, otherwise to `FRAME_DIGITS` digits; counted when changed.
+fn note_small(x: f64, tol: f64) -> f64 {
+    let (y, rule) = if x.abs() < tol {
+        (0.0, Rule::FrameSnapped)
+    } else {
+        (digits(x), Rule::FrameRounded)
+    };
+    note(rule, usize::from(y != x));
+    y
+}
+
+/// Whether a length `d` counts as non-zero (`FRAME_LINE_TOL` times `size`); a non-zero length taken as zero is
+/// counted.
+fn long(d: f64, size: f64) -> bool {
+    let long = d > FRAME_LINE_TOL * size;
+    note(Rule::FrameSnapped, usize::from(!long && d != 0.0));
+    long
 }
 
 /// `x` to `FRAME_DIGITS` significant digits: values equal in exact arithmetic but reached by different frame
@@ -438,30 +505,18 @@ fn digits(x: f64) -> f64 {
 }
 
 fn snap_rotation(r: Mat3) -> Mat3 {
-    r.map(|row| row.map(round))
+    r.map(|row| row.map(note_round))
 }
 
 fn snap_vec(v: Vec3) -> Vec3 {
-    v.map(|x| {
-        if x.abs() < FRAME_ROUND {
-            0.0
-        } else {
-            digits(x)
-        }
-    })
+    v.map(|x| note_small(x, FRAME_ROUND))
 }
 
 fn snap_inertia(i: Inertia10) -> Inertia10 {
     // rounding residue of exact zeros, relative to the body's largest parameter
     let a = i.as_array();
     let big = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    Inertia10::from_array(a.map(|x| {
-        if x.abs() < FRAME_ROUND * big {
-            0.0
-        } else {
-            digits(x)
-        }
-    }))
+    Inertia10::from_array(a.map(|x| note_small(x, FRAME_ROUND * big)))
 }
 
 fn column(r: &Mat3, j: usize) -> Vec3 {
@@ -479,7 +534,7 @@ fn perpendicular(v: Vec3, a: Vec3) -> Vec3 {
 /// v made perpendicular to a and unit; some perpendicular when v is along a.
 fn perpendicular_unit(v: Vec3, a: Vec3) -> Vec3 {
     let p = perpendicular(v, a);
-    if norm(p) > FRAME_LINE_TOL {
+    if long(norm(p), 1.0) {
         return unit(p);
     }
     let other = if a[0].abs() < 0.9 {

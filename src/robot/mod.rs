@@ -143,6 +143,9 @@ pub struct Robot {
     pub near_right_angles: Vec<NearRightAngle>,
     /// Moving links whose inertia breaks the triangle inequality (kept; reported).
     pub inertia_warnings: Vec<String>,
+    /// What the algebra of its internal frames took as exact (`frames_snapped`, `frames_rounded`; zero in the
+    /// URDF's frames): counted into a model's tally for the framing it is built in.
+    pub frame_approximations: crate::numeric::Approximations,
 }
 
 /// An rpy angle probably meant as a right angle: where, its value, the multiple of pi/2 and the distance.

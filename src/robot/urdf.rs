@@ -596,6 +596,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
         transmissions: elements.transmissions,
         near_right_angles: near,
         inertia_warnings,
+        frame_approximations: Default::default(),
     })
 }
 

@@ -105,6 +105,14 @@ describe('options', () => {
     for (const x of [m, r, free]) x.free();
   });
 
+  test('stats().approximations counts every tolerance, the internal frames included', () => {
+    const r = sym.reduce(sym.generate(PUMA));
+    const a = r.stats().approximations;
+    assert.deepEqual(Object.keys(a).sort(), ['cancelled', 'equated', 'framesRounded', 'framesSnapped', 'gridded', 'rounded', 'snapped']);
+    assert.ok(a.framesSnapped > 0, 'the PUMA in internal frames snaps residue of its frame algebra');
+    r.free();
+  });
+
   test('wrongly typed options name the key', () => {
     const cases = [
       [{ symbolic: 1 }, /options\.symbolic must be a boolean, got the number 1/],
