@@ -1,21 +1,25 @@
-//! Identification figures (run by scripts/bench_ident.sh): per robot the number of base parameters, the time
-//! to compute them (`identification::identify`: the regressor graph, 200 stacked states, the greedy rank and
-//! the groupings; median of N runs after one warm-up), the operation counts of the regressor Y and the base
-//! regressor Y_b, and of P in standard and in base parameters (symbolic and numeric), mul/add.
+//! Identification figures (run by scripts/bench_ident.sh): per robot and per grouping (the closed-form rules,
+//! the rank alone) the number of base parameters and how many the rules alone define, the time to compute
+//! them (`identification::identify`: the regressor graphs, 200 stacked states, rules and rank, Y and Y_b in
+//! each framing, the exactness check; median of N runs after one warm-up), the operation counts of the
+//! regressor Y and the base regressor Y_b, and of P in standard and in base parameters (symbolic and
+//! numeric), mul/add.
 //!
 //!   cargo run --release --example bench_ident [N] [URDF...]
 
 use std::time::Instant;
 use symdyn::forms::Output;
-use symdyn::identification::identify;
+use symdyn::identification::{identify, Source};
+use symdyn::model::Grouping;
 use symdyn::{generate, Model, Options};
 
-fn p_counts(urdf: &str, symbolic: bool, base_params: bool) -> String {
+fn p_counts(urdf: &str, symbolic: bool, base_params: bool, grouping: Grouping) -> String {
     let m = generate(
         urdf,
         &Options {
             symbolic,
             base_params,
+            grouping,
             ..Options::default()
         },
     )
@@ -52,37 +56,44 @@ fn main() {
         ));
     }
     println!(
-        "| robot | DOF | standard | base | identify ms (median of {n}) | Y mul/add | Y_b mul/add | P standard sym | P base sym | P standard num | P base num |"
+        "| robot | grouping | DOF | standard | base | from the rules | identify ms (median of {n}) | Y mul/add | Y_b mul/add | P standard sym | P base sym | P standard num | P base num |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (name, urdf) in robots {
-        let m: Model = generate(&urdf, &Options::default()).expect("generates");
-        let mut times = Vec::new();
-        let mut id = identify(&m).expect("identifies"); // warm-up
-        for _ in 0..n {
-            let t = Instant::now();
-            id = identify(&m).expect("identifies");
-            times.push(t.elapsed().as_secs_f64() * 1e3);
+        for grouping in [Grouping::Rules, Grouping::Rank] {
+            let options = Options {
+                grouping,
+                ..Options::default()
+            };
+            let m: Model = generate(&urdf, &options).expect("generates");
+            let mut times = Vec::new();
+            let mut id = identify(&m).expect("identifies"); // warm-up
+            for _ in 0..n {
+                let t = Instant::now();
+                id = identify(&m).expect("identifies");
+                times.push(t.elapsed().as_secs_f64() * 1e3);
+            }
+            let y = id.regressor.recursive.unwrap_or_default();
+            let yb = id.base_regressor.recursive.unwrap_or_default();
+            let short = std::path::Path::new(&name)
+                .file_stem()
+                .map_or(name.clone(), |s| s.to_string_lossy().into_owned());
+            let rules = id.base.iter().filter(|b| b.source == Source::Rules).count();
+            println!(
+                "| {short} | {grouping:?} | {} | {} | {} | {rules} | {:.1} | {}/{} | {}/{} | {} | {} | {} | {} |",
+                m.dof(),
+                id.params.len(),
+                id.rank,
+                median(times),
+                y.mul,
+                y.add,
+                yb.mul,
+                yb.add,
+                p_counts(&urdf, true, false, grouping),
+                p_counts(&urdf, true, true, grouping),
+                p_counts(&urdf, false, false, grouping),
+                p_counts(&urdf, false, true, grouping),
+            );
         }
-        let y = id.regressor.recursive.unwrap_or_default();
-        let yb = id.base_regressor.recursive.unwrap_or_default();
-        let short = std::path::Path::new(&name)
-            .file_stem()
-            .map_or(name.clone(), |s| s.to_string_lossy().into_owned());
-        println!(
-            "| {short} | {} | {} | {} | {:.1} | {}/{} | {}/{} | {} | {} | {} | {} |",
-            m.dof(),
-            id.params.len(),
-            id.rank,
-            median(times),
-            y.mul,
-            y.add,
-            yb.mul,
-            yb.add,
-            p_counts(&urdf, true, false),
-            p_counts(&urdf, true, true),
-            p_counts(&urdf, false, false),
-            p_counts(&urdf, false, true),
-        );
     }
 }

@@ -245,28 +245,36 @@ impl Builder<'_> {
             // internal frames'); in a model in base parameters, the base parameter that keeps each one, and
             // zero for the others
             let vals = body.parameters().as_array();
-            let own: Vec<Option<(String, f64)>> = (0..10)
+            // (name, value, the factor the slot takes it with)
+            let own: Vec<Option<(String, f64, f64)>> = (0..10)
                 .map(|i| match &base {
-                    None => Some((format!("{}{}", PARAM_NAMES[i], k + 1), vals[i])),
+                    None => Some((format!("{}{}", PARAM_NAMES[i], k + 1), vals[i], 1.0)),
                     Some(b) => b
                         .slot
                         .get(10 * k + i)
                         .copied()
                         .flatten()
-                        .map(|j| (b.base[j].name.clone(), b.values[j])),
+                        .map(|(j, f)| (b.base[j].name.clone(), b.values[j], f)),
                 })
                 .collect();
-            let map = match &body.frame {
-                Some(change) if change.urdf_parameters => Some(change.parameter_map()),
+            // base parameters in the slots of another frame's parameters (the grouping rules' frames) are
+            // moved from that frame; the standard ones from the URDF frame's
+            let about = base
+                .as_ref()
+                .and_then(|b| b.about.get(k).copied().flatten());
+            let map = match (about, &body.frame) {
+                (Some(about), _) => crate::robot::frames::map_from(&about, body),
+                (None, Some(change)) if change.urdf_parameters => Some(change.parameter_map()),
                 _ => None,
             };
             if symbolic {
                 let vars: Vec<NodeId> = own
                     .into_iter()
                     .map(|o| match o {
-                        Some((name, value)) => {
+                        Some((name, value, f)) => {
                             let idx = param(self.s, values, name, value);
-                            self.var(Var::Param(idx))
+                            let v = self.var(Var::Param(idx));
+                            self.scale(f, v)
                         }
                         None => self.c(0.0),
                     })
@@ -289,7 +297,7 @@ impl Builder<'_> {
                 // numeric in base parameters: the base values (zero where grouped), moved into the body frame
                 let v: Vec<f64> = own
                     .iter()
-                    .map(|o| o.as_ref().map_or(0.0, |x| x.1))
+                    .map(|o| o.as_ref().map_or(0.0, |x| x.2 * x.1))
                     .collect();
                 (0..10)
                     .map(|s| {

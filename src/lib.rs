@@ -21,6 +21,7 @@ pub mod expr;
 pub mod forms;
 pub mod graph;
 pub mod graph_opt;
+pub mod grouping;
 pub mod horner;
 pub mod identification;
 pub mod kinematics;

@@ -40,6 +40,30 @@ pub struct Options {
     /// Wall-clock time one call may spend developing and reducing, in ms (None: no deadline). What it stops
     /// is recorded (expressions not developed, reason "deadline"; reductions cut short), never an abort.
     pub deadline_ms: Option<u64>,
+    /// How the base parameters are found (`identification`): Gautier-Khalil's closed-form rules completed by
+    /// the numerical rank, or the numerical rank alone.
+    pub grouping: Grouping,
+}
+
+/// How the base parameters are found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Grouping {
+    /// The grouping rules in closed form on the internal frames (`grouping`), then the numerical rank of what
+    /// they leave (the particular cases near the base), the result written in the model's parameters.
+    Rules,
+    /// The numerical rank of the regressor alone, columns kept greedily in parameter order.
+    Rank,
+}
+
+impl Grouping {
+    pub fn parse(s: &str) -> Option<Grouping> {
+        match s {
+            "rules" => Some(Grouping::Rules),
+            "rank" => Some(Grouping::Rank),
+            _ => None,
+        }
+    }
 }
 
 /// Which body frames the recursion uses.
@@ -78,6 +102,7 @@ impl Default for Options {
             internal_parameters: false,
             base_params: false,
             deadline_ms: None,
+            grouping: Grouping::Rules,
         }
     }
 }

@@ -2,7 +2,8 @@
 //! from the regressor graph and reduced by the trigonometric identities, like the model's own expressions, with
 //! their counts (stats) and LaTeX. They are kept apart from `Model::expressions` (P, H, C, h_G, B): Y has 10 n^2
 //! entries, is built only when identification is asked for, and its graph is identification's, not the
-//! model's; the entries of Y_b are the entries of Y in the columns of the kept parameters.
+//! model's. Y_b's entries (dP_i/dtheta_b) are developed from its own graph for their totals: with the rules in
+//! turned internal frames its columns are combinations of Y's.
 
 use crate::error::Result;
 use crate::expr::{Poly, Symbols};
@@ -22,7 +23,8 @@ pub struct Entry {
     pub row: usize,
     /// Index of the standard parameter (the column).
     pub param: usize,
-    /// Whether the column is one of Y_b's (its parameter is kept by a base parameter).
+    /// Whether a base parameter is named after the column's parameter (with the rank alone: the column is one
+    /// of Y_b's).
     pub base: bool,
     pub developed: Poly,
     pub reduced: Poly,
@@ -36,6 +38,9 @@ pub struct RegressorExpressions {
     pub entries: Vec<Entry>,
     /// Entries identically zero after development.
     pub zero: usize,
+    /// The non-zero entries of Y_b (dP/dtheta_b), developed and reduced, for its totals: with the rules in
+    /// turned internal frames its columns are combinations of Y's, not columns of it.
+    pub base_entries: Vec<(Poly, Poly)>,
     /// Why the entries were not developed (too many DOF, or a limit), when they were not.
     pub not_developed: Option<String>,
 }
@@ -70,6 +75,7 @@ pub fn develop(model: &Model, id: &Identification) -> Result<RegressorExpression
         symbols: model.symbols.clone(),
         entries: Vec::new(),
         zero: 0,
+        base_entries: Vec::new(),
         not_developed: None,
     };
     if n > MAX_DOF {
@@ -97,6 +103,26 @@ pub fn develop(model: &Model, id: &Identification) -> Result<RegressorExpression
             return Ok(out);
         }
     };
+    let nb = id.base.len();
+    let base_labels: Vec<String> = (0..n * nb)
+        .map(|x| format!("Yb{}_{}", x / nb + 1, id.base[x % nb].name))
+        .collect();
+    let base_code = &id.base_regressor;
+    match base_code
+        .graph
+        .develop(&base_code.nodes, &base_labels, &limits, &mut |_, _| true)
+    {
+        Ok((p, _work)) => {
+            for p in p.into_iter().filter(|p| !p.is_zero()) {
+                let (reduced, _) = crate::reduce::trig::eliminate(&p, &mut out.symbols, &limits);
+                out.base_entries.push((p, reduced));
+            }
+        }
+        Err(e) => {
+            out.not_developed = Some(e.to_string());
+            return Ok(out);
+        }
+    }
     for (x, p) in polys.into_iter().enumerate() {
         if p.is_zero() {
             out.zero += 1;
@@ -118,22 +144,29 @@ pub fn develop(model: &Model, id: &Identification) -> Result<RegressorExpression
 impl RegressorExpressions {
     pub fn stats(&self, id: &Identification, dof: usize) -> RegressorStats {
         let s = &self.symbols;
-        let total = |base_only: bool, reduced: bool| {
+        let total = |reduced: bool| {
             stats::flat_total(
                 self.entries
                     .iter()
-                    .filter(|e| !base_only || e.base)
                     .map(|e| if reduced { &e.reduced } else { &e.developed }),
+                s,
+            )
+        };
+        let base_total = |reduced: bool| {
+            stats::flat_total(
+                self.base_entries
+                    .iter()
+                    .map(|(d, r)| if reduced { r } else { d }),
                 s,
             )
         };
         RegressorStats {
             entries: dof * id.params.len(),
             non_zero: self.entries.len(),
-            developed: total(false, false),
-            reduced: total(false, true),
-            base_developed: total(true, false),
-            base_reduced: total(true, true),
+            developed: total(false),
+            reduced: total(true),
+            base_developed: base_total(false),
+            base_reduced: base_total(true),
             not_developed: self.not_developed.clone(),
             per_entry: self
                 .entries
@@ -156,22 +189,27 @@ pub fn latex_sections(model: &Model, id: &Identification) -> Result<Vec<String>>
     let rx = develop(model, id)?;
     let mut defs = String::from("\\paragraph{Base parameters.} ");
     defs += &format!(
-        "The {} identifiable combinations of the {} standard parameters (numerical rank of the regressor over {} \
-         random states), with $P = Y\\,\\theta = Y_b\\,\\theta_b$:\n",
+        "The {} identifiable combinations of the {} standard parameters ({}), with $P = Y\\,\\theta = \
+         Y_b\\,\\theta_b$:\n",
         id.rank,
         id.params.len(),
-        crate::identification::RANK_STATES
+        crate::export::names::latex_text(&id.method_text())
     );
     for b in &id.base {
-        let mut parts = vec![param_name(&id.params[b.keeps])];
-        for &(j, k) in &b.terms[1..] {
-            let sign = if k < 0.0 { "-" } else { "+" };
+        let mut parts = Vec::new();
+        for (i, &(j, k)) in b.terms.iter().enumerate() {
+            let sign = match (i, k < 0.0) {
+                (0, false) => "",
+                (_, true) => "-",
+                _ => "+",
+            };
             let c = if (k.abs() - 1.0).abs() < 1e-12 {
                 String::new()
             } else {
                 format!("{}\\,", number(k.abs()))
             };
-            parts.push(format!("{sign} {c}{}", param_name(&id.params[j])));
+            let gap = if sign.is_empty() { "" } else { " " };
+            parts.push(format!("{sign}{gap}{c}{}", param_name(&id.params[j])));
         }
         defs += &broken_equation(&param_name(&b.name), &parts);
     }
@@ -203,17 +241,12 @@ pub fn latex_sections(model: &Model, id: &Identification) -> Result<Vec<String>>
             )
         })
         .collect();
-    let kept: Vec<String> = id
-        .base
-        .iter()
-        .map(|b| format!("${}$", param_name(&id.params[b.keeps])))
-        .collect();
     let intro = format!(
         "The entries $Y_{{i,\\,p}} = \\partial P_i / \\partial p$ of $P = Y\\,\\theta$, developed and reduced \
-         ({} of {} non-zero; those not listed are zero). $Y_b$ is made of the columns of {}.",
+         ({} of {} non-zero; those not listed are zero). $Y_b = \\partial P / \\partial \\theta_b$, and \
+         $Y = Y_b\\,G$ for the definitions $\\theta_b = G\\,\\theta$ above.",
         rx.entries.len(),
         rx.entries.len() + rx.zero,
-        kept.join(", ")
     );
     sections.push(equations_section(&m, "Regressor.", &intro, &rows));
     Ok(sections)

@@ -42,6 +42,8 @@ export interface GenerateOptions {
   deadlineMs?: number;
   /** The model in base parameters (default false): with `symbolic`, its parameters are the base parameters (`ZZ2R` ...; `Model.baseParameters()` defines them) and g; numeric, the same torques from fewer operations. */
   baseParams?: boolean;
+  /** How the base parameters are found: "rules" (default: Gautier-Khalil's grouping rules in closed form on the internal frames, completed by the numerical rank where they leave combinations) or "rank" (the numerical rank of the regressor alone). */
+  grouping?: "rules" | "rank";
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -204,8 +206,10 @@ export interface BaseParameters {
   /** Standard parameters, in order (XX1 ... M1, XX2 ...). */
   standard: string[];
   unidentifiable: string[];
-  /** `ZZ2R = ZZ2 + 0.186451 M3 + ...`, with their terms and their values from the URDF. */
-  base: { name: string; text: string; terms: [string, number][]; value: number }[];
+  /** `ZZ2R = ZZ2 + 0.186451 M3 + ...`, with their terms and their values from the URDF; `source`: from the closed-form rules alone, or completed (or found) by the numerical rank. */
+  base: { name: string; text: string; terms: [string, number][]; value: number; source: "rules" | "rank" }[];
+  /** How they were found (the model's `grouping` option; the rules fall back to the rank where they do not apply). */
+  grouping: "rules" | "rank";
 }
 /** One named equation of a calculating graph. */
 export interface GraphEquation { name: string; latex: string }
@@ -586,7 +590,7 @@ impl Progress {
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 10] = [
+const GENERATE_KEYS: [&str; 11] = [
     "symbolic",
     "maxAddends",
     "gravity",
@@ -597,6 +601,7 @@ const GENERATE_KEYS: [&str; 10] = [
     "internalParameters",
     "baseParams",
     "deadlineMs",
+    "grouping",
 ];
 const REDUCE_KEYS: [&str; 2] = ["trig", "develop"];
 const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
@@ -677,6 +682,16 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
     if let Some(p) = bool_option(F, o, "internalParameters")? {
         opts.internal_parameters = p;
     }
+    if let Some(v) = option(o, "grouping")? {
+        let wrong = || {
+            type_error(format!(
+                "{F}: options.grouping must be \"rules\" or \"rank\", got {}",
+                describe(&v)
+            ))
+        };
+        let name = v.as_string().ok_or_else(wrong)?;
+        opts.grouping = model::Grouping::parse(&name).ok_or_else(wrong)?;
+    }
     if let Some(v) = option(o, "frames")? {
         let wrong = || {
             type_error(format!(
@@ -743,7 +758,7 @@ pub fn generate(
     urdf_text: JsValue,
     #[wasm_bindgen(
         unchecked_optional_param_type = "GenerateOptions",
-        param_description = "symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs"
+        param_description = "symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping"
     )]
     options: JsValue,
     #[wasm_bindgen(
@@ -1464,13 +1479,14 @@ impl JsModel {
             .zip(values)
             .map(|(b, v)| {
                 serde_json::json!({
-                    "name": b.name, "text": b.text, "value": v,
+                    "name": b.name, "text": b.text, "value": v, "source": b.source,
                     "terms": b.terms.iter().map(|(j, k)| serde_json::json!([id.params[*j], k])).collect::<Vec<_>>(),
                 })
             })
             .collect();
         to_js(&serde_json::json!({
             "rank": id.rank, "standard": id.params, "unidentifiable": id.unidentifiable, "base": base,
+            "grouping": id.grouping,
         }))
     }
 

@@ -409,6 +409,29 @@ fn base_params_flag_on_eval_export_and_stats() {
     let st = ok(&["stats", "planar2r", "--symbolic", "--base-params"]);
     assert!(st.contains("base parameters: 6 of 20 standard"), "{st}");
     assert!(st.contains("MX1R = MX1 + 0.5 M2"), "{st}");
+    assert!(st.contains("Gautier-Khalil's grouping rules"), "{st}");
+    // --grouping: the closed-form rules (default) or the rank alone, said per base parameter in --json
+    for (how, source) in [("rules", "rules"), ("rank", "rank")] {
+        let j: serde_json::Value = serde_json::from_str(&ok(&[
+            "stats",
+            "planar2r",
+            "--base-params",
+            "--json",
+            "--grouping",
+            how,
+        ]))
+        .unwrap();
+        let b = &j["base_parameters"];
+        assert_eq!(b["grouping"], how, "{b}");
+        assert_eq!(b["rank"], 6, "{b}");
+        for p in b["base"].as_array().unwrap() {
+            assert_eq!(p["source"], source, "{p}");
+        }
+    }
+    let o = run(&["stats", "planar2r", "--base-params", "--grouping", "khalil"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("rules") && err.contains("rank"), "{err}");
 }
 
 /// Each command's flags, as README's command table documents them (the CLI's contract).
@@ -432,6 +455,7 @@ const FLAGS: &[(&str, &[&str])] = &[
             "--max-addends",
             "--develop",
             "--base-params",
+            "--grouping",
             "--snap-angles",
             "--active",
             "--no-mimic",

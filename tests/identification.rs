@@ -11,10 +11,11 @@ use serde::Deserialize;
 use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};
 use symdyn::identification::identify;
+use symdyn::model::Grouping;
 use symdyn::reduce::Output;
 use symdyn::{generate, Options};
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Clone)]
 struct Fx {
     dof_names: Vec<String>,
     symdyn_to_pinocchio_index: Vec<usize>,
@@ -26,7 +27,7 @@ struct Fx {
     states: Vec<St>,
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Clone)]
 struct St {
     q: Vec<f64>,
     dq: Vec<f64>,
@@ -300,16 +301,22 @@ fn model_in_base_parameters_gives_pinocchio_tau() {
 /// model in base parameters at theta_b(theta) equals the standard model at theta, for random theta and states.
 #[test]
 fn base_substitution_is_exact_for_any_parameters() {
-    for (name, urdf, _) in robots() {
+    for ((name, urdf, _), grouping) in robots()
+        .into_iter()
+        .flat_map(|r| [(r.clone(), Grouping::Rules), (r, Grouping::Rank)])
+    {
+        let name = format!("{name} ({grouping:?})");
         let std_model = generate(
             urdf,
             &Options {
                 symbolic: true,
+                grouping,
                 ..Options::default()
             },
         )
         .unwrap();
         let id = identify(&std_model).unwrap();
+        assert_eq!(id.grouping, grouping, "{name}");
         assert!(
             id.grouping_residual < 1e-10,
             "{name}: grouping residual {:e}",
@@ -318,16 +325,29 @@ fn base_substitution_is_exact_for_any_parameters() {
         let sub = id.substitution();
         for (k, b) in id.base.iter().enumerate() {
             assert_eq!(b.terms[0], (b.keeps, 1.0), "{name} {}: keeps first", b.name);
-            assert_eq!(sub.slot[b.keeps], Some(k));
-            // the grouped parameters come after the one kept (greedy in parameter order)
+            // one slot per base parameter
+            assert_eq!(
+                sub.slot.iter().flatten().filter(|s| s.0 == k).count(),
+                1,
+                "{name} {}",
+                b.name
+            );
+            // by the rank alone, the grouped parameters come after the one kept (greedy in parameter order)
             assert!(
-                b.terms[1..].iter().all(|&(j, _)| j > b.keeps),
+                grouping == Grouping::Rules || b.terms[1..].iter().all(|&(j, _)| j > b.keeps),
                 "{name} {}",
                 b.text
             );
         }
         assert_eq!(sub.slot.iter().flatten().count(), id.rank);
-        let base = generate(urdf, &base_options(true)).unwrap();
+        let base = generate(
+            urdf,
+            &Options {
+                grouping,
+                ..base_options(true)
+            },
+        )
+        .unwrap();
         let mut rng = common::Rng(0x9e37_79b9_7f4a_7c15);
         for k in 0..5 {
             // theta: each URDF value scaled by a random factor, plus noise (any theta, physical or not)
@@ -535,4 +555,194 @@ fn latex_document_with_the_regressor_compiles() {
         .filter_map(|l| l.split("pt").next()?.parse::<f64>().ok())
         .fold(0.0f64, f64::max);
     assert!(widest <= 1.0, "a row runs {widest} pt off the page");
+}
+
+/// Gautier-Khalil's grouping rules in closed form (the default) give as many base parameters as the
+/// numerical rank (symdyn's over 200 states, and Pinocchio's stacked regressor's in the fixture), all from the
+/// rules on these robots (none completed by the rank), and Y_b theta_b = Y theta at random states for random
+/// theta (not only the URDF's), within 1e-9.
+#[test]
+fn closed_form_rules_give_the_rank_and_an_exact_base_regressor() {
+    for (name, urdf, fx) in robots() {
+        let m = generate(urdf, &Options::default()).unwrap();
+        let rules = identify(&m).unwrap();
+        let rank = identify(
+            &generate(
+                urdf,
+                &Options {
+                    grouping: Grouping::Rank,
+                    ..Options::default()
+                },
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        assert_eq!(rules.grouping, Grouping::Rules, "{name}");
+        assert_eq!(rank.grouping, Grouping::Rank, "{name}");
+        assert_eq!(rules.rank, rank.rank, "{name}: rules and rank");
+        assert_eq!(rules.rank, fx.base_rank, "{name}: Pinocchio's rank");
+        let from_rank: Vec<&str> = rules
+            .base
+            .iter()
+            .filter(|b| b.source == symdyn::identification::Source::Rank)
+            .map(|b| b.text.as_str())
+            .collect();
+        assert!(
+            from_rank.is_empty(),
+            "{name}: completed by the rank: {from_rank:?}"
+        );
+        let np = rules.params.len();
+        let n = m.dof();
+        let mut rng = common::Rng(0x2545_f491_4f6c_dd1d);
+        for k in 0..50 {
+            let theta: Vec<f64> = rules
+                .values
+                .iter()
+                .map(|v| v * (1.0 + rng.sym(0.5)) + rng.sym(0.1))
+                .collect();
+            let tb = rules.base_values(&theta);
+            let s = rng.state(n);
+            let vals = m.values(&s, None).unwrap();
+            let y = rules.regressor.graph.eval(&rules.regressor.nodes, &vals);
+            let yb = rules
+                .base_regressor
+                .graph
+                .eval(&rules.base_regressor.nodes, &vals);
+            for i in 0..n {
+                let a: f64 = (0..np).map(|j| y[i * np + j] * theta[j]).sum();
+                let b: f64 = (0..rules.rank)
+                    .map(|c| yb[i * rules.rank + c] * tb[c])
+                    .sum();
+                let scale: f64 = (0..np).map(|j| (y[i * np + j] * theta[j]).abs()).sum();
+                assert!(
+                    (a - b).abs() <= 1e-9 * scale.max(1.0),
+                    "{name} state {k} row {i}: Y theta {a}, Y_b theta_b {b}"
+                );
+            }
+        }
+    }
+}
+
+/// The PUMA 560's grouped parameters are the published closed forms: Khalil & Dombre's general rules
+/// (ch. 12; Gautier & Khalil 1990) for revolute joint j in modified DH, written out here from the book,
+///   XXR_j = XX_j - YY_j,
+///   XXR_{j-1} = XX_{j-1} + YY_j + 2 r_j MZ_j + r_j^2 M_j,
+///   XYR_{j-1} = XY_{j-1} + d_j S(a_j) (MZ_j + r_j M_j),   XZR_{j-1} = XZ_{j-1} - d_j C(a_j) (MZ_j + r_j M_j),
+///   YYR_{j-1} = YY_{j-1} + C^2(a_j) YY_j + 2 r_j C^2(a_j) MZ_j + (d_j^2 + r_j^2 C^2(a_j)) M_j,
+///   YZR_{j-1} = YZ_{j-1} + C(a_j) S(a_j) (YY_j + 2 r_j MZ_j + r_j^2 M_j),
+///   ZZR_{j-1} = ZZ_{j-1} + S^2(a_j) YY_j + 2 r_j S^2(a_j) MZ_j + (d_j^2 + r_j^2 S^2(a_j)) M_j,
+///   MXR_{j-1} = MX_{j-1} + d_j M_j,   MYR_{j-1} = MY_{j-1} - S(a_j) (MZ_j + r_j M_j),
+///   MZR_{j-1} = MZ_{j-1} + C(a_j) (MZ_j + r_j M_j),   MR_{j-1} = M_{j-1} + M_j,
+/// applied from j = 6 down to 1 (a joint on the base passes nothing on) to the PUMA's modified DH table
+/// (Corke's data, the bundled URDF's frames: alpha = 0, 90, 0, -90, 90, -90 degrees; d = 0, 0, 0.4318,
+/// 0.0203, 0, 0; r = 0, 0, 0.15005, 0.4318, 0, 0), leave 42 parameters, of which link 1's XXR1, XY1, XZ1,
+/// YZ1, MXR1 and MYR1 are not identifiable (the particular rule for a first axis along gravity: only ZZR1
+/// is): symdyn's 36 base parameters are the other 36, each with the book's definition. Two by hand with the
+/// PUMA's numbers: ZZR2 = ZZ2 + d3^2 (M3 + M4 + M5 + M6), d3^2 = 0.4318^2 = 0.18645124 (alpha3 = 0, and
+/// MR3 = M3 + ... + M6); ZZR1 = ZZ1 + YYR2 (alpha2 = 90 deg, d2 = r2 = 0) with YYR2's MZ3 coefficient
+/// 2 r3 = 0.3001 and M3 coefficient d3^2 + r3^2 = 0.18645124 + 0.0225150025 = 0.2089662425.
+#[test]
+fn puma_grouped_parameters_are_the_published_closed_forms() {
+    use std::collections::BTreeMap;
+    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let id = identify(&generate(urdf, &Options::default()).unwrap()).unwrap();
+    let deg = std::f64::consts::PI / 180.0;
+    let alpha = [0.0, 90.0, 0.0, -90.0, 90.0, -90.0].map(|a: f64| a * deg);
+    let d = [0.0, 0.0, 0.4318, 0.0203, 0.0, 0.0];
+    let r = [0.0, 0.0, 0.15005, 0.4318, 0.0, 0.0];
+    let (xx, xy, xz, yy, yz, zz, mx, my, mz, m) = (0, 1, 2, 3, 4, 5, 6, 7, 8, 9);
+    type Def = BTreeMap<usize, f64>;
+    let mut def: Vec<Option<Def>> = (0..60).map(|x| Some(BTreeMap::from([(x, 1.0)]))).collect();
+    let add = |to: &mut Def, from: &Def, k: f64| {
+        for (&x, &c) in from {
+            *to.entry(x).or_insert(0.0) += k * c;
+        }
+    };
+    for j in (0..6).rev() {
+        let p = |s: usize| 10 * j + s;
+        let yyj = def[p(yy)].take().unwrap();
+        let mzj = def[p(mz)].take().unwrap();
+        let mj = def[p(m)].take().unwrap();
+        add(def[p(xx)].as_mut().unwrap(), &yyj, -1.0);
+        if j == 0 {
+            continue;
+        }
+        let q = |s: usize| 10 * (j - 1) + s;
+        let (sa, ca) = (alpha[j].sin(), alpha[j].cos());
+        let (dj, rj) = (d[j], r[j]);
+        // (MZ_j + r_j M_j) and (YY_j + 2 r_j MZ_j + r_j^2 M_j)
+        let mut mzr = mzj.clone();
+        add(&mut mzr, &mj, rj);
+        let mut yyr = yyj.clone();
+        add(&mut yyr, &mzj, 2.0 * rj);
+        add(&mut yyr, &mj, rj * rj);
+        let rules: [(usize, Vec<(&Def, f64)>); 10] = [
+            (xx, vec![(&yyr, 1.0)]),
+            (xy, vec![(&mzr, dj * sa)]),
+            (xz, vec![(&mzr, -dj * ca)]),
+            (yy, vec![(&yyr, ca * ca), (&mj, dj * dj)]),
+            (yz, vec![(&yyr, ca * sa)]),
+            (zz, vec![(&yyr, sa * sa), (&mj, dj * dj)]),
+            (mx, vec![(&mj, dj)]),
+            (my, vec![(&mzr, -sa)]),
+            (mz, vec![(&mzr, ca)]),
+            (m, vec![(&mj, 1.0)]),
+        ];
+        for (s, parts) in rules {
+            for (from, k) in parts {
+                add(def[q(s)].as_mut().unwrap(), from, k);
+            }
+        }
+    }
+    let survivors: Vec<usize> = (0..60).filter(|&x| def[x].is_some()).collect();
+    assert_eq!(survivors.len(), 42, "the general rules leave 42");
+    let not_identifiable = [xx, xy, xz, yz, mx, my];
+    let expected: Vec<usize> = survivors
+        .iter()
+        .copied()
+        .filter(|x| !not_identifiable.contains(x))
+        .collect();
+    let mut got: Vec<usize> = id.base.iter().map(|b| b.keeps).collect();
+    got.sort();
+    assert_eq!(got, expected, "symdyn's base parameters are the book's 36");
+    for b in &id.base {
+        let book = def[b.keeps].as_ref().unwrap();
+        let mine: Def = b.terms.iter().copied().collect();
+        let keys: std::collections::BTreeSet<usize> = book
+            .iter()
+            .filter(|(_, c)| c.abs() > 1e-12)
+            .map(|(&x, _)| x)
+            .chain(mine.keys().copied())
+            .collect();
+        for x in keys {
+            let (a, e) = (
+                mine.get(&x).copied().unwrap_or(0.0),
+                book.get(&x).copied().unwrap_or(0.0),
+            );
+            assert!(
+                (a - e).abs() < 1e-9,
+                "{}: coefficient of {} is {a}, the book's {e}",
+                b.text,
+                id.params[x]
+            );
+        }
+        assert_eq!(
+            b.source,
+            symdyn::identification::Source::Rules,
+            "{}",
+            b.text
+        );
+    }
+    // the two by hand
+    let coef = |name: &str, of: &str| {
+        let b = id.base.iter().find(|b| b.name == name).unwrap();
+        let j = id.params.iter().position(|p| p == of).unwrap();
+        b.terms.iter().find(|t| t.0 == j).map_or(0.0, |t| t.1)
+    };
+    for of in ["M3", "M4", "M5", "M6"] {
+        assert!((coef("ZZ2R", of) - 0.18645124).abs() < 1e-12, "ZZ2R, {of}");
+    }
+    assert!((coef("ZZ1R", "MZ3") - 0.3001).abs() < 1e-12);
+    assert!((coef("ZZ1R", "M3") - 0.2089662425).abs() < 1e-12);
+    assert!((coef("ZZ1R", "YY2") - 1.0).abs() < 1e-12);
 }

@@ -1,5 +1,6 @@
-// Identification (#identification): the base parameters of the shown robot (Model.baseParameters(): their
-// number is the numerical rank of the regressor, each a combination of standard parameters with its URDF value)
+// Identification (#identification): the base parameters of the shown robot (Model.baseParameters(): by
+// Gautier-Khalil's closed-form grouping rules, then the numerical rank of the regressor, each a combination of
+// standard parameters with its URDF value and where its definition comes from)
 // and a download of the regressor Y and the base regressor Y_b as code in a chosen language
 // (exportModel(model, target, { outputs: ['Y', 'Yb'] }): functions `regressor` and `base_regressor`).
 // Every text goes in with textContent (dom.js `el`), like everything else that derives from a URDF.
@@ -64,15 +65,21 @@ async function showBaseParameters(seq) {
   }
   if (loads.shown?.seq !== seq) return; // another robot is shown now
   $('base-count').textContent =
-    `${b.rank} base parameters of ${b.standard.length} standard ones (numerical rank of the regressor over 200 random states)` +
+    `${b.rank} base parameters of ${b.standard.length} standard ones (${howFound(b)})` +
     (b.unidentifiable.length ? `; not identifiable: ${b.unidentifiable.join(' ')}` : '') + '.';
   const list = $('base-params');
   list.replaceChildren(
     ...b.base.map((p) =>
-      el('li', { dataset: { name: p.name } }, el('code', { text: p.text }), el('span', { class: 'base-value', text: ` = ${formatValue(p.value)}` })),
+      el('li', { dataset: { name: p.name, source: p.source ?? 'rank' } }, el('code', { text: p.text }),
+        el('span', { class: 'base-value', text: ` = ${formatValue(p.value)}${p.source === 'rank' && b.grouping === 'rules' ? ' (completed by the rank)' : ''}` })),
     ),
   );
   $('identification').dataset.ready = 'true';
+}
+
+function howFound(b) {
+  const rank = 'numerical rank of the regressor over 200 random states';
+  return b.grouping === 'rules' ? `Gautier–Khalil's grouping rules in closed form, then the ${rank}` : rank;
 }
 
 function formatValue(v) {

@@ -3,7 +3,7 @@
 
 use crate::develop::Selection;
 use crate::export::Target;
-use crate::model::Frames;
+use crate::model::{Frames, Grouping};
 use crate::reduce::Output;
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand, ValueEnum};
@@ -167,6 +167,11 @@ pub struct ModelArgs {
     /// "not developed: deadline", reductions cut short) and their graph form stands in [default: none]
     #[arg(long, value_name = "SECONDS", value_parser = seconds)]
     pub deadline: Option<f64>,
+    /// How the base parameters are found: rules (Gautier-Khalil's grouping rules in closed form on the
+    /// internal frames, completed by the numerical rank where they leave combinations) or rank (the numerical
+    /// rank of the regressor alone)
+    #[arg(long, value_name = "HOW", default_value = "rules", value_parser = grouping_parser())]
+    pub grouping: Grouping,
 }
 
 /// `--develop WHAT`.
@@ -218,6 +223,12 @@ fn lang_parser() -> impl TypedValueParser<Value = Target> {
 fn frames_parser() -> impl TypedValueParser<Value = Frames> {
     PossibleValuesParser::new(["auto", "internal", "urdf"])
         .try_map(|s| Frames::parse(&s).ok_or_else(|| format!("unknown frames \"{s}\"")))
+}
+
+/// `--grouping`: read by `Grouping::parse`.
+fn grouping_parser() -> impl TypedValueParser<Value = Grouping> {
+    PossibleValuesParser::new(["rules", "rank"])
+        .try_map(|s| Grouping::parse(&s).ok_or_else(|| format!("unknown grouping \"{s}\"")))
 }
 
 fn outputs(s: &str) -> Result<OutputList, String> {

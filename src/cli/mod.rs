@@ -106,6 +106,7 @@ fn options(a: &ModelArgs) -> Options {
         frames: a.frames,
         internal_parameters: a.internal_parameters,
         deadline_ms: a.deadline.map(|s| (s * 1000.0).round() as u64),
+        grouping: a.grouping,
         ..d
     }
 }
@@ -428,8 +429,9 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         if let Some(id) = &ident {
             v["base_parameters"] = serde_json::json!({
                 "rank": id.rank, "standard": id.params, "unidentifiable": id.unidentifiable,
+                "grouping": id.grouping, "grouping_residual": id.grouping_residual,
                 "base": id.base.iter().map(|b| serde_json::json!({
-                    "name": b.name, "text": b.text,
+                    "name": b.name, "text": b.text, "source": b.source,
                     "terms": b.terms.iter().map(|(j, k)| serde_json::json!([id.params[*j], k])).collect::<Vec<_>>(),
                 })).collect::<Vec<_>>(),
                 "values": id.base_values(&id.values),
@@ -549,14 +551,18 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
     if let Some(id) = &ident {
         let _ = writeln!(
             out,
-            "\nbase parameters: {} of {} standard (numerical rank of the regressor over {} random states); not identifiable: {}",
+            "\nbase parameters: {} of {} standard ({}); not identifiable: {}",
             id.rank,
             id.params.len(),
-            crate::identification::RANK_STATES,
-            if id.unidentifiable.is_empty() { "none".to_string() } else { id.unidentifiable.join(" ") }
+            id.method_text(),
+            if id.unidentifiable.is_empty() {
+                "none".to_string()
+            } else {
+                id.unidentifiable.join(" ")
+            }
         );
         for (b, v) in id.base.iter().zip(id.base_values(&id.values)) {
-            let _ = writeln!(out, "  {}    (= {v:.6})", b.text);
+            let _ = writeln!(out, "  {}    (= {v:.6}; {})", b.text, b.source.as_str());
         }
         let rs = crate::regressor::develop(&r, id)?.stats(id, r.dof());
         match &rs.not_developed {

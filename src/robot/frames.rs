@@ -35,17 +35,7 @@ impl FrameChange {
     /// The linear map from the URDF frame's ten parameters to the internal frame's: row s holds the
     /// coefficients of internal parameter s (order of `Inertia10::as_array`).
     pub fn parameter_map(&self) -> [[f64; 10]; 10] {
-        let mut map = [[0.0; 10]; 10];
-        for t in 0..10 {
-            let mut unit = [0.0; 10];
-            unit[t] = 1.0;
-            let moved =
-                moved_inertia(&Inertia10::from_array(unit), &self.rot, &self.pos).as_array();
-            for s in 0..10 {
-                map[s][t] = round(moved[s]);
-            }
-        }
-        map
+        parameter_map(&self.rot, &self.pos)
     }
 
     /// Count what `parameter_map` takes as exact (once, for the framing a model keeps: the map itself is
@@ -61,6 +51,49 @@ impl FrameChange {
             }
         }
     }
+}
+
+/// The linear map from the ten parameters about a frame to those about a frame at pose (rot, pos) in it.
+pub fn parameter_map(rot: &Mat3, pos: &Vec3) -> [[f64; 10]; 10] {
+    let mut map = [[0.0; 10]; 10];
+    for t in 0..10 {
+        let mut unit = [0.0; 10];
+        unit[t] = 1.0;
+        let moved = moved_inertia(&Inertia10::from_array(unit), rot, pos).as_array();
+        for s in 0..10 {
+            map[s][t] = round(moved[s]);
+        }
+    }
+    map
+}
+
+/// A body frame's pose in its URDF frame (the identity when it is the URDF's).
+pub fn pose_in_urdf(body: &Body) -> (Mat3, Vec3) {
+    body.frame
+        .as_ref()
+        .map_or((IDENTITY, [0.0; 3]), |f| (f.rot, f.pos))
+}
+
+/// The map from the parameters about a frame at pose `about` in the body's URDF frame to those about the
+/// body's frame; None when the two frames are one.
+pub fn map_from(about: &(Mat3, Vec3), body: &Body) -> Option<[[f64; 10]; 10]> {
+    let (r, p) = quiet_snap(relative(about, &pose_in_urdf(body)));
+    (r != IDENTITY || p != [0.0; 3]).then(|| parameter_map(&r, &p))
+}
+
+/// A pose composed of snapped poses, its rounding residue removed without counting it (the poses' own
+/// snapping was counted where they were placed; this only undoes the composition's floating point).
+fn quiet_snap((r, p): (Mat3, Vec3)) -> (Mat3, Vec3) {
+    (
+        r.map(|row| row.map(round)),
+        p.map(|x| {
+            if x.abs() < FRAME_ROUND {
+                0.0
+            } else {
+                digits(x)
+            }
+        }),
+    )
 }
 
 /// A line: a point and a unit direction.
@@ -115,6 +148,34 @@ fn placed(robot: &Robot, geo: &Geometry, choices: &[Choice], keep_urdf_parameter
     });
     r.frame_approximations = tally.approximations;
     r
+}
+
+/// The internal frames of the convention (no centre-of-mass choice) for a robot in any of its framings, each
+/// body's `FrameChange` relative to its URDF frame (composed with the one the robot's body already has), the
+/// parameters the URDF frames' where the robot's are.
+pub fn convention(robot: &Robot) -> Robot {
+    // cleared, so that a body's new FrameChange is relative to its present frame (None: the same frame)
+    let mut bare = robot.clone();
+    for b in &mut bare.bodies {
+        b.frame = None;
+    }
+    let mut out = internal(&bare, true);
+    for (b, old) in out.bodies.iter_mut().zip(&robot.bodies) {
+        let Some(f0) = &old.frame else {
+            continue;
+        };
+        let (rot, pos) = match &b.frame {
+            Some(f1) => quiet_snap(compose(&(f0.rot, f0.pos), &(f1.rot, f1.pos))),
+            None => (f0.rot, f0.pos),
+        };
+        b.frame = (rot != IDENTITY || pos != [0.0; 3]).then_some(FrameChange {
+            rot,
+            pos,
+            urdf_inertia: f0.urdf_inertia,
+            urdf_parameters: f0.urdf_parameters,
+        });
+    }
+    out
 }
 
 /// `internal`, then each body's frame choice changed (origin and x at the centre of mass) wherever that lowers

@@ -63,3 +63,28 @@ test('exportModel with baseParams: JS code in base parameters computes the torqu
     m.free();
   }
 });
+
+test('grouping: the closed-form rules by default, the rank alone on request, the same count', () => {
+  const fx = JSON.parse(read('tests/data/fixtures/regressor/puma560.json'));
+  const urdf = read('robots/puma560.urdf');
+  const rules = mod.generate(urdf);
+  const rank = mod.generate(urdf, { grouping: 'rank' });
+  try {
+    const a = rules.baseParameters();
+    const b = rank.baseParameters();
+    assert.equal(a.grouping, 'rules');
+    assert.equal(b.grouping, 'rank');
+    assert.equal(a.rank, fx.base_rank);
+    assert.equal(b.rank, fx.base_rank);
+    assert.ok(a.base.every((p) => p.source === 'rules'), a.base.map((p) => `${p.text} ${p.source}`).join('\n'));
+    assert.ok(b.base.every((p) => p.source === 'rank'));
+    // the book's ZZR2 for the PUMA: ZZ2 + d3^2 (M3 + M4 + M5 + M6), d3 = 0.4318
+    const zz2 = a.base.find((p) => p.name === 'ZZ2R');
+    assert.deepEqual(zz2.terms.map((t) => t[0]), ['ZZ2', 'M3', 'M4', 'M5', 'M6']);
+    zz2.terms.slice(1).forEach((t) => close(`ZZ2R ${t[0]}`, t[1], 0.4318 ** 2));
+    assert.match(thrown(() => mod.generate(urdf, { grouping: 'khalil' })).message, /grouping must be "rules" or "rank"/);
+  } finally {
+    rules.free();
+    rank.free();
+  }
+});
