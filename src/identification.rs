@@ -343,10 +343,9 @@ fn base_param(
             (_, false) => " +",
             (_, true) => " -",
         };
-        let c = if (k.abs() - 1.0).abs() < 1e-12 {
-            String::new()
-        } else {
-            format!("{} ", coef_text(k))
+        let c = match coef_text(k) {
+            one if one == "1" => String::new(),
+            t => format!("{t} "),
         };
         text += &format!("{sign} {c}{}", names[p]);
     }
