@@ -746,3 +746,80 @@ fn puma_grouped_parameters_are_the_published_closed_forms() {
     assert!((coef("ZZ1R", "M3") - 0.2089662425).abs() < 1e-12);
     assert!((coef("ZZ1R", "YY2") - 1.0).abs() < 1e-12);
 }
+
+/// The rules with prismatic joints and on a tree: the Stanford arm (prismatic joint 3 in the chain) and the
+/// Panda with its hand (two prismatic fingers, one mimicking the other, on a tree). The prismatic link's
+/// inertia tensor goes to its parent (no base parameter is named after XX3 .. ZZ3 of the Stanford arm, and
+/// XX2R holds XX3 with coefficient 1), the count equals the rank alone's, the fingers' mimic pairing (which
+/// no general rule covers) is completed by the rank, and Y_b theta_b = Y theta at random theta within 1e-9.
+#[test]
+fn rules_with_prismatic_joints_and_on_a_tree() {
+    let stanford = symdyn::bundled::robot("stanford").unwrap();
+    let panda = include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/reference/urdf/panda.urdf"
+    ));
+    for (name, urdf) in [("stanford", stanford), ("panda", panda)] {
+        let id_of = |grouping| {
+            let m = generate(
+                urdf,
+                &Options {
+                    grouping,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            let id = identify(&m).unwrap();
+            (m, id)
+        };
+        let (m, rules) = id_of(Grouping::Rules);
+        let (_, rank) = id_of(Grouping::Rank);
+        assert_eq!(rules.rank, rank.rank, "{name}: rules and rank");
+        let from_rank = rules
+            .base
+            .iter()
+            .filter(|b| b.source == symdyn::identification::Source::Rank)
+            .count();
+        if name == "stanford" {
+            assert_eq!(from_rank, 0, "{name}");
+            for p in ["XX3", "XY3", "XZ3", "YY3", "YZ3", "ZZ3"] {
+                let j = rules.params.iter().position(|x| x == p).unwrap();
+                assert!(rules.base.iter().all(|b| b.keeps != j), "{name}: {p} kept");
+            }
+            let xx2 = rules.base.iter().find(|b| b.name == "XX2R").unwrap();
+            let xx3 = rules.params.iter().position(|x| x == "XX3").unwrap();
+            assert!(xx2.terms.contains(&(xx3, 1.0)), "{}", xx2.text);
+        } else {
+            assert!(from_rank > 0, "{name}: the mimic fingers need the rank");
+        }
+        let np = rules.params.len();
+        let n = m.dof();
+        let mut rng = common::Rng(0x51_7cc1_b727_220a);
+        for k in 0..30 {
+            let theta: Vec<f64> = rules
+                .values
+                .iter()
+                .map(|v| v * (1.0 + rng.sym(0.5)) + rng.sym(0.1))
+                .collect();
+            let tb = rules.base_values(&theta);
+            let s = rng.state(n);
+            let vals = m.values(&s, None).unwrap();
+            let y = rules.regressor.graph.eval(&rules.regressor.nodes, &vals);
+            let yb = rules
+                .base_regressor
+                .graph
+                .eval(&rules.base_regressor.nodes, &vals);
+            for i in 0..n {
+                let a: f64 = (0..np).map(|j| y[i * np + j] * theta[j]).sum();
+                let b: f64 = (0..rules.rank)
+                    .map(|c| yb[i * rules.rank + c] * tb[c])
+                    .sum();
+                let scale: f64 = (0..np).map(|j| (y[i * np + j] * theta[j]).abs()).sum();
+                assert!(
+                    (a - b).abs() <= 1e-9 * scale.max(1.0),
+                    "{name} state {k} row {i}: Y theta {a}, Y_b theta_b {b}"
+                );
+            }
+        }
+    }
+}
