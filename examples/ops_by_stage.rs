@@ -5,7 +5,8 @@
 //! mul/add added by each stage of the graph: angular velocity and acceleration (w, w'),
 //! linear acceleration (v'), the body's force F and moment N, the backward recursion (f, n), and the projection
 //! on the joint axis (P). A stage's figure is what computing it adds to the stages above it. `--opt`: after
-//! `graph_opt` (names follow the rebuilt nodes); `--no-gravity`: the recursion without gravity.
+//! `graph_opt` (names follow the rebuilt nodes); `--no-gravity`: the recursion without gravity;
+//! `--h`: at q'' = 0 (the output h).
 
 use symdyn::expr::Symbols;
 use symdyn::graph::NodeId;
@@ -16,6 +17,8 @@ fn main() {
     let symbolic = args.iter().any(|a| a == "--symbolic");
     let gravity = !args.iter().any(|a| a == "--no-gravity");
     let optimised = args.iter().any(|a| a == "--opt");
+    // --h: the recursion at q'' = 0 (the output h = n + h_G)
+    let no_ddq = args.iter().any(|a| a == "--h");
     let text = match symdyn::bundled::robot(name) {
         Some(t) => t.to_string(),
         None => std::fs::read_to_string(name).unwrap_or_else(|e| panic!("{name}: {e}")),
@@ -43,8 +46,14 @@ fn main() {
     for (fi, r) in std::iter::once(&main).chain(alts.iter()).enumerate() {
         for form in symdyn::newton_euler::Formulation::ALL {
             let mut s = Symbols::default();
-            let ne =
-                symdyn::newton_euler::build_variant(r, symbolic, gravity, form, &|_| false, &mut s);
+            let ne = symdyn::newton_euler::build_variant(
+                r,
+                symbolic,
+                gravity,
+                form,
+                &|v| no_ddq && matches!(v, symdyn::expr::Var::Ddq(_)),
+                &mut s,
+            );
             let (opt, tau) = if optimised {
                 symdyn::graph_opt::optimise(ne.graph.clone(), ne.tau.clone(), &s)
             } else {

@@ -5,9 +5,10 @@
 //! numeric model (parameters are constants) and the symbolic one (parameters are variables XX1 ... M_n, g).
 
 use crate::expr::{Symbols, Var};
-use crate::graph::{Graph, NodeId};
+use crate::graph::{Graph, Node, NodeId};
 use crate::kinematics::{param, Builder, V};
 use crate::robot::{JointKind, Robot};
+use crate::stats::OpCounts;
 
 /// The graph of the recursion and where its results are.
 pub struct NewtonEuler {
@@ -60,13 +61,10 @@ impl Formulation {
         u_form: false,
         moment: Moment::Classic,
     };
-    /// The formulations that compete, the direct one first (it wins ties).
-    pub const ALL: [Formulation; 4] = [
-        Formulation::DIRECT,
-        Formulation {
-            u_form: true,
-            moment: Moment::Classic,
-        },
+    /// The formulations that compete, the direct one first (it wins ties). Each body's moment is chosen in
+    /// the build (`Moment::PerBody`), never worse than the classic form there, so the classic formulations need
+    /// not be built (on the PUMA 560, Stanford arm, RX-90, ur5, panda_arm and iiwa they never won).
+    pub const ALL: [Formulation; 2] = [
         Formulation {
             u_form: false,
             moment: Moment::PerBody,
@@ -187,6 +185,18 @@ pub fn build_variant(
         f[k] = b.vadd(fa, ums);
     }
     let force_used = forces_used(robot);
+    let mut known = Known::default();
+    if form.moment == Moment::PerBody {
+        let forces = (0..n).filter(|&i| force_used[i]).map(|i| &f[i]);
+        let roots: Vec<NodeId> = [&w[..], &wd[..], &vd[..]]
+            .into_iter()
+            .flatten()
+            .chain(forces)
+            .flatten()
+            .copied()
+            .collect();
+        known.mark(&b.g, &roots);
+    }
     for k in 0..n {
         let (j, ms, _) = inertia[k];
         let classic = |b: &mut Builder| {
@@ -203,25 +213,14 @@ pub fn build_variant(
                 // unreachable); the linear one only where it costs no addition more
                 let a = classic(&mut b);
                 let l = b.euler_linear(w[k], wd[k], &j);
-                let forces = (0..n).filter(|&i| force_used[i]).map(|i| &f[i]);
-                let mut known: Vec<NodeId> = [&w[..], &wd[..], &vd[..], &m[..k]]
-                    .into_iter()
-                    .flatten()
-                    .chain(forces)
-                    .flatten()
-                    .copied()
-                    .collect();
-                let base = known.len();
-                known.extend(a);
-                let ca = b.g.counts(&known, b.s);
-                known.truncate(base);
-                known.extend(l);
-                let cl = b.g.counts(&known, b.s);
-                if cl.add <= ca.add && !crate::recursive::cheaper(ca, cl) {
+                let (ca, cl) = (known.added(&b.g, &a), known.added(&b.g, &l));
+                let pick = if cl.add <= ca.add && !crate::recursive::cheaper(ca, cl) {
                     l
                 } else {
                     a
-                }
+                };
+                known.mark(&b.g, &pick);
+                pick
             }
         };
         let msv = b.cross(ms, vd[k]);
@@ -276,4 +275,63 @@ fn forces_used(robot: &Robot) -> Vec<bool> {
         used.push(body.kind == JointKind::Prismatic || through_parent);
     }
     used
+}
+
+/// The nodes a recursion computes anyway, grown as its parts are chosen, so the cost of a candidate part is
+/// what it adds (linear in the part's new nodes, not in the graph).
+#[derive(Default)]
+struct Known {
+    seen: Vec<bool>,
+}
+
+impl Known {
+    fn grow(&mut self, g: &Graph) {
+        self.seen.resize(g.len(), false);
+    }
+
+    /// Marks `roots` and everything they depend on as computed.
+    fn mark(&mut self, g: &Graph, roots: &[NodeId]) {
+        self.grow(g);
+        let mut stack = roots.to_vec();
+        while let Some(a) = stack.pop() {
+            if std::mem::replace(&mut self.seen[a as usize], true) {
+                continue;
+            }
+            stack.extend(children(g, a));
+        }
+    }
+
+    /// Multiplications and additions `roots` need beyond the computed nodes (sines and cosines are leaves
+    /// both forms share).
+    fn added(&mut self, g: &Graph, roots: &[NodeId]) -> OpCounts {
+        self.grow(g);
+        let mut visited: Vec<NodeId> = Vec::new();
+        let mut stack = roots.to_vec();
+        let mut c = OpCounts::default();
+        while let Some(a) = stack.pop() {
+            if std::mem::replace(&mut self.seen[a as usize], true) {
+                continue;
+            }
+            visited.push(a);
+            match g.nodes[a as usize] {
+                Node::Add(..) | Node::Sub(..) => c.add += 1,
+                Node::Mul(..) => c.mul += 1,
+                _ => {}
+            }
+            stack.extend(children(g, a));
+        }
+        // back to what was known before
+        for a in visited {
+            self.seen[a as usize] = false;
+        }
+        c
+    }
+}
+
+fn children(g: &Graph, a: NodeId) -> Vec<NodeId> {
+    match g.nodes[a as usize] {
+        Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => vec![x, y],
+        Node::Neg(x) => vec![x],
+        _ => Vec::new(),
+    }
 }
