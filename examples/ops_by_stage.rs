@@ -1,12 +1,12 @@
 //! Where the operations of a robot's Newton-Euler recursion go, stage by stage (a measurement aid for
 //! `scripts/bench.sh`'s figures): `cargo run --release --example ops_by_stage -- puma560 [--symbolic]`.
 //!
-//! For each framing that competes (`recursive::framed`) and each formulation (direct, U matrix) it prints the
-//! mul/add added by each stage of the graph: angular velocity and acceleration (w, w'),
-//! linear acceleration (v'), the body's force F and moment N, the backward recursion (f, n), and the projection
-//! on the joint axis (P). A stage's figure is what computing it adds to the stages above it. `--opt`: after
-//! `graph_opt` (names follow the rebuilt nodes); `--no-gravity`: the recursion without gravity;
-//! `--h`: at q'' = 0 (the output h).
+//! For each framing that competes (`recursive::framed`) and each formulation (direct or U matrix; the moment
+//! classic, linear or chosen per body) it prints the mul/add added by each stage of the graph: angular velocity
+//! and acceleration (w, w'), linear acceleration (v'), the bodies' forces F and moments N, the backward
+//! recursion (f, n), and the projection on the joint axis (P). A stage's figure is what computing it adds to the
+//! stages above it. `--opt`: after `graph_opt` (names follow the rebuilt nodes); `--no-gravity`: the recursion
+//! without gravity; `--h`: at q'' = 0 (the output h).
 
 use symdyn::expr::Symbols;
 use symdyn::graph::NodeId;
@@ -44,7 +44,12 @@ fn main() {
         ("P", &["P"]),
     ];
     for (fi, r) in std::iter::once(&main).chain(alts.iter()).enumerate() {
-        for form in symdyn::newton_euler::Formulation::ALL {
+        use symdyn::newton_euler::{Formulation, Moment};
+        let forms = [false, true].into_iter().flat_map(|u_form| {
+            [Moment::Classic, Moment::Linear, Moment::PerBody]
+                .map(|moment| Formulation { u_form, moment })
+        });
+        for form in forms {
             let mut s = Symbols::default();
             let ne = symdyn::newton_euler::build_variant(
                 r,
