@@ -5,7 +5,7 @@
 //! regressor Y and the base regressor Y_b, and of P in standard and in base parameters (symbolic and
 //! numeric), mul/add.
 //!
-//!   cargo run --release --example bench_ident [N] [URDF...]
+//!   cargo run --release --example bench_ident [N] [URDF...]     (BENCH_GROUPING=rules|rank: that one only)
 
 use std::time::Instant;
 use symdyn::forms::Output;
@@ -27,6 +27,19 @@ fn p_counts(urdf: &str, symbolic: bool, base_params: bool, grouping: Grouping) -
     let c = m.outputs.iter().find(|c| c.output == Output::P).expect("P");
     let k = c.graph.counts(&c.nodes, &m.symbols);
     format!("{}/{}", k.mul, k.add)
+}
+
+/// The groupings measured: both, or the one `BENCH_GROUPING` names (the rank alone takes minutes on a
+/// 100-DOF tree).
+fn groupings() -> Vec<Grouping> {
+    match std::env::var("BENCH_GROUPING")
+        .ok()
+        .as_deref()
+        .and_then(Grouping::parse)
+    {
+        Some(g) => vec![g],
+        None => vec![Grouping::Rules, Grouping::Rank],
+    }
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -60,7 +73,7 @@ fn main() {
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (name, urdf) in robots {
-        for grouping in [Grouping::Rules, Grouping::Rank] {
+        for grouping in groupings() {
             let options = Options {
                 grouping,
                 ..Options::default()
