@@ -20,8 +20,12 @@ export interface GenerateOptions {
     frames?: "auto" | "internal" | "urdf";
     /** In a symbolic model in internal frames, the parameters are the internal frames' (default false: the URDF frames'). */
     internalParameters?: boolean;
+    /** Wall-clock milliseconds each call on this model (generate's developments, reduce, developExpression) may spend developing and reducing, an integer from 0 to 1e12 (default: no deadline). What it stops is reported: expressions with status "not developed" and reason "deadline", reductions cut short in `Stats.reductionLimited`. */
+    deadlineMs?: number;
     /** The model in base parameters (default false): with `symbolic`, its parameters are the base parameters (`ZZ2R` ...; `Model.baseParameters()` defines them) and g; numeric, the same torques from fewer operations. */
     baseParams?: boolean;
+    /** How the base parameters are found: "rules" (default: Gautier-Khalil's grouping rules in closed form on the internal frames, completed by the numerical rank where they leave combinations) or "rank" (the numerical rank of the regressor alone). */
+    grouping?: "rules" | "rank";
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -29,8 +33,6 @@ export type DevelopSelection = "none" | "default" | "all" | OutputName[] | strin
 export interface ReduceOptions {
     /** Eliminate trigonometric identities (default true). */
     trig?: boolean;
-    /** Compute expressions equal up to a constant factor once (default true). */
-    identical?: boolean;
     /** What to develop before reducing (default "default"). */
     develop?: DevelopSelection;
 }
@@ -75,7 +77,7 @@ export interface Counts {
 }
 /** Operation counts of a function. */
 export interface OpCounts { mul: number; add: number; trig: number }
-/** Numbers taken as exact by a tolerance (src/numeric.rs), by tolerance; exact zeros and equalities are not counted. */
+/** Numbers taken as exact by a tolerance (src/numeric.rs), by tolerance; exact zeros and equalities are not counted (`symdyn stats --json` writes frames_snapped, frames_rounded). */
 export interface Approximations {
     /** Addends whose coefficient was non-zero rounding residue after like addends were united, dropped (CANCEL_TOL). */
     cancelled: number;
@@ -87,15 +89,19 @@ export interface Approximations {
     rounded: number;
     /** Angles taken as a multiple of pi/2 that are not one in f64 (--snap-angles / snapAngles, RIGHT_ANGLE_TOL). */
     snapped: number;
+    /** Internal frames: near-parallel axes taken as parallel, near-zero normals as zero, rotation entries and positions within FRAME_ROUND of 0 or ±1 as those (FRAME_LINE_TOL, FRAME_ROUND). */
+    framesSnapped: number;
+    /** Internal frames: numbers changed by rounding to FRAME_DIGITS = 12 significant digits. */
+    framesRounded: number;
 }
-/** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, cancelled, or another error. */
-export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "cancelled" | "error";
+/** Why an expression has no developed form: over the size budget, the work limit, a variable's degree, the model's total bound, the deadline (`deadlineMs`), cancelled, or another error. */
+export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "deadline" | "cancelled" | "error";
 /** One expression of the model and its state. */
 export interface ExprInfo {
     /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12). */
     name: string;
     kind: ExprKind;
-    /** The name as LaTeX: H_{12}, h_{G,2}. */
+    /** The name as LaTeX: H_{12}, h_{G,2} (separated where `name` is: H_{1,12}). */
     latexName: string;
     /** developed (counts present), not developed (reason and message present) or pending (not tried yet). */
     status: "developed" | "not developed" | "pending";
@@ -117,12 +123,14 @@ export interface Stats {
     chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
     /** Addends that cancelled while developing (each once, where it cancelled). */
     droppedAddends: number;
-    /** Numbers taken as exact by a tolerance (the same fields as `symdyn stats --json`'s approximations). */
+    /** Numbers taken as exact by a tolerance (the fields of `symdyn stats --json`'s approximations, camelCase). */
     approximations: Approximations;
     /** Trigonometric identities applied by reduce. */
     identities: number;
     /** Expressions equal (up to a constant factor) to an earlier one. */
     identicalExpressions: number;
+    /** Expressions whose identities a limit stopped short of their fixed point (still exact, less reduced): "rounds", "angles" (the angle table is full) or "deadline". */
+    reductionLimited: { name: string; limit: "rounds" | "angles" | "deadline" }[];
 }
 /** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. */
 export interface EvalResult {
@@ -180,8 +188,10 @@ export interface BaseParameters {
     /** Standard parameters, in order (XX1 ... M1, XX2 ...). */
     standard: string[];
     unidentifiable: string[];
-    /** `ZZ2R = ZZ2 + 0.186451 M3 + ...`, with their terms and their values from the URDF. */
-    base: { name: string; text: string; terms: [string, number][]; value: number }[];
+    /** `ZZ2R = ZZ2 + 0.186451 M3 + ...`, with their terms and their values from the URDF; `source`: from the closed-form rules alone, or completed (or found) by the numerical rank. */
+    base: { name: string; text: string; terms: [string, number][]; value: number; source: "rules" | "rank" }[];
+    /** How they were found (the model's `grouping` option; the rules fall back to the rank where they do not apply). */
+    grouping: "rules" | "rank";
 }
 /** One named equation of a calculating graph. */
 export interface GraphEquation { name: string; latex: string }
@@ -348,7 +358,7 @@ export function exportModel(model: Model, target: Target, options?: ExportOption
  * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param urdfText - the URDF XML text
- * @param options - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams
+ * @param options - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping
  * @param onProgress - progress reports; return false or throw to stop
  */
 export function generate(urdfText: string, options?: GenerateOptions, onProgress?: ProgressCallback): Model;
@@ -363,7 +373,7 @@ export function generate(urdfText: string, options?: GenerateOptions, onProgress
  * @throws {RangeError} when `options.develop` names no output or expression.
  * @throws {Error} when `model` was freed, or `onProgress` cancelled (its exception is rethrown).
  * @param model - a model from generate or reduce
- * @param options - trig, identical, develop
+ * @param options - trig, develop
  * @param onProgress - progress reports; return false or throw to stop
  */
 export function reduce(model: Model, options?: ReduceOptions, onProgress?: ProgressCallback): Model;

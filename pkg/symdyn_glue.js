@@ -324,7 +324,7 @@ export function exportModel(model, target, options) {
  * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param {string} urdfText - the URDF XML text
- * @param {GenerateOptions} [options] - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams
+ * @param {GenerateOptions} [options] - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping
  * @param {ProgressCallback} [onProgress] - progress reports; return false or throw to stop
  * @returns {Model}
  */
@@ -346,7 +346,7 @@ export function generate(urdfText, options, onProgress) {
  * @throws {RangeError} when `options.develop` names no output or expression.
  * @throws {Error} when `model` was freed, or `onProgress` cancelled (its exception is rethrown).
  * @param {Model} model - a model from generate or reduce
- * @param {ReduceOptions} [options] - trig, identical, develop
+ * @param {ReduceOptions} [options] - trig, develop
  * @param {ProgressCallback} [onProgress] - progress reports; return false or throw to stop
  * @returns {Model}
  */
@@ -525,6 +525,10 @@ function __wbg_get_imports() {
         },
         __wbg_new_from_slice_aaf85a9746711968: function(arg0, arg1) {
             const ret = new Float64Array(getArrayF64FromWasm0(arg0, arg1));
+            return ret;
+        },
+        __wbg_now_463ac581d2fc7ea3: function() {
+            const ret = Date.now();
             return ret;
         },
         __wbg_prototypesetcall_a366c038a3918afa: function(arg0, arg1, arg2) {
