@@ -557,6 +557,46 @@ fn latex_document_with_the_regressor_compiles() {
     assert!(widest <= 1.0, "a row runs {widest} pt off the page");
 }
 
+/// Y_b theta_b = Y theta within 1e-9 at `states` random states, each with its own random theta (the URDF's
+/// values scaled and shifted), so the base regressor is exact for any parameters, not only the URDF's.
+fn assert_base_exact(
+    name: &str,
+    m: &symdyn::model::Model,
+    rules: &symdyn::identification::Identification,
+    seed: u64,
+    states: usize,
+) {
+    let np = rules.params.len();
+    let n = m.dof();
+    let mut rng = common::Rng(seed);
+    for k in 0..states {
+        let theta: Vec<f64> = rules
+            .values
+            .iter()
+            .map(|v| v * (1.0 + rng.sym(0.5)) + rng.sym(0.1))
+            .collect();
+        let tb = rules.base_values(&theta);
+        let s = rng.state(n);
+        let vals = m.values(&s, None).unwrap();
+        let y = rules.regressor.graph.eval(&rules.regressor.nodes, &vals);
+        let yb = rules
+            .base_regressor
+            .graph
+            .eval(&rules.base_regressor.nodes, &vals);
+        for i in 0..n {
+            let a: f64 = (0..np).map(|j| y[i * np + j] * theta[j]).sum();
+            let b: f64 = (0..rules.rank)
+                .map(|c| yb[i * rules.rank + c] * tb[c])
+                .sum();
+            let scale: f64 = (0..np).map(|j| (y[i * np + j] * theta[j]).abs()).sum();
+            assert!(
+                (a - b).abs() <= 1e-9 * scale.max(1.0),
+                "{name} state {k} row {i}: Y theta {a}, Y_b theta_b {b}"
+            );
+        }
+    }
+}
+
 /// Gautier-Khalil's grouping rules in closed form (the default) give as many base parameters as the
 /// numerical rank (symdyn's over 200 states, and Pinocchio's stacked regressor's in the fixture), all from the
 /// rules on these robots (none completed by the rank), and Y_b theta_b = Y theta at random states for random
@@ -591,35 +631,7 @@ fn closed_form_rules_give_the_rank_and_an_exact_base_regressor() {
             from_rank.is_empty(),
             "{name}: completed by the rank: {from_rank:?}"
         );
-        let np = rules.params.len();
-        let n = m.dof();
-        let mut rng = common::Rng(0x2545_f491_4f6c_dd1d);
-        for k in 0..50 {
-            let theta: Vec<f64> = rules
-                .values
-                .iter()
-                .map(|v| v * (1.0 + rng.sym(0.5)) + rng.sym(0.1))
-                .collect();
-            let tb = rules.base_values(&theta);
-            let s = rng.state(n);
-            let vals = m.values(&s, None).unwrap();
-            let y = rules.regressor.graph.eval(&rules.regressor.nodes, &vals);
-            let yb = rules
-                .base_regressor
-                .graph
-                .eval(&rules.base_regressor.nodes, &vals);
-            for i in 0..n {
-                let a: f64 = (0..np).map(|j| y[i * np + j] * theta[j]).sum();
-                let b: f64 = (0..rules.rank)
-                    .map(|c| yb[i * rules.rank + c] * tb[c])
-                    .sum();
-                let scale: f64 = (0..np).map(|j| (y[i * np + j] * theta[j]).abs()).sum();
-                assert!(
-                    (a - b).abs() <= 1e-9 * scale.max(1.0),
-                    "{name} state {k} row {i}: Y theta {a}, Y_b theta_b {b}"
-                );
-            }
-        }
+        assert_base_exact(name, &m, &rules, 0x2545_f491_4f6c_dd1d, 50);
     }
 }
 
@@ -792,34 +804,6 @@ fn rules_with_prismatic_joints_and_on_a_tree() {
         } else {
             assert!(from_rank > 0, "{name}: the mimic fingers need the rank");
         }
-        let np = rules.params.len();
-        let n = m.dof();
-        let mut rng = common::Rng(0x51_7cc1_b727_220a);
-        for k in 0..30 {
-            let theta: Vec<f64> = rules
-                .values
-                .iter()
-                .map(|v| v * (1.0 + rng.sym(0.5)) + rng.sym(0.1))
-                .collect();
-            let tb = rules.base_values(&theta);
-            let s = rng.state(n);
-            let vals = m.values(&s, None).unwrap();
-            let y = rules.regressor.graph.eval(&rules.regressor.nodes, &vals);
-            let yb = rules
-                .base_regressor
-                .graph
-                .eval(&rules.base_regressor.nodes, &vals);
-            for i in 0..n {
-                let a: f64 = (0..np).map(|j| y[i * np + j] * theta[j]).sum();
-                let b: f64 = (0..rules.rank)
-                    .map(|c| yb[i * rules.rank + c] * tb[c])
-                    .sum();
-                let scale: f64 = (0..np).map(|j| (y[i * np + j] * theta[j]).abs()).sum();
-                assert!(
-                    (a - b).abs() <= 1e-9 * scale.max(1.0),
-                    "{name} state {k} row {i}: Y theta {a}, Y_b theta_b {b}"
-                );
-            }
-        }
+        assert_base_exact(name, &m, &rules, 0x51_7cc1_b727_220a, 30);
     }
 }
