@@ -488,6 +488,26 @@ fn bool_option(func: &str, obj: &Option<Object>, key: &str) -> Result<Option<boo
         .transpose()
 }
 
+/// An option that names one of a few choices (`grouping`, `frames`): a string that `parse` knows.
+fn name_option<T>(
+    func: &str,
+    obj: &Option<Object>,
+    key: &str,
+    choices: &str,
+    parse: impl Fn(&str) -> Option<T>,
+) -> Result<Option<T>, JsValue> {
+    option(obj, key)?
+        .map(|v| {
+            v.as_string().and_then(|name| parse(&name)).ok_or_else(|| {
+                type_error(format!(
+                    "{func}: options.{key} must be {choices}, got {}",
+                    describe(&v)
+                ))
+            })
+        })
+        .transpose()
+}
+
 /// Numbers from an array of numbers or a Float64Array / Float32Array, each finite.
 fn numbers_arg(func: &str, param: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
     let values: Vec<f64> = if ArrayBuffer::is_view(v) {
@@ -682,25 +702,18 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
     if let Some(p) = bool_option(F, o, "internalParameters")? {
         opts.internal_parameters = p;
     }
-    if let Some(v) = option(o, "grouping")? {
-        let wrong = || {
-            type_error(format!(
-                "{F}: options.grouping must be \"rules\" or \"rank\", got {}",
-                describe(&v)
-            ))
-        };
-        let name = v.as_string().ok_or_else(wrong)?;
-        opts.grouping = model::Grouping::parse(&name).ok_or_else(wrong)?;
+    if let Some(g) = name_option(
+        F,
+        o,
+        "grouping",
+        "\"rules\" or \"rank\"",
+        model::Grouping::parse,
+    )? {
+        opts.grouping = g;
     }
-    if let Some(v) = option(o, "frames")? {
-        let wrong = || {
-            type_error(format!(
-                "{F}: options.frames must be \"auto\", \"internal\" or \"urdf\", got {}",
-                describe(&v)
-            ))
-        };
-        let name = v.as_string().ok_or_else(wrong)?;
-        opts.frames = model::Frames::parse(&name).ok_or_else(wrong)?;
+    let frames = "\"auto\", \"internal\" or \"urdf\"";
+    if let Some(f) = name_option(F, o, "frames", frames, model::Frames::parse)? {
+        opts.frames = f;
     }
     if let Some(v) = option(o, "snapAngles")? {
         let t = v.as_f64().ok_or_else(|| {
