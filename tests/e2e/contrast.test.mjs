@@ -97,6 +97,8 @@ test('contrast (WCAG AA) and the keyboard path', { timeout: 8 * 60 * 1000, skip:
         const s3 = await page.evaluate(() => document.body.dataset.seq);
         await page.selectOption('#robot-select', 'planar2r');
         await page.waitForFunction((s) => document.body.dataset.seq !== s && document.body.dataset.state === 'ready', s3);
+        // the next scheme starts from the state the first one had: the background reduction done
+        await page.waitForFunction(() => document.body.dataset.reducedSeq === document.body.dataset.seq);
         await page.waitForSelector('#trace[data-ready="true"]');
       });
     }
