@@ -79,22 +79,6 @@ fn out_dir(lang: &str, label: &str) -> PathBuf {
     d
 }
 
-fn have(tool: &str) -> bool {
-    let ok = Command::new(tool)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        // CI sets SYMDYN_REQUIRE_TOOLS: there a missing tool is a failure, not a skip
-        assert!(
-            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-            "`{tool}` not found (SYMDYN_REQUIRE_TOOLS is set)"
-        );
-        eprintln!("\n!!!!!!!! SKIPPED: `{tool}` not found; this language's export is NOT checked !!!!!!!!\n");
-    }
-    ok
-}
-
 fn run(cmd: &mut Command, what: &str) -> String {
     let o = cmd
         .output()
@@ -172,7 +156,7 @@ fn symbolic(c: &Case) -> bool {
 
 #[test]
 fn c_code_matches_fixtures() {
-    if !have("gcc") {
+    if !common::have_tool("gcc") {
         return;
     }
     for c in cases() {
@@ -272,7 +256,7 @@ fn c_header_counts_match_the_code() {
 
 #[test]
 fn rust_code_matches_fixtures() {
-    if !have("rustc") {
+    if !common::have_tool("rustc") {
         return;
     }
     for c in cases() {
@@ -344,7 +328,7 @@ fn js_driver(c: &Case, module: &str) -> String {
 
 #[test]
 fn js_and_ts_code_match_fixtures() {
-    if !have("node") {
+    if !common::have_tool("node") {
         return;
     }
     for c in cases() {
@@ -391,7 +375,7 @@ fn py_driver(c: &Case, numpy: bool) -> String {
 
 #[test]
 fn python_and_numpy_code_match_fixtures() {
-    if !have("python3") {
+    if !common::have_tool("python3") {
         return;
     }
     let numpy_ok = Command::new("python3")
@@ -429,7 +413,7 @@ fn python_and_numpy_code_match_fixtures() {
 
 #[test]
 fn matlab_code_runs_in_octave_and_matches_fixtures() {
-    if !have("octave-cli") {
+    if !common::have_tool("octave-cli") {
         return;
     }
     for c in cases() {

@@ -2,6 +2,8 @@
 //! (`throwOnError: true`), and the notation is the documented one.
 #![cfg(not(target_family = "wasm"))]
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 use symdyn::export::latex::{self, Which};
@@ -75,12 +77,7 @@ fn notation() {
 #[test]
 fn every_latex_string_renders_with_katex() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    if Command::new("node").arg("--version").output().is_err() {
-        assert!(
-            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-            "node not found (SYMDYN_REQUIRE_TOOLS is set)"
-        );
-        eprintln!("\n!!!!!!!! SKIPPED: node not found; KaTeX rendering NOT checked !!!!!!!!\n");
+    if !common::have_tool("node") {
         return;
     }
     if !root.join("node_modules/katex").exists() {
@@ -138,18 +135,7 @@ fn every_latex_string_renders_with_katex() {
 /// page (no overfull box wider than 1 pt).
 #[test]
 fn the_latex_document_compiles_with_rows_that_fit_the_page() {
-    let ok = Command::new("pdflatex")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        assert!(
-            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-            "pdflatex not found (SYMDYN_REQUIRE_TOOLS is set)"
-        );
-        eprintln!(
-            "\n!!!!!!!! SKIPPED: pdflatex not found; the LaTeX document is NOT compiled !!!!!!!!\n"
-        );
+    if !common::have_tool("pdflatex") {
         return;
     }
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/export-tests/pdflatex");

@@ -3,6 +3,8 @@
 //! loads the file; URDF text appears only inside comments, escaped.
 #![cfg(not(target_family = "wasm"))]
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};
@@ -14,21 +16,6 @@ fn model(urdf: &str) -> Model {
         &ReduceOptions::default(),
     )
     .unwrap()
-}
-
-fn tool(t: &str) -> bool {
-    let ok = Command::new(t)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        assert!(
-            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-            "`{t}` not found (SYMDYN_REQUIRE_TOOLS is set)"
-        );
-        eprintln!("\n!!!!!!!! SKIPPED: `{t}` not found; that check is NOT done !!!!!!!!\n");
-    }
-    ok
 }
 
 fn ok(cmd: &mut Command, what: &str) {
@@ -81,7 +68,7 @@ fn check_all(label: &str, urdf: &str) {
     }
     std::fs::write(d.join(export::c::header_name(&m)), &h).unwrap();
     std::fs::write(d.join("dynamics.c"), &c).unwrap();
-    if tool("gcc") {
+    if common::have_tool("gcc") {
         ok(
             Command::new("gcc").current_dir(&d).args([
                 "-std=c99",
@@ -95,7 +82,7 @@ fn check_all(label: &str, urdf: &str) {
         );
     }
     std::fs::write(d.join("dynamics.rs"), e(Target::Rust)).unwrap();
-    if tool("rustc") {
+    if common::have_tool("rustc") {
         ok(
             Command::new("rustc").current_dir(&d).args([
                 "--edition",
@@ -110,7 +97,7 @@ fn check_all(label: &str, urdf: &str) {
         );
     }
     std::fs::write(d.join("dynamics.mjs"), e(Target::Js)).unwrap();
-    if tool("node") {
+    if common::have_tool("node") {
         ok(
             Command::new("node")
                 .current_dir(&d)
@@ -121,7 +108,7 @@ fn check_all(label: &str, urdf: &str) {
     assert!(e(Target::Ts).contains("export function inverse_dynamics("));
     for (t, f) in [(Target::Python, "plain.py"), (Target::Numpy, "np_mod.py")] {
         std::fs::write(d.join(f), e(t)).unwrap();
-        if tool("python3") {
+        if common::have_tool("python3") {
             ok(
                 Command::new("python3")
                     .current_dir(&d)
@@ -132,7 +119,7 @@ fn check_all(label: &str, urdf: &str) {
     }
     let mname = export::matlab::function_name(&m);
     std::fs::write(d.join(format!("{mname}.m")), e(Target::Matlab)).unwrap();
-    if tool("octave-cli") {
+    if common::have_tool("octave-cli") {
         let n = m.dof();
         ok(
             Command::new("octave-cli").current_dir(&d).args([

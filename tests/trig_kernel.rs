@@ -6,25 +6,12 @@
 //! printed.
 #![cfg(not(target_family = "wasm"))]
 
+mod common;
+
 use std::f64::consts::FRAC_PI_4;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use symdyn::export::sincos;
-
-fn have(tool: &str) -> bool {
-    let ok = Command::new(tool)
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        assert!(
-            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-            "`{tool}` not found (SYMDYN_REQUIRE_TOOLS is set)"
-        );
-        eprintln!("\n!!!!!!!! SKIPPED: `{tool}` not found; the kernel is NOT checked !!!!!!!!\n");
-    }
-    ok
-}
 
 fn out_dir(what: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -213,7 +200,7 @@ int main(int argc, char **argv)
 
 #[test]
 fn c_trig_kernel_matches_libm() {
-    if !have("gcc") {
+    if !common::have_tool("gcc") {
         return;
     }
     let d = out_dir("c");
@@ -287,7 +274,7 @@ fn main() {
 
 #[test]
 fn rust_trig_kernel_matches_libm() {
-    if !have("rustc") {
+    if !common::have_tool("rustc") {
         return;
     }
     let d = out_dir("rust");
