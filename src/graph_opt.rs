@@ -59,6 +59,21 @@ impl Pass<'_> {
             .into_iter()
             .map(|(s, x)| self.product(s, x))
             .collect();
+        // like addends united (constants of a chain of sums become one; c x - c x disappears)
+        // (in their order: the order of a plain sum decides which partial sums are shared)
+        let mut first: std::collections::HashMap<Vec<NodeId>, usize> = Default::default();
+        let mut united: Vec<(f64, Vec<NodeId>)> = Vec::with_capacity(terms.len());
+        for (c, atoms) in terms {
+            match first.get(&atoms) {
+                Some(&i) => united[i].0 += c,
+                None => {
+                    first.insert(atoms.clone(), united.len());
+                    united.push((c, atoms));
+                }
+            }
+        }
+        united.retain(|t| t.0 != 0.0);
+        let terms = united;
         horner(self, terms, 0)
     }
 
@@ -142,7 +157,14 @@ pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Ve
     if outputs.iter().any(|&o| g.level[o as usize] > MAX_DEPTH) {
         return (g, outputs);
     }
-    let mut best = (g, outputs);
+    // nodes equal by value first (never dearer: each is replaced by one computed before it)
+    let united = crate::value_numbering::unite(&g, &outputs, symbols);
+    let mut best =
+        if united.0.counts(&united.1, symbols).total() <= g.counts(&outputs, symbols).total() {
+            united
+        } else {
+            (g, outputs)
+        };
     for _ in 0..4 {
         let cost = best.0.counts(&best.1, symbols).total();
         let mut pass = Pass {

@@ -35,6 +35,7 @@ pub mod regressor;
 pub mod robot;
 pub mod stats;
 pub mod trig_plan;
+pub mod value_numbering;
 #[cfg(target_family = "wasm")]
 mod wasm;
 

@@ -10,6 +10,11 @@ pub const CANCEL_TOL: f64 = 1e-11;
 /// the larger; the identity then removes an addend (otherwise the unequal-coefficient form applies).
 pub const COEF_EQ_TOL: f64 = 1e-10;
 
+/// Two nodes of a calculating graph are the same polynomial when their values at random states differ by at
+/// most this times the size of what was summed to reach them (`value_numbering`: rounding of evaluation,
+/// which is far smaller, is all the difference an equal pair shows; residue of an exact zero is taken for it).
+pub const VALUE_EQ_TOL: f64 = 1e-12;
+
 /// Coefficients and offsets of compound angles are kept on this grid (0.1 + 0.2 is 0.3), so angles that are
 /// equal in exact arithmetic are one variable.
 pub const ANGLE_GRID: f64 = 1e-12;

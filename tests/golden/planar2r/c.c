@@ -6,11 +6,11 @@
  *   q[1]: "joint2" (revolute, rad)
  * Computed in the URDF's link frames.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
- *   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
- *   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
+ *   inverse_dynamics: 19/11/4 (closed form; recursive form would be 21/13/4)
+ *   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
+ *   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
  *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
- *   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+ *   christoffel: 6/1/1 (closed form; recursive form would be 6/1/1)
  *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
@@ -104,20 +104,18 @@ void planar2r_inverse_dynamics(const double q[2], const double dq[2], const doub
     const double x17 = x16 - x3;
     const double x18 = 0.16000000000000003 * x17;
     const double x19 = -x18;
-    const double x20 = 1.8735362997658078 * c2;
-    const double x21 = 1.0 + x20;
-    const double x22 = ddq[0] * x21;
-    const double x23 = 0.5337500000000001 * x22;
-    const double x24 = dq[0] * dq[0];
-    const double x25 = s2 * x24;
-    const double x26 = 0.5337500000000001 * ddq[1];
-    const double x27 = 19.62 * c12;
-    const double x28 = x25 + x26;
-    const double x29 = x27 + x28;
-    const double x30 = x23 + x29;
-    const double x31 = 0.08000000000000002 * x30;
+    const double x20 = ddq[0] * x9;
+    const double x21 = 0.5337500000000001 * x20;
+    const double x22 = dq[0] * dq[0];
+    const double x23 = s2 * x22;
+    const double x24 = 0.5337500000000001 * ddq[1];
+    const double x25 = 19.62 * c12;
+    const double x26 = x23 + x24;
+    const double x27 = x25 + x26;
+    const double x28 = x21 + x27;
+    const double x29 = 0.08000000000000002 * x28;
     tau[0] = x19;
-    tau[1] = x31;
+    tau[1] = x29;
 }
 
 void planar2r_inertia_matrix(const double q[2], double H[4])
@@ -127,13 +125,12 @@ void planar2r_inertia_matrix(const double q[2], double H[4])
     planar2r_trig(2, ang, sn, cs);
     const double c2 = cs[0];
     const double x0 = 0.16000000000000003 * c2;
-    const double x1 = 0.14270000000000002 + x0;
-    const double x2 = x1 + 0.2;
-    const double x3 = 0.08000000000000002 * c2;
-    const double x4 = 0.04270000000000001 + x3;
-    H[0] = x2;
-    H[1] = x4;
-    H[2] = x4;
+    const double x1 = 0.3427 + x0;
+    const double x2 = 0.08000000000000002 * c2;
+    const double x3 = 0.04270000000000001 + x2;
+    H[0] = x1;
+    H[1] = x3;
+    H[2] = x3;
     H[3] = 0.04270000000000001;
 }
 
@@ -160,13 +157,13 @@ void planar2r_coriolis(const double q[2], const double dq[2], double n[2])
     const double s2 = sn[0];
     const double x0 = 0.5 * dq[1];
     const double x1 = dq[0] + x0;
-    const double x2 = dq[0] * dq[0];
-    const double x3 = s2 * x2;
-    const double x4 = dq[1] * s2;
-    const double x5 = x1 * x4;
-    const double x6 = 0.16000000000000003 * x5;
+    const double x2 = x1 * s2;
+    const double x3 = dq[1] * x2;
+    const double x4 = dq[0] * dq[0];
+    const double x5 = s2 * x4;
+    const double x6 = 0.16000000000000003 * x3;
     const double x7 = -x6;
-    const double x8 = 0.08000000000000002 * x3;
+    const double x8 = 0.08000000000000002 * x5;
     n[0] = x7;
     n[1] = x8;
 }
@@ -177,17 +174,18 @@ void planar2r_christoffel(const double q[2], const double dq[2], double C[4])
     double sn[2], cs[2];
     planar2r_trig(2, ang, sn, cs);
     const double s2 = sn[0];
-    const double x0 = s2 * dq[1];
+    const double x0 = dq[1] * s2;
     const double x1 = 0.08000000000000002 * x0;
     const double x2 = -x1;
-    const double x3 = s2 * dq[0];
-    const double x4 = 0.08000000000000002 * x3;
-    const double x5 = x0 + x3;
-    const double x6 = 0.08000000000000002 * x5;
-    const double x7 = -x6;
+    const double x3 = dq[0] + dq[1];
+    const double x4 = s2 * x3;
+    const double x5 = 0.08000000000000002 * x4;
+    const double x6 = -x5;
+    const double x7 = dq[0] * s2;
+    const double x8 = 0.08000000000000002 * x7;
     C[0] = x2;
-    C[1] = x7;
-    C[2] = x4;
+    C[1] = x6;
+    C[2] = x8;
     C[3] = 0.0;
 }
 

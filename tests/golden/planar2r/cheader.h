@@ -6,11 +6,11 @@
  *   q[1]: "joint2" (revolute, rad)
  * Computed in the URDF's link frames.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
- *   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
- *   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
+ *   inverse_dynamics: 19/11/4 (closed form; recursive form would be 21/13/4)
+ *   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
+ *   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
  *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
- *   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+ *   christoffel: 6/1/1 (closed form; recursive form would be 6/1/1)
  *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.

@@ -6,11 +6,11 @@ function d = planar2r_dynamics()
 %   q[1]: "joint2" (revolute, rad)
 % Computed in the URDF's link frames.
 % Operation counts (mul/add/trig; negation free; each sine and cosine once):
-%   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
-%   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
-%   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
+%   inverse_dynamics: 19/11/4 (closed form; recursive form would be 21/13/4)
+%   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
+%   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
 %   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
-%   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+%   christoffel: 6/1/1 (closed form; recursive form would be 6/1/1)
 %   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
 % trig: sines and cosines evaluated, one library call each.
 % Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
@@ -49,34 +49,31 @@ function tau = inverse_dynamics(q, dq, ddq)
   x17 = x16 - x3;
   x18 = 0.16000000000000003 * x17;
   x19 = -x18;
-  x20 = 1.8735362997658078 * c2;
-  x21 = 1.0 + x20;
-  x22 = ddq(1) * x21;
-  x23 = 0.5337500000000001 * x22;
-  x24 = dq(1) * dq(1);
-  x25 = s2 * x24;
-  x26 = 0.5337500000000001 * ddq(2);
-  x27 = 19.62 * c12;
-  x28 = x25 + x26;
-  x29 = x27 + x28;
-  x30 = x23 + x29;
-  x31 = 0.08000000000000002 * x30;
+  x20 = ddq(1) * x9;
+  x21 = 0.5337500000000001 * x20;
+  x22 = dq(1) * dq(1);
+  x23 = s2 * x22;
+  x24 = 0.5337500000000001 * ddq(2);
+  x25 = 19.62 * c12;
+  x26 = x23 + x24;
+  x27 = x25 + x26;
+  x28 = x21 + x27;
+  x29 = 0.08000000000000002 * x28;
   tau = zeros(2, 1);
   tau(1) = x19;
-  tau(2) = x31;
+  tau(2) = x29;
 end
 
 function H = inertia_matrix(q)
   c2 = cos(q(2));
   x0 = 0.16000000000000003 * c2;
-  x1 = 0.14270000000000002 + x0;
-  x2 = x1 + 0.2;
-  x3 = 0.08000000000000002 * c2;
-  x4 = 0.04270000000000001 + x3;
+  x1 = 0.3427 + x0;
+  x2 = 0.08000000000000002 * c2;
+  x3 = 0.04270000000000001 + x2;
   H = zeros(2, 2);
-  H(1, 1) = x2;
-  H(1, 2) = x4;
-  H(2, 1) = x4;
+  H(1, 1) = x1;
+  H(1, 2) = x3;
+  H(2, 1) = x3;
   H(2, 2) = 0.04270000000000001;
 end
 
@@ -96,13 +93,13 @@ function n = coriolis(q, dq)
   s2 = sin(q(2));
   x0 = 0.5 * dq(2);
   x1 = dq(1) + x0;
-  x2 = dq(1) * dq(1);
-  x3 = s2 * x2;
-  x4 = dq(2) * s2;
-  x5 = x1 * x4;
-  x6 = 0.16000000000000003 * x5;
+  x2 = x1 * s2;
+  x3 = dq(2) * x2;
+  x4 = dq(1) * dq(1);
+  x5 = s2 * x4;
+  x6 = 0.16000000000000003 * x3;
   x7 = -x6;
-  x8 = 0.08000000000000002 * x3;
+  x8 = 0.08000000000000002 * x5;
   n = zeros(2, 1);
   n(1) = x7;
   n(2) = x8;
@@ -110,18 +107,19 @@ end
 
 function C = christoffel(q, dq)
   s2 = sin(q(2));
-  x0 = s2 * dq(2);
+  x0 = dq(2) * s2;
   x1 = 0.08000000000000002 * x0;
   x2 = -x1;
-  x3 = s2 * dq(1);
-  x4 = 0.08000000000000002 * x3;
-  x5 = x0 + x3;
-  x6 = 0.08000000000000002 * x5;
-  x7 = -x6;
+  x3 = dq(1) + dq(2);
+  x4 = s2 * x3;
+  x5 = 0.08000000000000002 * x4;
+  x6 = -x5;
+  x7 = dq(1) * s2;
+  x8 = 0.08000000000000002 * x7;
   C = zeros(2, 2);
   C(1, 1) = x2;
-  C(1, 2) = x7;
-  C(2, 1) = x4;
+  C(1, 2) = x6;
+  C(2, 1) = x8;
   C(2, 2) = 0.0;
 end
 

@@ -5,11 +5,11 @@
 #   q[1]: "joint2" (revolute, rad)
 # Computed in the URDF's link frames.
 # Operation counts (mul/add/trig; negation free; each sine and cosine once):
-#   inverse_dynamics: 20/12/4 (closed form; recursive form would be 21/13/4)
-#   inertia_matrix: 2/3/1 (recursive form; closed form would be 4/2/1)
-#   gravity: 3/2/2 (closed form; recursive form would be 9/5/4)
+#   inverse_dynamics: 19/11/4 (closed form; recursive form would be 21/13/4)
+#   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
+#   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
 #   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
-#   christoffel: 5/1/1 (recursive form; closed form would be 6/1/1)
+#   christoffel: 6/1/1 (closed form; recursive form would be 6/1/1)
 #   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
 # trig: sines and cosines evaluated, one library call each.
 # Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
@@ -44,29 +44,26 @@ def inverse_dynamics(q, dq, ddq):
     x17 = x16 - x3
     x18 = 0.16000000000000003 * x17
     x19 = -x18
-    x20 = 1.8735362997658078 * c2
-    x21 = 1.0 + x20
-    x22 = ddq[0] * x21
-    x23 = 0.5337500000000001 * x22
-    x24 = dq[0] * dq[0]
-    x25 = s2 * x24
-    x26 = 0.5337500000000001 * ddq[1]
-    x27 = 19.62 * c12
-    x28 = x25 + x26
-    x29 = x27 + x28
-    x30 = x23 + x29
-    x31 = 0.08000000000000002 * x30
-    return [x19, x31]
+    x20 = ddq[0] * x9
+    x21 = 0.5337500000000001 * x20
+    x22 = dq[0] * dq[0]
+    x23 = s2 * x22
+    x24 = 0.5337500000000001 * ddq[1]
+    x25 = 19.62 * c12
+    x26 = x23 + x24
+    x27 = x25 + x26
+    x28 = x21 + x27
+    x29 = 0.08000000000000002 * x28
+    return [x19, x29]
 
 
 def inertia_matrix(q):
     c2 = math.cos(q[1])
     x0 = 0.16000000000000003 * c2
-    x1 = 0.14270000000000002 + x0
-    x2 = x1 + 0.2
-    x3 = 0.08000000000000002 * c2
-    x4 = 0.04270000000000001 + x3
-    return [[x2, x4], [x4, 0.04270000000000001]]
+    x1 = 0.3427 + x0
+    x2 = 0.08000000000000002 * c2
+    x3 = 0.04270000000000001 + x2
+    return [[x1, x3], [x3, 0.04270000000000001]]
 
 
 def gravity(q):
@@ -83,27 +80,28 @@ def coriolis(q, dq):
     s2 = math.sin(q[1])
     x0 = 0.5 * dq[1]
     x1 = dq[0] + x0
-    x2 = dq[0] * dq[0]
-    x3 = s2 * x2
-    x4 = dq[1] * s2
-    x5 = x1 * x4
-    x6 = 0.16000000000000003 * x5
+    x2 = x1 * s2
+    x3 = dq[1] * x2
+    x4 = dq[0] * dq[0]
+    x5 = s2 * x4
+    x6 = 0.16000000000000003 * x3
     x7 = -x6
-    x8 = 0.08000000000000002 * x3
+    x8 = 0.08000000000000002 * x5
     return [x7, x8]
 
 
 def christoffel(q, dq):
     s2 = math.sin(q[1])
-    x0 = s2 * dq[1]
+    x0 = dq[1] * s2
     x1 = 0.08000000000000002 * x0
     x2 = -x1
-    x3 = s2 * dq[0]
-    x4 = 0.08000000000000002 * x3
-    x5 = x0 + x3
-    x6 = 0.08000000000000002 * x5
-    x7 = -x6
-    return [[x2, x7], [x4, 0.0]]
+    x3 = dq[0] + dq[1]
+    x4 = s2 * x3
+    x5 = 0.08000000000000002 * x4
+    x6 = -x5
+    x7 = dq[0] * s2
+    x8 = 0.08000000000000002 * x7
+    return [[x2, x6], [x8, 0.0]]
 
 
 def nonlinear_effects(q, dq):
