@@ -26,6 +26,10 @@ pub trait Sum {
     /// A part left after an atom is taken out, `depth` rules deep: the rule again by default (phase 4
     /// normalises and memoises first).
     /// Deepest nesting of the rule (wasm has a small stack): deeper sums are built plainly.
+    /// How strongly an atom that occurs in `count` addends is preferred (its count by default).
+    fn rank(&self, _a: Self::Atom, count: usize) -> usize {
+        count
+    }
     fn max_depth(&self) -> usize {
         crate::limits::MAX_DEPTH
     }
@@ -46,8 +50,9 @@ pub fn horner<S: Sum>(s: &mut S, terms: Vec<S::Term>, depth: usize) -> NodeId {
     let best = count
         .iter()
         .filter(|(_, &c)| c >= 2)
-        .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
-        .map(|(&a, _)| a);
+        .map(|(&a, &c)| (a, s.rank(a, c)))
+        .max_by(|a, b| a.1.cmp(&b.1).then(b.0.cmp(&a.0)))
+        .map(|(a, _)| a);
     let Some(x) = best.filter(|_| depth < s.max_depth()) else {
         return s.plain(terms);
     };

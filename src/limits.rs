@@ -50,6 +50,10 @@ const MAX_ROUNDS: usize = 10_000;
 const MAX_ANGLES: usize = 1 << 16;
 /// Memo entries of phase 4 (a memory bound).
 const MAX_MEMO: usize = 1 << 20;
+/// Reduced addends (all closed forms together) up to which phase 4 also tries its second order of the Horner
+/// rule and refactors each output's closed form on its own (each costs about one more phase 4; above this the
+/// closed forms are far dearer than the recursion anyway: the Panda arm's P is 56 times its recursion).
+pub const MAX_ALTERNATIVE_ADDENDS: usize = 60_000;
 /// Horner nesting (also the default of a factoring that has no `Limits`, `horner::Sum::max_depth`).
 pub const MAX_DEPTH: usize = 256;
 

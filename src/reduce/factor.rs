@@ -2,6 +2,8 @@
 //! multivariate Horner rule (`horner`: split on the variable that occurs in most addends, recurse), each part
 //! first cleared of its common monomial and constant factor; sub-polynomials equal up to a constant factor are built once (memo on
 //! the normalised polynomial), and the graph's hash-consing shares every identical node across expressions.
+//! A coefficient that several addends share is taken out like a variable (the base parameters of a numeric
+//! model are such coefficients, and their small multiples).
 
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Mono, Poly, Symbols, VarId};
@@ -16,6 +18,9 @@ pub struct Factorer<'a> {
     /// `Limits::max_memo` (past it equal sub-sums still share nodes by hash-consing) and `max_depth`.
     max_memo: usize,
     max_depth: usize,
+    /// Shared coefficients are taken out before variables that occur as often (they count double): the other
+    /// order of the rule, which wins on some outputs (`reduce` builds both and keeps the cheaper).
+    pub coefficients_first: bool,
 }
 
 fn key(p: &[(Mono, f64)]) -> Vec<(Mono, u64)> {
@@ -32,6 +37,7 @@ impl<'a> Factorer<'a> {
             memo: FxHashMap::default(),
             max_memo: limits.max_memo,
             max_depth: limits.max_depth,
+            coefficients_first: false,
         }
     }
 
@@ -51,6 +57,12 @@ impl<'a> Factorer<'a> {
             acc = self.graph.mul(acc, p);
         }
         acc
+    }
+
+    /// Start the other order of the rule: memoised sums were built in the first.
+    pub fn set_coefficients_first(&mut self) {
+        self.coefficients_first = true;
+        self.memo.clear();
     }
 
     /// A node computing `p`.
@@ -115,18 +127,33 @@ impl<'a> Factorer<'a> {
     }
 }
 
+/// What phase 4's Horner rule can take out of a sum: a variable, or a coefficient (its magnitude's bits) that
+/// several addends share (`k m1 - k m2 -> k (m1 - m2)`, one multiplication less each time, as for a variable).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Factor {
+    Var(VarId),
+    Coef(u64),
+}
+
 impl Sum for Factorer<'_> {
-    type Atom = VarId;
+    type Atom = Factor;
     type Term = (Mono, f64);
 
-    fn atoms(t: &Self::Term, mut each: impl FnMut(VarId)) {
-        t.0.factors().for_each(|(v, _)| each(v));
+    fn atoms(t: &Self::Term, mut each: impl FnMut(Factor)) {
+        t.0.factors().for_each(|(v, _)| each(Factor::Var(v)));
+        if t.1.abs() != 1.0 && t.1 != 0.0 {
+            each(Factor::Coef(t.1.abs().to_bits()));
+        }
     }
 
-    fn take_out(t: Self::Term, v: VarId) -> Result<Self::Term, Self::Term> {
-        match t.0.divide(v, 1) {
-            Some(m) => Ok((m, t.1)),
-            None => Err(t),
+    fn take_out(t: Self::Term, a: Factor) -> Result<Self::Term, Self::Term> {
+        match a {
+            Factor::Var(v) => match t.0.divide(v, 1) {
+                Some(m) => Ok((m, t.1)),
+                None => Err(t),
+            },
+            Factor::Coef(b) if t.1.abs().to_bits() == b => Ok((t.0, t.1.signum())),
+            Factor::Coef(_) => Err(t),
         }
     }
 
@@ -134,8 +161,11 @@ impl Sum for Factorer<'_> {
         &mut self.graph
     }
 
-    fn atom(&mut self, v: VarId) -> NodeId {
-        self.graph.var(v, self.symbols)
+    fn atom(&mut self, a: Factor) -> NodeId {
+        match a {
+            Factor::Var(v) => self.graph.var(v, self.symbols),
+            Factor::Coef(b) => self.graph.constant(f64::from_bits(b)),
+        }
     }
 
     fn plain(&mut self, terms: Vec<Self::Term>) -> NodeId {
@@ -148,6 +178,13 @@ impl Sum for Factorer<'_> {
 
     fn max_depth(&self) -> usize {
         self.max_depth
+    }
+
+    fn rank(&self, a: Factor, count: usize) -> usize {
+        match a {
+            Factor::Coef(_) if self.coefficients_first => 2 * count,
+            _ => count,
+        }
     }
 
     fn part(&mut self, terms: Vec<Self::Term>, depth: usize) -> NodeId {

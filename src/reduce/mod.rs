@@ -12,7 +12,7 @@ use crate::error::{Error, Result};
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::Poly;
 pub use crate::forms::{Choice, Limited, Output, OutputCode, PhaseCounts, Reduction};
-use crate::graph::NodeId;
+use crate::graph::{Graph, NodeId};
 use crate::model::Model;
 use crate::stats::{self, Counts};
 
@@ -133,29 +133,55 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             closed.push((o, outputs::closed_polys(m, o)));
         }
     }
-    let mut f = factor::Factorer::new(&m.symbols, &limits);
-    let mut roots: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
-    let n_expr = roots.len();
-    for (_, polys) in &closed {
-        roots.extend(polys.iter().map(|p| f.build(p)));
-    }
-    let (graph, roots) = crate::graph_opt::optimise(f.graph, roots, &m.symbols);
-    let nodes: Vec<NodeId> = roots[..n_expr].to_vec();
-    let mut at = n_expr;
-    let closed_nodes: Vec<(Output, Vec<NodeId>)> = closed
+    // both orders of the Horner rule (variables first, shared coefficients first), each in its own graph
+    // refactored as a whole: the expressions keep the cheaper graph, and each output's closed form chooses
+    // among both for itself (`choose_all`)
+    let mut built: Vec<(Graph, Vec<NodeId>, Vec<(Output, Vec<NodeId>)>)> = Vec::new();
+    let closed_addends: usize = closed
         .iter()
-        .map(|(o, polys)| {
-            let entries = roots[at..at + polys.len()].to_vec();
-            at += polys.len();
-            (*o, entries)
+        .flat_map(|(_, ps)| ps)
+        .map(|p| p.terms.len())
+        .sum();
+    let alternatives = closed_addends <= crate::limits::MAX_ALTERNATIVE_ADDENDS;
+    for coefficients_first in [false, true] {
+        if coefficients_first && !alternatives {
+            break;
+        }
+        let mut f = factor::Factorer::new(&m.symbols, &limits);
+        f.coefficients_first = coefficients_first;
+        let mut roots: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
+        let n_expr = roots.len();
+        for (_, polys) in &closed {
+            roots.extend(polys.iter().map(|p| f.build(p)));
+        }
+        let (graph, roots) = crate::graph_opt::optimise(f.graph, roots, &m.symbols);
+        let mut at = n_expr;
+        let closed_nodes: Vec<(Output, Vec<NodeId>)> = closed
+            .iter()
+            .map(|(o, polys)| {
+                let entries = roots[at..at + polys.len()].to_vec();
+                at += polys.len();
+                (*o, entries)
+            })
+            .collect();
+        built.push((graph, roots[..n_expr].to_vec(), closed_nodes));
+    }
+    let candidates: Vec<(&Graph, &[(Output, Vec<NodeId>)])> =
+        built.iter().map(|(g, _, c)| (g, c.as_slice())).collect();
+    outputs::choose_all(m, &candidates, alternatives)?;
+    let (graph, nodes) = built
+        .into_iter()
+        .map(|(g, nodes, _)| (g, nodes))
+        .min_by_key(|(g, nodes)| {
+            let c = g.counts(nodes, &m.symbols);
+            (c.total(), c.mul)
         })
-        .collect();
+        .expect("two orders");
     let gc = graph.counts(&nodes, &m.symbols);
     let graph_counts = Counts {
         addends: after_identical.addends,
         ops: gc,
     };
-    outputs::choose_all(m, &graph, &closed_nodes)?;
     progress("graph", 1, 1);
     let newton_euler = m.graph.counts(&m.tau, &m.symbols);
     m.reduction = Some(Reduction {

@@ -9,6 +9,7 @@ use crate::forms::{Choice, Output};
 use crate::graph::{Graph, NodeId};
 use crate::model::Model;
 use crate::recursive::{cheaper, needed};
+use crate::stats::OpCounts;
 
 fn dq_mono(symbols: &mut Symbols, j: usize, k: usize) -> Mono {
     let a = symbols.intern(Var::Dq(j as u16));
@@ -110,12 +111,13 @@ pub fn closed_available(model: &Model, out: Output) -> bool {
     }
 }
 
-/// Every output in its chosen form: the closed form (its entries `closed` in the phase-4 graph) competes where
-/// its expressions are developed; the recursion (already in `model.outputs`) stands otherwise.
+/// Every output in its chosen form: the closed form (its entries in each candidate phase-4 graph, as they
+/// are there and, if `alone`, refactored on their own; the cheapest kept) competes where its expressions are developed;
+/// the recursion (already in `model.outputs`) stands otherwise.
 pub fn choose_all(
     model: &mut Model,
-    phase4: &Graph,
-    closed: &[(Output, Vec<NodeId>)],
+    phase4: &[(&Graph, &[(Output, Vec<NodeId>)])],
+    alone: bool,
 ) -> Result<()> {
     let n = model.dof();
     let mut outputs = std::mem::take(&mut model.outputs);
@@ -128,12 +130,36 @@ pub fn choose_all(
             code.chosen = Choice::Recursive;
         }
         code.closed = None;
-        let Some((_, entries)) = closed.iter().find(|(o, _)| *o == out) else {
+        let mut best: Option<(OpCounts, Graph, Vec<NodeId>)> = None;
+        for (graph, closed) in phase4 {
+            let Some((_, entries)) = closed.iter().find(|(o, _)| *o == out) else {
+                continue;
+            };
+            // the part of the graph this output needs, as its own graph; refactored on its own, what the
+            // other outputs shared is not shared any more, which can be cheaper or dearer
+            let (cg, cn) = graph.specialise(entries, &model.symbols, |_| None);
+            let mut forms = vec![(cg, cn)];
+            if alone {
+                let (g, nodes) = &forms[0];
+                forms.push(crate::graph_opt::optimise(
+                    g.clone(),
+                    nodes.clone(),
+                    &model.symbols,
+                ));
+            }
+            for (g, nodes) in forms {
+                let counts = g.counts(&needed(out, &nodes, n), &model.symbols);
+                if best
+                    .as_ref()
+                    .is_none_or(|b| cheaper(counts, b.0) && counts != b.0)
+                {
+                    best = Some((counts, g, nodes));
+                }
+            }
+        }
+        let Some((counts, cg, cn)) = best else {
             continue;
         };
-        // the part of the phase-4 graph this output needs, as its own graph (same nodes, same counts)
-        let (cg, cn) = phase4.specialise(entries, &model.symbols, |_| None);
-        let counts = cg.counts(&needed(out, &cn, n), &model.symbols);
         code.closed = Some(counts);
         let rec = code.recursive.unwrap_or_default();
         if cheaper(counts, rec) {
