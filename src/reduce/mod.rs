@@ -136,7 +136,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
     // both orders of the Horner rule (variables first, shared coefficients first), each in its own graph
     // refactored as a whole: the expressions keep the cheaper graph, and each output's closed form chooses
     // among both for itself (`choose_all`)
-    let mut built: Vec<(Graph, Vec<NodeId>, Vec<(Output, Vec<NodeId>)>)> = Vec::new();
+    let mut built: Vec<(Graph, Vec<NodeId>, outputs::Entries)> = Vec::new();
     let closed_addends: usize = closed
         .iter()
         .flat_map(|(_, ps)| ps)
@@ -166,8 +166,8 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             .collect();
         built.push((graph, roots[..n_expr].to_vec(), closed_nodes));
     }
-    let candidates: Vec<(&Graph, &[(Output, Vec<NodeId>)])> =
-        built.iter().map(|(g, _, c)| (g, c.as_slice())).collect();
+    let candidates: Vec<(&Graph, &outputs::Entries)> =
+        built.iter().map(|(g, _, c)| (g, c)).collect();
     outputs::choose_all(m, &candidates, alternatives)?;
     let (graph, nodes) = built
         .into_iter()

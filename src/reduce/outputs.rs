@@ -111,14 +111,13 @@ pub fn closed_available(model: &Model, out: Output) -> bool {
     }
 }
 
+/// The closed form's entries of each output in one phase-4 graph.
+pub type Entries = Vec<(Output, Vec<NodeId>)>;
+
 /// Every output in its chosen form: the closed form (its entries in each candidate phase-4 graph, as they
 /// are there and, if `alone`, refactored on their own; the cheapest kept) competes where its expressions are developed;
 /// the recursion (already in `model.outputs`) stands otherwise.
-pub fn choose_all(
-    model: &mut Model,
-    phase4: &[(&Graph, &[(Output, Vec<NodeId>)])],
-    alone: bool,
-) -> Result<()> {
+pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool) -> Result<()> {
     let n = model.dof();
     let mut outputs = std::mem::take(&mut model.outputs);
     for code in &mut outputs {
