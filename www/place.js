@@ -12,7 +12,13 @@ const loads = page.load;
 /** Scroll position and open entries, so a mode switch, a new robot or the filter keeps the student's place. */
 export function savePlace() {
   const open = [...document.querySelectorAll('#expr-list details.expr[open]')].map((d) => d.dataset.name).filter(Boolean);
-  return { y: window.scrollY, open, listHeight: $('expressions').offsetHeight, identHeight: $('identification').offsetHeight };
+  return {
+    y: window.scrollY,
+    open,
+    listHeight: $('expressions').offsetHeight,
+    identHeight: $('identification').offsetHeight,
+    pageHeight: document.documentElement.scrollHeight,
+  };
 }
 
 /** Back to a place from savePlace(), in the new list. */
@@ -25,10 +31,14 @@ export function restorePlace(place) {
   // than the place (the browser would clamp the scroll position)
   const ident = $('identification');
   ident.style.minHeight = `${place.identHeight}px`;
+  // and the whole page its height, for the parts above the list that refill later (the browser would clamp
+  // the scroll position to a page shorter for a moment, and never give it back)
+  document.body.style.minHeight = `${place.pageHeight}px`;
   clearTimeout(page.place.minHeightTimer);
   page.place.minHeightTimer = setTimeout(() => {
     section.style.minHeight = '';
     ident.style.minHeight = '';
+    document.body.style.minHeight = '';
   }, 20000);
   for (const name of place.open) {
     const d = page.list.entries.get(name);
