@@ -266,15 +266,11 @@ fn vanishes(g: &Graph, node: NodeId, symbols: &mut Symbols, n: usize) -> bool {
         let (r, _) = crate::reduce::trig::eliminate(&p[0], symbols, &limits);
         return r.terms.iter().all(|(_, k)| k.abs() < 1e-12);
     }
-    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rng = crate::rng::SplitMix(0x9e37_79b9_7f4a_7c15);
     (0..6).all(|_| {
-        let mut rnd = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
-        };
-        let (q, dq): (Vec<f64>, Vec<f64>) = (0..n).map(|_| (rnd(), rnd())).unzip();
+        let (q, dq): (Vec<f64>, Vec<f64>) = (0..n)
+            .map(|_| (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)))
+            .unzip();
         let vals = symbols.values(&q, &dq, &vec![0.0; n], &[]);
         g.eval(&[node], &vals)[0].abs() < 1e-12
     })

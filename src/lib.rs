@@ -32,6 +32,7 @@ pub mod numeric;
 pub mod recursive;
 pub mod reduce;
 pub mod regressor;
+pub mod rng;
 pub mod robot;
 pub mod stats;
 pub mod trig_plan;

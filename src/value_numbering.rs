@@ -23,27 +23,8 @@ struct Values {
     scale: Vec<[f64; POINTS]>,
 }
 
-/// A deterministic generator (splitmix64): the same graph gives the same result on every machine.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Uniform in [lo, hi).
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
-
 fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
-    let mut rng = Rng(0x5eed_5eed_5eed);
+    let mut rng = crate::rng::SplitMix(0x5eed_5eed_5eed);
     let dofs = (0..symbols.len() as u32)
         .map(|v| match *symbols.var(v) {
             Var::Q(i) | Var::Dq(i) | Var::Ddq(i) => i as usize + 1,

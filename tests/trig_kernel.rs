@@ -12,6 +12,7 @@ use std::f64::consts::FRAC_PI_4;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use symdyn::export::sincos;
+use symdyn::rng::SplitMix;
 
 fn out_dir(what: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -32,21 +33,6 @@ fn run(cmd: &mut Command, what: &str) -> String {
         String::from_utf8_lossy(&o.stderr)
     );
     String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-/// A small deterministic generator (splitmix64), so the sweep is the same everywhere.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 fn neighbours(x: f64, k: u64, v: &mut Vec<f64>) {
@@ -76,7 +62,7 @@ fn sweep() -> Vec<f64> {
             neighbours(-x, 2, &mut v);
         }
     }
-    let mut rng = Rng(0x5EED);
+    let mut rng = SplitMix(0x5EED);
     let bound = 65536.0 * std::f64::consts::FRAC_PI_2;
     for _ in 0..40_000 {
         let k = (rng.unit() * 131_072.0).floor();
@@ -85,7 +71,7 @@ fn sweep() -> Vec<f64> {
     // magnitudes from 1e-300 to past the bound, log-uniform, both signs
     for _ in 0..1_500_000 {
         let m = 10f64.powf(-300.0 + rng.unit() * 305.1);
-        v.push(if rng.next() & 1 == 0 { m } else { -m });
+        v.push(if rng.next_u64() & 1 == 0 { m } else { -m });
     }
     // uniform up to the bound and above it (the fallback)
     for _ in 0..500_000 {
