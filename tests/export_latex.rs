@@ -135,37 +135,13 @@ fn every_latex_string_renders_with_katex() {
 /// page (no overfull box wider than 1 pt).
 #[test]
 fn the_latex_document_compiles_with_rows_that_fit_the_page() {
-    if !common::have_tool("pdflatex") {
-        return;
-    }
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/export-tests/pdflatex");
-    std::fs::create_dir_all(&dir).unwrap();
     for symbolic in [false, true] {
         let m = model(PUMA, symbolic);
         let name = if symbolic { "puma_symbolic" } else { "puma" };
         let doc = symdyn::export(&m, symdyn::Target::Latex, &Default::default()).unwrap();
-        std::fs::write(dir.join(format!("{name}.tex")), doc).unwrap();
-        let o = Command::new("pdflatex")
-            .current_dir(&dir)
-            .args([
-                "-interaction=nonstopmode",
-                "-halt-on-error",
-                &format!("{name}.tex"),
-            ])
-            .output()
-            .expect("pdflatex runs");
-        let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap_or_default();
-        assert!(
-            o.status.success(),
-            "{name}: pdflatex failed:\n{}",
-            &log[log.len().saturating_sub(3000)..]
-        );
-        let widest = log
-            .lines()
-            .filter_map(|l| l.strip_prefix("Overfull \\hbox ("))
-            .filter_map(|l| l.split("pt").next()?.parse::<f64>().ok())
-            .fold(0.0f64, f64::max);
-        assert!(widest <= 1.0, "{name}: a row runs {widest} pt off the page");
+        if !common::assert_latex_fits_page(name, &doc) {
+            return;
+        }
     }
 }
 

@@ -528,33 +528,7 @@ fn latex_document_with_the_regressor_compiles() {
             .unwrap()
             .contains("Regressor")
     );
-    if !common::have_tool("pdflatex") {
-        return;
-    }
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/export-tests/pdflatex");
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("puma_regressor.tex"), &doc).unwrap();
-    let o = Command::new("pdflatex")
-        .current_dir(&dir)
-        .args([
-            "-interaction=nonstopmode",
-            "-halt-on-error",
-            "puma_regressor.tex",
-        ])
-        .output()
-        .unwrap();
-    let log = std::fs::read_to_string(dir.join("puma_regressor.log")).unwrap_or_default();
-    assert!(
-        o.status.success(),
-        "pdflatex failed:\n{}",
-        &log[log.len().saturating_sub(3000)..]
-    );
-    let widest = log
-        .lines()
-        .filter_map(|l| l.strip_prefix("Overfull \\hbox ("))
-        .filter_map(|l| l.split("pt").next()?.parse::<f64>().ok())
-        .fold(0.0f64, f64::max);
-    assert!(widest <= 1.0, "a row runs {widest} pt off the page");
+    common::assert_latex_fits_page("puma_regressor", &doc);
 }
 
 /// Y_b theta_b = Y theta within 1e-9 at `states` random states, each with its own random theta (the URDF's

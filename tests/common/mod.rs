@@ -258,3 +258,38 @@ pub fn have_tool(tool: &str) -> bool {
     }
     ok
 }
+
+/// Compile the LaTeX document `doc` as `name`.tex with pdflatex (in target/export-tests/pdflatex) and assert
+/// that it compiles and that no row runs off the page (no overfull box wider than 1 pt). Returns false, having
+/// done nothing, when pdflatex is missing and SYMDYN_REQUIRE_TOOLS is not set (`have_tool`).
+#[allow(dead_code)]
+pub fn assert_latex_fits_page(name: &str, doc: &str) -> bool {
+    if !have_tool("pdflatex") {
+        return false;
+    }
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/export-tests/pdflatex");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(format!("{name}.tex")), doc).unwrap();
+    let o = std::process::Command::new("pdflatex")
+        .current_dir(&dir)
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            &format!("{name}.tex"),
+        ])
+        .output()
+        .expect("pdflatex runs");
+    let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap_or_default();
+    assert!(
+        o.status.success(),
+        "{name}: pdflatex failed:\n{}",
+        &log[log.len().saturating_sub(3000)..]
+    );
+    let widest = log
+        .lines()
+        .filter_map(|l| l.strip_prefix("Overfull \\hbox ("))
+        .filter_map(|l| l.split("pt").next()?.parse::<f64>().ok())
+        .fold(0.0f64, f64::max);
+    assert!(widest <= 1.0, "{name}: a row runs {widest} pt off the page");
+    true
+}
