@@ -262,6 +262,7 @@ pub fn have_tool(tool: &str) -> bool {
 /// Compile the LaTeX document `doc` as `name`.tex with pdflatex (in target/export-tests/pdflatex) and assert
 /// that it compiles and that no row runs off the page (no overfull box wider than 1 pt). Returns false, having
 /// done nothing, when pdflatex is missing and SYMDYN_REQUIRE_TOOLS is not set (`have_tool`).
+#[cfg(not(target_family = "wasm"))]
 #[allow(dead_code)]
 pub fn assert_latex_fits_page(name: &str, doc: &str) -> bool {
     if !have_tool("pdflatex") {
