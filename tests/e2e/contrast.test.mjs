@@ -110,6 +110,9 @@ test('contrast (WCAG AA) and the keyboard path', { timeout: 8 * 60 * 1000, skip:
       await page.waitForSelector('body[data-first-rendered="true"]', { timeout: LOAD_TIMEOUT });
       await page.waitForFunction(() => document.body.dataset.reducedSeq === document.body.dataset.seq);
       await page.waitForSelector('#view3d[data-ready="true"]');
+      // the base parameters arrive last and lengthen the list above the regressor's controls: a control
+      // focused before they arrive would be moved off screen under the check
+      await page.waitForSelector('#identification[data-ready="true"]', { timeout: LOAD_TIMEOUT });
       const stops = [];
       for (let k = 0; k < 600; k++) {
         await page.keyboard.press('Tab');
