@@ -3,6 +3,7 @@
 //! (`horner`: x y + x z -> x (y + z)). Rebuilding goes through the customisation rules
 //! and hash-consing of the graph; `optimise` keeps the original when the result is not cheaper.
 
+use crate::expr::fxhash::FxHashMap;
 use crate::expr::Symbols;
 use crate::graph::{Graph, Node, NodeId};
 use crate::horner::{horner, Sum};
@@ -61,7 +62,7 @@ impl Pass<'_> {
             .collect();
         // like addends united (constants of a chain of sums become one; c x - c x disappears)
         // (in their order: the order of a plain sum decides which partial sums are shared)
-        let mut first: std::collections::HashMap<Vec<NodeId>, usize> = Default::default();
+        let mut first: FxHashMap<Vec<NodeId>, usize> = FxHashMap::default();
         let mut united: Vec<(f64, Vec<NodeId>)> = Vec::with_capacity(terms.len());
         for (c, atoms) in terms {
             match first.get(&atoms) {

@@ -23,16 +23,16 @@ pub trait Sum {
     /// A sum in which no atom occurs in two addends (or one past the depth guard), as written.
     fn plain(&mut self, terms: Vec<Self::Term>) -> NodeId;
 
-    /// A part left after an atom is taken out, `depth` rules deep: the rule again by default (phase 4
-    /// normalises and memoises first).
-    /// Deepest nesting of the rule (wasm has a small stack): deeper sums are built plainly.
     /// How strongly an atom that occurs in `count` addends is preferred (its count by default).
     fn rank(&self, _a: Self::Atom, count: usize) -> usize {
         count
     }
+    /// Deepest nesting of the rule (wasm has a small stack): deeper sums are built plainly.
     fn max_depth(&self) -> usize {
         crate::limits::MAX_DEPTH
     }
+    /// A part left after an atom is taken out, `depth` rules deep: the rule again by default (phase 4
+    /// normalises and memoises first).
     fn part(&mut self, terms: Vec<Self::Term>, depth: usize) -> NodeId
     where
         Self: Sized,

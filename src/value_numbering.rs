@@ -25,30 +25,30 @@ struct Values {
 
 fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
     let mut rng = crate::rng::SplitMix(0x5eed_5eed_5eed);
-    let dofs = (0..symbols.len() as u32)
-        .map(|v| match *symbols.var(v) {
-            Var::Q(i) | Var::Dq(i) | Var::Ddq(i) => i as usize + 1,
-            Var::Sin(n) | Var::Cos(n) => symbols
-                .angle(n)
-                .terms
-                .iter()
-                .map(|&(d, _)| d as usize + 1)
-                .max()
-                .unwrap_or(0),
-            Var::Param(_) => 0,
-        })
-        .max()
-        .unwrap_or(0);
+    // sizes of the state vectors: the highest DOF and parameter any variable names
+    let (mut dofs, mut params) = (0, 0);
+    for v in 0..symbols.len() as u32 {
+        match *symbols.var(v) {
+            Var::Q(i) | Var::Dq(i) | Var::Ddq(i) => dofs = dofs.max(i as usize + 1),
+            Var::Sin(n) | Var::Cos(n) => {
+                for &(d, _) in &symbols.angle(n).terms {
+                    dofs = dofs.max(d as usize + 1);
+                }
+            }
+            Var::Param(p) => params = params.max(p as usize + 1),
+        }
+    }
     let mut vars = vec![[0.0; POINTS]; symbols.len()];
     for p in 0..POINTS {
-        let q: Vec<f64> = (0..dofs).map(|_| rng.range(-3.0, 3.0)).collect();
-        for (v, slot) in vars.iter_mut().enumerate() {
-            slot[p] = match *symbols.var(v as u32) {
-                Var::Q(i) => q[i as usize],
-                Var::Sin(n) => symbols.angle(n).value(&q).sin(),
-                Var::Cos(n) => symbols.angle(n).value(&q).cos(),
-                Var::Dq(_) | Var::Ddq(_) | Var::Param(_) => rng.range(-2.0, 2.0),
-            };
+        let mut draw = |n: usize, a: f64| (0..n).map(|_| rng.range(-a, a)).collect::<Vec<f64>>();
+        let (q, dq, ddq, theta) = (
+            draw(dofs, 3.0),
+            draw(dofs, 2.0),
+            draw(dofs, 2.0),
+            draw(params, 2.0),
+        );
+        for (slot, x) in vars.iter_mut().zip(symbols.values(&q, &dq, &ddq, &theta)) {
+            slot[p] = x;
         }
     }
     let mut v: Vec<[f64; POINTS]> = Vec::with_capacity(g.len());
@@ -93,8 +93,7 @@ fn key(x: f64) -> u64 {
     x.abs().to_bits()
 }
 
-fn classify(g: &Graph, outputs: &[NodeId], vals: &Values) -> Vec<Same> {
-    let seen = g.reachable(outputs);
+fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
     let mut same = vec![Same::Itself; g.len()];
     // earlier nodes (the candidates a later one can become), by |value| at the first point
     let mut earlier: BTreeMap<u64, Vec<NodeId>> = BTreeMap::new();
@@ -142,8 +141,8 @@ fn classify(g: &Graph, outputs: &[NodeId], vals: &Values) -> Vec<Same> {
 /// The graph computing `outputs` with nodes of equal value made one (see the module's comment).
 pub fn unite(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> (Graph, Vec<NodeId>) {
     let vals = evaluate(g, symbols);
-    let same = classify(g, outputs, &vals);
     let seen = g.reachable(outputs);
+    let same = classify(g, &seen, &vals);
     let mut new = Graph::new();
     let mut map: Vec<NodeId> = vec![0; g.len()];
     for i in 0..g.len() {

@@ -59,12 +59,6 @@ impl<'a> Factorer<'a> {
         acc
     }
 
-    /// Start the other order of the rule: memoised sums were built in the first.
-    pub fn set_coefficients_first(&mut self) {
-        self.coefficients_first = true;
-        self.memo.clear();
-    }
-
     /// A node computing `p`.
     pub fn build(&mut self, p: &Poly) -> NodeId {
         self.build_terms(&p.terms, 0)
