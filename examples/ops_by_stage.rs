@@ -44,12 +44,7 @@ fn main() {
         ("P", &["P"]),
     ];
     for (fi, r) in std::iter::once(&main).chain(alts.iter()).enumerate() {
-        use symdyn::newton_euler::{Formulation, Moment};
-        let forms = [false, true].into_iter().flat_map(|u_form| {
-            [Moment::Classic, Moment::Linear, Moment::PerBody]
-                .map(|moment| Formulation { u_form, moment })
-        });
-        for form in forms {
+        for form in symdyn::newton_euler::Formulation::every() {
             let mut s = Symbols::default();
             let ne = symdyn::newton_euler::build_variant(
                 r,

@@ -264,8 +264,8 @@ fn stacked(model: &Model, graph: &RegressorGraph, states: &[[Vec<f64>; 3]]) -> D
 /// The numerical decomposition of the columns `cols` of `w`: greedy in their order, a column is kept when it
 /// is independent of the kept ones; every other non-zero column is a combination of the kept ones (least
 /// squares, refused unless exact to `GROUPING_TOL`). Returns the kept columns, for each its combination
-/// (column, coefficient; itself first with 1), and the zero columns.
-type Decomposition = (Vec<usize>, Vec<Vec<(usize, f64)>>, Vec<usize>);
+/// (column, coefficient; itself first with 1); zero columns are neither.
+type Decomposition = (Vec<usize>, Vec<Vec<(usize, f64)>>);
 
 fn decompose(w: &DMatrix<f64>, cols: &[usize], names: &[String]) -> Result<Decomposition> {
     let norms: Vec<f64> = (0..w.ncols()).map(|j| w.column(j).norm()).collect();
@@ -273,10 +273,8 @@ fn decompose(w: &DMatrix<f64>, cols: &[usize], names: &[String]) -> Result<Decom
     let zero = |j: usize| norms[j] <= RANK_TOL * big;
     let mut basis: Vec<DVector<f64>> = Vec::new();
     let mut kept: Vec<usize> = Vec::new();
-    let mut zeros = Vec::new();
     for &j in cols {
         if zero(j) {
-            zeros.push(j);
             continue;
         }
         let mut v = w.column(j) / norms[j];
@@ -317,7 +315,7 @@ fn decompose(w: &DMatrix<f64>, cols: &[usize], names: &[String]) -> Result<Decom
             }
         }
     }
-    Ok((kept, terms, zeros))
+    Ok((kept, terms))
 }
 
 /// A base parameter from its definition over the standard parameters.
@@ -361,7 +359,7 @@ fn base_param(
 /// The base parameters by the numerical rank alone, over the standard parameters.
 fn by_rank(w: &DMatrix<f64>, names: &[String]) -> Result<Vec<BaseParam>> {
     let cols: Vec<usize> = (0..names.len()).collect();
-    let (kept, terms, _) = decompose(w, &cols, names)?;
+    let (kept, terms) = decompose(w, &cols, names)?;
     Ok(kept
         .iter()
         .zip(terms)
@@ -409,7 +407,7 @@ fn by_rules(
     };
     let w = stacked(model, &ya, states);
     let survivors = rules.survivors();
-    let (kept, terms, _) = decompose(&w, &survivors, &ya.2)?;
+    let (kept, terms) = decompose(&w, &survivors, &ya.2)?;
     // each body's map from the standard parameters to the internal frame's
     let maps: Vec<[[f64; 10]; 10]> = a
         .bodies

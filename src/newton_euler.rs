@@ -74,6 +74,14 @@ impl Formulation {
             moment: Moment::PerBody,
         },
     ];
+
+    /// Every formulation there is, the ones that no longer compete included (tests and `ops_by_stage`).
+    pub fn every() -> impl Iterator<Item = Formulation> {
+        [false, true].into_iter().flat_map(|u_form| {
+            [Moment::Classic, Moment::Linear, Moment::PerBody]
+                .map(|moment| Formulation { u_form, moment })
+        })
+    }
 }
 
 /// `build` in a chosen formulation, with the joint rates `is_zero` says are zero left out (h_G at q' = q'' = 0,

@@ -411,7 +411,7 @@ fn base_params_flag_on_eval_export_and_stats() {
     assert!(st.contains("MX1R = MX1 + 0.5 M2"), "{st}");
     assert!(st.contains("Gautier-Khalil's grouping rules"), "{st}");
     // --grouping: the closed-form rules (default) or the rank alone, said per base parameter in --json
-    for (how, source) in [("rules", "rules"), ("rank", "rank")] {
+    for how in ["rules", "rank"] {
         let j: serde_json::Value = serde_json::from_str(&ok(&[
             "stats",
             "planar2r",
@@ -425,7 +425,7 @@ fn base_params_flag_on_eval_export_and_stats() {
         assert_eq!(b["grouping"], how, "{b}");
         assert_eq!(b["rank"], 6, "{b}");
         for p in b["base"].as_array().unwrap() {
-            assert_eq!(p["source"], source, "{p}");
+            assert_eq!(p["source"], how, "{p}");
         }
     }
     let o = run(&["stats", "planar2r", "--base-params", "--grouping", "khalil"]);

@@ -7,18 +7,8 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 mod common;
 use symdyn::expr::{Symbols, Var};
-use symdyn::newton_euler::{build_variant, Formulation, Moment};
+use symdyn::newton_euler::{build_variant, Formulation};
 use symdyn::Options;
-
-fn every_formulation() -> Vec<Formulation> {
-    let mut all = Vec::new();
-    for u_form in [false, true] {
-        for moment in [Moment::Classic, Moment::Linear, Moment::PerBody] {
-            all.push(Formulation { u_form, moment });
-        }
-    }
-    all
-}
 
 fn check(urdf: &str, fx: &common::Fixture, options: &Options) {
     let robot = symdyn::robot::urdf::robot_from_urdf_snapped(
@@ -31,7 +21,7 @@ fn check(urdf: &str, fx: &common::Fixture, options: &Options) {
     let (main, alternatives) = symdyn::recursive::framed(robot, options);
     assert!(!alternatives.is_empty(), "{}: framings compete", fx.name);
     for (fi, r) in std::iter::once(&main).chain(&alternatives).enumerate() {
-        for form in every_formulation() {
+        for form in Formulation::every() {
             for symbolic in [false, true] {
                 let ctx = format!("{} framing {fi} {form:?} symbolic {symbolic}", fx.name);
                 // (gravity, rates set to zero, what Pinocchio computed)
