@@ -69,7 +69,7 @@ fn main() {
         ));
     }
     println!(
-        "| robot | grouping | DOF | standard | base | from the rules | identify ms (median of {n}) | Y mul/add | Y_b mul/add | P standard sym | P base sym | P standard num | P base num |"
+        "| robot | grouping | DOF | standard | base | from the rules | identify ms (median of {n}) | Y mul/add | Y_b mul/add | P standard sym | P base sym | P numeric (default) | P numeric base |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (name, urdf) in robots {

@@ -525,11 +525,46 @@ fn coef_text(k: f64) -> String {
 
 /// The regressor, the base parameters and the base regressor of a model.
 pub fn identify(model: &Model) -> Result<Identification> {
+    let f = found(model, &framings(model))?;
+    Ok(Identification {
+        rank: f.substitution.base.len(),
+        grouping: f.grouping,
+        grouping_residual: f.grouping_residual,
+        regressor: cheapest(Output::Y, &f.graphs, model),
+        base_regressor: cheapest(Output::Yb, &f.base_graphs, model),
+        params: f.graphs[0].2.clone(),
+        values: f.graphs[0].3.clone(),
+        base: f.substitution.base.clone(),
+        unidentifiable: f.unidentifiable,
+        substitution: f.substitution,
+    })
+}
+
+/// The base-parameter substitution of a model and how exact it is (the largest relative residual of
+/// Y - Y_b G), found in the model's own framing only: what a numeric model needs to let its recursions in base
+/// parameters compete (`Model::recursive_forms`), without the regressor's code.
+pub fn base_substitution(model: &Model) -> Result<(BaseSubstitution, f64)> {
+    let f = found(model, &[&model.robot])?;
+    Ok((f.substitution, f.grouping_residual))
+}
+
+/// What `identify` finds before writing code: Y and Y_b graphs (one per framing), the substitution, and the
+/// checks' results.
+struct Found {
+    graphs: Vec<RegressorGraph>,
+    base_graphs: Vec<RegressorGraph>,
+    substitution: BaseSubstitution,
+    unidentifiable: Vec<String>,
+    grouping: Grouping,
+    grouping_residual: f64,
+}
+
+fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
     let internal = || {
         Error::Argument("internal: the regressor uses a variable the model does not have".into())
     };
-    let graphs: Vec<RegressorGraph> = framings(model)
-        .into_iter()
+    let graphs: Vec<RegressorGraph> = framings
+        .iter()
         .filter_map(|r| regressor_graph(model, r, None))
         .collect();
     let (_, _, names, values) = graphs.first().ok_or_else(internal)?;
@@ -569,8 +604,8 @@ pub fn identify(model: &Model) -> Result<Identification> {
     };
     // Y_b: the derivative of the recursion in base parameters, in each framing
     let sub = Arc::new(substitution.clone());
-    let base_graphs: Vec<RegressorGraph> = framings(model)
-        .into_iter()
+    let base_graphs: Vec<RegressorGraph> = framings
+        .iter()
         .filter_map(|r| regressor_graph(model, r, Some(sub.clone())))
         .collect();
     // exactness: Y = Y_b G over the stacked states, column by column
@@ -594,16 +629,12 @@ pub fn identify(model: &Model) -> Result<Identification> {
         }
         grouping_residual = grouping_residual.max(r);
     }
-    Ok(Identification {
-        rank: substitution.base.len(),
+    Ok(Found {
+        graphs,
+        base_graphs,
+        substitution,
+        unidentifiable,
         grouping,
         grouping_residual,
-        regressor: cheapest(Output::Y, &graphs, model),
-        base_regressor: cheapest(Output::Yb, &base_graphs, model),
-        params: names.clone(),
-        values: values.clone(),
-        base: substitution.base.clone(),
-        unidentifiable,
-        substitution,
     })
 }

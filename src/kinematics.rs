@@ -299,14 +299,13 @@ impl Builder<'_> {
                     .iter()
                     .map(|o| o.as_ref().map_or(0.0, |x| x.2 * x.1))
                     .collect();
-                (0..10)
-                    .map(|s| {
-                        let x = match &map {
-                            Some(m) => (0..10).map(|t| m[s][t] * v[t]).sum(),
-                            None => v[s],
-                        };
-                        self.c(x)
-                    })
+                let moved: [f64; 10] = std::array::from_fn(|s| match &map {
+                    Some(m) => (0..10).map(|t| m[s][t] * v[t]).sum(),
+                    None => v[s],
+                });
+                crate::robot::frames::snap_parameters(moved)
+                    .iter()
+                    .map(|&x| self.c(x))
                     .collect()
             }
         };

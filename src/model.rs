@@ -256,6 +256,17 @@ fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
     )
 }
 
+/// Each output keeps the cheaper of its recursion in `out` and in `other` (the same outputs, in order).
+fn keep_cheaper(out: &mut [OutputCode], other: Vec<OutputCode>) {
+    for (o, a) in out.iter_mut().zip(other) {
+        if let (Some(oc), Some(ac)) = (o.recursive, a.recursive) {
+            if !crate::recursive::cheaper(oc, ac) {
+                *o = a;
+            }
+        }
+    }
+}
+
 /// The other framings whose recursions may compete: in base parameters only while their parameters mean the
 /// same as the main framing's (the URDF frames', not each framing's own).
 pub(crate) fn alternatives_for(alternatives: Vec<Robot>, options: &Options) -> Vec<Robot> {
@@ -313,18 +324,31 @@ impl Model {
         });
         // the same outputs in other frames: each output keeps its cheapest recursion
         for robot in &self.frame_alternatives {
-            let alt = crate::recursive::recursive_all(&mut crate::recursive::Source {
-                robot,
-                symbolic: self.options.symbolic,
-                symbols: &mut self.symbols,
-            });
-            for (o, a) in out.iter_mut().zip(alt) {
-                if let (Some(oc), Some(ac)) = (o.recursive, a.recursive) {
-                    if !crate::recursive::cheaper(oc, ac) {
-                        *o = a;
-                    }
-                }
+            keep_cheaper(
+                &mut out,
+                crate::recursive::recursive_all(&mut crate::recursive::Source {
+                    robot,
+                    symbolic: self.options.symbolic,
+                    symbols: &mut self.symbols,
+                }),
+            );
+        }
+        // numeric: the same outputs through the base parameters in every framing (the grouped parameters'
+        // zeros customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b
+        if let Some(sub) = self.exact_base_substitution() {
+            self.symbols.base = Some(std::sync::Arc::new(sub));
+            let framings: Vec<Robot> = self.framings().cloned().collect();
+            for robot in &framings {
+                keep_cheaper(
+                    &mut out,
+                    crate::recursive::recursive_all(&mut crate::recursive::Source {
+                        robot,
+                        symbolic: false,
+                        symbols: &mut self.symbols,
+                    }),
+                );
             }
+            self.symbols.base = None;
         }
         if let Some(c) = &self.closure {
             out.extend(crate::recursive::closure_codes(
@@ -334,6 +358,25 @@ impl Model {
             ));
         }
         out
+    }
+
+    /// The robot in the frames the model is built in, then the other framings whose recursions compete.
+    pub fn framings(&self) -> impl Iterator<Item = &Robot> {
+        std::iter::once(&self.robot).chain(&self.frame_alternatives)
+    }
+
+    /// For a small numeric model in standard parameters: its base-parameter substitution, when the grouping is
+    /// exact to rounding (`numeric::BASE_EXACT_TOL`); None otherwise (the recursions then stay the standard
+    /// parameters' alone).
+    fn exact_base_substitution(&self) -> Option<crate::identification::BaseSubstitution> {
+        if self.options.symbolic
+            || self.symbols.base.is_some()
+            || self.robot.bodies.len() > crate::recursive::BASE_COMPETE_BODIES
+        {
+            return None;
+        }
+        let (sub, residual) = crate::identification::base_substitution(self).ok()?;
+        (residual <= crate::numeric::BASE_EXACT_TOL).then_some(sub)
     }
 
     pub fn dof_names(&self) -> Vec<String> {

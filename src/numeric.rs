@@ -15,6 +15,11 @@ pub const COEF_EQ_TOL: f64 = 1e-10;
 /// which is far smaller, is all the difference an equal pair shows; residue of an exact zero is taken for it).
 pub const VALUE_EQ_TOL: f64 = 1e-12;
 
+/// A numeric model's recursions in base parameters compete with its own (`Model::recursive_forms`) only when
+/// the grouping is exact to this (the largest relative residual of Y - Y_b G over the rank's states): the
+/// rules' groupings show ~1e-13, rounding; a least-squares grouping near ill-conditioning shows more.
+pub const BASE_EXACT_TOL: f64 = 1e-10;
+
 /// Coefficients and offsets of compound angles are kept on this grid (0.1 + 0.2 is 0.3), so angles that are
 /// equal in exact arithmetic are one variable.
 pub const ANGLE_GRID: f64 = 1e-12;

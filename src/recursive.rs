@@ -26,6 +26,10 @@ impl Source<'_> {
 /// Bodies up to which the internal frames' choices are searched for the cheapest (each try builds P and H).
 pub const FRAME_SEARCH_BODIES: usize = 16;
 
+/// Bodies up to which a numeric model's recursions in base parameters compete with its own (finding the
+/// grouping costs a regressor and its rank: 20 ms on a 6-DOF arm, half a second on a 29-DOF humanoid).
+pub const BASE_COMPETE_BODIES: usize = 16;
+
 /// The robot in the body frames `options` ask for — the URDF's, symdyn's internal frames (their choices
 /// searched for the cheapest P and H up to `FRAME_SEARCH_BODIES` bodies), or the cheaper of the two — and, for
 /// `Frames::Auto` on a small tree, other framings whose recursions compete output by output

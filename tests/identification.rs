@@ -386,25 +386,55 @@ fn base_substitution_is_exact_for_any_parameters() {
     }
 }
 
-/// P in base parameters is cheaper than P in standard parameters (PUMA 560, symbolic; and the numeric model
-/// written with the base values, whose zeros the customisation drops).
+/// P in base parameters is cheaper than P in standard parameters (PUMA 560, symbolic); a numeric model lets
+/// its recursions in base parameters compete by default (the grouped parameters' zeros customised away), so
+/// its P is the base-parameter model's or cheaper, and below the standard parameters' own recursion in every
+/// framing of the model.
 #[test]
 fn p_in_base_parameters_costs_less() {
     let urdf = symdyn::bundled::robot("puma560").unwrap();
-    for symbolic in [true, false] {
-        let p = |o: &Options| {
-            let m = generate(urdf, o).unwrap();
-            let c = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
-            c.graph.counts(&c.nodes, &m.symbols)
-        };
-        let std_counts = p(&Options {
-            symbolic,
-            ..Options::default()
-        });
-        let base_counts = p(&base_options(symbolic));
+    let p = |o: &Options| {
+        let m = generate(urdf, o).unwrap();
+        let c = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
+        c.graph.counts(&c.nodes, &m.symbols)
+    };
+    let symbolic = Options {
+        symbolic: true,
+        ..Options::default()
+    };
+    let (std_counts, base_counts) = (p(&symbolic), p(&base_options(true)));
+    assert!(
+        base_counts.mul < std_counts.mul && base_counts.add < std_counts.add,
+        "symbolic: P in base parameters {base_counts:?}, standard {std_counts:?}"
+    );
+    for (name, urdf, _) in robots() {
+        let m = generate(urdf, &Options::default()).unwrap();
+        let c = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
+        let default = c.graph.counts(&c.nodes, &m.symbols);
+        let b = generate(urdf, &base_options(false)).unwrap();
+        let bc = b.outputs.iter().find(|c| c.output == Output::P).unwrap();
+        let base = bc.graph.counts(&bc.nodes, &b.symbols);
+        // the standard parameters' recursion of P in each of the model's framings
+        let mut symbols = m.symbols.clone();
+        for robot in m.framings() {
+            let all = symdyn::recursive::recursive_all(&mut symdyn::recursive::Source {
+                robot,
+                symbolic: false,
+                symbols: &mut symbols,
+            });
+            let standard = all
+                .iter()
+                .find(|c| c.output == Output::P)
+                .and_then(|c| c.recursive)
+                .unwrap();
+            assert!(
+                default.mul < standard.mul && default.add < standard.add,
+                "{name}: numeric P {default:?}, the standard parameters' recursion {standard:?}"
+            );
+        }
         assert!(
-            base_counts.mul < std_counts.mul && base_counts.add < std_counts.add,
-            "symbolic {symbolic}: P in base parameters {base_counts:?}, standard {std_counts:?}"
+            default.mul + default.add <= base.mul + base.add,
+            "{name}: numeric P {default:?}, in base parameters {base:?}"
         );
     }
 }

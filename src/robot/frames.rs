@@ -573,6 +573,21 @@ fn snap_vec(v: Vec3) -> Vec3 {
     v.map(|x| note_small(x, FRAME_ROUND))
 }
 
+/// A body's ten parameters computed through frame maps or groupings (a numeric model in base parameters), their
+/// rounding residue removed as `snap_inertia` does but not counted (like `quiet_snap`: the numbers they are
+/// composed of were counted where they were placed): an exact zero of the grouping (XX2 - YY2 of a symmetric
+/// body, moved by a turned frame) is a zero of the graph, whichever frames the URDF used.
+pub fn snap_parameters(a: [f64; 10]) -> [f64; 10] {
+    let big = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    a.map(|x| {
+        if x.abs() < FRAME_ROUND * big {
+            0.0
+        } else {
+            digits(x)
+        }
+    })
+}
+
 fn snap_inertia(i: Inertia10) -> Inertia10 {
     // rounding residue of exact zeros, relative to the body's largest parameter
     let a = i.as_array();

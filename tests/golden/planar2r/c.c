@@ -6,12 +6,12 @@
  *   q[1]: "joint2" (revolute, rad)
  * Computed in the URDF's link frames.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 19/11/4 (closed form; recursive form would be 21/13/4)
+ *   inverse_dynamics: 15/10/4 (recursive form; closed form would be 19/11/4)
  *   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
  *   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
- *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
- *   christoffel: 6/1/1 (closed form; recursive form would be 6/1/1)
- *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
+ *   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
+ *   christoffel: 4/1/1 (recursive form; closed form would be 6/1/1)
+ *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 11/5/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
@@ -77,45 +77,40 @@ static void planar2r_trig(int n, const double *restrict x, double *restrict s, d
 
 void planar2r_inverse_dynamics(const double q[2], const double dq[2], const double ddq[2], double tau[2])
 {
-    const double ang[4] = {q[1], q[0], q[0] + q[1], 0.0};
-    double sn[4], cs[4];
-    planar2r_trig(4, ang, sn, cs);
-    const double s2 = sn[0];
-    const double c2 = cs[0];
-    const double c1 = cs[1];
-    const double c12 = cs[2];
-    const double x0 = 0.46688065363291514 * c2;
-    const double x1 = 1.0 + x0;
-    const double x2 = x1 * ddq[0];
-    const double x3 = 2.1418749999999998 * x2;
-    const double x4 = 0.5 * dq[1];
-    const double x5 = dq[0] + x4;
-    const double x6 = x5 * s2;
-    const double x7 = dq[1] * x6;
-    const double x8 = 1.8735362997658076 * c2;
-    const double x9 = 1.0 + x8;
-    const double x10 = x9 * ddq[1];
-    const double x11 = 0.006218144750254844 * x10;
-    const double x12 = 0.2285714285714286 * c12;
-    const double x13 = c1 + x12;
-    const double x14 = x11 + x13;
-    const double x15 = 42.918749999999996 * x14;
-    const double x16 = x7 - x15;
-    const double x17 = x16 - x3;
-    const double x18 = 0.16000000000000003 * x17;
-    const double x19 = -x18;
-    const double x20 = ddq[0] * x9;
-    const double x21 = 0.5337500000000001 * x20;
-    const double x22 = dq[0] * dq[0];
-    const double x23 = s2 * x22;
-    const double x24 = 0.5337500000000001 * ddq[1];
-    const double x25 = 19.62 * c12;
-    const double x26 = x23 + x24;
-    const double x27 = x25 + x26;
-    const double x28 = x21 + x27;
-    const double x29 = 0.08000000000000002 * x28;
-    tau[0] = x19;
-    tau[1] = x29;
+    const double ang[2] = {q[0], q[1]};
+    double sn[2], cs[2];
+    planar2r_trig(2, ang, sn, cs);
+    const double s1 = sn[0];
+    const double c1 = cs[0];
+    const double s2 = sn[1];
+    const double c2 = cs[1];
+    const double x0 = 9.81 * s1;
+    const double x1 = 9.81 * c1;
+    const double x2 = 0.5 * ddq[0];
+    const double x3 = dq[0] * dq[0];
+    const double x4 = 0.5 * x3;
+    const double x5 = x0 - x4;
+    const double x6 = x1 + x2;
+    const double x7 = s2 * x5;
+    const double x8 = c2 * x6;
+    const double x9 = x8 - x7;
+    const double x10 = dq[0] + dq[1];
+    const double x11 = ddq[0] + ddq[1];
+    const double x12 = x10 * x10;
+    const double x13 = 0.3 * ddq[0];
+    const double x14 = 6.867 * c1;
+    const double x15 = x13 + x14;
+    const double x16 = 0.0427 * x11;
+    const double x17 = 0.16 * x9;
+    const double x18 = x16 + x17;
+    const double x19 = s2 * x12;
+    const double x20 = c2 * x11;
+    const double x21 = x20 - x19;
+    const double x22 = 0.08 * x21;
+    const double x23 = x15 + x18;
+    const double x24 = x22 + x23;
+    tau[0] = x24;
+    tau[1] = x18;
 }
 
 void planar2r_inertia_matrix(const double q[2], double H[4])
@@ -155,17 +150,16 @@ void planar2r_coriolis(const double q[2], const double dq[2], double n[2])
     double sn[2], cs[2];
     planar2r_trig(2, ang, sn, cs);
     const double s2 = sn[0];
-    const double x0 = 0.5 * dq[1];
-    const double x1 = dq[0] + x0;
-    const double x2 = x1 * s2;
-    const double x3 = dq[1] * x2;
-    const double x4 = dq[0] * dq[0];
-    const double x5 = s2 * x4;
-    const double x6 = 0.16000000000000003 * x3;
-    const double x7 = -x6;
-    const double x8 = 0.08000000000000002 * x5;
+    const double x0 = dq[0] * dq[0];
+    const double x1 = s2 * x0;
+    const double x2 = dq[0] + dq[1];
+    const double x3 = x2 * x2;
+    const double x4 = 0.08 * x1;
+    const double x5 = s2 * x3;
+    const double x6 = x1 - x5;
+    const double x7 = 0.08 * x6;
     n[0] = x7;
-    n[1] = x8;
+    n[1] = x4;
 }
 
 void planar2r_christoffel(const double q[2], const double dq[2], double C[4])
@@ -174,18 +168,16 @@ void planar2r_christoffel(const double q[2], const double dq[2], double C[4])
     double sn[2], cs[2];
     planar2r_trig(2, ang, sn, cs);
     const double s2 = sn[0];
-    const double x0 = dq[1] * s2;
-    const double x1 = 0.08000000000000002 * x0;
-    const double x2 = -x1;
-    const double x3 = dq[0] + dq[1];
-    const double x4 = s2 * x3;
-    const double x5 = 0.08000000000000002 * x4;
+    const double x0 = s2 * dq[0];
+    const double x1 = 0.08 * x0;
+    const double x2 = s2 * dq[1];
+    const double x3 = 0.07999999999999999 * x2;
+    const double x4 = -x3;
+    const double x5 = x1 + x3;
     const double x6 = -x5;
-    const double x7 = dq[0] * s2;
-    const double x8 = 0.08000000000000002 * x7;
-    C[0] = x2;
+    C[0] = x4;
     C[1] = x6;
-    C[2] = x8;
+    C[2] = x1;
     C[3] = 0.0;
 }
 

@@ -6,12 +6,12 @@
  *   q[1]: "joint2" (revolute, rad)
  * Computed in the URDF's link frames.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 19/11/4 (closed form; recursive form would be 21/13/4)
+ *   inverse_dynamics: 15/10/4 (recursive form; closed form would be 19/11/4)
  *   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
  *   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
- *   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
- *   christoffel: 6/1/1 (closed form; recursive form would be 6/1/1)
- *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
+ *   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
+ *   christoffel: 4/1/1 (recursive form; closed form would be 6/1/1)
+ *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 11/5/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */

@@ -6,12 +6,12 @@ function d = planar2r_dynamics()
 %   q[1]: "joint2" (revolute, rad)
 % Computed in the URDF's link frames.
 % Operation counts (mul/add/trig; negation free; each sine and cosine once):
-%   inverse_dynamics: 19/11/4 (closed form; recursive form would be 21/13/4)
+%   inverse_dynamics: 15/10/4 (recursive form; closed form would be 19/11/4)
 %   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
 %   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
-%   coriolis: 7/1/1 (closed form; recursive form would be 11/4/2)
-%   christoffel: 6/1/1 (closed form; recursive form would be 6/1/1)
-%   nonlinear_effects: 10/5/3 (closed form; recursive form would be 18/8/4)
+%   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
+%   christoffel: 4/1/1 (recursive form; closed form would be 6/1/1)
+%   nonlinear_effects: 10/5/3 (closed form; recursive form would be 11/5/4)
 % trig: sines and cosines evaluated, one library call each.
 % Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
   d = struct();
@@ -25,43 +25,38 @@ function d = planar2r_dynamics()
 end
 
 function tau = inverse_dynamics(q, dq, ddq)
+  s1 = sin(q(1));
+  c1 = cos(q(1));
   s2 = sin(q(2));
   c2 = cos(q(2));
-  c1 = cos(q(1));
-  c12 = cos(q(1) + q(2));
-  x0 = 0.46688065363291514 * c2;
-  x1 = 1.0 + x0;
-  x2 = x1 * ddq(1);
-  x3 = 2.1418749999999998 * x2;
-  x4 = 0.5 * dq(2);
-  x5 = dq(1) + x4;
-  x6 = x5 * s2;
-  x7 = dq(2) * x6;
-  x8 = 1.8735362997658076 * c2;
-  x9 = 1.0 + x8;
-  x10 = x9 * ddq(2);
-  x11 = 0.006218144750254844 * x10;
-  x12 = 0.2285714285714286 * c12;
-  x13 = c1 + x12;
-  x14 = x11 + x13;
-  x15 = 42.918749999999996 * x14;
-  x16 = x7 - x15;
-  x17 = x16 - x3;
-  x18 = 0.16000000000000003 * x17;
-  x19 = -x18;
-  x20 = ddq(1) * x9;
-  x21 = 0.5337500000000001 * x20;
-  x22 = dq(1) * dq(1);
-  x23 = s2 * x22;
-  x24 = 0.5337500000000001 * ddq(2);
-  x25 = 19.62 * c12;
-  x26 = x23 + x24;
-  x27 = x25 + x26;
-  x28 = x21 + x27;
-  x29 = 0.08000000000000002 * x28;
+  x0 = 9.81 * s1;
+  x1 = 9.81 * c1;
+  x2 = 0.5 * ddq(1);
+  x3 = dq(1) * dq(1);
+  x4 = 0.5 * x3;
+  x5 = x0 - x4;
+  x6 = x1 + x2;
+  x7 = s2 * x5;
+  x8 = c2 * x6;
+  x9 = x8 - x7;
+  x10 = dq(1) + dq(2);
+  x11 = ddq(1) + ddq(2);
+  x12 = x10 * x10;
+  x13 = 0.3 * ddq(1);
+  x14 = 6.867 * c1;
+  x15 = x13 + x14;
+  x16 = 0.0427 * x11;
+  x17 = 0.16 * x9;
+  x18 = x16 + x17;
+  x19 = s2 * x12;
+  x20 = c2 * x11;
+  x21 = x20 - x19;
+  x22 = 0.08 * x21;
+  x23 = x15 + x18;
+  x24 = x22 + x23;
   tau = zeros(2, 1);
-  tau(1) = x19;
-  tau(2) = x29;
+  tau(1) = x24;
+  tau(2) = x18;
 end
 
 function H = inertia_matrix(q)
@@ -91,35 +86,32 @@ end
 
 function n = coriolis(q, dq)
   s2 = sin(q(2));
-  x0 = 0.5 * dq(2);
-  x1 = dq(1) + x0;
-  x2 = x1 * s2;
-  x3 = dq(2) * x2;
-  x4 = dq(1) * dq(1);
-  x5 = s2 * x4;
-  x6 = 0.16000000000000003 * x3;
-  x7 = -x6;
-  x8 = 0.08000000000000002 * x5;
+  x0 = dq(1) * dq(1);
+  x1 = s2 * x0;
+  x2 = dq(1) + dq(2);
+  x3 = x2 * x2;
+  x4 = 0.08 * x1;
+  x5 = s2 * x3;
+  x6 = x1 - x5;
+  x7 = 0.08 * x6;
   n = zeros(2, 1);
   n(1) = x7;
-  n(2) = x8;
+  n(2) = x4;
 end
 
 function C = christoffel(q, dq)
   s2 = sin(q(2));
-  x0 = dq(2) * s2;
-  x1 = 0.08000000000000002 * x0;
-  x2 = -x1;
-  x3 = dq(1) + dq(2);
-  x4 = s2 * x3;
-  x5 = 0.08000000000000002 * x4;
+  x0 = s2 * dq(1);
+  x1 = 0.08 * x0;
+  x2 = s2 * dq(2);
+  x3 = 0.07999999999999999 * x2;
+  x4 = -x3;
+  x5 = x1 + x3;
   x6 = -x5;
-  x7 = dq(1) * s2;
-  x8 = 0.08000000000000002 * x7;
   C = zeros(2, 2);
-  C(1, 1) = x2;
+  C(1, 1) = x4;
   C(1, 2) = x6;
-  C(2, 1) = x8;
+  C(2, 1) = x1;
   C(2, 2) = 0.0;
 end
 

@@ -10,14 +10,13 @@
  *   q[5]: "joint6" (revolute, rad)
  * Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; 3 of 6 bodies moved), each function in the frames (these, the URDF's or a variant) where it costs least; joint-space results do not depend on them.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 209/169/10 (recursive form; closed form would be 858/527/8)
- *   inertia_matrix: 114/87/8 (recursive form; closed form would be 148/92/8)
- *   gravity: 26/13/8 (closed form; recursive form would be 38/21/8; 4 sines/cosines of compound angles by the sum formulas)
- *   coriolis: 183/132/10 (recursive form; closed form would be 699/360/8)
- *   christoffel: 554/360/10 (recursive form; closed form would be 757/412/8)
- *   nonlinear_effects: 190/138/10 (recursive form; closed form would be 704/373/8)
+ *   inverse_dynamics: 178/140/10 (recursive form; closed form would be 858/527/8)
+ *   inertia_matrix: 110/81/8 (recursive form; closed form would be 148/92/8)
+ *   gravity: 19/8/8 (recursive form; closed form would be 26/13/8)
+ *   coriolis: 158/111/10 (recursive form; closed form would be 699/360/8)
+ *   christoffel: 435/272/10 (recursive form; closed form would be 757/412/8)
+ *   nonlinear_effects: 163/115/10 (recursive form; closed form would be 704/373/8)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel puma560_trig (no libm call for |angle| <= 102943 rad).
- * Compound angles whose joints' sines and cosines are at hand are formed by the sum formulas, their mul/add counted.
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
 #ifndef PUMA560_DYNAMICS_H
