@@ -127,6 +127,10 @@ pub struct OutputCode {
     /// The recursion, kept when the closed form is chosen (so the choice can be made again).
     #[serde(skip)]
     pub recursion: Option<(Graph, Vec<NodeId>)>,
+    /// The recursion is a numeric model's in base parameters (`Model::recursive_forms`), not its standard
+    /// parameters' (the same function; the export's header says which).
+    #[serde(skip)]
+    pub in_base_parameters: bool,
 }
 
 impl OutputCode {

@@ -339,14 +339,15 @@ impl Model {
             self.symbols.base = Some(std::sync::Arc::new(sub));
             let framings: Vec<Robot> = self.framings().cloned().collect();
             for robot in &framings {
-                keep_cheaper(
-                    &mut out,
-                    crate::recursive::recursive_all(&mut crate::recursive::Source {
-                        robot,
-                        symbolic: false,
-                        symbols: &mut self.symbols,
-                    }),
-                );
+                let mut alt = crate::recursive::recursive_all(&mut crate::recursive::Source {
+                    robot,
+                    symbolic: false,
+                    symbols: &mut self.symbols,
+                });
+                for a in &mut alt {
+                    a.in_base_parameters = true;
+                }
+                keep_cheaper(&mut out, alt);
             }
             self.symbols.base = None;
         }

@@ -289,6 +289,7 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
             graph: form.0,
             nodes: form.1,
             recursion: None,
+            in_base_parameters: false,
         });
     }
     res
@@ -325,5 +326,6 @@ pub fn recursive_code(out: Output, g: &Graph, nodes: &[NodeId], symbols: &Symbol
         graph,
         nodes,
         recursion: None,
+        in_base_parameters: false,
     }
 }

@@ -811,3 +811,28 @@ fn rules_with_prismatic_joints_and_on_a_tree() {
         assert_base_exact(name, &m, &rules, 0x51_7cc1_b727_220a, 30);
     }
 }
+
+/// The export's header says which functions a numeric model computes through its base parameters (their
+/// constants are base-parameter values, not the URDF's); a symbolic model keeps its parameters and says nothing.
+#[test]
+fn header_says_which_functions_use_base_parameters() {
+    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let header = |symbolic: bool| {
+        let m = generate(
+            urdf,
+            &Options {
+                symbolic,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        export::export(&m, Target::C, &ExportOptions::default()).unwrap()
+    };
+    let numeric = header(false);
+    let line = numeric
+        .lines()
+        .find(|l| l.contains("Computed through the base parameters"))
+        .expect("a numeric PUMA's header names its functions in base parameters");
+    assert!(line.contains("inverse_dynamics"), "{line}");
+    assert!(!header(true).contains("Computed through the base parameters"));
+}

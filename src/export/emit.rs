@@ -108,6 +108,8 @@ pub struct Func {
     pub counts: OpCounts,
     pub chosen: Choice,
     pub alternative: Option<(Choice, OpCounts)>,
+    /// A numeric model's recursion in base parameters (`OutputCode::in_base_parameters`) is what it computes.
+    pub in_base_parameters: bool,
     /// Shape of the result (a vector is `(len, 1)`); matrices are row-major.
     pub rows: usize,
     pub cols: usize,
@@ -369,6 +371,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         counts,
         chosen: code.chosen,
         alternative,
+        in_base_parameters: code.in_base_parameters && code.chosen == Choice::Recursive,
         rows,
         cols,
     }
@@ -414,6 +417,7 @@ fn closed_id(model: &Model, p: &Func, j: &Func) -> Func {
         counts,
         chosen: Choice::Recursive,
         alternative: None,
+        in_base_parameters: p.in_base_parameters,
         rows: n,
         cols: 1,
     }
@@ -587,6 +591,18 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
     h.extend(frames_lines(model, &params));
     if let Some(b) = &model.symbols.base {
         h.extend(base_lines(b, !params.is_empty()));
+    }
+    let in_base: Vec<&str> = funcs
+        .iter()
+        .filter(|f| f.in_base_parameters)
+        .map(|f| func_name(f.output))
+        .collect();
+    if !in_base.is_empty() {
+        h.push(format!(
+            "Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable \
+             combinations, the grouped ones zero; the same results): {}.",
+            in_base.join(", ")
+        ));
     }
     h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
     let formed = |f: &Func| f.formed.iter().filter(|l| !l.name.starts_with('t')).count();

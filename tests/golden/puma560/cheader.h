@@ -9,6 +9,7 @@
  *   q[4]: "joint5" (revolute, rad)
  *   q[5]: "joint6" (revolute, rad)
  * Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; 3 of 6 bodies moved), each function in the frames (these, the URDF's or a variant) where it costs least; joint-space results do not depend on them.
+ * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, inertia_matrix, gravity, coriolis, christoffel, nonlinear_effects.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
  *   inverse_dynamics: 178/140/10 (recursive form; closed form would be 858/527/8)
  *   inertia_matrix: 110/81/8 (recursive form; closed form would be 148/92/8)
