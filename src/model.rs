@@ -337,7 +337,11 @@ impl Model {
         // zeros customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b
         if let Some(sub) = self.exact_base_substitution() {
             self.symbols.base = Some(std::sync::Arc::new(sub));
-            let framings: Vec<Robot> = self.framings().cloned().collect();
+            // and in the frames the grouping rules ran in, where the grouped parameters are exact zeros
+            let mut framings: Vec<Robot> = self.framings().cloned().collect();
+            if self.options.frames == Frames::Auto {
+                framings.push(crate::robot::frames::convention(&self.robot));
+            }
             for robot in &framings {
                 let mut alt = crate::recursive::recursive_all(&mut crate::recursive::Source {
                     robot,
