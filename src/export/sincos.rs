@@ -49,8 +49,11 @@ pub fn lanes(angles: usize) -> usize {
 
 /// The C kernel `static void <prefix>_trig(int n, x, s, c)` for at most `max_lanes` lanes.
 pub fn c_kernel(prefix: &str, max_lanes: usize) -> String {
-    format!(
-        r#"
+    let lanes = max_lanes.to_string();
+    fill(C_KERNEL, &[("prefix", prefix), ("max_lanes", &lanes)])
+}
+
+const C_KERNEL: &str = r#"
 /* Sines and cosines of n angles at once (n even, at most {max_lanes}): one Cody-Waite reduction by pi/2 and
  * fdlibm's minimax kernels (__kernel_sin, __kernel_cos on [-pi/4, pi/4]; constants from fdlibm's
  * __ieee754_rem_pio2, k_sin.c, k_cos.c, Sun Microsystems 1993), the quadrant chosen by bit operations, so
@@ -105,31 +108,15 @@ static void {prefix}_trig(int n, const double *restrict x, double *restrict s, d
             }}
 #endif
 }}
-"#,
-        invpio2 = k("INVPIO2"),
-        toint = k("TOINT"),
-        p1 = k("P1"),
-        p1t = k("P1T"),
-        s1 = S[0],
-        s2 = S[1],
-        s3 = S[2],
-        s4 = S[3],
-        s5 = S[4],
-        s6 = S[5],
-        c1 = C[0],
-        c2 = C[1],
-        c3 = C[2],
-        c4 = C[3],
-        c5 = C[4],
-        c6 = C[5],
-    )
-}
+"#;
 
 /// The Rust kernel `fn trig<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N])` (same algorithm; the
 /// fallback is `f64::sin`/`f64::cos`).
 pub fn rust_kernel() -> String {
-    format!(
-        r#"
+    fill(RUST_KERNEL, &[])
+}
+
+const RUST_KERNEL: &str = r#"
 /// Sines and cosines of N angles at once: one Cody-Waite reduction by pi/2 and fdlibm's minimax kernels
 /// (__kernel_sin, __kernel_cos on [-pi/4, pi/4]; constants from fdlibm's __ieee754_rem_pio2, k_sin.c,
 /// k_cos.c, Sun Microsystems 1993), the quadrant chosen by bit operations so the loop vectorises. Within
@@ -171,24 +158,43 @@ fn trig<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {{
     }}
     (s, c)
 }}
-"#,
-        invpio2 = k("INVPIO2"),
-        toint = k("TOINT"),
-        p1 = k("P1"),
-        p1t = k("P1T"),
-        s1 = S[0],
-        s2 = S[1],
-        s3 = S[2],
-        s4 = S[3],
-        s5 = S[4],
-        s6 = S[5],
-        c1 = C[0],
-        c2 = C[1],
-        c3 = C[2],
-        c4 = C[3],
-        c5 = C[4],
-        c6 = C[5],
-    )
+"#;
+
+/// A kernel's text with `{name}` replaced by the reduction and polynomial constants (`invpio2`, `toint`, `p1`,
+/// `p1t`, `s1`..`s6`, `c1`..`c6`) or by `extra`'s, and `{{`, `}}` by braces (format!'s escapes, so the
+/// templates read as the code they write).
+fn fill(template: &str, extra: &[(&str, &str)]) -> String {
+    let value = |name: &str| -> String {
+        if let Some(&(_, v)) = extra.iter().find(|(n, _)| *n == name) {
+            return v.to_string();
+        }
+        let index = |prefix: char| {
+            name.strip_prefix(prefix)
+                .and_then(|d| d.parse::<usize>().ok())
+                .filter(|d| (1..=6).contains(d))
+        };
+        match (name, index('s'), index('c')) {
+            (_, Some(d), _) => S[d - 1].to_string(),
+            (_, _, Some(d)) => C[d - 1].to_string(),
+            _ => k(&name.to_uppercase()).to_string(),
+        }
+    };
+    let mut out = String::with_capacity(template.len() + 512);
+    let mut rest = template;
+    while let Some(at) = rest.find(['{', '}']) {
+        out.push_str(&rest[..at]);
+        let tail = &rest[at..];
+        if tail.starts_with("{{") || tail.starts_with("}}") {
+            out.push_str(&tail[..1]);
+            rest = &tail[2..];
+        } else {
+            let end = tail.find('}').expect("a placeholder is closed");
+            out.push_str(&value(&tail[1..end]));
+            rest = &tail[end + 1..];
+        }
+    }
+    out.push_str(rest);
+    out
 }
 
 #[cfg(test)]
