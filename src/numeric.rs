@@ -20,6 +20,11 @@ pub const VALUE_EQ_TOL: f64 = 1e-12;
 /// rules' groupings show ~1e-13, rounding; a least-squares grouping near ill-conditioning shows more.
 pub const BASE_EXACT_TOL: f64 = 1e-10;
 
+/// Numbers a grouping into base parameters computes (sums of products of the URDF's numbers) are rounded to this
+/// many significant digits (a relative change below 5e-16, the last bits of a double): the floating point of
+/// 0.1 + 0.2 goes, the value stays (12 digits, as the frames' numbers, moved the PUMA's tau by 2.5e-11).
+pub const GROUPED_DIGITS: usize = 15;
+
 /// Coefficients and offsets of compound angles are kept on this grid (0.1 + 0.2 is 0.3), so angles that are
 /// equal in exact arithmetic are one variable.
 pub const ANGLE_GRID: f64 = 1e-12;

@@ -836,3 +836,33 @@ fn header_says_which_functions_use_base_parameters() {
     assert!(line.contains("inverse_dynamics"), "{line}");
     assert!(!header(true).contains("Computed through the base parameters"));
 }
+
+/// A numeric model's recursion of P in base parameters keeps the digits: at Pinocchio's fixture states it gives
+/// Pinocchio's tau within 1e-13 of the largest torque (rounding the base values to 12 digits, as the frames'
+/// numbers are, was 5e-13 off on the PUMA). On the robots whose URDFs write exact right angles (ur5 writes
+/// 1.57079632679, 3e-10 from Pinocchio's model whatever the parameters).
+#[test]
+fn base_parameter_recursions_keep_every_digit() {
+    for (name, urdf, fx) in robots() {
+        if name == "ur5" {
+            continue;
+        }
+        let m = generate(urdf, &Options::default()).unwrap();
+        let p = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
+        assert!(
+            p.in_base_parameters,
+            "{name}: numeric P is not the base parameters' recursion"
+        );
+        for st in &fx.states {
+            let vals = m.symbols.values(&st.q, &st.dq, &st.ddq, &m.param_values);
+            let got = p.graph.eval(&p.nodes, &vals);
+            let scale = st.tau.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            for (i, (a, b)) in got.iter().zip(&st.tau).enumerate() {
+                assert!(
+                    (a - b).abs() <= 1e-13 * scale,
+                    "{name} P[{i}]: {a} against Pinocchio's {b} (largest torque {scale})"
+                );
+            }
+        }
+    }
+}

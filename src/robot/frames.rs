@@ -15,7 +15,9 @@
 
 use super::{Body, Inertia10, Mat3, Robot, Vec3};
 use crate::kinematics::{mat_mul, mat_vec, transpose, IDENTITY};
-use crate::numeric::{note, tallied, Rule, FRAME_DIGITS, FRAME_LINE_TOL, FRAME_ROUND};
+use crate::numeric::{
+    note, tallied, Rule, FRAME_DIGITS, FRAME_LINE_TOL, FRAME_ROUND, GROUPED_DIGITS,
+};
 use serde::Serialize;
 
 /// How a body's internal frame sits in its URDF frame, and the URDF frame's inertial parameters.
@@ -559,10 +561,15 @@ fn long(d: f64, size: f64) -> bool {
 /// `x` to `FRAME_DIGITS` significant digits: values equal in exact arithmetic but reached by different frame
 /// algebra (0.0003 and 0.00030000000000000165) become one constant, which the graph then shares.
 fn digits(x: f64) -> f64 {
+    significant(x, FRAME_DIGITS)
+}
+
+/// `x` to `d` significant digits.
+fn significant(x: f64, d: usize) -> f64 {
     if x == 0.0 || !x.is_finite() {
         return x;
     }
-    format!("{:.*e}", FRAME_DIGITS - 1, x).parse().unwrap_or(x)
+    format!("{:.*e}", d - 1, x).parse().unwrap_or(x)
 }
 
 fn snap_rotation(r: Mat3) -> Mat3 {
@@ -573,17 +580,18 @@ fn snap_vec(v: Vec3) -> Vec3 {
     v.map(|x| note_small(x, FRAME_ROUND))
 }
 
-/// A body's ten parameters computed through frame maps or groupings (a numeric model in base parameters), their
-/// rounding residue removed as `snap_inertia` does but not counted (like `quiet_snap`: the numbers they are
-/// composed of were counted where they were placed): an exact zero of the grouping (XX2 - YY2 of a symmetric
-/// body, moved by a turned frame) is a zero of the graph, whichever frames the URDF used.
+/// A body's ten parameters computed through frame maps or groupings (a numeric model in base parameters): the
+/// rounding residue of exact zeros removed, relative to the body's largest (`FRAME_ROUND`), and the others
+/// rounded to `GROUPED_DIGITS`, not counted (like `quiet_snap`: the numbers they are composed of were counted
+/// where they were placed). An exact zero of the grouping (XX2 - YY2 of a symmetric body, moved by a turned
+/// frame) is then a zero of the graph whichever frames the URDF used, and 0.30000000000000004 is 0.3.
 pub fn snap_parameters(a: [f64; 10]) -> [f64; 10] {
     let big = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     a.map(|x| {
         if x.abs() < FRAME_ROUND * big {
             0.0
         } else {
-            digits(x)
+            significant(x, GROUPED_DIGITS)
         }
     })
 }

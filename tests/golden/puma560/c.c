@@ -250,7 +250,7 @@ void puma560_inverse_dynamics(const double q[6], const double dq[6], const doubl
     const double x152 = x150 + x151;
     const double x153 = x138 * x142;
     const double x154 = x141 * x142;
-    const double x155 = 3.15354228563 * ddq[0];
+    const double x155 = 3.153542285625 * ddq[0];
     const double x156 = 1.601861202 * x8;
     const double x157 = 1.748114002 * ddq[1];
     const double x158 = 0.0070992 * x18;
@@ -508,7 +508,7 @@ void puma560_inertia_matrix(const double q[6], double H[36])
     const double x71 = s2 * x70;
     const double x72 = x55 + x71;
     const double x73 = s2 * x72;
-    const double x74 = 3.15354228563 + x73;
+    const double x74 = 3.153542285625 + x73;
     const double x75 = s2 * x54;
     const double x76 = s3 * x20;
     const double x77 = x34 + x76;
