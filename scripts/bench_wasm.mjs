@@ -65,7 +65,9 @@ for (const k of cases) {
   const symbolic = k.mode === 'symbolic';
   // native
   const out = path.join(dir, `${k.robot}.c`);
-  const args = ['export', k.cli, '--lang', 'c', ...(symbolic ? ['--symbolic'] : []), '-o', out];
+  // --develop all: develop and reduce every expression, as wasm's generate + reduce does (the CLI's export
+  // alone develops h_G only, so its header would list fewer closed forms)
+  const args = ['export', k.cli, '--lang', 'c', '--develop', 'all', ...(symbolic ? ['--symbolic'] : []), '-o', out];
   const nat = [];
   runNative(args); // warm-up (page cache)
   for (let i = 0; i < N; i++) nat.push(runNative(args));
