@@ -105,6 +105,8 @@ pub struct OutputStats {
     /// Closed form's cost, when its expressions are developed.
     pub closed: Option<OpCounts>,
     pub recursive: Option<OpCounts>,
+    /// The recursion is the numeric model's in base parameters (`OutputCode::in_base_parameters`).
+    pub in_base_parameters: bool,
 }
 
 /// One model expression: developed (with its counts before and after reduction) or not, and why.
@@ -209,6 +211,7 @@ impl Stats {
                     chosen: o.chosen,
                     closed: o.closed,
                     recursive: o.recursive,
+                    in_base_parameters: o.in_base_parameters,
                 })
                 .collect(),
             expressions: developed.chain(undeveloped).collect(),

@@ -138,7 +138,8 @@ export interface Stats {
   /** The Newton-Euler calculating graph of P (phase 1): operation nodes and their cost. */
   newtonEuler: { nodes: number; mul: number; add: number; trig: number };
   /** Per output function, the form export emits and the cost of both forms (closed only where its expressions are developed). */
-  chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts }[];
+  /** inBaseParameters: the recursion is a numeric model's in base parameters (the same function, fewer operations). */
+  chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts; inBaseParameters: boolean }[];
   /** Addends that cancelled while developing (each once, where it cancelled). */
   droppedAddends: number;
   /** Numbers taken as exact by a tolerance (the fields of `symdyn stats --json`'s approximations, camelCase). */
@@ -1066,6 +1067,7 @@ impl From<crate::numeric::Approximations> for JsApproximations {
 }
 
 #[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
 struct Chosen {
     output: &'static str,
     form: reduce::Choice,
@@ -1073,6 +1075,8 @@ struct Chosen {
     closed: Option<crate::stats::OpCounts>,
     #[serde(skip_serializing_if = "Option::is_none")]
     recursive: Option<crate::stats::OpCounts>,
+    /// The recursion is the numeric model's in base parameters.
+    in_base_parameters: bool,
 }
 
 #[derive(Serialize)]
@@ -1310,6 +1314,7 @@ impl JsModel {
                     form: o.chosen,
                     closed: o.closed,
                     recursive: o.recursive,
+                    in_base_parameters: o.in_base_parameters,
                 })
                 .collect(),
             dropped_addends: st.dropped_addends,

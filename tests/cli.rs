@@ -591,3 +591,24 @@ fn an_unknown_robot_is_neither_a_file_nor_bundled() {
     let err = fails(&["stats", env!("CARGO_TARGET_TMPDIR")]);
     assert!(err.contains("cannot read"), "{err}");
 }
+
+/// `stats` says which of a numeric model's recursions are computed through its base parameters, and its JSON
+/// marks them; a symbolic model keeps its parameters.
+#[test]
+fn stats_names_the_recursions_in_base_parameters() {
+    let text = ok(&["stats", "puma560"]);
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("recursions computed through the base parameters"))
+        .unwrap_or_else(|| panic!("no base-parameter line in:\n{text}"));
+    assert!(line.contains(": P"), "{line}");
+    assert!(!ok(&["stats", "puma560", "--symbolic"]).contains("through the base parameters"));
+    let v: Value = serde_json::from_str(&ok(&["stats", "puma560", "--json"])).unwrap();
+    let p = v["outputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|o| o["output"] == "P")
+        .unwrap();
+    assert_eq!(p["in_base_parameters"], true, "{p}");
+}

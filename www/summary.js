@@ -103,7 +103,12 @@ export function renderChosen(chosen) {
       el('th', { text: c.output }),
       el('td', { class: 'form', text: c.form }),
       el('td', { class: c.form === 'closed' ? 'win' : '', text: ops(c.closed) }),
-      el('td', { class: c.form === 'recursive' ? 'win' : '', text: ops(c.recursive) }));
+      // a numeric model's recursion may be computed through its base parameters (the same function)
+      el('td', {
+        class: c.form === 'recursive' ? 'win' : '',
+        text: ops(c.recursive) + (c.inBaseParameters ? ' (base parameters)' : ''),
+        title: c.inBaseParameters ? 'computed through the base parameters: the grouped inertial parameters are zero there' : '',
+      }));
     tbody.append(tr);
   }
 }

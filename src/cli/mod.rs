@@ -522,6 +522,19 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
             show(o.recursive)
         );
     }
+    let in_base: Vec<&str> = st
+        .outputs
+        .iter()
+        .filter(|o| o.in_base_parameters)
+        .map(|o| o.output.name())
+        .collect();
+    if !in_base.is_empty() {
+        let _ = writeln!(
+            out,
+            "recursions computed through the base parameters (grouped parameters zero; the same results): {}",
+            in_base.join(", ")
+        );
+    }
     let _ = writeln!(
         out,
         "\n{:<8} {:>9} {:>9} {:>7} {:>7}",

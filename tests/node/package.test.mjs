@@ -291,3 +291,18 @@ describe('UR5 against Pinocchio', () => {
     red.free();
   });
 });
+
+describe('numeric recursions in base parameters', () => {
+  test('stats say which recursions are computed through the base parameters, and the C header names them', () => {
+    const urdf = robots.find((b) => b.id === 'puma560').urdf;
+    const numeric = sym.generate(urdf);
+    const symbolic = sym.generate(urdf, { symbolic: true });
+    const p = numeric.stats().chosen.find((c) => c.output === 'P');
+    assert.equal(p.inBaseParameters, true, JSON.stringify(p));
+    for (const c of symbolic.stats().chosen) assert.equal(c.inBaseParameters, false, `symbolic ${c.output}`);
+    assert.match(sym.exportModel(numeric, 'c'), /Computed through the base parameters[^\n]*inverse_dynamics/);
+    assert.doesNotMatch(sym.exportModel(symbolic, 'c'), /Computed through the base parameters/);
+    numeric.free();
+    symbolic.free();
+  });
+});
