@@ -220,7 +220,7 @@ fn framings(model: &Model) -> Vec<&Robot> {
     out
 }
 
-fn urdf_parameters(r: &Robot) -> bool {
+pub(crate) fn urdf_parameters(r: &Robot) -> bool {
     r.bodies
         .iter()
         .all(|b| b.frame.as_ref().is_none_or(|f| f.urdf_parameters))

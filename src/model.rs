@@ -336,12 +336,8 @@ impl Model {
         // numeric: the same outputs through the base parameters in every framing (the grouped parameters'
         // zeros customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b
         if let Some(sub) = self.exact_base_substitution() {
+            let framings = self.base_framings(&sub);
             self.symbols.base = Some(std::sync::Arc::new(sub));
-            // and in the frames the grouping rules ran in, where the grouped parameters are exact zeros
-            let mut framings: Vec<Robot> = self.framings().cloned().collect();
-            if self.options.frames == Frames::Auto {
-                framings.push(crate::robot::frames::convention(&self.robot));
-            }
             for robot in &framings {
                 let mut alt = crate::recursive::recursive_all(&mut crate::recursive::Source {
                     robot,
@@ -368,6 +364,30 @@ impl Model {
     /// The robot in the frames the model is built in, then the other framings whose recursions compete.
     pub fn framings(&self) -> impl Iterator<Item = &Robot> {
         std::iter::once(&self.robot).chain(&self.frame_alternatives)
+    }
+
+    /// The framings a base-parameter substitution may be built in. The rules' slots are about their own frames
+    /// (`BaseSubstitution::about`), moved into any framing: every framing, and (with `Frames::Auto`) the
+    /// convention's frames the rules ran in, where the grouped parameters are exact zeros. The rank's slots are
+    /// the model's own parameters: only framings whose parameters mean the same (the URDF frames', or the model's
+    /// robot itself when its parameters are its internal frames').
+    fn base_framings(&self, sub: &crate::identification::BaseSubstitution) -> Vec<Robot> {
+        use crate::identification::urdf_parameters;
+        if sub.about.is_empty() {
+            return if urdf_parameters(&self.robot) {
+                self.framings()
+                    .filter(|r| urdf_parameters(r))
+                    .cloned()
+                    .collect()
+            } else {
+                vec![self.robot.clone()]
+            };
+        }
+        let mut framings: Vec<Robot> = self.framings().cloned().collect();
+        if self.options.frames == Frames::Auto {
+            framings.push(crate::robot::frames::convention(&self.robot));
+        }
+        framings
     }
 
     /// For a small numeric model in standard parameters: its base-parameter substitution, when the grouping is

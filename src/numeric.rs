@@ -17,11 +17,11 @@ pub const VALUE_EQ_TOL: f64 = 1e-12;
 
 /// A numeric model's recursions in base parameters compete with its own (`Model::recursive_forms`) only when
 /// the grouping is exact to this (the largest relative residual of Y - Y_b G over the rank's states): the
-/// rules' groupings show ~1e-13, rounding; a least-squares grouping near ill-conditioning shows more.
+/// rules' groupings show ~1e-15, rounding; a least-squares grouping near ill-conditioning shows more.
 pub const BASE_EXACT_TOL: f64 = 1e-10;
 
 /// Numbers a grouping into base parameters computes (sums of products of the URDF's numbers) are rounded to this
-/// many significant digits (a relative change below 5e-16, the last bits of a double): the floating point of
+/// many significant digits (a relative change of at most 5e-15, the last bits of a double): the floating point of
 /// 0.1 + 0.2 goes, the value stays (12 digits, as the frames' numbers, moved the PUMA's tau by 2.5e-11).
 pub const GROUPED_DIGITS: usize = 15;
 

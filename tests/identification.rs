@@ -866,3 +866,54 @@ fn base_parameter_recursions_keep_every_digit() {
         }
     }
 }
+
+/// Whatever the grouping (rules or rank) and whichever parameters the model names (the URDF frames' or, with
+/// `internal_parameters`, its internal frames'), a numeric model's chosen recursions of P, H and h_G compute
+/// what its standard parameters' graph computes (itself checked against Pinocchio), in every framing that
+/// competed: the rank's slots are the model's own parameters, so only framings where those mean the same may
+/// take them.
+#[test]
+fn base_parameter_recursions_hold_for_every_grouping_and_parameter_frame() {
+    use symdyn::model::{Form, State};
+    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let fx = &robots().into_iter().find(|r| r.0 == "puma560").unwrap().2;
+    for grouping in [Grouping::Rules, Grouping::Rank] {
+        for internal_parameters in [false, true] {
+            let m = generate(
+                urdf,
+                &Options {
+                    grouping,
+                    internal_parameters,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            let label = format!("{grouping:?}, internal parameters {internal_parameters}");
+            for st in &fx.states {
+                let s = State {
+                    q: st.q.clone(),
+                    dq: st.dq.clone(),
+                    ddq: st.ddq.clone(),
+                };
+                let truth = m.eval(&s, None, Form::Graph).unwrap();
+                let vals = m.symbols.values(&st.q, &st.dq, &st.ddq, &m.param_values);
+                let flat_m: Vec<f64> = truth.m.iter().flatten().copied().collect();
+                for (out, want) in [
+                    (Output::P, &truth.tau),
+                    (Output::H, &flat_m),
+                    (Output::HG, &truth.g),
+                ] {
+                    let c = m.outputs.iter().find(|c| c.output == out).unwrap();
+                    let got = c.graph.eval(&c.nodes, &vals);
+                    let scale = want.iter().fold(1e-3f64, |a, x| a.max(x.abs()));
+                    for (i, (a, b)) in got.iter().zip(want.iter()).enumerate() {
+                        assert!(
+                            (a - b).abs() <= 1e-9 * scale,
+                            "{label}: {out:?}[{i}] {a} against the graph's {b}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
