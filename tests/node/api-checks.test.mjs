@@ -41,15 +41,22 @@ describe('generate: urdfText of the wrong type', () => {
   }
 
   test('alternating bad and good calls thousands of times: no crash, right results', () => {
-    const ref = sym.generate(PUMA);
+    // the good calls generate the planar 2R (a generate of the PUMA costs ~0.1 s in wasm; the point is the
+    // alternation, not the size), every 250th the PUMA
+    const PLANAR = sym.bundledRobots().find((b) => b.id === 'planar2r').urdf;
     const q = Float64Array.from([0.1, -0.2, 0.3, -0.4, 0.5, -0.6]);
+    const ref = sym.generate(PUMA);
     const tau0 = Array.from(ref.eval(q, q, q).tau);
     ref.free();
     const bad = [42, {}, undefined, Buffer.from('x'), null, [], 1.5, true];
     for (let i = 0; i < 2000; i++) {
-      const m = sym.generate(PUMA);
-      if (i % 250 === 0) assert.deepEqual(Array.from(m.eval(q, q, q).tau), tau0, `iteration ${i}`);
-      m.free();
+      if (i % 250 === 0) {
+        const m = sym.generate(PUMA);
+        assert.deepEqual(Array.from(m.eval(q, q, q).tau), tau0, `iteration ${i}`);
+        m.free();
+      } else {
+        sym.generate(PLANAR).free();
+      }
       assert.throws(() => sym.generate(bad[i % bad.length]), TypeError);
     }
   });
