@@ -207,7 +207,7 @@ fn regressor_graph(
 
 /// The framings Y may be computed in: the model's own, then those of its other framings whose parameters are
 /// the same (every body's the URDF frame's, as in the model), so that each column means the same parameter.
-fn framings(model: &Model) -> Vec<&Robot> {
+pub(crate) fn framings(model: &Model) -> Vec<&Robot> {
     let mut out = vec![&model.robot];
     if urdf_parameters(&model.robot) {
         out.extend(
@@ -220,7 +220,7 @@ fn framings(model: &Model) -> Vec<&Robot> {
     out
 }
 
-pub(crate) fn urdf_parameters(r: &Robot) -> bool {
+fn urdf_parameters(r: &Robot) -> bool {
     r.bodies
         .iter()
         .all(|b| b.frame.as_ref().is_none_or(|f| f.urdf_parameters))

@@ -369,19 +369,14 @@ impl Model {
     /// The framings a base-parameter substitution may be built in. The rules' slots are about their own frames
     /// (`BaseSubstitution::about`), moved into any framing: every framing, and (with `Frames::Auto`) the
     /// convention's frames the rules ran in, where the grouped parameters are exact zeros. The rank's slots are
-    /// the model's own parameters: only framings whose parameters mean the same (the URDF frames', or the model's
-    /// robot itself when its parameters are its internal frames').
+    /// the model's own parameters: only the framings whose parameters mean the same, those Y is computed in
+    /// (`identification::framings`).
     fn base_framings(&self, sub: &crate::identification::BaseSubstitution) -> Vec<Robot> {
-        use crate::identification::urdf_parameters;
         if sub.about.is_empty() {
-            return if urdf_parameters(&self.robot) {
-                self.framings()
-                    .filter(|r| urdf_parameters(r))
-                    .cloned()
-                    .collect()
-            } else {
-                vec![self.robot.clone()]
-            };
+            return crate::identification::framings(self)
+                .into_iter()
+                .cloned()
+                .collect();
         }
         let mut framings: Vec<Robot> = self.framings().cloned().collect();
         if self.options.frames == Frames::Auto {

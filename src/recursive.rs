@@ -27,7 +27,8 @@ impl Source<'_> {
 pub const FRAME_SEARCH_BODIES: usize = 16;
 
 /// Bodies up to which a numeric model's recursions in base parameters compete with its own (finding the
-/// grouping costs a regressor and its rank: 20 ms on a 6-DOF arm, half a second on a 29-DOF humanoid).
+/// grouping costs regressors and a rank: 13 ms on the PUMA 560, 0.35 s on the 29-DOF G1, whose grouping is not
+/// exact enough to be used anyway).
 pub const BASE_COMPETE_BODIES: usize = 16;
 
 /// The robot in the body frames `options` ask for — the URDF's, symdyn's internal frames (their choices
