@@ -548,6 +548,84 @@ fn identities_chain_to_a_fixed_point_and_keep_values() {
 }
 
 #[test]
+fn addends_no_pair_can_take_collapse_through_their_product_to_sum_form() {
+    // The PUMA's h_G,2 kept, before the product-to-sum look (no two of them match a pairwise identity):
+    // a c2 + 2b c2 s3^2 + b c3 cos(q2 - q3) + (b/2) cos(q2 + 2 q3) = (a + 3b/2) c2, by hand:
+    // c2 s3^2 = c2/2 - (cos(q2 + 2q3) + cos(q2 - 2q3))/4 and c3 cos(q2 - q3) = (c2 + cos(q2 - 2q3))/2.
+    let (a, b) = (21.9852891, 10.1662992);
+    let mut h = Hand::new();
+    let (c2, s3, c3) = (h.cos(&[(1, 1.0)]), h.sin(&[(2, 1.0)]), h.cos(&[(2, 1.0)]));
+    let c2m3 = h.cos(&[(1, 1.0), (2, -1.0)]);
+    let c2p23 = h.cos(&[(1, 1.0), (2, 2.0)]);
+    let p = poly(vec![
+        (vec![(c2, 1)], a),
+        (vec![(c2, 1), (s3, 2)], 2.0 * b),
+        (vec![(c3, 1), (c2m3, 1)], b),
+        (vec![(c2p23, 1)], b / 2.0),
+    ]);
+    assert!(common::identity_pair_left(&p, &h.s).is_none(), "{p:?}");
+    let (r, st) = trig::eliminate(&p, &mut h.s, &Limits::default());
+    let (k, sine, angle) = single(&r, &h.s);
+    assert!((k - (a + 1.5 * b)).abs() <= 1e-13 * k, "{k}");
+    assert_eq!((sine, angle), (false, vec![(1, 1.0)]));
+    assert!(st.identities >= 1);
+
+    // sum to product where the half sum and half difference are angles the model has:
+    // k s3 + k sin(2 q2 + q3) = 2k sin(q2 + q3) cos q2, times a common q'1
+    let mut h = Hand::new();
+    let (s3, s2p23, d1) = (h.sin(&[(2, 1.0)]), h.sin(&[(1, 2.0), (2, 1.0)]), h.dq(0));
+    let (s23, c2) = (h.sin(&[(1, 1.0), (2, 1.0)]), h.cos(&[(1, 1.0)]));
+    let p = poly(vec![
+        (vec![(s3, 1), (d1, 1)], -0.3849),
+        (vec![(s2p23, 1), (d1, 1)], -0.3849),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
+    assert_eq!(r.len(), 1, "{r:?}");
+    assert_eq!(
+        r.terms[0].0,
+        Mono::from_factors(vec![(s23, 1), (c2, 1), (d1, 1)])
+    );
+    assert!((r.terms[0].1 + 2.0 * 0.3849).abs() <= 1e-15, "{r:?}");
+
+    // a double angle through its half, joining the constant: k - k cos(2q2 + 2q3) = 2k sin^2(q2 + q3);
+    // and three addends that are one: 1e-4 s2^2 c3^2 + 1.5e-4 c2 s3 s23 + 5e-5 c2 s3 sin(q2 - q3)
+    // = 1e-4 s23^2 (H11 of the PUMA, times s4^2)
+    let mut h = Hand::new();
+    let (s2, c2, s3, c3) = (
+        h.sin(&[(1, 1.0)]),
+        h.cos(&[(1, 1.0)]),
+        h.sin(&[(2, 1.0)]),
+        h.cos(&[(2, 1.0)]),
+    );
+    let (s23, s2m3, s4) = (
+        h.sin(&[(1, 1.0), (2, 1.0)]),
+        h.sin(&[(1, 1.0), (2, -1.0)]),
+        h.sin(&[(3, 1.0)]),
+    );
+    let p = poly(vec![
+        (vec![(s2, 2), (c3, 2), (s4, 2)], 1e-4),
+        (vec![(c2, 1), (s3, 1), (s23, 1), (s4, 2)], 1.5e-4),
+        (vec![(c2, 1), (s3, 1), (s2m3, 1), (s4, 2)], 5e-5),
+    ]);
+    assert!(common::identity_pair_left(&p, &h.s).is_none(), "{p:?}");
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
+    assert_eq!(r.len(), 1, "{r:?}");
+    assert_eq!(r.terms[0].0, Mono::from_factors(vec![(s23, 2), (s4, 2)]));
+    assert!((r.terms[0].1 - 1e-4).abs() <= 1e-18, "{r:?}");
+    let mut rng = Rng(7);
+    for _ in 0..50 {
+        let q: Vec<f64> = (0..4).map(|_| rng.sym(3.0)).collect();
+        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[]);
+        let want = 1e-4 * (q[1] + q[2]).sin().powi(2) * q[3].sin().powi(2);
+        assert!(
+            (p.eval(&v) - want).abs() <= 1e-18,
+            "{} vs {want}",
+            p.eval(&v)
+        );
+    }
+}
+
+#[test]
 fn reduced_model_is_a_model() {
     // reduce is a function of its input: the input is untouched, reducing twice gives the same expressions
     let (u, _) = project_fixture!("robots/stanford.urdf", "stanford");

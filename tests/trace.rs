@@ -1,5 +1,6 @@
 //! The trace of phase 3 (`symdyn trace`, the page's `#trace`): replaying its steps on the developed polynomial
-//! (remove the two addends compared, add what the identity produced, unite like addends) gives exactly the
+//! (remove the two addends compared, and the others a product-to-sum collapse took, add what the identity
+//! produced, unite like addends) gives exactly the
 //! reduced polynomial; the planar 2R's H11 shows the sin^2 + cos^2 = 1 step the textbook derivation has.
 #![cfg(not(target_family = "wasm"))]
 
@@ -21,7 +22,7 @@ fn replay(robot: &str, name: &str) -> usize {
     );
     let mut work: HashMap<Mono, f64> = e.developed.terms.iter().cloned().collect();
     for (i, s) in steps.iter().enumerate() {
-        for (mono, k) in &s.pair {
+        for (mono, k) in s.pair.iter().chain(&s.also) {
             let have = work
                 .remove(mono)
                 .unwrap_or_else(|| panic!("step {i}: {mono:?} not there"));
@@ -66,6 +67,44 @@ fn replaying_the_trace_gives_the_reduced_form() {
     assert!(replay("puma560", "H22") > 10);
     assert!(replay("puma560", "P2") > 100);
     assert!(replay("stanford", "H11") > 1);
+    assert!(replay("puma560", "hG2") > 1);
+}
+
+#[test]
+fn puma_hg2_collapses_its_c2_addends_in_product_to_sum_form() {
+    // by hand (gravity on link 2): h_G,2 has c2 in one addend only once reduced; the pairwise identities alone
+    // left c2, c2 s3^2, c3 cos(q2 - q3) and cos(q2 + 2 q3), which the collapse takes together
+    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let mut m = symdyn::generate(urdf, &Options::default()).unwrap();
+    let t = symdyn::export::trace::trace(&mut m, "hG2").expect("traces");
+    let step = t
+        .steps
+        .iter()
+        .find(|s| s.identity == trig::COLLAPSE)
+        .expect("a product-to-sum step");
+    assert!(
+        !step.also.is_empty(),
+        "a collapse takes more than two addends"
+    );
+    let developed = m.expression("hG2").unwrap().developed.clone();
+    let (reduced, _) = trig::eliminate(&developed, &mut m.symbols, &symdyn::Limits::default());
+    let trig_of = |v| {
+        m.symbols
+            .trig_of(v)
+            .map(|(a, s)| (s, m.symbols.angle(a).terms.clone()))
+    };
+    let c2: Vec<_> = reduced
+        .terms
+        .iter()
+        .filter(|(mono, _)| {
+            let f: Vec<_> = mono.factors().collect();
+            f.len() == 1 && trig_of(f[0].0) == Some((false, vec![(1, 1.0)]))
+        })
+        .collect();
+    assert_eq!(c2.len(), 1, "{reduced:?}");
+    // the textbook's form: c2, s2, s23, c23 (links 2 and 3), c4 s5 c23 and c5 s23 (the wrist's centre of mass)
+    assert_eq!(reduced.len(), 6, "{reduced:?}");
+    assert_eq!(t.reduced_addends, reduced.len());
 }
 
 #[test]

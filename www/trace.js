@@ -22,6 +22,7 @@ const IDENTITY_WORDS = {
   'cos(x-y)': 'cos x cos y + sin x sin y = cos(x − y)',
   'sin sum/difference split': 'sin(x ± y) split into its products',
   'cos sum/difference split': 'cos(x ± y) split into its products',
+  'product to sum': 'addends with the same other factors summed in product-to-sum form (sin a cos b = (sin(a + b) + sin(a − b))/2, …)',
 };
 
 export async function showTrace(seq, name) {
@@ -77,8 +78,10 @@ export async function showTrace(seq, name) {
     li._filled = true;
     const s = steps[Number(li.dataset.step) - 1];
     const cmp = el('div', { class: 'trace-line' }, el('span', { class: 'trace-label', text: 'compared ' }));
-    (s.compared ?? []).forEach((c, k) => {
-      if (k) cmp.append(el('span', { class: 'trace-label', text: ' and ' }));
+    // a product-to-sum collapse takes more than two addends: the others follow the two compared
+    const taken = [...(s.compared ?? []), ...(s.also ?? [])];
+    taken.forEach((c, k) => {
+      if (k) cmp.append(el('span', { class: 'trace-label', text: k === taken.length - 1 ? ' and ' : ', ' }));
       cmp.append(tex(c));
     });
     li.append(cmp);

@@ -391,11 +391,15 @@ fn cmd_trace(a: &ModelArgs, name: &str, json: bool) -> Result<String> {
     for (i, s) in t.steps.iter().enumerate() {
         let _ = writeln!(
             out,
-            "{:>5}. {}: {}  and  {}  ->  {}{}",
+            "{:>5}. {}: {}  and  {}{}  ->  {}{}",
             i + 1,
             s.identity,
             s.compared[0],
             s.compared[1],
+            s.also
+                .iter()
+                .map(|a| format!("  and  {a}"))
+                .collect::<String>(),
             if s.produced.is_empty() {
                 "0".to_string()
             } else {

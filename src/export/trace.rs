@@ -14,6 +14,8 @@ use std::collections::BTreeMap;
 pub struct TraceStep {
     pub identity: &'static str,
     pub compared: [String; 2],
+    /// The further addends a product-to-sum collapse took with the two compared (empty for the others).
+    pub also: Vec<String>,
     pub produced: Vec<String>,
     /// Produced addends united with one already there (its coefficient after; `0` when they cancelled).
     pub united: Vec<String>,
@@ -62,6 +64,7 @@ pub fn trace(model: &mut Model, name: &str) -> Result<Trace> {
                     one(m, &s.pair[0].0, s.pair[0].1),
                     one(m, &s.pair[1].0, s.pair[1].1),
                 ],
+                also: s.also.iter().map(|(x, k)| one(m, x, *k)).collect(),
                 produced: s.produced.iter().map(|(x, k)| one(m, x, *k)).collect(),
                 united: s
                     .united

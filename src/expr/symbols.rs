@@ -90,6 +90,14 @@ impl Symbols {
         self.angle_index.contains_key(&a.key())
     }
 
+    /// Whether the sine (or cosine) of a canonical angle is a variable already.
+    pub fn knows_trig(&self, a: &Angle, sine: bool) -> bool {
+        self.angle_index.get(&a.key()).is_some_and(|&n| {
+            self.var_index
+                .contains_key(&if sine { Var::Sin(n) } else { Var::Cos(n) })
+        })
+    }
+
     /// Intern a canonical angle (the caller canonicalises).
     pub fn intern_angle(&mut self, a: Angle) -> u32 {
         let k = a.key();

@@ -4,6 +4,7 @@
 //! Newton-Euler recursion is chosen.
 
 pub mod factor;
+pub mod fourier;
 pub mod outputs;
 pub mod trig;
 

@@ -41,7 +41,7 @@ struct Rewrite {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step {
     /// Which identity: `sin^2 + cos^2 = 1`, `k1 sin^2 + k2 cos^2`, `sin(x+y)`, `sin(x-y)`, `cos(x+y)`,
-    /// `cos(x-y)`, `sin sum/difference split`, `cos sum/difference split`.
+    /// `cos(x-y)`, `sin sum/difference split`, `cos sum/difference split`, `product to sum` (`COLLAPSE`).
     pub identity: &'static str,
     /// The two addends compared (and removed).
     pub pair: [(Mono, f64); 2],
@@ -49,6 +49,26 @@ pub struct Step {
     pub produced: Vec<(Mono, f64)>,
     /// Produced addends united with one already present: (monomial, coefficient after; 0 when cancelled).
     pub united: Vec<(Mono, f64)>,
+    /// The further addends a product-to-sum collapse took with the two of `pair` (empty for the others).
+    pub also: Vec<(Mono, f64)>,
+}
+
+/// The name of a product-to-sum collapse in a trace.
+pub const COLLAPSE: &str = "product to sum";
+
+impl Step {
+    fn collapse(c: super::fourier::Collapse) -> Step {
+        let mut taken = c.taken.into_iter();
+        let first = taken.next().expect("a collapse takes at least two addends");
+        let second = taken.next().expect("a collapse takes at least two addends");
+        Step {
+            identity: COLLAPSE,
+            pair: [first, second],
+            produced: c.produced,
+            united: Vec::new(),
+            also: taken.collect(),
+        }
+    }
 }
 
 /// Most steps a trace keeps (the elimination goes on; the trace says it was cut).
@@ -370,6 +390,7 @@ impl Work<'_> {
                 }),
                 produced: r.add.clone(),
                 united: Vec::new(),
+                also: Vec::new(),
             });
         crate::numeric::note(Rule::Equated, r.equated);
         for m in &r.remove {
@@ -508,7 +529,41 @@ pub fn eliminate_traced(
     run(p, symbols, limits, true)
 }
 
+/// Rounds of product-to-sum collapse (`fourier`) between fixed points of the pairwise identities.
+const COLLAPSE_ROUNDS: usize = 2;
+
+/// The pairwise identities to a fixed point, then the product-to-sum collapse and the identities again while
+/// it finds anything (at most `COLLAPSE_ROUNDS` times).
 fn run(
+    p: &Poly,
+    symbols: &mut Symbols,
+    limits: &Limits,
+    traced: bool,
+) -> (Poly, TrigStats, Vec<Step>) {
+    let (mut current, mut stats, mut trace) = run_pairwise(p, symbols, limits, traced);
+    for _ in 0..COLLAPSE_ROUNDS {
+        if stats.limited.is_some() {
+            break;
+        }
+        let (collapsed, done) = super::fourier::collapse(&current, symbols, limits);
+        if done.is_empty() {
+            break;
+        }
+        stats.identities += done.len();
+        if traced {
+            trace.extend(done.into_iter().map(Step::collapse));
+        }
+        let (r, st, steps) = run_pairwise(&collapsed, symbols, limits, traced);
+        current = r;
+        stats.identities += st.identities;
+        stats.limited = st.limited;
+        trace.extend(steps);
+    }
+    trace.truncate(MAX_TRACE);
+    (current, stats, trace)
+}
+
+fn run_pairwise(
     p: &Poly,
     symbols: &mut Symbols,
     limits: &Limits,

@@ -9,14 +9,14 @@
  *   q[4]: "joint5" (revolute, rad)
  *   q[5]: "joint6" (revolute, rad)
  * Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; 3 of 6 bodies moved), each function in the frames (these, the URDF's or a variant) where it costs least; joint-space results do not depend on them.
- * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, inertia_matrix, gravity, coriolis, christoffel, nonlinear_effects.
+ * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, inertia_matrix, coriolis, christoffel, nonlinear_effects.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 178/140/10 (recursive form; closed form would be 858/527/8)
- *   inertia_matrix: 110/81/8 (recursive form; closed form would be 148/92/8)
- *   gravity: 19/8/8 (recursive form; closed form would be 26/13/8)
- *   coriolis: 158/111/10 (recursive form; closed form would be 699/360/8)
- *   christoffel: 435/272/10 (recursive form; closed form would be 757/412/8)
- *   nonlinear_effects: 163/115/10 (recursive form; closed form would be 704/373/8)
+ *   inverse_dynamics: 178/140/10 (recursive form; closed form would be 644/429/8)
+ *   inertia_matrix: 110/81/8 (recursive form; closed form would be 122/76/8)
+ *   gravity: 15/8/8 (closed form; recursive form would be 19/8/8)
+ *   coriolis: 158/111/10 (recursive form; closed form would be 487/261/8)
+ *   christoffel: 435/272/10 (recursive form; closed form would be 550/334/8)
+ *   nonlinear_effects: 163/115/10 (recursive form; closed form would be 490/286/8)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel puma560_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
@@ -666,50 +666,47 @@ void puma560_inertia_matrix(const double q[6], double H[36])
 
 void puma560_gravity(const double q[6], double hG[6])
 {
-    const double ang[4] = {q[1], q[2], q[3], q[4]};
+    const double ang[4] = {q[4], q[3], q[1], q[1] + q[2]};
     double sn[4], cs[4];
     puma560_trig(4, ang, sn, cs);
-    const double s2 = sn[0];
-    const double c2 = cs[0];
-    const double s3 = sn[1];
-    const double c3 = cs[1];
-    const double s4 = sn[2];
-    const double c4 = cs[2];
-    const double s5 = sn[3];
-    const double c5 = cs[3];
-    const double x0 = s2 * c3;
-    const double x1 = c2 * s3;
-    const double x2 = x0 + x1;
-    const double x3 = s2 * s3;
-    const double x4 = c2 * c3;
-    const double x5 = x4 - x3;
-    const double x6 = x2 * c4;
-    const double x7 = x2 * s4;
-    const double x8 = x6 * c5;
-    const double x9 = x5 * s5;
-    const double x10 = x8 + x9;
-    const double x11 = 37.2347379 * c2;
-    const double x12 = 1.024164 * s2;
-    const double x13 = x11 - x12;
-    const double x14 = 0.24892875000000003 * x5;
-    const double x15 = 8.7439473 * x2;
-    const double x16 = x14 - x15;
-    const double x17 = 0.0282528 * x10;
+    const double s5 = sn[0];
+    const double c5 = cs[0];
+    const double s4 = sn[1];
+    const double c4 = cs[1];
+    const double s2 = sn[2];
+    const double c2 = cs[2];
+    const double s23 = sn[3];
+    const double c23 = cs[3];
+    const double x0 = s5 * c4;
+    const double x1 = s5 * s4;
+    const double x2 = s23 * x1;
+    const double x3 = 36.356226053639844 * c2;
+    const double x4 = s2 - x3;
+    const double x5 = s5 * c23;
+    const double x6 = c4 * c5;
+    const double x7 = s23 * x6;
+    const double x8 = x5 + x7;
+    const double x9 = c5 + 309.4895833333333;
+    const double x10 = s23 * x9;
+    const double x11 = 0.027586206896551724 * x10;
+    const double x12 = x4 + x11;
+    const double x13 = x0 + (-8.81076388888889);
+    const double x14 = c23 * x13;
+    const double x15 = 0.027586206896551724 * x14;
+    const double x16 = x12 + x15;
+    const double x17 = 1.024164 * x16;
     const double x18 = -x17;
-    const double x19 = x7 * c5;
-    const double x20 = x7 * s5;
-    const double x21 = 0.0282528 * x20;
-    const double x22 = s4 * x19;
-    const double x23 = c4 * x10;
-    const double x24 = x22 + x23;
-    const double x25 = 0.0282528 * x24;
-    const double x26 = x16 - x25;
-    const double x27 = x13 + x26;
+    const double x19 = x10 + x14;
+    const double x20 = 0.0282528 * x19;
+    const double x21 = -x20;
+    const double x22 = 0.0282528 * x2;
+    const double x23 = 0.0282528 * x8;
+    const double x24 = -x23;
     hG[0] = 0.0;
-    hG[1] = x27;
-    hG[2] = x26;
-    hG[3] = x21;
-    hG[4] = x18;
+    hG[1] = x18;
+    hG[2] = x21;
+    hG[3] = x22;
+    hG[4] = x24;
     hG[5] = 0.0;
 }
 
