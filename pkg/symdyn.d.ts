@@ -174,7 +174,7 @@ export interface ClosureInfo {
 /** How phase 3 reduced one expression, step by step (addends as KaTeX-ready LaTeX). */
 export interface Trace {
     name: string;
-    steps: { identity: string; compared: [string, string]; produced: string[]; united: string[] }[];
+    steps: { identity: string; compared: [string, string]; also: string[]; produced: string[]; united: string[] }[];
     counts: { [identity: string]: number };
     developed_addends: number;
     reduced_addends: number;
