@@ -197,16 +197,41 @@ fn linearise(k: f64, inner: &[Inner], symbols: &Symbols) -> Option<Vec<Term>> {
     Some(terms)
 }
 
+/// A product-to-sum term with its key.
+type Keyed = ((AngleKey, bool), Term);
+
+/// Product-to-sum forms of unit coefficient by inner factors, with their terms' keys: one expression's
+/// parts and joint sets share many.
+#[derive(Default)]
+struct Linearised {
+    memo: FxHashMap<Vec<Inner>, Option<Vec<Keyed>>>,
+}
+
+impl Linearised {
+    fn get(&mut self, inner: &[Inner], symbols: &Symbols) -> Option<&[Keyed]> {
+        if !self.memo.contains_key(inner) {
+            let terms = linearise(1.0, inner, symbols)
+                .map(|t| t.into_iter().map(|t| ((t.0.key(), t.1), t)).collect());
+            self.memo.insert(inner.to_vec(), terms);
+        }
+        self.memo[inner].as_deref()
+    }
+}
+
 /// The addends of one part (same outer factors) summed in product-to-sum form, if that leaves fewer.
 fn collapse_part(
     outer: &Mono,
     addends: &[Taken],
     symbols: &mut Symbols,
+    memo: &mut Linearised,
 ) -> Option<Vec<(Mono, f64)>> {
     let mut sum: Sum = FxHashMap::default();
     for (_, k, inner) in addends {
-        for (a, s, c) in linearise(*k, inner, symbols)? {
-            let e = sum.entry((a.key(), s)).or_insert((a, 0.0, 0.0));
+        for (key, (a, _, c)) in memo.get(inner, symbols)? {
+            let c = k * c;
+            let e = sum
+                .entry(key.clone())
+                .or_insert_with(|| (a.clone(), 0.0, 0.0));
             e.1 += c;
             e.2 = e.2.max(c.abs());
         }
@@ -262,8 +287,8 @@ enum Shape {
     Atom(Angle, bool, f64),
     /// k sin 2x = 2k sin x cos x.
     SinDouble(Angle, f64),
-    /// k cos 2x = k - 2k sin² x.
-    CosDouble(Angle, f64),
+    /// k cos 2x = k - 2k sin² x, or (true) 2k cos² x - k.
+    CosDouble(Angle, f64, bool),
     /// k f(x) g(y), f and g sine (true) or cosine.
     Product(Angle, bool, Angle, bool, f64),
 }
@@ -280,7 +305,7 @@ fn half(a: &Angle, symbols: &Symbols) -> Option<Angle> {
 
 /// The terms' shapes: pairs sin a ± sin b and cos a ± cos b of equal coefficients as products of their half
 /// sum and half difference, and double angles through their halves, wherever those are angles the model
-/// has, so that no new angle is needed (and the constant of 1 − 2 sin² x joins the sum's).
+/// has, so that no new angle is needed (and the constant of 1 − 2 sin² x or 2 cos² x − 1 joins the sum's).
 /// Also how many of the pairs had coefficients equal only to `COEF_EQ_TOL`.
 fn shapes(kept: Vec<Term>, symbols: &Symbols) -> (Vec<Shape>, usize) {
     let mut left: Vec<Option<Term>> = kept.into_iter().map(Some).collect();
@@ -300,13 +325,24 @@ fn shapes(kept: Vec<Term>, symbols: &Symbols) -> (Vec<Shape>, usize) {
             }
         }
     }
+    // the constant so far: cos 2x takes the form (1 − 2 sin² x or 2 cos² x − 1) whose constant cancels it
+    let mut constant: f64 = left
+        .iter()
+        .flatten()
+        .filter(|t| t.0.is_constant())
+        .map(|t| t.2)
+        .sum();
     out.extend(left.into_iter().flatten().map(|(a, s, k)| {
         if a.is_constant() {
             return Shape::Unit(k);
         }
         match half(&a, symbols) {
             Some(x) if s => Shape::SinDouble(x, k),
-            Some(x) => Shape::CosDouble(x, k),
+            Some(x) => {
+                let cosine = (constant - k).abs() <= CANCEL_TOL * constant.abs().max(k.abs());
+                constant += if cosine { -k } else { k };
+                Shape::CosDouble(x, k, cosine)
+            }
             _ => Shape::Atom(a, s, k),
         }
     }));
@@ -374,9 +410,13 @@ impl Shape {
                 let (my, cy) = times(var(ty), 1);
                 vec![(mx.mul(&my), k * cx * cy)]
             }
-            Shape::CosDouble(x, k) => {
+            Shape::CosDouble(x, k, false) => {
                 let (m, c) = times(var(symbols.sin(x)), 2);
                 vec![(Mono::one(), k), (m, -2.0 * k * c)]
+            }
+            Shape::CosDouble(x, k, true) => {
+                let (m, c) = times(var(symbols.cos(x)), 2);
+                vec![(Mono::one(), -k), (m, 2.0 * k * c)]
             }
         }
     }
@@ -386,6 +426,7 @@ impl Shape {
 pub fn collapse(p: &Poly, symbols: &mut Symbols, limits: &Limits) -> (Poly, Vec<Collapse>) {
     let mut terms = p.terms.clone();
     let mut done = Vec::new();
+    let mut memo = Linearised::default();
     for l in candidate_sets(p, symbols) {
         if limits.past_deadline() {
             break;
@@ -404,7 +445,7 @@ pub fn collapse(p: &Poly, symbols: &mut Symbols, limits: &Limits) -> (Poly, Vec<
         for outer in order {
             let part = &parts[&outer];
             let collapsed = if part.len() >= 2 {
-                collapse_part(&outer, part, symbols)
+                collapse_part(&outer, part, symbols, &mut memo)
             } else {
                 None
             };
