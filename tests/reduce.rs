@@ -643,14 +643,28 @@ fn closed_forms_meet_the_recursion_where_the_collapse_leaves_the_textbook_forms(
     // numeric H are now below their recursions in mul and in add, and exported closed (the values of both
     // forms against Pinocchio are checked by check_reduce and by every exported language)
     let (u, _) = project_fixture!("robots/puma560.urdf", "puma560");
-    let m = reduce(&generate_developed(u, &opts(false)).unwrap(), &Default::default()).unwrap();
+    let m = reduce(
+        &generate_developed(u, &opts(false)).unwrap(),
+        &Default::default(),
+    )
+    .unwrap();
     let (closed, rec, chosen) = closed_and_recursive(&m, Output::HG);
-    assert!(closed.0 <= rec.0 && closed.1 <= rec.1, "PUMA h_G {closed:?} vs {rec:?}");
+    assert!(
+        closed.0 <= rec.0 && closed.1 <= rec.1,
+        "PUMA h_G {closed:?} vs {rec:?}"
+    );
     assert!(chosen, "PUMA h_G closed");
     let (u, _) = reference!("ur5");
-    let m = reduce(&generate_developed(u, &opts(false)).unwrap(), &Default::default()).unwrap();
+    let m = reduce(
+        &generate_developed(u, &opts(false)).unwrap(),
+        &Default::default(),
+    )
+    .unwrap();
     let (closed, rec, chosen) = closed_and_recursive(&m, Output::H);
-    assert!(closed.0 <= rec.0 && closed.1 <= rec.1, "ur5 H {closed:?} vs {rec:?}");
+    assert!(
+        closed.0 <= rec.0 && closed.1 <= rec.1,
+        "ur5 H {closed:?} vs {rec:?}"
+    );
     assert!(chosen, "ur5 H closed");
 }
 
