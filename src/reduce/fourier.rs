@@ -27,7 +27,7 @@ use crate::numeric::{Rule, CANCEL_TOL, COEF_EQ_TOL};
 /// Most product-to-sum terms of one addend (2^(k−1) for k trigonometric factors).
 const MAX_TERMS: usize = 256;
 
-/// Most joint sets tried on one expression.
+/// Most joint sets tried on one expression (all joints always among them, last).
 const MAX_SETS: usize = 32;
 
 /// An inner factor: sin (true) or cos of angle number n, to a degree.
@@ -160,11 +160,13 @@ fn candidate_sets(p: &Poly, symbols: &Symbols) -> Vec<Vec<u16>> {
     }
     all.sort_unstable();
     all.dedup();
-    sets.push(all);
     sets.sort_unstable_by(|a, b| a.len().cmp(&b.len()).then_with(|| a.cmp(b)));
     sets.dedup();
-    sets.retain(|s| s.len() >= 2);
-    sets.truncate(MAX_SETS);
+    sets.retain(|s| s.len() >= 2 && *s != all);
+    sets.truncate(MAX_SETS - 1);
+    if all.len() >= 2 {
+        sets.push(all);
+    }
     sets
 }
 
@@ -359,12 +361,44 @@ fn known_half(a: &Angle, symbols: &Symbols) -> Option<(Angle, f64)> {
     (!h.is_constant() && symbols.knows_angle(&h)).then_some((h, sign))
 }
 
+/// False when a + b has an odd integer coefficient, so that (a ± b)/2 is no angle of integer coefficients (the
+/// angles a model has, but for mimic multipliers): most pairs are ruled out without forming an angle.
+fn halves_may_be_integral(a: &Angle, b: &Angle) -> bool {
+    let (mut i, mut j) = (0, 0);
+    while i < a.terms.len() || j < b.terms.len() {
+        let c = match (a.terms.get(i), b.terms.get(j)) {
+            (Some(x), Some(y)) if x.0 == y.0 => {
+                i += 1;
+                j += 1;
+                x.1 + y.1
+            }
+            (Some(x), Some(y)) if x.0 < y.0 => {
+                i += 1;
+                x.1
+            }
+            (Some(x), None) => {
+                i += 1;
+                x.1
+            }
+            (_, Some(y)) => {
+                j += 1;
+                y.1
+            }
+            (None, None) => unreachable!("the loop's condition"),
+        };
+        if c.fract() == 0.0 && (c / 2.0).fract() != 0.0 {
+            return false;
+        }
+    }
+    true
+}
+
 /// k1 f(a) + k2 f(b) with f both sines or both cosines and k2 = ±k1 (to `COEF_EQ_TOL`): one product of
 /// the half sum and the half difference, when the model has both angles.
 fn sum_to_product(a: &Term, b: &Term, symbols: &Symbols) -> Option<Shape> {
     let ((x, sx, k), (y, sy, kb)) = (a, b);
     let equal = (k.abs() - kb.abs()).abs() <= COEF_EQ_TOL * k.abs().max(kb.abs());
-    if sx != sy || x.is_constant() || y.is_constant() || !equal {
+    if sx != sy || x.is_constant() || y.is_constant() || !equal || !halves_may_be_integral(x, y) {
         return None;
     }
     let (hs, ss) = known_half(&x.combine(y, 1.0).0, symbols)?;
