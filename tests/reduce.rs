@@ -625,47 +625,28 @@ fn addends_no_pair_can_take_collapse_through_their_product_to_sum_form() {
     }
 }
 
-/// (closed, recursive) mul/add of output `o` of a reduced model, and whether the closed form was chosen.
-fn closed_and_recursive(m: &Model, o: Output) -> ((usize, usize), (usize, usize), bool) {
-    let c = m.outputs.iter().find(|c| c.output == o).expect("output");
-    let closed = c.closed.expect("closed form developed");
-    let rec = c.recursive.expect("recursion");
-    (
-        (closed.mul, closed.add),
-        (rec.mul, rec.add),
-        c.chosen == symdyn::reduce::Choice::Closed,
-    )
-}
-
 #[test]
 fn closed_forms_meet_the_recursion_where_the_collapse_leaves_the_textbook_forms() {
     // issue 13's target "closed H and h_G at or below the recursion": the PUMA's numeric h_G and the ur5's
     // numeric H are now below their recursions in mul and in add, and exported closed (the values of both
     // forms against Pinocchio are checked by check_reduce and by every exported language)
-    let (u, _) = project_fixture!("robots/puma560.urdf", "puma560");
-    let m = reduce(
-        &generate_developed(u, &opts(false)).unwrap(),
-        &Default::default(),
-    )
-    .unwrap();
-    let (closed, rec, chosen) = closed_and_recursive(&m, Output::HG);
-    assert!(
-        closed.0 <= rec.0 && closed.1 <= rec.1,
-        "PUMA h_G {closed:?} vs {rec:?}"
-    );
-    assert!(chosen, "PUMA h_G closed");
-    let (u, _) = reference!("ur5");
-    let m = reduce(
-        &generate_developed(u, &opts(false)).unwrap(),
-        &Default::default(),
-    )
-    .unwrap();
-    let (closed, rec, chosen) = closed_and_recursive(&m, Output::H);
-    assert!(
-        closed.0 <= rec.0 && closed.1 <= rec.1,
-        "ur5 H {closed:?} vs {rec:?}"
-    );
-    assert!(chosen, "ur5 H closed");
+    let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
+    let ur5 = reference!("ur5").0;
+    for (name, urdf, o) in [("puma560", puma, Output::HG), ("ur5", ur5, Output::H)] {
+        let m = reduce(
+            &generate_developed(urdf, &opts(false)).unwrap(),
+            &Default::default(),
+        )
+        .unwrap();
+        let c = m.outputs.iter().find(|c| c.output == o).expect("output");
+        let (closed, rec) = (
+            c.closed.expect("closed form"),
+            c.recursive.expect("recursion"),
+        );
+        let ctx = format!("{name} {o:?}: closed {closed:?}, recursive {rec:?}");
+        assert!(closed.mul <= rec.mul && closed.add <= rec.add, "{ctx}");
+        assert_eq!(c.chosen, symdyn::reduce::Choice::Closed, "{ctx}");
+    }
 }
 
 #[test]

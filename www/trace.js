@@ -31,6 +31,16 @@ export async function showTrace(seq, name) {
   const counts = $('trace-counts');
   clearInterval(TR.shown?.timer);
   TR.shown = null;
+  // the box keeps its height while the new trace is computed (seconds for a long expression): the page below
+  // does not move up and back, and the browser's scroll anchoring does not move the student's place
+  const box = $('trace-box');
+  box.style.minHeight = `${box.offsetHeight}px`;
+  clearTimeout(TR.heldTimer);
+  TR.heldTimer = setTimeout(() => (box.style.minHeight = ''), 20000);
+  const release = () => {
+    clearTimeout(TR.heldTimer);
+    box.style.minHeight = '';
+  };
   list.replaceChildren();
   counts.replaceChildren();
   $('trace-controls').hidden = true;
@@ -43,13 +53,17 @@ export async function showTrace(seq, name) {
     r = await TR.deps.call('trace', { name });
   } catch (e) {
     if (TR.deps.isCancelled(e)) return;
-    if (TR.deps.current(seq, name)) note.textContent = `No trace for ${name}: ${e.message}`;
+    if (TR.deps.current(seq, name)) {
+      note.textContent = `No trace for ${name}: ${e.message}`;
+      release();
+    }
     return;
   }
   if (!TR.deps.current(seq, name)) return;
   if (r?.unavailable) {
     note.textContent = 'The step-by-step trace of the identities needs a newer symdyn module (model.trace); this build has none.';
     list.dataset.ready = 'unavailable';
+    release();
     return;
   }
   const steps = Array.from(r.steps ?? []);
@@ -70,6 +84,7 @@ export async function showTrace(seq, name) {
   if (!steps.length) {
     note.textContent = `No identity applies to ${name}: its reduced form is its developed form${r.truncated ? '' : ''}.`;
     list.dataset.ready = 'true';
+    release();
     return;
   }
   // one li per step; its addends are typeset when it scrolls into the list's view (a trace can have thousands)
@@ -141,6 +156,7 @@ export async function showTrace(seq, name) {
   list.dataset.steps = String(steps.length);
   note.textContent = `${steps.length} identity application${steps.length === 1 ? '' : 's'} turned ${name} from its fully developed form into its reduced form${r.truncated ? ' (the first ones listed; the counts are complete)' : ''}. Step through them:`;
   list.dataset.ready = 'true';
+  release();
   TR.shown = { name, total: steps.length, items, more, pos: -1, timer: 0 };
   $('trace-controls').hidden = false;
   traceGo(-1);
