@@ -56,9 +56,10 @@ test('contrast (WCAG AA) and the keyboard path', { timeout: 8 * 60 * 1000, skip:
         await page.emulateMedia({ colorScheme: scheme });
         // a student's view: an expression open, a trace step current, the 3D labels on
         await page.locator('#frames').check();
-        // (the second scheme's page kept the student's place: P1 may be open already)
+        // (the second scheme's page kept the student's place: P1 may be open already; it is brought into view as
+        // the first scheme's click does, since an open entry typesets when it scrolls into view)
         if (!(await page.locator('#expr-list details.expr[data-name="P1"]').evaluate((d) => d.open))) await page.locator('#expr-list details.expr[data-name="P1"] > summary').click();
-        else await page.evaluate(() => window.scrollTo(0, 0));
+        else await page.locator('#expr-list details.expr[data-name="P1"]').scrollIntoViewIfNeeded();
         await page.waitForSelector('#expr-list details.expr[data-name="P1"] .katex');
         await page.waitForSelector('#trace[data-name="P1"][data-ready="true"]');
         await page.locator('#trace-next').click();
