@@ -53,17 +53,26 @@ export function renderIdentification(info) {
   $('regressor-download').onclick = () => downloadRegressor(CODE_TARGETS.find((t) => t.target === select.value));
 }
 
+/** A model worker replaced while it was asked (a cancelled development restarts it) is asked again, so often. */
+const RETRIES = 3;
+
 async function showBaseParameters(seq) {
+  const box = $('identification');
   let b;
-  try {
-    b = await workers.model.call('baseParameters');
-  } catch (e) {
-    if (!(e instanceof Cancelled) && loads.shown?.seq === seq) {
+  for (let attempt = 0; ; attempt++) {
+    const w = workers.model;
+    try {
+      b = await w.call('baseParameters');
+      break;
+    } catch (e) {
+      if (loads.shown?.seq !== seq) return; // another robot is shown now: its own request is under way
+      if (e instanceof Cancelled && workers.model !== w && attempt < RETRIES) continue;
       $('base-count').textContent = `The base parameters could not be computed: ${e.message}`;
+      box.dataset.ready = 'error';
+      return;
     }
-    return;
   }
-  if (loads.shown?.seq !== seq) return; // another robot is shown now
+  if (loads.shown?.seq !== seq) return;
   $('base-count').textContent =
     `${b.rank} base parameters of ${b.standard.length} standard ones (${howFound(b)})` +
     (b.unidentifiable.length ? `; not identifiable: ${b.unidentifiable.join(' ')}` : '') + '.';
@@ -74,7 +83,7 @@ async function showBaseParameters(seq) {
         el('span', { class: 'base-value', text: ` = ${formatValue(p.value)}${p.source === 'rank' && b.grouping === 'rules' ? ' (completed by the rank)' : ''}` })),
     ),
   );
-  $('identification').dataset.ready = 'true';
+  box.dataset.ready = 'true';
 }
 
 function howFound(b) {

@@ -69,3 +69,39 @@ export function table(rows) {
   const fmt = (r) => `| ${r.map((c, i) => String(c).padEnd(w[i])).join(' | ')} |`;
   return [fmt(rows[0]), `|${w.map((n) => '-'.repeat(n + 2)).join('|')}|`, ...rows.slice(1).map(fmt)].join('\n');
 }
+
+/** A step's wait once the page has rendered: short enough that a hang fails with `pageState` before the test's
+ * own timeout cancels it silently. */
+export const STEP_TIMEOUT = Math.min(LOAD_TIMEOUT, 90000);
+
+/** What the page shows of its state (body data, status line, error box, identification), for a failure message. */
+export async function pageState(page) {
+  let timer;
+  const late = new Promise((resolve) => (timer = setTimeout(() => resolve('(page state unavailable: the page did not answer in 5 s)'), 5000)));
+  try {
+    return await Promise.race([late, page.evaluate(() => {
+      const text = (id) => document.getElementById(id)?.textContent?.trim().slice(0, 300) ?? '(none)';
+      return JSON.stringify({
+        body: { ...document.body.dataset },
+        status: text('status'),
+        error: document.getElementById('error')?.hidden ? '' : text('error'),
+        identification: { ...(document.getElementById('identification')?.dataset ?? {}) },
+        baseCount: text('base-count'),
+      });
+    })]);
+  } catch (e) {
+    return `(page state unavailable: ${e.message})`;
+  } finally {
+    clearTimeout(timer);
+  }
+}
+
+/** Run `fn`; on failure the error message gets the page's state and where it failed (`what`). */
+export async function step(page, what, fn) {
+  try {
+    return await fn();
+  } catch (e) {
+    e.message = `${what}: ${e.message}\npage state: ${await pageState(page)}`;
+    throw e;
+  }
+}

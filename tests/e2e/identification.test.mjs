@@ -11,14 +11,14 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LOAD_TIMEOUT, missingTools } from './helpers.mjs';
+import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, step } from './helpers.mjs';
 
 const missing = missingTools({ gcc: true });
 const WORK = path.join(OUT, 'e2e-identification');
 // the hand derivation (tests/identification.rs checks the same formulas on the library)
 const HAND = ['ZZ1R = ZZ1 + 0.25 M2', 'MX1R = MX1 + 0.5 M2', 'MY1 = MY1', 'ZZ2 = ZZ2', 'MX2 = MX2', 'MY2 = MY2'];
 
-test('planar 2R: the base parameters listed, the regressor downloaded as C that computes tau', { timeout: 5 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async () => {
+test('planar 2R: the base parameters listed, the regressor downloaded as C that computes tau', { timeout: LOAD_TIMEOUT + 3 * STEP_TIMEOUT, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async () => {
   const { chromium } = await import('playwright-core');
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
@@ -26,11 +26,12 @@ test('planar 2R: the base parameters listed, the regressor downloaded as C that 
   try {
     const page = await browser.newPage({ acceptDownloads: true });
     page.on('pageerror', (e) => pageErrors.push(e.message));
-    page.setDefaultTimeout(LOAD_TIMEOUT);
-    await page.goto(server.url);
-    await page.waitForSelector('body[data-first-rendered="true"]', { timeout: LOAD_TIMEOUT });
+    page.setDefaultTimeout(STEP_TIMEOUT);
+    await page.goto(server.url, { timeout: LOAD_TIMEOUT });
+    await step(page, 'first render', () => page.waitForSelector('body[data-first-rendered="true"]', { timeout: LOAD_TIMEOUT }));
     assert.equal(await page.textContent('#robot-name'), 'planar2r');
-    await page.waitForSelector('#identification[data-ready="true"]', { timeout: LOAD_TIMEOUT });
+    await step(page, 'base parameters', () => page.waitForSelector('#identification[data-ready="true"], #identification[data-ready="error"]'));
+    assert.equal(await page.getAttribute('#identification', 'data-ready'), 'true', await page.textContent('#base-count'));
     const items = await page.$$eval('#base-params li code', (l) => l.map((x) => x.textContent));
     assert.deepEqual(items, HAND);
     assert.match(await page.textContent('#base-count'), /^6 base parameters of 20 standard ones/);
@@ -40,7 +41,7 @@ test('planar 2R: the base parameters listed, the regressor downloaded as C that 
     mkdirSync(WORK, { recursive: true });
     const fetch = async (target) => {
       await page.selectOption('#regressor-lang', target);
-      const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#regressor-download')]);
+      const [dl] = await step(page, `regressor download (${target})`, () => Promise.all([page.waitForEvent('download'), page.click('#regressor-download')]));
       const file = path.join(WORK, dl.suggestedFilename());
       await dl.saveAs(file);
       return file;
