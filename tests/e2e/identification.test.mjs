@@ -39,13 +39,13 @@ test('planar 2R: the base parameters listed, the regressor downloaded as C that 
     assert.equal(await page.$$eval('#base-params li code *', (l) => l.length), 0);
 
     mkdirSync(WORK, { recursive: true });
-    const fetch = async (target) => {
+    const fetch = (target) => step(page, `regressor download (${target})`, async () => {
       await page.selectOption('#regressor-lang', target);
-      const [dl] = await step(page, `regressor download (${target})`, () => Promise.all([page.waitForEvent('download'), page.click('#regressor-download')]));
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#regressor-download')]);
       const file = path.join(WORK, dl.suggestedFilename());
       await dl.saveAs(file);
       return file;
-    };
+    });
     const c = await fetch('c');
     const h = await fetch('c-header');
     assert.equal(path.basename(c), 'planar2r_regressor.c');
