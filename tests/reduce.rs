@@ -412,6 +412,29 @@ impl Hand {
     fn dq(&mut self, i: u16) -> u32 {
         self.s.intern(Var::Dq(i))
     }
+    /// The sine of an angle with an offset (a mimic joint's m q + offset), sign included.
+    fn sin_at(&mut self, t: &[(u16, f64)], offset: f64) -> u32 {
+        let (a, sign) = Angle {
+            terms: t.to_vec(),
+            offset,
+        }
+        .canonical();
+        match self.s.sin(a) {
+            symdyn::expr::symbols::Trig::Var(s, v) if s * sign == 1.0 => v,
+            c => panic!("{c:?}"),
+        }
+    }
+    fn cos_at(&mut self, t: &[(u16, f64)], offset: f64) -> u32 {
+        let (a, _) = Angle {
+            terms: t.to_vec(),
+            offset,
+        }
+        .canonical();
+        match self.s.cos(a) {
+            symdyn::expr::symbols::Trig::Var(_, v) => v,
+            c => panic!("{c:?}"),
+        }
+    }
 }
 
 fn poly(terms: Vec<(Vec<(u32, u32)>, f64)>) -> Poly {
@@ -623,6 +646,65 @@ fn addends_no_pair_can_take_collapse_through_their_product_to_sum_form() {
             p.eval(&v)
         );
     }
+}
+
+#[test]
+fn double_angles_collapse_through_halves_with_offsets_and_mimic_multipliers() {
+    // The third sum above with q2 a mimic joint's angle u = m q1 + o (m = 1/2, o = 0.3, as a URDF's
+    // <mimic multiplier offset> gives): 1e-4 su^2 c3^2 + 1.5e-4 cu s3 sin(u + q3) + 5e-5 cu s3 sin(u - q3)
+    // = 1e-4 sin^2(u + q3), by hand as before; its product-to-sum form holds cos(2u + 2q3), whose half has the
+    // offset o and the multiplier 1/2.
+    let (m, o) = (0.5, 0.3);
+    let mut h = Hand::new();
+    let (su, cu) = (h.sin_at(&[(0, m)], o), h.cos_at(&[(0, m)], o));
+    let (s3, c3) = (h.sin(&[(2, 1.0)]), h.cos(&[(2, 1.0)]));
+    let (sup3, sum3) = (
+        h.sin_at(&[(0, m), (2, 1.0)], o),
+        h.sin_at(&[(0, m), (2, -1.0)], o),
+    );
+    let p = poly(vec![
+        (vec![(su, 2), (c3, 2)], 1e-4),
+        (vec![(cu, 1), (s3, 1), (sup3, 1)], 1.5e-4),
+        (vec![(cu, 1), (s3, 1), (sum3, 1)], 5e-5),
+    ]);
+    assert!(common::identity_pair_left(&p, &h.s).is_none(), "{p:?}");
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
+    assert_eq!(r.len(), 1, "{r:?}");
+    assert_eq!(r.terms[0].0, Mono::from_factors(vec![(sup3, 2)]));
+    assert!((r.terms[0].1 - 1e-4).abs() <= 1e-18, "{r:?}");
+
+    // and the model's own angles kept where a half would be no angle of the model: 2k s_u c_u c3
+    // + k sin(2u + q3) + k sin(2u - q3) = 3k sin 2u c3 = (3k/2) (sin(2u + q3) + sin(2u - q3)), two addends
+    // (sin 2u is no angle of the model, nor its product form)
+    let mut h = Hand::new();
+    let (su, cu, c3) = (
+        h.sin_at(&[(0, m)], o),
+        h.cos_at(&[(0, m)], o),
+        h.cos(&[(2, 1.0)]),
+    );
+    let s2u3 = h.sin_at(&[(0, 2.0 * m), (2, 1.0)], 2.0 * o);
+    let s2um3 = h.sin_at(&[(0, 2.0 * m), (2, -1.0)], 2.0 * o);
+    let k = 0.125;
+    let p = poly(vec![
+        (vec![(su, 1), (cu, 1), (c3, 1)], 2.0 * k),
+        (vec![(s2u3, 1)], k),
+        (vec![(s2um3, 1)], k),
+    ]);
+    let (r, _) = trig::eliminate(&p, &mut h.s, &Limits::default());
+    let mut rng = Rng(11);
+    for _ in 0..50 {
+        let q: Vec<f64> = (0..4).map(|_| rng.sym(3.0)).collect();
+        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[]);
+        let u = m * q[0] + o;
+        let want = 3.0 * k * (2.0 * u).sin() * q[2].cos();
+        assert!(
+            (r.eval(&v) - want).abs() <= 1e-15,
+            "{} vs {want}",
+            r.eval(&v)
+        );
+        assert!((p.eval(&v) - want).abs() <= 1e-15);
+    }
+    assert_eq!(r.len(), 2, "{r:?}");
 }
 
 #[test]

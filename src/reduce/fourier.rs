@@ -295,16 +295,6 @@ enum Shape {
     Product(Angle, bool, Angle, bool, f64),
 }
 
-/// x for an angle 2x whose half has integer coefficients and is an angle the model has.
-fn half(a: &Angle, symbols: &Symbols) -> Option<Angle> {
-    let even = a.offset == 0.0 && a.terms.iter().all(|t| (t.1 / 2.0).fract() == 0.0);
-    let x = Angle {
-        terms: a.terms.iter().map(|&(d, c)| (d, c / 2.0)).collect(),
-        offset: 0.0,
-    };
-    (even && symbols.knows_angle(&x)).then_some(x)
-}
-
 /// The terms' shapes: pairs sin a ± sin b and cos a ± cos b of equal coefficients as products of their half
 /// sum and half difference, and double angles through their halves, wherever those are angles the model
 /// has, so that no new angle is needed (and the constant of 1 − 2 sin² x or 2 cos² x − 1 joins the sum's).
@@ -338,9 +328,11 @@ fn shapes(kept: Vec<Term>, symbols: &Symbols) -> (Vec<Shape>, usize) {
         if a.is_constant() {
             return Shape::Unit(k);
         }
-        match half(&a, symbols) {
-            Some(x) if s => Shape::SinDouble(x, k),
-            Some(x) => {
+        // through the half even where the model has the angle itself: measured as cheap or cheaper (the PUMA's
+        // H 116/74 mul/add when the model's cos 2x was kept, 115/73 through 1 - 2 sin² x)
+        match known_half(&a, symbols) {
+            Some((x, sign)) if s => Shape::SinDouble(x, k * sign),
+            Some((x, _)) => {
                 let cosine = (constant - k).abs() <= CANCEL_TOL * constant.abs().max(k.abs());
                 constant += if cosine { -k } else { k };
                 Shape::CosDouble(x, k, cosine)
@@ -351,7 +343,8 @@ fn shapes(kept: Vec<Term>, symbols: &Symbols) -> (Vec<Shape>, usize) {
     (out, equated)
 }
 
-/// The half of an angle, canonical, with the sign its sine takes, if the model has it.
+/// The half of an angle (offset and mimic multipliers halved too), canonical, with the sign its sine takes,
+/// if the model has it.
 fn known_half(a: &Angle, symbols: &Symbols) -> Option<(Angle, f64)> {
     let h = Angle {
         terms: a.terms.iter().map(|&(d, c)| (d, c / 2.0)).collect(),
