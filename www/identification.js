@@ -100,7 +100,17 @@ async function downloadRegressor(t) {
   const button = $('regressor-download');
   button.disabled = true;
   try {
-    let { text } = await workers.model.call('export', { target: t.target, outputs: ['Y', 'Yb'] });
+    let text;
+    for (let attempt = 0; ; attempt++) {
+      const w = workers.model;
+      try {
+        ({ text } = await w.call('export', { target: t.target, outputs: ['Y', 'Yb'] }));
+        break;
+      } catch (e) {
+        // the model worker replaced while it was asked (a cancelled development): ask the new one
+        if (!(e instanceof Cancelled && workers.model !== w && attempt < RETRIES)) throw e;
+      }
+    }
     if (t.target === 'c') {
       // the source includes the header under the name the header download gets
       const stem = fileStem();

@@ -61,8 +61,10 @@ fn joints(a: &Angle) -> Vec<u16> {
     a.terms.iter().map(|t| t.0).collect()
 }
 
-fn subset(a: &[u16], of: &[u16]) -> bool {
-    a.iter().all(|d| of.binary_search(d).is_ok())
+/// Whether every joint of angle `a` is in the sorted set `of` (no allocation: `split` asks it of every
+/// factor of every addend for every set).
+fn within(a: &Angle, of: &[u16]) -> bool {
+    a.terms.iter().all(|t| of.binary_search(&t.0).is_ok())
 }
 
 /// Adds sin/cos(angle) * k to `out`, canonical: sin(-x) = -sin x, and a constant angle's value folded into
@@ -177,7 +179,7 @@ fn split(m: &Mono, l: &[u16], symbols: &Symbols) -> (Mono, Vec<Inner>) {
     let mut inner = Vec::new();
     for (v, d) in m.factors() {
         match symbols.trig_of(v) {
-            Some((n, s)) if subset(&joints(symbols.angle(n)), l) => inner.push((n, s, d)),
+            Some((n, s)) if within(symbols.angle(n), l) => inner.push((n, s, d)),
             _ => outer.push((v, d)),
         }
     }
