@@ -649,6 +649,36 @@ fn addends_no_pair_can_take_collapse_through_their_product_to_sum_form() {
 }
 
 #[test]
+fn a_square_and_its_unit_partner_become_one_addend_in_the_pairwise_pass() {
+    // k c3 q'1 s2^2 - k c3 q'1 = -k c3 q'1 c2^2 and k s3^2 c2^2 - k s3^2 = -k s3^2 s2^2 (degrees differ by 2:
+    // no pair of equal degree), each one step of its own in the trace, not a product-to-sum collapse
+    let mut h = Hand::new();
+    let (s2, c2, s3, c3, d1) = (
+        h.sin(&[(1, 1.0)]),
+        h.cos(&[(1, 1.0)]),
+        h.sin(&[(2, 1.0)]),
+        h.cos(&[(2, 1.0)]),
+        h.dq(0),
+    );
+    let k = 0.731;
+    let p = poly(vec![
+        (vec![(c3, 1), (d1, 1), (s2, 2)], k),
+        (vec![(c3, 1), (d1, 1)], -k),
+        (vec![(s3, 2), (c2, 2)], 2.0 * k),
+        (vec![(s3, 2)], -2.0 * k),
+    ]);
+    let (r, _, steps) = trig::eliminate_traced(&p, &mut h.s, &Limits::default());
+    let want = poly(vec![
+        (vec![(c3, 1), (d1, 1), (c2, 2)], -k),
+        (vec![(s3, 2), (s2, 2)], -2.0 * k),
+    ]);
+    assert_eq!(r, want, "{steps:?}");
+    let mut names: Vec<&str> = steps.iter().map(|s| s.identity).collect();
+    names.sort_unstable();
+    assert_eq!(names, [trig::UNIT_COS, trig::UNIT_SIN], "{names:?}");
+}
+
+#[test]
 fn double_angles_collapse_through_halves_with_offsets_and_mimic_multipliers() {
     // The third sum above with q2 a mimic joint's angle u = m q1 + o (m = 1/2, o = 0.3, as a URDF's
     // <mimic multiplier offset> gives): 1e-4 su^2 c3^2 + 1.5e-4 cu s3 sin(u + q3) + 5e-5 cu s3 sin(u - q3)

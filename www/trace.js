@@ -22,6 +22,8 @@ const IDENTITY_WORDS = {
   'cos(x-y)': 'cos x cos y + sin x sin y = cos(x − y)',
   'sin sum/difference split': 'sin(x ± y) split into its products',
   'cos sum/difference split': 'cos(x ± y) split into its products',
+  'sin^2 - 1 = -cos^2': 'k sin² − k = −k cos²',
+  'cos^2 - 1 = -sin^2': 'k cos² − k = −k sin²',
   'product to sum': 'addends with the same other factors summed in product-to-sum form (sin a cos b = (sin(a + b) + sin(a − b))/2, …)',
 };
 

@@ -41,7 +41,8 @@ struct Rewrite {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step {
     /// Which identity: `sin^2 + cos^2 = 1`, `k1 sin^2 + k2 cos^2`, `sin(x+y)`, `sin(x-y)`, `cos(x+y)`,
-    /// `cos(x-y)`, `sin sum/difference split`, `cos sum/difference split`, `product to sum` (`COLLAPSE`).
+    /// `cos(x-y)`, `sin sum/difference split`, `cos sum/difference split`, `sin^2 - 1 = -cos^2` (`UNIT_SIN`),
+    /// `cos^2 - 1 = -sin^2` (`UNIT_COS`), `product to sum` (`COLLAPSE`).
     pub identity: &'static str,
     /// The two addends compared (and removed).
     pub pair: [(Mono, f64); 2],
@@ -55,6 +56,10 @@ pub struct Step {
 
 /// The name of a product-to-sum collapse in a trace.
 pub const COLLAPSE: &str = "product to sum";
+/// k M sin²x − k M = −k M cos²x in a trace.
+pub const UNIT_SIN: &str = "sin^2 - 1 = -cos^2";
+/// k M cos²x − k M = −k M sin²x in a trace.
+pub const UNIT_COS: &str = "cos^2 - 1 = -sin^2";
 
 impl Step {
     fn collapse(c: super::fourier::Collapse) -> Step {
@@ -233,9 +238,44 @@ impl Work<'_> {
         Some(add)
     }
 
-    /// The identity that applies to addend `m` (coefficient k) and some partner, from either side of the pair;
-    /// `exact`: only the forms where one addend disappears.
+    /// The identity that applies to addend `m` (coefficient k) and some partner; `exact`: only the forms where
+    /// one addend disappears.
     fn rewrite_for(&mut self, m: &Mono, k: f64, exact: bool) -> Option<Rewrite> {
+        self.pair_rewrite(m, k, exact)
+            .or_else(|| if exact { None } else { self.unit_square(m, k) })
+    }
+
+    /// k M sin²x - k M -> -k M cos²x, and k M cos²x - k M -> -k M sin²x: one addend disappears (found from
+    /// the side of the square; the sorted pass of every round looks at every addend again). The pairwise
+    /// rules above pair addends of equal degree only; without this, the product-to-sum collapse found these,
+    /// at many times the cost.
+    fn unit_square(&mut self, m: &Mono, k: f64) -> Option<Rewrite> {
+        for (v, a, sine) in trig_factors(m, self.symbols) {
+            if m.degree_of(v) < 2 {
+                continue;
+            }
+            let rest = m.divide(v, 2)?;
+            let Some(&k2) = self.map.get(&rest) else {
+                continue;
+            };
+            if !same(k, -k2) {
+                continue;
+            }
+            self.equated += usize::from(k != -k2);
+            let other = self.sin_cos_var(a, !sine);
+            return Some(Rewrite {
+                identity: if sine { UNIT_SIN } else { UNIT_COS },
+                remove: [m.clone(), rest.clone()],
+                add: vec![(rest.mul(&Mono::var(other, 2)), -k)],
+                equated: std::mem::take(&mut self.equated),
+            });
+        }
+        None
+    }
+
+    /// The two-addend identities of equal degree (sum formulas and sin² + cos²) that apply to addend `m`
+    /// (coefficient k) and some partner, from either side of the pair.
+    fn pair_rewrite(&mut self, m: &Mono, k: f64, exact: bool) -> Option<Rewrite> {
         // a partner has the same group (same other factors, same angles): alone in its group, nothing applies
         if self
             .groups
