@@ -100,6 +100,9 @@ struct Work<'a> {
     refused: bool,
     /// The deadline passed: no more rewrites (what is done stays, every rewrite keeps the value).
     stopped: bool,
+    /// The square's unit rule (`unit_square`) joins the exact stage once the first unequal pass has run:
+    /// before it, it takes pairs the sum formulas pair better (measured on the PUMA).
+    unit_in_exact: bool,
 }
 
 /// The factors an identity leaves alone (non-trigonometric ones) and the angles with their total degree: the
@@ -241,14 +244,19 @@ impl Work<'_> {
     /// The identity that applies to addend `m` (coefficient k) and some partner; `exact`: only the forms where
     /// one addend disappears.
     fn rewrite_for(&mut self, m: &Mono, k: f64, exact: bool) -> Option<Rewrite> {
-        self.pair_rewrite(m, k, exact)
-            .or_else(|| if exact { None } else { self.unit_square(m, k) })
+        self.pair_rewrite(m, k, exact).or_else(|| {
+            if exact && !self.unit_in_exact {
+                None
+            } else {
+                self.unit_square(m, k)
+            }
+        })
     }
 
     /// k M sin²x - k M -> -k M cos²x, and k M cos²x - k M -> -k M sin²x: one addend disappears (found from
     /// the side of the square; the sorted pass of every round looks at every addend again). The pairwise
-    /// rules above pair addends of equal degree only; without this, the product-to-sum collapse found these,
-    /// at many times the cost.
+    /// rules pair addends of equal degree only; without this, the product-to-sum collapse found these, at
+    /// many times the cost. In the second stage, and in the first from its second round on.
     fn unit_square(&mut self, m: &Mono, k: f64) -> Option<Rewrite> {
         for (v, a, sine) in trig_factors(m, self.symbols) {
             if m.degree_of(v) < 2 {
@@ -537,6 +545,7 @@ impl Work<'_> {
             limits: *limits,
             refused: false,
             stopped: false,
+            unit_in_exact: false,
         }
     }
 }
@@ -621,6 +630,7 @@ fn run_pairwise(
             fixed = !w.stopped;
             break;
         }
+        w.unit_in_exact = true;
     }
     let limited = if w.stopped {
         Some("deadline")
