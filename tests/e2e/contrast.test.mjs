@@ -9,7 +9,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, missingTools, table } from './helpers.mjs';
+import { ROOT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, step, table } from './helpers.mjs';
 import { auditPage, focusIndicator } from './wcag.mjs';
 
 const missing = missingTools({ vendor3d: true });
@@ -113,7 +113,8 @@ test('contrast (WCAG AA) and the keyboard path', { timeout: 8 * 60 * 1000, skip:
       await page.waitForSelector('#view3d[data-ready="true"]');
       // the base parameters arrive last and lengthen the list above the regressor's controls: a control
       // focused before they arrive would be moved off screen under the check
-      await page.waitForSelector('#identification[data-ready="true"]', { timeout: LOAD_TIMEOUT });
+      await step(page, 'base parameters', () => page.waitForSelector('#identification[data-ready="true"], #identification[data-ready="error"]', { timeout: STEP_TIMEOUT }));
+      assert.equal(await page.getAttribute('#identification', 'data-ready'), 'true', await page.textContent('#base-count'));
       const stops = [];
       for (let k = 0; k < 600; k++) {
         await page.keyboard.press('Tab');
