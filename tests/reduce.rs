@@ -412,26 +412,16 @@ impl Hand {
     fn dq(&mut self, i: u16) -> u32 {
         self.s.intern(Var::Dq(i))
     }
-    /// The sine of an angle with an offset (a mimic joint's m q + offset), sign included.
-    fn sin_at(&mut self, t: &[(u16, f64)], offset: f64) -> u32 {
+    /// The sine (true) or cosine of an angle with an offset (a mimic joint's m q + offset): its variable,
+    /// a sine's sign checked to be +1.
+    fn trig_at(&mut self, t: &[(u16, f64)], offset: f64, sine: bool) -> u32 {
         let (a, sign) = Angle {
             terms: t.to_vec(),
             offset,
         }
         .canonical();
-        match self.s.sin(a) {
-            symdyn::expr::symbols::Trig::Var(s, v) if s * sign == 1.0 => v,
-            c => panic!("{c:?}"),
-        }
-    }
-    fn cos_at(&mut self, t: &[(u16, f64)], offset: f64) -> u32 {
-        let (a, _) = Angle {
-            terms: t.to_vec(),
-            offset,
-        }
-        .canonical();
-        match self.s.cos(a) {
-            symdyn::expr::symbols::Trig::Var(_, v) => v,
+        match if sine { self.s.sin(a) } else { self.s.cos(a) } {
+            symdyn::expr::symbols::Trig::Var(s, v) if !sine || s * sign == 1.0 => v,
             c => panic!("{c:?}"),
         }
     }
@@ -686,11 +676,14 @@ fn double_angles_collapse_through_halves_with_offsets_and_mimic_multipliers() {
     // offset o and the multiplier 1/2.
     let (m, o) = (0.5, 0.3);
     let mut h = Hand::new();
-    let (su, cu) = (h.sin_at(&[(0, m)], o), h.cos_at(&[(0, m)], o));
+    let (su, cu) = (
+        h.trig_at(&[(0, m)], o, true),
+        h.trig_at(&[(0, m)], o, false),
+    );
     let (s3, c3) = (h.sin(&[(2, 1.0)]), h.cos(&[(2, 1.0)]));
     let (sup3, sum3) = (
-        h.sin_at(&[(0, m), (2, 1.0)], o),
-        h.sin_at(&[(0, m), (2, -1.0)], o),
+        h.trig_at(&[(0, m), (2, 1.0)], o, true),
+        h.trig_at(&[(0, m), (2, -1.0)], o, true),
     );
     let p = poly(vec![
         (vec![(su, 2), (c3, 2)], 1e-4),
@@ -708,12 +701,12 @@ fn double_angles_collapse_through_halves_with_offsets_and_mimic_multipliers() {
     // (sin 2u is no angle of the model, nor its product form)
     let mut h = Hand::new();
     let (su, cu, c3) = (
-        h.sin_at(&[(0, m)], o),
-        h.cos_at(&[(0, m)], o),
+        h.trig_at(&[(0, m)], o, true),
+        h.trig_at(&[(0, m)], o, false),
         h.cos(&[(2, 1.0)]),
     );
-    let s2u3 = h.sin_at(&[(0, 2.0 * m), (2, 1.0)], 2.0 * o);
-    let s2um3 = h.sin_at(&[(0, 2.0 * m), (2, -1.0)], 2.0 * o);
+    let s2u3 = h.trig_at(&[(0, 2.0 * m), (2, 1.0)], 2.0 * o, true);
+    let s2um3 = h.trig_at(&[(0, 2.0 * m), (2, -1.0)], 2.0 * o, true);
     let k = 0.125;
     let p = poly(vec![
         (vec![(su, 1), (cu, 1), (c3, 1)], 2.0 * k),
