@@ -7,11 +7,10 @@
 
 import { saveBlob, fileStem, TARGETS } from './downloads.js';
 import { showError } from './status.js';
-import { Cancelled } from './workers.js';
+import { Cancelled, callModel } from './workers.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
 
-const workers = page.workers;
 const loads = page.load;
 
 /** Robots up to this many DOF get their base parameters computed at once; larger ones on request. */
@@ -53,24 +52,16 @@ export function renderIdentification(info) {
   $('regressor-download').onclick = () => downloadRegressor(CODE_TARGETS.find((t) => t.target === select.value));
 }
 
-/** A model worker replaced while it was asked (a cancelled development restarts it) is asked again, so often. */
-const RETRIES = 3;
-
 async function showBaseParameters(seq) {
   const box = $('identification');
   let b;
-  for (let attempt = 0; ; attempt++) {
-    const w = workers.model;
-    try {
-      b = await w.call('baseParameters');
-      break;
-    } catch (e) {
-      if (loads.shown?.seq !== seq) return; // another robot is shown now: its own request is under way
-      if (e instanceof Cancelled && workers.model !== w && attempt < RETRIES) continue;
-      $('base-count').textContent = `The base parameters could not be computed: ${e.message}`;
-      box.dataset.ready = 'error';
-      return;
-    }
+  try {
+    b = await callModel('baseParameters');
+  } catch (e) {
+    if (loads.shown?.seq !== seq) return; // another robot is shown now: its own request is under way
+    $('base-count').textContent = `The base parameters could not be computed: ${e.message}`;
+    box.dataset.ready = 'error';
+    return;
   }
   if (loads.shown?.seq !== seq) return;
   $('base-count').textContent =
@@ -100,17 +91,7 @@ async function downloadRegressor(t) {
   const button = $('regressor-download');
   button.disabled = true;
   try {
-    let text;
-    for (let attempt = 0; ; attempt++) {
-      const w = workers.model;
-      try {
-        ({ text } = await w.call('export', { target: t.target, outputs: ['Y', 'Yb'] }));
-        break;
-      } catch (e) {
-        // the model worker replaced while it was asked (a cancelled development): ask the new one
-        if (!(e instanceof Cancelled && workers.model !== w && attempt < RETRIES)) throw e;
-      }
-    }
+    let { text } = await callModel('export', { target: t.target, outputs: ['Y', 'Yb'] });
     if (t.target === 'c') {
       // the source includes the header under the name the header download gets
       const stem = fileStem();

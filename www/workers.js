@@ -155,3 +155,22 @@ export function warmSpare() {
     workers.spare.call('hello').catch(() => {});
   }
 }
+
+/** Requests to a replaced model worker (a cancelled development restarts it) are asked again this often. */
+const MODEL_RETRIES = 3;
+
+/**
+ * A request to the model worker that is asked again of the new one when the model worker is replaced while it
+ * runs. Only for requests nobody cancels on purpose: a cancelled development must stay cancelled, so
+ * `workers.model.call` does not do this itself.
+ */
+export async function callModel(op, args) {
+  for (let attempt = 0; ; attempt++) {
+    const w = workers.model;
+    try {
+      return await w.call(op, args);
+    } catch (e) {
+      if (!(e instanceof Cancelled && workers.model !== w && attempt < MODEL_RETRIES)) throw e;
+    }
+  }
+}

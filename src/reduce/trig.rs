@@ -244,13 +244,13 @@ impl Work<'_> {
     /// The identity that applies to addend `m` (coefficient k) and some partner; `exact`: only the forms where
     /// one addend disappears.
     fn rewrite_for(&mut self, m: &Mono, k: f64, exact: bool) -> Option<Rewrite> {
-        self.pair_rewrite(m, k, exact).or_else(|| {
-            if exact && !self.unit_in_exact {
-                None
-            } else {
-                self.unit_square(m, k)
-            }
-        })
+        if let Some(r) = self.pair_rewrite(m, k, exact) {
+            return Some(r);
+        }
+        if exact && !self.unit_in_exact {
+            return None;
+        }
+        self.unit_square(m, k)
     }
 
     /// k M sin²x - k M -> -k M cos²x, and k M cos²x - k M -> -k M sin²x: one addend disappears (found from
@@ -269,13 +269,12 @@ impl Work<'_> {
             if !same(k, -k2) {
                 continue;
             }
-            self.equated += usize::from(k != -k2);
             let other = self.sin_cos_var(a, !sine);
             return Some(Rewrite {
                 identity: if sine { UNIT_SIN } else { UNIT_COS },
-                remove: [m.clone(), rest.clone()],
                 add: vec![(rest.mul(&Mono::var(other, 2)), -k)],
-                equated: std::mem::take(&mut self.equated),
+                remove: [m.clone(), rest],
+                equated: usize::from(k != -k2),
             });
         }
         None

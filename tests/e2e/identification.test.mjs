@@ -18,7 +18,10 @@ const WORK = path.join(OUT, 'e2e-identification');
 // the hand derivation (tests/identification.rs checks the same formulas on the library)
 const HAND = ['ZZ1R = ZZ1 + 0.25 M2', 'MX1R = MX1 + 0.5 M2', 'MY1 = MY1', 'ZZ2 = ZZ2', 'MX2 = MX2', 'MY2 = MY2'];
 
-test('planar 2R: the base parameters listed, the regressor downloaded as C that computes tau', { timeout: LOAD_TIMEOUT + 3 * STEP_TIMEOUT, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async () => {
+// every wait is bounded (the page's load and first render by LOAD_TIMEOUT, each later step by STEP_TIMEOUT), and
+// the test's timeout is their sum and a minute for the browser and gcc: a hang fails in its step, with the page's
+// state, never by the test's timeout
+test('planar 2R: the base parameters listed, the regressor downloaded as C that computes tau', { timeout: 2 * LOAD_TIMEOUT + 3 * STEP_TIMEOUT + 60000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async () => {
   const { chromium } = await import('playwright-core');
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
