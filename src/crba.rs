@@ -7,8 +7,46 @@ use crate::graph::{Graph, NodeId};
 use crate::kinematics::{Builder, V};
 use crate::robot::{JointKind, Robot};
 
-/// H as graph nodes, row-major n x n over the DOFs (symmetric entries share nodes).
-pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> (Graph, Vec<NodeId>) {
+/// H as graph nodes, row-major n x n over the DOFs (symmetric entries share nodes), in the cheaper of the two
+/// ways of turning the composite inertias (`build_with`), each after `graph_opt` when `optimised`.
+pub fn build(
+    robot: &Robot,
+    symbolic: bool,
+    optimised: bool,
+    symbols: &mut Symbols,
+) -> (Graph, Vec<NodeId>) {
+    let n = robot.dofs.len();
+    let mut forms = [false, true].map(|in_plane| {
+        let (g, h) = build_with(robot, symbolic, in_plane, symbols);
+        if optimised {
+            crate::graph_opt::optimise(g, h, symbols)
+        } else {
+            (g, h)
+        }
+    });
+    let cost = |(g, h): &(Graph, Vec<NodeId>)| {
+        let c = g.counts(
+            &crate::recursive::needed(crate::forms::Output::H, h, n),
+            symbols,
+        );
+        (c.total(), c.mul)
+    };
+    let [plain, plane] = &mut forms;
+    if cost(plane) < cost(plain) {
+        std::mem::take(plane)
+    } else {
+        std::mem::take(plain)
+    }
+}
+
+/// H by the CRBA. `in_plane`: a composite inertia turned about a coordinate axis is written in the double
+/// angle's terms (`plane_turn`), not as R J R^T.
+pub fn build_with(
+    robot: &Robot,
+    symbolic: bool,
+    in_plane: bool,
+    symbols: &mut Symbols,
+) -> (Graph, Vec<NodeId>) {
     let n = robot.bodies.len();
     let mut b = Builder {
         g: Graph::new(),
@@ -29,14 +67,10 @@ pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> (Graph, Ve
         let (r, pos) = tf[k];
         let (j, ms, m) = comp[k];
         let rms = b.rot(&r, ms);
-        // R J R^T
-        let rj: [V; 3] = [0, 1, 2].map(|i| {
-            let row = [r[i][0], r[i][1], r[i][2]];
-            [0, 1, 2].map(|c| {
-                let col = [j[0][c], j[1][c], j[2][c]];
-                b.dot(row, col)
-            })
-        });
+        let rjr = match plane_axis(&robot.bodies[k]).filter(|_| in_plane) {
+            Some(axis) => plane_turn(&mut b, &robot.bodies[k], axis, j),
+            None => congruence(&mut b, &r, &j),
+        };
         let ap = b.dot(rms, pos);
         let two = b.c(2.0);
         let two_ap = b.g.mul(two, ap);
@@ -46,9 +80,6 @@ pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> (Graph, Ve
         let mut jn = [[0 as NodeId; 3]; 3];
         for i in 0..3 {
             for c in i..3 {
-                let row = [rj[i][0], rj[i][1], rj[i][2]];
-                let rcol = [r[c][0], r[c][1], r[c][2]];
-                let rjr = b.dot(row, rcol);
                 // - (a p^T + p a^T) - M p p^T, plus the diagonal (2 a.p + M |p|^2)
                 let t1 = b.g.mul(rms[i], pos[c]);
                 let t2 = b.g.mul(pos[i], rms[c]);
@@ -56,7 +87,7 @@ pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> (Graph, Ve
                 let t3 = b.g.mul(m, pc);
                 let s1 = b.g.add(t1, t2);
                 let s2 = b.g.add(s1, t3);
-                let mut e = b.g.sub(rjr, s2);
+                let mut e = b.g.sub(rjr[i][c], s2);
                 if i == c {
                     e = b.g.add(e, diag);
                 }
@@ -129,4 +160,74 @@ pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> (Graph, Ve
         }
     }
     (b.g, h)
+}
+
+/// R J R^T, entry by entry.
+fn congruence(b: &mut Builder, r: &[V; 3], j: &[V; 3]) -> [V; 3] {
+    let rj: [V; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.dot(r[i], [j[0][c], j[1][c], j[2][c]])));
+    [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.dot(rj[i], r[c])))
+}
+
+/// A revolute joint turning about a coordinate axis of its frame: (that axis k, the sign of the turn).
+fn plane_axis(body: &crate::robot::Body) -> Option<(usize, f64)> {
+    if body.kind != JointKind::Revolute {
+        return None;
+    }
+    let k = (0..3).find(|&k| body.axis[k].abs() == 1.0)?;
+    let others_zero = (0..3).all(|i| i == k || body.axis[i] == 0.0);
+    others_zero.then_some((k, body.axis[k]))
+}
+
+/// R J R^T for R = R0 K, K the turn by the joint angle about axis k (sign σ), R0 the joint's constant rotation:
+/// K J K^T first, in the plane (i, j) of the turn with D = J_ii − J_jj,
+///   J'_ii = J_jj + D c² − 2σ J_ij s c,   J'_jj = J_ii + J_jj − J'_ii,   J'_ij = σ D s c + J_ij (c² − s²),
+///   J'_ik = c J_ik − σ s J_jk,   J'_jk = σ s J_ik + c J_jk,   J'_kk = J_kk
+/// (11 multiplications for a full J instead of 18), then R0 J' R0^T (free where R0 permutes axes).
+fn plane_turn(
+    b: &mut Builder,
+    body: &crate::robot::Body,
+    (k, sign): (usize, f64),
+    j: [V; 3],
+) -> [V; 3] {
+    let d = body.drive;
+    let angle = crate::expr::Angle::joint(d.dof as u16, d.multiplier, d.offset);
+    let sin = b.s.sin(angle.clone());
+    let cos = b.s.cos(angle);
+    let (s0, c) = (b.trig(sin), b.trig(cos));
+    let s = b.scale(sign, s0);
+    let (i, l) = ((k + 1) % 3, (k + 2) % 3);
+    let cc = b.g.mul(c, c);
+    let ss = b.g.mul(s, s);
+    let sc = b.g.mul(s, c);
+    let s2 = b.g.add(sc, sc);
+    let c2 = b.g.sub(cc, ss);
+    let dd = b.g.sub(j[i][i], j[l][l]);
+    let sum = b.g.add(j[i][i], j[l][l]);
+    let t = b.g.mul(dd, cc);
+    let u = b.g.mul(j[i][l], s2);
+    let a = b.g.add(j[l][l], t);
+    let jii = b.g.sub(a, u);
+    let jll = b.g.sub(sum, jii);
+    let t = b.g.mul(dd, sc);
+    let u = b.g.mul(j[i][l], c2);
+    let jil = b.g.add(t, u);
+    let t = b.g.mul(c, j[i][k]);
+    let u = b.g.mul(s, j[l][k]);
+    let jik = b.g.sub(t, u);
+    let t = b.g.mul(s, j[i][k]);
+    let u = b.g.mul(c, j[l][k]);
+    let jlk = b.g.add(t, u);
+    let mut jp = [[j[k][k]; 3]; 3];
+    for (x, y, v) in [
+        (i, i, jii),
+        (l, l, jll),
+        (i, l, jil),
+        (i, k, jik),
+        (l, k, jlk),
+    ] {
+        jp[x][y] = v;
+        jp[y][x] = v;
+    }
+    let r0: [V; 3] = [0, 1, 2].map(|x| [0, 1, 2].map(|y| b.c(body.rot[x][y])));
+    congruence(b, &r0, &jp)
 }

@@ -91,7 +91,8 @@ fn frame_cost_untallied(robot: &Robot, symbolic: bool, with_p: bool, with_h: boo
         total += ne.graph.counts(&ne.tau, &s).total();
     }
     if with_h {
-        let (g, h) = crate::crba::build(robot, symbolic, &mut s);
+        // the plain CRBA: the frames are searched by the cost of the same forms as before the plane turn
+        let (g, h) = crate::crba::build_with(robot, symbolic, false, &mut s);
         total += g
             .counts(&needed(Output::H, &h, robot.dofs.len()), &s)
             .total();
@@ -131,6 +132,7 @@ fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>
         Output::H => Some(crate::crba::build(
             model.robot,
             model.symbolic,
+            true,
             model.symbols,
         )),
         Output::N | Output::Nle => {

@@ -1,6 +1,7 @@
 //! Every formulation of the Newton-Euler recursion (direct or U matrix; the moment classic, linear in J's
 //! entries, or chosen per body), in every framing that competes, gives Pinocchio's tau, g = P(q, 0, 0) and
-//! n = P(q, q', 0) - g, numerically and with symbolic parameters at their URDF values.
+//! n = P(q, q', 0) - g, numerically and with symbolic parameters at their URDF values; the CRBA in both ways of
+//! turning a composite inertia gives Pinocchio's M likewise.
 
 #[cfg(target_family = "wasm")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -81,4 +82,115 @@ fn panda_with_prismatic_fingers_every_formulation_matches_pinocchio() {
             ..Options::default()
         },
     );
+}
+
+/// The CRBA with each composite inertia turned as R J R^T and in the plane of its joint's turn (where the axis
+/// is a coordinate axis, either sign), in every framing that competes, numeric and symbolic: Pinocchio's M.
+fn check_crba(urdf: &str, fx: &common::Fixture, options: &Options) {
+    let robot = symdyn::robot::urdf::robot_from_urdf_snapped(
+        urdf,
+        options.gravity,
+        options.mimic,
+        options.snap_angles,
+    )
+    .expect("parses");
+    let (main, alternatives) = symdyn::recursive::framed(robot, options);
+    let n = fx.dof_names.len();
+    for (fi, r) in std::iter::once(&main).chain(&alternatives).enumerate() {
+        for in_plane in [false, true] {
+            for symbolic in [false, true] {
+                let ctx = format!(
+                    "{} framing {fi} in_plane {in_plane} symbolic {symbolic}",
+                    fx.name
+                );
+                let mut s = Symbols::default();
+                // the recursion registers the parameters (and their URDF values) in the order the CRBA uses
+                let ne = symdyn::newton_euler::build(r, symbolic, true, &mut s);
+                let (g, h) = symdyn::crba::build_with(r, symbolic, in_plane, &mut s);
+                for (k, st) in fx.states.iter().enumerate() {
+                    let values = s.values(&st.q, &st.dq, &st.ddq, &ne.param_values);
+                    let got = g.eval(&h, &values);
+                    let want: Vec<f64> = st.m.iter().flatten().copied().collect();
+                    assert_eq!(got.len(), n * n, "{ctx}");
+                    common::assert_vec(&format!("{ctx} state {k} M"), &got, &want);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn crba_both_turns_match_pinocchio_in_every_framing() {
+    // panda_arm has an axis 0 -1 0; the stress tree has skew axes (R J R^T) and prismatic joints
+    let (u, f) = reference!("panda_arm");
+    check_crba(u, &f, &Options::default());
+    let (u, f) = reference!("ur5");
+    check_crba(u, &f, &Options::default());
+    let (u, f) = reference!("iiwa");
+    check_crba(u, &f, &Options::default());
+    let (u, f) = project_fixture!("tests/data/stress.urdf", "stress");
+    check_crba(u, &f, &Options::default());
+}
+
+/// A chain whose joints turn about every coordinate axis of their URDF frames, either sign, below rotated
+/// frames, with full inertias: the CRBA turned in the plane of each joint gives the same H as R J R^T (which
+/// the fixtures above check against Pinocchio), numeric and symbolic, in the URDF's frames.
+#[test]
+fn crba_in_the_plane_of_every_axis_sign_is_r_j_rt() {
+    let axes = ["-1 0 0", "0 -1 0", "0 0 -1", "1 0 0", "0 1 0", "0 0 1"];
+    let rpys = [
+        "0.3 -0.2 0.5",
+        "0 0 0",
+        "1.5707963267948966 0 0",
+        "0.1 0.7 -0.4",
+        "0 0 3.141592653589793",
+        "-0.6 0.2 0.9",
+    ];
+    let mut urdf = String::from("<robot name=\"axes\"><link name=\"l0\"/>");
+    for (k, (axis, rpy)) in axes.iter().zip(rpys).enumerate() {
+        let m = 1.0 + k as f64 * 0.3;
+        urdf += &format!(
+            "<link name=\"l{c}\"><inertial><origin xyz=\"0.05 -0.02 0.1\" rpy=\"0.2 0.1 -0.3\"/><mass value=\"{m}\"/>\
+             <inertia ixx=\"0.03\" ixy=\"0.002\" ixz=\"-0.001\" iyy=\"0.025\" iyz=\"0.003\" izz=\"0.02\"/></inertial></link>\
+             <joint name=\"j{c}\" type=\"revolute\"><parent link=\"l{k}\"/><child link=\"l{c}\"/>\
+             <origin xyz=\"0.1 0.2 -0.3\" rpy=\"{rpy}\"/><axis xyz=\"{axis}\"/>\
+             <limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>",
+            c = k + 1
+        );
+    }
+    urdf += "</robot>";
+    let o = Options {
+        frames: symdyn::model::Frames::Urdf,
+        ..Options::default()
+    };
+    let robot =
+        symdyn::robot::urdf::robot_from_urdf_snapped(&urdf, o.gravity, o.mimic, o.snap_angles)
+            .expect("parses");
+    let (main, _) = symdyn::recursive::framed(robot, &o);
+    let signs: Vec<f64> = main.bodies.iter().map(|b| b.axis.iter().sum()).collect();
+    assert_eq!(
+        signs,
+        [-1.0, -1.0, -1.0, 1.0, 1.0, 1.0],
+        "the URDF's axes are kept"
+    );
+    let mut rng = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+    };
+    for symbolic in [false, true] {
+        let mut s = Symbols::default();
+        let ne = symdyn::newton_euler::build(&main, symbolic, true, &mut s);
+        let (gp, hp) = symdyn::crba::build_with(&main, symbolic, false, &mut s);
+        let (gq, hq) = symdyn::crba::build_with(&main, symbolic, true, &mut s);
+        for k in 0..5 {
+            let q: Vec<f64> = (0..6).map(|_| next()).collect();
+            let values = s.values(&q, &[0.0; 6], &[0.0; 6], &ne.param_values);
+            let want = gp.eval(&hp, &values);
+            let got = gq.eval(&hq, &values);
+            common::assert_vec(&format!("symbolic {symbolic} state {k}"), &got, &want);
+        }
+    }
 }

@@ -5,11 +5,10 @@
 import { showError } from './status.js';
 import { renderTiming } from './summary.js';
 import { T, measure } from './timings.js';
-import { Cancelled } from './workers.js';
+import { Cancelled, callModel } from './workers.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
 
-const workers = page.workers;
 const loads = page.load;
 
 /** The export texts (Blobs) the worker pushes after its load reply; `adopt` makes them the downloads at once. */
@@ -108,7 +107,7 @@ async function download(t, fileName, button) {
     }
     if (!blob) {
       waited = true;
-      const { text } = await workers.model.call('export', { target: t.target });
+      const { text } = await callModel('export', { target: t.target });
       blob = new Blob([text], { type: `${t.mime};charset=utf-8` });
     }
     saveBlob(blob, fileName);

@@ -12,7 +12,7 @@ import { countsText } from './summary.js';
 import { katexReady, katexInto, renderTex } from './tex.js';
 import { roundLatex } from './texflow.js';
 import { T, measure, fmtSec } from './timings.js';
-import { Cancelled } from './workers.js';
+import { Cancelled, callModel } from './workers.js';
 import { page } from './state.js';
 import { el } from './dom.js';
 
@@ -86,7 +86,7 @@ export async function openExpression(d, name, body) {
     if (addends > MAX_RENDER_ADDENDS && !(r.info.reduced && reducedAddends <= MAX_RENDER_ADDENDS)) return renderTooLong(name, body, r.info);
     body.replaceChildren(el('p', { class: 'note', text: 'fetching the LaTeX…' }));
     // a developed form typeset on request only is fetched then (the PUMA's P1: thousands of addends, ~0.4 MB)
-    latex = await workers.model.call('latex', { name, parts: developedAddends > HUGE_ADDENDS ? ['reduced'] : ['developed', 'reduced'] });
+    latex = await callModel('latex', { name, parts: developedAddends > HUGE_ADDENDS ? ['reduced'] : ['developed', 'reduced'] });
     if (loads.shown?.seq !== seq) throw new Cancelled();
   }
   body.replaceChildren();
@@ -113,7 +113,7 @@ export async function openExpression(d, name, body) {
     btn.addEventListener('click', async () => {
       btn.disabled = true;
       try {
-        const developed = latex.developed ?? (await workers.model.call('latex', { name, parts: ['developed'] })).developed;
+        const developed = latex.developed ?? (await callModel('latex', { name, parts: ['developed'] })).developed;
         await renderTex(a, developed);
       } catch (e) {
         if (!(e instanceof Cancelled)) a.replaceChildren(el('p', { class: 'error-inline', text: e.message }));
@@ -137,7 +137,7 @@ async function renderTooLarge(d, name, body, message, seq) {
       el('p', { class: 'too-large-message', text: message })),
     el('h4', { text: 'Its graph form stands in for it (in the code and the LaTeX downloads too): the Newton–Euler calculating graph' }),
     note, eqs);
-  const g = await workers.model.call('graphSlice', { which: 'newton_euler', from: 0, to: GRAPH_PREVIEW, name });
+  const g = await callModel('graphSlice', { which: 'newton_euler', from: 0, to: GRAPH_PREVIEW, name });
   if (loads.shown?.seq !== seq) throw new Cancelled();
   const list = g.own ? [g.own, ...g.equations.filter((e) => e.name !== g.own.name)] : g.equations;
   note.textContent = g.total > g.equations.length
@@ -166,7 +166,7 @@ function renderTooLong(name, body, info) {
   b.addEventListener('click', async () => {
     b.disabled = true;
     try {
-      const r = await workers.model.call('latex', { name });
+      const r = await callModel('latex', { name });
       const text = r.reduced ? `% ${name}, fully developed\n${r.developed}\n\n% ${name}, reduced\n${r.reduced}\n` : `% ${name}, fully developed\n${r.developed}\n`;
       saveBlob(new Blob([text], { type: 'application/x-tex;charset=utf-8' }), `${fileStem()}_${sanitizeName(name)}.tex`);
     } catch (e) {

@@ -7,11 +7,10 @@ import { makeEntry } from './expressions.js';
 import { filterTerms, matches, applyFilter, updateFilterCount } from './filter.js';
 import { renderTex } from './tex.js';
 import { measure } from './timings.js';
-import { Cancelled } from './workers.js';
+import { Cancelled, callModel } from './workers.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
 
-const workers = page.workers;
 const loads = page.load;
 
 /** The graph equations (hundreds of entries) are listed after the expressions have been rendered. */
@@ -19,7 +18,7 @@ export async function addGraphGroups(seq, whichList) {
   let names;
   const t = performance.now();
   try {
-    names = await workers.model.call('graphNames');
+    names = await callModel('graphNames');
   } catch (e) {
     if (loads.shown?.seq === seq && !(e instanceof Cancelled)) $('expr-list').append(el('p', { class: 'error-inline', text: `graph equations: ${e.message}` }));
     return;
@@ -56,7 +55,7 @@ function addGraphEntries(g, which, ns, from, to, seq) {
       sub: '',
       open: false,
       load: async (body) => {
-        const r = await workers.model.call('graph', { which, index });
+        const r = await callModel('graph', { which, index });
         if (loads.shown?.seq !== seq) throw new Cancelled();
         const tex = el('div', { class: 'tex' });
         body.replaceChildren(tex);

@@ -161,16 +161,19 @@ const MODEL_RETRIES = 3;
 
 /**
  * A request to the model worker that is asked again of the new one when the model worker is replaced while it
- * runs. Only for requests nobody cancels on purpose: a cancelled development must stay cancelled, so
- * `workers.model.call` does not do this itself.
+ * runs and the same robot is still shown (a new robot's worker would answer for the wrong model). Only for
+ * requests nobody cancels on purpose: a cancelled development must stay cancelled, so `workers.model.call` does
+ * not do this itself.
  */
 export async function callModel(op, args) {
+  const seq = page.load.shown?.seq;
   for (let attempt = 0; ; attempt++) {
     const w = workers.model;
     try {
       return await w.call(op, args);
     } catch (e) {
-      if (!(e instanceof Cancelled && workers.model !== w && attempt < MODEL_RETRIES)) throw e;
+      const replaced = e instanceof Cancelled && workers.model !== w && page.load.shown?.seq === seq;
+      if (!(replaced && attempt < MODEL_RETRIES)) throw e;
     }
   }
 }
