@@ -51,8 +51,8 @@ pub enum Moment {
     /// Linear in J's entries over U's entries and products of w (`Builder::euler_linear`): 15 multiplications
     /// instead of 24 for a full J, the same additions.
     Linear,
-    /// Per body, the cheaper of the two given what the recursion computes anyway (where J is sparse or w has
-    /// zeros, the classic form can need fewer additions).
+    /// Per body, the cheaper of the two (mul + add, then mul) given what the recursion computes anyway (where J
+    /// is sparse or w has zeros, the classic form can be cheaper).
     PerBody,
 }
 
@@ -218,11 +218,11 @@ pub fn build_variant(
             Moment::Linear => b.euler_linear(w[k], wd[k], &j),
             Moment::PerBody => {
                 // what each form adds to the nodes the joint forces need anyway (the rejected form stays
-                // unreachable); the linear one only where it costs no addition more
+                // unreachable); the cheaper by the one rule, ties to the linear one
                 let a = classic(&mut b);
                 let l = b.euler_linear(w[k], wd[k], &j);
                 let (ca, cl) = (known.added(&b.g, &a), known.added(&b.g, &l));
-                let pick = if cl.add <= ca.add && !crate::recursive::cheaper(ca, cl) {
+                let pick = if !crate::recursive::cheaper(ca, cl) {
                     l
                 } else {
                     a
