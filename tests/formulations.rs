@@ -11,7 +11,8 @@ use symdyn::expr::{Symbols, Var};
 use symdyn::newton_euler::{build_variant, Formulation};
 use symdyn::Options;
 
-fn check(urdf: &str, fx: &common::Fixture, options: &Options) {
+/// The robot in every framing that competes (`recursive::framed`: the model's first).
+fn framings(urdf: &str, options: &Options) -> Vec<symdyn::robot::Robot> {
     let robot = symdyn::robot::urdf::robot_from_urdf_snapped(
         urdf,
         options.gravity,
@@ -20,8 +21,13 @@ fn check(urdf: &str, fx: &common::Fixture, options: &Options) {
     )
     .expect("parses");
     let (main, alternatives) = symdyn::recursive::framed(robot, options);
-    assert!(!alternatives.is_empty(), "{}: framings compete", fx.name);
-    for (fi, r) in std::iter::once(&main).chain(&alternatives).enumerate() {
+    std::iter::once(main).chain(alternatives).collect()
+}
+
+fn check(urdf: &str, fx: &common::Fixture, options: &Options) {
+    let all = framings(urdf, options);
+    assert!(all.len() > 1, "{}: framings compete", fx.name);
+    for (fi, r) in all.iter().enumerate() {
         for form in Formulation::every() {
             for symbolic in [false, true] {
                 let ctx = format!("{} framing {fi} {form:?} symbolic {symbolic}", fx.name);
@@ -87,16 +93,8 @@ fn panda_with_prismatic_fingers_every_formulation_matches_pinocchio() {
 /// The CRBA with each composite inertia turned as R J R^T and in the plane of its joint's turn (where the axis
 /// is a coordinate axis, either sign), in every framing that competes, numeric and symbolic: Pinocchio's M.
 fn check_crba(urdf: &str, fx: &common::Fixture, options: &Options) {
-    let robot = symdyn::robot::urdf::robot_from_urdf_snapped(
-        urdf,
-        options.gravity,
-        options.mimic,
-        options.snap_angles,
-    )
-    .expect("parses");
-    let (main, alternatives) = symdyn::recursive::framed(robot, options);
     let n = fx.dof_names.len();
-    for (fi, r) in std::iter::once(&main).chain(&alternatives).enumerate() {
+    for (fi, r) in framings(urdf, options).iter().enumerate() {
         for in_plane in [false, true] {
             for symbolic in [false, true] {
                 let ctx = format!(
@@ -163,10 +161,7 @@ fn crba_in_the_plane_of_every_axis_sign_is_r_j_rt() {
         frames: symdyn::model::Frames::Urdf,
         ..Options::default()
     };
-    let robot =
-        symdyn::robot::urdf::robot_from_urdf_snapped(&urdf, o.gravity, o.mimic, o.snap_angles)
-            .expect("parses");
-    let (main, _) = symdyn::recursive::framed(robot, &o);
+    let main = framings(&urdf, &o).swap_remove(0);
     let signs: Vec<f64> = main.bodies.iter().map(|b| b.axis.iter().sum()).collect();
     assert_eq!(
         signs,
