@@ -7,36 +7,31 @@ use crate::graph::{Graph, NodeId};
 use crate::kinematics::{Builder, V};
 use crate::robot::{JointKind, Robot};
 
-/// H as graph nodes, row-major n x n over the DOFs (symmetric entries share nodes), in the cheaper of the two
-/// ways of turning the composite inertias (`build_with`), each after `graph_opt` when `optimised`.
-pub fn build(
-    robot: &Robot,
-    symbolic: bool,
-    optimised: bool,
-    symbols: &mut Symbols,
-) -> (Graph, Vec<NodeId>) {
+/// H as graph nodes, row-major n x n over the DOFs (symmetric entries share nodes), after `graph_opt`, in the
+/// cheaper (`recursive::cheaper`, ties to R J R^T) of the two ways of turning the composite inertias
+/// (`build_with`). What the rejected form approximated is not counted.
+pub fn build(robot: &Robot, symbolic: bool, symbols: &mut Symbols) -> (Graph, Vec<NodeId>) {
     let n = robot.dofs.len();
-    let mut forms = [false, true].map(|in_plane| {
-        let (g, h) = build_with(robot, symbolic, in_plane, symbols);
-        if optimised {
+    let [plain, plane] = [false, true].map(|in_plane| {
+        crate::numeric::tallied(|| {
+            let (g, h) = build_with(robot, symbolic, in_plane, symbols);
             crate::graph_opt::optimise(g, h, symbols)
-        } else {
-            (g, h)
-        }
+        })
     });
     let cost = |(g, h): &(Graph, Vec<NodeId>)| {
-        let c = g.counts(
+        g.counts(
             &crate::recursive::needed(crate::forms::Output::H, h, n),
             symbols,
-        );
-        (c.total(), c.mul)
+        )
     };
-    let [plain, plane] = &mut forms;
-    if cost(plane) < cost(plain) {
-        std::mem::take(plane)
+    let (form, tally) = if crate::recursive::cheaper(cost(&plain.0), cost(&plane.0)) {
+        plain
     } else {
-        std::mem::take(plain)
-    }
+        plane
+    };
+    crate::numeric::note_all(tally.approximations);
+    crate::numeric::note_dropped(tally.dropped);
+    form
 }
 
 /// H by the CRBA. `in_plane`: a composite inertia turned about a coordinate axis is written in the double
@@ -162,10 +157,17 @@ pub fn build_with(
     (b.g, h)
 }
 
-/// R J R^T, entry by entry.
+/// R J R^T for a symmetric J, the upper triangle computed and mirrored.
 fn congruence(b: &mut Builder, r: &[V; 3], j: &[V; 3]) -> [V; 3] {
     let rj: [V; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.dot(r[i], [j[0][c], j[1][c], j[2][c]])));
-    [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.dot(rj[i], r[c])))
+    let mut out = [[0 as NodeId; 3]; 3];
+    for i in 0..3 {
+        for c in i..3 {
+            out[i][c] = b.dot(rj[i], r[c]);
+            out[c][i] = out[i][c];
+        }
+    }
+    out
 }
 
 /// A revolute joint turning about a coordinate axis of its frame: (that axis k, the sign of the turn).
@@ -179,9 +181,9 @@ fn plane_axis(body: &crate::robot::Body) -> Option<(usize, f64)> {
 }
 
 /// R J R^T for R = R0 K, K the turn by the joint angle about axis k (sign σ), R0 the joint's constant rotation:
-/// K J K^T first, in the plane (i, j) of the turn with D = J_ii − J_jj,
-///   J'_ii = J_jj + D c² − 2σ J_ij s c,   J'_jj = J_ii + J_jj − J'_ii,   J'_ij = σ D s c + J_ij (c² − s²),
-///   J'_ik = c J_ik − σ s J_jk,   J'_jk = σ s J_ik + c J_jk,   J'_kk = J_kk
+/// K J K^T first, in the plane (i, l) of the turn (i, l, k cyclic) with D = J_ii − J_ll,
+///   J'_ii = J_ll + D c² − 2σ J_il s c,   J'_ll = J_ii + J_ll − J'_ii,   J'_il = σ D s c + J_il (c² − s²),
+///   J'_ik = c J_ik − σ s J_lk,   J'_lk = σ s J_ik + c J_lk,   J'_kk = J_kk
 /// (11 multiplications for a full J instead of 18), then R0 J' R0^T (free where R0 permutes axes).
 fn plane_turn(
     b: &mut Builder,

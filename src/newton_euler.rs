@@ -218,7 +218,7 @@ pub fn build_variant(
             Moment::Linear => b.euler_linear(w[k], wd[k], &j),
             Moment::PerBody => {
                 // what each form adds to the nodes the joint forces need anyway (the rejected form stays
-                // unreachable); the cheaper by the one rule, ties to the linear one
+                // unreachable); the cheaper by the one rule, ties to the classic one
                 let a = classic(&mut b);
                 let l = b.euler_linear(w[k], wd[k], &j);
                 let (ca, cl) = (known.added(&b.g, &a), known.added(&b.g, &l));

@@ -132,7 +132,6 @@ fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>
         Output::H => Some(crate::crba::build(
             model.robot,
             model.symbolic,
-            true,
             model.symbols,
         )),
         Output::N | Output::Nle => {

@@ -119,7 +119,8 @@ fn check_crba(urdf: &str, fx: &common::Fixture, options: &Options) {
 
 #[test]
 fn crba_both_turns_match_pinocchio_in_every_framing() {
-    // panda_arm has an axis 0 -1 0; the stress tree has skew axes (R J R^T) and prismatic joints
+    // internal frames (+z) and the URDF's (+y, +z) turn in the plane; the stress tree's skew axes and prismatic
+    // joints are R J R^T
     let (u, f) = reference!("panda_arm");
     check_crba(u, &f, &Options::default());
     let (u, f) = reference!("ur5");
@@ -130,13 +131,17 @@ fn crba_both_turns_match_pinocchio_in_every_framing() {
     check_crba(u, &f, &Options::default());
 }
 
-/// A chain whose joints turn about every coordinate axis of their URDF frames, either sign, below rotated
-/// frames, with full inertias: the CRBA turned in the plane of each joint gives the same H as R J R^T (which
-/// the fixtures above check against Pinocchio), numeric and symbolic, in the URDF's frames.
+/// A chain whose joints turn about every coordinate axis of their URDF frames, either sign, each below another
+/// body (the first body's inertia is never turned), below rotated frames, with full inertias: the CRBA turned
+/// in the plane of each joint gives the same H as R J R^T (which the fixtures above check against Pinocchio),
+/// numeric and symbolic, in the URDF's frames.
 #[test]
 fn crba_in_the_plane_of_every_axis_sign_is_r_j_rt() {
-    let axes = ["-1 0 0", "0 -1 0", "0 0 -1", "1 0 0", "0 1 0", "0 0 1"];
+    let axes = [
+        "0 0 1", "-1 0 0", "0 -1 0", "0 0 -1", "1 0 0", "0 1 0", "0 0 1",
+    ];
     let rpys = [
+        "0.2 0.4 -0.1",
         "0.3 -0.2 0.5",
         "0 0 0",
         "1.5707963267948966 0 0",
@@ -162,12 +167,15 @@ fn crba_in_the_plane_of_every_axis_sign_is_r_j_rt() {
         ..Options::default()
     };
     let main = framings(&urdf, &o).swap_remove(0);
-    let signs: Vec<f64> = main.bodies.iter().map(|b| b.axis.iter().sum()).collect();
-    assert_eq!(
-        signs,
-        [-1.0, -1.0, -1.0, 1.0, 1.0, 1.0],
-        "the URDF's axes are kept"
-    );
+    let axes_kept: Vec<[f64; 3]> = main.bodies.iter().map(|b| b.axis).collect();
+    let want: Vec<[f64; 3]> = axes
+        .iter()
+        .map(|a| {
+            let v: Vec<f64> = a.split(' ').map(|x| x.parse().unwrap()).collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect();
+    assert_eq!(axes_kept, want, "the URDF's axes are kept, exactly");
     let mut rng = 0x9e37_79b9_7f4a_7c15u64;
     let mut next = move || {
         rng ^= rng << 13;
@@ -180,9 +188,15 @@ fn crba_in_the_plane_of_every_axis_sign_is_r_j_rt() {
         let ne = symdyn::newton_euler::build(&main, symbolic, true, &mut s);
         let (gp, hp) = symdyn::crba::build_with(&main, symbolic, false, &mut s);
         let (gq, hq) = symdyn::crba::build_with(&main, symbolic, true, &mut s);
+        assert_ne!(
+            gp.counts(&hp, &s),
+            gq.counts(&hq, &s),
+            "symbolic {symbolic}: the plane turn was used"
+        );
         for k in 0..5 {
-            let q: Vec<f64> = (0..6).map(|_| next()).collect();
-            let values = s.values(&q, &[0.0; 6], &[0.0; 6], &ne.param_values);
+            let q: Vec<f64> = (0..axes.len()).map(|_| next()).collect();
+            let zero = vec![0.0; axes.len()];
+            let values = s.values(&q, &zero, &zero, &ne.param_values);
             let want = gp.eval(&hp, &values);
             let got = gq.eval(&hq, &values);
             common::assert_vec(&format!("symbolic {symbolic} state {k}"), &got, &want);

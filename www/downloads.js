@@ -86,6 +86,7 @@ export function saveBlob(blob, fileName) {
 
 async function download(t, fileName, button) {
   if (!loads.shown) return;
+  const seq = loads.shown.seq; // the robot whose code is asked for (another may be shown by the time it comes)
   const t0 = performance.now();
   button.disabled = true;
   let waited = false;
@@ -107,7 +108,7 @@ async function download(t, fileName, button) {
     }
     if (!blob) {
       waited = true;
-      const { text } = await callModel('export', { target: t.target });
+      const { text } = await callModel('export', { target: t.target }, seq);
       blob = new Blob([text], { type: `${t.mime};charset=utf-8` });
     }
     saveBlob(blob, fileName);

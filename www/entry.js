@@ -86,7 +86,7 @@ export async function openExpression(d, name, body) {
     if (addends > MAX_RENDER_ADDENDS && !(r.info.reduced && reducedAddends <= MAX_RENDER_ADDENDS)) return renderTooLong(name, body, r.info);
     body.replaceChildren(el('p', { class: 'note', text: 'fetching the LaTeX…' }));
     // a developed form typeset on request only is fetched then (the PUMA's P1: thousands of addends, ~0.4 MB)
-    latex = await callModel('latex', { name, parts: developedAddends > HUGE_ADDENDS ? ['reduced'] : ['developed', 'reduced'] });
+    latex = await callModel('latex', { name, parts: developedAddends > HUGE_ADDENDS ? ['reduced'] : ['developed', 'reduced'] }, seq);
     if (loads.shown?.seq !== seq) throw new Cancelled();
   }
   body.replaceChildren();
@@ -137,7 +137,7 @@ async function renderTooLarge(d, name, body, message, seq) {
       el('p', { class: 'too-large-message', text: message })),
     el('h4', { text: 'Its graph form stands in for it (in the code and the LaTeX downloads too): the Newton–Euler calculating graph' }),
     note, eqs);
-  const g = await callModel('graphSlice', { which: 'newton_euler', from: 0, to: GRAPH_PREVIEW, name });
+  const g = await callModel('graphSlice', { which: 'newton_euler', from: 0, to: GRAPH_PREVIEW, name }, seq);
   if (loads.shown?.seq !== seq) throw new Cancelled();
   const list = g.own ? [g.own, ...g.equations.filter((e) => e.name !== g.own.name)] : g.equations;
   note.textContent = g.total > g.equations.length

@@ -18,7 +18,7 @@ export async function addGraphGroups(seq, whichList) {
   let names;
   const t = performance.now();
   try {
-    names = await callModel('graphNames');
+    names = await callModel('graphNames', undefined, seq);
   } catch (e) {
     if (loads.shown?.seq === seq && !(e instanceof Cancelled)) $('expr-list').append(el('p', { class: 'error-inline', text: `graph equations: ${e.message}` }));
     return;
@@ -55,7 +55,7 @@ function addGraphEntries(g, which, ns, from, to, seq) {
       sub: '',
       open: false,
       load: async (body) => {
-        const r = await callModel('graph', { which, index });
+        const r = await callModel('graph', { which, index }, seq);
         if (loads.shown?.seq !== seq) throw new Cancelled();
         const tex = el('div', { class: 'tex' });
         body.replaceChildren(tex);

@@ -56,7 +56,7 @@ async function showBaseParameters(seq) {
   const box = $('identification');
   let b;
   try {
-    b = await callModel('baseParameters');
+    b = await callModel('baseParameters', undefined, seq);
   } catch (e) {
     if (loads.shown?.seq !== seq) return; // another robot is shown now: its own request is under way
     $('base-count').textContent = `The base parameters could not be computed: ${e.message}`;

@@ -161,19 +161,19 @@ const MODEL_RETRIES = 3;
 
 /**
  * A request to the model worker that is asked again of the new one when the model worker is replaced while it
- * runs and the same robot is still shown (a new robot's worker would answer for the wrong model). Only for
- * requests nobody cancels on purpose: a cancelled development must stay cancelled, so `workers.model.call` does
- * not do this itself.
+ * runs, as long as the robot `seq` (the shown one by default) is still shown: another robot's worker would
+ * answer for the wrong model, so then it ends as `Cancelled`. Only for requests nobody cancels on purpose: a
+ * cancelled development must stay cancelled, so `workers.model.call` does not do this itself.
  */
-export async function callModel(op, args) {
-  const seq = page.load.shown?.seq;
+export async function callModel(op, args, seq = page.load.shown?.seq) {
   for (let attempt = 0; ; attempt++) {
+    if (page.load.shown?.seq !== seq) throw new Cancelled();
     const w = workers.model;
     try {
       return await w.call(op, args);
     } catch (e) {
-      const replaced = e instanceof Cancelled && workers.model !== w && page.load.shown?.seq === seq;
-      if (!(replaced && attempt < MODEL_RETRIES)) throw e;
+      if (!(e instanceof Cancelled && workers.model !== w)) throw e;
+      if (attempt >= MODEL_RETRIES) throw new Error(`the model worker was restarted ${attempt + 1} times during "${op}"; try again`);
     }
   }
 }
