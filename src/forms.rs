@@ -110,6 +110,8 @@ impl Output {
 pub enum Choice {
     Closed,
     Recursive,
+    /// Some entries from the closed form, the others from the recursion (`reduce::mixed`).
+    Mixed,
 }
 
 /// One output function in its chosen form.
@@ -124,9 +126,12 @@ pub struct OutputCode {
     /// The chosen form: `nodes` are the entries (vector, or matrix row-major).
     pub graph: Graph,
     pub nodes: Vec<NodeId>,
-    /// The recursion, kept when the closed form is chosen (so the choice can be made again).
+    /// The recursion, kept when the closed or the mixed form is chosen (so the choice can be made again).
     #[serde(skip)]
     pub recursion: Option<(Graph, Vec<NodeId>)>,
+    /// Cost of the mixed form and the entries (indices into `nodes`) it takes from the closed form, when it
+    /// is chosen.
+    pub mixed: Option<(OpCounts, Vec<usize>)>,
     /// The recursion is a numeric model's in base parameters (`Model::recursive_forms`), not its standard
     /// parameters' (the same function; the export's header says which).
     #[serde(skip)]

@@ -291,6 +291,7 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
             graph: form.0,
             nodes: form.1,
             recursion: None,
+            mixed: None,
             in_base_parameters: false,
         });
     }
@@ -328,6 +329,7 @@ pub fn recursive_code(out: Output, g: &Graph, nodes: &[NodeId], symbols: &Symbol
         graph,
         nodes,
         recursion: None,
+        mixed: None,
         in_base_parameters: false,
     }
 }

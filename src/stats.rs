@@ -105,6 +105,9 @@ pub struct OutputStats {
     /// Closed form's cost, when its expressions are developed.
     pub closed: Option<OpCounts>,
     pub recursive: Option<OpCounts>,
+    /// The mixed form's cost, when it is chosen (some entries closed, the others recursive).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mixed: Option<OpCounts>,
     /// The recursion is the numeric model's in base parameters (`OutputCode::in_base_parameters`).
     pub in_base_parameters: bool,
 }
@@ -211,6 +214,7 @@ impl Stats {
                     chosen: o.chosen,
                     closed: o.closed,
                     recursive: o.recursive,
+                    mixed: o.mixed.as_ref().map(|m| m.0),
                     in_base_parameters: o.in_base_parameters,
                 })
                 .collect(),

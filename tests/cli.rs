@@ -204,7 +204,7 @@ fn stats_json_parses() {
         assert_eq!(outs, ["P", "H", "hG", "n", "C", "h"], "{args:?}");
         for o in v["outputs"].as_array().expect("outputs") {
             let c = o["chosen"].as_str().expect("chosen");
-            assert!(c == "closed" || c == "recursive", "{o}");
+            assert!(["closed", "recursive", "mixed"].contains(&c), "{o}");
             assert!(o[c]["mul"].is_u64(), "{o}: the chosen form has counts");
         }
         assert!(v["newton_euler"]["mul"].as_u64().expect("NE mul") > 0);

@@ -772,3 +772,35 @@ fn reduced_model_is_a_model() {
         );
     }
 }
+
+#[test]
+fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
+    // the PUMA's H: a few entries are cheaper closed than from the CRBA (issue 13: the choice per part of an
+    // output); the mixed H is cheaper than both pure forms and computes what the recursion computes (both are
+    // checked against Pinocchio by check_reduce and by every exported language)
+    let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
+    let m = reduce(
+        &generate_developed(puma, &opts(false)).unwrap(),
+        &Default::default(),
+    )
+    .unwrap();
+    let h = m.outputs.iter().find(|c| c.output == Output::H).unwrap();
+    assert_eq!(h.chosen, symdyn::reduce::Choice::Mixed, "{:?}", h.mixed);
+    let (mixed, closed_entries) = h.mixed.clone().expect("the mixed form's cost");
+    for pure in [h.closed.unwrap(), h.recursive.unwrap()] {
+        assert!(
+            mixed.mul + mixed.add < pure.mul + pure.add,
+            "mixed {mixed:?} against {pure:?}"
+        );
+    }
+    assert!(!closed_entries.is_empty() && closed_entries.len() < 21);
+    let (rg, rn) = h.recursive_form();
+    let mut rng = Rng(0x4d49_5845);
+    for k in 0..6 {
+        let s = rng.state(6);
+        let values = m.values(&s, None).expect("values");
+        let got = h.graph.eval(&h.nodes, &values);
+        let want = rg.eval(rn, &values);
+        common::assert_vec(&format!("state {k} H"), &got, &want);
+    }
+}

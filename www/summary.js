@@ -101,7 +101,8 @@ export function renderChosen(chosen) {
   for (const c of chosen) {
     const tr = el('tr', { dataset: { output: c.output, form: c.form } },
       el('th', { text: c.output }),
-      el('td', { class: 'form', text: c.form }),
+      // mixed: some entries from the closed form, the others from the recursion, at its own cost
+      el('td', { class: c.form === 'mixed' ? 'form win' : 'form', text: c.form === 'mixed' ? `mixed: ${ops(c.mixed)}` : c.form }),
       el('td', { class: c.form === 'closed' ? 'win' : '', text: ops(c.closed) }),
       // a numeric model's recursion may be computed through its base parameters (the same function)
       el('td', {

@@ -203,7 +203,7 @@ function summary(fileName, timings) {
     stats: {
       phases: st.phases.map((p) => ({ phase: p.phase, label: p.label, counts: counts(p.counts) })),
       newtonEuler: { ...st.newtonEuler },
-      chosen: st.chosen.map((c) => ({ output: c.output, form: c.form, closed: counts(c.closed), recursive: counts(c.recursive) })),
+      chosen: st.chosen.map((c) => ({ output: c.output, form: c.form, closed: counts(c.closed), recursive: counts(c.recursive), mixed: counts(c.mixed) })),
       droppedAddends: st.droppedAddends,
       identities: st.identities,
       identicalExpressions: st.identicalExpressions,

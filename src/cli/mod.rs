@@ -539,6 +539,17 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
             in_base.join(", ")
         );
     }
+    for o in &st.outputs {
+        if let Some(m) = o.mixed {
+            let _ = writeln!(
+                out,
+                "{} mixed (some entries from the closed form, the others from the recursion): {}/{}",
+                o.output.name(),
+                m.mul,
+                m.add
+            );
+        }
+    }
     let _ = writeln!(
         out,
         "\n{:<8} {:>9} {:>9} {:>7} {:>7}",

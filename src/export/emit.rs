@@ -107,7 +107,10 @@ pub struct Func {
     pub entries: Vec<Operand>,
     pub counts: OpCounts,
     pub chosen: Choice,
-    pub alternative: Option<(Choice, OpCounts)>,
+    /// The other forms and their costs (both pure forms when the mixed one is chosen).
+    pub alternatives: Vec<(Choice, OpCounts)>,
+    /// The entries (row-major indices) a mixed form takes from the closed form.
+    pub closed_entries: Vec<usize>,
     /// A numeric model's recursion in base parameters (`OutputCode::in_base_parameters`) is what it computes.
     pub in_base_parameters: bool,
     /// Shape of the result (a vector is `(len, 1)`); matrices are row-major.
@@ -346,14 +349,23 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
     if !model.symbols.param_names.is_empty() {
         inputs.push(Input::Params);
     }
-    let (counts, alternative) = match code.chosen {
-        Choice::Closed => (
+    let closed = code.closed.map(|c| (Choice::Closed, c));
+    let recursive = code.recursive.map(|r| (Choice::Recursive, r));
+    let (counts, alternatives, closed_entries) = match (code.chosen, &code.mixed) {
+        (Choice::Closed, _) => (
             code.closed.unwrap_or_default(),
-            code.recursive.map(|r| (Choice::Recursive, r)),
+            Vec::from_iter(recursive),
+            Vec::new(),
         ),
-        Choice::Recursive => (
+        (Choice::Mixed, Some((k, entries))) => (
+            *k,
+            closed.into_iter().chain(recursive).collect(),
+            entries.clone(),
+        ),
+        _ => (
             code.recursive.unwrap_or_default(),
-            code.closed.map(|c| (Choice::Closed, c)),
+            Vec::from_iter(closed),
+            Vec::new(),
         ),
     };
     let (rows, cols) = match out {
@@ -370,8 +382,9 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         entries,
         counts,
         chosen: code.chosen,
-        alternative,
-        in_base_parameters: code.in_base_parameters && code.chosen == Choice::Recursive,
+        alternatives,
+        closed_entries,
+        in_base_parameters: code.in_base_parameters && code.chosen != Choice::Closed,
         rows,
         cols,
     }
@@ -416,7 +429,8 @@ fn closed_id(model: &Model, p: &Func, j: &Func) -> Func {
         entries: Vec::new(),
         counts,
         chosen: Choice::Recursive,
-        alternative: None,
+        alternatives: Vec::new(),
+        closed_entries: Vec::new(),
         in_base_parameters: p.in_base_parameters,
         rows: n,
         cols: 1,
@@ -607,16 +621,34 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
     h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
     let formed = |f: &Func| f.formed.iter().filter(|l| !l.name.starts_with('t')).count();
     for f in funcs {
-        let alt = match f.alternative {
-            Some((c, k)) => format!(
-                "; {} form would be {}/{}/{}",
-                choice_name(c),
-                k.mul,
-                k.add,
-                k.trig
-            ),
-            None => String::new(),
-        };
+        let mut alt: String = f
+            .alternatives
+            .iter()
+            .map(|(c, k)| {
+                format!(
+                    "; {} form would be {}/{}/{}",
+                    choice_name(*c),
+                    k.mul,
+                    k.add,
+                    k.trig
+                )
+            })
+            .collect();
+        if !f.closed_entries.is_empty() {
+            let cols = f.cols.max(1);
+            let names: Vec<String> = f
+                .closed_entries
+                .iter()
+                .map(|&x| match f.cols {
+                    1 => format!("{}", x + 1),
+                    _ => format!("({},{})", x / cols + 1, x % cols + 1),
+                })
+                .collect();
+            alt = format!(
+                "; entries {} from the closed form, the others from the recursion{alt}",
+                names.join(" ")
+            );
+        }
         let sums = match formed(f) {
             0 => String::new(),
             k => format!("; {k} sines/cosines of compound angles by the sum formulas"),
@@ -717,6 +749,7 @@ pub fn choice_name(c: Choice) -> &'static str {
     match c {
         Choice::Closed => "closed",
         Choice::Recursive => "recursive",
+        Choice::Mixed => "mixed",
     }
 }
 

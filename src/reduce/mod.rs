@@ -5,6 +5,7 @@
 
 pub mod factor;
 pub mod fourier;
+pub mod mixed;
 pub mod outputs;
 pub mod trig;
 

@@ -129,6 +129,7 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
             code.chosen = Choice::Recursive;
         }
         code.closed = None;
+        code.mixed = None;
         let mut best: Option<(OpCounts, Graph, Vec<NodeId>)> = None;
         for (graph, closed) in phase4 {
             let Some((_, entries)) = closed.iter().find(|(o, _)| *o == out) else {
@@ -160,8 +161,21 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
             continue;
         };
         code.closed = Some(counts);
+        let mixed = super::mixed::mix(
+            out,
+            n,
+            (&code.graph, &code.nodes),
+            (&cg, &cn),
+            &model.symbols,
+        );
         let rec = code.recursive.unwrap_or_default();
-        if cheaper(counts, rec) {
+        if let Some(m) = mixed {
+            let g = std::mem::replace(&mut code.graph, m.graph);
+            let nodes = std::mem::replace(&mut code.nodes, m.nodes);
+            code.recursion = Some((g, nodes));
+            code.mixed = Some((m.counts, m.closed_entries));
+            code.chosen = Choice::Mixed;
+        } else if cheaper(counts, rec) {
             let g = std::mem::replace(&mut code.graph, cg);
             let nodes = std::mem::replace(&mut code.nodes, cn);
             code.recursion = Some((g, nodes));

@@ -142,7 +142,7 @@ for (const robot of robots) {
       assert.deepEqual(st.phases.map((p) => p.phase), ['developed', 'trig', 'identical', 'graph']);
       for (const p of st.phases) for (const k of ['addends', 'mul', 'add', 'trig']) assert.ok(Number.isInteger(p.counts[k]) && p.counts[k] >= 0, `${p.phase}.${k}`);
       assert.ok(st.chosen.length > 0);
-      for (const c of st.chosen) assert.ok(['closed', 'recursive'].includes(c.form));
+      for (const c of st.chosen) assert.ok(['closed', 'recursive', 'mixed'].includes(c.form));
       assert.ok(st.newtonEuler.nodes > 0);
       const ex = reduced.expressions();
       for (const e of ex) assert.ok(e.reduced, `${e.name} has reduced counts`);
