@@ -119,8 +119,8 @@ export interface Stats {
     phases: { phase: "developed" | "trig" | "identical" | "graph"; label: string; counts: Counts }[];
     /** The Newton-Euler calculating graph of P (phase 1): operation nodes and their cost. */
     newtonEuler: { nodes: number; mul: number; add: number; trig: number };
-    /** Per output function, the form export emits and the cost of both forms (closed only where its expressions are developed); inBaseParameters: the recursion is a numeric model's in base parameters (the same function, fewer operations). */
-    chosen: { output: OutputName; form: "closed" | "recursive"; closed?: OpCounts; recursive?: OpCounts; inBaseParameters: boolean }[];
+    /** Per output function, the form export emits and the cost of both forms (closed only where its expressions are developed); "mixed": some entries from the closed form, the others from the recursion, at the cost `mixed`; inBaseParameters: the recursion is a numeric model's in base parameters (the same function, fewer operations). */
+    chosen: { output: OutputName; form: "closed" | "recursive" | "mixed"; closed?: OpCounts; recursive?: OpCounts; mixed?: OpCounts; inBaseParameters: boolean }[];
     /** Addends that cancelled while developing (each once, where it cancelled). */
     droppedAddends: number;
     /** Numbers taken as exact by a tolerance (the fields of `symdyn stats --json`'s approximations, camelCase). */
