@@ -635,13 +635,12 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
             })
             .collect();
         if !f.closed_entries.is_empty() {
-            let cols = f.cols.max(1);
             let names: Vec<String> = f
                 .closed_entries
                 .iter()
                 .map(|&x| match f.cols {
                     1 => format!("{}", x + 1),
-                    _ => format!("({},{})", x / cols + 1, x % cols + 1),
+                    cols => format!("({},{})", x / cols + 1, x % cols + 1),
                 })
                 .collect();
             alt = format!(

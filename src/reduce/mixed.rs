@@ -27,12 +27,15 @@ fn needed_index(out: Output, len: usize, n: usize) -> Vec<usize> {
     if out != Output::H {
         return (0..len).collect();
     }
-    let upper: Vec<usize> = (0..n * n).filter(|x| x / n <= x % n).collect();
+    // position of each upper entry in `needed`'s order (row-major over the upper triangle)
+    let mut at = vec![0; n * n];
+    for (k, u) in (0..n * n).filter(|x| x / n <= x % n).enumerate() {
+        at[u] = k;
+    }
     (0..len)
         .map(|x| {
             let (i, j) = (x / n, x % n);
-            let u = i.min(j) * n + i.max(j);
-            upper.iter().position(|&y| y == u).expect("an upper entry")
+            at[i.min(j) * n + i.max(j)]
         })
         .collect()
 }
@@ -68,17 +71,13 @@ pub fn mix(
             trig: r.trig.max(c.trig),
         }
     };
-    let pure_r = rg.counts(&rneed, symbols);
-    let pure_c = cg.counts(&cneed, symbols);
-    let best_pure = if cheaper(pure_c, pure_r) {
-        pure_c
-    } else {
-        pure_r
-    };
+    // the searches start from the pure forms: the recursion (no entry closed), then the closed form
+    let mut pure: Vec<OpCounts> = Vec::new();
     let mut best: Option<(OpCounts, Vec<bool>)> = None;
     for start in [false, true] {
         let mut mask = vec![start; m];
         let mut here = cost(&mask);
+        pure.push(here);
         for _ in 0..MIX_ROUNDS {
             let mut improved = false;
             for i in 0..m {
@@ -99,8 +98,14 @@ pub fn mix(
             best = Some((here, mask));
         }
     }
+    let best_pure = if cheaper(pure[1], pure[0]) {
+        pure[1]
+    } else {
+        pure[0]
+    };
+    // a pure mask costs its pure form, so it never passes this
     let (estimate, mask) = best?;
-    if cheaper(best_pure, estimate) || mask.iter().all(|&c| c) || mask.iter().all(|&c| !c) {
+    if cheaper(best_pure, estimate) {
         return None;
     }
     // one graph: the recursion's entries, then the closed form's, refactored together
