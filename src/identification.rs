@@ -543,6 +543,19 @@ pub fn identify(model: &Model) -> Result<Identification> {
 /// The base-parameter substitution of a model and how exact it is (the largest relative residual of
 /// Y - Y_b G), found in the model's own framing only: what a numeric model needs to let its recursions in base
 /// parameters compete (`Model::recursive_forms`), without the regressor's code.
+/// How far Y_b G is from a column of Y whose norm is `norm` (`big` the largest column's), relative: to the
+/// column's norm, or, for an unidentifiable column (zero to `RANK_TOL`, which G drops), to `big`, since its
+/// residue is rounding of the whole regressor (a framing's rounding leaves ~1e-15 there; measured relative to
+/// the threshold it read 2.5e-9 on a Stanford arm framing and lost the arm its base-parameter recursions).
+fn column_residual(diff: f64, norm: f64, big: f64) -> f64 {
+    let scale = if norm <= RANK_TOL * big { big } else { norm };
+    if scale > 0.0 {
+        diff / scale
+    } else {
+        0.0
+    }
+}
+
 pub fn base_substitution(model: &Model) -> Result<(BaseSubstitution, f64)> {
     let f = found(model, &[&model.robot])?;
     Ok((f.substitution, f.grouping_residual))
@@ -619,7 +632,7 @@ fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
     let diff = &wb * &gmat - &w;
     let mut grouping_residual = 0.0f64;
     for j in 0..np {
-        let r = diff.column(j).norm() / norms[j].max(RANK_TOL * big);
+        let r = column_residual(diff.column(j).norm(), norms[j], big);
         if r > GROUPING_TOL {
             return Err(Error::Argument(format!(
                 "identification: parameter {} is not the base parameters' combination (residual {r:.1e}); the \
@@ -637,4 +650,23 @@ fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
         grouping,
         grouping_residual,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::column_residual;
+
+    #[test]
+    fn a_dropped_column_is_exact_only_when_it_is_rounding_of_the_whole_regressor() {
+        let big = 268.0;
+        // a zero column with the residue of one framing's rounding (Stanford arm: 6.8e-15 against 268)
+        assert!(column_residual(6.8e-15, 6.8e-15, big) < 1e-16);
+        // a small but real column that a grouping dropped: not exact
+        let norm = 1e-9 * big;
+        assert!((column_residual(norm, norm, big) - 1e-9).abs() < 1e-18);
+        // a kept column: relative to itself, however small it is next to the others
+        let norm = 1e-6 * big;
+        assert!((column_residual(1e-3 * norm, norm, big) - 1e-3).abs() < 1e-15);
+        assert_eq!(column_residual(0.0, 0.0, 0.0), 0.0);
+    }
 }

@@ -91,8 +91,8 @@ fn frame_cost_untallied(robot: &Robot, symbolic: bool, with_p: bool, with_h: boo
         total += ne.graph.counts(&ne.tau, &s).total();
     }
     if with_h {
-        // the plain CRBA (R J R^T): costed with the plane turn, the Stanford arm's search picks frames whose
-        // grouping is not exact to BASE_EXACT_TOL, and its base-parameter recursions are lost (design notes)
+        // the plain CRBA (R J R^T): costed with the plane turn too, the search picks frames no cheaper in the
+        // end on any measured robot, for two CRBA builds per trial (design notes)
         let (g, h) = crate::crba::build_with(robot, symbolic, false, &mut s);
         total += g
             .counts(&needed(Output::H, &h, robot.dofs.len()), &s)
