@@ -6,7 +6,7 @@
 //! and acceleration (w, w'), linear acceleration (v'), the bodies' forces F and moments N, the backward
 //! recursion (f, n), and the projection on the joint axis (P). A stage's figure is what computing it adds to the
 //! stages above it. `--opt`: after `graph_opt` (names follow the rebuilt nodes); `--no-gravity`: the recursion
-//! without gravity; `--h`: at q'' = 0 (the output h).
+//! without gravity; `--h`: at q'' = 0 (the output h); `--base-params`: in the model's base parameters.
 
 use symdyn::expr::Symbols;
 use symdyn::graph::NodeId;
@@ -25,8 +25,14 @@ fn main() {
     };
     let options = symdyn::Options {
         symbolic,
+        base_params: args.iter().any(|a| a == "--base-params"),
         ..Default::default()
     };
+    // the base-parameter substitution, if asked for, from the model symdyn builds
+    let base = symdyn::generate(&text, &options)
+        .expect("model")
+        .symbols
+        .base;
     let robot = symdyn::robot::urdf::robot_from_urdf_snapped(
         &text,
         options.gravity,
@@ -46,6 +52,7 @@ fn main() {
     for (fi, r) in std::iter::once(&main).chain(alts.iter()).enumerate() {
         for form in symdyn::newton_euler::Formulation::every() {
             let mut s = Symbols::default();
+            s.base = base.clone();
             let ne = symdyn::newton_euler::build_variant(
                 r,
                 symbolic,

@@ -111,6 +111,11 @@ pub struct BaseSubstitution {
     pub values: Vec<f64>,
     /// The standard parameters' names (what the definitions refer to).
     pub standard: Vec<String>,
+    /// Their values from the URDF.
+    pub standard_values: Vec<f64>,
+    /// The base parameters are computed from the standard ones inside the recursion (a symbolic model in its
+    /// user's parameters, `Model::recursive_forms`), not parameters of their own.
+    pub computed: bool,
 }
 
 impl Identification {
@@ -614,6 +619,8 @@ fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
         values: values_of(&base, values),
         base,
         standard: names.clone(),
+        standard_values: values.clone(),
+        computed: false,
     };
     // Y_b: the derivative of the recursion in base parameters, in each framing
     let sub = Arc::new(substitution.clone());

@@ -268,17 +268,29 @@ impl Builder<'_> {
                 _ => None,
             };
             if symbolic {
-                let vars: Vec<NodeId> = own
-                    .into_iter()
-                    .map(|o| match o {
-                        Some((name, value, f)) => {
-                            let idx = param(self.s, values, name, value);
-                            let v = self.var(Var::Param(idx));
-                            self.scale(f, v)
-                        }
-                        None => self.c(0.0),
-                    })
-                    .collect();
+                let vars: Vec<NodeId> = match base.as_ref().filter(|b| b.computed) {
+                    // each base parameter computed from the standard ones, the model's parameters
+                    Some(b) => (0..10)
+                        .map(|i| match b.slot.get(10 * k + i).copied().flatten() {
+                            Some((j, f)) => {
+                                let v = self.base_from_standard(b, j, values);
+                                self.scale(f, v)
+                            }
+                            None => self.c(0.0),
+                        })
+                        .collect(),
+                    None => own
+                        .into_iter()
+                        .map(|o| match o {
+                            Some((name, value, f)) => {
+                                let idx = param(self.s, values, name, value);
+                                let v = self.var(Var::Param(idx));
+                                self.scale(f, v)
+                            }
+                            None => self.c(0.0),
+                        })
+                        .collect(),
+                };
                 match map {
                     // the URDF frame's parameters, moved into the internal frame (a constant linear map)
                     Some(map) => map
@@ -312,11 +324,52 @@ impl Builder<'_> {
         let j = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
         (j, [p[6], p[7], p[8]], p[9])
     }
+
+    /// Base parameter `j` as its definition's sum over the standard parameters (symbols of the model). Terms
+    /// of one coefficient are summed first and multiplied once, each such sum from the last parameter up, so
+    /// the masses of the bodies below (M4 + M5 + M6) are one node in every definition that has them.
+    fn base_from_standard(
+        &mut self,
+        b: &crate::identification::BaseSubstitution,
+        j: usize,
+        values: &mut Vec<f64>,
+    ) -> NodeId {
+        // (coefficient magnitude, [(standard parameter, sign)])
+        let mut groups: Vec<(f64, Vec<(usize, f64)>)> = Vec::new();
+        for &(t, c) in &b.base[j].terms {
+            match groups.iter_mut().find(|g| g.0 == c.abs()) {
+                Some(g) => g.1.push((t, c.signum())),
+                None => groups.push((c.abs(), vec![(t, c.signum())])),
+            }
+        }
+        let mut parts = Vec::with_capacity(groups.len());
+        for (k, mut ts) in groups {
+            ts.sort_by_key(|t| std::cmp::Reverse(t.0));
+            let mut acc = self.c(0.0);
+            for (t, sign) in ts {
+                let value = b.standard_values.get(t).copied().unwrap_or(0.0);
+                let idx = param(self.s, values, b.standard[t].clone(), value);
+                let v = self.var(Var::Param(idx));
+                acc = if sign < 0.0 {
+                    self.g.sub(acc, v)
+                } else {
+                    self.g.add(acc, v)
+                };
+            }
+            parts.push(self.scale(k, acc));
+        }
+        self.g.sum(&parts)
+    }
 }
 
-/// The index of the symbolic parameter g: after the inertial ones (10 per body, or the base parameters).
+/// The index of the symbolic parameter g: after the inertial ones (10 per body, or the base parameters when
+/// they are the model's).
 pub(crate) fn gravity_index(symbols: &Symbols, bodies: usize) -> u32 {
-    symbols.base.as_ref().map_or(10 * bodies, |b| b.base.len()) as u32
+    symbols
+        .base
+        .as_ref()
+        .filter(|b| !b.computed)
+        .map_or(10 * bodies, |b| b.base.len()) as u32
 }
 
 /// Rotation by `angle` about unit axis a: a a^T + (1 - a a^T) c + [a]x s, as three constant matrices.

@@ -333,15 +333,16 @@ impl Model {
                 }),
             );
         }
-        // numeric: the same outputs through the base parameters in every framing (the grouped parameters'
-        // zeros customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b
+        // the same outputs through the base parameters in every framing (the grouped parameters' zeros
+        // customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b (symbolic: theta_b
+        // = G theta computed first)
         if let Some(sub) = self.exact_base_substitution() {
             let framings = self.base_framings(&sub);
             self.symbols.base = Some(std::sync::Arc::new(sub));
             for robot in &framings {
                 let mut alt = crate::recursive::recursive_all(&mut crate::recursive::Source {
                     robot,
-                    symbolic: false,
+                    symbolic: self.options.symbolic,
                     symbols: &mut self.symbols,
                 });
                 for a in &mut alt {
@@ -385,17 +386,19 @@ impl Model {
         framings
     }
 
-    /// For a small numeric model in standard parameters: its base-parameter substitution, when the grouping is
-    /// exact to rounding (`numeric::BASE_EXACT_TOL`); None otherwise (the recursions then stay the standard
-    /// parameters' alone).
+    /// For a small model in standard parameters: its base-parameter substitution, when the grouping is exact to
+    /// rounding (`numeric::BASE_EXACT_TOL`); None otherwise (the recursions then stay the standard parameters'
+    /// alone). A symbolic model's parameters stay the user's: its base parameters are computed from them in
+    /// the recursion (`BaseSubstitution::computed`).
     fn exact_base_substitution(&self) -> Option<crate::identification::BaseSubstitution> {
-        if self.options.symbolic
-            || self.symbols.base.is_some()
+        if self.symbols.base.is_some()
+            || (self.options.symbolic && self.options.internal_parameters)
             || self.robot.bodies.len() > crate::recursive::BASE_COMPETE_BODIES
         {
             return None;
         }
-        let (sub, residual) = crate::identification::base_substitution(self).ok()?;
+        let (mut sub, residual) = crate::identification::base_substitution(self).ok()?;
+        sub.computed = self.options.symbolic;
         (residual <= crate::numeric::BASE_EXACT_TOL).then_some(sub)
     }
 

@@ -592,17 +592,22 @@ fn an_unknown_robot_is_neither_a_file_nor_bundled() {
     assert!(err.contains("cannot read"), "{err}");
 }
 
-/// `stats` says which of a numeric model's recursions are computed through its base parameters, and its JSON
-/// marks them; a symbolic model keeps its parameters.
+/// `stats` says which of a model's recursions are computed through its base parameters (a symbolic model
+/// computes them from its own parameters), and its JSON marks them.
 #[test]
 fn stats_names_the_recursions_in_base_parameters() {
-    let text = ok(&["stats", "puma560"]);
-    let line = text
-        .lines()
-        .find(|l| l.starts_with("recursions computed through the base parameters"))
-        .unwrap_or_else(|| panic!("no base-parameter line in:\n{text}"));
-    assert!(line.contains(": P"), "{line}");
-    assert!(!ok(&["stats", "puma560", "--symbolic"]).contains("through the base parameters"));
+    for symbolic in [false, true] {
+        let mut args = vec!["stats", "puma560"];
+        if symbolic {
+            args.push("--symbolic");
+        }
+        let text = ok(&args);
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("recursions computed through the base parameters"))
+            .unwrap_or_else(|| panic!("no base-parameter line in:\n{text}"));
+        assert!(line.contains(": P"), "symbolic {symbolic}: {line}");
+    }
     let v: Value = serde_json::from_str(&ok(&["stats", "puma560", "--json"])).unwrap();
     let p = v["outputs"]
         .as_array()

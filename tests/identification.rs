@@ -812,8 +812,8 @@ fn rules_with_prismatic_joints_and_on_a_tree() {
     }
 }
 
-/// The export's header says which functions a numeric model computes through its base parameters (their
-/// constants are base-parameter values, not the URDF's); a symbolic model keeps its parameters and says nothing.
+/// The export's header says which functions a model computes through its base parameters: a numeric model's
+/// constants are base-parameter values, not the URDF's; a symbolic one computes them from its own parameters.
 #[test]
 fn header_says_which_functions_use_base_parameters() {
     let urdf = symdyn::bundled::robot("puma560").unwrap();
@@ -828,13 +828,96 @@ fn header_says_which_functions_use_base_parameters() {
         .unwrap();
         export::export(&m, Target::C, &ExportOptions::default()).unwrap()
     };
-    let numeric = header(false);
-    let line = numeric
-        .lines()
-        .find(|l| l.contains("Computed through the base parameters"))
-        .expect("a numeric PUMA's header names its functions in base parameters");
-    assert!(line.contains("inverse_dynamics"), "{line}");
-    assert!(!header(true).contains("Computed through the base parameters"));
+    for (symbolic, whose) in [
+        (false, "(the URDF's inertial parameters grouped"),
+        (true, "(params' inertial parameters grouped into their identifiable combinations, computed first,"),
+    ] {
+        let text = header(symbolic);
+        let line = text
+            .lines()
+            .find(|l| l.contains("Computed through the base parameters"))
+            .expect("the PUMA's header names its functions in base parameters");
+        assert!(line.contains(whose), "symbolic {symbolic}: {line}");
+        assert!(line.contains("inverse_dynamics"), "{line}");
+    }
+}
+
+/// A symbolic model keeps its user's parameters, and its recursions through the base parameters compute
+/// theta_b = G theta from them: at random parameters (the URDF's scaled and shifted, no longer a physical
+/// body's) its chosen P is Pinocchio's regressor times theta, and its chosen H and h_G are the standard
+/// parameters' graph at those parameters. The PUMA's P, h_G and C go through the base parameters.
+#[test]
+fn symbolic_recursions_through_base_parameters_hold_for_any_parameters() {
+    use symdyn::model::{Form, State};
+    let mut rng = common::Rng(0x0b5e_ba5e_d00d_2026);
+    for (name, urdf, fx) in robots() {
+        let m = generate(
+            urdf,
+            &Options {
+                symbolic: true,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        let through: Vec<Output> = m
+            .outputs
+            .iter()
+            .filter(|c| c.in_base_parameters)
+            .map(|c| c.output)
+            .collect();
+        if name == "puma560" {
+            for out in [Output::P, Output::HG, Output::C] {
+                assert!(
+                    through.contains(&out),
+                    "{name}: {out:?} not through the base parameters"
+                );
+            }
+        }
+        let np = fx.theta_symdyn.len();
+        assert_eq!(
+            m.param_values.len(),
+            np + 1,
+            "{name}: the parameters, then g"
+        );
+        for (k, st) in fx.states.iter().enumerate() {
+            let mut params = m.param_values.clone();
+            for (p, v) in params.iter_mut().zip(&fx.theta_symdyn) {
+                *p = v * (1.0 + rng.sym(0.5)) + rng.sym(0.1);
+            }
+            let s = State {
+                q: st.q.clone(),
+                dq: st.dq.clone(),
+                ddq: st.ddq.clone(),
+            };
+            let vals = m.values(&s, Some(&params)).unwrap();
+            let p = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
+            let got = p.graph.eval(&p.nodes, &vals);
+            for (i, g) in got.iter().enumerate() {
+                let terms = (0..np).map(|j| {
+                    st.y[i][10 * (j / 10) + fx.symdyn_to_pinocchio_index[j % 10]] * params[j]
+                });
+                let scale: f64 = terms.clone().map(f64::abs).sum();
+                let want: f64 = terms.sum();
+                assert!(
+                    (g - want).abs() <= 1e-9 * scale.max(1.0),
+                    "{name} state {k} P[{i}]: {g} against Pinocchio's Y theta {want}"
+                );
+            }
+            let truth = m.eval(&s, Some(&params), Form::Graph).unwrap();
+            let flat_m: Vec<f64> = truth.m.iter().flatten().copied().collect();
+            for (out, want) in [(Output::H, &flat_m), (Output::HG, &truth.g)] {
+                let c = m.outputs.iter().find(|c| c.output == out).unwrap();
+                let got = c.graph.eval(&c.nodes, &vals);
+                let scale = want.iter().fold(1e-3f64, |a, x| a.max(x.abs()));
+                for (i, (a, b)) in got.iter().zip(want.iter()).enumerate() {
+                    assert!(
+                        (a - b).abs() <= 1e-9 * scale,
+                        "{name} state {k}: {out:?}[{i}] {a} against the standard graph's {b}"
+                    );
+                }
+            }
+        }
+    }
 }
 
 /// A numeric model's recursion of P in base parameters keeps the digits: at Pinocchio's fixture states it gives

@@ -612,9 +612,15 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
         .map(|f| func_name(f.output))
         .collect();
     if !in_base.is_empty() {
+        // a numeric model's base parameters are constants; a symbolic one computes them from its parameters
+        let (whose, first) = if params.is_empty() {
+            ("the URDF's", "")
+        } else {
+            ("params'", ", computed first")
+        };
         h.push(format!(
-            "Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable \
-             combinations, the grouped ones zero; the same results): {}.",
+            "Computed through the base parameters ({whose} inertial parameters grouped into their identifiable \
+             combinations{first}, the grouped ones zero; the same results): {}.",
             in_base.join(", ")
         ));
     }
