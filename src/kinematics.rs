@@ -325,40 +325,76 @@ impl Builder<'_> {
         (j, [p[6], p[7], p[8]], p[9])
     }
 
-    /// Base parameter `j` as its definition's sum over the standard parameters (symbols of the model). Terms
-    /// of one coefficient are summed first and multiplied once, each such sum from the last parameter up, so
-    /// the masses of the bodies below (M4 + M5 + M6) are one node in every definition that has them.
+    /// Base parameter `j` as its definition's sum over the standard parameters (symbols of the model), in
+    /// parts the definitions share (`base_sums`; the graph's hash-consing builds each part once).
     fn base_from_standard(
         &mut self,
         b: &crate::identification::BaseSubstitution,
         j: usize,
         values: &mut Vec<f64>,
     ) -> NodeId {
-        // (coefficient magnitude, [(standard parameter, sign)])
-        let mut groups: Vec<(f64, Vec<(usize, f64)>)> = Vec::new();
-        for &(t, c) in &b.base[j].terms {
-            match groups.iter_mut().find(|g| g.0 == c.abs()) {
-                Some(g) => g.1.push((t, c.signum())),
-                None => groups.push((c.abs(), vec![(t, c.signum())])),
-            }
+        let defs: Vec<&[(usize, f64)]> = b.base.iter().map(|p| p.terms.as_slice()).collect();
+        let plan = crate::base_sums::plan(&defs);
+        self.base_sum(b, &plan, j, values)
+    }
+
+    /// Definition `d` of `plan`.
+    fn base_sum(
+        &mut self,
+        b: &crate::identification::BaseSubstitution,
+        plan: &crate::base_sums::Plan,
+        d: usize,
+        values: &mut Vec<f64>,
+    ) -> NodeId {
+        let mut acc = self.c(0.0);
+        for &(part, sign) in &plan.sums[d] {
+            let v = self.base_part(b, plan, part, values);
+            acc = if sign < 0.0 {
+                self.g.sub(acc, v)
+            } else {
+                self.g.add(acc, v)
+            };
         }
-        let mut parts = Vec::with_capacity(groups.len());
-        for (k, mut ts) in groups {
-            ts.sort_by_key(|t| std::cmp::Reverse(t.0));
-            let mut acc = self.c(0.0);
-            for (t, sign) in ts {
-                let value = b.standard_values.get(t).copied().unwrap_or(0.0);
-                let idx = param(self.s, values, b.standard[t].clone(), value);
-                let v = self.var(Var::Param(idx));
-                acc = if sign < 0.0 {
-                    self.g.sub(acc, v)
+        acc
+    }
+
+    fn base_part(
+        &mut self,
+        b: &crate::identification::BaseSubstitution,
+        plan: &crate::base_sums::Plan,
+        part: usize,
+        values: &mut Vec<f64>,
+    ) -> NodeId {
+        use crate::base_sums::Part;
+        let mut standard = |me: &mut Self, t: usize| {
+            let value = b.standard_values.get(t).copied().unwrap_or(0.0);
+            let idx = param(me.s, values, b.standard[t].clone(), value);
+            me.var(Var::Param(idx))
+        };
+        match &plan.parts[part] {
+            Part::Param(t) => standard(self, *t),
+            Part::Scaled(k, ts) => {
+                let mut acc = self.c(0.0);
+                for &(t, sign) in ts {
+                    let v = standard(self, t);
+                    acc = if sign < 0.0 {
+                        self.g.sub(acc, v)
+                    } else {
+                        self.g.add(acc, v)
+                    };
+                }
+                self.scale(*k, acc)
+            }
+            &Part::Pair(x, y, sign) => {
+                let a = self.base_part(b, plan, x, values);
+                let c = self.base_part(b, plan, y, values);
+                if sign < 0.0 {
+                    self.g.sub(a, c)
                 } else {
-                    self.g.add(acc, v)
-                };
+                    self.g.add(a, c)
+                }
             }
-            parts.push(self.scale(k, acc));
         }
-        self.g.sum(&parts)
     }
 }
 

@@ -8,6 +8,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod analytic;
+pub mod base_sums;
 pub mod bundled;
 #[cfg(not(target_family = "wasm"))]
 pub mod cli;
