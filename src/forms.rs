@@ -132,8 +132,9 @@ pub struct OutputCode {
     /// Cost of the mixed form and the entries (indices into `nodes`) it takes from the closed form, when it
     /// is chosen.
     pub mixed: Option<(OpCounts, Vec<usize>)>,
-    /// The recursion is a numeric model's in base parameters (`Model::recursive_forms`), not its standard
-    /// parameters' (the same function; the export's header says which).
+    /// The recursion is the model's in base parameters (`Model::recursive_forms`; a symbolic model computes
+    /// them from its own parameters first), not its standard parameters' (the same function; the export's
+    /// header says which).
     #[serde(skip)]
     pub in_base_parameters: bool,
 }

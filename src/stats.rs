@@ -108,7 +108,7 @@ pub struct OutputStats {
     /// The mixed form's cost, when it is chosen (some entries closed, the others recursive).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mixed: Option<OpCounts>,
-    /// The recursion is the numeric model's in base parameters (`OutputCode::in_base_parameters`).
+    /// The recursion is the model's in base parameters (`OutputCode::in_base_parameters`).
     pub in_base_parameters: bool,
 }
 

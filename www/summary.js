@@ -104,7 +104,7 @@ export function renderChosen(chosen) {
       // mixed: some entries from the closed form, the others from the recursion, at its own cost
       el('td', { class: c.form === 'mixed' ? 'form win' : 'form', text: c.form === 'mixed' ? `mixed: ${ops(c.mixed)}` : c.form }),
       el('td', { class: c.form === 'closed' ? 'win' : '', text: ops(c.closed) }),
-      // a numeric model's recursion may be computed through its base parameters (the same function)
+      // a recursion may be computed through the base parameters (the same function; a symbolic model computes them first)
       el('td', {
         class: c.form === 'recursive' ? 'win' : '',
         text: ops(c.recursive) + (c.inBaseParameters ? ' (base parameters)' : ''),

@@ -111,7 +111,7 @@ pub struct Func {
     pub alternatives: Vec<(Choice, OpCounts)>,
     /// The entries (row-major indices) a mixed form takes from the closed form.
     pub closed_entries: Vec<usize>,
-    /// A numeric model's recursion in base parameters (`OutputCode::in_base_parameters`) is what it computes.
+    /// The model's recursion in base parameters (`OutputCode::in_base_parameters`) is what it computes.
     pub in_base_parameters: bool,
     /// Shape of the result (a vector is `(len, 1)`); matrices are row-major.
     pub rows: usize,

@@ -292,16 +292,18 @@ describe('UR5 against Pinocchio', () => {
   });
 });
 
-describe('numeric recursions in base parameters', () => {
+describe('recursions in base parameters', () => {
   test('stats say which recursions are computed through the base parameters, and the C header names them', () => {
     const urdf = robots.find((b) => b.id === 'puma560').urdf;
     const numeric = sym.generate(urdf);
+    // a symbolic model keeps its parameters and computes its base parameters from them first
     const symbolic = sym.generate(urdf, { symbolic: true });
-    const p = numeric.stats().chosen.find((c) => c.output === 'P');
-    assert.equal(p.inBaseParameters, true, JSON.stringify(p));
-    for (const c of symbolic.stats().chosen) assert.equal(c.inBaseParameters, false, `symbolic ${c.output}`);
-    assert.match(sym.exportModel(numeric, 'c'), /Computed through the base parameters[^\n]*inverse_dynamics/);
-    assert.doesNotMatch(sym.exportModel(symbolic, 'c'), /Computed through the base parameters/);
+    for (const [m, whose] of [[numeric, "the URDF's"], [symbolic, "params'"]]) {
+      const p = m.stats().chosen.find((c) => c.output === 'P');
+      assert.equal(p.inBaseParameters, true, JSON.stringify(p));
+      const line = sym.exportModel(m, 'c').split('\n').find((l) => l.includes('Computed through the base parameters'));
+      assert.ok(line && line.includes(`(${whose} inertial parameters grouped`) && line.includes('inverse_dynamics'), line);
+    }
     numeric.free();
     symbolic.free();
   });
