@@ -119,7 +119,7 @@ export interface Stats {
     phases: { phase: "developed" | "trig" | "identical" | "graph"; label: string; counts: Counts }[];
     /** The Newton-Euler calculating graph of P (phase 1): operation nodes and their cost. */
     newtonEuler: { nodes: number; mul: number; add: number; trig: number };
-    /** Per output function, the form export emits and the cost of both forms (closed only where its expressions are developed); "mixed": some entries from the closed form, the others from the recursion, at the cost `mixed`; inBaseParameters: the recursion is a numeric model's in base parameters (the same function, fewer operations). */
+    /** Per output function, the form export emits and the cost of both forms (closed only where its expressions are developed); "mixed": some entries from the closed form, the others from the recursion, at the cost `mixed`; inBaseParameters: the recursion is the model's in base parameters (a symbolic model computes them from its parameters first; the same function, fewer operations). */
     chosen: { output: OutputName; form: "closed" | "recursive" | "mixed"; closed?: OpCounts; recursive?: OpCounts; mixed?: OpCounts; inBaseParameters: boolean }[];
     /** Addends that cancelled while developing (each once, where it cancelled). */
     droppedAddends: number;
