@@ -22,6 +22,7 @@ pub enum Part {
 }
 
 /// The parts, and each definition as a signed sum of parts.
+#[derive(Clone, Debug)]
 pub struct Plan {
     pub parts: Vec<Part>,
     pub sums: Vec<Vec<(usize, f64)>>,

@@ -113,9 +113,11 @@ pub struct BaseSubstitution {
     pub standard: Vec<String>,
     /// Their values from the URDF.
     pub standard_values: Vec<f64>,
-    /// The base parameters are computed from the standard ones inside the recursion (a symbolic model in its
-    /// user's parameters, `Model::recursive_forms`), not parameters of their own.
-    pub computed: bool,
+    /// Some: the base parameters are computed from the standard ones inside the recursion, by this plan of
+    /// shared sums (a symbolic model in its user's parameters, `Model::recursive_forms`); None: they are
+    /// parameters of their own (or, numeric, constants).
+    #[serde(skip)]
+    pub computed: Option<std::sync::Arc<crate::base_sums::Plan>>,
 }
 
 impl Identification {
@@ -620,7 +622,7 @@ fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
         base,
         standard: names.clone(),
         standard_values: values.clone(),
-        computed: false,
+        computed: None,
     };
     // Y_b: the derivative of the recursion in base parameters, in each framing
     let sub = Arc::new(substitution.clone());

@@ -268,12 +268,13 @@ impl Builder<'_> {
                 _ => None,
             };
             if symbolic {
-                let vars: Vec<NodeId> = match base.as_ref().filter(|b| b.computed) {
+                let computed = base.as_ref().and_then(|b| Some((b, b.computed.clone()?)));
+                let vars: Vec<NodeId> = match computed {
                     // each base parameter computed from the standard ones, the model's parameters
-                    Some(b) => (0..10)
+                    Some((b, plan)) => (0..10)
                         .map(|i| match b.slot.get(10 * k + i).copied().flatten() {
                             Some((j, f)) => {
-                                let v = self.base_from_standard(b, j, values);
+                                let v = self.base_sum(b, &plan, j, values);
                                 self.scale(f, v)
                             }
                             None => self.c(0.0),
@@ -325,20 +326,8 @@ impl Builder<'_> {
         (j, [p[6], p[7], p[8]], p[9])
     }
 
-    /// Base parameter `j` as its definition's sum over the standard parameters (symbols of the model), in
+    /// Base parameter `d` as its definition's sum over the standard parameters (symbols of the model), in the
     /// parts the definitions share (`base_sums`; the graph's hash-consing builds each part once).
-    fn base_from_standard(
-        &mut self,
-        b: &crate::identification::BaseSubstitution,
-        j: usize,
-        values: &mut Vec<f64>,
-    ) -> NodeId {
-        let defs: Vec<&[(usize, f64)]> = b.base.iter().map(|p| p.terms.as_slice()).collect();
-        let plan = crate::base_sums::plan(&defs);
-        self.base_sum(b, &plan, j, values)
-    }
-
-    /// Definition `d` of `plan`.
     fn base_sum(
         &mut self,
         b: &crate::identification::BaseSubstitution,
@@ -404,7 +393,7 @@ pub(crate) fn gravity_index(symbols: &Symbols, bodies: usize) -> u32 {
     symbols
         .base
         .as_ref()
-        .filter(|b| !b.computed)
+        .filter(|b| b.computed.is_none())
         .map_or(10 * bodies, |b| b.base.len()) as u32
 }
 

@@ -398,7 +398,10 @@ impl Model {
             return None;
         }
         let (mut sub, residual) = crate::identification::base_substitution(self).ok()?;
-        sub.computed = self.options.symbolic;
+        if self.options.symbolic {
+            let defs: Vec<&[(usize, f64)]> = sub.base.iter().map(|p| p.terms.as_slice()).collect();
+            sub.computed = Some(std::sync::Arc::new(crate::base_sums::plan(&defs)));
+        }
         (residual <= crate::numeric::BASE_EXACT_TOL).then_some(sub)
     }
 
