@@ -42,7 +42,16 @@ pub fn plan(defs: &[&[(usize, f64)]]) -> Plan {
     for terms in defs {
         // (coefficient magnitude, [(parameter, sign)])
         let mut groups: Vec<(f64, Vec<(usize, f64)>)> = Vec::new();
+        // a parameter once (the pairs below assume it), its coefficients added
+        let mut merged: Vec<(usize, f64)> = Vec::with_capacity(terms.len());
         for &(t, c) in terms.iter() {
+            match merged.iter_mut().find(|m| m.0 == t) {
+                Some(m) => m.1 += c,
+                None => merged.push((t, c)),
+            }
+        }
+        merged.retain(|m| m.1 != 0.0);
+        for &(t, c) in &merged {
             match groups.iter_mut().find(|g| g.0 == c.abs()) {
                 Some(g) => g.1.push((t, c.signum())),
                 None => groups.push((c.abs(), vec![(t, c.signum())])),
@@ -117,6 +126,42 @@ mod tests {
             .iter()
             .map(|s| s.iter().map(|&(p, sg)| sg * part(plan, p, x)).sum())
             .collect()
+    }
+
+    /// Random definitions with mixed signs, repeated magnitudes and repeated parameters: every plan computes
+    /// each definition's direct sum.
+    #[test]
+    fn random_definitions_with_mixed_signs_are_computed_exactly() {
+        let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = |m: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % m
+        };
+        let coefs = [1.0, -1.0, 0.5, -0.5, 0.25, 2.0, -2.0];
+        for _ in 0..200 {
+            let defs: Vec<Vec<(usize, f64)>> = (0..1 + next(8))
+                .map(|_| {
+                    (0..1 + next(7))
+                        .map(|_| (next(9) as usize, coefs[next(coefs.len() as u64) as usize]))
+                        .collect()
+                })
+                .collect();
+            let refs: Vec<&[(usize, f64)]> = defs.iter().map(|d| d.as_slice()).collect();
+            let p = plan(&refs);
+            let x: Vec<f64> = (0..9)
+                .map(|i| 0.37 + 1.13 * i as f64 - 0.071 * (i * i) as f64)
+                .collect();
+            for (d, (a, def)) in eval(&p, &x).iter().zip(&defs).enumerate() {
+                let want: f64 = def.iter().map(|&(t, c)| c * x[t]).sum();
+                assert!(
+                    (a - want).abs() < 1e-12,
+                    "definition {d} {def:?}: {a} against {want}; {:?}",
+                    p.parts
+                );
+            }
+        }
     }
 
     #[test]

@@ -547,9 +547,6 @@ pub fn identify(model: &Model) -> Result<Identification> {
     })
 }
 
-/// The base-parameter substitution of a model and how exact it is (the largest relative residual of
-/// Y - Y_b G), found in the model's own framing only: what a numeric model needs to let its recursions in base
-/// parameters compete (`Model::recursive_forms`), without the regressor's code.
 /// How far Y_b G is from a column of Y whose norm is `norm` (`big` the largest column's), relative: to the
 /// column's norm, or, for an unidentifiable column (zero to `RANK_TOL`, which G drops), to `big`, since its
 /// residue is rounding of the whole regressor (a framing's rounding leaves ~1e-15 there; measured relative to
@@ -563,6 +560,9 @@ fn column_residual(diff: f64, norm: f64, big: f64) -> f64 {
     }
 }
 
+/// The base-parameter substitution of a model and how exact it is (the largest relative residual of
+/// Y - Y_b G), found in the model's own framing only: what a model needs to let its recursions in base
+/// parameters compete (`Model::recursive_forms`), without the regressor's code.
 pub fn base_substitution(model: &Model) -> Result<(BaseSubstitution, f64)> {
     let f = found(model, &[&model.robot])?;
     Ok((f.substitution, f.grouping_residual))

@@ -229,7 +229,8 @@ impl Builder<'_> {
     }
 
     /// (J about the origin, MS, M) of body k: constants, or the parameters XXk..Mk (indices 10k..10k+9); in a
-    /// model in base parameters, the base parameter that keeps each standard one, and zero for the others.
+    /// model in base parameters, the base parameter that keeps each standard one (a parameter of its own, or
+    /// with `BaseSubstitution::computed` its definition over the standard parameters), and zero for the others.
     pub(crate) fn body_inertia(
         &mut self,
         k: usize,

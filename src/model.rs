@@ -389,7 +389,8 @@ impl Model {
     /// For a small model in standard parameters: its base-parameter substitution, when the grouping is exact to
     /// rounding (`numeric::BASE_EXACT_TOL`); None otherwise (the recursions then stay the standard parameters'
     /// alone). A symbolic model's parameters stay the user's: its base parameters are computed from them in
-    /// the recursion (`BaseSubstitution::computed`).
+    /// the recursion (`BaseSubstitution::computed`); not when they are its internal frames' parameters, whose
+    /// substitution the rules do not write (the model is then in neither the URDF's nor the rules' frames).
     fn exact_base_substitution(&self) -> Option<crate::identification::BaseSubstitution> {
         if self.symbols.base.is_some()
             || (self.options.symbolic && self.options.internal_parameters)
@@ -398,11 +399,14 @@ impl Model {
             return None;
         }
         let (mut sub, residual) = crate::identification::base_substitution(self).ok()?;
+        if residual > crate::numeric::BASE_EXACT_TOL {
+            return None;
+        }
         if self.options.symbolic {
             let defs: Vec<&[(usize, f64)]> = sub.base.iter().map(|p| p.terms.as_slice()).collect();
             sub.computed = Some(std::sync::Arc::new(crate::base_sums::plan(&defs)));
         }
-        (residual <= crate::numeric::BASE_EXACT_TOL).then_some(sub)
+        Some(sub)
     }
 
     pub fn dof_names(&self) -> Vec<String> {

@@ -830,7 +830,7 @@ fn header_says_which_functions_use_base_parameters() {
     };
     for (symbolic, whose) in [
         (false, "(the URDF's inertial parameters grouped"),
-        (true, "(params' inertial parameters grouped into their identifiable combinations, computed first,"),
+        (true, "(params' inertial parameters grouped into their identifiable combinations, computed first;"),
     ] {
         let text = header(symbolic);
         let line = text
@@ -844,80 +844,157 @@ fn header_says_which_functions_use_base_parameters() {
 
 /// A symbolic model keeps its user's parameters, and its recursions through the base parameters compute
 /// theta_b = G theta from them: at random parameters (the URDF's scaled and shifted, no longer a physical
-/// body's) its chosen P is Pinocchio's regressor times theta, and its chosen H and h_G are the standard
-/// parameters' graph at those parameters. The PUMA's P, h_G and C go through the base parameters.
+/// body's; g random too) its chosen P is Pinocchio's regressor times theta, with either grouping. The PUMA's P,
+/// h_G and C go through the base parameters.
 #[test]
 fn symbolic_recursions_through_base_parameters_hold_for_any_parameters() {
-    use symdyn::model::{Form, State};
+    use symdyn::model::State;
     let mut rng = common::Rng(0x0b5e_ba5e_d00d_2026);
-    for (name, urdf, fx) in robots() {
-        let m = generate(
-            urdf,
-            &Options {
-                symbolic: true,
-                ..Options::default()
-            },
-        )
-        .unwrap();
-        let through: Vec<Output> = m
-            .outputs
-            .iter()
-            .filter(|c| c.in_base_parameters)
-            .map(|c| c.output)
-            .collect();
-        if name == "puma560" {
-            for out in [Output::P, Output::HG, Output::C] {
-                assert!(
-                    through.contains(&out),
-                    "{name}: {out:?} not through the base parameters"
-                );
-            }
-        }
-        let np = fx.theta_symdyn.len();
-        assert_eq!(
-            m.param_values.len(),
-            np + 1,
-            "{name}: the parameters, then g"
-        );
-        for (k, st) in fx.states.iter().enumerate() {
-            let mut params = m.param_values.clone();
-            for (p, v) in params.iter_mut().zip(&fx.theta_symdyn) {
-                *p = v * (1.0 + rng.sym(0.5)) + rng.sym(0.1);
-            }
-            let s = State {
-                q: st.q.clone(),
-                dq: st.dq.clone(),
-                ddq: st.ddq.clone(),
-            };
-            let vals = m.values(&s, Some(&params)).unwrap();
-            let p = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
-            let got = p.graph.eval(&p.nodes, &vals);
-            for (i, g) in got.iter().enumerate() {
-                let terms = (0..np).map(|j| {
-                    st.y[i][10 * (j / 10) + fx.symdyn_to_pinocchio_index[j % 10]] * params[j]
-                });
-                let scale: f64 = terms.clone().map(f64::abs).sum();
-                let want: f64 = terms.sum();
-                assert!(
-                    (g - want).abs() <= 1e-9 * scale.max(1.0),
-                    "{name} state {k} P[{i}]: {g} against Pinocchio's Y theta {want}"
-                );
-            }
-            let truth = m.eval(&s, Some(&params), Form::Graph).unwrap();
-            let flat_m: Vec<f64> = truth.m.iter().flatten().copied().collect();
-            for (out, want) in [(Output::H, &flat_m), (Output::HG, &truth.g)] {
-                let c = m.outputs.iter().find(|c| c.output == out).unwrap();
-                let got = c.graph.eval(&c.nodes, &vals);
-                let scale = want.iter().fold(1e-3f64, |a, x| a.max(x.abs()));
-                for (i, (a, b)) in got.iter().zip(want.iter()).enumerate() {
+    for grouping in [Grouping::Rules, Grouping::Rank] {
+        for (name, urdf, fx) in robots() {
+            let m = generate(
+                urdf,
+                &Options {
+                    symbolic: true,
+                    grouping,
+                    ..Options::default()
+                },
+            )
+            .unwrap();
+            let label = format!("{name} {grouping:?}");
+            let through: Vec<Output> = m
+                .outputs
+                .iter()
+                .filter(|c| c.in_base_parameters)
+                .map(|c| c.output)
+                .collect();
+            if name == "puma560" && grouping == Grouping::Rules {
+                for out in [Output::P, Output::HG, Output::C] {
                     assert!(
-                        (a - b).abs() <= 1e-9 * scale,
-                        "{name} state {k}: {out:?}[{i}] {a} against the standard graph's {b}"
+                        through.contains(&out),
+                        "{label}: {out:?} not through the base parameters"
+                    );
+                }
+            }
+            let np = fx.theta_symdyn.len();
+            assert_eq!(
+                m.param_values.len(),
+                np + 1,
+                "{label}: the parameters, then g"
+            );
+            let g0 = m.param_values[np];
+            for (k, st) in fx.states.iter().enumerate() {
+                let mut params = m.param_values.clone();
+                for (p, v) in params.iter_mut().zip(&fx.theta_symdyn) {
+                    *p = v * (1.0 + rng.sym(0.5)) + rng.sym(0.1);
+                }
+                // Pinocchio's Y is at the URDF's g: Y theta at g' is its rate part plus g'/g times its
+                // gravity part, and the gravity part is Y at q' = q'' = 0, which the fixture does not hold, so
+                // g stays the URDF's here and is random in the next test
+                params[np] = g0;
+                let s = State {
+                    q: st.q.clone(),
+                    dq: st.dq.clone(),
+                    ddq: st.ddq.clone(),
+                };
+                let vals = m.values(&s, Some(&params)).unwrap();
+                let p = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
+                let got = p.graph.eval(&p.nodes, &vals);
+                for (i, g) in got.iter().enumerate() {
+                    let terms = (0..np).map(|j| {
+                        st.y[i][10 * (j / 10) + fx.symdyn_to_pinocchio_index[j % 10]] * params[j]
+                    });
+                    let scale: f64 = terms.clone().map(f64::abs).sum();
+                    let want: f64 = terms.sum();
+                    assert!(
+                        (g - want).abs() <= 1e-9 * scale.max(1.0),
+                        "{label} state {k} P[{i}]: {g} against Pinocchio's Y theta {want}"
                     );
                 }
             }
         }
     }
+}
+
+/// The same for every output, on robots with prismatic joints and a tree too, in every choice of frames and
+/// with either grouping, at random parameters and a random g: the chosen recursions of P, H, h_G, n, C and h
+/// compute what the standard parameters' graph computes (itself checked against Pinocchio elsewhere).
+#[test]
+fn symbolic_outputs_through_base_parameters_equal_the_standard_graph() {
+    use symdyn::model::{Form, Frames, State};
+    let mut rng = common::Rng(0x5eed_0fba_5e20_2027);
+    let robots = [
+        (
+            "puma560",
+            symdyn::bundled::robot("puma560").unwrap().to_string(),
+        ),
+        (
+            "stanford",
+            symdyn::bundled::robot("stanford").unwrap().to_string(),
+        ),
+        (
+            "stress",
+            std::fs::read_to_string(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/stress.urdf"
+            ))
+            .unwrap(),
+        ),
+    ];
+    let mut through = 0;
+    for (name, urdf) in &robots {
+        for grouping in [Grouping::Rules, Grouping::Rank] {
+            for frames in [Frames::Auto, Frames::Urdf, Frames::Internal] {
+                let m = generate(
+                    urdf,
+                    &Options {
+                        symbolic: true,
+                        grouping,
+                        frames,
+                        ..Options::default()
+                    },
+                )
+                .unwrap();
+                let label = format!("{name} {grouping:?} {frames:?}");
+                through += m.outputs.iter().filter(|c| c.in_base_parameters).count();
+                let n = m.dof();
+                for k in 0..3 {
+                    let params: Vec<f64> = m
+                        .param_values
+                        .iter()
+                        .map(|v| v * (1.0 + rng.sym(0.5)) + rng.sym(0.1))
+                        .collect();
+                    let s: State = rng.state(n);
+                    let truth = m.eval(&s, Some(&params), Form::Graph).unwrap();
+                    let vals = m.values(&s, Some(&params)).unwrap();
+                    let flat =
+                        |x: &Vec<Vec<f64>>| x.iter().flatten().copied().collect::<Vec<f64>>();
+                    let nle: Vec<f64> = truth.n.iter().zip(&truth.g).map(|(a, b)| a + b).collect();
+                    for (out, want) in [
+                        (Output::P, truth.tau.clone()),
+                        (Output::H, flat(&truth.m)),
+                        (Output::HG, truth.g.clone()),
+                        (Output::N, truth.n.clone()),
+                        (Output::C, flat(&truth.c)),
+                        (Output::Nle, nle),
+                    ] {
+                        let c = m.outputs.iter().find(|c| c.output == out).unwrap();
+                        let got = c.graph.eval(&c.nodes, &vals);
+                        assert_eq!(got.len(), want.len(), "{label}: {out:?} size");
+                        let scale = want.iter().fold(1e-3f64, |a, x| a.max(x.abs()));
+                        for (i, (a, b)) in got.iter().zip(&want).enumerate() {
+                            assert!(
+                                (a - b).abs() <= 1e-9 * scale,
+                                "{label} state {k}: {out:?}[{i}] {a} against the standard graph's {b} (base: {})",
+                                c.in_base_parameters
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(through > 0, "no output went through the base parameters");
 }
 
 /// A numeric model's recursion of P in base parameters keeps the digits: at Pinocchio's fixture states it gives

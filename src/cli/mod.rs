@@ -535,7 +535,8 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
     if !in_base.is_empty() {
         let _ = writeln!(
             out,
-            "recursions computed through the base parameters (grouped parameters zero; the same results): {}",
+            "recursions computed through the base parameters (the grouped parameters moved into those they group \
+             with; the same results): {}",
             in_base.join(", ")
         );
     }

@@ -613,14 +613,13 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
         .collect();
     if !in_base.is_empty() {
         // a numeric model's base parameters are constants; a symbolic one computes them from its parameters
-        let (whose, first) = if params.is_empty() {
-            ("the URDF's", "")
+        let how = if params.is_empty() {
+            "the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero"
         } else {
-            ("params'", ", computed first")
+            "params' inertial parameters grouped into their identifiable combinations, computed first"
         };
         h.push(format!(
-            "Computed through the base parameters ({whose} inertial parameters grouped into their identifiable \
-             combinations{first}, the grouped ones zero; the same results): {}.",
+            "Computed through the base parameters ({how}; the same results): {}.",
             in_base.join(", ")
         ));
     }
