@@ -2,10 +2,7 @@
 //! parameters from the user's (`identification::BaseSubstitution::computed`). A definition's terms of one
 //! coefficient are summed once and multiplied once, each such sum from the last parameter up (so the masses of
 //! the bodies below, M4 + M5 + M6, are one sum wherever they appear); then the pair of parts that most
-//! definitions add is added once, again and again (Paar's greedy rule for linear forms), at most `MAX_ROUNDS`
-//! times.
-
-use crate::expr::fxhash::FxHashMap;
+//! definitions add is added once, again and again (`pair_sums`), at most `MAX_ROUNDS` times.
 
 /// Pairs taken out at most (a 7-DOF arm's 43 definitions take about ten).
 const MAX_ROUNDS: usize = 256;
@@ -73,38 +70,9 @@ pub fn plan(defs: &[&[(usize, f64)]]) -> Plan {
         }
         sums.push(sum);
     }
-    for _ in 0..MAX_ROUNDS {
-        let mut count: FxHashMap<(usize, usize, bool), usize> = FxHashMap::default();
-        for sum in &sums {
-            for (i, &(a, sa)) in sum.iter().enumerate() {
-                for &(b, sb) in &sum[i + 1..] {
-                    let key = (a.min(b), a.max(b), sa == sb);
-                    *count.entry(key).or_default() += 1;
-                }
-            }
-        }
-        let Some((&(a, b, same), _)) = count
-            .iter()
-            .filter(|(_, &c)| c >= 2)
-            .max_by_key(|(k, &c)| (c, std::cmp::Reverse(**k)))
-        else {
-            break;
-        };
-        let pair = index(Part::Pair(a, b, if same { 1.0 } else { -1.0 }), &mut parts);
-        for sum in &mut sums {
-            let (Some(ia), Some(ib)) = (
-                sum.iter().position(|x| x.0 == a),
-                sum.iter().position(|x| x.0 == b),
-            ) else {
-                continue;
-            };
-            if (sum[ia].1 == sum[ib].1) != same {
-                continue;
-            }
-            let sign = sum[ia].1;
-            sum.retain(|x| x.0 != a && x.0 != b);
-            sum.push((pair, sign));
-        }
+    let first = parts.len();
+    for (a, b, sign) in crate::pair_sums::take_pairs(&mut sums, first, MAX_ROUNDS) {
+        parts.push(Part::Pair(a, b, sign));
     }
     Plan { parts, sums }
 }

@@ -30,6 +30,7 @@ pub mod limits;
 pub mod model;
 pub mod newton_euler;
 pub mod numeric;
+pub mod pair_sums;
 pub mod recursive;
 pub mod reduce;
 pub mod regressor;

@@ -412,7 +412,7 @@ fn exported_closed_chain_inverse_dynamics_in_every_language() {
         ("octave-cli", Target::Matlab),
     ]
     .into_iter()
-    .filter(|(tool, _)| common::have_tool(tool))
+    .filter(|(tool, t)| common::have_tool(tool) && (*t != Target::Numpy || common::have_numpy()))
     .collect();
     for (name, urdf, fx) in all() {
         let m = generate(urdf, &Options::default()).expect("generates");

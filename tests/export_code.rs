@@ -378,19 +378,7 @@ fn python_and_numpy_code_match_fixtures() {
     if !common::have_tool("python3") {
         return;
     }
-    let numpy_ok = Command::new("python3")
-        .args(["-c", "import numpy"])
-        .status()
-        .is_ok_and(|s| s.success());
-    if !numpy_ok {
-        assert!(
-            std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-            "numpy is not importable by python3 (SYMDYN_REQUIRE_TOOLS is set)"
-        );
-        eprintln!(
-            "\n!!!!!!!! SKIPPED: numpy not importable; the NumPy export is NOT checked !!!!!!!!\n"
-        );
-    }
+    let numpy_ok = common::have_numpy();
     for c in cases() {
         for (lang, target, numpy) in [
             ("python", Target::Python, false),

@@ -775,9 +775,42 @@ fn reduced_model_is_a_model() {
 
 #[test]
 fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
-    // the PUMA's H: a few entries are cheaper closed than from the CRBA (issue 13: the choice per part of an
-    // output); the mixed H is cheaper than both pure forms and computes what the recursion computes (both are
-    // checked against Pinocchio by check_reduce and by every exported language)
+    // the Stanford arm's C: some entries are cheaper closed than from the recursion (issue 13: the choice per
+    // part of an output); the mixed C is cheaper than both pure forms and computes what the recursion computes
+    // (both are checked against Pinocchio by check_reduce and by every exported language)
+    let stanford = project_fixture!("robots/stanford.urdf", "stanford").0;
+    let m = reduce(
+        &generate_developed(stanford, &opts(false)).unwrap(),
+        &Default::default(),
+    )
+    .unwrap();
+    let c = m.outputs.iter().find(|c| c.output == Output::C).unwrap();
+    assert_eq!(c.chosen, symdyn::reduce::Choice::Mixed, "{:?}", c.mixed);
+    let (mixed, closed_entries) = c.mixed.clone().expect("the mixed form's cost");
+    for pure in [c.closed.unwrap(), c.recursive.unwrap()] {
+        assert!(
+            mixed.mul + mixed.add < pure.mul + pure.add,
+            "mixed {mixed:?} against {pure:?}"
+        );
+    }
+    assert!(!closed_entries.is_empty() && closed_entries.len() < 36);
+    let (rg, rn) = c.recursive_form();
+    let mut rng = Rng(0x4d49_5845);
+    for k in 0..6 {
+        let s = rng.state(6);
+        let values = m.values(&s, None).expect("values");
+        let got = c.graph.eval(&c.nodes, &values);
+        let want = rg.eval(rn, &values);
+        common::assert_vec(&format!("state {k} C"), &got, &want);
+    }
+}
+
+/// Issue 13's target for H: with the sub-sums its entries share computed once (`reduce::shared`: H22, H23 and
+/// H33 share four terms, H12 and H13 nine), the PUMA's closed H costs no more than its recursion in mul and in
+/// add, is the form exported, and computes what the recursion computes (the closed form is also checked
+/// against Pinocchio by check_reduce and by every exported language).
+#[test]
+fn the_pumas_closed_h_sharing_its_sub_sums_is_at_or_below_its_recursion() {
     let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
     let m = reduce(
         &generate_developed(puma, &opts(false)).unwrap(),
@@ -785,22 +818,50 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
     )
     .unwrap();
     let h = m.outputs.iter().find(|c| c.output == Output::H).unwrap();
-    assert_eq!(h.chosen, symdyn::reduce::Choice::Mixed, "{:?}", h.mixed);
-    let (mixed, closed_entries) = h.mixed.clone().expect("the mixed form's cost");
-    for pure in [h.closed.unwrap(), h.recursive.unwrap()] {
-        assert!(
-            mixed.mul + mixed.add < pure.mul + pure.add,
-            "mixed {mixed:?} against {pure:?}"
-        );
-    }
-    assert!(!closed_entries.is_empty() && closed_entries.len() < 21);
+    let (closed, rec) = (h.closed.unwrap(), h.recursive.unwrap());
+    assert!(
+        closed.mul <= rec.mul && closed.add <= rec.add,
+        "closed {closed:?} against the recursion's {rec:?}"
+    );
+    assert_eq!(h.chosen, symdyn::reduce::Choice::Closed);
     let (rg, rn) = h.recursive_form();
-    let mut rng = Rng(0x4d49_5845);
+    let mut rng = Rng(0x5348_4152);
     for k in 0..6 {
         let s = rng.state(6);
         let values = m.values(&s, None).expect("values");
         let got = h.graph.eval(&h.nodes, &values);
         let want = rg.eval(rn, &values);
         common::assert_vec(&format!("state {k} H"), &got, &want);
+    }
+}
+
+/// `reduce::shared` computes each entry it is given, whatever the entries share (the reduced expressions of
+/// the PUMA's H and C, evaluated as polynomials at random states, are the truth).
+#[test]
+fn shared_sub_sums_compute_every_entry() {
+    let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
+    let m = reduce(
+        &generate_developed(puma, &opts(false)).unwrap(),
+        &Default::default(),
+    )
+    .unwrap();
+    for kind in [symdyn::ExprKind::H, symdyn::ExprKind::C] {
+        let polys: Vec<Poly> = m.expressions_of(kind).map(|e| e.best().clone()).collect();
+        let forms = symdyn::reduce::shared::forms(&polys, &m.symbols, &m.limits());
+        assert_eq!(
+            forms.len(),
+            2,
+            "{kind:?}: both builds (the entries share terms)"
+        );
+        let mut rng = Rng(0x5355_4d53);
+        for (fi, (g, nodes)) in forms.iter().enumerate() {
+            for k in 0..4 {
+                let s = rng.state(6);
+                let values = m.values(&s, None).expect("values");
+                let got = g.eval(nodes, &values);
+                let want: Vec<f64> = polys.iter().map(|p| p.eval(&values)).collect();
+                common::assert_vec(&format!("{kind:?} build {fi} state {k}"), &got, &want);
+            }
+        }
     }
 }

@@ -7,6 +7,7 @@ pub mod factor;
 pub mod fourier;
 pub mod mixed;
 pub mod outputs;
+pub mod shared;
 pub mod trig;
 
 use crate::develop::{Progress, Selection};
@@ -168,8 +169,20 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             .collect();
         built.push((graph, roots[..n_expr].to_vec(), closed_nodes));
     }
-    let candidates: Vec<(&Graph, &outputs::Entries)> =
-        built.iter().map(|(g, _, c)| (g, c)).collect();
+    // each output's entries sharing their sub-sums, in graphs of their own (`shared`)
+    let mut shared: Vec<(Graph, outputs::Entries)> = Vec::new();
+    if alternatives {
+        for (o, polys) in &closed {
+            for (g, nodes) in shared::forms(polys, &m.symbols, &limits) {
+                shared.push((g, vec![(*o, nodes)]));
+            }
+        }
+    }
+    let candidates: Vec<(&Graph, &outputs::Entries)> = built
+        .iter()
+        .map(|(g, _, c)| (g, c))
+        .chain(shared.iter().map(|(g, c)| (g, c)))
+        .collect();
     outputs::choose_all(m, &candidates, alternatives)?;
     let (graph, nodes) = built
         .into_iter()

@@ -259,6 +259,27 @@ pub fn have_tool(tool: &str) -> bool {
     ok
 }
 
+/// Whether python3 can import numpy (the NumPy export's checks): like `have_tool`, a failure when
+/// SYMDYN_REQUIRE_TOOLS is set and a loud skip otherwise.
+#[cfg(not(target_family = "wasm"))]
+#[allow(dead_code)]
+pub fn have_numpy() -> bool {
+    let ok = std::process::Command::new("python3")
+        .args(["-c", "import numpy"])
+        .status()
+        .is_ok_and(|s| s.success());
+    assert!(
+        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+        "numpy is not importable by python3 (SYMDYN_REQUIRE_TOOLS is set)"
+    );
+    if !ok {
+        eprintln!(
+            "\n!!!!!!!! SKIPPED: numpy not importable; the NumPy export is NOT checked !!!!!!!!\n"
+        );
+    }
+    ok
+}
+
 /// Compile the LaTeX document `doc` as `name`.tex with pdflatex (in target/export-tests/pdflatex) and assert
 /// that it compiles and that no row runs off the page (no overfull box wider than 1 pt). Returns false, having
 /// done nothing, when pdflatex is missing and SYMDYN_REQUIRE_TOOLS is not set (`have_tool`).

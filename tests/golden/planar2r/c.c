@@ -7,7 +7,7 @@
  * Computed in the URDF's link frames.
  * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 15/10/4 (recursive form; closed form would be 19/11/4)
+ *   inverse_dynamics: 15/10/4 (recursive form; closed form would be 17/11/4)
  *   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
  *   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
  *   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)

@@ -1,0 +1,168 @@
+//! A closed form whose entries share sub-sums. Phase 4 factors each entry by itself (`factor`), so terms
+//! that several entries add alike (the PUMA's H22, H23 and H33 share four, H12 and H13 nine) are computed in
+//! each. Here the terms equal up to sign across the output's entries are the parts of `pair_sums`, and the
+//! shared pairs are added once. Two builds, each refactored by `graph_opt`: every shared sum and every entry's
+//! rest factored by the Horner rule, or the pairs as plain additions (`graph_opt` then takes the common factors
+//! out). They compete with phase 4's graphs, output by output (`outputs::choose_all`).
+
+use crate::expr::{Mono, Poly, Symbols};
+use crate::graph::{Graph, NodeId};
+use crate::limits::Limits;
+use crate::reduce::factor::Factorer;
+
+/// The pair rule's work per round is the sum of the squares of the entries' lengths: above this the output
+/// is left to phase 4 (the PUMA's P is about 7e4).
+const MAX_WORK: usize = 200_000;
+
+/// Pairs taken out at most.
+const MAX_ROUNDS: usize = 4096;
+
+enum Part {
+    Term(Mono, f64),
+    Pair(usize, usize, f64),
+}
+
+/// The output's entries (`polys`, row-major) in both builds, or nothing when the entries share no term or
+/// the work is past `MAX_WORK`.
+pub fn forms(polys: &[Poly], symbols: &Symbols, limits: &Limits) -> Vec<(Graph, Vec<NodeId>)> {
+    // equal entries once (H's lower triangle is its upper one)
+    let mut unique: Vec<&Poly> = Vec::new();
+    let of: Vec<usize> = polys
+        .iter()
+        .map(|p| match unique.iter().position(|u| u.terms == p.terms) {
+            Some(i) => i,
+            None => {
+                unique.push(p);
+                unique.len() - 1
+            }
+        })
+        .collect();
+    let work: usize = unique.iter().map(|p| p.terms.len().pow(2)).sum();
+    if work > MAX_WORK {
+        return Vec::new();
+    }
+    let mut parts: Vec<Part> = Vec::new();
+    let mut ids: crate::expr::fxhash::FxHashMap<(Mono, u64), usize> = Default::default();
+    let mut sums: Vec<Vec<(usize, f64)>> = unique
+        .iter()
+        .map(|p| {
+            p.terms
+                .iter()
+                .map(|(m, k)| {
+                    let id = *ids
+                        .entry((m.clone(), k.abs().to_bits()))
+                        .or_insert_with(|| {
+                            parts.push(Part::Term(m.clone(), k.abs()));
+                            parts.len() - 1
+                        });
+                    (id, k.signum())
+                })
+                .collect()
+        })
+        .collect();
+    let pairs = crate::pair_sums::take_pairs(&mut sums, parts.len(), MAX_ROUNDS);
+    if pairs.is_empty() {
+        return Vec::new();
+    }
+    parts.extend(pairs.into_iter().map(|(a, b, s)| Part::Pair(a, b, s)));
+    [
+        horner_parts(&parts, &sums, symbols, limits),
+        plain_pairs(&parts, &sums, symbols, limits),
+    ]
+    .into_iter()
+    .map(|(g, nodes)| {
+        let nodes = of.iter().map(|&u| nodes[u]).collect();
+        crate::graph_opt::optimise(g, nodes, symbols)
+    })
+    .collect()
+}
+
+/// The terms of part `i`, times `sign`.
+fn flatten(parts: &[Part], i: usize, sign: f64, out: &mut Vec<(Mono, f64)>) {
+    match &parts[i] {
+        Part::Term(m, k) => out.push((m.clone(), sign * k)),
+        &Part::Pair(a, b, s) => {
+            flatten(parts, a, sign, out);
+            flatten(parts, b, sign * s, out);
+        }
+    }
+}
+
+fn poly(mut terms: Vec<(Mono, f64)>) -> Poly {
+    terms.sort_by(|a, b| a.0.cmp(&b.0));
+    Poly { terms }
+}
+
+/// Each entry: its shared sums (each factored by the Horner rule, built once: the factorer's memo and the
+/// graph's hash-consing) plus the rest of its terms, factored.
+fn horner_parts(
+    parts: &[Part],
+    sums: &[Vec<(usize, f64)>],
+    symbols: &Symbols,
+    limits: &Limits,
+) -> (Graph, Vec<NodeId>) {
+    let mut f = Factorer::new(symbols, limits);
+    let mut nodes = Vec::with_capacity(sums.len());
+    for sum in sums {
+        let mut rest = Vec::new();
+        let mut shared = Vec::new();
+        for &(p, sign) in sum {
+            match &parts[p] {
+                Part::Term(m, k) => rest.push((m.clone(), sign * k)),
+                Part::Pair(..) => {
+                    let mut t = Vec::new();
+                    flatten(parts, p, 1.0, &mut t);
+                    let n = f.build(&poly(t));
+                    shared.push(if sign < 0.0 { f.graph.neg(n) } else { n });
+                }
+            }
+        }
+        let r = f.build(&poly(rest));
+        shared.push(r);
+        nodes.push(f.graph.sum(&shared));
+    }
+    (f.graph, nodes)
+}
+
+/// Each pair one addition of its two parts, each term its coefficient times its monomial.
+fn plain_pairs(
+    parts: &[Part],
+    sums: &[Vec<(usize, f64)>],
+    symbols: &Symbols,
+    limits: &Limits,
+) -> (Graph, Vec<NodeId>) {
+    let mut f = Factorer::new(symbols, limits);
+    // parts in order: a pair's parts come before it
+    let mut built: Vec<NodeId> = Vec::with_capacity(parts.len());
+    for part in parts {
+        let n = match part {
+            Part::Term(m, k) => f.build(&Poly {
+                terms: vec![(m.clone(), *k)],
+            }),
+            &Part::Pair(a, b, s) => {
+                let (x, y) = (built[a], built[b]);
+                if s < 0.0 {
+                    f.graph.sub(x, y)
+                } else {
+                    f.graph.add(x, y)
+                }
+            }
+        };
+        built.push(n);
+    }
+    let nodes = sums
+        .iter()
+        .map(|sum| {
+            let mut acc = f.graph.constant(0.0);
+            for &(p, sign) in sum {
+                acc = if sign < 0.0 {
+                    f.graph.sub(acc, built[p])
+                } else {
+                    f.graph.add(acc, built[p])
+                };
+            }
+            acc
+        })
+        .collect();
+    (f.graph, nodes)
+}
