@@ -24,8 +24,8 @@ pub trait Sum {
     fn plain(&mut self, terms: Vec<Self::Term>) -> NodeId;
 
     /// How strongly an atom that occurs in `count` addends is preferred (its count by default).
-    fn rank(&self, _a: Self::Atom, count: usize) -> usize {
-        count
+    fn rank(&self, _a: Self::Atom, count: usize) -> u64 {
+        count as u64
     }
     /// Deepest nesting of the rule (wasm has a small stack): deeper sums are built plainly.
     fn max_depth(&self) -> usize {

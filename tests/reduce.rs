@@ -775,12 +775,12 @@ fn reduced_model_is_a_model() {
 
 #[test]
 fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
-    // the Stanford arm's C: some entries are cheaper closed than from the recursion (issue 13: the choice per
-    // part of an output); the mixed C is cheaper than both pure forms and computes what the recursion computes
-    // (both are checked against Pinocchio by check_reduce and by every exported language)
-    let stanford = project_fixture!("robots/stanford.urdf", "stanford").0;
+    // the ur5's C: some entries are cheaper closed than from the recursion (issue 13: the choice per part of
+    // an output); the mixed C is cheaper than both pure forms and computes what the recursion computes (both
+    // are checked against Pinocchio by check_reduce and by every exported language)
+    let ur5 = reference!("ur5").0;
     let m = reduce(
-        &generate_developed(stanford, &opts(false)).unwrap(),
+        &generate_developed(ur5, &opts(false)).unwrap(),
         &Default::default(),
     )
     .unwrap();
@@ -805,12 +805,14 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
     }
 }
 
-/// Issue 13's target for H: with the sub-sums its entries share computed once (`reduce::shared`: H22, H23 and
-/// H33 share four terms, H12 and H13 nine), the PUMA's closed H costs no more than its recursion in mul and in
-/// add, is the form exported, and computes what the recursion computes (the closed form is also checked
-/// against Pinocchio by check_reduce and by every exported language).
+/// Issue 13's targets for H and h_G: with the sub-sums its entries share computed once (`reduce::shared`: H22,
+/// H23 and H33 share four terms, H12 and H13 nine), the PUMA's closed H costs no more than its recursion in
+/// mul and in add, and so does its closed h_G; both are the forms exported and compute what the recursion
+/// computes (the closed forms are also checked against Pinocchio by check_reduce and by every exported
+/// language). With the chain's order of the Horner rule (`factor::chain_priority`) its closed C is below the
+/// recursion of C and exported, and its closed P within 2× of the recursion's additions (3.7× of both before).
 #[test]
-fn the_pumas_closed_h_sharing_its_sub_sums_is_at_or_below_its_recursion() {
+fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
     let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
     let m = reduce(
         &generate_developed(puma, &opts(false)).unwrap(),
@@ -824,14 +826,33 @@ fn the_pumas_closed_h_sharing_its_sub_sums_is_at_or_below_its_recursion() {
         "closed {closed:?} against the recursion's {rec:?}"
     );
     assert_eq!(h.chosen, symdyn::reduce::Choice::Closed);
-    let (rg, rn) = h.recursive_form();
+    let out = |o: Output| m.outputs.iter().find(|c| c.output == o).unwrap();
+    for o in [Output::HG, Output::C] {
+        let c = out(o);
+        let (closed, rec) = (c.closed.unwrap(), c.recursive.unwrap());
+        assert!(
+            closed.mul <= rec.mul && closed.add <= rec.add,
+            "{o:?}: closed {closed:?} against the recursion's {rec:?}"
+        );
+        assert_eq!(c.chosen, symdyn::reduce::Choice::Closed, "{o:?}");
+    }
+    let p = out(Output::P);
+    let (closed, rec) = (p.closed.unwrap(), p.recursive.unwrap());
+    assert!(
+        closed.add <= 2 * rec.add && closed.mul <= 3 * rec.mul,
+        "P: closed {closed:?} against the recursion's {rec:?}"
+    );
     let mut rng = Rng(0x5348_4152);
-    for k in 0..6 {
-        let s = rng.state(6);
-        let values = m.values(&s, None).expect("values");
-        let got = h.graph.eval(&h.nodes, &values);
-        let want = rg.eval(rn, &values);
-        common::assert_vec(&format!("state {k} H"), &got, &want);
+    for o in [Output::H, Output::HG, Output::C] {
+        let c = out(o);
+        let (rg, rn) = c.recursive_form();
+        for k in 0..6 {
+            let s = rng.state(6);
+            let values = m.values(&s, None).expect("values");
+            let got = c.graph.eval(&c.nodes, &values);
+            let want = rg.eval(rn, &values);
+            common::assert_vec(&format!("state {k} {o:?}"), &got, &want);
+        }
     }
 }
 
@@ -847,11 +868,11 @@ fn shared_sub_sums_compute_every_entry() {
     .unwrap();
     for kind in [symdyn::ExprKind::H, symdyn::ExprKind::C] {
         let polys: Vec<Poly> = m.expressions_of(kind).map(|e| e.best().clone()).collect();
-        let forms = symdyn::reduce::shared::forms(&polys, &m.symbols, &m.limits());
+        let forms = symdyn::reduce::shared::forms(&polys, &m.symbols, &m.limits(), m.dof());
         assert_eq!(
             forms.len(),
-            2,
-            "{kind:?}: both builds (the entries share terms)"
+            4,
+            "{kind:?}: the chain's order alone and the three builds of shared sums (the entries share terms)"
         );
         let mut rng = Rng(0x5355_4d53);
         for (fi, (g, nodes)) in forms.iter().enumerate() {

@@ -6,7 +6,7 @@
 //! model are such coefficients, and their small multiples).
 
 use crate::expr::fxhash::FxHashMap;
-use crate::expr::{Mono, Poly, Symbols, VarId};
+use crate::expr::{Mono, Poly, Symbols, Var, VarId};
 use crate::graph::{Graph, NodeId};
 use crate::horner::{horner, Sum};
 use crate::limits::Limits;
@@ -21,6 +21,8 @@ pub struct Factorer<'a> {
     /// Shared coefficients are taken out before variables that occur as often (they count double): the other
     /// order of the rule, which wins on some outputs (`reduce` builds both and keeps the cheaper).
     pub coefficients_first: bool,
+    /// A priority per variable, before the count (`rank`; `chain_priority`).
+    pub priority: Option<Vec<usize>>,
 }
 
 fn key(p: &[(Mono, f64)]) -> Vec<(Mono, u64)> {
@@ -38,6 +40,7 @@ impl<'a> Factorer<'a> {
             max_memo: limits.max_memo,
             max_depth: limits.max_depth,
             coefficients_first: false,
+            priority: None,
         }
     }
 
@@ -121,6 +124,28 @@ impl<'a> Factorer<'a> {
     }
 }
 
+/// The chain's order for the Horner rule, a priority per variable: joint rates (q', q'') before positions, the
+/// rates of the joints farthest from the base first, the sines, cosines and displacements of the joints
+/// nearest the base first; parameters by their count after all of them (taken first or between rates and
+/// positions, the PUMA's symbolic closed P is 1918/1322 or 2663/1630 instead of 812/614). A torque then nests as Σ q''_j H_ij +
+/// Σ q'_j q'_k C_ijk and each coefficient as the chain does, sharing the sums of the bodies beyond a joint
+/// (the PUMA 560's closed P 654/391 → 457/276 mul/add, C 477/277 → 336/184; the count alone splits on whatever
+/// variable is commonest first).
+pub fn chain_priority(symbols: &Symbols, dof: usize) -> Vec<usize> {
+    (0..symbols.len() as VarId)
+        .map(|v| match *symbols.var(v) {
+            Var::Dq(j) | Var::Ddq(j) => 2 * dof + 2 + j as usize,
+            Var::Q(j) => 1 + dof - (j as usize).min(dof),
+            Var::Sin(a) | Var::Cos(a) => {
+                // a compound angle with its last joint (s23 after s2 and c2)
+                let last = symbols.angle(a).terms.iter().map(|t| t.0 as usize).max();
+                last.map_or(0, |j| 1 + dof - j.min(dof))
+            }
+            Var::Param(_) => 0,
+        })
+        .collect()
+}
+
 /// What phase 4's Horner rule can take out of a sum: a variable, or a coefficient (its magnitude's bits) that
 /// several addends share (`k m1 - k m2 -> k (m1 - m2)`, one multiplication less each time, as for a variable).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -174,11 +199,17 @@ impl Sum for Factorer<'_> {
         self.max_depth
     }
 
-    fn rank(&self, a: Factor, count: usize) -> usize {
-        match a {
+    fn rank(&self, a: Factor, count: usize) -> u64 {
+        // the priority first, then the count (below 2^33)
+        let p = match (a, &self.priority) {
+            (Factor::Var(v), Some(p)) => p[v as usize] as u64,
+            _ => 0,
+        };
+        let c = match a {
             Factor::Coef(_) if self.coefficients_first => 2 * count,
             _ => count,
-        }
+        };
+        (p << 34) | c as u64
     }
 
     fn part(&mut self, terms: Vec<Self::Term>, depth: usize) -> NodeId {

@@ -146,12 +146,16 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         .map(|p| p.terms.len())
         .sum();
     let alternatives = closed_addends <= crate::limits::MAX_ALTERNATIVE_ADDENDS;
-    for coefficients_first in [false, true] {
-        if coefficients_first && !alternatives {
+    // and the chain's order (`factor::chain_priority`)
+    for (coefficients_first, chain) in [(false, false), (true, false), (false, true)] {
+        if (coefficients_first || chain) && !alternatives {
             break;
         }
         let mut f = factor::Factorer::new(&m.symbols, &limits);
         f.coefficients_first = coefficients_first;
+        if chain {
+            f.priority = Some(factor::chain_priority(&m.symbols, m.dof()));
+        }
         let mut roots: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
         let n_expr = roots.len();
         for (_, polys) in &closed {
@@ -173,7 +177,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
     let mut shared: Vec<(Graph, outputs::Entries)> = Vec::new();
     if alternatives {
         for (o, polys) in &closed {
-            for (g, nodes) in shared::forms(polys, &m.symbols, &limits) {
+            for (g, nodes) in shared::forms(polys, &m.symbols, &limits, m.dof()) {
                 shared.push((g, vec![(*o, nodes)]));
             }
         }

@@ -24,7 +24,12 @@ enum Part {
 
 /// The output's entries (`polys`, row-major) in both builds, or nothing when the entries share no term or
 /// the work is past `MAX_WORK`.
-pub fn forms(polys: &[Poly], symbols: &Symbols, limits: &Limits) -> Vec<(Graph, Vec<NodeId>)> {
+pub fn forms(
+    polys: &[Poly],
+    symbols: &Symbols,
+    limits: &Limits,
+    dof: usize,
+) -> Vec<(Graph, Vec<NodeId>)> {
     // equal entries once (H's lower triangle is its upper one)
     let mut unique: Vec<&Poly> = Vec::new();
     let of: Vec<usize> = polys
@@ -37,9 +42,17 @@ pub fn forms(polys: &[Poly], symbols: &Symbols, limits: &Limits) -> Vec<(Graph, 
             }
         })
         .collect();
+    let chain = crate::reduce::factor::chain_priority(symbols, dof);
+    let mut out = Vec::new();
+    {
+        let mut f = Factorer::new(symbols, limits);
+        f.priority = Some(chain.clone());
+        let nodes: Vec<NodeId> = unique.iter().map(|p| f.build(p)).collect();
+        out.push((f.graph, nodes));
+    }
     let work: usize = unique.iter().map(|p| p.terms.len().pow(2)).sum();
     if work > MAX_WORK {
-        return Vec::new();
+        return finish(out, &of, symbols);
     }
     let mut parts: Vec<Part> = Vec::new();
     let mut ids: crate::expr::fxhash::FxHashMap<(Mono, u64), usize> = Default::default();
@@ -61,20 +74,27 @@ pub fn forms(polys: &[Poly], symbols: &Symbols, limits: &Limits) -> Vec<(Graph, 
         })
         .collect();
     let pairs = crate::pair_sums::take_pairs(&mut sums, parts.len(), MAX_ROUNDS);
-    if pairs.is_empty() {
-        return Vec::new();
+    if !pairs.is_empty() {
+        parts.extend(pairs.into_iter().map(|(a, b, s)| Part::Pair(a, b, s)));
+        out.push(horner_parts(&parts, &sums, symbols, limits, None));
+        out.push(horner_parts(&parts, &sums, symbols, limits, Some(chain)));
+        out.push(plain_pairs(&parts, &sums, symbols, limits));
     }
-    parts.extend(pairs.into_iter().map(|(a, b, s)| Part::Pair(a, b, s)));
-    [
-        horner_parts(&parts, &sums, symbols, limits),
-        plain_pairs(&parts, &sums, symbols, limits),
-    ]
-    .into_iter()
-    .map(|(g, nodes)| {
-        let nodes = of.iter().map(|&u| nodes[u]).collect();
-        crate::graph_opt::optimise(g, nodes, symbols)
-    })
-    .collect()
+    finish(out, &of, symbols)
+}
+
+fn finish(
+    builds: Vec<(Graph, Vec<NodeId>)>,
+    of: &[usize],
+    symbols: &Symbols,
+) -> Vec<(Graph, Vec<NodeId>)> {
+    builds
+        .into_iter()
+        .map(|(g, nodes)| {
+            let nodes = of.iter().map(|&u| nodes[u]).collect();
+            crate::graph_opt::optimise(g, nodes, symbols)
+        })
+        .collect()
 }
 
 /// The terms of part `i`, times `sign`.
@@ -100,8 +120,10 @@ fn horner_parts(
     sums: &[Vec<(usize, f64)>],
     symbols: &Symbols,
     limits: &Limits,
+    priority: Option<Vec<usize>>,
 ) -> (Graph, Vec<NodeId>) {
     let mut f = Factorer::new(symbols, limits);
+    f.priority = priority;
     let mut nodes = Vec::with_capacity(sums.len());
     for sum in sums {
         let mut rest = Vec::new();
