@@ -202,7 +202,7 @@ impl Sum for Factorer<'_> {
     fn rank(&self, a: Factor, count: usize) -> u64 {
         // the priority first, then the count (below 2^33)
         let p = match (a, &self.priority) {
-            (Factor::Var(v), Some(p)) => p[v as usize] as u64,
+            (Factor::Var(v), Some(p)) => p.get(v as usize).map_or(0, |&p| p as u64),
             _ => 0,
         };
         let c = match a {
