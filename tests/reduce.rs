@@ -856,8 +856,10 @@ fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
     }
 }
 
-/// `reduce::shared` computes each entry it is given, whatever the entries share (the reduced expressions of
-/// the PUMA's H and C, evaluated as polynomials at random states, are the truth).
+/// `reduce::shared` computes each entry it is given, whatever the entries share, in every build: the reduced
+/// expressions of the PUMA's H and C with some entries repeated (as H's lower triangle repeats its upper one),
+/// and entries that share no term (the chain's order alone), evaluated as polynomials at random states, are
+/// the truth.
 #[test]
 fn shared_sub_sums_compute_every_entry() {
     let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
@@ -866,22 +868,37 @@ fn shared_sub_sums_compute_every_entry() {
         &Default::default(),
     )
     .unwrap();
+    let mut rng = Rng(0x5355_4d53);
     for kind in [symdyn::ExprKind::H, symdyn::ExprKind::C] {
-        let polys: Vec<Poly> = m.expressions_of(kind).map(|e| e.best().clone()).collect();
-        let forms = symdyn::reduce::shared::forms(&polys, &m.symbols, &m.limits(), m.dof());
-        assert_eq!(
-            forms.len(),
-            4,
-            "{kind:?}: the chain's order alone and the three builds of shared sums (the entries share terms)"
-        );
-        let mut rng = Rng(0x5355_4d53);
-        for (fi, (g, nodes)) in forms.iter().enumerate() {
-            for k in 0..4 {
-                let s = rng.state(6);
-                let values = m.values(&s, None).expect("values");
-                let got = g.eval(nodes, &values);
-                let want: Vec<f64> = polys.iter().map(|p| p.eval(&values)).collect();
-                common::assert_vec(&format!("{kind:?} build {fi} state {k}"), &got, &want);
+        let mut polys: Vec<Poly> = m.expressions_of(kind).map(|e| e.best().clone()).collect();
+        polys.insert(3, polys[1].clone());
+        polys.push(polys[0].clone());
+        // each entry's first term alone: no term in two entries
+        let singles: Vec<Poly> = polys
+            .iter()
+            .filter(|p| !p.terms.is_empty())
+            .take(4)
+            .enumerate()
+            .map(|(i, p)| Poly {
+                terms: vec![p.terms[i.min(p.terms.len() - 1)].clone()],
+            })
+            .collect();
+        for (label, polys, builds) in [("shared", &polys, 4), ("single terms", &singles, 1)] {
+            let forms = symdyn::reduce::shared::forms(polys, &m.symbols, &m.limits(), m.dof());
+            assert_eq!(forms.len(), builds, "{kind:?} {label}: the builds made");
+            for (fi, (g, nodes)) in forms.iter().enumerate() {
+                assert_eq!(nodes.len(), polys.len());
+                for k in 0..4 {
+                    let s = rng.state(6);
+                    let values = m.values(&s, None).expect("values");
+                    let got = g.eval(nodes, &values);
+                    let want: Vec<f64> = polys.iter().map(|p| p.eval(&values)).collect();
+                    common::assert_vec(
+                        &format!("{kind:?} {label} build {fi} state {k}"),
+                        &got,
+                        &want,
+                    );
+                }
             }
         }
     }

@@ -136,9 +136,9 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             closed.push((o, outputs::closed_polys(m, o)));
         }
     }
-    // both orders of the Horner rule (variables first, shared coefficients first), each in its own graph
-    // refactored as a whole: the expressions keep the cheaper graph, and each output's closed form chooses
-    // among both for itself (`choose_all`)
+    // three orders of the Horner rule (variables first, shared coefficients first, the chain's order), each
+    // in its own graph refactored as a whole: the expressions keep the cheapest graph, and each output's
+    // closed form chooses among them for itself (`choose_all`); above MAX_ALTERNATIVE_ADDENDS only the first
     let mut built: Vec<(Graph, Vec<NodeId>, outputs::Entries)> = Vec::new();
     let closed_addends: usize = closed
         .iter()
@@ -146,7 +146,6 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         .map(|p| p.terms.len())
         .sum();
     let alternatives = closed_addends <= crate::limits::MAX_ALTERNATIVE_ADDENDS;
-    // and the chain's order (`factor::chain_priority`)
     for (coefficients_first, chain) in [(false, false), (true, false), (false, true)] {
         if (coefficients_first || chain) && !alternatives {
             break;
@@ -195,7 +194,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             let c = g.counts(nodes, &m.symbols);
             (c.total(), c.mul)
         })
-        .expect("two orders");
+        .expect("the first order is always built");
     let gc = graph.counts(&nodes, &m.symbols);
     let graph_counts = Counts {
         addends: after_identical.addends,

@@ -1,17 +1,20 @@
-//! A closed form whose entries share sub-sums. Phase 4 factors each entry by itself (`factor`), so terms
-//! that several entries add alike (the PUMA's H22, H23 and H33 share four, H12 and H13 nine) are computed in
-//! each. Here the terms equal up to sign across the output's entries are the parts of `pair_sums`, and the
-//! shared pairs are added once. Two builds, each refactored by `graph_opt`: every shared sum and every entry's
-//! rest factored by the Horner rule, or the pairs as plain additions (`graph_opt` then takes the common factors
-//! out). They compete with phase 4's graphs, output by output (`outputs::choose_all`).
+//! A closed form whose entries share sub-sums, and its entries factored alone in the chain's order. Phase 4
+//! factors each entry by itself within the graph of all expressions (`factor`), so terms that several entries
+//! add alike (the PUMA's H22, H23 and H33 share four, H12 and H13 nine) are computed in each. Here the terms
+//! equal up to sign across the output's entries are the parts of `pair_sums`, and the shared pairs are added
+//! once. Up to four builds, each refactored by `graph_opt`: the entries alone in the chain's order
+//! (`factor::chain_priority`), then, where they share pairs, every shared sum and every entry's rest factored
+//! by the Horner rule in its counting order or in the chain's, or the pairs as plain additions (`graph_opt`
+//! then takes the common factors out). They compete with phase 4's graphs, output by output
+//! (`outputs::choose_all`).
 
 use crate::expr::{Mono, Poly, Symbols};
 use crate::graph::{Graph, NodeId};
 use crate::limits::Limits;
 use crate::reduce::factor::Factorer;
 
-/// The pair rule's work per round is the sum of the squares of the entries' lengths: above this the output
-/// is left to phase 4 (the PUMA's P is about 7e4).
+/// Counting the pairs once costs the sum of the squares of the entries' lengths: above this no pairs are
+/// taken (the PUMA's P is about 7e4).
 const MAX_WORK: usize = 200_000;
 
 /// Pairs taken out at most.
@@ -22,8 +25,8 @@ enum Part {
     Pair(usize, usize, f64),
 }
 
-/// The output's entries (`polys`, row-major) in both builds, or nothing when the entries share no term or
-/// the work is past `MAX_WORK`.
+/// The output's entries (`polys`, row-major) in every build: the chain's order alone only, when the entries
+/// share no term or the work is past `MAX_WORK`.
 pub fn forms(
     polys: &[Poly],
     symbols: &Symbols,

@@ -168,7 +168,10 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
 
     await t.test('open an expression, filter', { skip: !haveUr5 && 'no ur5' }, async () => {
       await page.fill('#filter', 'C2');
-      await page.waitForFunction(() => /of/.test(document.getElementById('filter-count').textContent));
+      // the filter applies after its 80 ms debounce, and a list still being filled in the background takes it
+      // chunk by chunk: wait until the shown entries are the matching ones (a page that never filters times out)
+      await page.waitForFunction(() => /of/.test(document.getElementById('filter-count').textContent)
+        && [...document.querySelectorAll('#expr-list .group:not(.graph) details.expr:not([hidden])')].every((d) => /c2/i.test(d.dataset.name)));
       const visible = page.locator('#expr-list .group:not(.graph) details.expr:not([hidden])');
       assert.ok((await visible.count()) > 0, 'filter leaves C2.. entries');
       for (const name of await visible.evaluateAll((ds) => ds.map((d) => d.dataset.name))) assert.match(name, /c2/i);
