@@ -306,15 +306,7 @@ fn base_substitution_is_exact_for_any_parameters() {
         .flat_map(|r| [(r.clone(), Grouping::Rules), (r, Grouping::Rank)])
     {
         let name = format!("{name} ({grouping:?})");
-        let std_model = generate(
-            urdf,
-            &Options {
-                symbolic: true,
-                grouping,
-                ..Options::default()
-            },
-        )
-        .unwrap();
+        let std_model = symbolic_model(urdf, grouping);
         let id = identify(&std_model).unwrap();
         assert_eq!(id.grouping, grouping, "{name}");
         assert!(
@@ -852,15 +844,7 @@ fn symbolic_recursions_through_base_parameters_hold_for_any_parameters() {
     let mut rng = common::Rng(0x0b5e_ba5e_d00d_2026);
     for grouping in [Grouping::Rules, Grouping::Rank] {
         for (name, urdf, fx) in robots() {
-            let m = generate(
-                urdf,
-                &Options {
-                    symbolic: true,
-                    grouping,
-                    ..Options::default()
-                },
-            )
-            .unwrap();
+            let m = symbolic_model(urdf, grouping);
             let label = format!("{name} {grouping:?}");
             let through: Vec<Output> = m
                 .outputs
@@ -1076,4 +1060,17 @@ fn base_parameter_recursions_hold_for_every_grouping_and_parameter_frame() {
             }
         }
     }
+}
+
+/// The robot's symbolic model, its base parameters found by `grouping`.
+fn symbolic_model(urdf: &str, grouping: Grouping) -> symdyn::Model {
+    generate(
+        urdf,
+        &Options {
+            symbolic: true,
+            grouping,
+            ..Options::default()
+        },
+    )
+    .unwrap()
 }
