@@ -276,6 +276,24 @@ impl Graph {
         acc
     }
 
+    /// a + sign b: a subtraction when `sign` is negative, else an addition.
+    pub fn add_signed(&mut self, a: NodeId, b: NodeId, sign: f64) -> NodeId {
+        if sign < 0.0 {
+            self.sub(a, b)
+        } else {
+            self.add(a, b)
+        }
+    }
+
+    /// Sum of many nodes, each added or subtracted by its sign.
+    pub fn signed_sum(&mut self, items: &[(NodeId, f64)]) -> NodeId {
+        let mut acc = self.constant(0.0);
+        for &(x, sign) in items {
+            acc = self.add_signed(acc, x, sign);
+        }
+        acc
+    }
+
     /// Give a node a display name (first name wins; leaves and constants keep their own notation).
     pub fn name(&mut self, a: NodeId, name: String) {
         if matches!(

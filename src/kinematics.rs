@@ -336,16 +336,11 @@ impl Builder<'_> {
         d: usize,
         values: &mut Vec<f64>,
     ) -> NodeId {
-        let mut acc = self.c(0.0);
-        for &(part, sign) in &plan.sums[d] {
-            let v = self.base_part(b, plan, part, values);
-            acc = if sign < 0.0 {
-                self.g.sub(acc, v)
-            } else {
-                self.g.add(acc, v)
-            };
-        }
-        acc
+        let parts: Vec<(NodeId, f64)> = plan.sums[d]
+            .iter()
+            .map(|&(part, sign)| (self.base_part(b, plan, part, values), sign))
+            .collect();
+        self.g.signed_sum(&parts)
     }
 
     fn base_part(
@@ -364,25 +359,17 @@ impl Builder<'_> {
         match &plan.parts[part] {
             Part::Param(t) => standard(self, *t),
             Part::Scaled(k, ts) => {
-                let mut acc = self.c(0.0);
-                for &(t, sign) in ts {
-                    let v = standard(self, t);
-                    acc = if sign < 0.0 {
-                        self.g.sub(acc, v)
-                    } else {
-                        self.g.add(acc, v)
-                    };
-                }
-                self.scale(*k, acc)
+                let terms: Vec<(NodeId, f64)> = ts
+                    .iter()
+                    .map(|&(t, sign)| (standard(self, t), sign))
+                    .collect();
+                let sum = self.g.signed_sum(&terms);
+                self.scale(*k, sum)
             }
             &Part::Pair(x, y, sign) => {
                 let a = self.base_part(b, plan, x, values);
                 let c = self.base_part(b, plan, y, values);
-                if sign < 0.0 {
-                    self.g.sub(a, c)
-                } else {
-                    self.g.add(a, c)
-                }
+                self.g.add_signed(a, c, sign)
             }
         }
     }

@@ -11,7 +11,7 @@ use serde::Deserialize;
 use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};
 use symdyn::identification::identify;
-use symdyn::model::Grouping;
+use symdyn::model::{Frames, Grouping};
 use symdyn::reduce::Output;
 use symdyn::{generate, Options};
 
@@ -306,7 +306,7 @@ fn base_substitution_is_exact_for_any_parameters() {
         .flat_map(|r| [(r.clone(), Grouping::Rules), (r, Grouping::Rank)])
     {
         let name = format!("{name} ({grouping:?})");
-        let std_model = symbolic_model(urdf, grouping);
+        let std_model = symbolic_model(urdf, grouping, Frames::Auto);
         let id = identify(&std_model).unwrap();
         assert_eq!(id.grouping, grouping, "{name}");
         assert!(
@@ -437,7 +437,6 @@ fn p_in_base_parameters_costs_less() {
 /// chosen code).
 #[test]
 fn regressor_is_computed_in_the_cheapest_framing() {
-    use symdyn::model::Frames;
     for (name, urdf, _) in robots() {
         let id = |frames: Frames| {
             let m = generate(
@@ -844,7 +843,7 @@ fn symbolic_recursions_through_base_parameters_hold_for_any_parameters() {
     let mut rng = common::Rng(0x0b5e_ba5e_d00d_2026);
     for grouping in [Grouping::Rules, Grouping::Rank] {
         for (name, urdf, fx) in robots() {
-            let m = symbolic_model(urdf, grouping);
+            let m = symbolic_model(urdf, grouping, Frames::Auto);
             let label = format!("{name} {grouping:?}");
             let through: Vec<Output> = m
                 .outputs
@@ -905,7 +904,7 @@ fn symbolic_recursions_through_base_parameters_hold_for_any_parameters() {
 /// compute what the standard parameters' graph computes (itself checked against Pinocchio elsewhere).
 #[test]
 fn symbolic_outputs_through_base_parameters_equal_the_standard_graph() {
-    use symdyn::model::{Form, Frames, State};
+    use symdyn::model::{Form, State};
     let mut rng = common::Rng(0x5eed_0fba_5e20_2027);
     let robots = [
         (
@@ -929,16 +928,7 @@ fn symbolic_outputs_through_base_parameters_equal_the_standard_graph() {
     for (name, urdf) in &robots {
         for grouping in [Grouping::Rules, Grouping::Rank] {
             for frames in [Frames::Auto, Frames::Urdf, Frames::Internal] {
-                let m = generate(
-                    urdf,
-                    &Options {
-                        symbolic: true,
-                        grouping,
-                        frames,
-                        ..Options::default()
-                    },
-                )
-                .unwrap();
+                let m = symbolic_model(urdf, grouping, frames);
                 let label = format!("{name} {grouping:?} {frames:?}");
                 through += m.outputs.iter().filter(|c| c.in_base_parameters).count();
                 let n = m.dof();
@@ -1062,13 +1052,14 @@ fn base_parameter_recursions_hold_for_every_grouping_and_parameter_frame() {
     }
 }
 
-/// The robot's symbolic model, its base parameters found by `grouping`.
-fn symbolic_model(urdf: &str, grouping: Grouping) -> symdyn::Model {
+/// The robot's symbolic model in `frames`, its base parameters found by `grouping`.
+fn symbolic_model(urdf: &str, grouping: Grouping, frames: Frames) -> symdyn::Model {
     generate(
         urdf,
         &Options {
             symbolic: true,
             grouping,
+            frames,
             ..Options::default()
         },
     )

@@ -773,17 +773,34 @@ fn reduced_model_is_a_model() {
     }
 }
 
+/// A robot's numeric model, developed and reduced.
+fn reduced_numeric(urdf: &str) -> Model {
+    reduce(
+        &generate_developed(urdf, &opts(false)).unwrap(),
+        &Default::default(),
+    )
+    .unwrap()
+}
+
+/// The output's exported graph computes what its recursion computes, at six random states.
+fn assert_computes_its_recursion(m: &Model, o: Output, rng: &mut Rng) {
+    let c = m.outputs.iter().find(|c| c.output == o).unwrap();
+    let (rg, rn) = c.recursive_form();
+    for k in 0..6 {
+        let s = rng.state(m.dof());
+        let values = m.values(&s, None).expect("values");
+        let got = c.graph.eval(&c.nodes, &values);
+        let want = rg.eval(rn, &values);
+        common::assert_vec(&format!("state {k} {o:?} ({:?})", c.chosen), &got, &want);
+    }
+}
+
 #[test]
 fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
     // the ur5's C: some entries are cheaper closed than from the recursion (issue 13: the choice per part of
     // an output); the mixed C is cheaper than both pure forms and computes what the recursion computes (both
     // are checked against Pinocchio by check_reduce and by every exported language)
-    let ur5 = reference!("ur5").0;
-    let m = reduce(
-        &generate_developed(ur5, &opts(false)).unwrap(),
-        &Default::default(),
-    )
-    .unwrap();
+    let m = reduced_numeric(reference!("ur5").0);
     let c = m.outputs.iter().find(|c| c.output == Output::C).unwrap();
     assert_eq!(c.chosen, symdyn::reduce::Choice::Mixed, "{:?}", c.mixed);
     let (mixed, closed_entries) = c.mixed.clone().expect("the mixed form's cost");
@@ -794,15 +811,7 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
         );
     }
     assert!(!closed_entries.is_empty() && closed_entries.len() < 36);
-    let (rg, rn) = c.recursive_form();
-    let mut rng = Rng(0x4d49_5845);
-    for k in 0..6 {
-        let s = rng.state(6);
-        let values = m.values(&s, None).expect("values");
-        let got = c.graph.eval(&c.nodes, &values);
-        let want = rg.eval(rn, &values);
-        common::assert_vec(&format!("state {k} C"), &got, &want);
-    }
+    assert_computes_its_recursion(&m, Output::C, &mut Rng(0x4d49_5845));
 }
 
 /// Issue 13's targets for H and h_G: with the sub-sums its entries share computed once (`reduce::shared`: H22,
@@ -813,21 +822,10 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
 /// recursion of C and exported, and its closed P within 2× of the recursion's additions (3.7× of both before).
 #[test]
 fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
-    let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
-    let m = reduce(
-        &generate_developed(puma, &opts(false)).unwrap(),
-        &Default::default(),
-    )
-    .unwrap();
-    let h = m.outputs.iter().find(|c| c.output == Output::H).unwrap();
-    let (closed, rec) = (h.closed.unwrap(), h.recursive.unwrap());
-    assert!(
-        closed.mul <= rec.mul && closed.add <= rec.add,
-        "closed {closed:?} against the recursion's {rec:?}"
-    );
-    assert_eq!(h.chosen, symdyn::reduce::Choice::Closed);
+    let m = reduced_numeric(project_fixture!("robots/puma560.urdf", "puma560").0);
     let out = |o: Output| m.outputs.iter().find(|c| c.output == o).unwrap();
-    for o in [Output::HG, Output::C] {
+    let mut rng = Rng(0x5348_4152);
+    for o in [Output::H, Output::HG, Output::C] {
         let c = out(o);
         let (closed, rec) = (c.closed.unwrap(), c.recursive.unwrap());
         assert!(
@@ -835,6 +833,7 @@ fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
             "{o:?}: closed {closed:?} against the recursion's {rec:?}"
         );
         assert_eq!(c.chosen, symdyn::reduce::Choice::Closed, "{o:?}");
+        assert_computes_its_recursion(&m, o, &mut rng);
     }
     let p = out(Output::P);
     let (closed, rec) = (p.closed.unwrap(), p.recursive.unwrap());
@@ -842,18 +841,6 @@ fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
         closed.add <= 2 * rec.add && closed.mul <= 3 * rec.mul,
         "P: closed {closed:?} against the recursion's {rec:?}"
     );
-    let mut rng = Rng(0x5348_4152);
-    for o in [Output::H, Output::HG, Output::C] {
-        let c = out(o);
-        let (rg, rn) = c.recursive_form();
-        for k in 0..6 {
-            let s = rng.state(6);
-            let values = m.values(&s, None).expect("values");
-            let got = c.graph.eval(&c.nodes, &values);
-            let want = rg.eval(rn, &values);
-            common::assert_vec(&format!("state {k} {o:?}"), &got, &want);
-        }
-    }
 }
 
 /// `reduce::shared` computes each entry it is given, whatever the entries share, in every build: the reduced
@@ -862,18 +849,13 @@ fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
 /// the truth.
 #[test]
 fn shared_sub_sums_compute_every_entry() {
-    let puma = project_fixture!("robots/puma560.urdf", "puma560").0;
-    let m = reduce(
-        &generate_developed(puma, &opts(false)).unwrap(),
-        &Default::default(),
-    )
-    .unwrap();
+    let m = reduced_numeric(project_fixture!("robots/puma560.urdf", "puma560").0);
     let mut rng = Rng(0x5355_4d53);
     for kind in [symdyn::ExprKind::H, symdyn::ExprKind::C] {
         let mut polys: Vec<Poly> = m.expressions_of(kind).map(|e| e.best().clone()).collect();
         polys.insert(3, polys[1].clone());
         polys.push(polys[0].clone());
-        // each entry's first term alone: no term in two entries
+        // entry i's i-th term alone: no term in two entries
         let singles: Vec<Poly> = polys
             .iter()
             .filter(|p| !p.terms.is_empty())
@@ -884,7 +866,12 @@ fn shared_sub_sums_compute_every_entry() {
             })
             .collect();
         for (label, polys, builds) in [("shared", &polys, 4), ("single terms", &singles, 1)] {
-            let forms = symdyn::reduce::shared::forms(polys, &m.symbols, &m.limits(), m.dof());
+            let forms = symdyn::reduce::shared::forms(
+                polys,
+                &m.symbols,
+                &m.limits(),
+                &symdyn::reduce::factor::chain_priority(&m.symbols, m.dof()),
+            );
             assert_eq!(forms.len(), builds, "{kind:?} {label}: the builds made");
             for (fi, (g, nodes)) in forms.iter().enumerate() {
                 assert_eq!(nodes.len(), polys.len());

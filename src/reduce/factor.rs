@@ -22,7 +22,7 @@ pub struct Factorer<'a> {
     /// order of the rule, which wins on some outputs (`reduce` builds both and keeps the cheaper).
     pub coefficients_first: bool,
     /// A priority per variable, before the count (`rank`; `chain_priority`).
-    pub priority: Option<Vec<usize>>,
+    pub priority: Option<&'a [usize]>,
 }
 
 fn key(p: &[(Mono, f64)]) -> Vec<(Mono, u64)> {
@@ -127,10 +127,10 @@ impl<'a> Factorer<'a> {
 /// The chain's order for the Horner rule, a priority per variable: joint rates (q', q'') before positions, the
 /// rates of the joints farthest from the base first, the sines, cosines and displacements of the joints
 /// nearest the base first; parameters by their count after all of them (taken first or between rates and
-/// positions, the PUMA's symbolic closed P is 1918/1322 or 2663/1630 instead of 812/614). A torque then nests as Σ q''_j H_ij +
-/// Σ q'_j q'_k C_ijk and each coefficient as the chain does, sharing the sums of the bodies beyond a joint
-/// (the PUMA 560's closed P 654/391 → 457/276 mul/add, C 477/277 → 336/184; the count alone splits on whatever
-/// variable is commonest first).
+/// positions, the PUMA's symbolic closed P is 1918/1322 or 2663/1630 instead of 816/613). A torque then nests
+/// as Σ q''_j H_ij + Σ q'_j q'_k C_ijk and each coefficient as the chain does, sharing the sums of the bodies
+/// beyond a joint (the PUMA 560's closed P 654/391 → 457/276 mul/add, C 477/277 → 336/184; the count alone
+/// splits on whatever variable is commonest first).
 pub fn chain_priority(symbols: &Symbols, dof: usize) -> Vec<usize> {
     (0..symbols.len() as VarId)
         .map(|v| match *symbols.var(v) {

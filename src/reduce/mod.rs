@@ -146,6 +146,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         .map(|p| p.terms.len())
         .sum();
     let alternatives = closed_addends <= crate::limits::MAX_ALTERNATIVE_ADDENDS;
+    let chain_order = factor::chain_priority(&m.symbols, m.dof());
     for (coefficients_first, chain) in [(false, false), (true, false), (false, true)] {
         if (coefficients_first || chain) && !alternatives {
             break;
@@ -153,7 +154,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         let mut f = factor::Factorer::new(&m.symbols, &limits);
         f.coefficients_first = coefficients_first;
         if chain {
-            f.priority = Some(factor::chain_priority(&m.symbols, m.dof()));
+            f.priority = Some(&chain_order);
         }
         let mut roots: Vec<NodeId> = m.expressions.iter().map(|e| f.build(e.best())).collect();
         let n_expr = roots.len();
@@ -176,7 +177,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
     let mut shared: Vec<(Graph, outputs::Entries)> = Vec::new();
     if alternatives {
         for (o, polys) in &closed {
-            for (g, nodes) in shared::forms(polys, &m.symbols, &limits, m.dof()) {
+            for (g, nodes) in shared::forms(polys, &m.symbols, &limits, &chain_order) {
                 shared.push((g, vec![(*o, nodes)]));
             }
         }

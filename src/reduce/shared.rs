@@ -25,13 +25,13 @@ enum Part {
     Pair(usize, usize, f64),
 }
 
-/// The output's entries (`polys`, row-major) in every build: the chain's order alone only, when the entries
+/// The output's entries (`polys`, row-major) in every build (`chain`: `factor::chain_priority`): the chain's order alone only, when the entries
 /// share no term or the work is past `MAX_WORK`.
 pub fn forms(
     polys: &[Poly],
     symbols: &Symbols,
     limits: &Limits,
-    dof: usize,
+    chain: &[usize],
 ) -> Vec<(Graph, Vec<NodeId>)> {
     // equal entries once (H's lower triangle is its upper one)
     let mut unique: Vec<&Poly> = Vec::new();
@@ -45,11 +45,10 @@ pub fn forms(
             }
         })
         .collect();
-    let chain = crate::reduce::factor::chain_priority(symbols, dof);
     let mut out = Vec::new();
     {
         let mut f = Factorer::new(symbols, limits);
-        f.priority = Some(chain.clone());
+        f.priority = Some(chain);
         let nodes: Vec<NodeId> = unique.iter().map(|p| f.build(p)).collect();
         out.push((f.graph, nodes));
     }
@@ -123,7 +122,7 @@ fn horner_parts(
     sums: &[Vec<(usize, f64)>],
     symbols: &Symbols,
     limits: &Limits,
-    priority: Option<Vec<usize>>,
+    priority: Option<&[usize]>,
 ) -> (Graph, Vec<NodeId>) {
     let mut f = Factorer::new(symbols, limits);
     f.priority = priority;
@@ -164,29 +163,15 @@ fn plain_pairs(
             Part::Term(m, k) => f.build(&Poly {
                 terms: vec![(m.clone(), *k)],
             }),
-            &Part::Pair(a, b, s) => {
-                let (x, y) = (built[a], built[b]);
-                if s < 0.0 {
-                    f.graph.sub(x, y)
-                } else {
-                    f.graph.add(x, y)
-                }
-            }
+            &Part::Pair(a, b, s) => f.graph.add_signed(built[a], built[b], s),
         };
         built.push(n);
     }
     let nodes = sums
         .iter()
         .map(|sum| {
-            let mut acc = f.graph.constant(0.0);
-            for &(p, sign) in sum {
-                acc = if sign < 0.0 {
-                    f.graph.sub(acc, built[p])
-                } else {
-                    f.graph.add(acc, built[p])
-                };
-            }
-            acc
+            let terms: Vec<(NodeId, f64)> = sum.iter().map(|&(p, sign)| (built[p], sign)).collect();
+            f.graph.signed_sum(&terms)
         })
         .collect();
     (f.graph, nodes)
