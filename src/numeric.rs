@@ -15,6 +15,11 @@ pub const COEF_EQ_TOL: f64 = 1e-10;
 /// which is far smaller, is all the difference an equal pair shows; residue of an exact zero is taken for it).
 pub const VALUE_EQ_TOL: f64 = 1e-12;
 
+/// A closed form built level by level (`reduce::levels`) takes a coefficient for a combination of others when
+/// what is left is at most this times its largest coefficient (rounding of the elimination), and a combination's
+/// weight within this of +-1 for +-1; every such build is checked against its polynomials before it competes.
+pub const LINEAR_COMBINATION_TOL: f64 = 1e-12;
+
 /// A numeric model's recursions in base parameters compete with its own (`Model::recursive_forms`) only when
 /// the grouping is exact to this (the largest relative residual of Y - Y_b G over the rank's states): the
 /// rules' groupings show ~1e-15, rounding; a least-squares grouping near ill-conditioning shows more.

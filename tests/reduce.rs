@@ -797,11 +797,21 @@ fn assert_computes_its_recursion(m: &Model, o: Output, rng: &mut Rng) {
 
 #[test]
 fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
-    // the ur5's C: some entries are cheaper closed than from the recursion (issue 13: the choice per part of
-    // an output); the mixed C is cheaper than both pure forms and computes what the recursion computes (both
-    // are checked against Pinocchio by check_reduce and by every exported language)
-    let m = reduced_numeric(reference!("ur5").0);
-    let c = m.outputs.iter().find(|c| c.output == Output::C).unwrap();
+    // the Stanford arm's H in the internal frames: some entries are cheaper closed than from the recursion
+    // (issue 13: the choice per part of an output); the mixed H is cheaper than both pure forms and computes
+    // what the recursion computes (both are checked against Pinocchio by check_reduce and by every exported
+    // language)
+    let urdf = project_fixture!("robots/stanford.urdf", "stanford").0;
+    let internal = Options {
+        frames: symdyn::model::Frames::Internal,
+        ..opts(false)
+    };
+    let m = reduce(
+        &generate_developed(urdf, &internal).unwrap(),
+        &Default::default(),
+    )
+    .unwrap();
+    let c = m.outputs.iter().find(|c| c.output == Output::H).unwrap();
     assert_eq!(c.chosen, symdyn::reduce::Choice::Mixed, "{:?}", c.mixed);
     let (mixed, closed_entries) = c.mixed.clone().expect("the mixed form's cost");
     for pure in [c.closed.unwrap(), c.recursive.unwrap()] {
@@ -811,7 +821,34 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
         );
     }
     assert!(!closed_entries.is_empty() && closed_entries.len() < 36);
-    assert_computes_its_recursion(&m, Output::C, &mut Rng(0x4d49_5845));
+    assert_computes_its_recursion(&m, Output::H, &mut Rng(0x4d49_5845));
+}
+
+/// Issue 13's target for h_G on the 7-DOF arms: built level by level (`reduce::levels`: at each joint the
+/// coefficients of all entries in one basis, as the recursion carries gravity from frame to frame), the
+/// panda_arm's closed h_G costs no more than its recursion in mul and in add, is the form exported and computes
+/// what the recursion computes; the iiwa's is within one multiplication of it (the Horner rule alone: 55/21
+/// against 36/20).
+#[test]
+fn the_seven_dof_arms_closed_h_g_is_at_their_recursions() {
+    let mut rng = Rng(0x4847_3737);
+    for (name, slack) in [("panda_arm", 0), ("iiwa", 1)] {
+        let urdf = match name {
+            "panda_arm" => reference!("panda_arm").0,
+            _ => reference!("iiwa").0,
+        };
+        let m = reduced_numeric(urdf);
+        let c = m.outputs.iter().find(|c| c.output == Output::HG).unwrap();
+        let (closed, rec) = (c.closed.unwrap(), c.recursive.unwrap());
+        assert!(
+            closed.mul <= rec.mul + slack && closed.add <= rec.add,
+            "{name}: closed h_G {closed:?} against the recursion's {rec:?}"
+        );
+        if slack == 0 {
+            assert_eq!(c.chosen, symdyn::reduce::Choice::Closed, "{name}");
+        }
+        assert_computes_its_recursion(&m, Output::HG, &mut rng);
+    }
 }
 
 /// Issue 13's targets for H and h_G: with the sub-sums its entries share computed once (`reduce::shared`: H22,
@@ -819,7 +856,8 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
 /// mul and in add, and so does its closed h_G; both are the forms exported and compute what the recursion
 /// computes (the closed forms are also checked against Pinocchio by check_reduce and by every exported
 /// language). With the chain's order of the Horner rule (`factor::chain_priority`) its closed C is below the
-/// recursion of C and exported, and its closed P within 2× of the recursion's additions (3.7× of both before).
+/// recursion of C and exported; its closed P costs at most 2.15× the recursion's mul + add (3.7× before the
+/// chain's order, 2.26× with it, 2.12× built level by level: `reduce::levels`).
 #[test]
 fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
     let m = reduced_numeric(project_fixture!("robots/puma560.urdf", "puma560").0);
@@ -838,7 +876,7 @@ fn the_pumas_closed_h_hg_and_c_are_at_or_below_their_recursions() {
     let p = out(Output::P);
     let (closed, rec) = (p.closed.unwrap(), p.recursive.unwrap());
     assert!(
-        closed.add <= 2 * rec.add && closed.mul <= 3 * rec.mul,
+        100 * (closed.mul + closed.add) <= 215 * (rec.mul + rec.add),
         "P: closed {closed:?} against the recursion's {rec:?}"
     );
 }

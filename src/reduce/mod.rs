@@ -5,6 +5,7 @@
 
 pub mod factor;
 pub mod fourier;
+pub mod levels;
 pub mod mixed;
 pub mod outputs;
 pub mod shared;
@@ -175,11 +176,15 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
     }
     // each output's entries sharing their sub-sums, in graphs of their own (`shared`)
     let mut shared: Vec<(Graph, outputs::Entries)> = Vec::new();
-    if alternatives {
-        for (o, polys) in &closed {
+    for (o, polys) in &closed {
+        if alternatives {
             for (g, nodes) in shared::forms(polys, &m.symbols, &limits, &chain_order) {
                 shared.push((g, vec![(*o, nodes)]));
             }
+        }
+        // level by level under its own limit per output (the panda's H and h_G, beside its large P and C)
+        for (g, nodes) in levels::forms(polys, &m.symbols, &limits, &chain_order, m.dof()) {
+            shared.push((g, vec![(*o, nodes)]));
         }
     }
     let candidates: Vec<(&Graph, &outputs::Entries)> = built

@@ -7,12 +7,12 @@
  * Computed in the URDF's link frames.
  * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 15/10/4 (recursive form; closed form would be 17/11/4)
- *   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
- *   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
+ *   inverse_dynamics: 15/10/4 (recursive form; closed form would be 15/11/4)
+ *   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
+ *   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
  *   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
- *   christoffel: 4/1/1 (recursive form; closed form would be 6/1/1)
- *   nonlinear_effects: 10/5/3 (closed form; recursive form would be 11/5/4)
+ *   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
+ *   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
@@ -132,17 +132,16 @@ void planar2r_inertia_matrix(const double q[2], double H[4])
 
 void planar2r_gravity(const double q[2], double hG[2])
 {
-    const double ang[2] = {q[0], q[0] + q[1]};
+    const double ang[2] = {q[0] + q[1], q[0]};
     double sn[2], cs[2];
     planar2r_trig(2, ang, sn, cs);
-    const double c1 = cs[0];
-    const double c12 = cs[1];
-    const double x0 = 0.2285714285714286 * c12;
-    const double x1 = c1 + x0;
-    const double x2 = 6.867000000000001 * x1;
-    const double x3 = 1.5696000000000003 * c12;
+    const double c12 = cs[0];
+    const double c1 = cs[1];
+    const double x0 = 1.5696000000000003 * c12;
+    const double x1 = 6.867000000000001 * c1;
+    const double x2 = x0 + x1;
     hG[0] = x2;
-    hG[1] = x3;
+    hG[1] = x0;
 }
 
 void planar2r_coriolis(const double q[2], const double dq[2], double n[2])
@@ -184,27 +183,25 @@ void planar2r_christoffel(const double q[2], const double dq[2], double C[4])
 
 void planar2r_nonlinear_effects(const double q[2], const double dq[2], double h[2])
 {
-    const double ang[4] = {q[1], q[0], q[0] + q[1], 0.0};
+    const double ang[4] = {q[1], q[0] + q[1], q[0], 0.0};
     double sn[4], cs[4];
     planar2r_trig(4, ang, sn, cs);
     const double s2 = sn[0];
-    const double c1 = cs[1];
-    const double c12 = cs[2];
-    const double x0 = 0.5 * dq[1];
-    const double x1 = dq[0] + x0;
-    const double x2 = x1 * s2;
+    const double c12 = cs[1];
+    const double c1 = cs[2];
+    const double x0 = 0.16000000000000003 * dq[0];
+    const double x1 = 0.08000000000000002 * dq[1];
+    const double x2 = x0 + x1;
     const double x3 = dq[1] * x2;
-    const double x4 = 0.2285714285714286 * c12;
-    const double x5 = c1 + x4;
-    const double x6 = dq[0] * dq[0];
-    const double x7 = s2 * x6;
-    const double x8 = 19.62 * c12;
-    const double x9 = 42.918749999999996 * x5;
-    const double x10 = x3 - x9;
-    const double x11 = 0.16000000000000003 * x10;
-    const double x12 = -x11;
-    const double x13 = x7 + x8;
-    const double x14 = 0.08000000000000002 * x13;
-    h[0] = x12;
-    h[1] = x14;
+    const double x4 = x3 * s2;
+    const double x5 = 1.5696000000000003 * c12;
+    const double x6 = 6.867000000000001 * c1;
+    const double x7 = x5 + x6;
+    const double x8 = x7 - x4;
+    const double x9 = dq[0] * s2;
+    const double x10 = dq[0] * x9;
+    const double x11 = 0.08000000000000002 * x10;
+    const double x12 = x5 + x11;
+    h[0] = x8;
+    h[1] = x12;
 }

@@ -6,12 +6,12 @@
 # Computed in the URDF's link frames.
 # Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
 # Operation counts (mul/add/trig; negation free; each sine and cosine once):
-#   inverse_dynamics: 15/10/4 (recursive form; closed form would be 17/11/4)
-#   inertia_matrix: 2/2/1 (recursive form; closed form would be 4/2/1)
-#   gravity: 3/2/2 (closed form; recursive form would be 4/2/4)
+#   inverse_dynamics: 15/10/4 (recursive form; closed form would be 15/11/4)
+#   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
+#   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
 #   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
-#   christoffel: 4/1/1 (recursive form; closed form would be 6/1/1)
-#   nonlinear_effects: 10/5/3 (closed form; recursive form would be 11/5/4)
+#   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
+#   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
 # trig: sines and cosines evaluated, one library call each.
 # Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
 
@@ -63,13 +63,12 @@ def inertia_matrix(q):
 
 
 def gravity(q):
-    c1 = math.cos(q[0])
     c12 = math.cos(q[0] + q[1])
-    x0 = 0.2285714285714286 * c12
-    x1 = c1 + x0
-    x2 = 6.867000000000001 * x1
-    x3 = 1.5696000000000003 * c12
-    return [x2, x3]
+    c1 = math.cos(q[0])
+    x0 = 1.5696000000000003 * c12
+    x1 = 6.867000000000001 * c1
+    x2 = x0 + x1
+    return [x2, x0]
 
 
 def coriolis(q, dq):
@@ -99,21 +98,19 @@ def christoffel(q, dq):
 
 def nonlinear_effects(q, dq):
     s2 = math.sin(q[1])
-    c1 = math.cos(q[0])
     c12 = math.cos(q[0] + q[1])
-    x0 = 0.5 * dq[1]
-    x1 = dq[0] + x0
-    x2 = x1 * s2
+    c1 = math.cos(q[0])
+    x0 = 0.16000000000000003 * dq[0]
+    x1 = 0.08000000000000002 * dq[1]
+    x2 = x0 + x1
     x3 = dq[1] * x2
-    x4 = 0.2285714285714286 * c12
-    x5 = c1 + x4
-    x6 = dq[0] * dq[0]
-    x7 = s2 * x6
-    x8 = 19.62 * c12
-    x9 = 42.918749999999996 * x5
-    x10 = x3 - x9
-    x11 = 0.16000000000000003 * x10
-    x12 = -x11
-    x13 = x7 + x8
-    x14 = 0.08000000000000002 * x13
-    return [x12, x14]
+    x4 = x3 * s2
+    x5 = 1.5696000000000003 * c12
+    x6 = 6.867000000000001 * c1
+    x7 = x5 + x6
+    x8 = x7 - x4
+    x9 = dq[0] * s2
+    x10 = dq[0] * x9
+    x11 = 0.08000000000000002 * x10
+    x12 = x5 + x11
+    return [x8, x12]
