@@ -797,21 +797,11 @@ fn assert_computes_its_recursion(m: &Model, o: Output, rng: &mut Rng) {
 
 #[test]
 fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
-    // the Stanford arm's H in the internal frames: some entries are cheaper closed than from the recursion
-    // (issue 13: the choice per part of an output); the mixed H is cheaper than both pure forms and computes
-    // what the recursion computes (both are checked against Pinocchio by check_reduce and by every exported
-    // language)
-    let urdf = project_fixture!("robots/stanford.urdf", "stanford").0;
-    let internal = Options {
-        frames: symdyn::model::Frames::Internal,
-        ..opts(false)
-    };
-    let m = reduce(
-        &generate_developed(urdf, &internal).unwrap(),
-        &Default::default(),
-    )
-    .unwrap();
-    let c = m.outputs.iter().find(|c| c.output == Output::H).unwrap();
+    // the stress tree's C: some entries are cheaper closed than from the recursion (issue 13: the choice per
+    // part of an output); the mixed C is cheaper than both pure forms and computes what the recursion computes
+    // (both are checked against Pinocchio by check_reduce and by every exported language)
+    let m = reduced_numeric(project_fixture!("tests/data/stress.urdf", "stress").0);
+    let c = m.outputs.iter().find(|c| c.output == Output::C).unwrap();
     assert_eq!(c.chosen, symdyn::reduce::Choice::Mixed, "{:?}", c.mixed);
     let (mixed, closed_entries) = c.mixed.clone().expect("the mixed form's cost");
     for pure in [c.closed.unwrap(), c.recursive.unwrap()] {
@@ -820,35 +810,53 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
             "mixed {mixed:?} against {pure:?}"
         );
     }
-    assert!(!closed_entries.is_empty() && closed_entries.len() < 36);
-    assert_computes_its_recursion(&m, Output::H, &mut Rng(0x4d49_5845));
+    let n = m.dof();
+    assert!(!closed_entries.is_empty() && closed_entries.len() < n * n);
+    assert_computes_its_recursion(&m, Output::C, &mut Rng(0x4d49_5845));
 }
 
-/// Issue 13's target for h_G on the 7-DOF arms: built level by level (`reduce::levels`: at each joint the
-/// coefficients of all entries in one basis, as the recursion carries gravity from frame to frame), the
-/// panda_arm's closed h_G costs no more than its recursion in mul and in add, is the form exported and computes
-/// what the recursion computes; the iiwa's is within one multiplication of it (the Horner rule alone: 55/21
-/// against 36/20).
+/// Issue 13's targets for H and h_G on the 7-DOF arms: built level by level (`reduce::levels`: at each joint the
+/// coefficients of all entries in one basis, as the recursion carries gravity and composite inertias from frame
+/// to frame) over each joint's own sine and cosine (`reduce::single_angles`: phase 3's c35 ties joints 3 and 5
+/// together), the iiwa's closed H costs less than its recursion in mul and in add and the panda_arm's closed
+/// h_G too; both are exported. The panda_arm's closed H costs fewer mul + add than its recursion (fewer mul,
+/// more add) and is exported; the iiwa's h_G is within one multiplication of its recursion (one addition
+/// less). Each computes what its recursion computes. (Horner rule alone: iiwa H 353/204, h_G 55/21; panda_arm
+/// H 1615/1108, h_G 98/41.)
 #[test]
-fn the_seven_dof_arms_closed_h_g_is_at_their_recursions() {
+fn the_seven_dof_arms_closed_h_and_h_g_are_at_their_recursions() {
     let mut rng = Rng(0x4847_3737);
-    for (name, slack) in [("panda_arm", 0), ("iiwa", 1)] {
-        let urdf = match name {
-            "panda_arm" => reference!("panda_arm").0,
-            _ => reference!("iiwa").0,
-        };
-        let m = reduced_numeric(urdf);
-        let c = m.outputs.iter().find(|c| c.output == Output::HG).unwrap();
+    let iiwa = reduced_numeric(reference!("iiwa").0);
+    let panda = reduced_numeric(reference!("panda_arm").0);
+    let out = |m: &Model, o: Output| {
+        let c = m.outputs.iter().find(|c| c.output == o).unwrap().clone();
         let (closed, rec) = (c.closed.unwrap(), c.recursive.unwrap());
+        (c.chosen, closed, rec)
+    };
+    for (name, m, o) in [
+        ("iiwa", &iiwa, Output::H),
+        ("panda_arm", &panda, Output::HG),
+    ] {
+        let (chosen, closed, rec) = out(m, o);
         assert!(
-            closed.mul <= rec.mul + slack && closed.add <= rec.add,
-            "{name}: closed h_G {closed:?} against the recursion's {rec:?}"
+            closed.mul <= rec.mul && closed.add <= rec.add,
+            "{name} {o:?}: closed {closed:?} against the recursion's {rec:?}"
         );
-        if slack == 0 {
-            assert_eq!(c.chosen, symdyn::reduce::Choice::Closed, "{name}");
-        }
-        assert_computes_its_recursion(&m, Output::HG, &mut rng);
+        assert_eq!(chosen, symdyn::reduce::Choice::Closed, "{name} {o:?}");
+        assert_computes_its_recursion(m, o, &mut rng);
     }
+    let (chosen, closed, rec) = out(&panda, Output::H);
+    assert!(
+        closed.mul <= rec.mul && closed.mul + closed.add <= rec.mul + rec.add,
+        "panda_arm H: closed {closed:?} against the recursion's {rec:?}"
+    );
+    assert_eq!(chosen, symdyn::reduce::Choice::Closed, "panda_arm H");
+    assert_computes_its_recursion(&panda, Output::H, &mut rng);
+    let (_, closed, rec) = out(&iiwa, Output::HG);
+    assert!(
+        closed.mul <= rec.mul + 1 && closed.add <= rec.add,
+        "iiwa h_G: closed {closed:?} against the recursion's {rec:?}"
+    );
 }
 
 /// Issue 13's targets for H and h_G: with the sub-sums its entries share computed once (`reduce::shared`: H22,

@@ -20,7 +20,7 @@ use crate::reduce::factor::Factorer;
 
 /// Above this many terms in an output the elimination is not tried (its cost grows with the basis times the
 /// coefficients; the iiwa's closed P has 3750 terms).
-const MAX_TERMS: usize = 40_000;
+const MAX_TERMS: usize = 20_000;
 
 /// Basis rows kept at most per level (a bound on the elimination's work).
 const MAX_BASIS: usize = 4000;
@@ -49,23 +49,32 @@ pub fn forms(
         })
         .collect();
     let mut out = Vec::new();
-    for level in [chain, &distal[..]] {
+    let singles = super::single_angles::rewrite(polys, symbols, MAX_TERMS, false);
+    let chains = super::single_angles::rewrite(polys, symbols, MAX_TERMS, true);
+    let written: Vec<&[Poly]> = std::iter::once(polys)
+        .chain(singles.as_deref())
+        .chain(chains.as_deref().filter(|c| Some(*c) != singles.as_deref()))
+        .collect();
+    for (written, level) in written
+        .iter()
+        .flat_map(|w| [(*w, chain), (*w, &distal[..])])
+    {
         let mut b = Builder {
             f: Factorer::new(symbols, limits),
             level,
             symbols,
         };
         b.f.priority = Some(chain);
-        let mut present: Vec<usize> = polys
+        let mut present: Vec<usize> = written
             .iter()
             .flat_map(|p| &p.terms)
             .flat_map(|(m, _)| m.factors().map(|(v, _)| level[v as usize]))
             .collect();
         present.sort_unstable_by(|a, b| b.cmp(a));
         present.dedup();
-        let nodes = b.solve(polys.to_vec(), &present);
+        let nodes = b.solve(written.to_vec(), &present);
         let graph = b.f.graph;
-        if computes(&graph, &nodes, polys, symbols.len()) {
+        if computes(&graph, &nodes, polys, symbols, dof) {
             out.push(crate::graph_opt::optimise(graph, nodes, symbols));
         }
     }
@@ -273,12 +282,27 @@ fn exact_unit(w: f64) -> f64 {
     }
 }
 
-/// Whether the graph's `nodes` compute `polys` at a few random values of the variables (as independent
-/// numbers: the build is exact polynomial algebra).
-fn computes(graph: &Graph, nodes: &[NodeId], polys: &[Poly], vars: usize) -> bool {
+/// Whether the graph's `nodes` compute `polys` at a few random states (sines and cosines of the angles at
+/// random joint positions: the single angles' form equals the polynomials only there).
+fn computes(
+    graph: &Graph,
+    nodes: &[NodeId],
+    polys: &[Poly],
+    symbols: &Symbols,
+    dof: usize,
+) -> bool {
+    let params = (0..symbols.len() as VarId)
+        .filter_map(|v| match *symbols.var(v) {
+            crate::expr::Var::Param(p) => Some(p as usize + 1),
+            _ => None,
+        })
+        .max()
+        .unwrap_or(0);
     let mut rng = crate::rng::SplitMix(0x5eed_1e7e);
+    let mut random = |n: usize| -> Vec<f64> { (0..n).map(|_| rng.range(-2.0, 2.0)).collect() };
     (0..3).all(|_| {
-        let x: Vec<f64> = (0..vars).map(|_| rng.range(-1.0, 1.0)).collect();
+        let (q, dq, ddq, p) = (random(dof), random(dof), random(dof), random(params));
+        let x = symbols.values(&q, &dq, &ddq, &p);
         let got = graph.eval(nodes, &x);
         polys.iter().zip(&got).all(|(p, g)| {
             let size: f64 = p.terms.iter().map(|(m, k)| (k * m.eval(&x)).abs()).sum();

@@ -9,6 +9,7 @@ pub mod levels;
 pub mod mixed;
 pub mod outputs;
 pub mod shared;
+pub mod single_angles;
 pub mod trig;
 
 use crate::develop::{Progress, Selection};
