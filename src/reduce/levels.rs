@@ -19,8 +19,8 @@ use crate::numeric::LINEAR_COMBINATION_TOL;
 use crate::reduce::factor::Factorer;
 
 /// Above this many terms in an output the elimination is not tried (its cost grows with the basis times the
-/// coefficients; the iiwa's closed P has 3750 terms).
-const MAX_TERMS: usize = 20_000;
+/// coefficients, and the single angles' forms more terms still; the iiwa's closed P has 3750 terms).
+const MAX_TERMS: usize = 10_000;
 
 /// Basis rows kept at most per level (a bound on the elimination's work).
 const MAX_BASIS: usize = 4000;
