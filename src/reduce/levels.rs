@@ -22,11 +22,16 @@ use crate::reduce::factor::Factorer;
 /// coefficients, and the single angles' forms more terms still; the iiwa's closed P has 3750 terms).
 const MAX_TERMS: usize = 10_000;
 
+/// Builds kept for the output's choice, the cheapest by this module's count (the choice refactors each again,
+/// counts only the entries it needs and can order them otherwise: the RX-90's C is 207/147 from the second).
+const KEPT: usize = 2;
+
 /// Basis rows kept at most per level (a bound on the elimination's work).
 const MAX_BASIS: usize = 4000;
 
 /// The output's entries (`polys`) built level by level in both orders of the positions (`chain`:
-/// `factor::chain_priority`, proximal joints outer; and distal joints outer).
+/// `factor::chain_priority`, proximal joints outer; and distal joints outer), as written and over single angles:
+/// the `KEPT` cheapest of these builds that compute them.
 pub fn forms(
     polys: &[Poly],
     symbols: &Symbols,
@@ -35,7 +40,7 @@ pub fn forms(
     dof: usize,
 ) -> Vec<(Graph, Vec<NodeId>)> {
     let total: usize = polys.iter().map(|p| p.terms.len()).sum();
-    if total > MAX_TERMS || total == 0 {
+    if total > MAX_TERMS || total == 0 || limits.past_deadline() {
         return Vec::new();
     }
     let distal: Vec<usize> = chain
@@ -73,12 +78,17 @@ pub fn forms(
         present.sort_unstable_by(|a, b| b.cmp(a));
         present.dedup();
         let nodes = b.solve(written.to_vec(), &present);
-        let graph = b.f.graph;
-        if computes(&graph, &nodes, polys, symbols, dof) {
-            out.push(crate::graph_opt::optimise(graph, nodes, symbols));
-        }
+        let (graph, nodes) = crate::graph_opt::optimise(b.f.graph, nodes, symbols);
+        let c = graph.counts(&nodes, symbols);
+        out.push(((c.mul + c.add, c.mul), graph, nodes));
     }
-    out
+    // the cheapest that compute the entries (each build costs the output's choice a refactoring)
+    out.sort_by_key(|b| b.0);
+    out.into_iter()
+        .filter(|(_, g, nodes)| computes(g, nodes, polys, symbols, dof))
+        .take(KEPT)
+        .map(|(_, g, nodes)| (g, nodes))
+        .collect()
 }
 
 /// A monomial's factors, (variable, degree).
@@ -342,7 +352,11 @@ mod tests {
         let chain = crate::reduce::factor::chain_priority(&symbols, n);
         let polys = vec![x, y];
         let builds = forms(&polys, &symbols, &Limits::default(), &chain, n);
-        assert_eq!(builds.len(), 2, "both orders build and compute the entries");
+        assert_eq!(
+            builds.len(),
+            KEPT,
+            "the cheapest builds compute the entries"
+        );
         let cheapest = builds
             .iter()
             .map(|(g, nodes)| g.counts(nodes, &symbols))

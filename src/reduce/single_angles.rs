@@ -232,6 +232,13 @@ fn sum(a: &[(Mono, f64)], b: &[(Mono, f64)], sign: f64) -> Sum {
 fn canonical(terms: &[(Mono, f64)], singles: &Singles) -> Sum {
     let mut acc: Terms = FxHashMap::default();
     for (m, k) in terms {
+        if !m
+            .factors()
+            .any(|(v, d)| d >= 2 && singles.cos_to_sin.contains_key(&v))
+        {
+            add(&mut acc, m.clone(), *k);
+            continue;
+        }
         let mut prod: Sum = vec![(Mono::one(), *k)];
         for (v, d) in m.factors() {
             match singles.cos_to_sin.get(&v) {
