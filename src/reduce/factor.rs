@@ -53,7 +53,8 @@ impl<'a> Factorer<'a> {
         acc
     }
 
-    fn monomial(&mut self, m: &Mono) -> NodeId {
+    /// A node computing the monomial `m` (x^d as d - 1 multiplications).
+    pub fn monomial(&mut self, m: &Mono) -> NodeId {
         let mut acc = self.graph.constant(1.0);
         for (v, d) in m.factors() {
             let p = self.power(v, d);

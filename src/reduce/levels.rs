@@ -67,7 +67,6 @@ pub fn forms(
         let mut b = Builder {
             f: Factorer::new(symbols, limits),
             level,
-            symbols,
         };
         b.f.priority = Some(chain);
         let mut present: Vec<usize> = written
@@ -97,7 +96,6 @@ type Factors = Vec<(VarId, u32)>;
 struct Builder<'a> {
     f: Factorer<'a>,
     level: &'a [usize],
-    symbols: &'a Symbols,
 }
 
 /// How a coefficient is computed from the next level's targets.
@@ -174,7 +172,7 @@ impl Builder<'_> {
                     .iter()
                     .map(|(outer, c, k)| {
                         let (n, s) = self.scaled(coef_nodes[*c], *k);
-                        let m = self.monomial(outer);
+                        let m = self.f.monomial(outer);
                         (self.f.graph.mul(m, n), s)
                     })
                     .collect();
@@ -190,17 +188,6 @@ impl Builder<'_> {
         }
         let c = self.f.graph.constant(w.abs());
         (self.f.graph.mul(c, node), w.signum())
-    }
-
-    fn monomial(&mut self, m: &Mono) -> NodeId {
-        let mut acc = self.f.graph.constant(1.0);
-        for (v, d) in m.factors() {
-            let x = self.f.graph.var(v, self.symbols);
-            for _ in 0..d {
-                acc = self.f.graph.mul(acc, x);
-            }
-        }
-        acc
     }
 }
 
@@ -223,19 +210,17 @@ fn basis(coefs: &[Poly]) -> (Vec<Repr>, Vec<Poly>) {
         }
         // reduce: rows in their order (each row is zero in the pivots before it)
         let mut of: FxHashMap<usize, f64> = FxHashMap::default();
-        if !rows.is_empty() {
-            for row in &rows {
-                let Some(&x) = v.get(&row.pivot) else {
-                    continue;
-                };
-                let f = x / row.value;
-                for &(col, val) in &row.entries {
-                    *v.entry(col).or_insert(0.0) -= f * val;
-                }
-                v.remove(&row.pivot);
-                for &(t, w) in &row.of {
-                    *of.entry(t).or_insert(0.0) += f * w;
-                }
+        for row in &rows {
+            let Some(&x) = v.get(&row.pivot) else {
+                continue;
+            };
+            let f = x / row.value;
+            for &(col, val) in &row.entries {
+                *v.entry(col).or_insert(0.0) -= f * val;
+            }
+            v.remove(&row.pivot);
+            for &(t, w) in &row.of {
+                *of.entry(t).or_insert(0.0) += f * w;
             }
         }
         v.retain(|_, x| x.abs() > LINEAR_COMBINATION_TOL * scale);

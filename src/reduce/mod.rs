@@ -175,7 +175,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             .collect();
         built.push((graph, roots[..n_expr].to_vec(), closed_nodes));
     }
-    // each output's entries sharing their sub-sums, in graphs of their own (`shared`)
+    // each output's entries in graphs of their own: sharing their sub-sums (`shared`), level by level (`levels`)
     let mut shared: Vec<(Graph, outputs::Entries)> = Vec::new();
     for (o, polys) in &closed {
         if alternatives {

@@ -5,8 +5,9 @@
 //! the recursion shares. An angle sum_j m_j q_j + delta is written over theta_j = q_j + offset_j, the model's
 //! single angle of joint j, by the sum formulas; an angle with a multiplier that is not a small integer, or a
 //! joint without a single angle among the model's variables, stays a variable of its own. Exact algebra: like
-//! terms are united, and a sum that cancels to rounding (`CANCEL_TOL` of its largest contribution) is dropped,
-//! not tallied (the result is a candidate form, checked at random states before it competes).
+//! terms are united, and a sum that cancels to rounding (`CANCEL_TOL` of its largest contribution) is dropped;
+//! neither that nor a right angle snapped is tallied (the result is a candidate form, checked at random states
+//! before it competes).
 
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::symbols::exact_cos;
@@ -28,6 +29,8 @@ struct Singles {
     by_dof: FxHashMap<u16, (VarId, VarId, f64)>,
     /// the cosine variable of each single angle and its sine
     cos_to_sin: FxHashMap<VarId, VarId>,
+    /// the sine and cosine variables of the single angles
+    vars: FxHashMap<VarId, ()>,
 }
 
 fn singles(symbols: &Symbols) -> Singles {
@@ -46,6 +49,7 @@ fn singles(symbols: &Symbols) -> Singles {
     }
     let mut by_dof = FxHashMap::default();
     let mut cos_to_sin = FxHashMap::default();
+    let mut vars = FxHashMap::default();
     let mut angles: Vec<u32> = sin_of.keys().copied().collect();
     angles.sort_unstable();
     for a in angles {
@@ -57,10 +61,16 @@ fn singles(symbols: &Symbols) -> Singles {
             if let std::collections::hash_map::Entry::Vacant(e) = by_dof.entry(dof) {
                 e.insert((s, c, angle.offset));
                 cos_to_sin.insert(c, s);
+                vars.insert(s, ());
+                vars.insert(c, ());
             }
         }
     }
-    Singles { by_dof, cos_to_sin }
+    Singles {
+        by_dof,
+        cos_to_sin,
+        vars,
+    }
 }
 
 /// The polynomials over the single angles, or `None` when nothing would change or the result would have more
@@ -78,10 +88,7 @@ pub fn rewrite(
         let Some((a, sine)) = symbols.trig_of(v) else {
             continue;
         };
-        if singles.cos_to_sin.contains_key(&v) || singles.cos_to_sin.values().any(|&s| s == v) {
-            continue;
-        }
-        if keep_chains && is_chain(symbols, a) {
+        if singles.vars.contains_key(&v) || (keep_chains && is_chain(symbols, a)) {
             continue;
         }
         if let Some((s, c)) = sum_formula(symbols, a, &singles) {
@@ -154,8 +161,11 @@ fn sum_formula(symbols: &Symbols, a: u32, singles: &Singles) -> Option<(Sum, Sum
         delta -= m * off;
         parts.push((s, c, m as i64));
     }
-    let mut sin: Sum = constant(exact_sin(delta));
-    let mut cos: Sum = constant(exact_cos(delta));
+    // delta is rounding away from a right angle where the offsets are right angles: exact_sin snaps it, and
+    // counts that; a candidate form's snaps are not the model's (the form is checked at random states)
+    let ((sd, cd), _) = crate::numeric::tallied(|| (exact_sin(delta), exact_cos(delta)));
+    let mut sin: Sum = constant(sd);
+    let mut cos: Sum = constant(cd);
     for (s, c, m) in parts {
         let (sm, cm) = multiple(s, c, m, singles);
         let new_sin = sum(&multiply(&sin, &cm), &multiply(&cos, &sm), 1.0);
@@ -280,22 +290,14 @@ mod tests {
     #[test]
     fn compound_angles_are_written_over_each_joints_own_angle() {
         let mut sy = Symbols::default();
-        let (s1, c1) = (
-            var(sy.sin(Angle::joint(1, 1.0, 0.0))),
-            var(sy.cos(Angle::joint(1, 1.0, 0.0))),
-        );
-        let (s2, c2) = (
-            var(sy.sin(Angle::joint(2, 1.0, 0.2))),
-            var(sy.cos(Angle::joint(2, 1.0, 0.2))),
-        );
-        let (s3, c3) = (
-            var(sy.sin(Angle::joint(3, 1.0, 0.0))),
-            var(sy.cos(Angle::joint(3, 1.0, 0.0))),
-        );
-        let (s5, c5) = (
-            var(sy.sin(Angle::joint(5, 1.0, 0.0))),
-            var(sy.cos(Angle::joint(5, 1.0, 0.0))),
-        );
+        let mut single = |dof: u16, offset: f64| {
+            let a = Angle::joint(dof, 1.0, offset);
+            (var(sy.sin(a.clone())), var(sy.cos(a)))
+        };
+        let (s1, c1) = single(1, 0.0);
+        let (s2, c2) = single(2, 0.2);
+        let (s3, c3) = single(3, 0.0);
+        let (s5, c5) = single(5, 0.0);
         let c35 = var(sy.cos(Angle {
             terms: vec![(3, 1.0), (5, 1.0)],
             offset: 0.0,
