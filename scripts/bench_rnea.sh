@@ -9,7 +9,9 @@
 # median taken, default 7), SYMDYN_BENCH_NO_BUILD=1 (don't `cargo build --release`), G1_MAX_ADDENDS (default
 # 500000, symdyn's default budget: try the g1 closed form with that budget; 0 skips the attempt),
 # BENCH_BASELINE=path/to/another/symdyn (its C for each robot timed in the same runs, e.g. a build of an older
-# commit: the table gains its ns/call and the speed-up of this symdyn's code over it).
+# commit: the table gains its ns/call and the speed-up of this symdyn's code over it), BENCH_ARITHMETIC=1 (the
+# baseline is this symdyn's C with its sine-and-cosine kernel call replaced by copies of the angles: the time of
+# the arithmetic alone, so "this vs base" is the arithmetic's share; its tau is not the model's).
 # Idempotent: the venv (scripts/pyenv.sh) and pip packages are installed once, the Pinocchio object is rebuilt
 # only when bench/pin_rnea.cpp changes, the generated C only when the symdyn binary or the URDF changes.
 # Work files: target/bench-rnea/.
@@ -128,7 +130,17 @@ for entry in "${ROBOTS[@]}"; do
         [ -n "$fn" ] && [ -n "$dof" ] || { log "$name: cannot read the entry point from $h"; exit 1; }
         gcc -O2 -c "$c" -o "$dir/symdyn.o"
         base=()
-        if [ -n "${BENCH_BASELINE:-}" ]; then
+        if [ "${BENCH_ARITHMETIC:-0}" = 1 ]; then
+            # the same C without the kernel: `P_trig(N, ang, sn, cs);` becomes copies of the angles
+            mkdir -p "$dir/baseline"
+            sed -E 's/^( +)([A-Za-z0-9_]+_trig)\(([0-9]+), ang, sn, cs\);$/\1for (int i_ = 0; i_ < \3; i_++) { sn[i_] = ang[i_]; cs[i_] = ang[i_]; }/' \
+                "$c" > "$dir/baseline/$name.c"
+            grep -q 'sn\[i_\] = ang\[i_\]' "$dir/baseline/$name.c" || { log "$name: no kernel call to replace"; exit 1; }
+            cp "$h" "$dir/baseline/"
+            gcc -O2 -c "$dir/baseline/$name.c" -o "$dir/baseline/base.o"
+            objcopy --redefine-sym "$fn=symdyn_baseline_fn" "$dir/baseline/base.o"
+            base=(-DSYMDYN_BASE_FN=symdyn_baseline_fn)
+        elif [ -n "${BENCH_BASELINE:-}" ]; then
             # the same robot's C from the other symdyn, its entry point renamed
             mkdir -p "$dir/baseline"
             "$BENCH_BASELINE" export "$urdf" --lang c --outputs P -o "$dir/baseline/$name.c" > "$dir/baseline/export.log" 2>&1
@@ -167,8 +179,11 @@ print("%.3g" % max(abs(a - b) for a, b in zip(g, p)))')
         fi
     fi
     b=$(grep '^BASELINE ' "$dir/bench.out" || true)
-    [ -n "$b" ] && line="$line base:$(echo "$b" | awk '{print $3}')" \
-        && NOTES+=("$name: baseline C vs this C: max |tau diff| $(echo "$b" | awk '{print $4}')")
+    if [ -n "$b" ]; then
+        line="$line base:$(echo "$b" | awk '{print $3}')"
+        [ "${BENCH_ARITHMETIC:-0}" = 1 ] \
+            || NOTES+=("$name: baseline C vs this C: max |tau diff| $(echo "$b" | awk '{print $4}')")
+    fi
     RESULTS+=("$line")
 done
 
@@ -176,10 +191,11 @@ done
 echo
 echo "Inverse dynamics, ns per call (median of $RUNS runs of $ITERS calls; g1 $((ITERS / 4)); $(nproc) cores, $(uname -m); load average at start $LOAD0, at end $(cut -d' ' -f1-3 /proc/loadavg))"
 echo "symdyn: generated C, gcc -O2 ($(gcc -dumpfullversion)); Pinocchio: pin $("$PY" -c 'import pinocchio; print(pinocchio.__version__)') rnea from libpinocchio_default, driver g++ -O3"
-printf '%s\n' "${RESULTS[@]}" | awk -v withbase="${BENCH_BASELINE:+1}" '
+printf '%s\n' "${RESULTS[@]}" | awk -v withbase="${BENCH_BASELINE:+1}" -v arith="${BENCH_ARITHMETIC:-0}" '
 BEGIN {
     printf "%-10s %4s %16s %18s %9s %15s", "robot", "DOF", "symdyn C ns/call", "Pinocchio ns/call", "speed-up", "max |tau diff|"
-    if (withbase) printf " %18s %14s %14s", "baseline ns/call", "base speed-up", "this vs base"
+    if (arith) printf " %18s %14s", "arithmetic ns/call", "its share"
+    else if (withbase) printf " %18s %14s %14s", "baseline ns/call", "base speed-up", "this vs base"
     printf "\n"
 }
 {
@@ -187,7 +203,10 @@ BEGIN {
     for (i = 7; i <= NF; i++) if ($i ~ /^base:/) base = substr($i, 6)
     if (sym == "-") { su = "-"; if ($7 ~ /^graph:/) d = "-" } else su = sprintf("%.2fx", pin / sym)
     printf "%-10s %4s %16s %18s %9s %15s", $2, $3, sym, pin, su, d
-    if (withbase) {
+    if (arith) {
+        if (base == "-" || sym == "-") printf " %18s %14s", "-", "-"
+        else printf " %18s %14s", base, sprintf("%.0f %%", 100 * base / sym)
+    } else if (withbase) {
         if (base == "-" || sym == "-") printf " %18s %14s %14s", "-", "-", "-"
         else printf " %18s %14s %14s", base, sprintf("%.2fx", pin / base), sprintf("%.2fx", base / sym)
     }

@@ -645,6 +645,19 @@ fn output_names() -> Vec<&'static str> {
 #[wasm_bindgen(js_name = Model)]
 pub struct JsModel {
     inner: model::Model,
+    /// What `exportModel` writes from (`export::prepared`: an unreduced model's competing closed forms
+    /// developed and reduced), kept so that the page's nine targets pay for it once; dropped when the model
+    /// changes (`develop`, `trace`).
+    prepared: std::cell::OnceCell<model::Model>,
+}
+
+impl JsModel {
+    fn new(inner: model::Model) -> JsModel {
+        JsModel {
+            inner,
+            prepared: Default::default(),
+        }
+    }
 }
 
 fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
@@ -806,9 +819,7 @@ pub fn generate(
     let mut cb = Progress::new(F, on_progress)?;
     let text = urdf_text.as_string().unwrap_or_default();
     let r = model::generate_with_progress(&text, &opts, &mut |p, a, b| cb.report(p, a, b));
-    Ok(JsModel {
-        inner: cb.finish(r)?,
-    })
+    Ok(JsModel::new(cb.finish(r)?))
 }
 
 /// The names in a `develop` list: output names (P, H, hG, n, C, h) or expression names of the model.
@@ -898,9 +909,7 @@ pub fn reduce(
     };
     let mut cb = Progress::new(F, on_progress)?;
     let r = reduce::reduce_with_progress(&model.inner, &ro, &mut |p, a, b| cb.report(p, a, b));
-    Ok(JsModel {
-        inner: cb.finish(r)?,
-    })
+    Ok(JsModel::new(cb.finish(r)?))
 }
 
 /// The model as source text in a target language: code of the chosen form of each output (functions
@@ -961,7 +970,16 @@ pub fn export_model(
         let m = crate::identification::in_base_parameters(&model.inner).map_err(core_err(F))?;
         return export::export(&m, t, &eo).map_err(core_err(F));
     }
-    export::export(&model.inner, t, &eo).map_err(core_err(F))
+    let prepared = match model.prepared.get() {
+        Some(m) => m,
+        None => {
+            let m = export::prepared(&model.inner)
+                .map_err(core_err(F))?
+                .into_owned();
+            model.prepared.get_or_init(|| m)
+        }
+    };
+    export::export(prepared, t, &eo).map_err(core_err(F))
 }
 
 #[derive(Serialize)]
@@ -1202,6 +1220,7 @@ impl JsModel {
         const F: &str = "Model.develop";
         let (name, kind, index) = expression_arg(F, &self.inner, &name)?;
         let mut cb = Progress::new(F, on_progress)?;
+        self.prepared.take();
         let m = &mut self.inner;
         let r = m
             .develop_expression(&name, &mut |p, a, b| cb.report(p, a, b))
@@ -1481,6 +1500,7 @@ impl JsModel {
     ) -> Result<JsValue, JsValue> {
         const F: &str = "Model.trace";
         let name = string_arg(F, "name", &name, "an expression name")?;
+        self.prepared.take();
         let t = crate::export::trace::trace(&mut self.inner, &name).map_err(core_err(F))?;
         to_js(&t)
     }

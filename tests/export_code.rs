@@ -42,6 +42,27 @@ fn build_with(
     Case { label, model, fx }
 }
 
+/// What `symdyn export` writes (no `reduce` first: `export::prepared` develops the closed forms that compete,
+/// h_G and H, under their budgets): for the re-framed robots (tests/data/reframed, every link frame turned about
+/// its joint axis and shifted along it), whose joint-space dynamics are the original's, so the original's
+/// Pinocchio fixture is the truth.
+fn unreduced(label: &'static str, urdf: &str, fx: common::Fixture) -> Case {
+    let model = generate(urdf, &Options::default()).expect("generate");
+    assert_eq!(model.dof_names(), fx.dof_names, "{label}: DOF order");
+    Case { label, model, fx }
+}
+
+macro_rules! reframed {
+    ($n:literal) => {
+        include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/data/reframed/",
+            $n,
+            ".urdf"
+        ))
+    };
+}
+
 /// The robots every language is checked on (built once per test binary).
 fn cases() -> &'static [Case] {
     static CASES: OnceLock<Vec<Case>> = OnceLock::new();
@@ -55,6 +76,8 @@ fn cases() -> &'static [Case] {
         let (u7, f7) = project_fixture!("robots/puma560.urdf", "puma560");
         let (u8, f8) = reference!("ur5");
         let (u9, f9) = project_fixture!("robots/puma560.urdf", "puma560");
+        let (_, f10) = project_fixture!("robots/puma560.urdf", "puma560");
+        let (_, f11) = reference!("iiwa");
         vec![
             build("ur5", u1, f1, false),
             build("panda_arm", u2, f2, false),
@@ -66,6 +89,8 @@ fn cases() -> &'static [Case] {
             build_with("puma560_symbolic_base", u7, f7, true, true),
             build_with("ur5_symbolic_base", u8, f8, true, true),
             build_with("puma560_base", u9, f9, false, true),
+            unreduced("puma560_reframed", reframed!("puma560"), f10),
+            unreduced("iiwa_reframed", reframed!("iiwa"), f11),
         ]
     })
 }
@@ -436,6 +461,53 @@ fn matlab_code_runs_in_octave_and_matches_fixtures() {
             &format!("octave {}", c.label),
         );
         check_printed(c, "MATLAB", &out);
+    }
+}
+
+/// What `symdyn export` writes without `reduce` first: H closed where its closed form is cheaper than the
+/// CRBA (`export::prepared` develops it under a budget tied to the recursion's cost), the recursion where it is
+/// not; the numbers are the header's (checked against the code by `c_header_counts_match_the_code`, the closed
+/// H against Pinocchio by every language on the re-framed cases).
+#[test]
+fn the_default_export_writes_the_cheaper_form_of_h() {
+    for (name, urdf) in [
+        ("ur5", reference!("ur5").0),
+        ("iiwa", reference!("iiwa").0),
+        (
+            "puma560",
+            project_fixture!("robots/puma560.urdf", "puma560").0,
+        ),
+    ] {
+        let m = generate(urdf, &Options::default()).expect("generate");
+        let src = code(&m, Target::C);
+        let line = src
+            .lines()
+            .find(|l| l.starts_with(" *   inertia_matrix: "))
+            .expect("a count line for H");
+        let nums = |s: &str| -> Vec<usize> {
+            s.split('/')
+                .map(|x| {
+                    x.trim_matches(|c: char| !c.is_ascii_digit())
+                        .parse()
+                        .unwrap()
+                })
+                .collect()
+        };
+        let rest = line.split("(closed form; recursive form would be ").nth(1);
+        let rest = rest.unwrap_or_else(|| panic!("{name}: H closed in the default export: {line}"));
+        let closed = nums(
+            line.split(": ")
+                .nth(1)
+                .unwrap()
+                .split_whitespace()
+                .next()
+                .unwrap(),
+        );
+        let rec = nums(rest.split([';', ')']).next().unwrap());
+        assert!(
+            closed[0] <= rec[0] && closed[1] <= rec[1],
+            "{name}: closed H {closed:?} against the recursion's {rec:?}"
+        );
     }
 }
 

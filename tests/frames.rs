@@ -78,6 +78,12 @@ fn counts(code: &str, function: &str) -> (usize, usize) {
     (nums[0], nums[1])
 }
 
+/// Whether the exported H is its closed form (the header says which).
+fn closed_h(code: &str) -> bool {
+    code.lines()
+        .any(|l| l.starts_with(" *   inertia_matrix: ") && l.contains("(closed form"))
+}
+
 fn exported(urdf: &str, frames: Frames) -> String {
     let m = generate(urdf, &options(frames)).expect("generates");
     export(&m, Target::C, &ExportOptions::default()).expect("exports")
@@ -96,12 +102,49 @@ fn reframed_robots_cost_at_most_ten_percent_more() {
                 rm as f64 <= 1.1 * om as f64 && ra as f64 <= 1.1 * oa as f64,
                 "{name} {f}: re-framed {rm}/{ra} against the original's {om}/{oa}"
             );
-            // the re-framing is not harmless by itself: in its URDF frames the same robot costs far more
+            // the re-framing is not harmless by itself: in its URDF frames the same robot's recursion costs far
+            // more (H's closed form, where it is the one exported, is the same in any frames)
+            if f == "inertia_matrix" && closed_h(&b) {
+                continue;
+            }
             let (um, ua) = counts(&in_urdf_frames, f);
             assert!(
                 (um + ua) as f64 > 1.25 * (rm + ra) as f64,
                 "{name} {f}: in the re-framed URDF's own frames {um}/{ua}, internal {rm}/{ra}"
             );
+        }
+    }
+}
+
+/// Symbolic models: with parameters that do not depend on the URDF's frames (the base parameters, or the internal
+/// frames' own with `--internal-parameters`) the re-framed robots cost what the originals cost, within 10%. (In
+/// the URDF frames' parameters, the default, each function first turns them into the internal frames': a
+/// constant linear map whose cost is the re-framing's, +40% on the PUMA's P; README "Internal frames".)
+#[test]
+fn symbolic_reframed_robots_cost_at_most_ten_percent_more_in_frame_free_parameters() {
+    for (name, original, reframed, _) in robots() {
+        for (mode, base_params, internal_parameters) in
+            [("base parameters", true, false), ("internal", false, true)]
+        {
+            let o = Options {
+                symbolic: true,
+                base_params,
+                internal_parameters,
+                ..Options::default()
+            };
+            let code = |urdf| {
+                let m = generate(urdf, &o).expect("generates");
+                export(&m, Target::C, &ExportOptions::default()).expect("exports")
+            };
+            let (a, b) = (code(original), code(reframed));
+            for f in ["inverse_dynamics", "inertia_matrix"] {
+                let (om, oa) = counts(&a, f);
+                let (rm, ra) = counts(&b, f);
+                assert!(
+                    rm as f64 <= 1.1 * om as f64 && ra as f64 <= 1.1 * oa as f64,
+                    "{name} symbolic, {mode}, {f}: re-framed {rm}/{ra} against the original's {om}/{oa}"
+                );
+            }
         }
     }
 }
@@ -214,6 +257,52 @@ fn the_parameter_map_takes_any_urdf_parameters_to_the_internal_frames() {
             code.contains("about symdyn's internal frames"),
             "{name}: header says which"
         );
-        assert!(code.contains("_urdf"), "{name}: header lists the map");
+        // the map as the header prints it (12 digits), applied to theta, gives the same dynamics
+        let names: Vec<String> = (1..=internal.robot.bodies.len())
+            .flat_map(|k| {
+                ["XX", "XY", "XZ", "YY", "YZ", "ZZ", "MX", "MY", "MZ", "M"]
+                    .map(|p| format!("{p}{k}"))
+            })
+            .collect();
+        let printed = printed_map(&code, &names);
+        assert!(!printed.is_empty(), "{name}: header lists the map");
+        let mut from_header = theta.clone();
+        for (i, row) in &printed {
+            from_header[*i] = row.iter().map(|(j, w)| w * theta[*j]).sum();
+        }
+        let c = internal.eval(&s, Some(&from_header), Form::Graph).unwrap();
+        for i in 0..a.tau.len() {
+            assert!(
+                (a.tau[i] - c.tau[i]).abs() <= 1e-9 * scale,
+                "{name} tau[{i}] with the header's map: {} against {}",
+                a.tau[i],
+                c.tau[i]
+            );
+        }
     }
+}
+
+/// The header's map lines ` *   XX1 = 0.12 XX1_urdf + -0.67 XY1_urdf ...`: (parameter index, [(index, weight)]).
+fn printed_map(code: &str, names: &[String]) -> Vec<(usize, Vec<(usize, f64)>)> {
+    let index = |n: &str| names.iter().position(|x| x == n);
+    code.lines()
+        .filter_map(|l| l.strip_prefix(" *   "))
+        .filter(|l| l.contains("_urdf"))
+        .map(|l| {
+            let (lhs, rhs) = l.split_once(" = ").expect("a map line has =");
+            let i = index(lhs).unwrap_or_else(|| panic!("{lhs} is a parameter"));
+            let row = rhs
+                .split(" + ")
+                .map(|t| {
+                    let (w, v) = t.split_once(' ').expect("weight and parameter");
+                    let v = v.strip_suffix("_urdf").expect("a URDF frames' parameter");
+                    (
+                        index(v).expect("a parameter"),
+                        w.parse::<f64>().expect("a weight"),
+                    )
+                })
+                .collect();
+            (i, row)
+        })
+        .collect()
 }

@@ -102,38 +102,42 @@ impl Default for ExportOptions {
     }
 }
 
-/// The model as text in `target`: code from each output's chosen form (the recursion, or the closed form
-/// where `reduce` found it cheaper); LaTeX from the expressions developed so far.
-pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<String> {
-    let model: Cow<Model> = if model.reduction.is_some() {
-        Cow::Borrowed(model)
+/// The model as export writes it: a reduced model as it is; otherwise its recursions (a graph-only model has
+/// none yet) with the closed forms that are cheap to develop competing (h_G and H, each under a budget tied to
+/// its recursion's cost: the ur5's closed H is 45/30 mul/add against the CRBA's 83/65), reduced, so that every
+/// caller of an unreduced model gets the same code. Callers that export several targets keep this once.
+pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
+    if model.reduction.is_some() {
+        return Ok(Cow::Borrowed(model));
+    }
+    let mut m = model.clone();
+    if m.outputs.is_empty() {
+        m.outputs = m.recursive_forms();
+    }
+    let competing: &[Output] = if m.closure.is_some() {
+        &[Output::HG, Output::H, Output::B]
     } else {
-        // not reduced: the recursions (a graph-only model has none yet), with the closed forms that are cheap
-        // to develop competing (h_G, under a budget tied to its recursion's cost), so that every caller of an
-        // unreduced model gets the same code
-        let mut m = model.clone();
-        if m.outputs.is_empty() {
-            m.outputs = m.recursive_forms();
-        }
-        let competing: &[Output] = if m.closure.is_some() {
-            &[Output::HG, Output::B]
-        } else {
-            &[Output::HG]
-        };
-        m.develop_competitive(competing, &mut |_, _, _| true)?;
-        Cow::Owned(crate::reduce::reduce(
-            &m,
-            &crate::reduce::ReduceOptions {
-                develop: crate::develop::Selection::None,
-                ..Default::default()
-            },
-        )?)
+        &[Output::HG, Output::H]
     };
+    m.develop_competitive(competing, &mut |_, _, _| true)?;
+    Ok(Cow::Owned(crate::reduce::reduce(
+        &m,
+        &crate::reduce::ReduceOptions {
+            develop: crate::develop::Selection::None,
+            ..Default::default()
+        },
+    )?))
+}
+
+/// The model as text in `target`: code from each output's chosen form (the recursion, or the closed form
+/// where `reduce` found it cheaper); LaTeX from the expressions developed so far (`prepared`).
+pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<String> {
     if options.outputs.is_empty() && target != Target::Latex {
         return Err(Error::Argument(
             "export: no outputs selected (choose from P, H, hG, n, C, h)".into(),
         ));
     }
+    let model = prepared(model)?;
     let mut outputs: Vec<Output> = Vec::new();
     let mut wanted = options.outputs.clone();
     // by default a closed chain also exports its closure (B, phi, J, the closed-chain inverse dynamics)
