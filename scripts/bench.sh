@@ -32,6 +32,15 @@ CASES=(
     "rx90 sym|rx90|--symbolic|344/284; 343/300|-|-"
     "ur5 num|tests/data/reference/urdf/ur5.urdf||-|-|-"
     "panda_arm num|tests/data/reference/urdf/panda_arm.urdf||-|-|-"
+    "iiwa num|tests/data/reference/urdf/iiwa.urdf||-|-|-"
+    # the same robots with every link frame turned about its joint axis and shifted along it (issue 13)
+    "puma560 rf num|tests/data/reframed/puma560.urdf||-|-|-"
+    "ur5 rf num|tests/data/reframed/ur5.urdf||-|-|-"
+    "panda_arm rf num|tests/data/reframed/panda_arm.urdf||-|-|-"
+    "iiwa rf num|tests/data/reframed/iiwa.urdf||-|-|-"
+    "puma560 rf sym|tests/data/reframed/puma560.urdf|--symbolic|-|-|-"
+    "puma560 base|puma560|--symbolic --base-params|-|-|-"
+    "puma560 rf base|tests/data/reframed/puma560.urdf|--symbolic --base-params|-|-|-"
 )
 
 now_ns() { date +%s%N; }
@@ -39,7 +48,7 @@ now_ns() { date +%s%N; }
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 
-printf '%-14s %9s %7s %9s %12s %12s %12s %-18s %-18s %-18s %7s\n' \
+printf '%-17s %9s %7s %9s %12s %12s %12s %-18s %-18s %-18s %7s\n' \
     "robot/mode" developed trig "NE" "P" "H" "hG+n" "ref P" "ref H" "ref hG+C" "time s"
 printf '%s\n' "$(printf '%.0s-' {1..160})"
 for c in "${CASES[@]}"; do
@@ -67,7 +76,7 @@ def fmt(name):
     return f"{f} {c['mul']}/{c['add']}"
 hgn = fmt("h")  # h = n + h_G in one function (P at q'' = 0)
 ne = d["newton_euler"]
-print(f"{id_:<14} {phase['developed']['addends']:>9} {phase['trig']['addends']:>7} "
+print(f"{id_:<17} {phase['developed']['addends']:>9} {phase['trig']['addends']:>7} "
       f"{str(ne['mul']) + '/' + str(ne['add']):>9} {fmt('P'):>12} {fmt('H'):>12} {hgn:>12} "
       f"{refp:<18} {refh:<18} {refg:<18} {int(ms) / 1000:>7.2f}")
 EOF
@@ -75,4 +84,5 @@ done
 echo
 echo "forms: c = closed (reduced expressions, factored), r = recursive (customised Newton-Euler)."
 echo "ref: SymPyBotics; OpenSYMORO (PUMA 560 in modified DH). Stanford: one published figure per mode."
+echo "rf: tests/data/reframed (every link frame turned about its joint axis and shifted along it); base: symbolic in base parameters."
 echo "time: median of $RUNS runs of 'symdyn stats ROBOT [--symbolic] --json' (generate + reduce + both output forms)."
