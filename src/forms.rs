@@ -38,6 +38,10 @@ pub enum Output {
     /// Identification: the base regressor Y_b with P = Y_b theta_b (DOF x base parameters).
     #[serde(rename = "Yb")]
     Yb,
+    /// A symbolic model in internal parameters (`--internal-parameters`): its parameter vector from the URDF
+    /// frames' (the constant linear map of `robot::frames::FrameChange::parameter_map`, g unchanged).
+    #[serde(rename = "theta")]
+    Theta,
 }
 
 impl Output {
@@ -56,6 +60,9 @@ impl Output {
     /// The identification outputs (exported when asked for: `--outputs Y,Yb`).
     pub const IDENTIFICATION: [Output; 2] = [Output::Y, Output::Yb];
 
+    /// The parameter map of a symbolic model in internal parameters (exported with it by default).
+    pub const PARAMETERS: [Output; 1] = [Output::Theta];
+
     pub fn name(self) -> &'static str {
         match self {
             Output::P => "P",
@@ -70,6 +77,7 @@ impl Output {
             Output::Pc => "Pc",
             Output::Y => "Y",
             Output::Yb => "Yb",
+            Output::Theta => "theta",
         }
     }
 
@@ -79,6 +87,7 @@ impl Output {
             .into_iter()
             .chain(Output::CLOSURE)
             .chain(Output::IDENTIFICATION)
+            .chain(Output::PARAMETERS)
             .find(|o| o.name() == s)
     }
 
@@ -91,6 +100,11 @@ impl Output {
 
     pub fn is_closure(self) -> bool {
         Output::CLOSURE.contains(&self)
+    }
+
+    /// Every output but the parameter map is a function of the joint positions.
+    pub fn uses_q(self) -> bool {
+        self != Output::Theta
     }
 
     pub fn uses_dq(self) -> bool {

@@ -31,6 +31,7 @@ pub mod model;
 pub mod newton_euler;
 pub mod numeric;
 pub mod pair_sums;
+pub mod parameter_map;
 pub mod recursive;
 pub mod reduce;
 pub mod regressor;

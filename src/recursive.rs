@@ -123,7 +123,13 @@ fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>
     let n = model.dof();
     match out {
         // the closure's outputs come from its own graph (`closure_codes`)
-        Output::B | Output::Phi | Output::J | Output::Pc | Output::Y | Output::Yb => None,
+        Output::B
+        | Output::Phi
+        | Output::J
+        | Output::Pc
+        | Output::Y
+        | Output::Yb
+        | Output::Theta => None,
         Output::P | Output::HG => {
             let rates_zero = out == Output::HG;
             Some(best_recursion(model, true, move |v: &Var| {

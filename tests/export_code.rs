@@ -17,6 +17,9 @@ struct Case {
     label: &'static str,
     model: Model,
     fx: common::Fixture,
+    /// A model in internal parameters: the URDF frames' parameter values, which the driver maps with the
+    /// exported `internal_parameters` before calling the model.
+    urdf_params: Option<Vec<f64>>,
 }
 
 fn build(label: &'static str, urdf: &str, fx: common::Fixture, symbolic: bool) -> Case {
@@ -39,7 +42,31 @@ fn build_with(
     let m = generate(urdf, &o).expect("generate");
     let model = reduce(&m, &ReduceOptions::default()).expect("reduce");
     assert_eq!(model.dof_names(), fx.dof_names, "{label}: DOF order");
-    Case { label, model, fx }
+    Case {
+        label,
+        model,
+        fx,
+        urdf_params: None,
+    }
+}
+
+/// A symbolic model in internal parameters (`--internal-parameters`), driven with the URDF's parameter values
+/// (those of the same robot's model in URDF-frame parameters: the URDF's inertials) through the exported map.
+fn internal(label: &'static str, urdf: &str, fx: common::Fixture) -> Case {
+    let o = |internal_parameters| Options {
+        symbolic: true,
+        internal_parameters,
+        ..Options::default()
+    };
+    let model = generate(urdf, &o(true)).expect("generate");
+    let urdf_values = generate(urdf, &o(false)).expect("generate").param_values;
+    assert_ne!(model.param_values, urdf_values, "{label}: the frames moved");
+    Case {
+        label,
+        model,
+        fx,
+        urdf_params: Some(urdf_values),
+    }
 }
 
 /// What `symdyn export` writes (no `reduce` first: `export::prepared` develops the closed forms that compete,
@@ -49,7 +76,12 @@ fn build_with(
 fn unreduced(label: &'static str, urdf: &str, fx: common::Fixture) -> Case {
     let model = generate(urdf, &Options::default()).expect("generate");
     assert_eq!(model.dof_names(), fx.dof_names, "{label}: DOF order");
-    Case { label, model, fx }
+    Case {
+        label,
+        model,
+        fx,
+        urdf_params: None,
+    }
 }
 
 macro_rules! reframed {
@@ -78,6 +110,7 @@ fn cases() -> &'static [Case] {
         let (u9, f9) = project_fixture!("robots/puma560.urdf", "puma560");
         let (_, f10) = project_fixture!("robots/puma560.urdf", "puma560");
         let (_, f11) = reference!("iiwa");
+        let (_, f12) = reference!("ur5");
         vec![
             build("ur5", u1, f1, false),
             build("panda_arm", u2, f2, false),
@@ -91,6 +124,7 @@ fn cases() -> &'static [Case] {
             build_with("puma560_base", u9, f9, false, true),
             unreduced("puma560_reframed", reframed!("puma560"), f10),
             unreduced("iiwa_reframed", reframed!("iiwa"), f11),
+            internal("ur5_reframed_internal", reframed!("ur5"), f12),
         ]
     })
 }
@@ -208,7 +242,16 @@ fn c_code_matches_fixtures() {
             "static const double DDQ[{s}][{n}] = {};\n",
             table(c, |x| &x.ddq, "{", "}")
         );
-        if symbolic(c) {
+        let mut first = String::new();
+        if let Some(u) = &c.urdf_params {
+            drv += &format!(
+                "static const double U[{}] = {{{}}};\nstatic double P[{}];\n",
+                u.len(),
+                nums(u),
+                u.len()
+            );
+            first = format!("    {p}_internal_parameters(U, P);\n");
+        } else if symbolic(c) {
             drv += &format!(
                 "static const double P[{}] = {{{}}};\n",
                 m.param_values.len(),
@@ -217,7 +260,7 @@ fn c_code_matches_fixtures() {
         }
         drv += "static void pr(const char *l, const double *v, int m)\n{\n    printf(\"%s\", l);\n    for (int i = 0; i < m; i++) printf(\" %.17g\", v[i]);\n    printf(\"\\n\");\n}\n";
         drv += &format!(
-            "int main(void)\n{{\n    for (int k = 0; k < {s}; k++) {{\n        double tau[{n}], H[{nn}], g[{n}], n[{n}], C[{nn}];\n        {p}_inverse_dynamics(Q[k], DQ[k], DDQ[k]{pa}, tau);\n        {p}_inertia_matrix(Q[k]{pa}, H);\n        {p}_gravity(Q[k]{pa}, g);\n        {p}_coriolis(Q[k], DQ[k]{pa}, n);\n        {p}_christoffel(Q[k], DQ[k]{pa}, C);\n        pr(\"tau\", tau, {n}); pr(\"M\", H, {nn}); pr(\"g\", g, {n}); pr(\"n\", n, {n}); pr(\"C\", C, {nn});\n    }}\n    return 0;\n}}\n",
+            "int main(void)\n{{\n{first}    for (int k = 0; k < {s}; k++) {{\n        double tau[{n}], H[{nn}], g[{n}], n[{n}], C[{nn}];\n        {p}_inverse_dynamics(Q[k], DQ[k], DDQ[k]{pa}, tau);\n        {p}_inertia_matrix(Q[k]{pa}, H);\n        {p}_gravity(Q[k]{pa}, g);\n        {p}_coriolis(Q[k], DQ[k]{pa}, n);\n        {p}_christoffel(Q[k], DQ[k]{pa}, C);\n        pr(\"tau\", tau, {n}); pr(\"M\", H, {nn}); pr(\"g\", g, {n}); pr(\"n\", n, {n}); pr(\"C\", C, {nn});\n    }}\n    return 0;\n}}\n",
             nn = n * n
         );
         std::fs::write(d.join("main.c"), drv).unwrap();
@@ -291,6 +334,7 @@ fn rust_code_matches_fixtures() {
         std::fs::write(d.join("dynamics.rs"), code(m, Target::Rust)).unwrap();
         let pa = if symbolic(c) { ", &P" } else { "" };
         let mut drv = String::from("mod dynamics;\n");
+        let mut first = String::new();
         drv += &format!(
             "const Q: [[f64; {n}]; {s}] = {};\n",
             table(c, |x| &x.q, "[", "]")
@@ -303,7 +347,12 @@ fn rust_code_matches_fixtures() {
             "const DDQ: [[f64; {n}]; {s}] = {};\n",
             table(c, |x| &x.ddq, "[", "]")
         );
-        if symbolic(c) {
+        if let Some(u) = &c.urdf_params {
+            drv += &format!("const U: [f64; {}] = [{}];\n", u.len(), nums(u));
+            first =
+                "    #[allow(non_snake_case)]\n    let P = dynamics::internal_parameters(&U);\n"
+                    .into();
+        } else if symbolic(c) {
             drv += &format!(
                 "const P: [f64; {}] = [{}];\n",
                 m.param_values.len(),
@@ -312,7 +361,7 @@ fn rust_code_matches_fixtures() {
         }
         drv += "fn pr(l: &str, v: &[f64]) {\n    print!(\"{l}\");\n    for x in v {\n        print!(\" {x:?}\");\n    }\n    println!();\n}\n";
         drv += &format!(
-            "fn main() {{\n    for k in 0..{s} {{\n        pr(\"tau\", &dynamics::inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]{pa}));\n        pr(\"M\", &dynamics::inertia_matrix(&Q[k]{pa}).concat());\n        pr(\"g\", &dynamics::gravity(&Q[k]{pa}));\n        pr(\"n\", &dynamics::coriolis(&Q[k], &DQ[k]{pa}));\n        pr(\"C\", &dynamics::christoffel(&Q[k], &DQ[k]{pa}).concat());\n    }}\n}}\n"
+            "fn main() {{\n{first}    for k in 0..{s} {{\n        pr(\"tau\", &dynamics::inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]{pa}));\n        pr(\"M\", &dynamics::inertia_matrix(&Q[k]{pa}).concat());\n        pr(\"g\", &dynamics::gravity(&Q[k]{pa}));\n        pr(\"n\", &dynamics::coriolis(&Q[k], &DQ[k]{pa}));\n        pr(\"C\", &dynamics::christoffel(&Q[k], &DQ[k]{pa}).concat());\n    }}\n}}\n"
         );
         std::fs::write(d.join("main.rs"), drv).unwrap();
         run(
@@ -341,7 +390,9 @@ fn js_driver(c: &Case, module: &str) -> String {
     drv += &format!("const Q = {};\n", table(c, |x| &x.q, "[", "]"));
     drv += &format!("const DQ = {};\n", table(c, |x| &x.dq, "[", "]"));
     drv += &format!("const DDQ = {};\n", table(c, |x| &x.ddq, "[", "]"));
-    if symbolic(c) {
+    if let Some(u) = &c.urdf_params {
+        drv += &format!("const P = d.internal_parameters([{}]);\n", nums(u));
+    } else if symbolic(c) {
         drv += &format!("const P = [{}];\n", nums(&c.model.param_values));
     }
     drv += "const pr = (l, v) => console.log([l, ...v.map(String)].join(' '));\n";
@@ -382,7 +433,9 @@ fn py_driver(c: &Case, numpy: bool) -> String {
     drv += &format!("Q = {}\n", table(c, |x| &x.q, "[", "]"));
     drv += &format!("DQ = {}\n", table(c, |x| &x.dq, "[", "]"));
     drv += &format!("DDQ = {}\n", table(c, |x| &x.ddq, "[", "]"));
-    if symbolic(c) {
+    if let Some(u) = &c.urdf_params {
+        drv += &format!("P = d.internal_parameters([{}])\n", nums(u));
+    } else if symbolic(c) {
         drv += &format!("P = [{}]\n", nums(&c.model.param_values));
     }
     if numpy {
@@ -447,7 +500,9 @@ fn matlab_code_runs_in_octave_and_matches_fixtures() {
             mat(|x| &x.dq),
             mat(|x| &x.ddq)
         );
-        if symbolic(c) {
+        if let Some(u) = &c.urdf_params {
+            drv += &format!("P = d.internal_parameters([{}]');\n", nums(u));
+        } else if symbolic(c) {
             drv += &format!("P = [{}]';\n", nums(&m.param_values));
         }
         drv += &format!(

@@ -102,7 +102,8 @@ pub enum Command {
         #[arg(long, value_name = "LANG", default_value = "c", value_parser = lang_parser())]
         lang: Target,
         /// The functions to write, comma-separated: P,H,hG,n,C,h; closed chains B,phi,J,Pc; identification
-        /// Y,Yb (default: P,H,hG,n,C,h, and a closed chain's B,phi,J,Pc)
+        /// Y,Yb; theta, the parameters of --internal-parameters from the URDF frames' (default: P,H,hG,n,C,h,
+        /// a closed chain's B,phi,J,Pc, and theta where it exists)
         #[arg(long, value_name = "LIST", value_parser = outputs)]
         outputs: Option<OutputList>,
         /// Write to FILE instead of standard output
@@ -237,7 +238,7 @@ fn outputs(s: &str) -> Result<OutputList, String> {
         .filter(|s| !s.is_empty())
         .map(|s| {
             Output::parse(s).ok_or_else(|| {
-                format!("unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb)")
+                format!("unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb, theta)")
             })
         })
         .collect::<Result<_, _>>()

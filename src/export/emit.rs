@@ -133,6 +133,7 @@ pub fn func_name(o: Output) -> &'static str {
         Output::Pc => "closed_inverse_dynamics",
         Output::Y => "regressor",
         Output::Yb => "base_regressor",
+        Output::Theta => "internal_parameters",
     }
 }
 
@@ -151,6 +152,7 @@ pub fn result_name(o: Output) -> &'static str {
         Output::Pc => "P",
         Output::Y => "Y",
         Output::Yb => "Yb",
+        Output::Theta => "theta",
     }
 }
 
@@ -339,7 +341,10 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
                 .expect("entry reachable")
         })
         .collect();
-    let mut inputs = vec![Input::Q];
+    let mut inputs = Vec::new();
+    if out.uses_q() {
+        inputs.push(Input::Q);
+    }
     if out.uses_dq() {
         inputs.push(Input::Dq);
     }
@@ -370,6 +375,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
     };
     let (rows, cols) = match out {
         Output::Y | Output::Yb => (n, code.nodes.len() / n.max(1)),
+        Output::Theta => (code.nodes.len(), 1),
         _ => shape(out, n, closure_rows(model)),
     };
     Func {
@@ -657,6 +663,15 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
             0 => String::new(),
             k => format!("; {k} sines/cosines of compound angles by the sum formulas"),
         };
+        if f.output == Output::Theta {
+            h.push(format!(
+                "  {}: {}/{}/0 (the parameter map above, once per parameter vector)",
+                func_name(f.output),
+                f.counts.mul,
+                f.counts.add
+            ));
+            continue;
+        }
         h.push(format!(
             "  {}: {}/{}/{} ({} form{alt}{sums})",
             func_name(f.output),
@@ -712,7 +727,9 @@ fn frames_lines(model: &Model, params: &[String]) -> Vec<String> {
         return h;
     }
     h.push(
-        "Parameters XXk..Mk are about symdyn's internal frames; from the URDF frames' (suffix _urdf):".into(),
+        "Parameters XXk..Mk are about symdyn's internal frames; from the URDF frames' (suffix _urdf; the function \
+         internal_parameters computes them):"
+            .into(),
     );
     const NAMES: [&str; 10] = crate::robot::inertia::PARAM_NAMES;
     for (k, f) in moved {

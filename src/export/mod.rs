@@ -141,8 +141,13 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     let mut outputs: Vec<Output> = Vec::new();
     let mut wanted = options.outputs.clone();
     // by default a closed chain also exports its closure (B, phi, J, the closed-chain inverse dynamics)
-    if model.closure.is_some() && wanted == Output::ALL.to_vec() {
+    let default = wanted == Output::ALL.to_vec();
+    if model.closure.is_some() && default {
         wanted.extend(Output::CLOSURE);
+    }
+    // and a symbolic model in internal parameters the map from the URDF frames' parameters
+    if crate::parameter_map::has_map(&model) && default {
+        wanted.extend(Output::PARAMETERS);
     }
     for o in &wanted {
         if o.is_closure() && model.closure.is_none() {
@@ -150,6 +155,19 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
                 "export: output {} is for closed chains, and robot \"{}\" has no loop_joint",
                 o.name(),
                 model.robot.name
+            )));
+        }
+        if *o == Output::Theta && !crate::parameter_map::has_map(&model) {
+            return Err(Error::Argument(format!(
+                "export: output theta (the internal frames' parameters from the URDF's) is for a symbolic \
+                 model in internal parameters (--symbolic --internal-parameters) whose frames moved; robot \
+                 \"{}\" {}",
+                model.robot.name,
+                if model.symbols.param_names.is_empty() {
+                    "is numeric"
+                } else {
+                    "has its parameters about the URDF's frames"
+                }
             )));
         }
         if !outputs.contains(o) {
@@ -166,6 +184,13 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
         m.outputs.push(i.regressor.clone());
         m.outputs.push(i.base_regressor.clone());
         id = Some(i);
+    }
+    if outputs.contains(&Output::Theta) && !model.outputs.iter().any(|c| c.output == Output::Theta)
+    {
+        let m = model.to_mut();
+        if let Some(code) = crate::parameter_map::code(m) {
+            m.outputs.push(code);
+        }
     }
     let funcs = emit::functions(&model, &outputs);
     Ok(match target {

@@ -45,3 +45,34 @@ test('frames: a bad value is a TypeError naming the option', () => {
   }
   assert.ok(thrown(() => mod.generate(urdf, { internalParameters: 'yes' })) instanceof TypeError);
 });
+
+test('frames: internal parameters from the URDF values by the exported map give the same torques', async () => {
+  // a symbolic model in internal parameters takes the internal frames' values; `theta` (exported with it)
+  // computes them from the URDF frames' values, which a model in URDF-frame parameters reports
+  const internal = mod.generate(urdf, { symbolic: true, internalParameters: true });
+  const inUrdf = mod.generate(urdf, { symbolic: true });
+  try {
+    const code = mod.exportModel(internal, 'js');
+    assert.match(code, /export function internal_parameters\(params\)/);
+    const d = await import(`data:text/javascript;base64,${Buffer.from(code).toString('base64')}`);
+    const theta = d.internal_parameters(Array.from(inUrdf.parameterValues()));
+    for (const st of fx.states) {
+      const tau = d.inverse_dynamics(st.q, st.dq, st.ddq, theta);
+      const scale = Math.max(1, ...st.tau.map(Math.abs));
+      st.tau.forEach((t, i) => assert.ok(Math.abs(tau[i] - t) <= 1e-9 * scale, `tau[${i}] ${tau[i]} vs ${t}`));
+    }
+    // the map is not the identity: the URDF values themselves give other torques
+    const wrong = d.inverse_dynamics(fx.states[0].q, fx.states[0].dq, fx.states[0].ddq, Array.from(inUrdf.parameterValues()));
+    assert.ok(wrong.some((x, i) => Math.abs(x - fx.states[0].tau[i]) > 1e-6), 'URDF values differ from the internal ones');
+    // a numeric model has no map to export
+    const numeric = mod.generate(urdf);
+    try {
+      assert.match(thrown(() => mod.exportModel(numeric, 'c', { outputs: ['theta'] })).message, /internal parameters/);
+    } finally {
+      numeric.free();
+    }
+  } finally {
+    internal.free();
+    inUrdf.free();
+  }
+});
