@@ -617,3 +617,36 @@ fn stats_names_the_recursions_in_base_parameters() {
         .unwrap();
     assert_eq!(p["in_base_parameters"], true, "{p}");
 }
+
+/// `--internal-parameters` where it changes nothing (a numeric model, the URDF's frames) says so on stderr; the
+/// parameter map it brings is exported as `internal_parameters` (`--outputs theta`), and asking for that map
+/// where there is none is an error naming the output.
+#[test]
+fn internal_parameters_warn_where_they_change_nothing_and_export_their_map() {
+    let robot = root("tests/data/reframed/ur5.urdf");
+    for extra in [&[][..], &["--symbolic", "--frames", "urdf"][..]] {
+        let mut args = vec!["export", &robot, "--outputs", "hG", "--internal-parameters"];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        assert!(o.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains("warning: --internal-parameters has no effect"),
+            "{args:?}: {err}"
+        );
+    }
+    let code = ok(&[
+        "export",
+        &robot,
+        "--symbolic",
+        "--internal-parameters",
+        "--outputs",
+        "theta",
+    ]);
+    assert!(
+        code.contains("void ur5_internal_parameters(const double params[61], double theta[61])"),
+        "{code}"
+    );
+    let err = fails(&["export", &robot, "--symbolic", "--outputs", "theta"]);
+    assert!(err.contains("output theta"), "{err}");
+}

@@ -5,7 +5,7 @@ mod state;
 
 use crate::develop::Selection;
 use crate::error::{Error, Result};
-use crate::model::{generate, generate_graph, Form, Model, Options};
+use crate::model::{generate, generate_graph, Form, Frames, Model, Options};
 use crate::reduce::{reduce, ReduceOptions};
 use args::{Cli, Command, ModelArgs, Source};
 use clap::{CommandFactory, Parser};
@@ -90,6 +90,18 @@ fn with_newline(mut s: String) -> String {
 
 fn options(a: &ModelArgs) -> Options {
     let d = Options::default();
+    // a flag that changes nothing says so (each command builds its options once)
+    if a.internal_parameters && !a.symbolic {
+        eprintln!(
+            "symdyn: warning: --internal-parameters has no effect without --symbolic (a numeric model's \
+             parameters are the URDF's numbers)"
+        );
+    } else if a.internal_parameters && a.frames == Frames::Urdf {
+        eprintln!(
+            "symdyn: warning: --internal-parameters has no effect with --frames urdf (the model is built in \
+             the URDF's frames, whose parameters it takes)"
+        );
+    }
     Options {
         symbolic: a.symbolic,
         base_params: a.base_params,
