@@ -9,9 +9,11 @@ use crate::forms::{Choice, Output, OutputCode};
 use crate::graph::{Graph, NodeId};
 use crate::model::Model;
 
-/// Whether the model's parameters are about internal frames that differ from the URDF's (then the map exists).
+/// Whether the model's parameters are about internal frames that differ from the URDF's (then the map exists;
+/// a model in base parameters takes combinations instead, whose definitions its header lists).
 pub fn has_map(model: &Model) -> bool {
     !model.symbols.param_names.is_empty()
+        && model.symbols.base.is_none()
         && model
             .robot
             .bodies

@@ -131,7 +131,7 @@ export interface ExprInfo {
   /** The error that stopped its development. */
   message?: string;
 }
-/** Statistics of a model: the reduction phases, the Newton-Euler graph and the form export chooses per output. */
+/** Statistics of a model: the reduction phases, the Newton-Euler graph and each output's form in this model (of a reduced model, the form export writes; an unreduced model's export first develops h_G and H where their closed forms can compete). */
 export interface Stats {
   /** Totals over the developed expressions per phase: fully developed; after reduce also trig identities, identical expressions, the reduced graph. */
   phases: { phase: "developed" | "trig" | "identical" | "graph"; label: string; counts: Counts }[];
@@ -971,6 +971,10 @@ pub fn export_model(
         let m = crate::identification::in_base_parameters(&model.inner).map_err(core_err(F))?;
         return export::export(&m, t, &eo).map_err(core_err(F));
     }
+    // a reduced model is exported as it is; an unreduced one's preparation is kept
+    if model.inner.reduction.is_some() {
+        return export::export(&model.inner, t, &eo).map_err(core_err(F));
+    }
     let prepared = match model.prepared.get() {
         Some(m) => m,
         None => {
@@ -1319,8 +1323,9 @@ impl JsModel {
         to_js(&v)
     }
 
-    /// Statistics: counts per reduction phase, the Newton-Euler graph's cost, and per output the form export
-    /// chooses with the counts of both forms.
+    /// Statistics: counts per reduction phase, the Newton-Euler graph's cost, and per output the form this
+    /// model has with the counts of both forms (of a reduced model, the form export writes; an unreduced one's
+    /// export first develops h_G and H where their closed forms can compete, `export::prepared`).
     #[wasm_bindgen(unchecked_return_type = "Stats")]
     pub fn stats(&self) -> Result<JsValue, JsValue> {
         let st = stats::Stats::of(&self.inner);

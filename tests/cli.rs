@@ -650,3 +650,32 @@ fn internal_parameters_warn_where_they_change_nothing_and_export_their_map() {
     let err = fails(&["export", &robot, "--symbolic", "--outputs", "theta"]);
     assert!(err.contains("output theta"), "{err}");
 }
+
+/// Base parameters with internal parameters: the model takes the base parameters (no per-body map to write),
+/// so the default export has no `internal_parameters` and asking for it is an error, not a crash.
+#[test]
+fn base_parameters_with_internal_parameters_export_without_a_map() {
+    let robot = root("tests/data/reframed/ur5.urdf");
+    let flags = ["--symbolic", "--internal-parameters", "--base-params"];
+    for lang in ["c", "c-header", "latex", "python"] {
+        let mut args = vec!["export", &robot, "--lang", lang];
+        args.extend_from_slice(&flags);
+        let code = ok(&args);
+        assert!(!code.contains("internal_parameters("), "{lang}");
+    }
+    let mut args = vec!["export", &robot, "--outputs", "theta"];
+    args.extend_from_slice(&flags);
+    assert!(fails(&args).contains("base parameters"));
+    // and the LaTeX document does not take the map, which is code
+    let err = fails(&[
+        "export",
+        &robot,
+        "--symbolic",
+        "--internal-parameters",
+        "--lang",
+        "latex",
+        "--outputs",
+        "theta",
+    ]);
+    assert!(err.contains("written as code"), "{err}");
+}

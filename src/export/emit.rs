@@ -608,7 +608,8 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
             h.push(format!("  {}", line.join(" ")));
         }
     }
-    h.extend(frames_lines(model, &params));
+    let map_written = funcs.iter().any(|f| f.output == Output::Theta);
+    h.extend(frames_lines(model, &params, map_written));
     if let Some(b) = &model.symbols.base {
         h.extend(base_lines(b, !params.is_empty()));
     }
@@ -681,7 +682,9 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
             choice_name(f.chosen)
         ));
     }
+    let any_trig = funcs.iter().any(|f| !f.angles.is_empty());
     h.push(match kernel {
+        _ if !any_trig => "trig: none (these functions take no sine or cosine).".into(),
         Some(k) => format!(
             "trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel {k} (no libm call for |angle| <= 102943 rad)."
         ),
@@ -698,7 +701,7 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
 
 /// Which body frames the model was computed in and, in a symbolic model, which frames its parameters are
 /// about (with the linear map from the URDF frames' parameters when they are the internal frames').
-fn frames_lines(model: &Model, params: &[String]) -> Vec<String> {
+fn frames_lines(model: &Model, params: &[String], map_written: bool) -> Vec<String> {
     let bodies = &model.robot.bodies;
     let moved: Vec<(usize, &crate::robot::frames::FrameChange)> = bodies
         .iter()
@@ -726,11 +729,14 @@ fn frames_lines(model: &Model, params: &[String]) -> Vec<String> {
         h.push("Parameters XXk..Mk are about the URDF's link frames.".into());
         return h;
     }
-    h.push(
-        "Parameters XXk..Mk are about symdyn's internal frames; from the URDF frames' (suffix _urdf; the function \
-         internal_parameters computes them):"
-            .into(),
-    );
+    h.push(format!(
+        "Parameters XXk..Mk are about symdyn's internal frames; from the URDF frames' (suffix _urdf{}):",
+        if map_written {
+            "; the function internal_parameters computes them"
+        } else {
+            ""
+        }
+    ));
     const NAMES: [&str; 10] = crate::robot::inertia::PARAM_NAMES;
     for (k, f) in moved {
         for (s, row) in f.parameter_map().iter().enumerate() {

@@ -145,8 +145,8 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     if model.closure.is_some() && default {
         wanted.extend(Output::CLOSURE);
     }
-    // and a symbolic model in internal parameters the map from the URDF frames' parameters
-    if crate::parameter_map::has_map(&model) && default {
+    // and a symbolic model in internal parameters the map from the URDF frames' parameters, as code
+    if crate::parameter_map::has_map(&model) && default && target != Target::Latex {
         wanted.extend(Output::PARAMETERS);
     }
     for o in &wanted {
@@ -157,6 +157,13 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
                 model.robot.name
             )));
         }
+        if *o == Output::Theta && target == Target::Latex {
+            return Err(Error::Argument(
+                "export: output theta (the parameter map) is written as code (--lang c, c-header, rust, js, \
+                 ts, python, numpy or matlab), not in the LaTeX document"
+                    .into(),
+            ));
+        }
         if *o == Output::Theta && !crate::parameter_map::has_map(&model) {
             return Err(Error::Argument(format!(
                 "export: output theta (the internal frames' parameters from the URDF's) is for a symbolic \
@@ -165,6 +172,8 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
                 model.robot.name,
                 if model.symbols.param_names.is_empty() {
                     "is numeric"
+                } else if model.symbols.base.is_some() {
+                    "is in base parameters"
                 } else {
                     "has its parameters about the URDF's frames"
                 }
