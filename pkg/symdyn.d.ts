@@ -113,7 +113,7 @@ export interface ExprInfo {
     /** The error that stopped its development. */
     message?: string;
 }
-/** Statistics of a model: the reduction phases, the Newton-Euler graph and the form export chooses per output. */
+/** Statistics of a model: the reduction phases, the Newton-Euler graph and each output's form in this model (of a reduced model, the form export writes; an unreduced model's export first develops h_G and H where their closed forms can compete). */
 export interface Stats {
     /** Totals over the developed expressions per phase: fully developed; after reduce also trig identities, identical expressions, the reduced graph. */
     phases: { phase: "developed" | "trig" | "identical" | "graph"; label: string; counts: Counts }[];
@@ -286,8 +286,9 @@ export class Model {
      */
     parameterValues(): Float64Array;
     /**
-     * Statistics: counts per reduction phase, the Newton-Euler graph's cost, and per output the form export
-     * chooses with the counts of both forms.
+     * Statistics: counts per reduction phase, the Newton-Euler graph's cost, and per output the form this
+     * model has with the counts of both forms (of a reduced model, the form export writes; an unreduced one's
+     * export first develops h_G and H where their closed forms can compete, `export::prepared`).
      */
     stats(): Stats;
     /**

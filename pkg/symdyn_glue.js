@@ -221,8 +221,9 @@ export class Model {
         }
     }
     /**
-     * Statistics: counts per reduction phase, the Newton-Euler graph's cost, and per output the form export
-     * chooses with the counts of both forms.
+     * Statistics: counts per reduction phase, the Newton-Euler graph's cost, and per output the form this
+     * model has with the counts of both forms (of a reduced model, the form export writes; an unreduced one's
+     * export first develops h_G and H where their closed forms can compete, `export::prepared`).
      * @returns {Stats}
      */
     stats() {
