@@ -235,6 +235,22 @@ impl Graph {
         }
     }
 
+    /// `a * b` kept as it is where `mul` would move a constant factor of `a` or `b` to the top (the rules
+    /// for constants, zeros, ones and signs still apply): `constant_sinking` places constants on purpose.
+    pub fn mul_in_place(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        if self.as_const(a).is_some() || self.as_const(b).is_some() {
+            return self.mul(a, b);
+        }
+        if matches!(self.nodes[a as usize], Node::Neg(_))
+            || matches!(self.nodes[b as usize], Node::Neg(_))
+        {
+            return self.mul(a, b);
+        }
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        let (l, d) = self.op_meta(a, b);
+        self.push(Key::M(a, b), Node::Mul(a, b), l, d)
+    }
+
     /// `c * x` with c a constant: Some((c, x)).
     fn scaled(&self, a: NodeId) -> Option<(f64, NodeId)> {
         match self.nodes[a as usize] {

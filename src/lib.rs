@@ -14,6 +14,7 @@ pub mod bundled;
 pub mod cli;
 pub mod closed_eval;
 pub mod closure;
+pub mod constant_sinking;
 pub mod crba;
 pub mod develop;
 pub mod error;

@@ -819,9 +819,10 @@ fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
 /// coefficients of all entries in one basis, as the recursion carries gravity and composite inertias from frame
 /// to frame) over each joint's own sine and cosine (`reduce::single_angles`: phase 3's c35 ties joints 3 and 5
 /// together), the iiwa's closed H costs less than its recursion in mul and in add and the panda_arm's closed
-/// h_G too; both are exported. The panda_arm's closed H costs fewer mul + add than its recursion (fewer mul,
-/// more add) and is exported; the iiwa's h_G is within one multiplication of its recursion (one addition
-/// less). Each computes what its recursion computes. (Horner rule alone: iiwa H 353/204, h_G 55/21; panda_arm
+/// h_G too; both are exported, and so is the iiwa's h_G since its constant 0.3078 goes down to the 0.3078 c6 and
+/// 0.3078 s6 already computed (`constant_sinking`: 37/19 -> 36/19 against 36/20). The panda_arm's closed H
+/// costs fewer mul + add than its recursion (fewer mul, more add) and is exported. Each computes what its
+/// recursion computes. (Horner rule alone: iiwa H 353/204, h_G 55/21; panda_arm
 /// H 1615/1108, h_G 98/41.)
 #[test]
 fn the_seven_dof_arms_closed_h_and_h_g_are_at_their_recursions() {
@@ -835,6 +836,7 @@ fn the_seven_dof_arms_closed_h_and_h_g_are_at_their_recursions() {
     };
     for (name, m, o) in [
         ("iiwa", &iiwa, Output::H),
+        ("iiwa", &iiwa, Output::HG),
         ("panda_arm", &panda, Output::HG),
     ] {
         let (chosen, closed, rec) = out(m, o);
@@ -852,11 +854,6 @@ fn the_seven_dof_arms_closed_h_and_h_g_are_at_their_recursions() {
     );
     assert_eq!(chosen, symdyn::reduce::Choice::Closed, "panda_arm H");
     assert_computes_its_recursion(&panda, Output::H, &mut rng);
-    let (_, closed, rec) = out(&iiwa, Output::HG);
-    assert!(
-        closed.mul <= rec.mul + 1 && closed.add <= rec.add,
-        "iiwa h_G: closed {closed:?} against the recursion's {rec:?}"
-    );
 }
 
 /// Issue 13's targets for H and h_G: with the sub-sums its entries share computed once (`reduce::shared`: H22,

@@ -7,12 +7,12 @@
  * Computed in the URDF's link frames.
  * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 15/10/4 (recursive form; closed form would be 15/11/4)
+ *   inverse_dynamics: 14/10/4 (recursive form; closed form would be 14/11/4)
  *   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
  *   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
  *   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
  *   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
- *   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
+ *   nonlinear_effects: 9/5/3 (closed form; recursive form would be 10/5/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
@@ -78,40 +78,39 @@ static void planar2r_trig(int n, const double *restrict x, double *restrict s, d
 
 void planar2r_inverse_dynamics(const double q[2], const double dq[2], const double ddq[2], double tau[2])
 {
-    const double ang[2] = {q[0], q[1]};
+    const double ang[2] = {q[1], q[0]};
     double sn[2], cs[2];
     planar2r_trig(2, ang, sn, cs);
-    const double s1 = sn[0];
-    const double c1 = cs[0];
-    const double s2 = sn[1];
-    const double c2 = cs[1];
-    const double x0 = 9.81 * s1;
-    const double x1 = 9.81 * c1;
-    const double x2 = 0.5 * ddq[0];
-    const double x3 = dq[0] * dq[0];
-    const double x4 = 0.5 * x3;
-    const double x5 = x0 - x4;
-    const double x6 = x1 + x2;
-    const double x7 = s2 * x5;
-    const double x8 = c2 * x6;
-    const double x9 = x8 - x7;
-    const double x10 = dq[0] + dq[1];
-    const double x11 = ddq[0] + ddq[1];
-    const double x12 = x10 * x10;
-    const double x13 = 0.3 * ddq[0];
-    const double x14 = 6.867 * c1;
-    const double x15 = x13 + x14;
-    const double x16 = 0.0427 * x11;
-    const double x17 = 0.16 * x9;
-    const double x18 = x16 + x17;
-    const double x19 = s2 * x12;
-    const double x20 = c2 * x11;
-    const double x21 = x20 - x19;
-    const double x22 = 0.08 * x21;
-    const double x23 = x15 + x18;
-    const double x24 = x22 + x23;
-    tau[0] = x24;
-    tau[1] = x18;
+    const double s2 = sn[0];
+    const double c2 = cs[0];
+    const double s1 = sn[1];
+    const double c1 = cs[1];
+    const double x0 = ddq[0] + ddq[1];
+    const double x1 = c2 * x0;
+    const double x2 = dq[0] + dq[1];
+    const double x3 = x2 * x2;
+    const double x4 = s2 * x3;
+    const double x5 = x1 - x4;
+    const double x6 = 0.08 * x5;
+    const double x7 = 0.3 * ddq[0];
+    const double x8 = 6.867 * c1;
+    const double x9 = x7 + x8;
+    const double x10 = 0.0427 * x0;
+    const double x11 = 1.5696 * c1;
+    const double x12 = 0.08 * ddq[0];
+    const double x13 = x11 + x12;
+    const double x14 = c2 * x13;
+    const double x15 = 1.5696 * s1;
+    const double x16 = dq[0] * dq[0];
+    const double x17 = 0.08 * x16;
+    const double x18 = x15 - x17;
+    const double x19 = s2 * x18;
+    const double x20 = x14 - x19;
+    const double x21 = x10 + x20;
+    const double x22 = x9 + x21;
+    const double x23 = x6 + x22;
+    tau[0] = x23;
+    tau[1] = x21;
 }
 
 void planar2r_inertia_matrix(const double q[2], double H[4])
@@ -122,7 +121,7 @@ void planar2r_inertia_matrix(const double q[2], double H[4])
     const double c2 = cs[0];
     const double x0 = 0.16000000000000003 * c2;
     const double x1 = 0.3427 + x0;
-    const double x2 = 0.08000000000000002 * c2;
+    const double x2 = 0.08 * c2;
     const double x3 = 0.04270000000000001 + x2;
     H[0] = x1;
     H[1] = x3;

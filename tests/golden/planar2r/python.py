@@ -6,12 +6,12 @@
 # Computed in the URDF's link frames.
 # Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
 # Operation counts (mul/add/trig; negation free; each sine and cosine once):
-#   inverse_dynamics: 15/10/4 (recursive form; closed form would be 15/11/4)
+#   inverse_dynamics: 14/10/4 (recursive form; closed form would be 14/11/4)
 #   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
 #   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
 #   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
 #   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
-#   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
+#   nonlinear_effects: 9/5/3 (closed form; recursive form would be 10/5/4)
 # trig: sines and cosines evaluated, one library call each.
 # Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
 
@@ -21,43 +21,42 @@ DOF = 2
 
 
 def inverse_dynamics(q, dq, ddq):
-    s1 = math.sin(q[0])
-    c1 = math.cos(q[0])
     s2 = math.sin(q[1])
     c2 = math.cos(q[1])
-    x0 = 9.81 * s1
-    x1 = 9.81 * c1
-    x2 = 0.5 * ddq[0]
-    x3 = dq[0] * dq[0]
-    x4 = 0.5 * x3
-    x5 = x0 - x4
-    x6 = x1 + x2
-    x7 = s2 * x5
-    x8 = c2 * x6
-    x9 = x8 - x7
-    x10 = dq[0] + dq[1]
-    x11 = ddq[0] + ddq[1]
-    x12 = x10 * x10
-    x13 = 0.3 * ddq[0]
-    x14 = 6.867 * c1
-    x15 = x13 + x14
-    x16 = 0.0427 * x11
-    x17 = 0.16 * x9
-    x18 = x16 + x17
-    x19 = s2 * x12
-    x20 = c2 * x11
-    x21 = x20 - x19
-    x22 = 0.08 * x21
-    x23 = x15 + x18
-    x24 = x22 + x23
-    return [x24, x18]
+    s1 = math.sin(q[0])
+    c1 = math.cos(q[0])
+    x0 = ddq[0] + ddq[1]
+    x1 = c2 * x0
+    x2 = dq[0] + dq[1]
+    x3 = x2 * x2
+    x4 = s2 * x3
+    x5 = x1 - x4
+    x6 = 0.08 * x5
+    x7 = 0.3 * ddq[0]
+    x8 = 6.867 * c1
+    x9 = x7 + x8
+    x10 = 0.0427 * x0
+    x11 = 1.5696 * c1
+    x12 = 0.08 * ddq[0]
+    x13 = x11 + x12
+    x14 = c2 * x13
+    x15 = 1.5696 * s1
+    x16 = dq[0] * dq[0]
+    x17 = 0.08 * x16
+    x18 = x15 - x17
+    x19 = s2 * x18
+    x20 = x14 - x19
+    x21 = x10 + x20
+    x22 = x9 + x21
+    x23 = x6 + x22
+    return [x23, x21]
 
 
 def inertia_matrix(q):
     c2 = math.cos(q[1])
     x0 = 0.16000000000000003 * c2
     x1 = 0.3427 + x0
-    x2 = 0.08000000000000002 * c2
+    x2 = 0.08 * c2
     x3 = 0.04270000000000001 + x2
     return [[x1, x3], [x3, 0.04270000000000001]]
 
