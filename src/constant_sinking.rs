@@ -1,16 +1,18 @@
 //! A constant factor taken down into what only it uses, to a leaf the graph already scales by it: the iiwa's
 //! closed h_G6 is 0.3078 (s2 (c6 s5 s3 - ...) + c2 (c6 c5 s4 - s6 c4)) while 0.3078 c6 and 0.3078 s6 are
 //! computed for the other entries; with them in place of c6 and s6 the outer product goes (one multiplication
-//! less, 37/19 -> 36/19 mul/add, at its recursion's 36/20; the PUMA's closed H 92/61 -> 87/61, its recursive P
-//! 178/140 -> 176/140). The products it builds are kept as placed (`Graph::mul_in_place`: the graph's rule
-//! moves constants to the top of a product, for sharing), so it runs last in `graph_opt::optimise`. Every node of the region is used only on the way to the constant (inside it, as c6 c5 is by two of its
-//! products), so each is replaced, not copied; the rewrite is kept only where the whole graph costs less.
+//! less: 37/19 -> 36/19 mul/add, at its recursion's 36/20; the PUMA's closed H 92/61 -> 87/61). Every node of
+//! the region is used only on the way to the constant (inside it, as c6 c5 is by two of its products), so each
+//! is replaced, not copied; the rewrite is kept only where the whole graph costs less. The products it builds
+//! are kept as placed (`Graph::mul_in_place`: the graph's rule moves constants to the top of a product, for
+//! sharing), so it is the last step a closed form takes (`reduce::outputs::choose_all`). Not for the recursion:
+//! there it saved 2 of the PUMA's 178 multiplications in P and made its C 8 % slower (longer chains).
 
 use crate::expr::fxhash::{FxBuild, FxHashMap};
-
-type FxHashSet<T> = std::collections::HashSet<T, FxBuild>;
 use crate::expr::Symbols;
 use crate::graph::{Graph, Node, NodeId};
+
+type FxHashSet<T> = std::collections::HashSet<T, FxBuild>;
 
 /// Depth a constant is taken down at most, and nodes looked at below one product (bounds on the search).
 const MAX_DEPTH: u32 = 24;

@@ -182,7 +182,5 @@ pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Ve
         }
         best = (new, outs);
     }
-    // constants into the sub-trees only they use, where a leaf is already scaled (after the factoring, which
-    // decides what is shared)
-    crate::constant_sinking::sink(&best.0, &best.1, symbols).unwrap_or(best)
+    best
 }

@@ -147,6 +147,13 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
                     &model.symbols,
                 ));
             }
+            // each also with its constants taken down where that saves their products (closed forms only: in
+            // the recursion's C it saved 2 of 178 mul on the PUMA's P and cost 8 % in time)
+            let sunk: Vec<(Graph, Vec<NodeId>)> = forms
+                .iter()
+                .filter_map(|(g, nodes)| crate::constant_sinking::sink(g, nodes, &model.symbols))
+                .collect();
+            forms.extend(sunk);
             for (g, nodes) in forms {
                 let counts = g.counts(&needed(out, &nodes, n), &model.symbols);
                 if best

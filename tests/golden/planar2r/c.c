@@ -5,14 +5,14 @@
  *   q[0]: "joint1" (revolute, rad)
  *   q[1]: "joint2" (revolute, rad)
  * Computed in the URDF's link frames.
- * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
+ * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): coriolis, christoffel.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 14/10/4 (recursive form; closed form would be 14/11/4)
+ *   inverse_dynamics: 14/11/4 (closed form; recursive form would be 15/10/4)
  *   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
  *   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
  *   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
  *   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
- *   nonlinear_effects: 9/5/3 (closed form; recursive form would be 10/5/4)
+ *   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */
@@ -78,39 +78,39 @@ static void planar2r_trig(int n, const double *restrict x, double *restrict s, d
 
 void planar2r_inverse_dynamics(const double q[2], const double dq[2], const double ddq[2], double tau[2])
 {
-    const double ang[2] = {q[1], q[0]};
-    double sn[2], cs[2];
-    planar2r_trig(2, ang, sn, cs);
-    const double s2 = sn[0];
-    const double c2 = cs[0];
-    const double s1 = sn[1];
-    const double c1 = cs[1];
-    const double x0 = ddq[0] + ddq[1];
-    const double x1 = c2 * x0;
-    const double x2 = dq[0] + dq[1];
-    const double x3 = x2 * x2;
-    const double x4 = s2 * x3;
-    const double x5 = x1 - x4;
-    const double x6 = 0.08 * x5;
-    const double x7 = 0.3 * ddq[0];
-    const double x8 = 6.867 * c1;
-    const double x9 = x7 + x8;
-    const double x10 = 0.0427 * x0;
-    const double x11 = 1.5696 * c1;
-    const double x12 = 0.08 * ddq[0];
-    const double x13 = x11 + x12;
-    const double x14 = c2 * x13;
-    const double x15 = 1.5696 * s1;
-    const double x16 = dq[0] * dq[0];
-    const double x17 = 0.08 * x16;
-    const double x18 = x15 - x17;
-    const double x19 = s2 * x18;
-    const double x20 = x14 - x19;
-    const double x21 = x10 + x20;
-    const double x22 = x9 + x21;
-    const double x23 = x6 + x22;
-    tau[0] = x23;
-    tau[1] = x21;
+    const double ang[4] = {q[0] + q[1], q[1], q[0], 0.0};
+    double sn[4], cs[4];
+    planar2r_trig(4, ang, sn, cs);
+    const double c12 = cs[0];
+    const double s2 = sn[1];
+    const double c2 = cs[1];
+    const double c1 = cs[2];
+    const double x0 = 36.758782201405154 * c12;
+    const double x1 = ddq[1] + x0;
+    const double x2 = 0.04270000000000001 * x1;
+    const double x3 = 0.5 * dq[1];
+    const double x4 = dq[0] + x3;
+    const double x5 = x4 * s2;
+    const double x6 = dq[1] * x5;
+    const double x7 = ddq[1] * c2;
+    const double x8 = 0.011649919906800641 * x7;
+    const double x9 = c1 + x8;
+    const double x10 = 42.918749999999996 * x9;
+    const double x11 = x6 - x10;
+    const double x12 = c2 + 2.1418749999999998;
+    const double x13 = x12 * ddq[0];
+    const double x14 = x11 - x13;
+    const double x15 = 0.16000000000000003 * x14;
+    const double x16 = x2 - x15;
+    const double x17 = c2 + 0.5337500000000001;
+    const double x18 = ddq[0] * x17;
+    const double x19 = dq[0] * dq[0];
+    const double x20 = s2 * x19;
+    const double x21 = x18 + x20;
+    const double x22 = 0.08000000000000002 * x21;
+    const double x23 = x2 + x22;
+    tau[0] = x16;
+    tau[1] = x23;
 }
 
 void planar2r_inertia_matrix(const double q[2], double H[4])

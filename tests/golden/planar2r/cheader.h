@@ -5,14 +5,14 @@
  *   q[0]: "joint1" (revolute, rad)
  *   q[1]: "joint2" (revolute, rad)
  * Computed in the URDF's link frames.
- * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
+ * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): coriolis, christoffel.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 14/10/4 (recursive form; closed form would be 14/11/4)
+ *   inverse_dynamics: 14/11/4 (closed form; recursive form would be 15/10/4)
  *   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
  *   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
  *   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
  *   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
- *   nonlinear_effects: 9/5/3 (closed form; recursive form would be 10/5/4)
+ *   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel planar2r_trig (no libm call for |angle| <= 102943 rad).
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
  */

@@ -5,14 +5,14 @@ function d = planar2r_dynamics()
 %   q[0]: "joint1" (revolute, rad)
 %   q[1]: "joint2" (revolute, rad)
 % Computed in the URDF's link frames.
-% Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
+% Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): coriolis, christoffel.
 % Operation counts (mul/add/trig; negation free; each sine and cosine once):
-%   inverse_dynamics: 14/10/4 (recursive form; closed form would be 14/11/4)
+%   inverse_dynamics: 14/11/4 (closed form; recursive form would be 15/10/4)
 %   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
 %   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
 %   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
 %   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
-%   nonlinear_effects: 9/5/3 (closed form; recursive form would be 10/5/4)
+%   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
 % trig: sines and cosines evaluated, one library call each.
 % Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
   d = struct();
@@ -26,37 +26,37 @@ function d = planar2r_dynamics()
 end
 
 function tau = inverse_dynamics(q, dq, ddq)
+  c12 = cos(q(1) + q(2));
   s2 = sin(q(2));
   c2 = cos(q(2));
-  s1 = sin(q(1));
   c1 = cos(q(1));
-  x0 = ddq(1) + ddq(2);
-  x1 = c2 * x0;
-  x2 = dq(1) + dq(2);
-  x3 = x2 * x2;
-  x4 = s2 * x3;
-  x5 = x1 - x4;
-  x6 = 0.08 * x5;
-  x7 = 0.3 * ddq(1);
-  x8 = 6.867 * c1;
-  x9 = x7 + x8;
-  x10 = 0.0427 * x0;
-  x11 = 1.5696 * c1;
-  x12 = 0.08 * ddq(1);
-  x13 = x11 + x12;
-  x14 = c2 * x13;
-  x15 = 1.5696 * s1;
-  x16 = dq(1) * dq(1);
-  x17 = 0.08 * x16;
-  x18 = x15 - x17;
-  x19 = s2 * x18;
-  x20 = x14 - x19;
-  x21 = x10 + x20;
-  x22 = x9 + x21;
-  x23 = x6 + x22;
+  x0 = 36.758782201405154 * c12;
+  x1 = ddq(2) + x0;
+  x2 = 0.04270000000000001 * x1;
+  x3 = 0.5 * dq(2);
+  x4 = dq(1) + x3;
+  x5 = x4 * s2;
+  x6 = dq(2) * x5;
+  x7 = ddq(2) * c2;
+  x8 = 0.011649919906800641 * x7;
+  x9 = c1 + x8;
+  x10 = 42.918749999999996 * x9;
+  x11 = x6 - x10;
+  x12 = c2 + 2.1418749999999998;
+  x13 = x12 * ddq(1);
+  x14 = x11 - x13;
+  x15 = 0.16000000000000003 * x14;
+  x16 = x2 - x15;
+  x17 = c2 + 0.5337500000000001;
+  x18 = ddq(1) * x17;
+  x19 = dq(1) * dq(1);
+  x20 = s2 * x19;
+  x21 = x18 + x20;
+  x22 = 0.08000000000000002 * x21;
+  x23 = x2 + x22;
   tau = zeros(2, 1);
-  tau(1) = x23;
-  tau(2) = x21;
+  tau(1) = x16;
+  tau(2) = x23;
 end
 
 function H = inertia_matrix(q)

@@ -4,14 +4,14 @@
 #   q[0]: "joint1" (revolute, rad)
 #   q[1]: "joint2" (revolute, rad)
 # Computed in the URDF's link frames.
-# Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, christoffel.
+# Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): coriolis, christoffel.
 # Operation counts (mul/add/trig; negation free; each sine and cosine once):
-#   inverse_dynamics: 14/10/4 (recursive form; closed form would be 14/11/4)
+#   inverse_dynamics: 14/11/4 (closed form; recursive form would be 15/10/4)
 #   inertia_matrix: 2/2/1 (closed form; recursive form would be 2/2/1)
 #   gravity: 2/2/2 (closed form; recursive form would be 4/2/4)
 #   coriolis: 6/2/1 (recursive form; closed form would be 7/1/1)
 #   christoffel: 4/1/1 (recursive form; closed form would be 5/1/1)
-#   nonlinear_effects: 9/5/3 (closed form; recursive form would be 10/5/4)
+#   nonlinear_effects: 9/5/3 (closed form; recursive form would be 11/5/4)
 # trig: sines and cosines evaluated, one library call each.
 # Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
 
@@ -21,35 +21,35 @@ DOF = 2
 
 
 def inverse_dynamics(q, dq, ddq):
+    c12 = math.cos(q[0] + q[1])
     s2 = math.sin(q[1])
     c2 = math.cos(q[1])
-    s1 = math.sin(q[0])
     c1 = math.cos(q[0])
-    x0 = ddq[0] + ddq[1]
-    x1 = c2 * x0
-    x2 = dq[0] + dq[1]
-    x3 = x2 * x2
-    x4 = s2 * x3
-    x5 = x1 - x4
-    x6 = 0.08 * x5
-    x7 = 0.3 * ddq[0]
-    x8 = 6.867 * c1
-    x9 = x7 + x8
-    x10 = 0.0427 * x0
-    x11 = 1.5696 * c1
-    x12 = 0.08 * ddq[0]
-    x13 = x11 + x12
-    x14 = c2 * x13
-    x15 = 1.5696 * s1
-    x16 = dq[0] * dq[0]
-    x17 = 0.08 * x16
-    x18 = x15 - x17
-    x19 = s2 * x18
-    x20 = x14 - x19
-    x21 = x10 + x20
-    x22 = x9 + x21
-    x23 = x6 + x22
-    return [x23, x21]
+    x0 = 36.758782201405154 * c12
+    x1 = ddq[1] + x0
+    x2 = 0.04270000000000001 * x1
+    x3 = 0.5 * dq[1]
+    x4 = dq[0] + x3
+    x5 = x4 * s2
+    x6 = dq[1] * x5
+    x7 = ddq[1] * c2
+    x8 = 0.011649919906800641 * x7
+    x9 = c1 + x8
+    x10 = 42.918749999999996 * x9
+    x11 = x6 - x10
+    x12 = c2 + 2.1418749999999998
+    x13 = x12 * ddq[0]
+    x14 = x11 - x13
+    x15 = 0.16000000000000003 * x14
+    x16 = x2 - x15
+    x17 = c2 + 0.5337500000000001
+    x18 = ddq[0] * x17
+    x19 = dq[0] * dq[0]
+    x20 = s2 * x19
+    x21 = x18 + x20
+    x22 = 0.08000000000000002 * x21
+    x23 = x2 + x22
+    return [x16, x23]
 
 
 def inertia_matrix(q):
