@@ -33,18 +33,6 @@ struct Sinker<'a> {
     built: FxHashMap<NodeId, NodeId>,
 }
 
-/// `Mul(k, x)` or `Mul(x, k)` with k a constant: (k, x).
-fn by_constant(g: &Graph, a: NodeId) -> Option<(f64, NodeId)> {
-    match g.nodes[a as usize] {
-        Node::Mul(x, y) => match (g.as_const(x), g.as_const(y)) {
-            (Some(k), None) => Some((k, y)),
-            (None, Some(k)) => Some((k, x)),
-            _ => None,
-        },
-        _ => None,
-    }
-}
-
 impl Sinker<'_> {
     /// Whether k x can be had without a multiplication of its own: a product already in the graph (not
     /// `root` itself), a constant, or a private sub-tree whose factors or addends can.
@@ -104,19 +92,12 @@ impl Sinker<'_> {
                     self.new.mul_in_place(p, q)
                 }
             }
-            Node::Add(a, b) => {
+            node @ (Node::Add(a, b) | Node::Sub(a, b)) => {
                 let (p, q) = (
                     self.times(k, a, root, depth - 1),
                     self.times(k, b, root, depth - 1),
                 );
-                self.new.add(p, q)
-            }
-            Node::Sub(a, b) => {
-                let (p, q) = (
-                    self.times(k, a, root, depth - 1),
-                    self.times(k, b, root, depth - 1),
-                );
-                self.new.sub(p, q)
+                self.new.same_op(node, p, q)
             }
             Node::Neg(a) => {
                 let p = self.times(k, a, root, depth - 1);
@@ -130,25 +111,14 @@ impl Sinker<'_> {
         }
     }
 
-    /// Whether the product `a` (k x) can take k into x: the region below it first (nodes used only inside it).
-    fn sinkable(&mut self, a: NodeId) -> bool {
-        let Some((k, x)) = by_constant(self.old, a) else {
-            return false;
-        };
-        self.private.clear();
-        self.can_memo.clear();
-        self.built.clear();
+    /// Whether the product `a` = k x can take k into x: the region below it first (nodes used only inside it).
+    fn sinkable(&mut self, a: NodeId, k: f64, x: NodeId) -> bool {
         // the nodes below x (ids are topological: a user has a larger id than what it uses)
         let mut below: Vec<NodeId> = vec![x];
         let mut seen: FxHashSet<NodeId> = [x].into_iter().collect();
         let mut i = 0;
         while i < below.len() && below.len() < MAX_REGION {
-            let children = match self.old.nodes[below[i] as usize] {
-                Node::Add(p, q) | Node::Sub(p, q) | Node::Mul(p, q) => vec![p, q],
-                Node::Neg(p) => vec![p],
-                _ => vec![],
-            };
-            for c in children {
+            for c in self.old.children(below[i]) {
                 if seen.insert(c) {
                     below.push(c);
                 }
@@ -164,13 +134,8 @@ impl Sinker<'_> {
                 continue;
             }
             self.private.insert(n);
-            match self.old.nodes[n as usize] {
-                Node::Add(p, q) | Node::Sub(p, q) | Node::Mul(p, q) => {
-                    *inside.entry(p).or_insert(0) += 1;
-                    *inside.entry(q).or_insert(0) += 1;
-                }
-                Node::Neg(p) => *inside.entry(p).or_insert(0) += 1,
-                _ => {}
+            for c in self.old.children(n) {
+                *inside.entry(c).or_insert(0) += 1;
             }
         }
         self.can(k, x, a, MAX_DEPTH)
@@ -179,18 +144,15 @@ impl Sinker<'_> {
     /// The product `a` with its constant taken down, if it can be (a product met while building another
     /// one's region has its own region: the outer one's is kept aside meanwhile).
     fn sunk(&mut self, a: NodeId) -> Option<NodeId> {
-        by_constant(self.old, a)?;
+        let (k, x) = self.old.scaled(a)?;
         let saved = (
             std::mem::take(&mut self.private),
             std::mem::take(&mut self.can_memo),
             std::mem::take(&mut self.built),
         );
-        let n = if self.sinkable(a) {
-            let (k, x) = by_constant(self.old, a).expect("a product by a constant");
-            Some(self.times(k, x, a, MAX_DEPTH))
-        } else {
-            None
-        };
+        let n = self
+            .sinkable(a, k, x)
+            .then(|| self.times(k, x, a, MAX_DEPTH));
         (self.private, self.can_memo, self.built) = saved;
         n
     }
@@ -204,17 +166,9 @@ impl Sinker<'_> {
             _ if sunk.is_some() => sunk.expect("sunk"),
             Node::Const(c) => self.new.constant(c),
             Node::Var(v) => self.new.var(v, self.symbols),
-            Node::Mul(x, y) => {
+            node @ (Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y)) => {
                 let (p, q) = (self.build(x), self.build(y));
-                self.new.mul(p, q)
-            }
-            Node::Add(x, y) => {
-                let (p, q) = (self.build(x), self.build(y));
-                self.new.add(p, q)
-            }
-            Node::Sub(x, y) => {
-                let (p, q) = (self.build(x), self.build(y));
-                self.new.sub(p, q)
+                self.new.same_op(node, p, q)
             }
             Node::Neg(x) => {
                 let p = self.build(x);
@@ -235,7 +189,7 @@ pub fn sink(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> Option<(Graph, 
     let mut scaled = FxHashMap::default();
     for a in 0..g.len() as NodeId {
         if uses[a as usize] > 0 {
-            if let Some((k, x)) = by_constant(g, a) {
+            if let Some((k, x)) = g.scaled(a) {
                 scaled.entry((k.to_bits(), x)).or_insert(a);
             }
         }

@@ -251,8 +251,27 @@ impl Graph {
         self.push(Key::M(a, b), Node::Mul(a, b), l, d)
     }
 
+    /// The operands of node `a` (none for a constant or a variable).
+    pub fn children(&self, a: NodeId) -> Vec<NodeId> {
+        match self.nodes[a as usize] {
+            Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => vec![x, y],
+            Node::Neg(x) => vec![x],
+            Node::Const(_) | Node::Var(_) => Vec::new(),
+        }
+    }
+
+    /// The binary operation of `like` (an Add, Sub or Mul of another graph) on `a` and `b`, by the rules.
+    pub fn same_op(&mut self, like: Node, a: NodeId, b: NodeId) -> NodeId {
+        match like {
+            Node::Add(..) => self.add(a, b),
+            Node::Sub(..) => self.sub(a, b),
+            Node::Mul(..) => self.mul(a, b),
+            _ => unreachable!("same_op takes a binary operation"),
+        }
+    }
+
     /// `c * x` with c a constant: Some((c, x)).
-    fn scaled(&self, a: NodeId) -> Option<(f64, NodeId)> {
+    pub(crate) fn scaled(&self, a: NodeId) -> Option<(f64, NodeId)> {
         match self.nodes[a as usize] {
             Node::Mul(x, y) => match (self.as_const(x), self.as_const(y)) {
                 (Some(c), _) => Some((c, y)),
@@ -634,9 +653,7 @@ impl Graph {
                     Some(c) => g.constant(c),
                     None => g.var(v, symbols),
                 },
-                Node::Add(a, b) => g.add(m(a), m(b)),
-                Node::Sub(a, b) => g.sub(m(a), m(b)),
-                Node::Mul(a, b) => g.mul(m(a), m(b)),
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => g.same_op(*n, m(a), m(b)),
                 Node::Neg(a) => g.neg(m(a)),
             };
             if let Some(name) = self.names.get(&(i as NodeId)) {

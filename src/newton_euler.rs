@@ -305,7 +305,7 @@ impl Known {
             if std::mem::replace(&mut self.seen[a as usize], true) {
                 continue;
             }
-            stack.extend(children(g, a));
+            stack.extend(g.children(a));
         }
     }
 
@@ -326,20 +326,12 @@ impl Known {
                 Node::Mul(..) => c.mul += 1,
                 _ => {}
             }
-            stack.extend(children(g, a));
+            stack.extend(g.children(a));
         }
         // back to what was known before
         for a in visited {
             self.seen[a as usize] = false;
         }
         c
-    }
-}
-
-fn children(g: &Graph, a: NodeId) -> Vec<NodeId> {
-    match g.nodes[a as usize] {
-        Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => vec![x, y],
-        Node::Neg(x) => vec![x],
-        _ => Vec::new(),
     }
 }

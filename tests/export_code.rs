@@ -22,6 +22,19 @@ struct Case {
     urdf_params: Option<Vec<f64>>,
 }
 
+impl Case {
+    /// A case driven with the model's own parameter values; its DOF order is the fixture's.
+    fn new(label: &'static str, model: Model, fx: common::Fixture) -> Case {
+        assert_eq!(model.dof_names(), fx.dof_names, "{label}: DOF order");
+        Case {
+            label,
+            model,
+            fx,
+            urdf_params: None,
+        }
+    }
+}
+
 fn build(label: &'static str, urdf: &str, fx: common::Fixture, symbolic: bool) -> Case {
     build_with(label, urdf, fx, symbolic, false)
 }
@@ -40,14 +53,11 @@ fn build_with(
         ..Options::default()
     };
     let m = generate(urdf, &o).expect("generate");
-    let model = reduce(&m, &ReduceOptions::default()).expect("reduce");
-    assert_eq!(model.dof_names(), fx.dof_names, "{label}: DOF order");
-    Case {
+    Case::new(
         label,
-        model,
+        reduce(&m, &ReduceOptions::default()).expect("reduce"),
         fx,
-        urdf_params: None,
-    }
+    )
 }
 
 /// A symbolic model in internal parameters (`--internal-parameters`), driven with the URDF's parameter values
@@ -62,10 +72,8 @@ fn internal(label: &'static str, urdf: &str, fx: common::Fixture) -> Case {
     let urdf_values = generate(urdf, &o(false)).expect("generate").param_values;
     assert_ne!(model.param_values, urdf_values, "{label}: the frames moved");
     Case {
-        label,
-        model,
-        fx,
         urdf_params: Some(urdf_values),
+        ..Case::new(label, model, fx)
     }
 }
 
@@ -74,25 +82,11 @@ fn internal(label: &'static str, urdf: &str, fx: common::Fixture) -> Case {
 /// its joint axis and shifted along it), whose joint-space dynamics are the original's, so the original's
 /// Pinocchio fixture is the truth.
 fn unreduced(label: &'static str, urdf: &str, fx: common::Fixture) -> Case {
-    let model = generate(urdf, &Options::default()).expect("generate");
-    assert_eq!(model.dof_names(), fx.dof_names, "{label}: DOF order");
-    Case {
+    Case::new(
         label,
-        model,
+        generate(urdf, &Options::default()).expect("generate"),
         fx,
-        urdf_params: None,
-    }
-}
-
-macro_rules! reframed {
-    ($n:literal) => {
-        include_str!(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/tests/data/reframed/",
-            $n,
-            ".urdf"
-        ))
-    };
+    )
 }
 
 /// The robots every language is checked on (built once per test binary).

@@ -11,16 +11,6 @@ use symdyn::{export, ExportOptions, Form, Target};
 
 /// (name, original URDF, re-framed URDF, Pinocchio fixture of the original)
 fn robots() -> Vec<(&'static str, &'static str, &'static str, common::Fixture)> {
-    macro_rules! reframed {
-        ($n:literal) => {
-            include_str!(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/tests/data/reframed/",
-                $n,
-                ".urdf"
-            ))
-        };
-    }
     let (puma, puma_fx) = project_fixture!("robots/puma560.urdf", "puma560");
     let (ur5, ur5_fx) = reference!("ur5");
     let (panda, panda_fx) = reference!("panda_arm");
@@ -78,6 +68,22 @@ fn counts(code: &str, function: &str) -> (usize, usize) {
     (nums[0], nums[1])
 }
 
+/// P and H of the re-framed robot's code cost at most 10 % more mul and add than the original's; the counts.
+fn assert_within_ten_percent(
+    what: &str,
+    original: &str,
+    reframed: &str,
+    f: &str,
+) -> (usize, usize) {
+    let (om, oa) = counts(original, f);
+    let (rm, ra) = counts(reframed, f);
+    assert!(
+        rm as f64 <= 1.1 * om as f64 && ra as f64 <= 1.1 * oa as f64,
+        "{what} {f}: re-framed {rm}/{ra} against the original's {om}/{oa}"
+    );
+    (rm, ra)
+}
+
 /// Whether the exported H is its closed form (the header says which).
 fn closed_h(code: &str) -> bool {
     code.lines()
@@ -96,12 +102,7 @@ fn reframed_robots_cost_at_most_ten_percent_more() {
         let b = exported(reframed, Frames::Auto);
         let in_urdf_frames = exported(reframed, Frames::Urdf);
         for f in ["inverse_dynamics", "inertia_matrix"] {
-            let (om, oa) = counts(&a, f);
-            let (rm, ra) = counts(&b, f);
-            assert!(
-                rm as f64 <= 1.1 * om as f64 && ra as f64 <= 1.1 * oa as f64,
-                "{name} {f}: re-framed {rm}/{ra} against the original's {om}/{oa}"
-            );
+            let (rm, ra) = assert_within_ten_percent(name, &a, &b, f);
             // the re-framing is not harmless by itself: in its URDF frames the same robot's recursion costs far
             // more (H's closed form, where it is the one exported, is the same in any frames)
             if f == "inertia_matrix" && closed_h(&b) {
@@ -138,12 +139,7 @@ fn symbolic_reframed_robots_cost_at_most_ten_percent_more_in_frame_free_paramete
             };
             let (a, b) = (code(original), code(reframed));
             for f in ["inverse_dynamics", "inertia_matrix"] {
-                let (om, oa) = counts(&a, f);
-                let (rm, ra) = counts(&b, f);
-                assert!(
-                    rm as f64 <= 1.1 * om as f64 && ra as f64 <= 1.1 * oa as f64,
-                    "{name} symbolic, {mode}, {f}: re-framed {rm}/{ra} against the original's {om}/{oa}"
-                );
+                assert_within_ten_percent(&format!("{name} symbolic, {mode},"), &a, &b, f);
             }
         }
     }

@@ -104,7 +104,7 @@ impl Default for ExportOptions {
 
 /// The model as export writes it: a reduced model as it is; otherwise its recursions (a graph-only model has
 /// none yet) with the closed forms that are cheap to develop competing (h_G and H, each under a budget tied to
-/// its recursion's cost: the ur5's closed H is 45/30 mul/add against the CRBA's 83/65), reduced, so that every
+/// its recursion's cost: the ur5's closed H is 44/30 mul/add against the CRBA's 83/65), reduced, so that every
 /// caller of an unreduced model gets the same code. Callers that export several targets keep this once.
 pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
     if model.reduction.is_some() {

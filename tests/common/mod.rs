@@ -58,6 +58,20 @@ macro_rules! reference {
     };
 }
 
+/// A URDF of tests/data/reframed/ (scripts/make_reframed_robots.py: every moving link's frame turned about its
+/// joint axis and shifted along it; the same dynamics as the original).
+#[macro_export]
+macro_rules! reframed {
+    ($n:literal) => {
+        include_str!(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/data/reframed/",
+            $n,
+            ".urdf"
+        ))
+    };
+}
+
 /// (URDF text, fixture) of a robot whose fixture the project's script made (tests/data/fixtures).
 #[macro_export]
 macro_rules! project_fixture {
