@@ -8,9 +8,9 @@
 //!   cargo run --release --example bench_ident [N] [URDF...]     (BENCH_GROUPING=rules|rank: that one only)
 
 use std::time::Instant;
-use symdyn::forms::Output;
-use symdyn::identification::{identify, Source};
+use symdyn::identify::{identify, Source};
 use symdyn::model::Grouping;
+use symdyn::recursion::forms::Output;
 use symdyn::{generate, Model, Options};
 
 fn p_counts(urdf: &str, symbolic: bool, base_params: bool, grouping: Grouping) -> String {
@@ -65,7 +65,7 @@ fn main() {
     if robots.is_empty() {
         robots.push((
             "puma560".into(),
-            symdyn::bundled::robot("puma560").unwrap().into(),
+            symdyn::robot::bundled::robot("puma560").unwrap().into(),
         ));
     }
     println!(

@@ -19,7 +19,7 @@ fn main() {
     let optimised = args.iter().any(|a| a == "--opt");
     // --h: the recursion at q'' = 0 (the output h = n + h_G)
     let no_ddq = args.iter().any(|a| a == "--h");
-    let text = match symdyn::bundled::robot(name) {
+    let text = match symdyn::robot::bundled::robot(name) {
         Some(t) => t.to_string(),
         None => std::fs::read_to_string(name).unwrap_or_else(|e| panic!("{name}: {e}")),
     };
@@ -29,10 +29,7 @@ fn main() {
         ..Default::default()
     };
     // the base-parameter substitution, if asked for, from the model symdyn builds
-    let base = symdyn::generate(&text, &options)
-        .expect("model")
-        .symbols
-        .base;
+    let base = symdyn::generate(&text, &options).expect("model").base;
     let robot = symdyn::robot::urdf::robot_from_urdf_snapped(
         &text,
         options.gravity,
@@ -40,7 +37,12 @@ fn main() {
         options.snap_angles,
     )
     .expect("robot");
-    let (main, alts) = symdyn::recursive::framed(robot, &options);
+    let (main, alts) = symdyn::recursion::recursive::framed(
+        robot,
+        options.frames,
+        options.symbolic,
+        options.internal_parameters,
+    );
     let stages: [(&str, &[&str]); 6] = [
         ("w, w'", &["w", "wd"]),
         ("v'", &["vd"]),
@@ -50,19 +52,19 @@ fn main() {
         ("P", &["P"]),
     ];
     for (fi, r) in std::iter::once(&main).chain(alts.iter()).enumerate() {
-        for form in symdyn::newton_euler::Formulation::every() {
+        for form in symdyn::recursion::newton_euler::Formulation::every() {
             let mut s = Symbols::default();
-            s.base = base.clone();
-            let ne = symdyn::newton_euler::build_variant(
+            let ne = symdyn::recursion::newton_euler::build_variant(
                 r,
                 symbolic,
                 gravity,
                 form,
                 &|v| no_ddq && matches!(v, symdyn::expr::Var::Ddq(_)),
+                base.as_deref(),
                 &mut s,
             );
             let (opt, tau) = if optimised {
-                symdyn::graph_opt::optimise(ne.graph.clone(), ne.tau.clone(), &s)
+                symdyn::graph::opt::optimise(ne.graph.clone(), ne.tau.clone(), &s)
             } else {
                 (ne.graph.clone(), ne.tau.clone())
             };

@@ -1,56 +1,45 @@
 //! symdyn: the closed-form symbolic dynamic model of a robot from its URDF,
-//! P = H(q) q'' + q'^T C(q) q' + h_G(q), by Rackovic's method (see DESIGN.md).
+//! P = H(q) q'' + q'^T C(q) q' + h_G(q) + B(q) sigma, by Racković's method (see ARCHITECTURE.md).
 //!
-//! `generate` (URDF -> calculating graph -> fully developed expressions), `reduce` (trigonometric identities,
-//! identical expressions, reduced graph), `export` (LaTeX and code).
+//! The modules below are layers in the order data flows; each uses only the ones listed before it
+//! (`tests/layers.rs` keeps it so).
 
 // Index loops read like the formulas they implement (H_ij, C_ijk).
 #![allow(clippy::needless_range_loop)]
 
-pub mod analytic;
-pub mod base_sums;
-pub mod bundled;
-#[cfg(not(target_family = "wasm"))]
-pub mod cli;
-pub mod closed_eval;
-pub mod closure;
-pub mod constant_sinking;
-pub mod crba;
-pub mod develop;
-pub mod error;
-pub mod export;
+pub mod rules;
+
 pub mod expr;
-pub mod forms;
-pub mod graph;
-pub mod graph_opt;
-pub mod grouping;
-pub mod horner;
-pub mod identification;
-pub mod kinematics;
-pub mod limits;
-pub mod model;
-pub mod newton_euler;
-pub mod numeric;
-pub mod pair_sums;
-pub mod parameter_map;
-pub mod recursive;
-pub mod reduce;
-pub mod regressor;
-pub mod rng;
+
 pub mod robot;
-pub mod stats;
-pub mod trig_plan;
-pub mod value_numbering;
+
+pub mod graph;
+
+pub mod recursion;
+
+pub mod model;
+
+pub mod develop;
+
+pub mod reduce;
+
+pub mod identify;
+
+pub mod pipeline;
+
+pub mod export;
+
 #[cfg(target_family = "wasm")]
 mod wasm;
 
-pub use analytic::{ExprKind, Expression};
+#[cfg(not(target_family = "wasm"))]
+pub mod cli;
+
 pub use develop::{NotDeveloped, Selection};
-pub use error::{Error, Result};
 pub use export::{export, ExportOptions, Target};
-pub use limits::Limits;
-pub use model::{
-    generate, generate_developed, generate_graph, generate_with_progress, Dynamics, Form, Model,
-    Options, State,
-};
+pub use expr::analytic::{ExprKind, Expression};
+pub use model::{Dynamics, Form, Model, Options, State};
+pub use pipeline::{generate, generate_developed, generate_graph, generate_with_progress};
 pub use reduce::{reduce, ReduceOptions};
+pub use rules::error::{Error, Result};
+pub use rules::limits::Limits;

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use symdyn::expr::{Angle, Poly, Symbols, Var};
 use symdyn::graph::Node;
-use symdyn::numeric::{tallied, Approximations, CANCEL_TOL};
+use symdyn::rules::numeric::{tallied, Approximations, CANCEL_TOL};
 use symdyn::{generate, reduce, Model, Options};
 
 const PUMA: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/puma560.urdf"));
@@ -148,7 +148,7 @@ fn dropped_addends_equal_an_independent_recount() {
         let want = recount_dropped(&r);
         assert!(want > 0, "{name}: nothing cancels, the check is empty");
         assert_eq!(r.dropped_addends(), want, "{name}");
-        let json = symdyn::stats::report(&r);
+        let json = symdyn::model::stats::report(&r);
         assert_eq!(json["dropped_addends"], want, "{name}: stats");
     }
 }
@@ -195,7 +195,7 @@ fn the_numeric_puma_cancels_residue_and_equates_coefficients() {
         &["cancelled", "equated", "frames_snapped", "frames_rounded"],
     );
     // the same counts in stats --json
-    let json = symdyn::stats::report(&r);
+    let json = symdyn::model::stats::report(&r);
     let a = &json["approximations"];
     for k in [
         "cancelled",
@@ -275,8 +275,8 @@ fn off_grid_mimic_angles_and_residue_constants_are_counted() {
 
 #[test]
 fn identities_on_near_equal_coefficients_are_counted() {
+    use symdyn::expr::trig::eliminate;
     use symdyn::expr::Mono;
-    use symdyn::reduce::trig::eliminate;
     let mut s = Symbols::default();
     let q = Angle::joint(0, 1.0, 0.0);
     let (sin, cos) = match (s.sin(q.clone()), s.cos(q)) {
@@ -316,7 +316,7 @@ fn internal_frames_of_axes_off_by_a_tiny_amount_are_counted() {
     for (x, y) in tilted.expressions.iter().zip(&exact.expressions) {
         assert_eq!(x.developed.len(), y.developed.len(), "{}", x.name);
     }
-    let json = symdyn::stats::report(&tilted);
+    let json = symdyn::model::stats::report(&tilted);
     assert_eq!(json["approximations"]["frames_snapped"], a.frames_snapped);
     // a tilt the tolerances do not take (1e-6 rad) is counted by neither, and the model is larger
     let real = reduced(&puma_tilted("1e-6"), &Options::default());

@@ -577,7 +577,7 @@ fn completions_are_scripts_naming_the_subcommands() {
 #[test]
 fn an_unknown_robot_is_neither_a_file_nor_bundled() {
     let err = fails(&["stats", "nosuchrobot"]);
-    let names: Vec<&str> = symdyn::bundled::ROBOTS.iter().map(|r| r.0).collect();
+    let names: Vec<&str> = symdyn::robot::bundled::ROBOTS.iter().map(|r| r.0).collect();
     assert_eq!(
         names,
         ["puma560", "stanford", "rx90", "planar2r"],

@@ -580,7 +580,7 @@ fn base_parameter_code_header_lists_the_definitions() {
         .iter()
         .find(|c| c.label == "puma560_symbolic_base")
         .unwrap();
-    let id = symdyn::identification::identify(&c.model).unwrap();
+    let id = symdyn::identify::identify(&c.model).unwrap();
     let src = code(&c.model, Target::C);
     assert!(src.contains("6 DOF, symbolic base parameters."), "{src}");
     assert!(src.contains(&format!(

@@ -150,7 +150,7 @@ fn the_latex_document_compiles_with_rows_that_fit_the_page() {
 /// together; the page's `latexName` is the same function (`analytic::latex_name`).
 #[test]
 fn names_separate_indices_past_nine_dof() {
-    use symdyn::analytic::{expr_name, latex_name, ExprKind};
+    use symdyn::expr::analytic::{expr_name, latex_name, ExprKind};
     let solo = include_str!("data/reference/urdf/solo12.urdf");
     let g = generate(solo, &Options::default()).unwrap();
     assert_eq!(g.dof(), 12);

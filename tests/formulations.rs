@@ -8,7 +8,7 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 mod common;
 use symdyn::expr::{Symbols, Var};
-use symdyn::newton_euler::{build_variant, Formulation};
+use symdyn::recursion::newton_euler::{build_variant, Formulation};
 use symdyn::Options;
 
 /// The robot in every framing that competes (`recursive::framed`: the model's first).
@@ -20,7 +20,12 @@ fn framings(urdf: &str, options: &Options) -> Vec<symdyn::robot::Robot> {
         options.snap_angles,
     )
     .expect("parses");
-    let (main, alternatives) = symdyn::recursive::framed(robot, options);
+    let (main, alternatives) = symdyn::recursion::recursive::framed(
+        robot,
+        options.frames,
+        options.symbolic,
+        options.internal_parameters,
+    );
     std::iter::once(main).chain(alternatives).collect()
 }
 
@@ -40,7 +45,7 @@ fn check(urdf: &str, fx: &common::Fixture, options: &Options) {
                 ];
                 for (c, (gravity, zero)) in cases.into_iter().enumerate() {
                     let mut s = Symbols::default();
-                    let ne = build_variant(r, symbolic, gravity, form, zero, &mut s);
+                    let ne = build_variant(r, symbolic, gravity, form, zero, None, &mut s);
                     for (k, st) in fx.states.iter().enumerate() {
                         let values = s.values(&st.q, &st.dq, &st.ddq, &ne.param_values);
                         let got = ne.graph.eval(&ne.tau, &values);
@@ -103,8 +108,9 @@ fn check_crba(urdf: &str, fx: &common::Fixture, options: &Options) {
                 );
                 let mut s = Symbols::default();
                 // the recursion registers the parameters (and their URDF values) in the order the CRBA uses
-                let ne = symdyn::newton_euler::build(r, symbolic, true, &mut s);
-                let (g, h) = symdyn::crba::build_with(r, symbolic, in_plane, &mut s);
+                let ne = symdyn::recursion::newton_euler::build(r, symbolic, true, None, &mut s);
+                let (g, h) =
+                    symdyn::recursion::crba::build_with(r, symbolic, in_plane, None, &mut s);
                 for (k, st) in fx.states.iter().enumerate() {
                     let values = s.values(&st.q, &st.dq, &st.ddq, &ne.param_values);
                     let got = g.eval(&h, &values);
@@ -185,9 +191,9 @@ fn crba_in_the_plane_of_every_axis_sign_is_r_j_rt() {
     };
     for symbolic in [false, true] {
         let mut s = Symbols::default();
-        let ne = symdyn::newton_euler::build(&main, symbolic, true, &mut s);
-        let (gp, hp) = symdyn::crba::build_with(&main, symbolic, false, &mut s);
-        let (gq, hq) = symdyn::crba::build_with(&main, symbolic, true, &mut s);
+        let ne = symdyn::recursion::newton_euler::build(&main, symbolic, true, None, &mut s);
+        let (gp, hp) = symdyn::recursion::crba::build_with(&main, symbolic, false, None, &mut s);
+        let (gq, hq) = symdyn::recursion::crba::build_with(&main, symbolic, true, None, &mut s);
         assert_ne!(
             gp.counts(&hp, &s),
             gq.counts(&hq, &s),

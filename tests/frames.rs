@@ -5,7 +5,8 @@
 //! more than the original's.
 
 mod common;
-use symdyn::model::{generate, generate_graph, Frames, Options};
+use symdyn::model::{Frames, Options};
+use symdyn::pipeline::{generate, generate_graph};
 use symdyn::robot::frames::internal;
 use symdyn::{export, ExportOptions, Form, Target};
 

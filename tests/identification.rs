@@ -10,7 +10,7 @@ mod common;
 use serde::Deserialize;
 use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};
-use symdyn::identification::identify;
+use symdyn::identify::identify;
 use symdyn::model::{Frames, Grouping};
 use symdyn::reduce::Output;
 use symdyn::{generate, Options};
@@ -384,7 +384,7 @@ fn base_substitution_is_exact_for_any_parameters() {
 /// framing of the model.
 #[test]
 fn p_in_base_parameters_costs_less() {
-    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let urdf = symdyn::robot::bundled::robot("puma560").unwrap();
     let p = |o: &Options| {
         let m = generate(urdf, o).unwrap();
         let c = m.outputs.iter().find(|c| c.output == Output::P).unwrap();
@@ -409,11 +409,14 @@ fn p_in_base_parameters_costs_less() {
         // the standard parameters' recursion of P in each of the model's framings
         let mut symbols = m.symbols.clone();
         for robot in m.framings() {
-            let all = symdyn::recursive::recursive_all(&mut symdyn::recursive::Source {
-                robot,
-                symbolic: false,
-                symbols: &mut symbols,
-            });
+            let all = symdyn::recursion::recursive::recursive_all(
+                &mut symdyn::recursion::recursive::Source {
+                    robot,
+                    symbolic: false,
+                    base: None,
+                    symbols: &mut symbols,
+                },
+            );
             let standard = all
                 .iter()
                 .find(|c| c.output == Output::P)
@@ -471,7 +474,7 @@ fn regressor_is_computed_in_the_cheapest_framing() {
     }
 }
 
-/// Y's entries as expressions (`symdyn::regressor`): developed and reduced, each equals Pinocchio's regressor
+/// Y's entries as expressions (`symdyn::identify::regressor`): developed and reduced, each equals Pinocchio's regressor
 /// entry at the fixture states (the zero entries too); the planar 2R's MX2 column is the hand derivation,
 /// Y_1,MX2 = l1 (2 c2 q1'' + c2 q2'' - 2 s2 q1' q2' - s2 q2'^2) + g c12 and Y_2,MX2 = l1 (c2 q1'' + s2 q1'^2)
 /// + g c12 (l1 = 0.5, g = 9.81, gravity in the plane along -y of the base: the URDF's axes).
@@ -480,7 +483,7 @@ fn regressor_entries_developed_and_reduced_equal_pinocchio() {
     for (name, urdf, fx) in robots().into_iter().take(3) {
         let m = generate(urdf, &Options::default()).unwrap();
         let id = identify(&m).unwrap();
-        let rx = symdyn::regressor::develop(&m, &id).unwrap();
+        let rx = symdyn::identify::regressor::develop(&m, &id).unwrap();
         assert!(rx.not_developed.is_none(), "{name}: {:?}", rx.not_developed);
         let np = id.params.len();
         assert_eq!(rx.entries.len() + rx.zero, m.dof() * np);
@@ -531,7 +534,7 @@ fn regressor_entries_developed_and_reduced_equal_pinocchio() {
 /// compiles with pdflatex with no row off the page (PUMA 560).
 #[test]
 fn latex_document_with_the_regressor_compiles() {
-    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let urdf = symdyn::robot::bundled::robot("puma560").unwrap();
     let m = generate(urdf, &Options::default()).unwrap();
     let opts = ExportOptions {
         outputs: vec![Output::Y, Output::Yb],
@@ -557,7 +560,7 @@ fn latex_document_with_the_regressor_compiles() {
 fn assert_base_exact(
     name: &str,
     m: &symdyn::model::Model,
-    rules: &symdyn::identification::Identification,
+    rules: &symdyn::identify::Identification,
     seed: u64,
     states: usize,
 ) {
@@ -619,7 +622,7 @@ fn closed_form_rules_give_the_rank_and_an_exact_base_regressor() {
         let from_rank: Vec<&str> = rules
             .base
             .iter()
-            .filter(|b| b.source == symdyn::identification::Source::Rank)
+            .filter(|b| b.source == symdyn::identify::Source::Rank)
             .map(|b| b.text.as_str())
             .collect();
         assert!(
@@ -651,7 +654,7 @@ fn closed_form_rules_give_the_rank_and_an_exact_base_regressor() {
 #[test]
 fn puma_grouped_parameters_are_the_published_closed_forms() {
     use std::collections::BTreeMap;
-    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let urdf = symdyn::robot::bundled::robot("puma560").unwrap();
     let id = identify(&generate(urdf, &Options::default()).unwrap()).unwrap();
     let deg = std::f64::consts::PI / 180.0;
     let alpha = [0.0, 90.0, 0.0, -90.0, 90.0, -90.0].map(|a: f64| a * deg);
@@ -733,12 +736,7 @@ fn puma_grouped_parameters_are_the_published_closed_forms() {
                 id.params[x]
             );
         }
-        assert_eq!(
-            b.source,
-            symdyn::identification::Source::Rules,
-            "{}",
-            b.text
-        );
+        assert_eq!(b.source, symdyn::identify::Source::Rules, "{}", b.text);
     }
     // the two by hand
     let coef = |name: &str, of: &str| {
@@ -761,7 +759,7 @@ fn puma_grouped_parameters_are_the_published_closed_forms() {
 /// no general rule covers) is completed by the rank, and Y_b theta_b = Y theta at random theta within 1e-9.
 #[test]
 fn rules_with_prismatic_joints_and_on_a_tree() {
-    let stanford = symdyn::bundled::robot("stanford").unwrap();
+    let stanford = symdyn::robot::bundled::robot("stanford").unwrap();
     let panda = include_str!(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/reference/urdf/panda.urdf"
@@ -785,7 +783,7 @@ fn rules_with_prismatic_joints_and_on_a_tree() {
         let from_rank = rules
             .base
             .iter()
-            .filter(|b| b.source == symdyn::identification::Source::Rank)
+            .filter(|b| b.source == symdyn::identify::Source::Rank)
             .count();
         if name == "stanford" {
             assert_eq!(from_rank, 0, "{name}");
@@ -807,7 +805,7 @@ fn rules_with_prismatic_joints_and_on_a_tree() {
 /// constants are base-parameter values, not the URDF's; a symbolic one computes them from its own parameters.
 #[test]
 fn header_says_which_functions_use_base_parameters() {
-    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let urdf = symdyn::robot::bundled::robot("puma560").unwrap();
     let header = |symbolic: bool| {
         let m = generate(
             urdf,
@@ -909,11 +907,15 @@ fn symbolic_outputs_through_base_parameters_equal_the_standard_graph() {
     let robots = [
         (
             "puma560",
-            symdyn::bundled::robot("puma560").unwrap().to_string(),
+            symdyn::robot::bundled::robot("puma560")
+                .unwrap()
+                .to_string(),
         ),
         (
             "stanford",
-            symdyn::bundled::robot("stanford").unwrap().to_string(),
+            symdyn::robot::bundled::robot("stanford")
+                .unwrap()
+                .to_string(),
         ),
         (
             "stress",
@@ -1009,7 +1011,7 @@ fn base_parameter_recursions_keep_every_digit() {
 #[test]
 fn base_parameter_recursions_hold_for_every_grouping_and_parameter_frame() {
     use symdyn::model::{Form, State};
-    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let urdf = symdyn::robot::bundled::robot("puma560").unwrap();
     let fx = &robots().into_iter().find(|r| r.0 == "puma560").unwrap().2;
     for grouping in [Grouping::Rules, Grouping::Rank] {
         for internal_parameters in [false, true] {

@@ -8,8 +8,9 @@ mod common;
 
 use common::Rng;
 use std::process::Command;
+use symdyn::expr::trig;
 use symdyn::expr::{Poly, Symbols};
-use symdyn::reduce::{factor::Factorer, trig};
+use symdyn::reduce::factor::Factorer;
 use symdyn::{
     generate, generate_developed, reduce, Form, Limits, Model, Options, ReduceOptions, State,
 };
@@ -57,7 +58,7 @@ fn a_deadline_stops_development_of_a_big_robot_with_that_reason() {
         );
     }
     // the statistics say so, and the recursion still stands in with Pinocchio's numbers
-    let json = symdyn::stats::report(&r);
+    let json = symdyn::model::stats::report(&r);
     let reasons: Vec<&str> = json["expressions"]
         .as_array()
         .expect("expressions")
@@ -100,7 +101,7 @@ fn a_deadline_cuts_the_identities_short_and_keeps_the_values() {
         red.limited
     );
     assert_eq!(red.identities, 0);
-    let json = symdyn::stats::report(&r);
+    let json = symdyn::model::stats::report(&r);
     assert_eq!(json["reduction_limited"][0]["limit"], "deadline");
     for (e, f) in r.expressions.iter().zip(&full.expressions) {
         assert_eq!(

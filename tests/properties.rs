@@ -446,7 +446,7 @@ fn check_graph_vs_developed(name: &str, urdf: &str, symbolic: bool, states: usiz
 
 #[test]
 fn graph_equals_developed_for_every_bundled_robot() {
-    for (id, _, urdf) in symdyn::bundled::ROBOTS {
+    for (id, _, urdf) in symdyn::robot::bundled::ROBOTS {
         check_graph_vs_developed(id, urdf, false, 40);
         check_graph_vs_developed(id, urdf, true, 10);
     }

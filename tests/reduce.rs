@@ -9,8 +9,8 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 
 mod common;
 use common::Rng;
+use symdyn::expr::trig;
 use symdyn::expr::{Angle, Mono, Poly, Symbols, Var};
-use symdyn::reduce::trig;
 use symdyn::reduce::Output;
 use symdyn::{generate_developed, reduce, Form, Limits, Model, Options, ReduceOptions};
 

@@ -5,12 +5,12 @@
 #![cfg(not(target_family = "wasm"))]
 
 use std::collections::HashMap;
+use symdyn::expr::trig;
 use symdyn::expr::Mono;
-use symdyn::reduce::trig;
 use symdyn::{generate_developed, Options};
 
 fn replay(robot: &str, name: &str) -> usize {
-    let urdf = symdyn::bundled::robot(robot).expect("bundled");
+    let urdf = symdyn::robot::bundled::robot(robot).expect("bundled");
     let mut m = generate_developed(urdf, &Options::default()).expect("develops");
     let e = m.expression(name).expect("expression").clone();
     let (reduced, stats, steps) =
@@ -74,7 +74,7 @@ fn replaying_the_trace_gives_the_reduced_form() {
 fn puma_hg2_collapses_its_c2_addends_in_product_to_sum_form() {
     // by hand (gravity on link 2): h_G,2 has c2 in one addend only once reduced; the pairwise identities alone
     // left c2, c2 s3^2, c3 cos(q2 - q3) and cos(q2 + 2 q3), which the collapse takes together
-    let urdf = symdyn::bundled::robot("puma560").unwrap();
+    let urdf = symdyn::robot::bundled::robot("puma560").unwrap();
     let mut m = symdyn::generate(urdf, &Options::default()).unwrap();
     let t = symdyn::export::trace::trace(&mut m, "hG2").expect("traces");
     let step = t
@@ -109,7 +109,7 @@ fn puma_hg2_collapses_its_c2_addends_in_product_to_sum_form() {
 
 #[test]
 fn planar_2r_h11_uses_sin2_plus_cos2() {
-    let urdf = symdyn::bundled::robot("planar2r").unwrap();
+    let urdf = symdyn::robot::bundled::robot("planar2r").unwrap();
     let mut m = symdyn::generate(urdf, &Options::default()).unwrap();
     let t = symdyn::export::trace::trace(&mut m, "H11").expect("traces");
     let step = t

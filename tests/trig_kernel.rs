@@ -12,7 +12,7 @@ use std::f64::consts::FRAC_PI_4;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use symdyn::export::sincos;
-use symdyn::rng::SplitMix;
+use symdyn::rules::rng::SplitMix;
 
 fn out_dir(what: &str) -> PathBuf {
     let d = Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -2,9 +2,9 @@
 //! of the vector it turns, s^2 + c^2 = 1, and nodes that are not equal stay apart.
 
 use symdyn::expr::{Angle, Symbols, Var};
+use symdyn::graph::value_numbering::unite;
 use symdyn::graph::{Graph, NodeId};
-use symdyn::stats::OpCounts;
-use symdyn::value_numbering::unite;
+use symdyn::model::stats::OpCounts;
 
 /// q1's sine and cosine and two velocities, in a fresh graph.
 fn leaves(s: &mut Symbols, g: &mut Graph) -> [NodeId; 4] {

@@ -14,7 +14,7 @@ graph, fully developed expressions, trigonometric reduction, LaTeX and code.";
 
 /// The bundled robots' names, from the bundled-robots module: "puma560, stanford, rx90, planar2r".
 pub fn bundled_names() -> String {
-    crate::bundled::ROBOTS
+    crate::robot::bundled::ROBOTS
         .iter()
         .map(|r| r.0)
         .collect::<Vec<_>>()

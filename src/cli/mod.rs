@@ -4,9 +4,10 @@ mod args;
 mod state;
 
 use crate::develop::Selection;
-use crate::error::{Error, Result};
-use crate::model::{generate, generate_graph, Form, Frames, Model, Options};
+use crate::model::{Form, Frames, Model, Options};
+use crate::pipeline::{generate, generate_graph};
 use crate::reduce::{reduce, ReduceOptions};
+use crate::rules::error::{Error, Result};
 use args::{Cli, Command, ModelArgs, Source};
 use clap::{CommandFactory, Parser};
 use std::fmt::Write;
@@ -127,7 +128,7 @@ fn options(a: &ModelArgs) -> Options {
 fn robot_text(robot: &str) -> Result<String> {
     match std::fs::read_to_string(robot) {
         Ok(t) => Ok(t),
-        Err(e) => match crate::bundled::robot(robot) {
+        Err(e) => match crate::robot::bundled::robot(robot) {
             Some(t) => Ok(t.to_string()),
             None if Path::new(robot).exists() => {
                 Err(Error::Argument(format!("cannot read {robot}: {e}")))
@@ -327,12 +328,12 @@ fn cmd_eval(a: &ModelArgs, state: &Path, from: Source) -> Result<String> {
         Source::Graph => (generate_graph(&text, &opts)?, Form::Graph),
         Source::Analytic | Source::Reduced => {
             let mut m = generate_graph(&text, &opts)?;
-            if m.dof() > crate::develop::C_TENSOR_DOF {
+            if m.dof() > crate::rules::limits::C_TENSOR_DOF {
                 note = format!(
                     "the developed form of a model over {} DOF is not formed (its C tensor alone has {} \
                      expressions); evaluating the graph instead",
-                    crate::develop::C_TENSOR_DOF,
-                    crate::analytic::count(crate::ExprKind::C, m.dof())
+                    crate::rules::limits::C_TENSOR_DOF,
+                    crate::expr::analytic::count(crate::ExprKind::C, m.dof())
                 );
                 (m, Form::Graph)
             } else {
@@ -434,9 +435,9 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
     let text = robot_text(&a.robot)?;
     let model = generate(&text, &options(a))?;
     let r = reduced(&model, develop)?;
-    let st = crate::stats::Stats::of(&r);
+    let st = crate::model::stats::Stats::of(&r);
     let ident = if a.base_params {
-        Some(crate::identification::identify(&r)?)
+        Some(crate::identify::identify(&r)?)
     } else {
         None
     };
@@ -452,7 +453,7 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
                 })).collect::<Vec<_>>(),
                 "values": id.base_values(&id.values),
             });
-            let rx = crate::regressor::develop(&r, id)?;
+            let rx = crate::identify::regressor::develop(&r, id)?;
             v["regressor"] = serde_json::to_value(rx.stats(id, r.dof())).unwrap_or_default();
         }
         return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
@@ -524,7 +525,7 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         "output", "chosen", "closed mul/add", "recursive mul/add"
     );
     for o in &st.outputs {
-        let show = |c: Option<crate::stats::OpCounts>| {
+        let show = |c: Option<crate::rules::cost::OpCounts>| {
             c.map_or("not developed".to_string(), |c| {
                 format!("{}/{}", c.mul, c.add)
             })
@@ -569,7 +570,7 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         "expr", "addends", "reduced", "mul", "add"
     );
     for e in &st.expressions {
-        let crate::stats::ExprStats::Developed {
+        let crate::model::stats::ExprStats::Developed {
             name,
             developed,
             reduced,
@@ -605,13 +606,13 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         for (b, v) in id.base.iter().zip(id.base_values(&id.values)) {
             let _ = writeln!(out, "  {}    (= {v:.6}; {})", b.text, b.source.as_str());
         }
-        let rs = crate::regressor::develop(&r, id)?.stats(id, r.dof());
+        let rs = crate::identify::regressor::develop(&r, id)?.stats(id, r.dof());
         match &rs.not_developed {
             Some(why) => {
                 let _ = writeln!(out, "regressor entries not developed: {why}");
             }
             None => {
-                let c = |k: crate::stats::Counts| {
+                let c = |k: crate::model::stats::Counts| {
                     format!(
                         "{} addends ({} mul, {} add)",
                         k.addends, k.ops.mul, k.ops.add

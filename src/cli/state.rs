@@ -1,7 +1,7 @@
 //! STATE.json: `q`, `dq`, `ddq`, each an array in DOF order or an object keyed by joint name.
 
-use crate::error::{Error, Result};
 use crate::model::{Model, State};
+use crate::rules::error::{Error, Result};
 use serde_json::Value;
 
 pub fn parse(text: &str, model: &Model) -> Result<State> {

@@ -10,7 +10,7 @@ use crate::expr::Var;
 use crate::graph::{Node, NodeId};
 use crate::model::Model;
 use crate::reduce::{Choice, Output, OutputCode};
-use crate::stats::OpCounts;
+use crate::rules::cost::OpCounts;
 
 /// One operand of a statement.
 #[derive(Clone, Debug, PartialEq)]
@@ -186,9 +186,9 @@ fn trig_part(
     model: &Model,
     vars: &[crate::expr::VarId],
 ) -> (Vec<EvalAngle>, Vec<TrigLine>, Vec<FormLine>, Vec<Operand>) {
-    use crate::trig_plan::{Step, Val};
+    use crate::graph::trig_plan::{Step, Val};
     let n = model.dof();
-    let plan = crate::trig_plan::plan(&model.symbols, vars);
+    let plan = crate::graph::trig_plan::plan(&model.symbols, vars);
     // names of the model's own angles: by their number in the symbol table
     let mut tags: Vec<(crate::expr::Angle, String)> = Vec::new();
     for &v in vars {
@@ -583,7 +583,7 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
     h.push(format!(
         "{} DOF, {} parameters. Units SI: rad, m (positions), rad/s, m/s, rad/s^2, m/s^2; N, N*m (forces); kg, kg*m^2.",
         model.dof(),
-        match (param_names(model).is_empty(), model.symbols.base.is_some()) {
+        match (param_names(model).is_empty(), model.base.is_some()) {
             (true, false) => "numeric",
             (true, true) => "numeric base",
             (false, false) => "symbolic",
@@ -610,7 +610,7 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
     }
     let map_written = funcs.iter().any(|f| f.output == Output::Theta);
     h.extend(frames_lines(model, &params, map_written));
-    if let Some(b) = &model.symbols.base {
+    if let Some(b) = &model.base {
         h.extend(base_lines(b, !params.is_empty()));
     }
     let in_base: Vec<&str> = funcs
@@ -752,7 +752,7 @@ fn frames_lines(model: &Model, params: &[String], map_written: bool) -> Vec<Stri
 
 /// What a model in base parameters computes with: each base parameter's definition over the standard ones
 /// (the parameters XXk..Mk the frames line describes), which the texts name only by symdyn's own names.
-fn base_lines(b: &crate::identification::BaseSubstitution, symbolic: bool) -> Vec<String> {
+fn base_lines(b: &crate::identify::BaseSubstitution, symbolic: bool) -> Vec<String> {
     let mut h = vec![if symbolic {
         format!(
             "The parameters are base parameters: the {} identifiable combinations of the {} standard ones \

@@ -7,10 +7,10 @@
 //! Long sums are broken over lines in an `aligned` environment (KaTeX renders it).
 
 use super::names;
-use crate::error::{Error, Result};
 use crate::expr::{Mono, Poly, Var, VarId};
 use crate::graph::{Graph, Node, NodeId};
 use crate::model::{Form, Model};
+use crate::rules::error::{Error, Result};
 use std::fmt::Write;
 
 /// How sines and cosines of sums of joint positions are written.
@@ -288,8 +288,8 @@ fn equation(lhs: &str, rhs_lines: &[String]) -> String {
 }
 
 /// LaTeX name of a model expression (`analytic::latex_name`).
-pub fn expression_name(model: &Model, e: &crate::analytic::Expression) -> String {
-    crate::analytic::latex_name(e.kind, &e.index, model.dof())
+pub fn expression_name(model: &Model, e: &crate::expr::analytic::Expression) -> String {
+    crate::expr::analytic::latex_name(e.kind, &e.index, model.dof())
 }
 
 /// Any polynomial as a right-hand side (lines of a few addends).

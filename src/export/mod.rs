@@ -9,6 +9,7 @@ pub mod c;
 pub mod emit;
 pub mod js;
 pub mod latex;
+pub mod latex_identification;
 pub mod matlab;
 pub mod names;
 pub mod python;
@@ -16,9 +17,9 @@ pub mod rust;
 pub mod sincos;
 pub mod trace;
 
-use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::reduce::Output;
+use crate::rules::error::{Error, Result};
 use std::borrow::Cow;
 
 /// What to emit.
@@ -112,7 +113,7 @@ pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
     }
     let mut m = model.clone();
     if m.outputs.is_empty() {
-        m.outputs = m.recursive_forms();
+        m.outputs = crate::pipeline::recursive_forms(&mut m);
     }
     let competing: &[Output] = if m.closure.is_some() {
         &[Output::HG, Output::H, Output::B]
@@ -146,7 +147,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
         wanted.extend(Output::CLOSURE);
     }
     // and a symbolic model in internal parameters the map from the URDF frames' parameters, as code
-    if crate::parameter_map::has_map(&model) && default && target != Target::Latex {
+    if crate::identify::parameter_map::has_map(&model) && default && target != Target::Latex {
         wanted.extend(Output::PARAMETERS);
     }
     for o in &wanted {
@@ -164,7 +165,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
                     .into(),
             ));
         }
-        if *o == Output::Theta && !crate::parameter_map::has_map(&model) {
+        if *o == Output::Theta && !crate::identify::parameter_map::has_map(&model) {
             return Err(Error::Argument(format!(
                 "export: output theta (the internal frames' parameters from the URDF's) is for a symbolic \
                  model in internal parameters (--symbolic --internal-parameters) whose frames moved; robot \
@@ -172,7 +173,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
                 model.robot.name,
                 if model.symbols.param_names.is_empty() {
                     "is numeric"
-                } else if model.symbols.base.is_some() {
+                } else if model.base.is_some() {
                     "is in base parameters"
                 } else {
                     "has its parameters about the URDF's frames"
@@ -188,7 +189,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     let identification = outputs.iter().any(|o| Output::IDENTIFICATION.contains(o));
     let mut id = None;
     if identification && !model.outputs.iter().any(|c| c.output == Output::Y) {
-        let i = crate::identification::identify(&model)?;
+        let i = crate::identify::identify(&model)?;
         let m = model.to_mut();
         m.outputs.push(i.regressor.clone());
         m.outputs.push(i.base_regressor.clone());
@@ -197,7 +198,7 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
     if outputs.contains(&Output::Theta) && !model.outputs.iter().any(|c| c.output == Output::Theta)
     {
         let m = model.to_mut();
-        if let Some(code) = crate::parameter_map::code(m) {
+        if let Some(code) = crate::identify::parameter_map::code(m) {
             m.outputs.push(code);
         }
     }
@@ -207,9 +208,9 @@ pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<
         Target::Latex if identification => {
             let id = match id {
                 Some(i) => i,
-                None => crate::identification::identify(&model)?,
+                None => crate::identify::identify(&model)?,
             };
-            latex::document_with(&model, &crate::regressor::latex_sections(&model, &id)?)
+            latex::document_with(&model, &latex_identification::latex_sections(&model, &id)?)
         }
         Target::Latex => latex::document(&model),
         Target::C => c::source(&model, &funcs),

@@ -3,10 +3,10 @@
 //! addend as KaTeX-ready LaTeX. What the page's `#trace` and `symdyn trace` show.
 
 use super::latex::{addends, LatexOptions};
-use crate::error::{Error, Result};
+use crate::expr::trig;
 use crate::expr::{Mono, Poly};
 use crate::model::Model;
-use crate::reduce::trig;
+use crate::rules::error::{Error, Result};
 use serde::Serialize;
 use std::collections::BTreeMap;
 

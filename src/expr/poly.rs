@@ -8,7 +8,7 @@
 
 use super::fxhash::FxHashMap;
 use super::symbols::VarId;
-use crate::numeric::Rule;
+use crate::rules::numeric::Rule;
 use serde::Serialize;
 use smallvec::SmallVec;
 
@@ -19,7 +19,7 @@ pub const MAX_DEGREE: u32 = 255;
 const TICK: u64 = 1 << 17;
 
 /// Relative tolerance of cancellation when like addends are united (one place for the whole crate).
-pub use crate::numeric::CANCEL_TOL;
+pub use crate::rules::numeric::CANCEL_TOL;
 
 /// Factors held inline; longer monomials spill to the heap (allocation was most of the time of reduction).
 type Factors = SmallVec<[u32; 10]>;
@@ -168,8 +168,8 @@ impl Accumulator {
                 terms.push((m, k));
             }
         }
-        crate::numeric::note_dropped(dropped);
-        crate::numeric::note(Rule::Cancelled, residue);
+        crate::rules::numeric::note_dropped(dropped);
+        crate::rules::numeric::note(Rule::Cancelled, residue);
         terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
         Poly { terms }
     }
@@ -270,8 +270,8 @@ impl Poly {
         }
         terms.extend(a[i..].iter().cloned());
         terms.extend(b[j..].iter().map(|(m, k)| (m.clone(), s * k)));
-        crate::numeric::note_dropped(dropped);
-        crate::numeric::note(Rule::Cancelled, residue);
+        crate::rules::numeric::note_dropped(dropped);
+        crate::rules::numeric::note(Rule::Cancelled, residue);
         Poly { terms }
     }
 

@@ -34,10 +34,6 @@ pub struct Symbols {
     angle_index: HashMap<AngleKey, u32>,
     /// Names of the symbolic parameters (XX1 ... M6, g), in parameter order.
     pub param_names: Vec<String>,
-    /// In a model in base parameters: the base parameters standing in for the standard ones (every recursion
-    /// built over these symbols reads its inertial parameters through it).
-    #[serde(skip)]
-    pub base: Option<std::sync::Arc<crate::identification::BaseSubstitution>>,
 }
 
 /// Either a trigonometric variable (with its sign) or a constant, for sin/cos of an angle that may be constant.
@@ -155,7 +151,7 @@ impl Symbols {
     }
 }
 
-pub use crate::numeric::RIGHT_ANGLE_TOL;
+pub use crate::rules::numeric::RIGHT_ANGLE_TOL;
 
 /// The multiple of pi/2 that x is within RIGHT_ANGLE_TOL of (counted as snapped unless x is that multiple's
 /// f64 exactly).
@@ -164,7 +160,7 @@ fn quarter_turns(x: f64) -> Option<i64> {
     let d = (x - k * std::f64::consts::FRAC_PI_2).abs();
     let near = d <= RIGHT_ANGLE_TOL && k.abs() < 1e12;
     if near && d != 0.0 {
-        crate::numeric::note(crate::numeric::Rule::Snapped, 1);
+        crate::rules::numeric::note(crate::rules::numeric::Rule::Snapped, 1);
     }
     near.then_some(k as i64)
 }

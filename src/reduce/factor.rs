@@ -7,9 +7,9 @@
 
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Mono, Poly, Symbols, Var, VarId};
+use crate::graph::horner::{horner, Sum};
 use crate::graph::{Graph, NodeId};
-use crate::horner::{horner, Sum};
-use crate::limits::Limits;
+use crate::rules::limits::Limits;
 
 pub struct Factorer<'a> {
     pub graph: Graph,

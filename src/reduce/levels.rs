@@ -14,9 +14,9 @@
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Mono, Poly, Symbols, VarId};
 use crate::graph::{Graph, NodeId};
-use crate::limits::Limits;
-use crate::numeric::LINEAR_COMBINATION_TOL;
 use crate::reduce::factor::Factorer;
+use crate::rules::limits::Limits;
+use crate::rules::numeric::LINEAR_COMBINATION_TOL;
 
 /// Above this many terms in an output the elimination is not tried (its cost grows with the basis times the
 /// coefficients, and the single angles' forms more terms still; the iiwa's closed P has 3750 terms).
@@ -77,7 +77,7 @@ pub fn forms(
         present.sort_unstable_by(|a, b| b.cmp(a));
         present.dedup();
         let nodes = b.solve(written.to_vec(), &present);
-        let (graph, nodes) = crate::graph_opt::optimise(b.f.graph, nodes, symbols);
+        let (graph, nodes) = crate::graph::opt::optimise(b.f.graph, nodes, symbols);
         let c = graph.counts(&nodes, symbols);
         out.push(((c.mul + c.add, c.mul), graph, nodes));
     }
@@ -293,7 +293,7 @@ fn computes(
         })
         .max()
         .unwrap_or(0);
-    let mut rng = crate::rng::SplitMix(0x5eed_1e7e);
+    let mut rng = crate::rules::rng::SplitMix(0x5eed_1e7e);
     let mut random = |n: usize| -> Vec<f64> { (0..n).map(|_| rng.range(-2.0, 2.0)).collect() };
     (0..3).all(|_| {
         let (q, dq, ddq, p) = (random(dof), random(dof), random(dof), random(params));
@@ -353,7 +353,7 @@ mod tests {
             4 * (n - 1),
             2 * (n - 1)
         );
-        let mut rng = crate::rng::SplitMix(7);
+        let mut rng = crate::rules::rng::SplitMix(7);
         for (g, nodes) in &builds {
             for _ in 0..4 {
                 let v: Vec<f64> = (0..symbols.len()).map(|_| rng.range(-2.0, 2.0)).collect();

@@ -5,10 +5,11 @@
 //! is kept only where that graph is cheaper than both pure forms by the one rule.
 
 use crate::expr::Symbols;
-use crate::forms::Output;
 use crate::graph::{Graph, NodeId};
-use crate::recursive::{cheaper, needed};
-use crate::stats::OpCounts;
+use crate::recursion::forms::Output;
+use crate::recursion::recursive::needed;
+use crate::rules::cost::cheaper;
+use crate::rules::cost::OpCounts;
 
 /// Rounds of the greedy search (each tries every entry once).
 const MIX_ROUNDS: usize = 4;
@@ -126,7 +127,7 @@ pub fn mix(
     let nodes: Vec<NodeId> = (0..rn.len())
         .map(|x| if from_closed(x) { ci.next() } else { ri.next() }.expect("one node per entry"))
         .collect();
-    let (graph, nodes) = crate::graph_opt::optimise(g, nodes, symbols);
+    let (graph, nodes) = crate::graph::opt::optimise(g, nodes, symbols);
     let counts = graph.counts(&needed(out, &nodes, n), symbols);
     if cheaper(best_pure, counts) {
         return None;

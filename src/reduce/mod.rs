@@ -4,43 +4,21 @@
 //! Newton-Euler recursion is chosen.
 
 pub mod factor;
-pub mod fourier;
 pub mod levels;
 pub mod mixed;
 pub mod outputs;
 pub mod shared;
 pub mod single_angles;
-pub mod trig;
 
-use crate::develop::{Progress, Selection};
-use crate::error::{Error, Result};
+use crate::develop::Progress;
 use crate::expr::fxhash::FxHashMap;
-use crate::expr::Poly;
-pub use crate::forms::{Choice, Limited, Output, OutputCode, PhaseCounts, Reduction};
+use crate::expr::{trig, Poly};
 use crate::graph::{Graph, NodeId};
+pub use crate::model::reduction::{Limited, PhaseCounts, ReduceOptions, Reduction};
+use crate::model::stats::{self, Counts};
 use crate::model::Model;
-use crate::stats::{self, Counts};
-
-use serde::Serialize;
-
-/// Which steps `reduce` runs (all by default), so a page can show before and after each.
-#[derive(Clone, Debug, Serialize)]
-pub struct ReduceOptions {
-    /// Eliminate trigonometric identities. (Identical expressions and sub-sums are always computed once:
-    /// the phase-4 graph shares equal nodes by construction, so there is no switch for it.)
-    pub trig: bool,
-    /// Which expressions to develop first (those not developed yet, each under the model's limits).
-    pub develop: Selection,
-}
-
-impl Default for ReduceOptions {
-    fn default() -> Self {
-        ReduceOptions {
-            trig: true,
-            develop: Selection::Default,
-        }
-    }
-}
+pub use crate::recursion::forms::{Choice, Output, OutputCode};
+use crate::rules::error::{Error, Result};
 
 fn normal_key(p: &Poly) -> Option<Vec<(crate::expr::Mono, u64)>> {
     let k0 = p.terms.first()?.1;
@@ -55,7 +33,7 @@ fn normal_key(p: &Poly) -> Option<Vec<(crate::expr::Mono, u64)>> {
 /// Reduce a developed model (phases 3 and 4) with progress reports (phase, done, total). What its developments
 /// approximate they count themselves; the rest of the tally (identities, angles) is the reduction's.
 pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress) -> Result<Model> {
-    let (m, tally) = crate::numeric::tallied(|| reduce_untallied(model, o, progress));
+    let (m, tally) = crate::rules::numeric::tallied(|| reduce_untallied(model, o, progress));
     m.map(|m| Model {
         tally: m.tally.plus(tally),
         ..m
@@ -147,7 +125,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         .flat_map(|(_, ps)| ps)
         .map(|p| p.terms.len())
         .sum();
-    let alternatives = closed_addends <= crate::limits::MAX_ALTERNATIVE_ADDENDS;
+    let alternatives = closed_addends <= crate::rules::limits::MAX_ALTERNATIVE_ADDENDS;
     let chain_order = factor::chain_priority(&m.symbols, m.dof());
     for (coefficients_first, chain) in [(false, false), (true, false), (false, true)] {
         if (coefficients_first || chain) && !alternatives {
@@ -163,7 +141,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         for (_, polys) in &closed {
             roots.extend(polys.iter().map(|p| f.build(p)));
         }
-        let (graph, roots) = crate::graph_opt::optimise(f.graph, roots, &m.symbols);
+        let (graph, roots) = crate::graph::opt::optimise(f.graph, roots, &m.symbols);
         let mut at = n_expr;
         let closed_nodes: Vec<(Output, Vec<NodeId>)> = closed
             .iter()

@@ -2,14 +2,15 @@
 //! entries as polynomials of the reduced expressions, and the choice, per output, between the closed form (in the
 //! phase-4 graph) and the customised recursion built by `generate`.
 
-use crate::analytic::ExprKind;
-use crate::error::Result;
+use crate::expr::analytic::ExprKind;
 use crate::expr::{Mono, Poly, Symbols, Var};
-use crate::forms::{Choice, Output};
 use crate::graph::{Graph, NodeId};
 use crate::model::Model;
-use crate::recursive::{cheaper, needed};
-use crate::stats::OpCounts;
+use crate::recursion::forms::{Choice, Output};
+use crate::recursion::recursive::needed;
+use crate::rules::cost::cheaper;
+use crate::rules::cost::OpCounts;
+use crate::rules::error::Result;
 
 fn dq_mono(symbols: &mut Symbols, j: usize, k: usize) -> Mono {
     let a = symbols.intern(Var::Dq(j as u16));
@@ -141,7 +142,7 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
             let mut forms = vec![(cg, cn)];
             if alone {
                 let (g, nodes) = &forms[0];
-                forms.push(crate::graph_opt::optimise(
+                forms.push(crate::graph::opt::optimise(
                     g.clone(),
                     nodes.clone(),
                     &model.symbols,
@@ -151,7 +152,9 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
             // the recursion's C it saved 2 of 178 mul on the PUMA's P and cost 8 % in time)
             let sunk: Vec<(Graph, Vec<NodeId>)> = forms
                 .iter()
-                .filter_map(|(g, nodes)| crate::constant_sinking::sink(g, nodes, &model.symbols))
+                .filter_map(|(g, nodes)| {
+                    crate::graph::constant_sinking::sink(g, nodes, &model.symbols)
+                })
                 .collect();
             forms.extend(sunk);
             for (g, nodes) in forms {

@@ -10,8 +10,8 @@
 
 use crate::expr::{Mono, Poly, Symbols};
 use crate::graph::{Graph, NodeId};
-use crate::limits::Limits;
 use crate::reduce::factor::Factorer;
+use crate::rules::limits::Limits;
 
 /// Counting the pairs once costs the sum of the squares of the entries' lengths: above this no pairs are
 /// taken (the PUMA's P is about 7e4).
@@ -75,7 +75,7 @@ pub fn forms(
                 .collect()
         })
         .collect();
-    let pairs = crate::pair_sums::take_pairs(&mut sums, parts.len(), MAX_ROUNDS);
+    let pairs = crate::expr::pair_sums::take_pairs(&mut sums, parts.len(), MAX_ROUNDS);
     if !pairs.is_empty() {
         parts.extend(pairs.into_iter().map(|(a, b, s)| Part::Pair(a, b, s)));
         out.push(horner_parts(&parts, &sums, symbols, limits, None));
@@ -94,7 +94,7 @@ fn finish(
         .into_iter()
         .map(|(g, nodes)| {
             let nodes = of.iter().map(|&u| nodes[u]).collect();
-            crate::graph_opt::optimise(g, nodes, symbols)
+            crate::graph::opt::optimise(g, nodes, symbols)
         })
         .collect()
 }

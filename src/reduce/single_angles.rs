@@ -13,7 +13,7 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::symbols::exact_cos;
 use crate::expr::symbols::exact_sin;
 use crate::expr::{Mono, Poly, Symbols, Var, VarId};
-use crate::numeric::CANCEL_TOL;
+use crate::rules::numeric::CANCEL_TOL;
 
 /// Largest |multiplier| of a joint in an angle that is expanded (cos 4q has 5 terms over s and c).
 const MAX_MULTIPLE: f64 = 4.0;
@@ -163,7 +163,7 @@ fn sum_formula(symbols: &Symbols, a: u32, singles: &Singles) -> Option<(Sum, Sum
     }
     // delta is rounding away from a right angle where the offsets are right angles: exact_sin snaps it, and
     // counts that; a candidate form's snaps are not the model's (the form is checked at random states)
-    let ((sd, cd), _) = crate::numeric::tallied(|| (exact_sin(delta), exact_cos(delta)));
+    let ((sd, cd), _) = crate::rules::numeric::tallied(|| (exact_sin(delta), exact_cos(delta)));
     let mut sin: Sum = constant(sd);
     let mut cos: Sum = constant(cd);
     for (s, c, m) in parts {

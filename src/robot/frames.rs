@@ -14,11 +14,34 @@
 //! from them (`FrameChange`) so that a symbolic model can keep the URDF's parameters.
 
 use super::{Body, Inertia10, Mat3, Robot, Vec3};
-use crate::kinematics::{mat_mul, mat_vec, transpose, IDENTITY};
-use crate::numeric::{
+use crate::robot::mat3::{mat_mul, mat_vec, transpose, IDENTITY};
+use crate::rules::numeric::{
     note, tallied, Rule, FRAME_DIGITS, FRAME_LINE_TOL, FRAME_ROUND, GROUPED_DIGITS,
 };
 use serde::Serialize;
+
+/// Which body frames the recursion uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Frames {
+    /// The cheaper (P and H recursions, mul + add) of symdyn's internal frames and the URDF's link frames.
+    Auto,
+    /// symdyn's own frames from the joint axes (`robot::frames`).
+    Internal,
+    /// The URDF's link frames.
+    Urdf,
+}
+
+impl Frames {
+    pub fn parse(s: &str) -> Option<Frames> {
+        match s {
+            "auto" => Some(Frames::Auto),
+            "internal" => Some(Frames::Internal),
+            "urdf" => Some(Frames::Urdf),
+            _ => None,
+        }
+    }
+}
 
 /// How a body's internal frame sits in its URDF frame, and the URDF frame's inertial parameters.
 #[derive(Clone, Debug, Serialize)]

@@ -3,7 +3,7 @@
 //! `<transmission>` elements drive. Part of the URDF door: only `urdf.rs` calls it, on text urdf-rs accepted.
 
 use super::{LoopKind, Vec3};
-use crate::error::{Error, Result};
+use crate::rules::error::{Error, Result};
 
 /// A loop as written: anchor frames (pose in the link's frame) on two links.
 #[derive(Clone, Debug, PartialEq)]

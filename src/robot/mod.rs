@@ -1,9 +1,11 @@
 //! The robot as symdyn sees it: moving bodies in a tree, each attached by one revolute or prismatic joint,
 //! fixed joints already merged, inertial parameters about the body frame, gravity.
 
+pub mod bundled;
 pub mod frames;
 pub mod inertia;
 pub mod loops;
+pub mod mat3;
 pub mod urdf;
 
 pub use inertia::Inertia10;
@@ -145,7 +147,7 @@ pub struct Robot {
     pub inertia_warnings: Vec<String>,
     /// What the algebra of its internal frames took as exact (`frames_snapped`, `frames_rounded`; zero in the
     /// URDF's frames): counted into a model's tally for the framing it is built in.
-    pub frame_approximations: crate::numeric::Approximations,
+    pub frame_approximations: crate::rules::numeric::Approximations,
 }
 
 /// An rpy angle probably meant as a right angle: where, its value, the multiple of pi/2 and the distance.

@@ -4,8 +4,8 @@ use super::{
     Anchor, Body, Dof, Drive, Inertia10, JointKind, Loop, Mat3, Robot, TreeJoint, TreeLink, Vec3,
     Visual,
 };
-use crate::error::{Error, Result};
-use crate::kinematics::{mat_mul, mat_vec, rpy_matrix, transpose, IDENTITY};
+use crate::robot::mat3::{mat_mul, mat_vec, rpy_matrix, transpose, IDENTITY};
+use crate::rules::error::{Error, Result};
 use std::collections::HashMap;
 
 /// Largest URDF accepted (bytes): real robots are well under 1 MB; this keeps a hostile input from exhausting memory.
@@ -231,7 +231,7 @@ struct LinkPlace {
 
 /// Read a URDF into a `Robot` (gravity set to `gravity`). `mimic`: honour `<mimic>` (else mimic joints are DOFs).
 pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> {
-    robot_from_urdf_snapped(text, gravity, mimic, crate::numeric::RIGHT_ANGLE_TOL)
+    robot_from_urdf_snapped(text, gravity, mimic, crate::rules::numeric::RIGHT_ANGLE_TOL)
 }
 
 /// An rpy angle within `snap` of a multiple of pi/2 becomes it; one merely near (within `NEAR_RIGHT_ANGLE`) is
@@ -239,14 +239,14 @@ pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> 
 fn snap_rpy(rpy: Vec3, snap: f64, element: &str, near: &mut Vec<super::NearRightAngle>) -> Vec3 {
     let mut out = rpy;
     for (k, x) in out.iter_mut().enumerate() {
-        let (r, d) = crate::numeric::nearest_right_angle(*x);
+        let (r, d) = crate::rules::numeric::nearest_right_angle(*x);
         if d == 0.0 {
             continue;
         }
         if d <= snap {
             *x = r;
-            crate::numeric::note(crate::numeric::Rule::Snapped, 1);
-        } else if d <= crate::numeric::NEAR_RIGHT_ANGLE {
+            crate::rules::numeric::note(crate::rules::numeric::Rule::Snapped, 1);
+        } else if d <= crate::rules::numeric::NEAR_RIGHT_ANGLE {
             near.push(super::NearRightAngle {
                 element: format!("{element} rpy[{k}]"),
                 value: rpy[k],
@@ -589,7 +589,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
         dofs,
         bodies,
         gravity,
-        base_rot: crate::kinematics::IDENTITY,
+        base_rot: crate::robot::mat3::IDENTITY,
         links,
         joints: tree_joints,
         loops,

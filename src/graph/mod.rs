@@ -1,0 +1,671 @@
+//! The calculating graph: a hash-consed DAG of scalar operations over basic quantities (egg's flat `RecExpr`
+//! shape: children are indices of earlier nodes). Building a node applies the customisation rules at once:
+//! no operation on a zero, no multiplication by +-1, constants folded, identical nodes shared.
+
+pub mod constant_sinking;
+pub mod horner;
+pub mod opt;
+pub mod trig_plan;
+pub mod value_numbering;
+
+use crate::expr::fxhash::FxHashMap;
+use crate::expr::{Poly, Symbols, Var, VarId};
+use crate::rules::cost::OpCounts;
+use crate::rules::error::{Error, Result};
+use crate::rules::limits::Limits;
+use serde::Serialize;
+
+pub type NodeId = u32;
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum Node {
+    Const(f64),
+    Var(VarId),
+    Add(NodeId, NodeId),
+    Sub(NodeId, NodeId),
+    Mul(NodeId, NodeId),
+    Neg(NodeId),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Key {
+    C(u64),
+    V(u32),
+    A(u32, u32),
+    S(u32, u32),
+    M(u32, u32),
+    N(u32),
+}
+
+/// What a node depends on (the *type* of a graph variable).
+pub mod deps {
+    pub const Q: u8 = 1;
+    pub const DQ: u8 = 2;
+    pub const DDQ: u8 = 4;
+    pub const PARAM: u8 = 8;
+}
+
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Graph {
+    pub nodes: Vec<Node>,
+    #[serde(skip)]
+    index: FxHashMap<Key, NodeId>,
+    /// Level: longest path from the basic quantities (leaves are 0).
+    pub level: Vec<u32>,
+    /// Dependency bits (see `deps`).
+    pub deps: Vec<u8>,
+    /// Names of named intermediates (graph variables such as w2z, F3x).
+    pub names: FxHashMap<NodeId, String>,
+}
+
+fn cbits(x: f64) -> u64 {
+    if x == 0.0 {
+        0
+    } else {
+        x.to_bits()
+    }
+}
+
+impl Graph {
+    pub fn new() -> Graph {
+        Graph::default()
+    }
+
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    fn push(&mut self, key: Key, node: Node, level: u32, deps: u8) -> NodeId {
+        if let Some(&id) = self.index.get(&key) {
+            return id;
+        }
+        let id = self.nodes.len() as NodeId;
+        self.nodes.push(node);
+        self.level.push(level);
+        self.deps.push(deps);
+        self.index.insert(key, id);
+        id
+    }
+
+    pub fn constant(&mut self, x: f64) -> NodeId {
+        let x = if x == 0.0 { 0.0 } else { x };
+        self.push(Key::C(cbits(x)), Node::Const(x), 0, 0)
+    }
+
+    pub fn var(&mut self, v: VarId, symbols: &Symbols) -> NodeId {
+        let d = match symbols.var(v) {
+            Var::Q(_) | Var::Sin(_) | Var::Cos(_) => deps::Q,
+            Var::Dq(_) => deps::DQ,
+            Var::Ddq(_) => deps::DDQ,
+            Var::Param(_) => deps::PARAM,
+        };
+        self.push(Key::V(v), Node::Var(v), 0, d)
+    }
+
+    pub fn as_const(&self, a: NodeId) -> Option<f64> {
+        match self.nodes[a as usize] {
+            Node::Const(x) => Some(x),
+            _ => None,
+        }
+    }
+
+    fn op_meta(&self, a: NodeId, b: NodeId) -> (u32, u8) {
+        let (a, b) = (a as usize, b as usize);
+        (
+            1 + self.level[a].max(self.level[b]),
+            self.deps[a] | self.deps[b],
+        )
+    }
+
+    pub fn neg(&mut self, a: NodeId) -> NodeId {
+        match self.nodes[a as usize] {
+            Node::Const(x) => self.constant(-x),
+            Node::Neg(x) => x,
+            Node::Sub(x, y) => self.sub(y, x),
+            _ => {
+                let (l, d) = (self.level[a as usize], self.deps[a as usize]);
+                self.push(Key::N(a), Node::Neg(a), l, d)
+            }
+        }
+    }
+
+    pub fn add(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        match (self.nodes[a as usize], self.nodes[b as usize]) {
+            (Node::Const(x), Node::Const(y)) => self.constant(x + y),
+            (Node::Const(0.0), _) => b,
+            (_, Node::Const(0.0)) => a,
+            (_, Node::Neg(y)) => self.sub(a, y),
+            (Node::Neg(x), _) => self.sub(b, x),
+            // a + (p - a) = p: the U-matrix form writes such sums (w'x p + w x (w x p) share terms)
+            (_, Node::Sub(p, q)) if q == a => p,
+            (Node::Sub(p, q), _) if q == b => p,
+            _ => {
+                if let Some(r) = self.linear(a, b, 1.0) {
+                    return r;
+                }
+                let (a, b) = if a <= b { (a, b) } else { (b, a) };
+                let (l, d) = self.op_meta(a, b);
+                self.push(Key::A(a, b), Node::Add(a, b), l, d)
+            }
+        }
+    }
+
+    pub fn sub(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        if a == b {
+            return self.constant(0.0);
+        }
+        match (self.nodes[a as usize], self.nodes[b as usize]) {
+            (Node::Const(x), Node::Const(y)) => self.constant(x - y),
+            (_, Node::Const(0.0)) => a,
+            (Node::Const(0.0), _) => self.neg(b),
+            (_, Node::Neg(y)) => self.add(a, y),
+            (Node::Neg(x), _) => {
+                let s = self.add(x, b);
+                self.neg(s)
+            }
+            // (p + q) - p = q, a - (a - q) = q, (p - q) - p = -q
+            (Node::Add(p, q), _) if p == b => q,
+            (Node::Add(p, q), _) if q == b => p,
+            (_, Node::Sub(p, q)) if p == a => q,
+            (Node::Sub(p, q), _) if p == b => self.neg(q),
+            _ => {
+                if let Some(r) = self.linear(a, b, -1.0) {
+                    return r;
+                }
+                let (l, d) = self.op_meta(a, b);
+                self.push(Key::S(a, b), Node::Sub(a, b), l, d)
+            }
+        }
+    }
+
+    pub fn mul(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        match (self.nodes[a as usize], self.nodes[b as usize]) {
+            (Node::Const(x), Node::Const(y)) => self.constant(x * y),
+            (Node::Const(0.0), _) | (_, Node::Const(0.0)) => self.constant(0.0),
+            (Node::Const(1.0), _) => b,
+            (_, Node::Const(1.0)) => a,
+            (Node::Const(x), _) if x < 0.0 => {
+                let c = self.constant(-x);
+                let m = self.mul(c, b);
+                self.neg(m)
+            }
+            (_, Node::Const(y)) if y < 0.0 => {
+                let c = self.constant(-y);
+                let m = self.mul(a, c);
+                self.neg(m)
+            }
+            (Node::Neg(x), _) => {
+                let m = self.mul(x, b);
+                self.neg(m)
+            }
+            (_, Node::Neg(y)) => {
+                let m = self.mul(a, y);
+                self.neg(m)
+            }
+            // constants move to the top of a product: c (d y) = (cd) y, (c x) y = c (x y), so products of the
+            // same variables share one node whatever constants scale them
+            _ => match (self.scaled(a), self.scaled(b)) {
+                (Some((c, x)), Some((d, y))) => {
+                    let xy = self.mul(x, y);
+                    let k = self.constant(c * d);
+                    self.mul(k, xy)
+                }
+                (Some((c, x)), None) if self.as_const(b).is_none() => {
+                    let xy = self.mul(x, b);
+                    let k = self.constant(c);
+                    self.mul(k, xy)
+                }
+                (None, Some((d, y))) if self.as_const(a).is_none() => {
+                    let xy = self.mul(a, y);
+                    let k = self.constant(d);
+                    self.mul(k, xy)
+                }
+                (None, Some((d, y))) => {
+                    let k = self.constant(self.as_const(a).unwrap_or(1.0) * d);
+                    self.mul(k, y)
+                }
+                (Some((c, x)), None) => {
+                    let k = self.constant(self.as_const(b).unwrap_or(1.0) * c);
+                    self.mul(k, x)
+                }
+                (None, None) => {
+                    let (a, b) = if a <= b { (a, b) } else { (b, a) };
+                    let (l, d) = self.op_meta(a, b);
+                    self.push(Key::M(a, b), Node::Mul(a, b), l, d)
+                }
+            },
+        }
+    }
+
+    /// `a * b` kept as it is where `mul` would move a constant factor of `a` or `b` to the top (the rules
+    /// for constants, zeros, ones and signs still apply): `constant_sinking` places constants on purpose.
+    pub fn mul_in_place(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        if self.as_const(a).is_some() || self.as_const(b).is_some() {
+            return self.mul(a, b);
+        }
+        if matches!(self.nodes[a as usize], Node::Neg(_))
+            || matches!(self.nodes[b as usize], Node::Neg(_))
+        {
+            return self.mul(a, b);
+        }
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        let (l, d) = self.op_meta(a, b);
+        self.push(Key::M(a, b), Node::Mul(a, b), l, d)
+    }
+
+    /// The operands of node `a` (none for a constant or a variable).
+    pub fn children(&self, a: NodeId) -> Vec<NodeId> {
+        match self.nodes[a as usize] {
+            Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => vec![x, y],
+            Node::Neg(x) => vec![x],
+            Node::Const(_) | Node::Var(_) => Vec::new(),
+        }
+    }
+
+    /// The binary operation of `like` (an Add, Sub or Mul of another graph) on `a` and `b`, by the rules.
+    pub fn same_op(&mut self, like: Node, a: NodeId, b: NodeId) -> NodeId {
+        match like {
+            Node::Add(..) => self.add(a, b),
+            Node::Sub(..) => self.sub(a, b),
+            Node::Mul(..) => self.mul(a, b),
+            _ => unreachable!("same_op takes a binary operation"),
+        }
+    }
+
+    /// `c * x` with c a constant: Some((c, x)).
+    pub(crate) fn scaled(&self, a: NodeId) -> Option<(f64, NodeId)> {
+        match self.nodes[a as usize] {
+            Node::Mul(x, y) => match (self.as_const(x), self.as_const(y)) {
+                (Some(c), _) => Some((c, y)),
+                (_, Some(c)) => Some((c, x)),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// a + s b by the linear rules: c x + d x = (c + d) x, c x + c y = c (x + y); None when none applies.
+    fn linear(&mut self, a: NodeId, b: NodeId, s: f64) -> Option<NodeId> {
+        let (c, x) = self.scaled(a).unwrap_or((1.0, a));
+        let (d, y) = self.scaled(b).unwrap_or((1.0, b));
+        if x == y {
+            let k = self.constant(c + s * d);
+            return Some(self.mul(k, x));
+        }
+        if c == d && c != 1.0 {
+            let inner = if s > 0.0 {
+                self.add(x, y)
+            } else {
+                self.sub(x, y)
+            };
+            let k = self.constant(c);
+            return Some(self.mul(k, inner));
+        }
+        None
+    }
+
+    /// Sum of many nodes.
+    pub fn sum(&mut self, items: &[NodeId]) -> NodeId {
+        let mut acc = self.constant(0.0);
+        for &x in items {
+            acc = self.add(acc, x);
+        }
+        acc
+    }
+
+    /// a + sign b: a subtraction when `sign` is negative, else an addition.
+    pub fn add_signed(&mut self, a: NodeId, b: NodeId, sign: f64) -> NodeId {
+        if sign < 0.0 {
+            self.sub(a, b)
+        } else {
+            self.add(a, b)
+        }
+    }
+
+    /// Sum of many nodes, each added or subtracted by its sign.
+    pub fn signed_sum(&mut self, items: &[(NodeId, f64)]) -> NodeId {
+        let mut acc = self.constant(0.0);
+        for &(x, sign) in items {
+            acc = self.add_signed(acc, x, sign);
+        }
+        acc
+    }
+
+    /// Give a node a display name (first name wins; leaves and constants keep their own notation).
+    pub fn name(&mut self, a: NodeId, name: String) {
+        if matches!(
+            self.nodes[a as usize],
+            Node::Add(..) | Node::Sub(..) | Node::Mul(..)
+        ) {
+            self.names.entry(a).or_insert(name);
+        }
+    }
+
+    /// Nodes reachable from `outputs`, in index (= topological) order.
+    pub fn reachable(&self, outputs: &[NodeId]) -> Vec<bool> {
+        let mut seen = vec![false; self.nodes.len()];
+        let mut stack: Vec<NodeId> = outputs.to_vec();
+        while let Some(a) = stack.pop() {
+            if std::mem::replace(&mut seen[a as usize], true) {
+                continue;
+            }
+            match self.nodes[a as usize] {
+                Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => stack.extend([x, y]),
+                Node::Neg(x) => stack.push(x),
+                _ => {}
+            }
+        }
+        seen
+    }
+
+    /// How many times each node is used by the part that computes `outputs` (parents, plus 1 per output).
+    pub fn use_counts(&self, outputs: &[NodeId]) -> Vec<u32> {
+        let seen = self.reachable(outputs);
+        let mut uses = vec![0u32; self.nodes.len()];
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            match *n {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                    uses[a as usize] += 1;
+                    uses[b as usize] += 1;
+                }
+                Node::Neg(a) => uses[a as usize] += 1,
+                _ => {}
+            }
+        }
+        for &o in outputs {
+            uses[o as usize] += 1;
+        }
+        uses
+    }
+
+    /// Operations needed to compute `outputs` (each node once): the counting rule of DESIGN.md.
+    pub fn counts(&self, outputs: &[NodeId], symbols: &Symbols) -> OpCounts {
+        let seen = self.reachable(outputs);
+        let mut c = OpCounts::default();
+        let mut trig: Vec<VarId> = Vec::new();
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            match *n {
+                Node::Add(..) | Node::Sub(..) => c.add += 1,
+                Node::Mul(..) => c.mul += 1,
+                Node::Var(v) if symbols.trig_of(v).is_some() => trig.push(v),
+                _ => {}
+            }
+        }
+        // sines and cosines as the code computes them: evaluated, or formed by the sum formulas
+        let t = crate::graph::trig_plan::plan(symbols, &trig).counts();
+        c.mul += t.mul;
+        c.add += t.add;
+        c.trig = t.trig;
+        c
+    }
+
+    /// Number of nodes reachable from `outputs` that are operations.
+    pub fn op_nodes(&self, outputs: &[NodeId]) -> usize {
+        let seen = self.reachable(outputs);
+        self.nodes
+            .iter()
+            .enumerate()
+            .filter(|(i, n)| seen[*i] && matches!(n, Node::Add(..) | Node::Sub(..) | Node::Mul(..)))
+            .count()
+    }
+
+    /// Value of every node, given the value of every variable.
+    pub fn eval_all(&self, values: &[f64]) -> Vec<f64> {
+        let mut v: Vec<f64> = Vec::with_capacity(self.nodes.len());
+        for n in &self.nodes {
+            let x = match *n {
+                Node::Const(c) => c,
+                Node::Var(id) => values[id as usize],
+                Node::Add(a, b) => v[a as usize] + v[b as usize],
+                Node::Sub(a, b) => v[a as usize] - v[b as usize],
+                Node::Mul(a, b) => v[a as usize] * v[b as usize],
+                Node::Neg(a) => -v[a as usize],
+            };
+            v.push(x);
+        }
+        v
+    }
+
+    pub fn eval(&self, outputs: &[NodeId], values: &[f64]) -> Vec<f64> {
+        let v = self.eval_all(values);
+        outputs.iter().map(|&o| v[o as usize]).collect()
+    }
+
+    /// Fully develop `outputs` into polynomials over the basic quantities, under `limits` (every intermediate
+    /// at most `max_addends` addends, at most `max_work` term products in all). `progress(done, total)` counts
+    /// work (nodes developed plus term products, against the nodes plus the work limit), called every few
+    /// hundred nodes and every few milliseconds inside a long product; it stops the work when it returns false. Returns the polynomials and
+    /// the work spent; the error names the output (and the graph variable) that outgrew a limit.
+    pub fn develop(
+        &self,
+        outputs: &[NodeId],
+        labels: &[String],
+        limits: &Limits,
+        progress: &mut dyn FnMut(usize, usize) -> bool,
+    ) -> Result<(Vec<Poly>, u64)> {
+        let seen = self.reachable(outputs);
+        let total = seen.iter().filter(|&&x| x).count();
+        // remaining uses, so an intermediate polynomial is freed after its last consumer
+        let mut uses = self.use_counts(outputs);
+        // which output first needs each node, for the error message
+        let mut owner = vec![usize::MAX; self.nodes.len()];
+        for (k, &o) in outputs.iter().enumerate() {
+            let r = self.reachable(&[o]);
+            for (i, &x) in r.iter().enumerate() {
+                if x && owner[i] == usize::MAX {
+                    owner[i] = k;
+                }
+            }
+        }
+        let label = |i: usize| labels.get(owner[i]).cloned().unwrap_or_default();
+        let mut polys: Vec<Option<Poly>> = vec![None; self.nodes.len()];
+        let take = |polys: &mut Vec<Option<Poly>>, uses: &mut Vec<u32>, a: NodeId| -> Poly {
+            let a = a as usize;
+            uses[a] -= 1;
+            if uses[a] == 0 {
+                polys[a].take().unwrap_or_default()
+            } else {
+                polys[a].clone().unwrap_or_default()
+            }
+        };
+        let mut work: u64 = 0;
+        let mut done = 0;
+        // progress in work units: nodes, plus term products scaled so the work limit spans 1000 x the nodes
+        let scale = (limits.max_work / (1000 * total.max(1) as u64)).max(1);
+        let units = |done: usize, work: u64| done * 1000 + (work / scale) as usize;
+        let all = total * 1000 + (limits.max_work / scale) as usize;
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            done += 1;
+            if done % 256 == 0 && !progress(units(done, work), all) {
+                return Err(Error::Cancelled(label(i)));
+            }
+            let past_deadline = || Error::Deadline {
+                expression: self.node_label(i, label(i)),
+                ms: limits.deadline_ms.unwrap_or(0),
+            };
+            if limits.past_deadline() {
+                return Err(past_deadline());
+            }
+            let p = match *n {
+                Node::Const(c) => Poly::constant(c),
+                Node::Var(v) => Poly::var(v),
+                Node::Add(a, b) => {
+                    let (x, y) = (
+                        take(&mut polys, &mut uses, a),
+                        take(&mut polys, &mut uses, b),
+                    );
+                    work += (x.len() + y.len()) as u64;
+                    x.add(&y)
+                }
+                Node::Sub(a, b) => {
+                    let (x, y) = (
+                        take(&mut polys, &mut uses, a),
+                        take(&mut polys, &mut uses, b),
+                    );
+                    work += (x.len() + y.len()) as u64;
+                    x.sub(&y)
+                }
+                Node::Mul(a, b) => {
+                    let (x, y) = (
+                        take(&mut polys, &mut uses, a),
+                        take(&mut polys, &mut uses, b),
+                    );
+                    // degrees are packed in 8 bits
+                    if x.max_degree() + y.max_degree() > crate::expr::poly::MAX_DEGREE {
+                        return Err(Error::Degree {
+                            expression: label(i),
+                        });
+                    }
+                    // the work bound is checked before the product is formed (nothing is sized by it)
+                    let products = (x.len() as u64).saturating_mul(y.len() as u64);
+                    if work.saturating_add(products) > limits.max_work {
+                        return Err(Error::WorkLimit {
+                            expression: self.node_label(i, label(i)),
+                            work: work.saturating_add(products),
+                            limit: limits.max_work,
+                        });
+                    }
+                    let before = work;
+                    work += products;
+                    let tick = &mut |d: u64| {
+                        !limits.past_deadline() && progress(units(done, before + d), all)
+                    };
+                    match x.mul_ticking(&y, limits.max_addends, tick) {
+                        Ok(p) => p,
+                        Err(Some(size)) => {
+                            return Err(Error::Budget {
+                                expression: self.node_label(i, label(i)),
+                                size,
+                                budget: limits.max_addends,
+                            })
+                        }
+                        Err(None) if limits.past_deadline() => return Err(past_deadline()),
+                        Err(None) => return Err(Error::Cancelled(label(i))),
+                    }
+                }
+                Node::Neg(a) => take(&mut polys, &mut uses, a).neg(),
+            };
+            if p.len() > limits.max_addends {
+                return Err(Error::Budget {
+                    expression: self.node_label(i, label(i)),
+                    size: p.len(),
+                    budget: limits.max_addends,
+                });
+            }
+            polys[i] = Some(p);
+        }
+        progress(all, all);
+        let out = outputs
+            .iter()
+            .map(|&o| polys[o as usize].clone().unwrap_or_default())
+            .collect();
+        Ok((out, work))
+    }
+
+    /// "P3 (graph variable w2z)": an output label with the name of the intermediate, when it has one.
+    fn node_label(&self, node: usize, out: String) -> String {
+        let out = if out.is_empty() {
+            "an expression".to_string()
+        } else {
+            out
+        };
+        match self.names.get(&(node as NodeId)) {
+            Some(n) => format!("{out} (graph variable {n})"),
+            None => out,
+        }
+    }
+
+    /// Forward-mode derivative of `outputs` with respect to the variable `v`, as new nodes of this graph
+    /// (customisation rules applied, so the parts that do not depend on `v` cost nothing).
+    pub fn derivative(&mut self, outputs: &[NodeId], v: VarId, symbols: &Symbols) -> Vec<NodeId> {
+        let leaf = self.var(v, symbols);
+        let class = self.deps[leaf as usize];
+        let seen = self.reachable(outputs);
+        let len = seen.len();
+        let zero = self.constant(0.0);
+        let one = self.constant(1.0);
+        let mut d = vec![zero; len];
+        for i in 0..len {
+            if !seen[i] || self.deps[i] & class == 0 {
+                continue;
+            }
+            d[i] = match self.nodes[i] {
+                Node::Const(_) => zero,
+                Node::Var(x) => {
+                    if x == v {
+                        one
+                    } else {
+                        zero
+                    }
+                }
+                Node::Add(a, b) => self.add(d[a as usize], d[b as usize]),
+                Node::Sub(a, b) => self.sub(d[a as usize], d[b as usize]),
+                Node::Mul(a, b) => {
+                    let (da, db) = (d[a as usize], d[b as usize]);
+                    let x = self.mul(da, b);
+                    let y = self.mul(a, db);
+                    self.add(x, y)
+                }
+                Node::Neg(a) => self.neg(d[a as usize]),
+            };
+        }
+        outputs.iter().map(|&o| d[o as usize]).collect()
+    }
+
+    /// A copy of the graph part that computes `outputs`, with some variables replaced by constants and the
+    /// customisation rules applied again (how h_G, the Coriolis vector and columns of H are cut from P).
+    pub fn specialise(
+        &self,
+        outputs: &[NodeId],
+        symbols: &Symbols,
+        value: impl Fn(VarId) -> Option<f64>,
+    ) -> (Graph, Vec<NodeId>) {
+        let mut g = Graph::new();
+        let out = self.specialise_into(&mut g, outputs, symbols, value);
+        (g, out)
+    }
+
+    /// `specialise` into an existing graph (several specialisations then share their common nodes).
+    pub fn specialise_into(
+        &self,
+        g: &mut Graph,
+        outputs: &[NodeId],
+        symbols: &Symbols,
+        value: impl Fn(VarId) -> Option<f64>,
+    ) -> Vec<NodeId> {
+        let seen = self.reachable(outputs);
+        let mut map = vec![0 as NodeId; self.nodes.len()];
+        for (i, n) in self.nodes.iter().enumerate() {
+            if !seen[i] {
+                continue;
+            }
+            let m = |x: NodeId| map[x as usize];
+            map[i] = match *n {
+                Node::Const(c) => g.constant(c),
+                Node::Var(v) => match value(v) {
+                    Some(c) => g.constant(c),
+                    None => g.var(v, symbols),
+                },
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => g.same_op(*n, m(a), m(b)),
+                Node::Neg(a) => g.neg(m(a)),
+            };
+            if let Some(name) = self.names.get(&(i as NodeId)) {
+                g.name(map[i], name.clone());
+            }
+        }
+        outputs.iter().map(|&o| map[o as usize]).collect()
+    }
+}

@@ -1,0 +1,186 @@
+//! A rebuilding pass over a calculating graph: every sum whose parts are used nowhere else is read as a sum of
+//! products of *atoms* (nodes that are shared, or leaves) and factored by phase 4's greedy Horner rule
+//! (`horner`: x y + x z -> x (y + z)). Rebuilding goes through the customisation rules
+//! and hash-consing of the graph; `optimise` keeps the original when the result is not cheaper.
+
+use crate::expr::fxhash::FxHashMap;
+use crate::expr::Symbols;
+use crate::graph::horner::{horner, Sum};
+use crate::graph::{Graph, Node, NodeId};
+
+struct Pass<'a> {
+    old: &'a Graph,
+    uses: Vec<u32>,
+    map: Vec<Option<NodeId>>,
+    new: Graph,
+    symbols: &'a Symbols,
+}
+
+impl Pass<'_> {
+    /// The signed addends of the sum at `a`, descending through sums used only here.
+    fn addends(&self, a: NodeId) -> Vec<(f64, NodeId)> {
+        let mut out = Vec::new();
+        let mut stack = vec![(1.0, a, true)];
+        while let Some((sign, x, root)) = stack.pop() {
+            let private = root || self.uses[x as usize] == 1;
+            match self.old.nodes[x as usize] {
+                Node::Add(p, q) if private => stack.extend([(sign, q, false), (sign, p, false)]),
+                Node::Sub(p, q) if private => stack.extend([(-sign, q, false), (sign, p, false)]),
+                Node::Neg(p) if private => stack.push((-sign, p, false)),
+                _ => out.push((sign, x)),
+            }
+        }
+        out
+    }
+
+    /// An addend as coefficient times atoms, descending through products used only here.
+    fn product(&self, sign: f64, a: NodeId) -> (f64, Vec<NodeId>) {
+        let mut coef = sign;
+        let mut atoms = Vec::new();
+        let mut stack = vec![(a, true)];
+        while let Some((x, root)) = stack.pop() {
+            let private = root || self.uses[x as usize] == 1;
+            match self.old.nodes[x as usize] {
+                Node::Const(c) => coef *= c,
+                Node::Mul(p, q) if private => stack.extend([(q, false), (p, false)]),
+                Node::Neg(p) if private => {
+                    coef = -coef;
+                    stack.push((p, false));
+                }
+                _ => atoms.push(x),
+            }
+        }
+        atoms.sort_unstable();
+        (coef, atoms)
+    }
+
+    fn sum(&mut self, a: NodeId) -> NodeId {
+        let terms: Vec<(f64, Vec<NodeId>)> = self
+            .addends(a)
+            .into_iter()
+            .map(|(s, x)| self.product(s, x))
+            .collect();
+        // like addends united (constants of a chain of sums become one; c x - c x disappears)
+        // (in their order: the order of a plain sum decides which partial sums are shared)
+        let mut first: FxHashMap<Vec<NodeId>, usize> = FxHashMap::default();
+        let mut united: Vec<(f64, Vec<NodeId>)> = Vec::with_capacity(terms.len());
+        for (c, atoms) in terms {
+            match first.get(&atoms) {
+                Some(&i) => united[i].0 += c,
+                None => {
+                    first.insert(atoms.clone(), united.len());
+                    united.push((c, atoms));
+                }
+            }
+        }
+        united.retain(|t| t.0 != 0.0);
+        let terms = united;
+        horner(self, terms, 0)
+    }
+
+    fn build(&mut self, a: NodeId) -> NodeId {
+        if let Some(n) = self.map[a as usize] {
+            return n;
+        }
+        let n = match self.old.nodes[a as usize] {
+            Node::Const(c) => self.new.constant(c),
+            Node::Var(v) => self.new.var(v, self.symbols),
+            Node::Add(..) | Node::Sub(..) => self.sum(a),
+            Node::Mul(x, y) => {
+                let (p, q) = (self.build(x), self.build(y));
+                self.new.mul(p, q)
+            }
+            Node::Neg(x) => {
+                let p = self.build(x);
+                self.new.neg(p)
+            }
+        };
+        if let Some(name) = self.old.names.get(&a) {
+            self.new.name(n, name.clone());
+        }
+        self.map[a as usize] = Some(n);
+        n
+    }
+}
+
+impl Sum for Pass<'_> {
+    type Atom = NodeId;
+    type Term = (f64, Vec<NodeId>);
+
+    fn atoms(t: &Self::Term, mut each: impl FnMut(NodeId)) {
+        let mut prev = None;
+        for &x in &t.1 {
+            if prev != Some(x) {
+                each(x);
+            }
+            prev = Some(x);
+        }
+    }
+
+    fn take_out(mut t: Self::Term, x: NodeId) -> Result<Self::Term, Self::Term> {
+        match t.1.iter().position(|&a| a == x) {
+            Some(i) => {
+                t.1.remove(i);
+                Ok(t)
+            }
+            None => Err(t),
+        }
+    }
+
+    fn graph(&mut self) -> &mut Graph {
+        &mut self.new
+    }
+
+    fn atom(&mut self, x: NodeId) -> NodeId {
+        self.build(x)
+    }
+
+    fn plain(&mut self, terms: Vec<Self::Term>) -> NodeId {
+        let mut acc = self.new.constant(0.0);
+        for (coef, atoms) in terms {
+            let mut p = self.new.constant(coef);
+            for a in atoms {
+                let n = self.build(a);
+                p = self.new.mul(p, n);
+            }
+            acc = self.new.add(acc, p);
+        }
+        acc
+    }
+}
+
+/// Deepest graph (levels) the recursive rebuild accepts (wasm has a small stack).
+const MAX_DEPTH: u32 = 400;
+
+/// The graph rebuilt with common factors taken out, repeated while it gets cheaper (at most a few rounds).
+pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Vec<NodeId>) {
+    // the rebuild recurses along paths; very deep graphs (long plain sums) are left as they are
+    if outputs.iter().any(|&o| g.level[o as usize] > MAX_DEPTH) {
+        return (g, outputs);
+    }
+    // nodes equal by value first (never dearer: each is replaced by one computed before it)
+    let united = crate::graph::value_numbering::unite(&g, &outputs, symbols);
+    let mut best =
+        if united.0.counts(&united.1, symbols).total() <= g.counts(&outputs, symbols).total() {
+            united
+        } else {
+            (g, outputs)
+        };
+    for _ in 0..4 {
+        let cost = best.0.counts(&best.1, symbols).total();
+        let mut pass = Pass {
+            old: &best.0,
+            uses: best.0.use_counts(&best.1),
+            map: vec![None; best.0.len()],
+            new: Graph::new(),
+            symbols,
+        };
+        let outs: Vec<NodeId> = best.1.iter().map(|&o| pass.build(o)).collect();
+        let new = pass.new;
+        if new.counts(&outs, symbols).total() >= cost {
+            break;
+        }
+        best = (new, outs);
+    }
+    best
+}

@@ -1,0 +1,172 @@
+//! Equal nodes found by their values. Hash-consing shares nodes built the same way; this finds nodes that are
+//! the same polynomial built differently: a rotation keeps lengths, so a body's w_x^2 + w_y^2 is its parent's
+//! w_x^2 + w_y^2 (or w_x^2 + w_z^2), s^2 + c^2 is 1, a sum of the recursion may equal one of another branch.
+//! Every node is evaluated at a few random states (sines and cosines of one angle consistent, parameters
+//! random); two polynomials that agree at random points are equal (Schwartz-Zippel), so a node whose values
+//! are those of an earlier node becomes that node (its negative: the negation, free), one whose values do not
+//! change is a constant. Nothing is added: each replacement is computed before the node it replaces.
+
+use crate::expr::{Symbols, Var};
+use crate::graph::{Graph, Node, NodeId};
+use crate::rules::numeric::VALUE_EQ_TOL;
+use std::collections::BTreeMap;
+
+/// Random states the nodes are compared at.
+const POINTS: usize = 4;
+/// Candidates of nearly the same first value looked at per node (a bound on the work; more are not needed).
+const MAX_CANDIDATES: usize = 32;
+
+/// The values of every node at `POINTS` states, and the size of what was summed to reach them (the scale
+/// of their rounding: the same expression evaluated with absolute values).
+struct Values {
+    v: Vec<[f64; POINTS]>,
+    scale: Vec<[f64; POINTS]>,
+}
+
+fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
+    let mut rng = crate::rules::rng::SplitMix(0x5eed_5eed_5eed);
+    // sizes of the state vectors: the highest DOF and parameter any variable names
+    let (mut dofs, mut params) = (0, 0);
+    for v in 0..symbols.len() as u32 {
+        match *symbols.var(v) {
+            Var::Q(i) | Var::Dq(i) | Var::Ddq(i) => dofs = dofs.max(i as usize + 1),
+            Var::Sin(n) | Var::Cos(n) => {
+                for &(d, _) in &symbols.angle(n).terms {
+                    dofs = dofs.max(d as usize + 1);
+                }
+            }
+            Var::Param(p) => params = params.max(p as usize + 1),
+        }
+    }
+    let mut vars = vec![[0.0; POINTS]; symbols.len()];
+    for p in 0..POINTS {
+        let mut draw = |n: usize, a: f64| (0..n).map(|_| rng.range(-a, a)).collect::<Vec<f64>>();
+        let (q, dq, ddq, theta) = (
+            draw(dofs, 3.0),
+            draw(dofs, 2.0),
+            draw(dofs, 2.0),
+            draw(params, 2.0),
+        );
+        for (slot, x) in vars.iter_mut().zip(symbols.values(&q, &dq, &ddq, &theta)) {
+            slot[p] = x;
+        }
+    }
+    let mut v: Vec<[f64; POINTS]> = Vec::with_capacity(g.len());
+    let mut scale: Vec<[f64; POINTS]> = Vec::with_capacity(g.len());
+    for n in &g.nodes {
+        let (mut x, mut s) = ([0.0; POINTS], [0.0; POINTS]);
+        for p in 0..POINTS {
+            (x[p], s[p]) = match *n {
+                Node::Const(c) => (c, c.abs()),
+                Node::Var(id) => (vars[id as usize][p], vars[id as usize][p].abs()),
+                Node::Add(a, b) => (
+                    v[a as usize][p] + v[b as usize][p],
+                    scale[a as usize][p] + scale[b as usize][p],
+                ),
+                Node::Sub(a, b) => (
+                    v[a as usize][p] - v[b as usize][p],
+                    scale[a as usize][p] + scale[b as usize][p],
+                ),
+                Node::Mul(a, b) => (
+                    v[a as usize][p] * v[b as usize][p],
+                    scale[a as usize][p] * scale[b as usize][p],
+                ),
+                Node::Neg(a) => (-v[a as usize][p], scale[a as usize][p]),
+            };
+        }
+        v.push(x);
+        scale.push(s);
+    }
+    Values { v, scale }
+}
+
+/// What a node is replaced by.
+#[derive(Clone, Copy)]
+enum Same {
+    Itself,
+    Node(NodeId, bool),
+    Const(f64),
+}
+
+/// A key ordering non-negative numbers as their bit patterns do.
+fn key(x: f64) -> u64 {
+    x.abs().to_bits()
+}
+
+fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
+    let mut same = vec![Same::Itself; g.len()];
+    // earlier nodes (the candidates a later one can become), by |value| at the first point
+    let mut earlier: BTreeMap<u64, Vec<NodeId>> = BTreeMap::new();
+    let near = |a: f64, b: f64, s: f64| (a - b).abs() <= VALUE_EQ_TOL * s;
+    for i in 0..g.len() {
+        if !seen[i] {
+            continue;
+        }
+        let (x, s) = (&vals.v[i], &vals.scale[i]);
+        let op = matches!(g.nodes[i], Node::Add(..) | Node::Sub(..) | Node::Mul(..));
+        if op && x.iter().zip(s).all(|(&y, &t)| near(y, x[0], t.max(s[0]))) {
+            let c = x.iter().sum::<f64>() / POINTS as f64;
+            let r = c.round();
+            same[i] = Same::Const(if near(c, r, s[0]) { r } else { c });
+            continue;
+        }
+        if op {
+            let (a, width) = (x[0].abs(), VALUE_EQ_TOL * s[0]);
+            let from = if a > width { key(a - width) } else { 0 };
+            let found = earlier
+                .range(from..=key(a + width))
+                .flat_map(|(_, ids)| ids.iter().copied())
+                .take(MAX_CANDIDATES)
+                .find_map(|j| {
+                    let (y, t) = (&vals.v[j as usize], &vals.scale[j as usize]);
+                    let sign = if (x[0] >= 0.0) == (y[0] >= 0.0) {
+                        1.0
+                    } else {
+                        -1.0
+                    };
+                    (0..POINTS)
+                        .all(|p| near(x[p], sign * y[p], s[p].max(t[p])))
+                        .then_some((j, sign < 0.0))
+                });
+            if let Some((j, neg)) = found {
+                same[i] = Same::Node(j, neg);
+                continue;
+            }
+        }
+        earlier.entry(key(x[0])).or_default().push(i as NodeId);
+    }
+    same
+}
+
+/// The graph computing `outputs` with nodes of equal value made one (see the module's comment).
+pub fn unite(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> (Graph, Vec<NodeId>) {
+    let vals = evaluate(g, symbols);
+    let seen = g.reachable(outputs);
+    let same = classify(g, &seen, &vals);
+    let mut new = Graph::new();
+    let mut map: Vec<NodeId> = vec![0; g.len()];
+    for i in 0..g.len() {
+        if !seen[i] {
+            continue;
+        }
+        let n = match same[i] {
+            Same::Const(c) => new.constant(c),
+            Same::Node(j, false) => map[j as usize],
+            Same::Node(j, true) => new.neg(map[j as usize]),
+            Same::Itself => match g.nodes[i] {
+                Node::Const(c) => new.constant(c),
+                Node::Var(v) => new.var(v, symbols),
+                Node::Add(a, b) => new.add(map[a as usize], map[b as usize]),
+                Node::Sub(a, b) => new.sub(map[a as usize], map[b as usize]),
+                Node::Mul(a, b) => new.mul(map[a as usize], map[b as usize]),
+                Node::Neg(a) => new.neg(map[a as usize]),
+            },
+        };
+        if let Some(name) = g.names.get(&(i as NodeId)) {
+            new.name(n, name.clone());
+        }
+        map[i] = n;
+    }
+    let outs = outputs.iter().map(|&o| map[o as usize]).collect();
+    (new, outs)
+}

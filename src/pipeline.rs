@@ -1,0 +1,276 @@
+//! The phases in order: `generate` (the URDF read, the body frames chosen, phase 1's calculating graph and
+//! every output's customised recursion, the recursions in base parameters competing), `develop` and `reduce`
+//! (phases 2 to 4, in `crate::develop` and `crate::reduce`), and `prepare` (what an export prints: the cheaper
+//! of each output's recursion and closed form).
+
+use crate::expr::Symbols;
+use crate::identify::BaseSubstitution;
+use crate::model::{Frames, Model, Options};
+use crate::recursion::forms::OutputCode;
+use crate::recursion::newton_euler;
+use crate::recursion::recursive::{recursive_all, Source};
+use crate::robot::Robot;
+use crate::rules::error::{Error, Result};
+use crate::rules::limits::Spent;
+use std::sync::Arc;
+
+/// URDF text -> model: the robot, the calculating graph and every output's customised recursion (no full
+/// development; time and size linear in the number of bodies, C aside).
+pub fn generate(urdf: &str, options: &Options) -> Result<Model> {
+    generate_with_progress(urdf, options, &mut |_, _, _| true)
+}
+
+/// `generate` and then phase 2 in full (`Model::develop`): the model of Racković's method for a robot small
+/// enough to develop whole.
+pub fn generate_developed(urdf: &str, options: &Options) -> Result<Model> {
+    let mut model = generate(urdf, options)?;
+    model.develop()?;
+    Ok(model)
+}
+
+/// `generate` with progress reports (step, done, total); returning false cancels.
+pub fn generate_with_progress(
+    urdf: &str,
+    options: &Options,
+    progress: crate::develop::Progress,
+) -> Result<Model> {
+    let mut model = generate_graph(urdf, options)?;
+    if !progress("recursive forms", 1, 2) {
+        return Err(Error::Cancelled("the model".into()));
+    }
+    let (outputs, tally) = crate::rules::numeric::tallied(|| recursive_forms(&mut model));
+    model.outputs = outputs;
+    model.tally = model.tally.plus(tally);
+    progress("recursive forms", 2, 2);
+    Ok(model)
+}
+
+/// URDF text -> model through phase 1 only: robot and calculating graphs, no output functions.
+pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
+    let (model, tally) = crate::rules::numeric::tallied(|| build_graph(urdf, options));
+    model.map(|m| Model { tally, ..m })
+}
+
+fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
+    if options.max_addends == 0 {
+        return Err(Error::Argument("max_addends must be positive".into()));
+    }
+    if !(options.snap_angles.is_finite() && (0.0..=0.1).contains(&options.snap_angles)) {
+        return Err(Error::Argument(format!(
+            "snap_angles must be a tolerance from 0 to 0.1 rad, got {}",
+            options.snap_angles
+        )));
+    }
+    let robot = crate::robot::urdf::robot_from_urdf_snapped(
+        urdf,
+        options.gravity,
+        options.mimic,
+        options.snap_angles,
+    )?;
+    let (robot, frame_alternatives) = crate::recursion::recursive::framed(
+        robot,
+        options.frames,
+        options.symbolic,
+        options.internal_parameters,
+    );
+    // the frames' approximations, once, for the framing the graph is built in
+    crate::rules::numeric::note_all(robot.frame_approximations);
+    let mut base = None;
+    if options.base_params {
+        // the base parameters come from the standard model's regressor
+        let standard = Options {
+            base_params: false,
+            ..options.clone()
+        };
+        let id = crate::identify::identify(&graph_of(robot.clone(), Vec::new(), &standard, None)?)?;
+        base = Some(Arc::new(id.substitution()));
+    }
+    graph_of(
+        robot,
+        alternatives_for(frame_alternatives, options),
+        options,
+        base,
+    )
+}
+
+/// Each output keeps the cheaper of its recursion in `out` and in `other` (the same outputs, in order).
+fn keep_cheaper(out: &mut [OutputCode], other: Vec<OutputCode>) {
+    for (o, a) in out.iter_mut().zip(other) {
+        if let (Some(oc), Some(ac)) = (o.recursive, a.recursive) {
+            if !crate::rules::cost::cheaper(oc, ac) {
+                *o = a;
+            }
+        }
+    }
+}
+
+/// The other framings whose recursions may compete: in base parameters only while their parameters mean the
+/// same as the main framing's (the URDF frames', not each framing's own).
+fn alternatives_for(alternatives: Vec<Robot>, options: &Options) -> Vec<Robot> {
+    if options.base_params && options.internal_parameters {
+        Vec::new()
+    } else {
+        alternatives
+    }
+}
+
+/// Phase 1 of a parsed robot (in its frames, with the other framings that compete) (in base parameters with `base`).
+fn graph_of(
+    robot: Robot,
+    frame_alternatives: Vec<Robot>,
+    options: &Options,
+    base: Option<Arc<BaseSubstitution>>,
+) -> Result<Model> {
+    let mut symbols = Symbols::default();
+    let ne = newton_euler::build(
+        &robot,
+        options.symbolic,
+        true,
+        base.as_deref(),
+        &mut symbols,
+    );
+    let nog = newton_euler::build(
+        &robot,
+        options.symbolic,
+        false,
+        base.as_deref(),
+        &mut symbols,
+    );
+    let closure =
+        crate::recursion::closure::build(&robot, options.active.as_deref(), &mut symbols)?;
+    Ok(Model {
+        robot,
+        options: options.clone(),
+        symbols,
+        base,
+        graph: ne.graph,
+        tau: ne.tau,
+        graph_nog: nog.graph,
+        tau_nog: nog.tau,
+        param_values: ne.param_values,
+        outputs: Vec::new(),
+        expressions: Vec::new(),
+        undeveloped: Vec::new(),
+        spent: Spent::default(),
+        tally: Default::default(),
+        reduction: None,
+        closure,
+        work_cap: None,
+        deadline: None,
+        frame_alternatives,
+    })
+}
+
+/// Every output's customised recursion.
+pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
+    let own_base = model.base.clone();
+    let mut out = recursive_all(&mut Source {
+        robot: &model.robot,
+        symbolic: model.options.symbolic,
+        base: own_base.as_deref(),
+        symbols: &mut model.symbols,
+    });
+    // the same outputs in other frames: each output keeps its cheapest recursion
+    for robot in &model.frame_alternatives {
+        keep_cheaper(
+            &mut out,
+            recursive_all(&mut Source {
+                robot,
+                symbolic: model.options.symbolic,
+                base: own_base.as_deref(),
+                symbols: &mut model.symbols,
+            }),
+        );
+    }
+    // the same outputs through the base parameters in every framing (the grouped parameters' zeros
+    // customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b (symbolic: theta_b
+    // = G theta computed first)
+    if let Some(sub) = exact_base_substitution(model) {
+        let framings = base_framings(model, &sub);
+        for robot in &framings {
+            let mut alt = recursive_all(&mut Source {
+                robot,
+                symbolic: model.options.symbolic,
+                base: Some(&sub),
+                symbols: &mut model.symbols,
+            });
+            for a in &mut alt {
+                a.in_base_parameters = true;
+            }
+            keep_cheaper(&mut out, alt);
+        }
+    }
+    if let Some(c) = &model.closure {
+        out.extend(crate::recursion::recursive::closure_codes(
+            c,
+            model.dof(),
+            &model.symbols,
+        ));
+    }
+    out
+}
+
+/// The framings a base-parameter substitution may be built in. The rules' slots are about their own frames
+/// (`BaseSubstitution::about`), moved into any framing: every framing, and (with `Frames::Auto`) the
+/// convention's frames the rules ran in, where the grouped parameters are exact zeros. The rank's slots are
+/// the model's own parameters: only the framings whose parameters mean the same, those Y is computed in
+/// (`identification::framings`).
+fn base_framings(model: &Model, sub: &BaseSubstitution) -> Vec<Robot> {
+    if sub.about.is_empty() {
+        return crate::identify::framings(model)
+            .into_iter()
+            .cloned()
+            .collect();
+    }
+    let mut framings: Vec<Robot> = model.framings().cloned().collect();
+    if model.options.frames == Frames::Auto {
+        framings.push(crate::robot::frames::convention(&model.robot));
+    }
+    framings
+}
+
+/// For a small model in standard parameters: its base-parameter substitution, when the grouping is exact to
+/// rounding (`numeric::BASE_EXACT_TOL`); None otherwise (the recursions then stay the standard parameters'
+/// alone). A symbolic model's parameters stay the user's: its base parameters are computed from them in
+/// the recursion (`BaseSubstitution::computed`); not when they are its internal frames' parameters, whose
+/// substitution the rules do not write (the model is then in neither the URDF's nor the rules' frames).
+fn exact_base_substitution(model: &Model) -> Option<BaseSubstitution> {
+    if model.base.is_some()
+        || (model.options.symbolic && model.options.internal_parameters)
+        || model.robot.bodies.len() > crate::recursion::recursive::BASE_COMPETE_BODIES
+    {
+        return None;
+    }
+    let (mut sub, residual) = crate::identify::base_substitution(model).ok()?;
+    if residual > crate::rules::numeric::BASE_EXACT_TOL {
+        return None;
+    }
+    if model.options.symbolic {
+        let defs: Vec<&[(usize, f64)]> = sub.base.iter().map(|p| p.terms.as_slice()).collect();
+        sub.computed = Some(std::sync::Arc::new(crate::expr::base_sums::plan(&defs)));
+    }
+    Some(sub)
+}
+
+/// The model written in base parameters (what `generate` gives with `Options::base_params`): its robot's
+/// recursions over the base parameters of its own regressor, unreduced. A model in base parameters already is
+/// returned as it is.
+pub fn in_base_parameters(model: &Model) -> Result<Model> {
+    if model.base.is_some() {
+        return Ok(model.clone());
+    }
+    let id = crate::identify::identify(model)?;
+    let options = Options {
+        base_params: true,
+        ..model.options.clone()
+    };
+    let alternatives = alternatives_for(model.frame_alternatives.clone(), &options);
+    let mut m = graph_of(
+        model.robot.clone(),
+        alternatives,
+        &options,
+        Some(Arc::new(id.substitution())),
+    )?;
+    m.outputs = recursive_forms(&mut m);
+    Ok(m)
+}

@@ -1,0 +1,163 @@
+//! The forms of a model that export and statistics read: the output functions (each in its chosen form, with
+//! the costs of both) and the reduction's phases. Types only, so `model` and `reduce` can both use them.
+
+use crate::graph::{Graph, NodeId};
+use crate::rules::cost::OpCounts;
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Output {
+    /// Inverse dynamics P(q, q', q'') (vector).
+    P,
+    /// Inertia matrix H(q) (matrix, row-major; symmetric).
+    H,
+    /// Gravity vector h_G(q).
+    #[serde(rename = "hG")]
+    HG,
+    /// Coriolis/centrifugal vector n(q, q') = C(q, q') q'.
+    #[serde(rename = "n")]
+    N,
+    /// Christoffel matrix C(q, q') (row-major).
+    C,
+    /// Nonlinear effects h(q, q') = n + h_G (P at q'' = 0).
+    #[serde(rename = "h")]
+    Nle,
+    /// Closed chains: the matrix of chain closure B(q) = -J^T (DOF x constraint rows, row-major).
+    B,
+    /// Closed chains: the closure residual phi(q) (one entry per constraint row).
+    #[serde(rename = "phi")]
+    Phi,
+    /// Closed chains: the constraint Jacobian J(q) (constraint rows x DOF, row-major).
+    J,
+    /// Closed chains: the closed-chain inverse dynamics (q, q', q'') -> (P, sigma), with its linear solve.
+    #[serde(rename = "Pc")]
+    Pc,
+    /// Identification: the regressor Y(q, q', q'') with P = Y theta (DOF x standard parameters, row-major).
+    Y,
+    /// Identification: the base regressor Y_b with P = Y_b theta_b (DOF x base parameters).
+    #[serde(rename = "Yb")]
+    Yb,
+    /// A symbolic model in internal parameters (`--internal-parameters`): its parameter vector from the URDF
+    /// frames' (the constant linear map of `robot::frames::FrameChange::parameter_map`, g unchanged).
+    #[serde(rename = "theta")]
+    Theta,
+}
+
+impl Output {
+    pub const ALL: [Output; 6] = [
+        Output::P,
+        Output::H,
+        Output::HG,
+        Output::N,
+        Output::C,
+        Output::Nle,
+    ];
+
+    /// The outputs of a closed chain's closure (exported for mechanisms with loops).
+    pub const CLOSURE: [Output; 4] = [Output::B, Output::Phi, Output::J, Output::Pc];
+
+    /// The identification outputs (exported when asked for: `--outputs Y,Yb`).
+    pub const IDENTIFICATION: [Output; 2] = [Output::Y, Output::Yb];
+
+    /// The parameter map of a symbolic model in internal parameters (exported with it by default).
+    pub const PARAMETERS: [Output; 1] = [Output::Theta];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Output::P => "P",
+            Output::H => "H",
+            Output::HG => "hG",
+            Output::N => "n",
+            Output::C => "C",
+            Output::Nle => "h",
+            Output::B => "B",
+            Output::Phi => "phi",
+            Output::J => "J",
+            Output::Pc => "Pc",
+            Output::Y => "Y",
+            Output::Yb => "Yb",
+            Output::Theta => "theta",
+        }
+    }
+
+    /// The output of a name, exactly as written (`h` and `H` are different outputs).
+    pub fn parse(s: &str) -> Option<Output> {
+        Output::ALL
+            .into_iter()
+            .chain(Output::CLOSURE)
+            .chain(Output::IDENTIFICATION)
+            .chain(Output::PARAMETERS)
+            .find(|o| o.name() == s)
+    }
+
+    pub fn is_matrix(self) -> bool {
+        matches!(
+            self,
+            Output::H | Output::C | Output::B | Output::J | Output::Y | Output::Yb
+        )
+    }
+
+    pub fn is_closure(self) -> bool {
+        Output::CLOSURE.contains(&self)
+    }
+
+    /// Every output but the parameter map is a function of the joint positions.
+    pub fn uses_q(self) -> bool {
+        self != Output::Theta
+    }
+
+    pub fn uses_dq(self) -> bool {
+        matches!(
+            self,
+            Output::P | Output::N | Output::C | Output::Nle | Output::Pc | Output::Y | Output::Yb
+        )
+    }
+
+    pub fn uses_ddq(self) -> bool {
+        matches!(self, Output::P | Output::Pc | Output::Y | Output::Yb)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Choice {
+    Closed,
+    Recursive,
+    /// Some entries from the closed form, the others from the recursion (`reduce::mixed`).
+    Mixed,
+}
+
+/// One output function in its chosen form.
+#[derive(Clone, Debug, Serialize)]
+pub struct OutputCode {
+    pub output: Output,
+    pub chosen: Choice,
+    /// Cost of the closed form, when its expressions are developed.
+    pub closed: Option<OpCounts>,
+    /// Cost of the customised recursion (every output has one).
+    pub recursive: Option<OpCounts>,
+    /// The chosen form: `nodes` are the entries (vector, or matrix row-major).
+    pub graph: Graph,
+    pub nodes: Vec<NodeId>,
+    /// The recursion, kept when the closed or the mixed form is chosen (so the choice can be made again).
+    #[serde(skip)]
+    pub recursion: Option<(Graph, Vec<NodeId>)>,
+    /// Cost of the mixed form and the entries (indices into `nodes`) it takes from the closed form, when it
+    /// is chosen.
+    pub mixed: Option<(OpCounts, Vec<usize>)>,
+    /// The recursion is the model's in base parameters (`Model::recursive_forms`; a symbolic model computes
+    /// them from its own parameters first), not its standard parameters' (the same function; the export's
+    /// header says which).
+    #[serde(skip)]
+    pub in_base_parameters: bool,
+}
+
+impl OutputCode {
+    /// The recursive form of the output (graph and entries).
+    pub fn recursive_form(&self) -> (&Graph, &[NodeId]) {
+        match (&self.recursion, self.chosen) {
+            (Some((g, n)), _) => (g, n),
+            _ => (&self.graph, &self.nodes),
+        }
+    }
+}
