@@ -13,7 +13,7 @@
 #                 (hG+n: the output h = n + h_G, gravity and Coriolis/centrifugal in one function)
 #   ref ...       SymPyBotics / OpenSYMORO mul/add for the same quantity, where published
 #   time          median wall-clock seconds of the whole `stats` command (generate + reduce + outputs)
-# Counting rule (DESIGN.md): one mul per multiplication/division, one add per addition/subtraction, +-1 free.
+# Counting rule (src/rules/cost.rs): one mul per multiplication/division, one add per addition/subtraction, +-1 free.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -4,14 +4,16 @@
 //! of each output's recursion and closed form).
 
 use crate::expr::Symbols;
-use crate::identify::BaseSubstitution;
+use crate::identify::regressor::RegressorExpressions;
+use crate::identify::{BaseSubstitution, Identification};
 use crate::model::{Frames, Model, Options};
-use crate::recursion::forms::OutputCode;
+use crate::recursion::forms::{Output, OutputCode};
 use crate::recursion::newton_euler;
 use crate::recursion::recursive::{recursive_all, Source};
 use crate::robot::Robot;
 use crate::rules::error::{Error, Result};
 use crate::rules::limits::Spent;
+use std::borrow::Cow;
 use std::sync::Arc;
 
 /// URDF text -> model: the robot, the calculating graph and every output's customised recursion (no full
@@ -273,4 +275,126 @@ pub fn in_base_parameters(model: &Model) -> Result<Model> {
     )?;
     m.outputs = recursive_forms(&mut m);
     Ok(m)
+}
+
+/// The model as export writes it: a reduced model as it is; otherwise its recursions (a graph-only model has
+/// none yet) with the closed forms that are cheap to develop competing (h_G and H, each under a budget tied to
+/// its recursion's cost: the ur5's closed H is 44/30 mul/add against the CRBA's 83/65), reduced, so that every
+/// caller of an unreduced model gets the same code. Callers that export several targets keep this once.
+pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
+    if model.reduction.is_some() {
+        return Ok(Cow::Borrowed(model));
+    }
+    let mut m = model.clone();
+    if m.outputs.is_empty() {
+        m.outputs = crate::pipeline::recursive_forms(&mut m);
+    }
+    let competing: &[Output] = if m.closure.is_some() {
+        &[Output::HG, Output::H, Output::B]
+    } else {
+        &[Output::HG, Output::H]
+    };
+    m.develop_competitive(competing, &mut |_, _, _| true)?;
+    Ok(Cow::Owned(crate::reduce::reduce(
+        &m,
+        &crate::reduce::ReduceOptions {
+            develop: crate::develop::Selection::None,
+            ..Default::default()
+        },
+    )?))
+}
+
+/// What an export prints: the model with every output's code chosen (`prepared`), the outputs asked for
+/// (with a closed chain's closure and a parameter map by default, the regressor built when asked for), and
+/// for a LaTeX document of Y or Yb the identification model and the regressor's developed entries.
+pub struct Prepared<'a> {
+    pub model: Cow<'a, Model>,
+    pub outputs: Vec<Output>,
+    pub identification: Option<(Identification, RegressorExpressions)>,
+}
+
+/// Everything an export of `asked` (in LaTeX when `latex`) prints, checked: outputs that do not apply to the
+/// model are an error naming why.
+pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Prepared<'a>> {
+    let model = prepared(model)?;
+    let mut outputs: Vec<Output> = Vec::new();
+    let mut wanted = asked.to_vec();
+    // by default a closed chain also exports its closure (B, phi, J, the closed-chain inverse dynamics)
+    let default = wanted == Output::ALL.to_vec();
+    if model.closure.is_some() && default {
+        wanted.extend(Output::CLOSURE);
+    }
+    // and a symbolic model in internal parameters the map from the URDF frames' parameters, as code
+    if crate::identify::parameter_map::has_map(&model) && default && !latex {
+        wanted.extend(Output::PARAMETERS);
+    }
+    for o in &wanted {
+        if o.is_closure() && model.closure.is_none() {
+            return Err(Error::Argument(format!(
+                "export: output {} is for closed chains, and robot \"{}\" has no loop_joint",
+                o.name(),
+                model.robot.name
+            )));
+        }
+        if *o == Output::Theta && latex {
+            return Err(Error::Argument(
+                "export: output theta (the parameter map) is written as code (--lang c, c-header, rust, js, \
+                 ts, python, numpy or matlab), not in the LaTeX document"
+                    .into(),
+            ));
+        }
+        if *o == Output::Theta && !crate::identify::parameter_map::has_map(&model) {
+            return Err(Error::Argument(format!(
+                "export: output theta (the internal frames' parameters from the URDF's) is for a symbolic \
+                 model in internal parameters (--symbolic --internal-parameters) whose frames moved; robot \
+                 \"{}\" {}",
+                model.robot.name,
+                if model.symbols.param_names.is_empty() {
+                    "is numeric"
+                } else if model.base.is_some() {
+                    "is in base parameters"
+                } else {
+                    "has its parameters about the URDF's frames"
+                }
+            )));
+        }
+        if !outputs.contains(o) {
+            outputs.push(*o);
+        }
+    }
+    // identification outputs are built when asked for (a derivative per inertial parameter)
+    let mut model = model;
+    let identification = outputs.iter().any(|o| Output::IDENTIFICATION.contains(o));
+    let mut id = None;
+    if identification && !model.outputs.iter().any(|c| c.output == Output::Y) {
+        let i = crate::identify::identify(&model)?;
+        let m = model.to_mut();
+        m.outputs.push(i.regressor.clone());
+        m.outputs.push(i.base_regressor.clone());
+        id = Some(i);
+    }
+    if outputs.contains(&Output::Theta) && !model.outputs.iter().any(|c| c.output == Output::Theta)
+    {
+        let m = model.to_mut();
+        if let Some(code) = crate::identify::parameter_map::code(m) {
+            m.outputs.push(code);
+        }
+    }
+    // the LaTeX document of Y or Yb adds the base parameters and the regressor's developed entries
+    let identification = match (latex && identification, id) {
+        (false, _) => None,
+        (true, id) => {
+            let id = match id {
+                Some(i) => i,
+                None => crate::identify::identify(&model)?,
+            };
+            let rx = crate::identify::regressor::develop(&model, &id)?;
+            Some((id, rx))
+        }
+    };
+    Ok(Prepared {
+        model,
+        outputs,
+        identification,
+    })
 }

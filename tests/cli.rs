@@ -679,3 +679,83 @@ fn base_parameters_with_internal_parameters_export_without_a_map() {
     ]);
     assert!(err.contains("written as code"), "{err}");
 }
+
+/// `text` written as `name` under the test tmp dir; its path.
+fn urdf_file(name: &str, text: &str) -> String {
+    let p = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{name}.urdf"));
+    std::fs::write(&p, text).expect("writes the URDF");
+    p.to_str().expect("path").to_string()
+}
+
+/// `fails`, with exit code 2 (an error of the input, not a crash: an overflowed stack aborts).
+fn refused(args: &[&str]) -> String {
+    assert_eq!(run(args).status.code(), Some(2), "symdyn {args:?}");
+    fails(args)
+}
+
+#[test]
+fn deep_or_large_xml_and_long_values_are_short_errors() {
+    for depth in [20_000, 200_000] {
+        let text = format!(
+            "<robot name=\"r\">{}{}</robot>\n",
+            "<a>".repeat(depth),
+            "</a>".repeat(depth)
+        );
+        let p = urdf_file(&format!("nested-{depth}"), &text);
+        let err = refused(&["generate", &p]);
+        assert!(
+            err.contains("nesting limit") && err.contains("64") && err.contains("line 1"),
+            "{err}"
+        );
+        let err = refused(&["stats", &p]);
+        assert!(err.contains("nesting limit"), "{err}");
+    }
+    let p = urdf_file(
+        "elements",
+        &format!("<robot name=\"r\">{}</robot>\n", "<a/>".repeat(300_000)),
+    );
+    let err = refused(&["generate", &p]);
+    assert!(err.contains("element-count limit"), "{err}");
+    // a 1 MB attribute value is quoted by its start and length
+    let planar = std::fs::read_to_string(root("robots/planar2r.urdf")).expect("planar2r");
+    let numbers = vec!["0.1"; 1 << 18].join(" ");
+    let text = planar.replacen(
+        "<origin xyz=\"0.5 0 0\"",
+        &format!("<origin xyz=\"{numbers}\""),
+        1,
+    );
+    assert_ne!(text, planar);
+    let err = refused(&["generate", &urdf_file("long-xyz", &text)]);
+    assert!(err.chars().count() < 300, "{} characters", err.len());
+    assert!(
+        err.contains("xyz") && err.contains(&format!("…\" ({} characters)", numbers.len())),
+        "{err}"
+    );
+}
+
+/// Warnings (here an rpy angle written 1.5708) go to stderr in every command; stdout holds only the output.
+#[test]
+fn warnings_are_on_stderr_not_stdout() {
+    let planar = std::fs::read_to_string(root("robots/planar2r.urdf")).expect("planar2r");
+    let text = planar.replacen("rpy=\"1.5707963267948966 0 0\"", "rpy=\"1.5708 0 0\"", 1);
+    assert_ne!(text, planar);
+    let p = urdf_file("near-right-angle", &text);
+    for cmd in ["generate", "stats", "export"] {
+        let o = run(&[cmd, &p]);
+        assert!(o.status.success(), "{cmd}: {}", String::from_utf8_lossy(&o.stderr));
+        let out = String::from_utf8_lossy(&o.stdout);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.starts_with("symdyn: warning: 1 rpy angles are near a multiple of pi/2")
+                && err.contains("joint \"base_joint\" <origin> rpy[0]: 1.5708"),
+            "{cmd}: stderr {err}"
+        );
+        assert!(!out.contains("warning") && !out.contains("pi/2"), "{cmd}: stdout {out}");
+    }
+    // generate's summary is the same as without the warning, up to the counts the unsnapped angle changes
+    let o = run(&["generate", &p]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.starts_with("robot planar2r: 2 DOF, 2 moving bodies, numeric mode\n  q1 = joint1 (Revolute)\n  q2 = joint2 (Revolute)\nphase 1, Newton-Euler graph: "), "{out}");
+    let exact = ok(&["generate", "planar2r"]);
+    assert_eq!(out.lines().count(), exact.lines().count(), "{out}\n{exact}");
+}

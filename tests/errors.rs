@@ -567,3 +567,140 @@ fn an_inertia_no_body_has_is_an_error_naming_the_link() {
         m.robot.inertia_warnings
     );
 }
+
+/// `<robot name="r">` and `depth - 1` nested `<a>` (one a line), closed again.
+fn nested(depth: usize) -> String {
+    let n = depth - 1;
+    format!(
+        "<robot name=\"r\">\n{}{}</robot>\n",
+        "<a>\n".repeat(n),
+        "</a>".repeat(n)
+    )
+}
+
+#[test]
+fn deep_nesting_is_refused_before_parsing() {
+    // deep enough to overflow the parsers' stack (wasm's at a few thousand levels, native's at 20,000)
+    for depth in [65, 3_000, 20_000, 200_000] {
+        let text = nested(depth);
+        match generate(&text, &Options::default()) {
+            Err(e @ Error::XmlLimit { .. }) => {
+                let msg = e.to_string();
+                assert!(
+                    msg.contains("nesting limit") && msg.contains("64"),
+                    "{depth}: {msg}"
+                );
+                // the 65th level, on line 65
+                assert!(msg.contains("line 65:"), "{depth}: {msg}");
+            }
+            other => panic!("{depth} levels: expected the nesting limit, got {:?}", other.err()),
+        }
+        assert!(matches!(
+            generate_graph(&text, &Options::default()),
+            Err(Error::XmlLimit { limit: "nesting", max: 64, line: 65, .. })
+        ));
+    }
+    // 64 levels are read (and refused for what they say, not for their depth)
+    match generate(&nested(64), &Options::default()) {
+        Err(Error::XmlLimit { .. }) => panic!("64 levels refused by the nesting limit"),
+        Err(_) => {}
+        Ok(_) => panic!("a robot without links was accepted"),
+    }
+    // tags in comments, CDATA, processing instructions and quoted values are not elements
+    let inner = "<a>".repeat(1000);
+    let hidden = PLANAR.replacen(
+        "<robot name=\"planar2r\">",
+        &format!(
+            "<robot name=\"planar2r\"><!-- {inner} --><?pi {inner} ?><x y=\"{}\"/>",
+            "&gt;".repeat(3)
+        ),
+        1,
+    );
+    assert_ne!(hidden, PLANAR);
+    generate(&hidden, &Options::default()).expect("tags in comments and PIs do not nest");
+    // self-closing elements do not nest
+    let flat = PLANAR.replacen("</robot>", &format!("{}</robot>", "<a/>".repeat(1000)), 1);
+    generate(&flat, &Options::default()).expect("1000 empty elements side by side");
+}
+
+#[test]
+fn element_count_is_limited() {
+    let max = 250_000;
+    let text = format!("<robot name=\"r\">\n{}\n</robot>\n", "<a/>".repeat(max));
+    match generate(&text, &Options::default()) {
+        Err(e @ Error::XmlLimit { .. }) => {
+            let msg = e.to_string();
+            assert!(
+                msg.contains("element-count limit") && msg.contains("250000"),
+                "{msg}"
+            );
+            assert!(msg.contains("line 2:"), "{msg}");
+        }
+        other => panic!("expected the element-count limit, got {:?}", other.err()),
+    }
+    // tens of thousands (the largest real URDFs') are read
+    let big = PLANAR.replacen(
+        "</robot>",
+        &format!("{}</robot>", "<gazebo/>\n".repeat(20_000)),
+        1,
+    );
+    generate(&big, &Options::default()).expect("20,000 extra elements");
+}
+
+/// The message of `generate`'s error on `text`, checked short and quoting a cut value.
+fn short_message(what: &str, text: &str) -> String {
+    let msg = match generate(text, &Options::default()) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("{what}: accepted"),
+    };
+    assert!(
+        msg.chars().count() < 300,
+        "{what}: {} characters: {}",
+        msg.chars().count(),
+        msg.chars().take(400).collect::<String>()
+    );
+    assert!(msg.contains("…"), "{what}: nothing cut: {msg}");
+    assert!(msg.contains(" characters)"), "{what}: no length: {msg}");
+    msg
+}
+
+#[test]
+fn errors_quote_long_user_values_shortly() {
+    // a 1 MB attribute (2^18 numbers where three belong)
+    let numbers = vec!["0.1"; 1 << 18].join(" ");
+    let text = PLANAR.replacen(
+        "<origin xyz=\"0.5 0 0\"",
+        &format!("<origin xyz=\"{numbers}\""),
+        1,
+    );
+    assert_ne!(text, PLANAR);
+    let msg = short_message("1 MB xyz", &text);
+    assert!(
+        msg.contains(&format!("\"0.1 0.1 0.1 ")) && msg.contains(&format!("({} characters)", numbers.len())),
+        "{msg}"
+    );
+    assert!(msg.contains("joint2") && msg.contains("xyz"), "{msg}");
+    // a 1 MB name of two-byte characters, twice: cut between characters
+    let name = "é".repeat(1 << 19);
+    let text = PLANAR.replace("\"link2\"", &format!("\"{name}\""));
+    let text = text.replacen(
+        "<link name=\"world\">",
+        &format!("<link name=\"{name}\"/><link name=\"world\">"),
+        1,
+    );
+    let msg = short_message("1 MB duplicate name", &text);
+    assert!(msg.contains("duplicate link name \"éé"), "{msg}");
+    assert!(msg.contains(&format!("({} characters)", 1 << 19)), "{msg}");
+    // a 1 MB joint type
+    let kind = "h".repeat(1 << 20);
+    let text = PLANAR.replacen("type=\"revolute\"", &format!("type=\"{kind}\""), 1);
+    let msg = short_message("1 MB joint type", &text);
+    assert!(msg.contains("joint1"), "{msg}");
+    // a 1 MB number where one belongs
+    let text = PLANAR.replacen("value=\"1.2\"", &format!("value=\"{}\"", "9x".repeat(1 << 19)), 1);
+    short_message("1 MB mass", &text);
+    // short values are quoted whole
+    let text = PLANAR.replacen("value=\"1.2\"", "value=\"abc\"", 1);
+    let msg = generate(&text, &Options::default()).err().expect("refused").to_string();
+    assert!(msg.contains("\"abc\"") && !msg.contains('…'), "{msg}");
+}

@@ -10,7 +10,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
-use symdyn::export::{self, emit, names, ExportOptions, Target};
+use symdyn::export::{self, names, syntax, ExportOptions, Target};
 use symdyn::{generate, reduce, Model, Options, ReduceOptions};
 
 struct Case {
@@ -284,7 +284,7 @@ fn c_header_counts_match_the_code() {
         let src = code(&c.model, Target::C);
         let p = names::prefix(&c.model.robot.name);
         for o in symdyn::reduce::Output::ALL {
-            let f = emit::func_name(o);
+            let f = o.function_name();
             let line = src
                 .lines()
                 .find(|l| {
@@ -305,7 +305,7 @@ fn c_header_counts_match_the_code() {
                 .expect("function present");
             let body_start = start + src[start..].find("\n{\n").expect("body");
             let body_end = body_start + src[body_start..].find("\n}\n").expect("end");
-            let counted = emit::count_text(&src[body_start..body_end]);
+            let counted = syntax::count_text(&src[body_start..body_end]);
             assert_eq!(
                 [counted.mul, counted.add, counted.trig],
                 [stated[0], stated[1], stated[2]],

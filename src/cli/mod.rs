@@ -7,7 +7,7 @@ use crate::develop::Selection;
 use crate::model::{Form, Frames, Model, Options};
 use crate::pipeline::{generate, generate_graph};
 use crate::reduce::{reduce, ReduceOptions};
-use crate::rules::error::{Error, Result};
+use crate::rules::error::{clip, Error, Result};
 use args::{Cli, Command, ModelArgs, Source};
 use clap::{CommandFactory, Parser};
 use std::fmt::Write;
@@ -154,6 +154,7 @@ fn reduced(model: &Model, develop: Selection) -> Result<Model> {
 fn cmd_generate(a: &ModelArgs, develop: Selection) -> Result<String> {
     let text = robot_text(&a.robot)?;
     let mut model = generate(&text, &options(a))?;
+    warn(&model);
     model.develop_selection(&develop, &mut |_, _, _| true)?;
     let mut out = String::new();
     summary(&model, &mut out);
@@ -183,7 +184,6 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
             if d.continuous { ", continuous" } else { "" }
         );
     }
-    near_right_angles(model, out);
     if let Some(cl) = &model.closure {
         let names = |ix: &[usize]| {
             ix.iter()
@@ -267,10 +267,20 @@ pub(crate) fn summary(model: &Model, out: &mut String) {
     not_developed(model, out);
 }
 
-/// rpy angles probably meant as right angles, which keep the model from being the customised one.
+/// The model's warnings on stderr, as every command gives them (stdout holds only the command's output).
+fn warn(model: &Model) {
+    let mut warning = String::new();
+    near_right_angles(model, &mut warning);
+    if !warning.is_empty() {
+        eprint!("symdyn: {warning}");
+    }
+}
+
+/// Inertias that are only nearly physical, and rpy angles probably meant as right angles, which keep the model
+/// from being the customised one (names cut when long).
 fn near_right_angles(model: &Model, out: &mut String) {
     for w in &model.robot.inertia_warnings {
-        let _ = writeln!(out, "warning: {w}");
+        let _ = writeln!(out, "warning: {}", clip(w));
     }
     let near = &model.robot.near_right_angles;
     if near.is_empty() {
@@ -288,7 +298,10 @@ fn near_right_angles(model: &Model, out: &mut String) {
         let _ = writeln!(
             out,
             "  {}: {} is {:.3e} from {}",
-            n.element, n.value, n.distance, n.nearest
+            clip(&n.element),
+            n.value,
+            n.distance,
+            n.nearest
         );
     }
 }
@@ -434,6 +447,7 @@ fn cmd_trace(a: &ModelArgs, name: &str, json: bool) -> Result<String> {
 fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
     let text = robot_text(&a.robot)?;
     let model = generate(&text, &options(a))?;
+    warn(&model);
     let r = reduced(&model, develop)?;
     let st = crate::model::stats::Stats::of(&r);
     let ident = if a.base_params {
@@ -459,7 +473,6 @@ fn cmd_stats(a: &ModelArgs, develop: Selection, json: bool) -> Result<String> {
         return Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n");
     }
     let mut out = String::new();
-    near_right_angles(&r, &mut out);
     let _ = writeln!(
         out,
         "robot {} ({} DOF, {})",
@@ -649,11 +662,7 @@ fn cmd_export(
     }
     let text = robot_text(&a.robot)?;
     let model = generate(&text, &options(a))?;
-    let mut warning = String::new();
-    near_right_angles(&model, &mut warning);
-    if !warning.is_empty() {
-        eprint!("symdyn: {warning}");
-    }
+    warn(&model);
     // code from an unreduced model: the recursion, with h_G's closed form competing (see `export`);
     // LaTeX: the expressions
     let model = match (target, develop) {

@@ -16,14 +16,9 @@ use crate::graph::{Graph, NodeId};
 use crate::model::Model;
 use crate::recursion::forms::Output;
 use crate::rules::error::{Error, Result};
-use crate::rules::limits::{Limits, C_TENSOR_DOF};
-
-/// Budget of a competing closed form, per operation of the recursion it competes with.
-const COMPETITIVE_FACTOR: usize = 16;
-/// The smallest such budget (addends).
-const COMPETITIVE_MIN: usize = 2000;
-/// Term products per addend of that budget (a competing form that needs more work is far from winning).
-const COMPETITIVE_WORK: u64 = 8;
+use crate::rules::limits::{
+    Limits, COMPETITIVE_FACTOR, COMPETITIVE_MIN, COMPETITIVE_WORK, C_TENSOR_DOF,
+};
 
 fn kinds_of(o: Output) -> &'static [ExprKind] {
     match o {

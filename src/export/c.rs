@@ -1,16 +1,19 @@
 //! C99: a header (`<prefix>_dynamics.h`) and a source file that includes it. Matrices are row-major
 //! `double H[N*N]`; in symbolic mode `const double params[NP]` is the last input.
 
-use super::emit::{self, func_name, result_name, Func, Input, Syntax};
+use super::emit::{self, Func, Input};
+use super::header;
 use super::names;
 use super::sincos;
+use super::syntax;
+use super::syntax::Syntax;
 use crate::model::Model;
 
 pub const SYNTAX: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
-    num: emit::num,
+    num: syntax::num,
     sin: |a| format!("sin({a})"),
     cos: |a| format!("cos({a})"),
 };
@@ -37,13 +40,17 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
         .collect();
     args.push(format!(
         "double {}[{}]",
-        result_name(f.output),
+        f.output.result_name(),
         f.rows * f.cols
     ));
     if f.output == crate::reduce::Output::Pc {
         args.push(format!("double sigma[{}]", emit::closure_rows(model)));
     }
-    format!("void {prefix}_{}({})", func_name(f.output), args.join(", "))
+    format!(
+        "void {prefix}_{}({})",
+        f.output.function_name(),
+        args.join(", ")
+    )
 }
 
 /// The header file name for a robot: `<prefix>_dynamics.h`.
@@ -54,7 +61,7 @@ pub fn header_name(model: &Model) -> String {
 pub fn header(model: &Model, funcs: &[Func]) -> String {
     let prefix = names::prefix(&model.robot.name);
     let guard = format!("{}_DYNAMICS_H", prefix.to_ascii_uppercase());
-    let mut s = block_comment(&emit::header(
+    let mut s = block_comment(&header::header(
         model,
         funcs,
         "C header",
@@ -129,7 +136,7 @@ fn trig_lines(prefix: &str, f: &Func) -> String {
 
 pub fn source(model: &Model, funcs: &[Func]) -> String {
     let prefix = names::prefix(&model.robot.name);
-    let mut s = block_comment(&emit::header(
+    let mut s = block_comment(&header::header(
         model,
         funcs,
         "C source",
@@ -156,7 +163,7 @@ pub fn source(model: &Model, funcs: &[Func]) -> String {
         s.push_str(&format!("\n{}\n{{\n", signature(model, &prefix, f)));
         s.push_str(&trig_lines(&prefix, f));
         s.push_str(&SYNTAX.body_lines(f, "    ", "const double ", ";"));
-        let r = result_name(f.output);
+        let r = f.output.result_name();
         for k in 0..f.entries.len() {
             s.push_str(&format!("    {r}[{k}] = {};\n", SYNTAX.entry(f, k)));
         }

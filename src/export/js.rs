@@ -1,13 +1,16 @@
 //! JavaScript (ES module) and TypeScript: functions over arrays; matrices as arrays of rows.
 
-use super::emit::{self, func_name, Func, Syntax};
+use super::emit::{self, Func};
+use super::header;
+use super::syntax;
+use super::syntax::Syntax;
 use crate::model::Model;
 
 pub const SYNTAX: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
-    num: emit::num,
+    num: syntax::num,
     sin: |a| format!("Math.sin({a})"),
     cos: |a| format!("Math.cos({a})"),
 };
@@ -40,7 +43,7 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     } else {
         "JavaScript module"
     };
-    let mut s = emit::line_comment(&emit::header(model, funcs, what, None), "//");
+    let mut s = syntax::line_comment(&header::header(model, funcs, what, None), "//");
     let (num_t, arr_t) = if typed {
         (": number", ": ArrayLike<number>")
     } else {
@@ -70,7 +73,7 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
         };
         s.push_str(&format!(
             "\nexport function {}({}){ret} {{\n",
-            func_name(f.output),
+            f.output.function_name(),
             args.join(", ")
         ));
         s.push_str(&SYNTAX.lines(f, "  ", "const ", ";"));

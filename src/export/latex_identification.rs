@@ -4,14 +4,17 @@
 use crate::export::latex::{broken_equation, equations_section, number, param_name};
 use crate::export::names::latex_text;
 use crate::expr::Poly;
+use crate::identify::regressor::RegressorExpressions;
 use crate::identify::Identification;
 use crate::model::Model;
-use crate::rules::error::Result;
 
 /// The LaTeX sections of the identification model: the base parameters' definitions and the entries of Y
 /// (reduced), for the document of `export --lang latex --outputs Y,Yb`.
-pub fn latex_sections(model: &Model, id: &Identification) -> Result<Vec<String>> {
-    let rx = crate::identify::regressor::develop(model, id)?;
+pub fn latex_sections(
+    model: &Model,
+    id: &Identification,
+    rx: &RegressorExpressions,
+) -> Vec<String> {
     let mut defs = String::from("\\paragraph{Base parameters.} ");
     defs += &format!(
         "The {} identifiable combinations of the {} standard parameters ({}), with $P = Y\\,\\theta = \
@@ -52,7 +55,7 @@ pub fn latex_sections(model: &Model, id: &Identification) -> Result<Vec<String>>
             "\\paragraph{{Regressor.}} Its entries are not developed: {}.\n",
             latex_text(why)
         ));
-        return Ok(sections);
+        return sections;
     }
     let mut m = model.clone();
     m.symbols = rx.symbols.clone();
@@ -74,5 +77,5 @@ pub fn latex_sections(model: &Model, id: &Identification) -> Result<Vec<String>>
         rx.entries.len() + rx.zero,
     );
     sections.push(equations_section(&m, "Regressor.", &intro, &rows));
-    Ok(sections)
+    sections
 }

@@ -1,15 +1,18 @@
 //! MATLAB/Octave: one function file `<prefix>_dynamics.m` whose main function returns a struct of handles to
 //! the local functions (`d = puma560_dynamics(); tau = d.inverse_dynamics(q, dq, ddq);`). Vectors are columns.
 
-use super::emit::{self, func_name, result_name, Func, Syntax};
+use super::emit::{self, Func};
+use super::header;
 use super::names;
+use super::syntax;
+use super::syntax::Syntax;
 use crate::model::Model;
 
 const SYNTAX: Syntax = Syntax {
     base: 1,
     open: '(',
     close: ')',
-    num: emit::num,
+    num: syntax::num,
     sin: |a| format!("sin({a})"),
     cos: |a| format!("cos({a})"),
 };
@@ -23,8 +26,8 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
     let n = model.dof();
     let main = function_name(model);
     let mut s = format!("function d = {main}()\n");
-    s.push_str(&emit::line_comment(
-        &emit::header(model, funcs, "MATLAB/Octave function file", None),
+    s.push_str(&syntax::line_comment(
+        &header::header(model, funcs, "MATLAB/Octave function file", None),
         "%",
     ));
     s.push_str(&format!("  d = struct();\n  d.dof = {n};\n"));
@@ -35,7 +38,7 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
         ));
     }
     for f in funcs {
-        let name = func_name(f.output);
+        let name = f.output.function_name();
         s.push_str(&format!("  d.{name} = @{name};\n"));
     }
     s.push_str("end\n");
@@ -51,10 +54,10 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
             ));
             continue;
         }
-        let r = result_name(f.output);
+        let r = f.output.result_name();
         s.push_str(&format!(
             "\nfunction {r} = {}({})\n",
-            func_name(f.output),
+            f.output.function_name(),
             args.join(", ")
         ));
         s.push_str(&SYNTAX.lines(f, "  ", "", ";"));

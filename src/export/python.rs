@@ -1,13 +1,16 @@
 //! Python: plain (lists, `math`) or NumPy (arrays, `np.sin`; matrices as (n, n) arrays).
 
-use super::emit::{self, func_name, Func, Syntax};
+use super::emit::{self, Func};
+use super::header;
+use super::syntax;
+use super::syntax::Syntax;
 use crate::model::Model;
 
 const PLAIN: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
-    num: emit::num,
+    num: syntax::num,
     sin: |a| format!("math.sin({a})"),
     cos: |a| format!("math.cos({a})"),
 };
@@ -16,7 +19,7 @@ const NUMPY: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
-    num: emit::num,
+    num: syntax::num,
     sin: |a| format!("np.sin({a})"),
     cos: |a| format!("np.cos({a})"),
 };
@@ -50,7 +53,7 @@ pub fn module(model: &Model, funcs: &[Func], numpy: bool) -> String {
     } else {
         "Python module"
     };
-    let mut s = emit::line_comment(&emit::header(model, funcs, what, None), "#");
+    let mut s = syntax::line_comment(&header::header(model, funcs, what, None), "#");
     s.push_str(if numpy {
         "\nimport numpy as np\n"
     } else {
@@ -68,7 +71,7 @@ pub fn module(model: &Model, funcs: &[Func], numpy: bool) -> String {
         }
         s.push_str(&format!(
             "\n\ndef {}({}):\n",
-            func_name(f.output),
+            f.output.function_name(),
             args.join(", ")
         ));
         s.push_str(&syn.lines(f, "    ", "", ""));

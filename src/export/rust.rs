@@ -1,14 +1,17 @@
 //! Rust: one module of free functions over fixed-size arrays (`[[f64; N]; N]` for matrices).
 
-use super::emit::{self, func_name, result_name, Func, Input, Syntax};
+use super::emit::{self, Func, Input};
+use super::header;
 use super::sincos;
+use super::syntax;
+use super::syntax::Syntax;
 use crate::model::Model;
 
 pub const SYNTAX: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
-    num: emit::num,
+    num: syntax::num,
     sin: |a| format!("f64::sin({a})"),
     cos: |a| format!("f64::cos({a})"),
 };
@@ -53,8 +56,8 @@ fn trig_lines(f: &Func) -> String {
 pub fn module(model: &Model, funcs: &[Func]) -> String {
     let n = model.dof();
     let np = model.symbols.param_names.len();
-    let mut s = emit::line_comment(
-        &emit::header(model, funcs, "Rust module", Some("trig")),
+    let mut s = syntax::line_comment(
+        &header::header(model, funcs, "Rust module", Some("trig")),
         "//",
     );
     s.push_str("#![allow(dead_code, unused_variables, unused_parens, clippy::all)]\n\n");
@@ -89,9 +92,9 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
         };
         s.push_str(&format!(
             "\n/// {} ({}).\npub fn {}({}) -> {ret} {{\n",
-            func_name(f.output).replace('_', " "),
-            result_name(f.output),
-            func_name(f.output),
+            f.output.function_name().replace('_', " "),
+            f.output.result_name(),
+            f.output.function_name(),
             args.join(", ")
         ));
         s.push_str(&trig_lines(f));

@@ -4,12 +4,12 @@ use serde::Serialize;
 
 // A coefficient or offset within rounding noise of a multiple of the grid is that multiple, so that sums of
 // angles built in different orders (0.1 + 0.2 and 0.3) are the same angle; other values are kept as they are.
-use crate::rules::numeric::ANGLE_GRID as GRID;
+use crate::rules::numeric::{ANGLE_GRID as GRID, ANGLE_SNAP_TOL};
 
 /// `x` on the grid where it is within rounding noise of it, and whether that moved it.
 fn snap(x: f64) -> (f64, bool) {
     let r = (x / GRID).round() * GRID;
-    let r = if (x - r).abs() <= 1e-15 * x.abs().max(1.0) {
+    let r = if (x - r).abs() <= ANGLE_SNAP_TOL * x.abs().max(1.0) {
         r
     } else {
         x

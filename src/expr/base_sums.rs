@@ -2,10 +2,9 @@
 //! parameters from the user's (`identification::BaseSubstitution::computed`). A definition's terms of one
 //! coefficient are summed once and multiplied once, each such sum from the last parameter up (so the masses of
 //! the bodies below, M4 + M5 + M6, are one sum wherever they appear); then the pair of parts that most
-//! definitions add is added once, again and again (`pair_sums`), at most `MAX_ROUNDS` times.
+//! definitions add is added once, again and again (`pair_sums`), at most `BASE_SUM_ROUNDS` times.
 
-/// Pairs taken out at most (a 7-DOF arm's 43 definitions take about ten).
-const MAX_ROUNDS: usize = 256;
+use crate::rules::limits::BASE_SUM_ROUNDS;
 
 /// One part of the definitions' sums.
 #[derive(Clone, Debug, PartialEq)]
@@ -71,7 +70,7 @@ pub fn plan(defs: &[&[(usize, f64)]]) -> Plan {
         sums.push(sum);
     }
     let first = parts.len();
-    for (a, b, sign) in crate::expr::pair_sums::take_pairs(&mut sums, first, MAX_ROUNDS) {
+    for (a, b, sign) in crate::expr::pair_sums::take_pairs(&mut sums, first, BASE_SUM_ROUNDS) {
         parts.push(Part::Pair(a, b, sign));
     }
     Plan { parts, sums }
@@ -100,13 +99,8 @@ mod tests {
     /// each definition's direct sum.
     #[test]
     fn random_definitions_with_mixed_signs_are_computed_exactly() {
-        let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
-        let mut next = |m: u64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed % m
-        };
+        let mut rng = crate::rules::rng::XorShift(0x9e37_79b9_7f4a_7c15);
+        let mut next = |m: u64| rng.next_u64() % m;
         let coefs = [1.0, -1.0, 0.5, -0.5, 0.25, 2.0, -2.0];
         for _ in 0..200 {
             let defs: Vec<Vec<(usize, f64)>> = (0..1 + next(8))

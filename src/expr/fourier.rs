@@ -14,7 +14,7 @@
 //! and needs no sine or cosine the model does not have (a new one would cost its sum formulas wherever it
 //! is used, measured dearer than the addend it saves), the addends are replaced. The sets tried are the
 //! joints of each compound angle, each pair of joints met in one addend, and all joints, smallest first
-//! (measured cheaper than largest first), at most `MAX_SETS` of them; an addend of more than `MAX_TERMS`
+//! (measured cheaper than largest first), at most `FOURIER_MAX_SETS` of them; an addend of more than `FOURIER_MAX_TERMS`
 //! product-to-sum terms is left alone. The pairwise identities then run again on the result (`trig::run`).
 
 use crate::expr::angle::{Angle, AngleKey};
@@ -22,13 +22,8 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::symbols::{exact_cos, exact_sin, Trig};
 use crate::expr::{Mono, Poly, Symbols, VarId};
 use crate::rules::limits::Limits;
+use crate::rules::limits::{FOURIER_MAX_SETS, FOURIER_MAX_TERMS};
 use crate::rules::numeric::{Rule, CANCEL_TOL, COEF_EQ_TOL};
-
-/// Most product-to-sum terms of one addend (2^(k−1) for k trigonometric factors).
-const MAX_TERMS: usize = 256;
-
-/// Most joint sets tried on one expression (all joints always among them, last).
-const MAX_SETS: usize = 32;
 
 /// An inner factor: sin (true) or cos of angle number n, to a degree.
 type Inner = (u32, bool, u32);
@@ -165,7 +160,7 @@ fn candidate_sets(p: &Poly, symbols: &Symbols) -> Vec<Vec<u16>> {
     sets.sort_unstable_by(|a, b| a.len().cmp(&b.len()).then_with(|| a.cmp(b)));
     sets.dedup();
     sets.retain(|s| s.len() >= 2 && *s != all);
-    sets.truncate(MAX_SETS - 1);
+    sets.truncate(FOURIER_MAX_SETS - 1);
     if all.len() >= 2 {
         sets.push(all);
     }
@@ -186,10 +181,10 @@ fn split(m: &Mono, l: &[u16], symbols: &Symbols) -> (Mono, Vec<Inner>) {
     (Mono::from_factors(outer), inner)
 }
 
-/// The product-to-sum form of k times the inner factors, or None beyond `MAX_TERMS`.
+/// The product-to-sum form of k times the inner factors, or None beyond `FOURIER_MAX_TERMS`.
 fn linearise(k: f64, inner: &[Inner], symbols: &Symbols) -> Option<Vec<Term>> {
     let degree: u32 = inner.iter().map(|f| f.2).sum();
-    if degree > 1 + MAX_TERMS.trailing_zeros() {
+    if degree > 1 + FOURIER_MAX_TERMS.trailing_zeros() {
         return None;
     }
     let mut terms = vec![(unit(), false, k)];

@@ -51,6 +51,7 @@ impl Counts {
 /// numbered from 0, the new pair parts from `next`): returns the pairs taken, (a, b, sign) meaning a + sign b,
 /// numbered from `next` in order. Counting the pairs once costs the sum of the squares of the sums' lengths,
 /// so the caller bounds that; each round then costs the total length of the sums plus the updates.
+/// At most `max_rounds` pairs are taken: when it returns that many, the bound is what stopped it.
 pub fn take_pairs(
     sums: &mut [Vec<(usize, f64)>],
     next: usize,
@@ -144,13 +145,8 @@ mod tests {
     /// The kept counts take the pairs a full count each round takes, on random signed sums.
     #[test]
     fn kept_counts_take_the_pairs_a_full_recount_takes() {
-        let mut seed = 0x5041_4952_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed
-        };
+        let mut rng = crate::rules::rng::XorShift(0x5041_4952);
+        let mut next = move || rng.next_u64();
         let mut taken = 0;
         for _ in 0..50 {
             let parts = 4 + (next() % 12) as usize;

@@ -15,9 +15,7 @@ use smallvec::SmallVec;
 /// Largest degree of one variable in a monomial (degrees are packed in 8 bits).
 pub const MAX_DEGREE: u32 = 255;
 
-/// Term products between two progress ticks of a long multiplication (a few milliseconds).
-const TICK: u64 = 1 << 17;
-
+use crate::rules::limits::PROGRESS_TICK;
 /// Relative tolerance of cancellation when like addends are united (one place for the whole crate).
 pub use crate::rules::numeric::CANCEL_TOL;
 
@@ -295,7 +293,7 @@ impl Poly {
             .map_err(|e| e.unwrap_or(0))
     }
 
-    /// `mul_limited` that calls `tick(products done)` every `TICK` term products; `Err(None)` when a tick
+    /// `mul_limited` that calls `tick(products done)` every `PROGRESS_TICK` term products; `Err(None)` when a tick
     /// returns false (cancelled), `Err(Some(size))` over `max_len`.
     pub fn mul_ticking(
         &self,
@@ -315,7 +313,7 @@ impl Poly {
             .min(max_len)
             .min(1 << 16);
         let mut acc = Accumulator::with_capacity(reserve);
-        let (mut done, mut next) = (0u64, TICK);
+        let (mut done, mut next) = (0u64, PROGRESS_TICK);
         for (ma, ka) in &self.terms {
             for (mb, kb) in &other.terms {
                 acc.add(ma.mul(mb), ka * kb);
@@ -325,7 +323,7 @@ impl Poly {
             }
             done += other.len() as u64;
             if done >= next {
-                next = done + TICK;
+                next = done + PROGRESS_TICK;
                 if !tick(done) {
                     return Err(None);
                 }

@@ -19,6 +19,8 @@ use crate::rules::limits::Limits;
 use crate::rules::numeric::Rule;
 use std::collections::VecDeque;
 
+pub use crate::rules::limits::MAX_TRACE;
+use crate::rules::limits::{COLLAPSE_ROUNDS, DEADLINE_EVERY};
 pub use crate::rules::numeric::COEF_EQ_TOL;
 
 fn same(a: f64, b: f64) -> bool {
@@ -75,9 +77,6 @@ impl Step {
         }
     }
 }
-
-/// Most steps a trace keeps (the elimination goes on; the trace says it was cut).
-pub const MAX_TRACE: usize = 20_000;
 
 /// The working set: monomial -> coefficient.
 struct Work<'a> {
@@ -559,9 +558,6 @@ pub struct TrigStats {
     pub limited: Option<&'static str>,
 }
 
-/// Addends looked at between two looks at the clock.
-const DEADLINE_EVERY: usize = 1024;
-
 /// Eliminate the identities from `p` to a fixed point, under `limits` (rounds, angle table, deadline).
 pub fn eliminate(p: &Poly, symbols: &mut Symbols, limits: &Limits) -> (Poly, TrigStats) {
     let (r, s, _) = run(p, symbols, limits, false);
@@ -576,9 +572,6 @@ pub fn eliminate_traced(
 ) -> (Poly, TrigStats, Vec<Step>) {
     run(p, symbols, limits, true)
 }
-
-/// Rounds of product-to-sum collapse (`fourier`) between fixed points of the pairwise identities.
-const COLLAPSE_ROUNDS: usize = 2;
 
 /// The pairwise identities to a fixed point, then the product-to-sum collapse and the identities again while
 /// it finds anything (at most `COLLAPSE_ROUNDS` times).

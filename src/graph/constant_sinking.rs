@@ -11,12 +11,9 @@
 use crate::expr::fxhash::{FxBuild, FxHashMap};
 use crate::expr::Symbols;
 use crate::graph::{Graph, Node, NodeId};
+use crate::rules::limits::{SINK_MAX_DEPTH, SINK_MAX_REGION};
 
 type FxHashSet<T> = std::collections::HashSet<T, FxBuild>;
-
-/// Depth a constant is taken down at most, and nodes looked at below one product (bounds on the search).
-const MAX_DEPTH: u32 = 24;
-const MAX_REGION: usize = 512;
 
 struct Sinker<'a> {
     old: &'a Graph,
@@ -117,7 +114,7 @@ impl Sinker<'_> {
         let mut below: Vec<NodeId> = vec![x];
         let mut seen: FxHashSet<NodeId> = [x].into_iter().collect();
         let mut i = 0;
-        while i < below.len() && below.len() < MAX_REGION {
+        while i < below.len() && below.len() < SINK_MAX_REGION {
             for c in self.old.children(below[i]) {
                 if seen.insert(c) {
                     below.push(c);
@@ -138,7 +135,7 @@ impl Sinker<'_> {
                 *inside.entry(c).or_insert(0) += 1;
             }
         }
-        self.can(k, x, a, MAX_DEPTH)
+        self.can(k, x, a, SINK_MAX_DEPTH)
     }
 
     /// The product `a` with its constant taken down, if it can be (a product met while building another
@@ -152,7 +149,7 @@ impl Sinker<'_> {
         );
         let n = self
             .sinkable(a, k, x)
-            .then(|| self.times(k, x, a, MAX_DEPTH));
+            .then(|| self.times(k, x, a, SINK_MAX_DEPTH));
         (self.private, self.can_memo, self.built) = saved;
         n
     }
@@ -161,23 +158,15 @@ impl Sinker<'_> {
         if let Some(n) = self.map[a as usize] {
             return n;
         }
-        let sunk = self.sunk(a);
-        let n = match self.old.nodes[a as usize] {
-            _ if sunk.is_some() => sunk.expect("sunk"),
-            Node::Const(c) => self.new.constant(c),
-            Node::Var(v) => self.new.var(v, self.symbols),
-            node @ (Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y)) => {
-                let (p, q) = (self.build(x), self.build(y));
-                self.new.same_op(node, p, q)
-            }
-            Node::Neg(x) => {
-                let p = self.build(x);
-                self.new.neg(p)
+        let n = match self.sunk(a) {
+            Some(n) => n,
+            None => {
+                let node = self.old.nodes[a as usize];
+                let node = node.map_children(|x| self.build(x));
+                self.new.insert(node, self.symbols)
             }
         };
-        if let Some(name) = self.old.names.get(&a) {
-            self.new.name(n, name.clone());
-        }
+        self.new.copy_name(self.old, a, n);
         self.map[a as usize] = Some(n);
         n
     }

@@ -27,6 +27,20 @@ pub enum Node {
     Neg(NodeId),
 }
 
+impl Node {
+    /// The node with its children replaced by `f` of them, first child first (egg's `map_children`); a
+    /// constant or variable as it is. With `Graph::insert` this is how every pass copies a node.
+    pub fn map_children(self, mut f: impl FnMut(NodeId) -> NodeId) -> Node {
+        match self {
+            Node::Add(a, b) => Node::Add(f(a), f(b)),
+            Node::Sub(a, b) => Node::Sub(f(a), f(b)),
+            Node::Mul(a, b) => Node::Mul(f(a), f(b)),
+            Node::Neg(a) => Node::Neg(f(a)),
+            Node::Const(_) | Node::Var(_) => self,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum Key {
     C(u64),
@@ -335,6 +349,47 @@ impl Graph {
         acc
     }
 
+    /// `node`, whose children are nodes of this graph, built by the customisation rules (and hash-consed).
+    pub fn insert(&mut self, node: Node, symbols: &Symbols) -> NodeId {
+        match node {
+            Node::Const(c) => self.constant(c),
+            Node::Var(v) => self.var(v, symbols),
+            Node::Add(a, b) => self.add(a, b),
+            Node::Sub(a, b) => self.sub(a, b),
+            Node::Mul(a, b) => self.mul(a, b),
+            Node::Neg(a) => self.neg(a),
+        }
+    }
+
+    /// Give `n`, the copy of node `a` of `old`, the name `a` has there (if any).
+    pub fn copy_name(&mut self, old: &Graph, a: NodeId, n: NodeId) {
+        if let Some(name) = old.names.get(&a) {
+            self.name(n, name.clone());
+        }
+    }
+
+    /// The node-by-node copy of the part of this graph that computes `outputs` into `new`: in index order (so a
+    /// node's children are copied before it), `each(new, i, copies)` builds node i's copy from the copies so
+    /// far, and names go with the nodes. Returns the outputs' copies.
+    pub fn copy_into(
+        &self,
+        new: &mut Graph,
+        outputs: &[NodeId],
+        mut each: impl FnMut(&mut Graph, usize, &[NodeId]) -> NodeId,
+    ) -> Vec<NodeId> {
+        let seen = self.reachable(outputs);
+        let mut map = vec![0 as NodeId; self.nodes.len()];
+        for i in 0..self.nodes.len() {
+            if !seen[i] {
+                continue;
+            }
+            let n = each(new, i, &map);
+            new.copy_name(self, i as NodeId, n);
+            map[i] = n;
+        }
+        outputs.iter().map(|&o| map[o as usize]).collect()
+    }
+
     /// Give a node a display name (first name wins; leaves and constants keep their own notation).
     pub fn name(&mut self, a: NodeId, name: String) {
         if matches!(
@@ -385,7 +440,7 @@ impl Graph {
         uses
     }
 
-    /// Operations needed to compute `outputs` (each node once): the counting rule of DESIGN.md.
+    /// Operations needed to compute `outputs` (each node once): the counting rule (`rules::cost`).
     pub fn counts(&self, outputs: &[NodeId], symbols: &Symbols) -> OpCounts {
         let seen = self.reachable(outputs);
         let mut c = OpCounts::default();
@@ -646,26 +701,12 @@ impl Graph {
         symbols: &Symbols,
         value: impl Fn(VarId) -> Option<f64>,
     ) -> Vec<NodeId> {
-        let seen = self.reachable(outputs);
-        let mut map = vec![0 as NodeId; self.nodes.len()];
-        for (i, n) in self.nodes.iter().enumerate() {
-            if !seen[i] {
-                continue;
-            }
-            let m = |x: NodeId| map[x as usize];
-            map[i] = match *n {
-                Node::Const(c) => g.constant(c),
-                Node::Var(v) => match value(v) {
-                    Some(c) => g.constant(c),
-                    None => g.var(v, symbols),
-                },
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => g.same_op(*n, m(a), m(b)),
-                Node::Neg(a) => g.neg(m(a)),
-            };
-            if let Some(name) = self.names.get(&(i as NodeId)) {
-                g.name(map[i], name.clone());
-            }
-        }
-        outputs.iter().map(|&o| map[o as usize]).collect()
+        self.copy_into(g, outputs, |g, i, map| match self.nodes[i] {
+            Node::Var(v) => match value(v) {
+                Some(c) => g.constant(c),
+                None => g.var(v, symbols),
+            },
+            n => g.insert(n.map_children(|x| map[x as usize]), symbols),
+        })
     }
 }

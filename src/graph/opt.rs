@@ -7,6 +7,7 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::Symbols;
 use crate::graph::horner::{horner, Sum};
 use crate::graph::{Graph, Node, NodeId};
+use crate::rules::limits::{OPT_MAX_DEPTH, OPT_ROUNDS};
 
 struct Pass<'a> {
     old: &'a Graph,
@@ -83,21 +84,13 @@ impl Pass<'_> {
             return n;
         }
         let n = match self.old.nodes[a as usize] {
-            Node::Const(c) => self.new.constant(c),
-            Node::Var(v) => self.new.var(v, self.symbols),
             Node::Add(..) | Node::Sub(..) => self.sum(a),
-            Node::Mul(x, y) => {
-                let (p, q) = (self.build(x), self.build(y));
-                self.new.mul(p, q)
-            }
-            Node::Neg(x) => {
-                let p = self.build(x);
-                self.new.neg(p)
+            node => {
+                let node = node.map_children(|x| self.build(x));
+                self.new.insert(node, self.symbols)
             }
         };
-        if let Some(name) = self.old.names.get(&a) {
-            self.new.name(n, name.clone());
-        }
+        self.new.copy_name(self.old, a, n);
         self.map[a as usize] = Some(n);
         n
     }
@@ -149,14 +142,32 @@ impl Sum for Pass<'_> {
     }
 }
 
-/// Deepest graph (levels) the recursive rebuild accepts (wasm has a small stack).
-const MAX_DEPTH: u32 = 400;
+/// Why `optimise_stopped` stopped rebuilding (as egg's Runner reports its stop reason).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    /// A round was not cheaper than the graph it rebuilt: the graph kept is the last cheaper one.
+    Saturated,
+    /// Every one of the `OPT_ROUNDS` rounds was cheaper: more rounds might have saved more.
+    RoundLimit,
+    /// The graph is deeper than `OPT_MAX_DEPTH`: it is kept as it is, not rebuilt.
+    TooDeep,
+}
 
-/// The graph rebuilt with common factors taken out, repeated while it gets cheaper (at most a few rounds).
+/// The graph rebuilt with common factors taken out, repeated while it gets cheaper (at most `OPT_ROUNDS`).
 pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Vec<NodeId>) {
+    let (g, outputs, _) = optimise_stopped(g, outputs, symbols);
+    (g, outputs)
+}
+
+/// `optimise`, and why it stopped.
+pub fn optimise_stopped(
+    g: Graph,
+    outputs: Vec<NodeId>,
+    symbols: &Symbols,
+) -> (Graph, Vec<NodeId>, Stop) {
     // the rebuild recurses along paths; very deep graphs (long plain sums) are left as they are
-    if outputs.iter().any(|&o| g.level[o as usize] > MAX_DEPTH) {
-        return (g, outputs);
+    if outputs.iter().any(|&o| g.level[o as usize] > OPT_MAX_DEPTH) {
+        return (g, outputs, Stop::TooDeep);
     }
     // nodes equal by value first (never dearer: each is replaced by one computed before it)
     let united = crate::graph::value_numbering::unite(&g, &outputs, symbols);
@@ -166,7 +177,7 @@ pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Ve
         } else {
             (g, outputs)
         };
-    for _ in 0..4 {
+    for _ in 0..OPT_ROUNDS {
         let cost = best.0.counts(&best.1, symbols).total();
         let mut pass = Pass {
             old: &best.0,
@@ -178,9 +189,9 @@ pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Ve
         let outs: Vec<NodeId> = best.1.iter().map(|&o| pass.build(o)).collect();
         let new = pass.new;
         if new.counts(&outs, symbols).total() >= cost {
-            break;
+            return (best.0, best.1, Stop::Saturated);
         }
         best = (new, outs);
     }
-    best
+    (best.0, best.1, Stop::RoundLimit)
 }

@@ -4,8 +4,8 @@
 //!
 //! One plan serves the operation counts (`Graph::counts`) and every emitter, so the counts stated with an
 //! output are those of its code: an evaluated angle costs its `trig` values (and the mul/add of its argument,
-//! once per angle), a formed one the mul/add of its formulas (DESIGN.md: "a sine or cosine of a compound
-//! angle is either one trig or, when formed from others, its mul/add").
+//! once per angle), a formed one the mul/add of its formulas (the counting rule of `rules::cost`: a sine
+//! or cosine of a compound angle is either one trig or, when formed from others, its mul/add).
 
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{Angle, Symbols, VarId};

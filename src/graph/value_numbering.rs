@@ -8,19 +8,15 @@
 
 use crate::expr::{Symbols, Var};
 use crate::graph::{Graph, Node, NodeId};
+use crate::rules::limits::{VALUE_MAX_CANDIDATES, VALUE_POINTS};
 use crate::rules::numeric::VALUE_EQ_TOL;
 use std::collections::BTreeMap;
 
-/// Random states the nodes are compared at.
-const POINTS: usize = 4;
-/// Candidates of nearly the same first value looked at per node (a bound on the work; more are not needed).
-const MAX_CANDIDATES: usize = 32;
-
-/// The values of every node at `POINTS` states, and the size of what was summed to reach them (the scale
+/// The values of every node at `VALUE_POINTS` states, and the size of what was summed to reach them (the scale
 /// of their rounding: the same expression evaluated with absolute values).
 struct Values {
-    v: Vec<[f64; POINTS]>,
-    scale: Vec<[f64; POINTS]>,
+    v: Vec<[f64; VALUE_POINTS]>,
+    scale: Vec<[f64; VALUE_POINTS]>,
 }
 
 fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
@@ -38,8 +34,8 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
             Var::Param(p) => params = params.max(p as usize + 1),
         }
     }
-    let mut vars = vec![[0.0; POINTS]; symbols.len()];
-    for p in 0..POINTS {
+    let mut vars = vec![[0.0; VALUE_POINTS]; symbols.len()];
+    for p in 0..VALUE_POINTS {
         let mut draw = |n: usize, a: f64| (0..n).map(|_| rng.range(-a, a)).collect::<Vec<f64>>();
         let (q, dq, ddq, theta) = (
             draw(dofs, 3.0),
@@ -51,11 +47,11 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
             slot[p] = x;
         }
     }
-    let mut v: Vec<[f64; POINTS]> = Vec::with_capacity(g.len());
-    let mut scale: Vec<[f64; POINTS]> = Vec::with_capacity(g.len());
+    let mut v: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
+    let mut scale: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
     for n in &g.nodes {
-        let (mut x, mut s) = ([0.0; POINTS], [0.0; POINTS]);
-        for p in 0..POINTS {
+        let (mut x, mut s) = ([0.0; VALUE_POINTS], [0.0; VALUE_POINTS]);
+        for p in 0..VALUE_POINTS {
             (x[p], s[p]) = match *n {
                 Node::Const(c) => (c, c.abs()),
                 Node::Var(id) => (vars[id as usize][p], vars[id as usize][p].abs()),
@@ -105,7 +101,7 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
         let (x, s) = (&vals.v[i], &vals.scale[i]);
         let op = matches!(g.nodes[i], Node::Add(..) | Node::Sub(..) | Node::Mul(..));
         if op && x.iter().zip(s).all(|(&y, &t)| near(y, x[0], t.max(s[0]))) {
-            let c = x.iter().sum::<f64>() / POINTS as f64;
+            let c = x.iter().sum::<f64>() / VALUE_POINTS as f64;
             let r = c.round();
             same[i] = Same::Const(if near(c, r, s[0]) { r } else { c });
             continue;
@@ -116,7 +112,7 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
             let found = earlier
                 .range(from..=key(a + width))
                 .flat_map(|(_, ids)| ids.iter().copied())
-                .take(MAX_CANDIDATES)
+                .take(VALUE_MAX_CANDIDATES)
                 .find_map(|j| {
                     let (y, t) = (&vals.v[j as usize], &vals.scale[j as usize]);
                     let sign = if (x[0] >= 0.0) == (y[0] >= 0.0) {
@@ -124,7 +120,7 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
                     } else {
                         -1.0
                     };
-                    (0..POINTS)
+                    (0..VALUE_POINTS)
                         .all(|p| near(x[p], sign * y[p], s[p].max(t[p])))
                         .then_some((j, sign < 0.0))
                 });
@@ -144,29 +140,11 @@ pub fn unite(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> (Graph, Vec<No
     let seen = g.reachable(outputs);
     let same = classify(g, &seen, &vals);
     let mut new = Graph::new();
-    let mut map: Vec<NodeId> = vec![0; g.len()];
-    for i in 0..g.len() {
-        if !seen[i] {
-            continue;
-        }
-        let n = match same[i] {
-            Same::Const(c) => new.constant(c),
-            Same::Node(j, false) => map[j as usize],
-            Same::Node(j, true) => new.neg(map[j as usize]),
-            Same::Itself => match g.nodes[i] {
-                Node::Const(c) => new.constant(c),
-                Node::Var(v) => new.var(v, symbols),
-                Node::Add(a, b) => new.add(map[a as usize], map[b as usize]),
-                Node::Sub(a, b) => new.sub(map[a as usize], map[b as usize]),
-                Node::Mul(a, b) => new.mul(map[a as usize], map[b as usize]),
-                Node::Neg(a) => new.neg(map[a as usize]),
-            },
-        };
-        if let Some(name) = g.names.get(&(i as NodeId)) {
-            new.name(n, name.clone());
-        }
-        map[i] = n;
-    }
-    let outs = outputs.iter().map(|&o| map[o as usize]).collect();
+    let outs = g.copy_into(&mut new, outputs, |new, i, map| match same[i] {
+        Same::Const(c) => new.constant(c),
+        Same::Node(j, false) => map[j as usize],
+        Same::Node(j, true) => new.neg(map[j as usize]),
+        Same::Itself => new.insert(g.nodes[i].map_children(|x| map[x as usize]), symbols),
+    });
     (new, outs)
 }

@@ -18,24 +18,13 @@ use crate::recursion::newton_euler;
 use crate::recursion::recursive::recursive_code;
 use crate::robot::{Mat3, Robot, Vec3};
 use crate::rules::error::{Error, Result};
+use crate::rules::numeric::{GROUPING_COEF_TOL, GROUPING_TOL, MAP_TOL, RANK_TOL};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 use std::sync::Arc;
 
 pub use crate::recursion::base_params::{BaseParam, BaseSubstitution, Source};
-
-/// Random states the regressor is stacked over for the rank.
-pub const RANK_STATES: usize = 200;
-/// A column is independent of the ones kept when its normalised residual is above this.
-const RANK_TOL: f64 = 1e-8;
-/// Coefficients of a grouping this small are rounding.
-const COEF_TOL: f64 = 1e-10;
-/// A dependent column must be its grouping's combination of the kept columns to this (relative residual over
-/// the stacked states); above it the grouping would not be exact and is refused.
-const GROUPING_TOL: f64 = 1e-7;
-/// A coefficient of a definition written in the URDF frames' parameters this much below the definition's
-/// largest is the frames' rounding (the maps carry 12 digits).
-const MAP_TOL: f64 = 1e-12;
+pub use crate::rules::limits::RANK_STATES;
 
 /// The identification model of a robot.
 #[derive(Clone, Debug, Serialize)]
@@ -258,7 +247,7 @@ fn decompose(w: &DMatrix<f64>, cols: &[usize], names: &[String]) -> Result<Decom
             )));
         }
         for (c, &kc) in k.iter().enumerate() {
-            if kc.abs() > COEF_TOL * (1.0 + norms[j] / norms[kept[c]]) {
+            if kc.abs() > GROUPING_COEF_TOL * (1.0 + norms[j] / norms[kept[c]]) {
                 terms[c].push((j, kc));
             }
         }
@@ -421,15 +410,10 @@ fn by_rules(
     Ok(Some((base, slots, about)))
 }
 
-/// Deterministic states for the rank (xorshift).
+/// Deterministic states for the rank (`rules::rng::XorShift`).
 fn states(n: usize, count: usize) -> Vec<[Vec<f64>; 3]> {
-    let mut x = 0x2545_f491_4f6c_dd1du64;
-    let mut next = |a: f64| {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        a * ((x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0)
-    };
+    let mut rng = crate::rules::rng::XorShift(0x2545_f491_4f6c_dd1d);
+    let mut next = |a: f64| rng.symmetric(a);
     (0..count)
         .map(|_| {
             [

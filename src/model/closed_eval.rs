@@ -5,15 +5,10 @@
 use crate::model::{Dynamics, Form, Model, State};
 use crate::recursion::closure::Closure;
 use crate::rules::error::{Error, Result};
+use crate::rules::limits::MAX_NEWTON;
+use crate::rules::numeric::{CLOSURE_TOL, SINGULAR_TOL};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
-
-/// Newton iterations allowed for the closure.
-const MAX_NEWTON: usize = 50;
-/// The closure is reached when every residual row is this small (metres, or radians for rotation rows).
-const CLOSURE_TOL: f64 = 1e-13;
-/// A pivot this small relative to the largest makes the passive Jacobian singular.
-const SINGULAR_TOL: f64 = 1e-10;
 
 /// The closed-chain quantities at a completed state (vectors in DOF order).
 #[derive(Clone, Debug, Serialize, PartialEq)]

@@ -14,7 +14,8 @@ use crate::graph::{Graph, NodeId};
 use crate::recursion::kinematics::{Builder, V};
 use crate::robot::{Anchor, JointKind, LoopKind, Robot};
 use crate::rules::error::{Error, Result};
-use crate::rules::limits::Limits;
+use crate::rules::limits::{Limits, VANISH_BUDGET, VANISH_STATES};
+use crate::rules::numeric::{CONSTANT_ROW_TOL, VANISH_TOL};
 use serde::Serialize;
 
 /// One constraint row.
@@ -261,18 +262,18 @@ fn vanishes(g: &Graph, node: NodeId, symbols: &mut Symbols, n: usize) -> bool {
     if g.as_const(node) == Some(0.0) {
         return true;
     }
-    let limits = Limits::from_budget(20_000);
+    let limits = Limits::from_budget(VANISH_BUDGET);
     if let Ok((p, _)) = g.develop(&[node], &[String::new()], &limits, &mut |_, _| true) {
         let (r, _) = crate::expr::trig::eliminate(&p[0], symbols, &limits);
-        return r.terms.iter().all(|(_, k)| k.abs() < 1e-12);
+        return r.terms.iter().all(|(_, k)| k.abs() < VANISH_TOL);
     }
     let mut rng = crate::rules::rng::SplitMix(0x9e37_79b9_7f4a_7c15);
-    (0..6).all(|_| {
+    (0..VANISH_STATES).all(|_| {
         let (q, dq): (Vec<f64>, Vec<f64>) = (0..n)
             .map(|_| (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)))
             .unzip();
         let vals = symbols.values(&q, &dq, &vec![0.0; n], &[]);
-        g.eval(&[node], &vals)[0].abs() < 1e-12
+        g.eval(&[node], &vals)[0].abs() < VANISH_TOL
     })
 }
 
@@ -350,7 +351,7 @@ pub fn build(
             // the residual of a row that cannot move is a constant: it must be zero
             let vals = symbols.values(&vec![0.3; n], &vec![0.0; n], &vec![0.0; n], &[]);
             let c = g.eval(&[res], &vals)[0];
-            if c.abs() > 1e-9 {
+            if c.abs() > CONSTANT_ROW_TOL {
                 return Err(Error::Topology(format!(
                     "loop \"{}\": row {name} is the constant {c:e}, so the loop can never close (check the anchors)",
                     robot.loops[li].name

@@ -43,6 +43,54 @@ pub enum Output {
     Theta,
 }
 
+/// What each output is, in one place: its user name, the exported function and result names, whether its
+/// result is a matrix, and whether it reads q' and q''.
+struct Row {
+    name: &'static str,
+    function: &'static str,
+    result: &'static str,
+    matrix: bool,
+    dq: bool,
+    ddq: bool,
+}
+
+const fn row(
+    name: &'static str,
+    function: &'static str,
+    result: &'static str,
+    matrix: bool,
+    dq: bool,
+    ddq: bool,
+) -> Row {
+    Row {
+        name,
+        function,
+        result,
+        matrix,
+        dq,
+        ddq,
+    }
+}
+
+/// In the order of `Output`'s variants.
+#[rustfmt::skip]
+const TABLE: [Row; 13] = [
+    //   name     function                    result   matrix dq     ddq
+    row("P",     "inverse_dynamics",         "tau",   false, true,  true),
+    row("H",     "inertia_matrix",           "H",     true,  false, false),
+    row("hG",    "gravity",                  "hG",    false, false, false),
+    row("n",     "coriolis",                 "n",     false, true,  false),
+    row("C",     "christoffel",              "C",     true,  true,  false),
+    row("h",     "nonlinear_effects",        "h",     false, true,  false),
+    row("B",     "closure_matrix",           "B",     true,  false, false),
+    row("phi",   "closure_residual",         "phi",   false, false, false),
+    row("J",     "closure_jacobian",         "J",     true,  false, false),
+    row("Pc",    "closed_inverse_dynamics",  "P",     false, true,  true),
+    row("Y",     "regressor",                "Y",     true,  true,  true),
+    row("Yb",    "base_regressor",           "Yb",    true,  true,  true),
+    row("theta", "internal_parameters",      "theta", false, false, false),
+];
+
 impl Output {
     pub const ALL: [Output; 6] = [
         Output::P,
@@ -62,22 +110,24 @@ impl Output {
     /// The parameter map of a symbolic model in internal parameters (exported with it by default).
     pub const PARAMETERS: [Output; 1] = [Output::Theta];
 
+    /// The output's row of `TABLE`.
+    fn row(self) -> &'static Row {
+        &TABLE[self as usize]
+    }
+
+    /// Its name for users (CLI `--outputs`, JS `outputs`).
     pub fn name(self) -> &'static str {
-        match self {
-            Output::P => "P",
-            Output::H => "H",
-            Output::HG => "hG",
-            Output::N => "n",
-            Output::C => "C",
-            Output::Nle => "h",
-            Output::B => "B",
-            Output::Phi => "phi",
-            Output::J => "J",
-            Output::Pc => "Pc",
-            Output::Y => "Y",
-            Output::Yb => "Yb",
-            Output::Theta => "theta",
-        }
+        self.row().name
+    }
+
+    /// The exported function's name, without the robot's prefix.
+    pub fn function_name(self) -> &'static str {
+        self.row().function
+    }
+
+    /// The name of the exported function's result.
+    pub fn result_name(self) -> &'static str {
+        self.row().result
     }
 
     /// The output of a name, exactly as written (`h` and `H` are different outputs).
@@ -91,10 +141,7 @@ impl Output {
     }
 
     pub fn is_matrix(self) -> bool {
-        matches!(
-            self,
-            Output::H | Output::C | Output::B | Output::J | Output::Y | Output::Yb
-        )
+        self.row().matrix
     }
 
     pub fn is_closure(self) -> bool {
@@ -107,14 +154,11 @@ impl Output {
     }
 
     pub fn uses_dq(self) -> bool {
-        matches!(
-            self,
-            Output::P | Output::N | Output::C | Output::Nle | Output::Pc | Output::Y | Output::Yb
-        )
+        self.row().dq
     }
 
     pub fn uses_ddq(self) -> bool {
-        matches!(self, Output::P | Output::Pc | Output::Y | Output::Yb)
+        self.row().ddq
     }
 }
 

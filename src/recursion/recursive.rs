@@ -12,6 +12,7 @@ use crate::robot::frames::Frames;
 use crate::robot::Robot;
 use crate::rules::cost::cheaper;
 use crate::rules::cost::OpCounts;
+pub use crate::rules::limits::{BASE_COMPETE_BODIES, FRAME_SEARCH_BODIES};
 
 /// What the recursions are built from.
 pub struct Source<'a> {
@@ -27,14 +28,6 @@ impl Source<'_> {
         self.robot.dofs.len()
     }
 }
-
-/// Bodies up to which the internal frames' choices are searched for the cheapest (each try builds P and H).
-pub const FRAME_SEARCH_BODIES: usize = 16;
-
-/// Bodies up to which a numeric model's recursions in base parameters compete with its own (finding the
-/// grouping costs regressors and a rank: 13 ms on the PUMA 560, 0.35 s on the 29-DOF G1, whose grouping is not
-/// exact enough to be used anyway).
-pub const BASE_COMPETE_BODIES: usize = 16;
 
 /// The robot in the body frames asked for — the URDF's, symdyn's internal frames (their choices
 /// searched for the cheapest P and H up to `FRAME_SEARCH_BODIES` bodies), or the cheaper of the two — and, for

@@ -16,22 +16,12 @@ use crate::expr::{Mono, Poly, Symbols, VarId};
 use crate::graph::{Graph, NodeId};
 use crate::reduce::factor::Factorer;
 use crate::rules::limits::Limits;
-use crate::rules::numeric::LINEAR_COMBINATION_TOL;
-
-/// Above this many terms in an output the elimination is not tried (its cost grows with the basis times the
-/// coefficients, and the single angles' forms more terms still; the iiwa's closed P has 3750 terms).
-const MAX_TERMS: usize = 10_000;
-
-/// Builds kept for the output's choice, the cheapest by this module's count (the choice refactors each again,
-/// counts only the entries it needs and can order them otherwise: the RX-90's C is 207/147 from the second).
-const KEPT: usize = 2;
-
-/// Basis rows kept at most per level (a bound on the elimination's work).
-const MAX_BASIS: usize = 4000;
+use crate::rules::limits::{LEVELS_KEPT, LEVELS_MAX_BASIS, LEVELS_MAX_TERMS};
+use crate::rules::numeric::{LEVELS_CHECK_TOL, LINEAR_COMBINATION_TOL};
 
 /// The output's entries (`polys`) built level by level in both orders of the positions (`chain`:
 /// `factor::chain_priority`, proximal joints outer; and distal joints outer), as written and over single angles:
-/// the `KEPT` cheapest of these builds that compute them.
+/// the `LEVELS_KEPT` cheapest of these builds that compute them.
 pub fn forms(
     polys: &[Poly],
     symbols: &Symbols,
@@ -40,7 +30,7 @@ pub fn forms(
     dof: usize,
 ) -> Vec<(Graph, Vec<NodeId>)> {
     let total: usize = polys.iter().map(|p| p.terms.len()).sum();
-    if total > MAX_TERMS || total == 0 || limits.past_deadline() {
+    if total > LEVELS_MAX_TERMS || total == 0 || limits.past_deadline() {
         return Vec::new();
     }
     let distal: Vec<usize> = chain
@@ -54,8 +44,8 @@ pub fn forms(
         })
         .collect();
     let mut out = Vec::new();
-    let singles = super::single_angles::rewrite(polys, symbols, MAX_TERMS, false);
-    let chains = super::single_angles::rewrite(polys, symbols, MAX_TERMS, true);
+    let singles = super::single_angles::rewrite(polys, symbols, LEVELS_MAX_TERMS, false);
+    let chains = super::single_angles::rewrite(polys, symbols, LEVELS_MAX_TERMS, true);
     let written: Vec<&[Poly]> = std::iter::once(polys)
         .chain(singles.as_deref())
         .chain(chains.as_deref().filter(|c| Some(*c) != singles.as_deref()))
@@ -85,7 +75,7 @@ pub fn forms(
     out.sort_by_key(|b| b.0);
     out.into_iter()
         .filter(|(_, g, nodes)| computes(g, nodes, polys, symbols, dof))
-        .take(KEPT)
+        .take(LEVELS_KEPT)
         .map(|(_, g, nodes)| (g, nodes))
         .collect()
 }
@@ -240,7 +230,7 @@ fn basis(coefs: &[Poly]) -> (Vec<Repr>, Vec<Poly>) {
         let t = next.len();
         next.push(c.clone());
         reprs[i] = Some(Repr::Target(t));
-        if v.is_empty() || rows.len() >= MAX_BASIS {
+        if v.is_empty() || rows.len() >= LEVELS_MAX_BASIS {
             continue;
         }
         // the residual is the new target minus the combination: a row of the echelon form
@@ -301,7 +291,7 @@ fn computes(
         let got = graph.eval(nodes, &x);
         polys.iter().zip(&got).all(|(p, g)| {
             let size: f64 = p.terms.iter().map(|(m, k)| (k * m.eval(&x)).abs()).sum();
-            (p.eval(&x) - g).abs() <= 1e-9 * size.max(f64::MIN_POSITIVE)
+            (p.eval(&x) - g).abs() <= LEVELS_CHECK_TOL * size.max(f64::MIN_POSITIVE)
         })
     })
 }
@@ -339,7 +329,7 @@ mod tests {
         let builds = forms(&polys, &symbols, &Limits::default(), &chain, n);
         assert_eq!(
             builds.len(),
-            KEPT,
+            LEVELS_KEPT,
             "the cheapest builds compute the entries"
         );
         let cheapest = builds

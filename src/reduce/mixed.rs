@@ -10,9 +10,7 @@ use crate::recursion::forms::Output;
 use crate::recursion::recursive::needed;
 use crate::rules::cost::cheaper;
 use crate::rules::cost::OpCounts;
-
-/// Rounds of the greedy search (each tries every entry once).
-const MIX_ROUNDS: usize = 4;
+use crate::rules::limits::MIX_ROUNDS;
 
 /// An output computed entry by entry from both forms.
 pub struct MixedForm {

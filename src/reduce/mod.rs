@@ -30,6 +30,26 @@ fn normal_key(p: &Poly) -> Option<Vec<(crate::expr::Mono, u64)>> {
     )
 }
 
+/// Develop one more expression of a model (`Model::develop_expression`); on a reduced model it is reduced too
+/// (its trigonometric identities), so that every developed expression of a reduced model has its reduced form.
+pub fn develop_expression(m: &mut Model, name: &str, progress: Progress) -> Result<()> {
+    let (kind, index) = {
+        let e = m.develop_expression(name, progress)?;
+        (e.kind, e.index.clone())
+    };
+    if m.reduction.is_some() {
+        if let Some(i) = m.developed_index(kind, &index) {
+            if m.expressions[i].reduced.is_none() {
+                let p = m.expressions[i].developed.clone();
+                let limits = m.limits();
+                let (r, _) = trig::eliminate(&p, &mut m.symbols, &limits);
+                m.expressions[i].reduced = Some(r);
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Reduce a developed model (phases 3 and 4) with progress reports (phase, done, total). What its developments
 /// approximate they count themselves; the rest of the tally (identities, angles) is the reduction's.
 pub fn reduce_with_progress(model: &Model, o: &ReduceOptions, progress: Progress) -> Result<Model> {

@@ -12,13 +12,7 @@ use crate::expr::{Mono, Poly, Symbols};
 use crate::graph::{Graph, NodeId};
 use crate::reduce::factor::Factorer;
 use crate::rules::limits::Limits;
-
-/// Counting the pairs once costs the sum of the squares of the entries' lengths: above this no pairs are
-/// taken (the PUMA's P is about 7e4).
-const MAX_WORK: usize = 200_000;
-
-/// Pairs taken out at most.
-const MAX_ROUNDS: usize = 4096;
+use crate::rules::limits::{SHARED_MAX_ROUNDS, SHARED_MAX_WORK};
 
 enum Part {
     Term(Mono, f64),
@@ -26,7 +20,7 @@ enum Part {
 }
 
 /// The output's entries (`polys`, row-major) in every build (`chain`: `factor::chain_priority`): the chain's order alone only, when the entries
-/// share no term or the work is past `MAX_WORK`.
+/// share no term or the work is past `SHARED_MAX_WORK`.
 pub fn forms(
     polys: &[Poly],
     symbols: &Symbols,
@@ -53,7 +47,7 @@ pub fn forms(
         out.push((f.graph, nodes));
     }
     let work: usize = unique.iter().map(|p| p.terms.len().pow(2)).sum();
-    if work > MAX_WORK {
+    if work > SHARED_MAX_WORK {
         return finish(out, &of, symbols);
     }
     let mut parts: Vec<Part> = Vec::new();
@@ -75,7 +69,7 @@ pub fn forms(
                 .collect()
         })
         .collect();
-    let pairs = crate::expr::pair_sums::take_pairs(&mut sums, parts.len(), MAX_ROUNDS);
+    let pairs = crate::expr::pair_sums::take_pairs(&mut sums, parts.len(), SHARED_MAX_ROUNDS);
     if !pairs.is_empty() {
         parts.extend(pairs.into_iter().map(|(a, b, s)| Part::Pair(a, b, s)));
         out.push(horner_parts(&parts, &sums, symbols, limits, None));

@@ -13,10 +13,8 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::symbols::exact_cos;
 use crate::expr::symbols::exact_sin;
 use crate::expr::{Mono, Poly, Symbols, Var, VarId};
+use crate::rules::limits::MAX_EXPANDED_MULTIPLE;
 use crate::rules::numeric::CANCEL_TOL;
-
-/// Largest |multiplier| of a joint in an angle that is expanded (cos 4q has 5 terms over s and c).
-const MAX_MULTIPLE: f64 = 4.0;
 
 /// Terms of a polynomial being formed, in any order.
 type Sum = Vec<(Mono, f64)>;
@@ -155,7 +153,7 @@ fn sum_formula(symbols: &Symbols, a: u32, singles: &Singles) -> Option<(Sum, Sum
     let mut parts = Vec::new();
     for &(dof, m) in &angle.terms {
         let &(s, c, off) = singles.by_dof.get(&dof)?;
-        if m.fract() != 0.0 || m.abs() > MAX_MULTIPLE {
+        if m.fract() != 0.0 || m.abs() > MAX_EXPANDED_MULTIPLE {
             return None;
         }
         delta -= m * off;

@@ -517,7 +517,7 @@ fn robot_size(lines: &[Line]) -> f64 {
         .iter()
         .map(|l| norm(l.p))
         .fold(0.0, f64::max)
-        .max(1e-3)
+        .max(crate::rules::numeric::MIN_ROBOT_SIZE)
 }
 
 impl Body {

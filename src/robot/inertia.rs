@@ -1,6 +1,7 @@
 //! The ten standard inertial parameters of a body and how links merge into one.
 
 use super::{Mat3, Vec3};
+use crate::rules::numeric::PHYSICAL_TOL;
 use serde::Serialize;
 
 /// Inertia about the body-frame origin (XX..ZZ), first moments (MX, MY, MZ = mass * centre of mass), mass.
@@ -80,9 +81,6 @@ impl Inertia10 {
         ]
     }
 }
-
-/// Rounding allowed in the physical checks, relative to the largest principal moment.
-const PHYSICAL_TOL: f64 = 1e-9;
 
 /// The rotational inertia about the centre of mass of a link: an error when it is not positive semi-definite
 /// (no body has it); `Some(warning)` when its principal moments break the triangle inequality (a + b >= c), as

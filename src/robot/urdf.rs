@@ -5,7 +5,8 @@ use super::{
     Visual,
 };
 use crate::robot::mat3::{mat_mul, mat_vec, rpy_matrix, transpose, IDENTITY};
-use crate::rules::error::{Error, Result};
+use crate::rules::error::{shorten, Error, Result};
+use crate::rules::limits::{MAX_QUOTED_CHARS, MAX_XML_DEPTH, MAX_XML_ELEMENTS};
 use std::collections::HashMap;
 
 /// Largest URDF accepted (bytes): real robots are well under 1 MB; this keeps a hostile input from exhausting memory.
@@ -112,6 +113,7 @@ fn bad_number_attribute(text: &str) -> Option<String> {
         if NUMBER_ATTRS.contains(&name) && value.trim().parse::<f64>().is_err() {
             let tag_start = clean[..eq].rfind('<').map_or(0, |k| k + 1);
             let tag = clean[tag_start..].split_whitespace().next().unwrap_or("");
+            let tag = shorten(tag, MAX_QUOTED_CHARS);
             let place = match enclosing(&clean, eq) {
                 Some((k, n)) => format!("{k} \"{n}\" <{tag}>"),
                 None => format!("<{tag}>"),
@@ -137,11 +139,14 @@ fn locate(text: &str, needle: &str) -> Option<(usize, Option<Element>, usize)> {
 }
 
 /// Where tags stop nesting: `line N: </x> closes <y ...> opened at line M` (the XML parser gives no position).
+/// Lines are counted as the scan goes, so a large input costs one pass.
 fn nesting_error(text: &str) -> Option<String> {
     let clean = blank_comments(text);
     let mut stack: Vec<(String, usize, usize)> = Vec::new(); // (name, line, offset)
-    let mut i = 0;
+    let (mut i, mut line, mut counted) = (0, 1, 0);
     while let Some(a) = clean[i..].find('<').map(|a| a + i) {
+        line += clean[counted..a].matches('\n').count();
+        counted = a;
         let end = clean[a..].find('>').map(|b| a + b)?;
         let tag = &clean[a + 1..end];
         i = end + 1;
@@ -149,32 +154,98 @@ fn nesting_error(text: &str) -> Option<String> {
             continue;
         }
         if let Some(name) = tag.strip_prefix('/') {
-            let name = name.trim();
+            let name = shorten(name.trim(), MAX_QUOTED_CHARS);
             match stack.pop() {
                 Some((open, _, _)) if open == name => {}
-                Some((open, line, off)) => {
+                Some((open, opened_line, off)) => {
                     let opened = clean[off..].split('>').next().unwrap_or("");
                     return Some(format!(
-                        "line {}: </{name}> closes {}> (<{open}> opened at line {line} is never closed)",
-                        line_of(&clean, a),
-                        opened.trim_end()
+                        "line {line}: </{name}> closes {}> (<{open}> opened at line {opened_line} is never closed)",
+                        shorten(opened.trim_end(), 2 * MAX_QUOTED_CHARS)
                     ));
                 }
-                None => {
-                    return Some(format!(
-                        "line {}: </{name}> closes no open element",
-                        line_of(&clean, a)
-                    ))
-                }
+                None => return Some(format!("line {line}: </{name}> closes no open element")),
             }
         } else {
-            let name = tag.split_whitespace().next().unwrap_or("").to_string();
-            stack.push((name, line_of(&clean, a), a));
+            let name = tag.split_whitespace().next().unwrap_or("");
+            stack.push((shorten(name, MAX_QUOTED_CHARS).into_owned(), line, a));
         }
     }
     stack
         .last()
         .map(|(n, line, _)| format!("<{n}> opened at line {line} is never closed"))
+}
+
+/// Refuses XML nested deeper than `MAX_XML_DEPTH` or holding more than `MAX_XML_ELEMENTS` elements, before any
+/// parser sees it: the parsers recurse once per level and build a node per element. One pass without
+/// recursion over the tags (comments, CDATA and processing instructions skipped); what it cannot read it
+/// leaves to the parser to refuse.
+fn check_xml_shape(text: &str) -> Result<()> {
+    let b = text.as_bytes();
+    // the index just past `pat` searched from `from`, or the end
+    let past = |from: usize, pat: &str| {
+        text[from..]
+            .find(pat)
+            .map_or(b.len(), |k| from + k + pat.len())
+    };
+    // the index just past the `>` that ends a tag begun before `from` (skipping quoted values), and whether
+    // the tag ends in `/>`; a `<` (never in a well-formed tag, not even quoted) ends it, so that every tag
+    // after a malformed one is still counted
+    let tag_end = |from: usize| -> (usize, bool) {
+        let mut quote = 0u8;
+        for (k, &c) in b[from..].iter().enumerate() {
+            match c {
+                b'<' => return (from + k, false),
+                _ if quote != 0 => {
+                    if c == quote {
+                        quote = 0
+                    }
+                }
+                b'"' | b'\'' => quote = c,
+                b'>' => return (from + k + 1, k > 0 && b[from + k - 1] == b'/'),
+                _ => {}
+            }
+        }
+        (b.len(), false)
+    };
+    let refuse = |at: usize, limit, what, max| {
+        Err(Error::XmlLimit {
+            limit,
+            what,
+            max,
+            line: line_of(text, at),
+        })
+    };
+    let (mut i, mut depth, mut elements) = (0, 0usize, 0usize);
+    while let Some(a) = text[i..].find('<').map(|k| k + i) {
+        let rest = &text[a..];
+        i = if rest.starts_with("<!--") {
+            past(a + 4, "-->")
+        } else if rest.starts_with("<![CDATA[") {
+            past(a + 9, "]]>")
+        } else if rest.starts_with("<?") {
+            past(a + 2, "?>")
+        } else if rest.starts_with("<!") {
+            tag_end(a + 2).0
+        } else if rest.starts_with("</") {
+            depth = depth.saturating_sub(1);
+            tag_end(a + 2).0
+        } else {
+            let (end, empty) = tag_end(a + 1);
+            elements += 1;
+            if elements > MAX_XML_ELEMENTS {
+                return refuse(a, "element-count", "elements", MAX_XML_ELEMENTS);
+            }
+            if !empty {
+                depth += 1;
+                if depth > MAX_XML_DEPTH {
+                    return refuse(a, "nesting", "levels of nested elements", MAX_XML_DEPTH);
+                }
+            }
+            end
+        };
+    }
+    Ok(())
 }
 
 /// urdf-rs's messages do not say where; say which line, element and attribute failed where we can.
@@ -190,6 +261,10 @@ fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
                 let attr = &head[attr_start..];
                 let tag_start = head.rfind('<').map_or(0, |i| i + 1);
                 let tag = head[tag_start..].split_whitespace().next().unwrap_or("");
+                let (tag, attr) = (
+                    shorten(tag, MAX_QUOTED_CHARS),
+                    shorten(attr, MAX_QUOTED_CHARS),
+                );
                 let place = match el {
                     Some((k, n)) => format!("{k} \"{n}\" <{tag}>"),
                     None => format!("<{tag}>"),
@@ -220,7 +295,8 @@ fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
             return Error::Xml(format!("{msg}: {m}"));
         }
     }
-    Error::Xml(msg)
+    // the parser's message may echo a whole value, unquoted
+    Error::Xml(shorten(&msg, 4 * MAX_QUOTED_CHARS).into_owned())
 }
 
 struct LinkPlace {
@@ -269,6 +345,8 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
             limit: MAX_URDF_BYTES,
         });
     }
+    // before any parser (urdf-rs here, xml-rs in `loops::read` below) recurses into the text
+    check_xml_shape(text)?;
     let u = urdf_rs::read_from_string(text).map_err(|e| xml_error(e, text))?;
     check3("gravity".into(), "xyz", &gravity)?;
 

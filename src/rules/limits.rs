@@ -1,9 +1,10 @@
 //! Every bound on symdyn's rewriting loops, in one value (egg-style): full development (each expression under
 //! `max_addends` and `max_work`, all developments of one model together under `total_work` and
 //! `total_addends`, the memory bound), the identities (rounds, angle-table growth), phase 4 (memo size, Horner
-//! depth) and an optional wall-clock deadline over all of them. The counted limits give the same result on
-//! every machine and in wasm; the deadline is the one that depends on the machine, so there is none unless
-//! asked for (`--deadline`, `deadlineMs`).
+//! depth) and an optional wall-clock deadline over all of them; then, as named constants, the bounds of the
+//! library's other loops and searches (graph rebuilding, reductions, closed chains, identification). The
+//! counted limits give the same result on every machine and in wasm; the deadline is the one that depends on
+//! the machine, so there is none unless asked for (`--deadline`, `deadlineMs`).
 
 use serde::Serialize;
 
@@ -56,6 +57,88 @@ const MAX_MEMO: usize = 1 << 20;
 pub const MAX_ALTERNATIVE_ADDENDS: usize = 60_000;
 /// Horner nesting (also the default of a factoring that has no `Limits`, `horner::Sum::max_depth`).
 pub const MAX_DEPTH: usize = 256;
+
+/// Rounds of common-factor rebuilding of a calculating graph (`graph::opt`); the loop also stops as soon as a
+/// round is not cheaper, which is what usually ends it (`graph::opt::Stop`).
+pub const OPT_ROUNDS: usize = 4;
+/// Deepest graph (levels) that rebuilding accepts: it recurses along paths and wasm has a small stack. It is
+/// above `MAX_DEPTH` because a graph level is one operation, a Horner level several.
+pub const OPT_MAX_DEPTH: u32 = 400;
+
+/// Levels a constant is taken down at most below one product (`graph::constant_sinking`): bounds the search.
+pub const SINK_MAX_DEPTH: u32 = 24;
+/// Nodes looked at below one product when finding the region a constant may be taken into: bounds the work
+/// per product (a larger region is cut there, which only loses sinkings).
+pub const SINK_MAX_REGION: usize = 512;
+
+/// Random states the nodes of a graph are compared at (`graph::value_numbering`): enough that two different
+/// polynomials agreeing at all of them is not to be expected.
+pub const VALUE_POINTS: usize = 4;
+/// Candidates of nearly the same first value looked at per node (a bound on the work; more are not needed).
+pub const VALUE_MAX_CANDIDATES: usize = 32;
+
+/// Addend budget of the symbolic test whether a loop's constraint entry vanishes (`recursion::closure`):
+/// small, since over it the test is numerical at random states instead.
+pub const VANISH_BUDGET: usize = 20_000;
+/// Random states of that numerical test.
+pub const VANISH_STATES: usize = 6;
+
+/// Newton iterations allowed for the closure of a closed chain at a state: it converges quadratically from a
+/// nearby q, so more would only follow a q that does not close.
+pub const MAX_NEWTON: usize = 50;
+
+/// Budget of a competing closed form, per operation of the recursion it competes with (`develop`).
+pub const COMPETITIVE_FACTOR: usize = 16;
+/// The smallest such budget (addends).
+pub const COMPETITIVE_MIN: usize = 2000;
+/// Term products per addend of that budget (a competing form that needs more work is far from winning).
+pub const COMPETITIVE_WORK: u64 = 8;
+
+/// Most steps a trace of the identities keeps (the elimination goes on; the trace says it was cut).
+pub const MAX_TRACE: usize = 20_000;
+/// Addends the identities look at between two looks at the clock (the deadline is checked this often).
+pub const DEADLINE_EVERY: usize = 1024;
+/// Rounds of product-to-sum collapse (`expr::fourier`) between fixed points of the pairwise identities.
+pub const COLLAPSE_ROUNDS: usize = 2;
+/// Term products between two progress ticks of a long multiplication (where the work bounds and the
+/// deadline are looked at).
+pub const PROGRESS_TICK: u64 = 1 << 17;
+
+/// Pairs of parts the base parameters' definitions take out at most (`expr::base_sums`): far more than any
+/// robot's definitions need.
+pub const BASE_SUM_ROUNDS: usize = 256;
+/// Most product-to-sum terms of one addend (2^(k-1) for k trigonometric factors, `expr::fourier`).
+pub const FOURIER_MAX_TERMS: usize = 256;
+/// Most joint sets the product-to-sum collapse tries on one expression (all joints always among them, last).
+pub const FOURIER_MAX_SETS: usize = 32;
+
+/// Above this many terms in an output the level-by-level elimination (`reduce::levels`) is not tried: its
+/// cost grows with the basis times the coefficients.
+pub const LEVELS_MAX_TERMS: usize = 10_000;
+/// Builds the level-by-level elimination keeps for the output's choice, the cheapest by its own count (the
+/// choice refactors each again and may order them otherwise).
+pub const LEVELS_KEPT: usize = 2;
+/// Basis rows kept at most per level (a bound on the elimination's work).
+pub const LEVELS_MAX_BASIS: usize = 4000;
+/// Largest |multiplier| of a joint in an angle that is expanded over single angles (`reduce::single_angles`;
+/// cos 4q has 5 terms over s and c, higher multiples grow the expression more than they save).
+pub const MAX_EXPANDED_MULTIPLE: f64 = 4.0;
+/// Rounds of the greedy search of mixed forms (`reduce::mixed`; each tries every entry once).
+pub const MIX_ROUNDS: usize = 4;
+/// Counting shared pairs once costs the sum of the squares of the entries' lengths (`reduce::shared`): above
+/// this no pairs are taken.
+pub const SHARED_MAX_WORK: usize = 200_000;
+/// Shared pairs taken out at most.
+pub const SHARED_MAX_ROUNDS: usize = 4096;
+
+/// Bodies up to which the internal frames' choices are searched for the cheapest (each try builds P and H).
+pub const FRAME_SEARCH_BODIES: usize = 16;
+/// Bodies up to which a numeric model's recursions in base parameters compete with its own (finding the
+/// grouping costs regressors and a rank, and large robots' groupings are rarely exact enough to be used).
+pub const BASE_COMPETE_BODIES: usize = 16;
+/// Random states the regressor is stacked over for the rank (`identify`): many more than there are columns,
+/// so columns independent as functions are independent over the stacked states.
+pub const RANK_STATES: usize = 200;
 
 impl Default for Limits {
     fn default() -> Self {
@@ -130,3 +213,12 @@ pub struct Spent {
 
 /// The C tensor (n^2 (n + 1) / 2 expressions) is developed without being asked for up to this many DOF.
 pub const C_TENSOR_DOF: usize = 12;
+
+/// Deepest element nesting a URDF may have (real ones nest under 10 levels). The XML parsers recurse once per
+/// level, so a deeper input could overflow the stack (wasm's is small); it is refused before parsing.
+pub const MAX_XML_DEPTH: usize = 64;
+/// Most XML elements a URDF may hold (the largest real ones hold a few thousand; a robot of `MAX_BODIES`
+/// bodies with visuals, collisions and transmissions about 150,000). Bounds the parsers' time and memory.
+pub const MAX_XML_ELEMENTS: usize = 250_000;
+/// Most characters of one user value (a name, an attribute) an error message quotes; longer ones are cut.
+pub const MAX_QUOTED_CHARS: usize = 80;

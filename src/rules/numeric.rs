@@ -60,6 +60,56 @@ pub const RIGHT_ANGLE_TOL: f64 = 1e-9;
 /// meant to be one (1.5708, 1.570796): it is not snapped unless asked for (`--snap-angles TOL`).
 pub const NEAR_RIGHT_ANGLE: f64 = 1e-3;
 
+/// A coefficient or offset of a compound angle within this (relative, at least absolute) of a grid point is
+/// taken onto it (`ANGLE_GRID`): rounding of a few additions, far below the grid's spacing.
+pub const ANGLE_SNAP_TOL: f64 = 1e-15;
+
+/// The smallest extent (metres) a robot's scale-free tolerances are measured against, so that a robot whose
+/// frames all sit at the origin still has a scale (`FRAME_LINE_TOL`).
+pub const MIN_ROBOT_SIZE: f64 = 1e-3;
+
+/// Rounding allowed in the physical checks of a link's inertia (positive semi-definite, triangle inequality),
+/// relative to the largest principal moment: URDF inertias are written with a few digits.
+pub const PHYSICAL_TOL: f64 = 1e-9;
+
+/// A loop's constraint entry is identically zero when its developed and reduced coefficients are all below
+/// this, or (over the symbolic budget) its values at random states are (`recursion::closure`): rounding of
+/// an exact zero, far below any real coefficient of the URDF's numbers.
+pub const VANISH_TOL: f64 = 1e-12;
+
+/// The residual of a loop row that cannot move is a constant; above this (metres or radians) the loop can
+/// never close, below it it is the rounding of a closed loop's anchors.
+pub const CONSTANT_ROW_TOL: f64 = 1e-9;
+
+/// A closed chain's Newton iteration has reached the closure when every residual row is this small (metres,
+/// or radians for rotation rows): a few ulps of the robot's size, the accuracy f64 allows.
+pub const CLOSURE_TOL: f64 = 1e-13;
+
+/// A pivot this small relative to the largest makes a closed chain's passive Jacobian singular (the
+/// constraint solve would amplify rounding beyond use).
+pub const SINGULAR_TOL: f64 = 1e-10;
+
+/// A closed form built level by level (`reduce::levels`) passes its check when it differs from its
+/// polynomials at random states by at most this times the size of their sum: evaluation rounding passes,
+/// a wrong combination does not.
+pub const LEVELS_CHECK_TOL: f64 = 1e-9;
+
+/// A regressor column is zero (its parameter unidentifiable) when its norm is at most this times the
+/// largest, and independent of the kept ones when its normalised residual is above the square root of this:
+/// the regressor's rounding lies far below both, any real dependence far above.
+pub const RANK_TOL: f64 = 1e-8;
+
+/// Coefficients of a grouping into base parameters this small (relative to the columns' norms) are rounding.
+pub const GROUPING_COEF_TOL: f64 = 1e-10;
+
+/// A dependent column must be its grouping's combination of the kept columns to this (relative residual over
+/// the stacked states); above it the grouping would not be exact and is refused.
+pub const GROUPING_TOL: f64 = 1e-7;
+
+/// A coefficient of a definition written in the URDF frames' parameters this much below the definition's
+/// largest is the frames' rounding (the maps carry 12 digits), and one this close to +-1 is +-1.
+pub const MAP_TOL: f64 = 1e-12;
+
 /// The multiple of pi/2 nearest to `x` and the distance to it.
 pub fn nearest_right_angle(x: f64) -> (f64, f64) {
     let k = (x / std::f64::consts::FRAC_PI_2).round();

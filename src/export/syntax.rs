@@ -1,0 +1,173 @@
+//! How each language writes what the emitter produced: operands, statements, indexing, numbers and comments
+//! (`Syntax`), and the textual count of an emitted body that the header's counts are checked against.
+
+use super::emit::{EvalAngle, Func, Op, Operand, Stmt};
+use crate::rules::cost::OpCounts;
+
+/// Language syntax for the shared statement renderer.
+pub struct Syntax {
+    /// `q[0]` (0) or `q(1)` (1).
+    pub base: usize,
+    pub open: char,
+    pub close: char,
+    /// Number literal.
+    pub num: fn(f64) -> String,
+    /// `sin(x)` in this language, given the argument text.
+    pub sin: fn(&str) -> String,
+    pub cos: fn(&str) -> String,
+}
+
+impl Syntax {
+    pub fn index(&self, array: &str, i: usize) -> String {
+        format!("{array}{}{}{}", self.open, i + self.base, self.close)
+    }
+
+    pub fn operand(&self, f: &Func, o: &Operand) -> String {
+        match o {
+            Operand::Const(c) => {
+                let s = (self.num)(*c);
+                if *c < 0.0 {
+                    format!("({s})")
+                } else {
+                    s
+                }
+            }
+            Operand::Q(d) => self.index("q", *d),
+            Operand::Dq(d) => self.index("dq", *d),
+            Operand::Ddq(d) => self.index("ddq", *d),
+            Operand::Param(p) => self.index("params", *p),
+            Operand::Trig(t) => f.trig[*t].name.clone(),
+            Operand::Formed(k) => f.formed[*k].name.clone(),
+            Operand::Tmp(k) => format!("x{k}"),
+        }
+    }
+
+    /// Right-hand side of statement k: `a + b`, `a * b`, `-a` (binary operators spaced, unary minus not).
+    pub fn stmt(&self, f: &Func, s: &Stmt) -> String {
+        match s {
+            Stmt::Bin(op, a, b) => {
+                let o = match op {
+                    Op::Add => "+",
+                    Op::Sub => "-",
+                    Op::Mul => "*",
+                };
+                format!("{} {o} {}", self.operand(f, a), self.operand(f, b))
+            }
+            Stmt::Neg(a) => format!("-{}", self.operand(f, a)),
+        }
+    }
+
+    /// The argument of an evaluated angle, `q[1] + q[2]` (spaced binary operators).
+    pub fn angle(&self, t: &EvalAngle) -> String {
+        let mut arg = String::new();
+        for (k, &(d, c)) in t.terms.iter().enumerate() {
+            let q = self.index("q", d);
+            let a = c.abs();
+            if k == 0 {
+                if c < 0.0 {
+                    arg.push('-');
+                }
+            } else {
+                arg.push_str(if c < 0.0 { " - " } else { " + " });
+            }
+            if a == 1.0 {
+                arg.push_str(&q);
+            } else {
+                arg.push_str(&format!("{} * {q}", (self.num)(a)));
+            }
+        }
+        if t.offset != 0.0 {
+            if t.terms.is_empty() {
+                arg.push_str(&(self.num)(t.offset));
+            } else {
+                arg.push_str(if t.offset < 0.0 { " - " } else { " + " });
+                arg.push_str(&(self.num)(t.offset.abs()));
+            }
+        }
+        arg
+    }
+}
+
+/// Shortest round-trip float literal valid in C, Rust, JS, Python and MATLAB (`0.4318`, `1.0`, `1e-5`).
+pub fn num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:?}")
+    } else {
+        // the graph never holds these for a valid model; keep the code compilable anyway
+        "0.0".into()
+    }
+}
+
+/// Count of `(mul, add, trig)` in an emitted body, by the textual rule the header counts follow: binary
+/// operators are written ` * `, ` + `, ` - ` (spaced; unary minus and number exponents are not), and each
+/// sine or cosine is one `sin(` / `cos(` call or one read of the kernel's results (` = sn[`, ` = cs[`).
+pub fn count_text(body: &str) -> OpCounts {
+    OpCounts {
+        mul: body.matches(" * ").count(),
+        add: body.matches(" + ").count() + body.matches(" - ").count(),
+        trig: body.matches("sin(").count()
+            + body.matches("cos(").count()
+            + body.matches(" = sn[").count()
+            + body.matches(" = cs[").count(),
+    }
+}
+
+impl Syntax {
+    /// The body lines of a target that calls its library's sine and cosine: those calls (an angle's argument
+    /// written once, as `ang3`, when both functions take it), then `body_lines`.
+    pub fn lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
+        let mut s = String::new();
+        for (k, a) in f.angles.iter().enumerate() {
+            let uses = f.trig.iter().filter(|t| t.angle == k).count();
+            let arg = if a.is_joint() || uses < 2 {
+                self.angle(a)
+            } else {
+                s.push_str(&format!(
+                    "{indent}{decl}{} = {}{end}\n",
+                    a.arg_name,
+                    self.angle(a)
+                ));
+                a.arg_name.clone()
+            };
+            for t in f.trig.iter().filter(|t| t.angle == k) {
+                let call = if t.sin {
+                    (self.sin)(&arg)
+                } else {
+                    (self.cos)(&arg)
+                };
+                s.push_str(&format!("{indent}{decl}{} = {call}{end}\n", t.name));
+            }
+        }
+        s + &self.body_lines(f, indent, decl, end)
+    }
+
+    /// The body lines every target shares after its sines and cosines: the sum formulas forming the compound
+    /// angles, then one named intermediate per operation node, as `<indent><decl>name = rhs<end>`.
+    pub fn body_lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
+        let mut s = String::new();
+        for l in &f.formed {
+            s.push_str(&format!(
+                "{indent}{decl}{} = {}{end}\n",
+                l.name,
+                self.stmt(f, &l.stmt)
+            ));
+        }
+        for (k, st) in f.stmts.iter().enumerate() {
+            s.push_str(&format!("{indent}{decl}x{k} = {}{end}\n", self.stmt(f, st)));
+        }
+        s
+    }
+
+    /// Entry k of a function's result as text.
+    pub fn entry(&self, f: &Func, k: usize) -> String {
+        self.operand(f, &f.entries[k])
+    }
+}
+
+/// Every header line prefixed by a line-comment marker.
+pub fn line_comment(lines: &[String], marker: &str) -> String {
+    lines
+        .iter()
+        .map(|l| format!("{marker} {l}\n").replace(&format!("{marker} \n"), &format!("{marker}\n")))
+        .collect()
+}
