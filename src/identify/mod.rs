@@ -52,6 +52,42 @@ pub struct Identification {
 }
 
 impl Identification {
+    /// The base parameters as the front ends show them (JSON): rank, standard and unidentifiable parameter
+    /// names, how they were grouped, and each base parameter's name, definition and terms by standard
+    /// parameter name. `values_inline`: each base parameter carries its URDF value (the JS result); otherwise
+    /// the values are one list beside them, with the grouping's residual (the CLI's `stats --json`).
+    pub fn base_parameters_json(&self, values_inline: bool) -> serde_json::Value {
+        let values = self.base_values(&self.values);
+        let base: Vec<serde_json::Value> = self
+            .base
+            .iter()
+            .zip(&values)
+            .map(|(b, v)| {
+                let terms: Vec<serde_json::Value> = b
+                    .terms
+                    .iter()
+                    .map(|(j, k)| serde_json::json!([self.params[*j], k]))
+                    .collect();
+                let mut e = serde_json::json!({
+                    "name": b.name, "text": b.text, "source": b.source, "terms": terms,
+                });
+                if values_inline {
+                    e["value"] = serde_json::json!(v);
+                }
+                e
+            })
+            .collect();
+        let mut out = serde_json::json!({
+            "rank": self.rank, "standard": self.params, "unidentifiable": self.unidentifiable,
+            "grouping": self.grouping, "base": base,
+        });
+        if !values_inline {
+            out["grouping_residual"] = serde_json::json!(self.grouping_residual);
+            out["values"] = serde_json::json!(values);
+        }
+        out
+    }
+
     /// The substitution that writes a model in these base parameters.
     pub fn substitution(&self) -> BaseSubstitution {
         self.substitution.clone()

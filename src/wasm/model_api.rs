@@ -508,22 +508,7 @@ impl JsModel {
     pub fn base_parameters(&self) -> Result<JsValue, JsValue> {
         const F: &str = "Model.baseParameters";
         let id = crate::identify::identify(&self.inner).map_err(core_err(F))?;
-        let values = id.base_values(&id.values);
-        let base: Vec<serde_json::Value> = id
-            .base
-            .iter()
-            .zip(values)
-            .map(|(b, v)| {
-                serde_json::json!({
-                    "name": b.name, "text": b.text, "value": v, "source": b.source,
-                    "terms": b.terms.iter().map(|(j, k)| serde_json::json!([id.params[*j], k])).collect::<Vec<_>>(),
-                })
-            })
-            .collect();
-        to_js(&serde_json::json!({
-            "rank": id.rank, "standard": id.params, "unidentifiable": id.unidentifiable, "base": base,
-            "grouping": id.grouping,
-        }))
+        to_js(&id.base_parameters_json(true))
     }
 
     /// The robot's links (with their visuals) and joints, for drawing.
