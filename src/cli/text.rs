@@ -305,7 +305,7 @@ pub(super) fn stats(
             name, developed.addends, after.addends, after.ops.mul, after.ops.add
         );
     }
-    not_developed(&r, &mut out);
+    not_developed(r, &mut out);
     if let Some((id, rs)) = ident {
         let _ = writeln!(
             out,
