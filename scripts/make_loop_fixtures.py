@@ -112,7 +112,8 @@ DOC = {
               "obtained by least squares from Pinocchio's ddq (J^T has full column rank at every state; "
               "checks.tau_residual is that fit's residual) and cross-checked against the KKT solve and "
               "Pinocchio's own multipliers (data.lambda_c, which are the same force in the anchor-1 frame: "
-              "R1 lambda_c = lambda, stored as 'lambda_pinocchio_local' per loop).",
+              "R1 lambda_c = lambda, stored as 'lambda_pinocchio_local' per loop, and R1 lambda_c itself over the kept "
+              "rows as 'lambda_pinocchio_world').",
     "pinocchio": "pin.buildModelFromUrdf(path) (fixed base); per loop RigidConstraintModel(CONTACT_3D, model, "
                  "joint1, placement1, joint2, placement2, LOCAL) with joint_i = parent joint of link_i's "
                  "body frame and placement_i = model.frames[link_i].placement * SE3(rpy_i, xyz_i) (so links "
@@ -569,6 +570,7 @@ def make_state(mech, q_nominal, rng, mu):
         tau=mech.named(tau),
         **{"lambda": lam_d},
         lambda_pinocchio_local=lam_pin_local,
+        lambda_pinocchio_world={n: lam_pin_world[n] for n in names},
         residual_max=residual_max,
         power_balance=dict(tau_a_dot_dq_a=p_act, dq_dot_M_ddq_C_dq_g=p_dyn, difference=abs(p_act - p_dyn)),
         checks=checks,

@@ -742,7 +742,11 @@ fn warnings_are_on_stderr_not_stdout() {
     let p = urdf_file("near-right-angle", &text);
     for cmd in ["generate", "stats", "export"] {
         let o = run(&[cmd, &p]);
-        assert!(o.status.success(), "{cmd}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.status.success(),
+            "{cmd}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         let out = String::from_utf8_lossy(&o.stdout);
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(
@@ -750,7 +754,10 @@ fn warnings_are_on_stderr_not_stdout() {
                 && err.contains("joint \"base_joint\" <origin> rpy[0]: 1.5708"),
             "{cmd}: stderr {err}"
         );
-        assert!(!out.contains("warning") && !out.contains("pi/2"), "{cmd}: stdout {out}");
+        assert!(
+            !out.contains("warning") && !out.contains("pi/2"),
+            "{cmd}: stdout {out}"
+        );
     }
     // generate's summary is the same as without the warning, up to the counts the unsnapped angle changes
     let o = run(&["generate", &p]);
@@ -758,4 +765,162 @@ fn warnings_are_on_stderr_not_stdout() {
     assert!(out.starts_with("robot planar2r: 2 DOF, 2 moving bodies, numeric mode\n  q1 = joint1 (Revolute)\n  q2 = joint2 (Revolute)\nphase 1, Newton-Euler graph: "), "{out}");
     let exact = ok(&["generate", "planar2r"]);
     assert_eq!(out.lines().count(), exact.lines().count(), "{out}\n{exact}");
+}
+
+/// `symdyn eval` of a closed chain against Pinocchio's constrained dynamics (tests/data/fixtures/loops): from
+/// guesses a few degrees off, the completed state, the driven torques that made Pinocchio's accelerations
+/// (zero at the passive joints) and sigma = Pinocchio's multipliers in world components, row by row (symdyn's
+/// rows are p1 - p2 with P = tau_tree - J^T sigma; Pinocchio's M q'' + h = tau + Jc^T lambda_c, lambda_c the
+/// force on link1: sigma = R1 lambda_c).
+#[test]
+fn eval_of_a_closed_chain_matches_pinocchio() {
+    for name in ["fourbar", "slider_crank", "spatial", "delta"] {
+        let fx: Value = serde_json::from_str(
+            &std::fs::read_to_string(root(&format!("tests/data/fixtures/loops/{name}.json")))
+                .expect("fixture"),
+        )
+        .expect("fixture parses");
+        let urdf = root(&format!("tests/data/loops/{name}.urdf"));
+        for (k, st) in fx["states"].as_array().expect("states").iter().enumerate() {
+            let ctx = format!("{name} state {k}");
+            let state = json!({ "q": st["q_guess"], "dq": st["dq"], "ddq": st["ddq"] });
+            let path = state_file(&format!("loops-{name}-{k}"), &state);
+            let out: Value =
+                serde_json::from_str(&ok(&["eval", &urdf, "--state", path.to_str().unwrap()]))
+                    .expect("eval prints JSON");
+            let names: Vec<String> = out["dof_names"]
+                .as_array()
+                .expect("dof_names")
+                .iter()
+                .map(|v| v.as_str().unwrap().to_owned())
+                .collect();
+            let want = |key: &str, j: &str| {
+                st[key][j]
+                    .as_f64()
+                    .unwrap_or_else(|| panic!("{ctx}: {key}[{j}]"))
+            };
+            let near = |what: String, got: f64, want: f64, scale: f64, tol: f64| {
+                assert!(
+                    (got - want).abs() <= tol * scale.max(1.0),
+                    "{ctx} {what}: got {got}, want {want}"
+                );
+            };
+            let scale = |key: &str| {
+                st[key]
+                    .as_object()
+                    .unwrap()
+                    .values()
+                    .map(|v| v.as_f64().unwrap().abs())
+                    .fold(0.0, f64::max)
+            };
+            for (i, j) in names.iter().enumerate() {
+                near(
+                    format!("q[{j}]"),
+                    out["q"][i].as_f64().unwrap(),
+                    want("q", j),
+                    1.0,
+                    1e-10,
+                );
+                near(
+                    format!("dq[{j}]"),
+                    out["dq"][i].as_f64().unwrap(),
+                    want("dq", j),
+                    scale("dq"),
+                    1e-9,
+                );
+                near(
+                    format!("ddq[{j}]"),
+                    out["ddq"][i].as_f64().unwrap(),
+                    want("ddq", j),
+                    scale("ddq"),
+                    1e-9,
+                );
+                let tau = out["tau"][i].as_f64().unwrap();
+                match st["tau_active"].get(j) {
+                    Some(t) => near(
+                        format!("P[{j}]"),
+                        tau,
+                        t.as_f64().unwrap(),
+                        scale("tau_active"),
+                        1e-9,
+                    ),
+                    None => assert_eq!(tau, 0.0, "{ctx}: P at the passive joint {j}"),
+                }
+            }
+            let rows = out["constraint_rows"].as_array().expect("rows");
+            assert_eq!(
+                rows,
+                fx["constraint_rows"].as_array().unwrap(),
+                "{ctx}: rows"
+            );
+            for (r, row) in rows.iter().enumerate() {
+                let row = row.as_str().unwrap();
+                near(
+                    format!("sigma[{row}]"),
+                    out["sigma"][r].as_f64().unwrap(),
+                    want("lambda_pinocchio_world", row),
+                    scale("lambda_pinocchio_world"),
+                    1e-9,
+                );
+            }
+        }
+    }
+}
+
+/// The chosen form's mul + add of P, H, h_G, n, h and C for the bundled robots is at most the figure
+/// docs/benchmarks.md states ("Closed form against recursion, per output": closed · recursive, the chosen one in
+/// bold). mul + add is the counting rule's comparison, so a trade between the two is not a regression.
+#[test]
+fn stats_counts_are_at_most_the_documented_figures() {
+    let doc = std::fs::read_to_string(root("docs/benchmarks.md")).expect("docs/benchmarks.md");
+    let table = doc
+        .split("### Closed form against recursion, per output")
+        .nth(1)
+        .expect("the table's section")
+        .split("\n### ")
+        .next()
+        .unwrap();
+    let outputs = ["P", "H", "hG", "n", "h", "C"];
+    let mut checked = 0;
+    for (row, args) in [
+        ("PUMA 560 numeric", vec!["puma560"]),
+        ("PUMA 560 symbolic", vec!["puma560", "--symbolic"]),
+        ("Stanford arm", vec!["stanford"]),
+        ("RX-90", vec!["rx90"]),
+    ] {
+        let line = table
+            .lines()
+            .find(|l| l.starts_with(&format!("| {row} |")))
+            .unwrap_or_else(|| panic!("docs/benchmarks.md: no row {row}"));
+        let mut a = vec!["stats"];
+        a.extend(&args);
+        a.push("--json");
+        let stats: Value = serde_json::from_str(&ok(&a)).expect("stats prints JSON");
+        let cells: Vec<&str> = line.split('|').map(str::trim).skip(2).collect();
+        for (out, cell) in outputs.iter().zip(&cells) {
+            let Some(bold) = cell.split("**").nth(1) else {
+                continue;
+            };
+            let (mul, add) = bold.split_once('/').expect("mul/add");
+            let doc_cost: u64 =
+                mul.trim().parse::<u64>().unwrap() + add.trim().parse::<u64>().unwrap();
+            let o = stats["outputs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|o| o["output"] == *out)
+                .unwrap_or_else(|| panic!("{row}: no output {out} in stats"));
+            let chosen = o["chosen"].as_str().unwrap();
+            let c = &o[chosen];
+            let cost = c["mul"].as_u64().unwrap() + c["add"].as_u64().unwrap();
+            assert!(
+                cost <= doc_cost,
+                "{row} {out}: {chosen} {}/{} (mul + add {cost}) is more than the documented {bold} ({doc_cost})",
+                c["mul"],
+                c["add"]
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 12, "only {checked} documented figures found");
 }

@@ -1,8 +1,10 @@
 //! Closed chains (tests/data/loops: a planar four-bar, a slider-crank, a spatial loop with a spherical loop_joint,
 //! a Delta-like mechanism with a Drake ball constraint) against Pinocchio's constrained forward dynamics
 //! (`constraintDynamics`, scripts/make_loop_fixtures.py): from guesses a few degrees off, the completed state
-//! closes the loops and equals Pinocchio's; the driven joints' P is the torque that made Pinocchio's q''; the
-//! power balance holds; B's expressions are -J^T; the exported C closed-chain inverse dynamics agrees.
+//! closes the loops and equals Pinocchio's; the driven joints' P is the torque that made Pinocchio's q''; sigma
+//! is Pinocchio's multiplier; B is -J^T with J the central differences of phi; the power balance holds; the
+//! exported closure functions agree in every language. A fixed loop_joint is checked against the tree it is
+//! equivalent to.
 #![cfg(not(target_family = "wasm"))]
 
 mod common;
@@ -29,6 +31,8 @@ struct LoopState {
     dq: HashMap<String, f64>,
     ddq: HashMap<String, f64>,
     tau_active: HashMap<String, f64>,
+    /// Pinocchio's multipliers `data.lambda_c` turned into world components (R1 lambda_c), by row name.
+    lambda_pinocchio_world: HashMap<String, f64>,
 }
 
 macro_rules! mechanism {
@@ -240,80 +244,6 @@ fn nums(v: &[f64]) -> String {
         .join(", ")
 }
 
-#[test]
-fn exported_c_closed_chain_inverse_dynamics_matches_pinocchio() {
-    if !common::have_tool("gcc") {
-        return;
-    }
-    for (name, urdf, fx) in all() {
-        let m = generate(urdf, &Options::default()).expect("generates");
-        let c = m.closure.as_ref().unwrap();
-        let (n, rows) = (m.dof(), c.rows.len());
-        let d = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("target/export-tests/loops")
-            .join(name);
-        std::fs::create_dir_all(&d).unwrap();
-        let code = |t| export::export(&m, t, &ExportOptions::default()).expect("export");
-        std::fs::write(d.join(export::c::header_name(&m)), code(Target::CHeader)).unwrap();
-        std::fs::write(d.join("dynamics.c"), code(Target::C)).unwrap();
-        let p = names::prefix(&m.robot.name);
-        let mut drv = format!(
-            "#include <stdio.h>\n#include \"{}\"\nint main(void)\n{{\n",
-            export::c::header_name(&m)
-        );
-        for (k, st) in fx.states.iter().enumerate() {
-            drv += &format!(
-                "  {{\n    const double q[{n}] = {{{}}}, dq[{n}] = {{{}}}, ddq[{n}] = {{{}}};\n    double P[{n}], sigma[{rows}], phi[{rows}];\n    int i;\n    {p}_closed_inverse_dynamics(q, dq, ddq, P, sigma);\n    {p}_closure_residual(q, phi);\n    printf(\"P{k}\");\n    for (i = 0; i < {n}; i++) printf(\" %.17g\", P[i]);\n    printf(\"\\nphi{k}\");\n    for (i = 0; i < {rows}; i++) printf(\" %.17g\", phi[i]);\n    printf(\"\\n\");\n  }}\n",
-                nums(&by_dof(&m, &st.q)),
-                nums(&by_dof(&m, &st.dq)),
-                nums(&by_dof(&m, &st.ddq))
-            );
-        }
-        drv += "  return 0;\n}\n";
-        std::fs::write(d.join("main.c"), drv).unwrap();
-        let o = Command::new("gcc")
-            .current_dir(&d)
-            .args(["-std=c99", "-Wall", "-Werror", "-pedantic", "-O0"])
-            .args(["dynamics.c", "main.c", "-o", "main", "-lm"])
-            .output()
-            .expect("gcc runs");
-        assert!(
-            o.status.success(),
-            "gcc {name}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let out = Command::new(d.join("main")).output().expect("runs");
-        let text = String::from_utf8_lossy(&out.stdout);
-        let lines: Vec<Vec<f64>> = text
-            .lines()
-            .map(|l| {
-                l.split_whitespace()
-                    .skip(1)
-                    .map(|x| x.parse().unwrap())
-                    .collect()
-            })
-            .collect();
-        for (k, st) in fx.states.iter().enumerate() {
-            let (pv, phi) = (&lines[2 * k], &lines[2 * k + 1]);
-            assert!(max_abs(phi) < 1e-12, "{name} state {k}: residual {phi:?}");
-            let tau_a: Vec<f64> = st.tau_active.values().copied().collect();
-            for (j, want) in &st.tau_active {
-                let i = m.robot.dof_index(j).unwrap();
-                close(
-                    &format!("{name} C state {k} P[{j}]"),
-                    pv[i],
-                    *want,
-                    max_abs(&tau_a),
-                    1e-9,
-                );
-            }
-            for &i in &c.passive {
-                assert_eq!(pv[i], 0.0, "{name}: passive P in C");
-            }
-        }
-    }
-}
-
 const FOURBAR: &str = include_str!(concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/tests/data/loops/fourbar.urdf"
@@ -400,32 +330,260 @@ fn a_guess_that_does_not_converge_is_an_error_naming_the_loop() {
     }
 }
 
-/// The closed-chain inverse dynamics in the other languages (JS, Python, NumPy, Rust, Octave) on every
-/// mechanism's first state: the driven torques of Pinocchio, zero at the passive joints.
+/// Step of the central differences of phi that J is checked against (error about h^2 plus rounding / h).
+const FD_STEP: f64 = 1e-6;
+
+/// Every point at which phi is differenced: for each DOF j, q + h e_j then q - h e_j.
+fn fd_points(q: &[f64]) -> Vec<Vec<f64>> {
+    (0..q.len())
+        .flat_map(|j| {
+            [FD_STEP, -FD_STEP].map(|h| {
+                let mut p = q.to_vec();
+                p[j] += h;
+                p
+            })
+        })
+        .collect()
+}
+
+/// J[r][j] by central differences of phi given at `fd_points`.
+fn fd_jacobian(phi: &[Vec<f64>], n: usize, rows: usize) -> Vec<Vec<f64>> {
+    (0..rows)
+        .map(|r| {
+            (0..n)
+                .map(|j| (phi[2 * j][r] - phi[2 * j + 1][r]) / (2.0 * FD_STEP))
+                .collect()
+        })
+        .collect()
+}
+
+/// sigma against Pinocchio's multipliers, row by row. The convention: symdyn's position rows are the world
+/// components of p1 - p2 (anchor 1 on link1), J = d phi / dq, B = -J^T, so P = tau_tree - J^T sigma; Pinocchio
+/// (CONTACT_3D, LOCAL) has M q'' + h = tau + Jc^T lambda_c with lambda_c the force on link1 in the anchor-1
+/// frame R1. So sigma = R1 lambda_c, same sign, rows matched by name (`lambda_pinocchio_world`).
+fn assert_sigma_is_pinocchios(ctx: &str, rows: &[String], sigma: &[f64], st: &LoopState) {
+    assert_eq!(sigma.len(), rows.len(), "{ctx}: sigma's length");
+    let want: Vec<f64> = rows
+        .iter()
+        .map(|r| {
+            *st.lambda_pinocchio_world
+                .get(r)
+                .unwrap_or_else(|| panic!("{ctx}: row {r} not in the fixture"))
+        })
+        .collect();
+    for (r, name) in rows.iter().enumerate() {
+        close(
+            &format!("{ctx} sigma[{name}]"),
+            sigma[r],
+            want[r],
+            max_abs(&want),
+            1e-9,
+        );
+    }
+}
+
+/// B = -J^T against central differences of phi (`b` is n x rows, `j_fd` rows x n).
+fn assert_b_is_minus_fd_jacobian(ctx: &str, b: &[Vec<f64>], j_fd: &[Vec<f64>]) {
+    for (r, row) in j_fd.iter().enumerate() {
+        for (j, want) in row.iter().enumerate() {
+            close(
+                &format!("{ctx} B[{j}][{r}] = -dphi_{r}/dq_{j}"),
+                b[j][r],
+                -want,
+                1.0,
+                1e-8,
+            );
+        }
+    }
+}
+
 #[test]
-fn exported_closed_chain_inverse_dynamics_in_every_language() {
-    let langs: Vec<(&str, Target)> = [
+fn sigma_is_pinocchios_multiplier_and_b_is_minus_d_phi_dq() {
+    let framings = [symdyn::model::Frames::Internal, symdyn::model::Frames::Urdf];
+    for ((name, urdf, fx), frames) in all()
+        .into_iter()
+        .flat_map(|x| framings.map(|f| (x.clone(), f)))
+    {
+        let opts = Options {
+            frames,
+            ..Options::default()
+        };
+        let m = generate(urdf, &opts).expect("generates");
+        let c = m.closure.as_ref().expect("a closed chain");
+        let rows: Vec<String> = c.rows.iter().map(|r| r.name.clone()).collect();
+        let n = m.dof();
+        let zero = vec![0.0; n];
+        let phi = |q: &[f64]| {
+            let vals = m.symbols.values(q, &zero, &zero, &m.param_values);
+            c.graph.eval(&c.residual, &vals)
+        };
+        for (k, st) in fx.states.iter().enumerate() {
+            let ctx = format!("{name} {frames:?} state {k}");
+            let s = State {
+                q: by_dof(&m, &st.q),
+                dq: by_dof(&m, &st.dq),
+                ddq: by_dof(&m, &st.ddq),
+            };
+            let d = m.eval_closed(&s).expect("evaluates");
+            assert_eq!(d.constraint_rows, rows, "{ctx}: rows");
+            assert_sigma_is_pinocchios(&ctx, &rows, &d.sigma, st);
+            let at: Vec<Vec<f64>> = fd_points(&s.q).iter().map(|q| phi(q)).collect();
+            assert_b_is_minus_fd_jacobian(&ctx, &d.b, &fd_jacobian(&at, n, rows.len()));
+        }
+    }
+}
+
+/// The venv python of scripts/pyenv.sh when it imports numpy; a failure under SYMDYN_REQUIRE_TOOLS, a loud skip
+/// otherwise.
+fn venv_python() -> Option<String> {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/pyenv.sh");
+    let py = Command::new("bash")
+        .arg(script)
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .and_then(|o| {
+            String::from_utf8_lossy(&o.stdout)
+                .lines()
+                .last()
+                .map(str::to_owned)
+        })
+        .filter(|py| {
+            Command::new(py)
+                .args(["-c", "import numpy"])
+                .status()
+                .is_ok_and(|s| s.success())
+        });
+    assert!(
+        py.is_some() || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+        "the venv python of scripts/pyenv.sh with numpy is missing (SYMDYN_REQUIRE_TOOLS is set)"
+    );
+    if py.is_none() {
+        eprintln!("\n!!!!!!!! SKIPPED: no venv python with numpy; the NumPy export is NOT checked !!!!!!!!\n");
+    }
+    py
+}
+
+/// `[[a, b], [c, d]]`-style nested list of rows.
+fn rows_of(v: &[Vec<f64>], open: &str, close: &str) -> String {
+    let r: Vec<String> = v
+        .iter()
+        .map(|x| format!("{open}{}{close}", nums(x)))
+        .collect();
+    format!("{open}{}{close}", r.join(", "))
+}
+
+/// A driver that prints, per state, `P`, `sigma`, `B` (n x rows, row-major) and `J` (rows x n, row-major) lines,
+/// then one `phi` line per point of `qp`.
+fn closure_driver(t: Target, m: &Model, s: &[State], qp: &[Vec<f64>]) -> String {
+    let (n, rows, ns, nk) = (
+        m.dof(),
+        m.closure.as_ref().unwrap().rows.len(),
+        s.len(),
+        qp.len(),
+    );
+    let q: Vec<Vec<f64>> = s.iter().map(|x| x.q.clone()).collect();
+    let dq: Vec<Vec<f64>> = s.iter().map(|x| x.dq.clone()).collect();
+    let ddq: Vec<Vec<f64>> = s.iter().map(|x| x.ddq.clone()).collect();
+    match t {
+        Target::C => {
+            let p = names::prefix(&m.robot.name);
+            format!(
+                "#include <stdio.h>\n#include \"{h}\"\nstatic void pr(const char *l, const double *v, int n)\n{{\n  int i;\n  printf(\"%s\", l);\n  for (i = 0; i < n; i++) printf(\" %.17g\", v[i]);\n  printf(\"\\n\");\n}}\nstatic const double Q[{ns}][{n}] = {}, DQ[{ns}][{n}] = {}, DDQ[{ns}][{n}] = {}, QP[{nk}][{n}] = {};\nint main(void)\n{{\n  int k;\n  for (k = 0; k < {ns}; k++) {{\n    double P[{n}], sigma[{rows}], B[{n} * {rows}], J[{rows} * {n}];\n    {p}_closed_inverse_dynamics(Q[k], DQ[k], DDQ[k], P, sigma);\n    {p}_closure_matrix(Q[k], B);\n    {p}_closure_jacobian(Q[k], J);\n    pr(\"P\", P, {n});\n    pr(\"sigma\", sigma, {rows});\n    pr(\"B\", B, {n} * {rows});\n    pr(\"J\", J, {rows} * {n});\n  }}\n  for (k = 0; k < {nk}; k++) {{\n    double phi[{rows}];\n    {p}_closure_residual(QP[k], phi);\n    pr(\"phi\", phi, {rows});\n  }}\n  return 0;\n}}\n",
+                rows_of(&q, "{", "}"),
+                rows_of(&dq, "{", "}"),
+                rows_of(&ddq, "{", "}"),
+                rows_of(qp, "{", "}"),
+                h = export::c::header_name(m),
+            )
+        }
+        Target::Rust => format!(
+            "mod dynamics;\nfn pr(l: &str, v: &[f64]) {{\n    print!(\"{{l}}\");\n    for x in v {{\n        print!(\" {{x:?}}\");\n    }}\n    println!();\n}}\nconst Q: [[f64; {n}]; {ns}] = {};\nconst DQ: [[f64; {n}]; {ns}] = {};\nconst DDQ: [[f64; {n}]; {ns}] = {};\nconst QP: [[f64; {n}]; {nk}] = {};\nfn main() {{\n    for k in 0..{ns} {{\n        let (p, s) = dynamics::closed_inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]);\n        pr(\"P\", &p);\n        pr(\"sigma\", &s);\n        pr(\"B\", &dynamics::closure_matrix(&Q[k]).concat());\n        pr(\"J\", &dynamics::closure_jacobian(&Q[k]).concat());\n    }}\n    for q in &QP {{\n        pr(\"phi\", &dynamics::closure_residual(q));\n    }}\n}}\n",
+            rows_of(&q, "[", "]"),
+            rows_of(&dq, "[", "]"),
+            rows_of(&ddq, "[", "]"),
+            rows_of(qp, "[", "]"),
+        ),
+        Target::Js => format!(
+            "import * as d from './dynamics.mjs';\nconst pr = (l, v) => console.log([l, ...v.flat().map((x) => x.toPrecision(17))].join(' '));\nconst Q = {}, DQ = {}, DDQ = {}, QP = {};\nfor (let k = 0; k < Q.length; k++) {{\n  const r = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k]);\n  pr('P', r.P);\n  pr('sigma', r.sigma);\n  pr('B', d.closure_matrix(Q[k]));\n  pr('J', d.closure_jacobian(Q[k]));\n}}\nfor (const q of QP) pr('phi', d.closure_residual(q));\n",
+            rows_of(&q, "[", "]"),
+            rows_of(&dq, "[", "]"),
+            rows_of(&ddq, "[", "]"),
+            rows_of(qp, "[", "]"),
+        ),
+        Target::Python | Target::Numpy => {
+            let arr = if t == Target::Numpy { "np.array" } else { "" };
+            format!(
+                "import sys\nsys.path.insert(0, '.')\nimport numpy as np\nimport dynamics as d\npr = lambda l, v: print(l, *[repr(float(x)) for x in np.asarray(v, dtype=float).ravel()])\nQ, DQ, DDQ, QP = {arr}({}), {arr}({}), {arr}({}), {arr}({})\nfor k in range(len(Q)):\n    P, s = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k])\n    pr('P', P)\n    pr('sigma', s)\n    pr('B', d.closure_matrix(Q[k]))\n    pr('J', d.closure_jacobian(Q[k]))\nfor q in QP:\n    pr('phi', d.closure_residual(q))\n",
+                rows_of(&q, "[", "]"),
+                rows_of(&dq, "[", "]"),
+                rows_of(&ddq, "[", "]"),
+                rows_of(qp, "[", "]"),
+            )
+        }
+        _ => {
+            let mat = |v: &[Vec<f64>]| {
+                let r: Vec<String> = v.iter().map(|x| nums(x)).collect();
+                format!("[{}]", r.join("; "))
+            };
+            format!(
+                "1;\nfunction pr(l, v)\n  fprintf('%s', l);\n  fprintf(' %.17g', v);\n  fprintf('\\n');\nend\nd = {f}();\nQ = {};\nDQ = {};\nDDQ = {};\nQP = {};\nfor k = 1:size(Q, 1)\n  q = Q(k, :)'; dq = DQ(k, :)'; ddq = DDQ(k, :)';\n  [P, s] = d.closed_inverse_dynamics(q, dq, ddq);\n  pr('P', P);\n  pr('sigma', s);\n  B = d.closure_matrix(q); pr('B', reshape(B.', 1, []));\n  J = d.closure_jacobian(q); pr('J', reshape(J.', 1, []));\nend\nfor k = 1:size(QP, 1)\n  pr('phi', d.closure_residual(QP(k, :)'));\nend\n",
+                mat(&q),
+                mat(&dq),
+                mat(&ddq),
+                mat(qp),
+                f = export::matlab::function_name(m),
+            )
+        }
+    }
+}
+
+/// The exported closure functions in every language, at every state of every mechanism: the closed-chain
+/// inverse dynamics gives Pinocchio's driven torques (zero at the passive joints) and Pinocchio's multipliers
+/// as sigma; closure_matrix and closure_jacobian are -J^T and J by central differences of the exported
+/// closure_residual, which vanishes at the closed states.
+#[test]
+fn exported_closure_functions_in_every_language_match_pinocchio() {
+    let venv = venv_python();
+    let mut langs: Vec<(String, Target)> = Vec::new();
+    for (tool, t) in [
+        ("gcc", Target::C),
+        ("rustc", Target::Rust),
         ("node", Target::Js),
         ("python3", Target::Python),
-        ("python3", Target::Numpy),
-        ("rustc", Target::Rust),
         ("octave-cli", Target::Matlab),
-    ]
-    .into_iter()
-    .filter(|(tool, t)| common::have_tool(tool) && (*t != Target::Numpy || common::have_numpy()))
-    .collect();
+    ] {
+        if common::have_tool(tool) {
+            langs.push((tool.to_owned(), t));
+        }
+    }
+    if let Some(py) = venv {
+        langs.push((py, Target::Numpy));
+    }
     for (name, urdf, fx) in all() {
         let m = generate(urdf, &Options::default()).expect("generates");
         let c = m.closure.as_ref().unwrap();
-        let st = &fx.states[0];
-        let (q, dq, ddq) = (by_dof(&m, &st.q), by_dof(&m, &st.dq), by_dof(&m, &st.ddq));
-        for (_, t) in &langs {
+        let rows: Vec<String> = c.rows.iter().map(|r| r.name.clone()).collect();
+        let (n, nr) = (m.dof(), rows.len());
+        let states: Vec<State> = fx
+            .states
+            .iter()
+            .map(|st| State {
+                q: by_dof(&m, &st.q),
+                dq: by_dof(&m, &st.dq),
+                ddq: by_dof(&m, &st.ddq),
+            })
+            .collect();
+        let qp: Vec<Vec<f64>> = states.iter().flat_map(|s| fd_points(&s.q)).collect();
+        let mut all_q = qp.clone();
+        all_q.extend(states.iter().map(|s| s.q.clone()));
+        for (tool, t) in &langs {
             let d = Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join("target/export-tests/loops")
                 .join(format!("{name}-{t:?}"));
             std::fs::create_dir_all(&d).unwrap();
-            let code = export::export(&m, *t, &ExportOptions::default()).expect("export");
-            let (q, dq, ddq) = (nums(&q), nums(&dq), nums(&ddq));
+            let code = |t| export::export(&m, t, &ExportOptions::default()).expect("export");
+            let drv = closure_driver(*t, &m, &states, &all_q);
             let run = |cmd: &mut Command| {
                 let o = cmd.current_dir(&d).output().expect("tool runs");
                 assert!(
@@ -436,23 +594,20 @@ fn exported_closed_chain_inverse_dynamics_in_every_language() {
                 String::from_utf8_lossy(&o.stdout).into_owned()
             };
             let out = match t {
-                Target::Js => {
-                    std::fs::write(d.join("dynamics.mjs"), &code).unwrap();
-                    let drv = format!("import * as d from './dynamics.mjs';\nconst r = d.closed_inverse_dynamics([{q}], [{dq}], [{ddq}]);\nconsole.log(r.P.join(' '));\n");
-                    std::fs::write(d.join("main.mjs"), drv).unwrap();
-                    run(Command::new("node").arg("main.mjs"))
-                }
-                Target::Python | Target::Numpy => {
-                    std::fs::write(d.join("dynamics.py"), &code).unwrap();
-                    let drv = format!("import dynamics as d\nP, s = d.closed_inverse_dynamics([{q}], [{dq}], [{ddq}])\nprint(' '.join(repr(float(x)) for x in P))\n");
-                    std::fs::write(d.join("main.py"), drv).unwrap();
-                    run(Command::new("python3").arg("main.py"))
+                Target::C => {
+                    std::fs::write(d.join(export::c::header_name(&m)), code(Target::CHeader))
+                        .unwrap();
+                    std::fs::write(d.join("dynamics.c"), code(Target::C)).unwrap();
+                    std::fs::write(d.join("main.c"), drv).unwrap();
+                    run(Command::new(tool)
+                        .args(["-std=c99", "-Wall", "-Werror", "-pedantic", "-O0"])
+                        .args(["dynamics.c", "main.c", "-o", "main", "-lm"]));
+                    run(&mut Command::new(d.join("main")))
                 }
                 Target::Rust => {
-                    std::fs::write(d.join("dynamics.rs"), &code).unwrap();
-                    let drv = format!("mod dynamics;\nfn main() {{\n    let (p, _s) = dynamics::closed_inverse_dynamics(&[{q}], &[{dq}], &[{ddq}]);\n    let t: Vec<String> = p.iter().map(|x| format!(\"{{x:?}}\")).collect();\n    println!(\"{{}}\", t.join(\" \"));\n}}\n");
+                    std::fs::write(d.join("dynamics.rs"), code(*t)).unwrap();
                     std::fs::write(d.join("main.rs"), drv).unwrap();
-                    run(Command::new("rustc").args([
+                    run(Command::new(tool).args([
                         "--edition",
                         "2021",
                         "-O",
@@ -462,32 +617,277 @@ fn exported_closed_chain_inverse_dynamics_in_every_language() {
                     ]));
                     run(&mut Command::new(d.join("main")))
                 }
+                Target::Js => {
+                    std::fs::write(d.join("dynamics.mjs"), code(*t)).unwrap();
+                    std::fs::write(d.join("main.mjs"), drv).unwrap();
+                    run(Command::new(tool).arg("main.mjs"))
+                }
+                Target::Python | Target::Numpy => {
+                    std::fs::write(d.join("dynamics.py"), code(*t)).unwrap();
+                    std::fs::write(d.join("main.py"), drv).unwrap();
+                    run(Command::new(tool).arg("main.py"))
+                }
                 _ => {
-                    let file = format!("{}.m", symdyn::export::matlab::function_name(&m));
-                    std::fs::write(d.join(&file), &code).unwrap();
-                    let f = symdyn::export::matlab::function_name(&m);
-                    let drv = format!("d = {f}();\n[P, s] = d.closed_inverse_dynamics([{q}]', [{dq}]', [{ddq}]');\nprintf('%.17g ', P); printf('\\n');\n");
-                    run(Command::new("octave-cli").args(["--no-gui", "--eval", &drv]))
+                    let f = export::matlab::function_name(&m);
+                    std::fs::write(d.join(format!("{f}.m")), code(*t)).unwrap();
+                    std::fs::write(d.join("main.m"), drv).unwrap();
+                    run(Command::new(tool).args(["--no-gui", "--norc", "--quiet", "main.m"]))
                 }
             };
-            let p: Vec<f64> = out
-                .split_whitespace()
-                .map(|x| x.parse().expect("number"))
+            let lines = |label: &str| -> Vec<Vec<f64>> {
+                out.lines()
+                    .filter(|l| l.split_whitespace().next() == Some(label))
+                    .map(|l| {
+                        l.split_whitespace()
+                            .skip(1)
+                            .map(|x| x.parse().expect("a number"))
+                            .collect()
+                    })
+                    .collect()
+            };
+            let (p, sigma, b, j, phi) = (
+                lines("P"),
+                lines("sigma"),
+                lines("B"),
+                lines("J"),
+                lines("phi"),
+            );
+            assert_eq!(p.len(), states.len(), "{name} {t:?}: {out}");
+            assert_eq!(phi.len(), all_q.len(), "{name} {t:?}: phi lines");
+            for (k, st) in fx.states.iter().enumerate() {
+                let ctx = format!("{name} {t:?} state {k}");
+                let tau_a: Vec<f64> = st.tau_active.values().copied().collect();
+                for (jn, want) in &st.tau_active {
+                    let i = m.robot.dof_index(jn).unwrap();
+                    close(
+                        &format!("{ctx} P[{jn}]"),
+                        p[k][i],
+                        *want,
+                        max_abs(&tau_a),
+                        1e-9,
+                    );
+                }
+                for &i in &c.passive {
+                    assert_eq!(p[k][i], 0.0, "{ctx}: passive P");
+                }
+                assert_sigma_is_pinocchios(&ctx, &rows, &sigma[k], st);
+                let at_q = &phi[qp.len() + k];
+                assert!(max_abs(at_q) < 1e-12, "{ctx}: residual {at_q:?}");
+                let j_fd = fd_jacobian(&phi[2 * n * k..2 * n * (k + 1)], n, nr);
+                let bm: Vec<Vec<f64>> = b[k].chunks(nr).map(|r| r.to_vec()).collect();
+                assert_eq!(bm.len(), n, "{ctx}: B's rows");
+                assert_b_is_minus_fd_jacobian(&format!("{ctx} closure_matrix"), &bm, &j_fd);
+                for r in 0..nr {
+                    for jj in 0..n {
+                        close(
+                            &format!("{ctx} closure_jacobian[{r}][{jj}]"),
+                            j[k][r * n + jj],
+                            j_fd[r][jj],
+                            1.0,
+                            1e-8,
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A two-joint arm (a1 about z, a2 about y) whose last body is welded by `<loop_joint type="fixed">` to the
+/// last link of a massless 6R chain from the base; only that link (`p6`) has mass. The chain follows the arm,
+/// so the mechanism is the arm carrying p6 rigidly: `welded_tree` is that tree, the independent truth. The
+/// anchor on a2 has a turn, so the rotation rows are exercised away from the identity.
+const WELD_XYZ: [f64; 3] = [0.9, 0.0, 0.35];
+const WELD_RPY: [f64; 3] = [0.1, -0.2, 0.3];
+const P6_MASS: f64 = 0.8;
+const P6_COM: [f64; 3] = [0.05, 0.02, -0.03];
+
+fn v3(v: [f64; 3]) -> String {
+    format!("{} {} {}", v[0], v[1], v[2])
+}
+
+fn joint(name: &str, parent: &str, xyz: [f64; 3], rpy: [f64; 3], axis: &str) -> String {
+    let kind = if axis.is_empty() { "fixed" } else { "revolute" };
+    let axis = if axis.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "<axis xyz=\"{axis}\"/><limit lower=\"-3\" upper=\"3\" effort=\"10\" velocity=\"5\"/>"
+        )
+    };
+    format!(
+        "<joint name=\"{name}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"{name}\"/><origin xyz=\"{}\" rpy=\"{}\"/>{axis}</joint>\n",
+        v3(xyz),
+        v3(rpy)
+    )
+}
+
+fn link(name: &str, mass: f64, com: [f64; 3], i: [f64; 3]) -> String {
+    format!(
+        "<link name=\"{name}\"><inertial><origin xyz=\"{}\"/><mass value=\"{mass}\"/><inertia ixx=\"{}\" ixy=\"0.001\" ixz=\"0\" iyy=\"{}\" iyz=\"0\" izz=\"{}\"/></inertial></link>\n",
+        v3(com),
+        i[0],
+        i[1],
+        i[2]
+    )
+}
+
+fn arm() -> String {
+    link("a1", 0.5, [0.0, 0.01, 0.05], [0.01, 0.012, 0.008])
+        + &link("a2", 1.0, [0.15, 0.0, 0.01], [0.004, 0.02, 0.021])
+        + &joint("a1", "base", [0.0, 0.0, 0.1], [0.0; 3], "0 0 1")
+        + &joint("a2", "a1", [0.0, 0.0, 0.2], [0.0; 3], "0 1 0")
+}
+
+fn p6_link() -> String {
+    link("p6", P6_MASS, P6_COM, [0.003, 0.004, 0.005])
+}
+
+fn welded_mechanism() -> String {
+    let mut u = String::from("<robot name=\"weld\"><link name=\"base\"/>\n") + &arm();
+    let chain = [
+        ([0.6, 0.0, 0.0], "0 0 1"),
+        ([0.0, 0.0, 0.3], "0 1 0"),
+        ([0.0, 0.0, 0.35], "0 1 0"),
+        ([0.3, 0.0, 0.0], "1 0 0"),
+        ([0.0, 0.0, 0.0], "0 1 0"),
+        ([0.0, 0.0, 0.0], "0 0 1"),
+    ];
+    let mut parent = "base".to_owned();
+    for (k, (xyz, axis)) in chain.iter().enumerate() {
+        let name = format!("p{}", k + 1);
+        u += &if k == 5 {
+            p6_link()
+        } else {
+            format!("<link name=\"{name}\"/>\n")
+        };
+        u += &joint(&name, &parent, *xyz, [0.0; 3], axis);
+        parent = name;
+    }
+    u += &format!(
+        "<loop_joint name=\"weld\" type=\"fixed\"><link1 link=\"p6\" xyz=\"0 0 0\" rpy=\"0 0 0\"/><link2 link=\"a2\" xyz=\"{}\" rpy=\"{}\"/></loop_joint>\n",
+        v3(WELD_XYZ),
+        v3(WELD_RPY)
+    );
+    u += "<transmission name=\"t1\"><joint name=\"a1\"/></transmission><transmission name=\"t2\"><joint name=\"a2\"/></transmission>\n";
+    u + "</robot>\n"
+}
+
+fn welded_tree() -> String {
+    String::from("<robot name=\"welded\"><link name=\"base\"/>\n")
+        + &arm()
+        + &p6_link()
+        + &joint("p6", "a2", WELD_XYZ, WELD_RPY, "")
+        + "</robot>\n"
+}
+
+fn mat_mul(a: [[f64; 3]; 3], b: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+fn rot(axis: usize, t: f64) -> [[f64; 3]; 3] {
+    let (s, c) = t.sin_cos();
+    match axis {
+        0 => [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]],
+        1 => [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        _ => [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    }
+}
+
+#[test]
+fn a_fixed_loop_joint_gives_six_rows_and_the_welded_trees_dynamics() {
+    let m = generate(&welded_mechanism(), &Options::default()).expect("generates");
+    let tree = generate(&welded_tree(), &Options::default()).expect("the tree generates");
+    let c = m.closure.as_ref().expect("a closed chain");
+    let rows: Vec<&str> = c.rows.iter().map(|r| r.name.as_str()).collect();
+    assert_eq!(
+        rows,
+        ["weld.x", "weld.y", "weld.z", "weld.rx", "weld.ry", "weld.rz"],
+        "six rows kept ({:?} dropped)",
+        c.dropped
+    );
+    assert_eq!(m.dof(), 8);
+    let (ia1, ia2) = (
+        m.robot.dof_index("a1").unwrap(),
+        m.robot.dof_index("a2").unwrap(),
+    );
+    assert_eq!(c.active, vec![ia1, ia2]);
+    let mut rng = common::Rng(0x5eed_f1ed);
+    for k in 0..5 {
+        let (qa, dqa, ddqa) = (rng.vec(2, 0.3), rng.vec(2, 1.5), rng.vec(2, 2.0));
+        // static at the first state: sigma by hand below
+        let (dqa, ddqa) = if k == 0 {
+            (vec![0.0; 2], vec![0.0; 2])
+        } else {
+            (dqa, ddqa)
+        };
+        let place = |v: &[f64]| {
+            let mut x = vec![0.0; 8];
+            x[ia1] = v[0];
+            x[ia2] = v[1];
+            x
+        };
+        let s = State {
+            q: place(&qa),
+            dq: place(&dqa),
+            ddq: place(&ddqa),
+        };
+        let d = m
+            .eval_closed(&s)
+            .expect("the weld closes from the zero guess");
+        assert!(d.residual <= 1e-12, "state {k}: residual {:e}", d.residual);
+        let want = tree
+            .eval(
+                &State {
+                    q: qa.clone(),
+                    dq: dqa.clone(),
+                    ddq: ddqa.clone(),
+                },
+                None,
+                symdyn::Form::Graph,
+            )
+            .expect("the tree evaluates");
+        for (i, j) in [ia1, ia2].into_iter().enumerate() {
+            close(
+                &format!("state {k} P[{j}]"),
+                d.tau[j],
+                want.tau[i],
+                max_abs(&want.tau),
+                1e-9,
+            );
+        }
+        if k == 0 {
+            // Static: the weld holds p6 up. Position rows are p1 - p2, so sigma_xyz is the force on link1 (p6),
+            // F = -m g. Rotation rows are e_k . (w2 - w1) in the anchor-1 frame, so the moment on p6 about the
+            // anchor is -R1 sigma_r; it balances gravity's moment c x (m g): sigma_r = R1^T (c x m g) with
+            // c = R1 c_local, i.e. c_local x (m R1^T g). R1 = R_a2(q) R(rpy) at closure.
+            let g = [0.0, 0.0, -9.81];
+            let r1 = mat_mul(
+                mat_mul(rot(2, qa[0]), rot(1, qa[1])),
+                mat_mul(
+                    mat_mul(rot(2, WELD_RPY[2]), rot(1, WELD_RPY[1])),
+                    rot(0, WELD_RPY[0]),
+                ),
+            );
+            let gl: Vec<f64> = (0..3)
+                .map(|i| (0..3).map(|j| r1[j][i] * g[j]).sum())
                 .collect();
-            assert_eq!(p.len(), m.dof(), "{name} {t:?}: {out}");
-            let tau_a: Vec<f64> = st.tau_active.values().copied().collect();
-            for (j, want) in &st.tau_active {
-                let i = m.robot.dof_index(j).unwrap();
+            let c = P6_COM;
+            let mg = |i: usize| P6_MASS * gl[i];
+            let moment = [
+                c[1] * mg(2) - c[2] * mg(1),
+                c[2] * mg(0) - c[0] * mg(2),
+                c[0] * mg(1) - c[1] * mg(0),
+            ];
+            let want: Vec<f64> = g.iter().map(|x| -P6_MASS * x).chain(moment).collect();
+            for (r, w) in want.iter().enumerate() {
                 close(
-                    &format!("{name} {t:?} P[{j}]"),
-                    p[i],
-                    *want,
-                    max_abs(&tau_a),
+                    &format!("static sigma[{}]", rows[r]),
+                    d.sigma[r],
+                    *w,
+                    max_abs(&want),
                     1e-9,
                 );
-            }
-            for &i in &c.passive {
-                assert!(p[i].abs() == 0.0, "{name} {t:?}: passive P {}", p[i]);
             }
         }
     }

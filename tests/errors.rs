@@ -260,6 +260,49 @@ fn small_budget_stops_with_a_budget_error() {
     }
 }
 
+/// A star of `n` moving links, each on its own revolute joint from the base.
+fn star(n: usize) -> String {
+    let mut u = String::from("<robot name=\"star\"><link name=\"base\"/>\n");
+    for k in 0..n {
+        u += &format!(
+            "<link name=\"l{k}\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link><joint name=\"j{k}\" type=\"revolute\"><parent link=\"base\"/><child link=\"l{k}\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+        );
+    }
+    u + "</robot>\n"
+}
+
+/// The body limit of the URDF reader: 4096 moving bodies are read, 4097 are refused by an error that says the
+/// size and the limit.
+#[test]
+fn more_than_4096_bodies_is_too_large() {
+    let read = |n: usize| symdyn::robot::urdf::robot_from_urdf(&star(n), [0.0, 0.0, -9.81], true);
+    let r = read(4096).expect("4096 bodies are read");
+    assert_eq!(r.bodies.len(), 4096);
+    match read(4097) {
+        Err(
+            e @ Error::TooLarge {
+                size: 4097,
+                limit: 4096,
+            },
+        ) => {
+            let text = e.to_string();
+            assert!(
+                text.contains("4097") && text.contains("limit 4096"),
+                "{text}"
+            );
+        }
+        Err(e) => panic!("expected TooLarge, got {e}"),
+        Ok(_) => panic!("4097 bodies were read"),
+    }
+    match generate(&star(4097), &Options::default()) {
+        Err(Error::TooLarge {
+            size: 4097,
+            limit: 4096,
+        }) => {}
+        other => panic!("generate: expected TooLarge, got {:?}", other.err()),
+    }
+}
+
 #[test]
 fn huge_input_is_too_large() {
     let limit = 16usize << 20;
@@ -593,11 +636,19 @@ fn deep_nesting_is_refused_before_parsing() {
                 // the 65th level, on line 65
                 assert!(msg.contains("line 65:"), "{depth}: {msg}");
             }
-            other => panic!("{depth} levels: expected the nesting limit, got {:?}", other.err()),
+            other => panic!(
+                "{depth} levels: expected the nesting limit, got {:?}",
+                other.err()
+            ),
         }
         assert!(matches!(
             generate_graph(&text, &Options::default()),
-            Err(Error::XmlLimit { limit: "nesting", max: 64, line: 65, .. })
+            Err(Error::XmlLimit {
+                limit: "nesting",
+                max: 64,
+                line: 65,
+                ..
+            })
         ));
     }
     // 64 levels are read (and refused for what they say, not for their depth)
@@ -676,7 +727,8 @@ fn errors_quote_long_user_values_shortly() {
     assert_ne!(text, PLANAR);
     let msg = short_message("1 MB xyz", &text);
     assert!(
-        msg.contains(&format!("\"0.1 0.1 0.1 ")) && msg.contains(&format!("({} characters)", numbers.len())),
+        msg.contains(&format!("\"0.1 0.1 0.1 "))
+            && msg.contains(&format!("({} characters)", numbers.len())),
         "{msg}"
     );
     assert!(msg.contains("joint2") && msg.contains("xyz"), "{msg}");
@@ -697,10 +749,17 @@ fn errors_quote_long_user_values_shortly() {
     let msg = short_message("1 MB joint type", &text);
     assert!(msg.contains("joint1"), "{msg}");
     // a 1 MB number where one belongs
-    let text = PLANAR.replacen("value=\"1.2\"", &format!("value=\"{}\"", "9x".repeat(1 << 19)), 1);
+    let text = PLANAR.replacen(
+        "value=\"1.2\"",
+        &format!("value=\"{}\"", "9x".repeat(1 << 19)),
+        1,
+    );
     short_message("1 MB mass", &text);
     // short values are quoted whole
     let text = PLANAR.replacen("value=\"1.2\"", "value=\"abc\"", 1);
-    let msg = generate(&text, &Options::default()).err().expect("refused").to_string();
+    let msg = generate(&text, &Options::default())
+        .err()
+        .expect("refused")
+        .to_string();
     assert!(msg.contains("\"abc\"") && !msg.contains('…'), "{msg}");
 }

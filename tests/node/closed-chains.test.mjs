@@ -1,7 +1,7 @@
 // Closed chains through the npm package: Model.closure() lists the loops; eval completes a state from guesses
 // a few degrees off and returns the driven torques Pinocchio's constrained dynamics used (fixtures of
-// scripts/make_loop_fixtures.py), B and sigma; the `active` option overrides <transmission>; the closure
-// outputs export; Model.trace shows the planar 2R's sin^2 + cos^2 = 1 step.
+// scripts/make_loop_fixtures.py), B, and sigma equal to Pinocchio's multipliers; the `active` option overrides
+// <transmission>; the closure outputs export; Model.trace shows the planar 2R's sin^2 + cos^2 = 1 step.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -33,6 +33,12 @@ for (const name of ['fourbar', 'slider_crank', 'spatial', 'delta']) {
         for (const j of c.passive) assert.equal(r.tau[names.indexOf(j)], 0);
         assert.equal(r.B.length, names.length * c.rows.length);
         assert.equal(r.sigma.length, c.rows.length);
+        // sigma is Pinocchio's multiplier in world components, row by row (rows p1 - p2, P = tau_tree - J^T sigma)
+        const ls = Math.max(1, ...Object.values(st.lambda_pinocchio_world).map(Math.abs));
+        c.rows.forEach((row, k) => {
+          const want = st.lambda_pinocchio_world[row];
+          assert.ok(Math.abs(r.sigma[k] - want) <= 1e-9 * ls, `${row}: sigma ${r.sigma[k]} vs ${want}`);
+        });
       }
       const code = mod.exportModel(m, 'c', { outputs: ['Pc'] });
       assert.match(code, /_closed_inverse_dynamics\(/);
