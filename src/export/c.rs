@@ -161,6 +161,10 @@ pub fn source(model: &Model, funcs: &[Func]) -> String {
             continue;
         }
         s.push_str(&format!("\n{}\n{{\n", signature(model, &prefix, f)));
+        // an input the body never reads, marked used (clean under -Wextra)
+        for i in f.inputs.iter().filter(|i| !f.uses(**i)) {
+            s.push_str(&format!("    (void){};\n", i.name()));
+        }
         s.push_str(&trig_lines(&prefix, f));
         s.push_str(&SYNTAX.body_lines(f, "    ", "const double ", ";"));
         let r = f.output.result_name();

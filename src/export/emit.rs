@@ -117,6 +117,34 @@ pub struct Func {
     pub cols: usize,
 }
 
+impl Func {
+    /// Whether the body reads `input` (an angle, a statement or an entry refers to it). A function takes the
+    /// inputs of its output's kind; some of its bodies never read one (a regressor its `params`, a gravity
+    /// vector with no joint turning against gravity its `q`). The closed-chain inverse dynamics reads all.
+    pub fn uses(&self, input: Input) -> bool {
+        if self.output == Output::Pc {
+            return true;
+        }
+        let reads = |o: &Operand| {
+            matches!(
+                (input, o),
+                (Input::Q, Operand::Q(_))
+                    | (Input::Dq, Operand::Dq(_))
+                    | (Input::Ddq, Operand::Ddq(_))
+                    | (Input::Params, Operand::Param(_))
+            )
+        };
+        let stmt = |s: &Stmt| match s {
+            Stmt::Bin(_, a, b) => reads(a) || reads(b),
+            Stmt::Neg(a) => reads(a),
+        };
+        (input == Input::Q && self.angles.iter().any(|a| !a.terms.is_empty()))
+            || self.formed.iter().any(|l| stmt(&l.stmt))
+            || self.stmts.iter().any(stmt)
+            || self.entries.iter().any(reads)
+    }
+}
+
 /// (rows, columns) of an output's result for a model with n DOF and m constraint rows.
 pub fn shape(o: Output, n: usize, m: usize) -> (usize, usize) {
     match o {
