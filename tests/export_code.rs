@@ -7,7 +7,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use common::{nums, out_dir, run, strip_ts};
 use std::process::Command;
 use std::sync::OnceLock;
 use symdyn::export::{self, names, syntax, ExportOptions, Target};
@@ -105,6 +105,7 @@ fn cases() -> &'static [Case] {
         let (_, f10) = project_fixture!("robots/puma560.urdf", "puma560");
         let (_, f11) = reference!("iiwa");
         let (_, f12) = reference!("ur5");
+        let (u13, f13) = reference!("twodofs");
         vec![
             build("ur5", u1, f1, false),
             build("panda_arm", u2, f2, false),
@@ -119,33 +120,10 @@ fn cases() -> &'static [Case] {
             unreduced("puma560_reframed", reframed!("puma560"), f10),
             unreduced("iiwa_reframed", reframed!("iiwa"), f11),
             internal("ur5_reframed_internal", reframed!("ur5"), f12),
+            // its joint axes are vertical: the gravity vector is zero and reads no q
+            build("twodofs", u13, f13, false),
         ]
     })
-}
-
-fn out_dir(lang: &str, label: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("target/export-tests")
-        .join(lang)
-        .join(label);
-    std::fs::create_dir_all(&d).expect("create test dir");
-    d
-}
-
-fn run(cmd: &mut Command, what: &str) -> String {
-    let o = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("{what}: cannot run: {e}"));
-    assert!(
-        o.status.success(),
-        "{what} failed:\n{}\n{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-            .chars()
-            .take(4000)
-            .collect::<String>()
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
 fn code(m: &Model, t: Target) -> String {
@@ -186,21 +164,9 @@ fn check_printed(c: &Case, lang: &str, text: &str) {
     }
 }
 
-fn nums(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format!("{x:?}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 /// `[[..], [..]]`-style nested literal of the states' q, dq or ddq.
 fn table(c: &Case, pick: fn(&common::RefState) -> &Vec<f64>, open: &str, close: &str) -> String {
-    let rows: Vec<String> =
-        c.fx.states
-            .iter()
-            .map(|s| format!("{open}{}{close}", nums(pick(s))))
-            .collect();
-    format!("{open}{}{close}", rows.join(", "))
+    common::table(c.fx.states.iter().map(pick), open, close)
 }
 
 fn symbolic(c: &Case) -> bool {
@@ -368,14 +334,6 @@ fn rust_code_matches_fixtures() {
         let out = run(&mut Command::new(d.join("main")), "Rust driver");
         check_printed(c, "Rust", &out);
     }
-}
-
-/// TypeScript minus its type annotations (node 20 cannot run .ts): the annotations symdyn writes.
-fn strip_ts(ts: &str) -> String {
-    ts.replace(": ArrayLike<number>", "")
-        .replace("): number[][] {", ") {")
-        .replace("): number[] {", ") {")
-        .replace(": number =", " =")
 }
 
 fn js_driver(c: &Case, module: &str) -> String {

@@ -2,7 +2,9 @@
 //! `computeJointTorqueRegressor` after mapping Pinocchio's 10 parameters per joint to symdyn's (a permutation:
 //! both take the inertia about the joint-frame origin in the joint frame), Y theta = tau; the number of base
 //! parameters is the numerical rank Pinocchio's stacked regressor has (planar 2R: 6 with gravity in its plane,
-//! 4 with gravity along its axes), Y_b theta_b = Y theta; the exported C regressor computes the same.
+//! 4 with gravity along its axes), Y_b theta_b = Y theta. The exported regressor and base regressor, run in
+//! every language (gcc, rustc, node, python3 with and without numpy, octave-cli), give Pinocchio's Y entry by
+//! entry and its tau; a missing tool fails the test when SYMDYN_REQUIRE_TOOLS is set.
 #![cfg(not(target_family = "wasm"))]
 
 mod common;
@@ -10,10 +12,10 @@ mod common;
 use serde::Deserialize;
 use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};
-use symdyn::identify::identify;
+use symdyn::identify::{identify, Identification};
 use symdyn::model::{Frames, Grouping};
 use symdyn::reduce::Output;
-use symdyn::{generate, Options};
+use symdyn::{generate, Model, Options};
 
 #[derive(Deserialize, Clone)]
 struct Fx {
@@ -61,6 +63,22 @@ fn robots() -> Vec<(&'static str, &'static str, Fx)> {
     ]
 }
 
+/// symdyn's parameters of a body, in order: the inertia tensor's entries and the first moments about the
+/// body-frame origin in the body frame, then the mass.
+const SYMDYN_PARAMS: [&str; 10] = ["XX", "XY", "XZ", "YY", "YZ", "ZZ", "MX", "MY", "MZ", "M"];
+
+/// Pinocchio's index of symdyn's parameter k of a body, in Pinocchio's order per joint
+/// [m, mc_x, mc_y, mc_z, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]. Both take the inertia about the joint (body) frame's
+/// origin in that frame, so the map is a permutation without signs: XX -> Ixx (4), XY -> Ixy (5),
+/// XZ -> Ixz (7), YY -> Iyy (6), YZ -> Iyz (8), ZZ -> Izz (9), MX, MY, MZ -> mc (1, 2, 3), M -> m (0).
+const PINOCCHIO_INDEX: [usize; 10] = [4, 5, 7, 6, 8, 9, 1, 2, 3, 0];
+
+/// Pinocchio's regressor column of symdyn's parameter j: parameter j % 10 of body j / 10, whose joint is
+/// Pinocchio's joint j / 10 (serial chains, the same DOF order).
+fn pinocchio_column(j: usize) -> usize {
+    10 * (j / 10) + PINOCCHIO_INDEX[j % 10]
+}
+
 fn close(what: &str, a: f64, b: f64, scale: f64) {
     assert!(
         (a - b).abs() <= 1e-9 * scale.max(1.0),
@@ -80,6 +98,15 @@ fn regressor_equals_pinocchio_and_reproduces_tau() {
             "{name}: parameter names and order"
         );
         let np = id.params.len();
+        assert_eq!(np, 10 * m.dof(), "{name}: one body per DOF");
+        assert_eq!(
+            fx.symdyn_to_pinocchio_index, PINOCCHIO_INDEX,
+            "{name}: column map"
+        );
+        for (j, p) in id.params.iter().enumerate() {
+            let want = format!("{}{}", SYMDYN_PARAMS[j % 10], j / 10 + 1);
+            assert_eq!(*p, want, "{name}: parameter {j}");
+        }
         for (j, (a, b)) in id.values.iter().zip(&fx.theta_symdyn).enumerate() {
             close(&format!("{name} theta[{j}] from the URDF"), *a, *b, b.abs());
         }
@@ -96,8 +123,7 @@ fn regressor_equals_pinocchio_and_reproduces_tau() {
             let scale = st.y.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
             for i in 0..n {
                 for j in 0..np {
-                    // symdyn parameter j of body b is Pinocchio parameter map[j % 10] of joint b
-                    let pj = 10 * (j / 10) + fx.symdyn_to_pinocchio_index[j % 10];
+                    let pj = pinocchio_column(j);
                     close(
                         &format!("{name} state {k} Y[{i}][{}]", id.params[j]),
                         y[i * np + j],
@@ -155,81 +181,357 @@ fn planar_2r_base_parameters_with_gravity_in_and_normal_to_its_plane() {
     assert_eq!(id.rank, 4);
 }
 
-#[test]
-fn exported_c_regressor_computes_tau() {
-    let ok = Command::new("gcc")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    assert!(
-        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
-        "gcc missing"
-    );
-    if !ok {
-        return;
+/// A robot's exported regressor (Y and Yb), checked against its Pinocchio fixture.
+struct Exported {
+    label: &'static str,
+    model: Model,
+    id: Identification,
+    fx: Fx,
+}
+
+impl Exported {
+    /// The parameters the exported functions take last (a symbolic model's), else none.
+    fn params(&self) -> Option<&[f64]> {
+        (!self.model.param_values.is_empty()).then_some(&self.model.param_values[..])
     }
-    for (name, urdf, fx) in robots() {
-        let m = generate(urdf, &Options::default()).unwrap();
-        let id = identify(&m).unwrap();
-        let opts = ExportOptions {
+
+    fn code(&self, t: Target) -> String {
+        let o = ExportOptions {
             outputs: vec![Output::Y, Output::Yb],
         };
-        let d = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("target/export-tests/regressor")
-            .join(name);
-        std::fs::create_dir_all(&d).unwrap();
-        std::fs::write(
-            d.join(export::c::header_name(&m)),
-            export::export(&m, Target::CHeader, &opts).unwrap(),
-        )
-        .unwrap();
-        std::fs::write(d.join("y.c"), export::export(&m, Target::C, &opts).unwrap()).unwrap();
-        let p = names::prefix(&m.robot.name);
-        let (n, np, r) = (m.dof(), id.params.len(), id.rank);
-        let nums = |v: &[f64]| {
-            v.iter()
-                .map(|x| format!("{x:?}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let st = &fx.states[0];
-        let drv = format!(
-            "#include <stdio.h>\n#include \"{h}\"\nint main(void) {{\n  const double q[{n}] = {{{}}}, dq[{n}] = {{{}}}, ddq[{n}] = {{{}}};\n  const double th[{np}] = {{{}}}, tb[{r}] = {{{}}};\n  static double Y[{}], Yb[{}];\n  int i, j;\n  {p}_regressor(q, dq, ddq, Y);\n  {p}_base_regressor(q, dq, ddq, Yb);\n  for (i = 0; i < {n}; i++) {{\n    double t = 0, u = 0;\n    for (j = 0; j < {np}; j++) t += Y[i * {np} + j] * th[j];\n    for (j = 0; j < {r}; j++) u += Yb[i * {r} + j] * tb[j];\n    printf(\"%.17g %.17g\\n\", t, u);\n  }}\n  return 0;\n}}\n",
-            nums(&st.q), nums(&st.dq), nums(&st.ddq), nums(&id.values), nums(&id.base_values(&id.values)),
-            n * np, n * r, h = export::c::header_name(&m)
-        );
-        std::fs::write(d.join("main.c"), drv).unwrap();
-        let o = Command::new("gcc")
-            .current_dir(&d)
-            .args([
-                "-std=c99", "-Wall", "-Werror", "y.c", "main.c", "-o", "main", "-lm",
-            ])
-            .output()
-            .unwrap();
-        assert!(
-            o.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let out = Command::new(d.join("main")).output().unwrap();
-        for (i, line) in String::from_utf8_lossy(&out.stdout).lines().enumerate() {
-            let v: Vec<f64> = line
-                .split_whitespace()
-                .map(|x| x.parse().unwrap())
+        export::export(&self.model, t, &o).expect("export")
+    }
+
+    /// The fixture states' q, dq or ddq as a nested literal.
+    fn table(&self, pick: fn(&St) -> &Vec<f64>, open: &str, close: &str) -> String {
+        common::table(self.fx.states.iter().map(pick), open, close)
+    }
+}
+
+/// The fixture robots with numeric parameters, and PUMA 560 with symbolic ones (whose regressor takes params
+/// and never reads them).
+fn exported() -> Vec<Exported> {
+    let mut v: Vec<Exported> = robots()
+        .into_iter()
+        .map(|(label, urdf, fx)| {
+            let model = generate(urdf, &Options::default()).expect("generates");
+            let id = identify(&model).expect("identifies");
+            Exported {
+                label,
+                model,
+                id,
+                fx,
+            }
+        })
+        .collect();
+    let (_, urdf, fx) = robots().into_iter().nth(1).unwrap();
+    let model = generate(
+        urdf,
+        &Options {
+            symbolic: true,
+            ..Options::default()
+        },
+    )
+    .expect("generates");
+    let id = identify(&model).expect("identifies");
+    v.push(Exported {
+        label: "puma560_symbolic",
+        model,
+        id,
+        fx,
+    });
+    v
+}
+
+/// A driver's output: per fixture state a line `Y ...` (row-major, DOF x standard parameters) and a line
+/// `Yb ...` (row-major, DOF x base parameters). Every entry of Y equals Pinocchio's regressor (columns mapped);
+/// Y = Y_b G entry by entry (G: the base parameters' definitions, theta_b = G theta), and Y_b theta_b equals
+/// Pinocchio's tau.
+fn check_printed(e: &Exported, lang: &str, text: &str) {
+    let what = format!("{lang} {}", e.label);
+    let lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(
+        lines.len(),
+        2 * e.fx.states.len(),
+        "{what}: printed lines\n{text}"
+    );
+    let (n, np, r) = (e.model.dof(), e.id.params.len(), e.id.rank);
+    let tb = e.id.base_values(&e.id.values);
+    let gmax =
+        e.id.base
+            .iter()
+            .flat_map(|b| b.terms.iter().map(|t| t.1.abs()))
+            .fold(1.0f64, f64::max);
+    for (k, st) in e.fx.states.iter().enumerate() {
+        let row = |line: &str, label: &str, len: usize| -> Vec<f64> {
+            let mut it = line.split_whitespace();
+            assert_eq!(it.next(), Some(label), "{what} state {k}: line label");
+            let v: Vec<f64> = it
+                .map(|x| {
+                    x.parse()
+                        .unwrap_or_else(|_| panic!("{what}: not a number: {x}"))
+                })
                 .collect();
+            assert_eq!(v.len(), len, "{what} state {k}: entries of {label}");
+            v
+        };
+        let y = row(lines[2 * k], "Y", n * np);
+        let yb = row(lines[2 * k + 1], "Yb", n * r);
+        let scale = st.y.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+        let mut g = vec![vec![0.0; np]; r];
+        for (c, b) in e.id.base.iter().enumerate() {
+            for &(j, coef) in &b.terms {
+                g[c][j] = coef;
+            }
+        }
+        for i in 0..n {
+            for j in 0..np {
+                let want = st.y[i][pinocchio_column(j)];
+                let at = format!("{what} state {k} Y[{i}][{}]", e.id.params[j]);
+                close(&at, y[i * np + j], want, scale);
+                let ybg: f64 = (0..r).map(|c| yb[i * r + c] * g[c][j]).sum();
+                close(&format!("{at} from Y_b G"), ybg, want, scale * gmax);
+            }
+            let t: f64 = (0..r).map(|c| yb[i * r + c] * tb[c]).sum();
             close(
-                &format!("{name} C Y theta [{i}]"),
-                v[0],
-                st.tau[i],
-                st.tau[i].abs(),
-            );
-            close(
-                &format!("{name} C Y_b theta_b [{i}]"),
-                v[1],
+                &format!("{what} state {k} (Y_b theta_b)[{i}]"),
+                t,
                 st.tau[i],
                 st.tau[i].abs(),
             );
         }
+    }
+}
+
+#[test]
+fn exported_c_regressor_equals_pinocchio() {
+    if !common::have_tool("gcc") {
+        return;
+    }
+    for e in exported() {
+        let d = common::out_dir("regressor-c", e.label);
+        let m = &e.model;
+        let h = export::c::header_name(m);
+        std::fs::write(d.join(&h), e.code(Target::CHeader)).unwrap();
+        std::fs::write(d.join("regressor.c"), e.code(Target::C)).unwrap();
+        let p = names::prefix(&m.robot.name);
+        let (n, s) = (m.dof(), e.fx.states.len());
+        let (ny, nb) = (n * e.id.params.len(), n * e.id.rank);
+        let mut drv = format!("#include <stdio.h>\n#include \"{h}\"\n");
+        for (name, pick) in [
+            ("Q", (|x| &x.q) as fn(&St) -> &Vec<f64>),
+            ("DQ", |x| &x.dq),
+            ("DDQ", |x| &x.ddq),
+        ] {
+            drv += &format!(
+                "static const double {name}[{s}][{n}] = {};\n",
+                e.table(pick, "{", "}")
+            );
+        }
+        let pa = match e.params() {
+            Some(v) => {
+                drv += &format!(
+                    "static const double P[{}] = {{{}}};\n",
+                    v.len(),
+                    common::nums(v)
+                );
+                ", P"
+            }
+            None => "",
+        };
+        drv += &format!("static double Y[{ny}], Yb[{nb}];\n");
+        drv += "static void pr(const char *l, const double *v, int m)\n{\n    printf(\"%s\", l);\n    for (int i = 0; i < m; i++) printf(\" %.17g\", v[i]);\n    printf(\"\\n\");\n}\n";
+        drv += &format!(
+            "int main(void)\n{{\n    for (int k = 0; k < {s}; k++) {{\n        {p}_regressor(Q[k], DQ[k], DDQ[k]{pa}, Y);\n        {p}_base_regressor(Q[k], DQ[k], DDQ[k]{pa}, Yb);\n        pr(\"Y\", Y, {ny});\n        pr(\"Yb\", Yb, {nb});\n    }}\n    return 0;\n}}\n"
+        );
+        std::fs::write(d.join("main.c"), drv).unwrap();
+        common::run(
+            Command::new("gcc")
+                .current_dir(&d)
+                .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"])
+                .args(["regressor.c", "main.c", "-o", "main", "-lm"]),
+            &format!("gcc {}", e.label),
+        );
+        let out = common::run(&mut Command::new(d.join("main")), "C driver");
+        check_printed(&e, "C", &out);
+    }
+}
+
+#[test]
+fn exported_rust_regressor_equals_pinocchio() {
+    if !common::have_tool("rustc") {
+        return;
+    }
+    for e in exported() {
+        let d = common::out_dir("regressor-rust", e.label);
+        let (n, s) = (e.model.dof(), e.fx.states.len());
+        std::fs::write(d.join("regressor.rs"), e.code(Target::Rust)).unwrap();
+        let mut drv = String::from("mod regressor;\n");
+        for (name, pick) in [
+            ("Q", (|x| &x.q) as fn(&St) -> &Vec<f64>),
+            ("DQ", |x| &x.dq),
+            ("DDQ", |x| &x.ddq),
+        ] {
+            drv += &format!(
+                "const {name}: [[f64; {n}]; {s}] = {};\n",
+                e.table(pick, "[", "]")
+            );
+        }
+        let pa = match e.params() {
+            Some(v) => {
+                drv += &format!("const P: [f64; {}] = [{}];\n", v.len(), common::nums(v));
+                ", &P"
+            }
+            None => "",
+        };
+        drv += "fn pr(l: &str, v: &[f64]) {\n    print!(\"{l}\");\n    for x in v {\n        print!(\" {x:?}\");\n    }\n    println!();\n}\n";
+        drv += &format!(
+            "fn main() {{\n    for k in 0..{s} {{\n        pr(\"Y\", &regressor::regressor(&Q[k], &DQ[k], &DDQ[k]{pa}).concat());\n        pr(\"Yb\", &regressor::base_regressor(&Q[k], &DQ[k], &DDQ[k]{pa}).concat());\n    }}\n}}\n"
+        );
+        std::fs::write(d.join("main.rs"), drv).unwrap();
+        common::run(
+            Command::new("rustc")
+                .current_dir(&d)
+                .args(["--edition", "2021", "-C", "opt-level=0", "-D", "warnings"])
+                .args(["main.rs", "-o", "main"]),
+            &format!("rustc {}", e.label),
+        );
+        let out = common::run(&mut Command::new(d.join("main")), "Rust driver");
+        check_printed(&e, "Rust", &out);
+    }
+}
+
+#[test]
+fn exported_js_and_ts_regressor_equals_pinocchio() {
+    if !common::have_tool("node") {
+        return;
+    }
+    for e in exported() {
+        let d = common::out_dir("regressor-js", e.label);
+        std::fs::write(d.join("regressor.mjs"), e.code(Target::Js)).unwrap();
+        std::fs::write(
+            d.join("regressor_ts.mjs"),
+            common::strip_ts(&e.code(Target::Ts)),
+        )
+        .unwrap();
+        for (lang, module) in [("JS", "regressor.mjs"), ("TS", "regressor_ts.mjs")] {
+            let mut drv = format!("import * as d from './{module}';\n");
+            drv += &format!("const Q = {};\n", e.table(|x| &x.q, "[", "]"));
+            drv += &format!("const DQ = {};\n", e.table(|x| &x.dq, "[", "]"));
+            drv += &format!("const DDQ = {};\n", e.table(|x| &x.ddq, "[", "]"));
+            let pa = match e.params() {
+                Some(v) => {
+                    drv += &format!("const P = [{}];\n", common::nums(v));
+                    ", P"
+                }
+                None => "",
+            };
+            drv += "const pr = (l, v) => console.log([l, ...v.map(String)].join(' '));\n";
+            drv += &format!(
+                "for (let k = 0; k < Q.length; k++) {{\n  pr('Y', d.regressor(Q[k], DQ[k], DDQ[k]{pa}).flat());\n  pr('Yb', d.base_regressor(Q[k], DQ[k], DDQ[k]{pa}).flat());\n}}\n"
+            );
+            let file = format!("driver_{lang}.mjs");
+            std::fs::write(d.join(&file), drv).unwrap();
+            let out = common::run(
+                Command::new("node").current_dir(&d).arg(&file),
+                &format!("node {lang} {}", e.label),
+            );
+            check_printed(&e, lang, &out);
+        }
+    }
+}
+
+#[test]
+fn exported_python_and_numpy_regressor_equals_pinocchio() {
+    if !common::have_tool("python3") {
+        return;
+    }
+    let numpy_ok = common::have_numpy();
+    for e in exported() {
+        for (lang, target, numpy) in [
+            ("python", Target::Python, false),
+            ("numpy", Target::Numpy, true),
+        ] {
+            if numpy && !numpy_ok {
+                continue;
+            }
+            let d = common::out_dir(&format!("regressor-{lang}"), e.label);
+            std::fs::write(d.join("regressor.py"), e.code(target)).unwrap();
+            let mut drv =
+                String::from("import sys\nsys.path.insert(0, '.')\nimport regressor as d\n");
+            drv += &format!("Q = {}\n", e.table(|x| &x.q, "[", "]"));
+            drv += &format!("DQ = {}\n", e.table(|x| &x.dq, "[", "]"));
+            drv += &format!("DDQ = {}\n", e.table(|x| &x.ddq, "[", "]"));
+            let pa = match e.params() {
+                Some(v) => {
+                    drv += &format!("P = [{}]\n", common::nums(v));
+                    ", P"
+                }
+                None => "",
+            };
+            if numpy {
+                // the NumPy module returns arrays: the driver passes arrays too
+                drv +=
+                    "import numpy as np\nQ, DQ, DDQ = np.array(Q), np.array(DQ), np.array(DDQ)\n";
+                drv += "flat = lambda v: [float(x) for x in np.asarray(v).ravel()]\n";
+            } else {
+                drv += "flat = lambda v: [x for r in v for x in r]\n";
+            }
+            drv += "pr = lambda l, v: print(l, *[repr(float(x)) for x in flat(v)])\n";
+            drv += &format!(
+                "for k in range(len(Q)):\n    pr('Y', d.regressor(Q[k], DQ[k], DDQ[k]{pa}))\n    pr('Yb', d.base_regressor(Q[k], DQ[k], DDQ[k]{pa}))\n"
+            );
+            std::fs::write(d.join("driver.py"), drv).unwrap();
+            let out = common::run(
+                Command::new("python3").current_dir(&d).arg("driver.py"),
+                &format!("python3 {lang} {}", e.label),
+            );
+            check_printed(&e, lang, &out);
+        }
+    }
+}
+
+#[test]
+fn exported_matlab_regressor_runs_in_octave_and_equals_pinocchio() {
+    if !common::have_tool("octave-cli") {
+        return;
+    }
+    for e in exported() {
+        let d = common::out_dir("regressor-matlab", e.label);
+        let main = export::matlab::function_name(&e.model);
+        std::fs::write(d.join(format!("{main}.m")), e.code(Target::Matlab)).unwrap();
+        let mat = |pick: fn(&St) -> &Vec<f64>| {
+            let rows: Vec<String> = e.fx.states.iter().map(|s| common::nums(pick(s))).collect();
+            format!("[{}]", rows.join("; "))
+        };
+        let mut drv = String::from(
+            "1;\nfunction pr(l, v)\n  fprintf('%s', l);\n  fprintf(' %.17g', v);\n  fprintf('\\n');\nend\n",
+        );
+        drv += &format!("d = {main}();\n");
+        drv += &format!(
+            "Q = {};\nDQ = {};\nDDQ = {};\n",
+            mat(|x| &x.q),
+            mat(|x| &x.dq),
+            mat(|x| &x.ddq)
+        );
+        let pa = match e.params() {
+            Some(v) => {
+                drv += &format!("P = [{}]';\n", common::nums(v));
+                ", P"
+            }
+            None => "",
+        };
+        drv += &format!(
+            "for k = 1:size(Q, 1)\n  q = Q(k, :)'; dq = DQ(k, :)'; ddq = DDQ(k, :)';\n  Y = d.regressor(q, dq, ddq{pa}); pr('Y', reshape(Y.', 1, []));\n  Yb = d.base_regressor(q, dq, ddq{pa}); pr('Yb', reshape(Yb.', 1, []));\nend\n"
+        );
+        std::fs::write(d.join("driver.m"), drv).unwrap();
+        let out = common::run(
+            Command::new("octave-cli")
+                .current_dir(&d)
+                .args(["--no-gui", "--norc", "--quiet", "driver.m"]),
+            &format!("octave {}", e.label),
+        );
+        check_printed(&e, "MATLAB", &out);
     }
 }
 
@@ -503,7 +805,7 @@ fn regressor_entries_developed_and_reduced_equal_pinocchio() {
             }
             for i in 0..m.dof() {
                 for j in 0..np {
-                    let pj = 10 * (j / 10) + fx.symdyn_to_pinocchio_index[j % 10];
+                    let pj = pinocchio_column(j);
                     close(
                         &format!("{name} state {k} Y[{i}][{}]", id.params[j]),
                         got[i * np + j],

@@ -329,3 +329,57 @@ pub fn assert_latex_fits_page(name: &str, doc: &str) -> bool {
     assert!(widest <= 1.0, "{name}: a row runs {widest} pt off the page");
     true
 }
+
+/// A fresh directory for exported code and its driver: target/export-tests/<lang>/<label>/.
+#[cfg(not(target_family = "wasm"))]
+pub fn out_dir(lang: &str, label: &str) -> std::path::PathBuf {
+    let d = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("target/export-tests")
+        .join(lang)
+        .join(label);
+    std::fs::create_dir_all(&d).expect("create test dir");
+    d
+}
+
+/// Run a command; fail the test unless it exits with success. Returns its standard output.
+#[cfg(not(target_family = "wasm"))]
+pub fn run(cmd: &mut std::process::Command, what: &str) -> String {
+    let o = cmd
+        .output()
+        .unwrap_or_else(|e| panic!("{what}: cannot run: {e}"));
+    assert!(
+        o.status.success(),
+        "{what} failed:\n{}\n{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+            .chars()
+            .take(4000)
+            .collect::<String>()
+    );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Numbers as a comma-separated literal list, each exactly (shortest round-trip form).
+pub fn nums(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:?}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// TypeScript minus its type annotations (node 20 cannot run .ts): the annotations symdyn writes.
+pub fn strip_ts(ts: &str) -> String {
+    ts.replace(": ArrayLike<number>", "")
+        .replace("): number[][] {", ") {")
+        .replace("): number[] {", ") {")
+        .replace(": number =", " =")
+}
+
+/// A nested literal of rows (`[[..], [..]]`, `{{..}, {..}}`), each number exactly.
+pub fn table<'a>(rows: impl IntoIterator<Item = &'a Vec<f64>>, open: &str, close: &str) -> String {
+    let rows: Vec<String> = rows
+        .into_iter()
+        .map(|r| format!("{open}{}{close}", nums(r)))
+        .collect();
+    format!("{open}{}{close}", rows.join(", "))
+}

@@ -1,12 +1,15 @@
 // Closed chains through the npm package: Model.closure() lists the loops; eval completes a state from guesses
 // a few degrees off and returns the driven torques Pinocchio's constrained dynamics used (fixtures of
 // scripts/make_loop_fixtures.py), B and sigma; the `active` option overrides <transmission>; the closure
-// outputs export; Model.trace shows the planar 2R's sin^2 + cos^2 = 1 step.
+// outputs export; the exported regressor, run, gives Pinocchio's; Model.trace shows the planar 2R's
+// sin^2 + cos^2 = 1 step.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { ROOT, loadPackage, thrown } from './helpers.mjs';
+import { pathToFileURL } from 'node:url';
+import { ROOT, compareVec, loadPackage, thrown } from './helpers.mjs';
 
 const { mod } = await loadPackage();
 const read = (p) => readFileSync(path.join(ROOT, p), 'utf8');
@@ -66,7 +69,7 @@ test('Model.trace: the planar 2R H11 reduced by sin^2 + cos^2 = 1', () => {
   m.free();
 });
 
-test('identification through the package: base parameters and the regressor code', () => {
+test('identification through the package: base parameters and the regressor code', async () => {
   const fx = JSON.parse(read('tests/data/fixtures/regressor/puma560.json'));
   const m = mod.generate(read('robots/puma560.urdf'));
   const b = m.baseParameters();
@@ -74,9 +77,34 @@ test('identification through the package: base parameters and the regressor code
   assert.equal(b.base.length, b.rank);
   assert.ok(b.base.some((p) => p.text.startsWith('ZZ1R = ZZ1')), b.base.map((p) => p.text).join('\n'));
   const code = mod.exportModel(m, 'js', { outputs: ['Y', 'Yb'] });
-  assert.match(code, /export function regressor\(q, dq, ddq\)/);
-  assert.match(code, /export function base_regressor\(q, dq, ddq\)/);
   m.free();
+  // the exported module, run: every entry of Y is Pinocchio's (symdyn's parameter j of a body is Pinocchio's
+  // symdyn_to_pinocchio_index[j] of its joint), Y theta = tau, and Y_b has one column per base parameter
+  const dir = mkdtempSync(path.join(tmpdir(), 'symdyn-regressor-'));
+  try {
+    const file = path.join(dir, 'regressor.mjs');
+    writeFileSync(file, code);
+    const y = await import(pathToFileURL(file).href);
+    const n = fx.dof_names.length;
+    const np = fx.symdyn_param_names.length;
+    const col = (j) => 10 * Math.floor(j / 10) + fx.symdyn_to_pinocchio_index[j % 10];
+    for (const [k, st] of fx.states.entries()) {
+      const Y = y.regressor(st.q, st.dq, st.ddq);
+      const Yb = y.base_regressor(st.q, st.dq, st.ddq);
+      assert.equal(Y.length, n);
+      assert.equal(Yb.length, n);
+      for (let i = 0; i < n; i++) {
+        assert.equal(Y[i].length, np);
+        assert.equal(Yb[i].length, b.rank);
+        const want = Array.from({ length: np }, (_, j) => st.Y[i][col(j)]);
+        assert.equal(compareVec(Y[i], want, 1e-9, 1), null, `state ${k} Y row ${i}`);
+        const tau = Y[i].reduce((a, v, j) => a + v * fx.theta_symdyn[j], 0);
+        assert.equal(compareVec([tau], [st.tau[i]], 1e-9, 1), null, `state ${k} (Y theta)[${i}]`);
+      }
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 });
 
 test('snapAngles: 1.5708 taken as a right angle on request', () => {
