@@ -1,5 +1,5 @@
 //! Robots too large to develop whole: the Unitree G1 humanoid (29 DOF) and the TIAGo dual (101 DOF), both from
-//! example-robot-data. Their model is the recursion alone; it, its exported C (gcc -std=c99 -Wall -Werror) and
+//! example-robot-data. Their model is the recursion alone; it, its exported C (gcc -std=c99 -Wall -Wextra -Werror) and
 //! `symdyn eval` agree with Pinocchio at the reference states (reordered by joint name: Pinocchio orders a
 //! link's children by joint name, symdyn by declaration).
 #![cfg(not(target_family = "wasm"))]
@@ -128,7 +128,7 @@ fn c_code_agrees(label: &str, m: &Model, fx: &common::Fixture) {
     std::fs::write(d.join("main.c"), drv.replace("NN", &(n * n).to_string())).unwrap();
     let o = Command::new("gcc")
         .current_dir(&d)
-        .args(["-std=c99", "-Wall", "-Werror", "-O0"])
+        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O0"])
         .args(["dynamics.c", "main.c", "-o", "main", "-lm"])
         .output()
         .expect("gcc runs");
@@ -186,7 +186,8 @@ fn tiago_dual_c_code_compiles_and_matches_pinocchio() {
 
 #[test]
 fn development_is_per_expression_and_bounded() {
-    // the G1 develops its distal expressions; the waist's are over the budget; nothing else is affected
+    // the G1 develops its distal expressions and its waist's, far larger; a small budget leaves the waist's
+    // undeveloped and nothing else
     let (mut m, fx) = g1();
     m.develop_selection(
         &symdyn::Selection::Outputs(vec![Output::HG]),
@@ -206,8 +207,9 @@ fn development_is_per_expression_and_bounded() {
     // the waist joints carry both arms: far larger than the wrist
     let waist = m
         .expression("hG13")
-        .map(|e| e.developed.len())
-        .unwrap_or(usize::MAX);
+        .expect("the waist's gravity term is developed under the default budget")
+        .developed
+        .len();
     assert!(waist > 100 * distal.developed.len(), "hG13 {waist} addends");
     // a small budget leaves it undeveloped, with the reason, and the recursion still exports
     let mut small = generate(

@@ -273,7 +273,14 @@ fn exported_c_closed_chain_inverse_dynamics_matches_pinocchio() {
         std::fs::write(d.join("main.c"), drv).unwrap();
         let o = Command::new("gcc")
             .current_dir(&d)
-            .args(["-std=c99", "-Wall", "-Werror", "-pedantic", "-O0"])
+            .args([
+                "-std=c99",
+                "-Wall",
+                "-Wextra",
+                "-Werror",
+                "-pedantic",
+                "-O0",
+            ])
             .args(["dynamics.c", "main.c", "-o", "main", "-lm"])
             .output()
             .expect("gcc runs");

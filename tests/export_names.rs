@@ -1,5 +1,5 @@
 //! Hostile names: a robot whose robot, link and joint names hold quotes, `*/`, newlines, `<script>`, C keywords
-//! exports to every target; the C compiles with -Wall -Werror, Rust compiles, Python and JS parse, Octave
+//! exports to every target; the C compiles with -Wall -Wextra -Werror, Rust compiles, Python and JS parse, Octave
 //! loads the file; URDF text appears only inside comments, escaped.
 #![cfg(not(target_family = "wasm"))]
 
@@ -73,6 +73,7 @@ fn check_all(label: &str, urdf: &str) {
             Command::new("gcc").current_dir(&d).args([
                 "-std=c99",
                 "-Wall",
+                "-Wextra",
                 "-Werror",
                 "-pedantic",
                 "-c",

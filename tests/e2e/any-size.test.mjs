@@ -77,7 +77,7 @@ test('any size: summary and downloads at once, expressions on demand', { timeout
       return file;
     }
 
-    await t.test('upload g1.urdf: summary, 29 DOF and the downloads at once; the C compiles with -Wall -Werror', async () => {
+    await t.test('upload g1.urdf: summary, 29 DOF and the downloads at once; the C compiles with -Wall -Wextra -Werror', async () => {
       const r = await upload('g1', g1.robot_name_in_urdf);
       assert.ok(r.summaryWall < BOUND_MS, `G1 summary in ${r.summaryWall} ms`);
       const dofs = await page.locator('#dof-names .dof').allTextContents();
@@ -97,7 +97,7 @@ test('any size: summary and downloads at once, expressions on demand', { timeout
       assert.equal(path.basename(h), `${stem}_dynamics.h`);
       const src = readFileSync(c, 'utf8');
       assert.ok(src.includes(`#include "${stem}_dynamics.h"`), 'the .c includes the downloaded header');
-      execFileSync('gcc', ['-std=c99', '-Wall', '-Werror', '-c', c, '-o', path.join(dir, 'g1.o')], { cwd: dir, stdio: 'pipe' });
+      execFileSync('gcc', ['-std=c99', '-Wall', '-Wextra', '-Werror', '-c', c, '-o', path.join(dir, 'g1.o')], { cwd: dir, stdio: 'pipe' });
       // and it computes Pinocchio's tau (state 0 of the reference data)
       const proto = readFileSync(h, 'utf8').match(/void\s+(\w*inverse_dynamics)\s*\(/);
       assert.ok(proto, 'header declares inverse_dynamics');
@@ -114,7 +114,7 @@ int main(void) {
 }
 `);
       const exe = path.join(dir, 'driver');
-      execFileSync('gcc', ['-std=c99', '-Wall', '-Werror', '-o', exe, path.join(dir, 'driver.c'), path.join(dir, 'g1.o'), '-lm'], { cwd: dir, stdio: 'pipe' });
+      execFileSync('gcc', ['-std=c99', '-Wall', '-Wextra', '-Werror', '-o', exe, path.join(dir, 'driver.c'), path.join(dir, 'g1.o'), '-lm'], { cwd: dir, stdio: 'pipe' });
       const out = execFileSync(exe, { encoding: 'utf8' }).trim().split(/\s+/).map(Number);
       assert.equal(relClose(out, s.tau, 1e-9), null, 'G1 C tau vs Pinocchio');
       t.diagnostic(`G1: summary ${r.summaryWall} ms after the upload (page ${ms(r.summaryPage)}), downloads ready ${r.downloadsWall} ms; C compiles and matches Pinocchio`);

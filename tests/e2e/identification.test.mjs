@@ -83,7 +83,7 @@ int main(void) {
   return 0;
 }
 `);
-    execFileSync('gcc', ['-std=c99', '-Wall', '-Werror', '-pedantic', 'planar2r_regressor.c', 'main.c', '-o', 'main', '-lm'], { cwd: WORK });
+    execFileSync('gcc', ['-std=c99', '-Wall', '-Wextra', '-Werror', '-pedantic', 'planar2r_regressor.c', 'main.c', '-o', 'main', '-lm'], { cwd: WORK });
     const out = execFileSync(path.join(WORK, 'main'), { encoding: 'utf8' }).trim().split('\n');
     out.forEach((line, i) => {
       const [t, u] = line.split(' ').map(Number);

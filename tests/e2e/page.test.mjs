@@ -228,7 +228,7 @@ int main(void) {
 }
 `);
       const exe = path.join(cdir, 'driver');
-      execFileSync('gcc', ['-std=c99', '-O2', '-Wall', '-o', exe, path.join(cdir, 'driver.c'), saved.c, '-lm'], { cwd: cdir, stdio: 'pipe' });
+      execFileSync('gcc', ['-std=c99', '-O2', '-Wall', '-Wextra', '-Werror', '-o', exe, path.join(cdir, 'driver.c'), saved.c, '-lm'], { cwd: cdir, stdio: 'pipe' });
       const out = execFileSync(exe, { encoding: 'utf8' }).trim().split(/\s+/).map(Number);
       const d = relClose(out, s.tau, 1e-9);
       assert.equal(d, null, `C tau vs Pinocchio: ${d}\n got ${out}\n ref ${s.tau}`);

@@ -170,7 +170,7 @@ for (const robot of robots) {
       });
     }
 
-    test('exported JavaScript module computes the same tau (when it exports an inverse dynamics function)', async (t) => {
+    test('exported JavaScript module computes the same tau', async () => {
       const text = sym.exportModel(reduced, 'js');
       const dir = mkdtempSync(path.join(tmpdir(), 'symdyn-js-'));
       try {
@@ -182,17 +182,13 @@ for (const robot of robots) {
         } catch (e) {
           assert.fail(`exported js is not an importable ES module: ${e.message}`);
         }
-        const name = Object.keys(m).find((k) => /inverse_?dynamics/i.test(k) && typeof m[k] === 'function');
-        assert.ok(name, `an inverse dynamics function among exports ${Object.keys(m).join(', ')}`);
+        const name = 'inverse_dynamics';
+        assert.equal(typeof m[name], 'function', `${name} among exports ${Object.keys(m).join(', ')}`);
         const n = reduced.dofNames.length;
         const r = rng(99);
         const q = randomVec(r, n, -3, 3), dq = randomVec(r, n), ddq = randomVec(r, n);
-        let out = m[name](q, dq, ddq);
-        if (out == null || typeof out.length !== 'number') {
-          const tau = new Float64Array(n);
-          m[name](q, dq, ddq, tau);
-          out = tau;
-        }
+        const out = m[name](q, dq, ddq);
+        assert.ok(Array.isArray(out) && out.length === n, `${name} returns ${n} torques: ${out}`);
         const ref = Array.from(reduced.eval(q, dq, ddq).tau);
         assert.equal(compareVec(out, ref, 1e-9), null, `${name} tau`);
       } finally {
@@ -215,14 +211,12 @@ describe('symbolic parameters', () => {
     const q = randomVec(r, n, -3, 3), dq = randomVec(r, n), ddq = randomVec(r, n);
     assertSameValues(evalAll(red, q, dq, ddq, params), evalAll(m, q, dq, ddq, params), 'symbolic');
     for (const t of ['latex', 'c', 'python']) assert.ok(sym.exportModel(red, t).length > 0);
-    if (typeof red.parameterValues === 'function') {
-      // the symbolic model at the robot's own parameter values equals the numeric model
-      const values = Float64Array.from(red.parameterValues());
-      assert.equal(values.length, names.length);
-      const num = sym.generate(robots[0].urdf);
-      assertSameValues(evalAll(red, q, dq, ddq, values), evalAll(num, q, dq, ddq), 'symbolic at parameterValues() vs numeric');
-      num.free();
-    }
+    // the symbolic model at the robot's own parameter values equals the numeric model
+    const values = Float64Array.from(red.parameterValues());
+    assert.equal(values.length, names.length);
+    const num = sym.generate(robots[0].urdf);
+    assertSameValues(evalAll(red, q, dq, ddq, values), evalAll(num, q, dq, ddq), 'symbolic at parameterValues() vs numeric');
+    num.free();
     m.free();
     red.free();
   });
@@ -272,7 +266,8 @@ describe('errors', () => {
 describe('UR5 against Pinocchio', () => {
   const urdf = readData('tests/data/reference/urdf/ur5.urdf');
   const fixtureText = readData('tests/data/reference/fixtures/ur5.json');
-  test('dofNames and tau, M, g, C, n at the fixture states', { skip: !urdf || !fixtureText ? 'tests/data/reference/ ur5 files missing' : false }, () => {
+  test('dofNames and tau, M, g, C, n at the fixture states', () => {
+    assert.ok(urdf && fixtureText, 'tests/data/reference/ ur5 files present');
     const fx = JSON.parse(fixtureText);
     const m = sym.generate(urdf);
     assert.deepEqual(m.dofNames, fx.dof_names);
