@@ -160,6 +160,7 @@ fn graph_of(
         work_cap: None,
         deadline: None,
         frame_alternatives,
+        seconds: Vec::new(),
     })
 }
 

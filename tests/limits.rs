@@ -76,6 +76,46 @@ fn a_deadline_stops_development_of_a_big_robot_with_that_reason() {
 }
 
 #[test]
+fn a_deadline_is_looked_at_during_the_development() {
+    // a clock looked at only on entry would develop everything or nothing
+    let (urdf, fx) = reference!("panda_arm");
+    let g = generate(urdf, &deadline(300)).expect("generates");
+    let fx = fx.reordered(&g.dof_names());
+    let r = reduce(
+        &g,
+        &ReduceOptions {
+            develop: symdyn::develop::Selection::All,
+            ..ReduceOptions::default()
+        },
+    )
+    .expect("a deadline is an outcome, not an error");
+    assert!(!r.expressions.is_empty(), "the cheap ones are developed");
+    assert!(
+        r.undeveloped.iter().any(|u| u.reason == "deadline"),
+        "the rest is marked: {:?}",
+        r.undeveloped.iter().map(|u| u.reason).collect::<Vec<_>>()
+    );
+    // what was developed is Pinocchio's, and the graph stands in for the rest
+    for (k, st) in fx.states.iter().enumerate() {
+        let v = r.symbols.values(&st.q, &st.dq, &st.ddq, &[]);
+        for e in &r.expressions {
+            let (want, of) = match e.kind {
+                symdyn::ExprKind::HG => (st.g[e.index[0]], &st.g),
+                symdyn::ExprKind::H => (st.m[e.index[0]][e.index[1]], &st.m[e.index[0]]),
+                _ => continue,
+            };
+            let got = e.best().eval(&v);
+            assert!(
+                common::close(got, want, common::scale_of(of)),
+                "state {k} {}: {got} against Pinocchio's {want}",
+                e.name
+            );
+        }
+    }
+    matches_pinocchio("panda past its deadline", &r, &fx, Form::Graph);
+}
+
+#[test]
 fn a_deadline_cuts_the_identities_short_and_keeps_the_values() {
     let (urdf, fx) = project_fixture!("robots/puma560.urdf", "puma560");
     let developed = generate_developed(urdf, &Options::default()).expect("develops");

@@ -668,7 +668,8 @@ fn cmd_export(
     let model = match (target, develop) {
         (Target::Latex, None) => reduced(&model, Selection::Default)?,
         (_, Some(develop)) => reduced(&model, develop)?,
-        _ => model,
+        // prepared once for the code and its header
+        _ => crate::pipeline::prepared(&model)?.into_owned(),
     };
     let mut code = export(&model, target, &eo)?;
     let Some(path) = path else {

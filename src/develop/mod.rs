@@ -228,7 +228,8 @@ impl Model {
             .iter()
             .map(|&k| self.count(k))
             .sum::<usize>();
-        if everything && self.spent.work == 0 {
+        // under a deadline one by one, cheap first, so that the time runs out on the large ones only
+        if everything && self.spent.work == 0 && self.deadline.is_none() {
             match self.develop_shared(progress) {
                 Ok(()) if self.closure.is_none() => return Ok(()),
                 Ok(()) => {
@@ -270,9 +271,11 @@ impl Model {
     }
 
     /// Develop the expressions of `outputs` whose closed forms could compete with the recursion (what export
-    /// does by default): each under a budget of `COMPETITIVE_FACTOR` times the addends-equivalent of the
-    /// recursion's operation count (a developed sum that large stays more expensive after reduction), the
-    /// proximal ones first, giving up on an output at its first failure (its closed form cannot exist then).
+    /// does by default): all of an output's expressions together under a budget of `COMPETITIVE_FACTOR` times
+    /// the addends-equivalent of the recursion's operation count (a developed sum that large stays more
+    /// expensive after reduction), the proximal ones first. An output is given up at its first failure or as
+    /// soon as what it developed exceeds that budget (its closed form cannot win then), and what it developed
+    /// is dropped, so that no later phase works on it.
     pub fn develop_competitive(&mut self, outputs: &[Output], progress: Progress) -> Result<()> {
         self.timed(|m| m.develop_competitive_untimed(outputs, progress))
     }
@@ -283,6 +286,20 @@ impl Model {
         progress: Progress,
     ) -> Result<()> {
         let saved = self.options.max_addends;
+        let r = self.develop_competitive_outputs(outputs, progress);
+        self.options.max_addends = saved;
+        self.work_cap = None;
+        r
+    }
+
+    fn develop_competitive_outputs(
+        &mut self,
+        outputs: &[Output],
+        progress: Progress,
+    ) -> Result<()> {
+        let saved = self.options.max_addends;
+        // the rows of joints that move the most bodies are the largest: tried first, they fail fast
+        let moved = self.robot.moved_bodies();
         for &out in outputs {
             let Some(rec) = self
                 .outputs
@@ -292,39 +309,71 @@ impl Model {
             else {
                 continue;
             };
+            let start = crate::rules::limits::seconds();
             let budget = rec
                 .total()
                 .saturating_mul(COMPETITIVE_FACTOR)
                 .max(COMPETITIVE_MIN);
-            self.options.max_addends = saved.min(budget);
             self.work_cap = Some((budget as u64).saturating_mul(COMPETITIVE_WORK));
-            // the rows of joints that move the most bodies are the largest: tried first, they fail fast
-            let moved = self.robot.moved_bodies();
             let mut want = self.selected(&Selection::Outputs(vec![out]))?;
             want.sort_by_key(|(_, ix)| std::cmp::Reverse(moved[ix[0]]));
             let total = want.len();
+            let mut used = 0usize;
+            let mut fresh = Vec::new();
+            let mut given_up = false;
             for (done, (kind, index)) in want.into_iter().enumerate() {
                 let name = expr_name(kind, &index, self.dof());
                 if !progress(&name, done, total) {
-                    self.options.max_addends = saved;
-                    self.work_cap = None;
                     return Err(Error::Cancelled(name));
                 }
-                if self.developed_index(kind, &index).is_some() {
+                if let Some(i) = self.developed_index(kind, &index) {
+                    used += self.expressions[i].developed.len();
                     continue;
                 }
-                if let Err(e) = self.develop_one(kind, &index, &mut |_, _, _| true) {
-                    self.record(name, &e);
+                if used >= budget {
+                    self.record(
+                        name.clone(),
+                        &Error::Budget {
+                            expression: name,
+                            size: used,
+                            budget,
+                        },
+                    );
+                    given_up = true;
                     break;
                 }
-                if self.not_developed(&name).is_some() {
-                    break; // the model's bound
+                self.options.max_addends = saved.min(budget - used);
+                if let Err(e) = self.develop_one(kind, &index, &mut |_, _, _| true) {
+                    self.record(name, &e);
+                    given_up = true;
+                    break;
+                }
+                match self.developed_index(kind, &index) {
+                    Some(i) => {
+                        used += self.expressions[i].developed.len();
+                        fresh.push((kind, index));
+                    }
+                    None => {
+                        given_up = true; // the model's bound or the deadline
+                        break;
+                    }
                 }
             }
+            if given_up {
+                self.expressions
+                    .retain(|e| !fresh.iter().any(|(k, ix)| *k == e.kind && *ix == e.index));
+            }
+            self.add_seconds(out, crate::rules::limits::seconds() - start);
         }
-        self.options.max_addends = saved;
-        self.work_cap = None;
         Ok(())
+    }
+
+    /// Time spent on an output's closed form (reported by `stats`).
+    pub(crate) fn add_seconds(&mut self, out: Output, s: f64) {
+        match self.seconds.iter_mut().find(|(o, _)| *o == out) {
+            Some((_, t)) => *t += s,
+            None => self.seconds.push((out, s)),
+        }
     }
 
     /// Develop one expression by name (already developed: nothing to do), reporting node progress.

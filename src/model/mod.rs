@@ -191,6 +191,10 @@ pub struct Model {
     /// The robot in other body frames whose recursions compete output by output (`recursive::framed`).
     #[serde(skip)]
     pub(crate) frame_alternatives: Vec<Robot>,
+    /// Seconds spent per output on its closed form (developing its expressions competitively, their
+    /// identities, building and choosing its forms).
+    #[serde(skip)]
+    pub seconds: Vec<(crate::recursion::forms::Output, f64)>,
 }
 
 impl Model {

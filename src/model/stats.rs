@@ -32,6 +32,8 @@ pub struct OutputStats {
     pub mixed: Option<OpCounts>,
     /// The recursion is the model's in base parameters (`OutputCode::in_base_parameters`).
     pub in_base_parameters: bool,
+    /// Wall-clock seconds spent on its closed form (`Model::seconds`); the machine's, not a count.
+    pub seconds: f64,
 }
 
 /// One model expression: developed (with its counts before and after reduction) or not, and why.
@@ -138,6 +140,12 @@ impl Stats {
                     recursive: o.recursive,
                     mixed: o.mixed.as_ref().map(|m| m.0),
                     in_base_parameters: o.in_base_parameters,
+                    seconds: m
+                        .seconds
+                        .iter()
+                        .filter(|(out, _)| *out == o.output)
+                        .map(|(_, t)| t)
+                        .sum(),
                 })
                 .collect(),
             expressions: developed.chain(undeveloped).collect(),

@@ -11,6 +11,7 @@ pub mod shared;
 pub mod single_angles;
 
 use crate::develop::Progress;
+use crate::expr::analytic::ExprKind;
 use crate::expr::fxhash::FxHashMap;
 use crate::expr::{trig, Poly};
 use crate::graph::{Graph, NodeId};
@@ -78,6 +79,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         if !progress("trig", i, total) {
             return Err(Error::Cancelled(m.expressions[i].name.clone()));
         }
+        let start = crate::rules::limits::seconds();
         let (p, st) = if o.trig && !limits.past_deadline() {
             trig::eliminate(&m.expressions[i].developed, &mut m.symbols, &limits)
         } else if o.trig {
@@ -97,6 +99,14 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             });
         }
         m.expressions[i].reduced = Some(p);
+        let out = match m.expressions[i].kind {
+            ExprKind::P => Output::P,
+            ExprKind::H => Output::H,
+            ExprKind::C => Output::C,
+            ExprKind::HG => Output::HG,
+            ExprKind::B => Output::B,
+        };
+        m.add_seconds(out, crate::rules::limits::seconds() - start);
     }
     progress("trig", total, total);
     let after_trig = stats::flat_total(m.expressions.iter().map(|e| e.best()), &m.symbols);

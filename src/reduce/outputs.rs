@@ -123,6 +123,7 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
     let mut outputs = std::mem::take(&mut model.outputs);
     for code in &mut outputs {
         let out = code.output;
+        let start = crate::rules::limits::seconds();
         // back to the recursion first, so choosing again starts from both forms
         if let Some((g, nodes)) = code.recursion.take() {
             code.graph = g;
@@ -170,6 +171,7 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
         let Some((counts, cg, cn)) = best else {
             continue;
         };
+        let done = |m: &mut Model| m.add_seconds(out, crate::rules::limits::seconds() - start);
         code.closed = Some(counts);
         let mixed = super::mixed::mix(
             out,
@@ -191,6 +193,7 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
             code.recursion = Some((g, nodes));
             code.chosen = Choice::Closed;
         }
+        done(model);
     }
     model.outputs = outputs;
     Ok(())

@@ -92,7 +92,7 @@ pub const COMPETITIVE_FACTOR: usize = 16;
 /// The smallest such budget (addends).
 pub const COMPETITIVE_MIN: usize = 2000;
 /// Term products per addend of that budget (a competing form that needs more work is far from winning).
-pub const COMPETITIVE_WORK: u64 = 8;
+pub const COMPETITIVE_WORK: u64 = 4;
 
 /// Most steps a trace of the identities keeps (the elimination goes on; the trace says it was cut).
 pub const MAX_TRACE: usize = 20_000;
@@ -189,19 +189,28 @@ impl Deadline {
     }
 }
 
-/// Milliseconds on a monotonic clock. `std::time::Instant::now()` panics on wasm32-unknown-unknown, so there
+/// Seconds on a monotonic clock (for reporting time spent; differences only).
+pub fn seconds() -> f64 {
+    now_micros() as f64 * 1e-6
+}
+
+fn now_ms() -> u64 {
+    now_micros() / 1000
+}
+
+/// Microseconds on a monotonic clock. `std::time::Instant::now()` panics on wasm32-unknown-unknown, so there
 /// the clock is JavaScript's `Date.now()`.
 #[cfg(all(target_family = "wasm", target_os = "unknown"))]
-fn now_ms() -> u64 {
-    js_sys::Date::now() as u64
+fn now_micros() -> u64 {
+    (js_sys::Date::now() * 1000.0) as u64
 }
 
 #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
-fn now_ms() -> u64 {
+fn now_micros() -> u64 {
     use std::sync::OnceLock;
     use std::time::Instant;
     static START: OnceLock<Instant> = OnceLock::new();
-    START.get_or_init(Instant::now).elapsed().as_millis() as u64
+    START.get_or_init(Instant::now).elapsed().as_micros() as u64
 }
 
 /// Work spent and addends held so far by one model's developments (the shared part of the limits).

@@ -94,7 +94,7 @@ pub fn close(a: f64, b: f64, scale: f64) -> bool {
     (a - b).abs() <= 1e-9 * b.abs().max(scale * 1e-3) || (a - b).abs() <= 1e-10
 }
 
-fn scale_of(v: &[f64]) -> f64 {
+pub fn scale_of(v: &[f64]) -> f64 {
     v.iter().fold(0.0, |s: f64, x| s.max(x.abs()))
 }
 
