@@ -3,7 +3,8 @@
 //   scripts/build-wasm.sh          (builds pkg/)
 //   node examples/node.mjs [lines] (prints statistics and the first lines of the C code; default 40)
 //
-// In your own project, after `npm install symdyn` (or a path to pkg/), no init call is needed in Node:
+// In your own project (symdyn is not on the npm registry yet: `npm pack pkg/` in this repository, then
+// `npm install /path/to/symdyn-0.1.0.tgz`, or `npm install /path/to/symdyn/pkg`), no init call is needed in Node:
 //   import { generate, reduce, exportModel, bundledRobots } from 'symdyn';
 // (here the package is imported by path: pkg/symdyn.node.js is what `'symdyn'` resolves to in Node.)
 const { generate, reduce, exportModel, bundledRobots, version } = await import(new URL('../pkg/symdyn.node.js', import.meta.url));

@@ -48,3 +48,11 @@ export function initSync(input?: { module: SyncInitInput } | SyncInitInput): Ini
 export default function init(
     input?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>,
 ): Promise<InitOutput>;
+
+// `Model[Symbol.dispose]` with a lib that has no `Symbol.dispose` (before esnext.disposable); the same
+// declaration as the lib's and @types/node's, so they merge.
+declare global {
+    interface SymbolConstructor {
+        readonly dispose: unique symbol;
+    }
+}

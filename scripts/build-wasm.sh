@@ -51,7 +51,9 @@ if (entry.includes('function __wbg_get_imports')) {
 } else if (!existsSync(at('symdyn_glue.js'))) {
   die('pkg/symdyn.js is neither the wasm-bindgen glue nor accompanied by symdyn_glue.js: rebuild without SYMDYN_SKIP_WASM_PACK');
 }
-for (const f of ['symdyn.js', 'symdyn.node.js', 'README.md']) copyFileSync(path.join(npm, f), at(f));
+// symdyn_bg.wasm.d.ts: the URL a bundler's file loader gives `import wasmUrl from 'symdyn/symdyn_bg.wasm'`
+// (replacing wasm-bindgen's declarations of the raw exports, which nothing imports)
+for (const f of ['symdyn.js', 'symdyn.node.js', 'README.md', 'symdyn_bg.wasm.d.ts']) copyFileSync(path.join(npm, f), at(f));
 for (const f of ['LICENSE-MIT', 'LICENSE-APACHE']) if (existsSync(path.join(root, f))) copyFileSync(path.join(root, f), at(f));
 
 // 2. types: the package's init/initSync, a sentence on free()
@@ -63,8 +65,10 @@ if (!dts.includes(MARK)) {
   const FREE = '    free(): void;\n    [Symbol.dispose](): void;\n';
   if (!dts.includes(FREE)) die('pkg/symdyn.d.ts: Model.free() not where expected (wasm-bindgen output changed?)');
   dts = dts.slice(0, cut).replace(FREE,
-    '    /** Release the model\'s WebAssembly memory; a second call does nothing; any other use afterwards throws "model was freed". (Also `model[Symbol.dispose]()` where the runtime has it; not declared, so that the types need no esnext lib.) */\n' +
-    '    free(): void;\n');
+    '    /** Release the model\'s WebAssembly memory; a second call does nothing; any other use afterwards throws "model was freed". */\n' +
+    '    free(): void;\n' +
+    '    /** The same as `free()`, for `using m = generate(...)` (where the runtime has `Symbol.dispose`). */\n' +
+    '    [Symbol.dispose](): void;\n');
   dts = dts.replace('/* eslint-disable */\n', `/* eslint-disable */\n${MARK}\n`) + readFileSync(path.join(npm, 'symdyn.init.d.ts'), 'utf8');
   writeFileSync(at('symdyn.d.ts'), dts);
 }
@@ -81,7 +85,7 @@ pkg.browser = './symdyn.js';
 pkg.types = './symdyn.d.ts';
 pkg.exports = {
   '.': { types: './symdyn.d.ts', browser: './symdyn.js', node: './symdyn.node.js', default: './symdyn.js' },
-  './symdyn_bg.wasm': './symdyn_bg.wasm',
+  './symdyn_bg.wasm': { types: './symdyn_bg.wasm.d.ts', default: './symdyn_bg.wasm' },
   './symdyn.js': './symdyn.js',
   './package.json': './package.json',
 };
@@ -92,7 +96,8 @@ for (const f of ['symdyn.js', 'symdyn.node.js', 'symdyn_glue.js']) if (!pkg.file
 pkg.sideEffects = ['./symdyn.js', './symdyn.node.js', './symdyn_glue.js', './snippets/*'];
 pkg.description = 'Symbolic dynamic models of robots from URDF (Newton-Euler graph, fully developed and reduced expressions) and fast code in C, Rust, JS/TS, Python and MATLAB, in WebAssembly';
 pkg.keywords = ['robotics', 'urdf', 'dynamics', 'inverse-dynamics', 'symbolic', 'code-generation', 'newton-euler', 'webassembly', 'wasm'];
-pkg.engines = { node: '>=18' };
+// require('symdyn') needs require() of ES modules: Node 20.19 and 22.12 (`import` alone would run on older ones)
+pkg.engines = { node: '^20.19.0 || >=22.12.0' };
 pkg.license ??= 'MIT OR Apache-2.0';
 // no placeholder addresses in a published package (Cargo.toml's repository is one until the project has its own)
 if (/example\.invalid/.test(JSON.stringify(pkg.repository ?? ''))) delete pkg.repository;

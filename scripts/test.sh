@@ -15,7 +15,8 @@
 #                                            the stamp of the sources now and equals the fresh build; last, so
 #                                            that a stale pkg/ still lets every other test run; the fix it prints:
 #                                            bash scripts/refresh-pkg.sh --commit)
-# and prints the seconds each step took, a summary table and the total test counts.
+# and prints the seconds each step took, a summary table and the total test counts; with SYMDYN_REQUIRE_TOOLS=1
+# (CI) a skipped node test or an ignored cargo test fails the run.
 # Every cargo invocation is serialised with `flock /tmp/symdyn-cargo.lock` (other sessions
 # on this 2-core machine use the same lock). Step logs: target/test-logs/<step>.log.
 set -uo pipefail
@@ -40,25 +41,30 @@ locked() {
     flock "$LOCK" "$@"
 }
 
-# Test counts from cargo/wasm-bindgen-test ("test result: ok. N passed; M failed; K ignored")
-# and node's runner ("# pass N" / "ℹ pass N").
-TESTS_PASSED=0 TESTS_FAILED=0 TESTS_SKIPPED=0
+# Test counts from cargo/wasm-bindgen-test ("test result: ok. N passed; M failed; K ignored": #[ignore] and
+# ignored doc tests, none today) and node's runner ("# pass N" / "ℹ pass N", skipped, todo).
+TESTS_PASSED=0 TESTS_FAILED=0 TESTS_SKIPPED=0 TESTS_IGNORED=0
 count_tests() {
-    local log=$1 p f s
-    read -r p f s < <(awk '
+    local log=$1 p f s g
+    read -r p f s g < <(awk '
         /test result:/ {
             for (i = 1; i <= NF; i++) {
                 if ($(i) ~ /^passed;?$/)  p += $(i-1)
                 if ($(i) ~ /^failed;?$/)  f += $(i-1)
-                if ($(i) ~ /^ignored;?$/) s += $(i-1)
+                if ($(i) ~ /^ignored;?$/) g += $(i-1)
             }
         }
         /^(# |ℹ )pass [0-9]+$/    { p += $NF }
         /^(# |ℹ )fail [0-9]+$/    { f += $NF }
         /^(# |ℹ )skipped [0-9]+$/ { s += $NF }
-        END { printf "%d %d %d\n", p, f, s }' "$log")
-    TESTS_PASSED=$((TESTS_PASSED + p)); TESTS_FAILED=$((TESTS_FAILED + f)); TESTS_SKIPPED=$((TESTS_SKIPPED + s))
+        /^(# |ℹ )todo [0-9]+$/    { s += $NF }
+        END { printf "%d %d %d %d\n", p, f, s, g }' "$log")
+    TESTS_PASSED=$((TESTS_PASSED + p)); TESTS_FAILED=$((TESTS_FAILED + f))
+    TESTS_SKIPPED=$((TESTS_SKIPPED + s)); TESTS_IGNORED=$((TESTS_IGNORED + g))
 }
+
+# SYMDYN_REQUIRE_TOOLS set and not 0 (CI, .ci/run): nothing may be skipped.
+require_tools() { [ -n "${SYMDYN_REQUIRE_TOOLS:-}" ] && [ "${SYMDYN_REQUIRE_TOOLS}" != 0 ]; }
 
 summary() {
     echo
@@ -153,4 +159,10 @@ else
 fi
 
 summary
-echo "tests: ${TESTS_PASSED} passed, ${TESTS_FAILED} failed, ${TESTS_SKIPPED} skipped"
+echo "tests: ${TESTS_PASSED} passed, ${TESTS_FAILED} failed, ${TESTS_SKIPPED} skipped, ${TESTS_IGNORED} ignored (cargo)"
+# With SYMDYN_REQUIRE_TOOLS every test runs: a node skip or todo, or an #[ignore]d cargo test, fails the run
+# (the test files already fail on a missing tool; this catches a skip that does not ask skipUnless).
+if require_tools && [ $((TESTS_SKIPPED + TESTS_IGNORED)) -gt 0 ]; then
+    echo "test.sh: FAILED: SYMDYN_REQUIRE_TOOLS is set and ${TESTS_SKIPPED} node tests were skipped, ${TESTS_IGNORED} cargo tests ignored (see target/test-logs/)"
+    exit 1
+fi

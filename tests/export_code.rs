@@ -376,6 +376,7 @@ fn strip_ts(ts: &str) -> String {
         .replace("): number[][] {", ") {")
         .replace("): number[] {", ") {")
         .replace(": number =", " =")
+        .replace("]!", "]")
 }
 
 fn js_driver(c: &Case, module: &str) -> String {

@@ -13,6 +13,7 @@ pub const SYNTAX: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
+    after_index: "",
     num: syntax::num,
     sin: |a| format!("sin({a})"),
     cos: |a| format!("cos({a})"),

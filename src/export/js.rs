@@ -10,9 +10,16 @@ pub const SYNTAX: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
+    after_index: "",
     num: syntax::num,
     sin: |a| format!("Math.sin({a})"),
     cos: |a| format!("Math.cos({a})"),
+};
+
+/// TypeScript: the JavaScript syntax with every index checked (`q[0]!`), for `noUncheckedIndexedAccess`.
+pub const TS_SYNTAX: Syntax = Syntax {
+    after_index: "!",
+    ..SYNTAX
 };
 
 /// The closed-chain inverse dynamics (see `c::closed_id`), returning `{ P, sigma }`.
@@ -29,10 +36,23 @@ fn closed_id(model: &Model, args: &[String], typed: bool) -> String {
     s += &format!(
         "  const P = inverse_dynamics(q, dq, ddq{p});\n  const J{mat} = closure_jacobian(q{p});\n"
     );
+    if typed {
+        s += &closed_solve_ts(n, m);
+        return s;
+    }
     s += "  const A = PASSIVE.map((pi) => J.map((row) => row[pi]));\n  const b = PASSIVE.map((pi) => P[pi]);\n";
     s += &format!("  for (let k = 0; k < {m}; k++) {{\n    let piv = k;\n    for (let i = k + 1; i < {m}; i++) if (Math.abs(A[i][k]) > Math.abs(A[piv][k])) piv = i;\n    [A[k], A[piv]] = [A[piv], A[k]];\n    [b[k], b[piv]] = [b[piv], b[k]];\n    for (let i = k + 1; i < {m}; i++) {{\n      const f = A[i][k] / A[k][k];\n      for (let j = k; j < {m}; j++) A[i][j] -= f * A[k][j];\n      b[i] -= f * b[k];\n    }}\n  }}\n");
     s += &format!("  const sigma = new Array({m}).fill(0);\n  for (let k = {m} - 1; k >= 0; k--) {{\n    let t = b[k];\n    for (let j = k + 1; j < {m}; j++) t -= A[k][j] * sigma[j];\n    sigma[k] = t / A[k][k];\n  }}\n");
     s += &format!("  for (let i = 0; i < {n}; i++) for (let k = 0; k < {m}; k++) P[i] -= J[k][i] * sigma[k];\n  for (const pi of PASSIVE) P[pi] = 0;\n  return {{ P, sigma }};\n}}\n");
+    s
+}
+
+/// The TypeScript of the same elimination, every index checked.
+fn closed_solve_ts(n: usize, m: usize) -> String {
+    let mut s = String::from("  const A = PASSIVE.map((pi) => J.map((row) => row[pi]!));\n  const b = PASSIVE.map((pi) => P[pi]!);\n");
+    s += &format!("  for (let k = 0; k < {m}; k++) {{\n    let piv = k;\n    for (let i = k + 1; i < {m}; i++) if (Math.abs(A[i]![k]!) > Math.abs(A[piv]![k]!)) piv = i;\n    [A[k], A[piv]] = [A[piv]!, A[k]!];\n    [b[k], b[piv]] = [b[piv]!, b[k]!];\n    const Ak = A[k]!;\n    for (let i = k + 1; i < {m}; i++) {{\n      const Ai = A[i]!;\n      const f = Ai[k]! / Ak[k]!;\n      for (let j = k; j < {m}; j++) Ai[j]! -= f * Ak[j]!;\n      b[i]! -= f * b[k]!;\n    }}\n  }}\n");
+    s += &format!("  const sigma: number[] = new Array({m}).fill(0);\n  for (let k = {m} - 1; k >= 0; k--) {{\n    const Ak = A[k]!;\n    let t = b[k]!;\n    for (let j = k + 1; j < {m}; j++) t -= Ak[j]! * sigma[j]!;\n    sigma[k] = t / Ak[k]!;\n  }}\n");
+    s += &format!("  for (let i = 0; i < {n}; i++) for (let k = 0; k < {m}; k++) P[i]! -= J[k]![i]! * sigma[k]!;\n  for (const pi of PASSIVE) P[pi] = 0;\n  return {{ P, sigma }};\n}}\n");
     s
 }
 
@@ -76,8 +96,9 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
             f.output.function_name(),
             args.join(", ")
         ));
-        s.push_str(&SYNTAX.lines(f, "  ", "const ", ";"));
-        let e: Vec<String> = (0..f.entries.len()).map(|k| SYNTAX.entry(f, k)).collect();
+        let syntax = if typed { &TS_SYNTAX } else { &SYNTAX };
+        s.push_str(&syntax.lines(f, "  ", "const ", ";"));
+        let e: Vec<String> = (0..f.entries.len()).map(|k| syntax.entry(f, k)).collect();
         if f.output.is_matrix() {
             let rows: Vec<String> = e
                 .chunks(f.cols)

@@ -12,6 +12,7 @@ const SYNTAX: Syntax = Syntax {
     base: 1,
     open: '(',
     close: ')',
+    after_index: "",
     num: syntax::num,
     sin: |a| format!("sin({a})"),
     cos: |a| format!("cos({a})"),

@@ -11,6 +11,7 @@ pub const SYNTAX: Syntax = Syntax {
     base: 0,
     open: '[',
     close: ']',
+    after_index: "",
     num: syntax::num,
     sin: |a| format!("f64::sin({a})"),
     cos: |a| format!("f64::cos({a})"),

@@ -10,6 +10,8 @@ pub struct Syntax {
     pub base: usize,
     pub open: char,
     pub close: char,
+    /// Written after an index: TypeScript's `!`, so that the code checks under `noUncheckedIndexedAccess`.
+    pub after_index: &'static str,
     /// Number literal.
     pub num: fn(f64) -> String,
     /// `sin(x)` in this language, given the argument text.
@@ -19,7 +21,13 @@ pub struct Syntax {
 
 impl Syntax {
     pub fn index(&self, array: &str, i: usize) -> String {
-        format!("{array}{}{}{}", self.open, i + self.base, self.close)
+        format!(
+            "{array}{}{}{}{}",
+            self.open,
+            i + self.base,
+            self.close,
+            self.after_index
+        )
     }
 
     pub fn operand(&self, f: &Func, o: &Operand) -> String {

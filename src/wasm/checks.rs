@@ -58,6 +58,15 @@ pub(super) fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
         .map_err(|e| error(format!("internal: cannot convert a result: {e}")))
 }
 
+/// `to_js` with `None` as `null` (where the types declare `T | null`, not an optional key).
+pub(super) fn to_js_nulls<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
+    let s = serde_wasm_bindgen::Serializer::new()
+        .serialize_maps_as_objects(true)
+        .serialize_missing_as_null(true);
+    v.serialize(&s)
+        .map_err(|e| error(format!("internal: cannot convert a result: {e}")))
+}
+
 pub(super) fn number_text(n: f64) -> String {
     if n.is_nan() {
         "NaN".into()
@@ -293,8 +302,14 @@ pub(super) fn name_option<T>(
 ) -> Result<Option<T>, JsValue> {
     option(obj, key)?
         .map(|v| {
-            v.as_string().and_then(|name| parse(&name)).ok_or_else(|| {
-                type_error(format!(
+            let Some(name) = v.as_string() else {
+                return Err(type_error(format!(
+                    "{func}: options.{key} must be a string ({choices}), got {}",
+                    describe(&v)
+                )));
+            };
+            parse(&name).ok_or_else(|| {
+                range_error(format!(
                     "{func}: options.{key} must be {choices}, got {}",
                     describe(&v)
                 ))
@@ -303,9 +318,39 @@ pub(super) fn name_option<T>(
         .transpose()
 }
 
-/// Numbers from an array of numbers or a Float64Array / Float32Array, each finite.
+/// Whether a typed array or DataView is a Float64Array (of this realm, or of a subclass): its prototype chain,
+/// walked with `Reflect.getPrototypeOf`, which runs no code of the caller's on a view.
+fn is_float64_view(v: &JsValue) -> Result<bool, JsValue> {
+    let target: JsValue = Reflect::get_prototype_of(&Float64Array::new_with_length(0))?.into();
+    let mut p = v.clone();
+    for _ in 0..16 {
+        let next: JsValue = Reflect::get_prototype_of(&p)?.into();
+        if next.is_null() || next.is_undefined() {
+            return Ok(false);
+        }
+        if next == target {
+            return Ok(true);
+        }
+        p = next;
+    }
+    Ok(false)
+}
+
+/// Numbers from an array of numbers or a Float64Array, each finite. Other typed arrays are refused: a
+/// Float32Array has already lost the precision the model computes with.
 pub(super) fn numbers_arg(func: &str, param: &str, v: &JsValue) -> Result<Vec<f64>, JsValue> {
     let values: Vec<f64> = if ArrayBuffer::is_view(v) {
+        if !is_float64_view(v)? {
+            let what = describe(v);
+            let hint = if what == "a Float32Array" {
+                " (single precision: pass a Float64Array or an array)"
+            } else {
+                ""
+            };
+            return Err(type_error(format!(
+                "{func}: {param} must be a Float64Array or an array of numbers, got {what}{hint}"
+            )));
+        }
         js_f64_from(v)?.to_vec()
     } else if js_is_array(v)? {
         let a = js_array_from(v)?;

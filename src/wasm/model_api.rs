@@ -534,7 +534,7 @@ impl JsModel {
             links: &'a [crate::robot::TreeLink],
             joints: &'a [crate::robot::TreeJoint],
         }
-        to_js(&Tree {
+        to_js_nulls(&Tree {
             links: &self.inner.robot.links,
             joints: &self.inner.robot.joints,
         })

@@ -129,8 +129,8 @@ export interface Stats {
   /** Expressions whose identities a limit stopped short of their fixed point (still exact, less reduced): "rounds", "angles" (the angle table is full) or "deadline". */
   reductionLimited: { name: string; limit: "rounds" | "angles" | "deadline" }[];
 }
-/** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. */
-export interface EvalResult {
+/** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. A closed chain's also has every field of `ClosedEval` (a tree's has none of them). */
+export interface EvalResult extends Partial<ClosedEval> {
   /** The generalized forces P (inverse dynamics). */
   tau: Float64Array;
   /** The inertia matrix H, row-major n*n. */
@@ -142,7 +142,7 @@ export interface EvalResult {
   /** The Christoffel matrix C, row-major n*n. */
   C: Float64Array;
 }
-/** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult). */
+/** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult: `if (r.sigma)`). */
 export interface ClosedEval {
   /** Driven joints, in DOF order. */
   active: string[];
@@ -196,7 +196,7 @@ export interface GraphEquation { name: string; latex: string }
 export interface RobotTree {
   links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: number[]; xyz: number[]; rpy: number[] }[] }[];
   joints: { name: string; kind: "revolute" | "continuous" | "prismatic" | "fixed"; parent: string; child: string;
-            xyz: number[]; rpy: number[]; axis: number[]; dof: number | null }[];
+            xyz: number[]; rpy: number[]; axis: number[]; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null }[];
 }
 /** A robot shipped inside the module. */
 export interface BundledRobot { id: string; name: string; urdf: string }

@@ -9,7 +9,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LOAD_TIMEOUT, missingTools, relClose, ms, table } from './helpers.mjs';
+import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LOAD_TIMEOUT, missingTools, skipMissing, relClose, ms, table } from './helpers.mjs';
 
 const WORK = path.join(OUT, 'e2e-any-size');
 const URDF = (n) => path.join(ROOT, `tests/data/reference/urdf/${n}.urdf`);
@@ -25,7 +25,7 @@ const BOUND_MS = 10000; // generous: the machine is noisy; the targets (0.5 s, 1
 const missing = missingTools({ gcc: true });
 for (const n of ['g1', 'panda_arm']) if (!existsSync(URDF(n))) missing.push(`tests/data/reference/urdf/${n}.urdf`);
 
-test('any size: summary and downloads at once, expressions on demand', { timeout: 20 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async (t) => {
+test('any size: summary and downloads at once, expressions on demand', { timeout: 20 * 60 * 1000, skip: skipMissing(missing) }, async (t) => {
   const { chromium } = await import('playwright-core');
   mkdirSync(WORK, { recursive: true });
   const server = await startServer({ port: 0 });

@@ -12,7 +12,7 @@ import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, missingTools, relClose, ms, table } from './helpers.mjs';
+import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, missingTools, skipMissing, relClose, ms, table } from './helpers.mjs';
 
 const SHOTS = path.join(ROOT, 'target/page-screenshots');
 const WORK = path.join(OUT, 'e2e-classroom');
@@ -24,7 +24,6 @@ const G1 = path.join(ROOT, 'tests/data/reference/urdf/g1.urdf');
 const missing = missingTools({ vendor3d: true });
 if (!existsSync(CLI)) missing.push('target/release/symdyn (cargo build --release)');
 for (const f of [HOSTILE, PANDA, G1]) if (!existsSync(f)) missing.push(path.relative(ROOT, f));
-if (missing.length && process.env.SYMDYN_REQUIRE_TOOLS) throw new Error(`e2e test cannot run: missing ${missing.join(', ')}`);
 
 /** `symdyn eval ROBOT --state` at the page's state (the JSON the page used, in #live[data-state]). */
 function cliEval(robot, state, name, extra = []) {
@@ -33,7 +32,7 @@ function cliEval(robot, state, name, extra = []) {
   return JSON.parse(execFileSync(CLI, ['eval', robot, '--state', file, ...extra], { encoding: 'utf8', maxBuffer: 64 << 20 }));
 }
 
-test('classroom page: 3D view, live numbers, trace, readable output, phone layout', { timeout: 10 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async (t) => {
+test('classroom page: 3D view, live numbers, trace, readable output, phone layout', { timeout: 10 * 60 * 1000, skip: skipMissing(missing) }, async (t) => {
   const { chromium } = await import('playwright-core');
   mkdirSync(WORK, { recursive: true });
   mkdirSync(SHOTS, { recursive: true });

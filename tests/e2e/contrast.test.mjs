@@ -9,7 +9,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, step, table } from './helpers.mjs';
+import { ROOT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, skipMissing, step, table } from './helpers.mjs';
 import { auditPage, focusIndicator } from './wcag.mjs';
 
 const missing = missingTools({ vendor3d: true });
@@ -23,7 +23,7 @@ function report(t, label, r) {
   }
 }
 
-test('contrast (WCAG AA) and the keyboard path', { timeout: 8 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async (t) => {
+test('contrast (WCAG AA) and the keyboard path', { timeout: 8 * 60 * 1000, skip: skipMissing(missing) }, async (t) => {
   const { chromium } = await import('playwright-core');
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS_WEBGL });

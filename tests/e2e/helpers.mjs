@@ -25,10 +25,7 @@ function resolves(spec) {
   }
 }
 
-/**
- * What the page tests cannot run without. With SYMDYN_REQUIRE_TOOLS set (CI) a missing piece throws, so the
- * test file fails loudly instead of being skipped.
- */
+/** What the page tests cannot run without; a test's `skip: skipMissing(missing)` fails on it in CI. */
 export function missingTools({ gcc = false, vendor3d = false } = {}) {
   const missing = [];
   if (vendor3d && !existsSync(path.join(ROOT, 'www/vendor/three/build/three.module.js'))) missing.push('www/vendor/three (run scripts/build-wasm.sh or scripts/vendor-page.sh)');
@@ -38,7 +35,6 @@ export function missingTools({ gcc = false, vendor3d = false } = {}) {
   if (!existsSync(CHROMIUM)) missing.push(`chromium at ${CHROMIUM}`);
   if (!resolves('playwright-core')) missing.push('the npm package playwright-core (npm ci)');
   if (gcc && !hasGcc()) missing.push('gcc');
-  if (missing.length && process.env.SYMDYN_REQUIRE_TOOLS) throw new Error(`e2e test cannot run: missing ${missing.join(', ')}`);
   return missing;
 }
 
@@ -105,3 +101,19 @@ export async function step(page, what, fn) {
     throw e;
   }
 }
+
+/** SYMDYN_REQUIRE_TOOLS set (not to 0): CI, where nothing may be skipped. */
+export const REQUIRE_TOOLS = !['', '0'].includes(process.env.SYMDYN_REQUIRE_TOOLS ?? '');
+
+/**
+ * A test's `skip` option: `reason` (a string) when it cannot run, false when it can. With SYMDYN_REQUIRE_TOOLS
+ * set (CI) a reason throws instead, so the test fails rather than skip.
+ */
+export function skipUnless(reason) {
+  if (!reason) return false;
+  if (REQUIRE_TOOLS) throw new Error(`e2e test cannot run (SYMDYN_REQUIRE_TOOLS is set): ${reason}`);
+  return reason;
+}
+
+/** `skipUnless` of a list of what is missing. */
+export const skipMissing = (missing) => skipUnless(missing.length > 0 && `missing: ${missing.join(', ')}`);

@@ -11,7 +11,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, step } from './helpers.mjs';
+import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, skipMissing, step } from './helpers.mjs';
 
 const missing = missingTools({ gcc: true });
 const WORK = path.join(OUT, 'e2e-identification');
@@ -21,7 +21,7 @@ const HAND = ['ZZ1R = ZZ1 + 0.25 M2', 'MX1R = MX1 + 0.5 M2', 'MY1 = MY1', 'ZZ2 =
 // every wait is bounded (the page's load and first render by LOAD_TIMEOUT, each later step by STEP_TIMEOUT), and
 // the test's timeout is their sum and a minute for the browser and gcc: a hang fails in its step, with the page's
 // state, never by the test's timeout
-test('planar 2R: the base parameters listed, the regressor downloaded as C that computes tau', { timeout: 2 * LOAD_TIMEOUT + 3 * STEP_TIMEOUT + 60000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async () => {
+test('planar 2R: the base parameters listed, the regressor downloaded as C that computes tau', { timeout: 2 * LOAD_TIMEOUT + 3 * STEP_TIMEOUT + 60000, skip: skipMissing(missing) }, async () => {
   const { chromium } = await import('playwright-core');
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });

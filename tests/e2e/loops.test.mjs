@@ -12,17 +12,16 @@ import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, missingTools, relClose } from './helpers.mjs';
+import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, missingTools, skipMissing, relClose } from './helpers.mjs';
 
 const missing = missingTools();
 const CLI = path.join(ROOT, 'target/release/symdyn');
 const WORK = path.join(OUT, 'e2e-loops');
 const missing3d = missingTools({ vendor3d: true });
 if (!existsSync(CLI)) missing3d.push('target/release/symdyn (cargo build --release)');
-if (missing3d.length && process.env.SYMDYN_REQUIRE_TOOLS) throw new Error(`e2e test cannot run: missing ${missing3d.join(', ')}`);
 const LOOPS = (name) => path.join(ROOT, 'tests/data/loops', `${name}.urdf`);
 
-test('closed chain: the page lists the loops and B', { timeout: 5 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async () => {
+test('closed chain: the page lists the loops and B', { timeout: 5 * 60 * 1000, skip: skipMissing(missing) }, async () => {
   const { chromium } = await import('playwright-core');
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
@@ -62,7 +61,7 @@ function cliEval(urdf, state, name) {
   return JSON.parse(execFileSync(CLI, ['eval', urdf, '--state', file], { encoding: 'utf8', maxBuffer: 64 << 20 }));
 }
 
-test('closed chains in the classroom: the driven sliders move the passive joints through the completion', { timeout: 8 * 60 * 1000, skip: missing3d.length ? `missing: ${missing3d.join(', ')}` : false }, async (t) => {
+test('closed chains in the classroom: the driven sliders move the passive joints through the completion', { timeout: 8 * 60 * 1000, skip: skipMissing(missing3d) }, async (t) => {
   const { chromium } = await import('playwright-core');
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS_WEBGL });

@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startServer } from '../../scripts/serve.mjs';
-import { missingTools } from './helpers.mjs';
+import { missingTools, skipMissing, skipUnless } from './helpers.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const OUT = path.join(ROOT, 'test-output');
@@ -83,11 +83,11 @@ function hasGcc() {
   }
 }
 
-// CI sets SYMDYN_REQUIRE_TOOLS: there a missing piece (pkg, KaTeX, chromium, playwright-core) fails the test
-// instead of skipping it
+// CI sets SYMDYN_REQUIRE_TOOLS: there a missing piece (pkg, KaTeX, chromium, playwright-core, the UR5 files,
+// gcc) fails the test instead of skipping it (skipUnless)
 const missing = missingTools();
 
-test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ? `missing: ${missing.join(', ')}` : false }, async (t) => {
+test('static page end to end', { timeout: 20 * 60 * 1000, skip: skipMissing(missing) }, async (t) => {
   const { chromium } = await import('playwright-core');
   mkdirSync(WORK, { recursive: true });
   const server = await startServer({ port: 0 });
@@ -150,7 +150,7 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
     const ur5Name = fx?.robot_name_in_urdf ?? 'ur5';
     const haveUr5 = existsSync(UR5_URDF) && fx;
 
-    await t.test('upload ur5.urdf via the file input', { skip: !haveUr5 && 'tests/data/reference ur5 files missing' }, async () => {
+    await t.test('upload ur5.urdf via the file input', { skip: skipUnless(!haveUr5 && 'tests/data/reference ur5 files missing') }, async () => {
       const f0 = await finished();
       const t1 = Date.now();
       await page.setInputFiles('#file-input', UR5_URDF);
@@ -166,7 +166,7 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
       assert.ok((await page.locator('#expr-list details.expr').count()) > 20);
     });
 
-    await t.test('open an expression, filter', { skip: !haveUr5 && 'no ur5' }, async () => {
+    await t.test('open an expression, filter', { skip: skipUnless(!haveUr5 && 'tests/data/reference ur5 files missing') }, async () => {
       await page.fill('#filter', 'C2');
       // the filter applies after its 80 ms debounce, and a list still being filled in the background takes it
       // chunk by chunk: wait until the shown entries are the matching ones (a page that never filters times out)
@@ -190,7 +190,7 @@ test('static page end to end', { timeout: 20 * 60 * 1000, skip: missing.length ?
       await page.screenshot({ path: path.join(OUT, 'e2e-ur5.png') });
     });
 
-    await t.test('download the C code and check it against Pinocchio with gcc', { skip: (!haveUr5 && 'no ur5') || (!hasGcc() && 'no gcc') }, async () => {
+    await t.test('download the C code and check it against Pinocchio with gcc', { skip: skipUnless((!haveUr5 && 'tests/data/reference ur5 files missing') || (!hasGcc() && 'gcc not found')) }, async () => {
       const cdir = path.join(WORK, 'c');
       mkdirSync(cdir, { recursive: true });
       const saved = {};
@@ -289,12 +289,30 @@ int main(void) {
     await t.test('cancel keeps the page usable', async () => {
       const before = await robotName();
       const f0 = await finished();
-      await page.selectOption('#robot-select', 'puma560');
-      await page.locator('#cancel').click({ timeout: 5000 }).catch(() => {});
+      // choosing a robot and clicking Cancel in one task of the page: the load worker's reply cannot come in
+      // between, so the load is still running when the click lands
+      const seen = await page.evaluate(() => {
+        const select = document.getElementById('robot-select');
+        select.value = 'puma560';
+        select.dispatchEvent(new Event('change', { bubbles: true }));
+        const button = document.getElementById('cancel');
+        const busy = {
+          state: document.body.dataset.state,
+          progressShown: !document.getElementById('progress').hidden,
+          buttonVisible: button.checkVisibility({ checkOpacity: true, checkVisibilityCSS: true }),
+          buttonEnabled: !button.disabled,
+        };
+        button.click();
+        return { busy, afterClick: document.body.dataset.state, status: document.getElementById('status').textContent };
+      });
+      assert.deepEqual(seen.busy, { state: 'busy', progressShown: true, buttonVisible: true, buttonEnabled: true }, 'Cancel shown while loading');
+      assert.equal(seen.afterClick, 'ready', 'the click cancelled the load at once');
       await waitFinished(f0);
       assert.equal(await page.evaluate(() => document.body.dataset.state), 'ready');
-      const now = await robotName();
-      assert.ok(now === before || /puma/i.test(now), `after cancel: ${now}`);
+      assert.match(await page.locator('#status').textContent(), /^Cancelled\. Still showing /, 'the status says it was cancelled');
+      assert.equal(await page.locator('#progress').isHidden(), true, 'the progress bar is gone');
+      assert.equal(await robotName(), before, 'the robot shown before is still shown');
+      assert.equal(await page.locator('#robot-select').inputValue(), '', 'the menu is back to the shown (uploaded) robot');
       await page.screenshot({ path: path.join(OUT, 'e2e-final.png'), fullPage: false });
     });
 

@@ -316,6 +316,20 @@ describe('Model methods', () => {
     m.free();
   });
 
+  test('generate: a name option outside its set is a RangeError, not a string a TypeError', () => {
+    const cases = [
+      [{ frames: 'bogus' }, RangeError, /^generate: options\.frames must be "auto", "internal" or "urdf", got the string "bogus"/],
+      [{ frames: 1 }, TypeError, /^generate: options\.frames must be a string \("auto", "internal" or "urdf"\), got the number 1/],
+      [{ grouping: 'ranks' }, RangeError, /^generate: options\.grouping must be "rules" or "rank", got the string "ranks"/],
+      [{ grouping: null }, TypeError, /^generate: options\.grouping must be a string/],
+    ];
+    for (const [options, type, re] of cases) {
+      const e = thrown(() => sym.generate(PUMA, options));
+      assert.ok(e instanceof type, `${JSON.stringify(options)}: ${e}`);
+      assertPlain(e, re);
+    }
+  });
+
   test('string arguments from closed sets, and names of expressions, are checked', () => {
     const m = sym.generate(PUMA);
     const cases = [
@@ -346,6 +360,9 @@ describe('Model methods', () => {
       [() => m.eval(z, z, Float64Array.of(0, 0, 0, 0, 0, NaN)), RangeError, /^Model\.eval: ddq\[5\] must be a finite number, got NaN/],
       [() => m.eval(z, z, z, [1]), RangeError, /^Model\.eval: params has 1 entry; the model has 0 parameters/],
       [() => m.eval(), TypeError, /^Model\.eval: q must be/],
+      [() => m.eval(new Float32Array(6), z, z), TypeError, /^Model\.eval: q must be a Float64Array or an array of numbers, got a Float32Array \(single precision: pass a Float64Array or an array\)/],
+      [() => m.eval(z, new Int32Array(6), z), TypeError, /^Model\.eval: dq must be a Float64Array or an array of numbers, got an Int32Array$/],
+      [() => m.eval(z, z, z, new Float32Array(0)), TypeError, /^Model\.eval: params must be a Float64Array/],
     ];
     for (const [f, type, re] of cases) {
       const e = thrown(f);
@@ -353,7 +370,9 @@ describe('Model methods', () => {
       assertPlain(e, re);
     }
     assert.equal(m.eval([0, 0, 0, 0, 0, 0], z, z).tau.length, 6, 'plain arrays work');
-    assert.equal(m.eval(new Float32Array(6), z, z, null).tau.length, 6, 'Float32Array and null params work');
+    assert.equal(m.eval(z, z, z, null).tau.length, 6, 'null params work');
+    class F64 extends Float64Array {}
+    assert.equal(m.eval(new F64(6), z, z).tau.length, 6, 'a subclass of Float64Array works');
     m.free();
   });
 });

@@ -37,10 +37,10 @@ test('frames: the same torques in every choice, fewer operations in symdyn frame
   assert.ok(cost.auto <= cost.internal, `auto ${cost.auto} against internal ${cost.internal}`);
 });
 
-test('frames: a bad value is a TypeError naming the option', () => {
-  for (const bad of ['dh', 3, null]) {
+test('frames: an unknown name is a RangeError, a value not a string a TypeError, both naming the option', () => {
+  for (const [bad, type] of [['dh', RangeError], [3, TypeError], [null, TypeError]]) {
     const e = thrown(() => mod.generate(urdf, { frames: bad }));
-    assert.ok(e instanceof TypeError, `${bad}: ${e}`);
+    assert.ok(e instanceof type, `${bad}: ${e}`);
     assert.match(e.message, /options\.frames/);
   }
   assert.ok(thrown(() => mod.generate(urdf, { internalParameters: 'yes' })) instanceof TypeError);

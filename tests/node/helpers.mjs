@@ -91,3 +91,16 @@ export function readData(rel) {
   const p = path.join(ROOT, rel);
   return existsSync(p) ? readFileSync(p, 'utf8') : null;
 }
+
+/** SYMDYN_REQUIRE_TOOLS set (not to 0): CI, where nothing may be skipped. */
+export const REQUIRE_TOOLS = !['', '0'].includes(process.env.SYMDYN_REQUIRE_TOOLS ?? '');
+
+/**
+ * A test's `skip` option: `reason` (a string) when it cannot run, false when it can. With SYMDYN_REQUIRE_TOOLS
+ * set (CI) a reason throws instead, so the file fails rather than skip.
+ */
+export function skipUnless(reason) {
+  if (!reason) return false;
+  if (REQUIRE_TOOLS) throw new Error(`cannot run (SYMDYN_REQUIRE_TOOLS is set): ${reason}`);
+  return reason;
+}

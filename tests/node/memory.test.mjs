@@ -4,7 +4,7 @@
 // Run: scripts/build-wasm.sh && node --test tests/node/
 import { test, describe } from 'node:test';
 import assert from 'node:assert/strict';
-import { loadPackage, readData, memoryMiB, compareVec } from './helpers.mjs';
+import { loadPackage, readData, memoryMiB, compareVec, skipUnless } from './helpers.mjs';
 
 const { mod: sym, instance } = await loadPackage();
 const LIMIT_MIB = 512;
@@ -23,7 +23,7 @@ describe('wasm memory with big robots (default options)', () => {
   for (const [id, dof] of ROBOTS) {
     const urdf = readData(`tests/data/reference/urdf/${id}.urdf`);
     const fixture = readData(`tests/data/reference/fixtures/${id}.json`);
-    test(`${id} (${dof} DOF): generate, stats, expressions, exportModel c, eval under ${LIMIT_MIB} MiB`, { skip: !urdf && `tests/data/reference/urdf/${id}.urdf missing` }, () => {
+    test(`${id} (${dof} DOF): generate, stats, expressions, exportModel c, eval under ${LIMIT_MIB} MiB`, { skip: skipUnless((!urdf && `tests/data/reference/urdf/${id}.urdf missing`) || (!fixture && `tests/data/reference/fixtures/${id}.json missing`)) }, () => {
       const t0 = performance.now();
       const m = sym.generate(urdf);
       const tGen = performance.now() - t0;
@@ -44,27 +44,25 @@ describe('wasm memory with big robots (default options)', () => {
       assert.match(c, new RegExp(`void ${m.fileStem}_inverse_dynamics\\(`));
       assert.match(c, new RegExp(`void ${m.fileStem}_nonlinear_effects\\(`));
       checkMemory(`${id} exportModel c`);
-      if (fixture) {
-        // Pinocchio orders a link's children by joint name, symdyn by declaration: read the fixture by name
-        const fx = JSON.parse(fixture);
-        const at = m.dofNames.map((name) => fx.dof_names.indexOf(name));
-        assert.ok(at.every((i) => i >= 0), 'the same DOF names');
-        const vec = (v) => at.map((i) => v[i]);
-        const mat = (rows) => at.flatMap((i) => at.map((j) => rows[i][j]));
-        const s = fx.states[0];
-        const r = m.eval(vec(s.q), vec(s.dq), vec(s.ddq));
-        for (const k of ['tau', 'g', 'n']) assert.equal(compareVec(r[k], vec(s[k]), 1e-9), null, `${id} ${k} against Pinocchio`);
-        assert.equal(compareVec(r.M, mat(s.M), 1e-9), null, `${id} M against Pinocchio`);
-      }
+      // Pinocchio orders a link's children by joint name, symdyn by declaration: read the fixture by name
+      const fx = JSON.parse(fixture);
+      const at = m.dofNames.map((name) => fx.dof_names.indexOf(name));
+      assert.ok(at.every((i) => i >= 0), 'the same DOF names');
+      const vec = (v) => at.map((i) => v[i]);
+      const mat = (rows) => at.flatMap((i) => at.map((j) => rows[i][j]));
+      const s = fx.states[0];
+      const r = m.eval(vec(s.q), vec(s.dq), vec(s.ddq));
+      for (const k of ['tau', 'g', 'n']) assert.equal(compareVec(r[k], vec(s[k]), 1e-9), null, `${id} ${k} against Pinocchio`);
+      assert.equal(compareVec(r.M, mat(s.M), 1e-9), null, `${id} M against Pinocchio`);
       const mib = checkMemory(`${id} eval`);
       console.log(`${id}: generate ${tGen.toFixed(0)} ms, exportModel c ${tC.toFixed(0)} ms (${(c.length / 1e6).toFixed(1)} MB of C), wasm memory ${mib.toFixed(0)} MiB`);
       m.free();
     });
   }
 
-  test('over-budget reduce of the G1 (maxAddends 1000) completes with recorded statuses, not a crash', () => {
-    const urdf = readData('tests/data/reference/urdf/g1.urdf');
-    if (!urdf) return;
+  const g1 = readData('tests/data/reference/urdf/g1.urdf');
+  test('over-budget reduce of the G1 (maxAddends 1000) completes with recorded statuses, not a crash', { skip: skipUnless(!g1 && 'tests/data/reference/urdf/g1.urdf missing') }, () => {
+    const urdf = g1;
     const m = sym.generate(urdf, { maxAddends: 1000 });
     let reports = 0;
     const r = sym.reduce(m, {}, () => {

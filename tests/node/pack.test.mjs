@@ -1,8 +1,10 @@
 // Issue 10: the package as a user gets it. `npm pack` of pkg/, installed (offline) into a scratch ESM project:
 //   - Node: `import { generate } from 'symdyn'` with no init call; `await init()` and `initSync()` also work;
+//     `require('symdyn')` too;
 //   - TypeScript 5 `--strict` compiles typical usage (and rejects misuse) under moduleResolution nodenext and
 //     bundler;
-//   - an esbuild bundle (browser platform, `--loader:.wasm=file`) runs in headless Chromium.
+//   - the README's esbuild recipe (browser platform, `--loader:.wasm=file`) runs in headless Chromium, the page
+//     outside the bundle's folder.
 // Needs: scripts/build-wasm.sh done, `npm ci` (typescript, esbuild, playwright-core); Chromium for the last test.
 // Run: node --test tests/node/
 import { test, describe, before, after } from 'node:test';
@@ -11,7 +13,7 @@ import { mkdtempSync, writeFileSync, rmSync, existsSync, readFileSync, readdirSy
 import { tmpdir } from 'node:os';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
-import { ROOT, PKG, loadPackage, compareVec } from './helpers.mjs';
+import { ROOT, PKG, loadPackage, compareVec, skipUnless } from './helpers.mjs';
 
 const { mod: sym } = await loadPackage();
 const NPM = process.platform === 'win32' ? 'npm.cmd' : 'npm';
@@ -85,6 +87,20 @@ console.log(JSON.stringify({ same: a === b, memory: a.memory instanceof WebAssem
     assert.deepEqual({ ...res, bytes: res.bytes > 0 }, { same: true, memory: true, bytes: true, dofs: 6 });
   });
 
+  test("CommonJS: `require('symdyn')` works with no init call (the Node versions engines.node claims)", () => {
+    writeFileSync(path.join(dir, 'plain.cjs'), `const { generate, bundledRobots, version } = require('symdyn');
+const m = generate(bundledRobots()[0].urdf);
+console.log(JSON.stringify({ version: version(), dofs: m.dofNames.length }));
+m.free();
+`);
+    const res = JSON.parse(run(process.execPath, ['plain.cjs']).trim());
+    assert.deepEqual(res, { version: sym.version(), dofs: 6 });
+    const installed = JSON.parse(readFileSync(path.join(dir, 'node_modules', 'symdyn', 'package.json'), 'utf8'));
+    assert.equal(installed.engines.node, '^20.19.0 || >=22.12.0');
+    const [major, minor] = process.versions.node.split('.').map(Number);
+    assert.ok((major === 20 && minor >= 19) || (major === 22 && minor >= 12) || major > 22, `this Node (${process.version}) is one engines.node covers`);
+  });
+
   test('the browser entry is reachable as symdyn/symdyn.js and the wasm as symdyn/symdyn_bg.wasm', () => {
     writeFileSync(path.join(dir, 'resolve.mjs'), `console.log(JSON.stringify([import.meta.resolve('symdyn'), import.meta.resolve('symdyn/symdyn.js'), import.meta.resolve('symdyn/symdyn_bg.wasm')]));`);
     const [node, browser, wasm] = JSON.parse(run(process.execPath, ['resolve.mjs']).trim());
@@ -95,12 +111,14 @@ console.log(JSON.stringify({ same: a === b, memory: a.memory instanceof WebAssem
 });
 
 const USAGE_TS = `import init, { initSync, generate, reduce, exportModel, bundledRobots, version, Model } from 'symdyn';
+import wasmUrl from 'symdyn/symdyn_bg.wasm';
 import type { GenerateOptions, ReduceOptions, ExprInfo, Stats, EvalResult, Progress, Target, OutputName, RobotTree, InitOutput } from 'symdyn';
 
 declare const urdf: string;
 
 export async function usage(): Promise<string> {
-  const instance: InitOutput = await init();
+  const url: string = wasmUrl;
+  const instance: InitOutput = await init({ module_or_path: url });
   const bytes: number = instance.memory.buffer.byteLength + initSync().memory.buffer.byteLength;
   const m: Model = generate(urdf);
   const opts: GenerateOptions = { symbolic: true, maxAddends: 10000, gravity: [0, 0, -9.81], mimic: false };
@@ -167,7 +185,7 @@ describe('TypeScript 5 --strict', () => {
     'bundler, bare es2022': { module: 'esnext', moduleResolution: 'bundler', lib: ['es2022'], types: [] },
   };
   for (const [name, options] of Object.entries(configs)) {
-    test(`typical usage compiles and misuse is rejected (${name})`, { skip: !existsSync(path.join(BIN, 'tsc')) && 'typescript not installed (npm ci)' }, () => {
+    test(`typical usage compiles and misuse is rejected (${name})`, { skip: skipUnless(!existsSync(path.join(BIN, 'tsc')) && 'typescript not installed (npm ci)') }, () => {
       const sub = path.join(dir, `ts-${name.replace(/\W+/g, "-")}`);
       mkdirSync(sub, { recursive: true });
       writeFileSync(path.join(sub, 'usage.ts'), USAGE_TS);
@@ -181,14 +199,19 @@ describe('TypeScript 5 --strict', () => {
 });
 
 describe('esbuild bundle in Chromium', () => {
-  const skip = !existsSync(path.join(BIN, 'esbuild')) ? 'esbuild not installed (npm ci)' : !existsSync(CHROMIUM) ? `no Chromium at ${CHROMIUM}` : false;
-  test('a browser bundle (--loader:.wasm=file) loads the module and computes the same tau', { skip, timeout: 240000 }, async () => {
+  const skip = skipUnless(!existsSync(path.join(BIN, 'esbuild')) ? 'esbuild not installed (npm ci)' : !existsSync(CHROMIUM) && `no Chromium at ${CHROMIUM}`);
+  test("the README's esbuild recipe: a browser bundle (--loader:.wasm=file) in dist/, the page outside it, computes the same tau", { skip, timeout: 240000 }, async () => {
+    // the recipe as the package's README writes it
+    const readme = readFileSync(path.join(PKG, 'README.md'), 'utf8');
+    const recipe = readme.match(/```js\n\s*(import init, \{ generate \} from 'symdyn';\n\s*import wasmUrl from 'symdyn\/symdyn_bg\.wasm';[^`]*?)```/)?.[1];
+    assert.ok(recipe, 'README.md has the esbuild recipe');
+    const command = readme.match(/`(esbuild app\.js [^`]*)`/)?.[1];
+    assert.ok(command, 'README.md has the esbuild command');
     const web = path.join(dir, 'web');
     mkdirSync(web, { recursive: true });
-    writeFileSync(path.join(dir, 'app.js'), `import init, { generate, reduce, exportModel, bundledRobots } from 'symdyn';
-import wasmUrl from 'symdyn/symdyn_bg.wasm';
+    writeFileSync(path.join(dir, 'app.js'), `${recipe.replace(/^\s+/gm, '')}
+import { reduce, exportModel, bundledRobots } from 'symdyn';
 try {
-  await init({ module_or_path: new URL(wasmUrl, import.meta.url) });
   const m = generate(bundledRobots()[0].urdf);
   const r = reduce(m);
   let bad = '';
@@ -198,12 +221,15 @@ try {
   window.result = { error: String(e && e.stack || e) };
 }
 `);
-    run(path.join(BIN, 'esbuild'), ['app.js', '--bundle', '--format=esm', '--platform=browser', '--loader:.wasm=file', `--outdir=${web}`, '--log-level=warning']);
-    const emitted = readdirSync(web);
+    const args = command.split(/\s+/).slice(1).map((a) => (a === '--outdir=dist' ? `--outdir=${path.join(web, 'dist')}` : a));
+    assert.ok(args.includes('--loader:.wasm=file') && args.some((a) => a.startsWith('--outdir=')), `the command: ${command}`);
+    run(path.join(BIN, 'esbuild'), [...args, '--log-level=warning']);
+    const emitted = readdirSync(path.join(web, 'dist'));
     assert.ok(emitted.some((f) => f.endsWith('.wasm')), `esbuild emitted the wasm: ${emitted.join(', ')}`);
-    const bundle = readFileSync(path.join(web, 'app.js'), 'utf8');
+    const bundle = readFileSync(path.join(web, 'dist', 'app.js'), 'utf8');
     assert.doesNotMatch(bundle, /from\s*["']node:|require\(["']node:|symdyn\.node\.js/, 'the browser bundle imports nothing of Node');
-    writeFileSync(path.join(web, 'index.html'), '<!doctype html><meta charset="utf-8"><script type="module" src="./app.js"></script>');
+    // the page one folder above the bundle: the wasm URL is resolved against the bundle, not the page
+    writeFileSync(path.join(web, 'index.html'), '<!doctype html><meta charset="utf-8"><script type="module" src="./dist/app.js"></script>');
     const { startServer } = await import('../../scripts/serve.mjs');
     const server = await startServer({ port: 0, root: web });
     const { chromium } = await import('playwright-core');
@@ -212,11 +238,14 @@ try {
       const page = await browser.newPage();
       const errors = [];
       page.on('pageerror', (e) => errors.push(e.message));
+      const notFound = [];
+      page.on('response', (r) => { if (r.status() >= 400) notFound.push(`${r.status()} ${r.url()}`); });
       await page.goto(server.url);
       await page.waitForFunction(() => window.result, null, { timeout: 180000 });
       const res = await page.evaluate(() => window.result);
       assert.equal(res.error, undefined, res.error);
       assert.deepEqual(errors, []);
+      assert.deepEqual(notFound.filter((u) => !/favicon/.test(u)), [], 'every request found');
       assert.equal(res.dofs, 6);
       assert.ok(res.c > 1000);
       assert.match(res.bad, /^TypeError: generate: urdfText must be a string/);

@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { loadPackage, rng, randomVec, compareVec, flat, TARGETS, readData, PKG, ROOT } from './helpers.mjs';
+import { loadPackage, rng, randomVec, compareVec, flat, TARGETS, readData, PKG, ROOT, skipUnless } from './helpers.mjs';
 
 const { mod: sym, meta } = await loadPackage();
 const robots = sym.bundledRobots();
@@ -45,7 +45,9 @@ describe('package layout', () => {
     assert.ok(meta.keywords?.length > 0, 'keywords');
     assert.doesNotMatch(JSON.stringify(meta), /example\.invalid/, 'no placeholder addresses');
     const readme = readFileSync(path.join(PKG, 'README.md'), 'utf8');
-    assert.match(readme, /npm install symdyn/);
+    assert.doesNotMatch(readme, /npm install symdyn\b/, 'not on the registry: no `npm install symdyn`');
+    assert.match(readme, /npm pack pkg\//, 'README says how to install it today');
+    assert.match(readme, /new URL\(wasmUrl, import\.meta\.url\)/, 'the esbuild recipe resolves the URL against the bundle');
     assert.match(readme, /--loader:\.wasm=file/, 'README documents the esbuild loader');
     assert.doesNotMatch(readme, /cargo build/, 'the JS README, not the repository\'s');
   });
@@ -59,7 +61,7 @@ describe('package layout', () => {
 });
 
 describe('examples', () => {
-  test('examples/node.mjs runs and prints the C entry point', { skip: process.env.SYMDYN_PKG && 'SYMDYN_PKG set: the example imports pkg/' }, () => {
+  test('examples/node.mjs runs and prints the C entry point', { skip: skipUnless(process.env.SYMDYN_PKG && 'SYMDYN_PKG set: the example imports pkg/') }, () => {
     const out = execFileSync(process.execPath, [path.join(ROOT, 'examples', 'node.mjs'), '3'], { encoding: 'utf8', timeout: 120000, stdio: ['ignore', 'pipe', 'pipe'] });
     assert.match(out, /C entry point: void puma560_inverse_dynamics\(/);
   });
@@ -272,7 +274,7 @@ describe('errors', () => {
 describe('UR5 against Pinocchio', () => {
   const urdf = readData('tests/data/reference/urdf/ur5.urdf');
   const fixtureText = readData('tests/data/reference/fixtures/ur5.json');
-  test('dofNames and tau, M, g, C, n at the fixture states', { skip: !urdf || !fixtureText ? 'tests/data/reference/ ur5 files missing' : false }, () => {
+  test('dofNames and tau, M, g, C, n at the fixture states', { skip: skipUnless((!urdf || !fixtureText) && 'tests/data/reference/ ur5 files missing') }, () => {
     const fx = JSON.parse(fixtureText);
     const m = sym.generate(urdf);
     assert.deepEqual(m.dofNames, fx.dof_names);
