@@ -742,7 +742,11 @@ fn warnings_are_on_stderr_not_stdout() {
     let p = urdf_file("near-right-angle", &text);
     for cmd in ["generate", "stats", "export"] {
         let o = run(&[cmd, &p]);
-        assert!(o.status.success(), "{cmd}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.status.success(),
+            "{cmd}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         let out = String::from_utf8_lossy(&o.stdout);
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(
@@ -750,7 +754,10 @@ fn warnings_are_on_stderr_not_stdout() {
                 && err.contains("joint \"base_joint\" <origin> rpy[0]: 1.5708"),
             "{cmd}: stderr {err}"
         );
-        assert!(!out.contains("warning") && !out.contains("pi/2"), "{cmd}: stdout {out}");
+        assert!(
+            !out.contains("warning") && !out.contains("pi/2"),
+            "{cmd}: stdout {out}"
+        );
     }
     // generate's summary is the same as without the warning, up to the counts the unsnapped angle changes
     let o = run(&["generate", &p]);

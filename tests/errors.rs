@@ -593,11 +593,19 @@ fn deep_nesting_is_refused_before_parsing() {
                 // the 65th level, on line 65
                 assert!(msg.contains("line 65:"), "{depth}: {msg}");
             }
-            other => panic!("{depth} levels: expected the nesting limit, got {:?}", other.err()),
+            other => panic!(
+                "{depth} levels: expected the nesting limit, got {:?}",
+                other.err()
+            ),
         }
         assert!(matches!(
             generate_graph(&text, &Options::default()),
-            Err(Error::XmlLimit { limit: "nesting", max: 64, line: 65, .. })
+            Err(Error::XmlLimit {
+                limit: "nesting",
+                max: 64,
+                line: 65,
+                ..
+            })
         ));
     }
     // 64 levels are read (and refused for what they say, not for their depth)
@@ -676,7 +684,7 @@ fn errors_quote_long_user_values_shortly() {
     assert_ne!(text, PLANAR);
     let msg = short_message("1 MB xyz", &text);
     assert!(
-        msg.contains(&format!("\"0.1 0.1 0.1 ")) && msg.contains(&format!("({} characters)", numbers.len())),
+        msg.contains("\"0.1 0.1 0.1 ") && msg.contains(&format!("({} characters)", numbers.len())),
         "{msg}"
     );
     assert!(msg.contains("joint2") && msg.contains("xyz"), "{msg}");
@@ -697,10 +705,16 @@ fn errors_quote_long_user_values_shortly() {
     let msg = short_message("1 MB joint type", &text);
     assert!(msg.contains("joint1"), "{msg}");
     // a 1 MB number where one belongs
-    let text = PLANAR.replacen("value=\"1.2\"", &format!("value=\"{}\"", "9x".repeat(1 << 19)), 1);
+    let text = PLANAR.replacen(
+        "value=\"1.2\"",
+        &format!("value=\"{}\"", "9x".repeat(1 << 19)),
+        1,
+    );
     short_message("1 MB mass", &text);
     // short values are quoted whole
     let text = PLANAR.replacen("value=\"1.2\"", "value=\"abc\"", 1);
-    let msg = generate(&text, &Options::default()).err().expect("refused").to_string();
+    let msg = generate(&text, &Options::default())
+        .expect_err("refused")
+        .to_string();
     assert!(msg.contains("\"abc\"") && !msg.contains('…'), "{msg}");
 }

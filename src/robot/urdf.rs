@@ -196,11 +196,8 @@ fn check_xml_shape(text: &str) -> Result<()> {
         for (k, &c) in b[from..].iter().enumerate() {
             match c {
                 b'<' => return (from + k, false),
-                _ if quote != 0 => {
-                    if c == quote {
-                        quote = 0
-                    }
-                }
+                _ if quote != 0 && c == quote => quote = 0,
+                _ if quote != 0 => {}
                 b'"' | b'\'' => quote = c,
                 b'>' => return (from + k + 1, k > 0 && b[from + k - 1] == b'/'),
                 _ => {}
