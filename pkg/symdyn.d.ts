@@ -132,8 +132,8 @@ export interface Stats {
     /** Expressions whose identities a limit stopped short of their fixed point (still exact, less reduced): "rounds", "angles" (the angle table is full) or "deadline". */
     reductionLimited: { name: string; limit: "rounds" | "angles" | "deadline" }[];
 }
-/** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. */
-export interface EvalResult {
+/** The model's quantities at one state: tau = M ddq + n + g, n = C dq; matrices row-major n*n. A closed chain's also has every field of `ClosedEval` (a tree's has none of them). */
+export interface EvalResult extends Partial<ClosedEval> {
     /** The generalized forces P (inverse dynamics). */
     tau: Float64Array;
     /** The inertia matrix H, row-major n*n. */
@@ -145,7 +145,7 @@ export interface EvalResult {
     /** The Christoffel matrix C, row-major n*n. */
     C: Float64Array;
 }
-/** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult). */
+/** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult: `if (r.sigma)`). */
 export interface ClosedEval {
     /** Driven joints, in DOF order. */
     active: string[];
@@ -199,7 +199,7 @@ export interface GraphEquation { name: string; latex: string }
 export interface RobotTree {
     links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: number[]; xyz: number[]; rpy: number[] }[] }[];
     joints: { name: string; kind: "revolute" | "continuous" | "prismatic" | "fixed"; parent: string; child: string;
-    xyz: number[]; rpy: number[]; axis: number[]; dof: number | null }[];
+    xyz: number[]; rpy: number[]; axis: number[]; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null }[];
 }
 /** A robot shipped inside the module. */
 export interface BundledRobot { id: string; name: string; urdf: string }
@@ -213,8 +213,10 @@ export interface BundledRobot { id: string; name: string; urdf: string }
  */
 export class Model {
     private constructor();
-    /** Release the model's WebAssembly memory; a second call does nothing; any other use afterwards throws "model was freed". (Also `model[Symbol.dispose]()` where the runtime has it; not declared, so that the types need no esnext lib.) */
+    /** Release the model's WebAssembly memory; a second call does nothing; any other use afterwards throws "model was freed". */
     free(): void;
+    /** The same as `free()`, for `using m = generate(...)` (where the runtime has `Symbol.dispose`). */
+    [Symbol.dispose](): void;
     /**
      * The base inertial parameters (identification): their number is the numerical rank of the regressor,
      * each a combination of standard parameters with its URDF value. The code of the regressor and base
@@ -434,3 +436,11 @@ export function initSync(input?: { module: SyncInitInput } | SyncInitInput): Ini
 export default function init(
     input?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>,
 ): Promise<InitOutput>;
+
+// `Model[Symbol.dispose]` with a lib that has no `Symbol.dispose` (before esnext.disposable); the same
+// declaration as the lib's and @types/node's, so they merge.
+declare global {
+    interface SymbolConstructor {
+        readonly dispose: unique symbol;
+    }
+}
