@@ -373,6 +373,7 @@ pub fn strip_ts(ts: &str) -> String {
         .replace("): number[][] {", ") {")
         .replace("): number[] {", ") {")
         .replace(": number =", " =")
+        .replace("]!", "]")
 }
 
 /// A nested literal of rows (`[[..], [..]]`, `{{..}, {..}}`), each number exactly.
