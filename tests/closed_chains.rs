@@ -600,7 +600,14 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
                     std::fs::write(d.join("dynamics.c"), code(Target::C)).unwrap();
                     std::fs::write(d.join("main.c"), drv).unwrap();
                     run(Command::new(tool)
-                        .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O0"])
+                        .args([
+                            "-std=c99",
+                            "-Wall",
+                            "-Wextra",
+                            "-Werror",
+                            "-pedantic",
+                            "-O0",
+                        ])
                         .args(["dynamics.c", "main.c", "-o", "main", "-lm"]));
                     run(&mut Command::new(d.join("main")))
                 }
