@@ -1,6 +1,10 @@
 //! The calculating graph: a hash-consed DAG of scalar operations over basic quantities (egg's flat `RecExpr`
 //! shape: children are indices of earlier nodes). Building a node applies the customisation rules at once:
 //! no operation on a zero, no multiplication by +-1, constants folded, identical nodes shared.
+//!
+//! One file past the usual size, because everything that builds, copies, evaluates, develops or
+//! differentiates nodes must keep that invariant (hash-consed, children before parents), and only the
+//! builders here may create nodes.
 
 pub mod constant_sinking;
 pub mod horner;

@@ -7,6 +7,7 @@ pub mod inertia;
 pub mod loops;
 pub mod mat3;
 pub mod urdf;
+mod urdf_text;
 
 pub use inertia::Inertia10;
 use serde::Serialize;
