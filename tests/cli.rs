@@ -781,7 +781,9 @@ fn eval_of_a_closed_chain_matches_pinocchio() {
         )
         .expect("fixture parses");
         let urdf = root(&format!("tests/data/loops/{name}.urdf"));
-        for (k, st) in fx["states"].as_array().expect("states").iter().enumerate() {
+        let states = fx["states"].as_array().expect("states");
+        assert!(!states.is_empty(), "{name}: fixture states");
+        for (k, st) in states.iter().enumerate() {
             let ctx = format!("{name} state {k}");
             let state = json!({ "q": st["q_guess"], "dq": st["dq"], "ddq": st["ddq"] });
             let path = state_file(&format!("loops-{name}-{k}"), &state);

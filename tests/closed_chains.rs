@@ -455,7 +455,7 @@ fn venv_python() -> Option<String> {
                 .is_ok_and(|s| s.success())
         });
     assert!(
-        py.is_some() || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+        py.is_some() || !common::tools_required(),
         "the venv python of scripts/pyenv.sh with numpy is missing (SYMDYN_REQUIRE_TOOLS is set)"
     );
     if py.is_none() {

@@ -762,3 +762,23 @@ fn errors_quote_long_user_values_shortly() {
     let msg = e.to_string();
     assert!(msg.contains("\"abc\"") && !msg.contains('…'), "{msg}");
 }
+
+/// Non-ASCII whitespace before an attribute (a no-break space in text content or a quoted value) does not
+/// split a character when an error looks for the attribute's name: the error names the bad number.
+#[test]
+fn unicode_whitespace_before_an_attribute_is_no_panic() {
+    for space in ['\u{a0}', '\u{3000}', '\u{2003}'] {
+        let text = PLANAR
+            .replacen(
+                "<robot name=\"planar2r\">",
+                &format!("<robot name=\"planar2r\"><gazebo>a{space}b=\"c\"</gazebo>"),
+                1,
+            )
+            .replacen("value=\"1.2\"", "value=\"abc\"", 1);
+        assert_ne!(text, PLANAR);
+        let Err(e) = generate(&text, &Options::default()) else {
+            panic!("a mass \"abc\" accepted (space {space:?})")
+        };
+        assert!(e.to_string().contains("\"abc\""), "{e}");
+    }
+}

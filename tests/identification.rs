@@ -107,6 +107,8 @@ fn regressor_equals_pinocchio_and_reproduces_tau() {
             let want = format!("{}{}", SYMDYN_PARAMS[j % 10], j / 10 + 1);
             assert_eq!(*p, want, "{name}: parameter {j}");
         }
+        assert_eq!(id.values.len(), fx.theta_symdyn.len(), "{name}: parameters");
+        assert!(!fx.states.is_empty(), "{name}: fixture states");
         for (j, (a, b)) in id.values.iter().zip(&fx.theta_symdyn).enumerate() {
             close(&format!("{name} theta[{j}] from the URDF"), *a, *b, b.abs());
         }

@@ -1,7 +1,8 @@
 //! The limits of the rewriting loops (`Limits`): a deadline stops development and reduction with that reason
 //! recorded per expression (never an abort, never a wrong number), and the counted limits (identity rounds,
 //! angle table, phase-4 memo and Horner depth) cut the work short while every value stays Pinocchio's.
-//! No test here is timed: a deadline of 0 ms has passed at its first look at the clock.
+//! No test asserts a time. A deadline of 0 ms has passed at its first look at the clock; the one positive
+//! deadline is far below the Panda arm's full development (seconds) and far above its first expression's.
 #![cfg(not(target_family = "wasm"))]
 
 mod common;

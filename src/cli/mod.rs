@@ -162,7 +162,7 @@ fn cmd_generate(a: &ModelArgs, develop: Selection) -> Result<String> {
     Ok(out)
 }
 
-/// The model's warnings on stderr, as every command gives them (stdout holds only the command's output).
+/// The model's warnings on stderr, as generate, stats and export give them (stdout holds only the command's output).
 fn warn(model: &Model) {
     let mut warning = String::new();
     text::near_right_angles(model, &mut warning);

@@ -86,45 +86,16 @@ impl Model {
         self.timed(|m| m.develop_shared(&mut |_, _, _| true))
     }
 
-    /// Run `f` under this call's deadline: the clock starts here unless an enclosing call started it.
-    pub(crate) fn timed<T>(&mut self, f: impl FnOnce(&mut Model) -> T) -> T {
-        if self.deadline.is_some() {
-            return f(self);
-        }
-        self.deadline = self
-            .options
-            .deadline_ms
-            .map(crate::rules::limits::Deadline::after);
-        let r = f(self);
-        self.deadline = None;
-        r
-    }
-
-    /// The limits of this model's developments (from `Options::max_addends`).
-    pub fn limits(&self) -> Limits {
-        Limits {
-            deadline_ms: self.options.deadline_ms,
-            deadline: self.deadline,
-            ..Limits::from_budget(self.options.max_addends)
-        }
-    }
-
     /// The (kind, index) pairs a selection names; an unknown name is an error.
     pub fn selected(&self, sel: &Selection) -> Result<Vec<(ExprKind, Vec<usize>)>> {
         let n = self.dof();
         let rows = self.closure.as_ref().map_or(0, |c| c.rows.len());
         let of_kinds = |kinds: &[ExprKind]| -> Vec<(ExprKind, Vec<usize>)> {
-            [
-                ExprKind::P,
-                ExprKind::H,
-                ExprKind::C,
-                ExprKind::HG,
-                ExprKind::B,
-            ]
-            .into_iter()
-            .filter(|k| kinds.contains(k))
-            .flat_map(|k| keys(k, n, rows).into_iter().map(move |ix| (k, ix)))
-            .collect()
+            ExprKind::ALL
+                .into_iter()
+                .filter(|k| kinds.contains(k))
+                .flat_map(|k| keys(k, n, rows).into_iter().map(move |ix| (k, ix)))
+                .collect()
         };
         Ok(match sel {
             Selection::None => Vec::new(),

@@ -19,6 +19,15 @@ pub enum ExprKind {
 }
 
 impl ExprKind {
+    /// Every kind, in the model's order.
+    pub const ALL: [ExprKind; 5] = [
+        ExprKind::P,
+        ExprKind::H,
+        ExprKind::C,
+        ExprKind::HG,
+        ExprKind::B,
+    ];
+
     pub fn prefix(self) -> &'static str {
         match self {
             ExprKind::P => "P",

@@ -12,7 +12,7 @@ use crate::model::reduction::Reduction;
 use crate::recursion::forms::{Output, OutputCode};
 use crate::robot::Robot;
 use crate::rules::error::{Error, Result};
-use crate::rules::limits::Spent;
+use crate::rules::limits::{Limits, Spent};
 use serde::Serialize;
 
 /// Which expressions to develop.
@@ -213,15 +213,7 @@ impl Model {
 
     /// Whether every expression (the C tensor included) is developed.
     pub fn is_developed(&self) -> bool {
-        [
-            ExprKind::P,
-            ExprKind::H,
-            ExprKind::C,
-            ExprKind::HG,
-            ExprKind::B,
-        ]
-        .into_iter()
-        .all(|k| self.has_all(k))
+        ExprKind::ALL.into_iter().all(|k| self.has_all(k))
     }
 
     /// Number of expressions of a kind in this model (B: DOF times constraint rows).
@@ -235,6 +227,29 @@ impl Model {
     /// Whether every expression of a kind is developed.
     pub fn has_all(&self, kind: ExprKind) -> bool {
         self.expressions.iter().filter(|e| e.kind == kind).count() == self.count(kind)
+    }
+
+    /// Run `f` under this call's deadline: the clock starts here unless an enclosing call started it.
+    pub(crate) fn timed<T>(&mut self, f: impl FnOnce(&mut Model) -> T) -> T {
+        if self.deadline.is_some() {
+            return f(self);
+        }
+        self.deadline = self
+            .options
+            .deadline_ms
+            .map(crate::rules::limits::Deadline::after);
+        let r = f(self);
+        self.deadline = None;
+        r
+    }
+
+    /// The limits of this model's developments (from `Options::max_addends`).
+    pub fn limits(&self) -> Limits {
+        Limits {
+            deadline_ms: self.options.deadline_ms,
+            deadline: self.deadline,
+            ..Limits::from_budget(self.options.max_addends)
+        }
     }
 
     pub fn expression(&self, name: &str) -> Option<&Expression> {

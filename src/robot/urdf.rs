@@ -7,13 +7,8 @@ use super::{
 };
 use crate::robot::mat3::{mat_mul, mat_vec, rpy_matrix, transpose, IDENTITY};
 use crate::rules::error::{Error, Result};
+use crate::rules::limits::{MAX_BODIES, MAX_URDF_BYTES};
 use std::collections::HashMap;
-
-/// Largest URDF accepted (bytes): real robots are well under 1 MB; this keeps a hostile input from exhausting memory.
-pub const MAX_URDF_BYTES: usize = 16 << 20;
-
-/// Most moving joints accepted (DOF indices are 16-bit in the expression algebra).
-pub const MAX_BODIES: usize = 4096;
 
 fn check3(element: String, attribute: &'static str, v: &[f64; 3]) -> Result<Vec3> {
     if v.iter().all(|x| x.is_finite()) {

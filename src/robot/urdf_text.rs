@@ -70,7 +70,7 @@ fn bad_number_attribute(text: &str) -> Option<String> {
     let mut i = 0;
     while let Some(eq) = clean[i..].find("=\"").map(|e| e + i) {
         let start = clean[..eq]
-            .rfind(|c: char| c.is_whitespace() || c == '<')
+            .rfind(|c: char| c.is_ascii_whitespace() || c == '<')
             .map_or(0, |k| k + 1);
         let name = &clean[start..eq];
         let vstart = eq + 2;
@@ -220,7 +220,9 @@ pub(super) fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
             if let Some((line, el, pos)) = locate(text, &format!("=\"{bad}\"")) {
                 let clean = blank_comments(text);
                 let head = &clean[..pos];
-                let attr_start = head.rfind(|c: char| c.is_whitespace()).map_or(0, |i| i + 1);
+                let attr_start = head
+                    .rfind(|c: char| c.is_ascii_whitespace())
+                    .map_or(0, |i| i + 1);
                 let attr = &head[attr_start..];
                 let tag_start = head.rfind('<').map_or(0, |i| i + 1);
                 let tag = head[tag_start..].split_whitespace().next().unwrap_or("");

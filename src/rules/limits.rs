@@ -231,3 +231,9 @@ pub const MAX_XML_DEPTH: usize = 64;
 pub const MAX_XML_ELEMENTS: usize = 250_000;
 /// Most characters of one user value (a name, an attribute) an error message quotes; longer ones are cut.
 pub const MAX_QUOTED_CHARS: usize = 80;
+
+/// Largest URDF accepted (bytes): real robots are well under 1 MB; this keeps a hostile input from exhausting memory.
+pub const MAX_URDF_BYTES: usize = 16 << 20;
+
+/// Most moving joints accepted (DOF indices are 16-bit in the expression algebra).
+pub const MAX_BODIES: usize = 4096;

@@ -226,7 +226,7 @@ pub fn generate(
     }
     // A UTF-16 length over the byte limit is over it in UTF-8 too: refuse before copying it into wasm memory.
     let len = urdf_text.unchecked_ref::<JsString>().length() as usize;
-    let limit = crate::robot::urdf::MAX_URDF_BYTES;
+    let limit = crate::rules::limits::MAX_URDF_BYTES;
     if len > limit {
         return Err(range_error(format!(
             "{F}: urdfText has {len} characters, more than the {limit} bytes a URDF may have"

@@ -253,6 +253,11 @@ pub fn identity_pair_left(p: &symdyn::expr::Poly, s: &symdyn::expr::Symbols) -> 
     None
 }
 
+/// Whether every tool must be there (CI: `SYMDYN_REQUIRE_TOOLS` set and not `0`, as the Node helpers read it).
+pub fn tools_required() -> bool {
+    std::env::var("SYMDYN_REQUIRE_TOOLS").is_ok_and(|v| !v.is_empty() && v != "0")
+}
+
 /// Whether `tool --version` runs. A missing tool fails the test when SYMDYN_REQUIRE_TOOLS is set (CI) and is
 /// reported loudly otherwise.
 #[cfg(not(target_family = "wasm"))]
@@ -262,7 +267,7 @@ pub fn have_tool(tool: &str) -> bool {
         .output()
         .is_ok_and(|o| o.status.success());
     assert!(
-        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+        ok || !tools_required(),
         "`{tool}` not found (SYMDYN_REQUIRE_TOOLS is set)"
     );
     if !ok {
@@ -283,7 +288,7 @@ pub fn have_numpy() -> bool {
         .status()
         .is_ok_and(|s| s.success());
     assert!(
-        ok || std::env::var_os("SYMDYN_REQUIRE_TOOLS").is_none(),
+        ok || !tools_required(),
         "numpy is not importable by python3 (SYMDYN_REQUIRE_TOOLS is set)"
     );
     if !ok {

@@ -23,6 +23,7 @@ for (const name of ['fourbar', 'slider_crank', 'spatial', 'delta']) {
       assert.deepEqual([...c.active].sort(), [...fx.active].sort());
       assert.deepEqual(c.rows, fx.constraint_rows);
       const names = m.dofNames;
+      assert.ok(fx.states.length >= 1, `${name}: fixture states`);
       for (const st of fx.states) {
         const v = (o) => Float64Array.from(names, (j) => o[j] ?? 0);
         const r = m.eval(v(st.q_guess), v(st.dq), v(st.ddq));
@@ -94,6 +95,7 @@ test('identification through the package: base parameters and the regressor code
     const n = fx.dof_names.length;
     const np = fx.symdyn_param_names.length;
     const col = (j) => 10 * Math.floor(j / 10) + fx.symdyn_to_pinocchio_index[j % 10];
+    assert.ok(fx.states.length >= 1, 'puma560: fixture states');
     for (const [k, st] of fx.states.entries()) {
       const Y = y.regressor(st.q, st.dq, st.ddq);
       const Yb = y.base_regressor(st.q, st.dq, st.ddq);
