@@ -237,12 +237,7 @@ fn b_expressions_are_minus_j_transpose_developed_and_reduced() {
     }
 }
 
-fn nums(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format!("{x:?}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
+use common::nums;
 
 const FOURBAR: &str = include_str!(concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -599,16 +594,13 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
                         .unwrap();
                     std::fs::write(d.join("dynamics.c"), code(Target::C)).unwrap();
                     std::fs::write(d.join("main.c"), drv).unwrap();
-                    run(Command::new(tool)
-                        .args([
-                            "-std=c99",
-                            "-Wall",
-                            "-Wextra",
-                            "-Werror",
-                            "-pedantic",
-                            "-O0",
-                        ])
-                        .args(["dynamics.c", "main.c", "-o", "main", "-lm"]));
+                    run(Command::new(tool).args(common::C_FLAGS).args([
+                        "dynamics.c",
+                        "main.c",
+                        "-o",
+                        "main",
+                        "-lm",
+                    ]));
                     run(&mut Command::new(d.join("main")))
                 }
                 Target::Rust => {

@@ -227,14 +227,7 @@ fn c_code_matches_fixtures() {
         run(
             Command::new("gcc")
                 .current_dir(&d)
-                .args([
-                    "-std=c99",
-                    "-Wall",
-                    "-Wextra",
-                    "-Werror",
-                    "-pedantic",
-                    "-O0",
-                ])
+                .args(common::C_FLAGS)
                 .args(["dynamics.c", "main.c", "-o", "main", "-lm"]),
             &format!("gcc {}", c.label),
         );

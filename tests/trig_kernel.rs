@@ -15,25 +15,10 @@ use symdyn::export::sincos;
 use symdyn::rules::rng::SplitMix;
 
 fn out_dir(what: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("target/export-tests/trig-kernel")
-        .join(what);
-    std::fs::create_dir_all(&d).expect("create test dir");
-    d
+    common::out_dir("trig-kernel", what)
 }
 
-fn run(cmd: &mut Command, what: &str) -> String {
-    let o = cmd
-        .output()
-        .unwrap_or_else(|e| panic!("{what}: cannot run: {e}"));
-    assert!(
-        o.status.success(),
-        "{what} failed:\n{}\n{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
+use common::run;
 
 fn neighbours(x: f64, k: u64, v: &mut Vec<f64>) {
     let b = x.to_bits();

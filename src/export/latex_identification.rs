@@ -7,6 +7,7 @@ use crate::expr::Poly;
 use crate::identify::regressor::RegressorExpressions;
 use crate::identify::Identification;
 use crate::model::Model;
+use crate::rules::numeric::UNIT_COEF_TOL;
 
 /// The LaTeX sections of the identification model: the base parameters' definitions and the entries of Y
 /// (reduced), for the document of `export --lang latex --outputs Y,Yb`.
@@ -31,7 +32,7 @@ pub fn latex_sections(
                 (_, true) => "-",
                 _ => "+",
             };
-            let c = if (k.abs() - 1.0).abs() < 1e-12 {
+            let c = if (k.abs() - 1.0).abs() < UNIT_COEF_TOL {
                 String::new()
             } else {
                 format!("{}\\,", number(k.abs()))

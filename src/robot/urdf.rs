@@ -8,6 +8,7 @@ use super::{
 use crate::robot::mat3::{mat_mul, mat_vec, rpy_matrix, transpose, IDENTITY};
 use crate::rules::error::{Error, Result};
 use crate::rules::limits::{MAX_BODIES, MAX_URDF_BYTES};
+use crate::rules::numeric::{UNIT_AXIS_TOL, ZERO_AXIS_TOL};
 use std::collections::HashMap;
 
 fn check3(element: String, attribute: &'static str, v: &[f64; 3]) -> Result<Vec3> {
@@ -243,14 +244,14 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
                 }
                 Some(kind) => {
                     let n = axis_raw.iter().map(|x| x * x).sum::<f64>().sqrt();
-                    if n < 1e-12 {
+                    if n < ZERO_AXIS_TOL {
                         return Err(Error::BadNumber {
                             element: format!("joint \"{}\" <axis>", j.name),
                             attribute: "xyz",
                             value: "0 0 0 (the axis must not be zero)".into(),
                         });
                     }
-                    let axis = if (n - 1.0).abs() < 1e-15 {
+                    let axis = if (n - 1.0).abs() < UNIT_AXIS_TOL {
                         axis_raw
                     } else {
                         axis_raw.map(|x| x / n)
@@ -458,7 +459,7 @@ fn resolve_loops(
         let axis = match l.axis {
             Some(ax) => {
                 let n = ax.iter().map(|x| x * x).sum::<f64>().sqrt();
-                if n < 1e-12 {
+                if n < ZERO_AXIS_TOL {
                     return Err(Error::BadNumber {
                         element: format!("{what} <axis>"),
                         attribute: "xyz",

@@ -52,6 +52,14 @@ pub const FRAME_ROUND: f64 = 1e-12;
 /// arithmetic are one constant of the graph whichever frames the URDF used.
 pub const FRAME_DIGITS: usize = 12;
 
+/// A URDF axis shorter than this is no direction (refused); one within `UNIT_AXIS_TOL` of length 1 is kept as
+/// written, others are normalised.
+pub const ZERO_AXIS_TOL: f64 = 1e-12;
+pub const UNIT_AXIS_TOL: f64 = 1e-15;
+
+/// A coefficient this close to +-1 is written without its number (LaTeX of the base parameters' definitions).
+pub const UNIT_COEF_TOL: f64 = 1e-12;
+
 /// An rpy angle within this of a multiple of pi/2 is that multiple (URDFs write 1.57079632679): its sine and
 /// cosine are exactly 0 or +-1, which is what makes the model customised.
 pub const RIGHT_ANGLE_TOL: f64 = 1e-9;

@@ -335,6 +335,16 @@ pub fn assert_latex_fits_page(name: &str, doc: &str) -> bool {
     true
 }
 
+/// How the tests compile exported C: C99, every warning an error (exported code must be clean under them).
+pub const C_FLAGS: [&str; 6] = [
+    "-std=c99",
+    "-Wall",
+    "-Wextra",
+    "-Werror",
+    "-pedantic",
+    "-O0",
+];
+
 /// A fresh directory for exported code and its driver: target/export-tests/<lang>/<label>/.
 #[cfg(not(target_family = "wasm"))]
 pub fn out_dir(lang: &str, label: &str) -> std::path::PathBuf {
