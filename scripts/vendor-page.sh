@@ -5,6 +5,7 @@
 #   "three"                  -> ./vendor/three/build/three.module.js   (imports ./three.core.js)
 #   "three/examples/jsm/"    -> ./vendor/three/examples/jsm/
 #   "urdf-loader"            -> ./vendor/urdf-loader/src/URDFLoader.js
+#   "uplot"                  -> ./vendor/uplot/dist/uPlot.esm.js (and dist/uPlot.min.css: the page's plots)
 # Needs: npm ci done (node_modules/three, node_modules/urdf-loader: root package.json devDependencies).
 # Idempotent; called at the end of scripts/build-wasm.sh, and can be run alone.
 set -euo pipefail
@@ -13,7 +14,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 NM="$ROOT/node_modules"
 OUT="$ROOT/www/vendor"
 
-for p in three urdf-loader; do
+for p in three urdf-loader uplot; do
     [ -f "$NM/$p/package.json" ] || { echo "vendor-page.sh: $NM/$p missing (run npm ci)" >&2; exit 1; }
 done
 
@@ -24,7 +25,7 @@ copy() { # copy node_modules/<pkg>/<file> to www/vendor/<pkg>/<file>
     cp "$NM/$pkg/$file" "$OUT/$pkg/$file"
 }
 
-rm -rf "$OUT/three" "$OUT/urdf-loader"
+rm -rf "$OUT/three" "$OUT/urdf-loader" "$OUT/uplot"
 
 # three.js: MIT
 for f in build/three.module.js build/three.core.js \
@@ -46,6 +47,11 @@ urdf-loader $URDF_VERSION (https://github.com/gkjohnson/urdf-loaders), Copyright
 licensed under the Apache License, Version 2.0 (LICENSE in this folder). Copied unmodified from the npm package
 by scripts/vendor-page.sh.
 NOTICE
+
+# uPlot: MIT (the plots of the page)
+for f in dist/uPlot.esm.js dist/uPlot.min.css LICENSE package.json; do
+    copy uplot "$f"
+done
 
 # every relative import of the vendored modules resolves to a vendored file (a three.js update that adds one
 # fails here, not in the browser)
@@ -80,5 +86,5 @@ if (bad.length) {
 }
 JS
 
-printf '/three/\n/urdf-loader/\n' > "$OUT/.gitignore"
+printf '/three/\n/urdf-loader/\n/uplot/\n' > "$OUT/.gitignore"
 echo "www/vendor/three and www/vendor/urdf-loader ready ($(du -sh "$OUT/three" | cut -f1), $(du -sh "$OUT/urdf-loader" | cut -f1))"
