@@ -68,6 +68,7 @@ fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
         options.gravity,
         options.mimic,
         options.snap_angles,
+        options.floating_base,
     )?;
     let (robot, frame_alternatives) = crate::recursion::recursive::framed(
         robot,

@@ -143,6 +143,10 @@ pub struct ModelArgs {
     /// code's parameters are those and g); stats also lists their definitions and values
     #[arg(long)]
     pub base_params: bool,
+    /// A free 6-DOF joint at the root link (legged robots, humanoids; Pinocchio's free-flyer conventions: q
+    /// starts with the base's position and quaternion x y z w, velocities with its twist in the base frame)
+    #[arg(long)]
+    pub floating_base: bool,
     /// Largest number of addends a developed expression (or intermediate) may reach [default: 500000]
     #[arg(long, value_name = "N")]
     pub max_addends: Option<usize>,

@@ -121,6 +121,7 @@ fn options(a: &ModelArgs) -> Options {
         internal_parameters: a.internal_parameters,
         deadline_ms: a.deadline.map(|s| (s * 1000.0).round() as u64),
         grouping: a.grouping,
+        floating_base: a.floating_base,
         ..d
     }
 }

@@ -1,4 +1,6 @@
-//! STATE.json: `q`, `dq`, `ddq`, each an array in DOF order or an object keyed by joint name.
+//! STATE.json: `q`, `dq`, `ddq`, each an array in DOF order or an object keyed by joint name; for a floating
+//! base, the joints' and `"base": {"position": [x, y, z], "quaternion": [x, y, z, w], "velocity": [vx, vy,
+//! vz, wx, wy, wz], "acceleration": [6]}` (base frame, Pinocchio's free-flyer conventions).
 
 use crate::model::{Model, State};
 use crate::rules::error::{Error, Result};
@@ -7,7 +9,11 @@ use serde_json::Value;
 pub fn parse(text: &str, model: &Model) -> Result<State> {
     let v: Value =
         serde_json::from_str(text).map_err(|e| Error::Argument(format!("state JSON: {e}")))?;
-    let names = model.dof_names();
+    let names: Vec<String> = model
+        .dof_names()
+        .into_iter()
+        .skip(model.robot.base_dofs())
+        .collect();
     let field = |key: &str| -> Result<Vec<f64>> {
         match v.get(key) {
             None => Ok(vec![0.0; names.len()]),
@@ -53,9 +59,61 @@ pub fn parse(text: &str, model: &Model) -> Result<State> {
             ))),
         }
     };
+    let (q, dq, ddq) = (field("q")?, field("dq")?, field("ddq")?);
+    if model.robot.floating.is_none() {
+        if v.get("base").is_some() {
+            return Err(Error::Argument(
+                "state \"base\": the model has a fixed base (pass --floating-base to float it)"
+                    .into(),
+            ));
+        }
+        return Ok(State { q, dq, ddq });
+    }
+    let base = v.get("base");
+    if let Some(b) = base {
+        let Value::Object(o) = b else {
+            return Err(Error::Argument(
+                "state \"base\" must be an object with position, quaternion, velocity, acceleration".into(),
+            ));
+        };
+        const KEYS: [&str; 4] = ["position", "quaternion", "velocity", "acceleration"];
+        if let Some(k) = o.keys().find(|k| !KEYS.contains(&k.as_str())) {
+            return Err(Error::Argument(format!(
+                "state \"base\": unknown field \"{k}\" (fields: {})",
+                KEYS.join(", ")
+            )));
+        }
+    }
+    let base_field = |key: &str, default: &[f64]| -> Result<Vec<f64>> {
+        let Some(x) = base.and_then(|b| b.get(key)) else {
+            return Ok(default.to_vec());
+        };
+        let a = x
+            .as_array()
+            .filter(|a| a.len() == default.len())
+            .ok_or_else(|| {
+                Error::Argument(format!(
+                    "state \"base\".\"{key}\" must be an array of {} numbers",
+                    default.len()
+                ))
+            })?;
+        a.iter()
+            .enumerate()
+            .map(|(i, x)| {
+                x.as_f64().ok_or_else(|| {
+                    Error::Argument(format!("state \"base\".\"{key}\"[{i}] is not a number"))
+                })
+            })
+            .collect()
+    };
+    let cat = |a: Vec<f64>, b: Vec<f64>, c: Vec<f64>| [a, b, c].concat();
     Ok(State {
-        q: field("q")?,
-        dq: field("dq")?,
-        ddq: field("ddq")?,
+        q: cat(
+            base_field("position", &[0.0; 3])?,
+            base_field("quaternion", &[0.0, 0.0, 0.0, 1.0])?,
+            q,
+        ),
+        dq: cat(base_field("velocity", &[0.0; 6])?, Vec::new(), dq),
+        ddq: cat(base_field("acceleration", &[0.0; 6])?, Vec::new(), ddq),
     })
 }

@@ -205,7 +205,7 @@ fn trig_part(
                 .angle
                 .terms
                 .iter()
-                .map(|&(d, c)| (d as usize, c))
+                .map(|&(d, c)| (model.robot.config_index(d as usize), c))
                 .collect(),
             offset: e.angle.offset,
             arg_name: format!("ang{k}"),
@@ -277,6 +277,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
     let (angles, trig, formed, trig_ops) = trig_part(model, &trig_vars);
     let mut next_trig = trig_ops.into_iter();
     let mut stmts = Vec::new();
+    let mut rotation = BaseRotation::default();
     for (i, node) in g.nodes.iter().enumerate() {
         if !seen[i] {
             continue;
@@ -286,11 +287,12 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         let op = match node {
             Node::Const(c) => Operand::Const(*c),
             Node::Var(v) => match *model.symbols.var(*v) {
-                Var::Q(d) => Operand::Q(d as usize),
+                Var::Q(d) => Operand::Q(model.robot.config_index(d as usize)),
                 Var::Dq(d) => Operand::Dq(d as usize),
                 Var::Ddq(d) => Operand::Ddq(d as usize),
                 Var::Param(p) => Operand::Param(p as usize),
                 Var::Sin(_) | Var::Cos(_) => next_trig.next().expect("planned"),
+                Var::BaseRot(k) => rotation.entry(k as usize, &mut stmts),
             },
             Node::Add(a, b) => {
                 stmts.push(Stmt::Bin(Op::Add, m(a, &map), m(b, &map)));
@@ -345,7 +347,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
     }
     let closed = code.closed.map(|c| (Choice::Closed, c));
     let recursive = code.recursive.map(|r| (Choice::Recursive, r));
-    let (counts, alternatives, closed_entries) = match (code.chosen, &code.mixed) {
+    let (mut counts, alternatives, closed_entries) = match (code.chosen, &code.mixed) {
         (Choice::Closed, _) => (
             code.closed.unwrap_or_default(),
             Vec::from_iter(recursive),
@@ -362,6 +364,9 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
             Vec::new(),
         ),
     };
+    // the base orientation from the quaternion: statements the graph counts as leaves
+    counts.mul += rotation.counts.mul;
+    counts.add += rotation.counts.add;
     let (rows, cols) = match out {
         Output::Y | Output::Yb => (n, code.nodes.len() / n.max(1)),
         Output::Theta => (code.nodes.len(), 1),
@@ -382,6 +387,70 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
         in_base_parameters: code.in_base_parameters && code.chosen != Choice::Closed,
         rows,
         cols,
+    }
+}
+
+/// A floating base's orientation R from its quaternion q[3..7] (x, y, z, w), entry by entry as the body first
+/// needs it, each product once (Eigen's and Pinocchio's arithmetic).
+#[derive(Default)]
+struct BaseRotation {
+    made: std::collections::HashMap<&'static str, Operand>,
+    counts: OpCounts,
+}
+
+impl BaseRotation {
+    fn stmt(&mut self, stmts: &mut Vec<Stmt>, op: Op, a: Operand, b: Operand) -> Operand {
+        match op {
+            Op::Mul => self.counts.mul += 1,
+            Op::Add | Op::Sub => self.counts.add += 1,
+        }
+        stmts.push(Stmt::Bin(op, a, b));
+        Operand::Tmp(stmts.len() - 1)
+    }
+
+    /// `2 a b` for quaternion components a, b (indices 0..4 of x y z w): `ta * b` with `ta = 2 a`.
+    fn product(&mut self, stmts: &mut Vec<Stmt>, a: usize, b: usize) -> Operand {
+        const NAMES: [[&str; 4]; 4] = [
+            ["txx", "txy", "txz", "txw"],
+            ["tyx", "tyy", "tyz", "tyw"],
+            ["tzx", "tzy", "tzz", "tzw"],
+            ["twx", "twy", "twz", "tww"],
+        ];
+        if let Some(o) = self.made.get(NAMES[a][b]) {
+            return o.clone();
+        }
+        const TWICE: [&str; 4] = ["tx", "ty", "tz", "tw"];
+        let t = match self.made.get(TWICE[a]) {
+            Some(o) => o.clone(),
+            None => {
+                let o = self.stmt(stmts, Op::Mul, Operand::Const(2.0), Operand::Q(3 + a));
+                self.made.insert(TWICE[a], o.clone());
+                o
+            }
+        };
+        let o = self.stmt(stmts, Op::Mul, t, Operand::Q(3 + b));
+        self.made.insert(NAMES[a][b], o.clone());
+        o
+    }
+
+    /// R[k / 3][k % 3].
+    fn entry(&mut self, k: usize, stmts: &mut Vec<Stmt>) -> Operand {
+        let (x, y, z, w) = (0, 1, 2, 3);
+        // diagonal: 1 - (2 a a + 2 b b); off the diagonal: 2 a b -+ 2 c w
+        let (i, j) = (k / 3, k % 3);
+        if i == j {
+            let (a, b) = [(y, z), (x, z), (x, y)][i];
+            let p = self.product(stmts, a, a);
+            let q = self.product(stmts, b, b);
+            let s = self.stmt(stmts, Op::Add, p, q);
+            return self.stmt(stmts, Op::Sub, Operand::Const(1.0), s);
+        }
+        let c = 3 - i - j;
+        let sign = if (i + 1) % 3 == j { Op::Sub } else { Op::Add };
+        let (lo, hi) = (i.min(j), i.max(j));
+        let p = self.product(stmts, hi, lo);
+        let r = self.product(stmts, c, w);
+        self.stmt(stmts, sign, p, r)
     }
 }
 

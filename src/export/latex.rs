@@ -95,6 +95,16 @@ fn angle_text(terms: &[(u16, f64)], offset: f64) -> String {
     s
 }
 
+/// A floating base's velocity coordinate (linear v, angular omega; base frame) or its derivative.
+fn base_rate(d: usize, derivative: bool) -> String {
+    let (symbol, axis) = (["v", "\\omega"][d / 3], ["x", "y", "z"][d % 3]);
+    if derivative {
+        format!("\\dot{{{symbol}}}_{{{axis}}}")
+    } else {
+        format!("{symbol}_{{{axis}}}")
+    }
+}
+
 /// A symbolic parameter name: letters then an index subscript (`XX1` -> `XX_{1}`, `g` -> `g`).
 fn param(name: &str) -> String {
     let clean: String = name.chars().filter(|c| c.is_ascii_alphanumeric()).collect();
@@ -121,8 +131,11 @@ fn var_pow(model: &Model, v: VarId, deg: u32, o: &LatexOptions) -> String {
     };
     match *model.symbols.var(v) {
         Var::Q(d) => pow(q(d as usize)),
+        Var::Dq(d) if (d as usize) < model.robot.base_dofs() => pow(base_rate(d as usize, false)),
+        Var::Ddq(d) if (d as usize) < model.robot.base_dofs() => pow(base_rate(d as usize, true)),
         Var::Dq(d) => pow(format!("\\dot{{q}}_{{{}}}", d + 1)),
         Var::Ddq(d) => pow(format!("\\ddot{{q}}_{{{}}}", d + 1)),
+        Var::BaseRot(k) => pow(format!("R_{{{}{}}}", k / 3 + 1, k % 3 + 1)),
         Var::Param(p) => pow(param(
             model
                 .symbols
@@ -161,7 +174,7 @@ fn var_pow(model: &Model, v: VarId, deg: u32, o: &LatexOptions) -> String {
 fn rank(v: &Var) -> u8 {
     match v {
         Var::Param(_) => 0,
-        Var::Q(_) => 1,
+        Var::Q(_) | Var::BaseRot(_) => 1,
         Var::Sin(_) | Var::Cos(_) => 2,
         Var::Dq(_) => 3,
         Var::Ddq(_) => 4,

@@ -21,6 +21,10 @@ pub enum Var {
     Cos(u32),
     /// A symbolic parameter (index into the model's parameter list).
     Param(u32),
+    /// Entry `k` (row-major) of a floating base's orientation R (base to world axes) as its quaternion gives it:
+    /// gravity in the base frame and the centroidal axes are linear in them, so every expression stays a
+    /// polynomial; exported code computes them from the quaternion first.
+    BaseRot(u8),
 }
 
 /// The table of variables and angles of one model. Ids are stable: later phases only append.
@@ -135,8 +139,16 @@ impl Symbols {
         }
     }
 
-    /// Numeric value of every variable at a state (q, dq, ddq by DOF; params by parameter index).
-    pub fn values(&self, q: &[f64], dq: &[f64], ddq: &[f64], params: &[f64]) -> Vec<f64> {
+    /// Numeric value of every variable at a state (q, dq, ddq by DOF; params by parameter index; a floating
+    /// base's orientation row-major, empty for a fixed base).
+    pub fn values(
+        &self,
+        q: &[f64],
+        dq: &[f64],
+        ddq: &[f64],
+        params: &[f64],
+        base_rot: &[f64],
+    ) -> Vec<f64> {
         self.vars
             .iter()
             .map(|v| match *v {
@@ -146,6 +158,7 @@ impl Symbols {
                 Var::Sin(n) => self.angles[n as usize].value(q).sin(),
                 Var::Cos(n) => self.angles[n as usize].value(q).cos(),
                 Var::Param(p) => params.get(p as usize).copied().unwrap_or(f64::NAN),
+                Var::BaseRot(k) => base_rot.get(k as usize).copied().unwrap_or(f64::NAN),
             })
             .collect()
     }

@@ -32,6 +32,7 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
                 }
             }
             Var::Param(p) => params = params.max(p as usize + 1),
+            Var::BaseRot(_) => {}
         }
     }
     let mut vars = vec![[0.0; VALUE_POINTS]; symbols.len()];
@@ -43,7 +44,11 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
             draw(dofs, 2.0),
             draw(params, 2.0),
         );
-        for (slot, x) in vars.iter_mut().zip(symbols.values(&q, &dq, &ddq, &theta)) {
+        let rot = draw(9, 1.0);
+        for (slot, x) in vars
+            .iter_mut()
+            .zip(symbols.values(&q, &dq, &ddq, &theta, &rot))
+        {
             slot[p] = x;
         }
     }

@@ -223,7 +223,21 @@ fn stacked(model: &Model, graph: &RegressorGraph, states: &[[Vec<f64>; 3]]) -> D
     let np = names.len();
     let mut w = DMatrix::<f64>::zeros(n * states.len(), np);
     for (k, [q, dq, ddq]) in states.iter().enumerate() {
-        let vals = model.symbols.values(q, dq, ddq, &model.param_values);
+        // a floating base turned by the state's unused base slots (any orientation will do for the rank)
+        let rot = match model.robot.floating {
+            Some(_) => {
+                let norm = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + 1.0).sqrt();
+                crate::robot::mat3::quaternion_matrix(
+                    q[0] / norm,
+                    q[1] / norm,
+                    q[2] / norm,
+                    1.0 / norm,
+                )
+                .to_vec()
+            }
+            None => Vec::new(),
+        };
+        let vals = model.symbols.values(q, dq, ddq, &model.param_values, &rot);
         let y = g.eval(entries, &vals);
         for i in 0..n {
             for j in 0..np {

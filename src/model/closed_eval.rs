@@ -61,7 +61,7 @@ impl Model {
         let c = self.closure.as_ref().expect("checked");
         let n = self.dof();
         let params = &self.param_values;
-        let vals = self.symbols.values(q, dq, &vec![0.0; n], params);
+        let vals = self.symbols.values(q, dq, &vec![0.0; n], params, &[]);
         let all = c.graph.eval_all(&vals);
         let pick = |ids: &[u32]| ids.iter().map(|&i| all[i as usize]).collect::<Vec<f64>>();
         let m = c.rows.len();

@@ -61,6 +61,9 @@ pub struct Options {
     /// How the base parameters are found (`identification`): Gautier-Khalil's closed-form rules completed by
     /// the numerical rank, or the numerical rank alone.
     pub grouping: Grouping,
+    /// A free 6-DOF joint at the root link (Pinocchio's free-flyer; a URDF's own `floating` joint floats the
+    /// robot either way).
+    pub floating_base: bool,
 }
 
 /// How the base parameters are found.
@@ -100,6 +103,7 @@ impl Default for Options {
             base_params: false,
             deadline_ms: None,
             grouping: Grouping::Rules,
+            floating_base: false,
         }
     }
 }
@@ -268,9 +272,21 @@ impl Model {
     fn check_state(&self, s: &State, params: &[f64]) -> Result<()> {
         let n = self.dof();
         for (name, v) in [("q", &s.q), ("dq", &s.dq), ("ddq", &s.ddq)] {
-            if v.len() != n {
+            let len = if name == "q" {
+                self.robot.config_len()
+            } else {
+                n
+            };
+            if v.len() != len {
+                let what = match (name, self.robot.floating.is_some()) {
+                    ("q", true) => format!(
+                        "{len} entries (the base's position and quaternion x y z w, then {} joints)",
+                        n - crate::robot::BASE_DOFS
+                    ),
+                    _ => format!("{n} DOF"),
+                };
                 return Err(Error::Argument(format!(
-                    "{name} has {} entries, the model has {n} DOF",
+                    "{name} has {} entries, the model has {what}",
                     v.len()
                 )));
             }
@@ -294,7 +310,21 @@ impl Model {
     pub fn values(&self, s: &State, params: Option<&[f64]>) -> Result<Vec<f64>> {
         let params = params.unwrap_or(&self.param_values);
         self.check_state(s, params)?;
-        Ok(self.symbols.values(&s.q, &s.dq, &s.ddq, params))
+        if self.robot.floating.is_none() {
+            return Ok(self.symbols.values(&s.q, &s.dq, &s.ddq, params, &[]));
+        }
+        let [x, y, z, w] = [s.q[3], s.q[4], s.q[5], s.q[6]];
+        let norm = (x * x + y * y + z * z + w * w).sqrt();
+        if (norm - 1.0).abs() > crate::rules::numeric::UNIT_QUATERNION_TOL {
+            return Err(Error::Argument(format!(
+                "the base quaternion (q[3..7], x y z w) has norm {norm}, not 1"
+            )));
+        }
+        let rot = crate::robot::mat3::quaternion_matrix(x, y, z, w);
+        // the joints' positions by DOF (the base's six have none)
+        let mut q = vec![0.0; self.dof()];
+        q[crate::robot::BASE_DOFS..].copy_from_slice(&s.q[crate::robot::BASE_DOFS + 1..]);
+        Ok(self.symbols.values(&q, &s.dq, &s.ddq, params, &rot))
     }
 
     /// tau, M, C (Christoffel form), g and n at a state, from the chosen form.

@@ -272,7 +272,7 @@ fn vanishes(g: &Graph, node: NodeId, symbols: &mut Symbols, n: usize) -> bool {
         let (q, dq): (Vec<f64>, Vec<f64>) = (0..n)
             .map(|_| (rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)))
             .unzip();
-        let vals = symbols.values(&q, &dq, &vec![0.0; n], &[]);
+        let vals = symbols.values(&q, &dq, &vec![0.0; n], &[], &[]);
         g.eval(&[node], &vals)[0].abs() < VANISH_TOL
     })
 }
@@ -349,7 +349,7 @@ pub fn build(
             .collect();
         if row.iter().all(|&x| vanishes(&g, x, symbols, n)) {
             // the residual of a row that cannot move is a constant: it must be zero
-            let vals = symbols.values(&vec![0.3; n], &vec![0.0; n], &vec![0.0; n], &[]);
+            let vals = symbols.values(&vec![0.3; n], &vec![0.0; n], &vec![0.0; n], &[], &[]);
             let c = g.eval(&[res], &vals)[0];
             if c.abs() > CONSTANT_ROW_TOL {
                 return Err(Error::Topology(format!(

@@ -62,11 +62,17 @@ pub fn build_with(
         tf.push(b.joint_transform(body));
         comp.push(b.body_inertia(k, body, symbolic, &mut scratch));
     }
+    // a floating base's composite inertia gathers the subtrees hanging from it
+    let mut base_comp = robot
+        .floating
+        .as_ref()
+        .map(|f| b.base_inertia(f, symbolic, &mut scratch));
     // composite inertias: add each subtree into its parent, expressed about the parent's origin
     for k in (0..n).rev() {
-        let Some(p) = robot.bodies[k].parent else {
+        let parent = robot.bodies[k].parent;
+        if parent.is_none() && base_comp.is_none() {
             continue;
-        };
+        }
         let (r, pos) = tf[k];
         let (j, ms, m) = comp[k];
         let rms = b.rot(&r, ms);
@@ -100,7 +106,10 @@ pub fn build_with(
         }
         let mp = b.vscale(pos, m);
         let msn = b.vadd(rms, mp);
-        let (pj, pms, pm) = comp[p];
+        let (pj, pms, pm) = match parent {
+            Some(p) => comp[p],
+            None => base_comp.expect("checked above"),
+        };
         let mut sum = [[0 as NodeId; 3]; 3];
         for i in 0..3 {
             for c in i..3 {
@@ -111,11 +120,16 @@ pub fn build_with(
         }
         let ms2 = b.vadd(pms, msn);
         let m2 = b.g.add(pm, m);
-        comp[p] = (sum, ms2, m2);
+        match parent {
+            Some(p) => comp[p] = (sum, ms2, m2),
+            None => base_comp = Some((sum, ms2, m2)),
+        }
     }
     // the force of a unit acceleration of joint k, carried up to every ancestor
     let zero = b.c(0.0);
     let mut hb = vec![vec![zero; n]; n];
+    // the wrench on a floating base of each body's unit joint acceleration (force then moment, base frame)
+    let mut hbase = vec![[zero; 6]; n];
     for k in 0..n {
         let axis = b.const_vec(robot.bodies[k].axis);
         let (j, ms, m) = comp[k];
@@ -132,16 +146,23 @@ pub fn build_with(
             };
             hb[i][k] = h;
             hb[k][i] = h;
-            let Some(p) = robot.bodies[i].parent else {
+            let parent = robot.bodies[i].parent;
+            if parent.is_none() && base_comp.is_none() {
                 break;
-            };
+            }
             let (r, pos) = tf[i];
             let rf = b.rot(&r, f);
             let rt = b.rot(&r, t);
             let pxf = b.cross(pos, rf);
             f = rf;
             t = b.vadd(rt, pxf);
-            i = p;
+            match parent {
+                Some(p) => i = p,
+                None => {
+                    hbase[k] = [f[0], f[1], f[2], t[0], t[1], t[2]];
+                    break;
+                }
+            }
         }
     }
     // bodies -> DOFs (a mimic joint adds its multiplier)
@@ -155,6 +176,26 @@ pub fn build_with(
             let (di, dk) = (bi.drive.dof, bk.drive.dof);
             let w = b.scale(bi.drive.multiplier * bk.drive.multiplier, hb[i][k]);
             h[di * nd + dk] = b.g.add(h[di * nd + dk], w);
+        }
+    }
+    if let Some((j, ms, m)) = base_comp {
+        // the base's own block, the spatial inertia of the whole robot about its origin: [M 1, -[MS]x; [MS]x, J]
+        for a in 0..3 {
+            h[a * nd + a] = m;
+            for c in 0..3 {
+                h[(3 + a) * nd + 3 + c] = j[a][c];
+            }
+            // the upper block -[MS]x = [MS]x^T: ([MS]x)_zy = MS_a, ([MS]x)_yz = -MS_a for (a, y, z) cyclic
+            let (y, z) = ((a + 1) % 3, (a + 2) % 3);
+            h[y * nd + 3 + z] = ms[a];
+            h[z * nd + 3 + y] = b.g.neg(ms[a]);
+        }
+        for (k, bk) in robot.bodies.iter().enumerate() {
+            let dk = bk.drive.dof;
+            for a in 0..6 {
+                let w = b.scale(bk.drive.multiplier, hbase[k][a]);
+                h[a * nd + dk] = b.g.add(h[a * nd + dk], w);
+            }
         }
     }
     for di in 0..nd {

@@ -298,6 +298,29 @@ impl Builder<'_> {
         (j, [p[6], p[7], p[8]], p[9])
     }
 
+    /// (J about the origin, MS, M) of a floating base: constants, or the parameters XX0..M0 (Khalil's body 0),
+    /// registered after every body's.
+    pub(crate) fn base_inertia(
+        &mut self,
+        f: &crate::robot::FloatingBase,
+        symbolic: bool,
+        values: &mut Vec<f64>,
+    ) -> ([V; 3], V, NodeId) {
+        let vals = f.inertia.as_array();
+        let p: Vec<NodeId> = (0..10)
+            .map(|i| {
+                if symbolic {
+                    let idx = param(self.s, values, format!("{}0", PARAM_NAMES[i]), vals[i]);
+                    self.var(Var::Param(idx))
+                } else {
+                    self.c(vals[i])
+                }
+            })
+            .collect();
+        let j = [[p[0], p[1], p[2]], [p[1], p[3], p[4]], [p[2], p[4], p[5]]];
+        (j, [p[6], p[7], p[8]], p[9])
+    }
+
     /// Base parameter `d` as its definition's sum over the standard parameters (symbols of the model), in the
     /// parts the definitions share (`base_sums`; the graph's hash-consing builds each part once).
     fn base_sum(

@@ -112,12 +112,15 @@ pub fn build_variant(
     };
     let mut param_values = Vec::new();
 
-    // gravity: v'_0 = -g (in symbolic mode g is a symbol times the direction of the URDF's gravity)
+    // gravity: v'_0 = -g (in symbolic mode g is a symbol times the direction of the URDF's gravity); for a
+    // floating base, in the base frame: -R^T g over the orientation's entries
     let gvec = if gravity { robot.gravity } else { [0.0; 3] };
     let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let vd0: V = if symbolic && gnorm > 0.0 {
-        // g comes after the inertial parameters of every body
-        let gid = crate::recursion::kinematics::gravity_index(base, n);
+    let floating = robot.floating.as_ref();
+    let mut vd0: V = if symbolic && gnorm > 0.0 {
+        // g comes after the inertial parameters of every body (and the base's)
+        let gid =
+            crate::recursion::kinematics::gravity_index(base, n + usize::from(floating.is_some()));
         let gv = b.var(Var::Param(gid));
         [0, 1, 2].map(|i| {
             let k = -gvec[i] / gnorm;
@@ -126,18 +129,40 @@ pub fn build_variant(
     } else {
         b.const_vec(gvec.map(|x| -x))
     };
+    if let Some(f) = floating {
+        vd0 = in_base_frame(&mut b, f, vd0);
+    }
 
-    // parameters of each body
+    // parameters of each body, then the floating base's
     let mut inertia: Vec<([V; 3], V, NodeId)> = Vec::with_capacity(n);
     for (k, body) in robot.bodies.iter().enumerate() {
         inertia.push(b.body_inertia(k, body, symbolic, &mut param_values));
     }
+    let base_inertia = floating.map(|f| b.base_inertia(f, symbolic, &mut param_values));
     if symbolic && gnorm > 0.0 {
         param(b.s, &mut param_values, "g".into(), gnorm);
     }
 
     // forward recursion
     let zero = b.c(0.0);
+    // a floating base's twist and acceleration (base frame, linear then angular): v'_0 = a + w x v - R^T g
+    let (w0, wd0) = match floating {
+        Some(_) => {
+            let rate = |b: &mut Builder, v: Var| if is_zero(&v) { zero } else { b.var(v) };
+            let v: V = [0, 1, 2].map(|i| rate(&mut b, Var::Dq(i)));
+            let w: V = [3, 4, 5].map(|i| rate(&mut b, Var::Dq(i)));
+            let a: V = [0, 1, 2].map(|i| rate(&mut b, Var::Ddq(i)));
+            let wd: V = [3, 4, 5].map(|i| rate(&mut b, Var::Ddq(i)));
+            let wxv = b.cross(w, v);
+            let t = b.vadd(a, wxv);
+            vd0 = b.vadd(t, vd0);
+            b.name_vec(w, "w0");
+            b.name_vec(wd, "wd0");
+            b.name_vec(vd0, "vd0");
+            (w, wd)
+        }
+        None => ([zero; 3], [zero; 3]),
+    };
     let mut rots: Vec<[V; 3]> = Vec::with_capacity(n);
     let mut poss: Vec<V> = Vec::with_capacity(n);
     let mut w: Vec<V> = Vec::with_capacity(n);
@@ -154,7 +179,7 @@ pub fn build_variant(
         let (r, p) = b.joint_transform(body);
         let (wp, wdp, vdp) = match body.parent {
             Some(pi) => (w[pi], wd[pi], vd[pi]),
-            None => ([zero; 3], [zero; 3], vd0),
+            None => (w0, wd0, vd0),
         };
         // v'_k = R^T (v'_p + w'_p x p + w_p x (w_p x p))
         let up = b.u_times(u_form, wp, wdp, p);
@@ -248,6 +273,18 @@ pub fn build_variant(
         m[k] = nk;
     }
     let mut tau_body = vec![zero; n];
+    // the floating base's own force and moment, about its origin
+    let mut base_force = base_inertia.map(|(j, ms, mass)| {
+        let fa = b.vscale(vd0, mass);
+        let ums = b.u_times(u_form, w0, wd0, ms);
+        let f = b.vadd(fa, ums);
+        let jwd = b.rot(&j, wd0);
+        let jw = b.rot(&j, w0);
+        let gyro = b.cross(w0, jw);
+        let t = b.vadd(jwd, gyro);
+        let msv = b.cross(ms, vd0);
+        (f, b.vadd(t, msv))
+    });
     for k in (0..n).rev() {
         let (fk, mk) = (f[k], m[k]);
         b.name_vec(fk, &format!("f{}", k + 1));
@@ -265,9 +302,21 @@ pub fn build_variant(
             f[p] = b.vadd(f[p], rf);
             let t = b.vadd(m[p], rn);
             m[p] = b.vadd(t, pxrf);
+        } else if let Some((bf, bm)) = base_force.as_mut() {
+            let rf = b.rot(&rots[k], fk);
+            let rn = b.rot(&rots[k], mk);
+            let pxrf = b.cross(poss[k], rf);
+            *bf = b.vadd(*bf, rf);
+            let t = b.vadd(*bm, rn);
+            *bm = b.vadd(t, pxrf);
         }
     }
     let mut tau = vec![zero; robot.dofs.len()];
+    // the wrench on a floating base: force then moment, in the base frame
+    if let Some((bf, bm)) = base_force {
+        tau[..3].copy_from_slice(&bf);
+        tau[3..6].copy_from_slice(&bm);
+    }
     for (k, body) in robot.bodies.iter().enumerate() {
         let d = body.drive;
         let t = b.scale(d.multiplier, tau_body[k]);
@@ -284,15 +333,28 @@ pub fn build_variant(
 }
 
 /// Which bodies' total forces f the joint forces depend on: a prismatic joint's own, and every force that reaches
-/// its parent's moment through a non-zero joint offset (p x R f) or its parent's force when that is used.
+/// its parent's moment through a non-zero joint offset (p x R f) or its parent's force when that is used (a
+/// floating base's force is a result: every force reaches it).
 fn forces_used(robot: &Robot) -> Vec<bool> {
     let mut used: Vec<bool> = Vec::with_capacity(robot.bodies.len());
     // children come after their parents, so a parent's answer is known first
     for body in &robot.bodies {
-        let through_parent = body.parent.is_some_and(|p| body.pos != [0.0; 3] || used[p]);
+        let through_parent = match body.parent {
+            Some(p) => body.pos != [0.0; 3] || used[p],
+            None => robot.floating.is_some(),
+        };
         used.push(body.kind == JointKind::Prismatic || through_parent);
     }
     used
+}
+
+/// A world vector in the floating base's frame: (R_0 R)^T x, with R the orientation's entries (variables) and
+/// R_0 the free joint's constant placement.
+pub(crate) fn in_base_frame(b: &mut Builder, f: &crate::robot::FloatingBase, x: V) -> V {
+    let r0: [V; 3] = f.rot.map(|row| b.const_vec(row));
+    let placed = b.rot_t(&r0, x);
+    let r: [V; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|j| b.var(Var::BaseRot((3 * i + j) as u8))));
+    b.rot_t(&r, placed)
 }
 
 /// The nodes a recursion computes anyway, grown as its parts are chosen, so the cost of a candidate part is

@@ -137,6 +137,8 @@ pub fn chain_priority(symbols: &Symbols, dof: usize) -> Vec<usize> {
         .map(|v| match *symbols.var(v) {
             Var::Dq(j) | Var::Ddq(j) => 2 * dof + 2 + j as usize,
             Var::Q(j) => 1 + dof - (j as usize).min(dof),
+            // a floating base's orientation: the outermost position
+            Var::BaseRot(_) => 1 + dof,
             Var::Sin(a) | Var::Cos(a) => {
                 // a compound angle with its last joint (s23 after s2 and c2)
                 let last = symbols.angle(a).terms.iter().map(|t| t.0 as usize).max();

@@ -287,7 +287,7 @@ fn computes(
     let mut random = |n: usize| -> Vec<f64> { (0..n).map(|_| rng.range(-2.0, 2.0)).collect() };
     (0..3).all(|_| {
         let (q, dq, ddq, p) = (random(dof), random(dof), random(dof), random(params));
-        let x = symbols.values(&q, &dq, &ddq, &p);
+        let x = symbols.values(&q, &dq, &ddq, &p, &random(9));
         let got = graph.eval(nodes, &x);
         polys.iter().zip(&got).all(|(p, g)| {
             let size: f64 = p.terms.iter().map(|(m, k)| (k * m.eval(&x)).abs()).sum();

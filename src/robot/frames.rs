@@ -373,9 +373,11 @@ fn apply(
         return out;
     }
     // the base frame: turned like the main root body's frame, at the world origin
-    let base_rot = geo
-        .main_root
-        .map_or(IDENTITY, |r| snap_rotation(frames[r].0));
+    // (a floating base's frame is the base link's: its coordinates mean that frame)
+    let base_rot = match geo.main_root {
+        Some(r) if robot.floating.is_none() => snap_rotation(frames[r].0),
+        _ => IDENTITY,
+    };
     let base = (base_rot, [0.0; 3]);
     out.base_rot = mat_mul(&robot.base_rot, &base_rot);
     out.gravity = snap_vec(mat_vec(&transpose(&base_rot), &robot.gravity));

@@ -34,3 +34,23 @@ pub fn transpose(a: &Mat3) -> Mat3 {
 }
 
 pub const IDENTITY: Mat3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// The rotation of quaternion (x, y, z, w), as Eigen and Pinocchio form it (exact for a unit quaternion;
+/// the same arithmetic otherwise), row-major.
+pub fn quaternion_matrix(x: f64, y: f64, z: f64, w: f64) -> [f64; 9] {
+    let (tx, ty, tz) = (2.0 * x, 2.0 * y, 2.0 * z);
+    let (twx, twy, twz) = (tx * w, ty * w, tz * w);
+    let (txx, txy, txz) = (tx * x, ty * x, tz * x);
+    let (tyy, tyz, tzz) = (ty * y, tz * y, tz * z);
+    [
+        1.0 - (tyy + tzz),
+        txy - twz,
+        txz + twy,
+        txy + twz,
+        1.0 - (txx + tzz),
+        tyz - twx,
+        txz - twy,
+        tyz + twx,
+        1.0 - (txx + tyy),
+    ]
+}

@@ -123,6 +123,34 @@ pub struct TreeLink {
     pub visuals: Vec<Visual>,
 }
 
+/// The free 6-DOF joint of a floating base (Pinocchio's free-flyer): the base link's pose in the world is the
+/// configuration's first seven numbers (position, unit quaternion x y z w), its twist in the base frame (linear
+/// then angular) the first six velocities, the wrench on it (force then moment, base frame) P's first six entries.
+#[derive(Clone, Debug, Serialize)]
+pub struct FloatingBase {
+    /// The link that carries the base frame.
+    pub link: String,
+    /// The URDF's own `floating` joint (None: the free joint was added at the root link).
+    pub joint: Option<String>,
+    /// Inertial parameters of the base link and the links welded to it, about the base frame.
+    pub inertia: Inertia10,
+    /// The free joint's placement in the world (the floating joint's origin; identity when added).
+    pub rot: Mat3,
+}
+
+/// The velocity coordinates of a floating base, first in the DOF order (Pinocchio's free-flyer order).
+pub const BASE_VELOCITY_NAMES: [&str; 6] = [
+    "base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz",
+];
+
+/// The configuration coordinates of a floating base, first in q: position, then the quaternion x y z w.
+pub const BASE_CONFIG_NAMES: [&str; 7] = [
+    "base_x", "base_y", "base_z", "base_qx", "base_qy", "base_qz", "base_qw",
+];
+
+/// The DOF a floating base adds (its velocity coordinates).
+pub const BASE_DOFS: usize = 6;
+
 /// The robot: DOF order is the depth-first order of the kinematic tree (children in URDF declaration order),
 /// the order Pinocchio uses; `Robot::dof_index` reads any result by joint name.
 #[derive(Clone, Debug, Serialize)]
@@ -149,6 +177,10 @@ pub struct Robot {
     /// What the algebra of its internal frames took as exact (`frames_snapped`, `frames_rounded`; zero in the
     /// URDF's frames): counted into a model's tally for the framing it is built in.
     pub frame_approximations: crate::rules::numeric::Approximations,
+    /// The free joint at the root when the robot floats (its velocity coordinates are DOFs 0 to 5).
+    pub floating: Option<FloatingBase>,
+    /// The URDF's root link (a fixed base is bolted there).
+    pub root_link: String,
 }
 
 /// An rpy angle probably meant as a right angle: where, its value, the multiple of pi/2 and the distance.
@@ -163,6 +195,64 @@ pub struct NearRightAngle {
 impl Robot {
     pub fn dof_names(&self) -> Vec<String> {
         self.dofs.iter().map(|d| d.joint.clone()).collect()
+    }
+
+    /// The names of the configuration q in order: a floating base's seven coordinates first, then the DOFs'
+    /// joints (one per DOF otherwise).
+    pub fn config_names(&self) -> Vec<String> {
+        let joints = self
+            .dofs
+            .iter()
+            .skip(self.base_dofs())
+            .map(|d| d.joint.clone());
+        match self.floating {
+            Some(_) => BASE_CONFIG_NAMES
+                .iter()
+                .map(|s| s.to_string())
+                .chain(joints)
+                .collect(),
+            None => joints.collect(),
+        }
+    }
+
+    /// Entries of the configuration q (the DOFs, plus one for a floating base's quaternion).
+    pub fn config_len(&self) -> usize {
+        self.dofs.len() + usize::from(self.floating.is_some())
+    }
+
+    /// Where joint DOF `dof` (not a base coordinate) sits in the configuration q.
+    pub fn config_index(&self, dof: usize) -> usize {
+        dof + usize::from(self.floating.is_some())
+    }
+
+    /// The DOFs the base contributes (6 for a floating base, else 0).
+    pub fn base_dofs(&self) -> usize {
+        if self.floating.is_some() {
+            BASE_DOFS
+        } else {
+            0
+        }
+    }
+
+    /// Which base model is used, in words.
+    pub fn base_model(&self) -> &'static str {
+        if self.floating.is_some() {
+            "floating base (free-flyer root)"
+        } else {
+            "fixed base"
+        }
+    }
+
+    /// A fixed-base robot whose root link is not a link named `world` may be meant to move freely (a legged
+    /// robot, a humanoid): the note that says how it is modelled and how to float it.
+    pub fn floating_base_note(&self) -> Option<String> {
+        (self.floating.is_none() && self.root_link != "world").then(|| {
+            format!(
+                "note: modelled with a fixed base (root link \"{}\" bolted to the world); for a robot that moves freely \
+                 (legged, humanoid) use --floating-base (JS floatingBase: true)",
+                self.root_link
+            )
+        })
     }
 
     pub fn dof_index(&self, joint: &str) -> Option<usize> {

@@ -36,14 +36,23 @@ fn check1(element: &str, attribute: &'static str, x: f64) -> Result<f64> {
 }
 
 struct LinkPlace {
+    /// The moving body the link is welded to (None: the world, or a floating base when `on_base`).
     body: Option<usize>,
+    /// Welded to a floating base (its frame is then the one `rot` and `pos` are in).
+    on_base: bool,
     rot: Mat3,
     pos: Vec3,
 }
 
 /// Read a URDF into a `Robot` (gravity set to `gravity`). `mimic`: honour `<mimic>` (else mimic joints are DOFs).
 pub fn robot_from_urdf(text: &str, gravity: Vec3, mimic: bool) -> Result<Robot> {
-    robot_from_urdf_snapped(text, gravity, mimic, crate::rules::numeric::RIGHT_ANGLE_TOL)
+    robot_from_urdf_snapped(
+        text,
+        gravity,
+        mimic,
+        crate::rules::numeric::RIGHT_ANGLE_TOL,
+        false,
+    )
 }
 
 /// An rpy angle within `snap` of a multiple of pi/2 becomes it; one merely near (within `NEAR_RIGHT_ANGLE`) is
@@ -72,7 +81,15 @@ fn snap_rpy(rpy: Vec3, snap: f64, element: &str, near: &mut Vec<super::NearRight
 
 /// `robot_from_urdf` with rpy angles within `snap` of a multiple of pi/2 taken as that multiple (the default is
 /// `RIGHT_ANGLE_TOL`; `--snap-angles TOL` raises it for URDFs that write 1.5708).
-pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64) -> Result<Robot> {
+/// `floating`: add a free joint at the root link (a URDF's own `floating` joint from its root makes the robot
+/// float either way).
+pub fn robot_from_urdf_snapped(
+    text: &str,
+    gravity: Vec3,
+    mimic: bool,
+    snap: f64,
+    floating: bool,
+) -> Result<Robot> {
     let mut near: Vec<super::NearRightAngle> = Vec::new();
     let mut inertia_warnings: Vec<String> = Vec::new();
     if text.len() > MAX_URDF_BYTES {
@@ -150,10 +167,51 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
         }
     }
 
+    let root = roots[0];
+    // the floating base: the child of the URDF's floating joint (which must leave the root), or, asked for,
+    // the root link itself
+    let floating_joints: Vec<usize> = (0..u.joints.len())
+        .filter(|&ji| u.joints[ji].joint_type == urdf_rs::JointType::Floating)
+        .collect();
+    if let Some(&ji) = floating_joints.get(1) {
+        return Err(Error::Topology(format!(
+            "joints \"{}\" and \"{}\" are both floating: a robot has at most one free joint, at its root",
+            u.joints[floating_joints[0]].name, u.joints[ji].name
+        )));
+    }
+    let mut floating_base: Option<super::FloatingBase> = None;
+    if let Some(&ji) = floating_joints.first() {
+        let j = &u.joints[ji];
+        if link_index[j.parent.link.as_str()] != root {
+            return Err(Error::Topology(format!(
+                "floating joint \"{}\" leaves link \"{}\", not the root link \"{}\": a free joint connects the \
+                 world (the root link) to the base",
+                j.name, j.parent.link, u.links[root].name
+            )));
+        }
+        let jel = format!("joint \"{}\" <origin>", j.name);
+        check3(jel.clone(), "xyz", &j.origin.xyz)?;
+        let rpy = check3(jel.clone(), "rpy", &j.origin.rpy)?;
+        floating_base = Some(super::FloatingBase {
+            link: j.child.link.clone(),
+            joint: Some(j.name.clone()),
+            inertia: Inertia10::default(),
+            rot: rpy_matrix(snap_rpy(rpy, snap, &jel, &mut near)),
+        });
+    } else if floating {
+        floating_base = Some(super::FloatingBase {
+            link: u.links[root].name.clone(),
+            joint: None,
+            inertia: Inertia10::default(),
+            rot: IDENTITY,
+        });
+    }
+
     // Depth-first traversal from the root, children in declaration order.
     let mut place: Vec<Option<LinkPlace>> = (0..u.links.len()).map(|_| None).collect();
-    place[roots[0]] = Some(LinkPlace {
+    place[root] = Some(LinkPlace {
         body: None,
+        on_base: floating_base.as_ref().is_some_and(|f| f.joint.is_none()),
         rot: IDENTITY,
         pos: [0.0; 3],
     });
@@ -213,6 +271,36 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
                 [lp.pos[0] + v[0], lp.pos[1] + v[1], lp.pos[2] + v[2]]
             };
             let parent_body = lp.body;
+            let on_base = lp.on_base;
+            if j.joint_type == urdf_rs::JointType::Floating {
+                // the base frame is the child link's: what hangs from it is placed in it
+                place[c] = Some(LinkPlace {
+                    body: None,
+                    on_base: true,
+                    rot: IDENTITY,
+                    pos: [0.0; 3],
+                });
+                tree_joints.push(TreeJoint {
+                    name: j.name.clone(),
+                    kind: "floating".into(),
+                    parent: j.parent.link.clone(),
+                    child: j.child.link.clone(),
+                    xyz,
+                    rpy,
+                    axis: [0.0; 3],
+                    dof: None,
+                });
+                continue;
+            }
+            if parent_body.is_none() && !on_base && floating_base.is_some() {
+                return Err(Error::Topology(format!(
+                    "joint \"{}\" attaches link \"{}\" to the world beside the floating base \"{}\": \
+                     with a floating base, every moving link hangs from the base",
+                    j.name,
+                    j.child.link,
+                    floating_base.as_ref().map_or("", |f| f.link.as_str())
+                )));
+            }
             let kind = match j.joint_type {
                 urdf_rs::JointType::Fixed => None,
                 urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
@@ -238,6 +326,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
                     }
                     place[c] = Some(LinkPlace {
                         body: parent_body,
+                        on_base,
                         rot,
                         pos,
                     });
@@ -300,6 +389,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
                     });
                     place[c] = Some(LinkPlace {
                         body: Some(body),
+                        on_base: false,
                         rot: IDENTITY,
                         pos: [0.0; 3],
                     });
@@ -353,7 +443,7 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
         let lp = place[li]
             .as_ref()
             .expect("every link is placed: one root and no cycle");
-        if let Some(b) = lp.body {
+        if lp.body.is_some() || lp.on_base {
             // links welded to the world do not move: only moving ones must be rigid bodies
             if let Some(w) = super::inertia::check_physical(
                 &link.name,
@@ -376,14 +466,19 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
                 [i.ixz, i.iyz, i.izz],
             ];
             let ic = mat_mul(&mat_mul(&r, &ic_local), &transpose(&r));
-            bodies[b].inertia = bodies[b].inertia.plus(&Inertia10::from_com(m, c, ic));
+            let part = Inertia10::from_com(m, c, ic);
+            match (lp.body, floating_base.as_mut()) {
+                (Some(b), _) => bodies[b].inertia = bodies[b].inertia.plus(&part),
+                (None, Some(f)) => f.inertia = f.inertia.plus(&part),
+                (None, None) => {}
+            }
         }
         links.push(TreeLink {
             name: link.name.clone(),
             visuals: link.visual.iter().map(visual).collect(),
         });
     }
-    if dofs.is_empty() {
+    if dofs.is_empty() && floating_base.is_none() {
         return Err(Error::Topology(format!(
             "robot \"{}\" has no moving joint (only fixed ones): there is no dynamic model to build",
             u.name
@@ -398,6 +493,41 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
     check_masses(&bodies)?;
     let elements = super::loops::read(text)?;
     let loops = resolve_loops(&elements.loops, &link_index, &place)?;
+    if let Some(f) = &floating_base {
+        if !loops.is_empty() {
+            return Err(Error::Topology(format!(
+                "loop \"{}\": closed chains on a floating base are not supported (model the mechanism fixed)",
+                loops[0].name
+            )));
+        }
+        if f.inertia.m <= 0.0 && bodies.is_empty() {
+            return Err(Error::Massless {
+                joint: f.joint.clone().unwrap_or_else(|| "the free joint".into()),
+                links: f.link.clone(),
+            });
+        }
+        // the base's six velocity coordinates come first in the DOF order (Pinocchio's free-flyer)
+        let base: Vec<Dof> = super::BASE_VELOCITY_NAMES
+            .iter()
+            .enumerate()
+            .map(|(i, name)| Dof {
+                joint: name.to_string(),
+                kind: if i < 3 {
+                    JointKind::Prismatic
+                } else {
+                    JointKind::Revolute
+                },
+                continuous: true,
+            })
+            .collect();
+        dofs.splice(0..0, base);
+        for b in &mut bodies {
+            b.drive.dof += super::BASE_DOFS;
+        }
+        for j in &mut tree_joints {
+            j.dof = j.dof.map(|d| d + super::BASE_DOFS);
+        }
+    }
     Ok(Robot {
         name: u.name.clone(),
         dofs,
@@ -411,6 +541,8 @@ pub fn robot_from_urdf_snapped(text: &str, gravity: Vec3, mimic: bool, snap: f64
         near_right_angles: near,
         inertia_warnings,
         frame_approximations: Default::default(),
+        floating: floating_base,
+        root_link: u.links[root].name.clone(),
     })
 }
 

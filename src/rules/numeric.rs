@@ -57,6 +57,10 @@ pub const FRAME_DIGITS: usize = 12;
 pub const ZERO_AXIS_TOL: f64 = 1e-12;
 pub const UNIT_AXIS_TOL: f64 = 1e-15;
 
+/// A floating base's quaternion further than this from norm 1 is refused by `eval` (the rotation the exported
+/// code forms from it is only a rotation for a unit quaternion).
+pub const UNIT_QUATERNION_TOL: f64 = 1e-6;
+
 /// A coefficient this close to +-1 is written without its number (LaTeX of the base parameters' definitions).
 pub const UNIT_COEF_TOL: f64 = 1e-12;
 
