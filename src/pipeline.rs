@@ -330,6 +330,10 @@ pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Pr
     if crate::identify::parameter_map::has_map(&model) && default && !latex {
         wanted.extend(Output::PARAMETERS);
     }
+    // and a numeric floating base its centroidal momentum matrix
+    if model.robot.floating.is_some() && model.symbols.param_names.is_empty() && default && !latex {
+        wanted.extend(Output::FLOATING);
+    }
     for o in &wanted {
         if o.is_closure() && model.closure.is_none() {
             return Err(Error::Argument(format!(
@@ -337,6 +341,13 @@ pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Pr
                 o.name(),
                 model.robot.name
             )));
+        }
+        if *o == Output::Ag && latex {
+            return Err(Error::Argument(
+                "export: output Ag (the centroidal momentum matrix) is written as code (--lang c, c-header, \
+                 rust, js, ts, python, numpy or matlab), not in the LaTeX document"
+                    .into(),
+            ));
         }
         if *o == Output::Theta && latex {
             return Err(Error::Argument(
@@ -381,6 +392,18 @@ pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Pr
         if let Some(code) = crate::identify::parameter_map::code(m) {
             m.outputs.push(code);
         }
+    }
+    if outputs.contains(&Output::Ag) && !model.outputs.iter().any(|c| c.output == Output::Ag) {
+        let m = model.to_mut();
+        let h = m
+            .outputs
+            .iter()
+            .find(|c| c.output == Output::H)
+            .ok_or_else(|| Error::Argument("export: the model has no inertia matrix".into()))?;
+        let (g, nodes) =
+            crate::recursion::centroidal::build(&m.robot, &h.graph, &h.nodes, &mut m.symbols)?;
+        let code = crate::recursion::recursive::recursive_code(Output::Ag, &g, &nodes, &m.symbols);
+        m.outputs.push(code);
     }
     // the LaTeX document of Y or Yb adds the base parameters and the regressor's developed entries
     let identification = match (latex && identification, id) {

@@ -210,11 +210,14 @@ fn cmd_eval(a: &ModelArgs, state: &Path, from: Source) -> Result<String> {
     if !note.is_empty() {
         eprintln!("symdyn: {note}");
     }
-    let v = serde_json::json!({
+    let mut v = serde_json::json!({
         "dof_names": model.dof_names(),
         "form": format!("{form:?}").to_lowercase(),
         "tau": d.tau, "M": d.m, "C": d.c, "g": d.g, "n": d.n,
     });
+    if model.robot.floating.is_some() && model.symbols.param_names.is_empty() {
+        v["Ag"] = serde_json::json!(model.centroidal_map(&state)?);
+    }
     Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
 }
 

@@ -28,7 +28,13 @@ fn kinds_of(o: Output) -> &'static [ExprKind] {
         Output::N | Output::C => &[ExprKind::C],
         Output::Nle => &[ExprKind::C, ExprKind::HG],
         Output::B => &[ExprKind::B],
-        Output::Phi | Output::J | Output::Pc | Output::Y | Output::Yb | Output::Theta => &[],
+        Output::Phi
+        | Output::J
+        | Output::Pc
+        | Output::Y
+        | Output::Yb
+        | Output::Theta
+        | Output::Ag => &[],
     }
 }
 

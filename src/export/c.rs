@@ -36,6 +36,7 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
         .iter()
         .map(|i| match i {
             Input::Params => format!("const double params[{np}]"),
+            Input::Q => format!("const double q[{}]", model.robot.config_len()),
             i => format!("const double {}[{n}]", i.name()),
         })
         .collect();
@@ -74,6 +75,13 @@ pub fn header(model: &Model, funcs: &[Func]) -> String {
         prefix.to_ascii_uppercase(),
         model.dof()
     ));
+    if model.robot.floating.is_some() {
+        s.push_str(&format!(
+            "#define {}_NQ {}\n",
+            prefix.to_ascii_uppercase(),
+            model.robot.config_len()
+        ));
+    }
     if !model.symbols.param_names.is_empty() {
         s.push_str(&format!(
             "#define {}_NPARAMS {}\n",

@@ -152,6 +152,7 @@ pub fn shape(o: Output, n: usize, m: usize) -> (usize, usize) {
         Output::B => (n, m),
         Output::J => (m, n),
         Output::Phi => (m, 1),
+        Output::Ag => (6, n),
         _ => (n, 1),
     }
 }

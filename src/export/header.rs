@@ -7,6 +7,45 @@ use super::syntax::num;
 use crate::model::Model;
 use crate::reduce::{Choice, Output};
 
+/// A floating base's two orders: the configuration q (the base's position and quaternion, then the joints) and
+/// the velocities (dq, ddq and every result: the base's twist in its frame, then the joints).
+fn floating_lines(model: &Model) -> Vec<String> {
+    let robot = &model.robot;
+    let nb = crate::robot::BASE_DOFS;
+    let mut h = vec![format!(
+        "Floating base (free-flyer root at link {}; Pinocchio's conventions). Configuration order (q, {} entries):",
+        comment_text(robot.floating.as_ref().map_or("", |f| f.link.as_str())),
+        robot.config_len()
+    )];
+    let joint_kind = |d: &crate::robot::Dof, rate: bool| match (d.kind, rate) {
+        (crate::robot::JointKind::Revolute, false) => "revolute, rad",
+        (crate::robot::JointKind::Prismatic, false) => "prismatic, m",
+        (crate::robot::JointKind::Revolute, true) => "revolute, rad/s",
+        (crate::robot::JointKind::Prismatic, true) => "prismatic, m/s",
+    };
+    for (i, name) in robot.config_names().iter().enumerate() {
+        let kind = match i {
+            0..=2 => "base position in the world, m",
+            3..=6 => "base orientation, unit quaternion x y z w",
+            _ => joint_kind(&robot.dofs[i - 1], false),
+        };
+        h.push(format!("  q[{i}]: {} ({kind})", comment_text(name)));
+    }
+    h.push(format!(
+        "Velocity order (dq, ddq and the results, {} entries; the base's wrench: force then moment):",
+        robot.dofs.len()
+    ));
+    for (i, d) in robot.dofs.iter().enumerate() {
+        let kind = match i {
+            0..=2 => "base linear velocity in the base frame, m/s",
+            _ if i < nb => "base angular velocity in the base frame, rad/s",
+            _ => joint_kind(d, true),
+        };
+        h.push(format!("  v[{i}]: {} ({kind})", comment_text(&d.joint)));
+    }
+    h
+}
+
 /// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
 /// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
 /// (else each sine and cosine is a library call).
@@ -27,8 +66,15 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
             (false, true) => "symbolic base",
         }
     ));
-    h.push("DOF order (index: joint, kind):".into());
+    if model.robot.floating.is_some() {
+        h.extend(floating_lines(model));
+    } else {
+        h.push("DOF order (index: joint, kind):".into());
+    }
     for (i, d) in model.robot.dofs.iter().enumerate() {
+        if model.robot.floating.is_some() {
+            break;
+        }
         h.push(format!(
             "  q[{i}]: {} ({})",
             comment_text(&d.joint),

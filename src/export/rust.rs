@@ -79,6 +79,7 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
             .iter()
             .map(|i| match i {
                 Input::Params => format!("params: &[f64; {np}]"),
+                Input::Q => format!("q: &[f64; {}]", model.robot.config_len()),
                 i => format!("{}: &[f64; {n}]", i.name()),
             })
             .collect();

@@ -327,6 +327,27 @@ impl Model {
         Ok(self.symbols.values(&q, &s.dq, &s.ddq, params, &rot))
     }
 
+    /// A floating base's centroidal momentum matrix A_G (6 rows, linear then angular, about the centre of
+    /// mass in world-aligned axes) at a state, from the CRBA's graph (`recursion::centroidal`).
+    pub fn centroidal_map(&self, s: &State) -> Result<Vec<Vec<f64>>> {
+        let mut symbols = self.symbols.clone();
+        let (g, h) = crate::recursion::crba::build(
+            &self.robot,
+            self.options.symbolic,
+            self.base.as_deref(),
+            &mut symbols,
+        );
+        let (g, ag) = crate::recursion::centroidal::build(&self.robot, &g, &h, &mut symbols)?;
+        // the orientation's entries only the centroidal axes use are new symbols: evaluate over the copy
+        let model = Model {
+            symbols,
+            ..self.clone()
+        };
+        let values = model.values(s, None)?;
+        let x = g.eval(&ag, &values);
+        Ok(x.chunks(self.dof()).map(|r| r.to_vec()).collect())
+    }
+
     /// tau, M, C (Christoffel form), g and n at a state, from the chosen form.
     pub fn eval(&self, s: &State, params: Option<&[f64]>, form: Form) -> Result<Dynamics> {
         match form {

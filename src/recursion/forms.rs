@@ -41,6 +41,9 @@ pub enum Output {
     /// frames' (the constant linear map of `robot::frames::FrameChange::parameter_map`, g unchanged).
     #[serde(rename = "theta")]
     Theta,
+    /// A floating base: the centroidal momentum matrix A_G(q) (6 x DOF, row-major), h_G = A_G v about the
+    /// centre of mass in world-aligned axes, linear then angular (Pinocchio's `computeCentroidalMap`).
+    Ag,
 }
 
 /// What each output is, in one place: its user name, the exported function and result names, whether its
@@ -74,7 +77,7 @@ const fn row(
 
 /// In the order of `Output`'s variants.
 #[rustfmt::skip]
-const TABLE: [Row; 13] = [
+const TABLE: [Row; 14] = [
     //   name     function                    result   matrix dq     ddq
     row("P",     "inverse_dynamics",         "tau",   false, true,  true),
     row("H",     "inertia_matrix",           "H",     true,  false, false),
@@ -89,6 +92,7 @@ const TABLE: [Row; 13] = [
     row("Y",     "regressor",                "Y",     true,  true,  true),
     row("Yb",    "base_regressor",           "Yb",    true,  true,  true),
     row("theta", "internal_parameters",      "theta", false, false, false),
+    row("Ag",    "centroidal_momentum_matrix", "Ag",  true,  false, false),
 ];
 
 impl Output {
@@ -109,6 +113,9 @@ impl Output {
 
     /// The parameter map of a symbolic model in internal parameters (exported with it by default).
     pub const PARAMETERS: [Output; 1] = [Output::Theta];
+
+    /// The outputs of a floating base (exported with it by default).
+    pub const FLOATING: [Output; 1] = [Output::Ag];
 
     /// The output's row of `TABLE`.
     fn row(self) -> &'static Row {
@@ -137,6 +144,7 @@ impl Output {
             .chain(Output::CLOSURE)
             .chain(Output::IDENTIFICATION)
             .chain(Output::PARAMETERS)
+            .chain(Output::FLOATING)
             .find(|o| o.name() == s)
     }
 

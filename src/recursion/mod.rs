@@ -3,6 +3,7 @@
 //! chain), built over the graph of `crate::graph`.
 
 pub mod base_params;
+pub mod centroidal;
 pub mod closure;
 pub mod crba;
 pub mod forms;

@@ -124,7 +124,8 @@ fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>
         | Output::Pc
         | Output::Y
         | Output::Yb
-        | Output::Theta => None,
+        | Output::Theta
+        | Output::Ag => None,
         Output::P | Output::HG => {
             let rates_zero = out == Output::HG;
             Some(best_recursion(model, true, move |v: &Var| {
