@@ -511,3 +511,158 @@ fn matlab_code_runs_in_octave_and_matches_pinocchio_free_flyer() {
         check_printed(c, "MATLAB", &out);
     }
 }
+
+#[test]
+fn cli_eval_takes_the_base_state_and_names_the_base_first() {
+    let c = &cases()[0];
+    let s = &c.fx.states[0];
+    let joints = &c.fx.dof_names[6..];
+    let by_name = |x: &[f64]| -> serde_json::Value {
+        joints
+            .iter()
+            .zip(x)
+            .map(|(n, v)| (n.clone(), serde_json::json!(v)))
+            .collect()
+    };
+    let state = serde_json::json!({
+        "q": by_name(&s.q[7..]), "dq": by_name(&s.v[6..]), "ddq": by_name(&s.a[6..]),
+        "base": {"position": &s.q[..3], "quaternion": &s.q[3..7], "velocity": &s.v[..6], "acceleration": &s.a[..6]},
+    });
+    let d = out_dir("cli-floating", "solo12");
+    std::fs::write(d.join("solo12.urdf"), c.urdf).unwrap();
+    std::fs::write(d.join("state.json"), state.to_string()).unwrap();
+    let out = run(
+        Command::new(env!("CARGO_BIN_EXE_symdyn"))
+            .current_dir(&d)
+            .args([
+                "eval",
+                "solo12.urdf",
+                "--floating-base",
+                "--state",
+                "state.json",
+            ]),
+        "symdyn eval --floating-base",
+    );
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let names: Vec<String> = serde_json::from_value(v["dof_names"].clone()).unwrap();
+    assert_eq!(
+        names[..6],
+        ["base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz"]
+    );
+    assert_eq!(names, c.fx.dof_names);
+    let vec = |k: &str| -> Vec<f64> { serde_json::from_value(v[k].clone()).unwrap() };
+    let mat = |k: &str| -> Vec<Vec<f64>> { serde_json::from_value(v[k].clone()).unwrap() };
+    common::assert_vec("eval tau", &vec("tau"), &s.tau);
+    common::assert_mat("eval M", &mat("M"), &s.m);
+    common::assert_vec("eval g", &vec("g"), &s.g);
+    common::assert_vec("eval n", &vec("n"), &s.n);
+    common::assert_mat("eval C", &mat("C"), &s.c);
+    common::assert_mat("eval Ag", &mat("Ag"), &s.ag);
+    // stats says which base model it used; a fixed Solo-12 gets the note
+    let stats = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_symdyn"))
+            .current_dir(&d)
+            .args(args)
+            .output()
+            .expect("runs")
+    };
+    let o = stats(&[
+        "stats",
+        "solo12.urdf",
+        "--floating-base",
+        "--develop",
+        "none",
+    ]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("floating base (free-flyer root)"));
+    let o = stats(&["stats", "solo12.urdf", "--develop", "none"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("fixed base"));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--floating-base"));
+}
+
+#[test]
+fn bad_floating_bases_are_clear_errors() {
+    let (urdf, _) = floating!("solo12", "solo12");
+    let err = |text: &str, o: &Options| generate(text, o).err().expect("an error").to_string();
+    // a floating joint must leave the root
+    let deep = urdf.replacen(
+        "<joint name=\"FL_HFE\" type=\"revolute\">",
+        "<joint name=\"FL_HFE\" type=\"floating\">",
+        1,
+    );
+    let e = err(&deep, &Options::default());
+    assert!(
+        e.contains("floating joint \"FL_HFE\"") && e.contains("not the root link"),
+        "{e}"
+    );
+    // a second moving subtree on the world beside the floating base
+    let beside = urdf.replacen(
+        "<joint name=\"FL_HAA\" type=\"revolute\">",
+        "<joint name=\"FL_HAA\" type=\"floating\">",
+        1,
+    );
+    let e = err(&beside, &Options::default());
+    assert!(e.contains("beside the floating base"), "{e}");
+    // identification is a fixed base's
+    let e = err(
+        urdf,
+        &Options {
+            base_params: true,
+            ..options()
+        },
+    );
+    assert!(e.contains("fixed base"), "{e}");
+    // the quaternion must be a unit one; q has 7 + n entries
+    let m = generate(urdf, &options()).expect("generates");
+    let mut s = State {
+        q: vec![0.0; 19],
+        dq: vec![0.0; 18],
+        ddq: vec![0.0; 18],
+    };
+    s.q[6] = 2.0;
+    let e = m
+        .eval(&s, None, Form::Graph)
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(e.contains("quaternion") && e.contains("norm 2"), "{e}");
+    s.q.pop();
+    let e = m
+        .eval(&s, None, Form::Graph)
+        .err()
+        .expect("refused")
+        .to_string();
+    assert!(e.contains("q has 18 entries") && e.contains("19"), "{e}");
+}
+
+#[test]
+fn symbolic_floating_model_and_its_latex() {
+    let c = &cases()[0];
+    // the symbolic model (the base's parameters XX0 ... M0 after the bodies', then g) at the URDF's values
+    let m = generate(
+        c.urdf,
+        &Options {
+            symbolic: true,
+            ..options()
+        },
+    )
+    .expect("generates");
+    let names = &m.symbols.param_names;
+    assert_eq!(names.len(), 10 * 13 + 1);
+    assert_eq!(
+        names[120..131],
+        ["XX0", "XY0", "XZ0", "YY0", "YZ0", "ZZ0", "MX0", "MY0", "MZ0", "M0", "g"]
+    );
+    for s in &c.fx.states {
+        let d = m.eval(&s.state(), None, Form::Graph).expect("evaluates");
+        common::assert_vec("symbolic tau", &d.tau, &s.tau);
+        common::assert_mat("symbolic M", &d.m, &s.m);
+    }
+    // the document names the base's coordinates and fits the page
+    let tex = code(&c.model, Target::Latex);
+    assert!(tex.contains("floating base (free-flyer root at link \\texttt{base\\_link})"));
+    assert!(
+        tex.contains("R_{3"),
+        "gravity through the orientation's entries"
+    );
+    common::assert_latex_fits_page("solo12_floating", &tex);
+}

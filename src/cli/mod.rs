@@ -170,6 +170,9 @@ fn warn(model: &Model) {
     if !warning.is_empty() {
         eprint!("symdyn: {warning}");
     }
+    if let Some(note) = model.robot.floating_base_note() {
+        eprintln!("symdyn: {note}");
+    }
 }
 
 fn cmd_eval(a: &ModelArgs, state: &Path, from: Source) -> Result<String> {

@@ -13,10 +13,11 @@ use std::fmt::Write;
 pub(super) fn summary(model: &Model, out: &mut String) {
     let _ = writeln!(
         out,
-        "robot {}: {} DOF, {} moving bodies, {} mode",
+        "robot {}: {} DOF, {} moving bodies, {}, {} mode",
         model.robot.name,
         model.dof(),
         model.robot.bodies.len(),
+        model.robot.base_model(),
         if model.options.symbolic {
             "symbolic"
         } else {
@@ -178,14 +179,15 @@ pub(super) fn stats(
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "robot {} ({} DOF, {})",
+        "robot {} ({} DOF, {}; {})",
         r.robot.name,
         r.dof(),
         if r.options.symbolic {
             "symbolic parameters"
         } else {
             "numeric parameters"
-        }
+        },
+        r.robot.base_model()
     );
     let _ = writeln!(
         out,

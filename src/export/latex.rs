@@ -95,6 +95,25 @@ fn angle_text(terms: &[(u16, f64)], offset: f64) -> String {
     s
 }
 
+/// Abbreviations in rows of at most three that fit the page (long compound angles get rows of their own).
+fn abbreviation_rows(ab: &[String]) -> Vec<String> {
+    // TeX source characters of a row that still fits the text width
+    const ROW_CHARS: usize = 125;
+    let mut rows: Vec<Vec<&str>> = Vec::new();
+    for a in ab {
+        match rows.last_mut() {
+            Some(r)
+                if r.len() < 3
+                    && r.iter().map(|x| x.len() + 9).sum::<usize>() + a.len() <= ROW_CHARS =>
+            {
+                r.push(a)
+            }
+            _ => rows.push(vec![a]),
+        }
+    }
+    rows.into_iter().map(|r| r.join(", \\quad ")).collect()
+}
+
 /// A floating base's velocity coordinate (linear v, angular omega; base frame) or its derivative.
 fn base_rate(d: usize, derivative: bool) -> String {
     let (symbol, axis) = (["v", "\\omega"][d / 3], ["x", "y", "z"][d % 3]);
@@ -538,7 +557,20 @@ pub fn document_with(model: &Model, sections: &[String]) -> String {
     );
     s.push_str("$P = H(q)\\,\\ddot{q} + \\dot{q}^T C(q)\\,\\dot{q} + h_G(q)$; SI units.\n\n");
     s.push_str("\\paragraph{Degrees of freedom.}\n\\begin{itemize}\n");
+    if let Some(f) = &model.robot.floating {
+        let _ = writeln!(
+            s,
+            "\\item a floating base (free-flyer root at link \\texttt{{{}}}): velocities 1 to 6 are its twist in \
+             its own frame, $v_x, v_y, v_z, \\omega_x, \\omega_y, \\omega_z$ (accelerations $\\dot{{v}}_x, \\ldots, \
+             \\dot{{\\omega}}_z$), and $P_1, \\ldots, P_6$ the wrench on it (force, then moment); $R_{{ij}}$ are the \
+             entries of its orientation (base to world axes), computed from its unit quaternion",
+            names::latex_text(&f.link)
+        );
+    }
     for (i, d) in model.robot.dofs.iter().enumerate() {
+        if i < model.robot.base_dofs() {
+            continue;
+        }
         let kind = match d.kind {
             crate::robot::JointKind::Revolute => "revolute",
             crate::robot::JointKind::Prismatic => "prismatic",
@@ -569,8 +601,8 @@ pub fn document_with(model: &Model, sections: &[String]) -> String {
     let ab = abbreviations(model, &polys);
     if !ab.is_empty() {
         s.push_str("\\paragraph{Abbreviations.}\n\\begin{align*}\n");
-        for chunk in ab.chunks(3) {
-            let _ = writeln!(s, "{} \\\\", chunk.join(", \\quad "));
+        for row in abbreviation_rows(&ab) {
+            let _ = writeln!(s, "{row} \\\\");
         }
         s.push_str("\\end{align*}\n");
     }
@@ -635,8 +667,8 @@ pub fn equations_section(
     let ab = abbreviations(model, &polys);
     if !ab.is_empty() {
         s.push_str("Abbreviations:\n\\begin{align*}\n");
-        for chunk in ab.chunks(3) {
-            let _ = writeln!(s, "{} \\\\", chunk.join(", \\quad "));
+        for row in abbreviation_rows(&ab) {
+            let _ = writeln!(s, "{row} \\\\");
         }
         s.push_str("\\end{align*}\n");
     }

@@ -535,6 +535,14 @@ struct Found {
 }
 
 fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
+    if model.robot.floating.is_some() {
+        // the grouping rules and the regressor's parameter list are a fixed base's
+        return Err(Error::Argument(format!(
+            "identification (the regressor Y, Y_b and the base parameters) is for a fixed base; robot \"{}\" \
+             has a floating base",
+            model.robot.name
+        )));
+    }
     let internal = || {
         Error::Argument("internal: the regressor uses a variable the model does not have".into())
     };

@@ -70,6 +70,8 @@ pub struct Stats {
     pub robot: String,
     pub dof: usize,
     pub dof_names: Vec<String>,
+    /// "floating base (free-flyer root)" or "fixed base".
+    pub base_model: &'static str,
     pub symbolic: bool,
     pub limits: Limits,
     pub spent: Spent,
@@ -111,6 +113,7 @@ impl Stats {
             robot: m.robot.name.clone(),
             dof: m.dof(),
             dof_names: m.dof_names(),
+            base_model: m.robot.base_model(),
             symbolic: m.options.symbolic,
             limits: m.limits(),
             spent: m.spent,

@@ -26,7 +26,7 @@ const TS_TYPES: &'static str = include_str!("types.d.ts");
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 11] = [
+const GENERATE_KEYS: [&str; 12] = [
     "symbolic",
     "maxAddends",
     "gravity",
@@ -38,6 +38,7 @@ const GENERATE_KEYS: [&str; 11] = [
     "baseParams",
     "deadlineMs",
     "grouping",
+    "floatingBase",
 ];
 const REDUCE_KEYS: [&str; 2] = ["trig", "develop"];
 const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
@@ -52,6 +53,7 @@ fn output_names() -> Vec<&'static str> {
         .chain(Output::CLOSURE.iter())
         .chain(Output::IDENTIFICATION.iter())
         .chain(Output::PARAMETERS.iter())
+        .chain(Output::FLOATING.iter())
         .map(|o| o.name())
         .collect()
 }
@@ -88,6 +90,9 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
     }
     if let Some(b) = bool_option(F, o, "baseParams")? {
         opts.base_params = b;
+    }
+    if let Some(b) = bool_option(F, o, "floatingBase")? {
+        opts.floating_base = b;
     }
     if let Some(v) = option(o, "maxAddends")? {
         let n = v.as_f64().ok_or_else(|| {
@@ -201,7 +206,7 @@ pub fn generate(
     urdf_text: JsValue,
     #[wasm_bindgen(
         unchecked_optional_param_type = "GenerateOptions",
-        param_description = "symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping"
+        param_description = "symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping, floatingBase"
     )]
     options: JsValue,
     #[wasm_bindgen(

@@ -150,6 +150,32 @@ impl JsModel {
         self.inner.dof_names()
     }
 
+    /// Whether the robot floats (a free-flyer root: `generate` with `floatingBase: true`, or the URDF's own
+    /// floating joint).
+    #[wasm_bindgen(getter, js_name = floatingBase)]
+    pub fn floating_base(&self) -> bool {
+        self.inner.robot.floating.is_some()
+    }
+
+    /// "floating base (free-flyer root)" or "fixed base".
+    #[wasm_bindgen(getter, js_name = baseModel)]
+    pub fn base_model(&self) -> String {
+        self.inner.robot.base_model().to_string()
+    }
+
+    /// For a fixed base whose root link is not `world`: the note that says so and how to float it (else null).
+    #[wasm_bindgen(getter, js_name = floatingBaseNote)]
+    pub fn floating_base_note(&self) -> Option<String> {
+        self.inner.robot.floating_base_note()
+    }
+
+    /// The order of the configuration q `eval` takes: a floating base's base_x, base_y, base_z, base_qx,
+    /// base_qy, base_qz, base_qw, then the joints (dofNames otherwise).
+    #[wasm_bindgen(getter, js_name = configNames)]
+    pub fn config_names(&self) -> Vec<String> {
+        self.inner.robot.config_names()
+    }
+
     /// Whether inertial parameters and g are symbols (`generate` with `symbolic: true`).
     #[wasm_bindgen(getter)]
     pub fn symbolic(&self) -> bool {
@@ -377,7 +403,16 @@ impl JsModel {
         let mut v = Vec::with_capacity(3);
         for (name, x) in [("q", &q), ("dq", &dq), ("ddq", &ddq)] {
             let x = numbers_arg(F, name, x)?;
-            if x.len() != n {
+            if name == "q" && m.robot.floating.is_some() {
+                let nq = m.robot.config_len();
+                if x.len() != nq {
+                    return Err(range_error(format!(
+                        "{F}: q has {}; a floating base's q has {nq} (configNames: the base's position and \
+                         quaternion x y z w, then the joints)",
+                        entries(x.len())
+                    )));
+                }
+            } else if x.len() != n {
                 return Err(range_error(format!(
                     "{F}: {name} has {}; the model has {n} DOF (dofNames)",
                     entries(x.len())
@@ -448,6 +483,16 @@ impl JsModel {
         set("g", Float64Array::from(d.g.as_slice()))?;
         set("n", Float64Array::from(d.n.as_slice()))?;
         set("C", flat(&d.c))?;
+        if m.robot.floating.is_some() && m.symbols.param_names.is_empty() {
+            let ag = m
+                .centroidal_map(&State {
+                    q: v0,
+                    dq: v1,
+                    ddq: v2,
+                })
+                .map_err(core_err(F))?;
+            set("Ag", flat(&ag))?;
+        }
         Ok(o.into())
     }
 

@@ -23,6 +23,8 @@ export interface GenerateOptions {
   baseParams?: boolean;
   /** How the base parameters are found: "rules" (default: Gautier-Khalil's grouping rules in closed form on the internal frames, completed by the numerical rank where they leave combinations) or "rank" (the numerical rank of the regressor alone). */
   grouping?: "rules" | "rank";
+  /** A free 6-DOF joint at the root link (default false; a URDF's own floating joint floats the robot either way), in Pinocchio's free-flyer conventions: `eval`'s q is the base's position and unit quaternion x y z w, then the joints (`Model.configNames`); velocities, accelerations and results start with the base's twist (linear, angular) and wrench (force, moment) in the base frame (`dofNames` base_vx ... base_wz). */
+  floatingBase?: boolean;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -33,8 +35,8 @@ export interface ReduceOptions {
   /** What to develop before reducing (default "default"). */
   develop?: DevelopSelection;
 }
-/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma); identification Y (regressor, P = Y theta), Yb (base regressor), exported when asked for; a symbolic model in internal parameters also theta (its parameters from the URDF frames', exported with it). */
-export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta";
+/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma); identification Y (regressor, P = Y theta), Yb (base regressor), exported when asked for; a symbolic model in internal parameters also theta (its parameters from the URDF frames', exported with it); a numeric floating base also Ag (the centroidal momentum matrix, exported with it). */
+export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta" | "Ag";
 /** Options of `exportModel`; an unknown key is a `TypeError`. */
 export interface ExportOptions {
   /** The functions to emit (default all; at least one). */
@@ -141,6 +143,8 @@ export interface EvalResult extends Partial<ClosedEval> {
   n: Float64Array;
   /** The Christoffel matrix C, row-major n*n. */
   C: Float64Array;
+  /** A numeric floating base: the centroidal momentum matrix A_G, row-major 6 x n (linear then angular momentum about the centre of mass, world axes). */
+  Ag?: Float64Array;
 }
 /** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult: `if (r.sigma)`). */
 export interface ClosedEval {
