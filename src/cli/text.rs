@@ -13,11 +13,15 @@ use std::fmt::Write;
 pub(super) fn summary(model: &Model, out: &mut String) {
     let _ = writeln!(
         out,
-        "robot {}: {} DOF, {} moving bodies, {}, {} mode",
+        "robot {}: {} DOF, {} moving bodies, {}{} mode",
         model.robot.name,
         model.dof(),
         model.robot.bodies.len(),
-        model.robot.base_model(),
+        if model.robot.floating.is_some() {
+            "floating base (free-flyer root), "
+        } else {
+            ""
+        },
         if model.options.symbolic {
             "symbolic"
         } else {
@@ -25,6 +29,16 @@ pub(super) fn summary(model: &Model, out: &mut String) {
         }
     );
     for (i, d) in model.robot.dofs.iter().enumerate() {
+        if i < model.robot.base_dofs() {
+            let what = if i < 3 { "linear" } else { "angular" };
+            let _ = writeln!(
+                out,
+                "  v{} = {} (the base's {what} velocity in its frame)",
+                i + 1,
+                d.joint
+            );
+            continue;
+        }
         let _ = writeln!(
             out,
             "  q{} = {} ({:?}{})",
