@@ -117,6 +117,9 @@ async function main() {
       if (loads.shown) loadRobot(loads.shown.source, loads.shown.label); // the same robot: its place is kept (savePlace)
     });
   }
+  $('floating-base').addEventListener('change', () => {
+    if (loads.shown) loadRobot(loads.shown.source, loads.shown.label);
+  });
   const select = $('robot-select');
   select.addEventListener('change', () => {
     const opt = select.selectedOptions[0];

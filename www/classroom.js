@@ -15,6 +15,7 @@
 import { closedSpec, closedStep } from './closedchain.js';
 import { buildSliders, jointLimits, clampTo, setSlider, showPassive, closureMessage, applyPreset, PRESETS, fmtJoint } from './sliders.js';
 import { buildLive, showLive, refreshLiveDigits } from './live.js';
+import { BASE_SLIDER_NAMES, withBaseLimits, configOf, basePose } from './floating.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
 
@@ -52,7 +53,7 @@ export function initClassroom(c) {
  * A robot is shown (a load succeeded). `key` identifies the robot itself (the same robot in the other mode keeps
  * the sliders and the view). `closure`: Model.closure() (null for a tree).
  */
-export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, generateMs, closure }) {
+export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, generateMs, closure, floating }) {
   $('classroom').hidden = false;
   const old = C.robot;
   if (old && old.key === key && old.dofNames.join('\n') === dofNames.join('\n')) return;
@@ -61,9 +62,11 @@ export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, 
     C.local.model.free();
     C.local = null;
   }
-  const limits = jointLimits(urdf ?? '', dofNames);
+  const limits = floating ? withBaseLimits(jointLimits(urdf ?? '', dofNames)) : jointLimits(urdf ?? '', dofNames);
   const robot = {
-    key, source, urdf, dofNames, robotName, generateMs, limits,
+    key, source, urdf, dofNames, robotName, generateMs, limits, floating: !!floating,
+    // a floating base's position sliders are not its velocity coordinates: their own names
+    sliderNames: floating ? [...BASE_SLIDER_NAMES, ...dofNames.slice(BASE_SLIDER_NAMES.length)] : dofNames,
     q: new Float64Array(n), dq: new Float64Array(n), ddq: new Float64Array(n),
     closed: closure?.active?.length ? closedSpec(dofNames, closure, limits) : null,
     good: null, // a closed chain: the last completed q (the pose on the screen)
@@ -105,7 +108,10 @@ function schedule() {
   const robot = C.robot;
   if (!robot) return;
   // a tree moves at once; a closed chain when its pose is completed
-  if (C.view && !robot.closed) C.view.setJoints(jointValues(robot, robot.q));
+  if (C.view && !robot.closed) {
+    C.view.setJoints(jointValues(robot, robot.q));
+    C.view.setBase?.(basePose(robot, robot.q));
+  }
   if (C.local?.robot === robot) {
     runLocal();
     return;
@@ -131,7 +137,7 @@ function startLocal() {
   C.wasmPage.then((m) => new Promise((resolve) => (window.requestIdleCallback ?? setTimeout)(() => resolve(m), { timeout: 1000 }))).then((m) => {
     if (C.robot !== mine) return;
     const t = performance.now();
-    const model = m.generate(mine.urdf, { symbolic: false });
+    const model = m.generate(mine.urdf, { symbolic: false, floatingBase: mine.floating });
     C.ctx.measure('page: live model generated', t);
     if (C.robot !== mine || model.dofNames.join('\n') !== mine.dofNames.join('\n')) {
       model.free();
@@ -143,7 +149,7 @@ function startLocal() {
 }
 
 /** The state handed to Model.eval (copies: the sliders may move before the numbers are shown). */
-const snapshot = (robot) => ({ q: Float64Array.from(robot.q), dq: Float64Array.from(robot.dq), ddq: Float64Array.from(robot.ddq) });
+const snapshot = (robot) => ({ q: configOf(robot, robot.q), dq: Float64Array.from(robot.dq), ddq: Float64Array.from(robot.ddq) });
 
 function record(t0, rec) {
   if (t0 == null) return;
@@ -181,7 +187,7 @@ function startEval() {
   if (!C.evalWorker || C.evalWorker.dead) C.evalWorker = C.ctx.makeWorker();
   const mine = C.robot;
   const t = performance.now();
-  C.evalLoad = C.evalWorker.call('load', { source: mine.source, options: { symbolic: false }, evalOnly: true });
+  C.evalLoad = C.evalWorker.call('load', { source: mine.source, options: { symbolic: false, floatingBase: mine.floating }, evalOnly: true });
   C.evalLoad.then(() => {
     C.ctx.measure('eval worker: robot generated', t);
     if (C.robot === mine) schedule();

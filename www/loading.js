@@ -137,6 +137,8 @@ async function loadRobotInner(source, label, early, tStart) {
   loads.shown = { seq, info, source, options, label, t0, rec };
   loads.exports = trackExports(seq, worker, req, t0, true);
   renderModel(info);
+  // which base model, and for a fixed base not bolted to a link named world, the toggle that floats it
+  $('base-note').textContent = info.floatingBaseNote ? `Modelled with a fixed base (root link bolted to the world); a legged or humanoid robot: tick “floating base”.` : `Modelled with a ${info.baseModel ?? 'fixed base'}.`;
   renderDownloads(info);
   renderIdentification(info);
   const tList = performance.now();
@@ -147,7 +149,7 @@ async function loadRobotInner(source, label, early, tStart) {
   showRobot({
     key: JSON.stringify(source.kind === 'bundled' ? source : { kind: 'text', name: source.fileName, n: source.text.length, h: hashText(source.text) }),
     source, urdf: source.kind === 'bundled' ? loads.bundledUrdf.get(source.id) : source.text, dofNames: info.dofNames, robotName: info.robotName,
-    generateMs: info.timings?.generateMs, closure: info.closure,
+    generateMs: info.timings?.generateMs, closure: info.closure, floating: !!info.floatingBase,
     deferHeavy: T.loadToRendered == null ? firstEq.promise : null,
   });
   if (place) restorePlace(place);

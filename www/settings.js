@@ -8,7 +8,10 @@ import { $ } from './dom.js';
 
 /** The generate options the mode switch asks for. */
 export function currentOptions() {
-  return { symbolic: document.querySelector('input[name=mode]:checked')?.value === 'symbolic' };
+  return {
+    symbolic: document.querySelector('input[name=mode]:checked')?.value === 'symbolic',
+    floatingBase: !!$('floating-base')?.checked,
+  };
 }
 
 /** The digits selector: every rendered expression again at the new precision. */

@@ -56,7 +56,7 @@ export function buildSliders(robot, changed) {
   robot.passiveOut = new Map();
   const driven = robot.closed ? robot.closed.active : robot.dofNames.map((_, i) => i);
   for (const i of driven) {
-    const name = robot.dofNames[i];
+    const name = robot.sliderNames?.[i] ?? robot.dofNames[i];
     const lim = robot.limits[i];
     const id = `q-slider-${i}`;
     const input = el('input', { type: 'range', id, min: String(lim.lower), max: String(lim.upper), step: 'any', value: String(robot.q[i]) });
@@ -79,14 +79,15 @@ export function buildSliders(robot, changed) {
     for (const [arr, key, sym, max] of [[robot.dq, 'dq', 'q̇', 3], [robot.ddq, 'ddq', 'q̈', 10]]) {
       const mid = `${key}-slider-${i}`;
       const mi = el('input', { type: 'range', id: mid, min: String(-max), max: String(max), step: 'any', value: '0' });
-      mi.dataset[key === 'dq' ? 'jointDq' : 'jointDdq'] = name;
+      const vname = robot.dofNames[i];
+      mi.dataset[key === 'dq' ? 'jointDq' : 'jointDdq'] = vname;
       const mo = el('output', { class: 'slider-value', htmlFor: mid, text: '0' });
       mi.addEventListener('input', () => {
         arr[i] = Number(mi.value);
         mo.textContent = arr[i].toFixed(2);
         changed(i);
       });
-      motion.append(el('div', { class: 'slider-row' }, el('label', { htmlFor: mid }, el('span', { class: 'q-sym', text: `${sym}${i + 1}` }), ' ', el('span', { class: 'joint-name', text: name })), mi, mo));
+      motion.append(el('div', { class: 'slider-row' }, el('label', { htmlFor: mid }, el('span', { class: 'q-sym', text: `${sym}${i + 1}` }), ' ', el('span', { class: 'joint-name', text: vname })), mi, mo));
     }
   }
   if (!robot.closed?.passive.length) return;

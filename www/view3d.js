@@ -258,6 +258,16 @@ export class RobotView {
     this.requestRender();
   }
 
+  /** A floating base's pose ({position, quaternion x y z w} in the world), or null: the robot at the origin. */
+  setBase(pose) {
+    if (!this.robot) return;
+    const [x, y, z] = pose?.position ?? [0, 0, 0];
+    const [qx, qy, qz, qw] = pose?.quaternion ?? [0, 0, 0, 1];
+    this.robot.position.set(x, y, z);
+    this.robot.quaternion.set(qx, qy, qz, qw);
+    this.requestRender();
+  }
+
   /** Joint values by URDF joint name (mimic joints follow their joint, urdf-loader does that). */
   setJoints(values) {
     let changed = false;

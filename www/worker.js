@@ -196,6 +196,9 @@ function summary(fileName, timings) {
     dofNames: Array.from(model.dofNames),
     symbolic: model.symbolic,
     reduced: model.reduced,
+    floatingBase: model.floatingBase,
+    baseModel: model.baseModel,
+    floatingBaseNote: model.floatingBaseNote ?? null,
     parameterNames: Array.from(model.parameterNames()),
     // a closed chain's loops, rows and driven joints (null for a tree)
     closure: typeof model.closure === 'function' ? model.closure() : null,
@@ -217,8 +220,9 @@ function load(msg) {
   const { req, source, options, latex } = msg;
   const { urdf, fileName } = sourceText(source);
   const symbolic = !!(options && options.symbolic);
+  const floatingBase = !!(options && options.floatingBase);
   const t0 = epoch();
-  let m = generate(urdf, { symbolic }, progressPoster(req, 'generate'));
+  let m = generate(urdf, { symbolic, floatingBase }, progressPoster(req, 'generate'));
   const t1 = measure('generate', t0);
   const timings = { generateMs: t1 - t0 };
   // Adopt the new model only now (a bad file leaves the previous one usable).
@@ -395,7 +399,7 @@ function handle(msg) {
       if (!model) throw new Error('no model loaded');
       const t = performance.now();
       const r = model.eval(Float64Array.from(msg.q), Float64Array.from(msg.dq), Float64Array.from(msg.ddq));
-      return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C, evalMs: performance.now() - t };
+      return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C, Ag: r.Ag, evalMs: performance.now() - t };
     }
     case 'evalClosed': {
       // a closed chain's live numbers at its completed pose (never throws for a loop that cannot close)
