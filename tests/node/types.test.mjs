@@ -62,7 +62,7 @@ function checkTree(what: string, tree: RobotTree): number {
 }
 
 const EVAL_KEYS: Record<keyof EvalResult, true> = { tau: true, M: true, g: true, n: true, C: true, active: true, q: true, dq: true,
-  ddq: true, treeTau: true, B: true, constraintRows: true, sigma: true, residual: true };
+  ddq: true, treeTau: true, B: true, constraintRows: true, sigma: true, residual: true, Ag: true };
 const isClosed = (r: EvalResult): r is EvalResult & ClosedEval => r.sigma !== undefined;
 
 function checkEval(what: string, r: EvalResult, n: number): void {
@@ -71,6 +71,23 @@ function checkEval(what: string, r: EvalResult, n: number): void {
 }
 
 let fixedJoints = 0;
+
+// a floating base: q of 7 + joints (configNames), the base's velocities first (dofNames), A_G 6 x n
+{
+  using m = generate(read('tests/data/reference/urdf/solo12.urdf'), { floatingBase: true });
+  const n: number = m.dofNames.length;
+  const names: string[] = m.configNames;
+  check('floating: configNames', names.length === n + 1 && names[6] === 'base_qw' && m.dofNames[0] === 'base_vx');
+  check('floating: floatingBase, baseModel', m.floatingBase === true && m.baseModel === 'floating base (free-flyer root)');
+  const q = new Float64Array(n + 1);
+  q[6] = 1;
+  const r = m.eval(q, new Float64Array(n), new Float64Array(n));
+  checkEval('floating eval', r, n);
+  const ag: Float64Array | undefined = r.Ag;
+  check('floating eval: Ag is 6 x n', ag instanceof Float64Array && ag.length === 6 * n);
+  const note: string | undefined = m.floatingBaseNote;
+  check('floating: no note', note === undefined || note === null);
+}
 
 // a tree: every result of a reduced model, freed by \`using\`
 {
