@@ -26,6 +26,8 @@ export interface GenerateOptions {
     baseParams?: boolean;
     /** How the base parameters are found: "rules" (default: Gautier-Khalil's grouping rules in closed form on the internal frames, completed by the numerical rank where they leave combinations) or "rank" (the numerical rank of the regressor alone). */
     grouping?: "rules" | "rank";
+    /** A free 6-DOF joint at the root link (default false; a URDF's own floating joint floats the robot either way), in Pinocchio's free-flyer conventions: `eval`'s q is the base's position and unit quaternion x y z w, then the joints (`Model.configNames`); velocities, accelerations and results start with the base's twist (linear, angular) and wrench (force, moment) in the base frame (`dofNames` base_vx ... base_wz). */
+    floatingBase?: boolean;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -36,8 +38,8 @@ export interface ReduceOptions {
     /** What to develop before reducing (default "default"). */
     develop?: DevelopSelection;
 }
-/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma); identification Y (regressor, P = Y theta), Yb (base regressor), exported when asked for; a symbolic model in internal parameters also theta (its parameters from the URDF frames', exported with it). */
-export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta";
+/** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma); identification Y (regressor, P = Y theta), Yb (base regressor), exported when asked for; a symbolic model in internal parameters also theta (its parameters from the URDF frames', exported with it); a numeric floating base also Ag (the centroidal momentum matrix, exported with it). */
+export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta" | "Ag";
 /** Options of `exportModel`; an unknown key is a `TypeError`. */
 export interface ExportOptions {
     /** The functions to emit (default all; at least one). */
@@ -144,6 +146,8 @@ export interface EvalResult extends Partial<ClosedEval> {
     n: Float64Array;
     /** The Christoffel matrix C, row-major n*n. */
     C: Float64Array;
+    /** A numeric floating base: the centroidal momentum matrix A_G, row-major 6 x n (linear then angular momentum about the centre of mass, world axes). */
+    Ag?: Float64Array;
 }
 /** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult: `if (r.sigma)`). */
 export interface ClosedEval {
@@ -308,9 +312,18 @@ export class Model {
      */
     tree(): RobotTree;
     /**
+     * "floating base (free-flyer root)" or "fixed base".
+     */
+    readonly baseModel: string;
+    /**
      * Whether the model is written in base parameters (`generate` with `baseParams: true`).
      */
     readonly baseParams: boolean;
+    /**
+     * The order of the configuration q `eval` takes: a floating base's base_x, base_y, base_z, base_qx,
+     * base_qy, base_qz, base_qw, then the joints (dofNames otherwise).
+     */
+    readonly configNames: string[];
     /**
      * The DOF in the model's order: moving, non-mimic joints depth-first, children in URDF order (Pinocchio's).
      */
@@ -320,6 +333,15 @@ export class Model {
      * the page names downloads with it so file and function names agree.
      */
     readonly fileStem: string;
+    /**
+     * For a fixed base whose root link is not `world`: the note that says so and how to float it (else null).
+     */
+    readonly floatingBaseNote: string | undefined;
+    /**
+     * Whether the robot floats (a free-flyer root: `generate` with `floatingBase: true`, or the URDF's own
+     * floating joint).
+     */
+    readonly floatingBase: boolean;
     /**
      * Whether this model came from `reduce`.
      */
@@ -361,7 +383,7 @@ export function exportModel(model: Model, target: Target, options?: ExportOption
  * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param urdfText - the URDF XML text
- * @param options - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping
+ * @param options - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping, floatingBase
  * @param onProgress - progress reports; return false or throw to stop
  */
 export function generate(urdfText: string, options?: GenerateOptions, onProgress?: ProgressCallback): Model;

@@ -22,6 +22,22 @@ export class Model {
         wasm.__wbg_model_free(ptr, 0);
     }
     /**
+     * "floating base (free-flyer root)" or "fixed base".
+     * @returns {string}
+     */
+    get baseModel() {
+        let deferred1_0;
+        let deferred1_1;
+        try {
+            const ret = wasm.model_baseModel(this.__wbg_ptr);
+            deferred1_0 = ret[0];
+            deferred1_1 = ret[1];
+            return getStringFromWasm0(ret[0], ret[1]);
+        } finally {
+            wasm.__wbindgen_free(deferred1_0, deferred1_1, 1);
+        }
+    }
+    /**
      * The base inertial parameters (identification): their number is the numerical rank of the regressor,
      * each a combination of standard parameters with its URDF value. The code of the regressor and base
      * regressor comes from `exportModel(model, target, { outputs: ["Y", "Yb"] })`.
@@ -53,6 +69,17 @@ export class Model {
             throw takeFromExternrefTable0(ret[1]);
         }
         return takeFromExternrefTable0(ret[0]);
+    }
+    /**
+     * The order of the configuration q `eval` takes: a floating base's base_x, base_y, base_z, base_qx,
+     * base_qy, base_qz, base_qw, then the joints (dofNames otherwise).
+     * @returns {string[]}
+     */
+    get configNames() {
+        const ret = wasm.model_configNames(this.__wbg_ptr);
+        var v1 = getArrayJsValueFromWasm0(ret[0], ret[1]);
+        wasm.__wbindgen_free(ret[0], ret[1] * 4, 4);
+        return v1;
     }
     /**
      * Develop (and, on a reduced model, reduce) one expression, with progress over the graph's nodes; its
@@ -130,6 +157,28 @@ export class Model {
         } finally {
             wasm.__wbindgen_free(deferred1_0, deferred1_1, 1);
         }
+    }
+    /**
+     * For a fixed base whose root link is not `world`: the note that says so and how to float it (else null).
+     * @returns {string | undefined}
+     */
+    get floatingBaseNote() {
+        const ret = wasm.model_floatingBaseNote(this.__wbg_ptr);
+        let v1;
+        if (ret[0] !== 0) {
+            v1 = getStringFromWasm0(ret[0], ret[1]);
+            wasm.__wbindgen_free(ret[0], ret[1] * 1, 1);
+        }
+        return v1;
+    }
+    /**
+     * Whether the robot floats (a free-flyer root: `generate` with `floatingBase: true`, or the URDF's own
+     * floating joint).
+     * @returns {boolean}
+     */
+    get floatingBase() {
+        const ret = wasm.model_floatingBase(this.__wbg_ptr);
+        return ret !== 0;
     }
     /**
      * A calculating graph as named equations (KaTeX-ready): "newton_euler" (phase 1, the recursion of P) or
@@ -325,7 +374,7 @@ export function exportModel(model, target, options) {
  * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param {string} urdfText - the URDF XML text
- * @param {GenerateOptions} [options] - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping
+ * @param {GenerateOptions} [options] - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping, floatingBase
  * @param {ProgressCallback} [onProgress] - progress reports; return false or throw to stop
  * @returns {Model}
  */
