@@ -200,8 +200,8 @@ fn a_robot_at_rest_carries_its_weight_on_its_base() {
                 2.0 * (y * z + w * x),
                 1.0 - 2.0 * (x * x + y * y),
             ];
-            for i in 0..3 {
-                let want = mass * 9.81 * up_in_base[i];
+            for (i, up) in up_in_base.iter().enumerate() {
+                let want = mass * 9.81 * up;
                 assert!(
                     (d.tau[i] - want).abs() < 1e-9 * mass * 9.81,
                     "{}: base force {i}: {} against {want}",
@@ -579,10 +579,18 @@ fn cli_eval_takes_the_base_state_and_names_the_base_first() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("--floating-base"));
 }
 
+/// The message of an error (the call must fail).
+fn error_of<T>(r: symdyn::Result<T>) -> String {
+    match r {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => e.to_string(),
+    }
+}
+
 #[test]
 fn bad_floating_bases_are_clear_errors() {
     let (urdf, _) = floating!("solo12", "solo12");
-    let err = |text: &str, o: &Options| generate(text, o).err().expect("an error").to_string();
+    let err = |text: &str, o: &Options| error_of(generate(text, o));
     // a floating joint must leave the root
     let deep = urdf.replacen(
         "<joint name=\"FL_HFE\" type=\"revolute\">",
@@ -619,18 +627,10 @@ fn bad_floating_bases_are_clear_errors() {
         ddq: vec![0.0; 18],
     };
     s.q[6] = 2.0;
-    let e = m
-        .eval(&s, None, Form::Graph)
-        .err()
-        .expect("refused")
-        .to_string();
+    let e = error_of(m.eval(&s, None, Form::Graph));
     assert!(e.contains("quaternion") && e.contains("norm 2"), "{e}");
     s.q.pop();
-    let e = m
-        .eval(&s, None, Form::Graph)
-        .err()
-        .expect("refused")
-        .to_string();
+    let e = error_of(m.eval(&s, None, Form::Graph));
     assert!(e.contains("q has 18 entries") && e.contains("19"), "{e}");
 }
 
