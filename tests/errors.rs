@@ -176,11 +176,11 @@ fn massless_subtree_names_the_joint() {
 }
 
 #[test]
-fn floating_and_planar_joints_are_not_supported() {
+fn a_floating_joint_off_the_root_and_planar_joints_are_refused() {
     refused(
         "floating_joint",
         bad!("floating_joint"),
-        &["joint \"free\"", "floating", "not supported"],
+        &["floating joint \"free\"", "\"stand\"", "not the root link \"world\""],
     );
     refused(
         "planar_joint",
