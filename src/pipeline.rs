@@ -63,13 +63,26 @@ fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
             options.snap_angles
         )));
     }
-    let robot = crate::robot::urdf::robot_from_urdf_snapped(
+    let mut robot = crate::robot::urdf::robot_from_urdf_snapped(
         urdf,
         options.gravity,
         options.mimic,
         options.snap_angles,
         options.floating_base,
     )?;
+    if !options.joint_terms.is_empty() && !robot.loops.is_empty() {
+        return Err(Error::Argument(format!(
+            "friction and motor inertia are for open chains; robot \"{}\" has loop joints",
+            robot.name
+        )));
+    }
+    if !options.joint_terms.is_empty() && robot.floating.is_some() {
+        return Err(Error::Argument(format!(
+            "friction and motor inertia are for a fixed base; robot \"{}\" has a floating base",
+            robot.name
+        )));
+    }
+    robot.joint_terms = options.joint_terms;
     let (robot, frame_alternatives) = crate::recursion::recursive::framed(
         robot,
         options.frames,
@@ -139,6 +152,14 @@ fn graph_of(
         base.as_deref(),
         &mut symbols,
     );
+    let mut param_values = ne.param_values;
+    crate::recursion::joint_terms::register(
+        &robot,
+        options.symbolic,
+        base.as_deref(),
+        &mut symbols,
+        &mut param_values,
+    );
     let closure =
         crate::recursion::closure::build(&robot, options.active.as_deref(), &mut symbols)?;
     Ok(Model {
@@ -150,7 +171,7 @@ fn graph_of(
         tau: ne.tau,
         graph_nog: nog.graph,
         tau_nog: nog.tau,
-        param_values: ne.param_values,
+        param_values,
         outputs: Vec::new(),
         expressions: Vec::new(),
         undeveloped: Vec::new(),
@@ -239,7 +260,10 @@ fn base_framings(model: &Model, sub: &BaseSubstitution) -> Vec<Robot> {
 /// the recursion (`BaseSubstitution::computed`); not when they are its internal frames' parameters, whose
 /// substitution the rules do not write (the model is then in neither the URDF's nor the rules' frames).
 fn exact_base_substitution(model: &Model) -> Option<BaseSubstitution> {
+    // with joint terms a friction coefficient may group with an inertial parameter (a constant gravity
+    // torque), which only P's columns can tell apart from H's: those models keep their standard recursions
     if model.base.is_some()
+        || !model.robot.joint_terms.is_empty()
         || (model.options.symbolic && model.options.internal_parameters)
         || model.robot.bodies.len() > crate::recursion::recursive::BASE_COMPETE_BODIES
     {

@@ -556,20 +556,31 @@ fn completions_are_scripts_naming_the_subcommands() {
         }
         assert!(script.contains("snap-angles"), "{shell}: flags");
     }
-    // the bash script is valid bash, and completes `symdyn ex` to export
+    // the bash script is valid bash, and completes `symdyn exp` to export (`ex` to excite and export)
     let script = ok(&["completions", "bash"]);
     let file = dir.join("symdyn.bash");
     std::fs::write(&file, &script).expect("writes the script");
-    let probe = format!(
-        "source {}; COMP_WORDS=(symdyn ex); COMP_CWORD=1; _symdyn symdyn ex symdyn; echo \"${{COMPREPLY[@]}}\"",
-        file.display()
-    );
-    let o = Command::new("bash")
-        .args(["-c", &probe])
-        .output()
-        .expect("bash runs (the completion script is for it)");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(String::from_utf8_lossy(&o.stdout).trim(), "export");
+    for (word, want) in [
+        ("exp", "export"),
+        ("ex", "excite export"),
+        ("id", "identify"),
+    ] {
+        let probe = format!(
+            "source {}; COMP_WORDS=(symdyn {word}); COMP_CWORD=1; _symdyn symdyn {word} symdyn; echo \"${{COMPREPLY[@]}}\"",
+            file.display()
+        );
+        let o = Command::new("bash")
+            .args(["-c", &probe])
+            .output()
+            .expect("bash runs (the completion script is for it)");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let mut got: Vec<String> = String::from_utf8_lossy(&o.stdout)
+            .split_whitespace()
+            .map(String::from)
+            .collect();
+        got.sort();
+        assert_eq!(got.join(" "), want, "completing {word}");
+    }
     let err = fails(&["completions", "tcsh"]);
     assert!(err.contains("tcsh") && err.contains("bash"), "{err}");
 }

@@ -25,6 +25,9 @@
 //                        own: the equation named `name` (an output P_i is a variable of the Newton–Euler graph)
 //                   {req, op: 'export', target, outputs?}    outputs: e.g. ['Y', 'Yb'] (the regressor code)
 //                   {req, op: 'baseParameters'}            model.baseParameters(): rank, standard, unidentifiable, base
+//                   {req, op: 'identify', data, validate?, friction, armature}   identify() on a numeric model of the
+//                        shown robot with those joint terms (columns as Float64Arrays): the estimates, the condition
+//                        number, and the torques predicted on `validate` (else on `data`), with identifyMs
 //                   {req, op: 'eval', q, dq, ddq}            {tau, M, g, n, C} (Float64Array; M and C row-major)
 //                   {req, op: 'evalClosed', spec, good, q, dq, ddq}   a closed chain's live update (closedchain.js
 //                        closedStep: assemble, or follow from the completed pose `good`): {r, guess, error?, at?}
@@ -39,7 +42,7 @@
 // The model is replaced only when a load succeeds, so a bad file leaves the previous model usable.
 // Messages are handled strictly in arrival order.
 
-import init, { generate, reduce, exportModel, bundledRobots, version } from './pkg/symdyn.js';
+import init, { generate, reduce, exportModel, identify, bundledRobots, version } from './pkg/symdyn.js';
 import { closedStep } from './closedchain.js';
 
 const EXPORT_TARGETS = {
@@ -75,6 +78,7 @@ const workerStart = epoch();
 measure('worker evaluated', performance.timeOrigin, workerStart);
 
 let ready = null; // init promise, made by the first message
+let shownUrdf = null; // the URDF text of the shown model (identification builds its own model of it)
 let model = null; // the Model shown by the page: generated only, or reduced (load with reduce)
 let shadow = null; // reduce(model, {develop: 'none'}) of a generated-only model: develop there also reduces
 let infos = null; // Map name -> ExprInfo (the default set and whatever was developed since)
@@ -230,6 +234,7 @@ function load(msg) {
   if (model) model.free();
   shadow = null;
   model = m;
+  shownUrdf = urdf;
   graphs = null;
   extraP = null;
   refreshInfos();
@@ -423,6 +428,20 @@ function handle(msg) {
       const text = exportModel(model, msg.target, msg.outputs ? { outputs: msg.outputs } : undefined);
       measure(`export ${msg.target}${msg.outputs ? ` (${msg.outputs.join(',')})` : ''}`, t);
       return { text };
+    }
+    case 'identify': {
+      // a numeric model of the shown robot with the chosen friction and motor inertia, then the estimates
+      if (!shownUrdf) throw new Error('no model loaded');
+      const t = epoch();
+      const m = generate(shownUrdf, { friction: msg.friction, armature: msg.armature });
+      try {
+        const t1 = epoch();
+        const r = identify(m, msg.data, { validate: msg.validate ?? msg.data });
+        measure('identify', t1);
+        return { ...r, identifyMs: epoch() - t1, generateMs: t1 - t };
+      } finally {
+        m.free();
+      }
     }
     case 'baseParameters': {
       if (!model) throw new Error('no model loaded');

@@ -123,6 +123,49 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Identify the base parameters from a recording: weighted least squares (Gautier's weights), each
+    /// estimate's standard deviation, the condition number and the residual per joint, as JSON
+    #[command(after_help = IDENTIFY_HELP)]
+    Identify {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// The training recording: CSV with a header naming q_<joint>, dq_<joint>, ddq_<joint> and
+        /// tau_<joint> for every joint (any order, other columns ignored), one row per sample
+        #[arg(long, value_name = "TRAIN.csv")]
+        data: PathBuf,
+        /// A second recording (same columns): the torques the estimates predict there and their RMS error
+        #[arg(long, value_name = "TEST.csv")]
+        validate: Option<PathBuf>,
+        /// json (default) or text (a summary table)
+        #[arg(long, value_enum, default_value_t = Format::Json)]
+        format: Format,
+    },
+    /// An exciting trajectory: a finite Fourier series per joint, within position, velocity and acceleration
+    /// bounds, that minimises the condition number of the base-parameter observation matrix; written as CSV
+    /// (t, q_<joint>, dq_<joint>, ddq_<joint>), its coefficients with --coefficients
+    #[command(after_help = after_help())]
+    Excite {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Harmonics per joint
+        #[arg(long, value_name = "N", default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=50))]
+        harmonics: u32,
+        /// The period of the base frequency, in seconds
+        #[arg(long, value_name = "SECONDS", default_value_t = 10.0, value_parser = period)]
+        period: f64,
+        /// Bound the trajectory by the URDF's joint limits (position, velocity; acceleration where the
+        /// defaults give it) where present, instead of the defaults (|q - q0| <= 1 rad or 0.2 m, |q'| <= 2,
+        /// |q''| <= 5)
+        #[arg(long)]
+        limits: bool,
+        /// Samples written over one period
+        #[arg(long, value_name = "N", default_value_t = 1000, value_parser = clap::value_parser!(u32).range(2..=10_000_000))]
+        samples: u32,
+        /// Also write the coefficients (JSON: per joint q0, a_k, b_k of q = q0 + sum a_k/(w k) sin(w k t) -
+        /// b_k/(w k) cos(w k t)) to FILE
+        #[arg(long, value_name = "FILE")]
+        coefficients: Option<PathBuf>,
+    },
     /// Print a shell completion script (e.g. `symdyn completions bash > /etc/bash_completion.d/symdyn`)
     Completions {
         /// The shell
@@ -177,6 +220,48 @@ pub struct ModelArgs {
     /// rank of the regressor alone)
     #[arg(long, value_name = "HOW", default_value = "rules", value_parser = grouping_parser())]
     pub grouping: Grouping,
+    /// Joint friction added to each DOF's force, comma-separated: any of viscous (Fv q'), coulomb
+    /// (Fc sgn q'), offset (Fo), or none; numeric values from the URDF's <dynamics damping= friction=>
+    /// (offset 0); symbolic parameters Fv<j>, Fc<j>, Fo<j> after g [default: none]
+    #[arg(long, value_name = "TERMS", value_parser = friction)]
+    pub friction: Option<FrictionList>,
+    /// Motor (rotor) inertia Ia<j> q''_j added to each DOF's force (and to H's diagonal; numeric value 0)
+    #[arg(long)]
+    pub armature: bool,
+}
+
+/// `--friction viscous,coulomb`: the joint terms' friction kinds (a newtype, a single value).
+#[derive(Clone, Debug)]
+pub struct FrictionList(pub crate::robot::JointTerms);
+
+fn friction(s: &str) -> Result<FrictionList, String> {
+    let words: Vec<&str> = s
+        .split(',')
+        .map(str::trim)
+        .filter(|w| !w.is_empty())
+        .collect();
+    let mut t = crate::robot::JointTerms::default();
+    t.set_friction(&words)?;
+    Ok(FrictionList(t))
+}
+
+const IDENTIFY_HELP: &str = "Output JSON: base_parameters (name, value, std, relative_std), condition_number, \
+residual_rms (per joint, in DOF order), joint_std, warnings (relative std above 10 %, condition number above 1e4), \
+and with --validate: validation {tau_predicted (a row per test row, a value per joint), rms_error}. Friction and \
+motor inertia join the base parameters with --friction viscous,coulomb,offset and --armature.";
+
+/// `--format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    Json,
+    Text,
+}
+
+fn period(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 && t <= 1e6 => Ok(t),
+        _ => Err("not a period in seconds (a positive number, e.g. 10)".to_string()),
+    }
 }
 
 /// `--develop WHAT`.

@@ -53,6 +53,27 @@ pub fn run(argv: &[String]) -> Result<String> {
             expression,
             json,
         } => cmd_trace(&model, &expression, json),
+        Command::Identify {
+            model,
+            data,
+            validate,
+            format,
+        } => cmd_identify(&model, &data, validate.as_deref(), format),
+        Command::Excite {
+            model,
+            harmonics,
+            period,
+            limits,
+            samples,
+            coefficients,
+        } => cmd_excite(
+            &model,
+            harmonics as usize,
+            period,
+            limits,
+            samples as usize,
+            coefficients.as_deref(),
+        ),
         Command::Completions { shell } => {
             let mut script = Vec::new();
             clap_complete::generate(shell, &mut Cli::command(), "symdyn", &mut script);
@@ -122,6 +143,10 @@ fn options(a: &ModelArgs) -> Options {
         deadline_ms: a.deadline.map(|s| (s * 1000.0).round() as u64),
         grouping: a.grouping,
         floating_base: a.floating_base,
+        joint_terms: crate::robot::JointTerms {
+            armature: a.armature,
+            ..a.friction.as_ref().map(|f| f.0).unwrap_or_default()
+        },
         ..d
     }
 }
@@ -244,6 +269,81 @@ fn read_state(path: &Path, model: &Model) -> Result<crate::model::State> {
     let json = std::fs::read_to_string(path)
         .map_err(|e| Error::Argument(format!("cannot read {}: {e}", path.display())))?;
     state::parse(&json, model)
+}
+
+fn read_text(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path)
+        .map_err(|e| Error::Argument(format!("cannot read {}: {e}", path.display())))
+}
+
+/// `symdyn identify ROBOT --data TRAIN.csv`: the base parameters estimated from a recording.
+fn cmd_identify(
+    a: &ModelArgs,
+    data: &Path,
+    validate: Option<&Path>,
+    format: args::Format,
+) -> Result<String> {
+    use crate::identify::estimate;
+    let text = robot_text(&a.robot)?;
+    let model = generate_graph(&text, &options(a))?;
+    let joints = model.dof_names();
+    let train = estimate::read_csv(
+        &read_text(data)?,
+        &joints,
+        &data.display().to_string(),
+        true,
+    )?;
+    let test = match validate {
+        Some(p) => Some(estimate::read_csv(
+            &read_text(p)?,
+            &joints,
+            &p.display().to_string(),
+            true,
+        )?),
+        None => None,
+    };
+    let id = crate::identify::identify(&model)?;
+    let e = estimate::estimate(&model, &id, &train, test.as_ref())?;
+    for w in &e.warnings {
+        eprintln!("symdyn: warning: {w}");
+    }
+    match format {
+        args::Format::Json => Ok(serde_json::to_string_pretty(&e).unwrap_or_default() + "\n"),
+        args::Format::Text => Ok(text::identification(&id, &e)),
+    }
+}
+
+/// `symdyn excite ROBOT`: an exciting trajectory as CSV samples (and its coefficients).
+fn cmd_excite(
+    a: &ModelArgs,
+    harmonics: usize,
+    period: f64,
+    limits: bool,
+    samples: usize,
+    coefficients: Option<&Path>,
+) -> Result<String> {
+    use crate::identify::excitation;
+    let text = robot_text(&a.robot)?;
+    let model = generate_graph(&text, &options(a))?;
+    let id = crate::identify::identify(&model)?;
+    let bounds = excitation::Bounds::of(&model.robot, limits);
+    let t = excitation::optimise(
+        &model,
+        &id,
+        &excitation::Settings::new(harmonics, period),
+        &bounds,
+    )?;
+    eprintln!(
+        "symdyn: condition number {:.4e} ({} evaluations)",
+        t.condition_number, t.evaluations
+    );
+    if let Some(p) = coefficients {
+        let json = serde_json::to_string_pretty(&t.coefficients_json(&model.dof_names()))
+            .unwrap_or_default();
+        std::fs::write(p, json + "\n")
+            .map_err(|e| Error::Argument(format!("cannot write {}: {e}", p.display())))?;
+    }
+    Ok(t.csv(&model.dof_names(), samples))
 }
 
 /// `symdyn trace ROBOT NAME`: the identity applications that reduced one expression.

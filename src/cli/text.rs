@@ -405,3 +405,52 @@ pub(super) fn trace(t: &Trace) -> String {
     }
     out
 }
+
+/// `identify --format text`: the estimates with their standard deviations, the condition number, the
+/// residual per joint and the validation's error.
+pub fn identification(
+    id: &crate::identify::Identification,
+    e: &crate::identify::estimate::Estimation,
+) -> String {
+    let mut s = format!(
+        "{} samples of {} joints; {} base parameters ({})\ncondition number of the observation matrix: {:.4e}\n\n",
+        e.samples,
+        e.joints.len(),
+        e.base_parameters.len(),
+        id.method_text(),
+        e.condition_number
+    );
+    let width = e
+        .base_parameters
+        .iter()
+        .map(|p| p.name.len())
+        .max()
+        .unwrap_or(4)
+        .max(9);
+    s += &format!(
+        "{:<width$}  {:>14}  {:>12}  {:>10}\n",
+        "parameter", "value", "std", "std %"
+    );
+    for p in &e.base_parameters {
+        s += &format!(
+            "{:<width$}  {:>14.6e}  {:>12.4e}  {:>10.3}\n",
+            p.name, p.value, p.std, p.relative_std
+        );
+    }
+    s += "\njoint residuals (RMS)";
+    if e.validation.is_some() {
+        s += ", validation error (RMS)";
+    }
+    s += "\n";
+    for (j, name) in e.joints.iter().enumerate() {
+        s += &format!("  {name}: {:.4e}", e.residual_rms[j]);
+        if let Some(v) = &e.validation {
+            s += &format!("  {:.4e}", v.rms_error[j]);
+        }
+        s += "\n";
+    }
+    for w in &e.warnings {
+        s += &format!("warning: {w}\n");
+    }
+    s
+}

@@ -17,6 +17,7 @@ pub const SYNTAX: Syntax = Syntax {
     num: syntax::num,
     sin: |a| format!("sin({a})"),
     cos: |a| format!("cos({a})"),
+    sign: |a| format!("(double)(({a}>0)-({a}<0))"),
 };
 
 fn block_comment(lines: &[String]) -> String {

@@ -18,6 +18,8 @@ pub enum Operand {
     Q(usize),
     Dq(usize),
     Ddq(usize),
+    /// sgn(q'_i), written from `dq` by the language's sign (0 at 0).
+    SgnDq(usize),
     Param(usize),
     /// A sine or cosine evaluated at the top (index into `Func::trig`).
     Trig(usize),
@@ -129,7 +131,7 @@ impl Func {
             matches!(
                 (input, o),
                 (Input::Q, Operand::Q(_))
-                    | (Input::Dq, Operand::Dq(_))
+                    | (Input::Dq, Operand::Dq(_) | Operand::SgnDq(_))
                     | (Input::Ddq, Operand::Ddq(_))
                     | (Input::Params, Operand::Param(_))
             )
@@ -291,6 +293,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
                 Var::Q(d) => Operand::Q(model.robot.config_index(d as usize)),
                 Var::Dq(d) => Operand::Dq(d as usize),
                 Var::Ddq(d) => Operand::Ddq(d as usize),
+                Var::SgnDq(d) => Operand::SgnDq(d as usize),
                 Var::Param(p) => Operand::Param(p as usize),
                 Var::Sin(_) | Var::Cos(_) => next_trig.next().expect("planned"),
                 Var::BaseRot(k) => rotation.entry(k as usize, &mut stmts),

@@ -14,6 +14,7 @@ pub const SYNTAX: Syntax = Syntax {
     num: syntax::num,
     sin: |a| format!("Math.sin({a})"),
     cos: |a| format!("Math.cos({a})"),
+    sign: |a| format!("Math.sign({a})"),
 };
 
 /// TypeScript: the JavaScript syntax with every index checked (`q[0]!`), for `noUncheckedIndexedAccess`.

@@ -155,6 +155,7 @@ fn var_pow(model: &Model, v: VarId, deg: u32, o: &LatexOptions) -> String {
         Var::Dq(d) => pow(format!("\\dot{{q}}_{{{}}}", d + 1)),
         Var::Ddq(d) => pow(format!("\\ddot{{q}}_{{{}}}", d + 1)),
         Var::BaseRot(k) => pow(format!("R_{{{}{}}}", k / 3 + 1, k % 3 + 1)),
+        Var::SgnDq(d) => pow(format!("\\operatorname{{sgn}}(\\dot{{q}}_{{{}}})", d + 1)),
         Var::Param(p) => pow(param(
             model
                 .symbols
@@ -195,7 +196,7 @@ fn rank(v: &Var) -> u8 {
         Var::Param(_) => 0,
         Var::Q(_) | Var::BaseRot(_) => 1,
         Var::Sin(_) | Var::Cos(_) => 2,
-        Var::Dq(_) => 3,
+        Var::Dq(_) | Var::SgnDq(_) => 3,
         Var::Ddq(_) => 4,
     }
 }
@@ -645,6 +646,28 @@ pub fn document_with(model: &Model, sections: &[String]) -> String {
             let _ = write!(s, " \\\\\n &\\quad {line}");
         }
         s.push_str("\n\\end{align*}\n");
+    }
+    let mut symbols = model.symbols.clone();
+    if let Some(joint) = crate::recursion::joint_terms::polys(
+        &model.robot,
+        &mut symbols,
+        model.options.symbolic,
+        model.base.as_deref(),
+        false,
+    ) {
+        let rows: Vec<(String, &Poly)> = joint
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| !p.is_zero())
+            .map(|(j, p)| (format!("P_{{J,{}}}", j + 1), p))
+            .collect();
+        s.push_str(&equations_section(
+            model,
+            "Joint terms.",
+            "Motor inertia and friction, added to each $P_i$ above (and the motor inertia to $H_{ii}$): \
+             $P = H(q)\\,\\ddot{q} + \\dot{q}^T C(q)\\,\\dot{q} + h_G(q) + P_J(\\dot{q}, \\ddot{q})$.",
+            &rows,
+        ));
     }
     for x in sections {
         s.push_str(x);

@@ -16,6 +16,7 @@ const SYNTAX: Syntax = Syntax {
     num: syntax::num,
     sin: |a| format!("sin({a})"),
     cos: |a| format!("cos({a})"),
+    sign: |a| format!("sign({a})"),
 };
 
 /// The file (and main function) name: `<prefix>_dynamics`.

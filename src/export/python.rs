@@ -14,6 +14,7 @@ const PLAIN: Syntax = Syntax {
     num: syntax::num,
     sin: |a| format!("math.sin({a})"),
     cos: |a| format!("math.cos({a})"),
+    sign: |a| format!("float(({a}>0)-({a}<0))"),
 };
 
 const NUMPY: Syntax = Syntax {
@@ -24,6 +25,7 @@ const NUMPY: Syntax = Syntax {
     num: syntax::num,
     sin: |a| format!("np.sin({a})"),
     cos: |a| format!("np.cos({a})"),
+    sign: |a| format!("np.sign({a})"),
 };
 
 /// The closed-chain inverse dynamics (see `c::closed_id`), returning (P, sigma).

@@ -15,6 +15,7 @@ pub const SYNTAX: Syntax = Syntax {
     num: syntax::num,
     sin: |a| format!("f64::sin({a})"),
     cos: |a| format!("f64::cos({a})"),
+    sign: |a| format!("(if {a}>0.0 {{ 1.0 }} else if {a}<0.0 {{ -1.0 }} else {{ 0.0 }})"),
 };
 
 /// The closed-chain inverse dynamics (see `c::closed_id`), returning (P, sigma).

@@ -17,6 +17,9 @@ pub struct Syntax {
     /// `sin(x)` in this language, given the argument text.
     pub sin: fn(&str) -> String,
     pub cos: fn(&str) -> String,
+    /// sgn(x) in this language (-1, 0 or 1), given the argument text, written without spaced operators (it
+    /// is no operation of the counts).
+    pub sign: fn(&str) -> String,
 }
 
 impl Syntax {
@@ -43,6 +46,7 @@ impl Syntax {
             Operand::Q(d) => self.index("q", *d),
             Operand::Dq(d) => self.index("dq", *d),
             Operand::Ddq(d) => self.index("ddq", *d),
+            Operand::SgnDq(d) => (self.sign)(&self.index("dq", *d)),
             Operand::Param(p) => self.index("params", *p),
             Operand::Trig(t) => f.trig[*t].name.clone(),
             Operand::Formed(k) => f.formed[*k].name.clone(),

@@ -25,6 +25,9 @@ pub enum Var {
     /// gravity in the base frame and the centroidal axes are linear in them, so every expression stays a
     /// polynomial; exported code computes them from the quaternion first.
     BaseRot(u8),
+    /// sgn(q'_i) (-1, 0 or 1), the factor of Coulomb friction: a basic quantity of its own, computed from q'
+    /// first, so that every expression stays a polynomial.
+    SgnDq(u16),
 }
 
 /// The table of variables and angles of one model. Ids are stable: later phases only append.
@@ -159,8 +162,20 @@ impl Symbols {
                 Var::Cos(n) => self.angles[n as usize].value(q).cos(),
                 Var::Param(p) => params.get(p as usize).copied().unwrap_or(f64::NAN),
                 Var::BaseRot(k) => base_rot.get(k as usize).copied().unwrap_or(f64::NAN),
+                Var::SgnDq(i) => sgn(dq[i as usize]),
             })
             .collect()
+    }
+}
+
+/// The sign of a rate: -1, 0 or 1 (0 at 0 and -0, so that a joint at rest has no Coulomb friction).
+pub fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
     }
 }
 

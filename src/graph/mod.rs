@@ -117,7 +117,7 @@ impl Graph {
     pub fn var(&mut self, v: VarId, symbols: &Symbols) -> NodeId {
         let d = match symbols.var(v) {
             Var::Q(_) | Var::Sin(_) | Var::Cos(_) | Var::BaseRot(_) => deps::Q,
-            Var::Dq(_) => deps::DQ,
+            Var::Dq(_) | Var::SgnDq(_) => deps::DQ,
             Var::Ddq(_) => deps::DDQ,
             Var::Param(_) => deps::PARAM,
         };

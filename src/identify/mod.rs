@@ -6,6 +6,8 @@
 //! later body's parameters are grouped into earlier ones as the rules would). Y_b is the derivative of the
 //! recursion in base parameters (`Options::base_params`), and theta_b = G theta.
 
+pub mod estimate;
+pub mod excitation;
 pub mod grouping;
 pub mod parameter_map;
 pub mod regressor;
@@ -136,14 +138,30 @@ fn regressor_graph(
     // the parameters, then g, whatever the model's own parameters are; all specialised away below
     let mut s = model.symbols.clone();
     s.param_names.clear();
-    let ne = newton_euler::build(robot, true, true, base.as_deref(), &mut s);
+    let mut ne = newton_euler::build(robot, true, true, base.as_deref(), &mut s);
+    let mut registered = ne.param_values.clone();
+    crate::recursion::joint_terms::add(
+        &mut ne.graph,
+        &mut s,
+        &mut ne.tau,
+        robot,
+        true,
+        base.as_deref(),
+        &mut registered,
+    );
+    let joint = robot.joint_params();
     let (names, values): (Vec<String>, Vec<f64>) = match &base {
         None => (
-            s.param_names[..10 * robot.bodies.len()].to_vec(),
+            s.param_names[..10 * robot.bodies.len()]
+                .iter()
+                .cloned()
+                .chain(joint.iter().map(|p| p.name.clone()))
+                .collect(),
             robot
                 .bodies
                 .iter()
                 .flat_map(|b| b.parameters().as_array())
+                .chain(joint.iter().map(|p| p.value))
                 .collect(),
         ),
         Some(b) => (
@@ -393,7 +411,32 @@ fn by_rules(
         return Ok(None);
     };
     let w = stacked(model, &ya, states);
-    let survivors = rules.survivors();
+    // the joint parameters after the inertial ones, each its own, but for Khalil's rule: the motor inertia of
+    // a revolute joint on the fixed base turns with body 1 about z_1, its column is ZZ_1's (ZZ1R = ZZ1 + Ia1)
+    let first_joint = 10 * a.bodies.len();
+    let mut defs = rules.defs.clone();
+    for (t, p) in a.joint_params().iter().enumerate() {
+        let x = first_joint + t;
+        defs.push(Some(std::collections::BTreeMap::from([(x, 1.0)])));
+        let drives: Vec<usize> = (0..a.bodies.len())
+            .filter(|&k| a.bodies[k].drive.dof == p.dof)
+            .collect();
+        if let ([k], 0) = (drives.as_slice(), p.kind) {
+            let body = &a.bodies[*k];
+            let zz = 10 * k + 5;
+            if body.parent.is_none()
+                && body.kind == crate::robot::JointKind::Revolute
+                && body.drive.multiplier == 1.0
+                && defs[zz].is_some()
+            {
+                defs[x] = None;
+                if let Some(d) = defs[zz].as_mut() {
+                    d.insert(x, 1.0);
+                }
+            }
+        }
+    }
+    let survivors: Vec<usize> = (0..defs.len()).filter(|&x| defs[x].is_some()).collect();
     let (kept, terms) = decompose(&w, &survivors, &ya.2)?;
     // each body's map from the standard parameters to the internal frame's
     let maps: Vec<[[f64; 10]; 10]> = a
@@ -408,9 +451,9 @@ fn by_rules(
     let mut slots = Vec::new();
     for (&x, t) in kept.iter().zip(&terms) {
         // over the internal parameters: the rules' definition of x, plus the rank's combination of others
-        let mut def = rules.defs[x].clone().unwrap_or_default();
+        let mut def = defs[x].clone().unwrap_or_default();
         for &(y, c) in &t[1..] {
-            for (&z, &d) in rules.defs[y].iter().flatten() {
+            for (&z, &d) in defs[y].iter().flatten() {
                 *def.entry(z).or_insert(0.0) += c * d;
             }
         }
@@ -418,6 +461,11 @@ fn by_rules(
         // over the standard parameters
         let mut std = std::collections::BTreeMap::<usize, f64>::new();
         for (&z, &c) in &def {
+            if z >= first_joint {
+                // a joint parameter means the same in every frame
+                *std.entry(z).or_insert(0.0) += c;
+                continue;
+            }
             let (body, s) = (z / 10, z % 10);
             for (tt, &m) in maps[body][s].iter().enumerate() {
                 if m != 0.0 {

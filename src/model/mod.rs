@@ -64,6 +64,8 @@ pub struct Options {
     /// A free 6-DOF joint at the root link (Pinocchio's free-flyer; a URDF's own `floating` joint floats the
     /// robot either way).
     pub floating_base: bool,
+    /// Motor inertia and friction added to each DOF's force (`robot::JointTerms`; none by default).
+    pub joint_terms: crate::robot::JointTerms,
 }
 
 /// How the base parameters are found.
@@ -104,6 +106,7 @@ impl Default for Options {
             deadline_ms: None,
             grouping: Grouping::Rules,
             floating_base: false,
+            joint_terms: Default::default(),
         }
     }
 }
@@ -348,8 +351,39 @@ impl Model {
         Ok(x.chunks(self.dof()).map(|r| r.to_vec()).collect())
     }
 
-    /// tau, M, C (Christoffel form), g and n at a state, from the chosen form.
+    /// tau, M, C (Christoffel form), g and n at a state, from the chosen form. tau includes the joint terms
+    /// (motor inertia and friction, `robot::JointTerms`) and M the motor inertias; C, g and n are the rigid
+    /// body's.
     pub fn eval(&self, s: &State, params: Option<&[f64]>, form: Form) -> Result<Dynamics> {
+        let mut d = self.eval_rigid(s, params, form)?;
+        if !self.robot.joint_terms.is_empty() {
+            let values = self.values(s, params)?;
+            let terms = |armature: bool| {
+                crate::recursion::joint_terms::eval(
+                    &self.robot,
+                    &self.symbols,
+                    self.options.symbolic,
+                    self.base.as_deref(),
+                    &values,
+                    armature,
+                )
+                .ok_or_else(|| {
+                    Error::Argument(
+                        "internal: the joint terms use a variable the model does not have".into(),
+                    )
+                })
+            };
+            for (t, j) in d.tau.iter_mut().zip(terms(false)?) {
+                *t += j;
+            }
+            for (j, ia) in terms(true)?.into_iter().enumerate() {
+                d.m[j][j] += ia;
+            }
+        }
+        Ok(d)
+    }
+
+    fn eval_rigid(&self, s: &State, params: Option<&[f64]>, form: Form) -> Result<Dynamics> {
         match form {
             Form::Graph => self.eval_graph(s, params),
             Form::Developed | Form::Reduced => {

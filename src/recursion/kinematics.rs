@@ -323,7 +323,7 @@ impl Builder<'_> {
 
     /// Base parameter `d` as its definition's sum over the standard parameters (symbols of the model), in the
     /// parts the definitions share (`base_sums`; the graph's hash-consing builds each part once).
-    fn base_sum(
+    pub(crate) fn base_sum(
         &mut self,
         b: &BaseSubstitution,
         plan: &crate::expr::base_sums::Plan,
@@ -370,10 +370,12 @@ impl Builder<'_> {
 }
 
 /// The index of the symbolic parameter g: after the inertial ones (10 per body, or the base parameters when
-/// they are the model's).
+/// they are the model's; the joint parameters' come after g).
 pub(crate) fn gravity_index(base: Option<&BaseSubstitution>, bodies: usize) -> u32 {
     base.filter(|b| b.computed.is_none())
-        .map_or(10 * bodies, |b| b.base.len()) as u32
+        .map_or(10 * bodies, |b| {
+            b.base.iter().filter(|p| p.keeps < 10 * bodies).count()
+        }) as u32
 }
 
 /// Rotation by `angle` about unit axis a: a a^T + (1 - a a^T) c + [a]x s, as three constant matrices.

@@ -128,16 +128,42 @@ fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>
         | Output::Ag => None,
         Output::P | Output::HG => {
             let rates_zero = out == Output::HG;
-            Some(best_recursion(model, true, move |v: &Var| {
+            let (mut g, mut tau) = best_recursion(model, true, move |v: &Var| {
                 rates_zero && matches!(v, Var::Dq(_) | Var::Ddq(_))
-            }))
+            });
+            if out == Output::P {
+                let mut values = Vec::new();
+                crate::recursion::joint_terms::add(
+                    &mut g,
+                    model.symbols,
+                    &mut tau,
+                    model.robot,
+                    model.symbolic,
+                    model.base,
+                    &mut values,
+                );
+            }
+            Some((g, tau))
         }
-        Output::H => Some(crate::recursion::crba::build(
-            model.robot,
-            model.symbolic,
-            model.base,
-            model.symbols,
-        )),
+        Output::H => {
+            let (mut g, mut h) = crate::recursion::crba::build(
+                model.robot,
+                model.symbolic,
+                model.base,
+                model.symbols,
+            );
+            let mut values = Vec::new();
+            crate::recursion::joint_terms::add_armature(
+                &mut g,
+                model.symbols,
+                &mut h,
+                model.robot,
+                model.symbolic,
+                model.base,
+                &mut values,
+            );
+            Some((g, h))
+        }
         Output::N | Output::Nle => {
             // P at q'' = 0, without gravity (n) or with it (n + h_G)
             Some(best_recursion(model, out == Output::Nle, |v: &Var| {

@@ -45,17 +45,47 @@ pub(crate) fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
         Output::Phi | Output::Pc | Output::Y | Output::Yb | Output::Theta | Output::Ag => {
             Vec::new()
         }
-        Output::P => (0..n).map(|i| get(model, ExprKind::P, &[i])).collect(),
+        Output::P => {
+            let rigid: Vec<Poly> = (0..n).map(|i| get(model, ExprKind::P, &[i])).collect();
+            let symbolic = model.options.symbolic;
+            let base = model.base.clone();
+            match crate::recursion::joint_terms::polys(
+                &model.robot,
+                &mut model.symbols,
+                symbolic,
+                base.as_deref(),
+                false,
+            ) {
+                Some(joint) => rigid.iter().zip(&joint).map(|(p, j)| p.add(j)).collect(),
+                None => rigid,
+            }
+        }
         Output::HG => (0..n).map(|i| get(model, ExprKind::HG, &[i])).collect(),
-        Output::H => (0..n * n)
-            .map(|x| {
-                get(
-                    model,
-                    ExprKind::H,
-                    &[(x / n).min(x % n), (x / n).max(x % n)],
-                )
-            })
-            .collect(),
+        Output::H => {
+            let mut h: Vec<Poly> = (0..n * n)
+                .map(|x| {
+                    get(
+                        model,
+                        ExprKind::H,
+                        &[(x / n).min(x % n), (x / n).max(x % n)],
+                    )
+                })
+                .collect();
+            let symbolic = model.options.symbolic;
+            let base = model.base.clone();
+            if let Some(ia) = crate::recursion::joint_terms::polys(
+                &model.robot,
+                &mut model.symbols,
+                symbolic,
+                base.as_deref(),
+                true,
+            ) {
+                for (j, a) in ia.iter().enumerate() {
+                    h[j * n + j] = h[j * n + j].add(a);
+                }
+            }
+            h
+        }
         Output::N | Output::Nle => (0..n)
             .map(|i| {
                 let mut acc = if out == Output::Nle {

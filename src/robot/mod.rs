@@ -93,6 +93,82 @@ pub struct Dof {
     pub kind: JointKind,
     /// Continuous (unlimited revolute) joint.
     pub continuous: bool,
+    /// The URDF's `<dynamics damping= friction=>`: viscous and Coulomb friction coefficients (0 if absent).
+    pub damping: f64,
+    pub friction: f64,
+    /// The URDF's `<limit lower= upper=>` where it bounds the joint, and `velocity=` where positive.
+    pub position_limits: Option<(f64, f64)>,
+    pub velocity_limit: Option<f64>,
+}
+
+/// Which joint-space terms each DOF's force adds to the rigid-body dynamics:
+/// P_j += Ia_j q''_j + Fv_j q'_j + Fc_j sgn(q'_j) + Fo_j (motor inertia, viscous, Coulomb and offset friction).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct JointTerms {
+    pub armature: bool,
+    pub viscous: bool,
+    pub coulomb: bool,
+    pub offset: bool,
+}
+
+impl JointTerms {
+    /// The parameter name prefixes, in the order each DOF's terms are listed.
+    pub const NAMES: [&'static str; 4] = ["Ia", "Fv", "Fc", "Fo"];
+    /// The words of `--friction` (and JS `friction`), for Fv, Fc and Fo.
+    pub const FRICTION_WORDS: [&'static str; 3] = ["viscous", "coulomb", "offset"];
+
+    /// The kinds present (indices into `NAMES`).
+    pub fn kinds(&self) -> Vec<usize> {
+        [self.armature, self.viscous, self.coulomb, self.offset]
+            .iter()
+            .enumerate()
+            .filter(|(_, &on)| on)
+            .map(|(k, _)| k)
+            .collect()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.kinds().is_empty()
+    }
+
+    /// Sets the friction kinds from their words (`none` alone clears them); an unknown or repeated word is
+    /// an error naming it.
+    pub fn set_friction<S: AsRef<str>>(&mut self, words: &[S]) -> Result<(), String> {
+        self.viscous = false;
+        self.coulomb = false;
+        self.offset = false;
+        let words: Vec<&str> = words.iter().map(|w| w.as_ref().trim()).collect();
+        if words == ["none"] || words.is_empty() {
+            return Ok(());
+        }
+        for w in &words {
+            let slot = match *w {
+                "viscous" => &mut self.viscous,
+                "coulomb" => &mut self.coulomb,
+                "offset" => &mut self.offset,
+                other => {
+                    return Err(format!(
+                        "unknown friction term \"{}\" (expected any of viscous, coulomb, offset, or none)",
+                        other.escape_debug()
+                    ))
+                }
+            };
+            if std::mem::replace(slot, true) {
+                return Err(format!("friction term \"{w}\" is given twice"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One joint-space parameter of a robot with joint terms: its DOF, kind (index into `JointTerms::NAMES`), name
+/// (`Fv2`) and value (from the URDF's `<dynamics>`; motor inertia and offset 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointParam {
+    pub dof: usize,
+    pub kind: usize,
+    pub name: String,
+    pub value: f64,
 }
 
 /// A URDF joint as declared, for drawing and for the page's tree view.
@@ -174,6 +250,8 @@ pub struct Robot {
     pub near_right_angles: Vec<NearRightAngle>,
     /// Moving links whose inertia breaks the triangle inequality (kept; reported).
     pub inertia_warnings: Vec<String>,
+    /// The joint-space terms its DOF forces add (none by default).
+    pub joint_terms: JointTerms,
     /// What the algebra of its internal frames took as exact (`frames_snapped`, `frames_rounded`; zero in the
     /// URDF's frames): counted into a model's tally for the framing it is built in.
     pub frame_approximations: crate::rules::numeric::Approximations,
@@ -193,6 +271,28 @@ pub struct NearRightAngle {
 }
 
 impl Robot {
+    /// The joint-space parameters its `joint_terms` ask for, DOF by DOF (Ia1, Fv1, Fc1, Fo1, Ia2, ...).
+    pub fn joint_params(&self) -> Vec<JointParam> {
+        let kinds = self.joint_terms.kinds();
+        let mut out = Vec::new();
+        for (j, d) in self.dofs.iter().enumerate() {
+            for &k in &kinds {
+                let value = match k {
+                    1 => d.damping,
+                    2 => d.friction,
+                    _ => 0.0,
+                };
+                out.push(JointParam {
+                    dof: j,
+                    kind: k,
+                    name: format!("{}{}", JointTerms::NAMES[k], j + 1),
+                    value,
+                });
+            }
+        }
+        out
+    }
+
     pub fn dof_names(&self) -> Vec<String> {
         self.dofs.iter().map(|d| d.joint.clone()).collect()
     }

@@ -368,10 +368,30 @@ pub fn robot_from_urdf_snapped(
                         None => {
                             drive.dof = dofs.len();
                             dof_of_joint = Some(dofs.len());
+                            let (damping, friction) = match &j.dynamics {
+                                Some(d) => {
+                                    let at = format!("joint \"{}\" <dynamics>", j.name);
+                                    (
+                                        check1(&at, "damping", d.damping)?,
+                                        check1(&at, "friction", d.friction)?,
+                                    )
+                                }
+                                None => (0.0, 0.0),
+                            };
                             dofs.push(Dof {
                                 joint: j.name.clone(),
                                 kind,
                                 continuous: j.joint_type == urdf_rs::JointType::Continuous,
+                                damping,
+                                friction,
+                                position_limits: (j.limit.upper > j.limit.lower
+                                    && j.limit.lower.is_finite()
+                                    && j.limit.upper.is_finite()
+                                    && j.joint_type != urdf_rs::JointType::Continuous)
+                                    .then_some((j.limit.lower, j.limit.upper)),
+                                velocity_limit: (j.limit.velocity > 0.0
+                                    && j.limit.velocity.is_finite())
+                                .then_some(j.limit.velocity),
                             });
                         }
                     }
@@ -518,6 +538,10 @@ pub fn robot_from_urdf_snapped(
                     JointKind::Revolute
                 },
                 continuous: true,
+                damping: 0.0,
+                friction: 0.0,
+                position_limits: None,
+                velocity_limit: None,
             })
             .collect();
         dofs.splice(0..0, base);
@@ -540,6 +564,7 @@ pub fn robot_from_urdf_snapped(
         transmissions: elements.transmissions,
         near_right_angles: near,
         inertia_warnings,
+        joint_terms: Default::default(),
         frame_approximations: Default::default(),
         floating: floating_base,
         root_link: u.links[root].name.clone(),

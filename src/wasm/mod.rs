@@ -26,7 +26,7 @@ const TS_TYPES: &'static str = include_str!("types.d.ts");
 
 // ---- the API ------------------------------------------------------------------------------------------------
 
-const GENERATE_KEYS: [&str; 12] = [
+const GENERATE_KEYS: [&str; 14] = [
     "symbolic",
     "maxAddends",
     "gravity",
@@ -39,7 +39,10 @@ const GENERATE_KEYS: [&str; 12] = [
     "deadlineMs",
     "grouping",
     "floatingBase",
+    "friction",
+    "armature",
 ];
+const IDENTIFY_KEYS: [&str; 1] = ["validate"];
 const REDUCE_KEYS: [&str; 2] = ["trig", "develop"];
 const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
 const TARGETS: [&str; 9] = [
@@ -164,6 +167,35 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
             )));
         }
         opts.snap_angles = t;
+    }
+    if let Some(a) = bool_option(F, o, "armature")? {
+        opts.joint_terms.armature = a;
+    }
+    if let Some(v) = option(o, "friction")? {
+        let words = crate::robot::JointTerms::FRICTION_WORDS;
+        let not_array = || {
+            type_error(format!(
+                "{F}: options.friction must be an array of friction terms ({}), got {}",
+                quoted_list(&words),
+                describe(&v)
+            ))
+        };
+        if !js_is_array(&v)? {
+            return Err(not_array());
+        }
+        let a = js_array_from(&v).map_err(|_| not_array())?;
+        let mut names = Vec::new();
+        for (i, x) in a.iter().enumerate() {
+            names.push(string_arg(
+                F,
+                &format!("options.friction[{i}]"),
+                &x,
+                "a friction term",
+            )?);
+        }
+        opts.joint_terms
+            .set_friction(&names)
+            .map_err(|e| range_error(format!("{F}: options.friction: {e}")))?;
     }
     if let Some(v) = option(o, "active")? {
         let not_array = || {
@@ -333,6 +365,136 @@ pub fn reduce(
     let mut cb = Progress::new(F, on_progress)?;
     let r = reduce::reduce_with_progress(&model.inner, &ro, &mut |p, a, b| cb.report(p, a, b));
     Ok(JsModel::new(cb.finish(r)?))
+}
+
+/// Columns of a recording: `q_<joint>`, `dq_<joint>`, `ddq_<joint>` and `tau_<joint>` of `object` for every
+/// DOF, each a Float64Array (or array of numbers) of one length; other keys are ignored.
+fn recording_arg(
+    func: &str,
+    param: &str,
+    object: &JsValue,
+    joints: &[String],
+) -> Result<crate::identify::estimate::Recording, JsValue> {
+    if !object.is_object() || js_is_array(object)? {
+        return Err(type_error(format!(
+            "{func}: {param} must be an object of columns (q_<joint>, dq_<joint>, ddq_<joint>, tau_<joint>: \
+             Float64Arrays), got {}",
+            describe(object)
+        )));
+    }
+    let mut cols: Vec<Vec<Vec<f64>>> = Vec::new();
+    let mut len: Option<(usize, String)> = None;
+    for kind in ["q", "dq", "ddq", "tau"] {
+        let mut per = Vec::new();
+        for j in joints {
+            let key = format!("{kind}_{j}");
+            let what = format!("{param}[{}]", short(&format!("{key:?}")));
+            let v = js_sys::Reflect::get(object, &JsValue::from_str(&key))?;
+            if v.is_undefined() {
+                return Err(type_error(format!(
+                    "{func}: {param} has no column {} (the model's joints are {})",
+                    short(&format!("{key:?}")),
+                    short(&joints.join(", "))
+                )));
+            }
+            let x = numbers_arg(func, &what, &v)?;
+            if let Some(bad) = x.iter().position(|v| !v.is_finite()) {
+                return Err(range_error(format!(
+                    "{func}: {what}[{bad}] is {}, not a finite number",
+                    number_text(x[bad])
+                )));
+            }
+            match &len {
+                None => len = Some((x.len(), what.clone())),
+                Some((n, first)) if *n != x.len() => {
+                    return Err(range_error(format!(
+                        "{func}: {what} has {} but {first} has {}; every column has one entry per sample",
+                        entries(x.len()),
+                        entries(*n)
+                    )))
+                }
+                _ => {}
+            }
+            per.push(x);
+        }
+        cols.push(per);
+    }
+    let samples = len.map_or(0, |l| l.0);
+    if samples == 0 {
+        return Err(range_error(format!("{func}: {param} has no samples")));
+    }
+    let row = |c: &Vec<Vec<f64>>, k: usize| c.iter().map(|col| col[k]).collect::<Vec<f64>>();
+    let mut r = crate::identify::estimate::Recording::default();
+    for k in 0..samples {
+        r.q.push(row(&cols[0], k));
+        r.dq.push(row(&cols[1], k));
+        r.ddq.push(row(&cols[2], k));
+        r.tau.push(row(&cols[3], k));
+    }
+    Ok(r)
+}
+
+/// The base parameters identified from a recording by weighted least squares (as `symdyn identify`): each
+/// estimate with its standard deviation, the condition number, the residual per joint; with
+/// `options.validate` (a second recording) the torques predicted there and their RMS error.
+///
+/// @throws {TypeError} when an argument has the wrong type, a column is missing, or `options` has an unknown key.
+/// @throws {RangeError} when columns differ in length, are empty or hold a non-finite number.
+/// @throws {Error} when the recording does not excite every base parameter, or has too few samples.
+#[wasm_bindgen(unchecked_return_type = "IdentifyResult")]
+pub fn identify(
+    #[wasm_bindgen(
+        param_description = "a model from generate (with its friction and armature options)"
+    )]
+    model: &JsModel,
+    #[wasm_bindgen(
+        unchecked_param_type = "RecordingColumns",
+        param_description = "columns q_<joint>, dq_<joint>, ddq_<joint>, tau_<joint> as Float64Arrays"
+    )]
+    data: JsValue,
+    #[wasm_bindgen(
+        unchecked_optional_param_type = "IdentifyOptions",
+        param_description = "validate: a second recording to predict"
+    )]
+    options: JsValue,
+) -> Result<JsValue, JsValue> {
+    panic_hook();
+    const F: &str = "identify";
+    let o = options_arg(F, &options, &IDENTIFY_KEYS)?;
+    let m = &model.inner;
+    if m.closure.is_some() {
+        return Err(error(format!(
+            "{F}: identification is for open chains (the model has loop joints)"
+        )));
+    }
+    let joints = m.dof_names();
+    let train = recording_arg(F, "data", &data, &joints)?;
+    let test = match option(&o, "validate")? {
+        Some(v) => Some(recording_arg(F, "options.validate", &v, &joints)?),
+        None => None,
+    };
+    let id = crate::identify::identify(m).map_err(core_err(F))?;
+    let e =
+        crate::identify::estimate::estimate(m, &id, &train, test.as_ref()).map_err(core_err(F))?;
+    let finite = |x: f64| if x.is_finite() { Some(x) } else { None };
+    let params: Vec<serde_json::Value> = e
+        .base_parameters
+        .iter()
+        .map(|p| {
+            serde_json::json!({"name": p.name, "value": p.value, "std": p.std,
+                "relativeStd": finite(p.relative_std)})
+        })
+        .collect();
+    let mut out = serde_json::json!({
+        "joints": e.joints, "samples": e.samples, "baseParameters": params,
+        "conditionNumber": e.condition_number, "residualRms": e.residual_rms, "jointStd": e.joint_std,
+        "warnings": e.warnings, "validation": null,
+    });
+    if let Some(v) = &e.validation {
+        out["validation"] =
+            serde_json::json!({"tauPredicted": v.tau_predicted, "rmsError": v.rms_error});
+    }
+    to_js_nulls(&out)
 }
 
 /// The model as source text in a target language: code of the chosen form of each output (functions

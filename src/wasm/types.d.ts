@@ -25,6 +25,43 @@ export interface GenerateOptions {
   grouping?: "rules" | "rank";
   /** A free 6-DOF joint at the root link (default false; a URDF's own floating joint floats the robot either way), in Pinocchio's free-flyer conventions: `eval`'s q is the base's position and unit quaternion x y z w, then the joints (`Model.configNames`); velocities, accelerations and results start with the base's twist (linear, angular) and wrench (force, moment) in the base frame (`dofNames` base_vx ... base_wz). */
   floatingBase?: boolean;
+  /** Joint friction added to each DOF's force: any of "viscous" (Fv q'), "coulomb" (Fc sgn q'), "offset" (Fo), or ["none"] (default: none). Values from the URDF's `<dynamics damping= friction=>`; symbolic parameters `Fv<j>`, `Fc<j>`, `Fo<j>` after g. */
+  friction?: ("viscous" | "coulomb" | "offset" | "none")[];
+  /** Motor (rotor) inertia `Ia<j>` q''_j added to each DOF's force and to H's diagonal (default false; numeric value 0). */
+  armature?: boolean;
+}
+/** A recording for `identify`: per DOF the columns `q_<joint>`, `dq_<joint>`, `ddq_<joint>`, `tau_<joint>`, each one entry per sample; other keys are ignored. */
+export type RecordingColumns = { [column: string]: Float64Array | number[] };
+/** Options of `identify`; an unknown key is a `TypeError`. */
+export interface IdentifyOptions {
+  /** A second recording: the torques the estimates predict there, and their RMS error per joint. */
+  validate?: RecordingColumns;
+}
+/** One estimated base parameter. */
+export interface EstimatedParameter {
+  name: string;
+  value: number;
+  /** Standard deviation of the estimate. */
+  std: number;
+  /** 100 std / |value| (%); null when the value is 0. */
+  relativeStd: number | null;
+}
+/** The result of `identify` (the JSON of `symdyn identify`, in camelCase). */
+export interface IdentifyResult {
+  /** DOF names: the order of every per-joint list. */
+  joints: string[];
+  samples: number;
+  baseParameters: EstimatedParameter[];
+  /** Of the observation matrix: largest over smallest singular value. */
+  conditionNumber: number;
+  /** RMS of the weighted fit's residual, per joint. */
+  residualRms: number[];
+  /** Gautier's weights: each joint's residual standard deviation in the ordinary fit. */
+  jointStd: number[];
+  /** Poorly excited parameters (relative std above 10 %) and a condition number above 1e4. */
+  warnings: string[];
+  /** With `options.validate`: a row per sample, a value per joint, and the RMS error per joint. */
+  validation: { tauPredicted: number[][]; rmsError: number[] } | null;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];

@@ -14,8 +14,8 @@ import { ROOT, PKG, skipUnless } from './helpers.mjs';
 const TSC = path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc');
 
 const CHECK_TS = `import { readFileSync } from 'node:fs';
-import { generate, reduce, bundledRobots, Model } from 'symdyn';
-import type { RobotTree, EvalResult, ClosedEval, ClosureInfo, ExprInfo, Counts, Stats, BaseParameters, Trace, GraphEquation, BundledRobot } from 'symdyn';
+import { generate, reduce, identify, bundledRobots, Model } from 'symdyn';
+import type { RobotTree, EvalResult, ClosedEval, ClosureInfo, ExprInfo, Counts, Stats, BaseParameters, Trace, GraphEquation, BundledRobot, IdentifyResult, RecordingColumns, GenerateOptions } from 'symdyn';
 
 const problems: string[] = [];
 const check = (what: string, ok: boolean): void => {
@@ -134,6 +134,32 @@ let fixedJoints = 0;
   for (const b of bp.base) {
     onlyDeclared('BaseParameters.base[]', b, { name: true, text: true, terms: true, value: true, source: true });
     check(\`base \${b.name}\`, typeof b.value === 'number' && b.terms.every(([s, k]) => typeof s === 'string' && typeof k === 'number'));
+  }
+}
+
+// identification from a recording (the UR5's, made from Pinocchio), with friction and motor inertia
+{
+  const opts: GenerateOptions = { friction: ['viscous', 'coulomb'], armature: true };
+  using m = generate(read('tests/data/reference/urdf/ur5.urdf'), opts);
+  const lines = read('tests/data/identify/ur5_test.csv').trim().split('\\n');
+  const header = lines[0]!.split(',');
+  const data: RecordingColumns = {};
+  header.forEach((h, c) => { data[h] = Float64Array.from(lines.slice(1), (l) => Number(l.split(',')[c])); });
+  const r: IdentifyResult = identify(m, data, { validate: data });
+  onlyDeclared('IdentifyResult', r, { joints: true, samples: true, baseParameters: true, conditionNumber: true, residualRms: true,
+    jointStd: true, warnings: true, validation: true });
+  check('IdentifyResult numbers', typeof r.conditionNumber === 'number' && Number.isInteger(r.samples) && isNums(r.residualRms)
+    && isNums(r.jointStd) && isStrs(r.warnings) && isStrs(r.joints));
+  for (const p of r.baseParameters) {
+    onlyDeclared('IdentifyResult.baseParameters[]', p, { name: true, value: true, std: true, relativeStd: true });
+    check(\`estimate \${p.name}\`, typeof p.name === 'string' && typeof p.value === 'number' && typeof p.std === 'number'
+      && (p.relativeStd === null || typeof p.relativeStd === 'number'));
+  }
+  if (r.validation) {
+    onlyDeclared('IdentifyResult.validation', r.validation, { tauPredicted: true, rmsError: true });
+    check('validation', isNums(r.validation.rmsError) && r.validation.tauPredicted.every(isNums));
+  } else {
+    check('identify with validate has a validation', false);
   }
 }
 
