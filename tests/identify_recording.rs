@@ -474,3 +474,66 @@ fn excite_is_better_conditioned_than_a_random_trajectory_within_the_same_bounds(
     assert_eq!(back.len(), 50);
     assert!((back.q[7][2] - rec.q[56][2]).abs() < 1e-12);
 }
+
+#[test]
+fn a_symbolic_model_in_base_parameters_has_the_joint_terms_of_its_standard_model() {
+    // theta_b = G theta with nonzero motor inertia and friction: the model in base parameters (Ia1 grouped
+    // into ZZ1R, the friction parameters after g) gives the standard model's tau and H at every state
+    let urdf = std::fs::read_to_string(root("tests/data/reference/urdf/panda_arm.urdf")).unwrap();
+    let with = |base_params: bool| {
+        generate_graph(
+            &urdf,
+            &Options {
+                joint_terms: all_terms(),
+                symbolic: true,
+                base_params,
+                ..Options::default()
+            },
+        )
+        .unwrap()
+    };
+    let (std_model, base_model) = (with(false), with(true));
+    let id = symdyn::identify::identify(&std_model).unwrap();
+    let names = &std_model.symbols.param_names;
+    let mut theta = std_model.param_values.clone();
+    let g = names.iter().position(|n| n == "g").unwrap();
+    for (k, v) in theta.iter_mut().enumerate().skip(g + 1) {
+        *v = 0.05 + 0.01 * k as f64;
+    }
+    // the identification's standard parameters are the inertial ones then the joint ones (no g)
+    let standard: Vec<f64> = id
+        .params
+        .iter()
+        .map(|p| theta[names.iter().position(|n| n == p).unwrap()])
+        .collect();
+    let tb = id.base_values(&standard);
+    let bnames = &base_model.symbols.param_names;
+    let p: Vec<f64> = bnames
+        .iter()
+        .map(|n| match id.base.iter().position(|b| &b.name == n) {
+            Some(k) => tb[k],
+            None => theta[names.iter().position(|m| m == n).unwrap()],
+        })
+        .collect();
+    assert!(bnames.contains(&"ZZ1R".to_string()) && !bnames.contains(&"Ia1".to_string()));
+    let mut rng = common::Rng(5);
+    for _ in 0..3 {
+        let s: State = rng.state(7);
+        let a = std_model.eval(&s, Some(&theta), Form::Graph).unwrap();
+        let b = base_model.eval(&s, Some(&p), Form::Graph).unwrap();
+        for j in 0..7 {
+            assert!(
+                (a.tau[j] - b.tau[j]).abs() < 1e-9 * (1.0 + a.tau[j].abs()),
+                "tau {j}: {} vs {}",
+                a.tau[j],
+                b.tau[j]
+            );
+            for k in 0..7 {
+                assert!(
+                    (a.m[j][k] - b.m[j][k]).abs() < 1e-9 * (1.0 + a.m[j][k].abs()),
+                    "H {j}{k}"
+                );
+            }
+        }
+    }
+}
