@@ -782,3 +782,99 @@ fn unicode_whitespace_before_an_attribute_is_no_panic() {
         assert!(e.to_string().contains("\"abc\""), "{e}");
     }
 }
+
+/// What is not a URDF at all is named: an empty file, binary data (a PNG), an XML text cut short (the line
+/// it ends at), never the parser's "No elements found" for all three.
+#[test]
+fn empty_binary_and_truncated_files_say_which() {
+    for text in ["", "\n  \n"] {
+        let msg = refused("empty", text, &["malformed URDF", "the file is empty"]);
+        assert!(!msg.contains("No elements"), "{msg}");
+    }
+    // the first bytes of a PNG, decoded as a browser's File.text() and the CLI do (invalid UTF-8 -> U+FFFD)
+    let png: &[u8] = b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\x01\0";
+    let text = String::from_utf8_lossy(png);
+    let msg = refused("png", &text, &["not XML", "binary"]);
+    assert!(
+        msg.contains("U+001A at line 2"),
+        "the first control character and its line: {msg}"
+    );
+    // plain text that is not XML
+    refused(
+        "text",
+        "hello, world\n",
+        &["not XML", "\"hello, world\"", "'<'"],
+    );
+    // cut after the first </link> (between elements): the text ends at that line with <robot> still open
+    let lines: Vec<&str> = PLANAR.lines().collect();
+    let upto = |n: usize| lines[..n].join("\n");
+    let n = 1 + lines
+        .iter()
+        .position(|l| l.contains("</link>"))
+        .expect("a link");
+    let msg = refused(
+        "cut after a link",
+        &upto(n),
+        &[&format!("ends early at line {n}"), "<robot> opened at line"],
+    );
+    assert!(!msg.contains("No elements"), "{msg}");
+    // cut inside a tag: the line it ends at and the tag
+    let k = lines
+        .iter()
+        .position(|l| l.contains("<joint "))
+        .expect("a joint");
+    let half = format!(
+        "{}\n{}",
+        upto(k),
+        &lines[k][..lines[k].find("name").expect("name")]
+    );
+    refused(
+        "cut inside a tag",
+        &half,
+        &[
+            &format!("ends early at line {}", k + 1),
+            "inside the tag <joint",
+        ],
+    );
+    // a stray Latin-1 letter in a comment (not UTF-8) is text: the robot still reads
+    let latin1 = PLANAR.replacen("<robot", "<!-- caf\u{fffd} --><robot", 1);
+    assert!(generate(&latin1, &Options::default()).is_ok());
+}
+
+/// The CLI says the same for files: empty, binary, truncated.
+#[cfg(not(target_family = "wasm"))]
+#[test]
+fn cli_names_empty_binary_and_truncated_files() {
+    let dir = std::env::temp_dir().join(format!("symdyn-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let lines: Vec<&str> = PLANAR.lines().collect();
+    let n = 1 + lines
+        .iter()
+        .position(|l| l.contains("</link>"))
+        .expect("a link");
+    let ends = format!("malformed URDF: the XML ends early at line {n}");
+    let cases: [(&str, Vec<u8>, &str); 3] = [
+        (
+            "empty.urdf",
+            Vec::new(),
+            "malformed URDF: the file is empty",
+        ),
+        (
+            "image.urdf",
+            b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR".to_vec(),
+            "malformed URDF: not XML: the file is binary",
+        ),
+        ("cut.urdf", lines[..n].join("\n").into_bytes(), &ends),
+    ];
+    for (name, bytes, want) in cases {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).expect("write");
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_symdyn"))
+            .args(["stats", path.to_str().expect("path")])
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains(want), "{name}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

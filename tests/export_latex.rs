@@ -182,3 +182,39 @@ fn names_separate_indices_past_nine_dof() {
     let p = latex::expression(&model(PUMA, false), "H23", Form::Reduced).unwrap();
     assert!(p.contains("H_{23} ="), "{p}");
 }
+
+/// A closed chain's document says what its model is: the headline has + B(q) sigma, and the DOF list marks
+/// the driven and passive joints (the four-bar's, as its Pinocchio fixture lists them: crank driven;
+/// coupler and rocker passive).
+#[test]
+fn closed_chain_document_has_b_sigma_and_the_driven_joints() {
+    let urdf = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/loops/fourbar.urdf"),
+    )
+    .expect("fourbar");
+    let m = model(&urdf, false);
+    let doc = latex::document(&m);
+    assert!(
+        doc.contains("+ B(q)\\,\\sigma$"),
+        "headline without B sigma:\n{}",
+        &doc[..doc.len().min(1500)]
+    );
+    assert!(
+        doc.contains("3 joints, 1 driven, 2 passive"),
+        "{}",
+        &doc[..doc.len().min(1500)]
+    );
+    for (joint, role) in [
+        ("crank", "driven"),
+        ("coupler", "passive"),
+        ("rocker", "passive"),
+    ] {
+        assert!(
+            doc.contains(&format!("joint \\texttt{{{joint}}} (revolute, {role})")),
+            "{joint} {role}"
+        );
+    }
+    // a tree's headline stays without B
+    let planar = model(include_str!("../robots/planar2r.urdf"), false);
+    assert!(!latex::document(&planar).contains("\\sigma"));
+}

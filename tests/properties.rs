@@ -458,3 +458,57 @@ fn graph_equals_developed_reference_robots() {
     check_graph_vs_developed("solo12", SOLO, false, 20);
     check_graph_vs_developed("stress", STRESS, false, 20);
 }
+
+/// `Model::magnitudes` bounds every value (|P_i| and |h_G,i| at most their scale) and is the scale a pose's
+/// cancellation is measured against: the planar 2R straight up (q1 = pi/2, the arm along gravity) has
+/// h_G = 0 exactly, and what the f64 evaluation leaves is below 1e-11 of a scale at least the horizontal
+/// arm's torque (by hand: g (m1 l1/2 + m2 (l1 + l2/2)) = 9.81 (1.2 * 0.25 + 0.8 * 0.7) = 8.4366 N m).
+#[test]
+fn magnitudes_bound_the_values_and_measure_cancellation() {
+    let mut rng = Rng(31);
+    for (name, urdf) in [("planar2r", PLANAR), ("puma560", PUMA), ("panda", PANDA)] {
+        let m = symdyn::generate(urdf, &Options::default()).expect("model");
+        let n = m.dof();
+        for _ in 0..20 {
+            let s = rng.state(n);
+            let d = m.eval(&s, None, Form::Graph).expect("eval");
+            let (ts, gs) = m.magnitudes(&s, None).expect("magnitudes");
+            for i in 0..n {
+                assert!(
+                    d.tau[i].abs() <= ts[i] * (1.0 + 1e-12),
+                    "{name} tau{i}: {} > {}",
+                    d.tau[i],
+                    ts[i]
+                );
+                assert!(
+                    d.g[i].abs() <= gs[i] * (1.0 + 1e-12),
+                    "{name} g{i}: {} > {}",
+                    d.g[i],
+                    gs[i]
+                );
+            }
+        }
+    }
+    let m = symdyn::generate(PLANAR, &Options::default()).expect("model");
+    let up = State {
+        q: vec![std::f64::consts::FRAC_PI_2, 0.0],
+        dq: vec![0.0; 2],
+        ddq: vec![0.0; 2],
+    };
+    let d = m.eval(&up, None, Form::Graph).expect("eval");
+    let (_, gs) = m.magnitudes(&up, None).expect("magnitudes");
+    assert!(
+        gs[0] >= 8.4366 * (1.0 - 1e-9),
+        "scale of hG1 {} below the horizontal arm's torque",
+        gs[0]
+    );
+    for i in 0..2 {
+        assert!(
+            d.g[i].abs() <= 1e-11 * gs[i],
+            "straight up: hG{} = {} against {}",
+            i + 1,
+            d.g[i],
+            gs[i]
+        );
+    }
+}

@@ -88,7 +88,7 @@ function setupDrop() {
 }
 
 async function main() {
-  page.place.openExpr = boot?.hash?.expr ?? 'H11';
+  page.place.openExpr = page.place.pendingExpr = boot?.hash?.expr ?? 'H11';
   setupDrop();
   setupTrace({
     call: (op, args) => workers.model.call(op, args),

@@ -6,7 +6,7 @@ import { showMatrices } from './matrices.js';
 import { writeHash } from './place.js';
 import { katexReady, renderTex, typesetComplete } from './tex.js';
 import { T, measure } from './timings.js';
-import { showTrace } from './trace.js';
+import { clearTrace, showTrace } from './trace.js';
 import { Cancelled } from './workers.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
@@ -24,6 +24,20 @@ export function matricesOf(seq) {
     katexReady,
     current: () => loads.shown?.seq === seq,
   }).catch(() => {});
+}
+
+/** A new robot: nothing of the previous one stays in the featured box (its equation, matrices, trace). */
+export function clearFeatured() {
+  const box = $('featured-tex');
+  box.replaceChildren();
+  delete box.dataset.rendered;
+  delete box.dataset.name;
+  $('featured-title').textContent = 'Equation';
+  $('featured-note').textContent = '';
+  const m = $('matrices');
+  m.replaceChildren();
+  delete m.dataset.written;
+  clearTrace();
 }
 
 /** The student opened an expression in the list: it becomes the open one (hash, featured box, trace). */
@@ -51,10 +65,7 @@ export async function showFeatured(seq, given, auto = false) {
     box.replaceChildren();
     delete box.dataset.rendered;
     note.textContent = `Open any expression below to show it here with the identities that reduced it.`;
-    $('trace').replaceChildren();
-    $('trace-counts').replaceChildren();
-    $('trace-controls').hidden = true;
-    $('trace-note').textContent = '';
+    clearTrace();
     return;
   }
   try {
@@ -107,9 +118,7 @@ export async function showFeatured(seq, given, auto = false) {
     }
     showTrace(seq, name);
   } else if (loads.shown?.seq === seq && page.place.openExpr === name) {
-    $('trace').replaceChildren();
-    $('trace-counts').replaceChildren();
-    $('trace-controls').hidden = true;
+    clearTrace();
     $('trace-note').textContent = `${name} is too long to trace here.`;
   }
 }

@@ -70,7 +70,8 @@ async function showBaseParameters(seq) {
   const list = $('base-params');
   list.replaceChildren(
     ...b.base.map((p) =>
-      el('li', { dataset: { name: p.name, source: p.source ?? 'rank' } }, el('code', { text: p.text }),
+      // a parameter that is its own base parameter reads "MY1 = 0", not "MY1 = MY1 = 0"
+      el('li', { dataset: { name: p.name, source: p.source ?? 'rank' } }, el('code', { text: p.text === `${p.name} = ${p.name}` ? p.name : p.text }),
         el('span', { class: 'base-value', text: ` = ${formatValue(p.value)}${p.source === 'rank' && b.grouping === 'rules' ? ' (completed by the rank)' : ''}` })),
     ),
   );

@@ -1,13 +1,19 @@
 // The live numbers of the classroom: #live-tau (τ = P), #live-hg (h_G) per joint as bars and numbers, and
 // #live-H (H(q)) as a matrix, at the state the sliders set. Test hooks: `#live-tau [data-joint="JOINT"]` whose
-// text is τ of that joint at 12 significant digits (data-value holds every digit); `#live` has data-evals (the
-// number of evaluations shown) and data-state (the {q, dq, ddq} given to Model.eval for the numbers shown).
+// text is τ of that joint at the chosen significant digits (#digits; data-value holds every digit, data-scale
+// the magnitude it is measured against); `#live` has data-evals (the number of evaluations shown) and
+// data-state (the {q, dq, ddq} given to Model.eval for the numbers shown).
+//
+// A value that is zero to the model's precision is shown as 0: |x| at most CANCEL_TOL (rules/numeric.rs, the
+// tolerance phase 3 drops cancelled addends at) times the magnitude of what it is made of. For τ and h_G that
+// magnitude is Model.eval's tauScale / gScale (the recursion in absolute values, sines and cosines as 1); for
+// H_ij it is sqrt(H_ii H_jj), which bounds |H_ij| (H is positive definite).
 
 import { fmtNumber } from './texflow.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
 
-const LIVE_DIGITS = 12; // the live values' text (tests compare it with `symdyn eval` within 1e-9)
+export const CANCEL_TOL = 1e-11;
 const H_MAX_DOF = 30; // H(q) shown as a matrix up to this size
 
 function barRow(kind, name, i, passive) {
@@ -23,6 +29,18 @@ function barRow(kind, name, i, passive) {
     fill,
     num,
   };
+}
+
+/** A live value's text: 0 when it is zero to the model's precision against `scale`, else at the chosen digits. */
+export function fmtLive(x, scale) {
+  if (Number.isFinite(x) && Number.isFinite(scale) && Math.abs(x) <= CANCEL_TOL * scale) return '0';
+  return fmtNumber(x);
+}
+
+function showValue(node, x, scale) {
+  node.dataset.value = String(x);
+  node.dataset.scale = String(scale);
+  node.textContent = fmtLive(x, scale);
 }
 
 /** Rows for τ and h_G and the cells of H(q) for `robot` (numbers come with showLive). */
@@ -91,20 +109,22 @@ export function showLive(robot, r, state) {
   // bars on a common scale that only grows (so a bar's length means the same while dragging)
   scale.tau = Math.max(scale.tau, mt, mg);
   scale.hg = scale.tau;
+  // without a scale (an older module) a value is only rounded
+  const ts = r.tauScale ?? [];
+  const gs = r.gScale ?? [];
   for (let i = 0; i < n; i++) {
     const a = robot.rows.tau[i];
-    a.num.textContent = fmtNumber(r.tau[i], LIVE_DIGITS);
-    a.num.dataset.value = String(r.tau[i]);
-    setBar(a, r.tau[i], scale.tau);
+    showValue(a.num, r.tau[i], ts[i] ?? 0);
+    setBar(a, Math.abs(r.tau[i]) <= CANCEL_TOL * (ts[i] ?? 0) ? 0 : r.tau[i], scale.tau);
     const b = robot.rows.hg[i];
-    b.num.textContent = fmtNumber(r.g[i], LIVE_DIGITS);
-    b.num.dataset.value = String(r.g[i]);
-    setBar(b, r.g[i], scale.hg);
+    showValue(b.num, r.g[i], gs[i] ?? 0);
+    setBar(b, Math.abs(r.g[i]) <= CANCEL_TOL * (gs[i] ?? 0) ? 0 : r.g[i], scale.hg);
   }
   if (robot.cells) {
     for (let k = 0; k < robot.cells.length; k++) {
-      robot.cells[k].textContent = fmtNumber(r.M[k]);
-      robot.cells[k].dataset.value = String(r.M[k]);
+      const i = Math.floor(k / n);
+      const j = k % n;
+      showValue(robot.cells[k], r.M[k], Math.sqrt(Math.abs(r.M[i * n + i] * r.M[j * n + j])));
     }
   }
   const live = $('live');
@@ -112,8 +132,9 @@ export function showLive(robot, r, state) {
   live.dataset.state = JSON.stringify({ q: Array.from(state.q), dq: Array.from(state.dq), ddq: Array.from(state.ddq) });
 }
 
-/** Digits changed: the matrix follows (tau and h_G keep 12 digits). */
+/** Digits changed: every live value follows. */
 export function refreshLiveDigits(robot) {
-  if (!robot?.cells) return;
-  for (const td of robot.cells) if (td.dataset.value != null) td.textContent = fmtNumber(Number(td.dataset.value));
+  if (!robot) return;
+  const nodes = [...(robot.cells ?? []), ...(robot.rows?.tau ?? []).map((a) => a.num), ...(robot.rows?.hg ?? []).map((a) => a.num)];
+  for (const node of nodes) if (node.dataset.value != null) node.textContent = fmtLive(Number(node.dataset.value), Number(node.dataset.scale));
 }

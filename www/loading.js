@@ -16,13 +16,13 @@ import { showRobot } from './classroom.js';
 import { renderDownloads, trackExports } from './downloads.js';
 import { renderIdentification } from './identification.js';
 import { maybeRender, afterVisibleRendered, renderExpressionList } from './expressions.js';
-import { matricesOf, showFeatured } from './featured.js';
+import { clearFeatured, matricesOf, showFeatured } from './featured.js';
 import { addGraphGroups } from './graphlist.js';
 import { SMALL_DOF, MAX_FILE_BYTES } from './limits.js';
 import { savePlace, restorePlace, writeHash } from './place.js';
 import { startReduction, stopReduction } from './reduction.js';
 import { currentOptions } from './settings.js';
-import { setState, showStatus, showError, showProgress } from './status.js';
+import { jointWords, setState, showStatus, showError, showProgress } from './status.js';
 import { renderTiming, renderModel } from './summary.js';
 import { T, measure, syncBootMarks, fmtMs } from './timings.js';
 import { Cancelled, deferred, takeWorker, warmSpare } from './workers.js';
@@ -134,7 +134,19 @@ async function loadRobotInner(source, label, early, tStart) {
   clearBackground(); // tasks of the previous model
   const rec = { seq, label, dof: info.dofNames.length, startEpoch: performance.timeOrigin + t0, ms: null, summaryMs: null, paintedMs: null, downloadsReadyMs: null, breakdown: null };
   const place = loads.shown ? savePlace() : null; // a mode switch or a new robot keeps the scroll and the open entries
+  const key = robotKey(source);
+  const changed = !loads.shown || robotKey(loads.shown.source) !== key;
   loads.shown = { seq, info, source, options, label, t0, rec };
+  if (changed) {
+    // a new robot: nothing derived from the previous one stays (its trace, featured expression, matrices;
+    // the classroom's sliders and numbers are rebuilt by showRobot); the open expression is the link's, else
+    // the first H of the new robot
+    clearFeatured();
+    const wanted = page.place.pendingExpr;
+    page.place.pendingExpr = null;
+    page.place.openExpr = wanted && info.expressions.some((e) => e.name === wanted) ? wanted : null;
+    document.dispatchEvent(new CustomEvent('symdyn:robot', { detail: { seq, info, source } }));
+  }
   loads.exports = trackExports(seq, worker, req, t0, true);
   renderModel(info);
   // which base model, and for a fixed base not bolted to a link named world, the toggle that floats it
@@ -147,13 +159,13 @@ async function loadRobotInner(source, label, early, tStart) {
   const tListed = performance.now();
   const firstEq = deferred();
   showRobot({
-    key: JSON.stringify(source.kind === 'bundled' ? source : { kind: 'text', name: source.fileName, n: source.text.length, h: hashText(source.text) }),
+    key,
     source, urdf: source.kind === 'bundled' ? loads.bundledUrdf.get(source.id) : source.text, dofNames: info.dofNames, robotName: info.robotName,
     generateMs: info.timings?.generateMs, closure: info.closure, floating: !!info.floatingBase,
     deferHeavy: T.loadToRendered == null ? firstEq.promise : null,
   });
   if (place) restorePlace(place);
-  else if (!info.expressions.some((e) => e.name === page.place.openExpr)) page.place.openExpr = info.expressions.find((e) => e.kind === 'H')?.name ?? info.expressions[0]?.name ?? null;
+  if (!info.expressions.some((e) => e.name === page.place.openExpr)) page.place.openExpr = info.expressions.find((e) => e.kind === 'H')?.name ?? info.expressions[0]?.name ?? null;
   writeHash();
   showFeatured(seq, info.latex?.[page.place.openExpr] ? { info: info.expressions.find((e) => e.name === page.place.openExpr), latex: info.latex[page.place.openExpr] } : null, true).then(() => firstEq.resolve());
   firstEq.promise.then(() => matricesOf(seq));
@@ -163,7 +175,7 @@ async function loadRobotInner(source, label, early, tStart) {
   Object.assign(rec, { ms, summaryMs: ms, breakdown: loadBreakdown(worker, t0, tReply, tListed) });
   T.loads.push(rec);
   renderTiming();
-  showStatus(`Loaded ${info.robotName} (${info.dofNames.length} DOF) in ${fmtMs(ms)}.`);
+  showStatus(`Loaded ${info.robotName} (${jointWords(info)}) in ${fmtMs(ms)}.`);
   setState('ready');
   document.body.dataset.seq = String(seq);
   // the summary on screen: the first frame after it was built (style, layout and paint included)
@@ -282,6 +294,11 @@ async function loadFileInner(file, tStart) {
   $('robot-select').value = '';
   measure(`file ${file.name} read`, tStart);
   await loadRobot({ kind: 'text', text, fileName: file.name }, file.name, undefined, tStart);
+}
+
+/** What identifies the robot itself (the same robot in the other mode has the same key). */
+export function robotKey(source) {
+  return JSON.stringify(source.kind === 'bundled' ? source : { kind: 'text', name: source.fileName, n: source.text.length, h: hashText(source.text) });
 }
 
 /** A cheap fingerprint of a URDF text (the classroom keeps its sliders for the same robot). */

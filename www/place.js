@@ -67,7 +67,7 @@ export function onHashChange() {
   const mode = h.get('mode') === 'symbolic' ? 'symbolic' : 'numeric';
   const robot = h.get('robot');
   const expr = h.get('expr');
-  if (expr && /^[A-Za-z]{1,2}[0-9_]{1,12}$/.test(expr)) page.place.openExpr = expr;
+  if (expr && /^[A-Za-z]{1,2}[0-9_]{1,12}$/.test(expr)) page.place.openExpr = page.place.pendingExpr = expr;
   const radio = document.querySelector(`input[name=mode][value=${mode}]`);
   const sameMode = (mode === 'symbolic') === !!loads.shown.options.symbolic;
   const option = robot ? [...$('robot-select').options].find((o) => o.value === robot) : null;
@@ -77,5 +77,8 @@ export function onHashChange() {
     const source = option ? { kind: 'bundled', id: option.value } : loads.shown.source;
     if (option) $('robot-select').value = option.value;
     loadRobot(source, option ? option.textContent : loads.shown.label);
-  } else showFeatured(loads.shown.seq, null);
+  } else {
+    page.place.pendingExpr = null;
+    showFeatured(loads.shown.seq, null);
+  }
 }

@@ -36,6 +36,7 @@ export const page = {
   /** The student's place (place.js) and the open expression (featured.js). */
   place: {
     openExpr: 'H11', // the open expression: in the URL hash, the featured box and the trace
+    pendingExpr: null, // the open expression a link asks for, taken by the next load of a new robot
     minHeightTimer: 0, // releases the list's kept height after a mode switch or a new robot
   },
   /** Settings the student chose (settings.js). */

@@ -17,6 +17,15 @@ const PHASE_NAMES = {
   identical: 'identical expressions',
 };
 
+/** A load reply's joints in words: "6 joints, 6 DOF", a closed chain "3 joints, 1 DOF: 1 driven, 2 passive". */
+export function jointWords(info) {
+  const n = info.dofNames.length;
+  const joints = `${n} joint${n === 1 ? '' : 's'}`;
+  const active = info.closure?.active?.length;
+  if (!active) return `${joints}, ${n} DOF`;
+  return `${joints}, ${active} DOF: ${active} driven, ${info.closure.passive?.length ?? n - active} passive`;
+}
+
 export function setState(s) {
   document.body.dataset.state = s;
 }

@@ -46,6 +46,8 @@ export async function showTrace(seq, name) {
   list.replaceChildren();
   counts.replaceChildren();
   $('trace-controls').hidden = true;
+  $('trace-pos').textContent = '';
+  $('trace-play').textContent = '▶ Play';
   list.dataset.name = name;
   delete list.dataset.ready;
   delete list.dataset.steps;
@@ -162,6 +164,23 @@ export async function showTrace(seq, name) {
   TR.shown = { name, total: steps.length, items, more, pos: -1, timer: 0 };
   $('trace-controls').hidden = false;
   traceGo(-1);
+}
+
+/** No trace on the page (a new robot): the list, the counts, the player and its position, a playing timer. */
+export function clearTrace() {
+  clearInterval(TR.shown?.timer);
+  TR.shown = null;
+  const list = $('trace');
+  list.replaceChildren();
+  list.onscroll = null;
+  delete list.dataset.ready;
+  delete list.dataset.steps;
+  delete list.dataset.name;
+  $('trace-counts').replaceChildren();
+  $('trace-note').textContent = '';
+  $('trace-pos').textContent = '';
+  $('trace-play').textContent = '▶ Play';
+  $('trace-controls').hidden = true;
 }
 
 function traceGo(pos) {

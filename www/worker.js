@@ -270,6 +270,11 @@ function ensureShadow() {
   measure('shadow (reduce, develop none)', t);
 }
 
+// The model's messages name the CLI's option for a larger budget; a file made here says what the page offers.
+const CLI_BUDGET = /raise (?:it with )?--max-addends or the option maxAddends/g;
+const PAGE_BUDGET = 'the page develops within this budget; the expression\'s entry on the page shows its calculating graph, which the exported code computes';
+const pageWords = (text) => text.replace(CLI_BUDGET, PAGE_BUDGET);
+
 /** Every export target as a Blob, pushed to the page right after the load reply. */
 function pushExports(req) {
   const t0 = epoch();
@@ -277,7 +282,7 @@ function pushExports(req) {
   for (const [target, mime] of Object.entries(EXPORT_TARGETS)) {
     const t = epoch();
     try {
-      files[target] = new Blob([exportModel(model, target)], { type: `${mime};charset=utf-8` });
+      files[target] = new Blob([pageWords(exportModel(model, target))], { type: `${mime};charset=utf-8` });
     } catch (e) {
       if (isTrap(e)) throw e;
       files[target] = { error: errorMessage(e) };
@@ -420,7 +425,7 @@ function handle(msg) {
     case 'export': {
       if (!model) throw new Error('no model loaded');
       const t = epoch();
-      const text = exportModel(model, msg.target, msg.outputs ? { outputs: msg.outputs } : undefined);
+      const text = pageWords(exportModel(model, msg.target, msg.outputs ? { outputs: msg.outputs } : undefined));
       measure(`export ${msg.target}${msg.outputs ? ` (${msg.outputs.join(',')})` : ''}`, t);
       return { text };
     }

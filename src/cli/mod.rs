@@ -128,7 +128,9 @@ fn options(a: &ModelArgs) -> Options {
 
 /// The URDF text of ROBOT: the file of that name, else the bundled robot of that name.
 fn robot_text(robot: &str) -> Result<String> {
-    match std::fs::read_to_string(robot) {
+    // bytes that are not UTF-8 become U+FFFD: the URDF reader says what the file is (binary, or text with a
+    // stray Latin-1 letter in a comment, which still reads)
+    match std::fs::read(robot).map(|b| String::from_utf8_lossy(&b).into_owned()) {
         Ok(t) => Ok(t),
         Err(e) => match crate::robot::bundled::robot(robot) {
             Some(t) => Ok(t.to_string()),

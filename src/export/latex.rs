@@ -555,7 +555,23 @@ pub fn document_with(model: &Model, sections: &[String]) -> String {
         "\\section*{{Dynamic model of \\texttt{{{}}}}}",
         names::latex_text(&model.robot.name)
     );
-    s.push_str("$P = H(q)\\,\\ddot{q} + \\dot{q}^T C(q)\\,\\dot{q} + h_G(q)$; SI units.\n\n");
+    match &model.closure {
+        // a closed chain: the loops' reactions sigma enter through B, and only the driven joints have actuators
+        Some(c) => {
+            let _ = writeln!(
+                s,
+                "$P = H(q)\\,\\ddot{{q}} + \\dot{{q}}^T C(q)\\,\\dot{{q}} + h_G(q) + B(q)\\,\\sigma$, \
+                 with $P_i = 0$ at the passive joints ($\\sigma$: the reactions that close the loops); \
+                 {} joints, {} driven, {} passive; SI units.\n",
+                model.robot.dofs.len(),
+                c.active.len(),
+                c.passive.len()
+            );
+        }
+        None => s.push_str(
+            "$P = H(q)\\,\\ddot{q} + \\dot{q}^T C(q)\\,\\dot{q} + h_G(q)$; SI units.\n\n",
+        ),
+    }
     s.push_str("\\paragraph{Degrees of freedom.}\n\\begin{itemize}\n");
     if let Some(f) = &model.robot.floating {
         let _ = writeln!(
@@ -575,9 +591,14 @@ pub fn document_with(model: &Model, sections: &[String]) -> String {
             crate::robot::JointKind::Revolute => "revolute",
             crate::robot::JointKind::Prismatic => "prismatic",
         };
+        let role = match &model.closure {
+            Some(c) if c.active.contains(&i) => ", driven",
+            Some(_) => ", passive",
+            None => "",
+        };
         let _ = writeln!(
             s,
-            "\\item $q_{{{}}}$: joint \\texttt{{{}}} ({kind})",
+            "\\item $q_{{{}}}$: joint \\texttt{{{}}} ({kind}{role})",
             i + 1,
             names::latex_text(&d.joint)
         );

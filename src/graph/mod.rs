@@ -500,6 +500,24 @@ impl Graph {
         outputs.iter().map(|&o| v[o as usize]).collect()
     }
 
+    /// `outputs` evaluated in absolute values (|a| + |b| for a sum or a difference, |a| |b| for a product) at
+    /// the absolute `values`: a bound on the sum of the absolute values of the addends each output is made of,
+    /// the scale its rounding error is relative to (a value far below it is zero to the model's precision).
+    pub fn eval_magnitude(&self, outputs: &[NodeId], values: &[f64]) -> Vec<f64> {
+        let mut v: Vec<f64> = Vec::with_capacity(self.nodes.len());
+        for n in &self.nodes {
+            let x = match *n {
+                Node::Const(c) => c.abs(),
+                Node::Var(id) => values[id as usize].abs(),
+                Node::Add(a, b) | Node::Sub(a, b) => v[a as usize] + v[b as usize],
+                Node::Mul(a, b) => v[a as usize] * v[b as usize],
+                Node::Neg(a) => v[a as usize],
+            };
+            v.push(x);
+        }
+        outputs.iter().map(|&o| v[o as usize]).collect()
+    }
+
     /// Fully develop `outputs` into polynomials over the basic quantities, under `limits` (every intermediate
     /// at most `max_addends` addends, at most `max_work` term products in all). `progress(done, total)` counts
     /// work (nodes developed plus term products, against the nodes plus the work limit), called every few

@@ -408,6 +408,26 @@ impl Model {
         }
     }
 
+    /// The scale of P and of h_G at a state: the recursion evaluated in absolute values, every sine and cosine
+    /// taken as 1 (their bound), so a term that cancels at this pose still counts. A value at most
+    /// `CANCEL_TOL` times its scale is rounding of an exact zero (a joint whose load the pose cancels).
+    pub fn magnitudes(&self, s: &State, params: Option<&[f64]>) -> Result<(Vec<f64>, Vec<f64>)> {
+        let mut v = self.values(s, params)?;
+        for (id, x) in v.iter_mut().enumerate() {
+            if matches!(*self.symbols.var(id as u32), Var::Sin(_) | Var::Cos(_)) {
+                *x = 1.0;
+            }
+        }
+        let tau = self.graph.eval_magnitude(&self.tau, &v);
+        for (id, x) in v.iter_mut().enumerate() {
+            if matches!(*self.symbols.var(id as u32), Var::Dq(_) | Var::Ddq(_)) {
+                *x = 0.0;
+            }
+        }
+        let g = self.graph.eval_magnitude(&self.tau, &v);
+        Ok((tau, g))
+    }
+
     /// The same quantities from the recursion alone: M by unit accelerations, the Christoffel symbols by
     /// polarisation of the quadratic form n(q') (c_ijk = (n(e_j + e_k) - n(e_j) - n(e_k)) / 2).
     fn eval_graph(&self, s: &State, params: Option<&[f64]>) -> Result<Dynamics> {

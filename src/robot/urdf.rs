@@ -1,6 +1,6 @@
 //! URDF text -> `Robot`. The only module that knows urdf-rs: every check on user input happens here.
 
-use super::urdf_text::{check_xml_shape, xml_error};
+use super::urdf_text::{check_is_text, check_xml_shape, xml_error};
 use super::{
     Anchor, Body, Dof, Drive, Inertia10, JointKind, Loop, Mat3, Robot, TreeJoint, TreeLink, Vec3,
     Visual,
@@ -99,6 +99,7 @@ pub fn robot_from_urdf_snapped(
         });
     }
     // before any parser (urdf-rs here, xml-rs in `loops::read` below) recurses into the text
+    check_is_text(text)?;
     check_xml_shape(text)?;
     let u = urdf_rs::read_from_string(text).map_err(|e| xml_error(e, text))?;
     check3("gravity".into(), "xyz", &gravity)?;

@@ -142,6 +142,75 @@ fn nesting_error(text: &str) -> Option<String> {
         .map(|(n, line, _)| format!("<{n}> opened at line {line} is never closed"))
 }
 
+/// Refuses what is not XML text at all, before any parser (whose message for every one of these is "No
+/// elements found"): an empty file, and binary data (a control character other than tab and line breaks, or
+/// a first character that cannot begin XML). A text decoded from bytes that are not UTF-8 has U+FFFD where
+/// they were; alone (a Latin-1 letter in a comment) that is still text.
+pub(super) fn check_is_text(text: &str) -> Result<()> {
+    let body = text.trim_start_matches('\u{feff}');
+    if body.trim().is_empty() {
+        return Err(Error::Xml(if body.is_empty() {
+            "the file is empty".into()
+        } else {
+            "the file is empty (whitespace only)".into()
+        }));
+    }
+    if let Some((pos, c)) = body
+        .char_indices()
+        .find(|&(_, c)| c.is_control() && !matches!(c, '\t' | '\n' | '\r'))
+    {
+        return Err(Error::Xml(format!(
+            "not XML: the file is binary (character U+{:04X} at line {})",
+            c as u32,
+            line_of(body, pos)
+        )));
+    }
+    let first = body.trim_start().chars().next().unwrap_or('<');
+    if first != '<' {
+        let start = body.len() - body.trim_start().len();
+        let head: String = body[start..].chars().take(12).collect();
+        let what = if first == '\u{fffd}' {
+            "the file is binary (it does not begin with UTF-8 text)".to_string()
+        } else {
+            format!(
+                "the text begins with \"{}\" (line {}), XML with '<'",
+                shorten(head.trim_end(), MAX_QUOTED_CHARS),
+                line_of(body, start)
+            )
+        };
+        return Err(Error::Xml(format!("not XML: {what}")));
+    }
+    Ok(())
+}
+
+/// A text cut short (a partial download, a truncated copy): it ends inside a tag, a comment, or with an
+/// element still open. Says where it ends and what is left open.
+fn ends_early(text: &str) -> Option<String> {
+    let end = text.trim_end().len();
+    let last = line_of(text, end);
+    let clean = blank_comments(text);
+    if let Some(c) = text.rfind("<!--") {
+        if !text[c..].contains("-->") {
+            return Some(format!(
+                "the XML ends early at line {last}: inside a comment begun at line {}",
+                line_of(text, c)
+            ));
+        }
+    }
+    if let Some(a) = clean[..end].rfind('<') {
+        if !clean[a..end].contains('>') {
+            let tag: String = clean[a..end].chars().take(MAX_QUOTED_CHARS).collect();
+            let tag = tag.split_whitespace().next().unwrap_or("<");
+            return Some(format!(
+                "the XML ends early at line {last}: inside the tag {tag} begun at line {}",
+                line_of(text, a)
+            ));
+        }
+    }
+    let open = nesting_error(text).filter(|m| m.ends_with("is never closed"))?;
+    Some(format!("the XML ends early at line {last}: {open}"))
+}
+
 /// Refuses XML nested deeper than `MAX_XML_DEPTH` or holding more than `MAX_XML_ELEMENTS` elements, before any
 /// parser sees it: the parsers recurse once per level and build a node per element. One pass without
 /// recursion over the tags (comments, CDATA and processing instructions skipped); what it cannot read it
@@ -214,6 +283,9 @@ pub(super) fn check_xml_shape(text: &str) -> Result<()> {
 /// urdf-rs's messages do not say where; say which line, element and attribute failed where we can.
 pub(super) fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
     let msg = e.to_string();
+    if let Some(m) = ends_early(text) {
+        return Error::Xml(m);
+    }
     if msg.contains("Wrong vector element count") {
         if let (Some(a), Some(b)) = (msg.find('['), msg.rfind(']')) {
             let bad = &msg[a + 1..b];

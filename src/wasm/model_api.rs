@@ -462,6 +462,29 @@ impl JsModel {
                     ddq: v2.clone(),
                 })
                 .map_err(core_err(F))?;
+            // the scale of P: the tree's at the completed state, plus the reactions' terms (B sigma)
+            let (tree_scale, g_scale) = m
+                .magnitudes(
+                    &State {
+                        q: c.q.clone(),
+                        dq: c.dq.clone(),
+                        ddq: c.ddq.clone(),
+                    },
+                    params.as_deref(),
+                )
+                .map_err(core_err(F))?;
+            let tau_scale: Vec<f64> = (0..n)
+                .map(|i| {
+                    tree_scale[i]
+                        + c.b[i]
+                            .iter()
+                            .zip(&c.sigma)
+                            .map(|(b, s)| (b * s).abs())
+                            .sum::<f64>()
+                })
+                .collect();
+            set("tauScale", Float64Array::from(tau_scale.as_slice()))?;
+            set("gScale", Float64Array::from(g_scale.as_slice()))?;
             set("tau", Float64Array::from(c.tau.as_slice()))?;
             set("treeTau", Float64Array::from(c.tree.tau.as_slice()))?;
             set("M", flat(&c.tree.m))?;
@@ -478,6 +501,18 @@ impl JsModel {
             Reflect::set(&o, &"constraintRows".into(), &to_js(&c.constraint_rows)?)?;
             return Ok(o.into());
         }
+        let (tau_scale, g_scale) = m
+            .magnitudes(
+                &State {
+                    q: v0,
+                    dq: v1,
+                    ddq: v2,
+                },
+                params.as_deref(),
+            )
+            .map_err(core_err(F))?;
+        set("tauScale", Float64Array::from(tau_scale.as_slice()))?;
+        set("gScale", Float64Array::from(g_scale.as_slice()))?;
         set("tau", Float64Array::from(d.tau.as_slice()))?;
         set("M", flat(&d.m))?;
         set("g", Float64Array::from(d.g.as_slice()))?;

@@ -145,6 +145,10 @@ export interface EvalResult extends Partial<ClosedEval> {
   C: Float64Array;
   /** A numeric floating base: the centroidal momentum matrix A_G, row-major 6 x n (linear then angular momentum about the centre of mass, world axes). */
   Ag?: Float64Array;
+  /** The scale of each tau: the recursion in absolute values, sines and cosines taken as 1 (for a closed chain plus |B sigma|); |tau| at most 1e-11 of it is rounding of an exact zero. */
+  tauScale: Float64Array;
+  /** The same scale for g. */
+  gScale: Float64Array;
 }
 /** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult: `if (r.sigma)`). */
 export interface ClosedEval {
