@@ -6,7 +6,7 @@ import { trackExports } from './downloads.js';
 import { updateEntries } from './expressions.js';
 import { matricesOf } from './featured.js';
 import { addGraphGroups } from './graphlist.js';
-import { showStatus, showProgress } from './status.js';
+import { jointWords, showStatus, showProgress } from './status.js';
 import { renderTiming, renderChart, renderChosen } from './summary.js';
 import { T, measure, fmtMs } from './timings.js';
 import { Cancelled, takeWorker, warmSpare } from './workers.js';
@@ -60,7 +60,7 @@ export function startReduction() {
       const failed = info.expressions.filter((e) => e.status === 'not developed').length;
       T.reductions.push({ seq, label: loads.shown.label, ms, outcome: failed ? `${failed} too large` : 'done' });
       document.body.dataset.reducedSeq = String(seq);
-      if (!loads.job) showStatus(`Loaded ${info.robotName} (${info.dofNames.length} DOF); developed and reduced in the background in ${fmtMs(ms)}` +
+      if (!loads.job) showStatus(`Loaded ${info.robotName} (${jointWords(info)}); developed and reduced in the background in ${fmtMs(ms)}` +
         (failed ? ` (${failed} expressions too large to develop).` : '.'));
     },
     (e) => {

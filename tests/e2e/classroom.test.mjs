@@ -59,7 +59,7 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       const box = await page.locator('#featured-tex').boundingBox();
       return { pageMs, wallMs: Date.now() - t0, top: box.y, bottom: box.y + box.height };
     }
-    const liveTexts = () => page.evaluate(() => [...document.querySelectorAll('#live-tau [data-joint]')].map((e) => [e.dataset.joint, e.textContent]));
+    const liveTexts = () => page.evaluate(() => [...document.querySelectorAll('#live-tau [data-joint]')].map((e) => [e.dataset.joint, e.textContent, e.dataset.value]));
     const evals = () => page.evaluate(() => Number(document.getElementById('live').dataset.evals ?? 0));
     async function setSlider(joint, value) {
       const before = await evals();
@@ -76,10 +76,13 @@ test('classroom page: 3D view, live numbers, trace, readable output, phone layou
       const ref = cliEval(robot, state, name, extra);
       const texts = await liveTexts();
       assert.deepEqual(texts.map((x) => x[0]), ref.dof_names, 'one #live-tau entry per DOF, in the DOF order');
-      const tau = texts.map((x) => Number(x[1]));
+      // data-value holds every digit; the text is that value at the chosen digits (6) or 0
+      const tau = texts.map((x) => Number(x[2]));
       const d = relClose(tau, ref.tau, 1e-9);
-      assert.equal(d, null, `${name}: #live-tau text vs symdyn eval: ${d}\n page ${tau}\n cli  ${ref.tau}`);
-      const g = await page.evaluate(() => [...document.querySelectorAll('#live-hg [data-joint]')].map((e) => Number(e.textContent)));
+      assert.equal(d, null, `${name}: #live-tau value vs symdyn eval: ${d}\n page ${tau}\n cli  ${ref.tau}`);
+      const shown = texts.map((x) => Number(x[1]));
+      assert.equal(relClose(shown, ref.tau, 5e-6), null, `${name}: #live-tau text at 6 digits vs symdyn eval: ${shown} vs ${ref.tau}`);
+      const g = await page.evaluate(() => [...document.querySelectorAll('#live-hg [data-joint]')].map((e) => Number(e.dataset.value)));
       assert.equal(relClose(g, ref.g, 1e-9), null, `${name}: h_G vs symdyn eval`);
       const M = await page.evaluate(() => [...document.querySelectorAll('#live-H td')].map((e) => Number(e.dataset.value)));
       if (M.length) assert.equal(relClose(M, ref.M.flat(), 1e-9), null, `${name}: H vs symdyn eval`);
