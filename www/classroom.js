@@ -35,6 +35,11 @@ export function initClassroom(c) {
     schedule();
   });
   $('frames').addEventListener('change', (ev) => C.view?.setFrames(ev.target.checked));
+  // the joint of the slider in use keeps its label in the 3D view
+  $('sliders').addEventListener('focusin', (ev) => {
+    const name = ev.target?.dataset?.joint;
+    if (name != null) C.view?.select(name);
+  });
   $('reset-pose').addEventListener('click', () => {
     const robot = C.robot;
     if (!robot) return;
@@ -80,6 +85,7 @@ export function showRobot({ key, source, urdf, dofNames, robotName, deferHeavy, 
   delete live.dataset.state;
   buildSliders(robot, (i) => {
     robot.lastMoved = i;
+    C.view?.select(robot.dofNames[i]);
     mark();
     schedule();
   });

@@ -11,6 +11,7 @@
 
 import { fmtNumber } from './texflow.js';
 import { page } from './state.js';
+import { fitWide } from './fitwide.js';
 import { $, el } from './dom.js';
 
 export const CANCEL_TOL = 1e-11;
@@ -86,7 +87,9 @@ export function buildLive(robot) {
     tbody.append(tr);
   }
   table.append(tbody);
-  H.append(el('div', { class: 'matrix-wrap' }, table));
+  const wrap = el('div', { class: 'matrix-wrap' }, table);
+  H.append(wrap);
+  robot.matrixWrap = wrap;
 }
 
 function setBar(row, v, s) {
@@ -127,6 +130,8 @@ export function showLive(robot, r, state) {
       showValue(robot.cells[k], r.M[k], Math.sqrt(Math.abs(r.M[i * n + i] * r.M[j * n + j])));
     }
   }
+  // the first numbers set the matrix's width
+  if (robot.matrixWrap && !robot.matrixWrap.dataset.fit) fitWide(robot.matrixWrap);
   const live = $('live');
   live.dataset.evals = String((Number(live.dataset.evals) || 0) + 1);
   live.dataset.state = JSON.stringify({ q: Array.from(state.q), dq: Array.from(state.dq), ddq: Array.from(state.ddq) });

@@ -3,6 +3,7 @@
 // (each the expression of that name in the list below).
 
 import { splitAddends, roundLatex } from './texflow.js';
+import { fitWide } from './fitwide.js';
 import { $, el } from './dom.js';
 
 const MAX_DOF_WRITTEN = 3; // entries written out up to this many DOF
@@ -84,6 +85,7 @@ export async function showMatrices({ dofNames, expressions, call, katexReady, cu
       div.textContent = `${lhs} (could not typeset: ${e.message})`;
     }
     box.append(div);
+    fitWide(div);
   }
   box.append(el('p', { class: 'note', text: symbolic
     ? 'Each entry is the expression of that name in the list below (H is symmetric: H_ji = H_ij).'

@@ -30,11 +30,14 @@ export function jointLimits(urdf, dofNames) {
       const lim = j.querySelector(':scope > limit');
       let lower = Number(lim?.getAttribute('lower'));
       let upper = Number(lim?.getAttribute('upper'));
+      // limited: the URDF gives the range (a pose outside it is flagged); otherwise the sliders' own range
+      let limited = true;
       if (kind === 'continuous' || !lim || !Number.isFinite(lower) || !Number.isFinite(upper) || !(upper > lower)) {
         lower = kind === 'prismatic' ? -0.5 : -Math.PI;
         upper = kind === 'prismatic' ? 0.5 : Math.PI;
+        limited = false;
       }
-      map.set(name, { lower, upper, kind });
+      map.set(name, { lower, upper, kind, limited });
     }
   } catch {}
   return dofNames.map((n) => map.get(n) ?? { lower: -Math.PI, upper: Math.PI, kind: 'revolute' });
@@ -102,6 +105,8 @@ export function buildSliders(robot, changed) {
       out));
     robot.passiveOut.set(i, out);
   }
+  robot.limitMsg = el('p', { class: 'limit-msg', role: 'status', hidden: true });
+  list.append(robot.limitMsg);
   box.append(list);
 }
 
@@ -115,9 +120,21 @@ export function setSlider(robot, i) {
 
 /** The passive joints' values of a completed pose. */
 export function showPassive(robot, q) {
+  const outside = [];
   for (const [i, out] of robot.passiveOut ?? []) {
     out.textContent = fmtJoint(robot, i, q[i]);
     out.dataset.value = String(q[i]);
+    const l = robot.limits[i];
+    const bad = l.limited && (q[i] < l.lower - 1e-9 || q[i] > l.upper + 1e-9);
+    out.classList.toggle('outside-limits', bad);
+    if (bad) out.dataset.outsideLimits = 'true';
+    else delete out.dataset.outsideLimits;
+    if (bad) outside.push(`${robot.dofNames[i]} = ${fmtJoint(robot, i, q[i])} (limits ${l.lower.toFixed(3)} to ${l.upper.toFixed(3)})`);
+  }
+  // the loop closure may put a passive joint where the URDF's limits do not allow it: said, not hidden
+  if (robot.limitMsg) {
+    robot.limitMsg.hidden = !outside.length;
+    robot.limitMsg.textContent = outside.length ? `This pose is outside the joint limits: ${outside.join('; ')}.` : '';
   }
 }
 

@@ -9,6 +9,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import URDFLoader from 'urdf-loader';
+import { addGround, addLoops, loopJoints, placeLabels, reachSphere } from './view3d_mechanism.js';
 
 const BACKGROUND = 0xeef1f5; // when the host has no background colour (style.css sets --view-bg)
 const STAND_IN = 0x8a96a3;
@@ -152,7 +153,17 @@ export class RobotView {
     this.scene.add(this.root);
     this.robot.updateMatrixWorld(true);
     this.addStandIns();
+    // a closed chain's loop-closing joints and the ground, so a mechanism is drawn as one
+    this.loops = addLoops(this, loopJoints(urdf), capsule);
+    this.ground = addGround(this);
     this.addFrames();
+    this.selected = null; // the joint whose label always shows (the slider in use)
+    this.hovered = null;
+    this.canvas.addEventListener('pointermove', (ev) => this.hover(ev));
+    this.canvas.addEventListener('pointerleave', () => {
+      this.hovered = null;
+      this.requestRender();
+    });
     this.fit();
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(host);
@@ -221,7 +232,7 @@ export class RobotView {
       label.textContent = text; // names from the URDF: text, never HTML
       label.hidden = !this.frames;
       this.labels.append(label);
-      this.labelItems.push({ obj, label });
+      this.labelItems.push({ obj, label, kind, name: text });
     };
     const real = (o) => this.realName.get(o.name) ?? o.name;
     for (const j of Object.values(this.robot.joints)) if (j.jointType !== 'fixed') add(j, real(j), 'joint');
@@ -235,12 +246,14 @@ export class RobotView {
     this.requestRender();
   }
 
+  /** The camera on the robot's reach (every pose fits, not only this one), seen from the front-right above. */
   fit() {
-    const box = new THREE.Box3().setFromObject(this.root);
-    if (box.isEmpty()) box.setFromCenterAndSize(new THREE.Vector3(), new THREE.Vector3(1, 1, 1));
-    const c = box.getCenter(new THREE.Vector3());
-    const r = Math.max(0.15, box.getSize(new THREE.Vector3()).length() / 2);
-    const d = r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 0.9;
+    const { center: c, radius: r } = reachSphere(this);
+    // the narrower of the two fields of view (a phone's view is taller than wide), with a small margin
+    const aspect = Math.max(1e-3, this.host.clientWidth / Math.max(1, this.host.clientHeight)) || 1;
+    const half = THREE.MathUtils.degToRad(this.camera.fov / 2);
+    const narrow = Math.min(half, Math.atan(Math.tan(half) * aspect));
+    const d = (r / Math.sin(narrow)) * 1.04;
     this.camera.position.copy(c).add(new THREE.Vector3(0.55, 0.45, 0.7).normalize().multiplyScalar(d));
     this.camera.near = d / 100;
     this.camera.far = d * 20;
@@ -253,8 +266,11 @@ export class RobotView {
     const w = Math.max(1, this.host.clientWidth);
     const h = Math.max(1, this.host.clientHeight);
     this.renderer.setSize(w, h, false);
+    const changed = Math.abs(this.camera.aspect - w / h) > 1e-3;
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    // the reach is framed for the view's shape: again when it changes (a phone turned, the layout settled)
+    if (changed) this.fit();
     this.requestRender();
   }
 
@@ -294,12 +310,64 @@ export class RobotView {
     const w = this.host.clientWidth;
     const h = this.host.clientHeight;
     const p = new THREE.Vector3();
-    for (const { obj, label } of this.labelItems) {
+    placeLabels(this.labelItems, (obj) => {
       obj.getWorldPosition(p).project(this.camera);
-      const off = p.z > 1 || Math.abs(p.x) > 1.05 || Math.abs(p.y) > 1.05;
-      label.style.visibility = off ? 'hidden' : '';
-      label.style.transform = `translate(${((p.x + 1) / 2) * w}px, ${((1 - p.y) / 2) * h}px)`;
+      return { x: ((p.x + 1) / 2) * w, y: ((1 - p.y) / 2) * h, off: p.z > 1 || Math.abs(p.x) > 1.05 || Math.abs(p.y) > 1.05 };
+    }, this.selected, this.hovered);
+  }
+
+  /** The joint (URDF name) whose label always shows: the slider in use. */
+  select(name) {
+    if (this.selected === name) return;
+    this.selected = name;
+    if (this.frames) this.requestRender();
+  }
+
+  /** The pointer over the canvas: the nearest joint within 24 px gets its label. */
+  hover(ev) {
+    if (!this.frames) return;
+    const rect = this.canvas.getBoundingClientRect();
+    const x = ev.clientX - rect.left;
+    const y = ev.clientY - rect.top;
+    const p = new THREE.Vector3();
+    let best = null;
+    let bestD = 24;
+    for (const it of this.labelItems) {
+      if (it.kind !== 'joint') continue;
+      it.obj.getWorldPosition(p).project(this.camera);
+      const d = Math.hypot(((p.x + 1) / 2) * rect.width - x, ((1 - p.y) / 2) * rect.height - y);
+      if (d < bestD) {
+        bestD = d;
+        best = it.name;
+      }
     }
+    if (best !== this.hovered) {
+      this.hovered = best;
+      this.requestRender();
+    }
+  }
+
+  /** Test hooks: the distance between the two anchors of each loop-closing joint (0 when the loop is closed),
+   * and the current pose's bounding box corners in normalized device coordinates (inside [-1, 1]: in view). */
+  loopGaps() {
+    this.root.updateMatrixWorld(true);
+    return this.loops.map((l) => ({ name: l.name, gap: l.a.getWorldPosition(new THREE.Vector3()).distanceTo(l.b.getWorldPosition(new THREE.Vector3())) }));
+  }
+
+  poseCorners() {
+    this.root.updateMatrixWorld(true);
+    this.camera.updateMatrixWorld(true);
+    const out = [];
+    const p = new THREE.Vector3();
+    this.robot.traverse((o) => {
+      if (!o.isMesh || o.userData.ground) return;
+      const pos = o.geometry.attributes.position;
+      for (let k = 0; k < pos.count; k += Math.max(1, Math.floor(pos.count / 64))) {
+        p.fromBufferAttribute(pos, k).applyMatrix4(o.matrixWorld).project(this.camera);
+        out.push([p.x, p.y]);
+      }
+    });
+    return out;
   }
 
   /** A point given in a link's frame (URDF link name, metres), in the scene: a test hook (the loops close). */

@@ -117,3 +117,41 @@ export function skipUnless(reason) {
 
 /** `skipUnless` of a list of what is missing. */
 export const skipMissing = (missing) => skipUnless(missing.length > 0 && `missing: ${missing.join(', ')}`);
+
+/** The classroom's helpers (sliders, loads, live numbers), shared by the page tests. */
+export function pageHelpers(page) {
+  const evals = () => page.evaluate(() => Number(document.getElementById('live').dataset.evals ?? 0));
+  const seq = () => page.evaluate(() => Number(document.body.dataset.seq ?? 0));
+  return {
+    evals,
+    /** Set a slider by joint name and wait for the numbers of that state. */
+    async setSlider(joint, value) {
+      const before = await evals();
+      await page.locator(`#sliders input[type=range][data-joint="${joint.replace(/["\\]/g, '\\$&')}"]`).evaluate((input, v) => {
+        input.value = String(v);
+        input.dispatchEvent(new Event('input', { bubbles: true }));
+      }, value);
+      await page.waitForFunction((b) => Number(document.getElementById('live').dataset.evals ?? 0) > b, before);
+      await page.waitForTimeout(50);
+    },
+    /** Load a bundled robot from the menu and wait for its first live numbers. */
+    async bundled(id) {
+      const s0 = await seq();
+      await page.selectOption('#robot-select', id);
+      await page.waitForFunction((s) => Number(document.body.dataset.seq ?? 0) > s && document.body.dataset.state === 'ready', s0, { timeout: LOAD_TIMEOUT });
+      await page.waitForFunction(() => document.getElementById('live').dataset.state != null, null, { timeout: STEP_TIMEOUT });
+    },
+    /** Upload a URDF file and wait until it is shown (or its error). */
+    async upload(file, { expectError = false } = {}) {
+      const before = await page.evaluate(() => Number(document.body.dataset.finished ?? 0));
+      await page.setInputFiles('#file-input', file);
+      await page.waitForFunction((b) => Number(document.body.dataset.finished ?? 0) > b, before, { timeout: LOAD_TIMEOUT });
+      if (!expectError) await page.waitForFunction(() => document.getElementById('live').dataset.state != null, null, { timeout: STEP_TIMEOUT });
+    },
+    live: () => page.evaluate(() => {
+      const read = (sel) => [...document.querySelectorAll(sel)].map((e) => ({ text: e.textContent, value: Number(e.dataset.value), scale: Number(e.dataset.scale) }));
+      return { tau: read('#live-tau [data-joint]'), g: read('#live-hg [data-joint]'), H: read('#live-H td'), state: JSON.parse(document.getElementById('live').dataset.state) };
+    }),
+  };
+}
+

@@ -15,7 +15,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
-import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, skipMissing, step } from './helpers.mjs';
+import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, skipMissing, step, pageHelpers } from './helpers.mjs';
 
 const WORK = path.join(OUT, 'e2e-lesson');
 const CLI = path.join(ROOT, 'target/release/symdyn');
@@ -34,43 +34,6 @@ function cliEval(robot, state, name) {
   const file = path.join(WORK, `${name}.state.json`);
   writeFileSync(file, JSON.stringify(state));
   return JSON.parse(execFileSync(CLI, ['eval', robot, '--state', file], { encoding: 'utf8', maxBuffer: 64 << 20 }));
-}
-
-/** The page's helpers, shared by the tests of this file. */
-export function pageHelpers(page) {
-  const evals = () => page.evaluate(() => Number(document.getElementById('live').dataset.evals ?? 0));
-  const seq = () => page.evaluate(() => Number(document.body.dataset.seq ?? 0));
-  return {
-    evals,
-    /** Set a slider by joint name and wait for the numbers of that state. */
-    async setSlider(joint, value) {
-      const before = await evals();
-      await page.locator(`#sliders input[type=range][data-joint="${joint.replace(/["\\]/g, '\\$&')}"]`).evaluate((input, v) => {
-        input.value = String(v);
-        input.dispatchEvent(new Event('input', { bubbles: true }));
-      }, value);
-      await page.waitForFunction((b) => Number(document.getElementById('live').dataset.evals ?? 0) > b, before);
-      await page.waitForTimeout(50);
-    },
-    /** Load a bundled robot from the menu and wait for its first live numbers. */
-    async bundled(id) {
-      const s0 = await seq();
-      await page.selectOption('#robot-select', id);
-      await page.waitForFunction((s) => Number(document.body.dataset.seq ?? 0) > s && document.body.dataset.state === 'ready', s0, { timeout: LOAD_TIMEOUT });
-      await page.waitForFunction(() => document.getElementById('live').dataset.state != null, null, { timeout: STEP_TIMEOUT });
-    },
-    /** Upload a URDF file and wait until it is shown (or its error). */
-    async upload(file, { expectError = false } = {}) {
-      const before = await page.evaluate(() => Number(document.body.dataset.finished ?? 0));
-      await page.setInputFiles('#file-input', file);
-      await page.waitForFunction((b) => Number(document.body.dataset.finished ?? 0) > b, before, { timeout: LOAD_TIMEOUT });
-      if (!expectError) await page.waitForFunction(() => document.getElementById('live').dataset.state != null, null, { timeout: STEP_TIMEOUT });
-    },
-    live: () => page.evaluate(() => {
-      const read = (sel) => [...document.querySelectorAll(sel)].map((e) => ({ text: e.textContent, value: Number(e.dataset.value), scale: Number(e.dataset.scale) }));
-      return { tau: read('#live-tau [data-joint]'), g: read('#live-hg [data-joint]'), H: read('#live-H td'), state: JSON.parse(document.getElementById('live').dataset.state) };
-    }),
-  };
 }
 
 test('lesson page: numbers, state, status, errors, words', { timeout: 12 * 60 * 1000, skip: skipMissing(missing) }, async (t) => {
