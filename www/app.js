@@ -43,6 +43,9 @@
 //                   numbers on the page (classroom.js)
 
 import { initClassroom } from './classroom.js';
+import { initEquationTools } from './eqtools.js';
+import { initShare, sharedRobot } from './share.js';
+import { initTrajectory } from './trajectory.js';
 import { applyFilter } from './filter.js';
 import { cancelClicked, loadRobot, loadFile } from './loading.js';
 import { onHashChange } from './place.js';
@@ -98,6 +101,9 @@ async function main() {
     isCancelled: (e) => e instanceof Cancelled,
   });
   initClassroom({ makeWorker: () => new SymdynWorker(), measure, timings: T });
+  initTrajectory();
+  initShare();
+  initEquationTools();
   $('digits').addEventListener('change', rerenderDigits);
   window.addEventListener('hashchange', onHashChange);
   if (boot?.hash?.mode === 'symbolic') document.querySelector('input[name=mode][value=symbolic]').checked = true;
@@ -152,6 +158,14 @@ async function main() {
   if (!initial) {
     setState('empty');
     showStatus('Open or drop a URDF file.');
+    return;
+  }
+  // a shared link to an uploaded robot: its URDF from the link or this browser's storage
+  const shared = await sharedRobot(boot?.hash);
+  if (shared?.error) showError(shared.error);
+  if (shared?.source) {
+    select.value = '';
+    await loadRobot(shared.source, shared.source.fileName);
     return;
   }
   select.value = initial.id;

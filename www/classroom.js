@@ -316,3 +316,38 @@ function startView() {
     note.textContent = `3D view unavailable: ${e.message}`;
   });
 }
+
+/** The robot shown in the classroom (null before the first load): {dofNames, limits, q, dq, ddq, closed, ...}. */
+export function classroomRobot() {
+  return C.robot;
+}
+
+/** Put the sliders (q, and q̇ q̈ through the custom preset when given) at a state and show it. */
+export function setPose(q, dq, ddq) {
+  const robot = C.robot;
+  if (!robot) return;
+  const driven = robot.closed ? robot.closed.active : robot.dofNames.map((_, i) => i);
+  for (const i of driven) {
+    if (!Number.isFinite(q?.[i])) continue;
+    robot.q[i] = clampTo(robot, i, q[i]);
+    setSlider(robot, i);
+  }
+  if (dq && ddq) {
+    for (let i = 0; i < robot.dq.length; i++) {
+      robot.dq[i] = Number.isFinite(dq[i]) ? dq[i] : 0;
+      robot.ddq[i] = Number.isFinite(ddq[i]) ? ddq[i] : 0;
+    }
+  }
+  robot.lastMoved = driven[0];
+  mark();
+  schedule();
+}
+
+/** Model.eval at a state with the classroom's model (the page's own when ready, else the eval worker's). */
+export async function evaluateAt(q, dq, ddq) {
+  const robot = C.robot;
+  if (C.local?.robot === robot) return C.local.model.eval(q, dq, ddq);
+  if (!C.evalLoad) throw new Error('the live model is not loaded yet');
+  await C.evalLoad;
+  return C.evalWorker.call('eval', { q, dq, ddq });
+}

@@ -56,6 +56,7 @@ export function writeHash() {
   if (loads.shown.source.kind === 'bundled') h.set('robot', loads.shown.source.id);
   h.set('mode', loads.shown.options.symbolic ? 'symbolic' : 'numeric');
   if (page.place.openExpr) h.set('expr', page.place.openExpr);
+  page.place.hashExtras?.(h); // the lesson's parts (share.js): an uploaded robot, joint positions, motion
   const text = `#${h.toString()}`;
   if (location.hash !== text) history.replaceState(null, '', text);
 }

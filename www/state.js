@@ -37,6 +37,7 @@ export const page = {
   place: {
     openExpr: 'H11', // the open expression: in the URL hash, the featured box and the trace
     pendingExpr: null, // the open expression a link asks for, taken by the next load of a new robot
+    hashExtras: null, // (URLSearchParams) => void: the shared lesson's parts of the hash (share.js)
     minHeightTimer: 0, // releases the list's kept height after a mode switch or a new robot
   },
   /** Settings the student chose (settings.js). */

@@ -404,7 +404,7 @@ function handle(msg) {
       if (!model) throw new Error('no model loaded');
       const t = performance.now();
       const r = model.eval(Float64Array.from(msg.q), Float64Array.from(msg.dq), Float64Array.from(msg.ddq));
-      return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C, Ag: r.Ag, evalMs: performance.now() - t };
+      return { tau: r.tau, M: r.M, g: r.g, n: r.n, C: r.C, Ag: r.Ag, tauScale: r.tauScale, gScale: r.gScale, evalMs: performance.now() - t };
     }
     case 'evalClosed': {
       // a closed chain's live numbers at its completed pose (never throws for a loop that cannot close)
