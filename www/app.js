@@ -17,7 +17,10 @@
 //   tex.js          KaTeX typesetting;  background.js  the idle-time queue;  status.js  status and progress
 //   timings.js      window.symdynTimings;  limits.js  the page's size limits;  dom.js  DOM helpers
 //   classroom.js    the sliders (sliders.js), live numbers (live.js), closed chains (closedchain.js) and the 3D
-//                   view (view3d.js, loaded on demand)
+//                   view (view3d.js, loaded on demand; view3d_mechanism.js: loops, ground, reach, labels)
+//   trajectory.js   a motion's τ(t) and its parts (uPlot);  share.js  the lesson's link;  fitwide.js  wide
+//                   matrices;  eqtools.js  one equation as LaTeX, SVG, PNG, and the picture for print.css
+// A new robot dispatches 'symdyn:robot' on document (loading.js): what is derived from a robot resets there.
 //
 // Start-up (see the boot script in index.html): the wasm module is compiled once by the page and handed to
 // every worker (so each worker only instantiates it, and code tiered up in one is used by all); the first
