@@ -16,7 +16,8 @@ import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS, LOAD_TIMEOUT, STEP_TIMEOUT, missingTo
 const missing = missingTools({ gcc: true });
 const WORK = path.join(OUT, 'e2e-identification');
 // the hand derivation (tests/identification.rs checks the same formulas on the library)
-const HAND = ['ZZ1R = ZZ1 + 0.25 M2', 'MX1R = MX1 + 0.5 M2', 'MY1 = MY1', 'ZZ2 = ZZ2', 'MX2 = MX2', 'MY2 = MY2'];
+// a standard parameter that is its own base parameter is listed by its name alone ("MY1", its row "MY1 = 0")
+const HAND = ['ZZ1R = ZZ1 + 0.25 M2', 'MX1R = MX1 + 0.5 M2', 'MY1', 'ZZ2', 'MX2', 'MY2'];
 
 // every wait is bounded (the page's load and first render by LOAD_TIMEOUT, each later step by STEP_TIMEOUT), and
 // the test's timeout is their sum and a minute for the browser and gcc: a hang fails in its step, with the page's
