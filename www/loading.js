@@ -164,7 +164,8 @@ async function loadRobotInner(source, label, early, tStart) {
     generateMs: info.timings?.generateMs, closure: info.closure, floating: !!info.floatingBase,
     deferHeavy: T.loadToRendered == null ? firstEq.promise : null,
   });
-  if (place) restorePlace(place);
+  // a mode switch keeps the open entries; a new robot only the scroll (its entries are another robot's)
+  if (place) restorePlace(changed ? { ...place, open: [] } : place);
   if (!info.expressions.some((e) => e.name === page.place.openExpr)) page.place.openExpr = info.expressions.find((e) => e.kind === 'H')?.name ?? info.expressions[0]?.name ?? null;
   writeHash();
   showFeatured(seq, info.latex?.[page.place.openExpr] ? { info: info.expressions.find((e) => e.name === page.place.openExpr), latex: info.latex[page.place.openExpr] } : null, true).then(() => firstEq.resolve());
