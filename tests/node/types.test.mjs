@@ -61,13 +61,14 @@ function checkTree(what: string, tree: RobotTree): number {
   return fixed;
 }
 
-const EVAL_KEYS: Record<keyof EvalResult, true> = { tau: true, M: true, g: true, n: true, C: true, active: true, q: true, dq: true,
-  ddq: true, treeTau: true, B: true, constraintRows: true, sigma: true, residual: true, Ag: true };
+const EVAL_KEYS: Record<keyof EvalResult, true> = { tau: true, M: true, g: true, n: true, C: true, tauScale: true, gScale: true,
+  active: true, q: true, dq: true, ddq: true, treeTau: true, B: true, constraintRows: true, sigma: true, residual: true, Ag: true };
 const isClosed = (r: EvalResult): r is EvalResult & ClosedEval => r.sigma !== undefined;
 
 function checkEval(what: string, r: EvalResult, n: number): void {
   onlyDeclared(what, r, EVAL_KEYS);
   check(\`\${what} tau M g n C\`, [r.tau, r.M, r.g, r.n, r.C].every(isF64) && r.tau.length === n && r.M.length === n * n);
+  check(\`\${what} tauScale gScale\`, [r.tauScale, r.gScale].every(isF64) && r.tauScale.length === n && r.gScale.length === n);
 }
 
 let fixedJoints = 0;
