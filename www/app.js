@@ -164,8 +164,7 @@ async function main() {
     return;
   }
   // a shared link to an uploaded robot: its URDF from the link or this browser's storage
-  const shared = await sharedRobot(boot?.hash);
-  if (shared?.error) showError(shared.error);
+  const shared = await sharedRobot();
   if (shared?.source) {
     select.value = '';
     await loadRobot(shared.source, shared.source.fileName);
@@ -175,6 +174,8 @@ async function main() {
   const e = early && boot.early;
   await loadRobot({ kind: 'bundled', id: initial.id }, initial.name,
     e ? { worker: early, req: e.req, source: e.source, options: e.options, t0: 0 } : undefined);
+  // a link whose uploaded robot cannot be had: said over the robot shown instead
+  if (shared?.error) showError(shared.error);
 }
 
 main();

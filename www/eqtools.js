@@ -80,7 +80,9 @@ export function initEquationTools() {
   const copy = el('button', { type: 'button', id: 'eq-copy', text: 'Copy LaTeX' });
   const svg = el('button', { type: 'button', id: 'eq-svg', text: 'Save as SVG' });
   const png = el('button', { type: 'button', id: 'eq-png', text: 'Save as PNG' });
-  $('featured-note').after(el('div', { class: 'eq-tools' }, copy, svg, png, status));
+  // where the clipboard is not available the LaTeX is shown, selected, to copy by hand
+  const source = el('textarea', { class: 'eq-latex', readonly: true, rows: 3, 'aria-label': 'LaTeX of the equation', hidden: true });
+  $('featured-note').after(el('div', { class: 'eq-tools' }, copy, svg, png, status), source);
   const guard = (fn) => async () => {
     if ($('featured-tex').dataset.rendered !== 'true') {
       status.textContent = 'No equation shown yet.';
@@ -95,10 +97,14 @@ export function initEquationTools() {
   copy.addEventListener('click', guard(async () => {
     const tex = roundLatex(String($('featured-tex')._tex ?? ''));
     copy.dataset.copied = tex;
+    source.value = tex;
     try {
       await navigator.clipboard.writeText(tex);
+      source.hidden = true;
       status.textContent = 'LaTeX copied.';
     } catch {
+      source.hidden = false;
+      source.select();
       status.textContent = 'The clipboard is not available here: the LaTeX is selected below.';
     }
   }));

@@ -117,7 +117,6 @@ export function addGround(view) {
 export function reachSphere(view) {
   const robot = view.robot;
   view.root.updateMatrixWorld(true);
-  const far = new Map(); // link -> path length from the root to its origin
   const own = (link) => {
     // how far the link's own drawing reaches from its origin (children that are not joints)
     let r = 0;
@@ -141,7 +140,6 @@ export function reachSphere(view) {
   };
   let reach = 0;
   const walk = (link, d) => {
-    far.set(link, d);
     reach = Math.max(reach, d + own(link));
     for (const j of link.children.filter((c) => c.isURDFJoint)) {
       let dj = d + j.position.length();
@@ -170,9 +168,12 @@ export function placeLabels(items, project, selected, hovered) {
       it.label.dataset.shown = 'false';
       continue;
     }
-    it.w ??= it.label.offsetWidth || 60;
-    it.h ??= it.label.offsetHeight || 14;
-    const r = { x0: p.x, y0: p.y, x1: p.x + it.w, y1: p.y + it.h };
+    // measured once laid out (a label's size does not change)
+    if (!it.w) it.w = it.label.offsetWidth;
+    if (!it.h) it.h = it.label.offsetHeight;
+    const wl = it.w || 60;
+    const hl = it.h || 14;
+    const r = { x0: p.x, y0: p.y, x1: p.x + wl, y1: p.y + hl };
     const hit = placed.some((q) => r.x0 < q.x1 && q.x0 < r.x1 && r.y0 < q.y1 && q.y0 < r.y1);
     const show = rank(it) === 0 || !hit;
     it.label.style.visibility = show ? '' : 'hidden';

@@ -143,10 +143,16 @@ export function pageHelpers(page) {
     },
     /** Upload a URDF file and wait until it is shown (or its error). */
     async upload(file, { expectError = false } = {}) {
-      const before = await page.evaluate(() => Number(document.body.dataset.finished ?? 0));
+      const before = await page.evaluate(() => ({ finished: Number(document.body.dataset.finished ?? 0), seq: Number(document.body.dataset.seq ?? 0) }));
       await page.setInputFiles('#file-input', file);
-      await page.waitForFunction((b) => Number(document.body.dataset.finished ?? 0) > b, before, { timeout: LOAD_TIMEOUT });
-      if (!expectError) await page.waitForFunction(() => document.getElementById('live').dataset.state != null, null, { timeout: STEP_TIMEOUT });
+      if (expectError) {
+        // a refused file: the error box, once the load has finished
+        await page.waitForFunction((b) => Number(document.body.dataset.finished ?? 0) > b.finished && !document.getElementById('error').hidden, before, { timeout: LOAD_TIMEOUT });
+        return;
+      }
+      // shown: a later load on the page (body[data-seq]), then its first live numbers
+      await page.waitForFunction((b) => Number(document.body.dataset.seq ?? 0) > b.seq && document.body.dataset.state === 'ready', before, { timeout: LOAD_TIMEOUT });
+      await page.waitForFunction(() => document.getElementById('live').dataset.state != null, null, { timeout: STEP_TIMEOUT });
     },
     live: () => page.evaluate(() => {
       const read = (sel) => [...document.querySelectorAll(sel)].map((e) => ({ text: e.textContent, value: Number(e.dataset.value), scale: Number(e.dataset.scale) }));

@@ -33,8 +33,8 @@ test('a shared lesson: link, trajectory, one equation, print', { timeout: 12 * 6
   const server = await startServer({ port: 0 });
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS_WEBGL });
   const pageErrors = [];
-  const open = async (url) => {
-    const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  const open = async (url, context0) => {
+    const context = context0 ?? await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
     const page = await context.newPage();
     page.on('pageerror', (e) => pageErrors.push(e.message));
     page.setDefaultTimeout(STEP_TIMEOUT);
@@ -49,10 +49,13 @@ test('a shared lesson: link, trajectory, one equation, print', { timeout: 12 * 6
     return page.locator('#share-out').getAttribute('data-url');
   };
   try {
-    const { page, h } = await open(server.url);
+    const { page, h, context: home } = await open(server.url);
 
     await t.test('share link round trip: a bundled robot, mode, expression, joints, motion', () => step(page, 'share bundled', async () => {
       await h.bundled('puma560');
+      // the open expression: H12, opened in the list
+      await page.locator('#expr-list details.expr[data-name="H12"] > summary').click();
+      await page.waitForSelector('#featured-tex[data-name="H12"]', { state: 'attached' });
       await h.setSlider('joint2', 0.6);
       await h.setSlider('joint3', -0.4);
       await page.selectOption('#motion-preset', 'swing');
@@ -68,7 +71,23 @@ test('a shared lesson: link, trajectory, one equation, print', { timeout: 12 * 6
       assert.deepEqual(got.state.q, want.q, 'the joint positions');
       assert.deepEqual(got.state.dq, want.dq, 'the motion');
       assert.equal(await other.page.locator('input[name=mode]:checked').getAttribute('value'), 'numeric');
+      assert.equal(await other.page.locator('#featured-tex').getAttribute('data-name'), 'H12', 'the open expression');
       await other.context.close();
+    }));
+
+    await t.test('share link round trip: the symbolic mode', () => step(page, 'share mode', async () => {
+      const s0 = await page.evaluate(() => Number(document.body.dataset.seq));
+      await page.locator('input[name=mode][value=symbolic]').check();
+      await page.waitForFunction((s) => Number(document.body.dataset.seq) > s && document.body.dataset.state === 'ready', s0, { timeout: LOAD_TIMEOUT });
+      const url = await shareUrl(page);
+      assert.match(url, /mode=symbolic/);
+      const other = await open(url);
+      assert.equal(await other.page.locator('input[name=mode]:checked').getAttribute('value'), 'symbolic');
+      assert.match(await other.page.locator('#robot-mode').textContent(), /symbolic/i);
+      await other.context.close();
+      const s1 = await page.evaluate(() => Number(document.body.dataset.seq));
+      await page.locator('input[name=mode][value=numeric]').check();
+      await page.waitForFunction((s) => Number(document.body.dataset.seq) > s && document.body.dataset.state === 'ready', s1, { timeout: LOAD_TIMEOUT });
     }));
 
     await t.test('share link round trip: an uploaded URDF carried in the link', () => step(page, 'share upload', async () => {
@@ -84,6 +103,20 @@ test('a shared lesson: link, trajectory, one equation, print', { timeout: 12 * 6
       await other.page.waitForFunction((q) => JSON.parse(document.getElementById('live').dataset.state ?? 'null')?.q?.[0] === q, want.q[0], { timeout: LOAD_TIMEOUT });
       assert.deepEqual((await other.h.live()).state.q, want.q);
       await other.context.close();
+      // without the URDF in it, the link finds the upload in this browser's storage (same profile)
+      const bare = url.replace(/&urdf=[^&]*/, '');
+      assert.doesNotMatch(bare, /urdf=/);
+      const again = await open(bare, home);
+      await again.page.waitForFunction(() => document.getElementById('robot-name').textContent === 'ur5', null, { timeout: LOAD_TIMEOUT });
+      await again.page.waitForFunction((q) => JSON.parse(document.getElementById('live').dataset.state ?? 'null')?.q?.[0] === q, want.q[0], { timeout: LOAD_TIMEOUT });
+      await again.page.close();
+      // another browser has not stored it: the page says so
+      const stranger = await browser.newContext();
+      const sp = await stranger.newPage();
+      await sp.goto(bare);
+      await sp.waitForFunction(() => !document.getElementById('error').hidden, null, { timeout: LOAD_TIMEOUT });
+      assert.match(await sp.locator('#error').textContent(), /not stored here/);
+      await stranger.close();
     }));
 
     await t.test('trajectory: a quintic between two slider poses; the stacked parts sum to tau, tau = symdyn eval', () => step(page, 'trajectory', async () => {
@@ -125,6 +158,30 @@ test('a shared lesson: link, trajectory, one equation, print', { timeout: 12 * 6
       assert.ok((await h.evals()) > e0 + 2, 'the live numbers followed the motion');
       const end = (await h.live()).state.q;
       assert.equal(relClose(end, qb, 1e-12), null, `the motion ends at the end pose: ${end}`);
+    }));
+
+    await t.test('trajectory: a sine sweep about the sliders\' pose', () => step(page, 'sine sweep', async () => {
+      await page.selectOption('#traj-kind', 'sine');
+      await h.setSlider('joint1', 0.3);
+      await h.setSlider('joint2', -0.2);
+      await page.locator('#traj-compute').click();
+      await page.waitForFunction(() => window.symdynTrajectory?.motion?.kind === 'sine', null, { timeout: STEP_TIMEOUT });
+      const { s, amp } = await page.evaluate(() => ({
+        s: window.symdynTrajectory.samples.map((x) => Object.fromEntries(Object.entries(x).map(([k, v]) => [k, typeof v === 'number' ? v : Array.from(v)]))),
+        amp: Array.from(window.symdynTrajectory.motion.amp),
+      }));
+      const n = s.length;
+      const T = s[n - 1].t;
+      // by hand: q = q0 + A sin(2 pi t / T), A a quarter of the range (2 pi / 4 = pi / 2 for these joints)
+      assert.equal(relClose(amp, [Math.PI / 2, Math.PI / 2], 1e-15), null, `amplitudes ${amp}`);
+      for (const k of [0, 15, 30, 45, n - 1]) {
+        const want = [0.3, -0.2].map((q0, i) => q0 + amp[i] * Math.sin((2 * Math.PI * s[k].t) / T));
+        assert.equal(relClose(s[k].q, want, 1e-12), null, `sample ${k}: q`);
+        const sum = s[k].inertia.map((v, i) => v + s[k].coriolis[i] + s[k].gravity[i]);
+        assert.equal(relClose(sum, s[k].tau, 1e-9), null, `sample ${k}: the parts sum to tau`);
+      }
+      const ref = cliEval('planar2r', { q: s[45].q, dq: s[45].dq, ddq: s[45].ddq }, 'sine-45');
+      assert.equal(relClose(s[45].tau, ref.tau, 1e-9), null, 'tau vs symdyn eval');
     }));
 
     await t.test('one equation: copy LaTeX, save as SVG and PNG', () => step(page, 'equation', async () => {
