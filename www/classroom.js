@@ -346,8 +346,9 @@ export function setPose(q, dq, ddq) {
 /** Model.eval at a state with the classroom's model (the page's own when ready, else the eval worker's). */
 export async function evaluateAt(q, dq, ddq) {
   const robot = C.robot;
-  if (C.local?.robot === robot) return C.local.model.eval(q, dq, ddq);
+  const config = configOf(robot, q);
+  if (C.local?.robot === robot) return C.local.model.eval(config, dq, ddq);
   if (!C.evalLoad) throw new Error('the live model is not loaded yet');
   await C.evalLoad;
-  return C.evalWorker.call('eval', { q, dq, ddq });
+  return C.evalWorker.call('eval', { q: config, dq, ddq });
 }

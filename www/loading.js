@@ -135,7 +135,8 @@ async function loadRobotInner(source, label, early, tStart) {
   const rec = { seq, label, dof: info.dofNames.length, startEpoch: performance.timeOrigin + t0, ms: null, summaryMs: null, paintedMs: null, downloadsReadyMs: null, breakdown: null };
   const place = loads.shown ? savePlace() : null; // a mode switch or a new robot keeps the scroll and the open entries
   const key = robotKey(source);
-  const changed = !loads.shown || robotKey(loads.shown.source) !== key;
+  // another robot, or the same one with other joints (a floating base toggled): derived state resets
+  const changed = !loads.shown || robotKey(loads.shown.source) !== key || loads.shown.info.dofNames.join('\n') !== info.dofNames.join('\n');
   loads.shown = { seq, info, source, options, label, t0, rec };
   if (changed) {
     // a new robot: nothing derived from the previous one stays (its trace, featured expression, matrices;

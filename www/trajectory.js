@@ -67,6 +67,11 @@ async function compute() {
     status.textContent = 'Trajectories are for open chains (a closed chain\'s passive joints follow its loops).';
     return;
   }
+  if (robot.floating) {
+    // a floating base's velocities are its twist, not the rates of its position sliders
+    status.textContent = 'Trajectories are for a fixed base: untick “floating base” to plot one.';
+    return;
+  }
   if (T.kind === 'quintic' && !(T.start && T.end)) {
     status.textContent = 'Set the start and the end pose with the sliders first.';
     return;
