@@ -504,9 +504,9 @@ impl JsModel {
         let (tau_scale, g_scale) = m
             .magnitudes(
                 &State {
-                    q: v0,
-                    dq: v1,
-                    ddq: v2,
+                    q: v0.clone(),
+                    dq: v1.clone(),
+                    ddq: v2.clone(),
                 },
                 params.as_deref(),
             )
