@@ -17,7 +17,10 @@
 //   tex.js          KaTeX typesetting;  background.js  the idle-time queue;  status.js  status and progress
 //   timings.js      window.symdynTimings;  limits.js  the page's size limits;  dom.js  DOM helpers
 //   classroom.js    the sliders (sliders.js), live numbers (live.js), closed chains (closedchain.js) and the 3D
-//                   view (view3d.js, loaded on demand)
+//                   view (view3d.js, loaded on demand; view3d_mechanism.js: loops, ground, reach, labels)
+//   trajectory.js   a motion's τ(t) and its parts (uPlot);  share.js  the lesson's link;  fitwide.js  wide
+//                   matrices;  eqtools.js  one equation as LaTeX, SVG, PNG, and the picture for print.css
+// A new robot dispatches 'symdyn:robot' on document (loading.js): what is derived from a robot resets there.
 //
 // Start-up (see the boot script in index.html): the wasm module is compiled once by the page and handed to
 // every worker (so each worker only instantiates it, and code tiered up in one is used by all); the first
@@ -43,6 +46,9 @@
 //                   numbers on the page (classroom.js)
 
 import { initClassroom } from './classroom.js';
+import { initEquationTools } from './eqtools.js';
+import { initShare, sharedRobot } from './share.js';
+import { initTrajectory } from './trajectory.js';
 import { applyFilter } from './filter.js';
 import { cancelClicked, loadRobot, loadFile } from './loading.js';
 import { onHashChange } from './place.js';
@@ -88,7 +94,7 @@ function setupDrop() {
 }
 
 async function main() {
-  page.place.openExpr = boot?.hash?.expr ?? 'H11';
+  page.place.openExpr = page.place.pendingExpr = boot?.hash?.expr ?? 'H11';
   setupDrop();
   setupTrace({
     call: (op, args) => workers.model.call(op, args),
@@ -98,6 +104,9 @@ async function main() {
     isCancelled: (e) => e instanceof Cancelled,
   });
   initClassroom({ makeWorker: () => new SymdynWorker(), measure, timings: T });
+  initTrajectory();
+  initShare();
+  initEquationTools();
   $('digits').addEventListener('change', rerenderDigits);
   window.addEventListener('hashchange', onHashChange);
   if (boot?.hash?.mode === 'symbolic') document.querySelector('input[name=mode][value=symbolic]').checked = true;
@@ -154,10 +163,19 @@ async function main() {
     showStatus('Open or drop a URDF file.');
     return;
   }
+  // a shared link to an uploaded robot: its URDF from the link or this browser's storage
+  const shared = await sharedRobot();
+  if (shared?.source) {
+    select.value = '';
+    await loadRobot(shared.source, shared.source.fileName);
+    return;
+  }
   select.value = initial.id;
   const e = early && boot.early;
   await loadRobot({ kind: 'bundled', id: initial.id }, initial.name,
     e ? { worker: early, req: e.req, source: e.source, options: e.options, t0: 0 } : undefined);
+  // a link whose uploaded robot cannot be had: said over the robot shown instead
+  if (shared?.error) showError(shared.error);
 }
 
 main();
