@@ -306,6 +306,23 @@ pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
     )?))
 }
 
+/// The derivatives of P or the forward dynamics of a model with its outputs (`recursion::motion`); None for
+/// any other output.
+pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
+    let n = model.dof();
+    match out {
+        Output::DP => {
+            crate::recursion::motion::derivatives_code(&model.outputs, &mut model.symbols, n)
+        }
+        Output::FD => crate::recursion::motion::forward_dynamics_code(
+            &model.outputs,
+            model.closure.as_ref(),
+            &mut model.symbols,
+        ),
+        _ => None,
+    }
+}
+
 /// What an export prints: the model with every output's code chosen (`prepared`), the outputs asked for
 /// (with a closed chain's closure and a parameter map by default, the regressor built when asked for), and
 /// for a LaTeX document of Y or Yb the identification model and the regressor's developed entries.
@@ -404,6 +421,15 @@ pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Pr
             crate::recursion::centroidal::build(&m.robot, &h.graph, &h.nodes, &mut m.symbols)?;
         let code = crate::recursion::recursive::recursive_code(Output::Ag, &g, &nodes, &m.symbols);
         m.outputs.push(code);
+    }
+    // the derivatives of P and the forward dynamics are built when asked for, on the chosen forms
+    for o in outputs.iter().filter(|o| Output::MOTION.contains(o)) {
+        if !model.outputs.iter().any(|c| c.output == *o) {
+            let m = model.to_mut();
+            if let Some(code) = motion_code(m, *o) {
+                m.outputs.push(code);
+            }
+        }
     }
     // the LaTeX document of Y or Yb adds the base parameters and the regressor's developed entries
     let identification = match (latex && identification, id) {

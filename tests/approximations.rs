@@ -123,6 +123,9 @@ fn recount_dropped(m: &Model) -> usize {
                     put(m, -k);
                 }
             }
+            Node::Div(..) => {
+                panic!("the model's graph has no quotient (only the forward dynamics does)")
+            }
         }
         let mut p = P::new();
         for (m, (k, big)) in acc {

@@ -77,15 +77,20 @@ pub enum Command {
         json: bool,
     },
     /// Evaluate tau, M, C, g and n at a state, as JSON (a closed chain adds active, the completed state, B,
-    /// constraint_rows and sigma)
+    /// constraint_rows and sigma); with `tau` in the state instead of `ddq`, the forward dynamics' ddq
     #[command(after_help = after_help())]
     Eval {
         #[command(flatten)]
         model: ModelArgs,
         /// The state: `q`, `dq`, `ddq`, each an array in DOF order or an object keyed by joint name (missing
-        /// entries are 0)
+        /// entries are 0); `tau` instead of `ddq` gives `ddq` by the forward dynamics (a closed chain's tau is
+        /// read at its driven joints)
         #[arg(long, value_name = "STATE.json")]
         state: PathBuf,
+        /// Also the derivatives of P: dtau_dq and dtau_ddq (dP/dq and dP/dq', rows i, columns j: dP_i/dx_j;
+        /// a closed chain's tree's, as tree_dtau_dq and tree_dtau_ddq)
+        #[arg(long)]
+        derivatives: bool,
         /// Which form evaluates: the graph, the fully developed expressions, or the reduced ones (a robot over
         /// 12 DOF, or one whose development exceeds the budget, falls back to the graph and says so)
         #[arg(long, value_enum, default_value_t = Source::Analytic)]
@@ -102,8 +107,9 @@ pub enum Command {
         #[arg(long, value_name = "LANG", default_value = "c", value_parser = lang_parser())]
         lang: Target,
         /// The functions to write, comma-separated: P,H,hG,n,C,h; closed chains B,phi,J,Pc; identification
-        /// Y,Yb; theta, the parameters of --internal-parameters from the URDF frames' (default: P,H,hG,n,C,h,
-        /// a closed chain's B,phi,J,Pc, and theta where it exists)
+        /// Y,Yb; theta, the parameters of --internal-parameters from the URDF frames'; motion dP (dP/dq and
+        /// dP/dq'), FD (forward dynamics) (default: P,H,hG,n,C,h, a closed chain's B,phi,J,Pc, and theta where
+        /// it exists)
         #[arg(long, value_name = "LIST", value_parser = outputs)]
         outputs: Option<OutputList>,
         /// Write to FILE instead of standard output
@@ -242,7 +248,7 @@ fn outputs(s: &str) -> Result<OutputList, String> {
         .filter(|s| !s.is_empty())
         .map(|s| {
             Output::parse(s).ok_or_else(|| {
-                format!("unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb, theta)")
+                format!("unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb, theta, dP, FD)")
             })
         })
         .collect::<Result<_, _>>()

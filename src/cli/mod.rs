@@ -34,7 +34,12 @@ pub fn run(argv: &[String]) -> Result<String> {
             develop,
             json,
         } => cmd_stats(&model, develop.develop.unwrap_or(Selection::Default), json),
-        Command::Eval { model, state, from } => cmd_eval(&model, &state, from),
+        Command::Eval {
+            model,
+            state,
+            from,
+            derivatives,
+        } => cmd_eval(&model, &state, from, derivatives),
         Command::Export {
             model,
             develop,
@@ -175,12 +180,14 @@ fn warn(model: &Model) {
     }
 }
 
-fn cmd_eval(a: &ModelArgs, state: &Path, from: Source) -> Result<String> {
+fn cmd_eval(a: &ModelArgs, state: &Path, from: Source, derivatives: bool) -> Result<String> {
     let text = robot_text(&a.robot)?;
     let opts = options(a);
     let graph = generate_graph(&text, &opts)?;
+    let json = read_file(state)?;
+    let tau = state::parse_tau(&json, &graph)?;
     if graph.closure.is_some() {
-        return eval_closed(state, &graph);
+        return eval_closed(&json, &graph, tau.as_deref(), derivatives);
     }
     let mut note = String::new();
     let (model, form) = match from {
@@ -208,7 +215,11 @@ fn cmd_eval(a: &ModelArgs, state: &Path, from: Source) -> Result<String> {
             }
         }
     };
-    let state = read_state(state, &model)?;
+    let mut state = state::parse(&json, &model)?;
+    // the forward dynamics (from the graph's recursions), and the rest at the acceleration it gives
+    if let Some(t) = &tau {
+        state.ddq = model.forward_dynamics(&state.q, &state.dq, t, None)?;
+    }
     let d = model.eval(&state, None, form)?;
     if !note.is_empty() {
         eprintln!("symdyn: {note}");
@@ -221,14 +232,34 @@ fn cmd_eval(a: &ModelArgs, state: &Path, from: Source) -> Result<String> {
     if model.robot.floating.is_some() && model.symbols.param_names.is_empty() {
         v["Ag"] = serde_json::json!(model.centroidal_map(&state)?);
     }
+    if tau.is_some() {
+        v["ddq"] = serde_json::json!(state.ddq);
+    }
+    if derivatives {
+        let dp = model.eval_derivatives(&state, None)?;
+        v["dtau_dq"] = serde_json::json!(dp.dtau_dq);
+        v["dtau_ddq"] = serde_json::json!(dp.dtau_ddq);
+    }
     Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
 }
 
-/// `eval` of a closed chain: the state completed, P at the driven joints, B and sigma, and the tree's model.
-fn eval_closed(state: &Path, model: &Model) -> Result<String> {
-    let state = read_state(state, model)?;
+/// `eval` of a closed chain: the state completed, P at the driven joints, B and sigma, and the tree's model;
+/// with `tau` (the driven joints'), q'' by the forward dynamics at the completed q, q'.
+fn eval_closed(
+    json: &str,
+    model: &Model,
+    tau: Option<&[f64]>,
+    derivatives: bool,
+) -> Result<String> {
+    let mut state = state::parse(json, model)?;
+    if let Some(t) = tau {
+        let assembled = model.complete(&state)?;
+        state.q = assembled.q;
+        state.dq = assembled.dq;
+        state.ddq = model.forward_dynamics(&state.q, &state.dq, t, None)?;
+    }
     let d = model.eval_closed(&state)?;
-    let v = serde_json::json!({
+    let mut v = serde_json::json!({
         "dof_names": model.dof_names(),
         "form": "graph",
         "active": d.active, "q": d.q, "dq": d.dq, "ddq": d.ddq,
@@ -236,14 +267,23 @@ fn eval_closed(state: &Path, model: &Model) -> Result<String> {
         "closure_residual": d.residual,
         "M": d.tree.m, "C": d.tree.c, "g": d.tree.g, "n": d.tree.n, "tree_tau": d.tree.tau,
     });
+    if derivatives {
+        let completed = crate::model::State {
+            q: d.q.clone(),
+            dq: d.dq.clone(),
+            ddq: d.ddq.clone(),
+        };
+        let dp = model.eval_derivatives(&completed, None)?;
+        v["tree_dtau_dq"] = serde_json::json!(dp.dtau_dq);
+        v["tree_dtau_ddq"] = serde_json::json!(dp.dtau_ddq);
+    }
     Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
 }
 
-/// STATE.json (see `state`).
-fn read_state(path: &Path, model: &Model) -> Result<crate::model::State> {
-    let json = std::fs::read_to_string(path)
-        .map_err(|e| Error::Argument(format!("cannot read {}: {e}", path.display())))?;
-    state::parse(&json, model)
+/// STATE.json's text.
+fn read_file(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path)
+        .map_err(|e| Error::Argument(format!("cannot read {}: {e}", path.display())))
 }
 
 /// `symdyn trace ROBOT NAME`: the identity applications that reduced one expression.

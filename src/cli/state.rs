@@ -1,6 +1,7 @@
 //! STATE.json: `q`, `dq`, `ddq`, each an array in DOF order or an object keyed by joint name; for a floating
 //! base, the joints' and `"base": {"position": [x, y, z], "quaternion": [x, y, z, w], "velocity": [vx, vy,
-//! vz, wx, wy, wz], "acceleration": [6]}` (base frame, Pinocchio's free-flyer conventions).
+//! vz, wx, wy, wz], "acceleration": [6]}` (base frame, Pinocchio's free-flyer conventions). `tau` instead of
+//! `ddq` asks for the forward dynamics (the joints' forces; a floating base takes none).
 
 use crate::model::{Model, State};
 use crate::rules::error::{Error, Result};
@@ -116,4 +117,34 @@ pub fn parse(text: &str, model: &Model) -> Result<State> {
         dq: cat(base_field("velocity", &[0.0; 6])?, Vec::new(), dq),
         ddq: cat(base_field("acceleration", &[0.0; 6])?, Vec::new(), ddq),
     })
+}
+
+/// The state's joint forces `tau` in DOF order, when it gives them instead of `ddq` (the forward dynamics'
+/// input; the entries of a floating base are zero: it is not driven).
+pub fn parse_tau(text: &str, model: &Model) -> Result<Option<Vec<f64>>> {
+    let v: Value =
+        serde_json::from_str(text).map_err(|e| Error::Argument(format!("state JSON: {e}")))?;
+    let Some(tau) = v.get("tau") else {
+        return Ok(None);
+    };
+    if v.get("ddq").is_some() {
+        return Err(Error::Argument(
+            "state: give either \"ddq\" (the inverse dynamics) or \"tau\" (the forward dynamics), not both"
+                .into(),
+        ));
+    }
+    if v.pointer("/base/acceleration").is_some() {
+        return Err(Error::Argument(
+            "state: \"tau\" (the forward dynamics) gives the base's acceleration; leave \"base\".\"acceleration\" out"
+                .into(),
+        ));
+    }
+    // read as the accelerations are (same shapes and messages), then named as what it is
+    let mut as_ddq = v.clone();
+    as_ddq["ddq"] = tau.clone();
+    match parse(&as_ddq.to_string(), model) {
+        Ok(s) => Ok(Some(s.ddq)),
+        Err(Error::Argument(m)) => Err(Error::Argument(m.replace("\"ddq\"", "\"tau\""))),
+        Err(e) => Err(e),
+    }
 }

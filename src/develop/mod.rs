@@ -34,7 +34,9 @@ fn kinds_of(o: Output) -> &'static [ExprKind] {
         | Output::Y
         | Output::Yb
         | Output::Theta
-        | Output::Ag => &[],
+        | Output::Ag
+        | Output::DP
+        | Output::FD => &[],
     }
 }
 

@@ -40,11 +40,9 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
             i => format!("const double {}[{n}]", i.name()),
         })
         .collect();
-    args.push(format!(
-        "double {}[{}]",
-        f.output.result_name(),
-        f.rows * f.cols
-    ));
+    for name in f.output.result_names() {
+        args.push(format!("double {name}[{}]", f.rows * f.cols));
+    }
     if f.output == crate::reduce::Output::Pc {
         args.push(format!("double sigma[{}]", emit::closure_rows(model)));
     }
@@ -176,9 +174,15 @@ pub fn source(model: &Model, funcs: &[Func]) -> String {
         }
         s.push_str(&trig_lines(&prefix, f));
         s.push_str(&SYNTAX.body_lines(f, "    ", "const double ", ";"));
-        let r = f.output.result_name();
-        for k in 0..f.entries.len() {
-            s.push_str(&format!("    {r}[{k}] = {};\n", SYNTAX.entry(f, k)));
+        for (r, range) in f.results() {
+            let first = range.start;
+            for k in range {
+                s.push_str(&format!(
+                    "    {r}[{}] = {};\n",
+                    k - first,
+                    SYNTAX.entry(f, k)
+                ));
+            }
         }
         s.push_str("}\n");
     }

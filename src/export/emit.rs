@@ -18,6 +18,8 @@ pub enum Operand {
     Q(usize),
     Dq(usize),
     Ddq(usize),
+    /// The forward dynamics' joint forces.
+    Tau(usize),
     Param(usize),
     /// A sine or cosine evaluated at the top (index into `Func::trig`).
     Trig(usize),
@@ -32,6 +34,8 @@ pub enum Op {
     Add,
     Sub,
     Mul,
+    /// Written as ` / ` and counted as a multiplication (the counting rule).
+    Div,
 }
 
 #[derive(Clone, Debug)]
@@ -78,6 +82,7 @@ pub enum Input {
     Q,
     Dq,
     Ddq,
+    Tau,
     Params,
 }
 
@@ -87,6 +92,7 @@ impl Input {
             Input::Q => "q",
             Input::Dq => "dq",
             Input::Ddq => "ddq",
+            Input::Tau => "tau",
             Input::Params => "params",
         }
     }
@@ -118,6 +124,18 @@ pub struct Func {
 }
 
 impl Func {
+    /// Each result's name and its entries (indices into `entries`), in order: one block of `rows x cols`
+    /// per result name of the output.
+    pub fn results(&self) -> Vec<(&'static str, std::ops::Range<usize>)> {
+        let size = self.rows * self.cols;
+        self.output
+            .result_names()
+            .iter()
+            .enumerate()
+            .map(|(k, &name)| (name, k * size..(k + 1) * size))
+            .collect()
+    }
+
     /// Whether the body reads `input` (an angle, a statement or an entry refers to it). A function takes the
     /// inputs of its output's kind; some of its bodies never read one (a regressor its `params`, a gravity
     /// vector with no joint turning against gravity its `q`). The closed-chain inverse dynamics reads all.
@@ -131,6 +149,7 @@ impl Func {
                 (Input::Q, Operand::Q(_))
                     | (Input::Dq, Operand::Dq(_))
                     | (Input::Ddq, Operand::Ddq(_))
+                    | (Input::Tau, Operand::Tau(_))
                     | (Input::Params, Operand::Param(_))
             )
         };
@@ -148,7 +167,7 @@ impl Func {
 /// (rows, columns) of an output's result for a model with n DOF and m constraint rows.
 pub fn shape(o: Output, n: usize, m: usize) -> (usize, usize) {
     match o {
-        Output::H | Output::C => (n, n),
+        Output::H | Output::C | Output::DP => (n, n),
         Output::B => (n, m),
         Output::J => (m, n),
         Output::Phi => (m, 1),
@@ -292,6 +311,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
                 Var::Dq(d) => Operand::Dq(d as usize),
                 Var::Ddq(d) => Operand::Ddq(d as usize),
                 Var::Param(p) => Operand::Param(p as usize),
+                Var::Tau(d) => Operand::Tau(d as usize),
                 Var::Sin(_) | Var::Cos(_) => next_trig.next().expect("planned"),
                 Var::BaseRot(k) => rotation.entry(k as usize, &mut stmts),
             },
@@ -312,6 +332,10 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
                     (x, y)
                 };
                 stmts.push(Stmt::Bin(Op::Mul, x, y));
+                Operand::Tmp(stmts.len() - 1)
+            }
+            Node::Div(a, b) => {
+                stmts.push(Stmt::Bin(Op::Div, m(a, &map), m(b, &map)));
                 Operand::Tmp(stmts.len() - 1)
             }
             Node::Neg(a) => {
@@ -342,6 +366,9 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
     }
     if out.uses_ddq() {
         inputs.push(Input::Ddq);
+    }
+    if out.uses_tau() {
+        inputs.push(Input::Tau);
     }
     if !model.symbols.param_names.is_empty() {
         inputs.push(Input::Params);
@@ -402,7 +429,7 @@ struct BaseRotation {
 impl BaseRotation {
     fn stmt(&mut self, stmts: &mut Vec<Stmt>, op: Op, a: Operand, b: Operand) -> Operand {
         match op {
-            Op::Mul => self.counts.mul += 1,
+            Op::Mul | Op::Div => self.counts.mul += 1,
             Op::Add | Op::Sub => self.counts.add += 1,
         }
         stmts.push(Stmt::Bin(op, a, b));

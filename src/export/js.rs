@@ -86,10 +86,20 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
             s.push_str(&closed_id(model, &args, typed));
             continue;
         }
-        let ret = match (typed, f.output.is_matrix()) {
-            (false, _) => "",
-            (true, true) => ": number[][]",
-            (true, false) => ": number[]",
+        let one = if f.output.is_matrix() {
+            "number[][]"
+        } else {
+            "number[]"
+        };
+        let results = f.results();
+        let ret = match (typed, results.len()) {
+            (false, _) => String::new(),
+            (true, 1) => format!(": {one}"),
+            (true, _) => {
+                let fields: Vec<String> =
+                    results.iter().map(|r| format!("{}: {one}", r.0)).collect();
+                format!(": {{ {} }}", fields.join("; "))
+            }
         };
         s.push_str(&format!(
             "\nexport function {}({}){ret} {{\n",
@@ -98,15 +108,26 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
         ));
         let syntax = if typed { &TS_SYNTAX } else { &SYNTAX };
         s.push_str(&syntax.lines(f, "  ", "const ", ";"));
-        let e: Vec<String> = (0..f.entries.len()).map(|k| syntax.entry(f, k)).collect();
-        if f.output.is_matrix() {
-            let rows: Vec<String> = e
-                .chunks(f.cols)
-                .map(|r| format!("[{}]", r.join(", ")))
-                .collect();
-            s.push_str(&format!("  return [{}];\n}}\n", rows.join(", ")));
+        let value = |range: std::ops::Range<usize>| -> String {
+            let e: Vec<String> = range.map(|k| syntax.entry(f, k)).collect();
+            if f.output.is_matrix() {
+                let rows: Vec<String> = e
+                    .chunks(f.cols)
+                    .map(|r| format!("[{}]", r.join(", ")))
+                    .collect();
+                format!("[{}]", rows.join(", "))
+            } else {
+                format!("[{}]", e.join(", "))
+            }
+        };
+        if results.len() == 1 {
+            s.push_str(&format!("  return {};\n}}\n", value(0..f.entries.len())));
         } else {
-            s.push_str(&format!("  return [{}];\n}}\n", e.join(", ")));
+            let fields: Vec<String> = results
+                .into_iter()
+                .map(|(name, range)| format!("{name}: {}", value(range)))
+                .collect();
+            s.push_str(&format!("  return {{ {} }};\n}}\n", fields.join(", ")));
         }
     }
     s

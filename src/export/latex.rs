@@ -153,6 +153,7 @@ fn var_pow(model: &Model, v: VarId, deg: u32, o: &LatexOptions) -> String {
         Var::Dq(d) if (d as usize) < model.robot.base_dofs() => pow(base_rate(d as usize, false)),
         Var::Ddq(d) if (d as usize) < model.robot.base_dofs() => pow(base_rate(d as usize, true)),
         Var::Dq(d) => pow(format!("\\dot{{q}}_{{{}}}", d + 1)),
+        Var::Tau(d) => pow(format!("\\tau_{{{}}}", d + 1)),
         Var::Ddq(d) => pow(format!("\\ddot{{q}}_{{{}}}", d + 1)),
         Var::BaseRot(k) => pow(format!("R_{{{}{}}}", k / 3 + 1, k % 3 + 1)),
         Var::Param(p) => pow(param(
@@ -196,6 +197,7 @@ fn rank(v: &Var) -> u8 {
         Var::Q(_) | Var::BaseRot(_) => 1,
         Var::Sin(_) | Var::Cos(_) => 2,
         Var::Dq(_) => 3,
+        Var::Tau(_) => 5,
         Var::Ddq(_) => 4,
     }
 }
@@ -454,6 +456,7 @@ fn equations(
                 };
                 (format!("{xs}{sep}{ys}"), PREC_MUL)
             }
+            Node::Div(a, b) => (format!("\\frac{{{}}}{{{}}}", t(a).0, t(b).0), PREC_ATOM),
             Node::Neg(a) => (format!("-{}", wrap(t(a), PREC_MUL)), PREC_NEG),
         };
         let id = i as NodeId;

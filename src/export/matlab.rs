@@ -55,27 +55,39 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
             ));
             continue;
         }
-        let r = f.output.result_name();
+        let names = f.output.result_names();
+        let lhs = if names.len() == 1 {
+            names[0].to_string()
+        } else {
+            format!("[{}]", names.join(", "))
+        };
         s.push_str(&format!(
-            "\nfunction {r} = {}({})\n",
+            "\nfunction {lhs} = {}({})\n",
             f.output.function_name(),
             args.join(", ")
         ));
         s.push_str(&SYNTAX.lines(f, "  ", "", ";"));
-        if f.output.is_matrix() {
-            s.push_str(&format!("  {r} = zeros({}, {});\n", f.rows, f.cols));
-            for k in 0..f.entries.len() {
-                s.push_str(&format!(
-                    "  {r}({}, {}) = {};\n",
-                    k / f.cols + 1,
-                    k % f.cols + 1,
-                    SYNTAX.entry(f, k)
-                ));
-            }
-        } else {
-            s.push_str(&format!("  {r} = zeros({}, 1);\n", f.rows));
-            for k in 0..f.entries.len() {
-                s.push_str(&format!("  {r}({}) = {};\n", k + 1, SYNTAX.entry(f, k)));
+        for (r, range) in f.results() {
+            let first = range.start;
+            if f.output.is_matrix() {
+                s.push_str(&format!("  {r} = zeros({}, {});\n", f.rows, f.cols));
+                for k in range {
+                    s.push_str(&format!(
+                        "  {r}({}, {}) = {};\n",
+                        (k - first) / f.cols + 1,
+                        (k - first) % f.cols + 1,
+                        SYNTAX.entry(f, k)
+                    ));
+                }
+            } else {
+                s.push_str(&format!("  {r} = zeros({}, 1);\n", f.rows));
+                for k in range {
+                    s.push_str(&format!(
+                        "  {r}({}) = {};\n",
+                        k - first + 1,
+                        SYNTAX.entry(f, k)
+                    ));
+                }
             }
         }
         s.push_str("end\n");

@@ -77,21 +77,28 @@ pub fn module(model: &Model, funcs: &[Func], numpy: bool) -> String {
             args.join(", ")
         ));
         s.push_str(&syn.lines(f, "    ", "", ""));
-        let e: Vec<String> = (0..f.entries.len()).map(|k| syn.entry(f, k)).collect();
-        let body = if f.output.is_matrix() {
-            let rows: Vec<String> = e
-                .chunks(f.cols)
-                .map(|r| format!("[{}]", r.join(", ")))
-                .collect();
-            format!("[{}]", rows.join(", "))
-        } else {
-            format!("[{}]", e.join(", "))
-        };
-        if numpy {
-            s.push_str(&format!("    return np.array({body}, dtype=float)\n"));
-        } else {
-            s.push_str(&format!("    return {body}\n"));
-        }
+        let values: Vec<String> = f
+            .results()
+            .into_iter()
+            .map(|(_, range)| {
+                let e: Vec<String> = range.map(|k| syn.entry(f, k)).collect();
+                let body = if f.output.is_matrix() {
+                    let rows: Vec<String> = e
+                        .chunks(f.cols)
+                        .map(|r| format!("[{}]", r.join(", ")))
+                        .collect();
+                    format!("[{}]", rows.join(", "))
+                } else {
+                    format!("[{}]", e.join(", "))
+                };
+                if numpy {
+                    format!("np.array({body}, dtype=float)")
+                } else {
+                    body
+                }
+            })
+            .collect();
+        s.push_str(&format!("    return {}\n", values.join(", ")));
     }
     s
 }

@@ -87,29 +87,43 @@ pub fn module(model: &Model, funcs: &[Func]) -> String {
             s.push_str(&closed_id(model, &args));
             continue;
         }
-        let ret = if f.output.is_matrix() {
+        let one = if f.output.is_matrix() {
             format!("[[f64; {}]; {}]", f.cols, f.rows)
         } else {
             format!("[f64; {}]", f.rows)
         };
+        let results = f.results();
+        let ret = if results.len() == 1 {
+            one
+        } else {
+            format!("({})", vec![one; results.len()].join(", "))
+        };
         s.push_str(&format!(
             "\n/// {} ({}).\npub fn {}({}) -> {ret} {{\n",
             f.output.function_name().replace('_', " "),
-            f.output.result_name(),
+            f.output.result_names().join(", "),
             f.output.function_name(),
             args.join(", ")
         ));
         s.push_str(&trig_lines(f));
         s.push_str(&SYNTAX.body_lines(f, "    ", "let ", ";"));
-        let e: Vec<String> = (0..f.entries.len()).map(|k| SYNTAX.entry(f, k)).collect();
-        if f.output.is_matrix() {
-            let rows: Vec<String> = e
-                .chunks(f.cols)
-                .map(|r| format!("[{}]", r.join(", ")))
-                .collect();
-            s.push_str(&format!("    [{}]\n}}\n", rows.join(", ")));
+        let value = |range: std::ops::Range<usize>| -> String {
+            let e: Vec<String> = range.map(|k| SYNTAX.entry(f, k)).collect();
+            if f.output.is_matrix() {
+                let rows: Vec<String> = e
+                    .chunks(f.cols)
+                    .map(|r| format!("[{}]", r.join(", ")))
+                    .collect();
+                format!("[{}]", rows.join(", "))
+            } else {
+                format!("[{}]", e.join(", "))
+            }
+        };
+        let values: Vec<String> = results.into_iter().map(|(_, r)| value(r)).collect();
+        if values.len() == 1 {
+            s.push_str(&format!("    {}\n}}\n", values[0]));
         } else {
-            s.push_str(&format!("    [{}]\n}}\n", e.join(", ")));
+            s.push_str(&format!("    ({})\n}}\n", values.join(", ")));
         }
     }
     s

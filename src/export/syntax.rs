@@ -43,6 +43,7 @@ impl Syntax {
             Operand::Q(d) => self.index("q", *d),
             Operand::Dq(d) => self.index("dq", *d),
             Operand::Ddq(d) => self.index("ddq", *d),
+            Operand::Tau(d) => self.index("tau", *d),
             Operand::Param(p) => self.index("params", *p),
             Operand::Trig(t) => f.trig[*t].name.clone(),
             Operand::Formed(k) => f.formed[*k].name.clone(),
@@ -58,6 +59,7 @@ impl Syntax {
                     Op::Add => "+",
                     Op::Sub => "-",
                     Op::Mul => "*",
+                    Op::Div => "/",
                 };
                 format!("{} {o} {}", self.operand(f, a), self.operand(f, b))
             }
@@ -111,7 +113,7 @@ pub fn num(x: f64) -> String {
 /// sine or cosine is one `sin(` / `cos(` call or one read of the kernel's results (` = sn[`, ` = cs[`).
 pub fn count_text(body: &str) -> OpCounts {
     OpCounts {
-        mul: body.matches(" * ").count(),
+        mul: body.matches(" * ").count() + body.matches(" / ").count(),
         add: body.matches(" + ").count() + body.matches(" - ").count(),
         trig: body.matches("sin(").count()
             + body.matches("cos(").count()

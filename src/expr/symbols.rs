@@ -25,6 +25,8 @@ pub enum Var {
     /// gravity in the base frame and the centroidal axes are linear in them, so every expression stays a
     /// polynomial; exported code computes them from the quaternion first.
     BaseRot(u8),
+    /// tau_i, the joint force the forward dynamics takes.
+    Tau(u16),
 }
 
 /// The table of variables and angles of one model. Ids are stable: later phases only append.
@@ -149,6 +151,19 @@ impl Symbols {
         params: &[f64],
         base_rot: &[f64],
     ) -> Vec<f64> {
+        self.values_with_tau(q, dq, ddq, &[], params, base_rot)
+    }
+
+    /// `values` with the joint forces of the forward dynamics (a tau not given is NaN).
+    pub fn values_with_tau(
+        &self,
+        q: &[f64],
+        dq: &[f64],
+        ddq: &[f64],
+        tau: &[f64],
+        params: &[f64],
+        base_rot: &[f64],
+    ) -> Vec<f64> {
         self.vars
             .iter()
             .map(|v| match *v {
@@ -159,6 +174,7 @@ impl Symbols {
                 Var::Cos(n) => self.angles[n as usize].value(q).cos(),
                 Var::Param(p) => params.get(p as usize).copied().unwrap_or(f64::NAN),
                 Var::BaseRot(k) => base_rot.get(k as usize).copied().unwrap_or(f64::NAN),
+                Var::Tau(i) => tau.get(i as usize).copied().unwrap_or(f64::NAN),
             })
             .collect()
     }

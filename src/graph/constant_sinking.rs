@@ -54,6 +54,7 @@ impl Sinker<'_> {
         match self.old.nodes[x as usize] {
             Node::Const(_) => true,
             Node::Mul(a, b) => self.can(k, a, root, depth - 1) || self.can(k, b, root, depth - 1),
+            Node::Div(a, _) => self.can(k, a, root, depth - 1),
             Node::Add(a, b) | Node::Sub(a, b) => {
                 self.can(k, a, root, depth - 1) && self.can(k, b, root, depth - 1)
             }
@@ -88,6 +89,10 @@ impl Sinker<'_> {
                     let (p, q) = (self.build(a), self.times(k, b, root, depth - 1));
                     self.new.mul_in_place(p, q)
                 }
+            }
+            Node::Div(a, b) => {
+                let (p, q) = (self.times(k, a, root, depth - 1), self.build(b));
+                self.new.div(p, q)
             }
             node @ (Node::Add(a, b) | Node::Sub(a, b)) => {
                 let (p, q) = (

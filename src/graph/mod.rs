@@ -28,6 +28,8 @@ pub enum Node {
     Add(NodeId, NodeId),
     Sub(NodeId, NodeId),
     Mul(NodeId, NodeId),
+    /// a / b: only the forward dynamics' factorisation writes it (never developed: not a polynomial).
+    Div(NodeId, NodeId),
     Neg(NodeId),
 }
 
@@ -39,6 +41,7 @@ impl Node {
             Node::Add(a, b) => Node::Add(f(a), f(b)),
             Node::Sub(a, b) => Node::Sub(f(a), f(b)),
             Node::Mul(a, b) => Node::Mul(f(a), f(b)),
+            Node::Div(a, b) => Node::Div(f(a), f(b)),
             Node::Neg(a) => Node::Neg(f(a)),
             Node::Const(_) | Node::Var(_) => self,
         }
@@ -52,6 +55,7 @@ enum Key {
     A(u32, u32),
     S(u32, u32),
     M(u32, u32),
+    D(u32, u32),
     N(u32),
 }
 
@@ -61,6 +65,7 @@ pub mod deps {
     pub const DQ: u8 = 2;
     pub const DDQ: u8 = 4;
     pub const PARAM: u8 = 8;
+    pub const TAU: u8 = 16;
 }
 
 #[derive(Clone, Debug, Default, Serialize)]
@@ -120,6 +125,7 @@ impl Graph {
             Var::Dq(_) => deps::DQ,
             Var::Ddq(_) => deps::DDQ,
             Var::Param(_) => deps::PARAM,
+            Var::Tau(_) => deps::TAU,
         };
         self.push(Key::V(v), Node::Var(v), 0, d)
     }
@@ -275,10 +281,31 @@ impl Graph {
         self.push(Key::M(a, b), Node::Mul(a, b), l, d)
     }
 
+    /// `a / b` (constants folded, a zero numerator and a unit denominator taken away, signs taken out).
+    pub fn div(&mut self, a: NodeId, b: NodeId) -> NodeId {
+        match (self.nodes[a as usize], self.nodes[b as usize]) {
+            (Node::Const(x), Node::Const(y)) if y != 0.0 => self.constant(x / y),
+            (Node::Const(0.0), _) => self.constant(0.0),
+            (_, Node::Const(1.0)) => a,
+            (Node::Neg(x), _) => {
+                let d = self.div(x, b);
+                self.neg(d)
+            }
+            (_, Node::Neg(y)) => {
+                let d = self.div(a, y);
+                self.neg(d)
+            }
+            _ => {
+                let (l, d) = self.op_meta(a, b);
+                self.push(Key::D(a, b), Node::Div(a, b), l, d)
+            }
+        }
+    }
+
     /// The operands of node `a` (none for a constant or a variable).
     pub fn children(&self, a: NodeId) -> Vec<NodeId> {
         match self.nodes[a as usize] {
-            Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => vec![x, y],
+            Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) | Node::Div(x, y) => vec![x, y],
             Node::Neg(x) => vec![x],
             Node::Const(_) | Node::Var(_) => Vec::new(),
         }
@@ -290,6 +317,7 @@ impl Graph {
             Node::Add(..) => self.add(a, b),
             Node::Sub(..) => self.sub(a, b),
             Node::Mul(..) => self.mul(a, b),
+            Node::Div(..) => self.div(a, b),
             _ => unreachable!("same_op takes a binary operation"),
         }
     }
@@ -361,6 +389,7 @@ impl Graph {
             Node::Add(a, b) => self.add(a, b),
             Node::Sub(a, b) => self.sub(a, b),
             Node::Mul(a, b) => self.mul(a, b),
+            Node::Div(a, b) => self.div(a, b),
             Node::Neg(a) => self.neg(a),
         }
     }
@@ -398,7 +427,7 @@ impl Graph {
     pub fn name(&mut self, a: NodeId, name: String) {
         if matches!(
             self.nodes[a as usize],
-            Node::Add(..) | Node::Sub(..) | Node::Mul(..)
+            Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Div(..)
         ) {
             self.names.entry(a).or_insert(name);
         }
@@ -413,7 +442,9 @@ impl Graph {
                 continue;
             }
             match self.nodes[a as usize] {
-                Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) => stack.extend([x, y]),
+                Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) | Node::Div(x, y) => {
+                    stack.extend([x, y])
+                }
                 Node::Neg(x) => stack.push(x),
                 _ => {}
             }
@@ -430,7 +461,7 @@ impl Graph {
                 continue;
             }
             match *n {
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
                     uses[a as usize] += 1;
                     uses[b as usize] += 1;
                 }
@@ -455,7 +486,8 @@ impl Graph {
             }
             match *n {
                 Node::Add(..) | Node::Sub(..) => c.add += 1,
-                Node::Mul(..) => c.mul += 1,
+                // a division counts as a multiplication (the counting rule)
+                Node::Mul(..) | Node::Div(..) => c.mul += 1,
                 Node::Var(v) if symbols.trig_of(v).is_some() => trig.push(v),
                 _ => {}
             }
@@ -474,7 +506,13 @@ impl Graph {
         self.nodes
             .iter()
             .enumerate()
-            .filter(|(i, n)| seen[*i] && matches!(n, Node::Add(..) | Node::Sub(..) | Node::Mul(..)))
+            .filter(|(i, n)| {
+                seen[*i]
+                    && matches!(
+                        n,
+                        Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Div(..)
+                    )
+            })
             .count()
     }
 
@@ -488,6 +526,7 @@ impl Graph {
                 Node::Add(a, b) => v[a as usize] + v[b as usize],
                 Node::Sub(a, b) => v[a as usize] - v[b as usize],
                 Node::Mul(a, b) => v[a as usize] * v[b as usize],
+                Node::Div(a, b) => v[a as usize] / v[b as usize],
                 Node::Neg(a) => -v[a as usize],
             };
             v.push(x);
@@ -616,6 +655,12 @@ impl Graph {
                     }
                 }
                 Node::Neg(a) => take(&mut polys, &mut uses, a).neg(),
+                Node::Div(..) => {
+                    return Err(Error::Argument(format!(
+                        "{}: a quotient is not a polynomial and is not developed",
+                        self.node_label(i, label(i))
+                    )))
+                }
             };
             if p.len() > limits.max_addends {
                 return Err(Error::Budget {
@@ -652,10 +697,23 @@ impl Graph {
     pub fn derivative(&mut self, outputs: &[NodeId], v: VarId, symbols: &Symbols) -> Vec<NodeId> {
         let leaf = self.var(v, symbols);
         let class = self.deps[leaf as usize];
+        let one = self.constant(1.0);
+        self.derivative_seeded(outputs, &[(v, one)], class)
+    }
+
+    /// Forward-mode derivative of `outputs` along a direction: `seeds` give the derivative of each variable
+    /// that has one (a node of this graph; every other variable's is zero), and `class` the dependency bits
+    /// of those variables (nodes that depend on none of them are not visited). With q_j's seeds (1 for q_j,
+    /// a_j cos and -a_j sin for the sines and cosines of angles with a_j q_j) this is the derivative by q_j.
+    pub fn derivative_seeded(
+        &mut self,
+        outputs: &[NodeId],
+        seeds: &[(VarId, NodeId)],
+        class: u8,
+    ) -> Vec<NodeId> {
         let seen = self.reachable(outputs);
         let len = seen.len();
         let zero = self.constant(0.0);
-        let one = self.constant(1.0);
         let mut d = vec![zero; len];
         for i in 0..len {
             if !seen[i] || self.deps[i] & class == 0 {
@@ -663,13 +721,7 @@ impl Graph {
             }
             d[i] = match self.nodes[i] {
                 Node::Const(_) => zero,
-                Node::Var(x) => {
-                    if x == v {
-                        one
-                    } else {
-                        zero
-                    }
-                }
+                Node::Var(x) => seeds.iter().find(|s| s.0 == x).map_or(zero, |s| s.1),
                 Node::Add(a, b) => self.add(d[a as usize], d[b as usize]),
                 Node::Sub(a, b) => self.sub(d[a as usize], d[b as usize]),
                 Node::Mul(a, b) => {
@@ -677,6 +729,13 @@ impl Graph {
                     let x = self.mul(da, b);
                     let y = self.mul(a, db);
                     self.add(x, y)
+                }
+                Node::Div(a, b) => {
+                    // (a / b)' = (a' - (a / b) b') / b
+                    let (da, db) = (d[a as usize], d[b as usize]);
+                    let t = self.mul(i as NodeId, db);
+                    let num = self.sub(da, t);
+                    self.div(num, b)
                 }
                 Node::Neg(a) => self.neg(d[a as usize]),
             };

@@ -25,7 +25,7 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
     let (mut dofs, mut params) = (0, 0);
     for v in 0..symbols.len() as u32 {
         match *symbols.var(v) {
-            Var::Q(i) | Var::Dq(i) | Var::Ddq(i) => dofs = dofs.max(i as usize + 1),
+            Var::Q(i) | Var::Dq(i) | Var::Ddq(i) | Var::Tau(i) => dofs = dofs.max(i as usize + 1),
             Var::Sin(n) | Var::Cos(n) => {
                 for &(d, _) in &symbols.angle(n).terms {
                     dofs = dofs.max(d as usize + 1);
@@ -45,9 +45,10 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
             draw(params, 2.0),
         );
         let rot = draw(9, 1.0);
+        let tau = draw(dofs, 2.0);
         for (slot, x) in vars
             .iter_mut()
-            .zip(symbols.values(&q, &dq, &ddq, &theta, &rot))
+            .zip(symbols.values_with_tau(&q, &dq, &ddq, &tau, &theta, &rot))
         {
             slot[p] = x;
         }
@@ -71,6 +72,10 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
                 Node::Mul(a, b) => (
                     v[a as usize][p] * v[b as usize][p],
                     scale[a as usize][p] * scale[b as usize][p],
+                ),
+                Node::Div(a, b) => (
+                    v[a as usize][p] / v[b as usize][p],
+                    scale[a as usize][p] / v[b as usize][p].abs(),
                 ),
                 Node::Neg(a) => (-v[a as usize][p], scale[a as usize][p]),
             };
@@ -99,8 +104,15 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
     // earlier nodes (the candidates a later one can become), by |value| at the first point
     let mut earlier: BTreeMap<u64, Vec<NodeId>> = BTreeMap::new();
     let near = |a: f64, b: f64, s: f64| (a - b).abs() <= VALUE_EQ_TOL * s;
+    // a quotient's rounding is not bounded by its parts' sizes (a small divisor at one random state): what
+    // depends on one is left as it is, and is no candidate either
+    let mut quotient = vec![false; g.len()];
     for i in 0..g.len() {
-        if !seen[i] {
+        quotient[i] = matches!(g.nodes[i], Node::Div(..))
+            || g.children(i as NodeId)
+                .iter()
+                .any(|&c| quotient[c as usize]);
+        if !seen[i] || quotient[i] {
             continue;
         }
         let (x, s) = (&vals.v[i], &vals.scale[i]);

@@ -2,6 +2,7 @@
 //! `reduce`, the reduced expressions and graph (phases 3 and 4); and evaluation of every form at numbers.
 
 pub mod closed_eval;
+pub mod motion_eval;
 pub mod reduction;
 pub mod stats;
 

@@ -44,55 +44,68 @@ pub enum Output {
     /// A floating base: the centroidal momentum matrix A_G(q) (6 x DOF, row-major), h_G = A_G v about the
     /// centre of mass in world-aligned axes, linear then angular (Pinocchio's `computeCentroidalMap`).
     Ag,
+    /// The derivatives of P: dP/dq and dP/dq' (DOF x DOF each, row-major, entry [i*n + j] = dP_i/dx_j; dP/dq''
+    /// is H), two results of one function.
+    #[serde(rename = "dP")]
+    DP,
+    /// Forward dynamics q'' = H^-1 (tau - h) (a closed chain's with its constraints, tau at the driven joints).
+    FD,
 }
 
-/// What each output is, in one place: its user name, the exported function and result names, whether its
-/// result is a matrix, and whether it reads q' and q''.
+/// What each output is, in one place: its user name, the exported function and result names (a function with
+/// two results fills them in order, each of the shape of the output), whether its result is a matrix, and
+/// whether it reads q', q'' and the joint forces tau.
 struct Row {
     name: &'static str,
     function: &'static str,
-    result: &'static str,
+    results: &'static [&'static str],
     matrix: bool,
     dq: bool,
     ddq: bool,
+    tau: bool,
 }
 
 const fn row(
     name: &'static str,
     function: &'static str,
-    result: &'static str,
+    results: &'static [&'static str],
     matrix: bool,
-    dq: bool,
-    ddq: bool,
+    rates: (bool, bool, bool),
 ) -> Row {
     Row {
         name,
         function,
-        result,
+        results,
         matrix,
-        dq,
-        ddq,
+        dq: rates.0,
+        ddq: rates.1,
+        tau: rates.2,
     }
 }
 
+const T: bool = true;
+const F: bool = false;
+
 /// In the order of `Output`'s variants.
 #[rustfmt::skip]
-const TABLE: [Row; 14] = [
-    //   name     function                    result   matrix dq     ddq
-    row("P",     "inverse_dynamics",         "tau",   false, true,  true),
-    row("H",     "inertia_matrix",           "H",     true,  false, false),
-    row("hG",    "gravity",                  "hG",    false, false, false),
-    row("n",     "coriolis",                 "n",     false, true,  false),
-    row("C",     "christoffel",              "C",     true,  true,  false),
-    row("h",     "nonlinear_effects",        "h",     false, true,  false),
-    row("B",     "closure_matrix",           "B",     true,  false, false),
-    row("phi",   "closure_residual",         "phi",   false, false, false),
-    row("J",     "closure_jacobian",         "J",     true,  false, false),
-    row("Pc",    "closed_inverse_dynamics",  "P",     false, true,  true),
-    row("Y",     "regressor",                "Y",     true,  true,  true),
-    row("Yb",    "base_regressor",           "Yb",    true,  true,  true),
-    row("theta", "internal_parameters",      "theta", false, false, false),
-    row("Ag",    "centroidal_momentum_matrix", "Ag",  true,  false, false),
+const TABLE: [Row; 16] = [
+    //   name     function                        results                    matrix (dq, ddq, tau)
+    row("P",     "inverse_dynamics",             &["tau"],                  F, (T, T, F)),
+    row("H",     "inertia_matrix",               &["H"],                    T, (F, F, F)),
+    row("hG",    "gravity",                      &["hG"],                   F, (F, F, F)),
+    row("n",     "coriolis",                     &["n"],                    F, (T, F, F)),
+    row("C",     "christoffel",                  &["C"],                    T, (T, F, F)),
+    row("h",     "nonlinear_effects",            &["h"],                    F, (T, F, F)),
+    row("B",     "closure_matrix",               &["B"],                    T, (F, F, F)),
+    row("phi",   "closure_residual",             &["phi"],                  F, (F, F, F)),
+    row("J",     "closure_jacobian",             &["J"],                    T, (F, F, F)),
+    row("Pc",    "closed_inverse_dynamics",      &["P"],                    F, (T, T, F)),
+    row("Y",     "regressor",                    &["Y"],                    T, (T, T, F)),
+    row("Yb",    "base_regressor",               &["Yb"],                   T, (T, T, F)),
+    row("theta", "internal_parameters",          &["theta"],                F, (F, F, F)),
+    row("Ag",    "centroidal_momentum_matrix",   &["Ag"],                   T, (F, F, F)),
+    row("dP",    "inverse_dynamics_derivatives", &["dtau_dq", "dtau_ddq"],  T, (T, T, F)),
+    row("FD",    "forward_dynamics",             &["ddq"],                  F, (T, F, T)),
 ];
 
 impl Output {
@@ -117,6 +130,9 @@ impl Output {
     /// The outputs of a floating base (exported with it by default).
     pub const FLOATING: [Output; 1] = [Output::Ag];
 
+    /// From the model to motion: the derivatives of P and the forward dynamics (exported when asked for).
+    pub const MOTION: [Output; 2] = [Output::DP, Output::FD];
+
     /// The output's row of `TABLE`.
     fn row(self) -> &'static Row {
         &TABLE[self as usize]
@@ -132,9 +148,14 @@ impl Output {
         self.row().function
     }
 
-    /// The name of the exported function's result.
+    /// The name of the exported function's (first) result.
     pub fn result_name(self) -> &'static str {
-        self.row().result
+        self.row().results[0]
+    }
+
+    /// The names of the exported function's results, in order (one block of entries each).
+    pub fn result_names(self) -> &'static [&'static str] {
+        self.row().results
     }
 
     /// The output of a name, exactly as written (`h` and `H` are different outputs).
@@ -145,6 +166,7 @@ impl Output {
             .chain(Output::IDENTIFICATION)
             .chain(Output::PARAMETERS)
             .chain(Output::FLOATING)
+            .chain(Output::MOTION)
             .find(|o| o.name() == s)
     }
 
@@ -167,6 +189,10 @@ impl Output {
 
     pub fn uses_ddq(self) -> bool {
         self.row().ddq
+    }
+
+    pub fn uses_tau(self) -> bool {
+        self.row().tau
     }
 }
 

@@ -8,5 +8,6 @@ pub mod closure;
 pub mod crba;
 pub mod forms;
 pub mod kinematics;
+pub mod motion;
 pub mod newton_euler;
 pub mod recursive;

@@ -125,7 +125,9 @@ fn recursive_form(model: &mut Source, out: Output) -> Option<(Graph, Vec<NodeId>
         | Output::Y
         | Output::Yb
         | Output::Theta
-        | Output::Ag => None,
+        | Output::Ag
+        | Output::DP
+        | Output::FD => None,
         Output::P | Output::HG => {
             let rates_zero = out == Output::HG;
             Some(best_recursion(model, true, move |v: &Var| {

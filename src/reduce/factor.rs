@@ -135,7 +135,7 @@ impl<'a> Factorer<'a> {
 pub fn chain_priority(symbols: &Symbols, dof: usize) -> Vec<usize> {
     (0..symbols.len() as VarId)
         .map(|v| match *symbols.var(v) {
-            Var::Dq(j) | Var::Ddq(j) => 2 * dof + 2 + j as usize,
+            Var::Dq(j) | Var::Ddq(j) | Var::Tau(j) => 2 * dof + 2 + j as usize,
             Var::Q(j) => 1 + dof - (j as usize).min(dof),
             // a floating base's orientation: the outermost position
             Var::BaseRot(_) => 1 + dof,

@@ -42,9 +42,14 @@ pub(crate) fn closed_polys(model: &mut Model, out: Output) -> Vec<Poly> {
         Output::J => (0..m * n)
             .map(|x| get(model, ExprKind::B, &[x % n, x / n]).neg())
             .collect(),
-        Output::Phi | Output::Pc | Output::Y | Output::Yb | Output::Theta | Output::Ag => {
-            Vec::new()
-        }
+        Output::Phi
+        | Output::Pc
+        | Output::Y
+        | Output::Yb
+        | Output::Theta
+        | Output::Ag
+        | Output::DP
+        | Output::FD => Vec::new(),
         Output::P => (0..n).map(|i| get(model, ExprKind::P, &[i])).collect(),
         Output::HG => (0..n).map(|i| get(model, ExprKind::HG, &[i])).collect(),
         Output::H => (0..n * n)
@@ -110,7 +115,14 @@ pub fn closed_available(model: &Model, out: Output) -> bool {
         Output::Nle => model.has_all(ExprKind::C) && model.has_all(ExprKind::HG),
         // J = -B^T: the same developed expressions
         Output::B | Output::J => model.closure.is_some() && model.has_all(ExprKind::B),
-        Output::Phi | Output::Pc | Output::Y | Output::Yb | Output::Theta | Output::Ag => false,
+        Output::Phi
+        | Output::Pc
+        | Output::Y
+        | Output::Yb
+        | Output::Theta
+        | Output::Ag
+        | Output::DP
+        | Output::FD => false,
     }
 }
 

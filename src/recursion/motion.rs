@@ -1,0 +1,290 @@
+//! From the model to motion: the derivatives of P (dP/dq and dP/dq', forward-mode derivatives of P's graph,
+//! the sines and cosines of each angle through the chain rule) and the forward dynamics q'' = H^-1 (tau - h) as
+//! straight-line code: Featherstone's LTDL factorisation H = L^T D L written on the graph, whose customisation
+//! drops every product with an entry the tree makes zero (no fill-in when parents come before children), then
+//! the two triangular solves. A closed chain adds its constraints: J q'' = -J'q' with the reactions from the
+//! m x m system J H^-1 J^T (symmetric positive definite, factored the same way). Each is built over every
+//! available form of what it reads (P's, H's and h's recursion and chosen form) and the cheapest is kept.
+
+use crate::expr::{Symbols, Var, VarId};
+use crate::graph::{deps, Graph, NodeId};
+use crate::recursion::closure::Closure;
+use crate::recursion::forms::{Choice, Output, OutputCode};
+use crate::rules::cost::{cheaper, OpCounts};
+
+/// A graph and the entries it computes.
+type Form = (Graph, Vec<NodeId>);
+
+/// The forms of an output's graph that may be built on: its recursion, and its chosen form when that is not
+/// the recursion (with whether it is).
+fn forms(code: &OutputCode) -> Vec<(bool, Graph, Vec<NodeId>)> {
+    let (g, n) = code.recursive_form();
+    let mut out = vec![(true, g.clone(), n.to_vec())];
+    if code.chosen != Choice::Recursive && code.recursion.is_some() {
+        out.push((false, code.graph.clone(), code.nodes.clone()));
+    }
+    out
+}
+
+/// The seeds of d/dq_j: 1 for q_j itself, and for the sine and cosine of every angle with a_j q_j in it,
+/// a_j cos and -a_j sin (interned in `symbols` when the graph did not have them yet).
+fn position_seeds(g: &mut Graph, symbols: &mut Symbols, j: usize) -> Vec<(VarId, NodeId)> {
+    let mut seeds = Vec::new();
+    if let Some(v) = symbols.intern_lookup(Var::Q(j as u16)) {
+        seeds.push((v, g.constant(1.0)));
+    }
+    for v in 0..symbols.len() as VarId {
+        let Some((a, sine)) = symbols.trig_of(v) else {
+            continue;
+        };
+        let Some(&(_, coef)) = symbols.angle(a).terms.iter().find(|t| t.0 as usize == j) else {
+            continue;
+        };
+        // d sin(x) = cos(x) dx, d cos(x) = -sin(x) dx
+        let other = symbols.intern(if sine { Var::Cos(a) } else { Var::Sin(a) });
+        let o = g.var(other, symbols);
+        let k = g.constant(if sine { coef } else { -coef });
+        seeds.push((v, g.mul(k, o)));
+    }
+    seeds
+}
+
+/// dP/dq and dP/dq' of the graph `(g, p)` of P: 2 n^2 entries, the first n^2 [i*n + j] = dP_i/dq_j, then
+/// [n^2 + i*n + j] = dP_i/dq'_j, refactored.
+fn derivatives_of(
+    g: &Graph,
+    p: &[NodeId],
+    symbols: &mut Symbols,
+    n: usize,
+) -> (Graph, Vec<NodeId>) {
+    let (mut g, p) = g.specialise(p, symbols, |_| None);
+    let zero = g.constant(0.0);
+    let mut by_q = vec![zero; n * n];
+    let mut by_dq = vec![zero; n * n];
+    for j in 0..n {
+        let seeds = position_seeds(&mut g, symbols, j);
+        let d = g.derivative_seeded(&p, &seeds, deps::Q);
+        for i in 0..n {
+            by_q[i * n + j] = d[i];
+        }
+        if let Some(v) = symbols.intern_lookup(Var::Dq(j as u16)) {
+            let d = g.derivative(&p, v, symbols);
+            for i in 0..n {
+                by_dq[i * n + j] = d[i];
+            }
+        }
+    }
+    by_q.extend(by_dq);
+    let (g, nodes) = g.specialise(&by_q, symbols, |_| None);
+    crate::graph::opt::optimise(g, nodes, symbols)
+}
+
+/// The output's code from its candidates (built on the recursion or not, graph and entries): the cheapest
+/// of each kind, the cheaper of the two chosen.
+fn choose(
+    out: Output,
+    candidates: Vec<(bool, (Graph, Vec<NodeId>))>,
+    symbols: &Symbols,
+) -> OutputCode {
+    let mut best: [Option<(Form, OpCounts)>; 2] = [None, None];
+    for (recursive, form) in candidates {
+        let c = form.0.counts(&form.1, symbols);
+        let slot = &mut best[usize::from(recursive)];
+        if slot.as_ref().is_none_or(|(_, bc)| cheaper(c, *bc)) {
+            *slot = Some((form, c));
+        }
+    }
+    let [closed, recursion] = best;
+    let closed_wins = match (&closed, &recursion) {
+        (Some((_, c)), Some((_, r))) => cheaper(*c, *r),
+        (Some(_), None) => true,
+        _ => false,
+    };
+    let (closed_counts, recursive_counts) = (
+        closed.as_ref().map(|x| x.1),
+        recursion.as_ref().map(|x| x.1),
+    );
+    let (chosen, (graph, nodes), kept) = if closed_wins {
+        let c = closed.expect("closed candidate").0;
+        (Choice::Closed, c, recursion.map(|r| r.0))
+    } else {
+        let r = recursion.expect("a candidate on the recursion").0;
+        (Choice::Recursive, r, None)
+    };
+    OutputCode {
+        output: out,
+        chosen,
+        closed: closed_counts,
+        recursive: recursive_counts,
+        graph,
+        nodes,
+        recursion: kept,
+        mixed: None,
+        in_base_parameters: false,
+    }
+}
+
+/// The derivatives of P (`Output::DP`) from the model's P in its forms; None without P.
+pub fn derivatives_code(
+    codes: &[OutputCode],
+    symbols: &mut Symbols,
+    n: usize,
+) -> Option<OutputCode> {
+    let p = codes.iter().find(|c| c.output == Output::P)?;
+    let candidates = forms(p)
+        .into_iter()
+        .map(|(recursive, g, nodes)| (recursive, derivatives_of(&g, &nodes, symbols, n)))
+        .collect();
+    let mut code = choose(Output::DP, candidates, symbols);
+    code.in_base_parameters = p.in_base_parameters;
+    Some(code)
+}
+
+/// `H = L^T D L` in place (Featherstone's LTDL, from the last DOF to the first): `h[i][j]` (j <= i) becomes
+/// L's entries below the diagonal and D on it. Returns 1 / D_k.
+fn ltdl(g: &mut Graph, h: &mut [Vec<NodeId>]) -> Vec<NodeId> {
+    let n = h.len();
+    let one = g.constant(1.0);
+    let mut inv = vec![one; n];
+    for k in (0..n).rev() {
+        inv[k] = g.div(one, h[k][k]);
+        for i in (0..k).rev() {
+            // zero for a DOF that is not an ancestor of k: the customisation drops the rest of the row
+            let a = g.mul(h[k][i], inv[k]);
+            for j in 0..=i {
+                let t = g.mul(h[k][j], a);
+                h[i][j] = g.sub(h[i][j], t);
+            }
+            h[k][i] = a;
+        }
+    }
+    inv
+}
+
+/// x with L^T D L x = b, from `ltdl`'s factors.
+fn ltdl_solve(g: &mut Graph, l: &[Vec<NodeId>], inv: &[NodeId], b: &[NodeId]) -> Vec<NodeId> {
+    let n = b.len();
+    let mut y = b.to_vec();
+    for i in (0..n).rev() {
+        for k in i + 1..n {
+            let t = g.mul(l[k][i], y[k]);
+            y[i] = g.sub(y[i], t);
+        }
+    }
+    let mut x: Vec<NodeId> = (0..n).map(|i| g.mul(y[i], inv[i])).collect();
+    for i in 0..n {
+        for j in 0..i {
+            let t = g.mul(l[i][j], x[j]);
+            x[i] = g.sub(x[i], t);
+        }
+    }
+    x
+}
+
+/// The forward dynamics on one graph holding H (n^2 entries, row-major) and h: q'' = H^-1 (tau - h), and for
+/// a closed chain (J, bias J'q' given, tau read at the driven joints only) with the reactions sigma from
+/// (J H^-1 J^T) sigma = -J'q' - J H^-1 (tau - h), q'' = H^-1 (tau - h + J^T sigma).
+fn forward_on(
+    g: &mut Graph,
+    h_entries: &[NodeId],
+    nle: &[NodeId],
+    constraints: Option<(&[NodeId], &[NodeId], &[usize])>,
+    symbols: &mut Symbols,
+) -> Vec<NodeId> {
+    let n = nle.len();
+    let mut l: Vec<Vec<NodeId>> = (0..n)
+        .map(|i| (0..=i).map(|j| h_entries[j * n + i]).collect())
+        .collect();
+    let inv = ltdl(g, &mut l);
+    let rhs: Vec<NodeId> = (0..n)
+        .map(|i| {
+            let driven = constraints.is_none_or(|(_, _, active)| active.contains(&i));
+            if driven {
+                let v = symbols.intern(Var::Tau(i as u16));
+                let t = g.var(v, symbols);
+                g.sub(t, nle[i])
+            } else {
+                g.neg(nle[i])
+            }
+        })
+        .collect();
+    let u = ltdl_solve(g, &l, &inv, &rhs);
+    let Some((jac, bias, _)) = constraints else {
+        return u;
+    };
+    let m = bias.len();
+    // W = H^-1 J^T, column by column; S = J W
+    let w: Vec<Vec<NodeId>> = (0..m)
+        .map(|r| ltdl_solve(g, &l, &inv, &jac[r * n..(r + 1) * n]))
+        .collect();
+    let dot = |g: &mut Graph, a: &[NodeId], b: &[NodeId]| -> NodeId {
+        let mut acc = g.constant(0.0);
+        for (&x, &y) in a.iter().zip(b) {
+            let t = g.mul(x, y);
+            acc = g.add(acc, t);
+        }
+        acc
+    };
+    let mut s: Vec<Vec<NodeId>> = (0..m)
+        .map(|r| {
+            (0..=r)
+                .map(|c| dot(g, &jac[r * n..(r + 1) * n], &w[c]))
+                .collect()
+        })
+        .collect();
+    let sinv = ltdl(g, &mut s);
+    let b: Vec<NodeId> = (0..m)
+        .map(|r| {
+            let ju = dot(g, &jac[r * n..(r + 1) * n], &u);
+            let t = g.add(bias[r], ju);
+            g.neg(t)
+        })
+        .collect();
+    let sigma = ltdl_solve(g, &s, &sinv, &b);
+    (0..n)
+        .map(|i| {
+            let mut x = u[i];
+            for r in 0..m {
+                let t = g.mul(w[r][i], sigma[r]);
+                x = g.add(x, t);
+            }
+            x
+        })
+        .collect()
+}
+
+/// The forward dynamics (`Output::FD`) over every pair of forms of H and h (for a closed chain, with its
+/// constraints); None without them.
+pub fn forward_dynamics_code(
+    codes: &[OutputCode],
+    closure: Option<&Closure>,
+    symbols: &mut Symbols,
+) -> Option<OutputCode> {
+    let h = codes.iter().find(|c| c.output == Output::H)?;
+    let nle = codes.iter().find(|c| c.output == Output::Nle)?;
+    let mut candidates = Vec::new();
+    for (h_rec, hg, hn) in forms(h) {
+        for (n_rec, ng, nn) in forms(nle) {
+            let mut g = Graph::new();
+            let h_entries = hg.specialise_into(&mut g, &hn, symbols, |_| None);
+            let nle_entries = ng.specialise_into(&mut g, &nn, symbols, |_| None);
+            let cons = closure.map(|c| {
+                let jac = c
+                    .graph
+                    .specialise_into(&mut g, &c.jacobian, symbols, |_| None);
+                let bias = c.graph.specialise_into(&mut g, &c.bias, symbols, |_| None);
+                (jac, bias, c.active.clone())
+            });
+            let cons_ref = cons
+                .as_ref()
+                .map(|(j, b, a)| (j.as_slice(), b.as_slice(), a.as_slice()));
+            let out = forward_on(&mut g, &h_entries, &nle_entries, cons_ref, symbols);
+            let (g, out) = g.specialise(&out, symbols, |_| None);
+            let form = crate::graph::opt::optimise(g, out, symbols);
+            candidates.push((h_rec && n_rec, form));
+        }
+    }
+    let mut code = choose(Output::FD, candidates, symbols);
+    code.in_base_parameters = h.in_base_parameters || nle.in_base_parameters;
+    Some(code)
+}

@@ -1,0 +1,339 @@
+//! The derivatives of P and the forward dynamics against Pinocchio (`computeRNEADerivatives`, `aba`;
+//! fixtures by scripts/make_motion_fixtures.py), against central finite differences of P, and the forward
+//! dynamics composed with P giving tau back; closed chains against Pinocchio's constrained accelerations.
+
+mod common;
+use serde::Deserialize;
+use std::collections::HashMap;
+use symdyn::recursion::forms::{Choice, Output};
+use symdyn::{generate, generate_graph, Form, Model, Options, State};
+
+#[derive(Deserialize)]
+struct MotionFixture {
+    name: String,
+    dof_names: Vec<String>,
+    states: Vec<MotionState>,
+}
+
+#[derive(Deserialize)]
+struct MotionState {
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+    dtau_dq: Vec<Vec<f64>>,
+    dtau_dv: Vec<Vec<f64>>,
+    tau_fd: Vec<f64>,
+    ddq_fd: Vec<f64>,
+}
+
+macro_rules! motion {
+    ($urdf:literal, $name:literal) => {
+        (
+            include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/", $urdf)),
+            serde_json::from_str::<MotionFixture>(include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/fixtures/motion/",
+                $name,
+                ".json"
+            )))
+            .expect("fixture parses"),
+        )
+    };
+}
+
+fn fixtures() -> Vec<(&'static str, MotionFixture)> {
+    vec![
+        motion!("robots/planar2r.urdf", "planar2r"),
+        motion!("robots/puma560.urdf", "puma560"),
+        motion!("robots/stanford.urdf", "stanford"),
+        motion!("tests/data/stress.urdf", "stress"),
+        motion!(
+            "tests/data/reference/urdf/double_pendulum_continuous.urdf",
+            "double_pendulum_continuous"
+        ),
+        motion!("tests/data/reference/urdf/twodofs.urdf", "twodofs"),
+        motion!("tests/data/reference/urdf/ur5.urdf", "ur5"),
+        motion!("tests/data/reference/urdf/panda_arm.urdf", "panda_arm"),
+        motion!("tests/data/reference/urdf/iiwa.urdf", "iiwa"),
+        motion!("tests/data/reference/urdf/solo12.urdf", "solo12"),
+        motion!("tests/data/reference/urdf/g1.urdf", "g1"),
+    ]
+}
+
+fn state(s: &MotionState) -> State {
+    State {
+        q: s.q.clone(),
+        dq: s.dq.clone(),
+        ddq: s.ddq.clone(),
+    }
+}
+
+/// The model as export prepares it, with dP and FD built on its chosen forms.
+fn prepared(model: &Model) -> Model {
+    symdyn::pipeline::prepare(model, &[Output::DP, Output::FD], false)
+        .expect("prepares")
+        .model
+        .into_owned()
+}
+
+fn check_model(ctx: &str, m: &Model, fx: &MotionFixture) {
+    assert_eq!(m.dof_names(), fx.dof_names, "{ctx}: DOF order");
+    assert!(!fx.states.is_empty(), "{ctx}: states");
+    for (k, s) in fx.states.iter().enumerate() {
+        let ctx = format!("{ctx} state {k}");
+        let d = m.eval_derivatives(&state(s), None).expect("derivatives");
+        common::assert_mat(&format!("{ctx} dtau_dq"), &d.dtau_dq, &s.dtau_dq);
+        common::assert_mat(&format!("{ctx} dtau_ddq"), &d.dtau_ddq, &s.dtau_dv);
+        let ddq = m
+            .forward_dynamics(&s.q, &s.dq, &s.tau_fd, None)
+            .expect("forward dynamics");
+        common::assert_vec(&format!("{ctx} ddq = aba"), &ddq, &s.ddq_fd);
+        // FD composed with P: tau back
+        let back = m
+            .eval(
+                &State {
+                    q: s.q.clone(),
+                    dq: s.dq.clone(),
+                    ddq: ddq.clone(),
+                },
+                None,
+                Form::Graph,
+            )
+            .expect("evaluates");
+        common::assert_vec(&format!("{ctx} P(FD(tau)) = tau"), &back.tau, &s.tau_fd);
+    }
+}
+
+#[test]
+fn derivatives_and_forward_dynamics_match_pinocchio() {
+    for (urdf, fx) in fixtures() {
+        // as exported (on the chosen forms), and from the recursions of a graph-only model
+        let m = generate(urdf, &Options::default()).expect("generates");
+        check_model(&format!("{} exported", fx.name), &prepared(&m), &fx);
+        let g = generate_graph(urdf, &Options::default()).expect("graph");
+        check_model(&format!("{} graph", fx.name), &g, &fx);
+    }
+}
+
+#[test]
+fn derivatives_of_a_developed_model_come_from_its_closed_forms_and_match_pinocchio() {
+    let fx = fixtures()
+        .into_iter()
+        .find(|f| f.1.name == "puma560")
+        .expect("puma");
+    let mut m = generate(fx.0, &Options::default()).expect("generates");
+    m.develop().expect("develops");
+    let r = symdyn::reduce(&m, &symdyn::ReduceOptions::default()).expect("reduces");
+    let p = prepared(&r);
+    let fd = p
+        .outputs
+        .iter()
+        .find(|c| c.output == Output::FD)
+        .expect("FD");
+    let dp = p
+        .outputs
+        .iter()
+        .find(|c| c.output == Output::DP)
+        .expect("dP");
+    // built on each form of what it reads (P for dP, H for FD) where that has a closed form; the cheaper kept
+    for (c, input) in [(fd, Output::H), (dp, Output::P)] {
+        let i = p.outputs.iter().find(|o| o.output == input).expect("input");
+        eprintln!(
+            "{:?} from {:?} {:?}: closed {:?} recursive {:?}",
+            c.output, input, i.chosen, c.closed, c.recursive
+        );
+        let rec = c.recursive.expect("recursion");
+        if i.chosen == Choice::Recursive {
+            continue;
+        }
+        let closed = c.closed.expect("closed form");
+        let kept = if c.chosen == Choice::Closed {
+            closed
+        } else {
+            rec
+        };
+        assert!(kept.mul + kept.add <= closed.mul + closed.add);
+        assert!(kept.mul + kept.add <= rec.mul + rec.add);
+    }
+    check_model("puma560 reduced", &p, &fx.1);
+}
+
+/// P at a state, from the graph.
+fn tau(m: &Model, q: &[f64], dq: &[f64], ddq: &[f64], params: Option<&[f64]>) -> Vec<f64> {
+    m.eval(
+        &State {
+            q: q.to_vec(),
+            dq: dq.to_vec(),
+            ddq: ddq.to_vec(),
+        },
+        params,
+        Form::Graph,
+    )
+    .expect("evaluates")
+    .tau
+}
+
+#[test]
+fn derivatives_are_central_finite_differences_of_p_numeric_and_symbolic() {
+    let mut rng = common::Rng(29);
+    for (name, symbolic) in [
+        ("puma560", false),
+        ("puma560", true),
+        ("stanford", true),
+        ("rx90", false),
+    ] {
+        let urdf = symdyn::robot::bundled::robot(name).expect("bundled");
+        let opts = Options {
+            symbolic,
+            ..Options::default()
+        };
+        let m = prepared(&generate(urdf, &opts).expect("generates"));
+        let n = m.dof();
+        let params: Vec<f64> = m
+            .param_values
+            .iter()
+            .map(|p| p * (1.0 + 0.3 * rng.sym(1.0)))
+            .collect();
+        for k in 0..3 {
+            let s = rng.state(n);
+            let d = m.eval_derivatives(&s, Some(&params)).expect("derivatives");
+            let h = 1e-6;
+            for j in 0..n {
+                let shifted = |v: &[f64], e: f64| -> Vec<f64> {
+                    let mut v = v.to_vec();
+                    v[j] += e;
+                    v
+                };
+                let fq: Vec<f64> = tau(&m, &shifted(&s.q, h), &s.dq, &s.ddq, Some(&params))
+                    .iter()
+                    .zip(tau(&m, &shifted(&s.q, -h), &s.dq, &s.ddq, Some(&params)))
+                    .map(|(a, b)| (a - b) / (2.0 * h))
+                    .collect();
+                let fv: Vec<f64> = tau(&m, &s.q, &shifted(&s.dq, h), &s.ddq, Some(&params))
+                    .iter()
+                    .zip(tau(&m, &s.q, &shifted(&s.dq, -h), &s.ddq, Some(&params)))
+                    .map(|(a, b)| (a - b) / (2.0 * h))
+                    .collect();
+                let scale = 1.0 + common::scale_of(&tau(&m, &s.q, &s.dq, &s.ddq, Some(&params)));
+                for i in 0..n {
+                    for (what, got, want) in [
+                        ("q", d.dtau_dq[i][j], fq[i]),
+                        ("dq", d.dtau_ddq[i][j], fv[i]),
+                    ] {
+                        assert!(
+                            (got - want).abs() <= 1e-6 * scale,
+                            "{name} symbolic={symbolic} state {k}: dP{i}/d{what}{j} = {got}, finite difference {want}"
+                        );
+                    }
+                }
+            }
+            // FD composed with P at the same parameters
+            let t = rng.vec(n, 5.0);
+            let ddq = m
+                .forward_dynamics(&s.q, &s.dq, &t, Some(&params))
+                .expect("fd");
+            common::assert_vec(
+                &format!("{name} symbolic={symbolic} state {k} P(FD(tau))"),
+                &tau(&m, &s.q, &s.dq, &ddq, Some(&params)),
+                &t,
+            );
+        }
+    }
+}
+
+#[derive(Deserialize, Clone)]
+struct LoopFixture {
+    states: Vec<LoopState>,
+}
+
+#[derive(Deserialize, Clone)]
+struct LoopState {
+    q: HashMap<String, f64>,
+    dq: HashMap<String, f64>,
+    ddq: HashMap<String, f64>,
+    tau_active: HashMap<String, f64>,
+}
+
+macro_rules! mechanism {
+    ($name:literal) => {
+        (
+            $name,
+            include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/loops/",
+                $name,
+                ".urdf"
+            )),
+            serde_json::from_str::<LoopFixture>(include_str!(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/data/fixtures/loops/",
+                $name,
+                ".json"
+            )))
+            .expect("fixture parses"),
+        )
+    };
+}
+
+#[test]
+fn closed_chain_forward_dynamics_gives_pinocchios_constrained_accelerations() {
+    for (name, urdf, fx) in [
+        mechanism!("fourbar"),
+        mechanism!("slider_crank"),
+        mechanism!("spatial"),
+        mechanism!("delta"),
+    ] {
+        let m = prepared(&generate(urdf, &Options::default()).expect("generates"));
+        let by_dof = |v: &HashMap<String, f64>| -> Vec<f64> {
+            m.dof_names()
+                .iter()
+                .map(|n| v.get(n).copied().unwrap_or(0.0))
+                .collect()
+        };
+        assert!(!fx.states.is_empty());
+        for (k, st) in fx.states.iter().enumerate() {
+            let ctx = format!("{name} state {k}");
+            let (q, dq, want) = (by_dof(&st.q), by_dof(&st.dq), by_dof(&st.ddq));
+            // the driven torques Pinocchio found for its accelerations; passive entries must not be read
+            let mut tau = by_dof(&st.tau_active);
+            let c = m.closure.as_ref().expect("closed");
+            for &i in &c.passive {
+                tau[i] = 1e3;
+            }
+            let ddq = m.forward_dynamics(&q, &dq, &tau, None).expect("fd");
+            let scale = common::scale_of(&want).max(1.0);
+            for i in 0..m.dof() {
+                assert!(
+                    (ddq[i] - want[i]).abs() <= 1e-8 * scale,
+                    "{ctx}: ddq[{i}] = {}, Pinocchio {}",
+                    ddq[i],
+                    want[i]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_input_to_the_forward_dynamics_is_a_clear_error() {
+    let m = generate_graph(
+        symdyn::robot::bundled::robot("planar2r").expect("bundled"),
+        &Options::default(),
+    )
+    .expect("graph");
+    let e = m
+        .forward_dynamics(&[0.0, 0.0], &[0.0, 0.0], &[1.0], None)
+        .expect_err("short tau");
+    assert!(e.to_string().contains("tau has 1 entries"), "{e}");
+    let e = m
+        .forward_dynamics(&[0.0, 0.0], &[0.0, 0.0], &[1.0, f64::NAN], None)
+        .expect_err("NaN");
+    assert!(
+        e.to_string().contains("tau[1] is not a finite number"),
+        "{e}"
+    );
+    let e = m
+        .forward_dynamics(&[0.0], &[0.0, 0.0], &[1.0, 1.0], None)
+        .expect_err("short q");
+    assert!(e.to_string().contains("q has 1 entries"), "{e}");
+}
