@@ -35,6 +35,7 @@ fn main() {
         options.gravity,
         options.mimic,
         options.snap_angles,
+        options.floating_base,
     )
     .expect("robot");
     let (main, alts) = symdyn::recursion::recursive::framed(

@@ -12,6 +12,12 @@ ddq, DOF order dof_names; continuous joints mapped to Pinocchio's (cos, sin) by 
     dq, tau_fd).
 Checks (the script exits 1 if one fails): rnea(q, dq, ddq_fd) == tau_fd, the derivatives against central finite
 differences of rnea (step 1e-6), and tau equal to the source fixture's.
+
+Floating bases (NAME_floating.json, from tests/data/fixtures/floating/NAME.json: q of 7 + n with the quaternion
+x y z w, v and a of 6 + n in the base frame): the model built with pin.JointModelFreeFlyer(); dtau_dq is with
+respect to the tangent of q (pin.integrate(q, dx): the base's translation and rotation in its own frame, then
+the joints), tau_fd's base wrench is zero (the base is not driven), ddq_fd = aba (the base's acceleration in the
+free-flyer's velocity convention first).
 """
 import json
 import math
@@ -57,6 +63,52 @@ DOC = {
 
 def rnea_at(model, data, q, dq, ddq):
     return pin.rnea(model, data, mf.to_pin_q(model, q), np.array(dq), np.array(ddq)).copy()
+
+
+FLOATING = [("solo12", "tests/data/reference/urdf/solo12.urdf"), ("g1", "tests/data/reference/urdf/g1.urdf")]
+
+
+def make_floating(name, urdf_rel):
+    source_rel = "tests/data/fixtures/floating/%s.json" % name
+    src = json.load(open(os.path.join(ROOT, source_rel)))
+    model = pin.buildModelFromUrdf(os.path.join(ROOT, urdf_rel), pin.JointModelFreeFlyer())
+    data = model.createData()
+    nv = model.nv
+    states, worst = [], {"rnea_of_aba": 0.0, "fd_dq": 0.0, "fd_dv": 0.0, "tau_vs_source": 0.0}
+    for k, s in enumerate(src["states"][:NSTATES]):
+        q, v, a = (np.array(s[x], dtype=float) for x in ("q", "v", "a"))
+        tau = pin.rnea(model, data, q, v, a).copy()
+        worst["tau_vs_source"] = max(worst["tau_vs_source"], float(np.max(np.abs(tau - np.array(s["tau"])))))
+        dtau_dq, dtau_dv, _ = pin.computeRNEADerivatives(model, data, q, v, a)
+        dtau_dq, dtau_dv = np.array(dtau_dq), np.array(dtau_dv)
+        scale = 1.0 + np.max(np.abs(tau))
+        for j in range(nv):
+            e = np.zeros(nv)
+            e[j] = FD_STEP
+            fq = (pin.rnea(model, data, pin.integrate(model, q, e), v, a)
+                  - pin.rnea(model, data, pin.integrate(model, q, -e), v, a)) / (2 * FD_STEP)
+            fv = (pin.rnea(model, data, q, v + e, a) - pin.rnea(model, data, q, v - e, a)) / (2 * FD_STEP)
+            worst["fd_dq"] = max(worst["fd_dq"], float(np.max(np.abs(fq - dtau_dq[:, j]))) / scale)
+            worst["fd_dv"] = max(worst["fd_dv"], float(np.max(np.abs(fv - dtau_dv[:, j]))) / scale)
+        tau_fd = np.random.default_rng(SEED + k).normal(0.0, 5.0, nv)
+        tau_fd[:6] = 0.0
+        ddq_fd = pin.aba(model, data, q, v, tau_fd).copy()
+        worst["rnea_of_aba"] = max(worst["rnea_of_aba"],
+                                   float(np.max(np.abs(pin.rnea(model, data, q, v, ddq_fd) - tau_fd))))
+        states.append({
+            "q": q.tolist(), "dq": v.tolist(), "ddq": a.tolist(), "tau": tau.tolist(),
+            "dtau_dq": dtau_dq.tolist(), "dtau_dv": dtau_dv.tolist(),
+            "tau_fd": tau_fd.tolist(), "ddq_fd": ddq_fd.tolist(),
+        })
+    if not (worst["rnea_of_aba"] < TOL_TAU * (1 + nv) and worst["fd_dq"] < TOL_FD and worst["fd_dv"] < TOL_FD
+            and worst["tau_vs_source"] < 1e-8):
+        raise SystemExit("%s floating: a check failed: %r" % (name, worst))
+    return {
+        "name": name + "_floating", "urdf": urdf_rel, "source": source_rel,
+        "generator": "scripts/make_motion_fixtures.py", "pinocchio_version": pin.__version__,
+        "numpy_version": np.__version__, "seed": SEED, "nv": nv, "dof_names": src["dof_names"], "doc": DOC,
+        "checks": worst, "states": states,
+    }
 
 
 def make(name, urdf_rel, source_rel):
@@ -111,10 +163,12 @@ def main():
     out_dir = os.path.join(ROOT, "tests/data/fixtures/motion")
     os.makedirs(out_dir, exist_ok=True)
     only = sys.argv[1:]
-    for name, urdf, source in ROBOTS:
+    jobs = [(n, lambda n=n, u=u, s=s: make(n, u, s)) for n, u, s in ROBOTS]
+    jobs += [(n + "_floating", lambda n=n, u=u: make_floating(n, u)) for n, u in FLOATING]
+    for name, job in jobs:
         if only and name not in only:
             continue
-        fx = make(name, urdf, source)
+        fx = job()
         with open(os.path.join(out_dir, name + ".json"), "w") as f:
             json.dump(fx, f, indent=1)
             f.write("\n")

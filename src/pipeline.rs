@@ -311,9 +311,12 @@ pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
 pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
     let n = model.dof();
     match out {
-        Output::DP => {
-            crate::recursion::motion::derivatives_code(&model.outputs, &mut model.symbols, n)
-        }
+        Output::DP => crate::recursion::motion::derivatives_code(
+            &model.outputs,
+            &mut model.symbols,
+            n,
+            model.robot.floating.is_some(),
+        ),
         Output::FD => crate::recursion::motion::forward_dynamics_code(
             &model.outputs,
             model.closure.as_ref(),

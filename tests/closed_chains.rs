@@ -409,7 +409,7 @@ fn sigma_is_pinocchios_multiplier_and_b_is_minus_d_phi_dq() {
         let n = m.dof();
         let zero = vec![0.0; n];
         let phi = |q: &[f64]| {
-            let vals = m.symbols.values(q, &zero, &zero, &m.param_values);
+            let vals = m.symbols.values(q, &zero, &zero, &m.param_values, &[]);
             c.graph.eval(&c.residual, &vals)
         };
         for (k, st) in fx.states.iter().enumerate() {

@@ -200,8 +200,8 @@ fn a_robot_at_rest_carries_its_weight_on_its_base() {
                 2.0 * (y * z + w * x),
                 1.0 - 2.0 * (x * x + y * y),
             ];
-            for i in 0..3 {
-                let want = mass * 9.81 * up_in_base[i];
+            for (i, up) in up_in_base.iter().enumerate() {
+                let want = mass * 9.81 * up;
                 assert!(
                     (d.tau[i] - want).abs() < 1e-9 * mass * 9.81,
                     "{}: base force {i}: {} against {want}",

@@ -18,6 +18,7 @@ fn framings(urdf: &str, options: &Options) -> Vec<symdyn::robot::Robot> {
         options.gravity,
         options.mimic,
         options.snap_angles,
+        options.floating_base,
     )
     .expect("parses");
     let (main, alternatives) = symdyn::recursion::recursive::framed(
@@ -47,7 +48,7 @@ fn check(urdf: &str, fx: &common::Fixture, options: &Options) {
                     let mut s = Symbols::default();
                     let ne = build_variant(r, symbolic, gravity, form, zero, None, &mut s);
                     for (k, st) in fx.states.iter().enumerate() {
-                        let values = s.values(&st.q, &st.dq, &st.ddq, &ne.param_values);
+                        let values = s.values(&st.q, &st.dq, &st.ddq, &ne.param_values, &[]);
                         let got = ne.graph.eval(&ne.tau, &values);
                         let want: Vec<f64> = match c {
                             0 => st.tau.clone(),
@@ -112,7 +113,7 @@ fn check_crba(urdf: &str, fx: &common::Fixture, options: &Options) {
                 let (g, h) =
                     symdyn::recursion::crba::build_with(r, symbolic, in_plane, None, &mut s);
                 for (k, st) in fx.states.iter().enumerate() {
-                    let values = s.values(&st.q, &st.dq, &st.ddq, &ne.param_values);
+                    let values = s.values(&st.q, &st.dq, &st.ddq, &ne.param_values, &[]);
                     let got = g.eval(&h, &values);
                     let want: Vec<f64> = st.m.iter().flatten().copied().collect();
                     assert_eq!(got.len(), n * n, "{ctx}");
@@ -202,7 +203,7 @@ fn crba_in_the_plane_of_every_axis_sign_is_r_j_rt() {
         for k in 0..5 {
             let q: Vec<f64> = (0..axes.len()).map(|_| next()).collect();
             let zero = vec![0.0; axes.len()];
-            let values = s.values(&q, &zero, &zero, &ne.param_values);
+            let values = s.values(&q, &zero, &zero, &ne.param_values, &[]);
             let want = gp.eval(&hp, &values);
             let got = gq.eval(&hq, &values);
             common::assert_vec(&format!("symbolic {symbolic} state {k}"), &got, &want);

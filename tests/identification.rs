@@ -797,7 +797,7 @@ fn regressor_entries_developed_and_reduced_equal_pinocchio() {
             "{name}: {st:?}"
         );
         for (k, s) in fx.states.iter().enumerate() {
-            let vals = rx.symbols.values(&s.q, &s.dq, &s.ddq, &m.param_values);
+            let vals = rx.symbols.values(&s.q, &s.dq, &s.ddq, &m.param_values, &[]);
             let scale = s.y.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
             let mut got = vec![0.0; m.dof() * np];
             for e in &rx.entries {
@@ -1294,7 +1294,9 @@ fn base_parameter_recursions_keep_every_digit() {
             "{name}: numeric P is not the base parameters' recursion"
         );
         for st in &fx.states {
-            let vals = m.symbols.values(&st.q, &st.dq, &st.ddq, &m.param_values);
+            let vals = m
+                .symbols
+                .values(&st.q, &st.dq, &st.ddq, &m.param_values, &[]);
             let got = p.graph.eval(&p.nodes, &vals);
             let scale = st.tau.iter().fold(0.0f64, |a, x| a.max(x.abs()));
             for (i, (a, b)) in got.iter().zip(&st.tau).enumerate() {
@@ -1336,7 +1338,9 @@ fn base_parameter_recursions_hold_for_every_grouping_and_parameter_frame() {
                     ddq: st.ddq.clone(),
                 };
                 let truth = m.eval(&s, None, Form::Graph).unwrap();
-                let vals = m.symbols.values(&st.q, &st.dq, &st.ddq, &m.param_values);
+                let vals = m
+                    .symbols
+                    .values(&st.q, &st.dq, &st.ddq, &m.param_values, &[]);
                 let flat_m: Vec<f64> = truth.m.iter().flatten().copied().collect();
                 for (out, want) in [
                     (Output::P, &truth.tau),

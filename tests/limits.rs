@@ -98,7 +98,7 @@ fn a_deadline_is_looked_at_during_the_development() {
     );
     // what was developed is Pinocchio's, and the graph stands in for the rest
     for (k, st) in fx.states.iter().enumerate() {
-        let v = r.symbols.values(&st.q, &st.dq, &st.ddq, &[]);
+        let v = r.symbols.values(&st.q, &st.dq, &st.ddq, &[], &[]);
         for e in &r.expressions {
             let (want, of) = match e.kind {
                 symdyn::ExprKind::HG => (st.g[e.index[0]], &st.g),
@@ -172,7 +172,7 @@ fn agree(ctx: &str, a: &Poly, b: &Poly, s: &Symbols, dof: usize) {
     let mut rng = Rng(0x5eed_1234_abcd_ef01);
     for _ in 0..5 {
         let st: State = rng.state(dof);
-        let v = s.values(&st.q, &st.dq, &st.ddq, &[]);
+        let v = s.values(&st.q, &st.dq, &st.ddq, &[], &[]);
         let (x, y) = (a.eval(&v), b.eval(&v));
         assert!(
             (x - y).abs() <= 1e-9 * x.abs().max(1.0),
@@ -257,7 +257,7 @@ fn phase_four_memo_and_horner_depth_are_bounded() {
     let mut rng = Rng(42);
     for _ in 0..5 {
         let st = rng.state(6);
-        let v = s.values(&st.q, &st.dq, &st.ddq, &[]);
+        let v = s.values(&st.q, &st.dq, &st.ddq, &[], &[]);
         let want = p.eval(&v);
         for (what, g, n) in [
             ("default", &g0, n0),

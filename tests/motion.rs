@@ -88,19 +88,29 @@ fn check_model(ctx: &str, m: &Model, fx: &MotionFixture) {
             .forward_dynamics(&s.q, &s.dq, &s.tau_fd, None)
             .expect("forward dynamics");
         common::assert_vec(&format!("{ctx} ddq = aba"), &ddq, &s.ddq_fd);
-        // FD composed with P: tau back
-        let back = m
-            .eval(
+        // FD composed with P: tau back, to the rounding of P's terms (H q'' and h, each larger than tau)
+        let at = |ddq: &[f64]| {
+            m.eval(
                 &State {
                     q: s.q.clone(),
                     dq: s.dq.clone(),
-                    ddq: ddq.clone(),
+                    ddq: ddq.to_vec(),
                 },
                 None,
                 Form::Graph,
             )
-            .expect("evaluates");
-        common::assert_vec(&format!("{ctx} P(FD(tau)) = tau"), &back.tau, &s.tau_fd);
+            .expect("evaluates")
+            .tau
+        };
+        let back = at(&ddq);
+        let h = at(&vec![0.0; ddq.len()]);
+        let scale = 1.0 + common::scale_of(&s.tau_fd) + common::scale_of(&h);
+        for (i, (a, b)) in back.iter().zip(&s.tau_fd).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-9 * scale,
+                "{ctx} P(FD(tau))[{i}] = {a}, tau {b}"
+            );
+        }
     }
 }
 
@@ -111,6 +121,24 @@ fn derivatives_and_forward_dynamics_match_pinocchio() {
         let m = generate(urdf, &Options::default()).expect("generates");
         check_model(&format!("{} exported", fx.name), &prepared(&m), &fx);
         let g = generate_graph(urdf, &Options::default()).expect("graph");
+        check_model(&format!("{} graph", fx.name), &g, &fx);
+    }
+}
+
+#[test]
+fn floating_base_derivatives_and_forward_dynamics_match_pinocchio_free_flyer() {
+    let opts = Options {
+        floating_base: true,
+        mimic: false,
+        ..Options::default()
+    };
+    for (urdf, fx) in [
+        motion!("tests/data/reference/urdf/solo12.urdf", "solo12_floating"),
+        motion!("tests/data/reference/urdf/g1.urdf", "g1_floating"),
+    ] {
+        let m = generate(urdf, &opts).expect("generates");
+        check_model(&format!("{} exported", fx.name), &prepared(&m), &fx);
+        let g = generate_graph(urdf, &opts).expect("graph");
         check_model(&format!("{} graph", fx.name), &g, &fx);
     }
 }

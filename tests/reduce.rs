@@ -546,7 +546,7 @@ fn identities_chain_to_a_fixed_point_and_keep_values() {
     let mut rng = Rng(99);
     for _ in 0..50 {
         let q: Vec<f64> = (0..4).map(|_| rng.sym(3.0)).collect();
-        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[]);
+        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[], &[]);
         let want = 2.0 * q[0].sin().powi(2)
             + 5.0 * q[0].cos().powi(2)
             + 0.3 * q[0].sin() * q[1].cos()
@@ -628,7 +628,7 @@ fn addends_no_pair_can_take_collapse_through_their_product_to_sum_form() {
     let mut rng = Rng(7);
     for _ in 0..50 {
         let q: Vec<f64> = (0..4).map(|_| rng.sym(3.0)).collect();
-        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[]);
+        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[], &[]);
         let want = 1e-4 * (q[1] + q[2]).sin().powi(2) * q[3].sin().powi(2);
         assert!(
             (p.eval(&v) - want).abs() <= 1e-18,
@@ -717,7 +717,7 @@ fn double_angles_collapse_through_halves_with_offsets_and_mimic_multipliers() {
     let mut rng = Rng(11);
     for _ in 0..50 {
         let q: Vec<f64> = (0..4).map(|_| rng.sym(3.0)).collect();
-        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[]);
+        let v = h.s.values(&q, &[0.0; 4], &[0.0; 4], &[], &[]);
         let u = m * q[0] + o;
         let want = 3.0 * k * (2.0 * u).sin() * q[2].cos();
         assert!(

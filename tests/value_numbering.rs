@@ -60,7 +60,7 @@ fn sine_squared_plus_cosine_squared_is_one() {
         "a (s^2 + c^2) = a"
     );
     assert_eq!(cost(&h, &o, &s), (2, 0), "s^2 and c^2 are all that is left");
-    let v = h.eval(&o, &s.values(&[0.3], &[1.7, 0.0], &[0.0, 0.0], &[]));
+    let v = h.eval(&o, &s.values(&[0.3], &[1.7, 0.0], &[0.0, 0.0], &[], &[]));
     assert!((v[0] - 1.7).abs() < 1e-15 && (v[1] - 0.3f64.cos().powi(2)).abs() < 1e-15);
     assert!((v[2] + 0.3f64.sin().powi(2)).abs() < 1e-15);
 }

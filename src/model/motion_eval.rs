@@ -56,7 +56,12 @@ impl Model {
         };
         let n = self.dof();
         let code = match out {
-            Output::DP => crate::recursion::motion::derivatives_code(codes, &mut symbols, n),
+            Output::DP => crate::recursion::motion::derivatives_code(
+                codes,
+                &mut symbols,
+                n,
+                self.robot.floating.is_some(),
+            ),
             Output::FD => crate::recursion::motion::forward_dynamics_code(
                 codes,
                 self.closure.as_ref(),

@@ -27,9 +27,50 @@ fn forms(code: &OutputCode) -> Vec<(bool, Graph, Vec<NodeId>)> {
 }
 
 /// The seeds of d/dq_j: 1 for q_j itself, and for the sine and cosine of every angle with a_j q_j in it,
-/// a_j cos and -a_j sin (interned in `symbols` when the graph did not have them yet).
-fn position_seeds(g: &mut Graph, symbols: &mut Symbols, j: usize) -> Vec<(VarId, NodeId)> {
+/// a_j cos and -a_j sin (interned in `symbols` when the graph did not have them yet). A floating base's
+/// rotation j = 3 + k (about its own axis k, the free-flyer's tangent: R -> R exp([e_k]x)) moves its
+/// orientation's entries by R [e_k]x; its translation moves nothing P reads.
+fn position_seeds(
+    g: &mut Graph,
+    symbols: &mut Symbols,
+    j: usize,
+    floating: bool,
+) -> Vec<(VarId, NodeId)> {
     let mut seeds = Vec::new();
+    if floating && j < crate::robot::BASE_DOFS {
+        if j < 3 {
+            return seeds;
+        }
+        let k = j - 3;
+        // ([e_k]x)_lc = epsilon_lkc
+        let eps = |a: usize, b: usize, c: usize| -> f64 {
+            if a == b || b == c || a == c {
+                0.0
+            } else if (a, b, c) == (0, 1, 2) || (a, b, c) == (1, 2, 0) || (a, b, c) == (2, 0, 1) {
+                1.0
+            } else {
+                -1.0
+            }
+        };
+        for r in 0..3 {
+            for c in 0..3 {
+                let Some(v) = symbols.intern_lookup(Var::BaseRot((3 * r + c) as u8)) else {
+                    continue;
+                };
+                let mut d = g.constant(0.0);
+                for l in 0..3 {
+                    let e = eps(l, k, c);
+                    if e != 0.0 {
+                        let rl = symbols.intern(Var::BaseRot((3 * r + l) as u8));
+                        let x = g.var(rl, symbols);
+                        d = g.add_signed(d, x, e);
+                    }
+                }
+                seeds.push((v, d));
+            }
+        }
+        return seeds;
+    }
     if let Some(v) = symbols.intern_lookup(Var::Q(j as u16)) {
         seeds.push((v, g.constant(1.0)));
     }
@@ -56,13 +97,14 @@ fn derivatives_of(
     p: &[NodeId],
     symbols: &mut Symbols,
     n: usize,
+    floating: bool,
 ) -> (Graph, Vec<NodeId>) {
     let (mut g, p) = g.specialise(p, symbols, |_| None);
     let zero = g.constant(0.0);
     let mut by_q = vec![zero; n * n];
     let mut by_dq = vec![zero; n * n];
     for j in 0..n {
-        let seeds = position_seeds(&mut g, symbols, j);
+        let seeds = position_seeds(&mut g, symbols, j, floating);
         let d = g.derivative_seeded(&p, &seeds, deps::Q);
         for i in 0..n {
             by_q[i * n + j] = d[i];
@@ -124,16 +166,18 @@ fn choose(
     }
 }
 
-/// The derivatives of P (`Output::DP`) from the model's P in its forms; None without P.
+/// The derivatives of P (`Output::DP`) from the model's P in its forms (a floating base's by its tangent:
+/// translation and rotation in its own frame); None without P.
 pub fn derivatives_code(
     codes: &[OutputCode],
     symbols: &mut Symbols,
     n: usize,
+    floating: bool,
 ) -> Option<OutputCode> {
     let p = codes.iter().find(|c| c.output == Output::P)?;
     let candidates = forms(p)
         .into_iter()
-        .map(|(recursive, g, nodes)| (recursive, derivatives_of(&g, &nodes, symbols, n)))
+        .map(|(recursive, g, nodes)| (recursive, derivatives_of(&g, &nodes, symbols, n, floating)))
         .collect();
     let mut code = choose(Output::DP, candidates, symbols);
     code.in_base_parameters = p.in_base_parameters;
