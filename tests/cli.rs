@@ -926,3 +926,109 @@ fn stats_counts_are_at_most_the_documented_figures() {
     }
     assert!(checked >= 12, "only {checked} documented figures found");
 }
+
+#[derive(serde::Deserialize)]
+struct MotionState {
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+    tau: Vec<f64>,
+    dtau_dq: Vec<Vec<f64>>,
+    dtau_dv: Vec<Vec<f64>>,
+    tau_fd: Vec<f64>,
+    ddq_fd: Vec<f64>,
+}
+
+#[derive(serde::Deserialize)]
+struct MotionFixture {
+    states: Vec<MotionState>,
+}
+
+#[test]
+fn eval_derivatives_and_forward_dynamics_match_pinocchio_on_ur5() {
+    let fx: MotionFixture = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/fixtures/motion/ur5.json"
+    )))
+    .expect("fixture parses");
+    let urdf = root(UR5);
+    assert!(!fx.states.is_empty());
+    for (k, s) in fx.states.iter().enumerate() {
+        let path = state_file(
+            &format!("ur5-motion-{k}"),
+            &json!({"q": s.q, "dq": s.dq, "ddq": s.ddq}),
+        );
+        for from in ["graph", "analytic"] {
+            let out: Value = serde_json::from_str(&ok(&[
+                "eval",
+                &urdf,
+                "--state",
+                path.to_str().expect("path"),
+                "--from",
+                from,
+                "--derivatives",
+            ]))
+            .expect("JSON");
+            let ctx = format!("ur5 state {k} --from {from}");
+            common::assert_vec(&format!("{ctx} tau"), &floats(&out["tau"]), &s.tau);
+            common::assert_mat(
+                &format!("{ctx} dtau_dq"),
+                &matrix(&out["dtau_dq"]),
+                &s.dtau_dq,
+            );
+            common::assert_mat(
+                &format!("{ctx} dtau_ddq"),
+                &matrix(&out["dtau_ddq"]),
+                &s.dtau_dv,
+            );
+            assert!(
+                out.get("ddq").is_none(),
+                "{ctx}: ddq only for a state with tau"
+            );
+        }
+        // tau instead of ddq: the forward dynamics' ddq, and tau back
+        let path = state_file(
+            &format!("ur5-fd-{k}"),
+            &json!({"q": s.q, "dq": s.dq, "tau": s.tau_fd}),
+        );
+        let out: Value = serde_json::from_str(&ok(&[
+            "eval",
+            &urdf,
+            "--state",
+            path.to_str().expect("path"),
+        ]))
+        .expect("JSON");
+        common::assert_vec(
+            &format!("ur5 state {k} ddq"),
+            &floats(&out["ddq"]),
+            &s.ddq_fd,
+        );
+        common::assert_vec(
+            &format!("ur5 state {k} tau back"),
+            &floats(&out["tau"]),
+            &s.tau_fd,
+        );
+    }
+    // both ddq and tau: which is meant is not guessed
+    let both = state_file(
+        "ur5-both",
+        &json!({"q": vec![0.0; 6], "ddq": vec![0.0; 6], "tau": vec![0.0; 6]}),
+    );
+    let err = fails(&["eval", &urdf, "--state", both.to_str().expect("path")]);
+    assert!(
+        err.contains("either \"ddq\"") && err.contains("\"tau\""),
+        "{err}"
+    );
+    let short = state_file("ur5-short-tau", &json!({"q": vec![0.0; 6], "tau": [1.0]}));
+    let err = fails(&["eval", &urdf, "--state", short.to_str().expect("path")]);
+    assert!(
+        err.contains("\"tau\"") && err.contains("1 entries"),
+        "{err}"
+    );
+    // the outputs by name, and an unknown one listed with them
+    let c = ok(&["export", &urdf, "--lang", "c", "--outputs", "dP,FD"]);
+    assert!(c.contains("_inverse_dynamics_derivatives(const double q[6], const double dq[6], const double ddq[6], double dtau_dq[36], double dtau_ddq[36])"));
+    assert!(c.contains("_forward_dynamics(const double q[6], const double dq[6], const double tau[6], double ddq[6])"));
+    let err = fails(&["export", &urdf, "--outputs", "dp"]);
+    assert!(err.contains("dP, FD"), "{err}");
+}
