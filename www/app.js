@@ -17,7 +17,7 @@
 //   tex.js          KaTeX typesetting;  background.js  the idle-time queue;  status.js  status and progress
 //   timings.js      window.symdynTimings;  limits.js  the page's size limits;  dom.js  DOM helpers
 //   classroom.js    the sliders (sliders.js), live numbers (live.js), closed chains (closedchain.js) and the 3D
-//                   view (view3d.js, loaded on demand)
+//                   view (view3d.js, loaded on demand);  letgo.js  the robot let go (simworker.js), its energy plot
 //
 // Start-up (see the boot script in index.html): the wasm module is compiled once by the page and handed to
 // every worker (so each worker only instantiates it, and code tiered up in one is used by all); the first
@@ -43,6 +43,7 @@
 //                   numbers on the page (classroom.js)
 
 import { initClassroom } from './classroom.js';
+import './letgo.js';
 import { applyFilter } from './filter.js';
 import { cancelClicked, loadRobot, loadFile } from './loading.js';
 import { onHashChange } from './place.js';

@@ -54,6 +54,7 @@ fn output_names() -> Vec<&'static str> {
         .chain(Output::IDENTIFICATION.iter())
         .chain(Output::PARAMETERS.iter())
         .chain(Output::FLOATING.iter())
+        .chain(Output::MOTION.iter())
         .map(|o| o.name())
         .collect()
 }

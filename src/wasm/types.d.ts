@@ -36,7 +36,7 @@ export interface ReduceOptions {
   develop?: DevelopSelection;
 }
 /** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma); identification Y (regressor, P = Y theta), Yb (base regressor), exported when asked for; a symbolic model in internal parameters also theta (its parameters from the URDF frames', exported with it); a numeric floating base also Ag (the centroidal momentum matrix, exported with it). */
-export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta" | "Ag";
+export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta" | "Ag" | "dP" | "FD";
 /** Options of `exportModel`; an unknown key is a `TypeError`. */
 export interface ExportOptions {
   /** The functions to emit (default all; at least one). */

@@ -21,6 +21,8 @@ const CASES = {
   closed_chain: [() => sym.generate(read('tests/data/loops/fourbar.urdf')), undefined],
   spatial_chain: [() => sym.generate(read('tests/data/loops/delta.urdf')), undefined],
   regressors: [() => sym.generate(read('robots/puma560.urdf')), { outputs: ['Y', 'Yb'] }],
+  motion: [() => sym.generate(read('robots/puma560.urdf')), { outputs: ['dP', 'FD'] }],
+  closed_motion: [() => sym.generate(read('tests/data/loops/fourbar.urdf')), { outputs: ['dP', 'FD'] }],
   symbolic: [() => sym.reduce(sym.generate(read('robots/planar2r.urdf'), { symbolic: true })), undefined],
   symbolic_internal: [() => sym.generate(read('robots/stanford.urdf'), { symbolic: true, frames: 'internal', internalParameters: true }), undefined],
 };
@@ -73,12 +75,13 @@ test('the exported TypeScript checks under tsc --strict --noUncheckedIndexedAcce
       for (const [, fn, params] of text.matchAll(/^export function (\w+)\(([^)]*)\)/gm)) {
         const args = params.split(',').map((p) => p.trim()).map((p) => {
           if (p === 'params') return randomVec(r, js.NPARAMS, 0.1, 2);
-          assert.ok(['q', 'dq', 'ddq'].includes(p), `${name}.${fn}: unexpected parameter ${p}`);
+          assert.ok(['q', 'dq', 'ddq', 'tau'].includes(p), `${name}.${fn}: unexpected parameter ${p}`);
           return randomVec(r, dof, -2, 2);
         });
         const a = js[fn](...args);
         const b = ts[fn](...args);
-        const flat = (v) => (Array.isArray(v) ? v.flat(2) : [...(v.P ?? []), ...(v.sigma ?? [])]);
+        const flat = (v) => (Array.isArray(v) ? v.flat(2)
+          : [...(v.P ?? []), ...(v.sigma ?? []), ...(v.dtau_dq ?? []).flat(), ...(v.dtau_ddq ?? []).flat()]);
         assert.ok(flat(a).length > 0, `${name}.${fn} returns numbers`);
         assert.equal(compareVec(flat(b), flat(a), 1e-12), null, `${name}.${fn}: TypeScript and JavaScript differ`);
         called++;

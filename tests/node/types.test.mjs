@@ -14,8 +14,8 @@ import { ROOT, PKG, skipUnless } from './helpers.mjs';
 const TSC = path.join(ROOT, 'node_modules', 'typescript', 'bin', 'tsc');
 
 const CHECK_TS = `import { readFileSync } from 'node:fs';
-import { generate, reduce, bundledRobots, Model } from 'symdyn';
-import type { RobotTree, EvalResult, ClosedEval, ClosureInfo, ExprInfo, Counts, Stats, BaseParameters, Trace, GraphEquation, BundledRobot } from 'symdyn';
+import { generate, reduce, bundledRobots, exportModel, Model } from 'symdyn';
+import type { RobotTree, EvalResult, ClosedEval, ClosureInfo, ExprInfo, Counts, Stats, BaseParameters, Trace, GraphEquation, BundledRobot, OutputName, ExportOptions } from 'symdyn';
 
 const problems: string[] = [];
 const check = (what: string, ok: boolean): void => {
@@ -87,6 +87,16 @@ let fixedJoints = 0;
   check('floating eval: Ag is 6 x n', ag instanceof Float64Array && ag.length === 6 * n);
   const note: string | undefined = m.floatingBaseNote;
   check('floating: no note', note === undefined || note === null);
+}
+
+// the motion outputs by their declared names: the derivatives of P and the forward dynamics
+{
+  using m = generate(read('robots/planar2r.urdf'));
+  const outputs: OutputName[] = ['dP', 'FD'];
+  const options: ExportOptions = { outputs };
+  const js: string = exportModel(m, 'js', options);
+  check('exportModel outputs dP, FD', js.includes('export function inverse_dynamics_derivatives(q, dq, ddq)') &&
+    js.includes('export function forward_dynamics(q, dq, tau)'));
 }
 
 // a tree: every result of a reduced model, freed by \`using\`
