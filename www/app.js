@@ -18,6 +18,7 @@
 //   timings.js      window.symdynTimings;  limits.js  the page's size limits;  dom.js  DOM helpers
 //   classroom.js    the sliders (sliders.js), live numbers (live.js), closed chains (closedchain.js) and the 3D
 //                   view (view3d.js, loaded on demand; view3d_mechanism.js: loops, ground, reach, labels)
+//   letgo.js        the robot let go (simworker.js), its energy plot
 //   trajectory.js   a motion's τ(t) and its parts (uPlot);  share.js  the lesson's link;  fitwide.js  wide
 //                   matrices;  eqtools.js  one equation as LaTeX, SVG, PNG, and the picture for print.css
 // A new robot dispatches 'symdyn:robot' on document (loading.js): what is derived from a robot resets there.
@@ -49,6 +50,7 @@ import { initClassroom } from './classroom.js';
 import { initEquationTools } from './eqtools.js';
 import { initShare, sharedRobot } from './share.js';
 import { initTrajectory } from './trajectory.js';
+import './letgo.js';
 import { applyFilter } from './filter.js';
 import { cancelClicked, loadRobot, loadFile } from './loading.js';
 import { onHashChange } from './place.js';

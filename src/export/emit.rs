@@ -20,6 +20,8 @@ pub enum Operand {
     Ddq(usize),
     /// sgn(q'_i), written from `dq` by the language's sign (0 at 0).
     SgnDq(usize),
+    /// The forward dynamics' joint forces.
+    Tau(usize),
     Param(usize),
     /// A sine or cosine evaluated at the top (index into `Func::trig`).
     Trig(usize),
@@ -34,6 +36,8 @@ pub enum Op {
     Add,
     Sub,
     Mul,
+    /// Written as ` / ` and counted as a multiplication (the counting rule).
+    Div,
 }
 
 #[derive(Clone, Debug)]
@@ -80,6 +84,7 @@ pub enum Input {
     Q,
     Dq,
     Ddq,
+    Tau,
     Params,
 }
 
@@ -89,6 +94,7 @@ impl Input {
             Input::Q => "q",
             Input::Dq => "dq",
             Input::Ddq => "ddq",
+            Input::Tau => "tau",
             Input::Params => "params",
         }
     }
@@ -120,6 +126,18 @@ pub struct Func {
 }
 
 impl Func {
+    /// Each result's name and its entries (indices into `entries`), in order: one block of `rows x cols`
+    /// per result name of the output.
+    pub fn results(&self) -> Vec<(&'static str, std::ops::Range<usize>)> {
+        let size = self.rows * self.cols;
+        self.output
+            .result_names()
+            .iter()
+            .enumerate()
+            .map(|(k, &name)| (name, k * size..(k + 1) * size))
+            .collect()
+    }
+
     /// Whether the body reads `input` (an angle, a statement or an entry refers to it). A function takes the
     /// inputs of its output's kind; some of its bodies never read one (a regressor its `params`, a gravity
     /// vector with no joint turning against gravity its `q`). The closed-chain inverse dynamics reads all.
@@ -133,6 +151,7 @@ impl Func {
                 (Input::Q, Operand::Q(_))
                     | (Input::Dq, Operand::Dq(_) | Operand::SgnDq(_))
                     | (Input::Ddq, Operand::Ddq(_))
+                    | (Input::Tau, Operand::Tau(_))
                     | (Input::Params, Operand::Param(_))
             )
         };
@@ -150,7 +169,7 @@ impl Func {
 /// (rows, columns) of an output's result for a model with n DOF and m constraint rows.
 pub fn shape(o: Output, n: usize, m: usize) -> (usize, usize) {
     match o {
-        Output::H | Output::C => (n, n),
+        Output::H | Output::C | Output::DP => (n, n),
         Output::B => (n, m),
         Output::J => (m, n),
         Output::Phi => (m, 1),
@@ -295,6 +314,7 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
                 Var::Ddq(d) => Operand::Ddq(d as usize),
                 Var::SgnDq(d) => Operand::SgnDq(d as usize),
                 Var::Param(p) => Operand::Param(p as usize),
+                Var::Tau(d) => Operand::Tau(d as usize),
                 Var::Sin(_) | Var::Cos(_) => next_trig.next().expect("planned"),
                 Var::BaseRot(k) => rotation.entry(k as usize, &mut stmts),
             },
@@ -315,6 +335,10 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
                     (x, y)
                 };
                 stmts.push(Stmt::Bin(Op::Mul, x, y));
+                Operand::Tmp(stmts.len() - 1)
+            }
+            Node::Div(a, b) => {
+                stmts.push(Stmt::Bin(Op::Div, m(a, &map), m(b, &map)));
                 Operand::Tmp(stmts.len() - 1)
             }
             Node::Neg(a) => {
@@ -345,6 +369,9 @@ pub fn build(model: &Model, code: &OutputCode) -> Func {
     }
     if out.uses_ddq() {
         inputs.push(Input::Ddq);
+    }
+    if out.uses_tau() {
+        inputs.push(Input::Tau);
     }
     if !model.symbols.param_names.is_empty() {
         inputs.push(Input::Params);
@@ -405,7 +432,7 @@ struct BaseRotation {
 impl BaseRotation {
     fn stmt(&mut self, stmts: &mut Vec<Stmt>, op: Op, a: Operand, b: Operand) -> Operand {
         match op {
-            Op::Mul => self.counts.mul += 1,
+            Op::Mul | Op::Div => self.counts.mul += 1,
             Op::Add | Op::Sub => self.counts.add += 1,
         }
         stmts.push(Stmt::Bin(op, a, b));

@@ -28,6 +28,8 @@ pub enum Var {
     /// sgn(q'_i) (-1, 0 or 1), the factor of Coulomb friction: a basic quantity of its own, computed from q'
     /// first, so that every expression stays a polynomial.
     SgnDq(u16),
+    /// tau_i, the joint force the forward dynamics takes.
+    Tau(u16),
 }
 
 /// The table of variables and angles of one model. Ids are stable: later phases only append.
@@ -152,6 +154,19 @@ impl Symbols {
         params: &[f64],
         base_rot: &[f64],
     ) -> Vec<f64> {
+        self.values_with_tau(q, dq, ddq, &[], params, base_rot)
+    }
+
+    /// `values` with the joint forces of the forward dynamics (a tau not given is NaN).
+    pub fn values_with_tau(
+        &self,
+        q: &[f64],
+        dq: &[f64],
+        ddq: &[f64],
+        tau: &[f64],
+        params: &[f64],
+        base_rot: &[f64],
+    ) -> Vec<f64> {
         self.vars
             .iter()
             .map(|v| match *v {
@@ -163,6 +178,7 @@ impl Symbols {
                 Var::Param(p) => params.get(p as usize).copied().unwrap_or(f64::NAN),
                 Var::BaseRot(k) => base_rot.get(k as usize).copied().unwrap_or(f64::NAN),
                 Var::SgnDq(i) => sgn(dq[i as usize]),
+                Var::Tau(i) => tau.get(i as usize).copied().unwrap_or(f64::NAN),
             })
             .collect()
     }

@@ -9,5 +9,6 @@ pub mod crba;
 pub mod forms;
 pub mod joint_terms;
 pub mod kinematics;
+pub mod motion;
 pub mod newton_euler;
 pub mod recursive;
