@@ -550,6 +550,8 @@ impl Graph {
                 Node::Var(id) => values[id as usize].abs(),
                 Node::Add(a, b) | Node::Sub(a, b) => v[a as usize] + v[b as usize],
                 Node::Mul(a, b) => v[a as usize] * v[b as usize],
+                // a scale, not a bound: the divisor's own magnitude stands for it
+                Node::Div(a, b) => v[a as usize] / v[b as usize],
                 Node::Neg(a) => v[a as usize],
             };
             v.push(x);
