@@ -28,6 +28,43 @@ export interface GenerateOptions {
     grouping?: "rules" | "rank";
     /** A free 6-DOF joint at the root link (default false; a URDF's own floating joint floats the robot either way), in Pinocchio's free-flyer conventions: `eval`'s q is the base's position and unit quaternion x y z w, then the joints (`Model.configNames`); velocities, accelerations and results start with the base's twist (linear, angular) and wrench (force, moment) in the base frame (`dofNames` base_vx ... base_wz). */
     floatingBase?: boolean;
+    /** Joint friction added to each DOF's force: any of "viscous" (Fv q'), "coulomb" (Fc sgn q'), "offset" (Fo), or ["none"] (default: none). Values from the URDF's `<dynamics damping= friction=>`; symbolic parameters `Fv<j>`, `Fc<j>`, `Fo<j>` after g. */
+    friction?: ("viscous" | "coulomb" | "offset" | "none")[];
+    /** Motor (rotor) inertia `Ia<j>` q''_j added to each DOF's force and to H's diagonal (default false; numeric value 0). */
+    armature?: boolean;
+}
+/** A recording for `identify`: per DOF the columns `q_<joint>`, `dq_<joint>`, `ddq_<joint>`, `tau_<joint>`, each one entry per sample; other keys are ignored. */
+export type RecordingColumns = { [column: string]: Float64Array | number[] };
+/** Options of `identify`; an unknown key is a `TypeError`. */
+export interface IdentifyOptions {
+    /** A second recording: the torques the estimates predict there, and their RMS error per joint. */
+    validate?: RecordingColumns;
+}
+/** One estimated base parameter. */
+export interface EstimatedParameter {
+    name: string;
+    value: number;
+    /** Standard deviation of the estimate. */
+    std: number;
+    /** 100 std / |value| (%); null when the value is 0. */
+    relativeStd: number | null;
+}
+/** The result of `identify` (the JSON of `symdyn identify`, in camelCase). */
+export interface IdentifyResult {
+    /** DOF names: the order of every per-joint list. */
+    joints: string[];
+    samples: number;
+    baseParameters: EstimatedParameter[];
+    /** Of the observation matrix: largest over smallest singular value. */
+    conditionNumber: number;
+    /** RMS of the weighted fit's residual, per joint. */
+    residualRms: number[];
+    /** Gautier's weights: each joint's residual standard deviation in the ordinary fit. */
+    jointStd: number[];
+    /** Poorly excited parameters (relative std above 10 %) and a condition number above 1e4. */
+    warnings: string[];
+    /** With `options.validate`: a row per sample, a value per joint, and the RMS error per joint. */
+    validation: { tauPredicted: number[][]; rmsError: number[] } | null;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -39,7 +76,7 @@ export interface ReduceOptions {
     develop?: DevelopSelection;
 }
 /** The output functions of generated code: P (inverse dynamics), H (inertia matrix), hG (gravity), n (Coriolis/centrifugal vector C q'), C (Christoffel matrix), h (nonlinear effects n + hG); closed chains also B (matrix of chain closure, -J^T), phi (closure residual), J (constraint Jacobian), Pc (closed-chain inverse dynamics: P and sigma); identification Y (regressor, P = Y theta), Yb (base regressor), exported when asked for; a symbolic model in internal parameters also theta (its parameters from the URDF frames', exported with it); a numeric floating base also Ag (the centroidal momentum matrix, exported with it). */
-export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta" | "Ag";
+export type OutputName = "P" | "H" | "hG" | "n" | "C" | "h" | "B" | "phi" | "J" | "Pc" | "Y" | "Yb" | "theta" | "Ag" | "dP" | "FD";
 /** Options of `exportModel`; an unknown key is a `TypeError`. */
 export interface ExportOptions {
     /** The functions to emit (default all; at least one). */
@@ -148,6 +185,10 @@ export interface EvalResult extends Partial<ClosedEval> {
     C: Float64Array;
     /** A numeric floating base: the centroidal momentum matrix A_G, row-major 6 x n (linear then angular momentum about the centre of mass, world axes). */
     Ag?: Float64Array;
+    /** The scale of each tau: the recursion in absolute values, sines and cosines taken as 1 (for a closed chain plus |B sigma|); |tau| at most 1e-11 of it is rounding of an exact zero. */
+    tauScale: Float64Array;
+    /** The same scale for g. */
+    gScale: Float64Array;
 }
 /** A closed chain at a completed state (`Model.eval` of a model with loops adds these to EvalResult: `if (r.sigma)`). */
 export interface ClosedEval {
@@ -387,6 +428,20 @@ export function exportModel(model: Model, target: Target, options?: ExportOption
  * @param onProgress - progress reports; return false or throw to stop
  */
 export function generate(urdfText: string, options?: GenerateOptions, onProgress?: ProgressCallback): Model;
+
+/**
+ * The base parameters identified from a recording by weighted least squares (as `symdyn identify`): each
+ * estimate with its standard deviation, the condition number, the residual per joint; with
+ * `options.validate` (a second recording) the torques predicted there and their RMS error.
+ *
+ * @throws {TypeError} when an argument has the wrong type, a column is missing, or `options` has an unknown key.
+ * @throws {RangeError} when columns differ in length, are empty or hold a non-finite number.
+ * @throws {Error} when the recording does not excite every base parameter, or has too few samples.
+ * @param model - a model from generate (with its friction and armature options)
+ * @param data - columns q_<joint>, dq_<joint>, ddq_<joint>, tau_<joint> as Float64Arrays
+ * @param options - validate: a second recording to predict
+ */
+export function identify(model: Model, data: RecordingColumns, options?: IdentifyOptions): IdentifyResult;
 
 /**
  * Develop (under the model's limits) and reduce: trigonometric identities and identical expressions

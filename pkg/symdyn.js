@@ -194,6 +194,12 @@ export function exportModel(model, target, options) {
   return run([model], 'exportModel', () => glue.exportModel(model, target, options));
 }
 
+export function identify(model, data, options) {
+  checkLoaded('identify');
+  checkModel('identify', 'model', model);
+  return run([model], 'identify', () => glue.identify(model, data, options));
+}
+
 export function bundledRobots() {
   checkLoaded('bundledRobots');
   return run([], 'bundledRobots', () => glue.bundledRobots());

@@ -387,6 +387,28 @@ export function generate(urdfText, options, onProgress) {
 }
 
 /**
+ * The base parameters identified from a recording by weighted least squares (as `symdyn identify`): each
+ * estimate with its standard deviation, the condition number, the residual per joint; with
+ * `options.validate` (a second recording) the torques predicted there and their RMS error.
+ *
+ * @throws {TypeError} when an argument has the wrong type, a column is missing, or `options` has an unknown key.
+ * @throws {RangeError} when columns differ in length, are empty or hold a non-finite number.
+ * @throws {Error} when the recording does not excite every base parameter, or has too few samples.
+ * @param {Model} model - a model from generate (with its friction and armature options)
+ * @param {RecordingColumns} data - columns q_<joint>, dq_<joint>, ddq_<joint>, tau_<joint> as Float64Arrays
+ * @param {IdentifyOptions} [options] - validate: a second recording to predict
+ * @returns {IdentifyResult}
+ */
+export function identify(model, data, options) {
+    _assertClass(model, Model);
+    const ret = wasm.identify(model.__wbg_ptr, data, options);
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
+    }
+    return takeFromExternrefTable0(ret[0]);
+}
+
+/**
  * Develop (under the model's limits) and reduce: trigonometric identities and identical expressions
  * eliminated, the reduced calculating graph built, and per output the cheaper of closed form and recursion
  * chosen. Returns a new model; the input stays valid. An expression over its budget is recorded in
