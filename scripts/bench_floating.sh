@@ -27,28 +27,8 @@ fi
 [ -x "$SYMDYN" ] || { log "$SYMDYN missing"; exit 1; }
 
 # Pinocchio's headers, definitions and libraries from the wheel (as scripts/bench_rnea.sh finds them)
-PY=$(bash scripts/pyenv.sh | tail -n 1)
-"$PY" -c "import importlib.metadata as md; md.version('cmeel-urdfdom-headers')" >/dev/null 2>&1 \
-    || "$PY" -m pip install --quiet cmeel-urdfdom-headers >&2
-PREFIX="$("$PY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
-[ -f "$PREFIX/include/pinocchio/algorithm/rnea.hpp" ] || { log "no Pinocchio headers under $PREFIX"; exit 1; }
-EIGEN=""
-for d in "$PREFIX/include/eigen3" /usr/include/eigen3; do [ -f "$d/Eigen/Core" ] && { EIGEN="$d"; break; }; done
-[ -n "$EIGEN" ] || { log "no Eigen headers (apt-get install libeigen3-dev)"; exit 1; }
-TARGETS="$PREFIX/lib/cmake/pinocchio/pinocchioTargets.cmake"
-DEFS=()
-for tgt in pinocchio_headers pinocchio_default pinocchio_parsers; do
-    line=$(awk -v t="pinocchio::$tgt" '$0 ~ "add_library\\(" t " " {f=1} f && /INTERFACE_COMPILE_DEFINITIONS/ {print; exit}' "$TARGETS" \
-           | sed -E 's/.*INTERFACE_COMPILE_DEFINITIONS "([^"]*)".*/\1/')
-    IFS=';' read -r -a parts <<< "$line"
-    for p in "${parts[@]}"; do
-        case "$p" in ''|*'$<'*|*'>'*|PINOCCHIO_WITH_COLLISION|PINOCCHIO_WITH_HPP_FCL) ;; *) DEFS+=("-D$p") ;; esac
-    done
-done
-mapfile -t DEFS < <(printf '%s\n' "${DEFS[@]}" | awk '!seen[$0]++')
-CXXFLAGS=(-O3 -DNDEBUG -std=c++17 "${DEFS[@]}" -I"$PREFIX/include" -I"$PREFIX/include/pinocchio/deprecated"
-          -I"$PREFIX/include/urdfdom_headers" -I"$PREFIX/include/urdfdom" -isystem "$EIGEN")
-LIBS=(-L"$PREFIX/lib" -Wl,-rpath,"$PREFIX/lib" -lpinocchio_parsers -lpinocchio_default)
+# shellcheck source=scripts/pin_flags.sh
+source scripts/pin_flags.sh
 
 ROBOTS=("solo12 tests/data/reference/urdf/solo12.urdf" "g1 tests/data/reference/urdf/g1.urdf")
 secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
