@@ -1,6 +1,8 @@
 //! An exciting trajectory for identification: per joint a finite Fourier series (Swevers' form)
 //!
-//!     q(t) = q0 + sum_k a_k / (w k) sin(w k t) - b_k / (w k) cos(w k t),   w = 2 pi / period,
+//! ```text
+//! q(t) = q0 + sum_k a_k / (w k) sin(w k t) - b_k / (w k) cos(w k t),   w = 2 pi / period,
+//! ```
 //!
 //! periodic, so that a recording can average periods; its coefficients chosen to minimise the condition number
 //! of the base-parameter observation matrix over one period, by a (1+1) evolution strategy with the 1/5
