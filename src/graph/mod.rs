@@ -542,6 +542,8 @@ impl Graph {
     /// `outputs` evaluated in absolute values (|a| + |b| for a sum or a difference, |a| |b| for a product) at
     /// the absolute `values`: a bound on the sum of the absolute values of the addends each output is made of,
     /// the scale its rounding error is relative to (a value far below it is zero to the model's precision).
+    /// A quotient has no such bound (its divisor may be small): NaN, so nothing that depends on one is taken
+    /// for a zero.
     pub fn eval_magnitude(&self, outputs: &[NodeId], values: &[f64]) -> Vec<f64> {
         let mut v: Vec<f64> = Vec::with_capacity(self.nodes.len());
         for n in &self.nodes {
@@ -550,6 +552,7 @@ impl Graph {
                 Node::Var(id) => values[id as usize].abs(),
                 Node::Add(a, b) | Node::Sub(a, b) => v[a as usize] + v[b as usize],
                 Node::Mul(a, b) => v[a as usize] * v[b as usize],
+                Node::Div(..) => f64::NAN,
                 Node::Neg(a) => v[a as usize],
             };
             v.push(x);
