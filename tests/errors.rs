@@ -180,7 +180,11 @@ fn a_floating_joint_off_the_root_and_planar_joints_are_refused() {
     refused(
         "floating_joint",
         bad!("floating_joint"),
-        &["floating joint \"free\"", "\"stand\"", "not the root link \"world\""],
+        &[
+            "floating joint \"free\"",
+            "\"stand\"",
+            "not the root link \"world\"",
+        ],
     );
     refused(
         "planar_joint",

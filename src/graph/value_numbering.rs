@@ -25,7 +25,9 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
     let (mut dofs, mut params) = (0, 0);
     for v in 0..symbols.len() as u32 {
         match *symbols.var(v) {
-            Var::Q(i) | Var::Dq(i) | Var::Ddq(i) | Var::SgnDq(i) | Var::Tau(i) => dofs = dofs.max(i as usize + 1),
+            Var::Q(i) | Var::Dq(i) | Var::Ddq(i) | Var::SgnDq(i) | Var::Tau(i) => {
+                dofs = dofs.max(i as usize + 1)
+            }
             Var::Sin(n) | Var::Cos(n) => {
                 for &(d, _) in &symbols.angle(n).terms {
                     dofs = dofs.max(d as usize + 1);
