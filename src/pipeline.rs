@@ -393,6 +393,13 @@ pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Pr
                     .into(),
             ));
         }
+        if Output::MOTION.contains(o) && latex {
+            return Err(Error::Argument(format!(
+                "export: output {} is written as code (--lang c, c-header, rust, js, ts, python, numpy or \
+                 matlab); the LaTeX document does not list its entries",
+                o.name()
+            )));
+        }
         if *o == Output::Theta && latex {
             return Err(Error::Argument(
                 "export: output theta (the parameter map) is written as code (--lang c, c-header, rust, js, \

@@ -1042,4 +1042,6 @@ fn eval_derivatives_and_forward_dynamics_match_pinocchio_on_ur5() {
     assert!(c.contains("_forward_dynamics(const double q[6], const double dq[6], const double tau[6], double ddq[6])"));
     let err = fails(&["export", &urdf, "--outputs", "dp"]);
     assert!(err.contains("dP, FD"), "{err}");
+    let err = fails(&["export", &urdf, "--lang", "latex", "--outputs", "dP"]);
+    assert!(err.contains("output dP is written as code"), "{err}");
 }
