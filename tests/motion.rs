@@ -166,12 +166,21 @@ fn derivatives_of_a_developed_model_come_from_its_closed_forms_and_match_pinocch
     // built on each form of what it reads (P for dP, H for FD) where that has a closed form; the cheaper kept
     for (c, input) in [(fd, Output::H), (dp, Output::P)] {
         let i = p.outputs.iter().find(|o| o.output == input).expect("input");
-        eprintln!(
-            "{:?} from {:?} {:?}: closed {:?} recursive {:?}",
-            c.output, input, i.chosen, c.closed, c.recursive
-        );
         let rec = c.recursive.expect("recursion");
+        // the reduced PUMA's H is closed: FD is built on both its forms
+        if input == Output::H {
+            assert_ne!(
+                i.chosen,
+                Choice::Recursive,
+                "the PUMA's reduced H is closed"
+            );
+        }
         if i.chosen == Choice::Recursive {
+            assert!(
+                c.closed.is_none(),
+                "{:?}: no closed form to build on",
+                c.output
+            );
             continue;
         }
         let closed = c.closed.expect("closed form");
