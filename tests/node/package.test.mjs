@@ -53,7 +53,7 @@ describe('package layout', () => {
   });
 
   test('the module exports only the documented API (no start())', () => {
-    assert.deepEqual(Object.keys(sym).sort(), ['Model', 'bundledRobots', 'default', 'exportModel', 'generate', 'initSync', 'reduce', 'version']);
+    assert.deepEqual(Object.keys(sym).sort(), ['Model', 'bundledRobots', 'default', 'exportModel', 'generate', 'identify', 'initSync', 'reduce', 'version']);
     const dts = readFileSync(path.join(PKG, 'symdyn.d.ts'), 'utf8');
     assert.doesNotMatch(dts, /\bstart\(/);
     assert.doesNotMatch(dts, /urdf_text|on_progress/, 'camelCase parameters');
