@@ -27,42 +27,8 @@ if [ "${SYMDYN_BENCH_NO_BUILD:-0}" != "1" ] && [ -z "${SYMDYN_BIN:-}" ]; then
 fi
 [ -x "$SYMDYN" ] || { log "$SYMDYN missing"; exit 1; }
 
-PY=$(bash scripts/pyenv.sh | tail -n 1)
-for pkg in cmeel-urdfdom-headers casadi urdf2casadi; do
-    if ! "$PY" -c "import importlib.metadata as md; md.version('$pkg')" >/dev/null 2>&1; then
-        log "installing $pkg"
-        "$PY" -m pip install --quiet "$pkg" >&2
-    fi
-done
-PREFIX=$("$PY" -c "import cmeel, sys; print(cmeel.__path__[0])" 2>/dev/null || true)
-if [ -z "$PREFIX" ] || [ ! -d "$PREFIX/include/pinocchio" ]; then
-    PREFIX="$("$PY" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')/cmeel.prefix"
-fi
-[ -f "$PREFIX/include/pinocchio/algorithm/rnea.hpp" ] || { log "no Pinocchio headers under $PREFIX"; exit 1; }
-EIGEN=""
-for d in "$PREFIX/include/eigen3" /usr/include/eigen3; do
-    [ -f "$d/Eigen/Core" ] && { EIGEN="$d"; break; }
-done
-if [ -z "$EIGEN" ]; then
-    log "installing Debian's libeigen3-dev"
-    if [ "$(id -u)" = 0 ]; then apt-get install -y -qq libeigen3-dev >&2; else sudo apt-get install -y -qq libeigen3-dev >&2; fi
-    EIGEN=/usr/include/eigen3
-fi
-TARGETS="$PREFIX/lib/cmake/pinocchio/pinocchioTargets.cmake"
-# Compile definitions of pinocchio::pinocchio_headers, _default and _parsers (without collision: not used here).
-DEFS=()
-for tgt in pinocchio_headers pinocchio_default pinocchio_parsers; do
-    line=$(awk -v t="pinocchio::$tgt" '$0 ~ "add_library\\(" t " " {f=1} f && /INTERFACE_COMPILE_DEFINITIONS/ {print; exit}' "$TARGETS" \
-           | sed -E 's/.*INTERFACE_COMPILE_DEFINITIONS "([^"]*)".*/\1/')
-    IFS=';' read -r -a parts <<< "$line"
-    for p in "${parts[@]}"; do
-        case "$p" in ''|*'$<'*|*'>'*|PINOCCHIO_WITH_COLLISION|PINOCCHIO_WITH_HPP_FCL) ;; *) DEFS+=("-D$p") ;; esac
-    done
-done
-mapfile -t DEFS < <(printf '%s\n' "${DEFS[@]}" | awk '!seen[$0]++')
-CXXFLAGS=(-O3 -DNDEBUG -std=c++17 "${DEFS[@]}" -I"$PREFIX/include" -I"$PREFIX/include/pinocchio/deprecated"
-          -I"$PREFIX/include/urdfdom_headers" -I"$PREFIX/include/urdfdom" -isystem "$EIGEN")
-LIBS=(-L"$PREFIX/lib" -Wl,-rpath,"$PREFIX/lib" -lpinocchio_parsers -lpinocchio_default)
+# shellcheck source=scripts/pin_flags.sh
+PIN_EXTRA_PACKAGES="casadi urdf2casadi" source scripts/pin_flags.sh
 
 PIN_O="$OUT/pin_motion.o"
 FLAGS_STAMP="$OUT/pin_motion.flags"

@@ -312,10 +312,20 @@ impl Model {
 
     /// Variable values at a state (parameters default to the URDF's values).
     pub fn values(&self, s: &State, params: Option<&[f64]>) -> Result<Vec<f64>> {
+        self.values_over(&self.symbols, s, params)
+    }
+
+    /// `values` of every variable in `symbols` (the model's, or a copy that interned more).
+    fn values_over(
+        &self,
+        symbols: &Symbols,
+        s: &State,
+        params: Option<&[f64]>,
+    ) -> Result<Vec<f64>> {
         let params = params.unwrap_or(&self.param_values);
         self.check_state(s, params)?;
         if self.robot.floating.is_none() {
-            return Ok(self.symbols.values(&s.q, &s.dq, &s.ddq, params, &[]));
+            return Ok(symbols.values(&s.q, &s.dq, &s.ddq, params, &[]));
         }
         let [x, y, z, w] = [s.q[3], s.q[4], s.q[5], s.q[6]];
         let norm = (x * x + y * y + z * z + w * w).sqrt();
@@ -328,7 +338,7 @@ impl Model {
         // the joints' positions by DOF (the base's six have none)
         let mut q = vec![0.0; self.dof()];
         q[crate::robot::BASE_DOFS..].copy_from_slice(&s.q[crate::robot::BASE_DOFS + 1..]);
-        Ok(self.symbols.values(&q, &s.dq, &s.ddq, params, &rot))
+        Ok(symbols.values(&q, &s.dq, &s.ddq, params, &rot))
     }
 
     /// A floating base's centroidal momentum matrix A_G (6 rows, linear then angular, about the centre of
@@ -343,11 +353,7 @@ impl Model {
         );
         let (g, ag) = crate::recursion::centroidal::build(&self.robot, &g, &h, &mut symbols)?;
         // the orientation's entries only the centroidal axes use are new symbols: evaluate over the copy
-        let model = Model {
-            symbols,
-            ..self.clone()
-        };
-        let values = model.values(s, None)?;
+        let values = self.values_over(&symbols, s, None)?;
         let x = g.eval(&ag, &values);
         Ok(x.chunks(self.dof()).map(|r| r.to_vec()).collect())
     }
