@@ -42,7 +42,8 @@ test('let go: the pose moves, the energy is conserved without damping and dissip
     async function run(seconds) {
       await page.click('#let-go-start');
       await page.waitForFunction(() => document.getElementById('let-go').dataset.state === 'running');
-      await page.waitForFunction((s) => window.symdynLetGo.t >= s, seconds, { timeout: 120000 });
+      // the run's own samples, not a clock left from the run before a reset
+      await page.waitForFunction((s) => window.symdynLetGo.t >= s && window.symdynLetGo.samples.length > 0 && window.symdynLetGo.samples.at(-1)[0] >= s, seconds, { timeout: 120000 });
       return page.evaluate(() => ({ ...window.symdynLetGo, samples: window.symdynLetGo.samples.map((x) => [...x]) }));
     }
     const drift = (samples) => {
