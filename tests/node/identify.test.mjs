@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import path from 'node:path';
-import { ROOT, loadPackage, thrown } from './helpers.mjs';
+import { ROOT, loadPackage, thrown, skipUnless } from './helpers.mjs';
 
 const { mod } = await loadPackage();
 const read = (p) => readFileSync(path.join(ROOT, p), 'utf8');
@@ -50,8 +50,9 @@ test('identify: friction recovered, prediction at the noise level', () => {
   }
 });
 
-const BIN = path.join(ROOT, 'target', 'debug', 'symdyn');
-test('identify gives the native command\'s estimates', { skip: !existsSync(BIN) && 'target/debug/symdyn not built (cargo build)' }, () => {
+// The test command builds the release binary (cargo test --release) before the node tests; a debug build will do.
+const BIN = ['release', 'debug'].map((p) => path.join(ROOT, 'target', p, 'symdyn')).find((b) => existsSync(b));
+test('identify gives the native command\'s estimates', { skip: skipUnless(!BIN && 'target/{release,debug}/symdyn not built (cargo build)') }, () => {
   const m = mod.generate(URDF, { friction: ['viscous', 'coulomb'] });
   try {
     const r = mod.identify(m, train);
