@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Build the symdyn WebAssembly package and the static page's build outputs. Idempotent.
 #
-#   1. wasm-pack build --target web --release --out-dir pkg   (wasm-opt from npm `binaryen` on PATH)
+#   1. wasm-pack build --target web --profile wasm-release --out-dir pkg   (wasm-opt from npm `binaryen` on PATH)
 #   2. the package's JS layer from npm/ (entries symdyn.js and symdyn.node.js over the generated glue, now
 #      symdyn_glue.js; README; LICENSE-*), init/initSync in symdyn.d.ts, and pkg/package.json (exports map with
 #      a "node" condition, metadata)
@@ -23,9 +23,9 @@ if [ "${SYMDYN_SKIP_WASM_PACK:-0}" != "1" ]; then
     command -v wasm-opt >/dev/null || echo "build-wasm.sh: warning: wasm-opt not on PATH (npm ci installs binaryen)" >&2
     # One cargo/wasm-pack build at a time on this machine.
     if command -v flock >/dev/null; then
-        flock /tmp/symdyn-cargo.lock wasm-pack build --target web --release --out-dir pkg
+        flock /tmp/symdyn-cargo.lock wasm-pack build --target web --profile wasm-release --out-dir pkg
     else
-        wasm-pack build --target web --release --out-dir pkg
+        wasm-pack build --target web --profile wasm-release --out-dir pkg
     fi
 fi
 

@@ -183,6 +183,7 @@ fn graph_of(
         deadline: None,
         frame_alternatives,
         seconds: Vec::new(),
+        centroidal: Default::default(),
     })
 }
 

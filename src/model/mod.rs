@@ -203,6 +203,18 @@ pub struct Model {
     /// identities, building and choosing its forms).
     #[serde(skip)]
     pub seconds: Vec<(crate::recursion::forms::Output, f64)>,
+    /// A floating base's centroidal graph, built on first use: a page's sliders ask for A_G at every move.
+    #[serde(skip)]
+    pub(crate) centroidal: std::sync::OnceLock<std::sync::Arc<CentroidalGraph>>,
+}
+
+/// The CRBA's graph extended by A_G's entries, over its own copy of the symbols (A_G's axes add the base
+/// orientation's entries the model's own graphs may not use).
+#[derive(Debug)]
+pub(crate) struct CentroidalGraph {
+    symbols: Symbols,
+    graph: Graph,
+    ag: Vec<NodeId>,
 }
 
 impl Model {
@@ -344,17 +356,24 @@ impl Model {
     /// A floating base's centroidal momentum matrix A_G (6 rows, linear then angular, about the centre of
     /// mass in world-aligned axes) at a state, from the CRBA's graph (`recursion::centroidal`).
     pub fn centroidal_map(&self, s: &State) -> Result<Vec<Vec<f64>>> {
-        let mut symbols = self.symbols.clone();
-        let (g, h) = crate::recursion::crba::build(
-            &self.robot,
-            self.options.symbolic,
-            self.base.as_deref(),
-            &mut symbols,
-        );
-        let (g, ag) = crate::recursion::centroidal::build(&self.robot, &g, &h, &mut symbols)?;
-        // the orientation's entries only the centroidal axes use are new symbols: evaluate over the copy
-        let values = self.values_over(&symbols, s, None)?;
-        let x = g.eval(&ag, &values);
+        let c = match self.centroidal.get() {
+            Some(c) => c.clone(),
+            None => {
+                let mut symbols = self.symbols.clone();
+                let (g, h) = crate::recursion::crba::build(
+                    &self.robot,
+                    self.options.symbolic,
+                    self.base.as_deref(),
+                    &mut symbols,
+                );
+                let (graph, ag) =
+                    crate::recursion::centroidal::build(&self.robot, &g, &h, &mut symbols)?;
+                let c = std::sync::Arc::new(CentroidalGraph { symbols, graph, ag });
+                self.centroidal.get_or_init(|| c).clone()
+            }
+        };
+        let values = self.values_over(&c.symbols, s, None)?;
+        let x = c.graph.eval(&c.ag, &values);
         Ok(x.chunks(self.dof()).map(|r| r.to_vec()).collect())
     }
 
