@@ -196,8 +196,25 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         base: own_base.as_deref(),
         symbols: &mut model.symbols,
     });
-    // the same outputs in other frames: each output keeps its cheapest recursion
+    // the same outputs through the base parameters in every framing (the grouped parameters' zeros
+    // customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b (symbolic: theta_b
+    // = G theta computed first)
+    let base = exact_base_substitution(model).map(|sub| {
+        let framings = base_framings(model, &sub);
+        (sub, framings)
+    });
+    // the same outputs in other frames: each output keeps its cheapest recursion. A framing equal to one
+    // built already gives the same recursions; a numeric model's framing that competes in base parameters is
+    // not built in standard ones (the base parameters' recursion is the standard one with the grouped
+    // parameters' zeros customised away: it was never dearer, output by output, on the robots measured)
+    let mut built = vec![framing_key(&model.robot)];
+    if let Some((_, framings)) = base.as_ref().filter(|_| !model.options.symbolic) {
+        built.extend(framings.iter().map(framing_key));
+    }
     for robot in &model.frame_alternatives {
+        if !first_build(&mut built, robot) {
+            continue;
+        }
         keep_cheaper(
             &mut out,
             recursive_all(&mut Source {
@@ -208,12 +225,12 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
             }),
         );
     }
-    // the same outputs through the base parameters in every framing (the grouped parameters' zeros
-    // customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b (symbolic: theta_b
-    // = G theta computed first)
-    if let Some(sub) = exact_base_substitution(model) {
-        let framings = base_framings(model, &sub);
+    if let Some((sub, framings)) = base {
+        let mut built = Vec::new();
         for robot in &framings {
+            if !first_build(&mut built, robot) {
+                continue;
+            }
             let mut alt = recursive_all(&mut Source {
                 robot,
                 symbolic: model.options.symbolic,
@@ -234,6 +251,31 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         ));
     }
     out
+}
+
+/// What makes two framings of one robot build the same recursions: its bodies (frames, parameters) and the
+/// root frame's turn (gravity, loops and the floating base turn with it). Debug prints floats exactly.
+fn framing_key(robot: &Robot) -> String {
+    format!(
+        "{:?}",
+        (
+            &robot.bodies,
+            robot.base_rot,
+            robot.gravity,
+            &robot.floating,
+            &robot.loops
+        )
+    )
+}
+
+/// Whether `robot`'s framing is not yet in `built` (then it is added).
+fn first_build(built: &mut Vec<String>, robot: &Robot) -> bool {
+    let key = framing_key(robot);
+    if built.contains(&key) {
+        return false;
+    }
+    built.push(key);
+    true
 }
 
 /// The framings a base-parameter substitution may be built in. The rules' slots are about their own frames

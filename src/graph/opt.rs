@@ -171,14 +171,14 @@ pub fn optimise_stopped(
     }
     // nodes equal by value first (never dearer: each is replaced by one computed before it)
     let united = crate::graph::value_numbering::unite(&g, &outputs, symbols);
-    let mut best =
-        if united.0.counts(&united.1, symbols).total() <= g.counts(&outputs, symbols).total() {
-            united
-        } else {
-            (g, outputs)
-        };
+    let united_cost = united.0.counts(&united.1, symbols).total();
+    let own_cost = g.counts(&outputs, symbols).total();
+    let (mut best, mut cost) = if united_cost <= own_cost {
+        (united, united_cost)
+    } else {
+        ((g, outputs), own_cost)
+    };
     for _ in 0..OPT_ROUNDS {
-        let cost = best.0.counts(&best.1, symbols).total();
         let mut pass = Pass {
             old: &best.0,
             uses: best.0.use_counts(&best.1),
@@ -188,10 +188,12 @@ pub fn optimise_stopped(
         };
         let outs: Vec<NodeId> = best.1.iter().map(|&o| pass.build(o)).collect();
         let new = pass.new;
-        if new.counts(&outs, symbols).total() >= cost {
+        let new_cost = new.counts(&outs, symbols).total();
+        if new_cost >= cost {
             return (best.0, best.1, Stop::Saturated);
         }
         best = (new, outs);
+        cost = new_cost;
     }
     (best.0, best.1, Stop::RoundLimit)
 }

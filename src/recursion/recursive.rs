@@ -12,6 +12,7 @@ use crate::robot::frames::Frames;
 use crate::robot::Robot;
 use crate::rules::cost::cheaper;
 use crate::rules::cost::OpCounts;
+use crate::rules::limits::POLARISATION_REACH;
 pub use crate::rules::limits::{BASE_COMPETE_BODIES, FRAME_SEARCH_BODIES};
 
 /// What the recursions are built from.
@@ -299,17 +300,17 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
                 let by_derivative = christoffel_by_derivative(model, &n_graph);
                 let d =
                     crate::graph::opt::optimise(by_derivative.0, by_derivative.1, &*model.symbols);
+                let d_counts = d.0.counts(&d.1, &*model.symbols);
+                // the polarisation is refactored only while refactoring could still make it the cheaper
+                let within_reach = |g: &Graph, nodes: &[NodeId], s: &Symbols| {
+                    g.counts(nodes, s).total()
+                        <= d_counts.total().saturating_mul(POLARISATION_REACH)
+                };
                 match recursive_form(model, out)
+                    .filter(|(g, nodes)| within_reach(g, nodes, &*model.symbols))
                     .map(|(g, nodes)| crate::graph::opt::optimise(g, nodes, &*model.symbols))
                 {
-                    Some(p)
-                        if !cheaper(
-                            d.0.counts(&d.1, &*model.symbols),
-                            p.0.counts(&p.1, &*model.symbols),
-                        ) =>
-                    {
-                        p
-                    }
+                    Some(p) if !cheaper(d_counts, p.0.counts(&p.1, &*model.symbols)) => p,
                     _ => d,
                 }
             }
