@@ -221,9 +221,9 @@ pub struct Spent {
 }
 
 /// The Christoffel symbols by polarisation compete with C = (1/2) dn/dq' only while their unrefactored graph is
-/// at most this many times the derivative's refactored one: refactoring (`graph::opt`) would have to save more
-/// than half of the polarisation's operations to win, and it saved at most 49 % of any recursion's on the
-/// robots measured, at most 43 % of a polarisation's (which lost to the derivative by 1.6 to 3.2 times).
+/// at most this many times the derivative's refactored one: beyond, refactoring (`graph::opt`) would have to
+/// save more than half of the polarisation's operations for it to win, more than it saved on any recursion
+/// measured (docs/benchmarks.md); the refactoring is the polarisation's dearest step.
 pub const POLARISATION_REACH: usize = 2;
 
 /// The C tensor (n^2 (n + 1) / 2 expressions) is developed without being asked for up to this many DOF.
