@@ -765,6 +765,70 @@ impl Graph {
         outputs.iter().map(|&o| d[o as usize]).collect()
     }
 
+    /// Reverse-mode derivative of one output: the adjoint d output / d x of every variable x that the output
+    /// reaches through nodes whose dependency bits meet `class`, as new nodes of this graph. One sweep gives
+    /// the derivatives by all those variables at once, where forward mode needs a sweep per direction.
+    pub fn adjoints(&mut self, output: NodeId, class: u8) -> Vec<(VarId, NodeId)> {
+        let zero = self.constant(0.0);
+        let top = output as usize;
+        let mut adj = vec![zero; top + 1];
+        adj[top] = self.constant(1.0);
+        let mut out = Vec::new();
+        for i in (0..=top).rev() {
+            let a = adj[i];
+            if a == zero || self.deps[i] & class == 0 {
+                continue;
+            }
+            // children that cannot depend on the variables take no adjoint
+            let live = |g: &Graph, c: NodeId| g.deps[c as usize] & class != 0;
+            match self.nodes[i] {
+                Node::Const(_) => {}
+                Node::Var(v) => out.push((v, a)),
+                Node::Add(x, y) | Node::Sub(x, y) => {
+                    let minus = matches!(self.nodes[i], Node::Sub(..));
+                    if live(self, x) {
+                        adj[x as usize] = self.add(adj[x as usize], a);
+                    }
+                    if live(self, y) {
+                        adj[y as usize] = if minus {
+                            self.sub(adj[y as usize], a)
+                        } else {
+                            self.add(adj[y as usize], a)
+                        };
+                    }
+                }
+                Node::Mul(x, y) => {
+                    if live(self, x) {
+                        let t = self.mul(a, y);
+                        adj[x as usize] = self.add(adj[x as usize], t);
+                    }
+                    if live(self, y) {
+                        let t = self.mul(a, x);
+                        adj[y as usize] = self.add(adj[y as usize], t);
+                    }
+                }
+                Node::Div(x, y) => {
+                    // d(x / y) = dx / y - (x / y) dy / y
+                    if live(self, x) {
+                        let t = self.div(a, y);
+                        adj[x as usize] = self.add(adj[x as usize], t);
+                    }
+                    if live(self, y) {
+                        let t = self.mul(a, i as NodeId);
+                        let t = self.div(t, y);
+                        adj[y as usize] = self.sub(adj[y as usize], t);
+                    }
+                }
+                Node::Neg(x) => {
+                    if live(self, x) {
+                        adj[x as usize] = self.sub(adj[x as usize], a);
+                    }
+                }
+            }
+        }
+        out
+    }
+
     /// A copy of the graph part that computes `outputs`, with some variables replaced by constants and the
     /// customisation rules applied again (how h_G, the Coriolis vector and columns of H are cut from P).
     pub fn specialise(
@@ -793,5 +857,61 @@ impl Graph {
             },
             n => g.insert(n.map_children(|x| map[x as usize]), symbols),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every adjoint of a graph with shared nodes, squares, a quotient and signs is the central finite
+    /// difference of the output's value by that variable; a variable of another class takes none.
+    #[test]
+    fn adjoints_are_the_finite_differences_of_the_output() {
+        let mut symbols = Symbols::default();
+        let mut g = Graph::new();
+        let ids: Vec<VarId> = (0..4).map(|i| symbols.intern(Var::Dq(i))).collect();
+        let lag = symbols.intern(Var::Ddq(0));
+        let x: Vec<NodeId> = ids.iter().map(|&v| g.var(v, &symbols)).collect();
+        let z = g.var(lag, &symbols);
+        let k = g.constant(1.7);
+        // (x0 x1 + k x2)^2 / (1 + x3^2) - (x0 - x3) z, x0 x1 shared
+        let x01 = g.mul(x[0], x[1]);
+        let kx2 = g.mul(k, x[2]);
+        let s = g.add(x01, kx2);
+        let s2 = g.mul(s, s);
+        let one = g.constant(1.0);
+        let x33 = g.mul(x[3], x[3]);
+        let den = g.add(one, x33);
+        let quot = g.div(s2, den);
+        let d03 = g.sub(x[0], x[3]);
+        let t = g.mul(d03, z);
+        let nt = g.neg(t);
+        let y = g.add(quot, nt);
+        let out = g.add(y, x01);
+        let adj = g.adjoints(out, deps::DQ);
+        assert!(adj.iter().all(|a| a.0 != lag), "z is of another class");
+        let mut rng = crate::rules::rng::SplitMix(11);
+        for _ in 0..4 {
+            let v: Vec<f64> = (0..symbols.len()).map(|_| rng.range(-2.0, 2.0)).collect();
+            let all = g.eval_all(&v);
+            for &id in &ids {
+                let a = adj
+                    .iter()
+                    .find(|a| a.0 == id)
+                    .map_or(0.0, |a| all[a.1 as usize]);
+                let h = 1e-6;
+                let at = |d: f64| {
+                    let mut w = v.clone();
+                    w[id as usize] += d;
+                    g.eval(&[out], &w)[0]
+                };
+                let fd = (at(h) - at(-h)) / (2.0 * h);
+                assert!(
+                    (a - fd).abs() <= 1e-6 * fd.abs().max(1.0),
+                    "{a} against {fd}"
+                );
+            }
+        }
     }
 }

@@ -1,5 +1,6 @@
-//! From the model to motion: the derivatives of P (dP/dq and dP/dq', forward-mode derivatives of P's graph,
-//! the sines and cosines of each angle through the chain rule) and the forward dynamics q'' = H^-1 (tau - h) as
+//! From the model to motion: the derivatives of P (dP/dq and dP/dq' of P's graph in forward mode, a sweep per
+//! coordinate, or in reverse mode, a sweep per P_i, whichever is cheaper; the sines and cosines of each angle
+//! through the chain rule) and the forward dynamics q'' = H^-1 (tau - h) as
 //! straight-line code: Featherstone's LTDL factorisation H = L^T D L written on the graph, whose customisation
 //! drops every product with an entry the tree makes zero (no fill-in when parents come before children), then
 //! the two triangular solves. A closed chain adds its constraints: J q'' = -J'q' with the reactions from the
@@ -90,6 +91,16 @@ fn position_seeds(
     seeds
 }
 
+/// How dP is differentiated from P's graph.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Forward mode: a sweep per q_j (along its seeds) and per q'_j, each giving column j of its half.
+    Forward,
+    /// Reverse mode: one adjoint sweep per P_i, giving row i of both halves (the cheaper where P_i's
+    /// adjoints share more than the columns' tangents do: the longer arms and the trees).
+    Reverse,
+}
+
 /// dP/dq and dP/dq' of the graph `(g, p)` of P: 2 n^2 entries, the first n^2 [i*n + j] = dP_i/dq_j, then
 /// [n^2 + i*n + j] = dP_i/dq'_j, refactored.
 fn derivatives_of(
@@ -98,26 +109,51 @@ fn derivatives_of(
     symbols: &mut Symbols,
     n: usize,
     floating: bool,
+    mode: Mode,
 ) -> (Graph, Vec<NodeId>) {
     let (mut g, p) = g.specialise(p, symbols, |_| None);
     let zero = g.constant(0.0);
-    let mut by_q = vec![zero; n * n];
-    let mut by_dq = vec![zero; n * n];
-    for j in 0..n {
-        let seeds = position_seeds(&mut g, symbols, j, floating);
-        let d = g.derivative_seeded(&p, &seeds, deps::Q);
-        for i in 0..n {
-            by_q[i * n + j] = d[i];
+    let mut out = vec![zero; 2 * n * n];
+    let seeds: Vec<Vec<(VarId, NodeId)>> = (0..n)
+        .map(|j| position_seeds(&mut g, symbols, j, floating))
+        .collect();
+    let rates: Vec<Option<VarId>> = (0..n)
+        .map(|j| symbols.intern_lookup(Var::Dq(j as u16)))
+        .collect();
+    match mode {
+        Mode::Forward => {
+            for j in 0..n {
+                let d = g.derivative_seeded(&p, &seeds[j], deps::Q);
+                for i in 0..n {
+                    out[i * n + j] = d[i];
+                }
+                if let Some(v) = rates[j] {
+                    let d = g.derivative(&p, v, symbols);
+                    for i in 0..n {
+                        out[n * n + i * n + j] = d[i];
+                    }
+                }
+            }
         }
-        if let Some(v) = symbols.intern_lookup(Var::Dq(j as u16)) {
-            let d = g.derivative(&p, v, symbols);
+        Mode::Reverse => {
             for i in 0..n {
-                by_dq[i * n + j] = d[i];
+                let adj: crate::expr::fxhash::FxHashMap<VarId, NodeId> =
+                    g.adjoints(p[i], deps::Q | deps::DQ).into_iter().collect();
+                for j in 0..n {
+                    // dP_i/dq_j = sum over the variables x moved by q_j of (dP_i/dx) (dx/dq_j)
+                    let terms: Vec<NodeId> = seeds[j]
+                        .iter()
+                        .filter_map(|&(v, d)| adj.get(&v).map(|&a| g.mul(a, d)))
+                        .collect();
+                    out[i * n + j] = g.sum(&terms);
+                    if let Some(&a) = rates[j].and_then(|v| adj.get(&v)) {
+                        out[n * n + i * n + j] = a;
+                    }
+                }
             }
         }
     }
-    by_q.extend(by_dq);
-    let (g, nodes) = g.specialise(&by_q, symbols, |_| None);
+    let (g, nodes) = g.specialise(&out, symbols, |_| None);
     crate::graph::opt::optimise(g, nodes, symbols)
 }
 
@@ -175,10 +211,13 @@ pub fn derivatives_code(
     floating: bool,
 ) -> Option<OutputCode> {
     let p = codes.iter().find(|c| c.output == Output::P)?;
-    let candidates = forms(p)
-        .into_iter()
-        .map(|(recursive, g, nodes)| (recursive, derivatives_of(&g, &nodes, symbols, n, floating)))
-        .collect();
+    let mut candidates = Vec::new();
+    for (recursive, g, nodes) in forms(p) {
+        for mode in [Mode::Forward, Mode::Reverse] {
+            let form = derivatives_of(&g, &nodes, symbols, n, floating, mode);
+            candidates.push((recursive, form));
+        }
+    }
     let mut code = choose(Output::DP, candidates, symbols);
     code.in_base_parameters = p.in_base_parameters;
     Some(code)
