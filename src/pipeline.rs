@@ -394,12 +394,20 @@ pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Pr
                     .into(),
             ));
         }
-        if Output::MOTION.contains(o) && latex {
+        // dP's entries are expressions (developed and reduced below); FD's are quotients, code only
+        if *o == Output::FD && latex {
             return Err(Error::Argument(format!(
                 "export: output {} is written as code (--lang c, c-header, rust, js, ts, python, numpy or \
                  matlab); the LaTeX document does not list its entries",
                 o.name()
             )));
+        }
+        if *o == Output::DP && latex && model.robot.floating.is_some() {
+            return Err(Error::Argument(
+                "export: output dP of a floating base is written as code (--lang c, c-header, rust, js, ts, \
+                 python, numpy or matlab): its entries by the base's orientation are no developed expressions"
+                    .into(),
+            ));
         }
         if *o == Output::Theta && latex {
             return Err(Error::Argument(
@@ -457,8 +465,30 @@ pub fn prepare<'a>(model: &'a Model, asked: &[Output], latex: bool) -> Result<Pr
         let code = crate::recursion::recursive::recursive_code(Output::Ag, &g, &nodes, &m.symbols);
         m.outputs.push(code);
     }
-    // the derivatives of P and the forward dynamics are built when asked for, on the chosen forms
-    for o in outputs.iter().filter(|o| Output::MOTION.contains(o)) {
+    // the LaTeX document of dP lists its entries dP_i/dq_j and dP_i/dq'_j, developed (and reduced, on a
+    // reduced model) each under the limits; one past a limit is listed as not developed
+    if latex && outputs.contains(&Output::DP) {
+        let wanted = model.selected(&crate::model::Selection::Outputs(vec![Output::DP]))?;
+        if wanted
+            .iter()
+            .any(|(k, ix)| model.developed_index(*k, ix).is_none())
+        {
+            let m = model.to_mut();
+            for (k, ix) in wanted {
+                let name = crate::expr::analytic::expr_name(k, &ix, m.dof());
+                if let Err(e) = crate::reduce::develop_expression(m, &name, &mut |_, _, _| true) {
+                    if m.not_developed(&name).is_none() {
+                        return Err(e);
+                    }
+                }
+            }
+        }
+    }
+    // the derivatives of P and the forward dynamics are built when asked for, on the chosen forms (as code)
+    for o in outputs
+        .iter()
+        .filter(|o| Output::MOTION.contains(o) && !latex)
+    {
         if !model.outputs.iter().any(|c| c.output == *o) {
             let m = model.to_mut();
             if let Some(code) = motion_code(m, *o) {

@@ -35,8 +35,8 @@ fn kinds_of(o: Output) -> &'static [ExprKind] {
         | Output::Yb
         | Output::Theta
         | Output::Ag
-        | Output::DP
         | Output::FD => &[],
+        Output::DP => &ExprKind::DERIVATIVES,
     }
 }
 
@@ -53,6 +53,9 @@ fn keys(kind: ExprKind, n: usize, rows: usize) -> Vec<Vec<usize>> {
         ExprKind::C => (0..n)
             .flat_map(|i| (0..n).flat_map(move |j| (j..n).map(move |k| vec![i, j, k])))
             .collect(),
+        ExprKind::DPDq | ExprKind::DPDdq => (0..n)
+            .flat_map(|i| (0..n).map(move |j| vec![i, j]))
+            .collect(),
     }
 }
 
@@ -63,10 +66,12 @@ fn rank(kind: ExprKind) -> u8 {
         ExprKind::C => 2,
         ExprKind::HG => 3,
         ExprKind::B => 4,
+        ExprKind::DPDq => 5,
+        ExprKind::DPDdq => 6,
     }
 }
 
-/// The model's order of expressions: P, H, C, h_G, each by index.
+/// The model's order of expressions: P, H, C, h_G, B, dP/dq, dP/dq', each by index.
 pub fn order(kind: ExprKind, index: &[usize]) -> (u8, &[usize]) {
     (rank(kind), index)
 }
@@ -101,6 +106,7 @@ impl Model {
         let of_kinds = |kinds: &[ExprKind]| -> Vec<(ExprKind, Vec<usize>)> {
             ExprKind::ALL
                 .into_iter()
+                .chain(ExprKind::DERIVATIVES)
                 .filter(|k| kinds.contains(k))
                 .flat_map(|k| keys(k, n, rows).into_iter().map(move |ix| (k, ix)))
                 .collect()
@@ -226,6 +232,8 @@ impl Model {
                 ExprKind::H => 1,
                 ExprKind::C => 2,
                 ExprKind::P => 3,
+                // read off P_i, developed first
+                ExprKind::DPDq | ExprKind::DPDdq => 4,
             };
             (r, std::cmp::Reverse(ix.clone()))
         });
@@ -472,6 +480,9 @@ impl Model {
         if kind == ExprKind::B {
             return self.develop_b(index, &name, &limits, progress);
         }
+        if let Some(x) = index.get(1).and_then(|&j| kind.wrt(j)) {
+            return self.develop_derivative(kind, index, x, &name, &limits, progress);
+        }
         let i = index[0];
         let s = &self.symbols;
         // the graph of the expression: P_i with the rates that do not occur in it set to zero
@@ -494,7 +505,7 @@ impl Model {
                         });
                 (Some(g), o[0])
             }
-            ExprKind::B => unreachable!("developed above"),
+            ExprKind::B | ExprKind::DPDq | ExprKind::DPDdq => unreachable!("developed above"),
             ExprKind::C => {
                 let (j, k) = (index[1] as u16, index[2] as u16);
                 let (g, o) =
@@ -535,6 +546,72 @@ impl Model {
         };
         self.insert(Expression {
             name,
+            kind,
+            index: index.to_vec(),
+            developed,
+            reduced: None,
+        });
+        Ok(())
+    }
+
+    /// dP_i/dx (x = q_j or q'_j): the developed P_i (developed first when it is not) differentiated as a
+    /// polynomial, so the entry is the derivative of the same expression the model lists, whatever graph
+    /// computes dP in code; its size is under the budget like any development's. P_i past a limit leaves the
+    /// entry not developed for the same reason.
+    fn develop_derivative(
+        &mut self,
+        kind: ExprKind,
+        index: &[usize],
+        x: Var,
+        name: &str,
+        limits: &Limits,
+        progress: Progress,
+    ) -> Result<()> {
+        if self.robot.floating.is_some() {
+            return Err(Error::Argument(format!(
+                "{name}: the derivative entries are developed for a fixed base (a floating base's orientation                  is no coordinate of the developed expressions); the output dP computes them as code"
+            )));
+        }
+        let i = index[0];
+        if self.developed_index(ExprKind::P, &[i]).is_none() {
+            self.develop_one_untallied(ExprKind::P, &[i], progress)?;
+        }
+        let p_name = expr_name(ExprKind::P, &[i], self.dof());
+        let Some(at) = self.developed_index(ExprKind::P, &[i]) else {
+            // P_i met the model's bound or the deadline: recorded under its name, and so under this one
+            let (reason, message) = self
+                .not_developed(&p_name)
+                .map(|u| (u.reason, u.message.clone()))
+                .unwrap_or(("bound", format!("{p_name} is not developed")));
+            self.undeveloped.retain(|u| u.name != name);
+            self.undeveloped.push(NotDeveloped {
+                name: name.to_string(),
+                reason,
+                message: format!("{p_name}, which it is the derivative of, is not developed: {message}"),
+                size: None,
+            });
+            return Ok(());
+        };
+        let p = self.expressions[at].developed.clone();
+        // one term product per factor of each addend
+        let work = p.factor_count() as u64;
+        if work > limits.max_work {
+            return Err(Error::WorkLimit {
+                expression: name.to_string(),
+                work,
+                limit: limits.max_work,
+            });
+        }
+        let developed = analytic::partial(&p, &mut self.symbols, x, limits.max_addends).map_err(
+            |size| Error::Budget {
+                expression: name.to_string(),
+                size,
+                budget: limits.max_addends,
+            },
+        )?;
+        self.spent.work += work;
+        self.insert(Expression {
+            name: name.to_string(),
             kind,
             index: index.to_vec(),
             developed,

@@ -1,5 +1,6 @@
 //! Phase 2: the fully developed analytic expressions. P_i is the graph developed into polynomial form; H_ij,
-//! C_ijk and h_G,i are read off it by degree in q' and q'' (P is linear in q'', quadratic in q', never both).
+//! C_ijk and h_G,i are read off it by degree in q' and q'' (P is linear in q'', quadratic in q', never both);
+//! the derivative entries dP_i/dq_j and dP_i/dq'_j are P_i differentiated as a polynomial (`partial`).
 
 use crate::expr::{Mono, Poly, Symbols, Var};
 use serde::Serialize;
@@ -16,6 +17,10 @@ pub enum ExprKind {
     HG,
     /// B_ir: matrix of chain closure (closed chains), DOF i, constraint row r: B = -J^T.
     B,
+    /// dP_i/dq_j: entry (i, j) of the derivative of P by the joint positions (the output dP's first matrix).
+    DPDq,
+    /// dP_i/dq'_j: entry (i, j) of the derivative of P by the joint velocities (dP's second matrix).
+    DPDdq,
 }
 
 impl ExprKind {
@@ -28,6 +33,11 @@ impl ExprKind {
         ExprKind::B,
     ];
 
+    /// The derivative entries' kinds (developed only when asked for: `--develop dP`, by name).
+    pub const DERIVATIVES: [ExprKind; 2] = [ExprKind::DPDq, ExprKind::DPDdq];
+
+    /// The kind's name: the prefix of its expressions' names (P1, hG2), or for a derivative entry its kind
+    /// (`dPdq`, `dPddq`; the entries are named dP1/dq2, dP1/ddq2).
     pub fn prefix(self) -> &'static str {
         match self {
             ExprKind::P => "P",
@@ -35,6 +45,17 @@ impl ExprKind {
             ExprKind::C => "C",
             ExprKind::HG => "hG",
             ExprKind::B => "B",
+            ExprKind::DPDq => "dPdq",
+            ExprKind::DPDdq => "dPddq",
+        }
+    }
+
+    /// The derivative entries' variable: q_j (dP_i/dq_j) or q'_j (dP_i/dq'_j); None for the other kinds.
+    pub fn wrt(self, j: usize) -> Option<Var> {
+        match self {
+            ExprKind::DPDq => Some(Var::Q(j as u16)),
+            ExprKind::DPDdq => Some(Var::Dq(j as u16)),
+            _ => None,
         }
     }
 }
@@ -57,9 +78,18 @@ impl Expression {
     }
 }
 
-/// Expression name from kind and 1-based indices: H12, C123; with more than 9 DOF the indices are separated (H1_12).
+/// Expression name from kind and 1-based indices: H12, C123; with more than 9 DOF the indices are separated
+/// (H1_12). A derivative entry is dP1/dq2 (dP_1/dq_2) or dP1/ddq2 (dP_1/dq'_2, the d of `dtau_ddq`), at any DOF.
 pub fn expr_name(kind: ExprKind, index: &[usize], dof: usize) -> String {
-    format!("{}{}", kind.prefix(), indices(index, dof, "_"))
+    match kind {
+        ExprKind::DPDq | ExprKind::DPDdq => format!(
+            "dP{}/{}{}",
+            index[0] + 1,
+            if kind == ExprKind::DPDq { "dq" } else { "ddq" },
+            index[1] + 1
+        ),
+        _ => format!("{}{}", kind.prefix(), indices(index, dof, "_")),
+    }
 }
 
 /// The LaTeX of an expression name: P_{1}, H_{12}, C_{123}, h_{G,2}; past 9 DOF the indices are separated
@@ -68,6 +98,16 @@ pub fn latex_name(kind: ExprKind, index: &[usize], dof: usize) -> String {
     let ix = indices(index, dof, ",");
     match kind {
         ExprKind::HG => format!("h_{{G,{ix}}}"),
+        ExprKind::DPDq => format!(
+            "\\frac{{\\partial P_{{{}}}}}{{\\partial q_{{{}}}}}",
+            index[0] + 1,
+            index[1] + 1
+        ),
+        ExprKind::DPDdq => format!(
+            "\\frac{{\\partial P_{{{}}}}}{{\\partial \\dot{{q}}_{{{}}}}}",
+            index[0] + 1,
+            index[1] + 1
+        ),
         k => format!("{}_{{{ix}}}", k.prefix()),
     }
 }
@@ -82,6 +122,9 @@ fn indices(index: &[usize], dof: usize, sep: &str) -> String {
 /// Expression name back to kind and 0-based indices (the inverse of `expr_name`); None when it names no
 /// expression of a model with `dof` DOF.
 pub fn parse_name(name: &str, dof: usize) -> Option<(ExprKind, Vec<usize>)> {
+    if let Some(rest) = name.strip_prefix("dP") {
+        return parse_derivative(rest, dof);
+    }
     let (kind, rest) = [
         ExprKind::HG,
         ExprKind::P,
@@ -111,8 +154,25 @@ pub fn parse_name(name: &str, dof: usize) -> Option<(ExprKind, Vec<usize>)> {
         ExprKind::C => index.len() == 3 && index[1] <= index[2],
         // the row index is checked against the closure by the model
         ExprKind::B => index.len() == 2,
+        ExprKind::DPDq | ExprKind::DPDdq => false, // named dP1/dq2, parsed above
     };
     ok.then_some((kind, index))
+}
+
+/// `1/dq2` or `1/ddq2` (after `dP`) to the derivative entry's kind and 0-based (i, j).
+fn parse_derivative(rest: &str, dof: usize) -> Option<(ExprKind, Vec<usize>)> {
+    let (i, rest) = rest.split_once('/')?;
+    let (kind, j) = match rest.strip_prefix("ddq") {
+        Some(j) => (ExprKind::DPDdq, j),
+        None => (ExprKind::DPDq, rest.strip_prefix("dq")?),
+    };
+    let one = |p: &str| match p.parse::<usize>() {
+        Ok(v) if (1..=dof).contains(&v) && p.bytes().all(|b| b.is_ascii_digit()) && !p.starts_with('0') => {
+            Some(v - 1)
+        }
+        _ => None,
+    };
+    Some((kind, vec![one(i)?, one(j)?]))
 }
 
 /// Number of expressions of each kind for `dof` DOF: P and h_G n, H n(n+1)/2, C n^2(n+1)/2 (B: see
@@ -123,7 +183,54 @@ pub fn count(kind: ExprKind, dof: usize) -> usize {
         ExprKind::P | ExprKind::HG => dof,
         ExprKind::H => dof * (dof + 1) / 2,
         ExprKind::C => dof * dof * (dof + 1) / 2,
+        ExprKind::DPDq | ExprKind::DPDdq => dof * dof,
     }
+}
+
+/// dp/dx for x a joint position `Var::Q(j)` or velocity `Var::Dq(j)`, by the product rule on each addend: a
+/// factor x^d gives d x^(d-1); sin(a) gives a_j cos(a) and cos(a) gives -a_j sin(a) when the angle a has the
+/// term a_j q_j (a revolute joint enters only through its sines and cosines, a mimic joint with its multiplier).
+/// sgn q' is constant where it is differentiable. Err(size) when the result would pass `max_addends`.
+pub fn partial(
+    p: &Poly,
+    symbols: &mut Symbols,
+    x: Var,
+    max_addends: usize,
+) -> std::result::Result<Poly, usize> {
+    let j = match x {
+        Var::Q(j) | Var::Dq(j) => j,
+        _ => return Ok(Poly::zero()),
+    };
+    let id = symbols.intern_lookup(x);
+    let mut acc = crate::expr::poly::Accumulator::default();
+    for (m, k) in &p.terms {
+        for (v, d) in m.factors() {
+            let (coef, partner) = match *symbols.var(v) {
+                _ if Some(v) == id => (f64::from(d), None),
+                Var::Sin(a) | Var::Cos(a) if matches!(x, Var::Q(_)) => {
+                    let Some(&(_, c)) = symbols.angle(a).terms.iter().find(|t| t.0 == j) else {
+                        continue;
+                    };
+                    let sine = matches!(symbols.var(v), Var::Sin(_));
+                    let partner = symbols.intern(if sine { Var::Cos(a) } else { Var::Sin(a) });
+                    let sign = if sine { 1.0 } else { -1.0 };
+                    (sign * c * f64::from(d), Some(partner))
+                }
+                _ => continue,
+            };
+            let Some(mut rest) = m.divide(v, 1) else {
+                continue;
+            };
+            if let Some(w) = partner {
+                rest = rest.mul(&Mono::var(w, 1));
+            }
+            acc.add(rest, k * coef);
+            if acc.len() > max_addends {
+                return Err(acc.len());
+            }
+        }
+    }
+    Ok(acc.finish())
 }
 
 /// The rates in an addend: the q'' factor (at most one), the q' factors with degrees, and the rest.

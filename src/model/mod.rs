@@ -449,7 +449,7 @@ impl Model {
                             d.m[ix[1]][ix[0]] = x;
                         }
                         ExprKind::HG => d.g[ix[0]] = x,
-                        ExprKind::B => {}
+                        ExprKind::B | ExprKind::DPDq | ExprKind::DPDdq => {}
                         ExprKind::C => {
                             let (i, j, k) = (ix[0], ix[1], ix[2]);
                             d.n[i] += x * s.dq[j] * s.dq[k];

@@ -105,6 +105,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             ExprKind::C => Output::C,
             ExprKind::HG => Output::HG,
             ExprKind::B => Output::B,
+            ExprKind::DPDq | ExprKind::DPDdq => Output::DP,
         };
         m.add_seconds(out, crate::rules::limits::seconds() - start);
     }
