@@ -1042,6 +1042,15 @@ fn eval_derivatives_and_forward_dynamics_match_pinocchio_on_ur5() {
     assert!(c.contains("_forward_dynamics(const double q[6], const double dq[6], const double tau[6], double ddq[6])"));
     let err = fails(&["export", &urdf, "--outputs", "dp"]);
     assert!(err.contains("dP, FD"), "{err}");
-    let err = fails(&["export", &urdf, "--lang", "latex", "--outputs", "dP"]);
-    assert!(err.contains("output dP is written as code"), "{err}");
+    // FD's entries are quotients, code only; dP's are expressions the LaTeX document lists (checked against
+    // Pinocchio in tests/derivative_entries.rs)
+    let err = fails(&["export", &urdf, "--lang", "latex", "--outputs", "FD"]);
+    assert!(err.contains("output FD is written as code"), "{err}");
+    let tex = ok(&["export", "planar2r", "--lang", "latex", "--outputs", "dP"]);
+    assert!(
+        tex.contains("\\frac{\\partial P_{2}}{\\partial \\dot{q}_{1}} &= "),
+        "{tex}"
+    );
+    let st = ok(&["stats", "planar2r", "--develop", "dP1/dq2", "--json"]);
+    assert!(st.contains("\"name\": \"dP1/dq2\""), "{st}");
 }

@@ -35,8 +35,8 @@ fn after_help() -> String {
 }
 
 const DEVELOP_HELP: &str = "Which expressions are fully developed, each under --max-addends; the rest use the \
-recursion: none, default (every expression up to 12 DOF, H and hG above), all, outputs (P,H,hG,n,C,h,B), or \
-expression names (H11,C123). Default: `default` for generate, stats and the LaTeX export; the code export \
+recursion: none, default (every expression up to 12 DOF, H and hG above), all, outputs (P,H,hG,n,C,h,B; dP: the \
+derivative entries dP1/dq2, dP1/ddq2, from P_i), or expression names (H11,C123,dP1/dq2). Default: `default` for generate, stats and the LaTeX export; the code export \
 develops h_G under a budget tied to its recursion's cost, so its closed form competes only where it can win";
 
 #[derive(Parser, Debug)]
@@ -122,7 +122,7 @@ pub enum Command {
     Trace {
         #[command(flatten)]
         model: ModelArgs,
-        /// The expression's name (P1, H11, C123, hG2, ...)
+        /// The expression's name (P1, H11, C123, hG2, dP1/dq2 = dP_1/dq_2, dP1/ddq2 = dP_1/dq'_2, ...)
         #[arg(value_name = "EXPRESSION")]
         expression: String,
         /// Print the trace as JSON (its steps, and the count of each identity)

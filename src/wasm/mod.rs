@@ -296,7 +296,7 @@ fn develop_list(f: &str, m: &model::Model, v: &JsValue) -> Result<Selection, JsV
             names.push(s);
         } else {
             return Err(range_error(format!(
-                "{f}: options.develop[{i}] is \"{}\", which names no output ({}) and no expression of this {}-DOF model (P1, H12, C123, hG2{})",
+                "{f}: options.develop[{i}] is \"{}\", which names no output ({}) and no expression of this {}-DOF model (P1, H12, C123, hG2, dP1/dq2{})",
                 short(&s),
                 output_names().join(", "),
                 m.dof(),

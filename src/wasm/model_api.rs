@@ -123,7 +123,7 @@ pub(super) fn expression_arg(
         range_error(format!(
             "{func}: no expression named \"{}\" in this {n}-DOF model (names like {}; see expressions())",
             short(&name),
-            if n > 9 { "P1, H1_12, C1_2_3, hG2" } else { "P1, H12, C123, hG2" }
+            if n > 9 { "P1, H1_12, C1_2_3, hG2, dP1/dq12, dP1/ddq12" } else { "P1, H12, C123, hG2, dP1/dq2, dP1/ddq2" }
         ))
     })?;
     Ok((name, kind, index))
@@ -208,14 +208,48 @@ impl JsModel {
     }
 
     /// Every expression of the model's default set (P, H, h_G, and C up to 12 DOF, or more once developed),
-    /// in the order P, H, C, h_G, with its status: developed (with counts), not developed (with the reason) or
+    /// and those of the outputs named (`["dP"]`: the derivative entries dP1/dq2, dP1/ddq2), in the order P, H,
+    /// C, h_G, B, dP/dq, dP/dq', with its status: developed (with counts), not developed (with the reason) or
     /// pending.
+    ///
+    /// @throws {TypeError} when `outputs` is not an array of strings.
+    /// @throws {RangeError} when an entry of `outputs` names no output.
     #[wasm_bindgen(unchecked_return_type = "ExprInfo[]")]
-    pub fn expressions(&self) -> Result<JsValue, JsValue> {
+    pub fn expressions(
+        &self,
+        #[wasm_bindgen(
+            unchecked_optional_param_type = "OutputName[]",
+            param_description = "outputs whose expressions are listed too, e.g. [\"dP\"] (default none)"
+        )]
+        outputs: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        const F: &str = "Model.expressions";
         let m = &self.inner;
-        let mut keys = m
-            .selected(&Selection::Default)
-            .map_err(core_err("Model.expressions"))?;
+        let mut keys = m.selected(&Selection::Default).map_err(core_err(F))?;
+        if !outputs.is_undefined() && !outputs.is_null() {
+            if !js_is_array(&outputs)? {
+                return Err(type_error(format!(
+                    "{F}: outputs must be an array of output names (e.g. [\"dP\"]), got {}",
+                    describe(&outputs)
+                )));
+            }
+            let mut outs = Vec::new();
+            for (i, v) in js_array_from(&outputs)?.iter().enumerate() {
+                let s = string_arg(F, &format!("outputs[{i}]"), &v, "an output name")?;
+                let o = crate::reduce::Output::parse(&s).ok_or_else(|| {
+                    range_error(format!(
+                        "{F}: outputs[{i}] is \"{}\", which names no output (P, H, hG, n, C, h, B, dP, ...)",
+                        short(&s)
+                    ))
+                })?;
+                outs.push(o);
+            }
+            for k in m.selected(&Selection::Outputs(outs)).map_err(core_err(F))? {
+                if !keys.contains(&k) {
+                    keys.push(k);
+                }
+            }
+        }
         for e in &m.expressions {
             if !keys.iter().any(|(k, ix)| *k == e.kind && *ix == e.index) {
                 keys.push((e.kind, e.index.clone()));

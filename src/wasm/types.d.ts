@@ -87,8 +87,8 @@ export type Target = "latex" | "c" | "c-header" | "rust" | "js" | "ts" | "python
 export type ExpressionForm = "developed" | "reduced";
 /** Which calculating graph `Model.graphEquations` lists: phase 1 (Newton-Euler) or phase 4 (the reduced expressions). */
 export type GraphForm = "newton_euler" | "reduced";
-/** The kinds of model expressions: P_i, H_ij, C_ijk (coefficient of q'_j q'_k in P_i) and h_G,i. */
-export type ExprKind = "P" | "H" | "C" | "hG" | "B";
+/** The kinds of model expressions: P_i, H_ij, C_ijk (coefficient of q'_j q'_k in P_i), h_G,i, a closed chain's B_ir, and the derivative entries dP_i/dq_j ("dPdq", named dP1/dq2) and dP_i/dq'_j ("dPddq", named dP1/ddq2). */
+export type ExprKind = "P" | "H" | "C" | "hG" | "B" | "dPdq" | "dPddq";
 /** One progress report: `done` of `total` units of the step `phase`. */
 export interface Progress {
   /** The step: "recursive forms", an expression name while developing, "trig", "graph", or a phase of one development. */
@@ -134,10 +134,10 @@ export interface Approximations {
 export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "deadline" | "cancelled" | "error";
 /** One expression of the model and its state. */
 export interface ExprInfo {
-  /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12). */
+  /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12); dP1/dq2 and dP1/ddq2 (dP_1/dq'_2) for the derivative entries. */
   name: string;
   kind: ExprKind;
-  /** The name as LaTeX: H_{12}, h_{G,2} (separated where `name` is: H_{1,12}). */
+  /** The name as LaTeX: H_{12}, h_{G,2} (separated where `name` is: H_{1,12}); \frac{\partial P_{1}}{\partial q_{2}}. */
   latexName: string;
   /** developed (counts present), not developed (reason and message present) or pending (not tried yet). */
   status: "developed" | "not developed" | "pending";
