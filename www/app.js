@@ -52,6 +52,7 @@ import { initShare, sharedRobot } from './share.js';
 import { initTrajectory } from './trajectory.js';
 import './letgo.js';
 import { applyFilter } from './filter.js';
+import { toggleDerivatives } from './expressions.js';
 import { cancelClicked, loadRobot, loadFile } from './loading.js';
 import { onHashChange } from './place.js';
 import { rerenderDigits } from './settings.js';
@@ -128,6 +129,9 @@ async function main() {
       if (loads.shown) loadRobot(loads.shown.source, loads.shown.label); // the same robot: its place is kept (savePlace)
     });
   }
+  $('show-derivatives').addEventListener('change', () => toggleDerivatives().catch((e) => {
+    if (!(e instanceof Cancelled)) showError(`Could not list the derivatives: ${e.message}`);
+  }));
   $('floating-base').addEventListener('change', () => {
     if (loads.shown) loadRobot(loads.shown.source, loads.shown.label);
   });

@@ -8,7 +8,7 @@ import { setOpenExpression } from './featured.js';
 import { filterTerms, matches, applyFilter, updateFilterCount } from './filter.js';
 import { FIRST_ENTRIES, ENTRY_CHUNK } from './limits.js';
 import { measure } from './timings.js';
-import { Cancelled } from './workers.js';
+import { Cancelled, callModel } from './workers.js';
 import { page } from './state.js';
 import { $, el } from './dom.js';
 
@@ -19,6 +19,8 @@ const KIND_TITLES = {
   H: 'Inertia matrix H_ij',
   C: 'Coriolis and centrifugal coefficients C_ijk',
   hG: 'Gravity terms hG_i',
+  dPdq: 'Derivatives dP_i/dq_j',
+  dPddq: "Derivatives dP_i/dq'_j",
 };
 
 // why an expression was not developed (ExprInfo.reason)
@@ -136,6 +138,8 @@ export function updateEntries(exprs) {
   for (const e of exprs) {
     const d = page.list.entries.get(e.name);
     if (!d) continue;
+    // a derivative entry developed when opened is pending in the reduced model (which did not develop it)
+    if (e.status === 'pending' && d._info?.status === 'developed') continue;
     // an entry that came from the shadow model (developed and reduced alone) keeps its reduced counts if the
     // full reduction has none for it
     setEntryInfo(d, e.reduced || !d._info?.reduced ? e : { ...e, reduced: d._info.reduced });
@@ -198,4 +202,15 @@ export function renderExpressionList(info) {
       updateFilterCount(terms);
     });
   }
+}
+
+/** The derivative entries dP_i/dq_j and dP_i/dq'_j listed or not (#show-derivatives): the model worker lists them
+ * (pending, each developed from P_i when opened) and the list is drawn again. */
+export async function toggleDerivatives() {
+  const shown = loads.shown;
+  if (!shown) return;
+  const r = await callModel('derivatives', { on: $('show-derivatives').checked }, shown.seq);
+  if (loads.shown !== shown) return;
+  shown.info.expressions = r.expressions;
+  renderExpressionList(shown.info);
 }

@@ -107,7 +107,7 @@ async function loadRobotInner(source, label, early, tStart) {
       p = worker.adopt(early.req, onProgress);
       req = early.req;
     } else {
-      p = worker.call('load', { source, options, exports: true, latex: featured ? [featured] : undefined }, onProgress);
+      p = worker.call('load', { source, options, exports: true, latex: featured ? [featured] : undefined, derivatives: $('show-derivatives').checked }, onProgress);
       req = p.req;
     }
     info = await p;

@@ -11,6 +11,7 @@ import { renderTiming, renderChart, renderChosen } from './summary.js';
 import { T, measure, fmtMs } from './timings.js';
 import { Cancelled, takeWorker, warmSpare } from './workers.js';
 import { page } from './state.js';
+import { $ } from './dom.js';
 
 const workers = page.workers;
 const loads = page.load;
@@ -27,7 +28,8 @@ export function startReduction() {
   const onProgress = (p) => {
     if (loads.reducer === r && !loads.job) showProgress({ ...p, background: true });
   };
-  const p = w.call('load', { source: loads.shown.source, options: loads.shown.options, reduce: true, exports: true }, onProgress);
+  // the derivative entries stay listed (pending there: the reduction does not develop them)
+  const p = w.call('load', { source: loads.shown.source, options: loads.shown.options, reduce: true, exports: true, derivatives: $('show-derivatives').checked }, onProgress);
   const end = () => {
     if (loads.reducer === r) loads.reducer = null;
     if (!loads.reducer) {

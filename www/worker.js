@@ -17,6 +17,8 @@
 //                   {req, op: 'expr', name, maxLatexAddends}   develop one expression (progress per graph node) and,
 //                        when small enough, its reduced form; result {info, latex?: {developed, reduced?}} or
 //                        {info, tooLarge: true, message} when it is over the size budget / work limit
+//                   {req, op: 'derivatives', on}            list the derivative entries dP1/dq2, dP1/ddq2 (pending, each
+//                        developed from P_i when opened) or not: {expressions} (a load takes derivatives: on too)
 //                   {req, op: 'latex', name, parts?}           {developed, reduced?} of a developed expression
 //                        (parts: ['developed'] or ['reduced'] leaves the other out, null)
 //                   {req, op: 'graphNames'}                    {newton_euler: [name], reduced: [name], errors: [msg]}
@@ -126,9 +128,13 @@ function plainInfo(e) {
 // Above 12 DOF the default set has no P_i (each is about as large as the C row it contains): the page lists
 // them anyway, developed only when opened; their state is kept here until the model reports it.
 let extraP = null; // Map name -> ExprInfo of those P_i
+// Whether the list has the derivative entries dP_i/dq_j and dP_i/dq'_j (#show-derivatives); never developed by
+// the background reduction, each when opened.
+let derivatives = false;
+const isDerivative = (e) => e.kind === 'dPdq' || e.kind === 'dPddq';
 
 function refreshInfos() {
-  const list = model.expressions().map(plainInfo);
+  const list = model.expressions(derivatives ? ['dP'] : undefined).filter((e) => derivatives || !isDerivative(e)).map(plainInfo);
   if (!extraP) {
     extraP = new Map();
     if (!list.some((e) => e.kind === 'P')) {
@@ -165,7 +171,7 @@ function getGraph(which) {
 
 /** Develop every expression of the default set, one at a time (progress per expression and per graph node). */
 function developAll(req) {
-  const names = [...infos.values()].filter((e) => e.status === 'pending').map((e) => e.name);
+  const names = [...infos.values()].filter((e) => e.status === 'pending' && !isDerivative(e)).map((e) => e.name);
   let i = 0;
   let current = '';
   const post = progressPoster(req, 'reduce', () => ({ expr: current, exprDone: i, exprTotal: names.length }));
@@ -237,6 +243,7 @@ function load(msg) {
   shownUrdf = urdf;
   graphs = null;
   extraP = null;
+  derivatives = !!msg.derivatives;
   refreshInfos();
   let t = measure('expressions', t1);
   if (msg.reduce) {
@@ -376,6 +383,14 @@ function handle(msg) {
       return load(msg);
     case 'expr':
       return expr(msg);
+    case 'derivatives': {
+      if (!model) throw new Error('no model loaded');
+      derivatives = !!msg.on;
+      const before = infos;
+      refreshInfos();
+      for (const [name, e] of before) if (infos.has(name)) infos.set(name, e); // keeps counts from the shadow
+      return { expressions: [...infos.values()] };
+    }
     case 'latex': {
       if (!model) throw new Error('no model loaded');
       return latexOf(msg.name, undefined, msg.parts);

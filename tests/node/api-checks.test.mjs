@@ -302,6 +302,30 @@ describe('exportModel', () => {
 });
 
 describe('Model methods', () => {
+  test("expressions(outputs) lists the derivative entries; bad outputs and names are refused, naming them", () => {
+    const PLANAR = sym.bundledRobots().find((b) => b.id === 'planar2r').urdf;
+    const m = sym.generate(PLANAR);
+    assert.equal(m.expressions().filter((e) => e.kind.startsWith('dP')).length, 0, 'not listed unless asked for');
+    const listed = m.expressions(['dP']).filter((e) => e.kind.startsWith('dP'));
+    assert.deepEqual(listed.map((e) => e.name), ['dP1/dq1', 'dP1/dq2', 'dP2/dq1', 'dP2/dq2', 'dP1/ddq1', 'dP1/ddq2', 'dP2/ddq1', 'dP2/ddq2']);
+    assert.ok(listed.every((e) => e.status === 'pending'));
+    assert.equal(listed[5].latexName, '\\frac{\\partial P_{1}}{\\partial \\dot{q}_{2}}');
+    const e1 = thrown(() => m.expressions('dP'));
+    assert.ok(e1 instanceof TypeError, `${e1}`);
+    assertPlain(e1, /^Model\.expressions: outputs must be an array of output names/);
+    const e2 = thrown(() => m.expressions(['dQ']));
+    assert.ok(e2 instanceof RangeError, `${e2}`);
+    assertPlain(e2, /^Model\.expressions: outputs\[0\] is "dQ", which names no output/);
+    const e3 = thrown(() => m.develop('dP1/dq3'));
+    assert.ok(e3 instanceof RangeError, `${e3}`);
+    assertPlain(e3, /no expression named "dP1\/dq3"/, /dP1\/dq2/);
+    // dP2/dq'1 = 2 m2 l1 lc2 sin(q2) q1' (robots/planar2r.urdf: m2 0.8, l1 0.5, lc2 0.2), one addend
+    const info = m.develop('dP2/ddq1');
+    assert.equal(info.developed.addends, 1);
+    assert.match(m.latex('dP2/ddq1', 'developed'), /^\\frac\{\\partial P_\{2\}\}\{\\partial \\dot\{q\}_\{1\}\} = 0\.16 s_\{2\} \\dot\{q\}_\{1\}$/);
+    m.free();
+  });
+
   test("latex('P1', 'reduced') on an unreduced model says to reduce first", () => {
     const m = sym.generate(PUMA);
     m.develop('P1');

@@ -115,12 +115,20 @@ let fixedJoints = 0;
   for (const e of red.expressions()) {
     const x: ExprInfo = e;
     onlyDeclared('ExprInfo', x, { name: true, kind: true, latexName: true, status: true, developed: true, reduced: true, reason: true, message: true });
-    check(\`ExprInfo \${x.name} kind\`, ['P', 'H', 'C', 'hG', 'B'].includes(x.kind));
+    check(\`ExprInfo \${x.name} kind\`, ['P', 'H', 'C', 'hG', 'B', 'dPdq', 'dPddq'].includes(x.kind));
     check(\`ExprInfo \${x.name} status\`, ['developed', 'not developed', 'pending'].includes(x.status));
     if (x.developed) checkCounts(\`\${x.name} developed\`, x.developed);
     if (x.reduced) checkCounts(\`\${x.name} reduced\`, x.reduced);
     check(\`ExprInfo \${x.name}: reason and message only when not developed\`, (x.reason === undefined) === (x.status !== 'not developed'));
   }
+  // the derivative entries: listed when asked for, developed and typeset by name
+  const names: OutputName[] = ['dP'];
+  const dp: ExprInfo[] = red.expressions(names).filter((e) => e.kind === 'dPdq' || e.kind === 'dPddq');
+  check('expressions(["dP"]) lists n^2 entries of each derivative', dp.length === 2 * n * n && dp[1]!.name === 'dP1/dq2');
+  const one: ExprInfo = red.develop('dP1/dq2');
+  check('develop("dP1/dq2")', one.status === 'developed' && one.kind === 'dPdq' && one.reduced !== undefined);
+  const tex: string = red.latex('dP1/dq2', 'reduced');
+  check('latex("dP1/dq2")', tex.includes('\\\\frac{\\\\partial P_{1}}{\\\\partial q_{2}}'));
   const st: Stats = red.stats();
   onlyDeclared('Stats', st, { phases: true, newtonEuler: true, chosen: true, droppedAddends: true, approximations: true, identities: true,
     identicalExpressions: true, reductionLimited: true });
