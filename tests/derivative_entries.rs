@@ -99,7 +99,8 @@ fn planar_by_hand(s: &State) -> ([[f64; 2]; 2], [[f64; 2]; 2]) {
     let dq_ = [
         [
             -g * (m1 * lc1 + m2 * l1) * s1 - g * m2 * lc2 * s12,
-            -2.0 * k * s2 * ddq[0] - k * s2 * ddq[1]
+            -2.0 * k * s2 * ddq[0]
+                - k * s2 * ddq[1]
                 - k * c2 * (2.0 * dq[0] * dq[1] + dq[1] * dq[1])
                 - g * m2 * lc2 * s12,
         ],
@@ -162,7 +163,11 @@ fn the_entries_equal_pinocchio_rnea_derivatives() {
     ];
     for (name, urdf, fx) in robots {
         // the symbolic model at the URDF's values too, for the arms small enough to develop quickly
-        let symbolic: &[bool] = if name == "ur5" { &[false] } else { &[false, true] };
+        let symbolic: &[bool] = if name == "ur5" {
+            &[false]
+        } else {
+            &[false, true]
+        };
         for &sym in symbolic {
             let m = with_derivatives(urdf, sym);
             assert_eq!(m.dof_names(), fx.dof_names, "{name}: DOF order");
@@ -206,8 +211,8 @@ fn finite_differences(m: &Model, s: &State) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
             xa[j] += h;
             xb[j] -= h;
             let (ta, tb) = (tau(&a), tau(&b));
-            for i in 0..n {
-                out[i][j] = (ta[i] - tb[i]) / (2.0 * h);
+            for (row, (x, y)) in out.iter_mut().zip(ta.iter().zip(&tb)) {
+                row[j] = (x - y) / (2.0 * h);
             }
         }
     }
@@ -219,8 +224,16 @@ fn the_entries_equal_finite_differences_of_p() {
     let robots = [
         ("planar2r", PLANAR, false),
         ("stress", include_str!("data/stress.urdf"), false),
-        ("stress_mimic", include_str!("data/stress_mimic.urdf"), false),
-        ("stanford symbolic", include_str!("../robots/stanford.urdf"), true),
+        (
+            "stress_mimic",
+            include_str!("data/stress_mimic.urdf"),
+            false,
+        ),
+        (
+            "stanford symbolic",
+            include_str!("../robots/stanford.urdf"),
+            true,
+        ),
         ("rx90", include_str!("../robots/rx90.urdf"), false),
     ];
     for (name, urdf, symbolic) in robots {
@@ -235,9 +248,8 @@ fn the_entries_equal_finite_differences_of_p() {
                 for (what, got, want) in [("dP/dq", &got_q, &want_q), ("dP/dq'", &got_dq, &want_dq)]
                 {
                     let scale = want.iter().flatten().fold(1.0f64, |a, x| a.max(x.abs()));
-                    for i in 0..n {
-                        for j in 0..n {
-                            let (a, b) = (got[i][j], want[i][j]);
+                    for (i, (gr, wr)) in got.iter().zip(want.iter()).enumerate() {
+                        for (j, (&a, &b)) in gr.iter().zip(wr).enumerate() {
                             assert!(
                                 (a - b).abs() <= 1e-6 * scale,
                                 "{name} state {k} reduced={reduced} {what}[{i}][{j}]: {a} vs finite \
@@ -267,10 +279,22 @@ fn names_parse_back_and_bad_names_are_refused() {
     }
     assert_eq!(analytic::expr_name(ExprKind::DPDq, &[0, 1], 2), "dP1/dq2");
     assert_eq!(analytic::expr_name(ExprKind::DPDdq, &[1, 0], 2), "dP2/ddq1");
-    assert_eq!(analytic::expr_name(ExprKind::DPDq, &[9, 10], 12), "dP10/dq11");
+    assert_eq!(
+        analytic::expr_name(ExprKind::DPDq, &[9, 10], 12),
+        "dP10/dq11"
+    );
     for bad in [
-        "dP0/dq1", "dP3/dq1", "dP1/dq3", "dP1/dddq1", "dP1dq1", "dP1/dq", "dP/dq1", "dP01/dq1",
-        "dP1/dq+1", "dP1/dq1 ", "dP1/dx1",
+        "dP0/dq1",
+        "dP3/dq1",
+        "dP1/dq3",
+        "dP1/dddq1",
+        "dP1dq1",
+        "dP1/dq",
+        "dP/dq1",
+        "dP01/dq1",
+        "dP1/dq+1",
+        "dP1/dq1 ",
+        "dP1/dx1",
     ] {
         assert_eq!(analytic::parse_name(bad, 2), None, "{bad}");
     }
@@ -323,7 +347,10 @@ fn the_reduction_report_counts_the_entries() {
         .map(|e| e.developed.len())
         .sum();
     assert!(of_entries > 0);
-    assert_eq!(st["phases"][0]["counts"]["addends"].as_u64(), Some(developed as u64));
+    assert_eq!(
+        st["phases"][0]["counts"]["addends"].as_u64(),
+        Some(developed as u64)
+    );
     // the identities applied to the entries too: fewer addends after than before
     let reduced: usize = m
         .expressions

@@ -91,6 +91,19 @@ fn every_latex_string_renders_with_katex() {
     let mut all = strings(&model(PLANAR, false), "planar2r");
     all.extend(strings(&model(PLANAR, true), "planar2r_symbolic"));
     all.extend(strings(&model(PUMA, false), "puma560"));
+    // the derivative entries dP_i/dq_j, dP_i/dq'_j (numeric and symbolic)
+    for (symbolic, label) in [(false, "planar2r_dP"), (true, "planar2r_symbolic_dP")] {
+        let o = Options {
+            symbolic,
+            ..Options::default()
+        };
+        let dp = ReduceOptions {
+            develop: symdyn::Selection::Outputs(vec![symdyn::recursion::forms::Output::DP]),
+            ..ReduceOptions::default()
+        };
+        let m = reduce(&generate(PLANAR, &o).unwrap(), &dp).unwrap();
+        all.extend(strings(&m, label));
+    }
     let d = root.join("target/export-tests/katex");
     std::fs::create_dir_all(&d).unwrap();
     let json: Vec<_> = all

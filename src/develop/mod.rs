@@ -202,17 +202,18 @@ impl Model {
             return Ok(());
         }
         let n = self.dof();
-        let everything = want.len()
-            == [
-                ExprKind::P,
-                ExprKind::H,
-                ExprKind::C,
-                ExprKind::HG,
-                ExprKind::B,
-            ]
-            .iter()
-            .map(|&k| self.count(k))
-            .sum::<usize>();
+        let everything = !want.iter().any(|(k, _)| ExprKind::DERIVATIVES.contains(k))
+            && want.len()
+                == [
+                    ExprKind::P,
+                    ExprKind::H,
+                    ExprKind::C,
+                    ExprKind::HG,
+                    ExprKind::B,
+                ]
+                .iter()
+                .map(|&k| self.count(k))
+                .sum::<usize>();
         // under a deadline one by one, cheap first, so that the time runs out on the large ones only
         if everything && self.spent.work == 0 && self.deadline.is_none() {
             match self.develop_shared(progress) {
@@ -587,7 +588,9 @@ impl Model {
             self.undeveloped.push(NotDeveloped {
                 name: name.to_string(),
                 reason,
-                message: format!("{p_name}, which it is the derivative of, is not developed: {message}"),
+                message: format!(
+                    "{p_name}, which it is the derivative of, is not developed: {message}"
+                ),
                 size: None,
             });
             return Ok(());
@@ -602,13 +605,14 @@ impl Model {
                 limit: limits.max_work,
             });
         }
-        let developed = analytic::partial(&p, &mut self.symbols, x, limits.max_addends).map_err(
-            |size| Error::Budget {
-                expression: name.to_string(),
-                size,
-                budget: limits.max_addends,
-            },
-        )?;
+        let developed =
+            analytic::partial(&p, &mut self.symbols, x, limits.max_addends).map_err(|size| {
+                Error::Budget {
+                    expression: name.to_string(),
+                    size,
+                    budget: limits.max_addends,
+                }
+            })?;
         self.spent.work += work;
         self.insert(Expression {
             name: name.to_string(),

@@ -167,7 +167,11 @@ fn parse_derivative(rest: &str, dof: usize) -> Option<(ExprKind, Vec<usize>)> {
         None => (ExprKind::DPDq, rest.strip_prefix("dq")?),
     };
     let one = |p: &str| match p.parse::<usize>() {
-        Ok(v) if (1..=dof).contains(&v) && p.bytes().all(|b| b.is_ascii_digit()) && !p.starts_with('0') => {
+        Ok(v)
+            if (1..=dof).contains(&v)
+                && p.bytes().all(|b| b.is_ascii_digit())
+                && !p.starts_with('0') =>
+        {
             Some(v - 1)
         }
         _ => None,
