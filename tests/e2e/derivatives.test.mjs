@@ -44,7 +44,7 @@ test('derivative entries: listed on request, developed, reduced and rendered', {
     await e.locator('.before .katex').first().waitFor({ timeout: STEP_TIMEOUT });
     await e.locator('.after .katex').first().waitFor({ timeout: STEP_TIMEOUT });
     assert.equal(await e.locator('.katex-error, .tex-src, .error-inline').count(), 0, 'no KaTeX errors');
-    const shown = await e.locator('.after .katex').first().textContent();
+    const shown = await e.locator('.after .tex').textContent(); // the equation, typeset in pieces
     assert.ok(shown.includes('∂') && shown.includes('P'), `the left-hand side is ∂P_1/∂q_2: ${shown.slice(0, 120)}`);
     // the hand derivation's five addends after the identities (sin q2, cos q2, sin(q1 + q2) terms)
     await page.waitForFunction(() => /→ 5 addends/.test(document.querySelector('#expr-list details.expr[data-name="dP1/dq2"] .expr-counts')?.textContent ?? ''),
