@@ -500,7 +500,7 @@ fn closure_driver(t: Target, m: &Model, s: &[State], qp: &[Vec<f64>]) -> String 
             rows_of(qp, "[", "]"),
         ),
         Target::Js => format!(
-            "import * as d from './dynamics.mjs';\nconst pr = (l, v) => console.log([l, ...v.flat().map((x) => x.toPrecision(17))].join(' '));\nconst Q = {}, DQ = {}, DDQ = {}, QP = {};\nfor (let k = 0; k < Q.length; k++) {{\n  const r = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k]);\n  pr('P', r.P);\n  pr('sigma', r.sigma);\n  pr('B', d.closure_matrix(Q[k]));\n  pr('J', d.closure_jacobian(Q[k]));\n}}\nfor (const q of QP) pr('phi', d.closure_residual(q));\n",
+            "import * as d from './dynamics.mjs';\nconst pr = (l, v) => {{\n  if (!(v instanceof Float64Array)) throw new Error(`${{l}}: not a Float64Array`);\n  console.log([l, ...Array.from(v, (x) => x.toPrecision(17))].join(' '));\n}};\nconst Q = {}, DQ = {}, DDQ = {}, QP = {};\nfor (let k = 0; k < Q.length; k++) {{\n  const r = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k]);\n  pr('P', r.P);\n  pr('sigma', r.sigma);\n  pr('B', d.closure_matrix(Q[k]));\n  pr('J', d.closure_jacobian(Q[k]));\n}}\nfor (const q of QP) pr('phi', d.closure_residual(q));\n",
             rows_of(&q, "[", "]"),
             rows_of(&dq, "[", "]"),
             rows_of(&ddq, "[", "]"),

@@ -340,9 +340,9 @@ fn js_driver(c: &Case, module: &str) -> String {
     } else if symbolic(c) {
         drv += &format!("const P = [{}];\n", nums(&c.model.param_values));
     }
-    drv += "const pr = (l, v) => console.log([l, ...v.map(String)].join(' '));\n";
+    drv += "const pr = (l, v) => {\n  if (!(v instanceof Float64Array)) throw new Error(`${l}: not a Float64Array`);\n  console.log([l, ...Array.from(v, String)].join(' '));\n};\n";
     drv += &format!(
-        "for (let k = 0; k < Q.length; k++) {{\n  pr('tau', d.inverse_dynamics(Q[k], DQ[k], DDQ[k]{pa}));\n  pr('M', d.inertia_matrix(Q[k]{pa}).flat());\n  pr('g', d.gravity(Q[k]{pa}));\n  pr('n', d.coriolis(Q[k], DQ[k]{pa}));\n  pr('C', d.christoffel(Q[k], DQ[k]{pa}).flat());\n}}\n"
+        "for (let k = 0; k < Q.length; k++) {{\n  pr('tau', d.inverse_dynamics(Q[k], DQ[k], DDQ[k]{pa}));\n  pr('M', d.inertia_matrix(Q[k]{pa}));\n  pr('g', d.gravity(Q[k]{pa}));\n  pr('n', d.coriolis(Q[k], DQ[k]{pa}));\n  pr('C', d.christoffel(Q[k], DQ[k]{pa}));\n}}\n"
     );
     drv
 }
@@ -357,7 +357,7 @@ fn js_and_ts_code_match_fixtures() {
         let m = &c.model;
         std::fs::write(d.join("dynamics.mjs"), code(m, Target::Js)).unwrap();
         let ts = code(m, Target::Ts);
-        assert!(ts.contains("q: ArrayLike<number>") && ts.contains("): number[][] {"));
+        assert!(ts.contains("q: ArrayLike<number>") && ts.contains("): Float64Array {"));
         std::fs::write(d.join("dynamics.ts"), &ts).unwrap();
         std::fs::write(d.join("dynamics_ts.mjs"), strip_ts(&ts)).unwrap();
         for (lang, module) in [("JS", "dynamics.mjs"), ("TS", "dynamics_ts.mjs")] {

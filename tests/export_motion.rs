@@ -259,7 +259,7 @@ fn js_and_ts_code_match_pinocchio() {
         let m = &c.model;
         std::fs::write(d.join("dynamics.mjs"), code(m, Target::Js)).unwrap();
         let ts = code(m, Target::Ts);
-        let ret = "): { dtau_dq: number[][]; dtau_ddq: number[][] } {";
+        let ret = "): { dtauDq: Float64Array; dtauDdq: Float64Array } {";
         assert!(
             ts.contains(ret),
             "{}: dP's TypeScript return type",
@@ -277,8 +277,8 @@ fn js_and_ts_code_match_pinocchio() {
             drv += &format!("const V = {};\n", rows(c, |x| &x.dq, "[", "]"));
             drv += &format!("const A = {};\n", rows(c, |x| &x.ddq, "[", "]"));
             drv += &format!("const T = {};\n", rows(c, |x| &x.tau_fd, "[", "]"));
-            drv += "const pr = (l, v) => console.log([l, ...v.map(String)].join(' '));\n";
-            drv += "for (let k = 0; k < Q.length; k++) {\n  const r = d.inverse_dynamics_derivatives(Q[k], V[k], A[k]);\n  pr('dq', r.dtau_dq.flat());\n  pr('dv', r.dtau_ddq.flat());\n  pr('fd', d.forward_dynamics(Q[k], V[k], T[k]));\n}\n";
+            drv += "const pr = (l, v) => {\n  if (!(v instanceof Float64Array)) throw new Error(`${l}: not a Float64Array`);\n  console.log([l, ...Array.from(v, String)].join(' '));\n};\n";
+            drv += "for (let k = 0; k < Q.length; k++) {\n  const r = d.inverse_dynamics_derivatives(Q[k], V[k], A[k]);\n  pr('dq', r.dtauDq);\n  pr('dv', r.dtauDdq);\n  pr('fd', d.forward_dynamics(Q[k], V[k], T[k]));\n}\n";
             let file = format!("driver_{lang}.mjs");
             std::fs::write(d.join(&file), drv).unwrap();
             let out = run(

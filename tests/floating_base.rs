@@ -438,8 +438,8 @@ fn js_and_ts_code_match_pinocchio_free_flyer() {
             drv += &format!("const Q = {};\n", table(c, |x| &x.q, "[", "]"));
             drv += &format!("const V = {};\n", table(c, |x| &x.v, "[", "]"));
             drv += &format!("const A = {};\n", table(c, |x| &x.a, "[", "]"));
-            drv += "const pr = (l, v) => console.log([l, ...v.map(String)].join(' '));\n";
-            drv += "for (let k = 0; k < Q.length; k++) {\n  pr('tau', d.inverse_dynamics(Q[k], V[k], A[k]));\n  pr('M', d.inertia_matrix(Q[k]).flat());\n  pr('g', d.gravity(Q[k]));\n  pr('n', d.coriolis(Q[k], V[k]));\n  pr('C', d.christoffel(Q[k], V[k]).flat());\n  pr('Ag', d.centroidal_momentum_matrix(Q[k]).flat());\n}\n";
+            drv += "const pr = (l, v) => {\n  if (!(v instanceof Float64Array)) throw new Error(`${l}: not a Float64Array`);\n  console.log([l, ...Array.from(v, String)].join(' '));\n};\n";
+            drv += "for (let k = 0; k < Q.length; k++) {\n  pr('tau', d.inverse_dynamics(Q[k], V[k], A[k]));\n  pr('M', d.inertia_matrix(Q[k]));\n  pr('g', d.gravity(Q[k]));\n  pr('n', d.coriolis(Q[k], V[k]));\n  pr('C', d.christoffel(Q[k], V[k]));\n  pr('Ag', d.centroidal_momentum_matrix(Q[k]));\n}\n";
             let file = format!("driver_{lang}.mjs");
             std::fs::write(d.join(&file), drv).unwrap();
             let out = run(

@@ -428,9 +428,9 @@ fn exported_js_and_ts_regressor_equals_pinocchio() {
                 }
                 None => "",
             };
-            drv += "const pr = (l, v) => console.log([l, ...v.map(String)].join(' '));\n";
+            drv += "const pr = (l, v) => {\n  if (!(v instanceof Float64Array)) throw new Error(`${l}: not a Float64Array`);\n  console.log([l, ...Array.from(v, String)].join(' '));\n};\n";
             drv += &format!(
-                "for (let k = 0; k < Q.length; k++) {{\n  pr('Y', d.regressor(Q[k], DQ[k], DDQ[k]{pa}).flat());\n  pr('Yb', d.base_regressor(Q[k], DQ[k], DDQ[k]{pa}).flat());\n}}\n"
+                "for (let k = 0; k < Q.length; k++) {{\n  pr('Y', d.regressor(Q[k], DQ[k], DDQ[k]{pa}));\n  pr('Yb', d.base_regressor(Q[k], DQ[k], DDQ[k]{pa}));\n}}\n"
             );
             let file = format!("driver_{lang}.mjs");
             std::fs::write(d.join(&file), drv).unwrap();

@@ -258,7 +258,7 @@ fn exported_code_has_the_joint_terms() {
     let s: State = rng.state(6);
     let want = model.eval(&s, Some(&p), Form::Graph).unwrap();
     let drv = format!(
-        "import * as d from './model.mjs';\nconst t = d.inverse_dynamics([{}], [{}], [{}], [{}]);\nconst h = d.inertia_matrix([{}], [{}]);\nconsole.log(JSON.stringify([t, h]));\n",
+        "import * as d from './model.mjs';\nconst t = d.inverse_dynamics([{}], [{}], [{}], [{}]);\nconst h = d.inertia_matrix([{}], [{}]);\nif (!(t instanceof Float64Array && h instanceof Float64Array)) throw new Error('not Float64Arrays');\nconsole.log(JSON.stringify([Array.from(t), Array.from(h)]));\n",
         common::nums(&s.q),
         common::nums(&s.dq),
         common::nums(&s.ddq),
@@ -276,7 +276,7 @@ fn exported_code_has_the_joint_terms() {
             "tau {j}: {t} vs {}",
             want.tau[j]
         );
-        let h = v[1][j][j].as_f64().unwrap();
+        let h = v[1][j * 6 + j].as_f64().unwrap();
         assert!(
             (h - want.m[j][j]).abs() < 1e-9 * (1.0 + h.abs()),
             "H {j}{j}"

@@ -173,7 +173,8 @@ function showEstimates(r, shown, validated) {
   const plots = $('ident-plots');
   for (const p of plots.querySelectorAll('figure')) p._plot?.destroy();
   plots.replaceChildren();
-  const predicted = r.validation.tauPredicted;
+  const predicted = r.validation.tauPredicted; // flat, row-major: a row per sample, a column per joint
+  const nj = r.joints.length;
   const step = Math.max(1, Math.ceil(shown.rows / PLOT_POINTS));
   const idx = [];
   for (let k = 0; k < shown.rows; k += step) idx.push(k);
@@ -183,7 +184,7 @@ function showEstimates(r, shown, validated) {
     const fig = el('figure', { dataset: { joint } },
       el('figcaption', { text: `${joint}: measured and predicted torque (${validated ? 'validation' : 'training'} samples; RMS error ${formatValue(r.validation.rmsError[j])})` }));
     plots.append(fig);
-    const data = [x, Float64Array.from(idx, (k) => measured[k]), Float64Array.from(idx, (k) => predicted[k][j])];
+    const data = [x, Float64Array.from(idx, (k) => measured[k]), Float64Array.from(idx, (k) => predicted[k * nj + j])];
     fig._plot = new uPlot({
       width: 420,
       height: 200,

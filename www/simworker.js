@@ -74,9 +74,10 @@ function rk4(s) {
 }
 
 function energy(s) {
-  const H = dyn.inertia_matrix(s.q);
+  const H = dyn.inertia_matrix(s.q); // flat, row-major
+  const n = s.q.length;
   let k = 0;
-  for (let i = 0; i < s.q.length; i++) for (let j = 0; j < s.q.length; j++) k += s.dq[i] * H[i][j] * s.dq[j];
+  for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) k += s.dq[i] * H[i * n + j] * s.dq[j];
   k *= 0.5;
   return [s.t, k, s.V, k + s.V];
 }

@@ -1,6 +1,7 @@
-//! JavaScript (ES module) and TypeScript: functions over arrays; matrices as arrays of rows.
+//! JavaScript (ES module) and TypeScript: functions of array-likes of numbers returning `Float64Array`s, matrices
+//! flat and row-major (the layout of the wasm API's `eval` and of the C), result fields in camelCase.
 
-use super::emit::{self, Func};
+use super::emit::{self, Func, Operand};
 use super::header;
 use super::syntax;
 use super::syntax::Syntax;
@@ -23,39 +24,58 @@ pub const TS_SYNTAX: Syntax = Syntax {
     ..SYNTAX
 };
 
-/// The closed-chain inverse dynamics (see `c::closed_id`), returning `{ P, sigma }`.
+/// A result's field name as JavaScript writes it: camelCase (`dtau_dq` is `dtauDq`).
+pub fn field_name(result: &str) -> String {
+    let mut s = String::new();
+    for (k, part) in result.split('_').enumerate() {
+        let mut c = part.chars();
+        match (k, c.next()) {
+            (0, Some(f)) => s.extend(std::iter::once(f).chain(c)),
+            (_, Some(f)) => s.extend(f.to_uppercase().chain(c)),
+            (_, None) => {}
+        }
+    }
+    s
+}
+
+/// The closed-chain inverse dynamics (see `c::closed_id`), returning `{ P, sigma }`; J is flat, row-major
+/// (m x n), as every function returns it.
 fn closed_id(model: &Model, args: &[String], typed: bool) -> String {
     let c = emit::ClosedId::of(model);
     let (n, m, p) = (c.n, c.m, c.p());
-    let (ret, mat) = if typed {
-        (": { P: number[]; sigma: number[] }", ": number[][]")
+    let ret = if typed {
+        ": { P: Float64Array; sigma: Float64Array }"
     } else {
-        ("", "")
+        ""
     };
     let mut s = format!("\n// Closed-chain inverse dynamics: P (zero at the passive joints) and sigma.\nexport function closed_inverse_dynamics({}){ret} {{\n", args.join(", "));
     s += &format!("  const PASSIVE = [{}];\n", c.passive_list(0));
     s += &format!(
-        "  const P = inverse_dynamics(q, dq, ddq{p});\n  const J{mat} = closure_jacobian(q{p});\n"
+        "  const P = inverse_dynamics(q, dq, ddq{p});\n  const J = closure_jacobian(q{p});\n"
     );
     if typed {
         s += &closed_solve_ts(n, m);
         return s;
     }
-    s += "  const A = PASSIVE.map((pi) => J.map((row) => row[pi]));\n  const b = PASSIVE.map((pi) => P[pi]);\n";
+    s += &format!("  const A = PASSIVE.map((pi) => Array.from({{ length: {m} }}, (_, k) => J[k * {n} + pi]));\n  const b = PASSIVE.map((pi) => P[pi]);\n");
     s += &format!("  for (let k = 0; k < {m}; k++) {{\n    let piv = k;\n    for (let i = k + 1; i < {m}; i++) if (Math.abs(A[i][k]) > Math.abs(A[piv][k])) piv = i;\n    [A[k], A[piv]] = [A[piv], A[k]];\n    [b[k], b[piv]] = [b[piv], b[k]];\n    for (let i = k + 1; i < {m}; i++) {{\n      const f = A[i][k] / A[k][k];\n      for (let j = k; j < {m}; j++) A[i][j] -= f * A[k][j];\n      b[i] -= f * b[k];\n    }}\n  }}\n");
-    s += &format!("  const sigma = new Array({m}).fill(0);\n  for (let k = {m} - 1; k >= 0; k--) {{\n    let t = b[k];\n    for (let j = k + 1; j < {m}; j++) t -= A[k][j] * sigma[j];\n    sigma[k] = t / A[k][k];\n  }}\n");
-    s += &format!("  for (let i = 0; i < {n}; i++) for (let k = 0; k < {m}; k++) P[i] -= J[k][i] * sigma[k];\n  for (const pi of PASSIVE) P[pi] = 0;\n  return {{ P, sigma }};\n}}\n");
+    s += &format!("  const sigma = new Float64Array({m});\n  for (let k = {m} - 1; k >= 0; k--) {{\n    let t = b[k];\n    for (let j = k + 1; j < {m}; j++) t -= A[k][j] * sigma[j];\n    sigma[k] = t / A[k][k];\n  }}\n");
+    s += &format!("  for (let i = 0; i < {n}; i++) for (let k = 0; k < {m}; k++) P[i] -= J[k * {n} + i] * sigma[k];\n  for (const pi of PASSIVE) P[pi] = 0;\n  return {{ P, sigma }};\n}}\n");
     s
 }
 
 /// The TypeScript of the same elimination, every index checked.
 fn closed_solve_ts(n: usize, m: usize) -> String {
-    let mut s = String::from("  const A = PASSIVE.map((pi) => J.map((row) => row[pi]!));\n  const b = PASSIVE.map((pi) => P[pi]!);\n");
+    let mut s = format!("  const A = PASSIVE.map((pi) => Array.from({{ length: {m} }}, (_, k) => J[k * {n} + pi]!));\n  const b = PASSIVE.map((pi) => P[pi]!);\n");
     s += &format!("  for (let k = 0; k < {m}; k++) {{\n    let piv = k;\n    for (let i = k + 1; i < {m}; i++) if (Math.abs(A[i]![k]!) > Math.abs(A[piv]![k]!)) piv = i;\n    [A[k], A[piv]] = [A[piv]!, A[k]!];\n    [b[k], b[piv]] = [b[piv]!, b[k]!];\n    const Ak = A[k]!;\n    for (let i = k + 1; i < {m}; i++) {{\n      const Ai = A[i]!;\n      const f = Ai[k]! / Ak[k]!;\n      for (let j = k; j < {m}; j++) Ai[j]! -= f * Ak[j]!;\n      b[i]! -= f * b[k]!;\n    }}\n  }}\n");
-    s += &format!("  const sigma: number[] = new Array({m}).fill(0);\n  for (let k = {m} - 1; k >= 0; k--) {{\n    const Ak = A[k]!;\n    let t = b[k]!;\n    for (let j = k + 1; j < {m}; j++) t -= Ak[j]! * sigma[j]!;\n    sigma[k] = t / Ak[k]!;\n  }}\n");
-    s += &format!("  for (let i = 0; i < {n}; i++) for (let k = 0; k < {m}; k++) P[i]! -= J[k]![i]! * sigma[k]!;\n  for (const pi of PASSIVE) P[pi] = 0;\n  return {{ P, sigma }};\n}}\n");
+    s += &format!("  const sigma = new Float64Array({m});\n  for (let k = {m} - 1; k >= 0; k--) {{\n    const Ak = A[k]!;\n    let t = b[k]!;\n    for (let j = k + 1; j < {m}; j++) t -= Ak[j]! * sigma[j]!;\n    sigma[k] = t / Ak[k]!;\n  }}\n");
+    s += &format!("  for (let i = 0; i < {n}; i++) for (let k = 0; k < {m}; k++) P[i]! -= J[k * {n} + i]! * sigma[k]!;\n  for (const pi of PASSIVE) P[pi] = 0;\n  return {{ P, sigma }};\n}}\n");
     s
 }
+
+/// What the functions return, for the header.
+const RETURNS: &str = "Every function takes array-likes of numbers and returns Float64Arrays: a vector of length n, a \
+                       matrix flat and row-major (entry (i, j) at [i*cols + j]); two results as an object of them.";
 
 pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     let n = model.dof();
@@ -64,7 +84,10 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     } else {
         "JavaScript module"
     };
-    let mut s = syntax::line_comment(&header::header(model, funcs, what, None), "//");
+    let mut lines = header::header(model, funcs, what, None);
+    let last = lines.len().saturating_sub(1);
+    lines.insert(last, RETURNS.into());
+    let mut s = syntax::line_comment(&lines, "//");
     let (num_t, arr_t) = if typed {
         (": number", ": ArrayLike<number>")
     } else {
@@ -87,18 +110,15 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
             s.push_str(&closed_id(model, &args, typed));
             continue;
         }
-        let one = if f.output.is_matrix() {
-            "number[][]"
-        } else {
-            "number[]"
-        };
         let results = f.results();
         let ret = match (typed, results.len()) {
             (false, _) => String::new(),
-            (true, 1) => format!(": {one}"),
+            (true, 1) => ": Float64Array".into(),
             (true, _) => {
-                let fields: Vec<String> =
-                    results.iter().map(|r| format!("{}: {one}", r.0)).collect();
+                let fields: Vec<String> = results
+                    .iter()
+                    .map(|r| format!("{}: Float64Array", field_name(r.0)))
+                    .collect();
                 format!(": {{ {} }}", fields.join("; "))
             }
         };
@@ -109,24 +129,32 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
         ));
         let syntax = if typed { &TS_SYNTAX } else { &SYNTAX };
         s.push_str(&syntax.lines(f, "  ", "const ", ";"));
-        let value = |range: std::ops::Range<usize>| -> String {
-            let e: Vec<String> = range.map(|k| syntax.entry(f, k)).collect();
-            if f.output.is_matrix() {
-                let rows: Vec<String> = e
-                    .chunks(f.cols)
-                    .map(|r| format!("[{}]", r.join(", ")))
-                    .collect();
-                format!("[{}]", rows.join(", "))
+        // each result filled entry by entry (a new Float64Array is zeros: constant zeros are not written)
+        let single = results.len() == 1;
+        for (k, (_, range)) in results.iter().enumerate() {
+            let r = if single {
+                "r".to_string()
             } else {
-                format!("[{}]", e.join(", "))
+                format!("r{k}")
+            };
+            s.push_str(&format!(
+                "  const {r} = new Float64Array({});\n",
+                range.len()
+            ));
+            for (i, x) in range.clone().enumerate() {
+                if f.entries[x] == Operand::Const(0.0) {
+                    continue;
+                }
+                s.push_str(&format!("  {r}[{i}] = {};\n", syntax.entry(f, x)));
             }
-        };
-        if results.len() == 1 {
-            s.push_str(&format!("  return {};\n}}\n", value(0..f.entries.len())));
+        }
+        if single {
+            s.push_str("  return r;\n}\n");
         } else {
             let fields: Vec<String> = results
-                .into_iter()
-                .map(|(name, range)| format!("{name}: {}", value(range)))
+                .iter()
+                .enumerate()
+                .map(|(k, (name, _))| format!("{}: r{k}", field_name(name)))
                 .collect();
             s.push_str(&format!("  return {{ {} }};\n}}\n", fields.join(", ")));
         }

@@ -58,6 +58,12 @@ pub(super) fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
         .map_err(|e| error(format!("internal: cannot convert a result: {e}")))
 }
 
+/// Sets `key` of the object `o` to a `Float64Array` of `v`: the JS API gives every list of numbers (vectors, flat
+/// row-major matrices) as one, where serde would give an `Array`.
+pub(super) fn set_numbers(o: &JsValue, key: &str, v: &[f64]) -> Result<(), JsValue> {
+    js_sys::Reflect::set(o, &key.into(), &js_sys::Float64Array::from(v).into()).map(|_| ())
+}
+
 /// `to_js` with `None` as `null` (where the types declare `T | null`, not an optional key).
 pub(super) fn to_js_nulls<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
     let s = serde_wasm_bindgen::Serializer::new()

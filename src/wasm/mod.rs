@@ -486,16 +486,20 @@ pub fn identify(
                 "relativeStd": finite(p.relative_std)})
         })
         .collect();
-    let mut out = serde_json::json!({
+    let out = to_js_nulls(&serde_json::json!({
         "joints": e.joints, "samples": e.samples, "baseParameters": params,
-        "conditionNumber": e.condition_number, "residualRms": e.residual_rms, "jointStd": e.joint_std,
-        "warnings": e.warnings, "validation": null,
-    });
+        "conditionNumber": e.condition_number, "warnings": e.warnings, "validation": null,
+    }))?;
+    set_numbers(&out, "residualRms", &e.residual_rms)?;
+    set_numbers(&out, "jointStd", &e.joint_std)?;
     if let Some(v) = &e.validation {
-        out["validation"] =
-            serde_json::json!({"tauPredicted": v.tau_predicted, "rmsError": v.rms_error});
+        let val: JsValue = js_sys::Object::new().into();
+        // flat, row-major: a row per sample, a column per DOF
+        set_numbers(&val, "tauPredicted", &v.tau_predicted.concat())?;
+        set_numbers(&val, "rmsError", &v.rms_error)?;
+        js_sys::Reflect::set(&out, &"validation".into(), &val)?;
     }
-    to_js_nulls(&out)
+    Ok(out)
 }
 
 /// The model as source text in a target language: code of the chosen form of each output (functions

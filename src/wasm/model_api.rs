@@ -105,6 +105,20 @@ pub(super) struct Chosen {
     in_base_parameters: bool,
 }
 
+/// `export::trace::Trace` under the JS API's names (camelCase; `symdyn trace --json` keeps its own).
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+pub(super) struct JsTrace<'a> {
+    name: &'a str,
+    steps: &'a [crate::export::trace::TraceStep],
+    /// Applications of each identity, by its formula.
+    counts: &'a std::collections::BTreeMap<&'static str, usize>,
+    developed_addends: usize,
+    reduced_addends: usize,
+    truncated: bool,
+    identities: usize,
+}
+
 #[derive(Serialize)]
 pub(super) struct Equation {
     name: String,
@@ -578,7 +592,15 @@ impl JsModel {
         let name = string_arg(F, "name", &name, "an expression name")?;
         self.prepared.take();
         let t = crate::export::trace::trace(&mut self.inner, &name).map_err(core_err(F))?;
-        to_js(&t)
+        to_js(&JsTrace {
+            name: &t.name,
+            steps: &t.steps,
+            counts: &t.counts,
+            developed_addends: t.developed_addends,
+            reduced_addends: t.reduced_addends,
+            truncated: t.truncated,
+            identities: t.identities,
+        })
     }
 
     /// The base inertial parameters (identification): their number is the numerical rank of the regressor,
@@ -599,9 +621,30 @@ impl JsModel {
             links: &'a [crate::robot::TreeLink],
             joints: &'a [crate::robot::TreeJoint],
         }
-        to_js_nulls(&Tree {
-            links: &self.inner.robot.links,
-            joints: &self.inner.robot.joints,
-        })
+        let robot = &self.inner.robot;
+        let t = to_js_nulls(&Tree {
+            links: &robot.links,
+            joints: &robot.joints,
+        })?;
+        // every list of numbers as a Float64Array, as in the rest of the API
+        let item = |v: &JsValue, key: &str, k: usize| -> Result<JsValue, JsValue> {
+            Ok(js_sys::Array::from(&Reflect::get(v, &key.into())?).get(k as u32))
+        };
+        for (k, l) in robot.links.iter().enumerate() {
+            let jl = item(&t, "links", k)?;
+            for (i, v) in l.visuals.iter().enumerate() {
+                let jv = item(&jl, "visuals", i)?;
+                set_numbers(&jv, "size", &v.size)?;
+                set_numbers(&jv, "xyz", &v.xyz)?;
+                set_numbers(&jv, "rpy", &v.rpy)?;
+            }
+        }
+        for (k, j) in robot.joints.iter().enumerate() {
+            let jj = item(&t, "joints", k)?;
+            set_numbers(&jj, "xyz", &j.xyz)?;
+            set_numbers(&jj, "rpy", &j.rpy)?;
+            set_numbers(&jj, "axis", &j.axis)?;
+        }
+        Ok(t)
     }
 }

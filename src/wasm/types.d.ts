@@ -55,13 +55,13 @@ export interface IdentifyResult {
   /** Of the observation matrix: largest over smallest singular value. */
   conditionNumber: number;
   /** RMS of the weighted fit's residual, per joint. */
-  residualRms: number[];
+  residualRms: Float64Array;
   /** Gautier's weights: each joint's residual standard deviation in the ordinary fit. */
-  jointStd: number[];
+  jointStd: Float64Array;
   /** Poorly excited parameters (relative std above 10 %) and a condition number above 1e4. */
   warnings: string[];
-  /** With `options.validate`: a row per sample, a value per joint, and the RMS error per joint. */
-  validation: { tauPredicted: number[][]; rmsError: number[] } | null;
+  /** With `options.validate`: the predicted torques, flat and row-major (a row per sample, a column per joint: [k*joints.length + j]), and the RMS error per joint. */
+  validation: { tauPredicted: Float64Array; rmsError: Float64Array } | null;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -218,8 +218,10 @@ export interface Trace {
   name: string;
   steps: { identity: string; compared: [string, string]; also: string[]; produced: string[]; united: string[] }[];
   counts: { [identity: string]: number };
-  developed_addends: number;
-  reduced_addends: number;
+  /** Addends of the fully developed expression. */
+  developedAddends: number;
+  /** Addends after phase 3. */
+  reducedAddends: number;
   truncated: boolean;
   identities: number;
 }
@@ -239,9 +241,9 @@ export interface BaseParameters {
 export interface GraphEquation { name: string; latex: string }
 /** The geometry of the robot, for drawing. */
 export interface RobotTree {
-  links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: number[]; xyz: number[]; rpy: number[] }[] }[];
+  links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: Float64Array; xyz: Float64Array; rpy: Float64Array }[] }[];
   joints: { name: string; kind: "revolute" | "continuous" | "prismatic" | "fixed"; parent: string; child: string;
-            xyz: number[]; rpy: number[]; axis: number[]; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null }[];
+            xyz: Float64Array; rpy: Float64Array; axis: Float64Array; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null }[];
 }
 /** A robot shipped inside the module. */
 export interface BundledRobot { id: string; name: string; urdf: string }

@@ -385,8 +385,12 @@ pub fn nums(v: &[f64]) -> String {
 /// TypeScript minus its type annotations (node 20 cannot run .ts): the annotations symdyn writes.
 pub fn strip_ts(ts: &str) -> String {
     ts.replace(": ArrayLike<number>", "")
-        .replace("): number[][] {", ") {")
-        .replace("): number[] {", ") {")
+        .replace("): Float64Array {", ") {")
+        .replace("): { P: Float64Array; sigma: Float64Array } {", ") {")
+        .replace(
+            "): { dtauDq: Float64Array; dtauDdq: Float64Array } {",
+            ") {",
+        )
         .replace(": number =", " =")
         .replace("]!", "]")
 }

@@ -72,6 +72,8 @@ test('Model.trace: the planar 2R H11 reduced by sin^2 + cos^2 = 1', () => {
   assert.ok(t.steps.some((s) => s.identity === 'sin^2 + cos^2 = 1'));
   assert.equal(t.counts['sin^2 + cos^2 = 1'], 1);
   assert.equal(t.steps[0].compared.length, 2);
+  // the identity joined two addends into one
+  assert.ok(t.reducedAddends <= t.developedAddends - 1, `${t.developedAddends} -> ${t.reducedAddends} addends`);
   assert.match(thrown(() => m.trace('H9')).message, /H9/);
   m.free();
 });
@@ -99,14 +101,15 @@ test('identification through the package: base parameters and the regressor code
     for (const [k, st] of fx.states.entries()) {
       const Y = y.regressor(st.q, st.dq, st.ddq);
       const Yb = y.base_regressor(st.q, st.dq, st.ddq);
-      assert.equal(Y.length, n);
-      assert.equal(Yb.length, n);
+      // flat, row-major: n rows of np (Y) and of rank (Y_b) entries
+      assert.ok(Y instanceof Float64Array && Yb instanceof Float64Array, 'Float64Arrays');
+      assert.equal(Y.length, n * np);
+      assert.equal(Yb.length, n * b.rank);
       for (let i = 0; i < n; i++) {
-        assert.equal(Y[i].length, np);
-        assert.equal(Yb[i].length, b.rank);
+        const row = Y.subarray(i * np, (i + 1) * np);
         const want = Array.from({ length: np }, (_, j) => st.Y[i][col(j)]);
-        assert.equal(compareVec(Y[i], want, 1e-9, 1), null, `state ${k} Y row ${i}`);
-        const tau = Y[i].reduce((a, v, j) => a + v * fx.theta_symdyn[j], 0);
+        assert.equal(compareVec(row, want, 1e-9, 1), null, `state ${k} Y row ${i}`);
+        const tau = row.reduce((a, v, j) => a + v * fx.theta_symdyn[j], 0);
         assert.equal(compareVec([tau], [st.tau[i]], 1e-9, 1), null, `state ${k} (Y theta)[${i}]`);
       }
     }

@@ -80,8 +80,10 @@ test('the exported TypeScript checks under tsc --strict --noUncheckedIndexedAcce
         });
         const a = js[fn](...args);
         const b = ts[fn](...args);
-        const flat = (v) => (Array.isArray(v) ? v.flat(2)
-          : [...(v.P ?? []), ...(v.sigma ?? []), ...(v.dtau_dq ?? []).flat(), ...(v.dtau_ddq ?? []).flat()]);
+        // a Float64Array, or an object of them (closed_inverse_dynamics, inverse_dynamics_derivatives)
+        const parts = (v) => (v instanceof Float64Array ? [v] : Object.values(v));
+        for (const v of [a, b]) assert.ok(parts(v).every((x) => x instanceof Float64Array), `${name}.${fn} returns Float64Arrays`);
+        const flat = (v) => parts(v).flatMap((x) => Array.from(x));
         assert.ok(flat(a).length > 0, `${name}.${fn} returns numbers`);
         assert.equal(compareVec(flat(b), flat(a), 1e-12), null, `${name}.${fn}: TypeScript and JavaScript differ`);
         called++;

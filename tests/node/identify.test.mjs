@@ -40,7 +40,9 @@ test('identify: friction recovered, prediction at the noise level', () => {
       });
     }
     assert.ok(r.conditionNumber > 1 && Number.isFinite(r.conditionNumber));
-    assert.equal(r.validation.tauPredicted.length, truth.test_samples);
+    // flat, row-major: a row per validation sample, a column per joint
+    assert.ok(r.validation.tauPredicted instanceof Float64Array && r.validation.rmsError instanceof Float64Array);
+    assert.equal(r.validation.tauPredicted.length, truth.test_samples * truth.joints.length);
     r.validation.rmsError.forEach((e, j) => {
       const ratio = e / truth.sigma[j];
       assert.ok(ratio > 0.85 && ratio < 1.2, `joint ${j}: ${e} vs noise ${truth.sigma[j]}`);

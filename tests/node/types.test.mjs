@@ -25,7 +25,6 @@ const check = (what: string, ok: boolean): void => {
 function onlyDeclared<T extends object>(what: string, o: T, declared: Record<keyof T, true>): void {
   for (const k of Object.keys(o)) check(\`\${what}: field \${k} is not declared\`, k in declared);
 }
-const isNums = (x: unknown): boolean => Array.isArray(x) && x.every((v) => typeof v === 'number');
 const isStrs = (x: unknown): boolean => Array.isArray(x) && x.every((v) => typeof v === 'string');
 const isF64 = (x: unknown): boolean => x instanceof Float64Array;
 const root = process.argv[2]!;
@@ -44,7 +43,7 @@ function checkTree(what: string, tree: RobotTree): number {
     for (const v of l.visuals) {
       onlyDeclared(\`\${what} visual\`, v, { kind: true, size: true, xyz: true, rpy: true });
       check(\`\${what} visual kind \${v.kind}\`, ['box', 'cylinder', 'sphere', 'mesh'].includes(v.kind));
-      check(\`\${what} visual numbers\`, isNums(v.size) && isNums(v.xyz) && isNums(v.rpy));
+      check(\`\${what} visual numbers\`, isF64(v.size) && isF64(v.xyz) && v.xyz.length === 3 && isF64(v.rpy) && v.rpy.length === 3);
     }
   }
   let fixed = 0;
@@ -52,7 +51,7 @@ function checkTree(what: string, tree: RobotTree): number {
     onlyDeclared(\`\${what} joint\`, j, { name: true, kind: true, parent: true, child: true, xyz: true, rpy: true, axis: true, dof: true });
     check(\`\${what} joint strings\`, [j.name, j.parent, j.child].every((s) => typeof s === 'string'));
     check(\`\${what} joint kind \${j.kind}\`, ['revolute', 'continuous', 'prismatic', 'fixed'].includes(j.kind));
-    check(\`\${what} joint numbers\`, isNums(j.xyz) && isNums(j.rpy) && isNums(j.axis));
+    check(\`\${what} joint numbers\`, [j.xyz, j.rpy, j.axis].every((x) => isF64(x) && x.length === 3));
     const dof: number | null = j.dof;
     check(\`\${what} joint \${j.name}: dof is \${String(dof)}, declared number | null\`, dof === null || Number.isInteger(dof));
     if (j.kind === 'fixed') check(\`\${what} joint \${j.name}: a fixed joint has dof null\`, dof === null);
@@ -159,8 +158,8 @@ let fixedJoints = 0;
   const r: IdentifyResult = identify(m, data, { validate: data });
   onlyDeclared('IdentifyResult', r, { joints: true, samples: true, baseParameters: true, conditionNumber: true, residualRms: true,
     jointStd: true, warnings: true, validation: true });
-  check('IdentifyResult numbers', typeof r.conditionNumber === 'number' && Number.isInteger(r.samples) && isNums(r.residualRms)
-    && isNums(r.jointStd) && isStrs(r.warnings) && isStrs(r.joints));
+  check('IdentifyResult numbers', typeof r.conditionNumber === 'number' && Number.isInteger(r.samples) && isF64(r.residualRms)
+    && isF64(r.jointStd) && isStrs(r.warnings) && isStrs(r.joints) && r.residualRms.length === r.joints.length);
   for (const p of r.baseParameters) {
     onlyDeclared('IdentifyResult.baseParameters[]', p, { name: true, value: true, std: true, relativeStd: true });
     check(\`estimate \${p.name}\`, typeof p.name === 'string' && typeof p.value === 'number' && typeof p.std === 'number'
@@ -168,7 +167,8 @@ let fixedJoints = 0;
   }
   if (r.validation) {
     onlyDeclared('IdentifyResult.validation', r.validation, { tauPredicted: true, rmsError: true });
-    check('validation', isNums(r.validation.rmsError) && r.validation.tauPredicted.every(isNums));
+    check('validation: Float64Arrays, tauPredicted samples x joints', isF64(r.validation.rmsError) && isF64(r.validation.tauPredicted)
+      && r.validation.tauPredicted.length === r.samples * r.joints.length);
   } else {
     check('identify with validate has a validation', false);
   }
@@ -178,8 +178,9 @@ let fixedJoints = 0;
 {
   using m = reduce(generate(read('robots/planar2r.urdf')));
   const t: Trace = m.trace('H11');
-  onlyDeclared('Trace', t, { name: true, steps: true, counts: true, developed_addends: true, reduced_addends: true, truncated: true, identities: true });
+  onlyDeclared('Trace', t, { name: true, steps: true, counts: true, developedAddends: true, reducedAddends: true, truncated: true, identities: true });
   check('Trace steps', t.steps.length > 0);
+  check('Trace addends', Number.isInteger(t.developedAddends) && Number.isInteger(t.reducedAddends));
   for (const s of t.steps) onlyDeclared('Trace.steps[]', s, { identity: true, compared: true, also: true, produced: true, united: true });
 }
 
