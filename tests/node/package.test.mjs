@@ -190,7 +190,7 @@ for (const robot of robots) {
         const r = rng(99);
         const q = randomVec(r, n, -3, 3), dq = randomVec(r, n), ddq = randomVec(r, n);
         const out = m[name](q, dq, ddq);
-        assert.ok(Array.isArray(out) && out.length === n, `${name} returns ${n} torques: ${out}`);
+        assert.ok(out instanceof Float64Array && out.length === n, `${name} returns ${n} torques as a Float64Array: ${out}`);
         const ref = Array.from(reduced.eval(q, dq, ddq).tau);
         assert.equal(compareVec(out, ref, 1e-9), null, `${name} tau`);
       } finally {
