@@ -25,7 +25,7 @@ pub const TS_SYNTAX: Syntax = Syntax {
 };
 
 /// A result's field name as JavaScript writes it: camelCase (`dtau_dq` is `dtauDq`).
-pub fn field_name(result: &str) -> String {
+fn field_name(result: &str) -> String {
     let mut s = String::new();
     for (k, part) in result.split('_').enumerate() {
         let mut c = part.chars();
@@ -75,7 +75,8 @@ fn closed_solve_ts(n: usize, m: usize) -> String {
 
 /// What the functions return, for the header.
 const RETURNS: &str = "Every function takes array-likes of numbers and returns Float64Arrays: a vector of length n, a \
-                       matrix flat and row-major (entry (i, j) at [i*cols + j]); two results as an object of them.";
+                       matrix flat and row-major (entry (i, j) at [i*cols + j]); two results come as one object of \
+                       camelCase fields ({ P, sigma }, { dtauDq, dtauDdq }).";
 
 pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     let n = model.dof();
