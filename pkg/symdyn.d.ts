@@ -58,13 +58,13 @@ export interface IdentifyResult {
     /** Of the observation matrix: largest over smallest singular value. */
     conditionNumber: number;
     /** RMS of the weighted fit's residual, per joint. */
-    residualRms: number[];
+    residualRms: Float64Array;
     /** Gautier's weights: each joint's residual standard deviation in the ordinary fit. */
-    jointStd: number[];
+    jointStd: Float64Array;
     /** Poorly excited parameters (relative std above 10 %) and a condition number above 1e4. */
     warnings: string[];
-    /** With `options.validate`: a row per sample, a value per joint, and the RMS error per joint. */
-    validation: { tauPredicted: number[][]; rmsError: number[] } | null;
+    /** With `options.validate`: the predicted torques, flat and row-major (a row per sample, a column per joint: [k*joints.length + j]), and the RMS error per joint. */
+    validation: { tauPredicted: Float64Array; rmsError: Float64Array } | null;
 }
 /** Which expressions `reduce` develops first: none, the default set (P, H, h_G, and C up to 12 DOF), all (the C tensor included), or a list of output names or of expression names. */
 export type DevelopSelection = "none" | "default" | "all" | OutputName[] | string[];
@@ -90,8 +90,8 @@ export type Target = "latex" | "c" | "c-header" | "rust" | "js" | "ts" | "python
 export type ExpressionForm = "developed" | "reduced";
 /** Which calculating graph `Model.graphEquations` lists: phase 1 (Newton-Euler) or phase 4 (the reduced expressions). */
 export type GraphForm = "newton_euler" | "reduced";
-/** The kinds of model expressions: P_i, H_ij, C_ijk (coefficient of q'_j q'_k in P_i) and h_G,i. */
-export type ExprKind = "P" | "H" | "C" | "hG" | "B";
+/** The kinds of model expressions: P_i, H_ij, C_ijk (coefficient of q'_j q'_k in P_i), h_G,i, a closed chain's B_ir, and the derivative entries dP_i/dq_j ("dPdq", named dP1/dq2) and dP_i/dq'_j ("dPddq", named dP1/ddq2). */
+export type ExprKind = "P" | "H" | "C" | "hG" | "B" | "dPdq" | "dPddq";
 /** One progress report: `done` of `total` units of the step `phase`. */
 export interface Progress {
     /** The step: "recursive forms", an expression name while developing, "trig", "graph", or a phase of one development. */
@@ -137,10 +137,10 @@ export interface Approximations {
 export type NotDevelopedReason = "budget" | "work" | "degree" | "bound" | "deadline" | "cancelled" | "error";
 /** One expression of the model and its state. */
 export interface ExprInfo {
-    /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12). */
+    /** P1, H12, C123, hG2 (with more than 9 DOF the indices are separated: H1_12); dP1/dq2 and dP1/ddq2 (dP_1/dq'_2) for the derivative entries. */
     name: string;
     kind: ExprKind;
-    /** The name as LaTeX: H_{12}, h_{G,2} (separated where `name` is: H_{1,12}). */
+    /** The name as LaTeX: H_{12}, h_{G,2} (separated where `name` is: H_{1,12}); \frac{\partial P_{1}}{\partial q_{2}}. */
     latexName: string;
     /** developed (counts present), not developed (reason and message present) or pending (not tried yet). */
     status: "developed" | "not developed" | "pending";
@@ -221,8 +221,10 @@ export interface Trace {
     name: string;
     steps: { identity: string; compared: [string, string]; also: string[]; produced: string[]; united: string[] }[];
     counts: { [identity: string]: number };
-    developed_addends: number;
-    reduced_addends: number;
+    /** Addends of the fully developed expression. */
+    developedAddends: number;
+    /** Addends after phase 3. */
+    reducedAddends: number;
     truncated: boolean;
     identities: number;
 }
@@ -242,9 +244,9 @@ export interface BaseParameters {
 export interface GraphEquation { name: string; latex: string }
 /** The geometry of the robot, for drawing. */
 export interface RobotTree {
-    links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: number[]; xyz: number[]; rpy: number[] }[] }[];
+    links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: Float64Array; xyz: Float64Array; rpy: Float64Array }[] }[];
     joints: { name: string; kind: "revolute" | "continuous" | "prismatic" | "fixed"; parent: string; child: string;
-    xyz: number[]; rpy: number[]; axis: number[]; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null }[];
+    xyz: Float64Array; rpy: Float64Array; axis: Float64Array; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null }[];
 }
 /** A robot shipped inside the module. */
 export interface BundledRobot { id: string; name: string; urdf: string }
@@ -298,10 +300,15 @@ export class Model {
     eval(q: Float64Array | number[], dq: Float64Array | number[], ddq: Float64Array | number[], params?: Float64Array | number[]): EvalResult;
     /**
      * Every expression of the model's default set (P, H, h_G, and C up to 12 DOF, or more once developed),
-     * in the order P, H, C, h_G, with its status: developed (with counts), not developed (with the reason) or
+     * and those of the outputs named (`["dP"]`: the derivative entries dP1/dq2, dP1/ddq2), in the order P, H,
+     * C, h_G, B, dP/dq, dP/dq', with its status: developed (with counts), not developed (with the reason) or
      * pending.
+     *
+     * @throws {TypeError} when `outputs` is not an array of strings.
+     * @throws {RangeError} when an entry of `outputs` names no output.
+     * @param outputs - outputs whose expressions are listed too, e.g. ["dP"] (default none)
      */
-    expressions(): ExprInfo[];
+    expressions(outputs?: OutputName[]): ExprInfo[];
     /**
      * A calculating graph as named equations (KaTeX-ready): "newton_euler" (phase 1, the recursion of P) or
      * "reduced" (phase 4, the reduced expressions; a reduced model only).

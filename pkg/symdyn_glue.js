@@ -130,12 +130,17 @@ export class Model {
     }
     /**
      * Every expression of the model's default set (P, H, h_G, and C up to 12 DOF, or more once developed),
-     * in the order P, H, C, h_G, with its status: developed (with counts), not developed (with the reason) or
+     * and those of the outputs named (`["dP"]`: the derivative entries dP1/dq2, dP1/ddq2), in the order P, H,
+     * C, h_G, B, dP/dq, dP/dq', with its status: developed (with counts), not developed (with the reason) or
      * pending.
+     *
+     * @throws {TypeError} when `outputs` is not an array of strings.
+     * @throws {RangeError} when an entry of `outputs` names no output.
+     * @param {OutputName[]} [outputs] - outputs whose expressions are listed too, e.g. ["dP"] (default none)
      * @returns {ExprInfo[]}
      */
-    expressions() {
-        const ret = wasm.model_expressions(this.__wbg_ptr);
+    expressions(outputs) {
+        const ret = wasm.model_expressions(this.__wbg_ptr, outputs);
         if (ret[2]) {
             throw takeFromExternrefTable0(ret[1]);
         }
@@ -535,6 +540,10 @@ function __wbg_get_imports() {
             const ret = Float64Array.from(arg0);
             return ret;
         }, arguments); },
+        __wbg_from_eac91875c8a5ffa4: function(arg0) {
+            const ret = Array.from(arg0);
+            return ret;
+        },
         __wbg_from_fa3804734c8d28b0: function() { return handleError(function (arg0) {
             const ret = Array.from(arg0);
             return ret;
@@ -547,6 +556,10 @@ function __wbg_get_imports() {
             const ret = Reflect.get(arg0, arg1);
             return ret;
         }, arguments); },
+        __wbg_get_d7176cfb76d71114: function(arg0, arg1) {
+            const ret = arg0[arg1 >>> 0];
+            return ret;
+        },
         __wbg_get_unchecked_e6325ad374eff861: function(arg0, arg1) {
             const ret = arg0[arg1 >>> 0];
             return ret;
