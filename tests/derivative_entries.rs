@@ -3,25 +3,10 @@
 //! scripts/make_motion_fixtures.py), central finite differences of P; their names, LaTeX and limits.
 
 mod common;
-use serde::Deserialize;
+use common::MotionFixture;
 use symdyn::expr::analytic::{self, ExprKind};
 use symdyn::recursion::forms::Output;
 use symdyn::{generate, reduce, Form, Model, Options, ReduceOptions, Selection, State};
-
-#[derive(Deserialize)]
-struct MotionFixture {
-    dof_names: Vec<String>,
-    states: Vec<MotionState>,
-}
-
-#[derive(Deserialize)]
-struct MotionState {
-    q: Vec<f64>,
-    dq: Vec<f64>,
-    ddq: Vec<f64>,
-    dtau_dq: Vec<Vec<f64>>,
-    dtau_dv: Vec<Vec<f64>>,
-}
 
 macro_rules! motion {
     ($urdf:literal, $name:literal) => {

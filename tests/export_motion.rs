@@ -6,28 +6,11 @@
 
 mod common;
 use common::{nums, out_dir, run, C_FLAGS};
-use serde::Deserialize;
+use common::{MotionFixture, MotionState};
 use std::process::Command;
 use std::sync::OnceLock;
 use symdyn::recursion::forms::Output;
 use symdyn::{generate, Model, Options, Target};
-
-#[derive(Deserialize)]
-struct MotionFixture {
-    name: String,
-    states: Vec<MotionState>,
-}
-
-#[derive(Deserialize)]
-struct MotionState {
-    q: Vec<f64>,
-    dq: Vec<f64>,
-    ddq: Vec<f64>,
-    dtau_dq: Vec<Vec<f64>>,
-    dtau_dv: Vec<Vec<f64>>,
-    tau_fd: Vec<f64>,
-    ddq_fd: Vec<f64>,
-}
 
 struct Case {
     model: Model,
@@ -259,7 +242,7 @@ fn js_and_ts_code_match_pinocchio() {
         let m = &c.model;
         std::fs::write(d.join("dynamics.mjs"), code(m, Target::Js)).unwrap();
         let ts = code(m, Target::Ts);
-        let ret = "): { dtauDq: Float64Array; dtauDdq: Float64Array } {";
+        let ret = "): { dtau_dq: Float64Array; dtau_ddq: Float64Array } {";
         assert!(
             ts.contains(ret),
             "{}: dP's TypeScript return type",
@@ -278,7 +261,7 @@ fn js_and_ts_code_match_pinocchio() {
             drv += &format!("const A = {};\n", rows(c, |x| &x.ddq, "[", "]"));
             drv += &format!("const T = {};\n", rows(c, |x| &x.tau_fd, "[", "]"));
             drv += "const pr = (l, v) => {\n  if (!(v instanceof Float64Array)) throw new Error(`${l}: not a Float64Array`);\n  console.log([l, ...Array.from(v, String)].join(' '));\n};\n";
-            drv += "for (let k = 0; k < Q.length; k++) {\n  const r = d.inverse_dynamics_derivatives(Q[k], V[k], A[k]);\n  pr('dq', r.dtauDq);\n  pr('dv', r.dtauDdq);\n  pr('fd', d.forward_dynamics(Q[k], V[k], T[k]));\n}\n";
+            drv += "for (let k = 0; k < Q.length; k++) {\n  const r = d.inverse_dynamics_derivatives(Q[k], V[k], A[k]);\n  pr('dq', r.dtau_dq);\n  pr('dv', r.dtau_ddq);\n  pr('fd', d.forward_dynamics(Q[k], V[k], T[k]));\n}\n";
             let file = format!("driver_{lang}.mjs");
             std::fs::write(d.join(&file), drv).unwrap();
             let out = run(

@@ -3,28 +3,11 @@
 //! dynamics composed with P giving tau back; closed chains against Pinocchio's constrained accelerations.
 
 mod common;
+use common::{MotionFixture, MotionState};
 use serde::Deserialize;
 use std::collections::HashMap;
 use symdyn::recursion::forms::{Choice, Output};
 use symdyn::{generate, generate_graph, Form, Model, Options, State};
-
-#[derive(Deserialize)]
-struct MotionFixture {
-    name: String,
-    dof_names: Vec<String>,
-    states: Vec<MotionState>,
-}
-
-#[derive(Deserialize)]
-struct MotionState {
-    q: Vec<f64>,
-    dq: Vec<f64>,
-    ddq: Vec<f64>,
-    dtau_dq: Vec<Vec<f64>>,
-    dtau_dv: Vec<Vec<f64>>,
-    tau_fd: Vec<f64>,
-    ddq_fd: Vec<f64>,
-}
 
 macro_rules! motion {
     ($urdf:literal, $name:literal) => {

@@ -24,20 +24,6 @@ pub const TS_SYNTAX: Syntax = Syntax {
     ..SYNTAX
 };
 
-/// A result's field name as JavaScript writes it: camelCase (`dtau_dq` is `dtauDq`).
-fn field_name(result: &str) -> String {
-    let mut s = String::new();
-    for (k, part) in result.split('_').enumerate() {
-        let mut c = part.chars();
-        match (k, c.next()) {
-            (0, Some(f)) => s.extend(std::iter::once(f).chain(c)),
-            (_, Some(f)) => s.extend(f.to_uppercase().chain(c)),
-            (_, None) => {}
-        }
-    }
-    s
-}
-
 /// The closed-chain inverse dynamics (see `c::closed_id`), returning `{ P, sigma }`; J is flat, row-major
 /// (m x n), as every function returns it.
 fn closed_id(model: &Model, args: &[String], typed: bool) -> String {
@@ -75,8 +61,8 @@ fn closed_solve_ts(n: usize, m: usize) -> String {
 
 /// What the functions return, for the header.
 const RETURNS: &str = "Every function takes array-likes of numbers and returns Float64Arrays: a vector of length n, a \
-                       matrix flat and row-major (entry (i, j) at [i*cols + j]); two results come as one object of \
-                       camelCase fields ({ P, sigma }, { dtauDq, dtauDdq }).";
+                       matrix flat and row-major (entry (i, j) at [i*cols + j]); two results come as one object \
+                       whose fields are the C function's output arguments ({ P, sigma }, { dtau_dq, dtau_ddq }).";
 
 pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
     let n = model.dof();
@@ -118,7 +104,7 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
             (true, _) => {
                 let fields: Vec<String> = results
                     .iter()
-                    .map(|r| format!("{}: Float64Array", field_name(r.0)))
+                    .map(|r| format!("{}: Float64Array", r.0))
                     .collect();
                 format!(": {{ {} }}", fields.join("; "))
             }
@@ -155,7 +141,7 @@ pub fn module(model: &Model, funcs: &[Func], typed: bool) -> String {
             let fields: Vec<String> = results
                 .iter()
                 .enumerate()
-                .map(|(k, (name, _))| format!("{}: r{k}", field_name(name)))
+                .map(|(k, (name, _))| format!("{name}: r{k}"))
                 .collect();
             s.push_str(&format!("  return {{ {} }};\n}}\n", fields.join(", ")));
         }

@@ -5,6 +5,25 @@
 use serde::Deserialize;
 use symdyn::{Dynamics, State};
 
+/// Pinocchio's derivatives and forward dynamics at random states (scripts/make_motion_fixtures.py).
+#[derive(Deserialize)]
+pub struct MotionFixture {
+    pub name: String,
+    pub dof_names: Vec<String>,
+    pub states: Vec<MotionState>,
+}
+
+#[derive(Deserialize)]
+pub struct MotionState {
+    pub q: Vec<f64>,
+    pub dq: Vec<f64>,
+    pub ddq: Vec<f64>,
+    pub dtau_dq: Vec<Vec<f64>>,
+    pub dtau_dv: Vec<Vec<f64>>,
+    pub tau_fd: Vec<f64>,
+    pub ddq_fd: Vec<f64>,
+}
+
 #[derive(Deserialize)]
 pub struct Fixture {
     pub name: String,
@@ -388,7 +407,7 @@ pub fn strip_ts(ts: &str) -> String {
         .replace("): Float64Array {", ") {")
         .replace("): { P: Float64Array; sigma: Float64Array } {", ") {")
         .replace(
-            "): { dtauDq: Float64Array; dtauDdq: Float64Array } {",
+            "): { dtau_dq: Float64Array; dtau_ddq: Float64Array } {",
             ") {",
         )
         .replace(": number =", " =")

@@ -14,6 +14,8 @@ const read = (p) => readFileSync(path.join(ROOT, p), 'utf8');
 
 // Objects whose keys are data, not field names (Trace.counts: identity formulas).
 const DATA_KEYS = new Set(['trace.counts']);
+// An exported function's two results are named as the C function's output arguments (the issue's interface).
+const OUTPUT_ARGUMENTS = new Set(['inverse_dynamics_derivatives.dtau_dq', 'inverse_dynamics_derivatives.dtau_ddq']);
 const FIELD = /^[A-Za-z][A-Za-z0-9]*$/;
 
 /** Every breach of the convention in `v`; `where` for the message, `key` the path of field names (no indices). */
@@ -33,7 +35,7 @@ function breaches(where, key, v, out = []) {
     return out;
   }
   for (const [k, x] of Object.entries(v)) {
-    if (!DATA_KEYS.has(key) && !FIELD.test(k)) out.push(`${where}.${k}: not a camelCase field name`);
+    if (!DATA_KEYS.has(key) && !FIELD.test(k) && !OUTPUT_ARGUMENTS.has(`${key}.${k}`)) out.push(`${where}.${k}: not a camelCase field name`);
     breaches(`${where}.${k}`, `${key}.${k}`, x, out);
   }
   return out;
