@@ -310,6 +310,30 @@ fn names_parse_back_and_bad_names_are_refused() {
         matches!(e, Err(symdyn::Error::UnknownExpression(ref s)) if s == "dP1/dq3"),
         "{e:?}"
     );
+    // a floating base's entries are refused, with a message that says why
+    let f = generate(
+        PLANAR,
+        &Options {
+            floating_base: true,
+            ..Options::default()
+        },
+    )
+    .unwrap();
+    let e = reduce(
+        &f,
+        &ReduceOptions {
+            develop: Selection::Names(vec!["dP7/dq8".into()]),
+            ..ReduceOptions::default()
+        },
+    );
+    match e {
+        Err(symdyn::Error::Argument(msg)) => assert_eq!(
+            msg,
+            "dP7/dq8: the derivative entries are developed for a fixed base (a floating base's orientation is \
+             no coordinate of the developed expressions); the output dP computes them as code"
+        ),
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]

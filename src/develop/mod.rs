@@ -570,7 +570,7 @@ impl Model {
     ) -> Result<()> {
         if self.robot.floating.is_some() {
             return Err(Error::Argument(format!(
-                "{name}: the derivative entries are developed for a fixed base (a floating base's orientation                  is no coordinate of the developed expressions); the output dP computes them as code"
+                "{name}: the derivative entries are developed for a fixed base (a floating base's orientation is no coordinate of the developed expressions); the output dP computes them as code"
             )));
         }
         let i = index[0];
