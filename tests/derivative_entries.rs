@@ -326,14 +326,16 @@ fn names_parse_back_and_bad_names_are_refused() {
             ..ReduceOptions::default()
         },
     );
-    match e {
-        Err(symdyn::Error::Argument(msg)) => assert_eq!(
-            msg,
-            "dP7/dq8: the derivative entries are developed for a fixed base (a floating base's orientation is \
-             no coordinate of the developed expressions); the output dP computes them as code"
-        ),
-        other => panic!("{other:?}"),
-    }
+    let r = e.expect("the refusal is recorded, the reduction goes on");
+    assert!(r.expression("dP7/dq8").is_none());
+    let u = r
+        .not_developed("dP7/dq8")
+        .expect("recorded as not developed");
+    assert_eq!(
+        u.message,
+        "dP7/dq8: the derivative entries are developed for a fixed base (a floating base's orientation is \
+         no coordinate of the developed expressions); the output dP computes them as code"
+    );
 }
 
 #[test]
