@@ -109,8 +109,13 @@ fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
     )
 }
 
-/// Each output keeps the cheaper of its recursion in `out` and in `other` (the same outputs, in order).
-fn keep_cheaper(out: &mut [OutputCode], other: Vec<OutputCode>) {
+/// Each output keeps the cheaper of its recursion in `out` and in `other` (the same outputs, in order); an
+/// empty `out` takes `other`.
+fn keep_cheaper(out: &mut Vec<OutputCode>, other: Vec<OutputCode>) {
+    if out.is_empty() {
+        *out = other;
+        return;
+    }
     for (o, a) in out.iter_mut().zip(other) {
         if let (Some(oc), Some(ac)) = (o.recursive, a.recursive) {
             if !crate::rules::cost::cheaper(oc, ac) {
@@ -187,15 +192,12 @@ fn graph_of(
     })
 }
 
+/// Up to this many bodies a numeric model in base parameters also builds its recursions in standard ones.
+const STANDARD_ALSO_BODIES: usize = 3;
+
 /// Every output's customised recursion.
 pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
     let own_base = model.base.clone();
-    let mut out = recursive_all(&mut Source {
-        robot: &model.robot,
-        symbolic: model.options.symbolic,
-        base: own_base.as_deref(),
-        symbols: &mut model.symbols,
-    });
     // the same outputs through the base parameters in every framing (the grouped parameters' zeros
     // customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b (symbolic: theta_b
     // = G theta computed first)
@@ -203,10 +205,26 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         let framings = base_framings(model, &sub);
         (sub, framings)
     });
+    // a numeric model whose base parameters compete builds no recursion in standard parameters: the base
+    // parameters' recursion is the standard one with the grouped parameters' zeros customised away, never
+    // dearer output by output on the robots measured but the smallest, where the standard ones cost next to
+    // nothing to build and may save an addition
+    let standard = base.is_none()
+        || model.options.symbolic
+        || model.robot.bodies.len() <= STANDARD_ALSO_BODIES;
+    let mut out = if standard {
+        recursive_all(&mut Source {
+            robot: &model.robot,
+            symbolic: model.options.symbolic,
+            base: own_base.as_deref(),
+            symbols: &mut model.symbols,
+        })
+    } else {
+        Vec::new()
+    };
     // the same outputs in other frames: each output keeps its cheapest recursion. A framing equal to one
     // built already gives the same recursions; a numeric model's framing that competes in base parameters is
-    // not built in standard ones (the base parameters' recursion is the standard one with the grouped
-    // parameters' zeros customised away: it was never dearer, output by output, on the robots measured)
+    // not built in standard ones
     let mut built = vec![framing_key(&model.robot)];
     if let Some((_, framings)) = base.as_ref().filter(|_| !model.options.symbolic) {
         built.extend(framings.iter().map(framing_key));

@@ -1,6 +1,10 @@
 //! The `symdyn` command line: generate, stats, eval, export (see README.md).
 
 #[cfg(not(target_family = "wasm"))]
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+#[cfg(not(target_family = "wasm"))]
 fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match symdyn::cli::run(&args) {
