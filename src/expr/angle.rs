@@ -26,8 +26,9 @@ pub struct Angle {
     pub offset: f64,
 }
 
-/// The hashable identity of an angle (bit patterns; -0.0 normalised).
-pub type AngleKey = (Vec<(u16, u64)>, u64);
+/// The hashable identity of an angle (bit patterns; -0.0 normalised), inline for the few joints an angle has
+/// (it is built for every look-up).
+pub type AngleKey = (smallvec::SmallVec<[(u16, u64); 4]>, u64);
 
 fn bits(x: f64) -> u64 {
     if x == 0.0 {

@@ -1,8 +1,8 @@
 //! Interned variables: joint positions, velocities, accelerations, sin and cos of angles, symbolic parameters.
 
 use super::angle::{Angle, AngleKey};
+use super::fxhash::FxHashMap;
 use serde::Serialize;
-use std::collections::HashMap;
 
 pub type VarId = u32;
 
@@ -37,10 +37,10 @@ pub enum Var {
 pub struct Symbols {
     vars: Vec<Var>,
     #[serde(skip)]
-    var_index: HashMap<Var, VarId>,
+    var_index: FxHashMap<Var, VarId>,
     angles: Vec<Angle>,
     #[serde(skip)]
-    angle_index: HashMap<AngleKey, u32>,
+    angle_index: FxHashMap<AngleKey, u32>,
     /// Names of the symbolic parameters (XX1 ... M6, g), in parameter order.
     pub param_names: Vec<String>,
 }
