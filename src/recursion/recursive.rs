@@ -290,7 +290,6 @@ fn christoffel_by_derivative(
 pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
     let mut res: Vec<OutputCode> = Vec::new();
     for out in Output::ALL {
-        let __t0 = std::time::Instant::now();
         let form = match out {
             Output::C => {
                 let n_graph = res
@@ -318,11 +317,7 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
             _ => {
                 let (g, nodes) =
                     recursive_form(model, out).expect("every output but C has a recursion");
-                let __raw = g
-                    .counts(&needed(out, &nodes, model.dof()), &*model.symbols)
-                    .total();
-                let r = crate::graph::opt::optimise(g, nodes, &*model.symbols);
-                r
+                crate::graph::opt::optimise(g, nodes, &*model.symbols)
             }
         };
         let counts = form
