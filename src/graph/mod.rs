@@ -13,6 +13,9 @@ pub mod trig_plan;
 pub mod value_numbering;
 
 use crate::expr::fxhash::FxHashMap;
+
+/// Points evaluated together by `Graph::eval_points`.
+const EVAL_LANES: usize = 8;
 use crate::expr::{Poly, Symbols, Var, VarId};
 use crate::rules::cost::OpCounts;
 use crate::rules::error::{Error, Result};
@@ -539,6 +542,49 @@ impl Graph {
         outputs.iter().map(|&o| v[o as usize]).collect()
     }
 
+    /// `eval` at many points (each point's values as `eval` takes them), the same results point by point:
+    /// the points go through the graph in groups of `EVAL_LANES`, so that each node is looked at once per
+    /// group rather than once per point.
+    pub fn eval_points(&self, outputs: &[NodeId], points: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        const LANES: usize = EVAL_LANES;
+        let mut out = Vec::with_capacity(points.len());
+        let mut v: Vec<[f64; LANES]> = vec![[0.0; LANES]; self.nodes.len()];
+        for group in points.chunks(LANES) {
+            for (i, n) in self.nodes.iter().enumerate() {
+                v[i] = match *n {
+                    Node::Const(c) => [c; LANES],
+                    Node::Var(id) => {
+                        std::array::from_fn(|l| group.get(l).map_or(0.0, |p| p[id as usize]))
+                    }
+                    Node::Add(a, b) => {
+                        let (a, b) = (v[a as usize], v[b as usize]);
+                        std::array::from_fn(|l| a[l] + b[l])
+                    }
+                    Node::Sub(a, b) => {
+                        let (a, b) = (v[a as usize], v[b as usize]);
+                        std::array::from_fn(|l| a[l] - b[l])
+                    }
+                    Node::Mul(a, b) => {
+                        let (a, b) = (v[a as usize], v[b as usize]);
+                        std::array::from_fn(|l| a[l] * b[l])
+                    }
+                    Node::Div(a, b) => {
+                        let (a, b) = (v[a as usize], v[b as usize]);
+                        std::array::from_fn(|l| a[l] / b[l])
+                    }
+                    Node::Neg(a) => {
+                        let a = v[a as usize];
+                        std::array::from_fn(|l| -a[l])
+                    }
+                };
+            }
+            for l in 0..group.len() {
+                out.push(outputs.iter().map(|&o| v[o as usize][l]).collect());
+            }
+        }
+        out
+    }
+
     /// `outputs` evaluated in absolute values (|a| + |b| for a sum or a difference, |a| |b| for a product) at
     /// the absolute `values`: a bound on the sum of the absolute values of the addends each output is made of,
     /// the scale its rounding error is relative to (a value far below it is zero to the model's precision).
@@ -863,6 +909,44 @@ impl Graph {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Points in groups of lanes give each point's own evaluation, bit for bit, for a count of points that
+    /// fills no whole group and one that fills several; a quotient by zero stays in its own lane.
+    #[test]
+    fn eval_points_is_eval_at_each_point() {
+        let mut symbols = Symbols::default();
+        let mut g = Graph::new();
+        let ids: Vec<VarId> = (0..3).map(|i| symbols.intern(Var::Dq(i))).collect();
+        let x: Vec<NodeId> = ids.iter().map(|&v| g.var(v, &symbols)).collect();
+        let k = g.constant(-0.3);
+        let a = g.mul(x[0], x[1]);
+        let b = g.sub(a, x[2]);
+        let c = g.div(b, x[2]);
+        let d = g.neg(c);
+        let e = g.add(d, k);
+        let outputs = vec![e, b, x[1]];
+        for count in [3usize, 8, 21] {
+            let points: Vec<Vec<f64>> = (0..count)
+                .map(|p| {
+                    let t = p as f64;
+                    vec![
+                        0.7 * t - 2.0,
+                        (1.3 * t).sin(),
+                        if p == 4 { 0.0 } else { t - 5.5 },
+                    ]
+                })
+                .collect();
+            let all = g.eval_points(&outputs, &points);
+            assert_eq!(all.len(), count);
+            for (p, got) in points.iter().zip(&all) {
+                let want = g.eval(&outputs, p);
+                assert_eq!(
+                    got.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    want.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+                );
+            }
+        }
+    }
 
     /// Every adjoint of a graph with shared nodes, squares, a quotient and signs is the central finite
     /// difference of the output's value by that variable; a variable of another class takes none.

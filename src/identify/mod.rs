@@ -239,24 +239,28 @@ fn stacked(model: &Model, graph: &RegressorGraph, states: &[[Vec<f64>; 3]]) -> D
     let n = model.dof();
     let (g, entries, names, _) = graph;
     let np = names.len();
+    let points: Vec<Vec<f64>> = states
+        .iter()
+        .map(|[q, dq, ddq]| {
+            // a floating base turned by the state's unused base slots (any orientation will do for the rank)
+            let rot = match model.robot.floating {
+                Some(_) => {
+                    let norm = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + 1.0).sqrt();
+                    crate::robot::mat3::quaternion_matrix(
+                        q[0] / norm,
+                        q[1] / norm,
+                        q[2] / norm,
+                        1.0 / norm,
+                    )
+                    .to_vec()
+                }
+                None => Vec::new(),
+            };
+            model.symbols.values(q, dq, ddq, &model.param_values, &rot)
+        })
+        .collect();
     let mut w = DMatrix::<f64>::zeros(n * states.len(), np);
-    for (k, [q, dq, ddq]) in states.iter().enumerate() {
-        // a floating base turned by the state's unused base slots (any orientation will do for the rank)
-        let rot = match model.robot.floating {
-            Some(_) => {
-                let norm = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + 1.0).sqrt();
-                crate::robot::mat3::quaternion_matrix(
-                    q[0] / norm,
-                    q[1] / norm,
-                    q[2] / norm,
-                    1.0 / norm,
-                )
-                .to_vec()
-            }
-            None => Vec::new(),
-        };
-        let vals = model.symbols.values(q, dq, ddq, &model.param_values, &rot);
-        let y = g.eval(entries, &vals);
+    for (k, y) in g.eval_points(entries, &points).into_iter().enumerate() {
         for i in 0..n {
             for j in 0..np {
                 w[(k * n + i, j)] = y[i * np + j];
