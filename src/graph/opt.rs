@@ -7,7 +7,7 @@ use crate::expr::fxhash::FxHashMap;
 use crate::expr::Symbols;
 use crate::graph::horner::{horner, Sum};
 use crate::graph::{Graph, Node, NodeId};
-use crate::rules::limits::{OPT_MAX_DEPTH, OPT_ROUNDS};
+use crate::rules::limits::{OPT_LARGE_NODES, OPT_MAX_DEPTH, OPT_MIN_SAVING, OPT_ROUNDS};
 
 struct Pass<'a> {
     old: &'a Graph,
@@ -149,6 +149,9 @@ pub enum Stop {
     Saturated,
     /// Every one of the `OPT_ROUNDS` rounds was cheaper: more rounds might have saved more.
     RoundLimit,
+    /// A round on a graph of more than `OPT_LARGE_NODES` nodes saved less than one operation in
+    /// `OPT_MIN_SAVING`: its graph is kept, and no more is tried.
+    SmallSaving,
     /// The graph is deeper than `OPT_MAX_DEPTH`: it is kept as it is, not rebuilt.
     TooDeep,
 }
@@ -192,8 +195,15 @@ pub fn optimise_stopped(
         if new_cost >= cost {
             return (best.0, best.1, Stop::Saturated);
         }
+        // the rounds save less and less: on a large graph, one that saved next to nothing is the last worth
+        // its time
+        let small =
+            new.len() > OPT_LARGE_NODES && (cost - new_cost).saturating_mul(OPT_MIN_SAVING) < cost;
         best = (new, outs);
         cost = new_cost;
+        if small {
+            return (best.0, best.1, Stop::SmallSaving);
+        }
     }
     (best.0, best.1, Stop::RoundLimit)
 }

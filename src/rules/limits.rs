@@ -61,6 +61,10 @@ pub const MAX_DEPTH: usize = 256;
 /// Rounds of common-factor rebuilding of a calculating graph (`graph::opt`); the loop also stops as soon as a
 /// round is not cheaper, which is what usually ends it (`graph::opt::Stop`).
 pub const OPT_ROUNDS: usize = 4;
+/// A rewriting round of `graph::opt` on a graph of more than `OPT_LARGE_NODES` nodes that saves less than one
+/// operation in `OPT_MIN_SAVING` is its last.
+pub const OPT_MIN_SAVING: usize = 200;
+pub const OPT_LARGE_NODES: usize = 20_000;
 /// Deepest graph (levels) that rebuilding accepts: it recurses along paths and wasm has a small stack. It is
 /// above `MAX_DEPTH` because a graph level is one operation, a Horner level several.
 pub const OPT_MAX_DEPTH: u32 = 400;
