@@ -227,7 +227,7 @@ impl Model {
         }
         // cheap first (gravity, then inertia, Coriolis, then P; distal joints first), so a bound reached
         // leaves the large ones undeveloped
-        want.sort_by_key(|(k, ix)| {
+        crate::rules::sort::sort_by_key(&mut want, |(k, ix)| {
             let r = match k {
                 ExprKind::HG | ExprKind::B => 0,
                 ExprKind::H => 1,
@@ -304,7 +304,7 @@ impl Model {
                 .max(COMPETITIVE_MIN);
             self.work_cap = Some((budget as u64).saturating_mul(COMPETITIVE_WORK));
             let mut want = self.selected(&Selection::Outputs(vec![out]))?;
-            want.sort_by_key(|(_, ix)| std::cmp::Reverse(moved[ix[0]]));
+            crate::rules::sort::sort_by_key(&mut want, |(_, ix)| std::cmp::Reverse(moved[ix[0]]));
             let total = want.len();
             let mut used = 0usize;
             let mut fresh = Vec::new();

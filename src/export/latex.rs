@@ -206,7 +206,7 @@ fn rank(v: &Var) -> u8 {
 /// One addend without its sign: `0.4318 s_{2} c_{23} \dot{q}_{1}`.
 fn addend(model: &Model, m: &Mono, k: f64, o: &LatexOptions) -> String {
     let mut f: Vec<(VarId, u32)> = m.factors().collect();
-    f.sort_by_key(|&(v, _)| (rank(model.symbols.var(v)), v));
+    crate::rules::sort::sort_by_key(&mut f, |&(v, _)| (rank(model.symbols.var(v)), v));
     let mut parts: Vec<String> = Vec::new();
     let a = k.abs();
     if a != 1.0 || f.is_empty() {
@@ -522,7 +522,7 @@ fn abbreviations(model: &Model, polys: &[&Poly]) -> Vec<String> {
         .flat_map(|p| p.terms.iter().flat_map(|(m, _)| m.factors().map(|f| f.0)))
         .filter(|&v| model.symbols.trig_of(v).is_some())
         .collect();
-    vars.sort_unstable();
+    crate::rules::sort::sort(&mut vars);
     vars.dedup();
     let full = LatexOptions {
         trig: TrigNotation::Full,

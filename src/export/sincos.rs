@@ -176,7 +176,7 @@ fn fill(template: &str, extra: &[(&str, &str)]) -> String {
         match (name, index('s'), index('c')) {
             (_, Some(d), _) => S[d - 1].to_string(),
             (_, _, Some(d)) => C[d - 1].to_string(),
-            _ => k(&name.to_uppercase()).to_string(),
+            _ => k(&name.to_ascii_uppercase()).to_string(),
         }
     };
     let mut out = String::with_capacity(template.len() + 512);

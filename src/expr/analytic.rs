@@ -311,13 +311,13 @@ pub fn split(p: Vec<Poly>, symbols: &Symbols) -> Vec<Expression> {
 /// The addends of `p` whose rates are exactly `ddq` and `dq`, with those rates taken out.
 pub fn rate_part(p: &Poly, symbols: &Symbols, ddq: Option<usize>, dq: &[(usize, u32)]) -> Poly {
     let mut want: Vec<(usize, u32)> = dq.to_vec();
-    want.sort_unstable();
+    crate::rules::sort::sort(&mut want);
     let terms: Vec<(Mono, f64)> = p
         .terms
         .iter()
         .filter_map(|(m, k)| {
             let (d2, mut d1, rest) = rates(m, symbols);
-            d1.sort_unstable();
+            crate::rules::sort::sort(&mut d1);
             (d2 == ddq && d1 == want).then_some((rest, *k))
         })
         .collect();

@@ -61,7 +61,7 @@ pub fn plan(defs: &[&[(usize, f64)]]) -> Plan {
                 }
                 continue;
             }
-            ts.sort_by_key(|t| std::cmp::Reverse(t.0));
+            crate::rules::sort::sort_by_key(&mut ts, |t| std::cmp::Reverse(t.0));
             // the sum's own sign out, so that k (a + b) and -k (a + b) are one part
             let sign = ts[0].1;
             let ts = ts.into_iter().map(|(t, s)| (t, s * sign)).collect();

@@ -146,7 +146,7 @@ fn candidate_sets(p: &Poly, symbols: &Symbols) -> Vec<Vec<u16>> {
                 }
             }
         }
-        here.sort_unstable();
+        crate::rules::sort::sort(&mut here);
         here.dedup();
         for (i, &a) in here.iter().enumerate() {
             for &b in &here[i + 1..] {
@@ -155,9 +155,11 @@ fn candidate_sets(p: &Poly, symbols: &Symbols) -> Vec<Vec<u16>> {
         }
         all.extend(here);
     }
-    all.sort_unstable();
+    crate::rules::sort::sort(&mut all);
     all.dedup();
-    sets.sort_unstable_by(|a, b| a.len().cmp(&b.len()).then_with(|| a.cmp(b)));
+    crate::rules::sort::sort_by(&mut sets, |a, b| {
+        a.len().cmp(&b.len()).then_with(|| a.cmp(b))
+    });
     sets.dedup();
     sets.retain(|s| s.len() >= 2 && *s != all);
     sets.truncate(FOURIER_MAX_SETS - 1);
@@ -238,7 +240,7 @@ fn collapse_part(
     let mut kept: Vec<(Angle, bool, f64)> = Vec::new();
     let mut residue = 0;
     let mut sum: Vec<_> = sum.into_iter().collect();
-    sum.sort_unstable_by(|x, y| x.0.cmp(&y.0));
+    crate::rules::sort::sort_by(&mut sum, |x, y| x.0.cmp(&y.0));
     for ((_, s), (a, c, big)) in sum {
         if c.abs() <= CANCEL_TOL * big {
             residue += usize::from(c != 0.0);
@@ -272,7 +274,7 @@ fn collapse_part(
     if out.len() >= addends.len() {
         return None;
     }
-    out.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+    crate::rules::sort::sort_by(&mut out, |a, b| a.0.cmp(&b.0));
     crate::rules::numeric::note(Rule::Cancelled, residue);
     crate::rules::numeric::note(Rule::Equated, equated);
     Some(out)
@@ -486,6 +488,6 @@ pub fn collapse(p: &Poly, symbols: &mut Symbols, limits: &Limits) -> (Poly, Vec<
         }
         terms = next;
     }
-    terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+    crate::rules::sort::sort_by(&mut terms, |a, b| a.0.cmp(&b.0));
     (Poly { terms }, done)
 }

@@ -36,7 +36,7 @@ impl Mono {
     }
 
     pub fn from_factors(mut f: Vec<(VarId, u32)>) -> Mono {
-        f.sort_unstable();
+        crate::rules::sort::sort(&mut f);
         let mut out = Factors::new();
         for (v, d) in f {
             if d == 0 {
@@ -168,7 +168,7 @@ impl Accumulator {
         }
         crate::rules::numeric::note_dropped(dropped);
         crate::rules::numeric::note(Rule::Cancelled, residue);
-        terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+        crate::rules::sort::sort_by(&mut terms, |a, b| a.0.cmp(&b.0));
         Poly { terms }
     }
 }

@@ -118,7 +118,7 @@ fn group_key(m: &Mono, symbols: &Symbols) -> Vec<u32> {
             None => base.push((v << 8) | d),
         }
     }
-    angles.sort_unstable();
+    crate::rules::sort::sort(&mut angles);
     base.push(u32::MAX);
     base.extend(angles);
     base
@@ -495,7 +495,7 @@ impl Work<'_> {
     /// One sorted pass of the unequal-coefficient rewrites; true when any applied.
     fn run_unequal(&mut self) -> bool {
         let mut keys: Vec<Mono> = self.map.keys().cloned().collect();
-        keys.sort_unstable();
+        crate::rules::sort::sort(&mut keys);
         let mut any = false;
         for (looked, m) in keys.into_iter().enumerate() {
             if looked % DEADLINE_EVERY == DEADLINE_EVERY - 1 && self.limits.past_deadline() {
@@ -525,7 +525,7 @@ impl Work<'_> {
 
     fn new<'s>(p: &Poly, symbols: &'s mut Symbols, limits: &Limits) -> Work<'s> {
         let mut keys: Vec<Mono> = p.terms.iter().map(|t| t.0.clone()).collect();
-        keys.sort_unstable();
+        crate::rules::sort::sort(&mut keys);
         let mut groups: FxHashMap<Vec<u32>, u32> = FxHashMap::default();
         for m in &keys {
             *groups.entry(group_key(m, symbols)).or_insert(0) += 1;
@@ -636,7 +636,7 @@ fn run_pairwise(
     let applied = w.applied;
     let trace = w.trace.take().unwrap_or_default();
     let mut terms: Vec<(Mono, f64)> = w.map.into_iter().collect();
-    terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+    crate::rules::sort::sort_by(&mut terms, |a, b| a.0.cmp(&b.0));
     (
         Poly { terms },
         TrigStats {
@@ -651,7 +651,7 @@ fn run_pairwise(
 pub fn applicable(p: &Poly, symbols: &mut Symbols) -> Option<String> {
     let mut w = Work::new(p, symbols, &Limits::default());
     let mut keys: Vec<Mono> = w.map.keys().cloned().collect();
-    keys.sort_unstable();
+    crate::rules::sort::sort(&mut keys);
     for m in keys {
         let k = w.map[&m];
         if let Some(r) = w.rewrite_for(&m, k, false) {

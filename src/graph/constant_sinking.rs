@@ -127,7 +127,7 @@ impl Sinker<'_> {
             }
             i += 1;
         }
-        below.sort_unstable_by(|p, q| q.cmp(p));
+        crate::rules::sort::sort_by(&mut below, |p, q| q.cmp(p));
         // a node is private when every one of its uses comes from the product or a private node
         let mut inside: FxHashMap<NodeId, u32> = FxHashMap::default();
         inside.insert(x, 1);

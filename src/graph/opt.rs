@@ -51,7 +51,7 @@ impl Pass<'_> {
                 _ => atoms.push(x),
             }
         }
-        atoms.sort_unstable();
+        crate::rules::sort::sort(&mut atoms);
         (coef, atoms)
     }
 

@@ -201,7 +201,7 @@ pub fn plan_angles(requested: &[(Angle, bool)]) -> Plan {
         .filter_map(|r| unit_joint(&r.0))
         .filter(|&d| has(d, true) && has(d, false))
         .collect();
-    joints.sort_unstable();
+    crate::rules::sort::sort(&mut joints);
     joints.dedup();
     let mut b = Builder {
         plan: Plan::default(),
@@ -223,7 +223,7 @@ pub fn plan_angles(requested: &[(Angle, bool)]) -> Plan {
     }
     // formed ones from the simplest up, so that a compound angle finds its parts already formed
     let mut order: Vec<usize> = (0..requested.len()).collect();
-    order.sort_by(|&x, &y| {
+    crate::rules::sort::sort_by(&mut order, |&x, &y| {
         let w = |a: &Angle| a.terms.iter().map(|t| t.1.abs()).sum::<f64>();
         w(&requested[x].0).total_cmp(&w(&requested[y].0))
     });

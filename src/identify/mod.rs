@@ -341,7 +341,7 @@ fn base_param(
         names[keeps].clone()
     };
     // the kept parameter first, then in parameter order
-    terms.sort_by_key(|&(j, _)| (j != keeps, j));
+    crate::rules::sort::sort_by_key(&mut terms, |&(j, _)| (j != keeps, j));
     let mut text = format!("{name} =");
     for (i, &(p, k)) in terms.iter().enumerate() {
         let sign = match (i, k < 0.0) {

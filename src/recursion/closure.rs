@@ -309,7 +309,7 @@ fn driven(robot: &Robot, active: Option<&[String]>) -> Result<Vec<usize>> {
             out.push(i);
         }
     }
-    out.sort_unstable();
+    crate::rules::sort::sort(&mut out);
     Ok(out)
 }
 

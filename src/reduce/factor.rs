@@ -103,7 +103,7 @@ impl<'a> Factorer<'a> {
                 (mm, k / k0)
             })
             .collect();
-        rest.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+        crate::rules::sort::sort_by(&mut rest, |a, b| a.0.cmp(&b.0));
         let core = self.core(rest, depth);
         let c = self.graph.constant(k0);
         let scaled = self.graph.mul(c, core);

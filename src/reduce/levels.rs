@@ -64,7 +64,7 @@ pub fn forms(
             .flat_map(|p| &p.terms)
             .flat_map(|(m, _)| m.factors().map(|(v, _)| level[v as usize]))
             .collect();
-        present.sort_unstable_by(|a, b| b.cmp(a));
+        crate::rules::sort::sort_by(&mut present, |a, b| b.cmp(a));
         present.dedup();
         let nodes = b.solve(written.to_vec(), &present);
         let (graph, nodes) = crate::graph::opt::optimise(b.f.graph, nodes, symbols);
@@ -72,7 +72,7 @@ pub fn forms(
         out.push(((c.mul + c.add, c.mul), graph, nodes));
     }
     // the cheapest that compute the entries (each build costs the output's choice a refactoring)
-    out.sort_by_key(|b| b.0);
+    crate::rules::sort::sort_by_key(&mut out, |b| b.0);
     out.into_iter()
         .filter(|(_, g, nodes)| computes(g, nodes, polys, symbols, dof))
         .take(LEVELS_KEPT)
@@ -125,7 +125,7 @@ impl Builder<'_> {
                 }
                 by.into_iter()
                     .map(|(outer, mut terms)| {
-                        terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+                        crate::rules::sort::sort_by(&mut terms, |a, b| a.0.cmp(&b.0));
                         let k0 = terms[0].1.signum();
                         let key: Vec<(Mono, u64)> = terms
                             .iter()
@@ -186,7 +186,7 @@ impl Builder<'_> {
 fn basis(coefs: &[Poly]) -> (Vec<Repr>, Vec<Poly>) {
     let mut column: FxHashMap<&Mono, usize> = FxHashMap::default();
     let mut order: Vec<usize> = (0..coefs.len()).collect();
-    order.sort_by_key(|&i| coefs[i].terms.len());
+    crate::rules::sort::sort_by_key(&mut order, |&i| coefs[i].terms.len());
     let mut rows: Vec<Row> = Vec::new();
     let mut reprs: Vec<Option<Repr>> = (0..coefs.len()).map(|_| None).collect();
     let mut next: Vec<Poly> = Vec::new();
@@ -220,7 +220,7 @@ fn basis(coefs: &[Poly]) -> (Vec<Repr>, Vec<Poly>) {
                 .filter(|(_, w)| w.abs() > LINEAR_COMBINATION_TOL)
                 .map(|(t, w)| (t, exact_unit(w)))
                 .collect();
-            w.sort_unstable_by_key(|a| a.0);
+            crate::rules::sort::sort_by_key(&mut w, |a| a.0);
             w
         };
         if v.is_empty() && !weights.is_empty() && weights.len() < c.terms.len() {
@@ -239,7 +239,7 @@ fn basis(coefs: &[Poly]) -> (Vec<Repr>, Vec<Poly>) {
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()).then(b.0.cmp(a.0)))
             .expect("a residual is not empty");
         let mut entries: Vec<(usize, f64)> = v.into_iter().collect();
-        entries.sort_unstable_by_key(|e| e.0);
+        crate::rules::sort::sort_by_key(&mut entries, |e| e.0);
         let mut row_of = vec![(t, 1.0)];
         row_of.extend(weights.iter().map(|&(j, w)| (j, -w)));
         rows.push(Row {

@@ -105,7 +105,7 @@ fn flatten(parts: &[Part], i: usize, sign: f64, out: &mut Vec<(Mono, f64)>) {
 }
 
 fn poly(mut terms: Vec<(Mono, f64)>) -> Poly {
-    terms.sort_by(|a, b| a.0.cmp(&b.0));
+    crate::rules::sort::sort_by(&mut terms, |a, b| a.0.cmp(&b.0));
     Poly { terms }
 }
 

@@ -49,7 +49,7 @@ fn singles(symbols: &Symbols) -> Singles {
     let mut cos_to_sin = FxHashMap::default();
     let mut vars = FxHashMap::default();
     let mut angles: Vec<u32> = sin_of.keys().copied().collect();
-    angles.sort_unstable();
+    crate::rules::sort::sort(&mut angles);
     for a in angles {
         let angle = symbols.angle(a);
         let (Some(&s), Some(&c)) = (sin_of.get(&a), cos_of.get(&a)) else {
@@ -211,7 +211,7 @@ fn finish(acc: Terms) -> Poly {
         .filter(|(_, (k, big))| *k != 0.0 && k.abs() > CANCEL_TOL * big)
         .map(|(m, (k, _))| (m, k))
         .collect();
-    terms.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+    crate::rules::sort::sort_by(&mut terms, |a, b| a.0.cmp(&b.0));
     Poly { terms }
 }
 

@@ -311,7 +311,7 @@ pub fn robot_from_urdf_snapped(
                 ref other => {
                     return Err(Error::Unsupported {
                         joint: j.name.clone(),
-                        kind: format!("{other:?}").to_lowercase(),
+                        kind: format!("{other:?}").to_ascii_lowercase(),
                     })
                 }
             };
@@ -418,7 +418,7 @@ pub fn robot_from_urdf_snapped(
             }
             tree_joints.push(TreeJoint {
                 name: j.name.clone(),
-                kind: format!("{:?}", j.joint_type).to_lowercase(),
+                kind: format!("{:?}", j.joint_type).to_ascii_lowercase(),
                 parent: j.parent.link.clone(),
                 child: j.child.link.clone(),
                 xyz,

@@ -152,12 +152,13 @@ pub(super) fn closest<'a>(key: &str, valid: &[&'a str]) -> Option<&'a str> {
         }
         row[b.len()]
     }
-    let k: Vec<char> = key.to_lowercase().chars().collect();
+    // ASCII case: the valid names are ASCII, and Unicode's case tables would add their size to the module
+    let k: Vec<char> = key.to_ascii_lowercase().chars().collect();
     valid
         .iter()
         .map(|v| {
             (
-                distance(&k, &v.to_lowercase().chars().collect::<Vec<_>>()),
+                distance(&k, &v.to_ascii_lowercase().chars().collect::<Vec<_>>()),
                 *v,
             )
         })

@@ -269,7 +269,7 @@ impl JsModel {
                 keys.push((e.kind, e.index.clone()));
             }
         }
-        keys.sort_by(|a, b| {
+        crate::rules::sort::sort_by(&mut keys, |a, b| {
             crate::develop::order(a.0, &a.1).cmp(&crate::develop::order(b.0, &b.1))
         });
         let v: Vec<ExprInfo> = keys.iter().map(|(k, ix)| expr_info(m, *k, ix)).collect();
