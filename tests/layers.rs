@@ -373,3 +373,36 @@ fn the_readme_is_for_users_and_short() {
         assert!(readme.contains(command), "README.md names {command}");
     }
 }
+
+/// The standard library's slice sorts, one compiled copy per element type and ordering: `src/` calls
+/// `rules::sort` instead (the WebAssembly module held over a hundred such copies).
+#[test]
+fn every_sort_goes_through_rules_sort() {
+    const STD_SORTS: &[&str] = &[
+        ".sort()",
+        ".sort_by(",
+        ".sort_by_key(",
+        ".sort_by_cached_key(",
+        ".sort_unstable(",
+        ".sort_unstable_by(",
+        ".sort_unstable_by_key(",
+    ];
+    let mut files = Vec::new();
+    rust_files(&src(), &mut files);
+    let own = src().join("rules").join("sort.rs");
+    let mut calls = Vec::new();
+    for f in files.iter().filter(|f| **f != own) {
+        let text = std::fs::read_to_string(f).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            if let Some(s) = STD_SORTS.iter().find(|s| code.contains(*s)) {
+                calls.push(format!("{}:{}: {s}", f.display(), n + 1));
+            }
+        }
+    }
+    assert!(
+        calls.is_empty(),
+        "sort through crate::rules::sort (sort, sort_by, sort_by_key):\n{}",
+        calls.join("\n")
+    );
+}
