@@ -7,6 +7,7 @@ pub mod centroidal;
 pub mod closure;
 pub mod crba;
 pub mod forms;
+pub mod jacobian;
 pub mod joint_terms;
 pub mod kinematics;
 pub mod motion;

@@ -10,6 +10,7 @@
 use crate::expr::{Symbols, Var, VarId};
 use crate::graph::{deps, Graph, NodeId};
 use crate::recursion::closure::Closure;
+use crate::recursion::jacobian::{by_elimination, Tie};
 use crate::recursion::forms::{Choice, Output, OutputCode};
 use crate::rules::cost::{cheaper, OpCounts};
 
@@ -91,7 +92,7 @@ fn position_seeds(
     seeds
 }
 
-/// How dP is differentiated from P's graph.
+/// How dP is accumulated from a graph of P.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Mode {
     /// Forward mode: a sweep per q_j (along its seeds) and per q'_j, each giving column j of its half.
@@ -99,6 +100,8 @@ enum Mode {
     /// Reverse mode: one adjoint sweep per P_i, giving row i of both halves (the cheaper where P_i's
     /// adjoints share more than the columns' tangents do: the longer arms and the trees).
     Reverse,
+    /// Vertex elimination in the Markowitz order, its ties broken as given (`recursion::jacobian`).
+    Elimination(Tie),
 }
 
 /// dP/dq and dP/dq' of the graph `(g, p)` of P: 2 n^2 entries, the first n^2 [i*n + j] = dP_i/dq_j, then
@@ -110,45 +113,54 @@ fn derivatives_of(
     n: usize,
     floating: bool,
     mode: Mode,
-) -> (Graph, Vec<NodeId>) {
+) -> Form {
     let (mut g, p) = g.specialise(p, symbols, |_| None);
     let zero = g.constant(0.0);
     let mut out = vec![zero; 2 * n * n];
-    let seeds: Vec<Vec<(VarId, NodeId)>> = (0..n)
+    // the directions: q_j along its seeds, then q'_j (none when P does not read it)
+    let mut directions: Vec<Vec<(VarId, NodeId)>> = (0..n)
         .map(|j| position_seeds(&mut g, symbols, j, floating))
         .collect();
-    let rates: Vec<Option<VarId>> = (0..n)
-        .map(|j| symbols.intern_lookup(Var::Dq(j as u16)))
-        .collect();
+    for j in 0..n {
+        let rate = symbols.intern_lookup(Var::Dq(j as u16));
+        let one = g.constant(1.0);
+        directions.push(rate.map(|v| (v, one)).into_iter().collect());
+    }
+    // entry of P_i by direction d: the half d / n, column d % n
+    let at = |i: usize, d: usize| (d / n) * n * n + i * n + d % n;
+    let class = deps::Q | deps::DQ;
     match mode {
         Mode::Forward => {
-            for j in 0..n {
-                let d = g.derivative_seeded(&p, &seeds[j], deps::Q);
-                for i in 0..n {
-                    out[i * n + j] = d[i];
+            for (d, seeds) in directions.iter().enumerate() {
+                if seeds.is_empty() {
+                    continue;
                 }
-                if let Some(v) = rates[j] {
-                    let d = g.derivative(&p, v, symbols);
-                    for i in 0..n {
-                        out[n * n + i * n + j] = d[i];
-                    }
+                let moved = if d < n { deps::Q } else { deps::DQ };
+                let t = g.derivative_seeded(&p, seeds, moved);
+                for i in 0..n {
+                    out[at(i, d)] = t[i];
                 }
             }
         }
         Mode::Reverse => {
             for i in 0..n {
                 let adj: crate::expr::fxhash::FxHashMap<VarId, NodeId> =
-                    g.adjoints(p[i], deps::Q | deps::DQ).into_iter().collect();
-                for j in 0..n {
-                    // dP_i/dq_j = sum over the variables x moved by q_j of (dP_i/dx) (dx/dq_j)
-                    let terms: Vec<NodeId> = seeds[j]
+                    g.adjoints(p[i], class).into_iter().collect();
+                for (d, seeds) in directions.iter().enumerate() {
+                    // dP_i/dx = sum over the variables v that x moves of (dP_i/dv) (dv/dx)
+                    let terms: Vec<NodeId> = seeds
                         .iter()
-                        .filter_map(|&(v, d)| adj.get(&v).map(|&a| g.mul(a, d)))
+                        .filter_map(|&(v, s)| adj.get(&v).map(|&a| g.mul(a, s)))
                         .collect();
-                    out[i * n + j] = g.sum(&terms);
-                    if let Some(&a) = rates[j].and_then(|v| adj.get(&v)) {
-                        out[n * n + i * n + j] = a;
-                    }
+                    out[at(i, d)] = g.sum(&terms);
+                }
+            }
+        }
+        Mode::Elimination(tie) => {
+            let rows = by_elimination(&mut g, &p, &directions, class, tie);
+            for (i, row) in rows.iter().enumerate() {
+                for (d, &e) in row.iter().enumerate() {
+                    out[at(i, d)] = e;
                 }
             }
         }
@@ -203,7 +215,9 @@ fn choose(
 }
 
 /// The derivatives of P (`Output::DP`) from the model's P in its forms (a floating base's by its tangent:
-/// translation and rotation in its own frame); None without P.
+/// translation and rotation in its own frame); None without P. Each form is differentiated in forward mode,
+/// in reverse mode and, when its graph is small enough for the Markowitz order's scan, by elimination with
+/// each way of breaking ties (which order wins differs from robot to robot); the cheapest is kept.
 pub fn derivatives_code(
     codes: &[OutputCode],
     symbols: &mut Symbols,
@@ -213,7 +227,11 @@ pub fn derivatives_code(
     let p = codes.iter().find(|c| c.output == Output::P)?;
     let mut candidates = Vec::new();
     for (recursive, g, nodes) in forms(p) {
-        for mode in [Mode::Forward, Mode::Reverse] {
+        let mut modes = vec![Mode::Forward, Mode::Reverse];
+        if g.len() <= crate::rules::limits::ELIMINATION_MAX_VERTICES {
+            modes.extend([Tie::First, Tie::Last, Tie::Shallow].map(Mode::Elimination));
+        }
+        for mode in modes {
             let form = derivatives_of(&g, &nodes, symbols, n, floating, mode);
             candidates.push((recursive, form));
         }

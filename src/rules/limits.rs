@@ -229,6 +229,11 @@ pub const POLARISATION_REACH: usize = 2;
 /// The C tensor (n^2 (n + 1) / 2 expressions) is developed without being asked for up to this many DOF.
 pub const C_TENSOR_DOF: usize = 12;
 
+/// dP by vertex elimination (`recursion::jacobian`) only from graphs of P of at most this many nodes: its
+/// Markowitz order scans every vertex at each step, quadratic in the graph (the 6- and 7-DOF arms' P have 300
+/// to 700 nodes and take milliseconds; the G1's 3,700 take a second, and elimination does not win there).
+pub const ELIMINATION_MAX_VERTICES: usize = 1_500;
+
 /// Deepest element nesting a URDF may have (real ones nest under 10 levels). The XML parsers recurse once per
 /// level, so a deeper input could overflow the stack (wasm's is small); it is refused before parsing.
 pub const MAX_XML_DEPTH: usize = 64;
