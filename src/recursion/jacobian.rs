@@ -162,3 +162,82 @@ pub fn by_elimination(
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::{Symbols, Var};
+    use crate::graph::deps;
+
+    /// With every tie-break, the Jacobian of two outputs (shared nodes, a square, a quotient, signs, a
+    /// direction that moves two variables at once, a variable of another class) is the central finite
+    /// difference of the outputs' values along each direction.
+    #[test]
+    fn elimination_gives_the_finite_differences_of_the_outputs() {
+        let mut symbols = Symbols::default();
+        let ids: Vec<VarId> = (0..4).map(|i| symbols.intern(Var::Dq(i))).collect();
+        let lag = symbols.intern(Var::Ddq(0));
+        for tie in [Tie::First, Tie::Last, Tie::Shallow] {
+            let mut g = Graph::new();
+            let x: Vec<NodeId> = ids.iter().map(|&v| g.var(v, &symbols)).collect();
+            let z = g.var(lag, &symbols);
+            let k = g.constant(1.7);
+            // y0 = (x0 x1 + k x2)^2 / (1 + x3^2) - (x0 - x3) z + x0 x1, y1 = -(x0 x1) x2 + z x3
+            let x01 = g.mul(x[0], x[1]);
+            let kx2 = g.mul(k, x[2]);
+            let s = g.add(x01, kx2);
+            let s2 = g.mul(s, s);
+            let one = g.constant(1.0);
+            let x33 = g.mul(x[3], x[3]);
+            let den = g.add(one, x33);
+            let quot = g.div(s2, den);
+            let d03 = g.sub(x[0], x[3]);
+            let t = g.mul(d03, z);
+            let nt = g.neg(t);
+            let y = g.add(quot, nt);
+            let y0 = g.add(y, x01);
+            let m = g.mul(x01, x[2]);
+            let zx3 = g.mul(z, x[3]);
+            let y1 = g.sub(zx3, m);
+            // directions: x0; x1 + 2 x3 together; x2; none
+            let two = g.constant(2.0);
+            let dirs = vec![
+                vec![(ids[0], one)],
+                vec![(ids[1], one), (ids[3], two)],
+                vec![(ids[2], one)],
+                vec![],
+            ];
+            let along: [[f64; 4]; 4] = [
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 2.0],
+                [0.0, 0.0, 1.0, 0.0],
+                [0.0; 4],
+            ];
+            let jac = by_elimination(&mut g, &[y0, y1], &dirs, deps::DQ, tie);
+            let mut rng = crate::rules::rng::SplitMix(7);
+            for _ in 0..4 {
+                let v: Vec<f64> = (0..symbols.len()).map(|_| rng.range(-2.0, 2.0)).collect();
+                let all = g.eval_all(&v);
+                for (d, dir) in along.iter().enumerate() {
+                    let h = 1e-6;
+                    let at = |e: f64| {
+                        let mut w = v.clone();
+                        for (i, &id) in ids.iter().enumerate() {
+                            w[id as usize] += e * dir[i];
+                        }
+                        g.eval(&[y0, y1], &w)
+                    };
+                    let (p, m) = (at(h), at(-h));
+                    for o in 0..2 {
+                        let fd = (p[o] - m[o]) / (2.0 * h);
+                        let got = all[jac[o][d] as usize];
+                        assert!(
+                            (got - fd).abs() <= 1e-6 * fd.abs().max(1.0),
+                            "{tie:?}: d y{o} along {d}: {got} against {fd}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

@@ -10,8 +10,8 @@
 use crate::expr::{Symbols, Var, VarId};
 use crate::graph::{deps, Graph, NodeId};
 use crate::recursion::closure::Closure;
-use crate::recursion::jacobian::{by_elimination, Tie};
 use crate::recursion::forms::{Choice, Output, OutputCode};
+use crate::recursion::jacobian::{by_elimination, Tie};
 use crate::rules::cost::{cheaper, OpCounts};
 
 /// A graph and the entries it computes.
