@@ -1,14 +1,24 @@
-//! The one sort: every slice the library orders goes through here. The comparison runs on positions through a
-//! single compiled routine, so the program carries one copy of the sorting algorithm instead of one per element
-//! type and ordering (most of which the WebAssembly module would otherwise hold). The sort is stable.
+//! The one sort: every slice the library orders goes through here. In WebAssembly the comparison runs on
+//! positions through a single compiled routine, so the module carries one copy of the sorting algorithm instead
+//! of one per element type and ordering; natively the standard sort, for speed. The sort is stable.
 
 use std::cmp::Ordering;
 
 /// Up to this length a slice is sorted by insertion, in place.
 const SHORT: usize = 16;
 
-/// Sort `v` by `compare`, keeping equal elements in their order.
-pub fn sort_by<T>(v: &mut [T], mut compare: impl FnMut(&T, &T) -> Ordering) {
+/// Sort `v` by `compare`, keeping equal elements in their order. Natively, where the program's size does not
+/// matter, the standard stable sort compiled for each use; in WebAssembly `compact_sort_by`.
+pub fn sort_by<T>(v: &mut [T], compare: impl FnMut(&T, &T) -> Ordering) {
+    #[cfg(not(target_family = "wasm"))]
+    v.sort_by(compare);
+    #[cfg(target_family = "wasm")]
+    compact_sort_by(v, compare);
+}
+
+/// `sort_by` with one compiled instance of the sorting algorithm for every element type and ordering.
+#[cfg_attr(not(target_family = "wasm"), allow(dead_code))]
+fn compact_sort_by<T>(v: &mut [T], mut compare: impl FnMut(&T, &T) -> Ordering) {
     if v.len() <= SHORT {
         // short slices (most of them) in place, without the positions' allocation
         for i in 1..v.len() {
@@ -74,10 +84,13 @@ mod tests {
             let mut expected = v.clone();
             expected.sort_by_key(|x| x.0);
             let mut got = v.clone();
+            compact_sort_by(&mut got, |a, b| a.0.cmp(&b.0));
+            assert_eq!(got, expected, "n = {n}");
+            let mut got = v.clone();
             sort_by_key(&mut got, |x| x.0);
             assert_eq!(got, expected, "n = {n}");
             let mut desc = v.clone();
-            sort_by(&mut desc, |a, b| b.cmp(a));
+            compact_sort_by(&mut desc, |a, b| b.cmp(a));
             let mut expected_desc = v;
             expected_desc.sort_by(|a, b| b.cmp(a));
             assert_eq!(desc, expected_desc, "n = {n}");
