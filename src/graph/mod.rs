@@ -906,6 +906,26 @@ impl Graph {
     }
 }
 
+/// The derivative tests' graph over x0..x3 and z: (x0 x1 + k x2)^2 / (1 + x3^2) - (x0 - x3) z + x0 x1, with
+/// shared nodes, a square, a quotient and signs; returns x0 x1 and the whole.
+#[cfg(test)]
+pub(crate) fn derivative_test_graph(g: &mut Graph, x: &[NodeId], z: NodeId) -> (NodeId, NodeId) {
+    let k = g.constant(1.7);
+    let x01 = g.mul(x[0], x[1]);
+    let kx2 = g.mul(k, x[2]);
+    let s = g.add(x01, kx2);
+    let s2 = g.mul(s, s);
+    let one = g.constant(1.0);
+    let x33 = g.mul(x[3], x[3]);
+    let den = g.add(one, x33);
+    let quot = g.div(s2, den);
+    let d03 = g.sub(x[0], x[3]);
+    let t = g.mul(d03, z);
+    let nt = g.neg(t);
+    let y = g.add(quot, nt);
+    (x01, g.add(y, x01))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -958,21 +978,7 @@ mod tests {
         let lag = symbols.intern(Var::Ddq(0));
         let x: Vec<NodeId> = ids.iter().map(|&v| g.var(v, &symbols)).collect();
         let z = g.var(lag, &symbols);
-        let k = g.constant(1.7);
-        // (x0 x1 + k x2)^2 / (1 + x3^2) - (x0 - x3) z, x0 x1 shared
-        let x01 = g.mul(x[0], x[1]);
-        let kx2 = g.mul(k, x[2]);
-        let s = g.add(x01, kx2);
-        let s2 = g.mul(s, s);
-        let one = g.constant(1.0);
-        let x33 = g.mul(x[3], x[3]);
-        let den = g.add(one, x33);
-        let quot = g.div(s2, den);
-        let d03 = g.sub(x[0], x[3]);
-        let t = g.mul(d03, z);
-        let nt = g.neg(t);
-        let y = g.add(quot, nt);
-        let out = g.add(y, x01);
+        let (_, out) = derivative_test_graph(&mut g, &x, z);
         let adj = g.adjoints(out, deps::DQ);
         assert!(adj.iter().all(|a| a.0 != lag), "z is of another class");
         let mut rng = crate::rules::rng::SplitMix(11);

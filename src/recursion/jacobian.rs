@@ -181,21 +181,9 @@ mod tests {
             let mut g = Graph::new();
             let x: Vec<NodeId> = ids.iter().map(|&v| g.var(v, &symbols)).collect();
             let z = g.var(lag, &symbols);
-            let k = g.constant(1.7);
-            // y0 = (x0 x1 + k x2)^2 / (1 + x3^2) - (x0 - x3) z + x0 x1, y1 = -(x0 x1) x2 + z x3
-            let x01 = g.mul(x[0], x[1]);
-            let kx2 = g.mul(k, x[2]);
-            let s = g.add(x01, kx2);
-            let s2 = g.mul(s, s);
+            // y0 = the derivative tests' graph, y1 = -(x0 x1) x2 + z x3
+            let (x01, y0) = crate::graph::derivative_test_graph(&mut g, &x, z);
             let one = g.constant(1.0);
-            let x33 = g.mul(x[3], x[3]);
-            let den = g.add(one, x33);
-            let quot = g.div(s2, den);
-            let d03 = g.sub(x[0], x[3]);
-            let t = g.mul(d03, z);
-            let nt = g.neg(t);
-            let y = g.add(quot, nt);
-            let y0 = g.add(y, x01);
             let m = g.mul(x01, x[2]);
             let zx3 = g.mul(z, x[3]);
             let y1 = g.sub(zx3, m);
