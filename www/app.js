@@ -113,6 +113,8 @@ async function main() {
   $('digits').addEventListener('change', rerenderDigits);
   window.addEventListener('hashchange', onHashChange);
   if (boot?.hash?.mode === 'symbolic') document.querySelector('input[name=mode][value=symbolic]').checked = true;
+  // a link to a derivative entry: the list shows the derivatives (the boot script loaded them already)
+  if (boot?.hash?.derivatives) $('show-derivatives').checked = true;
   $('cancel').addEventListener('click', cancelClicked);
   $('file-input').addEventListener('change', (ev) => {
     const f = ev.target.files?.[0];

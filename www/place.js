@@ -2,6 +2,7 @@
 // the filter; the URL hash (#robot=…&mode=…&expr=…) holds robot, mode and the open expression, so a lecturer
 // can share a link, and a hash edited on the open page shows what it names.
 
+import { toggleDerivatives } from './expressions.js';
 import { showFeatured } from './featured.js';
 import { loadRobot } from './loading.js';
 import { page } from './state.js';
@@ -68,7 +69,10 @@ export function onHashChange() {
   const mode = h.get('mode') === 'symbolic' ? 'symbolic' : 'numeric';
   const robot = h.get('robot');
   const expr = h.get('expr');
-  if (expr && /^[A-Za-z]{1,2}[0-9_]{1,12}$/.test(expr)) page.place.openExpr = page.place.pendingExpr = expr;
+  if (expr && EXPR_NAME.test(expr)) page.place.openExpr = page.place.pendingExpr = expr;
+  // a derivative entry is in the list only with the derivatives shown
+  const derivative = !!expr && EXPR_NAME.test(expr) && expr.startsWith('dP') && !$('show-derivatives').checked;
+  if (derivative) $('show-derivatives').checked = true;
   const radio = document.querySelector(`input[name=mode][value=${mode}]`);
   const sameMode = (mode === 'symbolic') === !!loads.shown.options.symbolic;
   const option = robot ? [...$('robot-select').options].find((o) => o.value === robot) : null;
@@ -78,8 +82,14 @@ export function onHashChange() {
     const source = option ? { kind: 'bundled', id: option.value } : loads.shown.source;
     if (option) $('robot-select').value = option.value;
     loadRobot(source, option ? option.textContent : loads.shown.label);
+  } else if (derivative) {
+    page.place.pendingExpr = null;
+    toggleDerivatives().then(() => showFeatured(loads.shown.seq, null), () => {});
   } else {
     page.place.pendingExpr = null;
     showFeatured(loads.shown.seq, null);
   }
 }
+
+/** The names a link's expr= may give: an expression (H12, C1_2_3, hG2) or a derivative entry (dP1/dq2, dP1/ddq2). */
+export const EXPR_NAME = /^(?:[A-Za-z]{1,2}[0-9_]{1,12}|dP[0-9]{1,4}\/dd?q[0-9]{1,4})$/;

@@ -115,8 +115,9 @@ export async function sharedRobot() {
   return { source: { kind: 'text', text, fileName: name } };
 }
 
-/** After a load from a link: the joint positions, the motion and the trajectory it names. */
-function restore(h) {
+/** After a load from a link: the joint positions, the motion and the trajectory it names. `rewrite`: the hash
+ * written again from what is shown (not while a hash edited on the open page is still to be read by place.js). */
+function restore(h, rewrite = true) {
   const robot = classroomRobot();
   if (!robot) return;
   const n = robot.dofNames.length;
@@ -138,7 +139,7 @@ function restore(h) {
   if (q) setPose(q, motion === 'custom' ? dq : null, motion === 'custom' ? ddq : null);
   const tr = (h.get('traj') ?? '').split(',');
   if (tr[0]) applyTrajectorySettings({ kind: tr[0], duration: Number(tr[1]), start: parseList(h.get('ts'), n), end: parseList(h.get('te'), n) });
-  writeHash();
+  if (rewrite) writeHash();
 }
 
 export function initShare() {
@@ -161,7 +162,7 @@ export function initShare() {
     const h = new URLSearchParams(location.hash.slice(1));
     const shown = page.load.shown;
     const same = shown && ((shown.source.kind === 'bundled' && shown.source.id === h.get('robot')) || (shown.source.kind === 'text' && urdfKey(shown.source.text) === h.get('upload')));
-    if (same) restore(h);
+    if (same) restore(h, false);
     else pending = h;
   });
   $('share-link').addEventListener('click', async () => {

@@ -1,7 +1,8 @@
 // The page's derivative entries: the #show-derivatives toggle lists dP_i/dq_j and dP_i/dq'_j of the planar 2R
 // (2 × 2 of each, in groups of their own), an opened entry is developed and reduced and typeset by KaTeX, its
 // counts are the hand derivation's (dP1/dq2 = -2 k s2 q1'' - k s2 q2'' - k c2 (2 q1' q2' + q2'^2) - g m2 lc2 s12:
-// five addends once reduced), the filter finds them by name, and the toggle takes them away again.
+// five addends once reduced), the filter finds them by name, a link (expr=dP1/dq2, the share link's) opens one
+// with the derivatives listed, and the toggle takes them away again.
 // Headless Chromium through playwright-core.
 // Needs: scripts/build-wasm.sh done (www/pkg, www/vendor/katex), /usr/bin/chromium (or $SYMDYN_CHROMIUM).
 import { test } from 'node:test';
@@ -55,6 +56,27 @@ test('derivative entries: listed on request, developed, reduced and rendered', {
     await page.fill('#filter', 'dp1/');
     await page.waitForFunction(() => /^4 of /.test(document.getElementById('filter-count').textContent));
     await page.fill('#filter', '');
+
+    // a link to the open entry (the share link's expr=) opens it again, derivatives listed, on a fresh page
+    await page.waitForFunction(() => new URLSearchParams(location.hash.slice(1)).get('expr') === 'dP1/dq2', null, { timeout: STEP_TIMEOUT })
+      .catch(async (x) => assert.fail(`${x.message}: the hash is ${await page.evaluate(() => location.hash)}`));
+    const linked = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    linked.on('pageerror', (x) => errors.push(x.message));
+    linked.setDefaultTimeout(LOAD_TIMEOUT);
+    await linked.goto(`${server.url}#robot=planar2r&mode=numeric&expr=${encodeURIComponent('dP1/dq2')}`);
+    await linked.waitForSelector('body[data-first-rendered="true"]');
+    await linked.waitForSelector('#featured-tex[data-name="dP1/dq2"] .katex', { timeout: STEP_TIMEOUT })
+      .catch(async (x) => assert.fail(`${x.message}\n${await pageState(linked)}`));
+    assert.equal(await linked.isChecked('#show-derivatives'), true, 'the link turns the derivatives on');
+    assert.equal(await linked.locator('#expr-list details.expr[data-name="dP1/dq2"]').count(), 1, 'the entry is listed');
+    // the same by editing the hash of an open page whose derivatives are off
+    await linked.uncheck('#show-derivatives');
+    await linked.waitForFunction(() => !document.querySelector('#expr-list .group[data-kind="dPdq"]'), null, { timeout: STEP_TIMEOUT });
+    await linked.evaluate(() => (location.hash = '#robot=planar2r&mode=numeric&expr=dP2%2Fddq1'));
+    await linked.waitForSelector('#featured-tex[data-name="dP2/ddq1"] .katex', { timeout: STEP_TIMEOUT })
+      .catch(async (x) => assert.fail(`${x.message}\n${await pageState(linked)}`));
+    assert.equal(await linked.isChecked('#show-derivatives'), true);
+    await linked.close();
 
     // and the toggle takes them away
     await page.uncheck('#show-derivatives');
