@@ -97,6 +97,21 @@ impl Graph {
         Graph::default()
     }
 
+    /// An empty graph with room for `n` nodes (a rebuild of an `n`-node graph grows no table on the way).
+    pub fn with_capacity(n: usize) -> Graph {
+        let mut g = Graph::default();
+        g.reserve(n);
+        g
+    }
+
+    /// Room for `n` more nodes.
+    pub fn reserve(&mut self, n: usize) {
+        self.nodes.reserve(n);
+        self.index.reserve(n);
+        self.level.reserve(n);
+        self.deps.reserve(n);
+    }
+
     pub fn len(&self) -> usize {
         self.nodes.len()
     }
@@ -106,15 +121,18 @@ impl Graph {
     }
 
     fn push(&mut self, key: Key, node: Node, level: u32, deps: u8) -> NodeId {
-        if let Some(&id) = self.index.get(&key) {
-            return id;
+        // one hash and one probe, found or new
+        match self.index.entry(key) {
+            std::collections::hash_map::Entry::Occupied(e) => *e.get(),
+            std::collections::hash_map::Entry::Vacant(e) => {
+                let id = self.nodes.len() as NodeId;
+                e.insert(id);
+                self.nodes.push(node);
+                self.level.push(level);
+                self.deps.push(deps);
+                id
+            }
         }
-        let id = self.nodes.len() as NodeId;
-        self.nodes.push(node);
-        self.level.push(level);
-        self.deps.push(deps);
-        self.index.insert(key, id);
-        id
     }
 
     pub fn constant(&mut self, x: f64) -> NodeId {
@@ -414,6 +432,7 @@ impl Graph {
         mut each: impl FnMut(&mut Graph, usize, &[NodeId]) -> NodeId,
     ) -> Vec<NodeId> {
         let seen = self.reachable(outputs);
+        new.reserve(seen.iter().filter(|&&s| s).count());
         let mut map = vec![0 as NodeId; self.nodes.len()];
         for i in 0..self.nodes.len() {
             if !seen[i] {

@@ -182,11 +182,13 @@ pub fn optimise_stopped(
         ((g, outputs), own_cost)
     };
     for _ in 0..OPT_ROUNDS {
+        let uses = best.0.use_counts(&best.1);
+        let used = uses.iter().filter(|&&u| u > 0).count();
         let mut pass = Pass {
             old: &best.0,
-            uses: best.0.use_counts(&best.1),
+            uses,
             map: vec![None; best.0.len()],
-            new: Graph::new(),
+            new: Graph::with_capacity(used),
             symbols,
         };
         let outs: Vec<NodeId> = best.1.iter().map(|&o| pass.build(o)).collect();
