@@ -5,7 +5,6 @@
 //! the result is deterministic.
 
 use crate::graph::{Graph, NodeId};
-use std::collections::BTreeMap;
 
 /// A sum to factor: how its addends are read and how its parts are built.
 pub trait Sum {
@@ -43,16 +42,28 @@ pub trait Sum {
 
 /// The node of the sum `terms`, factored by the rule; `depth` counts the rules already nested around it.
 pub fn horner<S: Sum>(s: &mut S, terms: Vec<S::Term>, depth: usize) -> NodeId {
-    let mut count: BTreeMap<S::Atom, usize> = BTreeMap::new();
+    // each atom's number of addends: every occurrence, sorted, counted run by run (no map per sum)
+    let mut all: Vec<S::Atom> = Vec::new();
     for t in &terms {
-        S::atoms(t, |a| *count.entry(a).or_insert(0) += 1);
+        S::atoms(t, |a| all.push(a));
     }
-    let best = count
-        .iter()
-        .filter(|(_, &c)| c >= 2)
-        .map(|(&a, &c)| (a, s.rank(a, c)))
-        .max_by(|a, b| a.1.cmp(&b.1).then(b.0.cmp(&a.0)))
-        .map(|(a, _)| a);
+    crate::rules::sort::sort(&mut all);
+    let mut best: Option<(S::Atom, u64)> = None;
+    let mut i = 0;
+    while i < all.len() {
+        let a = all[i];
+        let run = all[i..].iter().take_while(|&&b| b == a).count();
+        i += run;
+        if run < 2 {
+            continue;
+        }
+        // the highest rank, the smallest atom among equals (atoms come in ascending order)
+        let r = s.rank(a, run);
+        if best.is_none_or(|(_, br)| r > br) {
+            best = Some((a, r));
+        }
+    }
+    let best = best.map(|(a, _)| a);
     let Some(x) = best.filter(|_| depth < s.max_depth()) else {
         return s.plain(terms);
     };

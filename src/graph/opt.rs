@@ -9,6 +9,10 @@ use crate::graph::horner::{horner, Sum};
 use crate::graph::{Graph, Node, NodeId};
 use crate::rules::limits::{OPT_LARGE_NODES, OPT_MAX_DEPTH, OPT_MIN_SAVING, OPT_ROUNDS};
 
+/// Up to this many addends a sum's like addends are found by comparing each with those before it (cheaper
+/// than hashing them; the result is the same).
+const UNITE_BY_SCAN: usize = 8;
+
 struct Pass<'a> {
     old: &'a Graph,
     uses: Vec<u32>,
@@ -63,14 +67,23 @@ impl Pass<'_> {
             .collect();
         // like addends united (constants of a chain of sums become one; c x - c x disappears)
         // (in their order: the order of a plain sum decides which partial sums are shared)
-        let mut first: FxHashMap<Vec<NodeId>, usize> = FxHashMap::default();
         let mut united: Vec<(f64, Vec<NodeId>)> = Vec::with_capacity(terms.len());
-        for (c, atoms) in terms {
-            match first.get(&atoms) {
-                Some(&i) => united[i].0 += c,
-                None => {
-                    first.insert(atoms.clone(), united.len());
-                    united.push((c, atoms));
+        if terms.len() <= UNITE_BY_SCAN {
+            for (c, atoms) in terms {
+                match united.iter_mut().find(|u| u.1 == atoms) {
+                    Some(u) => u.0 += c,
+                    None => united.push((c, atoms)),
+                }
+            }
+        } else {
+            let mut first: FxHashMap<Vec<NodeId>, usize> = FxHashMap::default();
+            for (c, atoms) in terms {
+                match first.get(&atoms) {
+                    Some(&i) => united[i].0 += c,
+                    None => {
+                        first.insert(atoms.clone(), united.len());
+                        united.push((c, atoms));
+                    }
                 }
             }
         }
