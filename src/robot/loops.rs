@@ -1,7 +1,8 @@
-//! The loop-closing elements of a URDF, which URDF itself (and urdf-rs) ignores: Isaac Sim's `<loop_joint>`
-//! (spherical, revolute, fixed), Drake's `<drake:ball_constraint>` (spherical), and the joints that ROS
-//! `<transmission>` elements drive. Part of the URDF door: only `urdf.rs` calls it, on text urdf-rs accepted.
+//! The loop-closing elements of a URDF, which URDF itself ignores: Isaac Sim's `<loop_joint>` (spherical,
+//! revolute, fixed), Drake's `<drake:ball_constraint>` (spherical), and the joints that ROS `<transmission>`
+//! elements drive. Part of the URDF door: only `urdf.rs` calls it, on the XML tree it read the robot from.
 
+use super::xml_tree::El;
 use super::{LoopKind, Vec3};
 use crate::rules::error::{Error, Result};
 
@@ -26,69 +27,6 @@ pub struct LoopElements {
     pub loops: Vec<LoopSpec>,
     /// Joints named by a `<transmission>` (driven), in document order.
     pub transmissions: Vec<String>,
-}
-
-/// A small element tree (names with their prefix, attributes, children), enough for these elements.
-struct El {
-    name: String,
-    attrs: Vec<(String, String)>,
-    children: Vec<El>,
-}
-
-impl El {
-    fn attr(&self, a: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(k, _)| k == a)
-            .map(|(_, v)| v.as_str())
-    }
-
-    fn child(&self, n: &str) -> Option<&El> {
-        self.children.iter().find(|c| c.name == n)
-    }
-}
-
-fn qualified(n: &xml::name::OwnedName) -> String {
-    match &n.prefix {
-        Some(p) => format!("{p}:{}", n.local_name),
-        None => n.local_name.clone(),
-    }
-}
-
-fn tree(text: &str) -> Result<El> {
-    use xml::reader::{EventReader, XmlEvent};
-    let mut stack: Vec<El> = vec![El {
-        name: String::new(),
-        attrs: Vec::new(),
-        children: Vec::new(),
-    }];
-    for ev in EventReader::from_str(text) {
-        match ev.map_err(|e| Error::Xml(e.to_string()))? {
-            XmlEvent::StartElement {
-                name, attributes, ..
-            } => stack.push(El {
-                name: qualified(&name),
-                attrs: attributes
-                    .into_iter()
-                    .map(|a| (qualified(&a.name), a.value))
-                    .collect(),
-                children: Vec::new(),
-            }),
-            XmlEvent::EndElement { .. } => {
-                let el = stack.pop().expect("balanced");
-                stack
-                    .last_mut()
-                    .ok_or_else(|| Error::Xml("unbalanced elements".into()))?
-                    .children
-                    .push(el);
-            }
-            _ => {}
-        }
-    }
-    stack
-        .pop()
-        .and_then(|mut doc| doc.children.pop())
-        .ok_or_else(|| Error::Xml("no root element".into()))
 }
 
 fn numbers(el: &str, attr: &'static str, v: Option<&str>) -> Result<Vec3> {
@@ -204,16 +142,8 @@ fn ball_constraint(e: &El, index: usize) -> Result<LoopSpec> {
     })
 }
 
-/// The loop elements and transmissions of a URDF (its text already accepted by urdf-rs).
-pub fn read(text: &str) -> Result<LoopElements> {
-    // most URDFs have none: skip the second parse
-    if !["loop_joint", "ball_constraint", "transmission"]
-        .iter()
-        .any(|t| text.contains(t))
-    {
-        return Ok(LoopElements::default());
-    }
-    let robot = tree(text)?;
+/// The loop elements and transmissions among the children of `robot` (the URDF's root element).
+pub(super) fn read(robot: &El) -> Result<LoopElements> {
     let mut out = LoopElements::default();
     let (mut nl, mut nb) = (0, 0);
     for e in &robot.children {

@@ -7,7 +7,9 @@ pub mod inertia;
 pub mod loops;
 pub mod mat3;
 pub mod urdf;
+mod urdf_elements;
 mod urdf_text;
+mod xml_tree;
 
 pub use inertia::Inertia10;
 use serde::Serialize;

@@ -1,6 +1,9 @@
-//! URDF text -> `Robot`. The only module that knows urdf-rs: every check on user input happens here.
+//! URDF text -> `Robot`. The one door for the URDF format: the text is checked (`urdf_text`), read once into an
+//! XML tree (`xml_tree`), its elements into plain values (`urdf_elements`, `loops`), and every check on what
+//! they say happens here.
 
-use super::urdf_text::{check_is_text, check_xml_shape, xml_error};
+use super::urdf_elements::{Geometry, JointType, RobotSpec, VisualSpec};
+use super::urdf_text::{check_is_text, check_xml_shape};
 use super::{
     Anchor, Body, Dof, Drive, Inertia10, JointKind, Loop, Mat3, Robot, TreeJoint, TreeLink, Vec3,
     Visual,
@@ -98,10 +101,11 @@ pub fn robot_from_urdf_snapped(
             limit: MAX_URDF_BYTES,
         });
     }
-    // before any parser (urdf-rs here, xml-rs in `loops::read` below) recurses into the text
+    // before the parser runs over the text
     check_is_text(text)?;
     check_xml_shape(text)?;
-    let u = urdf_rs::read_from_string(text).map_err(|e| xml_error(e, text))?;
+    let xml = super::xml_tree::parse(text)?;
+    let u = super::urdf_elements::read(&xml)?;
     check3("gravity".into(), "xyz", &gravity)?;
 
     let mut link_index: HashMap<&str, usize> = HashMap::new();
@@ -127,23 +131,23 @@ pub fn robot_from_urdf_snapped(
     let mut child_joints: Vec<Vec<usize>> = vec![Vec::new(); u.links.len()];
     for (ji, j) in u.joints.iter().enumerate() {
         let p = *link_index
-            .get(j.parent.link.as_str())
+            .get(j.parent.as_str())
             .ok_or_else(|| Error::MissingLink {
                 joint: j.name.clone(),
                 role: "parent",
-                link: j.parent.link.clone(),
+                link: j.parent.clone(),
             })?;
         let c = *link_index
-            .get(j.child.link.as_str())
+            .get(j.child.as_str())
             .ok_or_else(|| Error::MissingLink {
                 joint: j.name.clone(),
                 role: "child",
-                link: j.child.link.clone(),
+                link: j.child.clone(),
             })?;
         if let Some(other) = parent_joint[c] {
             return Err(Error::Topology(format!(
                 "link \"{}\" is the child of two joints, \"{}\" and \"{}\" (closed chains are not read from URDF)",
-                j.child.link, u.joints[other].name, j.name
+                j.child, u.joints[other].name, j.name
             )));
         }
         parent_joint[c] = Some(ji);
@@ -172,7 +176,7 @@ pub fn robot_from_urdf_snapped(
     // the floating base: the child of the URDF's floating joint (which must leave the root), or, asked for,
     // the root link itself
     let floating_joints: Vec<usize> = (0..u.joints.len())
-        .filter(|&ji| u.joints[ji].joint_type == urdf_rs::JointType::Floating)
+        .filter(|&ji| u.joints[ji].joint_type == JointType::Floating)
         .collect();
     if let Some(&ji) = floating_joints.get(1) {
         return Err(Error::Topology(format!(
@@ -183,18 +187,18 @@ pub fn robot_from_urdf_snapped(
     let mut floating_base: Option<super::FloatingBase> = None;
     if let Some(&ji) = floating_joints.first() {
         let j = &u.joints[ji];
-        if link_index[j.parent.link.as_str()] != root {
+        if link_index[j.parent.as_str()] != root {
             return Err(Error::Topology(format!(
                 "floating joint \"{}\" leaves link \"{}\", not the root link \"{}\": a free joint connects the \
                  world (the root link) to the base",
-                j.name, j.parent.link, u.links[root].name
+                j.name, j.parent, u.links[root].name
             )));
         }
         let jel = format!("joint \"{}\" <origin>", j.name);
         check3(jel.clone(), "xyz", &j.origin.xyz)?;
         let rpy = check3(jel.clone(), "rpy", &j.origin.rpy)?;
         floating_base = Some(super::FloatingBase {
-            link: j.child.link.clone(),
+            link: j.child.clone(),
             joint: Some(j.name.clone()),
             inertia: Inertia10::default(),
             rot: rpy_matrix(snap_rpy(rpy, snap, &jel, &mut near)),
@@ -225,7 +229,7 @@ pub fn robot_from_urdf_snapped(
     while let Some(l) = stack.pop() {
         order.push(l);
         for &ji in child_joints[l].iter().rev() {
-            stack.push(link_index[u.joints[ji].child.link.as_str()]);
+            stack.push(link_index[u.joints[ji].child.as_str()]);
         }
     }
     if order.len() < u.links.len() {
@@ -253,7 +257,7 @@ pub fn robot_from_urdf_snapped(
         let Some(ji) = parent_joint[c] else { continue };
         {
             let j = &u.joints[ji];
-            let l = link_index[j.parent.link.as_str()];
+            let l = link_index[j.parent.as_str()];
             let jel = format!("joint \"{}\" <origin>", j.name);
             let xyz = check3(jel.clone(), "xyz", &j.origin.xyz)?;
             let rpy = check3(jel, "rpy", &j.origin.rpy)?;
@@ -273,7 +277,7 @@ pub fn robot_from_urdf_snapped(
             };
             let parent_body = lp.body;
             let on_base = lp.on_base;
-            if j.joint_type == urdf_rs::JointType::Floating {
+            if j.joint_type == JointType::Floating {
                 // the base frame is the child link's: what hangs from it is placed in it
                 place[c] = Some(LinkPlace {
                     body: None,
@@ -284,8 +288,8 @@ pub fn robot_from_urdf_snapped(
                 tree_joints.push(TreeJoint {
                     name: j.name.clone(),
                     kind: "floating".into(),
-                    parent: j.parent.link.clone(),
-                    child: j.child.link.clone(),
+                    parent: j.parent.clone(),
+                    child: j.child.clone(),
                     xyz,
                     rpy,
                     axis: [0.0; 3],
@@ -298,24 +302,22 @@ pub fn robot_from_urdf_snapped(
                     "joint \"{}\" attaches link \"{}\" to the world beside the floating base \"{}\": \
                      with a floating base, every moving link hangs from the base",
                     j.name,
-                    j.child.link,
+                    j.child,
                     floating_base.as_ref().map_or("", |f| f.link.as_str())
                 )));
             }
             let kind = match j.joint_type {
-                urdf_rs::JointType::Fixed => None,
-                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
-                    Some(JointKind::Revolute)
-                }
-                urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
-                ref other => {
+                JointType::Fixed => None,
+                JointType::Revolute | JointType::Continuous => Some(JointKind::Revolute),
+                JointType::Prismatic => Some(JointKind::Prismatic),
+                other => {
                     return Err(Error::Unsupported {
                         joint: j.name.clone(),
-                        kind: format!("{other:?}").to_ascii_lowercase(),
+                        kind: other.name().into(),
                     })
                 }
             };
-            let axis_raw = check3(format!("joint \"{}\" <axis>", j.name), "xyz", &j.axis.xyz)?;
+            let axis_raw = check3(format!("joint \"{}\" <axis>", j.name), "xyz", &j.axis)?;
             let mut dof_of_joint = None;
             match kind {
                 None => {
@@ -382,13 +384,13 @@ pub fn robot_from_urdf_snapped(
                             dofs.push(Dof {
                                 joint: j.name.clone(),
                                 kind,
-                                continuous: j.joint_type == urdf_rs::JointType::Continuous,
+                                continuous: j.joint_type == JointType::Continuous,
                                 damping,
                                 friction,
                                 position_limits: (j.limit.upper > j.limit.lower
                                     && j.limit.lower.is_finite()
                                     && j.limit.upper.is_finite()
-                                    && j.joint_type != urdf_rs::JointType::Continuous)
+                                    && j.joint_type != JointType::Continuous)
                                     .then_some((j.limit.lower, j.limit.upper)),
                                 velocity_limit: (j.limit.velocity > 0.0
                                     && j.limit.velocity.is_finite())
@@ -397,7 +399,7 @@ pub fn robot_from_urdf_snapped(
                         }
                     }
                     bodies.push(Body {
-                        link: j.child.link.clone(),
+                        link: j.child.clone(),
                         joint: j.name.clone(),
                         parent: parent_body,
                         kind,
@@ -418,9 +420,9 @@ pub fn robot_from_urdf_snapped(
             }
             tree_joints.push(TreeJoint {
                 name: j.name.clone(),
-                kind: format!("{:?}", j.joint_type).to_ascii_lowercase(),
-                parent: j.parent.link.clone(),
-                child: j.child.link.clone(),
+                kind: j.joint_type.name().into(),
+                parent: j.parent.clone(),
+                child: j.child.clone(),
                 xyz,
                 rpy,
                 axis: axis_raw,
@@ -435,7 +437,7 @@ pub fn robot_from_urdf_snapped(
     for (li, link) in u.links.iter().enumerate() {
         let el = format!("link \"{}\" <inertial>", link.name);
         let ine = &link.inertial;
-        let m = check1(&el, "mass", ine.mass.value)?;
+        let m = check1(&el, "mass", ine.mass)?;
         if m < 0.0 {
             return Err(Error::BadNumber {
                 element: el,
@@ -443,20 +445,16 @@ pub fn robot_from_urdf_snapped(
                 value: m.to_string(),
             });
         }
-        let i = &ine.inertia;
+        let [ixx, ixy, ixz, iyy, iyz, izz] = ine.inertia;
         for (name, x) in [
-            ("ixx", i.ixx),
-            ("ixy", i.ixy),
-            ("ixz", i.ixz),
-            ("iyy", i.iyy),
-            ("iyz", i.iyz),
-            ("izz", i.izz),
+            ("ixx", ixx),
+            ("ixy", ixy),
+            ("ixz", ixz),
+            ("iyy", iyy),
+            ("iyz", iyz),
+            ("izz", izz),
         ] {
-            check1(
-                &format!("link \"{}\" <inertia>", link.name),
-                attr_name(name),
-                x,
-            )?;
+            check1(&format!("link \"{}\" <inertia>", link.name), name, x)?;
         }
         let xyz = check3(format!("{el} <origin>"), "xyz", &ine.origin.xyz)?;
         let rpy = check3(format!("{el} <origin>"), "rpy", &ine.origin.rpy)?;
@@ -468,11 +466,7 @@ pub fn robot_from_urdf_snapped(
             // links welded to the world do not move: only moving ones must be rigid bodies
             if let Some(w) = super::inertia::check_physical(
                 &link.name,
-                &[
-                    [i.ixx, i.ixy, i.ixz],
-                    [i.ixy, i.iyy, i.iyz],
-                    [i.ixz, i.iyz, i.izz],
-                ],
+                &[[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]],
             )? {
                 inertia_warnings.push(w);
             }
@@ -481,11 +475,7 @@ pub fn robot_from_urdf_snapped(
                 let v = mat_vec(&lp.rot, &xyz);
                 [lp.pos[0] + v[0], lp.pos[1] + v[1], lp.pos[2] + v[2]]
             };
-            let ic_local = [
-                [i.ixx, i.ixy, i.ixz],
-                [i.ixy, i.iyy, i.iyz],
-                [i.ixz, i.iyz, i.izz],
-            ];
+            let ic_local = [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]];
             let ic = mat_mul(&mat_mul(&r, &ic_local), &transpose(&r));
             let part = Inertia10::from_com(m, c, ic);
             match (lp.body, floating_base.as_mut()) {
@@ -496,7 +486,7 @@ pub fn robot_from_urdf_snapped(
         }
         links.push(TreeLink {
             name: link.name.clone(),
-            visuals: link.visual.iter().map(visual).collect(),
+            visuals: link.visuals.iter().map(visual).collect(),
         });
     }
     if dofs.is_empty() && floating_base.is_none() {
@@ -512,7 +502,7 @@ pub fn robot_from_urdf_snapped(
         });
     }
     check_masses(&bodies)?;
-    let elements = super::loops::read(text)?;
+    let elements = super::loops::read(&xml)?;
     let loops = resolve_loops(&elements.loops, &link_index, &place)?;
     if let Some(f) = &floating_base {
         if !loops.is_empty() {
@@ -639,22 +629,11 @@ fn resolve_loops(
     Ok(out)
 }
 
-fn attr_name(n: &str) -> &'static str {
-    match n {
-        "ixx" => "ixx",
-        "ixy" => "ixy",
-        "ixz" => "ixz",
-        "iyy" => "iyy",
-        "iyz" => "iyz",
-        _ => "izz",
-    }
-}
-
 /// A mimic joint follows its mimicked joint (transitively): value = multiplier * q_dof + offset.
 fn resolve_mimics(
     bodies: &mut [Body],
     mimic_of: &[(usize, String, f64, f64)],
-    u: &urdf_rs::Robot,
+    u: &RobotSpec,
 ) -> Result<()> {
     let by_name: HashMap<String, usize> = bodies
         .iter()
@@ -744,16 +723,13 @@ fn check_masses(bodies: &[Body]) -> Result<()> {
     Ok(())
 }
 
-fn visual(v: &urdf_rs::Visual) -> Visual {
+fn visual(v: &VisualSpec) -> Visual {
     let (kind, size) = match &v.geometry {
-        urdf_rs::Geometry::Box { size } => ("box", size.to_vec()),
-        urdf_rs::Geometry::Cylinder { radius, length } => ("cylinder", vec![*radius, *length]),
-        urdf_rs::Geometry::Capsule { radius, length } => ("cylinder", vec![*radius, *length]),
-        urdf_rs::Geometry::Sphere { radius } => ("sphere", vec![*radius]),
-        urdf_rs::Geometry::Mesh { scale, .. } => (
-            "mesh",
-            scale.as_ref().map_or(vec![1.0, 1.0, 1.0], |s| s.to_vec()),
-        ),
+        Geometry::Box { size } => ("box", size.to_vec()),
+        Geometry::Cylinder { radius, length } => ("cylinder", vec![*radius, *length]),
+        Geometry::Capsule { radius, length } => ("cylinder", vec![*radius, *length]),
+        Geometry::Sphere { radius } => ("sphere", vec![*radius]),
+        Geometry::Mesh { scale } => ("mesh", scale.map_or(vec![1.0, 1.0, 1.0], |s| s.to_vec())),
     };
     let finite = |a: [f64; 3]| a.map(|x| if x.is_finite() { x } else { 0.0 });
     Visual {
@@ -762,7 +738,7 @@ fn visual(v: &urdf_rs::Visual) -> Visual {
             .into_iter()
             .map(|x| if x.is_finite() { x } else { 0.0 })
             .collect(),
-        xyz: finite(*v.origin.xyz),
-        rpy: finite(*v.origin.rpy),
+        xyz: finite(v.origin.xyz),
+        rpy: finite(v.origin.rpy),
     }
 }

@@ -1,8 +1,8 @@
 //! Where in the URDF text: the pre-scan that refuses hostile nesting and sizes before any parser recurses,
-//! and the line, element and attribute an XML or urdf-rs error is about (their own messages do not say).
-//! Called only by `urdf.rs`.
+//! and what an XML syntax error is about (a text cut short, an element left open). Called only by the URDF
+//! door (`urdf.rs`, and `xml_tree.rs` for the parser's errors).
 
-use crate::rules::error::{shorten, Error, Result};
+use crate::rules::error::{quoted, shorten, Error, Result};
 use crate::rules::limits::{MAX_QUOTED_CHARS, MAX_XML_DEPTH, MAX_XML_ELEMENTS};
 
 /// `text` with every XML comment blanked (same byte offsets and lines), so searches skip comments.
@@ -25,83 +25,6 @@ fn blank_comments(text: &str) -> String {
 
 fn line_of(text: &str, pos: usize) -> usize {
     text[..pos].matches('\n').count() + 1
-}
-
-/// The `<joint name="..">` or `<link name="..">` element enclosing byte `pos`, as `joint "name"`.
-fn enclosing(text: &str, pos: usize) -> Option<Element> {
-    let before = &text[..pos];
-    let (kind, open) = ["joint", "link"]
-        .into_iter()
-        .filter_map(|k| before.rfind(&format!("<{k} ")).map(|i| (k, i)))
-        .max_by_key(|x| x.1)?;
-    if before[open..].contains(&format!("</{kind}>")) {
-        return None;
-    }
-    let tag = &before[open..];
-    let a = tag.find("name=\"")? + 6;
-    let b = tag[a..].find('"')?;
-    Some((kind, tag[a..a + b].to_string()))
-}
-
-/// Attributes that hold one number.
-const NUMBER_ATTRS: &[&str] = &[
-    "value",
-    "ixx",
-    "ixy",
-    "ixz",
-    "iyy",
-    "iyz",
-    "izz",
-    "radius",
-    "length",
-    "multiplier",
-    "offset",
-    "lower",
-    "upper",
-    "effort",
-    "velocity",
-    "damping",
-    "friction",
-];
-
-/// The first single-number attribute (outside comments) that does not read as a number, with its place.
-fn bad_number_attribute(text: &str) -> Option<String> {
-    let clean = blank_comments(text);
-    let mut i = 0;
-    while let Some(eq) = clean[i..].find("=\"").map(|e| e + i) {
-        let start = clean[..eq]
-            .rfind(|c: char| c.is_ascii_whitespace() || c == '<')
-            .map_or(0, |k| k + 1);
-        let name = &clean[start..eq];
-        let vstart = eq + 2;
-        let vend = clean[vstart..].find('"').map(|e| e + vstart)?;
-        let value = &clean[vstart..vend];
-        if NUMBER_ATTRS.contains(&name) && value.trim().parse::<f64>().is_err() {
-            let tag_start = clean[..eq].rfind('<').map_or(0, |k| k + 1);
-            let tag = clean[tag_start..].split_whitespace().next().unwrap_or("");
-            let tag = shorten(tag, MAX_QUOTED_CHARS);
-            let place = match enclosing(&clean, eq) {
-                Some((k, n)) => format!("{k} \"{n}\" <{tag}>"),
-                None => format!("<{tag}>"),
-            };
-            return Some(format!(
-                "line {}: {place}: attribute {name}: \"{value}\" is not a number",
-                line_of(&clean, eq)
-            ));
-        }
-        i = vend + 1;
-    }
-    None
-}
-
-/// An element of the URDF: ("joint" or "link", its name).
-type Element = (&'static str, String);
-
-/// The first place outside comments where `needle` occurs: (line, enclosing element, byte offset).
-fn locate(text: &str, needle: &str) -> Option<(usize, Option<Element>, usize)> {
-    let clean = blank_comments(text);
-    let pos = clean.find(needle)?;
-    Some((line_of(&clean, pos), enclosing(&clean, pos), pos))
 }
 
 /// Where tags stop nesting: `line N: </x> closes <y ...> opened at line M` (the XML parser gives no position).
@@ -280,58 +203,46 @@ pub(super) fn check_xml_shape(text: &str) -> Result<()> {
     Ok(())
 }
 
-/// urdf-rs's messages do not say where; say which line, element and attribute failed where we can.
-pub(super) fn xml_error(e: urdf_rs::UrdfError, text: &str) -> Error {
-    let msg = e.to_string();
+/// The message of the XML parser's error at `line`, `column` (from 1): the text cut short says where it ends; a
+/// closing tag that does not match says which element it closes and where that one was opened (`open`: the
+/// elements open at the error, outermost first, each with its name attribute and line); anything else is the
+/// parser's own message with its place.
+pub(super) fn syntax_error(
+    text: &str,
+    line: usize,
+    column: usize,
+    message: &str,
+    open: &[(&str, Option<&str>, usize)],
+) -> Error {
     if let Some(m) = ends_early(text) {
         return Error::Xml(m);
     }
-    if msg.contains("Wrong vector element count") {
-        if let (Some(a), Some(b)) = (msg.find('['), msg.rfind(']')) {
-            let bad = &msg[a + 1..b];
-            if let Some((line, el, pos)) = locate(text, &format!("=\"{bad}\"")) {
-                let clean = blank_comments(text);
-                let head = &clean[..pos];
-                let attr_start = head
-                    .rfind(|c: char| c.is_ascii_whitespace())
-                    .map_or(0, |i| i + 1);
-                let attr = &head[attr_start..];
-                let tag_start = head.rfind('<').map_or(0, |i| i + 1);
-                let tag = head[tag_start..].split_whitespace().next().unwrap_or("");
-                let (tag, attr) = (
-                    shorten(tag, MAX_QUOTED_CHARS),
-                    shorten(attr, MAX_QUOTED_CHARS),
-                );
-                let place = match el {
-                    Some((k, n)) => format!("{k} \"{n}\" <{tag}>"),
-                    None => format!("<{tag}>"),
-                };
-                return Error::Xml(format!(
-                    "line {line}: {place}: attribute {attr}: cannot read three numbers from \"{bad}\""
-                ));
-            }
-        }
-    }
-    if let Some(a) = msg.find("unknown variant `") {
-        let v = &msg[a + 17..];
-        let v = &v[..v.find('`').unwrap_or(v.len())];
-        if let Some((line, Some(("joint", joint)), _)) = locate(text, &format!("type=\"{v}\"")) {
-            return Error::Unsupported {
-                joint,
-                kind: format!("\"{v}\" (unknown joint type, line {line})"),
+    // a closing tag that does not match: the parser stops inside it (at its name or its `>`)
+    let row = text.lines().nth(line - 1).unwrap_or("");
+    let before = row.char_indices().nth(column).map_or(row.len(), |(i, _)| i);
+    let closing = row[..before].rfind("</").and_then(|k| {
+        let tag = &row[k + 2..];
+        let end = tag.find('>').unwrap_or(tag.len());
+        let name = tag[..end].trim_end();
+        let inside = k + 2 + end + 1 >= before;
+        (inside && !name.is_empty() && !name.contains(|c: char| c.is_whitespace() || c == '<'))
+            .then_some(name)
+    });
+    if let (Some(closing), Some(&(name, name_attr, opened))) = (closing, open.last()) {
+        if closing != name {
+            let tag = match name_attr {
+                Some(n) => format!("<{} name={}>", shorten(name, MAX_QUOTED_CHARS), quoted(n)),
+                None => format!("<{}>", shorten(name, MAX_QUOTED_CHARS)),
             };
+            return Error::Xml(format!(
+                "line {line}: </{}> closes {tag}, opened at line {opened} and never closed",
+                shorten(closing, MAX_QUOTED_CHARS)
+            ));
         }
     }
-    if msg.contains("invalid float literal") || msg.contains("invalid digit") {
-        if let Some(m) = bad_number_attribute(text) {
-            return Error::Xml(m);
-        }
-    }
-    if msg.contains("not properly nested") {
-        if let Some(m) = nesting_error(text) {
-            return Error::Xml(format!("{msg}: {m}"));
-        }
-    }
-    // the parser's message may echo a whole value, unquoted
-    Error::Xml(shorten(&msg, 4 * MAX_QUOTED_CHARS).into_owned())
+    // the parser's message may echo a name or a value, unquoted
+    Error::Xml(format!(
+        "line {line}, column {column}: {}",
+        shorten(message, 4 * MAX_QUOTED_CHARS)
+    ))
 }
