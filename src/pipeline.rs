@@ -402,11 +402,26 @@ pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
             n,
             model.robot.floating.is_some(),
         ),
-        Output::FD => crate::recursion::motion::forward_dynamics_code(
-            &model.outputs,
-            model.closure.as_ref(),
-            &mut model.symbols,
-        ),
+        Output::FD => {
+            // the articulated-body recursion in every framing the recursions compete in
+            let articulated = std::iter::once(&model.robot)
+                .chain(&model.frame_alternatives)
+                .filter_map(|robot| {
+                    crate::recursion::aba::build(
+                        robot,
+                        model.options.symbolic,
+                        model.base.as_deref(),
+                        &mut model.symbols,
+                    )
+                })
+                .collect();
+            crate::recursion::motion::forward_dynamics_code(
+                &model.outputs,
+                model.closure.as_ref(),
+                articulated,
+                &mut model.symbols,
+            )
+        }
         _ => None,
     }
 }

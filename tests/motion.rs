@@ -357,3 +357,119 @@ fn bad_input_to_the_forward_dynamics_is_a_clear_error() {
         .expect_err("short q");
     assert!(e.to_string().contains("q has 1 entries"), "{e}");
 }
+
+/// The articulated-body recursion built directly (not through the choice of FD's form), in every framing the
+/// model's recursions compete in, numeric and symbolic: Pinocchio's `aba` at the fixtures' states, P(q'') =
+/// tau, and the exported FD never dearer than it (the cheaper form is kept).
+#[test]
+fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
+    use symdyn::recursion::aba;
+    for (urdf, fx) in fixtures() {
+        for symbolic in [false, true] {
+            let opts = Options {
+                symbolic,
+                ..Options::default()
+            };
+            let m = generate(urdf, &opts).expect("generates");
+            let n = m.dof();
+            let mut symbols = m.symbols.clone();
+            let forms: Vec<_> = m
+                .framings()
+                .map(|r| aba::build(r, symbolic, m.base.as_deref(), &mut symbols))
+                .collect::<Option<_>>()
+                .expect("an open tree on a fixed base");
+            for (f, (g, out)) in forms.iter().enumerate() {
+                for (k, s) in fx.states.iter().enumerate() {
+                    let ctx = format!("{} symbolic {symbolic} framing {f} state {k}", fx.name);
+                    let v = symbols.values_with_tau(
+                        &s.q,
+                        &s.dq,
+                        &vec![0.0; n],
+                        &s.tau_fd,
+                        &m.param_values,
+                        &[],
+                    );
+                    let ddq = g.eval(out, &v);
+                    common::assert_vec(&format!("{ctx} ddq = aba"), &ddq, &s.ddq_fd);
+                    let back = tau(&m, &s.q, &s.dq, &ddq, None);
+                    let h = tau(&m, &s.q, &s.dq, &vec![0.0; n], None);
+                    let scale = 1.0 + common::scale_of(&s.tau_fd) + common::scale_of(&h);
+                    for (i, (a, b)) in back.iter().zip(&s.tau_fd).enumerate() {
+                        assert!(
+                            (a - b).abs() <= 1e-9 * scale,
+                            "{ctx} P(aba(tau))[{i}] = {a}, tau {b}"
+                        );
+                    }
+                }
+            }
+            let fd = prepared(&m);
+            let code = fd
+                .outputs
+                .iter()
+                .find(|c| c.output == Output::FD)
+                .expect("FD built");
+            let chosen = code.graph.counts(&code.nodes, &fd.symbols);
+            for (f, (g, out)) in forms.iter().enumerate() {
+                let (g, out) = g.specialise(out, &symbols, |_| None);
+                let (g, out) = symdyn::graph::opt::optimise(g, out, &symbols);
+                let own = g.counts(&out, &symbols);
+                assert!(
+                    chosen.mul + chosen.add <= own.mul + own.add,
+                    "{} symbolic {symbolic}: FD {chosen:?} dearer than the ABA of framing {f} {own:?}",
+                    fx.name
+                );
+            }
+        }
+    }
+}
+
+/// With motor inertias (the inertia matrix the LTDL factors has them on its diagonal) the articulated-body
+/// recursion adds each to its joint's D: P(q'') = tau with P's own Ia q'' terms, numeric and symbolic; a mimic
+/// joint's model has no articulated-body form (its body moves with another DOF), and its FD stays the LTDL's.
+#[test]
+fn articulated_body_recursion_with_motor_inertia_and_where_it_does_not_apply() {
+    use symdyn::recursion::aba;
+    let mut rng = common::Rng(7);
+    for symbolic in [false, true] {
+        let opts = Options {
+            symbolic,
+            joint_terms: symdyn::robot::JointTerms {
+                armature: true,
+                ..Default::default()
+            },
+            ..Options::default()
+        };
+        let urdf = include_str!("../tests/data/reference/urdf/iiwa.urdf");
+        let m = generate(urdf, &opts).expect("generates");
+        let n = m.dof();
+        let mut symbols = m.symbols.clone();
+        let (g, out) =
+            aba::build(&m.robot, symbolic, m.base.as_deref(), &mut symbols).expect("applies");
+        for k in 0..5 {
+            let q = rng.vec(n, 2.0);
+            let dq = rng.vec(n, 2.0);
+            let want = rng.vec(n, 20.0);
+            let v = symbols.values_with_tau(&q, &dq, &vec![0.0; n], &want, &m.param_values, &[]);
+            let ddq = g.eval(&out, &v);
+            let back = tau(&m, &q, &dq, &ddq, None);
+            let h = tau(&m, &q, &dq, &vec![0.0; n], None);
+            let scale = 1.0 + common::scale_of(&want) + common::scale_of(&h);
+            for i in 0..n {
+                assert!(
+                    (back[i] - want[i]).abs() <= 1e-9 * scale,
+                    "symbolic {symbolic} state {k}: P(aba(tau))[{i}] = {}, tau {}",
+                    back[i],
+                    want[i]
+                );
+            }
+        }
+    }
+    let mimic = generate(
+        include_str!("../tests/data/stress_mimic.urdf"),
+        &Options::default(),
+    )
+    .expect("generates");
+    assert!(!aba::applies(&mimic.robot));
+    let mut symbols = mimic.symbols.clone();
+    assert!(aba::build(&mimic.robot, false, None, &mut symbols).is_none());
+}

@@ -62,11 +62,25 @@ impl Model {
                 n,
                 self.robot.floating.is_some(),
             ),
-            Output::FD => crate::recursion::motion::forward_dynamics_code(
-                codes,
-                self.closure.as_ref(),
-                &mut symbols,
-            ),
+            Output::FD => {
+                let articulated = self
+                    .framings()
+                    .filter_map(|robot| {
+                        crate::recursion::aba::build(
+                            robot,
+                            self.options.symbolic,
+                            self.base.as_deref(),
+                            &mut symbols,
+                        )
+                    })
+                    .collect();
+                crate::recursion::motion::forward_dynamics_code(
+                    codes,
+                    self.closure.as_ref(),
+                    articulated,
+                    &mut symbols,
+                )
+            }
             _ => None,
         };
         code.map(|c| (c, symbols)).ok_or_else(|| {

@@ -207,7 +207,7 @@ pub fn build_with(
 }
 
 /// R J R^T for a symmetric J, the upper triangle computed and mirrored.
-fn congruence(b: &mut Builder, r: &[V; 3], j: &[V; 3]) -> [V; 3] {
+pub(crate) fn congruence(b: &mut Builder, r: &[V; 3], j: &[V; 3]) -> [V; 3] {
     let rj: [V; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.dot(r[i], [j[0][c], j[1][c], j[2][c]])));
     let mut out = [[0 as NodeId; 3]; 3];
     for i in 0..3 {

@@ -2,6 +2,7 @@
 //! Newton-Euler recursion, the composite-rigid-body recursion for H, the loop-closure constraints of a closed
 //! chain), built over the graph of `crate::graph`.
 
+pub mod aba;
 pub mod base_params;
 pub mod centroidal;
 pub mod closure;

@@ -176,12 +176,23 @@ fn choose(
     candidates: Vec<(bool, (Graph, Vec<NodeId>))>,
     symbols: &Symbols,
 ) -> OutputCode {
+    choose_indexed(out, candidates, symbols).0
+}
+
+/// `choose`, with the index among `candidates` of the form chosen.
+fn choose_indexed(
+    out: Output,
+    candidates: Vec<(bool, (Graph, Vec<NodeId>))>,
+    symbols: &Symbols,
+) -> (OutputCode, usize) {
     let mut best: [Option<(Form, OpCounts)>; 2] = [None, None];
-    for (recursive, form) in candidates {
+    let mut index = [0; 2];
+    for (at, (recursive, form)) in candidates.into_iter().enumerate() {
         let c = form.0.counts(&form.1, symbols);
         let slot = &mut best[usize::from(recursive)];
         if slot.as_ref().is_none_or(|(_, bc)| cheaper(c, *bc)) {
             *slot = Some((form, c));
+            index[usize::from(recursive)] = at;
         }
     }
     let [closed, recursion] = best;
@@ -201,7 +212,8 @@ fn choose(
         let r = recursion.expect("a candidate on the recursion").0;
         (Choice::Recursive, r, None)
     };
-    OutputCode {
+    let winner = index[usize::from(chosen == Choice::Recursive)];
+    let code = OutputCode {
         output: out,
         chosen,
         closed: closed_counts,
@@ -211,7 +223,8 @@ fn choose(
         recursion: kept,
         mixed: None,
         in_base_parameters: false,
-    }
+    };
+    (code, winner)
 }
 
 /// The derivatives of P (`Output::DP`) from the model's P in its forms (a floating base's by its tangent:
@@ -355,10 +368,12 @@ fn forward_on(
 }
 
 /// The forward dynamics (`Output::FD`) over every pair of forms of H and h (for a closed chain, with its
-/// constraints); None without them.
+/// constraints), and the articulated-body recursions `articulated` (`recursion::aba`, graph and q''); None
+/// without H and h.
 pub fn forward_dynamics_code(
     codes: &[OutputCode],
     closure: Option<&Closure>,
+    articulated: Vec<(Graph, Vec<NodeId>)>,
     symbols: &mut Symbols,
 ) -> Option<OutputCode> {
     let h = codes.iter().find(|c| c.output == Output::H)?;
@@ -385,7 +400,14 @@ pub fn forward_dynamics_code(
             candidates.push((h_rec && n_rec, form));
         }
     }
-    let mut code = choose(Output::FD, candidates, symbols);
-    code.in_base_parameters = h.in_base_parameters || nle.in_base_parameters;
+    let in_base = h.in_base_parameters || nle.in_base_parameters;
+    // the articulated-body recursion is a recursion of its own, in the model's parameters
+    let ltdl_forms = candidates.len();
+    for (g, out) in articulated {
+        let (g, out) = g.specialise(&out, symbols, |_| None);
+        candidates.push((true, crate::graph::opt::optimise(g, out, symbols)));
+    }
+    let (mut code, winner) = choose_indexed(Output::FD, candidates, symbols);
+    code.in_base_parameters = in_base && winner < ltdl_forms;
     Some(code)
 }

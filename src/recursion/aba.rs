@@ -1,0 +1,348 @@
+//! The forward dynamics q'' = H^-1 (tau - h) by the articulated-body recursion (Featherstone, Rigid Body
+//! Dynamics Algorithms, ch. 7) written on the calculating graph: velocities and bias accelerations from the
+//! base, articulated inertias and bias forces from the leaves (one division per joint), accelerations from the
+//! base again, gravity as the base's acceleration. It competes with the LTDL of H (`motion`) for `Output::FD`.
+//! Spatial quantities are pairs of 3-vectors in body axes about the body's origin (angular first), so the same
+//! joint transforms, inertial parameters (numeric, symbolic, base) and customisation as `newton_euler` and
+//! `crba` apply. Open trees on a fixed base without mimic joints: a mimic joint's body moves with another DOF,
+//! which the one-joint-per-body recursion does not express, and those models keep the LTDL alone.
+
+use crate::expr::{Symbols, Var};
+use crate::graph::{Graph, NodeId};
+use crate::recursion::base_params::BaseSubstitution;
+use crate::recursion::kinematics::{gravity_index, param, Builder, V};
+use crate::robot::{JointKind, Robot};
+
+/// A 3 x 3 matrix of nodes, row-major.
+type M3 = [V; 3];
+
+/// A spatial inertia [A B; B^T C] (A, C symmetric): moment then force of a motion (angular, linear).
+#[derive(Clone, Copy)]
+struct Inertia6 {
+    a: M3,
+    b: M3,
+    c: M3,
+}
+
+/// Whether the articulated-body recursion applies: a fixed base, no loops, every body driven by a DOF of its
+/// own with multiplier 1.
+pub fn applies(robot: &Robot) -> bool {
+    let mut seen = vec![false; robot.dofs.len()];
+    robot.floating.is_none()
+        && robot.loops.is_empty()
+        && robot.bodies.len() == robot.dofs.len()
+        && robot.bodies.iter().all(|b| {
+            let d = b.drive.dof;
+            b.drive.multiplier == 1.0 && d < seen.len() && !std::mem::replace(&mut seen[d], true)
+        })
+}
+
+/// q'' (one node per DOF) by the articulated-body recursion, with the motor inertias of the model's joint
+/// terms (the inertia matrix the LTDL factors has them too); None where it does not apply (`applies`).
+pub fn build(
+    robot: &Robot,
+    symbolic: bool,
+    base: Option<&BaseSubstitution>,
+    symbols: &mut Symbols,
+) -> Option<(Graph, Vec<NodeId>)> {
+    if !applies(robot) {
+        return None;
+    }
+    let n = robot.bodies.len();
+    let mut b = Builder {
+        g: Graph::new(),
+        s: symbols,
+        base,
+    };
+    let mut values = Vec::new();
+    let inertia: Vec<Inertia6> = robot
+        .bodies
+        .iter()
+        .enumerate()
+        .map(|(k, body)| {
+            let (j, ms, m) = b.body_inertia(k, body, symbolic, &mut values);
+            rigid(&mut b, j, ms, m)
+        })
+        .collect();
+    // the base's acceleration -g (as `newton_euler` writes it; g after the inertial parameters)
+    let gvec = robot.gravity;
+    let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let a0: V = if symbolic && gnorm > 0.0 {
+        let gv = b.var(Var::Param(gravity_index(base, n)));
+        param(b.s, &mut values, "g".into(), gnorm);
+        [0, 1, 2].map(|i| b.scale(-gvec[i] / gnorm, gv))
+    } else {
+        b.const_vec(gvec.map(|x| -x))
+    };
+    // each DOF's motor inertia, on the diagonal of an n x n of zeros
+    let zero = b.c(0.0);
+    let mut armature = vec![zero; n * n];
+    crate::recursion::joint_terms::add_armature(
+        &mut b.g,
+        b.s,
+        &mut armature,
+        robot,
+        symbolic,
+        base,
+        &mut values,
+    );
+
+    // pass 1: transforms, velocities v_i = X_i v_parent + S_i q'_i, bias accelerations c_i = v_i x S_i q'_i,
+    // bias forces p_i = v_i x* I_i v_i
+    let mut tf: Vec<(M3, V)> = Vec::with_capacity(n);
+    let mut vel: Vec<(V, V)> = Vec::with_capacity(n);
+    let mut bias_acc: Vec<(V, V)> = Vec::with_capacity(n);
+    let mut art = inertia.clone();
+    let mut bias_force: Vec<(V, V)> = Vec::with_capacity(n);
+    for (k, body) in robot.bodies.iter().enumerate() {
+        let (r, p) = b.joint_transform(body);
+        let (wp, vp) = match body.parent {
+            Some(i) => vel[i],
+            None => ([zero; 3], [zero; 3]),
+        };
+        let (wr, vr) = motion_to_child(&mut b, &r, p, (wp, vp));
+        let axis = b.const_vec(body.axis);
+        let dq = b.var(Var::Dq(body.drive.dof as u16));
+        let sqd = b.vscale(axis, dq);
+        let (w, v, c) = match body.kind {
+            JointKind::Revolute => {
+                let w = b.vadd(wr, sqd);
+                let c = (b.cross(wr, sqd), b.cross(vr, sqd));
+                (w, vr, c)
+            }
+            JointKind::Prismatic => {
+                let v = b.vadd(vr, sqd);
+                (wr, v, ([zero; 3], b.cross(wr, sqd)))
+            }
+        };
+        // v x* I v = (w x J w + MS x (w x v), M (w x v) + w x (w x MS)) by the Jacobi identity, with
+        // (J, MS, M) the rigid body's: A = J, B = [MS]x, C = M 1
+        let (j, ms, m) = (inertia[k].a, mass_moment(&inertia[k]), inertia[k].c[0][0]);
+        let jw = b.rot(&j, w);
+        let gyro = b.cross(w, jw);
+        let wv = b.cross(w, v);
+        let msxwv = b.cross(ms, wv);
+        let wms = b.cross(w, ms);
+        let wwms = b.cross(w, wms);
+        let mwv = b.vscale(wv, m);
+        bias_force.push((b.vadd(gyro, msxwv), b.vadd(mwv, wwms)));
+        tf.push((r, p));
+        vel.push((w, v));
+        bias_acc.push(c);
+    }
+
+    // pass 2, from the leaves: U_i = I^A_i S_i, D_i = S_i^T U_i (+ motor inertia), u_i = tau_i - S_i^T p^A_i;
+    // the parent gets X^T (I^A - U D^-1 U^T) X and X^* (p^A + I^a c + U D^-1 u)
+    let mut joint: Vec<Option<(V, V, NodeId, NodeId)>> = vec![None; n];
+    for k in (0..n).rev() {
+        let body = &robot.bodies[k];
+        let dof = body.drive.dof;
+        let axis = b.const_vec(body.axis);
+        let ia = art[k];
+        let (u_ang, u_lin) = match body.kind {
+            JointKind::Revolute => (b.rot(&ia.a, axis), b.rot_t(&ia.b, axis)),
+            JointKind::Prismatic => (b.rot(&ia.b, axis), b.rot(&ia.c, axis)),
+        };
+        let (pn, pf) = bias_force[k];
+        let (along_u, along_p) = match body.kind {
+            JointKind::Revolute => (b.dot(axis, u_ang), b.dot(axis, pn)),
+            JointKind::Prismatic => (b.dot(axis, u_lin), b.dot(axis, pf)),
+        };
+        let d = b.g.add(along_u, armature[dof * n + dof]);
+        let one = b.c(1.0);
+        let d_inv = b.g.div(one, d);
+        let tau = b.var(Var::Tau(dof as u16));
+        let u = b.g.sub(tau, along_p);
+        joint[k] = Some((u_ang, u_lin, d_inv, u));
+        let Some(parent) = body.parent else {
+            continue;
+        };
+        // I^a = I^A - W U^T with W = U / D
+        let w_ang = b.vscale(u_ang, d_inv);
+        let w_lin = b.vscale(u_lin, d_inv);
+        let mut next = ia;
+        for i in 0..3 {
+            for c in 0..3 {
+                if c >= i {
+                    let t = b.g.mul(w_ang[i], u_ang[c]);
+                    next.a[i][c] = b.g.sub(ia.a[i][c], t);
+                    next.a[c][i] = next.a[i][c];
+                    let t = b.g.mul(w_lin[i], u_lin[c]);
+                    next.c[i][c] = b.g.sub(ia.c[i][c], t);
+                    next.c[c][i] = next.c[i][c];
+                }
+                let t = b.g.mul(w_ang[i], u_lin[c]);
+                next.b[i][c] = b.g.sub(ia.b[i][c], t);
+            }
+        }
+        // I^a S = U (1 - S^T U / D) = 0 exactly when D has no motor inertia: along a coordinate axis that row
+        // and column are zeros the graph cannot see (D - D D / D)
+        if let Some(e) = coordinate_axis(body.axis).filter(|_| armature[dof * n + dof] == zero) {
+            for i in 0..3 {
+                match body.kind {
+                    JointKind::Revolute => {
+                        next.a[e][i] = zero;
+                        next.a[i][e] = zero;
+                        next.b[e][i] = zero;
+                    }
+                    JointKind::Prismatic => {
+                        next.c[e][i] = zero;
+                        next.c[i][e] = zero;
+                        next.b[i][e] = zero;
+                    }
+                }
+            }
+        }
+        // p^a = p^A + I^a c + U (u / D)
+        let ud = b.g.mul(u, d_inv);
+        let ic = inertia_times(&mut b, &next, bias_acc[k]);
+        let uu_ang = b.vscale(u_ang, ud);
+        let uu_lin = b.vscale(u_lin, ud);
+        let t = b.vadd(pn, ic.0);
+        let pa_ang = b.vadd(t, uu_ang);
+        let t = b.vadd(pf, ic.1);
+        let pa_lin = b.vadd(t, uu_lin);
+        let (r, p) = tf[k];
+        let moved = inertia_to_parent(&mut b, &r, p, &next);
+        art[parent] = add_inertia(&mut b, &art[parent], &moved);
+        let (fn_, ff) = force_to_parent(&mut b, &r, p, (pa_ang, pa_lin));
+        let (qn, qf) = bias_force[parent];
+        bias_force[parent] = (b.vadd(qn, fn_), b.vadd(qf, ff));
+    }
+
+    // pass 3, from the base: a' = X a_parent + c, q'' = (u - U^T a') / D, a = a' + S q''
+    let mut acc: Vec<(V, V)> = Vec::with_capacity(n);
+    let mut ddq = vec![zero; n];
+    for (k, body) in robot.bodies.iter().enumerate() {
+        let parent_acc = match body.parent {
+            Some(i) => acc[i],
+            None => ([zero; 3], a0),
+        };
+        let (r, p) = tf[k];
+        let (ar, lr) = motion_to_child(&mut b, &r, p, parent_acc);
+        let (ca, cl) = bias_acc[k];
+        let a1 = (b.vadd(ar, ca), b.vadd(lr, cl));
+        let (u_ang, u_lin, d_inv, u) = joint[k].expect("pass 2 reached every body");
+        let ua = b.dot(u_ang, a1.0);
+        let ul = b.dot(u_lin, a1.1);
+        let t = b.g.sub(u, ua);
+        let t = b.g.sub(t, ul);
+        let qdd = b.g.mul(t, d_inv);
+        let axis = b.const_vec(body.axis);
+        let sq = b.vscale(axis, qdd);
+        acc.push(match body.kind {
+            JointKind::Revolute => (b.vadd(a1.0, sq), a1.1),
+            JointKind::Prismatic => (a1.0, b.vadd(a1.1, sq)),
+        });
+        ddq[body.drive.dof] = qdd;
+    }
+    for (i, &x) in ddq.iter().enumerate() {
+        b.g.name(x, format!("ddq{}", i + 1));
+    }
+    Some((b.g, ddq))
+}
+
+/// The rigid body's spatial inertia about its origin: A = J, B = [MS]x, C = M 1.
+fn rigid(b: &mut Builder, j: M3, ms: V, m: NodeId) -> Inertia6 {
+    let zero = b.c(0.0);
+    Inertia6 {
+        a: j,
+        b: skew(b, ms),
+        c: [0, 1, 2].map(|i| [0, 1, 2].map(|c| if i == c { m } else { zero })),
+    }
+}
+
+/// MS back from B = [MS]x.
+fn mass_moment(i: &Inertia6) -> V {
+    [i.b[2][1], i.b[0][2], i.b[1][0]]
+}
+
+/// [x]x, the cross product as a matrix.
+fn skew(b: &mut Builder, x: V) -> M3 {
+    let zero = b.c(0.0);
+    let n = x.map(|e| b.g.neg(e));
+    [[zero, n[2], x[1]], [x[2], zero, n[0]], [n[1], x[0], zero]]
+}
+
+/// The index of a unit coordinate axis (either sign).
+fn coordinate_axis(axis: [f64; 3]) -> Option<usize> {
+    let k = (0..3).find(|&k| axis[k].abs() == 1.0)?;
+    (0..3).all(|i| i == k || axis[i] == 0.0).then_some(k)
+}
+
+fn mat_mul(b: &mut Builder, x: &M3, y: &M3) -> M3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.dot(x[i], [y[0][c], y[1][c], y[2][c]])))
+}
+
+fn transpose(x: &M3) -> M3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|c| x[c][i]))
+}
+
+/// R X R^T of a general X.
+fn similar(b: &mut Builder, r: &M3, x: &M3) -> M3 {
+    let rx = mat_mul(b, r, x);
+    mat_mul(b, &rx, &transpose(r))
+}
+
+/// A motion of the parent (angular, linear about its origin, its axes) in the child's frame at (R, p):
+/// (R^T w, R^T (v + w x p)).
+fn motion_to_child(b: &mut Builder, r: &M3, p: V, (w, v): (V, V)) -> (V, V) {
+    let wr = b.rot_t(r, w);
+    let wp = b.cross(w, p);
+    let t = b.vadd(v, wp);
+    (wr, b.rot_t(r, t))
+}
+
+/// A force of the child (moment about its origin, force) in the parent's frame: (R n + p x R f, R f).
+fn force_to_parent(b: &mut Builder, r: &M3, p: V, (n, f): (V, V)) -> (V, V) {
+    let rf = b.rot(r, f);
+    let rn = b.rot(r, n);
+    let pxrf = b.cross(p, rf);
+    (b.vadd(rn, pxrf), rf)
+}
+
+/// I m = (A w + B v, B^T w + C v).
+fn inertia_times(b: &mut Builder, i: &Inertia6, (w, v): (V, V)) -> (V, V) {
+    let aw = b.rot(&i.a, w);
+    let bv = b.rot(&i.b, v);
+    let btw = b.rot_t(&i.b, w);
+    let cv = b.rot(&i.c, v);
+    (b.vadd(aw, bv), b.vadd(btw, cv))
+}
+
+/// X^T I X for the child's frame at (R, p): the blocks turned (R A R^T, R B R^T, R C R^T), then moved by
+/// P = [p]x: A + P B^T + (P B^T)^T - P C P, B + P C, C.
+fn inertia_to_parent(b: &mut Builder, r: &M3, p: V, i: &Inertia6) -> Inertia6 {
+    let a = crate::recursion::crba::congruence(b, r, &i.a);
+    let bb = similar(b, r, &i.b);
+    let c = crate::recursion::crba::congruence(b, r, &i.c);
+    let px = skew(b, p);
+    let pbt = mat_mul(b, &px, &transpose(&bb));
+    let pc = mat_mul(b, &px, &c);
+    let mut out = Inertia6 { a, b: bb, c };
+    for x in 0..3 {
+        for y in 0..3 {
+            out.b[x][y] = b.g.add(bb[x][y], pc[x][y]);
+            if y >= x {
+                let pcp: Vec<NodeId> = (0..3).map(|k| b.g.mul(pc[x][k], px[k][y])).collect();
+                let pcp = b.g.sum(&pcp);
+                let t = b.g.add(a[x][y], pbt[x][y]);
+                let t = b.g.add(t, pbt[y][x]);
+                out.a[x][y] = b.g.sub(t, pcp);
+                out.a[y][x] = out.a[x][y];
+            }
+        }
+    }
+    out
+}
+
+fn add_inertia(b: &mut Builder, x: &Inertia6, y: &Inertia6) -> Inertia6 {
+    let add = |b: &mut Builder, p: &M3, q: &M3| -> M3 {
+        [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.g.add(p[i][c], q[i][c])))
+    };
+    Inertia6 {
+        a: add(b, &x.a, &y.a),
+        b: add(b, &x.b, &y.b),
+        c: add(b, &x.c, &y.c),
+    }
+}
