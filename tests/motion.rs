@@ -359,8 +359,9 @@ fn bad_input_to_the_forward_dynamics_is_a_clear_error() {
 }
 
 /// The articulated-body recursion built directly (not through the choice of FD's form), in every framing the
-/// model's recursions compete in, numeric and symbolic: Pinocchio's `aba` at the fixtures' states, P(q'') =
-/// tau, and the exported FD never dearer than it (the cheaper form is kept).
+/// model's recursions compete in, numeric and symbolic, with its velocities and on tau - h (h the model's
+/// recursion), and numerically in base parameters: Pinocchio's `aba` at the fixtures' states, P(q'') = tau,
+/// and the exported FD never dearer than any of them (the cheaper form is kept).
 #[test]
 fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
     use symdyn::recursion::aba;
@@ -373,11 +374,30 @@ fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
             let m = generate(urdf, &opts).expect("generates");
             let n = m.dof();
             let mut symbols = m.symbols.clone();
-            let forms: Vec<_> = m
-                .framings()
-                .map(|r| aba::build(r, symbolic, m.base.as_deref(), &mut symbols))
-                .collect::<Option<_>>()
-                .expect("an open tree on a fixed base");
+            let nle = m
+                .outputs
+                .iter()
+                .find(|c| c.output == Output::Nle)
+                .expect("h");
+            let (hg, hn) = nle.recursive_form();
+            // the base parameters of the model's regressor (numeric: their values stand in the slots)
+            // (on the arms: the G1's regressor is long to build unoptimised)
+            let sub = (!symbolic && n <= 12).then(|| {
+                symdyn::identify::base_substitution(&m)
+                    .expect("base parameters")
+                    .0
+            });
+            let mut bases = vec![m.base.as_deref()];
+            bases.extend(sub.as_ref().map(Some));
+            let mut forms = Vec::new();
+            for r in m.framings() {
+                for h in [None, Some((hg, hn))] {
+                    for &base in &bases {
+                        let form = aba::build(r, symbolic, base, h, &mut symbols);
+                        forms.push(form.expect("an open tree on a fixed base"));
+                    }
+                }
+            }
             for (f, (g, out)) in forms.iter().enumerate() {
                 for (k, s) in fx.states.iter().enumerate() {
                     let ctx = format!("{} symbolic {symbolic} framing {f} state {k}", fx.name);
@@ -444,7 +464,7 @@ fn articulated_body_recursion_with_motor_inertia_and_where_it_does_not_apply() {
         let n = m.dof();
         let mut symbols = m.symbols.clone();
         let (g, out) =
-            aba::build(&m.robot, symbolic, m.base.as_deref(), &mut symbols).expect("applies");
+            aba::build(&m.robot, symbolic, m.base.as_deref(), None, &mut symbols).expect("applies");
         for k in 0..5 {
             let q = rng.vec(n, 2.0);
             let dq = rng.vec(n, 2.0);
@@ -471,5 +491,5 @@ fn articulated_body_recursion_with_motor_inertia_and_where_it_does_not_apply() {
     .expect("generates");
     assert!(!aba::applies(&mimic.robot));
     let mut symbols = mimic.symbols.clone();
-    assert!(aba::build(&mimic.robot, false, None, &mut symbols).is_none());
+    assert!(aba::build(&mimic.robot, false, None, None, &mut symbols).is_none());
 }

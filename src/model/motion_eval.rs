@@ -63,21 +63,16 @@ impl Model {
                 self.robot.floating.is_some(),
             ),
             Output::FD => {
-                let articulated = self
-                    .framings()
-                    .filter_map(|robot| {
-                        crate::recursion::aba::build(
-                            robot,
-                            self.options.symbolic,
-                            self.base.as_deref(),
-                            &mut symbols,
-                        )
-                    })
-                    .collect();
+                let tree = crate::recursion::aba::Tree {
+                    robots: self.framings().collect(),
+                    symbolic: self.options.symbolic,
+                    base: self.base.as_deref(),
+                    in_base_parameters: false,
+                };
                 crate::recursion::motion::forward_dynamics_code(
                     codes,
                     self.closure.as_ref(),
-                    articulated,
+                    &[tree],
                     &mut symbols,
                 )
             }

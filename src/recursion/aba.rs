@@ -37,20 +37,63 @@ pub fn applies(robot: &Robot) -> bool {
         })
 }
 
+/// The model an articulated-body recursion is built for: its framings, parameters and base parameters.
+pub struct Tree<'a> {
+    /// The robot in each framing the recursions compete in (its own first).
+    pub robots: Vec<&'a Robot>,
+    pub symbolic: bool,
+    pub base: Option<&'a BaseSubstitution>,
+    /// `base` is a substitution that competes (`Model::recursive_forms`), not the model's own parameters.
+    pub in_base_parameters: bool,
+}
+
 /// q'' (one node per DOF) by the articulated-body recursion, with the motor inertias of the model's joint
-/// terms (the inertia matrix the LTDL factors has them too); None where it does not apply (`applies`).
+/// terms (the inertia matrix the LTDL factors has them too), in the cheaper (`rules::cost::cheaper`, ties to
+/// R M R^T) of the two ways of turning the articulated inertias (`build_with`), refactored; None where it does not apply (`applies`). With `nle`, the graph of h and its entries, the
+/// recursion runs at rest without gravity on tau - h (q'' = H^-1 (tau - h) all the same): its first pass and
+/// every bias term vanish, and h is whichever form of it is cheapest.
 pub fn build(
     robot: &Robot,
     symbolic: bool,
     base: Option<&BaseSubstitution>,
+    nle: Option<(&Graph, &[NodeId])>,
+    symbols: &mut Symbols,
+) -> Option<(Graph, Vec<NodeId>)> {
+    // refactoring changes either form by a few operations only: the cheaper as built is refactored
+    let mut best: Option<((Graph, Vec<NodeId>), crate::rules::cost::OpCounts)> = None;
+    for in_plane in [false, true] {
+        let (g, out) = build_with(robot, symbolic, in_plane, base, nle, symbols)?;
+        let c = g.counts(&out, symbols);
+        if best
+            .as_ref()
+            .is_none_or(|(_, bc)| crate::rules::cost::cheaper(c, *bc))
+        {
+            best = Some(((g, out), c));
+        }
+    }
+    let (g, out) = best?.0;
+    let (g, out) = g.specialise(&out, symbols, |_| None);
+    Some(crate::graph::opt::optimise(g, out, symbols))
+}
+
+/// q'' by the articulated-body recursion (on tau - h with `nle`), unrefactored. `in_plane`: an articulated
+/// inertia turned about a coordinate axis is turned in the plane of the turn (`plane_turn`), not as R M R^T.
+pub fn build_with(
+    robot: &Robot,
+    symbolic: bool,
+    in_plane: bool,
+    base: Option<&BaseSubstitution>,
+    nle: Option<(&Graph, &[NodeId])>,
     symbols: &mut Symbols,
 ) -> Option<(Graph, Vec<NodeId>)> {
     if !applies(robot) {
         return None;
     }
     let n = robot.bodies.len();
+    let mut g = Graph::new();
+    let h = nle.map(|(ng, nn)| ng.specialise_into(&mut g, nn, symbols, |_| None));
     let mut b = Builder {
-        g: Graph::new(),
+        g,
         s: symbols,
         base,
     };
@@ -67,7 +110,9 @@ pub fn build(
     // the base's acceleration -g (as `newton_euler` writes it; g after the inertial parameters)
     let gvec = robot.gravity;
     let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let a0: V = if symbolic && gnorm > 0.0 {
+    let a0: V = if h.is_some() {
+        [b.c(0.0); 3]
+    } else if symbolic && gnorm > 0.0 {
         let gv = b.var(Var::Param(gravity_index(base, n)));
         param(b.s, &mut values, "g".into(), gnorm);
         [0, 1, 2].map(|i| b.scale(-gvec[i] / gnorm, gv))
@@ -102,7 +147,10 @@ pub fn build(
         };
         let (wr, vr) = motion_to_child(&mut b, &r, p, (wp, vp));
         let axis = b.const_vec(body.axis);
-        let dq = b.var(Var::Dq(body.drive.dof as u16));
+        let dq = match h {
+            Some(_) => zero,
+            None => b.var(Var::Dq(body.drive.dof as u16)),
+        };
         let sqd = b.vscale(axis, dq);
         let (w, v, c) = match body.kind {
             JointKind::Revolute => {
@@ -151,7 +199,10 @@ pub fn build(
         let d = b.g.add(along_u, armature[dof * n + dof]);
         let one = b.c(1.0);
         let d_inv = b.g.div(one, d);
-        let tau = b.var(Var::Tau(dof as u16));
+        let mut tau = b.var(Var::Tau(dof as u16));
+        if let Some(h) = &h {
+            tau = b.g.sub(tau, h[dof]);
+        }
         let u = b.g.sub(tau, along_p);
         joint[k] = Some((u_ang, u_lin, d_inv, u));
         let Some(parent) = body.parent else {
@@ -203,7 +254,20 @@ pub fn build(
         let t = b.vadd(pf, ic.1);
         let pa_lin = b.vadd(t, uu_lin);
         let (r, p) = tf[k];
-        let moved = inertia_to_parent(&mut b, &r, p, &next);
+        let axis_turn =
+            coordinate_axis(body.axis).filter(|_| in_plane && body.kind == JointKind::Revolute);
+        let r0: M3 = body.rot.map(|row| b.const_vec(row));
+        let turn = axis_turn.map(|e| {
+            let d = body.drive;
+            let angle = crate::expr::Angle::joint(d.dof as u16, d.multiplier, d.offset);
+            let (sin, cos) = (b.s.sin(angle.clone()), b.s.cos(angle));
+            let (s0, c) = (b.trig(sin), b.trig(cos));
+            let s = b.scale(body.axis[e], s0);
+            let cc = b.g.mul(c, c);
+            let sc = b.g.mul(s, c);
+            (e, (c, s, cc, sc), &r0)
+        });
+        let moved = inertia_to_parent(&mut b, &r, p, turn, &next);
         art[parent] = add_inertia(&mut b, &art[parent], &moved);
         let (fn_, ff) = force_to_parent(&mut b, &r, p, (pa_ang, pa_lin));
         let (qn, qf) = bias_force[parent];
@@ -310,12 +374,94 @@ fn inertia_times(b: &mut Builder, i: &Inertia6, (w, v): (V, V)) -> (V, V) {
     (b.vadd(aw, bv), b.vadd(btw, cv))
 }
 
+/// K M K^T for K the turn about coordinate axis k by the angle whose cosine and (signed) sine are c, s, with
+/// (i, l, k) cyclic, p, q, r, t = M_ii, M_il, M_li, M_ll and c^2 + s^2 = 1:
+///   M'_ii = t + (p - t) c^2 - (q + r) s c,   M'_ll = p + t - M'_ii,
+///   M'_il = (p - t) s c + (q + r) c^2 - r,   M'_li = M'_il - (q - r),
+/// the k column and row turned as vectors, M'_kk = M_kk: 4 multiplications for the plane's block instead of
+/// about 16 by R M R^T (`crba::plane_turn` does the same for a symmetric J).
+fn plane_turn(b: &mut Builder, k: usize, (c, s, cc, sc): Turn, m: &M3) -> M3 {
+    let (i, l) = ((k + 1) % 3, (k + 2) % 3);
+    let (p, q, r, t) = (m[i][i], m[i][l], m[l][i], m[l][l]);
+    let dd = b.g.sub(p, t);
+    let qr = b.g.add(q, r);
+    let x = b.g.mul(dd, cc);
+    let y = b.g.mul(qr, sc);
+    let z = b.g.add(t, x);
+    let mii = b.g.sub(z, y);
+    let sum = b.g.add(p, t);
+    let mll = b.g.sub(sum, mii);
+    let x = b.g.mul(dd, sc);
+    let y = b.g.mul(qr, cc);
+    let z = b.g.add(x, y);
+    let mil = b.g.sub(z, r);
+    let mli = if q == r {
+        mil
+    } else {
+        let d = b.g.sub(q, r);
+        b.g.sub(mil, d)
+    };
+    let turn = |b: &mut Builder, x: NodeId, y: NodeId| {
+        // (c x - s y, s x + c y)
+        let cx = b.g.mul(c, x);
+        let sy = b.g.mul(s, y);
+        let sx = b.g.mul(s, x);
+        let cy = b.g.mul(c, y);
+        (b.g.sub(cx, sy), b.g.add(sx, cy))
+    };
+    let (mik, mlk) = turn(b, m[i][k], m[l][k]);
+    let (mki, mkl) = if m[k][i] == m[i][k] && m[k][l] == m[l][k] {
+        (mik, mlk)
+    } else {
+        turn(b, m[k][i], m[k][l])
+    };
+    let mut out = *m;
+    out[i][i] = mii;
+    out[l][l] = mll;
+    out[i][l] = mil;
+    out[l][i] = mli;
+    out[i][k] = mik;
+    out[l][k] = mlk;
+    out[k][i] = mki;
+    out[k][l] = mkl;
+    out
+}
+
+/// A joint's turn: cos, signed sin, cos^2 and sin cos (shared by the three blocks).
+type Turn = (NodeId, NodeId, NodeId, NodeId);
+
+/// R M R^T for the joint's R = R0 K: K M K^T in the plane of the turn when the joint is revolute about a
+/// coordinate axis and `in_plane`, then by the constant R0; otherwise by R.
+fn turned(
+    b: &mut Builder,
+    r: &M3,
+    turn: Option<(usize, Turn, &M3)>,
+    m: &M3,
+    symmetric: bool,
+) -> M3 {
+    let (r, m) = match turn {
+        Some((k, t, r0)) => (r0, plane_turn(b, k, t, m)),
+        None => (r, *m),
+    };
+    if symmetric {
+        crate::recursion::crba::congruence(b, r, &m)
+    } else {
+        similar(b, r, &m)
+    }
+}
+
 /// X^T I X for the child's frame at (R, p): the blocks turned (R A R^T, R B R^T, R C R^T), then moved by
 /// P = [p]x: A + P B^T + (P B^T)^T - P C P, B + P C, C.
-fn inertia_to_parent(b: &mut Builder, r: &M3, p: V, i: &Inertia6) -> Inertia6 {
-    let a = crate::recursion::crba::congruence(b, r, &i.a);
-    let bb = similar(b, r, &i.b);
-    let c = crate::recursion::crba::congruence(b, r, &i.c);
+fn inertia_to_parent(
+    b: &mut Builder,
+    r: &M3,
+    p: V,
+    turn: Option<(usize, Turn, &M3)>,
+    i: &Inertia6,
+) -> Inertia6 {
+    let a = turned(b, r, turn, &i.a, true);
+    let bb = turned(b, r, turn, &i.b, false);
+    let c = turned(b, r, turn, &i.c, true);
     let px = skew(b, p);
     let pbt = mat_mul(b, &px, &transpose(&bb));
     let pc = mat_mul(b, &px, &c);

@@ -9,6 +9,7 @@
 
 use crate::expr::{Symbols, Var, VarId};
 use crate::graph::{deps, Graph, NodeId};
+use crate::recursion::aba::{self, Tree};
 use crate::recursion::closure::Closure;
 use crate::recursion::forms::{Choice, Output, OutputCode};
 use crate::recursion::jacobian::{by_elimination, Tie};
@@ -368,12 +369,12 @@ fn forward_on(
 }
 
 /// The forward dynamics (`Output::FD`) over every pair of forms of H and h (for a closed chain, with its
-/// constraints), and the articulated-body recursions `articulated` (`recursion::aba`, graph and q''); None
-/// without H and h.
+/// constraints), and for an open tree the articulated-body recursion (`recursion::aba`) in each framing and
+/// parameterisation of `trees`, alone and on each form of h; None without H and h.
 pub fn forward_dynamics_code(
     codes: &[OutputCode],
     closure: Option<&Closure>,
-    articulated: Vec<(Graph, Vec<NodeId>)>,
+    trees: &[Tree],
     symbols: &mut Symbols,
 ) -> Option<OutputCode> {
     let h = codes.iter().find(|c| c.output == Output::H)?;
@@ -400,14 +401,25 @@ pub fn forward_dynamics_code(
             candidates.push((h_rec && n_rec, form));
         }
     }
-    let in_base = h.in_base_parameters || nle.in_base_parameters;
-    // the articulated-body recursion is a recursion of its own, in the model's parameters
-    let ltdl_forms = candidates.len();
-    for (g, out) in articulated {
-        let (g, out) = g.specialise(&out, symbols, |_| None);
-        candidates.push((true, crate::graph::opt::optimise(g, out, symbols)));
+    // whether each candidate reads base parameters (what the export's header says)
+    let mut in_base = vec![h.in_base_parameters || nle.in_base_parameters; candidates.len()];
+    // the articulated-body recursion is a recursion of its own (on h, h's form is the one it reads)
+    for t in trees {
+        for robot in &t.robots {
+            if let Some(form) = aba::build(robot, t.symbolic, t.base, None, symbols) {
+                candidates.push((true, form));
+                in_base.push(t.in_base_parameters);
+            }
+            for (n_rec, ng, nn) in forms(nle) {
+                let on_h = aba::build(robot, t.symbolic, t.base, Some((&ng, &nn)), symbols);
+                if let Some(form) = on_h {
+                    candidates.push((n_rec, form));
+                    in_base.push(t.in_base_parameters || nle.in_base_parameters);
+                }
+            }
+        }
     }
     let (mut code, winner) = choose_indexed(Output::FD, candidates, symbols);
-    code.in_base_parameters = in_base && winner < ltdl_forms;
+    code.in_base_parameters = in_base[winner];
     Some(code)
 }
