@@ -403,30 +403,19 @@ pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
             model.robot.floating.is_some(),
         ),
         Output::FD => {
-            // the articulated-body recursion in every framing the recursions compete in, and in base
-            // parameters where those compete (the grouped parameters' zeros customised away)
-            let sub = exact_base_substitution(model);
-            let base_robots = sub.as_ref().map(|s| base_framings(model, s));
-            let mut trees = vec![crate::recursion::aba::Tree {
+            // the articulated-body recursion in every framing the recursions compete in (in base parameters
+            // it was at most 2 % cheaper on the measured arms, for finding them a second time)
+            let tree = crate::recursion::aba::Tree {
                 robots: std::iter::once(&model.robot)
                     .chain(&model.frame_alternatives)
                     .collect(),
                 symbolic: model.options.symbolic,
                 base: model.base.as_deref(),
-                in_base_parameters: false,
-            }];
-            if let (Some(sub), Some(robots)) = (&sub, &base_robots) {
-                trees.push(crate::recursion::aba::Tree {
-                    robots: robots.iter().collect(),
-                    symbolic: model.options.symbolic,
-                    base: Some(sub),
-                    in_base_parameters: true,
-                });
-            }
+            };
             crate::recursion::motion::forward_dynamics_code(
                 &model.outputs,
                 model.closure.as_ref(),
-                &trees,
+                Some(&tree),
                 &mut model.symbols,
             )
         }

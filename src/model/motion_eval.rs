@@ -67,12 +67,11 @@ impl Model {
                     robots: self.framings().collect(),
                     symbolic: self.options.symbolic,
                     base: self.base.as_deref(),
-                    in_base_parameters: false,
                 };
                 crate::recursion::motion::forward_dynamics_code(
                     codes,
                     self.closure.as_ref(),
-                    &[tree],
+                    Some(&tree),
                     &mut symbols,
                 )
             }

@@ -43,8 +43,6 @@ pub struct Tree<'a> {
     pub robots: Vec<&'a Robot>,
     pub symbolic: bool,
     pub base: Option<&'a BaseSubstitution>,
-    /// `base` is a substitution that competes (`Model::recursive_forms`), not the model's own parameters.
-    pub in_base_parameters: bool,
 }
 
 /// q'' (one node per DOF) by the articulated-body recursion, with the motor inertias of the model's joint
@@ -59,7 +57,19 @@ pub fn build(
     nle: Option<(&Graph, &[NodeId])>,
     symbols: &mut Symbols,
 ) -> Option<(Graph, Vec<NodeId>)> {
-    // refactoring changes either form by a few operations only: the cheaper as built is refactored
+    let (g, out) = build_cheaper(robot, symbolic, base, nle, symbols)?;
+    Some(crate::graph::opt::optimise(g, out, symbols))
+}
+
+/// `build` before refactoring, which changes either form by a few operations only (so the cheaper as built
+/// is the one refactored).
+pub fn build_cheaper(
+    robot: &Robot,
+    symbolic: bool,
+    base: Option<&BaseSubstitution>,
+    nle: Option<(&Graph, &[NodeId])>,
+    symbols: &mut Symbols,
+) -> Option<(Graph, Vec<NodeId>)> {
     let mut best: Option<((Graph, Vec<NodeId>), crate::rules::cost::OpCounts)> = None;
     for in_plane in [false, true] {
         let (g, out) = build_with(robot, symbolic, in_plane, base, nle, symbols)?;
@@ -72,8 +82,7 @@ pub fn build(
         }
     }
     let (g, out) = best?.0;
-    let (g, out) = g.specialise(&out, symbols, |_| None);
-    Some(crate::graph::opt::optimise(g, out, symbols))
+    Some(g.specialise(&out, symbols, |_| None))
 }
 
 /// q'' by the articulated-body recursion (on tau - h with `nle`), unrefactored. `in_plane`: an articulated

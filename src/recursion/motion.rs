@@ -369,12 +369,12 @@ fn forward_on(
 }
 
 /// The forward dynamics (`Output::FD`) over every pair of forms of H and h (for a closed chain, with its
-/// constraints), and for an open tree the articulated-body recursion (`recursion::aba`) in each framing and
-/// parameterisation of `trees`, alone and on each form of h; None without H and h.
+/// constraints), and for an open tree the articulated-body recursion (`recursion::aba`) in each framing of
+/// `tree`, alone and on each form of h; None without H and h.
 pub fn forward_dynamics_code(
     codes: &[OutputCode],
     closure: Option<&Closure>,
-    trees: &[Tree],
+    tree: Option<&Tree>,
     symbols: &mut Symbols,
 ) -> Option<OutputCode> {
     let h = codes.iter().find(|c| c.output == Output::H)?;
@@ -403,21 +403,32 @@ pub fn forward_dynamics_code(
     }
     // whether each candidate reads base parameters (what the export's header says)
     let mut in_base = vec![h.in_base_parameters || nle.in_base_parameters; candidates.len()];
-    // the articulated-body recursion is a recursion of its own (on h, h's form is the one it reads)
-    for t in trees {
+    // the articulated-body recursion is a recursion of its own (on h, h's form is the one it reads); its
+    // forms differ by far more than refactoring changes them, so only the cheapest as built is refactored
+    let mut articulated: Option<(bool, Form, bool, OpCounts)> = None;
+    if let Some(t) = tree {
         for robot in &t.robots {
-            if let Some(form) = aba::build(robot, t.symbolic, t.base, None, symbols) {
-                candidates.push((true, form));
-                in_base.push(t.in_base_parameters);
-            }
+            let mut built = vec![(
+                true,
+                aba::build_cheaper(robot, t.symbolic, t.base, None, symbols),
+                false,
+            )];
             for (n_rec, ng, nn) in forms(nle) {
-                let on_h = aba::build(robot, t.symbolic, t.base, Some((&ng, &nn)), symbols);
-                if let Some(form) = on_h {
-                    candidates.push((n_rec, form));
-                    in_base.push(t.in_base_parameters || nle.in_base_parameters);
+                let on_h = aba::build_cheaper(robot, t.symbolic, t.base, Some((&ng, &nn)), symbols);
+                built.push((n_rec, on_h, nle.in_base_parameters));
+            }
+            for (on_rec, form, base) in built {
+                let Some(form) = form else { continue };
+                let c = form.0.counts(&form.1, symbols);
+                if articulated.as_ref().is_none_or(|a| cheaper(c, a.3)) {
+                    articulated = Some((on_rec, form, base, c));
                 }
             }
         }
+    }
+    if let Some((on_rec, (g, out), base, _)) = articulated {
+        candidates.push((on_rec, crate::graph::opt::optimise(g, out, symbols)));
+        in_base.push(base);
     }
     let (mut code, winner) = choose_indexed(Output::FD, candidates, symbols);
     code.in_base_parameters = in_base[winner];
