@@ -244,3 +244,54 @@ fn development_is_per_expression_and_bounded() {
     assert!(hg.closed.is_none(), "no closed h_G without hG13");
     assert_eq!(hg.chosen, symdyn::reduce::Choice::Recursive);
 }
+
+/// The forward dynamics as exported, against Pinocchio: tau = rnea(q, q', q'') at each reference state gives
+/// its q'' back. On the TIAGo dual's long chains the articulated-body recursion is kept, cheaper than the LTDL of
+/// H alone (which gives the same q'').
+#[test]
+fn forward_dynamics_inverts_pinocchios_rnea_on_the_big_robots() {
+    for (label, (m, fx)) in [("g1", g1()), ("tiago_dual", tiago())] {
+        let p = symdyn::pipeline::prepare(&m, &[Output::FD], false)
+            .expect("prepares")
+            .model;
+        let mut symbols = p.symbols.clone();
+        let ltdl =
+            symdyn::recursion::motion::forward_dynamics_code(&p.outputs, None, None, &mut symbols)
+                .expect("LTDL");
+        for (k, st) in fx.states.iter().enumerate() {
+            let ddq = p
+                .forward_dynamics(&st.q, &st.dq, &st.tau, None)
+                .expect("forward dynamics");
+            // H's conditioning over a long tree scales the rounding of tau = rnea(q'') up
+            let near = |what: &str, got: &[f64]| {
+                let scale = 1.0 + common::scale_of(&st.ddq);
+                for (i, (a, b)) in got.iter().zip(&st.ddq).enumerate() {
+                    assert!(
+                        (a - b).abs() <= 1e-8 * scale,
+                        "{label} state {k} {what}[{i}]: {a}, Pinocchio {b}"
+                    );
+                }
+            };
+            assert_eq!(ddq.len(), st.ddq.len());
+            near("FD(rnea)", &ddq);
+            let v = symbols.values_with_tau(&st.q, &st.dq, &st.ddq, &st.tau, &p.param_values, &[]);
+            let by_ltdl = ltdl.graph.eval(&ltdl.nodes, &v);
+            near("LTDL(rnea)", &by_ltdl);
+        }
+        if label == "tiago_dual" {
+            let fd = p
+                .outputs
+                .iter()
+                .find(|c| c.output == Output::FD)
+                .expect("FD");
+            let (a, b) = (
+                fd.graph.counts(&fd.nodes, &p.symbols),
+                ltdl.graph.counts(&ltdl.nodes, &symbols),
+            );
+            assert!(
+                a.mul + a.add < b.mul + b.add,
+                "{label}: FD {a:?}, LTDL alone {b:?}"
+            );
+        }
+    }
+}

@@ -361,7 +361,7 @@ fn bad_input_to_the_forward_dynamics_is_a_clear_error() {
 /// The articulated-body recursion built directly (not through the choice of FD's form), in every framing the
 /// model's recursions compete in, numeric and symbolic, with its velocities and on tau - h (h the model's
 /// recursion), and numerically in base parameters: Pinocchio's `aba` at the fixtures' states, P(q'') = tau,
-/// and the exported FD never dearer than any of them (the cheaper form is kept).
+/// and the exported FD never dearer than any of those in the model's parameters (the cheaper form is kept).
 #[test]
 fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
     use symdyn::recursion::aba;
@@ -389,16 +389,17 @@ fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
             });
             let mut bases = vec![m.base.as_deref()];
             bases.extend(sub.as_ref().map(Some));
+            // (form, whether it competes in the export: the model's own parameters)
             let mut forms = Vec::new();
             for r in m.framings() {
                 for h in [None, Some((hg, hn))] {
-                    for &base in &bases {
+                    for (b, &base) in bases.iter().enumerate() {
                         let form = aba::build(r, symbolic, base, h, &mut symbols);
-                        forms.push(form.expect("an open tree on a fixed base"));
+                        forms.push((form.expect("an open tree on a fixed base"), b == 0));
                     }
                 }
             }
-            for (f, (g, out)) in forms.iter().enumerate() {
+            for (f, ((g, out), _)) in forms.iter().enumerate() {
                 for (k, s) in fx.states.iter().enumerate() {
                     let ctx = format!("{} symbolic {symbolic} framing {f} state {k}", fx.name);
                     let v = symbols.values_with_tau(
@@ -429,7 +430,7 @@ fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
                 .find(|c| c.output == Output::FD)
                 .expect("FD built");
             let chosen = code.graph.counts(&code.nodes, &fd.symbols);
-            for (f, (g, out)) in forms.iter().enumerate() {
+            for (f, ((g, out), _)) in forms.iter().enumerate().filter(|(_, x)| x.1) {
                 let (g, out) = g.specialise(out, &symbols, |_| None);
                 let (g, out) = symdyn::graph::opt::optimise(g, out, &symbols);
                 let own = g.counts(&out, &symbols);
