@@ -403,8 +403,8 @@ pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
             model.robot.floating.is_some(),
         ),
         Output::FD => {
-            // the articulated-body recursion in every framing the recursions compete in (in base parameters
-            // it was at most 2 % cheaper on the measured arms, for finding them a second time)
+            // the articulated-body recursion in every framing the recursions compete in; not in base
+            // parameters, barely cheaper there for identifying the model a second time (design notes)
             let tree = crate::recursion::aba::Tree {
                 robots: std::iter::once(&model.robot)
                     .chain(&model.frame_alternatives)
