@@ -1,7 +1,7 @@
 //! The forward dynamics' forms side by side (a measurement aid for docs/benchmarks.md): the exported FD's
-//! mul/add (the LTDL of H or the articulated-body recursion, whichever is cheaper), and the articulated-body
-//! recursion's own in each framing, with its velocities and on tau - h, in the model's parameters and, where
-//! they compete, in base parameters.
+//! mul/add (the LTDL of H or the articulated-body recursion, whichever is cheaper), the LTDL's alone (what FD
+//! was before the recursion competed), and the articulated-body recursion's own in each framing, with its
+//! velocities and on tau - h, in the model's parameters and in base parameters (which export does not build).
 //!
 //!     cargo run --release --example fd_forms -- URDF... [--symbolic]
 
@@ -28,6 +28,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .ok_or("no FD")?;
         let c = fd.graph.counts(&fd.nodes, &s);
         println!("{path}: FD {}/{} ({:?})", c.mul, c.add, fd.chosen);
+        let ltdl = symdyn::recursion::motion::forward_dynamics_code(
+            &p.outputs,
+            p.closure.as_ref(),
+            None,
+            &mut s,
+        )
+        .ok_or("no H or h")?;
+        let c = ltdl.graph.counts(&ltdl.nodes, &s);
+        println!("  LTDL alone {}/{} ({:?})", c.mul, c.add, ltdl.chosen);
         let nle = p
             .outputs
             .iter()
