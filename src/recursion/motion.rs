@@ -380,11 +380,13 @@ pub fn forward_dynamics_code(
     let h = codes.iter().find(|c| c.output == Output::H)?;
     let nle = codes.iter().find(|c| c.output == Output::Nle)?;
     let mut candidates = Vec::new();
+    // h's forms, copied once for every form of H and every framing of the articulated-body recursion
+    let nle_forms = forms(nle);
     for (h_rec, hg, hn) in forms(h) {
-        for (n_rec, ng, nn) in forms(nle) {
+        for (n_rec, ng, nn) in &nle_forms {
             let mut g = Graph::new();
             let h_entries = hg.specialise_into(&mut g, &hn, symbols, |_| None);
-            let nle_entries = ng.specialise_into(&mut g, &nn, symbols, |_| None);
+            let nle_entries = ng.specialise_into(&mut g, nn, symbols, |_| None);
             let cons = closure.map(|c| {
                 let jac = c
                     .graph
@@ -398,7 +400,7 @@ pub fn forward_dynamics_code(
             let out = forward_on(&mut g, &h_entries, &nle_entries, cons_ref, symbols);
             let (g, out) = g.specialise(&out, symbols, |_| None);
             let form = crate::graph::opt::optimise(g, out, symbols);
-            candidates.push((h_rec && n_rec, form));
+            candidates.push((h_rec && *n_rec, form));
         }
     }
     // whether each candidate reads base parameters (what the export's header says)
@@ -413,9 +415,9 @@ pub fn forward_dynamics_code(
                 aba::build_cheaper(robot, t.symbolic, t.base, None, symbols),
                 false,
             )];
-            for (n_rec, ng, nn) in forms(nle) {
-                let on_h = aba::build_cheaper(robot, t.symbolic, t.base, Some((&ng, &nn)), symbols);
-                built.push((n_rec, on_h, nle.in_base_parameters));
+            for (n_rec, ng, nn) in &nle_forms {
+                let on_h = aba::build_cheaper(robot, t.symbolic, t.base, Some((ng, nn)), symbols);
+                built.push((*n_rec, on_h, nle.in_base_parameters));
             }
             for (on_rec, form, base) in built {
                 let Some(form) = form else { continue };
