@@ -32,6 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &p.outputs,
             p.closure.as_ref(),
             None,
+            None,
             &mut s,
         )
         .ok_or("no H or h")?;

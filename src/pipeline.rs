@@ -412,10 +412,17 @@ pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
                 symbolic: model.options.symbolic,
                 base: model.base.as_deref(),
             };
+            let friction = crate::recursion::joint_terms::friction(
+                &model.robot,
+                &mut model.symbols,
+                model.options.symbolic,
+                model.base.as_deref(),
+            );
             crate::recursion::motion::forward_dynamics_code(
                 &model.outputs,
                 model.closure.as_ref(),
                 Some(&tree),
+                friction.as_ref(),
                 &mut model.symbols,
             )
         }

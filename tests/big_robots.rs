@@ -255,9 +255,14 @@ fn forward_dynamics_inverts_pinocchios_rnea_on_the_big_robots() {
             .expect("prepares")
             .model;
         let mut symbols = p.symbols.clone();
-        let ltdl =
-            symdyn::recursion::motion::forward_dynamics_code(&p.outputs, None, None, &mut symbols)
-                .expect("LTDL");
+        let ltdl = symdyn::recursion::motion::forward_dynamics_code(
+            &p.outputs,
+            None,
+            None,
+            None,
+            &mut symbols,
+        )
+        .expect("LTDL");
         for (k, st) in fx.states.iter().enumerate() {
             let ddq = p
                 .forward_dynamics(&st.q, &st.dq, &st.tau, None)

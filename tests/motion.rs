@@ -494,3 +494,323 @@ fn articulated_body_recursion_with_motor_inertia_and_where_it_does_not_apply() {
     let mut symbols = mimic.symbols.clone();
     assert!(aba::build(&mimic.robot, false, None, None, &mut symbols).is_none());
 }
+
+/// A pendulum by hand: mass m at distance l along x of a link turning about y, gravity -z, so that
+/// P = (I_yy + m l^2 + Ia) q'' - m g l cos q + Fv q' + Fc sgn q' + Fo, and the forward dynamics is its solution
+/// for q''; with the friction terms every form of FD (the LTDL's, the articulated-body recursion's) reads
+/// tau - friction.
+#[test]
+fn forward_dynamics_subtracts_friction_a_pendulum_by_hand() {
+    let urdf = r#"<robot name="pendulum">
+  <link name="base"/>
+  <link name="arm"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="swing" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="5"/><dynamics damping="0.3" friction="0.2"/></joint>
+</robot>"#;
+    let (m, g, l, iyy) = (2.0, 9.81, 0.5, 0.01);
+    let (fv, fc) = (0.3, 0.2);
+    for symbolic in [false, true] {
+        let mut joint_terms = symdyn::robot::JointTerms {
+            armature: true,
+            ..Default::default()
+        };
+        joint_terms
+            .set_friction(&["viscous", "coulomb", "offset"])
+            .expect("words");
+        let opts = Options {
+            symbolic,
+            joint_terms,
+            ..Options::default()
+        };
+        let model = prepared(&generate(urdf, &opts).expect("generates"));
+        // symbolic: motor inertia and offset given values of their own (numeric: 0, as the URDF has none)
+        let (ia, fo, params) = if symbolic {
+            let mut p = model.param_values.clone();
+            let at = |name: &str| {
+                model
+                    .symbols
+                    .param_names
+                    .iter()
+                    .position(|n| n == name)
+                    .unwrap_or_else(|| panic!("parameter {name}"))
+            };
+            p[at("Ia1")] = 0.05;
+            p[at("Fo1")] = -0.4;
+            (0.05, -0.4, Some(p))
+        } else {
+            (0.0, 0.0, None)
+        };
+        let cases: Vec<[Vec<f64>; 3]> = [
+            (0.3, 1.5, 2.0),
+            (-1.1, -0.7, -3.0),
+            (2.0, 0.0, 0.5),
+            (0.0, 4.0, 0.0),
+        ]
+        .iter()
+        .map(|&(q, dq, t)| [vec![q], vec![dq], vec![t]])
+        .collect();
+        let mut hand = Vec::new();
+        for [q, dq, tau] in &cases {
+            let (q, dq, tau) = (q[0], dq[0], tau[0]);
+            let sgn = if dq > 0.0 {
+                1.0
+            } else if dq < 0.0 {
+                -1.0
+            } else {
+                0.0
+            };
+            let want =
+                (tau + m * g * l * f64::cos(q) - fv * dq - fc * sgn - fo) / (iyy + m * l * l + ia);
+            let got = model
+                .forward_dynamics(&[q], &[dq], &[tau], params.as_deref())
+                .expect("forward dynamics");
+            assert!(
+                (got[0] - want).abs() <= 1e-12 * (1.0 + want.abs()),
+                "symbolic {symbolic} q {q} dq {dq} tau {tau}: ddq {} by hand {want}",
+                got[0]
+            );
+            hand.push(want);
+        }
+        // the exported C: FD by hand, and P at that q'' gives tau back (Coulomb's sign included)
+        #[cfg(not(target_family = "wasm"))]
+        if let Some(c) = exported_motion(&model, params.as_deref(), &cases, symbolic) {
+            for (k, ((fd, p), want)) in c.iter().zip(&hand).enumerate() {
+                common::assert_vec(
+                    &format!("symbolic {symbolic} state {k}: C ddq"),
+                    fd,
+                    &[*want],
+                );
+                common::assert_vec(
+                    &format!("symbolic {symbolic} state {k}: C P"),
+                    p,
+                    &cases[k][2],
+                );
+            }
+        }
+    }
+}
+
+/// The iiwa with motor inertias and every friction term (symbolic, their values drawn; in base parameters
+/// too, where friction may group with inertial parameters): the forward dynamics composed with P, which has
+/// the joint terms, gives tau back, and the exported C's forward dynamics is the model's.
+#[test]
+#[cfg(not(target_family = "wasm"))]
+fn forward_dynamics_with_friction_gives_tau_back_and_exports_it() {
+    let urdf = include_str!("../tests/data/reference/urdf/iiwa.urdf");
+    let mut rng = common::Rng(31);
+    let mut joint_terms = symdyn::robot::JointTerms {
+        armature: true,
+        ..Default::default()
+    };
+    joint_terms
+        .set_friction(&["viscous", "coulomb", "offset"])
+        .expect("words");
+    for base_params in [false, true] {
+        let opts = Options {
+            symbolic: true,
+            base_params,
+            joint_terms,
+            ..Options::default()
+        };
+        let model = prepared(&generate(urdf, &opts).expect("generates"));
+        let n = model.dof();
+        let mut params = model.param_values.clone();
+        for (k, name) in model.symbols.param_names.iter().enumerate() {
+            if ["Ia", "Fv", "Fc", "Fo"].iter().any(|p| name.starts_with(p)) {
+                params[k] = 0.1 + rng.vec(1, 0.5)[0].abs();
+            }
+        }
+        let states: Vec<[Vec<f64>; 3]> = (0..4)
+            .map(|k| {
+                let mut dq = rng.vec(n, 2.0);
+                if k == 3 {
+                    dq[2] = 0.0;
+                }
+                [rng.vec(n, 2.0), dq, rng.vec(n, 20.0)]
+            })
+            .collect();
+        let mut fd = Vec::new();
+        for (k, [q, dq, want]) in states.iter().enumerate() {
+            let ddq = model
+                .forward_dynamics(q, dq, want, Some(&params))
+                .expect("forward dynamics");
+            let back = tau(&model, q, dq, &ddq, Some(&params));
+            let h = tau(&model, q, dq, &vec![0.0; n], Some(&params));
+            let scale = 1.0 + common::scale_of(want) + common::scale_of(&h);
+            for i in 0..n {
+                assert!(
+                    (back[i] - want[i]).abs() <= 1e-9 * scale,
+                    "base {base_params} state {k}: P(FD(tau))[{i}] = {}, tau {}",
+                    back[i],
+                    want[i]
+                );
+            }
+            fd.push(ddq);
+        }
+        let Some(c) = exported_motion(&model, Some(&params), &states, base_params) else {
+            continue;
+        };
+        for (k, (c, want)) in c.iter().zip(&fd).enumerate() {
+            common::assert_vec(&format!("base {base_params} state {k}: C ddq"), &c.0, want);
+            // the exported P at FD's q'' gives tau back
+            common::assert_vec(
+                &format!("base {base_params} state {k}: C P(ddq)"),
+                &c.1,
+                &states[k][2],
+            );
+        }
+    }
+}
+
+/// The exported C's forward dynamics at each state (q, q', tau) and its inverse dynamics P at (q, q', that
+/// q''), compiled by gcc (None without gcc, outside CI); `params` for a symbolic model.
+#[cfg(not(target_family = "wasm"))]
+fn exported_motion(
+    model: &Model,
+    params: Option<&[f64]>,
+    states: &[[Vec<f64>; 3]],
+    label: bool,
+) -> Option<Vec<(Vec<f64>, Vec<f64>)>> {
+    if !common::have_tool("gcc") {
+        return None;
+    }
+    let n = model.dof();
+    let d = common::out_dir(
+        "c-friction",
+        &format!("{}-{}", model.robot.name, if label { "a" } else { "b" }),
+    );
+    let export = |t| {
+        symdyn::export(
+            model,
+            t,
+            &symdyn::ExportOptions {
+                outputs: vec![Output::P, Output::FD],
+            },
+        )
+        .expect("exports")
+    };
+    let h = symdyn::export::c::header_name(model);
+    std::fs::write(d.join("dynamics.c"), export(symdyn::Target::C)).unwrap();
+    std::fs::write(d.join(&h), export(symdyn::Target::CHeader)).unwrap();
+    let p = symdyn::export::names::prefix(&model.robot.name);
+    let list = |v: &[f64]| {
+        let items: Vec<String> = v.iter().map(|x| format!("{x:.17e}")).collect();
+        format!("{{{}}}", items.join(", "))
+    };
+    let par = if params.is_some() { "P, " } else { "" };
+    let mut drv = format!(
+        "#include <stdio.h>\n#include \"{h}\"\nstatic const double P[] = {};\nstatic void pr(const double *v) {{\n    int i;\n    for (i = 0; i < {n}; i++) printf(\" %.17g\", v[i]);\n    printf(\"\\n\");\n}}\nint main(void) {{\n    double dd[{n}], t2[{n}];\n    (void)P;\n",
+        list(params.unwrap_or(&[0.0]))
+    );
+    for [q, dq, t] in states {
+        drv += &format!(
+            "    {{\n        static const double q[] = {}, dq[] = {}, t[] = {};\n        {p}_forward_dynamics(q, dq, t, {par}dd);\n        pr(dd);\n        {p}_inverse_dynamics(q, dq, dd, {par}t2);\n        pr(t2);\n    }}\n",
+            list(q),
+            list(dq),
+            list(t)
+        );
+    }
+    drv += "    return 0;\n}\n";
+    std::fs::write(d.join("main.c"), drv).unwrap();
+    common::run(
+        std::process::Command::new("gcc")
+            .current_dir(&d)
+            .args(common::C_FLAGS)
+            .args(["main.c", "dynamics.c", "-lm", "-o", "main"]),
+        "gcc",
+    );
+    let out = common::run(&mut std::process::Command::new(d.join("main")), "driver");
+    let lines: Vec<Vec<f64>> = out
+        .lines()
+        .map(|l| {
+            l.split_whitespace()
+                .map(|x| x.parse().expect("a number"))
+                .collect()
+        })
+        .collect();
+    assert_eq!(
+        lines.len(),
+        2 * states.len(),
+        "{}: printed lines",
+        model.robot.name
+    );
+    Some(
+        lines
+            .chunks(2)
+            .map(|c| (c[0].clone(), c[1].clone()))
+            .collect(),
+    )
+}
+
+/// The articulated-body recursion on a floating base (the base's 6 x 6 articulated inertia solved once),
+/// built directly in every framing, numeric and symbolic, with its velocities and on tau - h: Pinocchio's
+/// `aba` with a free-flyer at the fixtures' states (the base's acceleration too), and the exported FD never
+/// dearer than any of those forms.
+#[test]
+fn articulated_body_recursion_on_a_floating_base_matches_pinocchios_free_flyer_aba() {
+    use symdyn::recursion::aba;
+    for (urdf, fx) in [
+        motion!("tests/data/reference/urdf/solo12.urdf", "solo12_floating"),
+        motion!("tests/data/reference/urdf/g1.urdf", "g1_floating"),
+    ] {
+        for symbolic in [false, true] {
+            let opts = Options {
+                symbolic,
+                floating_base: true,
+                mimic: false,
+                ..Options::default()
+            };
+            let m = generate(urdf, &opts).expect("generates");
+            let n = m.dof();
+            let mut symbols = m.symbols.clone();
+            let nle = m
+                .outputs
+                .iter()
+                .find(|c| c.output == Output::Nle)
+                .expect("h");
+            let (hg, hn) = nle.recursive_form();
+            let mut forms = Vec::new();
+            for r in m.framings() {
+                for h in [None, Some((hg, hn))] {
+                    let form = aba::build(r, symbolic, None, h, &mut symbols);
+                    forms.push(form.expect("an open tree on a floating base"));
+                }
+            }
+            for (f, (g, out)) in forms.iter().enumerate() {
+                for (k, s) in fx.states.iter().enumerate() {
+                    let ctx = format!("{} symbolic {symbolic} form {f} state {k}", fx.name);
+                    // q: the base's position and quaternion (x y z w), then the joints
+                    let mut q = vec![0.0; n];
+                    q[6..].copy_from_slice(&s.q[7..]);
+                    let rot =
+                        symdyn::robot::mat3::quaternion_matrix(s.q[3], s.q[4], s.q[5], s.q[6]);
+                    let v = symbols.values_with_tau(
+                        &q,
+                        &s.dq,
+                        &vec![0.0; n],
+                        &s.tau_fd,
+                        &m.param_values,
+                        &rot,
+                    );
+                    common::assert_vec(&format!("{ctx} ddq = aba"), &g.eval(out, &v), &s.ddq_fd);
+                }
+            }
+            let fd = prepared(&m);
+            let code = fd
+                .outputs
+                .iter()
+                .find(|c| c.output == Output::FD)
+                .expect("FD built");
+            let chosen = code.graph.counts(&code.nodes, &fd.symbols);
+            for (f, (g, out)) in forms.iter().enumerate() {
+                let own = g.counts(out, &symbols);
+                assert!(
+                    chosen.mul + chosen.add <= own.mul + own.add,
+                    "{} symbolic {symbolic}: FD {chosen:?} dearer than the ABA form {f} {own:?}",
+                    fx.name
+                );
+            }
+        }
+    }
+}

@@ -923,6 +923,21 @@ impl Graph {
             n => g.insert(n.map_children(|x| map[x as usize]), symbols),
         })
     }
+
+    /// The copy of what computes `outputs` into `g` with some variables replaced by nodes of `g`
+    /// (`replace(v)`; the others stay variables).
+    pub fn substitute_into(
+        &self,
+        g: &mut Graph,
+        outputs: &[NodeId],
+        symbols: &Symbols,
+        replace: impl Fn(VarId) -> Option<NodeId>,
+    ) -> Vec<NodeId> {
+        self.copy_into(g, outputs, |g, i, map| match self.nodes[i] {
+            Node::Var(v) => replace(v).unwrap_or_else(|| g.var(v, symbols)),
+            n => g.insert(n.map_children(|x| map[x as usize]), symbols),
+        })
+    }
 }
 
 /// The derivative tests' graph over x0..x3 and z: (x0 x1 + k x2)^2 / (1 + x3^2) - (x0 - x3) z + x0 x1, with

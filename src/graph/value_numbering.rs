@@ -38,6 +38,9 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
         }
     }
     let mut vars = vec![[0.0; VALUE_POINTS]; symbols.len()];
+    // the sign of a rate takes three values, so at a few points it is often the same at all of them: it is
+    // drawn as a variable of its own (what P is a polynomial in), from its own sequence
+    let mut signs = crate::rules::rng::SplitMix(0x5167_5167_5167);
     for p in 0..VALUE_POINTS {
         let mut draw = |n: usize, a: f64| (0..n).map(|_| rng.range(-a, a)).collect::<Vec<f64>>();
         let (q, dq, ddq, theta) = (
@@ -53,6 +56,11 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
             .zip(symbols.values_with_tau(&q, &dq, &ddq, &tau, &theta, &rot))
         {
             slot[p] = x;
+        }
+        for (v, slot) in vars.iter_mut().enumerate() {
+            if matches!(symbols.var(v as u32), Var::SgnDq(_)) {
+                slot[p] = signs.range(-2.0, 2.0);
+            }
         }
     }
     let mut v: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());

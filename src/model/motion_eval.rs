@@ -68,10 +68,17 @@ impl Model {
                     symbolic: self.options.symbolic,
                     base: self.base.as_deref(),
                 };
+                let friction = crate::recursion::joint_terms::friction(
+                    &self.robot,
+                    &mut symbols,
+                    self.options.symbolic,
+                    self.base.as_deref(),
+                );
                 crate::recursion::motion::forward_dynamics_code(
                     codes,
                     self.closure.as_ref(),
                     Some(&tree),
+                    friction.as_ref(),
                     &mut symbols,
                 )
             }

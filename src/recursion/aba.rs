@@ -4,8 +4,9 @@
 //! base again, gravity as the base's acceleration. It competes with the LTDL of H (`motion`) for `Output::FD`.
 //! Spatial quantities are pairs of 3-vectors in body axes about the body's origin (angular first), so the same
 //! joint transforms, inertial parameters (numeric, symbolic, base) and customisation as `newton_euler` and
-//! `crba` apply. Open trees on a fixed base without mimic joints: a mimic joint's body moves with another DOF,
-//! which the one-joint-per-body recursion does not express, and those models keep the LTDL alone.
+//! `crba` apply. Open trees without mimic joints, on a fixed base or a floating one (its 6 x 6 articulated
+//! inertia solved once, by its L D L^T): a mimic joint's body moves with another DOF, which the
+//! one-joint-per-body recursion does not express, and those models keep the LTDL alone.
 
 use crate::expr::{Symbols, Var};
 use crate::graph::{Graph, NodeId};
@@ -24,16 +25,23 @@ struct Inertia6 {
     c: M3,
 }
 
-/// Whether the articulated-body recursion applies: a fixed base, no loops, every body driven by a DOF of its
-/// own with multiplier 1.
+/// Whether the articulated-body recursion applies: no loops, every body driven by a DOF of its own with
+/// multiplier 1 (after a floating base's six).
 pub fn applies(robot: &Robot) -> bool {
+    let base_dofs = if robot.floating.is_some() {
+        crate::robot::BASE_DOFS
+    } else {
+        0
+    };
     let mut seen = vec![false; robot.dofs.len()];
-    robot.floating.is_none()
-        && robot.loops.is_empty()
-        && robot.bodies.len() == robot.dofs.len()
+    robot.loops.is_empty()
+        && robot.bodies.len() + base_dofs == robot.dofs.len()
         && robot.bodies.iter().all(|b| {
             let d = b.drive.dof;
-            b.drive.multiplier == 1.0 && d < seen.len() && !std::mem::replace(&mut seen[d], true)
+            b.drive.multiplier == 1.0
+                && d >= base_dofs
+                && d < seen.len()
+                && !std::mem::replace(&mut seen[d], true)
         })
 }
 
@@ -99,6 +107,8 @@ pub fn build_with(
         return None;
     }
     let n = robot.bodies.len();
+    let nd = robot.dofs.len();
+    let floating = robot.floating.as_ref();
     let mut g = Graph::new();
     let h = nle.map(|(ng, nn)| ng.specialise_into(&mut g, nn, symbols, |_| None));
     let mut b = Builder {
@@ -116,21 +126,33 @@ pub fn build_with(
             rigid(&mut b, j, ms, m)
         })
         .collect();
-    // the base's acceleration -g (as `newton_euler` writes it; g after the inertial parameters)
+    // a floating base's rigid inertia, after the bodies' (their parameters' order)
+    let base_rigid = floating.map(|f| {
+        let (j, ms, m) = b.base_inertia(f, symbolic, &mut values);
+        rigid(&mut b, j, ms, m)
+    });
+    // the base's acceleration -g (as `newton_euler` writes it; g after the inertial parameters); a floating
+    // base's is its own less g, in its frame: the recursion runs on accelerations less g's
     let gvec = robot.gravity;
     let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let a0: V = if h.is_some() {
+    let mut a0: V = if h.is_some() {
         [b.c(0.0); 3]
     } else if symbolic && gnorm > 0.0 {
-        let gv = b.var(Var::Param(gravity_index(base, n)));
+        let gv = b.var(Var::Param(gravity_index(
+            base,
+            n + usize::from(floating.is_some()),
+        )));
         param(b.s, &mut values, "g".into(), gnorm);
         [0, 1, 2].map(|i| b.scale(-gvec[i] / gnorm, gv))
     } else {
         b.const_vec(gvec.map(|x| -x))
     };
-    // each DOF's motor inertia, on the diagonal of an n x n of zeros
+    if let (Some(f), None) = (floating, &h) {
+        a0 = crate::recursion::newton_euler::in_base_frame(&mut b, f, a0);
+    }
+    // each DOF's motor inertia, on the diagonal of an nd x nd of zeros
     let zero = b.c(0.0);
-    let mut armature = vec![zero; n * n];
+    let mut armature = vec![zero; nd * nd];
     crate::recursion::joint_terms::add_armature(
         &mut b.g,
         b.s,
@@ -142,17 +164,25 @@ pub fn build_with(
     );
 
     // pass 1: transforms, velocities v_i = X_i v_parent + S_i q'_i, bias accelerations c_i = v_i x S_i q'_i,
-    // bias forces p_i = v_i x* I_i v_i
+    // bias forces p_i = v_i x* I_i v_i; a floating base's twist is its velocity coordinates (linear, angular)
+    let base_vel: (V, V) = match (floating, &h) {
+        (Some(_), None) => (
+            [3, 4, 5].map(|i| b.var(Var::Dq(i))),
+            [0, 1, 2].map(|i| b.var(Var::Dq(i))),
+        ),
+        _ => ([zero; 3], [zero; 3]),
+    };
     let mut tf: Vec<(M3, V)> = Vec::with_capacity(n);
     let mut vel: Vec<(V, V)> = Vec::with_capacity(n);
     let mut bias_acc: Vec<(V, V)> = Vec::with_capacity(n);
+    // the articulated inertias and bias forces of the bodies, then a floating base's (index n)
     let mut art = inertia.clone();
-    let mut bias_force: Vec<(V, V)> = Vec::with_capacity(n);
+    let mut bias_force: Vec<(V, V)> = Vec::with_capacity(n + 1);
     for (k, body) in robot.bodies.iter().enumerate() {
         let (r, p) = b.joint_transform(body);
         let (wp, vp) = match body.parent {
             Some(i) => vel[i],
-            None => ([zero; 3], [zero; 3]),
+            None => base_vel,
         };
         let (wr, vr) = motion_to_child(&mut b, &r, p, (wp, vp));
         let axis = b.const_vec(body.axis);
@@ -172,24 +202,19 @@ pub fn build_with(
                 (wr, v, ([zero; 3], b.cross(wr, sqd)))
             }
         };
-        // v x* I v = (w x J w + MS x (w x v), M (w x v) + w x (w x MS)) by the Jacobi identity, with
-        // (J, MS, M) the rigid body's: A = J, B = [MS]x, C = M 1
-        let (j, ms, m) = (inertia[k].a, mass_moment(&inertia[k]), inertia[k].c[0][0]);
-        let jw = b.rot(&j, w);
-        let gyro = b.cross(w, jw);
-        let wv = b.cross(w, v);
-        let msxwv = b.cross(ms, wv);
-        let wms = b.cross(w, ms);
-        let wwms = b.cross(w, wms);
-        let mwv = b.vscale(wv, m);
-        bias_force.push((b.vadd(gyro, msxwv), b.vadd(mwv, wwms)));
+        bias_force.push(velocity_force(&mut b, &inertia[k], (w, v)));
         tf.push((r, p));
         vel.push((w, v));
         bias_acc.push(c);
     }
 
+    if let Some(base) = base_rigid {
+        art.push(base);
+        bias_force.push(velocity_force(&mut b, &base, base_vel));
+    }
+
     // pass 2, from the leaves: U_i = I^A_i S_i, D_i = S_i^T U_i (+ motor inertia), u_i = tau_i - S_i^T p^A_i;
-    // the parent gets X^T (I^A - U D^-1 U^T) X and X^* (p^A + I^a c + U D^-1 u)
+    // the parent (or a floating base) gets X^T (I^A - U D^-1 U^T) X and X^* (p^A + I^a c + U D^-1 u)
     let mut joint: Vec<Option<(V, V, NodeId, NodeId)>> = vec![None; n];
     for k in (0..n).rev() {
         let body = &robot.bodies[k];
@@ -205,7 +230,7 @@ pub fn build_with(
             JointKind::Revolute => (b.dot(axis, u_ang), b.dot(axis, pn)),
             JointKind::Prismatic => (b.dot(axis, u_lin), b.dot(axis, pf)),
         };
-        let d = b.g.add(along_u, armature[dof * n + dof]);
+        let d = b.g.add(along_u, armature[dof * nd + dof]);
         let one = b.c(1.0);
         let d_inv = b.g.div(one, d);
         let mut tau = b.var(Var::Tau(dof as u16));
@@ -214,7 +239,7 @@ pub fn build_with(
         }
         let u = b.g.sub(tau, along_p);
         joint[k] = Some((u_ang, u_lin, d_inv, u));
-        let Some(parent) = body.parent else {
+        let Some(parent) = body.parent.or(floating.map(|_| n)) else {
             continue;
         };
         // I^a = I^A - W U^T with W = U / D
@@ -237,7 +262,7 @@ pub fn build_with(
         }
         // I^a S = U (1 - S^T U / D) = 0 exactly when D has no motor inertia: along a coordinate axis that row
         // and column are zeros the graph cannot see (D - D D / D)
-        if let Some(e) = coordinate_axis(body.axis).filter(|_| armature[dof * n + dof] == zero) {
+        if let Some(e) = coordinate_axis(body.axis).filter(|_| armature[dof * nd + dof] == zero) {
             for i in 0..3 {
                 match body.kind {
                     JointKind::Revolute => {
@@ -283,13 +308,43 @@ pub fn build_with(
         bias_force[parent] = (b.vadd(qn, fn_), b.vadd(qf, ff));
     }
 
+    // a floating base: I^A_0 a_0 = f_0 - p^A_0 (its wrench: force then moment), a_0 its acceleration less g's;
+    // its velocity coordinates' rates are a_0 with g's acceleration back (linear, angular)
+    let mut ddq = vec![zero; nd];
+    let root_acc = match floating {
+        None => ([zero; 3], a0),
+        Some(_) => {
+            let mut wrench: Vec<NodeId> = [3, 4, 5, 0, 1, 2]
+                .iter()
+                .map(|&i| {
+                    let t = b.var(Var::Tau(i));
+                    match &h {
+                        Some(h) => b.g.sub(t, h[i as usize]),
+                        None => t,
+                    }
+                })
+                .collect();
+            let (pn, pf) = bias_force[n];
+            for (w, p) in wrench.iter_mut().zip(pn.iter().chain(&pf)) {
+                *w = b.g.sub(*w, *p);
+            }
+            let x = solve6(&mut b, &art[n], &wrench);
+            let ang = [x[0], x[1], x[2]];
+            let lin = [x[3], x[4], x[5]];
+            for i in 0..3 {
+                ddq[i] = b.g.sub(lin[i], a0[i]);
+                ddq[3 + i] = ang[i];
+            }
+            (ang, lin)
+        }
+    };
+
     // pass 3, from the base: a' = X a_parent + c, q'' = (u - U^T a') / D, a = a' + S q''
     let mut acc: Vec<(V, V)> = Vec::with_capacity(n);
-    let mut ddq = vec![zero; n];
     for (k, body) in robot.bodies.iter().enumerate() {
         let parent_acc = match body.parent {
             Some(i) => acc[i],
-            None => ([zero; 3], a0),
+            None => root_acc,
         };
         let (r, p) = tf[k];
         let (ar, lr) = motion_to_child(&mut b, &r, p, parent_acc);
@@ -313,6 +368,73 @@ pub fn build_with(
         b.g.name(x, format!("ddq{}", i + 1));
     }
     Some((b.g, ddq))
+}
+
+/// v x* I v for a rigid body's I and twist v = (w, v): (w x J w + MS x (w x v), M (w x v) + w x (w x MS)) by
+/// the Jacobi identity, with (J, MS, M) the body's (A = J, B = [MS]x, C = M 1).
+fn velocity_force(b: &mut Builder, i: &Inertia6, (w, v): (V, V)) -> (V, V) {
+    let (j, ms, m) = (i.a, mass_moment(i), i.c[0][0]);
+    let jw = b.rot(&j, w);
+    let gyro = b.cross(w, jw);
+    let wv = b.cross(w, v);
+    let msxwv = b.cross(ms, wv);
+    let wms = b.cross(w, ms);
+    let wwms = b.cross(w, wms);
+    let mwv = b.vscale(wv, m);
+    (b.vadd(gyro, msxwv), b.vadd(mwv, wwms))
+}
+
+/// x with I x = r for a spatial inertia I (6 x 6 symmetric positive definite, motion (angular, linear) to
+/// force (moment, force)), by its L D L^T: the one dense solve of a floating base's recursion.
+fn solve6(b: &mut Builder, i: &Inertia6, r: &[NodeId]) -> Vec<NodeId> {
+    let at = |x: usize, y: usize| -> NodeId {
+        match (x < 3, y < 3) {
+            (true, true) => i.a[x][y],
+            (true, false) => i.b[x][y - 3],
+            (false, true) => i.b[y][x - 3],
+            (false, false) => i.c[x - 3][y - 3],
+        }
+    };
+    let one = b.c(1.0);
+    // l[x][y] (y < x) and d[x], column by column
+    let mut l = [[one; 6]; 6];
+    let mut d = [one; 6];
+    let mut inv = [one; 6];
+    for y in 0..6 {
+        let mut dy = at(y, y);
+        for k in 0..y {
+            let t = b.g.mul(l[y][k], l[y][k]);
+            let t = b.g.mul(t, d[k]);
+            dy = b.g.sub(dy, t);
+        }
+        d[y] = dy;
+        inv[y] = b.g.div(one, dy);
+        for x in y + 1..6 {
+            let mut e = at(x, y);
+            for k in 0..y {
+                let t = b.g.mul(l[x][k], l[y][k]);
+                let t = b.g.mul(t, d[k]);
+                e = b.g.sub(e, t);
+            }
+            l[x][y] = b.g.mul(e, inv[y]);
+        }
+    }
+    // L z = r, D w = z, L^T x = w
+    let mut z = r.to_vec();
+    for x in 0..6 {
+        for k in 0..x {
+            let t = b.g.mul(l[x][k], z[k]);
+            z[x] = b.g.sub(z[x], t);
+        }
+    }
+    let mut out: Vec<NodeId> = (0..6).map(|x| b.g.mul(z[x], inv[x])).collect();
+    for x in (0..6).rev() {
+        for k in x + 1..6 {
+            let t = b.g.mul(l[k][x], out[k]);
+            out[x] = b.g.sub(out[x], t);
+        }
+    }
+    out
 }
 
 /// The rigid body's spatial inertia about its origin: A = J, B = [MS]x, C = M 1.

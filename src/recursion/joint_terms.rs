@@ -34,7 +34,7 @@ pub fn add(
     base: Option<&BaseSubstitution>,
     values: &mut Vec<f64>,
 ) {
-    add_terms(g, symbols, tau, robot, symbolic, base, values, false);
+    add_terms(g, symbols, tau, robot, symbolic, base, values, Terms::All);
 }
 
 /// Adds each DOF's motor inertia to the diagonal of `h` (n x n nodes of `g`, row-major): the inertia matrix of
@@ -48,7 +48,27 @@ pub fn add_armature(
     base: Option<&BaseSubstitution>,
     values: &mut Vec<f64>,
 ) {
-    add_terms(g, symbols, h, robot, symbolic, base, values, true);
+    add_terms(
+        g,
+        symbols,
+        h,
+        robot,
+        symbolic,
+        base,
+        values,
+        Terms::Armature,
+    );
+}
+
+/// Which of the joint terms `add_terms` adds.
+#[derive(Clone, Copy, PartialEq)]
+enum Terms {
+    /// every term, to each DOF's force
+    All,
+    /// the motor inertias, to H's diagonal
+    Armature,
+    /// the friction terms, to each DOF's force (what the forward dynamics subtracts from tau)
+    Friction,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -60,7 +80,7 @@ fn add_terms(
     symbolic: bool,
     base: Option<&BaseSubstitution>,
     values: &mut Vec<f64>,
-    armature_only: bool,
+    which: Terms,
 ) {
     let params = robot.joint_params();
     let n = robot.dofs.len();
@@ -87,7 +107,12 @@ fn add_terms(
         let Some((name, value, f)) = own else {
             continue;
         };
-        if armature_only && p.kind != 0 {
+        let wanted = match which {
+            Terms::All => true,
+            Terms::Armature => p.kind == 0,
+            Terms::Friction => p.kind != 0,
+        };
+        if !wanted {
             continue;
         }
         let coef = match (symbolic, base.and_then(|s| Some((s, s.computed.clone()?)))) {
@@ -103,7 +128,7 @@ fn add_terms(
             }
             (false, _) => b.c(f * value),
         };
-        if armature_only {
+        if which == Terms::Armature {
             let d = p.dof * n + p.dof;
             out[d] = b.g.add(out[d], coef);
             continue;
@@ -147,6 +172,33 @@ fn terms_graph(
         add(&mut g, symbols, &mut tau, robot, symbolic, base, &mut vals);
         (g, tau)
     }
+}
+
+/// The friction terms alone (viscous, Coulomb, offset: every joint term but the motor inertia), one node per
+/// DOF, as a graph over `symbols`; None when the robot has none. The forward dynamics subtracts them from tau.
+pub fn friction(
+    robot: &Robot,
+    symbols: &mut Symbols,
+    symbolic: bool,
+    base: Option<&BaseSubstitution>,
+) -> Option<(Graph, Vec<NodeId>)> {
+    if !robot.joint_params().iter().any(|p| p.kind != 0) {
+        return None;
+    }
+    let mut g = Graph::new();
+    let mut tau = vec![g.constant(0.0); robot.dofs.len()];
+    let mut vals = Vec::new();
+    add_terms(
+        &mut g,
+        symbols,
+        &mut tau,
+        robot,
+        symbolic,
+        base,
+        &mut vals,
+        Terms::Friction,
+    );
+    Some((g, tau))
 }
 
 /// The joint terms at a state, numerically (what the evaluation adds to the rigid-body P, and with `armature`

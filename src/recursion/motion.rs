@@ -296,6 +296,28 @@ fn ltdl_solve(g: &mut Graph, l: &[Vec<NodeId>], inv: &[NodeId], b: &[NodeId]) ->
     x
 }
 
+/// The forward dynamics `out` of a model without friction made that of the model with it: each tau_i read as
+/// tau_i - f_i (the friction terms `friction`, a graph over the same symbols), every candidate paying the same.
+fn minus_friction(g: &Graph, out: &[NodeId], friction: &Form, symbols: &mut Symbols) -> Form {
+    let mut new = Graph::with_capacity(g.len() + friction.0.len());
+    let f = friction
+        .0
+        .specialise_into(&mut new, &friction.1, symbols, |_| None);
+    let effective: Vec<(VarId, NodeId)> = f
+        .iter()
+        .enumerate()
+        .map(|(i, &fi)| {
+            let v = symbols.intern(Var::Tau(i as u16));
+            let t = new.var(v, symbols);
+            (v, new.sub(t, fi))
+        })
+        .collect();
+    let out = g.substitute_into(&mut new, out, symbols, |v| {
+        effective.iter().find(|(t, _)| *t == v).map(|&(_, e)| e)
+    });
+    (new, out)
+}
+
 /// The forward dynamics on one graph holding H (n^2 entries, row-major) and h: q'' = H^-1 (tau - h), and for
 /// a closed chain (J, bias J'q' given, tau read at the driven joints only) with the reactions sigma from
 /// (J H^-1 J^T) sigma = -J'q' - J H^-1 (tau - h), q'' = H^-1 (tau - h + J^T sigma).
@@ -375,6 +397,7 @@ pub fn forward_dynamics_code(
     codes: &[OutputCode],
     closure: Option<&Closure>,
     tree: Option<&Tree>,
+    friction: Option<&Form>,
     symbols: &mut Symbols,
 ) -> Option<OutputCode> {
     let h = codes.iter().find(|c| c.output == Output::H)?;
@@ -398,7 +421,10 @@ pub fn forward_dynamics_code(
                 .as_ref()
                 .map(|(j, b, a)| (j.as_slice(), b.as_slice(), a.as_slice()));
             let out = forward_on(&mut g, &h_entries, &nle_entries, cons_ref, symbols);
-            let (g, out) = g.specialise(&out, symbols, |_| None);
+            let (g, out) = match friction {
+                Some(f) => minus_friction(&g, &out, f, symbols),
+                None => g.specialise(&out, symbols, |_| None),
+            };
             let form = crate::graph::opt::optimise(g, out, symbols);
             candidates.push((h_rec && *n_rec, form));
         }
@@ -429,6 +455,10 @@ pub fn forward_dynamics_code(
         }
     }
     if let Some((on_rec, (g, out), base, _)) = articulated {
+        let (g, out) = match friction {
+            Some(f) => minus_friction(&g, &out, f, symbols),
+            None => (g, out),
+        };
         candidates.push((on_rec, crate::graph::opt::optimise(g, out, symbols)));
         in_base.push(base);
     }
