@@ -362,13 +362,24 @@ fn bad_input_to_the_forward_dynamics_is_a_clear_error() {
 /// model's recursions compete in, numeric and symbolic, with its velocities and on tau - h (h the model's
 /// recursion), and numerically in base parameters: Pinocchio's `aba` at the fixtures' states, P(q'') = tau,
 /// and the exported FD never dearer than any of those in the model's parameters (the cheaper form is kept).
+/// On a free-flyer too (the base's 6 x 6 articulated inertia solved once; its acceleration is in q'').
 #[test]
 fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
     use symdyn::recursion::aba;
-    for (urdf, fx) in fixtures() {
+    let floating = [
+        motion!("tests/data/reference/urdf/solo12.urdf", "solo12_floating"),
+        motion!("tests/data/reference/urdf/g1.urdf", "g1_floating"),
+    ];
+    let cases = fixtures()
+        .into_iter()
+        .map(|c| (c, false))
+        .chain(floating.into_iter().map(|c| (c, true)));
+    for ((urdf, fx), floating_base) in cases {
         for symbolic in [false, true] {
             let opts = Options {
                 symbolic,
+                floating_base,
+                mimic: !floating_base,
                 ..Options::default()
             };
             let m = generate(urdf, &opts).expect("generates");
@@ -382,7 +393,7 @@ fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
             let (hg, hn) = nle.recursive_form();
             // the base parameters of the model's regressor (numeric: their values stand in the slots)
             // (on the arms: the G1's regressor is long to build unoptimised)
-            let sub = (!symbolic && n <= 12).then(|| {
+            let sub = (!symbolic && !floating_base && n <= 12).then(|| {
                 symdyn::identify::base_substitution(&m)
                     .expect("base parameters")
                     .0
@@ -395,20 +406,33 @@ fn articulated_body_recursion_matches_pinocchios_aba_numeric_and_symbolic() {
                 for h in [None, Some((hg, hn))] {
                     for (b, &base) in bases.iter().enumerate() {
                         let form = aba::build(r, symbolic, base, h, &mut symbols);
-                        forms.push((form.expect("an open tree on a fixed base"), b == 0));
+                        forms.push((form.expect("an open tree"), b == 0));
                     }
                 }
             }
             for (f, ((g, out), _)) in forms.iter().enumerate() {
                 for (k, s) in fx.states.iter().enumerate() {
                     let ctx = format!("{} symbolic {symbolic} framing {f} state {k}", fx.name);
+                    // a free-flyer's q: the base's position and quaternion (x y z w), then the joints; the
+                    // graph reads the joints' angles and the orientation's entries
+                    let (q, rot) = if floating_base {
+                        let mut q = vec![0.0; n];
+                        q[6..].copy_from_slice(&s.q[7..]);
+                        let [x, y, z, w] = [s.q[3], s.q[4], s.q[5], s.q[6]];
+                        (
+                            q,
+                            symdyn::robot::mat3::quaternion_matrix(x, y, z, w).to_vec(),
+                        )
+                    } else {
+                        (s.q.clone(), Vec::new())
+                    };
                     let v = symbols.values_with_tau(
-                        &s.q,
+                        &q,
                         &s.dq,
                         &vec![0.0; n],
                         &s.tau_fd,
                         &m.param_values,
-                        &[],
+                        &rot,
                     );
                     let ddq = g.eval(out, &v);
                     common::assert_vec(&format!("{ctx} ddq = aba"), &ddq, &s.ddq_fd);
@@ -741,76 +765,4 @@ fn exported_motion(
             .map(|c| (c[0].clone(), c[1].clone()))
             .collect(),
     )
-}
-
-/// The articulated-body recursion on a floating base (the base's 6 x 6 articulated inertia solved once),
-/// built directly in every framing, numeric and symbolic, with its velocities and on tau - h: Pinocchio's
-/// `aba` with a free-flyer at the fixtures' states (the base's acceleration too), and the exported FD never
-/// dearer than any of those forms.
-#[test]
-fn articulated_body_recursion_on_a_floating_base_matches_pinocchios_free_flyer_aba() {
-    use symdyn::recursion::aba;
-    for (urdf, fx) in [
-        motion!("tests/data/reference/urdf/solo12.urdf", "solo12_floating"),
-        motion!("tests/data/reference/urdf/g1.urdf", "g1_floating"),
-    ] {
-        for symbolic in [false, true] {
-            let opts = Options {
-                symbolic,
-                floating_base: true,
-                mimic: false,
-                ..Options::default()
-            };
-            let m = generate(urdf, &opts).expect("generates");
-            let n = m.dof();
-            let mut symbols = m.symbols.clone();
-            let nle = m
-                .outputs
-                .iter()
-                .find(|c| c.output == Output::Nle)
-                .expect("h");
-            let (hg, hn) = nle.recursive_form();
-            let mut forms = Vec::new();
-            for r in m.framings() {
-                for h in [None, Some((hg, hn))] {
-                    let form = aba::build(r, symbolic, None, h, &mut symbols);
-                    forms.push(form.expect("an open tree on a floating base"));
-                }
-            }
-            for (f, (g, out)) in forms.iter().enumerate() {
-                for (k, s) in fx.states.iter().enumerate() {
-                    let ctx = format!("{} symbolic {symbolic} form {f} state {k}", fx.name);
-                    // q: the base's position and quaternion (x y z w), then the joints
-                    let mut q = vec![0.0; n];
-                    q[6..].copy_from_slice(&s.q[7..]);
-                    let rot =
-                        symdyn::robot::mat3::quaternion_matrix(s.q[3], s.q[4], s.q[5], s.q[6]);
-                    let v = symbols.values_with_tau(
-                        &q,
-                        &s.dq,
-                        &vec![0.0; n],
-                        &s.tau_fd,
-                        &m.param_values,
-                        &rot,
-                    );
-                    common::assert_vec(&format!("{ctx} ddq = aba"), &g.eval(out, &v), &s.ddq_fd);
-                }
-            }
-            let fd = prepared(&m);
-            let code = fd
-                .outputs
-                .iter()
-                .find(|c| c.output == Output::FD)
-                .expect("FD built");
-            let chosen = code.graph.counts(&code.nodes, &fd.symbols);
-            for (f, (g, out)) in forms.iter().enumerate() {
-                let own = g.counts(out, &symbols);
-                assert!(
-                    chosen.mul + chosen.add <= own.mul + own.add,
-                    "{} symbolic {symbolic}: FD {chosen:?} dearer than the ABA form {f} {own:?}",
-                    fx.name
-                );
-            }
-        }
-    }
 }

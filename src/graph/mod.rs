@@ -915,26 +915,20 @@ impl Graph {
         symbols: &Symbols,
         value: impl Fn(VarId) -> Option<f64>,
     ) -> Vec<NodeId> {
-        self.copy_into(g, outputs, |g, i, map| match self.nodes[i] {
-            Node::Var(v) => match value(v) {
-                Some(c) => g.constant(c),
-                None => g.var(v, symbols),
-            },
-            n => g.insert(n.map_children(|x| map[x as usize]), symbols),
-        })
+        self.substitute_into(g, outputs, symbols, |g, v| value(v).map(|c| g.constant(c)))
     }
 
     /// The copy of what computes `outputs` into `g` with some variables replaced by nodes of `g`
-    /// (`replace(v)`; the others stay variables).
+    /// (`replace(g, v)`; the others stay variables).
     pub fn substitute_into(
         &self,
         g: &mut Graph,
         outputs: &[NodeId],
         symbols: &Symbols,
-        replace: impl Fn(VarId) -> Option<NodeId>,
+        replace: impl Fn(&mut Graph, VarId) -> Option<NodeId>,
     ) -> Vec<NodeId> {
         self.copy_into(g, outputs, |g, i, map| match self.nodes[i] {
-            Node::Var(v) => replace(v).unwrap_or_else(|| g.var(v, symbols)),
+            Node::Var(v) => replace(g, v).unwrap_or_else(|| g.var(v, symbols)),
             n => g.insert(n.map_children(|x| map[x as usize]), symbols),
         })
     }

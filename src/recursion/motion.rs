@@ -312,7 +312,7 @@ fn minus_friction(g: &Graph, out: &[NodeId], friction: &Form, symbols: &mut Symb
             (v, new.sub(t, fi))
         })
         .collect();
-    let out = g.substitute_into(&mut new, out, symbols, |v| {
+    let out = g.substitute_into(&mut new, out, symbols, |_, v| {
         effective.iter().find(|(t, _)| *t == v).map(|&(_, e)| e)
     });
     (new, out)
