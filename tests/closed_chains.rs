@@ -305,6 +305,44 @@ fn bad_loops_are_clear_errors() {
     assert_ne!(bad_type, FOURBAR);
     let e = refused(&bad_type, &o);
     assert!(e.contains("hinge") && e.contains("close"), "{e}");
+    // the line of the element, counted in the text
+    let line_of = |text: &str, what: &str| {
+        1 + text[..text.find(what).expect("in the text")]
+            .matches('\n')
+            .count()
+    };
+    let at = line_of(&bad_type, "<loop_joint name=\"close\"");
+    assert!(
+        e.contains(&format!("line {at}: loop_joint \"close\"")),
+        "{e}"
+    );
+    // numbers of an anchor, an axis, a Drake ball constraint: the line, element and attribute named
+    for (from, to, element) in [
+        (
+            "<link1 link=\"coupler_tip\" xyz=\"0.02 0 0\"",
+            "<link1 link=\"coupler_tip\" xyz=\"0.02 x 0\"",
+            "<link1>: attribute xyz: \"x\" is not a number",
+        ),
+        (
+            "<link2 link=\"rocker\" xyz=\"0.25 0 0\"",
+            "<link2 link=\"rocker\" xyz=\"0.25 0\"",
+            "<link2>: attribute xyz: cannot read three numbers",
+        ),
+        (
+            "<link2 link=\"rocker\" xyz=\"0.25 0 0\"",
+            "<link2 link=\"rocker\" xyz=\"0.25 0 inf\"",
+            "<link2>: attribute xyz: \"0.25 0 inf\" (three finite numbers expected)",
+        ),
+    ] {
+        let bad = FOURBAR.replace(from, to);
+        assert_ne!(bad, FOURBAR, "{from}");
+        let e = refused(&bad, &o);
+        let at = line_of(&bad, to);
+        assert!(
+            e.contains(&format!("line {at}: loop_joint \"close\" {element}")),
+            "{e}"
+        );
+    }
 }
 
 #[test]

@@ -2,9 +2,10 @@
 //! revolute, fixed), Drake's `<drake:ball_constraint>` (spherical), and the joints that ROS `<transmission>`
 //! elements drive. Part of the URDF door: only `urdf.rs` calls it, on the XML tree it read the robot from.
 
+use super::urdf_elements::Place;
 use super::xml_tree::El;
 use super::{LoopKind, Vec3};
-use crate::rules::error::{Error, Result};
+use crate::rules::error::{quoted, Error, Result};
 
 /// A loop as written: anchor frames (pose in the link's frame) on two links.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,27 +30,24 @@ pub struct LoopElements {
     pub transmissions: Vec<String>,
 }
 
-fn numbers(el: &str, attr: &'static str, v: Option<&str>) -> Result<Vec3> {
-    let Some(v) = v else {
-        return Ok([0.0; 3]);
-    };
-    let xs: Vec<f64> = v
-        .split_whitespace()
-        .map(str::parse::<f64>)
-        .collect::<std::result::Result<_, _>>()
-        .map_err(|_| bad(el, attr, v))?;
-    match xs.as_slice() {
-        [a, b, c] if xs.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
-        _ => Err(bad(el, attr, v)),
+/// The attribute `attr` of `el` as three finite numbers (0 0 0 when it is not there); an error names the line.
+fn numbers(place: &Place, el: &El, attr: &str) -> Result<Vec3> {
+    let xs = place.numbers::<3>(el, attr)?.unwrap_or_default();
+    if xs.iter().all(|x| x.is_finite()) {
+        return Ok(xs);
     }
+    Err(place.error(
+        el,
+        format_args!(
+            "attribute {attr}: {} (three finite numbers expected)",
+            quoted(el.attr(attr).unwrap_or_default())
+        ),
+    ))
 }
 
-fn bad(el: &str, attribute: &'static str, v: &str) -> Error {
-    Error::BadNumber {
-        element: el.to_string(),
-        attribute,
-        value: format!("\"{v}\" (three finite numbers expected)"),
-    }
+/// A loop element's error that is about the element as a whole, at its line.
+fn topology(e: &El, what: &str, message: std::fmt::Arguments) -> Error {
+    Error::Topology(format!("line {}: {what}: {message}", e.line))
 }
 
 fn loop_joint(e: &El, index: usize) -> Result<LoopSpec> {
@@ -57,30 +55,37 @@ fn loop_joint(e: &El, index: usize) -> Result<LoopSpec> {
         .attr("name")
         .map(str::to_string)
         .unwrap_or_else(|| format!("loop_joint {}", index + 1));
-    let what = format!("loop_joint \"{name}\"");
+    let what = format!("loop_joint {}", quoted(&name));
+    let place = Place {
+        owner: &what,
+        owner_tag: "loop_joint",
+    };
     let kind = match e.attr("type") {
         Some("spherical") => LoopKind::Spherical,
         Some("revolute") => LoopKind::Revolute,
         Some("fixed") => LoopKind::Fixed,
         other => {
-            return Err(Error::Topology(format!(
-                "{what}: type {} is not supported (spherical, revolute or fixed)",
-                other.map_or("missing".to_string(), |t| format!("\"{t}\""))
-            )))
+            return Err(topology(
+                e,
+                &what,
+                format_args!(
+                    "type {} is not supported (spherical, revolute or fixed)",
+                    other.map_or("missing".to_string(), quoted)
+                ),
+            ))
         }
     };
     let anchor = |tag: &str| -> Result<(String, Vec3, Vec3)> {
         let a = e
             .child(tag)
-            .ok_or_else(|| Error::Topology(format!("{what}: <{tag} link=\"...\"/> is missing")))?;
+            .ok_or_else(|| topology(e, &what, format_args!("<{tag} link=\"...\"/> is missing")))?;
         let link = a
             .attr("link")
-            .ok_or_else(|| Error::Topology(format!("{what}: <{tag}> has no link attribute")))?;
-        let el = format!("{what} <{tag}>");
+            .ok_or_else(|| topology(a, &what, format_args!("<{tag}> has no link attribute")))?;
         Ok((
             link.to_string(),
-            numbers(&el, "xyz", a.attr("xyz"))?,
-            numbers(&el, "rpy", a.attr("rpy"))?,
+            numbers(&place, a, "xyz")?,
+            numbers(&place, a, "rpy")?,
         ))
     };
     let (link1, xyz1, rpy1) = anchor("link1")?;
@@ -88,9 +93,13 @@ fn loop_joint(e: &El, index: usize) -> Result<LoopSpec> {
     let axis = match kind {
         LoopKind::Revolute => {
             let a = e.child("axis").ok_or_else(|| {
-                Error::Topology(format!("{what}: a revolute loop needs <axis xyz=\"...\"/>"))
+                topology(
+                    e,
+                    &what,
+                    format_args!("a revolute loop needs <axis xyz=\"...\"/>"),
+                )
             })?;
-            Some(numbers(&format!("{what} <axis>"), "xyz", a.attr("xyz"))?)
+            Some(numbers(&place, a, "xyz")?)
         }
         _ => None,
     };
@@ -112,22 +121,28 @@ fn loop_joint(e: &El, index: usize) -> Result<LoopSpec> {
 fn ball_constraint(e: &El, index: usize) -> Result<LoopSpec> {
     let name = format!("ball_constraint_{}", index + 1);
     let what = format!("drake:ball_constraint {}", index + 1);
+    let place = Place {
+        owner: &what,
+        owner_tag: "drake:ball_constraint",
+    };
     let part = |tag: &str, attr: &str| -> Result<String> {
         e.child(&format!("drake:ball_constraint_{tag}"))
             .and_then(|c| c.attr(attr))
             .map(str::to_string)
             .ok_or_else(|| {
-                Error::Topology(format!(
-                    "{what}: <drake:ball_constraint_{tag} {attr}=\"...\"/> is missing"
-                ))
+                topology(
+                    e,
+                    &what,
+                    format_args!("<drake:ball_constraint_{tag} {attr}=\"...\"/> is missing"),
+                )
             })
     };
     let (a, b) = (part("body_A", "name")?, part("body_B", "name")?);
     let p = |tag: &str| -> Result<Vec3> {
-        let v = e
-            .child(&format!("drake:ball_constraint_{tag}"))
-            .and_then(|c| c.attr("value"));
-        numbers(&format!("{what} <drake:ball_constraint_{tag}>"), "value", v)
+        match e.child(&format!("drake:ball_constraint_{tag}")) {
+            Some(c) => numbers(&place, c, "value"),
+            None => Ok([0.0; 3]),
+        }
     };
     Ok(LoopSpec {
         name,

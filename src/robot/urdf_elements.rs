@@ -138,9 +138,9 @@ type Version = (u32, u32);
 
 /// Where a value is, for messages: the link or joint it belongs to (`joint "j"`, its element `joint`), none at
 /// the robot level.
-struct Place<'a> {
-    owner: &'a str,
-    owner_tag: &'a str,
+pub(super) struct Place<'a> {
+    pub(super) owner: &'a str,
+    pub(super) owner_tag: &'a str,
 }
 
 impl Place<'_> {
@@ -160,7 +160,7 @@ impl Place<'_> {
         }
     }
 
-    fn error(&self, el: &El, what: std::fmt::Arguments) -> Error {
+    pub(super) fn error(&self, el: &El, what: std::fmt::Arguments) -> Error {
         Error::Xml(format!("line {}: {}: {what}", el.line, self.of(&el.name)))
     }
 
@@ -212,7 +212,7 @@ impl Place<'_> {
     }
 
     /// The attribute `a` of `el` as exactly `N` numbers separated by whitespace, None when it is not there.
-    fn numbers<const N: usize>(&self, el: &El, a: &str) -> Result<Option<[f64; N]>> {
+    pub(super) fn numbers<const N: usize>(&self, el: &El, a: &str) -> Result<Option<[f64; N]>> {
         let Some(v) = el.attr(a) else {
             return Ok(None);
         };
