@@ -395,23 +395,41 @@ pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
 /// any other output.
 pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
     let n = model.dof();
+    // the recursions of their own (the analytic derivatives, the articulated-body recursion) in every
+    // framing the recursions compete in; not in base parameters, barely cheaper there for identifying the
+    // model a second time (design notes)
+    let tree = crate::recursion::aba::Tree {
+        robots: std::iter::once(&model.robot)
+            .chain(&model.frame_alternatives)
+            .collect(),
+        symbolic: model.options.symbolic,
+        base: model.base.as_deref(),
+    };
     match out {
-        Output::DP => crate::recursion::motion::derivatives_code(
-            &model.outputs,
-            &mut model.symbols,
-            n,
-            model.robot.floating.is_some(),
-        ),
+        Output::DP => {
+            // and through the base parameters where P's recursions compete in them (their zeros customised
+            // away)
+            let sub = exact_base_substitution(model);
+            let framings = sub.as_ref().map(|s| base_framings(model, s));
+            let base_tree =
+                sub.as_ref()
+                    .zip(framings.as_ref())
+                    .map(|(s, f)| crate::recursion::aba::Tree {
+                        robots: f.iter().collect(),
+                        symbolic: model.options.symbolic,
+                        base: Some(s),
+                    });
+            let mut trees = vec![(&tree, false)];
+            trees.extend(base_tree.as_ref().map(|t| (t, true)));
+            crate::recursion::motion::derivatives_code(
+                &model.outputs,
+                &trees,
+                &mut model.symbols,
+                n,
+                model.robot.floating.is_some(),
+            )
+        }
         Output::FD => {
-            // the articulated-body recursion in every framing the recursions compete in; not in base
-            // parameters, barely cheaper there for identifying the model a second time (design notes)
-            let tree = crate::recursion::aba::Tree {
-                robots: std::iter::once(&model.robot)
-                    .chain(&model.frame_alternatives)
-                    .collect(),
-                symbolic: model.options.symbolic,
-                base: model.base.as_deref(),
-            };
             let friction = crate::recursion::joint_terms::friction(
                 &model.robot,
                 &mut model.symbols,

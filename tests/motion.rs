@@ -766,3 +766,229 @@ fn exported_motion(
             .collect(),
     )
 }
+
+/// dP's entries as Pinocchio's fixtures write them: dP/dq and dP/dq' as rows.
+fn halves(d: &[f64], n: usize) -> [Vec<Vec<f64>>; 2] {
+    [0, 1].map(|h| {
+        (0..n)
+            .map(|i| d[h * n * n + i * n..h * n * n + (i + 1) * n].to_vec())
+            .collect()
+    })
+}
+
+/// The base-parameter substitution of a model's regressor, a symbolic model's computed from its own
+/// parameters (as the recursions that compete in base parameters read them).
+fn base_substitution(m: &Model) -> symdyn::recursion::base_params::BaseSubstitution {
+    let mut sub = symdyn::identify::base_substitution(m)
+        .expect("base parameters")
+        .0;
+    if m.options.symbolic {
+        let defs: Vec<&[(usize, f64)]> = sub.base.iter().map(|p| p.terms.as_slice()).collect();
+        sub.computed = Some(std::sync::Arc::new(symdyn::expr::base_sums::plan(&defs)));
+    }
+    sub
+}
+
+/// The analytic derivatives of the recursion built directly (not through the choice of dP's form), in every
+/// way of building them and every framing the model's recursions compete in, numeric and symbolic, in the
+/// model's parameters and through its base parameters: Pinocchio's `computeRNEADerivatives` at the
+/// fixtures' states; and the exported dP never dearer than any of them in the model's parameters.
+#[test]
+fn analytic_derivatives_match_pinocchios_rnea_derivatives() {
+    use symdyn::recursion::rnea_derivatives::{self, MEETINGS};
+    for (urdf, fx) in fixtures() {
+        for symbolic in [false, true] {
+            let opts = Options {
+                symbolic,
+                ..Options::default()
+            };
+            let m = generate(urdf, &opts).expect("generates");
+            let n = m.dof();
+            let mut symbols = m.symbols.clone();
+            // (on the arms: the G1's regressor is long to build unoptimised)
+            let sub = (n <= 12).then(|| base_substitution(&m));
+            let mut bases = vec![m.base.as_deref()];
+            bases.extend(sub.as_ref().map(Some));
+            for (f, r) in m.framings().enumerate() {
+                for (b, &base) in bases.iter().enumerate() {
+                    for meeting in MEETINGS {
+                        for in_plane in [false, true] {
+                            let (g, out) = rnea_derivatives::build_with(
+                                r,
+                                symbolic,
+                                in_plane,
+                                meeting,
+                                base,
+                                &mut symbols,
+                            )
+                            .expect("an open tree on a fixed base");
+                            for (k, s) in fx.states.iter().enumerate() {
+                                let ctx = format!(
+                                    "{} symbolic {symbolic} framing {f} base {b} {meeting:?} \
+                                     in plane {in_plane} state {k}",
+                                    fx.name
+                                );
+                                let v = symbols.values(&s.q, &s.dq, &s.ddq, &m.param_values, &[]);
+                                let [dq, ddq] = halves(&g.eval(&out, &v), n);
+                                common::assert_mat(&format!("{ctx} dtau_dq"), &dq, &s.dtau_dq);
+                                common::assert_mat(&format!("{ctx} dtau_ddq"), &ddq, &s.dtau_dv);
+                            }
+                        }
+                    }
+                }
+            }
+            let exported = prepared(&m);
+            let code = exported
+                .outputs
+                .iter()
+                .find(|c| c.output == Output::DP)
+                .expect("dP built");
+            let chosen = code.graph.counts(&code.nodes, &exported.symbols);
+            for (f, r) in m.framings().enumerate() {
+                let (g, out) =
+                    rnea_derivatives::build(r, symbolic, m.base.as_deref(), &mut symbols)
+                        .expect("applies");
+                let own = g.counts(&out, &symbols);
+                assert!(
+                    chosen.mul + chosen.add <= own.mul + own.add,
+                    "{} symbolic {symbolic}: dP {chosen:?} dearer than the analytic form of framing {f} {own:?}",
+                    fx.name
+                );
+            }
+        }
+    }
+}
+
+/// With motor inertia and viscous, Coulomb and offset friction (dP/dq' has each viscous coefficient on its
+/// diagonal; sgn q', the offset and the motor inertia's q'' add nothing), numeric and symbolic, in every
+/// framing and way of building it: central finite differences of P (with its joint terms) at random
+/// states and parameters; on a mimic joint's model and on a free-flyer there is no analytic form.
+#[test]
+fn analytic_derivatives_with_joint_terms_are_finite_differences_of_p() {
+    use symdyn::recursion::rnea_derivatives::{self, MEETINGS};
+    let mut rng = common::Rng(41);
+    let terms = symdyn::robot::JointTerms {
+        armature: true,
+        viscous: true,
+        coulomb: true,
+        offset: true,
+    };
+    for (name, urdf) in [
+        (
+            "stanford",
+            symdyn::robot::bundled::robot("stanford").expect("bundled"),
+        ),
+        (
+            "iiwa",
+            include_str!("../tests/data/reference/urdf/iiwa.urdf"),
+        ),
+    ] {
+        for symbolic in [false, true] {
+            let opts = Options {
+                symbolic,
+                joint_terms: terms,
+                ..Options::default()
+            };
+            let m = generate(urdf, &opts).expect("generates");
+            let n = m.dof();
+            let mut symbols = m.symbols.clone();
+            let params: Vec<f64> = m
+                .param_values
+                .iter()
+                .map(|p| p * (1.0 + 0.3 * rng.sym(1.0)))
+                .collect();
+            let states: Vec<State> = (0..2).map(|_| rng.state(n)).collect();
+            for (f, r) in m.framings().enumerate() {
+                for meeting in MEETINGS {
+                    for in_plane in [false, true] {
+                        let (g, out) = rnea_derivatives::build_with(
+                            r,
+                            symbolic,
+                            in_plane,
+                            meeting,
+                            m.base.as_deref(),
+                            &mut symbols,
+                        )
+                        .expect("applies");
+                        for (k, s) in states.iter().enumerate() {
+                            let v = symbols.values(&s.q, &s.dq, &s.ddq, &params, &[]);
+                            let [dq, ddq] = halves(&g.eval(&out, &v), n);
+                            let h = 1e-6;
+                            let scale = 1.0
+                                + common::scale_of(&tau(&m, &s.q, &s.dq, &s.ddq, Some(&params)));
+                            for j in 0..n {
+                                let shifted = |v: &[f64], e: f64| -> Vec<f64> {
+                                    let mut v = v.to_vec();
+                                    v[j] += e;
+                                    v
+                                };
+                                let central = |plus: Vec<f64>, minus: Vec<f64>| -> Vec<f64> {
+                                    plus.iter()
+                                        .zip(minus)
+                                        .map(|(a, b)| (a - b) / (2.0 * h))
+                                        .collect()
+                                };
+                                let fq = central(
+                                    tau(&m, &shifted(&s.q, h), &s.dq, &s.ddq, Some(&params)),
+                                    tau(&m, &shifted(&s.q, -h), &s.dq, &s.ddq, Some(&params)),
+                                );
+                                let fv = central(
+                                    tau(&m, &s.q, &shifted(&s.dq, h), &s.ddq, Some(&params)),
+                                    tau(&m, &s.q, &shifted(&s.dq, -h), &s.ddq, Some(&params)),
+                                );
+                                for i in 0..n {
+                                    for (what, got, want) in
+                                        [("q", dq[i][j], fq[i]), ("dq", ddq[i][j], fv[i])]
+                                    {
+                                        assert!(
+                                            (got - want).abs() <= 1e-6 * scale,
+                                            "{name} symbolic {symbolic} framing {f} {meeting:?} \
+                                             {in_plane} state {k}: dP{i}/d{what}{j} = {got}, \
+                                             finite difference {want}"
+                                        );
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            // the exported dP (whichever form won) agrees at the same states
+            let exported = prepared(&m);
+            let (g, out) =
+                rnea_derivatives::build(&m.robot, symbolic, None, &mut symbols).expect("applies");
+            for s in &states {
+                let d = exported
+                    .eval_derivatives(s, Some(&params))
+                    .expect("derivatives");
+                let v = symbols.values(&s.q, &s.dq, &s.ddq, &params, &[]);
+                let [dq, ddq] = halves(&g.eval(&out, &v), n);
+                common::assert_mat(&format!("{name} {symbolic} exported dq"), &d.dtau_dq, &dq);
+                common::assert_mat(
+                    &format!("{name} {symbolic} exported ddq"),
+                    &d.dtau_ddq,
+                    &ddq,
+                );
+            }
+        }
+    }
+    let mimic = generate(
+        include_str!("../tests/data/stress_mimic.urdf"),
+        &Options::default(),
+    )
+    .expect("generates");
+    let mut symbols = mimic.symbols.clone();
+    assert!(rnea_derivatives::build(&mimic.robot, false, None, &mut symbols).is_none());
+    // nor on a free-flyer, whose dP stays the derivatives of P's graph
+    let free = generate(
+        include_str!("../tests/data/reference/urdf/solo12.urdf"),
+        &Options {
+            floating_base: true,
+            ..Options::default()
+        },
+    )
+    .expect("generates");
+    assert!(!rnea_derivatives::applies(&free.robot));
+    let mut symbols = free.symbols.clone();
+    assert!(rnea_derivatives::build(&free.robot, false, None, &mut symbols).is_none());
+}

@@ -55,19 +55,20 @@ impl Model {
             &own
         };
         let n = self.dof();
+        let tree = crate::recursion::aba::Tree {
+            robots: self.framings().collect(),
+            symbolic: self.options.symbolic,
+            base: self.base.as_deref(),
+        };
         let code = match out {
             Output::DP => crate::recursion::motion::derivatives_code(
                 codes,
+                &[(&tree, false)],
                 &mut symbols,
                 n,
                 self.robot.floating.is_some(),
             ),
             Output::FD => {
-                let tree = crate::recursion::aba::Tree {
-                    robots: self.framings().collect(),
-                    symbolic: self.options.symbolic,
-                    base: self.base.as_deref(),
-                };
                 let friction = crate::recursion::joint_terms::friction(
                     &self.robot,
                     &mut symbols,

@@ -15,14 +15,14 @@ use crate::recursion::kinematics::{gravity_index, param, Builder, V};
 use crate::robot::{JointKind, Robot};
 
 /// A 3 x 3 matrix of nodes, row-major.
-type M3 = [V; 3];
+pub(crate) type M3 = [V; 3];
 
 /// A spatial inertia [A B; B^T C] (A, C symmetric): moment then force of a motion (angular, linear).
 #[derive(Clone, Copy)]
-struct Inertia6 {
-    a: M3,
-    b: M3,
-    c: M3,
+pub(crate) struct Inertia6 {
+    pub a: M3,
+    pub b: M3,
+    pub c: M3,
 }
 
 /// Whether the articulated-body recursion applies: no loops, every body driven by a DOF of its own with
@@ -288,19 +288,8 @@ pub fn build_with(
         let t = b.vadd(pf, ic.1);
         let pa_lin = b.vadd(t, uu_lin);
         let (r, p) = tf[k];
-        let axis_turn =
-            coordinate_axis(body.axis).filter(|_| in_plane && body.kind == JointKind::Revolute);
-        let r0: M3 = body.rot.map(|row| b.const_vec(row));
-        let turn = axis_turn.map(|e| {
-            let d = body.drive;
-            let angle = crate::expr::Angle::joint(d.dof as u16, d.multiplier, d.offset);
-            let (sin, cos) = (b.s.sin(angle.clone()), b.s.cos(angle));
-            let (s0, c) = (b.trig(sin), b.trig(cos));
-            let s = b.scale(body.axis[e], s0);
-            let cc = b.g.mul(c, c);
-            let sc = b.g.mul(s, c);
-            (e, (c, s, cc, sc), &r0)
-        });
+        let (r0, turn) = joint_turn(&mut b, body, in_plane);
+        let turn = turn.map(|(e, t)| (e, t, &r0));
         let moved = inertia_to_parent(&mut b, &r, p, turn, &next);
         art[parent] = add_inertia(&mut b, &art[parent], &moved);
         let (fn_, ff) = force_to_parent(&mut b, &r, p, (pa_ang, pa_lin));
@@ -437,8 +426,31 @@ fn solve6(b: &mut Builder, i: &Inertia6, r: &[NodeId]) -> Vec<NodeId> {
     out
 }
 
+/// The joint's constant rotation R0 (R = R0 K) and, when `in_plane` and the joint is revolute about a
+/// coordinate axis, that axis and its turn K (for `inertia_to_parent`).
+pub(crate) fn joint_turn(
+    b: &mut Builder,
+    body: &crate::robot::Body,
+    in_plane: bool,
+) -> (M3, Option<(usize, Turn)>) {
+    let axis_turn =
+        coordinate_axis(body.axis).filter(|_| in_plane && body.kind == JointKind::Revolute);
+    let r0: M3 = body.rot.map(|row| b.const_vec(row));
+    let turn = axis_turn.map(|e| {
+        let d = body.drive;
+        let angle = crate::expr::Angle::joint(d.dof as u16, d.multiplier, d.offset);
+        let (sin, cos) = (b.s.sin(angle.clone()), b.s.cos(angle));
+        let (s0, c) = (b.trig(sin), b.trig(cos));
+        let s = b.scale(body.axis[e], s0);
+        let cc = b.g.mul(c, c);
+        let sc = b.g.mul(s, c);
+        (e, (c, s, cc, sc))
+    });
+    (r0, turn)
+}
+
 /// The rigid body's spatial inertia about its origin: A = J, B = [MS]x, C = M 1.
-fn rigid(b: &mut Builder, j: M3, ms: V, m: NodeId) -> Inertia6 {
+pub(crate) fn rigid(b: &mut Builder, j: M3, ms: V, m: NodeId) -> Inertia6 {
     let zero = b.c(0.0);
     Inertia6 {
         a: j,
@@ -453,23 +465,23 @@ fn mass_moment(i: &Inertia6) -> V {
 }
 
 /// [x]x, the cross product as a matrix.
-fn skew(b: &mut Builder, x: V) -> M3 {
+pub(crate) fn skew(b: &mut Builder, x: V) -> M3 {
     let zero = b.c(0.0);
     let n = x.map(|e| b.g.neg(e));
     [[zero, n[2], x[1]], [x[2], zero, n[0]], [n[1], x[0], zero]]
 }
 
 /// The index of a unit coordinate axis (either sign).
-fn coordinate_axis(axis: [f64; 3]) -> Option<usize> {
+pub(crate) fn coordinate_axis(axis: [f64; 3]) -> Option<usize> {
     let k = (0..3).find(|&k| axis[k].abs() == 1.0)?;
     (0..3).all(|i| i == k || axis[i] == 0.0).then_some(k)
 }
 
-fn mat_mul(b: &mut Builder, x: &M3, y: &M3) -> M3 {
+pub(crate) fn mat_mul(b: &mut Builder, x: &M3, y: &M3) -> M3 {
     [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.dot(x[i], [y[0][c], y[1][c], y[2][c]])))
 }
 
-fn transpose(x: &M3) -> M3 {
+pub(crate) fn transpose(x: &M3) -> M3 {
     [0, 1, 2].map(|i| [0, 1, 2].map(|c| x[c][i]))
 }
 
@@ -481,7 +493,7 @@ fn similar(b: &mut Builder, r: &M3, x: &M3) -> M3 {
 
 /// A motion of the parent (angular, linear about its origin, its axes) in the child's frame at (R, p):
 /// (R^T w, R^T (v + w x p)).
-fn motion_to_child(b: &mut Builder, r: &M3, p: V, (w, v): (V, V)) -> (V, V) {
+pub(crate) fn motion_to_child(b: &mut Builder, r: &M3, p: V, (w, v): (V, V)) -> (V, V) {
     let wr = b.rot_t(r, w);
     let wp = b.cross(w, p);
     let t = b.vadd(v, wp);
@@ -489,7 +501,7 @@ fn motion_to_child(b: &mut Builder, r: &M3, p: V, (w, v): (V, V)) -> (V, V) {
 }
 
 /// A force of the child (moment about its origin, force) in the parent's frame: (R n + p x R f, R f).
-fn force_to_parent(b: &mut Builder, r: &M3, p: V, (n, f): (V, V)) -> (V, V) {
+pub(crate) fn force_to_parent(b: &mut Builder, r: &M3, p: V, (n, f): (V, V)) -> (V, V) {
     let rf = b.rot(r, f);
     let rn = b.rot(r, n);
     let pxrf = b.cross(p, rf);
@@ -497,7 +509,7 @@ fn force_to_parent(b: &mut Builder, r: &M3, p: V, (n, f): (V, V)) -> (V, V) {
 }
 
 /// I m = (A w + B v, B^T w + C v).
-fn inertia_times(b: &mut Builder, i: &Inertia6, (w, v): (V, V)) -> (V, V) {
+pub(crate) fn inertia_times(b: &mut Builder, i: &Inertia6, (w, v): (V, V)) -> (V, V) {
     let aw = b.rot(&i.a, w);
     let bv = b.rot(&i.b, v);
     let btw = b.rot_t(&i.b, w);
@@ -559,11 +571,11 @@ fn plane_turn(b: &mut Builder, k: usize, (c, s, cc, sc): Turn, m: &M3) -> M3 {
 }
 
 /// A joint's turn: cos, signed sin, cos^2 and sin cos (shared by the three blocks).
-type Turn = (NodeId, NodeId, NodeId, NodeId);
+pub(crate) type Turn = (NodeId, NodeId, NodeId, NodeId);
 
 /// R M R^T for the joint's R = R0 K: K M K^T in the plane of the turn when the joint is revolute about a
 /// coordinate axis and `in_plane`, then by the constant R0; otherwise by R.
-fn turned(
+pub(crate) fn turned(
     b: &mut Builder,
     r: &M3,
     turn: Option<(usize, Turn, &M3)>,
@@ -583,7 +595,7 @@ fn turned(
 
 /// X^T I X for the child's frame at (R, p): the blocks turned (R A R^T, R B R^T, R C R^T), then moved by
 /// P = [p]x: A + P B^T + (P B^T)^T - P C P, B + P C, C.
-fn inertia_to_parent(
+pub(crate) fn inertia_to_parent(
     b: &mut Builder,
     r: &M3,
     p: V,
@@ -613,7 +625,7 @@ fn inertia_to_parent(
     out
 }
 
-fn add_inertia(b: &mut Builder, x: &Inertia6, y: &Inertia6) -> Inertia6 {
+pub(crate) fn add_inertia(b: &mut Builder, x: &Inertia6, y: &Inertia6) -> Inertia6 {
     let add = |b: &mut Builder, p: &M3, q: &M3| -> M3 {
         [0, 1, 2].map(|i| [0, 1, 2].map(|c| b.g.add(p[i][c], q[i][c])))
     };

@@ -14,3 +14,4 @@ pub mod kinematics;
 pub mod motion;
 pub mod newton_euler;
 pub mod recursive;
+pub mod rnea_derivatives;

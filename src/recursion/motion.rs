@@ -1,6 +1,6 @@
 //! From the model to motion: the derivatives of P (dP/dq and dP/dq' of P's graph in forward mode, a sweep per
-//! coordinate, or in reverse mode, a sweep per P_i, whichever is cheaper; the sines and cosines of each angle
-//! through the chain rule) and the forward dynamics q'' = H^-1 (tau - h) as
+//! coordinate, or in reverse mode, a sweep per P_i; the sines and cosines of each angle through the chain rule;
+//! for an open tree also the analytic derivatives of the recursion, `rnea_derivatives`; the cheapest kept) and the forward dynamics q'' = H^-1 (tau - h) as
 //! straight-line code: Featherstone's LTDL factorisation H = L^T D L written on the graph, whose customisation
 //! drops every product with an entry the tree makes zero (no fill-in when parents come before children), then
 //! the two triangular solves. A closed chain adds its constraints: J q'' = -J'q' with the reactions from the
@@ -13,6 +13,7 @@ use crate::recursion::aba::{self, Tree};
 use crate::recursion::closure::Closure;
 use crate::recursion::forms::{Choice, Output, OutputCode};
 use crate::recursion::jacobian::{by_elimination, Tie};
+use crate::recursion::rnea_derivatives;
 use crate::rules::cost::{cheaper, OpCounts};
 
 /// A graph and the entries it computes.
@@ -171,16 +172,7 @@ fn derivatives_of(
 }
 
 /// The output's code from its candidates (built on the recursion or not, graph and entries): the cheapest
-/// of each kind, the cheaper of the two chosen.
-fn choose(
-    out: Output,
-    candidates: Vec<(bool, (Graph, Vec<NodeId>))>,
-    symbols: &Symbols,
-) -> OutputCode {
-    choose_indexed(out, candidates, symbols).0
-}
-
-/// `choose`, with the index among `candidates` of the form chosen.
+/// of each kind, the cheaper of the two chosen; with the index among `candidates` of the form chosen.
 fn choose_indexed(
     out: Output,
     candidates: Vec<(bool, (Graph, Vec<NodeId>))>,
@@ -231,9 +223,12 @@ fn choose_indexed(
 /// The derivatives of P (`Output::DP`) from the model's P in its forms (a floating base's by its tangent:
 /// translation and rotation in its own frame); None without P. Each form is differentiated in forward mode,
 /// in reverse mode and, when its graph is small enough for the Markowitz order's scan, by elimination with
-/// each way of breaking ties (which order wins differs from robot to robot); the cheapest is kept.
+/// each way of breaking ties (which order wins differs from robot to robot); the analytic derivatives of the
+/// recursion compete in each framing of each of `trees` (with whether it reads base parameters the model is
+/// not in); the cheapest is kept.
 pub fn derivatives_code(
     codes: &[OutputCode],
+    trees: &[(&Tree, bool)],
     symbols: &mut Symbols,
     n: usize,
     floating: bool,
@@ -250,8 +245,19 @@ pub fn derivatives_code(
             candidates.push((recursive, form));
         }
     }
-    let mut code = choose(Output::DP, candidates, symbols);
-    code.in_base_parameters = p.in_base_parameters;
+    let mut in_base = vec![p.in_base_parameters; candidates.len()];
+    // the analytic derivatives of the recursion (`recursion::rnea_derivatives`) in each framing of each
+    // tree (with whether it reads base parameters the model is not in)
+    for (t, base) in trees {
+        for robot in &t.robots {
+            if let Some(form) = rnea_derivatives::build(robot, t.symbolic, t.base, symbols) {
+                candidates.push((true, form));
+                in_base.push(*base);
+            }
+        }
+    }
+    let (mut code, winner) = choose_indexed(Output::DP, candidates, symbols);
+    code.in_base_parameters = in_base[winner];
     Some(code)
 }
 
