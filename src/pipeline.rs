@@ -396,8 +396,8 @@ pub fn prepared(model: &Model) -> Result<Cow<'_, Model>> {
 pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
     let n = model.dof();
     // the recursions of their own (the analytic derivatives, the articulated-body recursion) in every
-    // framing the recursions compete in; not in base parameters, barely cheaper there for identifying the
-    // model a second time (design notes)
+    // framing the recursions compete in (the articulated-body recursion not in base parameters, barely
+    // cheaper there for identifying the model a second time: design notes)
     let tree = crate::recursion::aba::Tree {
         robots: std::iter::once(&model.robot)
             .chain(&model.frame_alternatives)
@@ -408,7 +408,7 @@ pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
     match out {
         Output::DP => {
             // and through the base parameters where P's recursions compete in them (their zeros customised
-            // away)
+            // away, cheaper on the arms)
             let sub = exact_base_substitution(model);
             let framings = sub.as_ref().map(|s| base_framings(model, s));
             let base_tree =
