@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Build the symdyn WebAssembly package and the static page's build outputs. Idempotent.
 #
-#   1. wasm-pack build --target web --profile wasm-release --out-dir pkg   (wasm-opt from npm `binaryen` on PATH)
+#   1. wasm-pack build --target web --profile wasm-release --out-dir pkg   (wasm-opt from npm `binaryen` on PATH;
+#      LLVM's inlining threshold lowered for this build)
 #   2. the package's JS layer from npm/ (entries symdyn.js and symdyn.node.js over the generated glue, now
 #      symdyn_glue.js; README; LICENSE-*), init/initSync in symdyn.d.ts, and pkg/package.json (exports map with
 #      a "node" condition, metadata)
@@ -17,6 +18,10 @@ cd "$ROOT"
 
 # wasm-pack runs wasm-opt if it finds one on PATH; the npm binaryen package provides it.
 export PATH="$ROOT/node_modules/.bin:$ROOT/node_modules/binaryen/bin:$PATH"
+
+# A lower LLVM inlining threshold than its default (225) for the module: much less code for the same speed in
+# Node (docs/benchmarks.md, WebAssembly). This target's builds only; RUSTFLAGS, when set, replaces it.
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="${CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS:-} -C llvm-args=-inline-threshold=100"
 
 if [ "${SYMDYN_SKIP_WASM_PACK:-0}" != "1" ]; then
     command -v wasm-pack >/dev/null || { echo "build-wasm.sh: wasm-pack not found (cargo install wasm-pack)" >&2; exit 1; }

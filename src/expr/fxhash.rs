@@ -1,6 +1,6 @@
 //! A small, fast, deterministic hasher for the hash maps of polynomial arithmetic (keys are short integer slices).
 
-use std::hash::{BuildHasherDefault, Hasher};
+use std::hash::{BuildHasher, Hash, Hasher};
 
 #[derive(Default, Clone, Copy)]
 pub struct FxHasher {
@@ -43,5 +43,23 @@ impl Hasher for FxHasher {
     }
 }
 
-pub type FxBuild = BuildHasherDefault<FxHasher>;
+/// The maps' hasher builder. `hash_one` is written out with `#[inline]` (the standard library's is not marked so):
+/// the wasm build inlines only small or marked functions, and the maps hash on every lookup.
+#[derive(Default, Clone, Copy)]
+pub struct FxBuild;
+
+impl BuildHasher for FxBuild {
+    type Hasher = FxHasher;
+    #[inline]
+    fn build_hasher(&self) -> FxHasher {
+        FxHasher::default()
+    }
+    #[inline]
+    fn hash_one<T: Hash>(&self, x: T) -> u64 {
+        let mut h = FxHasher::default();
+        x.hash(&mut h);
+        h.finish()
+    }
+}
+
 pub type FxHashMap<K, V> = std::collections::HashMap<K, V, FxBuild>;

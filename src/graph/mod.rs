@@ -344,6 +344,7 @@ impl Graph {
     }
 
     /// `c * x` with c a constant: Some((c, x)).
+    #[inline]
     pub(crate) fn scaled(&self, a: NodeId) -> Option<(f64, NodeId)> {
         match self.nodes[a as usize] {
             Node::Mul(x, y) => match (self.as_const(x), self.as_const(y)) {

@@ -57,6 +57,7 @@ fn sorted_positions(n: usize, compare: &mut dyn FnMut(usize, usize) -> Ordering)
 
 /// Rearrange `v` so that its element `k` is the old element `order[k]`, following each cycle of the
 /// permutation once (`order` is used up: each visited entry becomes a fixed point).
+#[inline]
 fn permute<T>(v: &mut [T], order: &mut [usize]) {
     for start in 0..v.len() {
         let mut at = start;
