@@ -189,6 +189,7 @@ fn graph_of(
         frame_alternatives,
         seconds: Vec::new(),
         centroidal: Default::default(),
+        competing_base: Default::default(),
     })
 }
 
@@ -201,10 +202,7 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
     // the same outputs through the base parameters in every framing (the grouped parameters' zeros
     // customised away); the function of q, q', q'' is the same, P = Y theta = Y_b theta_b (symbolic: theta_b
     // = G theta computed first)
-    let base = exact_base_substitution(model).map(|sub| {
-        let framings = base_framings(model, &sub);
-        (sub, framings)
-    });
+    let base = competing_base(model);
     // a numeric model whose base parameters compete builds no recursion in standard parameters: the base
     // parameters' recursion is the standard one with the grouped parameters' zeros customised away, never
     // dearer output by output on the robots measured but the smallest, where the standard ones cost next to
@@ -226,8 +224,8 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
     // built already gives the same recursions; a numeric model's framing that competes in base parameters is
     // not built in standard ones
     let mut built = vec![framing_key(&model.robot)];
-    if let Some((_, framings)) = base.as_ref().filter(|_| !model.options.symbolic) {
-        built.extend(framings.iter().map(framing_key));
+    if let Some(c) = base.as_ref().filter(|_| !model.options.symbolic) {
+        built.extend(c.framings.iter().map(framing_key));
     }
     for robot in &model.frame_alternatives {
         if !first_build(&mut built, robot) {
@@ -243,16 +241,17 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
             }),
         );
     }
-    if let Some((sub, framings)) = base {
+    if let Some(c) = base {
+        let (sub, framings) = (&c.sub, &c.framings);
         let mut built = Vec::new();
-        for robot in &framings {
+        for robot in framings {
             if !first_build(&mut built, robot) {
                 continue;
             }
             let mut alt = recursive_all(&mut Source {
                 robot,
                 symbolic: model.options.symbolic,
-                base: Some(&sub),
+                base: Some(sub),
                 symbols: &mut model.symbols,
             });
             for a in &mut alt {
@@ -313,6 +312,19 @@ fn base_framings(model: &Model, sub: &BaseSubstitution) -> Vec<Robot> {
         framings.push(crate::robot::frames::convention(&model.robot));
     }
     framings
+}
+
+/// `exact_base_substitution` and the framings it is built in (`base_framings`), found on first use.
+fn competing_base(model: &Model) -> Option<Arc<crate::model::CompetingBase>> {
+    model
+        .competing_base
+        .get_or_init(|| {
+            exact_base_substitution(model).map(|sub| {
+                let framings = base_framings(model, &sub);
+                Arc::new(crate::model::CompetingBase { sub, framings })
+            })
+        })
+        .clone()
 }
 
 /// For a small model in standard parameters: its base-parameter substitution, when the grouping is exact to
@@ -409,16 +421,12 @@ pub fn motion_code(model: &mut Model, out: Output) -> Option<OutputCode> {
         Output::DP => {
             // and through the base parameters where P's recursions compete in them (their zeros customised
             // away, cheaper on the arms)
-            let sub = exact_base_substitution(model);
-            let framings = sub.as_ref().map(|s| base_framings(model, s));
-            let base_tree =
-                sub.as_ref()
-                    .zip(framings.as_ref())
-                    .map(|(s, f)| crate::recursion::aba::Tree {
-                        robots: f.iter().collect(),
-                        symbolic: model.options.symbolic,
-                        base: Some(s),
-                    });
+            let competing = competing_base(model);
+            let base_tree = competing.as_ref().map(|c| crate::recursion::aba::Tree {
+                robots: c.framings.iter().collect(),
+                symbolic: model.options.symbolic,
+                base: Some(&c.sub),
+            });
             let mut trees = vec![(&tree, false)];
             trees.extend(base_tree.as_ref().map(|t| (t, true)));
             crate::recursion::motion::derivatives_code(

@@ -206,6 +206,17 @@ pub struct Model {
     /// A floating base's centroidal graph, built on first use: a page's sliders ask for A_G at every move.
     #[serde(skip)]
     pub(crate) centroidal: std::sync::OnceLock<std::sync::Arc<CentroidalGraph>>,
+    /// The base-parameter substitution a model in standard parameters competes in, with the framings it is
+    /// built in (`pipeline::competing_base`), found once: its recursions and its dP's both read it.
+    #[serde(skip)]
+    pub(crate) competing_base: std::sync::OnceLock<Option<std::sync::Arc<CompetingBase>>>,
+}
+
+/// A base-parameter substitution and the framings its recursions are built in.
+#[derive(Debug)]
+pub(crate) struct CompetingBase {
+    pub sub: crate::recursion::base_params::BaseSubstitution,
+    pub framings: Vec<Robot>,
 }
 
 /// The CRBA's graph extended by A_G's entries, over its own copy of the symbols (A_G's axes add the base

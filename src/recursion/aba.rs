@@ -117,35 +117,18 @@ pub fn build_with(
         base,
     };
     let mut values = Vec::new();
-    let inertia: Vec<Inertia6> = robot
-        .bodies
-        .iter()
-        .enumerate()
-        .map(|(k, body)| {
-            let (j, ms, m) = b.body_inertia(k, body, symbolic, &mut values);
-            rigid(&mut b, j, ms, m)
-        })
-        .collect();
+    let inertia = rigid_inertias(&mut b, robot, symbolic, &mut values);
     // a floating base's rigid inertia, after the bodies' (their parameters' order)
     let base_rigid = floating.map(|f| {
         let (j, ms, m) = b.base_inertia(f, symbolic, &mut values);
         rigid(&mut b, j, ms, m)
     });
-    // the base's acceleration -g (as `newton_euler` writes it; g after the inertial parameters); a floating
-    // base's is its own less g, in its frame: the recursion runs on accelerations less g's
-    let gvec = robot.gravity;
-    let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
+    // the base's acceleration -g; a floating base's is its own less g, in its frame: the recursion runs on
+    // accelerations less g's
     let mut a0: V = if h.is_some() {
         [b.c(0.0); 3]
-    } else if symbolic && gnorm > 0.0 {
-        let gv = b.var(Var::Param(gravity_index(
-            base,
-            n + usize::from(floating.is_some()),
-        )));
-        param(b.s, &mut values, "g".into(), gnorm);
-        [0, 1, 2].map(|i| b.scale(-gvec[i] / gnorm, gv))
     } else {
-        b.const_vec(gvec.map(|x| -x))
+        minus_gravity(&mut b, robot, symbolic, &mut values)
     };
     if let (Some(f), None) = (floating, &h) {
         a0 = crate::recursion::newton_euler::in_base_frame(&mut b, f, a0);
@@ -357,6 +340,44 @@ pub fn build_with(
         b.g.name(x, format!("ddq{}", i + 1));
     }
     Some((b.g, ddq))
+}
+
+/// Each body's rigid spatial inertia (`rigid`) from its inertial parameters (numeric, symbolic or base).
+pub(crate) fn rigid_inertias(
+    b: &mut Builder,
+    robot: &Robot,
+    symbolic: bool,
+    values: &mut Vec<f64>,
+) -> Vec<Inertia6> {
+    robot
+        .bodies
+        .iter()
+        .enumerate()
+        .map(|(k, body)| {
+            let (j, ms, m) = b.body_inertia(k, body, symbolic, values);
+            rigid(b, j, ms, m)
+        })
+        .collect()
+}
+
+/// The root's acceleration -g in its frame, as `newton_euler` writes it: in a symbolic model g is a parameter
+/// (after every body's inertial parameters and a floating base's) times the URDF gravity's direction.
+pub(crate) fn minus_gravity(
+    b: &mut Builder,
+    robot: &Robot,
+    symbolic: bool,
+    values: &mut Vec<f64>,
+) -> V {
+    let gvec = robot.gravity;
+    let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if symbolic && gnorm > 0.0 {
+        let bodies = robot.bodies.len() + usize::from(robot.floating.is_some());
+        let gv = b.var(Var::Param(gravity_index(b.base, bodies)));
+        param(b.s, values, "g".into(), gnorm);
+        [0, 1, 2].map(|i| b.scale(-gvec[i] / gnorm, gv))
+    } else {
+        b.const_vec(gvec.map(|x| -x))
+    }
 }
 
 /// v x* I v for a rigid body's I and twist v = (w, v): (w x J w + MS x (w x v), M (w x v) + w x (w x MS)) by

@@ -22,7 +22,7 @@ use crate::expr::{Symbols, Var};
 use crate::graph::{Graph, NodeId};
 use crate::recursion::aba::{self, Inertia6, M3};
 use crate::recursion::base_params::BaseSubstitution;
-use crate::recursion::kinematics::{gravity_index, param, Builder, V};
+use crate::recursion::kinematics::{Builder, V};
 use crate::robot::{JointKind, Robot};
 use crate::rules::cost::{cheaper, OpCounts};
 
@@ -93,25 +93,9 @@ pub fn build_with(
         base,
     };
     let mut values = Vec::new();
-    let inertia: Vec<Inertia6> = robot
-        .bodies
-        .iter()
-        .enumerate()
-        .map(|(k, body)| {
-            let (j, ms, m) = b.body_inertia(k, body, symbolic, &mut values);
-            aba::rigid(&mut b, j, ms, m)
-        })
-        .collect();
-    // the base's acceleration -g, as `newton_euler` writes it (g after the inertial parameters)
-    let gvec = robot.gravity;
-    let gnorm = gvec.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let a0: V = if symbolic && gnorm > 0.0 {
-        let gv = b.var(Var::Param(gravity_index(base, n)));
-        param(b.s, &mut values, "g".into(), gnorm);
-        [0, 1, 2].map(|i| b.scale(-gvec[i] / gnorm, gv))
-    } else {
-        b.const_vec(gvec.map(|x| -x))
-    };
+    let inertia = aba::rigid_inertias(&mut b, robot, symbolic, &mut values);
+    // the base's acceleration -g
+    let a0 = aba::minus_gravity(&mut b, robot, symbolic, &mut values);
     let zero = b.c(0.0);
     let zv = [zero; 3];
     // the joint terms' share of dP/dq': each DOF's viscous coefficient (sgn q' has derivative 0 where it
