@@ -4,6 +4,7 @@
 use super::emit::{self, Func, Input};
 use super::header;
 use super::names;
+use super::order;
 use super::sincos;
 use super::syntax;
 use super::syntax::Syntax;
@@ -52,6 +53,48 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
         f.output.function_name(),
         args.join(", ")
     )
+}
+
+/// A function's statements and result stores: in the graph's order with the stores last, or, for a large
+/// function, in the order that keeps few values live with each store right after its value (`order`).
+fn body(f: &Func) -> String {
+    let results = f.results();
+    let store = |f: &Func, k: usize| {
+        let (r, range) = results
+            .iter()
+            .find(|(_, range)| range.contains(&k))
+            .expect("every entry is in a result");
+        format!("    {r}[{}] = {};\n", k - range.start, SYNTAX.entry(f, k))
+    };
+    let Some(o) = order::ordered(f) else {
+        let mut s = SYNTAX.body_lines(f, "    ", "const double ", ";");
+        for k in 0..f.entries.len() {
+            s.push_str(&store(f, k));
+        }
+        return s;
+    };
+    let g = &o.func;
+    let mut s = String::new();
+    for l in &g.formed {
+        s.push_str(&format!(
+            "    const double {} = {};\n",
+            l.name,
+            SYNTAX.stmt(g, &l.stmt)
+        ));
+    }
+    for (k, st) in g.stmts.iter().enumerate() {
+        s.push_str(&format!(
+            "    const double x{k} = {};\n",
+            SYNTAX.stmt(g, st)
+        ));
+        for &e in &o.stored_after[k] {
+            s.push_str(&store(g, e));
+        }
+    }
+    for &e in &o.stored_last {
+        s.push_str(&store(g, e));
+    }
+    s
 }
 
 /// The header file name for a robot: `<prefix>_dynamics.h`.
@@ -174,17 +217,7 @@ pub fn source(model: &Model, funcs: &[Func]) -> String {
             s.push_str(&format!("    (void){};\n", i.name()));
         }
         s.push_str(&trig_lines(&prefix, f));
-        s.push_str(&SYNTAX.body_lines(f, "    ", "const double ", ";"));
-        for (r, range) in f.results() {
-            let first = range.start;
-            for k in range {
-                s.push_str(&format!(
-                    "    {r}[{}] = {};\n",
-                    k - first,
-                    SYNTAX.entry(f, k)
-                ));
-            }
-        }
+        s.push_str(&body(f));
         s.push_str("}\n");
     }
     s

@@ -13,6 +13,7 @@ pub mod latex;
 pub mod latex_identification;
 pub mod matlab;
 pub mod names;
+pub mod order;
 pub mod python;
 pub mod rust;
 pub mod sincos;

@@ -299,13 +299,15 @@ fn decompose(w: &DMatrix<f64>, cols: &[usize], names: &[String]) -> Result<Decom
     }
     let yb = DMatrix::from_fn(w.nrows(), kept.len(), |r, c| w[(r, kept[c])]);
     let qr = yb.clone().qr();
+    // Q once: forming it is the dearest part of a solve
+    let qt = qr.q().transpose();
     let mut terms: Vec<Vec<(usize, f64)>> = kept.iter().map(|&j| vec![(j, 1.0)]).collect();
     for &j in cols {
         if kept.contains(&j) || zero(j) {
             continue;
         }
         let col = w.column(j).into_owned();
-        let rhs = qr.q().transpose() * &col;
+        let rhs = &qt * &col;
         let k = qr
             .r()
             .solve_upper_triangular(&rhs)
