@@ -56,8 +56,10 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
 }
 
 /// A function's statements and result stores: in the graph's order with the stores last, or, for a large
-/// function, in the order that keeps few values live with each store right after its value (`order`).
-fn body(f: &Func) -> String {
+/// function, in the order that keeps few values live with each store right after its value (`order`). Not
+/// where a result has an input's length: a caller may pass one array as both (in place), which only stores
+/// after the last read keep right.
+fn body(model: &Model, f: &Func) -> String {
     let results = f.results();
     let store = |f: &Func, k: usize| {
         let (r, range) = results
@@ -66,7 +68,18 @@ fn body(f: &Func) -> String {
             .expect("every entry is in a result");
         format!("    {r}[{}] = {};\n", k - range.start, SYNTAX.entry(f, k))
     };
-    let Some(o) = order::ordered(f) else {
+    let n = model.dof();
+    let lengths: Vec<usize> = f
+        .inputs
+        .iter()
+        .map(|i| match i {
+            Input::Params => model.symbols.param_names.len(),
+            Input::Q => model.robot.config_len(),
+            _ => n,
+        })
+        .collect();
+    let in_place = lengths.contains(&(f.rows * f.cols));
+    let Some(o) = (!in_place).then(|| order::ordered(f)).flatten() else {
         let mut s = SYNTAX.body_lines(f, "    ", "const double ", ";");
         for k in 0..f.entries.len() {
             s.push_str(&store(f, k));
@@ -217,7 +230,7 @@ pub fn source(model: &Model, funcs: &[Func]) -> String {
             s.push_str(&format!("    (void){};\n", i.name()));
         }
         s.push_str(&trig_lines(&prefix, f));
-        s.push_str(&body(f));
+        s.push_str(&body(model, f));
         s.push_str("}\n");
     }
     s

@@ -299,15 +299,15 @@ fn decompose(w: &DMatrix<f64>, cols: &[usize], names: &[String]) -> Result<Decom
     }
     let yb = DMatrix::from_fn(w.nrows(), kept.len(), |r, c| w[(r, kept[c])]);
     let qr = yb.clone().qr();
-    // Q once: forming it is the dearest part of a solve
-    let qt = qr.q().transpose();
+    // Q formed once, if a column needs it: forming it is the dearest part of a solve
+    let mut qt = None;
     let mut terms: Vec<Vec<(usize, f64)>> = kept.iter().map(|&j| vec![(j, 1.0)]).collect();
     for &j in cols {
         if kept.contains(&j) || zero(j) {
             continue;
         }
         let col = w.column(j).into_owned();
-        let rhs = &qt * &col;
+        let rhs = &*qt.get_or_insert_with(|| qr.q().transpose()) * &col;
         let k = qr
             .r()
             .solve_upper_triangular(&rhs)
