@@ -207,6 +207,100 @@ pub fn sink(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> Option<(Graph, 
     (after.mul + after.add < before.mul + before.add).then_some((s.new, outs))
 }
 
+/// Products k (x y_1), k (x y_2), ... of one constant and a shared factor (each x y used only there) written
+/// (k x) y_1, (k x) y_2, ...: one multiplication by k for all of them instead of one each. The graph's rule
+/// moves constants to the top of a product, so a row scaled by a constant (an LTDL's row over a constant
+/// pivot: every update and solve step reads L_ki = H_ki / D_k) pays the constant in every product; the
+/// factors are taken greedily, the most shared first. The products are kept as placed
+/// (`Graph::mul_in_place`): the last step a graph takes. None when it saves nothing.
+pub fn onto_shared_factors(
+    g: &Graph,
+    outputs: &[NodeId],
+    symbols: &Symbols,
+) -> Option<(Graph, Vec<NodeId>)> {
+    let uses = g.use_counts(outputs);
+    // the products k (x y) and the scaled nodes k x already computed
+    let mut products: Vec<(NodeId, f64, NodeId, NodeId)> = Vec::new();
+    let mut present: FxHashSet<(u64, NodeId)> = FxHashSet::default();
+    for a in 0..g.len() as NodeId {
+        if uses[a as usize] == 0 {
+            continue;
+        }
+        let Some((k, m)) = g.scaled(a) else { continue };
+        present.insert((k.to_bits(), m));
+        if let Node::Mul(x, y) = g.nodes[m as usize] {
+            if uses[m as usize] == 1 && g.as_const(x).is_none() && g.as_const(y).is_none() {
+                products.push((a, k, x, y));
+            }
+        }
+    }
+    // each (k, factor) with the products it is a factor of
+    let mut by_factor: FxHashMap<(u64, NodeId), Vec<usize>> = FxHashMap::default();
+    for (i, &(_, k, x, y)) in products.iter().enumerate() {
+        by_factor.entry((k.to_bits(), x)).or_default().push(i);
+        if y != x {
+            by_factor.entry((k.to_bits(), y)).or_default().push(i);
+        }
+    }
+    let mut keys: Vec<((u64, NodeId), Vec<usize>)> = by_factor.into_iter().collect();
+    // the most shared first (ties by the factor, for the same result on every run)
+    crate::rules::sort::sort_by(&mut keys, |a, b| {
+        b.1.len().cmp(&a.1.len()).then(a.0.cmp(&b.0))
+    });
+    // rewrite[a] = (k, the factor k goes onto, the other factor)
+    let mut rewrite: FxHashMap<NodeId, (f64, NodeId, NodeId)> = FxHashMap::default();
+    let mut taken = vec![false; products.len()];
+    for ((kbits, f), list) in keys {
+        let free: Vec<usize> = list.into_iter().filter(|&i| !taken[i]).collect();
+        // k f costs one multiplication unless the graph has it
+        let cost = usize::from(!present.contains(&(kbits, f)));
+        if free.len() <= cost {
+            continue;
+        }
+        for i in free {
+            taken[i] = true;
+            let (a, k, x, y) = products[i];
+            rewrite.insert(a, (k, f, if f == x { y } else { x }));
+        }
+    }
+    if rewrite.is_empty() {
+        return None;
+    }
+    // what the rewritten graph needs (a rewritten product reads its two factors, not k and x y)
+    let mut need = vec![false; g.len()];
+    let mut stack: Vec<NodeId> = outputs.to_vec();
+    while let Some(a) = stack.pop() {
+        if std::mem::replace(&mut need[a as usize], true) {
+            continue;
+        }
+        match rewrite.get(&a) {
+            Some(&(_, f, o)) => stack.extend([f, o]),
+            None => stack.extend(g.children(a)),
+        }
+    }
+    let mut new = Graph::with_capacity(g.len());
+    let mut map = vec![0 as NodeId; g.len()];
+    for i in 0..g.len() {
+        if !need[i] {
+            continue;
+        }
+        let a = i as NodeId;
+        let n = match rewrite.get(&a) {
+            Some(&(k, f, o)) => {
+                let c = new.constant(k);
+                let kf = new.mul(c, map[f as usize]);
+                new.mul_in_place(kf, map[o as usize])
+            }
+            None => new.insert(g.nodes[i].map_children(|x| map[x as usize]), symbols),
+        };
+        new.copy_name(g, a, n);
+        map[i] = n;
+    }
+    let outs: Vec<NodeId> = outputs.iter().map(|&o| map[o as usize]).collect();
+    let (before, after) = (g.counts(outputs, symbols), new.counts(&outs, symbols));
+    (after.mul + after.add < before.mul + before.add).then_some((new, outs))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

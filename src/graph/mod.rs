@@ -221,6 +221,11 @@ impl Graph {
                 if let Some(r) = self.linear(a, b, -1.0) {
                     return r;
                 }
+                // a - b is -(b - a) when that is built: one subtraction for the pair (negation is free)
+                if let Some(&r) = self.index.get(&Key::S(b, a)) {
+                    let (l, d) = (self.level[r as usize], self.deps[r as usize]);
+                    return self.push(Key::N(r), Node::Neg(r), l, d);
+                }
                 let (l, d) = self.op_meta(a, b);
                 self.push(Key::S(a, b), Node::Sub(a, b), l, d)
             }

@@ -432,6 +432,9 @@ pub fn forward_dynamics_code(
                 None => g.specialise(&out, symbols, |_| None),
             };
             let form = crate::graph::opt::optimise(g, out, symbols);
+            let form =
+                crate::graph::constant_sinking::onto_shared_factors(&form.0, &form.1, symbols)
+                    .unwrap_or(form);
             candidates.push((h_rec && *n_rec, form));
         }
     }
@@ -465,7 +468,10 @@ pub fn forward_dynamics_code(
             Some(f) => minus_friction(&g, &out, f, symbols),
             None => (g, out),
         };
-        candidates.push((on_rec, crate::graph::opt::optimise(g, out, symbols)));
+        let form = crate::graph::opt::optimise(g, out, symbols);
+        let form = crate::graph::constant_sinking::onto_shared_factors(&form.0, &form.1, symbols)
+            .unwrap_or(form);
+        candidates.push((on_rec, form));
         in_base.push(base);
     }
     let (mut code, winner) = choose_indexed(Output::FD, candidates, symbols);
