@@ -11,12 +11,12 @@
  * Computed in symdyn's internal body frames (modified DH / Khalil-Kleinfinger from the joint axes; 3 of 6 bodies moved), each function in the frames (these, the URDF's or a variant) where it costs least; joint-space results do not depend on them.
  * Computed through the base parameters (the URDF's inertial parameters grouped into their identifiable combinations, the grouped ones zero; the same results): inverse_dynamics, coriolis, nonlinear_effects.
  * Operation counts (mul/add/trig; negation free; each sine and cosine once):
- *   inverse_dynamics: 178/140/10 (recursive form; closed form would be 366/292/8)
- *   inertia_matrix: 87/61/8 (closed form; recursive form would be 96/82/8; 6 sines/cosines of compound angles by the sum formulas)
+ *   inverse_dynamics: 178/140/10 (recursive form; closed form would be 363/279/8)
+ *   inertia_matrix: 86/60/8 (closed form; recursive form would be 96/80/8; 6 sines/cosines of compound angles by the sum formulas)
  *   gravity: 13/7/8 (closed form; recursive form would be 19/8/8)
- *   coriolis: 158/111/10 (recursive form; closed form would be 244/173/8)
- *   christoffel: 230/189/8 (closed form; recursive form would be 435/272/10; 8 sines/cosines of compound angles by the sum formulas)
- *   nonlinear_effects: 163/115/10 (recursive form; closed form would be 253/182/8)
+ *   coriolis: 157/109/10 (recursive form; closed form would be 243/167/8)
+ *   christoffel: 230/181/8 (closed form; recursive form would be 434/270/10; 8 sines/cosines of compound angles by the sum formulas)
+ *   nonlinear_effects: 162/113/10 (recursive form; closed form would be 252/174/8)
  * trig: sines and cosines evaluated, all of a function's by one call of the vectorised kernel puma560_trig (no libm call for |angle| <= 102943 rad).
  * Compound angles whose joints' sines and cosines are at hand are formed by the sum formulas, their mul/add counted.
  * Matrices are row-major where flat. Do not edit: regenerate with `symdyn export`.
