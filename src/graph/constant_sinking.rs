@@ -348,4 +348,41 @@ mod tests {
         // nothing to take down: no rewrite
         assert!(sink(&sunk, &outs, &symbols).is_none());
     }
+
+    /// An LTDL's row over a constant pivot, by hand: k (x y_1), k (x y_2), k (x y_3) and k (y_1 y_2) are 8 mul
+    /// as the graph's rule writes them; with k x computed once, (k x) y_1, (k x) y_2, (k x) y_3 and k (y_1 y_2)
+    /// are 6 (x is the most shared factor; y_1 y_2 has no factor shared with k twice left, so it stays). Every
+    /// output keeps its value, and a second pass finds nothing.
+    #[test]
+    fn a_constant_goes_onto_the_factor_its_products_share() {
+        let mut symbols = Symbols::default();
+        let mut g = Graph::new();
+        let v: Vec<NodeId> = (0..4)
+            .map(|i| {
+                let id = symbols.intern(Var::Dq(i));
+                g.var(id, &symbols)
+            })
+            .collect();
+        let (x, y) = (v[0], &v[1..]);
+        let k = g.constant(149.6);
+        let mut outputs = Vec::new();
+        for &yi in y {
+            let kx = g.mul(k, x);
+            outputs.push(g.mul(kx, yi));
+        }
+        let ky1 = g.mul(k, y[0]);
+        outputs.push(g.mul(ky1, y[1]));
+        let before = g.counts(&outputs, &symbols);
+        assert_eq!(before.mul, 8);
+        let (new, outs) = onto_shared_factors(&g, &outputs, &symbols).expect("cheaper");
+        assert_eq!(new.counts(&outs, &symbols).mul, 6);
+        let mut rng = crate::rules::rng::SplitMix(5);
+        for _ in 0..4 {
+            let val: Vec<f64> = (0..symbols.len()).map(|_| rng.range(-2.0, 2.0)).collect();
+            for (a, b) in g.eval(&outputs, &val).iter().zip(new.eval(&outs, &val)) {
+                assert!((a - b).abs() <= 1e-13 * a.abs().max(1.0), "{a} against {b}");
+            }
+        }
+        assert!(onto_shared_factors(&new, &outs, &symbols).is_none());
+    }
 }

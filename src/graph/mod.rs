@@ -964,6 +964,34 @@ pub(crate) fn derivative_test_graph(g: &mut Graph, x: &[NodeId], z: NodeId) -> (
 mod tests {
     use super::*;
 
+    /// b - a built after a - b is the negation of a - b (no second subtraction), in either order of the
+    /// products that read them, and it keeps its value: (a - b) y + (b - a) z is 2 mul and 2 add, not 3 add.
+    #[test]
+    fn a_reversed_difference_is_the_negation_of_the_one_built() {
+        let mut symbols = Symbols::default();
+        let mut g = Graph::new();
+        let x: Vec<NodeId> = (0..4)
+            .map(|i| {
+                let v = symbols.intern(Var::Dq(i));
+                g.var(v, &symbols)
+            })
+            .collect();
+        let (a, b, y, z) = (x[0], x[1], x[2], x[3]);
+        let ab = g.sub(a, b);
+        let ba = g.sub(b, a);
+        assert_eq!(g.nodes[ba as usize], Node::Neg(ab));
+        let p = g.mul(ab, y);
+        let q = g.mul(ba, z);
+        let out = g.add(p, q);
+        let c = g.counts(&[out], &symbols);
+        assert_eq!((c.mul, c.add), (2, 2));
+        let v = [0.3, -1.1, 2.0, 0.7];
+        let want = (v[0] - v[1]) * v[2] + (v[1] - v[0]) * v[3];
+        assert!((g.eval(&[out], &v)[0] - want).abs() < 1e-15);
+        // negating a - b gives b - a back, the same node
+        assert_eq!(g.neg(ab), ba);
+    }
+
     /// Points in groups of lanes give each point's own evaluation, bit for bit, for a count of points that
     /// fills no whole group and one that fills several; a quotient by zero stays in its own lane.
     #[test]

@@ -5,7 +5,9 @@
 //! drops every product with an entry the tree makes zero (no fill-in when parents come before children), then
 //! the two triangular solves. A closed chain adds its constraints: J q'' = -J'q' with the reactions from the
 //! m x m system J H^-1 J^T (symmetric positive definite, factored the same way). Each is built over every
-//! available form of what it reads (P's, H's and h's recursion and chosen form) and the cheapest is kept.
+//! available form of what it reads (P's, H's and h's recursion and chosen form) and the cheapest is kept. The
+//! forward dynamics' last step puts a constant pivot's 1 / D_k on the row entries its products share
+//! (`constant_sinking::onto_shared_factors`): the graph's rule would pay it in every update and solve step.
 
 use crate::expr::{Symbols, Var, VarId};
 use crate::graph::{deps, Graph, NodeId};
