@@ -207,6 +207,100 @@ pub fn sink(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> Option<(Graph, 
     (after.mul + after.add < before.mul + before.add).then_some((s.new, outs))
 }
 
+/// Products k (x y_1), k (x y_2), ... of one constant and a shared factor (each x y used only there) written
+/// (k x) y_1, (k x) y_2, ...: one multiplication by k for all of them instead of one each. The graph's rule
+/// moves constants to the top of a product, so a row scaled by a constant (an LTDL's row over a constant
+/// pivot: every update and solve step reads L_ki = H_ki / D_k) pays the constant in every product; the
+/// factors are taken greedily, the most shared first. The products are kept as placed
+/// (`Graph::mul_in_place`): the last step a graph takes. None when it saves nothing.
+pub fn onto_shared_factors(
+    g: &Graph,
+    outputs: &[NodeId],
+    symbols: &Symbols,
+) -> Option<(Graph, Vec<NodeId>)> {
+    let uses = g.use_counts(outputs);
+    // the products k (x y) and the scaled nodes k x already computed
+    let mut products: Vec<(NodeId, f64, NodeId, NodeId)> = Vec::new();
+    let mut present: FxHashSet<(u64, NodeId)> = FxHashSet::default();
+    for a in 0..g.len() as NodeId {
+        if uses[a as usize] == 0 {
+            continue;
+        }
+        let Some((k, m)) = g.scaled(a) else { continue };
+        present.insert((k.to_bits(), m));
+        if let Node::Mul(x, y) = g.nodes[m as usize] {
+            if uses[m as usize] == 1 && g.as_const(x).is_none() && g.as_const(y).is_none() {
+                products.push((a, k, x, y));
+            }
+        }
+    }
+    // each (k, factor) with the products it is a factor of
+    let mut by_factor: FxHashMap<(u64, NodeId), Vec<usize>> = FxHashMap::default();
+    for (i, &(_, k, x, y)) in products.iter().enumerate() {
+        by_factor.entry((k.to_bits(), x)).or_default().push(i);
+        if y != x {
+            by_factor.entry((k.to_bits(), y)).or_default().push(i);
+        }
+    }
+    let mut keys: Vec<((u64, NodeId), Vec<usize>)> = by_factor.into_iter().collect();
+    // the most shared first (ties by the factor, for the same result on every run)
+    crate::rules::sort::sort_by(&mut keys, |a, b| {
+        b.1.len().cmp(&a.1.len()).then(a.0.cmp(&b.0))
+    });
+    // rewrite[a] = (k, the factor k goes onto, the other factor)
+    let mut rewrite: FxHashMap<NodeId, (f64, NodeId, NodeId)> = FxHashMap::default();
+    let mut taken = vec![false; products.len()];
+    for ((kbits, f), list) in keys {
+        let free: Vec<usize> = list.into_iter().filter(|&i| !taken[i]).collect();
+        // k f costs one multiplication unless the graph has it
+        let cost = usize::from(!present.contains(&(kbits, f)));
+        if free.len() <= cost {
+            continue;
+        }
+        for i in free {
+            taken[i] = true;
+            let (a, k, x, y) = products[i];
+            rewrite.insert(a, (k, f, if f == x { y } else { x }));
+        }
+    }
+    if rewrite.is_empty() {
+        return None;
+    }
+    // what the rewritten graph needs (a rewritten product reads its two factors, not k and x y)
+    let mut need = vec![false; g.len()];
+    let mut stack: Vec<NodeId> = outputs.to_vec();
+    while let Some(a) = stack.pop() {
+        if std::mem::replace(&mut need[a as usize], true) {
+            continue;
+        }
+        match rewrite.get(&a) {
+            Some(&(_, f, o)) => stack.extend([f, o]),
+            None => stack.extend(g.children(a)),
+        }
+    }
+    let mut new = Graph::with_capacity(g.len());
+    let mut map = vec![0 as NodeId; g.len()];
+    for i in 0..g.len() {
+        if !need[i] {
+            continue;
+        }
+        let a = i as NodeId;
+        let n = match rewrite.get(&a) {
+            Some(&(k, f, o)) => {
+                let c = new.constant(k);
+                let kf = new.mul(c, map[f as usize]);
+                new.mul_in_place(kf, map[o as usize])
+            }
+            None => new.insert(g.nodes[i].map_children(|x| map[x as usize]), symbols),
+        };
+        new.copy_name(g, a, n);
+        map[i] = n;
+    }
+    let outs: Vec<NodeId> = outputs.iter().map(|&o| map[o as usize]).collect();
+    let (before, after) = (g.counts(outputs, symbols), new.counts(&outs, symbols));
+    (after.mul + after.add < before.mul + before.add).then_some((new, outs))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -253,5 +347,42 @@ mod tests {
         }
         // nothing to take down: no rewrite
         assert!(sink(&sunk, &outs, &symbols).is_none());
+    }
+
+    /// An LTDL's row over a constant pivot, by hand: k (x y_1), k (x y_2), k (x y_3) and k (y_1 y_2) are 8 mul
+    /// as the graph's rule writes them; with k x computed once, (k x) y_1, (k x) y_2, (k x) y_3 and k (y_1 y_2)
+    /// are 6 (x is the most shared factor; y_1 y_2 has no factor shared with k twice left, so it stays). Every
+    /// output keeps its value, and a second pass finds nothing.
+    #[test]
+    fn a_constant_goes_onto_the_factor_its_products_share() {
+        let mut symbols = Symbols::default();
+        let mut g = Graph::new();
+        let v: Vec<NodeId> = (0..4)
+            .map(|i| {
+                let id = symbols.intern(Var::Dq(i));
+                g.var(id, &symbols)
+            })
+            .collect();
+        let (x, y) = (v[0], &v[1..]);
+        let k = g.constant(149.6);
+        let mut outputs = Vec::new();
+        for &yi in y {
+            let kx = g.mul(k, x);
+            outputs.push(g.mul(kx, yi));
+        }
+        let ky1 = g.mul(k, y[0]);
+        outputs.push(g.mul(ky1, y[1]));
+        let before = g.counts(&outputs, &symbols);
+        assert_eq!(before.mul, 8);
+        let (new, outs) = onto_shared_factors(&g, &outputs, &symbols).expect("cheaper");
+        assert_eq!(new.counts(&outs, &symbols).mul, 6);
+        let mut rng = crate::rules::rng::SplitMix(5);
+        for _ in 0..4 {
+            let val: Vec<f64> = (0..symbols.len()).map(|_| rng.range(-2.0, 2.0)).collect();
+            for (a, b) in g.eval(&outputs, &val).iter().zip(new.eval(&outs, &val)) {
+                assert!((a - b).abs() <= 1e-13 * a.abs().max(1.0), "{a} against {b}");
+            }
+        }
+        assert!(onto_shared_factors(&new, &outs, &symbols).is_none());
     }
 }
