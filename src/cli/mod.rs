@@ -436,7 +436,7 @@ fn cmd_export(
     outputs: Option<Vec<crate::reduce::Output>>,
     path: Option<&Path>,
 ) -> Result<String> {
-    use crate::export::{c, export, ExportOptions, Target};
+    use crate::export::{c, print, ExportOptions, Target};
     let mut eo = ExportOptions::default();
     if let Some(outputs) = outputs {
         eo.outputs = outputs;
@@ -452,7 +452,8 @@ fn cmd_export(
         // prepared once for the code and its header
         _ => crate::pipeline::prepared(&model)?.into_owned(),
     };
-    let mut code = export(&model, target, &eo)?;
+    let prepared = crate::export::prepare(&model, target, &eo)?;
+    let mut code = print(&prepared, target);
     let Some(path) = path else {
         return Ok(code);
     };
@@ -473,7 +474,7 @@ fn cmd_export(
             &format!("#include \"{}\"", hname.replace(['"', '\\', '\n'], "_")),
             1,
         );
-        write(&h, &export(&model, Target::CHeader, &eo)?)?;
+        write(&h, &print(&prepared, Target::CHeader))?;
         written.push(h.display().to_string());
     }
     write(path, &code)?;

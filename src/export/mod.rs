@@ -109,13 +109,22 @@ impl Default for ExportOptions {
 /// The model as text in `target`: code from each output's chosen form (the recursion, or the closed form
 /// where `reduce` found it cheaper); LaTeX from the expressions developed so far (`pipeline::prepare`).
 pub fn export(model: &Model, target: Target, options: &ExportOptions) -> Result<String> {
+    Ok(print(&prepare(model, target, options)?, target))
+}
+
+/// What `export` prints in `target`, prepared once for every code target (a C file and its header print
+/// the same forward dynamics and derivatives, which are built here).
+pub fn prepare<'a>(
+    model: &'a Model,
+    target: Target,
+    options: &ExportOptions,
+) -> Result<Prepared<'a>> {
     if options.outputs.is_empty() && target != Target::Latex {
         return Err(Error::Argument(
             "export: no outputs selected (choose from P, H, hG, n, C, h)".into(),
         ));
     }
-    let p = crate::pipeline::prepare(model, &options.outputs, target == Target::Latex)?;
-    Ok(print(&p, target))
+    crate::pipeline::prepare(model, &options.outputs, target == Target::Latex)
 }
 
 /// What `prepare` made, as text in `target`.
