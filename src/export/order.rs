@@ -205,17 +205,18 @@ mod tests {
         assert!(peak_live(&stmts, &order) <= 2, "{order:?}");
     }
 
-    /// A value used twice by one statement (x * x) is freed by it, and dies once.
+    /// A value used twice by one statement (x * x) is freed by it, and dies once: the square, which adds no
+    /// live value, goes before the independent q2 * 2 that the graph's order puts first.
     #[test]
     fn a_square_frees_its_operand() {
         let stmts = vec![
             bin(Op::Add, Operand::Q(0), Operand::Q(1)),
-            bin(Op::Mul, Operand::Tmp(0), Operand::Tmp(0)),
             bin(Op::Mul, Operand::Q(2), Operand::Const(2.0)),
-            bin(Op::Add, Operand::Tmp(1), Operand::Tmp(2)),
+            bin(Op::Mul, Operand::Tmp(0), Operand::Tmp(0)),
+            bin(Op::Add, Operand::Tmp(2), Operand::Tmp(1)),
         ];
         let order = greedy(&stmts);
-        assert_eq!(order.len(), 4);
+        assert_eq!(order, vec![0, 2, 1, 3]);
         assert_eq!(peak_live(&stmts, &order), 2);
     }
 }

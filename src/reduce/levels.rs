@@ -17,7 +17,9 @@ use crate::graph::{Graph, NodeId};
 use crate::reduce::factor::Factorer;
 use crate::rules::limits::Limits;
 use crate::rules::limits::{LEVELS_KEPT, LEVELS_MAX_BASIS, LEVELS_MAX_TERMS};
-use crate::rules::numeric::{LEVELS_CHECK_TOL, LINEAR_COMBINATION_TOL};
+use crate::rules::numeric::{
+    LEVELS_CHECK_TOL, LEVELS_COMBINATION_GROWTH, LEVELS_COMBINATION_TOL, LINEAR_COMBINATION_TOL,
+};
 
 /// The output's entries (`polys`) built level by level in both orders of the positions (`chain`:
 /// `factor::chain_priority`, proximal joints outer; and distal joints outer), as written and over single angles:
@@ -223,7 +225,18 @@ fn basis(coefs: &[Poly]) -> (Vec<Repr>, Vec<Poly>) {
             crate::rules::sort::sort_by_key(&mut w, |a| a.0);
             w
         };
-        if v.is_empty() && !weights.is_empty() && weights.len() < c.terms.len() {
+        // a combination only where it is one to rounding and evaluates without cancelling: a pivot barely
+        // above the tolerance gives weights so large that their sum loses the digits of the coefficient
+        let exact = || {
+            let size = |p: &Poly| p.terms.iter().fold(0.0f64, |a, t| a.max(t.1.abs()));
+            let sum = weights
+                .iter()
+                .fold(Poly::zero(), |acc, &(t, w)| acc.add_scaled(&next[t], w));
+            let spread: f64 = weights.iter().map(|&(t, w)| w.abs() * size(&next[t])).sum();
+            size(&sum.sub(c)) <= LEVELS_COMBINATION_TOL * scale
+                && spread <= LEVELS_COMBINATION_GROWTH * scale
+        };
+        if v.is_empty() && !weights.is_empty() && weights.len() < c.terms.len() && exact() {
             reprs[i] = Some(Repr::Combination(weights));
             continue;
         }
@@ -301,6 +314,37 @@ mod tests {
     use super::*;
     use crate::expr::symbols::Trig;
     use crate::expr::Angle;
+
+    /// A coefficient that is a combination of the targets only through a pivot just above the tolerance
+    /// (u = x + z, u + 1e-11 y, then 2u + y = (2 - 1e11) u + 1e11 (u + 1e-11 y)) is a target of its own: the
+    /// combination's weights would cancel eleven digits when evaluated. An exact one (x + y + z from x + y
+    /// and z) stays a combination.
+    #[test]
+    fn a_combination_through_a_tiny_pivot_is_a_target() {
+        let (x, y, z) = (Mono::var(0, 1), Mono::var(1, 1), Mono::var(2, 1));
+        let p = |t: &[(&Mono, f64)]| Poly::from_terms(t.iter().map(|(m, k)| ((*m).clone(), *k)));
+        let coefs = [
+            p(&[(&x, 1.0), (&z, 1.0)]),
+            p(&[(&x, 1.0), (&z, 1.0), (&y, 1e-11)]),
+            p(&[(&x, 2.0), (&z, 2.0), (&y, 1.0)]),
+        ];
+        let (reprs, next) = basis(&coefs);
+        assert!(
+            matches!(reprs[2], Repr::Target(_)),
+            "2x + y from a tiny pivot"
+        );
+        assert_eq!(next.len(), 3);
+        let (reprs, next) = basis(&[
+            p(&[(&x, 1.0), (&y, 1.0)]),
+            p(&[(&z, 1.0)]),
+            p(&[(&x, 1.0), (&y, 1.0), (&z, 1.0)]),
+        ]);
+        match &reprs[2] {
+            Repr::Combination(w) => assert_eq!(w, &vec![(0, 1.0), (1, 1.0)]),
+            Repr::Target(_) => panic!("x + y + z is (x + y) plus z"),
+        }
+        assert_eq!(next.len(), 2);
+    }
 
     /// A unit vector turned by joints 1..=n in turn (x_k = c_k x_{k-1} - s_k y_{k-1}, y_k = s_k x_{k-1} +
     /// c_k y_{k-1}, from (1, 0)): developed, x_n and y_n have 2^(n-1) terms each; turned joint by joint they

@@ -105,6 +105,12 @@ pub const SINGULAR_TOL: f64 = 1e-10;
 /// polynomials at random states by at most this times the size of their sum: evaluation rounding passes,
 /// a wrong combination does not.
 pub const LEVELS_CHECK_TOL: f64 = 1e-9;
+/// How far, relative to its largest coefficient, a level's coefficient may be from the combination of the
+/// next level's targets that replaces it (`reduce::levels`): rounding only.
+pub const LEVELS_COMBINATION_TOL: f64 = 1e-10;
+/// How much larger than the coefficient the weighted targets of its combination may be (`reduce::levels`):
+/// beyond it their sum cancels digits the coefficient needs.
+pub const LEVELS_COMBINATION_GROWTH: f64 = 1e4;
 
 /// A regressor column is zero (its parameter unidentifiable) when its norm is at most this times the
 /// largest, and independent of the kept ones when its normalised residual is above the square root of this:
