@@ -797,10 +797,11 @@ fn assert_computes_its_recursion(m: &Model, o: Output, rng: &mut Rng) {
 
 #[test]
 fn a_mixed_output_takes_entries_from_both_forms_only_where_that_is_cheaper() {
-    // the stress tree's C: some entries are cheaper closed than from the recursion (issue 13: the choice per
-    // part of an output); the mixed C is cheaper than both pure forms and computes what the recursion computes
-    // (both are checked against Pinocchio by check_reduce and by every exported language)
-    let m = reduced_numeric(project_fixture!("tests/data/stress.urdf", "stress").0);
+    // the stress tree with mimic joints, its C: some entries are cheaper closed than from the recursion (the
+    // choice per part of an output); the mixed C is cheaper than both pure forms and computes what the
+    // recursion computes (both are checked against Pinocchio by check_reduce and by every exported language).
+    // The stress tree without mimics has its whole C closed since its levels' combinations are exact.
+    let m = reduced_numeric(project_fixture!("tests/data/stress_mimic.urdf", "stress_mimic").0);
     let c = m.outputs.iter().find(|c| c.output == Output::C).unwrap();
     assert_eq!(c.chosen, symdyn::reduce::Choice::Mixed, "{:?}", c.mixed);
     let (mixed, closed_entries) = c.mixed.clone().expect("the mixed form's cost");

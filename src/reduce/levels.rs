@@ -227,13 +227,21 @@ fn basis(coefs: &[Poly]) -> (Vec<Repr>, Vec<Poly>) {
         };
         // a combination only where it is one to rounding and evaluates without cancelling: a pivot barely
         // above the tolerance gives weights so large that their sum loses the digits of the coefficient
+        // (summed by hand: the polynomials' own arithmetic tallies what cancels as dropped addends)
         let exact = || {
             let size = |p: &Poly| p.terms.iter().fold(0.0f64, |a, t| a.max(t.1.abs()));
-            let sum = weights
-                .iter()
-                .fold(Poly::zero(), |acc, &(t, w)| acc.add_scaled(&next[t], w));
+            let mut miss: FxHashMap<&Mono, f64> = FxHashMap::default();
+            for &(t, w) in &weights {
+                for (m, k) in &next[t].terms {
+                    *miss.entry(m).or_insert(0.0) += w * k;
+                }
+            }
+            for (m, k) in &c.terms {
+                *miss.entry(m).or_insert(0.0) -= k;
+            }
             let spread: f64 = weights.iter().map(|&(t, w)| w.abs() * size(&next[t])).sum();
-            size(&sum.sub(c)) <= LEVELS_COMBINATION_TOL * scale
+            miss.values()
+                .all(|d| d.abs() <= LEVELS_COMBINATION_TOL * scale)
                 && spread <= LEVELS_COMBINATION_GROWTH * scale
         };
         if v.is_empty() && !weights.is_empty() && weights.len() < c.terms.len() && exact() {
