@@ -5,7 +5,7 @@
 use crate::model::{Dynamics, Form, Model, State};
 use crate::recursion::closure::Closure;
 use crate::rules::error::{Error, Result};
-use crate::rules::limits::MAX_NEWTON;
+use crate::rules::limits::{MAX_NEWTON, MAX_STEP_HALVINGS};
 use crate::rules::numeric::{CLOSURE_TOL, SINGULAR_TOL};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -118,8 +118,24 @@ impl Model {
             }
             let step = solve(cols(&j, p), -DVector::from_vec(res))
                 .ok_or_else(|| self.singular(c, "while closing the loops"))?;
+            // the full step where it lowers the residual, else halved until it does: from a guess far
+            // from the loop a full step can land on any branch, and which one would hang on rounding
+            let mut scale = 1.0;
+            for halvings in 0..=MAX_STEP_HALVINGS {
+                let mut trial = q.clone();
+                for (k, &i) in p.iter().enumerate() {
+                    trial[i] += scale * step[k];
+                }
+                let (r, _, _) = self.closure_at(&trial, &zero);
+                if halvings == MAX_STEP_HALVINGS
+                    || r.iter().fold(0.0f64, |a, x| a.max(x.abs())) < worst
+                {
+                    break;
+                }
+                scale *= 0.5;
+            }
             for (k, &i) in p.iter().enumerate() {
-                q[i] += step[k];
+                q[i] += scale * step[k];
             }
         }
         if worst.is_nan() || worst > CLOSURE_TOL {

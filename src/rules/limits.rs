@@ -90,6 +90,9 @@ pub const VANISH_STATES: usize = 6;
 /// Newton iterations allowed for the closure of a closed chain at a state: it converges quadratically from a
 /// nearby q, so more would only follow a q that does not close.
 pub const MAX_NEWTON: usize = 50;
+/// Halvings of a Newton step of the loops' closure that does not lower the residual (past them the last is
+/// taken).
+pub const MAX_STEP_HALVINGS: usize = 8;
 
 /// Budget of a competing closed form, per operation of the recursion it competes with (`develop`).
 pub const COMPETITIVE_FACTOR: usize = 16;
