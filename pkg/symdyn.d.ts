@@ -1,5 +1,6 @@
 /* tslint:disable */
 /* eslint-disable */
+// symdyn: patched by scripts/build-wasm.sh
 
 /** Options of `generate`; every key is optional, an unknown key is a `TypeError`. */
 export interface GenerateOptions {
@@ -259,7 +260,9 @@ export interface BundledRobot { id: string; name: string; urdf: string }
  */
 export class Model {
     private constructor();
+    /** Release the model's WebAssembly memory; a second call does nothing; any other use afterwards throws "model was freed". */
     free(): void;
+    /** The same as `free()`, for `using m = generate(...)` (where the runtime has `Symbol.dispose`). */
     [Symbol.dispose](): void;
     /**
      * The base inertial parameters (identification): their number is the numerical rank of the regressor,
@@ -467,68 +470,61 @@ export function reduce(model: Model, options?: ReduceOptions, onProgress?: Progr
  */
 export function version(): string;
 
-export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
+// Loading the module (appended to the generated symdyn.d.ts by scripts/build-wasm.sh, replacing wasm-bindgen's
+// declarations of the same names: the package's init and initSync also work without an argument in Node).
 
+// The web types where the environment's lib declares them (lib "dom" or "webworker", @types/node), structural
+// stand-ins where it does not: these declarations compile with any lib, under skipLibCheck false too.
+type GlobalInstance<K extends string> = typeof globalThis extends { [P in K]: { prototype: infer T } } ? T : never;
+type WasmNamespace = typeof globalThis extends { WebAssembly: infer W } ? W : never;
+type WasmInstance<K extends string, Fallback> = [WasmNamespace] extends [never]
+    ? Fallback
+    : WasmNamespace extends { [P in K]: { prototype: infer T } } ? T : Fallback;
+
+/** A compiled module (`WebAssembly.Module`). */
+export type WasmModule = WasmInstance<"Module", object>;
+
+/** The instance's memory (`WebAssembly.Memory`). */
+export type WasmMemory = WasmInstance<"Memory", { readonly buffer: ArrayBuffer; grow(delta: number): number }>;
+
+/** What `init` loads from: the URL of symdyn_bg.wasm (a string, URL or Request), a Response, its bytes or a compiled module. */
+export type InitInput = string | GlobalInstance<"URL"> | GlobalInstance<"Request"> | GlobalInstance<"Response"> | ArrayBuffer | ArrayBufferView | WasmModule;
+
+/** What `initSync` loads from: the bytes of symdyn_bg.wasm or a compiled module. */
+export type SyncInitInput = ArrayBuffer | ArrayBufferView | WasmModule;
+
+/** The loaded instance's exports; `memory` is its WebAssembly.Memory (the rest is internal to the package). */
 export interface InitOutput {
-    readonly memory: WebAssembly.Memory;
-    readonly __wbg_model_free: (a: number, b: number) => void;
-    readonly bundledRobots: () => [number, number, number];
-    readonly exportModel: (a: number, b: any, c: any) => [number, number, number, number];
-    readonly generate: (a: any, b: any, c: any) => [number, number, number];
-    readonly identify: (a: number, b: any, c: any) => [number, number, number];
-    readonly model_baseModel: (a: number) => [number, number];
-    readonly model_baseParameters: (a: number) => [number, number, number];
-    readonly model_baseParams: (a: number) => number;
-    readonly model_closure: (a: number) => [number, number, number];
-    readonly model_configNames: (a: number) => [number, number];
-    readonly model_develop: (a: number, b: any, c: any) => [number, number, number];
-    readonly model_dofNames: (a: number) => [number, number];
-    readonly model_eval: (a: number, b: any, c: any, d: any, e: any) => [number, number, number];
-    readonly model_expressions: (a: number, b: any) => [number, number, number];
-    readonly model_fileStem: (a: number) => [number, number];
-    readonly model_floatingBase: (a: number) => number;
-    readonly model_floatingBaseNote: (a: number) => [number, number];
-    readonly model_graphEquations: (a: number, b: any) => [number, number, number];
-    readonly model_latex: (a: number, b: any, c: any) => [number, number, number, number];
-    readonly model_parameterNames: (a: number) => [number, number];
-    readonly model_parameterValues: (a: number) => any;
-    readonly model_reduced: (a: number) => number;
-    readonly model_robotName: (a: number) => [number, number];
-    readonly model_stats: (a: number) => [number, number, number];
-    readonly model_symbolic: (a: number) => number;
-    readonly model_trace: (a: number, b: any) => [number, number, number];
-    readonly model_tree: (a: number) => [number, number, number];
-    readonly reduce: (a: number, b: any, c: any) => [number, number, number];
-    readonly version: () => [number, number];
-    readonly __wbindgen_malloc: (a: number, b: number) => number;
-    readonly __wbindgen_realloc: (a: number, b: number, c: number, d: number) => number;
-    readonly __wbindgen_free: (a: number, b: number, c: number) => void;
-    readonly __wbindgen_exn_store: (a: number) => void;
-    readonly __externref_table_alloc: () => number;
-    readonly __wbindgen_externrefs: WebAssembly.Table;
-    readonly __externref_table_dealloc: (a: number) => void;
-    readonly __externref_drop_slice: (a: number, b: number) => void;
-    readonly __wbindgen_start: () => void;
+    readonly memory: WasmMemory;
+    readonly [name: string]: unknown;
 }
 
-export type SyncInitInput = BufferSource | WebAssembly.Module;
+/**
+ * Load the module synchronously. In Node, `import ... from 'symdyn'` has already done it and this returns the
+ * loaded instance; with no argument in Node it reads symdyn_bg.wasm next to the package's entry.
+ *
+ * @throws {TypeError} when there is no argument outside Node.
+ * @throws {WebAssembly.CompileError} when the bytes are not the module.
+ * @param input - `{ module }`: the bytes of symdyn_bg.wasm or a compiled WebAssembly.Module
+ */
+export function initSync(input?: { module: SyncInitInput } | SyncInitInput): InitOutput;
 
 /**
- * Instantiates the given `module`, which can either be bytes or
- * a precompiled `WebAssembly.Module`.
+ * Load the module (browsers and bundlers: once, before any other call). With no argument it fetches
+ * symdyn_bg.wasm next to the package's entry (in Node it reads the file); a bundler that renames the file
+ * passes its URL as `{ module_or_path: url }`. Later calls return the loaded instance.
  *
- * @param {{ module: SyncInitInput }} module - Passing `SyncInitInput` directly is deprecated.
- *
- * @returns {InitOutput}
+ * @throws {Error} when the file cannot be fetched or is not the module.
+ * @param input - `{ module_or_path }`: a URL, a Response, the bytes or a compiled WebAssembly.Module
  */
-export function initSync(module: { module: SyncInitInput } | SyncInitInput): InitOutput;
+export default function init(
+    input?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>,
+): Promise<InitOutput>;
 
-/**
- * If `module_or_path` is {RequestInfo} or {URL}, makes a request and
- * for everything else, calls `WebAssembly.instantiate` directly.
- *
- * @param {{ module_or_path: InitInput | Promise<InitInput> }} module_or_path - Passing `InitInput` directly is deprecated.
- *
- * @returns {Promise<InitOutput>}
- */
-export default function __wbg_init (module_or_path?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>): Promise<InitOutput>;
+// `Model[Symbol.dispose]` with a lib that has no `Symbol.dispose` (before esnext.disposable); the same
+// declaration as the lib's and @types/node's, so they merge.
+declare global {
+    interface SymbolConstructor {
+        readonly dispose: unique symbol;
+    }
+}

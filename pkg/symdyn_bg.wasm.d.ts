@@ -1,41 +1,5 @@
-/* tslint:disable */
-/* eslint-disable */
-export const memory: WebAssembly.Memory;
-export const __wbg_model_free: (a: number, b: number) => void;
-export const bundledRobots: () => [number, number, number];
-export const exportModel: (a: number, b: any, c: any) => [number, number, number, number];
-export const generate: (a: any, b: any, c: any) => [number, number, number];
-export const identify: (a: number, b: any, c: any) => [number, number, number];
-export const model_baseModel: (a: number) => [number, number];
-export const model_baseParameters: (a: number) => [number, number, number];
-export const model_baseParams: (a: number) => number;
-export const model_closure: (a: number) => [number, number, number];
-export const model_configNames: (a: number) => [number, number];
-export const model_develop: (a: number, b: any, c: any) => [number, number, number];
-export const model_dofNames: (a: number) => [number, number];
-export const model_eval: (a: number, b: any, c: any, d: any, e: any) => [number, number, number];
-export const model_expressions: (a: number, b: any) => [number, number, number];
-export const model_fileStem: (a: number) => [number, number];
-export const model_floatingBase: (a: number) => number;
-export const model_floatingBaseNote: (a: number) => [number, number];
-export const model_graphEquations: (a: number, b: any) => [number, number, number];
-export const model_latex: (a: number, b: any, c: any) => [number, number, number, number];
-export const model_parameterNames: (a: number) => [number, number];
-export const model_parameterValues: (a: number) => any;
-export const model_reduced: (a: number) => number;
-export const model_robotName: (a: number) => [number, number];
-export const model_stats: (a: number) => [number, number, number];
-export const model_symbolic: (a: number) => number;
-export const model_trace: (a: number, b: any) => [number, number, number];
-export const model_tree: (a: number) => [number, number, number];
-export const reduce: (a: number, b: any, c: any) => [number, number, number];
-export const version: () => [number, number];
-export const __wbindgen_malloc: (a: number, b: number) => number;
-export const __wbindgen_realloc: (a: number, b: number, c: number, d: number) => number;
-export const __wbindgen_free: (a: number, b: number, c: number) => void;
-export const __wbindgen_exn_store: (a: number) => void;
-export const __externref_table_alloc: () => number;
-export const __wbindgen_externrefs: WebAssembly.Table;
-export const __externref_table_dealloc: (a: number) => void;
-export const __externref_drop_slice: (a: number, b: number) => void;
-export const __wbindgen_start: () => void;
+// `import wasmUrl from 'symdyn/symdyn_bg.wasm'` in a bundled app: a bundler's file loader (esbuild
+// `--loader:.wasm=file`) emits symdyn_bg.wasm and gives its URL, relative to the bundle unless a public path is
+// set; pass it on as `await init({ module_or_path: new URL(wasmUrl, import.meta.url) })`.
+declare const wasmUrl: string;
+export default wasmUrl;
