@@ -205,6 +205,117 @@ mod tests {
         assert!(peak_live(&stmts, &order) <= 2, "{order:?}");
     }
 
+    /// A function's values by its statements in their order (the inputs: q_i = 1 + i/100, q'_i = 1 + i/1000).
+    fn values(f: &Func) -> Vec<f64> {
+        let mut tmp: Vec<f64> = Vec::new();
+        let val = |o: &Operand, tmp: &[f64]| match o {
+            Operand::Q(i) => 1.0 + *i as f64 / 100.0,
+            Operand::Dq(i) => 1.0 + *i as f64 / 1000.0,
+            Operand::Const(c) => *c,
+            Operand::Tmp(k) => tmp[*k],
+            o => panic!("not in these tests: {o:?}"),
+        };
+        for s in &f.stmts {
+            let v = match s {
+                Stmt::Bin(op, a, b) => {
+                    let (a, b) = (val(a, &tmp), val(b, &tmp));
+                    match op {
+                        Op::Add => a + b,
+                        Op::Sub => a - b,
+                        Op::Mul => a * b,
+                        Op::Div => a / b,
+                    }
+                }
+                Stmt::Neg(a) => -val(a, &tmp),
+            };
+            tmp.push(v);
+        }
+        f.entries.iter().map(|e| val(e, &tmp)).collect()
+    }
+
+    /// A function past `MIN_STMTS` (eight chains interleaved as a recursion forms them, each step scaling by a
+    /// rate, adding a position or subtracting the chain before it; the chains' ends, an input, a constant and
+    /// one value twice as its entries), reordered: every statement after its operands, each entry stored once,
+    /// right after the statement that is its value or at the end if it is none, every entry's value the same
+    /// bit for bit. A division keeps the graph's order.
+    #[test]
+    fn a_reordered_function_computes_the_same_entries() {
+        let (chains, depth) = (8, 130);
+        let mut stmts = Vec::new();
+        let mut last: Vec<Operand> = (0..chains).map(Operand::Q).collect();
+        for d in 0..depth {
+            for (c, l) in last.iter_mut().enumerate() {
+                let s = match (d % 3, c) {
+                    (0, _) => bin(Op::Mul, l.clone(), Operand::Dq(c)),
+                    (1, 0) | (2, _) => bin(Op::Add, l.clone(), Operand::Q(c)),
+                    (1, _) => bin(Op::Sub, l.clone(), Operand::Tmp(stmts.len() - 1)),
+                    _ => unreachable!(),
+                };
+                stmts.push(s);
+                *l = Operand::Tmp(stmts.len() - 1);
+            }
+        }
+        assert!(stmts.len() >= MIN_STMTS);
+        let mut entries = last.clone();
+        entries.extend([Operand::Q(3), Operand::Const(0.5), last[2].clone()]);
+        let f = Func {
+            output: crate::recursion::forms::Output::H,
+            inputs: Vec::new(),
+            angles: Vec::new(),
+            trig: Vec::new(),
+            formed: Vec::new(),
+            stmts,
+            entries,
+            counts: Default::default(),
+            chosen: crate::recursion::forms::Choice::Recursive,
+            alternatives: Vec::new(),
+            closed_entries: Vec::new(),
+            in_base_parameters: false,
+            rows: 11,
+            cols: 1,
+        };
+        let o = ordered(&f).expect("large and without a division");
+        for (i, s) in o.func.stmts.iter().enumerate() {
+            assert!(
+                temporaries(s).iter().all(|&v| v < i),
+                "statement {i} before its operands"
+            );
+        }
+        let mut stored = vec![0; o.func.entries.len()];
+        for (p, after) in o.stored_after.iter().enumerate() {
+            for &k in after {
+                assert!(
+                    matches!(o.func.entries[k], Operand::Tmp(t) if t == p),
+                    "entry {k} after {p}"
+                );
+                stored[k] += 1;
+            }
+        }
+        for &k in &o.stored_last {
+            assert!(
+                !matches!(o.func.entries[k], Operand::Tmp(_)),
+                "entry {k} is a statement's value"
+            );
+            stored[k] += 1;
+        }
+        assert!(
+            stored.iter().all(|&n| n == 1),
+            "each entry stored once: {stored:?}"
+        );
+        let (want, got) = (values(&f), values(&o.func));
+        assert!(want.iter().all(|v| v.is_finite() && *v != 0.0));
+        assert_eq!(
+            want.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            got.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+        // not the graph's order, where every chain ends in the last eight statements: an entry is stored before
+        let n = o.func.stmts.len();
+        assert!(o.stored_after[..n - chains].iter().any(|a| !a.is_empty()));
+        let mut with_division = f.clone();
+        with_division.stmts[0] = bin(Op::Div, Operand::Q(0), Operand::Dq(0));
+        assert!(ordered(&with_division).is_none());
+    }
+
     /// A value used twice by one statement (x * x) is freed by it, and dies once: the square, which adds no
     /// live value, goes before the independent q2 * 2 that the graph's order puts first.
     #[test]
