@@ -87,23 +87,9 @@ fn body(model: &Model, f: &Func) -> String {
         return s;
     };
     let g = &o.func;
-    let mut s = String::new();
-    for l in &g.formed {
-        s.push_str(&format!(
-            "    const double {} = {};\n",
-            l.name,
-            SYNTAX.stmt(g, &l.stmt)
-        ));
-    }
-    for (k, st) in g.stmts.iter().enumerate() {
-        s.push_str(&format!(
-            "    const double x{k} = {};\n",
-            SYNTAX.stmt(g, st)
-        ));
-        for &e in &o.stored_after[k] {
-            s.push_str(&store(g, e));
-        }
-    }
+    let mut s = SYNTAX.body_lines_then(g, "    ", "const double ", ";", |k| {
+        o.stored_after[k].iter().map(|&e| store(g, e)).collect()
+    });
     for &e in &o.stored_last {
         s.push_str(&store(g, e));
     }

@@ -158,6 +158,18 @@ impl Syntax {
     /// The body lines every target shares after its sines and cosines: the sum formulas forming the compound
     /// angles, then one named intermediate per operation node, as `<indent><decl>name = rhs<end>`.
     pub fn body_lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
+        self.body_lines_then(f, indent, decl, end, |_| String::new())
+    }
+
+    /// `body_lines` with what `after(k)` gives written right after intermediate k (a store of a result entry).
+    pub fn body_lines_then(
+        &self,
+        f: &Func,
+        indent: &str,
+        decl: &str,
+        end: &str,
+        mut after: impl FnMut(usize) -> String,
+    ) -> String {
         let mut s = String::new();
         for l in &f.formed {
             s.push_str(&format!(
@@ -168,6 +180,7 @@ impl Syntax {
         }
         for (k, st) in f.stmts.iter().enumerate() {
             s.push_str(&format!("{indent}{decl}x{k} = {}{end}\n", self.stmt(f, st)));
+            s.push_str(&after(k));
         }
         s
     }

@@ -106,17 +106,19 @@ impl Model {
             |j: &DMatrix<f64>, idx: &[usize]| DMatrix::from_fn(m, idx.len(), |r, k| j[(r, idx[k])]);
         let mut q = s.q.clone();
         let zero = vec![0.0; n];
+        let max_abs = |r: &[f64]| r.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        // the residual and Jacobian at q, carried from the step that chose q
+        let (mut res, mut j, _) = self.closure_at(&q, &zero);
         let mut worst = f64::INFINITY;
         for _ in 0..=MAX_NEWTON {
-            let (res, j, _) = self.closure_at(&q, &zero);
-            worst = res.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            worst = max_abs(&res);
             if !worst.is_finite() {
                 break;
             }
             if worst <= CLOSURE_TOL {
                 break;
             }
-            let step = solve(cols(&j, p), -DVector::from_vec(res))
+            let step = solve(cols(&j, p), -DVector::from_vec(res.clone()))
                 .ok_or_else(|| self.singular(c, "while closing the loops"))?;
             // the full step where it lowers the residual, else halved until it does: from a guess far
             // from the loop a full step can land on any branch, and which one would hang on rounding
@@ -126,20 +128,15 @@ impl Model {
                 for (k, &i) in p.iter().enumerate() {
                     trial[i] += scale * step[k];
                 }
-                let (r, _, _) = self.closure_at(&trial, &zero);
-                if halvings == MAX_STEP_HALVINGS
-                    || r.iter().fold(0.0f64, |a, x| a.max(x.abs())) < worst
-                {
+                let (r, jt, _) = self.closure_at(&trial, &zero);
+                if halvings == MAX_STEP_HALVINGS || max_abs(&r) < worst {
+                    (q, res, j) = (trial, r, jt);
                     break;
                 }
                 scale *= 0.5;
             }
-            for (k, &i) in p.iter().enumerate() {
-                q[i] += scale * step[k];
-            }
         }
         if worst.is_nan() || worst > CLOSURE_TOL {
-            let (res, _, _) = self.closure_at(&q, &zero);
             let (r, v) = res.iter().enumerate().fold((0, 0.0f64), |b, (i, x)| {
                 if x.abs() > b.1 {
                     (i, x.abs())
