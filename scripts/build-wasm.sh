@@ -23,6 +23,16 @@ export PATH="$ROOT/node_modules/.bin:$ROOT/node_modules/binaryen/bin:$PATH"
 # Node (docs/benchmarks.md, WebAssembly). This target's builds only; RUSTFLAGS, when set, replaces it.
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="${CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS:-} -C llvm-args=-inline-threshold=100"
 
+# Panic messages carry source paths. rustc writes the standard library's as /rustc/<commit>/... unless the
+# rust-src component is installed, when it writes the local copy's path instead; and dependencies' paths are
+# under CARGO_HOME. Both are mapped to fixed prefixes so the bytes do not depend on the machine.
+RUST_COMMIT=$(rustc -vV | sed -n 's/^commit-hash: //p')
+RUST_SYSROOT=$(rustc --print sysroot)
+CARGO_HOME_DIR=$(cd "${CARGO_HOME:-$HOME/.cargo}" 2>/dev/null && pwd -P || echo "${CARGO_HOME:-$HOME/.cargo}")
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS+=" --remap-path-prefix=$RUST_SYSROOT/lib/rustlib/src/rust=/rustc/$RUST_COMMIT"
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS+=" --remap-path-prefix=$CARGO_HOME_DIR=/cargo"
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS
+
 if [ "${SYMDYN_SKIP_WASM_PACK:-0}" != "1" ]; then
     command -v wasm-pack >/dev/null || { echo "build-wasm.sh: wasm-pack not found (cargo install wasm-pack)" >&2; exit 1; }
     command -v wasm-opt >/dev/null || echo "build-wasm.sh: warning: wasm-opt not on PATH (npm ci installs binaryen)" >&2

@@ -46,7 +46,6 @@ toolchain() {
     echo "rustc: $(rustc -V 2>/dev/null || echo none)"
     echo "wasm-pack: $(wasm-pack --version 2>/dev/null | head -n1 || echo none)"
     echo "wasm-opt: $(PATH="$ROOT/node_modules/.bin:$PATH" wasm-opt --version 2>/dev/null | head -n1 || echo none)"
-    echo "cargo-home: $(cd "${CARGO_HOME:-$HOME/.cargo}" 2>/dev/null && pwd -P || echo none)"
 }
 
 stamp_field() { # stamp_field FILE KEY
@@ -93,12 +92,13 @@ verify)
     fi
     echo "stamp: inputs $now = the hash of the sources"
     # The .wasm is compared byte for byte when this machine's toolchain is the one that built pkg/ (the build is
-    # deterministic here: two builds from the same sources give identical bytes, checked when this was written).
-    # The .wasm embeds the rustc commit (std paths) and CARGO_HOME (dependency paths in panic messages), so with
-    # another rustc or CARGO_HOME the bytes cannot match; then it is compared by the names and kinds of its imports
+    # deterministic here: two builds from the same sources give identical bytes, checked when this was written;
+    # build-wasm.sh maps the paths in panic messages to fixed prefixes, so the checkout's place, CARGO_HOME and
+    # whether rust-src is installed do not change them).
+    # Another rustc compiles other bytes, so then the .wasm is compared by the names and kinds of its imports
     # and exports (what the JS glue relies on), and that is said.
     same_toolchain=1
-    for key in rustc cargo-home; do
+    for key in rustc; do
         a=$(stamp_field "$old/$STAMP_NAME" "$key")
         b=$(toolchain | sed -n "s/^$key: //p")
         if [ "$a" != "$b" ]; then
