@@ -175,11 +175,32 @@ pub fn optimise(g: Graph, outputs: Vec<NodeId>, symbols: &Symbols) -> (Graph, Ve
     (g, outputs)
 }
 
+/// `optimise` with one rewriting round: the cost of a form that competes with others. Most of a form's saving is
+/// in its first round, and a second round is needed to find that a graph is saturated, so refactoring every
+/// candidate in full about doubles the work; the form chosen is refactored further with `optimise`.
+pub fn optimise_candidate(
+    g: Graph,
+    outputs: Vec<NodeId>,
+    symbols: &Symbols,
+) -> (Graph, Vec<NodeId>) {
+    let (g, outputs, _) = optimise_rounds(g, outputs, symbols, 1);
+    (g, outputs)
+}
+
 /// `optimise`, and why it stopped.
 pub fn optimise_stopped(
     g: Graph,
     outputs: Vec<NodeId>,
     symbols: &Symbols,
+) -> (Graph, Vec<NodeId>, Stop) {
+    optimise_rounds(g, outputs, symbols, OPT_ROUNDS)
+}
+
+fn optimise_rounds(
+    g: Graph,
+    outputs: Vec<NodeId>,
+    symbols: &Symbols,
+    rounds: usize,
 ) -> (Graph, Vec<NodeId>, Stop) {
     // the rebuild recurses along paths; very deep graphs (long plain sums) are left as they are
     if outputs.iter().any(|&o| g.level[o as usize] > OPT_MAX_DEPTH) {
@@ -194,7 +215,7 @@ pub fn optimise_stopped(
     } else {
         ((g, outputs), own_cost)
     };
-    for _ in 0..OPT_ROUNDS {
+    for _ in 0..rounds {
         let uses = best.0.use_counts(&best.1);
         let used = uses.iter().filter(|&&u| u > 0).count();
         let mut pass = Pass {

@@ -21,7 +21,7 @@ pub fn build(
     let [plain, plane] = [false, true].map(|in_plane| {
         crate::rules::numeric::tallied(|| {
             let (g, h) = build_with(robot, symbolic, in_plane, base, symbols);
-            crate::graph::opt::optimise(g, h, symbols)
+            crate::graph::opt::optimise_candidate(g, h, symbols)
         })
     });
     let cost = |(g, h): &(Graph, Vec<NodeId>)| {

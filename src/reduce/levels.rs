@@ -69,7 +69,7 @@ pub fn forms(
         crate::rules::sort::sort_by(&mut present, |a, b| b.cmp(a));
         present.dedup();
         let nodes = b.solve(written.to_vec(), &present);
-        let (graph, nodes) = crate::graph::opt::optimise(b.f.graph, nodes, symbols);
+        let (graph, nodes) = crate::graph::opt::optimise_candidate(b.f.graph, nodes, symbols);
         let c = graph.counts(&nodes, symbols);
         out.push(((c.mul + c.add, c.mul), graph, nodes));
     }

@@ -172,7 +172,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         for (_, polys) in &closed {
             roots.extend(polys.iter().map(|p| f.build(p)));
         }
-        let (graph, roots) = crate::graph::opt::optimise(f.graph, roots, &m.symbols);
+        let (graph, roots) = crate::graph::opt::optimise_candidate(f.graph, roots, &m.symbols);
         let mut at = n_expr;
         let closed_nodes: Vec<(Output, Vec<NodeId>)> = closed
             .iter()
@@ -211,6 +211,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             (c.total(), c.mul)
         })
         .expect("the first order is always built");
+    let (graph, nodes) = crate::graph::opt::optimise(graph, nodes, &m.symbols);
     let gc = graph.counts(&nodes, &m.symbols);
     let graph_counts = Counts {
         addends: after_identical.addends,

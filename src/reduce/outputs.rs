@@ -187,7 +187,7 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
             let mut forms = vec![(cg, cn)];
             if alone {
                 let (g, nodes) = &forms[0];
-                forms.push(crate::graph::opt::optimise(
+                forms.push(crate::graph::opt::optimise_candidate(
                     g.clone(),
                     nodes.clone(),
                     &model.symbols,
@@ -212,9 +212,12 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
                 }
             }
         }
-        let Some((counts, cg, cn)) = best else {
+        let Some((_, cg, cn)) = best else {
             continue;
         };
+        // the cheapest candidate refactored in full (each was refactored once)
+        let (cg, cn) = crate::graph::opt::optimise(cg, cn, &model.symbols);
+        let counts = cg.counts(&needed(out, &cn, n), &model.symbols);
         let done = |m: &mut Model| m.add_seconds(out, crate::rules::limits::seconds() - start);
         code.closed = Some(counts);
         let mixed = super::mixed::mix(

@@ -88,7 +88,7 @@ fn finish(
         .into_iter()
         .map(|(g, nodes)| {
             let nodes = of.iter().map(|&u| nodes[u]).collect();
-            crate::graph::opt::optimise(g, nodes, symbols)
+            crate::graph::opt::optimise_candidate(g, nodes, symbols)
         })
         .collect()
 }
