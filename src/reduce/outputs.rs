@@ -177,15 +177,25 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
         code.closed = None;
         code.mixed = None;
         let mut best: Option<(OpCounts, Graph, Vec<NodeId>)> = None;
-        for (graph, closed) in phase4 {
-            let Some((_, entries)) = closed.iter().find(|(o, _)| *o == out) else {
-                continue;
-            };
-            // the part of the graph this output needs, as its own graph; refactored on its own, what the
-            // other outputs shared is not shared any more, which can be cheaper or dearer
-            let (cg, cn) = graph.specialise(entries, &model.symbols, |_| None);
+        // the part of each graph this output needs, as its own graph; refactored on its own, what the other
+        // outputs shared is not shared any more, which can be cheaper or dearer
+        let parts: Vec<(Graph, Vec<NodeId>, usize)> = phase4
+            .iter()
+            .filter_map(|(graph, closed)| {
+                let (_, entries) = closed.iter().find(|(o, _)| *o == out)?;
+                let (g, nodes) = graph.specialise(entries, &model.symbols, |_| None);
+                let cost = g.counts(&needed(out, &nodes, n), &model.symbols).total();
+                Some((g, nodes, cost))
+            })
+            .collect();
+        let least = parts.iter().map(|p| p.2).min().unwrap_or(0);
+        for (cg, cn, cost) in parts {
             let mut forms = vec![(cg, cn)];
-            if alone {
+            // a part far dearer than the cheapest is not refactored again nor its constants sunk: those
+            // steps save a few percent, never enough to make it the cheapest
+            let within_reach = cost.saturating_mul(100)
+                <= least.saturating_mul(crate::rules::limits::CLOSED_CANDIDATE_REACH_PERCENT);
+            if alone && within_reach {
                 let (g, nodes) = &forms[0];
                 forms.push(crate::graph::opt::optimise_candidate(
                     g.clone(),
@@ -197,6 +207,7 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
             // the recursion's C it saved 2 of 178 mul on the PUMA's P and cost 8 % in time)
             let sunk: Vec<(Graph, Vec<NodeId>)> = forms
                 .iter()
+                .filter(|_| within_reach)
                 .filter_map(|(g, nodes)| {
                     crate::graph::constant_sinking::sink(g, nodes, &model.symbols)
                 })

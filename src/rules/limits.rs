@@ -233,6 +233,11 @@ pub struct Spent {
 /// measured (docs/benchmarks.md); the refactoring is the polarisation's dearest step.
 pub const POLARISATION_REACH: usize = 2;
 
+/// A closed form's candidate graph (`reduce::outputs::choose_all`) is refactored on its own and its constants
+/// sunk only while its part costs at most this percentage of the cheapest candidate's part: those two steps
+/// saved at most 8 % of a part on the robots measured.
+pub const CLOSED_CANDIDATE_REACH_PERCENT: usize = 125;
+
 /// The C tensor (n^2 (n + 1) / 2 expressions) is developed without being asked for up to this many DOF.
 pub const C_TENSOR_DOF: usize = 12;
 
