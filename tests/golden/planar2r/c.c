@@ -121,7 +121,7 @@ void planar2r_inertia_matrix(const double q[2], double H[4])
     const double c2 = cs[0];
     const double x0 = 0.16000000000000003 * c2;
     const double x1 = 0.3427 + x0;
-    const double x2 = 0.08 * c2;
+    const double x2 = 0.08000000000000002 * c2;
     const double x3 = 0.04270000000000001 + x2;
     H[0] = x1;
     H[1] = x3;
