@@ -12,7 +12,7 @@ pub mod grouping;
 pub mod parameter_map;
 pub mod regressor;
 
-use crate::expr::Var;
+use crate::expr::{Var, VarId};
 use crate::graph::{Graph, NodeId};
 use crate::model::{Grouping, Model};
 use crate::recursion::forms::{Output, OutputCode};
@@ -123,16 +123,26 @@ fn values_of(base: &[BaseParam], theta: &[f64]) -> Vec<f64> {
 /// The regressor graph, its entries (row-major), the parameter names and their values.
 type RegressorGraph = (Graph, Vec<NodeId>, Vec<String>, Vec<f64>);
 
+/// How Y's entries are differentiated out of the recursion: a forward sweep per parameter (the graph the
+/// regressor's code is written from) or a reverse sweep per row, one sweep for all parameters (the graph only
+/// evaluated, for the rank and the grouping: about a tenth of the sweeps for the same values).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Sweep {
+    Columns,
+    Rows,
+}
+
 /// Y as a graph over the model's variables, computed in the body frames of `robot` (the model's own or another
 /// of its framings): entries row-major (DOF x parameters), the parameter names and values. The parameters are
 /// the standard ones the bodies' parameters are (`Body::parameters`), or with `base` the base parameters (then
-/// this is Y_b). Built on a symbolic copy of the recursion, differentiated by each inertial parameter (P is
-/// linear in them), with g at its value. None when that framing needs a variable the model's symbols do not
+/// this is Y_b). Built on a symbolic copy of the recursion, differentiated by the inertial parameters (P is
+/// linear in them) as `sweep` says, with g at its value. None when that framing needs a variable the model's symbols do not
 /// have.
 fn regressor_graph(
     model: &Model,
     robot: &Robot,
     base: Option<Arc<BaseSubstitution>>,
+    sweep: Sweep,
 ) -> Option<RegressorGraph> {
     let n = model.dof();
     // the parameters, then g, whatever the model's own parameters are; all specialised away below
@@ -172,13 +182,31 @@ fn regressor_graph(
     let np = names.len();
     let gnorm = robot.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
     let mut g = ne.graph;
-    let mut entries = vec![0 as NodeId; n * np];
+    let zero = g.constant(0.0);
+    let mut entries = vec![zero; n * np];
+    let mut column: crate::expr::fxhash::FxHashMap<VarId, usize> = Default::default();
     for (j, name) in names.iter().enumerate() {
         let idx = s.param_names.iter().position(|x| x == name)?;
         let v = s.intern(Var::Param(idx as u32));
-        let d = g.derivative(&ne.tau, v, &s);
+        match sweep {
+            Sweep::Columns => {
+                let d = g.derivative(&ne.tau, v, &s);
+                for i in 0..n {
+                    entries[i * np + j] = d[i];
+                }
+            }
+            Sweep::Rows => {
+                column.insert(v, j);
+            }
+        }
+    }
+    if sweep == Sweep::Rows {
         for i in 0..n {
-            entries[i * np + j] = d[i];
+            for (v, a) in g.adjoints(ne.tau[i], crate::graph::deps::PARAM) {
+                if let Some(&j) = column.get(&v) {
+                    entries[i * np + j] = a;
+                }
+            }
         }
     }
     let sym = &s;
@@ -413,7 +441,7 @@ fn by_rules(
             f.urdf_parameters = false;
         }
     }
-    let Some(ya) = regressor_graph(model, &own, None) else {
+    let Some(ya) = regressor_graph(model, &own, None, Sweep::Rows) else {
         return Ok(None);
     };
     let w = stacked(model, &ya, states);
@@ -541,7 +569,7 @@ fn coef_text(k: f64) -> String {
 
 /// The regressor, the base parameters and the base regressor of a model.
 pub fn identify(model: &Model) -> Result<Identification> {
-    let f = found(model, &framings(model))?;
+    let f = found(model, &framings(model), Sweep::Columns)?;
     Ok(Identification {
         rank: f.substitution.base.len(),
         grouping: f.grouping,
@@ -573,7 +601,7 @@ fn column_residual(diff: f64, norm: f64, big: f64) -> f64 {
 /// Y - Y_b G), found in the model's own framing only: what a model needs to let its recursions in base
 /// parameters compete (`Model::recursive_forms`), without the regressor's code.
 pub fn base_substitution(model: &Model) -> Result<(BaseSubstitution, f64)> {
-    let f = found(model, &[&model.robot])?;
+    let f = found(model, &[&model.robot], Sweep::Rows)?;
     Ok((f.substitution, f.grouping_residual))
 }
 
@@ -588,7 +616,9 @@ struct Found {
     grouping_residual: f64,
 }
 
-fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
+/// What identification finds, with Y and Y_b differentiated as `sweep` says (`Sweep::Rows` where their graphs
+/// are only evaluated).
+fn found(model: &Model, framings: &[&Robot], sweep: Sweep) -> Result<Found> {
     if model.robot.floating.is_some() {
         // the grouping rules and the regressor's parameter list are a fixed base's
         return Err(Error::Argument(format!(
@@ -602,7 +632,7 @@ fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
     };
     let graphs: Vec<RegressorGraph> = framings
         .iter()
-        .filter_map(|r| regressor_graph(model, r, None))
+        .filter_map(|r| regressor_graph(model, r, None, sweep))
         .collect();
     let (_, _, names, values) = graphs.first().ok_or_else(internal)?;
     let np = names.len();
@@ -645,7 +675,7 @@ fn found(model: &Model, framings: &[&Robot]) -> Result<Found> {
     let sub = Arc::new(substitution.clone());
     let base_graphs: Vec<RegressorGraph> = framings
         .iter()
-        .filter_map(|r| regressor_graph(model, r, Some(sub.clone())))
+        .filter_map(|r| regressor_graph(model, r, Some(sub.clone()), sweep))
         .collect();
     // exactness: Y = Y_b G over the stacked states, column by column
     let wb = stacked(model, base_graphs.first().ok_or_else(internal)?, &sts);
