@@ -317,7 +317,8 @@ fn decompose(w: &DMatrix<f64>, cols: &[usize], names: &[String]) -> Result<Decom
         let mut v = w.column(j) / norms[j];
         for b in &basis {
             let d = b.dot(&v);
-            v -= b * d;
+            // v - d b in place (the same roundings as v - b * d, without a vector per basis column)
+            v.axpy(-d, b, 1.0);
         }
         let r = v.norm();
         if r > RANK_TOL.sqrt() {
