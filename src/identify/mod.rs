@@ -136,8 +136,8 @@ enum Sweep {
 /// of its framings): entries row-major (DOF x parameters), the parameter names and values. The parameters are
 /// the standard ones the bodies' parameters are (`Body::parameters`), or with `base` the base parameters (then
 /// this is Y_b). Built on a symbolic copy of the recursion, differentiated by the inertial parameters (P is
-/// linear in them) as `sweep` says, with g at its value. None when that framing needs a variable the model's symbols do not
-/// have.
+/// linear in them) as `sweep` says, with g at its value. None when that framing needs a variable the model's
+/// symbols do not have.
 fn regressor_graph(
     model: &Model,
     robot: &Robot,
@@ -182,29 +182,30 @@ fn regressor_graph(
     let np = names.len();
     let gnorm = robot.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
     let mut g = ne.graph;
+    let mut vars = Vec::with_capacity(np);
+    for name in &names {
+        let idx = s.param_names.iter().position(|x| x == name)?;
+        vars.push(s.intern(Var::Param(idx as u32)));
+    }
     let zero = g.constant(0.0);
     let mut entries = vec![zero; n * np];
-    let mut column: crate::expr::fxhash::FxHashMap<VarId, usize> = Default::default();
-    for (j, name) in names.iter().enumerate() {
-        let idx = s.param_names.iter().position(|x| x == name)?;
-        let v = s.intern(Var::Param(idx as u32));
-        match sweep {
-            Sweep::Columns => {
+    match sweep {
+        Sweep::Columns => {
+            for (j, &v) in vars.iter().enumerate() {
                 let d = g.derivative(&ne.tau, v, &s);
                 for i in 0..n {
                     entries[i * np + j] = d[i];
                 }
             }
-            Sweep::Rows => {
-                column.insert(v, j);
-            }
         }
-    }
-    if sweep == Sweep::Rows {
-        for i in 0..n {
-            for (v, a) in g.adjoints(ne.tau[i], crate::graph::deps::PARAM) {
-                if let Some(&j) = column.get(&v) {
-                    entries[i * np + j] = a;
+        Sweep::Rows => {
+            let column: crate::expr::fxhash::FxHashMap<VarId, usize> =
+                vars.iter().enumerate().map(|(j, &v)| (v, j)).collect();
+            for i in 0..n {
+                for (v, a) in g.adjoints(ne.tau[i], crate::graph::deps::PARAM) {
+                    if let Some(&j) = column.get(&v) {
+                        entries[i * np + j] = a;
+                    }
                 }
             }
         }

@@ -179,42 +179,48 @@ pub fn choose_all(model: &mut Model, phase4: &[(&Graph, &Entries)], alone: bool)
         let mut best: Option<(OpCounts, Graph, Vec<NodeId>)> = None;
         // the part of each graph this output needs, as its own graph; refactored on its own, what the other
         // outputs shared is not shared any more, which can be cheaper or dearer
-        let parts: Vec<(Graph, Vec<NodeId>, usize)> = phase4
+        let parts: Vec<(Graph, Vec<NodeId>, OpCounts)> = phase4
             .iter()
             .filter_map(|(graph, closed)| {
                 let (_, entries) = closed.iter().find(|(o, _)| *o == out)?;
                 let (g, nodes) = graph.specialise(entries, &model.symbols, |_| None);
-                let cost = g.counts(&needed(out, &nodes, n), &model.symbols).total();
-                Some((g, nodes, cost))
+                let counts = g.counts(&needed(out, &nodes, n), &model.symbols);
+                Some((g, nodes, counts))
             })
             .collect();
-        let least = parts.iter().map(|p| p.2).min().unwrap_or(0);
-        for (cg, cn, cost) in parts {
+        let least = parts.iter().map(|p| p.2.total()).min().unwrap_or(0);
+        for (cg, cn, part_counts) in parts {
             let mut forms = vec![(cg, cn)];
             // a part far dearer than the cheapest is not refactored again nor its constants sunk: those
             // steps save a few percent, never enough to make it the cheapest
-            let within_reach = cost.saturating_mul(100)
-                <= least.saturating_mul(crate::rules::limits::CLOSED_CANDIDATE_REACH_PERCENT);
-            if alone && within_reach {
-                let (g, nodes) = &forms[0];
-                forms.push(crate::graph::opt::optimise_candidate(
-                    g.clone(),
-                    nodes.clone(),
-                    &model.symbols,
-                ));
+            if part_counts.total().saturating_mul(100)
+                <= least.saturating_mul(crate::rules::limits::CLOSED_CANDIDATE_REACH_PERCENT)
+            {
+                if alone {
+                    let (g, nodes) = &forms[0];
+                    forms.push(crate::graph::opt::optimise_candidate(
+                        g.clone(),
+                        nodes.clone(),
+                        &model.symbols,
+                    ));
+                }
+                // each also with its constants taken down where that saves their products (closed forms
+                // only: in the recursion's C it saved 2 of 178 mul on the PUMA's P and cost 8 % in time)
+                let sunk: Vec<(Graph, Vec<NodeId>)> = forms
+                    .iter()
+                    .filter_map(|(g, nodes)| {
+                        crate::graph::constant_sinking::sink(g, nodes, &model.symbols)
+                    })
+                    .collect();
+                forms.extend(sunk);
             }
-            // each also with its constants taken down where that saves their products (closed forms only: in
-            // the recursion's C it saved 2 of 178 mul on the PUMA's P and cost 8 % in time)
-            let sunk: Vec<(Graph, Vec<NodeId>)> = forms
-                .iter()
-                .filter(|_| within_reach)
-                .filter_map(|(g, nodes)| {
-                    crate::graph::constant_sinking::sink(g, nodes, &model.symbols)
-                })
-                .collect();
-            forms.extend(sunk);
-            for (g, nodes) in forms {
-                let counts = g.counts(&needed(out, &nodes, n), &model.symbols);
+            for (k, (g, nodes)) in forms.into_iter().enumerate() {
+                // the part itself was counted above
+                let counts = if k == 0 {
+                    part_counts
+                } else {
+                    g.counts(&needed(out, &nodes, n), &model.symbols)
+                };
                 if best
                     .as_ref()
                     .is_none_or(|b| cheaper(counts, b.0) && counts != b.0)
