@@ -28,9 +28,12 @@ export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="${CARGO_TARGET_WASM32_UNKN
 # under CARGO_HOME. Both are mapped to fixed prefixes so the bytes do not depend on the machine.
 RUST_COMMIT=$(rustc -vV | sed -n 's/^commit-hash: //p')
 RUST_SYSROOT=$(rustc --print sysroot)
-CARGO_HOME_DIR=$(cd "${CARGO_HOME:-$HOME/.cargo}" 2>/dev/null && pwd -P || echo "${CARGO_HOME:-$HOME/.cargo}")
 CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS+=" --remap-path-prefix=$RUST_SYSROOT/lib/rustlib/src/rust=/rustc/$RUST_COMMIT"
-CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS+=" --remap-path-prefix=$CARGO_HOME_DIR=/cargo"
+# cargo gives CARGO_HOME's paths as set (absolute, symlinks not resolved); the resolved form is mapped too
+CARGO_HOME_DIR=$(cd "${CARGO_HOME:-$HOME/.cargo}" 2>/dev/null && pwd || echo "${CARGO_HOME:-$HOME/.cargo}")
+for d in "$CARGO_HOME_DIR" "$(cd "$CARGO_HOME_DIR" 2>/dev/null && pwd -P)"; do
+    [ -n "$d" ] && CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS+=" --remap-path-prefix=$d=/cargo"
+done
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS
 
 if [ "${SYMDYN_SKIP_WASM_PACK:-0}" != "1" ]; then
