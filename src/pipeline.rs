@@ -210,13 +210,21 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
     let standard = base.is_none()
         || model.options.symbolic
         || model.robot.bodies.len() <= STANDARD_ALSO_BODIES;
+    // framings may build identical graphs for some outputs: each is refactored once
+    let framings = usize::from(standard)
+        + model.frame_alternatives.len()
+        + base.as_ref().map_or(0, |c| c.framings.len());
+    let mut memo = crate::graph::opt::Memo::for_framings(framings);
     let mut out = if standard {
-        recursive_all(&mut Source {
-            robot: &model.robot,
-            symbolic: model.options.symbolic,
-            base: own_base.as_deref(),
-            symbols: &mut model.symbols,
-        })
+        recursive_all(
+            &mut Source {
+                robot: &model.robot,
+                symbolic: model.options.symbolic,
+                base: own_base.as_deref(),
+                symbols: &mut model.symbols,
+            },
+            &mut memo,
+        )
     } else {
         Vec::new()
     };
@@ -233,12 +241,15 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         }
         keep_cheaper(
             &mut out,
-            recursive_all(&mut Source {
-                robot,
-                symbolic: model.options.symbolic,
-                base: own_base.as_deref(),
-                symbols: &mut model.symbols,
-            }),
+            recursive_all(
+                &mut Source {
+                    robot,
+                    symbolic: model.options.symbolic,
+                    base: own_base.as_deref(),
+                    symbols: &mut model.symbols,
+                },
+                &mut memo,
+            ),
         );
     }
     if let Some(c) = base {
@@ -248,12 +259,15 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
             if !first_build(&mut built, robot) {
                 continue;
             }
-            let mut alt = recursive_all(&mut Source {
-                robot,
-                symbolic: model.options.symbolic,
-                base: Some(sub),
-                symbols: &mut model.symbols,
-            });
+            let mut alt = recursive_all(
+                &mut Source {
+                    robot,
+                    symbolic: model.options.symbolic,
+                    base: Some(sub),
+                    symbols: &mut model.symbols,
+                },
+                &mut memo,
+            );
             for a in &mut alt {
                 a.in_base_parameters = true;
             }

@@ -187,6 +187,80 @@ pub fn optimise_candidate(
     (g, outputs)
 }
 
+/// Refactored forms by the graph they were refactored from. The framings a model's recursions are built in
+/// may give identical graphs for some outputs (a convention's frames that differ from another framing's only
+/// in rounding, or in parameters the base substitution replaces): each such graph is refactored once.
+/// `optimise` is a function of the graph, its outputs and names, and the symbols (which only ever grow, so
+/// their counts stand for them).
+pub struct Memo {
+    /// None: nothing is kept (a single framing repeats nothing, and keeping costs a copy of each form).
+    done: Option<FxHashMap<MemoKey, (Graph, Vec<NodeId>)>>,
+}
+
+/// A graph as `Memo` tells graphs apart: its nodes and outputs word by word, the symbol counts, and its names
+/// by a 64-bit hash of the set (copying and sorting every name cost more than the memo saved).
+#[derive(PartialEq, Eq, Hash)]
+struct MemoKey {
+    words: Vec<u64>,
+    names: u64,
+}
+
+impl MemoKey {
+    fn of(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> MemoKey {
+        let pair = |tag: u64, a: NodeId, b: NodeId| tag << 62 | u64::from(a) << 31 | u64::from(b);
+        let mut words = Vec::with_capacity(2 * g.nodes.len() + outputs.len() + 2);
+        for node in &g.nodes {
+            match *node {
+                Node::Const(c) => words.extend([0, c.to_bits()]),
+                Node::Var(v) => words.extend([1, u64::from(v)]),
+                Node::Add(a, b) => words.extend([2, pair(0, a, b)]),
+                Node::Sub(a, b) => words.extend([2, pair(1, a, b)]),
+                Node::Mul(a, b) => words.extend([2, pair(2, a, b)]),
+                Node::Div(a, b) => words.extend([2, pair(3, a, b)]),
+                Node::Neg(a) => words.extend([3, u64::from(a)]),
+            }
+        }
+        words.extend(outputs.iter().map(|&o| u64::from(o)));
+        words.extend([symbols.len() as u64, symbols.angle_count() as u64]);
+        // a sum of each name's hash: the same for the same set in any order
+        let names = g.names.iter().fold(0u64, |sum, name| {
+            use std::hash::{Hash, Hasher};
+            let mut h = std::collections::hash_map::DefaultHasher::new();
+            name.hash(&mut h);
+            sum.wrapping_add(h.finish())
+        });
+        MemoKey { words, names }
+    }
+}
+
+impl Memo {
+    /// A memo for `framings` builds of the same outputs: kept only when there are several.
+    pub fn for_framings(framings: usize) -> Memo {
+        Memo {
+            done: (framings > 1).then(FxHashMap::default),
+        }
+    }
+
+    /// `optimise(g, outputs, symbols)`, computed once per distinct graph.
+    pub fn optimise(
+        &mut self,
+        g: Graph,
+        outputs: Vec<NodeId>,
+        symbols: &Symbols,
+    ) -> (Graph, Vec<NodeId>) {
+        let Some(done) = self.done.as_mut() else {
+            return optimise(g, outputs, symbols);
+        };
+        let key = MemoKey::of(&g, &outputs, symbols);
+        if let Some(form) = done.get(&key) {
+            return form.clone();
+        }
+        let form = optimise(g, outputs, symbols);
+        done.insert(key, form.clone());
+        form
+    }
+}
+
 /// `optimise`, and why it stopped.
 pub fn optimise_stopped(
     g: Graph,

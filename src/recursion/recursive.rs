@@ -287,7 +287,7 @@ fn christoffel_by_derivative(
 }
 
 /// Every output's customised recursion (what `generate` builds; linear in the number of bodies except C).
-pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
+pub fn recursive_all(model: &mut Source, memo: &mut crate::graph::opt::Memo) -> Vec<OutputCode> {
     let mut res: Vec<OutputCode> = Vec::new();
     for out in Output::ALL {
         let form = match out {
@@ -298,8 +298,7 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
                     .map(|o| (o.graph.clone(), o.nodes.clone()))
                     .expect("n comes before C");
                 let by_derivative = christoffel_by_derivative(model, &n_graph);
-                let d =
-                    crate::graph::opt::optimise(by_derivative.0, by_derivative.1, &*model.symbols);
+                let d = memo.optimise(by_derivative.0, by_derivative.1, &*model.symbols);
                 let d_counts = d.0.counts(&d.1, &*model.symbols);
                 // the polarisation is refactored only while refactoring could still make it the cheaper
                 let within_reach = |g: &Graph, nodes: &[NodeId], s: &Symbols| {
@@ -308,7 +307,7 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
                 };
                 match recursive_form(model, out)
                     .filter(|(g, nodes)| within_reach(g, nodes, &*model.symbols))
-                    .map(|(g, nodes)| crate::graph::opt::optimise(g, nodes, &*model.symbols))
+                    .map(|(g, nodes)| memo.optimise(g, nodes, &*model.symbols))
                 {
                     Some(p) if !cheaper(d_counts, p.0.counts(&p.1, &*model.symbols)) => p,
                     _ => d,
@@ -317,7 +316,7 @@ pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
             _ => {
                 let (g, nodes) =
                     recursive_form(model, out).expect("every output but C has a recursion");
-                crate::graph::opt::optimise(g, nodes, &*model.symbols)
+                memo.optimise(g, nodes, &*model.symbols)
             }
         };
         let counts = form
