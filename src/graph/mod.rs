@@ -424,7 +424,7 @@ impl Graph {
     /// Give `n`, the copy of node `a` of `old`, the name `a` has there (if any).
     pub fn copy_name(&mut self, old: &Graph, a: NodeId, n: NodeId) {
         if let Some(name) = old.names.get(&a) {
-            self.name(n, name.clone());
+            self.name_with(n, || name.clone());
         }
     }
 
@@ -453,11 +453,19 @@ impl Graph {
 
     /// Give a node a display name (first name wins; leaves and constants keep their own notation).
     pub fn name(&mut self, a: NodeId, name: String) {
+        self.name_with(a, || name);
+    }
+
+    /// `name`, the name made only when node `a` takes it (an operation not named yet): the recursions name
+    /// every vector they form, and most of those names are already taken or fall on a leaf.
+    pub fn name_with(&mut self, a: NodeId, name: impl FnOnce() -> String) {
         if matches!(
             self.nodes[a as usize],
             Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Div(..)
         ) {
-            self.names.entry(a).or_insert(name);
+            if let std::collections::hash_map::Entry::Vacant(e) = self.names.entry(a) {
+                e.insert(name());
+            }
         }
     }
 

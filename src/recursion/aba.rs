@@ -337,7 +337,7 @@ pub fn build_with(
         ddq[body.drive.dof] = qdd;
     }
     for (i, &x) in ddq.iter().enumerate() {
-        b.g.name(x, format!("ddq{}", i + 1));
+        b.g.name_with(x, || format!("ddq{}", i + 1));
     }
     Some((b.g, ddq))
 }

@@ -101,9 +101,10 @@ impl Builder<'_> {
         v.map(|x| self.c(x))
     }
 
-    pub(crate) fn name_vec(&mut self, v: V, prefix: &str) {
-        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            self.g.name(v[k], format!("{prefix}{axis}"));
+    /// Names the entries of `v` `name("x")`, `name("y")`, `name("z")` (made only where taken).
+    pub(crate) fn name_vec(&mut self, v: V, name: impl Fn(&str) -> String) {
+        for (k, axis) in ["x", "y", "z"].into_iter().enumerate() {
+            self.g.name_with(v[k], || name(axis));
         }
     }
 
@@ -221,12 +222,15 @@ impl Builder<'_> {
             let own: Vec<Option<(String, f64, f64)>> = (0..10)
                 .map(|i| match &base {
                     None => Some((format!("{}{}", PARAM_NAMES[i], k + 1), vals[i], 1.0)),
-                    Some(b) => b
-                        .slot
-                        .get(10 * k + i)
-                        .copied()
-                        .flatten()
-                        .map(|(j, f)| (b.base[j].name.clone(), b.values[j], f)),
+                    // a numeric model takes only the values
+                    Some(b) => b.slot.get(10 * k + i).copied().flatten().map(|(j, f)| {
+                        let name = if symbolic {
+                            b.base[j].name.clone()
+                        } else {
+                            String::new()
+                        };
+                        (name, b.values[j], f)
+                    }),
                 })
                 .collect();
             // base parameters in the slots of another frame's parameters (the grouping rules' frames) are

@@ -156,9 +156,9 @@ pub fn build_variant(
             let wxv = b.cross(w, v);
             let t = b.vadd(a, wxv);
             vd0 = b.vadd(t, vd0);
-            b.name_vec(w, "w0");
-            b.name_vec(wd, "wd0");
-            b.name_vec(vd0, "vd0");
+            b.name_vec(w, |axis| format!("w0{axis}"));
+            b.name_vec(wd, |axis| format!("wd0{axis}"));
+            b.name_vec(vd0, |axis| format!("vd0{axis}"));
             (w, wd)
         }
         None => ([zero; 3], [zero; 3]),
@@ -208,9 +208,9 @@ pub fn build_variant(
             }
         };
         let id = k + 1;
-        b.name_vec(wk, &format!("w{id}"));
-        b.name_vec(wdk, &format!("wd{id}"));
-        b.name_vec(vdk, &format!("vd{id}"));
+        b.name_vec(wk, |axis| format!("w{id}{axis}"));
+        b.name_vec(wdk, |axis| format!("wd{id}{axis}"));
+        b.name_vec(vdk, |axis| format!("vd{id}{axis}"));
         rots.push(r);
         poss.push(p);
         w.push(wk);
@@ -268,8 +268,8 @@ pub fn build_variant(
         };
         let msv = b.cross(ms, vd[k]);
         let nk = b.vadd(nsum, msv);
-        b.name_vec(f[k], &format!("F{}", k + 1));
-        b.name_vec(nk, &format!("N{}", k + 1));
+        b.name_vec(f[k], |axis| format!("F{}{axis}", k + 1));
+        b.name_vec(nk, |axis| format!("N{}{axis}", k + 1));
         m[k] = nk;
     }
     let mut tau_body = vec![zero; n];
@@ -287,8 +287,8 @@ pub fn build_variant(
     });
     for k in (0..n).rev() {
         let (fk, mk) = (f[k], m[k]);
-        b.name_vec(fk, &format!("f{}", k + 1));
-        b.name_vec(mk, &format!("n{}", k + 1));
+        b.name_vec(fk, |axis| format!("f{}{axis}", k + 1));
+        b.name_vec(mk, |axis| format!("n{}{axis}", k + 1));
         let axis = b.const_vec(robot.bodies[k].axis);
         tau_body[k] = match robot.bodies[k].kind {
             JointKind::Revolute => b.dot(axis, mk),
@@ -323,7 +323,7 @@ pub fn build_variant(
         tau[d.dof] = b.g.add(tau[d.dof], t);
     }
     for (i, &t) in tau.iter().enumerate() {
-        b.g.name(t, format!("P{}", i + 1));
+        b.g.name_with(t, || format!("P{}", i + 1));
     }
     NewtonEuler {
         graph: b.g,

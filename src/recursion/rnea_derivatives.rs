@@ -306,7 +306,7 @@ pub fn build_with(
     for (e, &x) in out.iter().enumerate() {
         let (half, i, j) = (e / (n * n), e % (n * n) / n, e % n);
         let what = if half == 0 { "dq" } else { "ddq" };
-        b.g.name(x, format!("dP{}_d{what}{}", i + 1, j + 1));
+        b.g.name_with(x, || format!("dP{}_d{what}{}", i + 1, j + 1));
     }
     Some((b.g, out))
 }
