@@ -9,7 +9,7 @@ use crate::recursion::base_params::BaseSubstitution;
 use crate::recursion::forms::{Choice, Output, OutputCode};
 use crate::recursion::newton_euler;
 use crate::robot::frames::Frames;
-use crate::robot::Robot;
+use crate::robot::{Body, Mat3, Robot};
 use crate::rules::cost::cheaper;
 use crate::rules::cost::OpCounts;
 use crate::rules::limits::POLARISATION_REACH;
@@ -43,9 +43,26 @@ pub fn framed(
     use crate::robot::frames;
     let keep = !internal_parameters;
     let small = robot.bodies.len() <= FRAME_SEARCH_BODIES;
+    // trials that place every body alike (a centre of mass on a joint axis makes some choices equal) are
+    // costed once; the rest of the robot is the same in every trial
+    let costed: std::cell::RefCell<Vec<(Vec<Body>, Mat3, bool, bool, usize)>> = Default::default();
+    let cost = |r: &Robot, p: bool, h: bool| {
+        let known = costed
+            .borrow()
+            .iter()
+            .find(|e| (e.2, e.3) == (p, h) && e.1 == r.base_rot && e.0 == r.bodies)
+            .map(|e| e.4);
+        known.unwrap_or_else(|| {
+            let c = frame_cost(r, symbolic, p, h);
+            costed
+                .borrow_mut()
+                .push((r.bodies.clone(), r.base_rot, p, h, c));
+            c
+        })
+    };
     let search = |r: &Robot, p: bool, h: bool| {
         if small {
-            frames::internal_cheapest(r, keep, |x| frame_cost(x, symbolic, p, h))
+            frames::internal_cheapest(r, keep, |x| cost(x, p, h))
         } else {
             frames::internal(r, keep)
         }
@@ -54,7 +71,7 @@ pub fn framed(
         Frames::Urdf => (robot, Vec::new()),
         Frames::Internal => (search(&robot, true, true), Vec::new()),
         Frames::Auto => {
-            let both = |r: &Robot| frame_cost(r, symbolic, true, true);
+            let both = |r: &Robot| cost(r, true, true);
             // the parameters of other framings mean the same only when they are the URDF's
             if !small || !robot.loops.is_empty() || (symbolic && internal_parameters) {
                 let own = search(&robot, true, true);

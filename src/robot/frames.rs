@@ -44,7 +44,7 @@ impl Frames {
 }
 
 /// How a body's internal frame sits in its URDF frame, and the URDF frame's inertial parameters.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FrameChange {
     /// Pose of the internal frame in the URDF body frame.
     pub rot: Mat3,

@@ -65,7 +65,7 @@ pub struct Drive {
 }
 
 /// One moving body: a link whose parent joint moves, with every link welded to it by fixed joints merged in.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Body {
     /// Name of the link that carries the body frame.
     pub link: String,
