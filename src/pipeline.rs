@@ -9,7 +9,7 @@ use crate::identify::{BaseSubstitution, Identification};
 use crate::model::{Frames, Model, Options};
 use crate::recursion::forms::{Output, OutputCode};
 use crate::recursion::newton_euler;
-use crate::recursion::recursive::{recursive_all, Source};
+use crate::recursion::recursive::{recursive_all_memo, Source};
 use crate::robot::Robot;
 use crate::rules::error::{Error, Result};
 use crate::rules::limits::Spent;
@@ -216,7 +216,7 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         + base.as_ref().map_or(0, |c| c.framings.len());
     let mut memo = crate::graph::opt::Memo::for_framings(framings);
     let mut out = if standard {
-        recursive_all(
+        recursive_all_memo(
             &mut Source {
                 robot: &model.robot,
                 symbolic: model.options.symbolic,
@@ -241,7 +241,7 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         }
         keep_cheaper(
             &mut out,
-            recursive_all(
+            recursive_all_memo(
                 &mut Source {
                     robot,
                     symbolic: model.options.symbolic,
@@ -259,7 +259,7 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
             if !first_build(&mut built, robot) {
                 continue;
             }
-            let mut alt = recursive_all(
+            let mut alt = recursive_all_memo(
                 &mut Source {
                     robot,
                     symbolic: model.options.symbolic,

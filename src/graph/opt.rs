@@ -317,3 +317,47 @@ fn optimise_rounds(
     }
     (best.0, best.1, Stop::RoundLimit)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::Var;
+
+    /// x y + x z + w, with the sum named `name`: one multiplication for Horner's rule to take out.
+    fn graph(symbols: &mut Symbols, name: &str) -> (Graph, Vec<NodeId>) {
+        let mut g = Graph::new();
+        let [x, y, z, w] = [0, 1, 2, 3].map(|i| {
+            let v = symbols.intern(Var::Dq(i));
+            g.var(v, symbols)
+        });
+        let (xy, xz) = (g.mul(x, y), g.mul(x, z));
+        let s = g.add(xy, xz);
+        let s = g.add(s, w);
+        g.name(s, name.into());
+        (g, vec![s])
+    }
+
+    /// The memo gives what `optimise` gives, for a graph seen again as for one seen first, and tells apart
+    /// graphs that differ only in a name (the exported code's variable names).
+    #[test]
+    fn a_memo_gives_optimise_s_form_and_keeps_names_apart() {
+        let mut symbols = Symbols::default();
+        let (g, out) = graph(&mut symbols, "a");
+        let (want, want_out) = optimise(g.clone(), out.clone(), &symbols);
+        assert!(
+            want.counts(&want_out, &symbols).mul < g.counts(&out, &symbols).mul,
+            "the example must be one the rule refactors"
+        );
+        let mut memo = Memo::for_framings(2);
+        for _ in 0..2 {
+            let (got, got_out) = memo.optimise(g.clone(), out.clone(), &symbols);
+            assert_eq!(got.nodes, want.nodes);
+            assert_eq!(got_out, want_out);
+            assert_eq!(got.names.get(&got_out[0]).map(String::as_str), Some("a"));
+        }
+        let (b, b_out) = graph(&mut symbols, "b");
+        assert_eq!(b.nodes, g.nodes, "the same nodes, another name");
+        let (got, got_out) = memo.optimise(b, b_out, &symbols);
+        assert_eq!(got.names.get(&got_out[0]).map(String::as_str), Some("b"));
+    }
+}

@@ -46,15 +46,12 @@ impl Model {
         let codes = if self.outputs.iter().any(|c| c.output == Output::P) {
             &self.outputs
         } else {
-            own = recursive_all(
-                &mut Source {
-                    robot: &self.robot,
-                    symbolic: self.options.symbolic,
-                    base: self.base.as_deref(),
-                    symbols: &mut symbols,
-                },
-                &mut crate::graph::opt::Memo::for_framings(1),
-            );
+            own = recursive_all(&mut Source {
+                robot: &self.robot,
+                symbolic: self.options.symbolic,
+                base: self.base.as_deref(),
+                symbols: &mut symbols,
+            });
             &own
         };
         let n = self.dof();

@@ -30,6 +30,9 @@ impl Source<'_> {
     }
 }
 
+/// A framing the frame search costed: its bodies and root turn, what was costed (P, H) and the cost.
+type Costed = (Vec<Body>, Mat3, (bool, bool), usize);
+
 /// The robot in the body frames asked for — the URDF's, symdyn's internal frames (their choices
 /// searched for the cheapest P and H up to `FRAME_SEARCH_BODIES` bodies), or the cheaper of the two — and, for
 /// `Frames::Auto` on a small tree, other framings whose recursions compete output by output
@@ -45,18 +48,18 @@ pub fn framed(
     let small = robot.bodies.len() <= FRAME_SEARCH_BODIES;
     // trials that place every body alike (a centre of mass on a joint axis makes some choices equal) are
     // costed once; the rest of the robot is the same in every trial
-    let costed: std::cell::RefCell<Vec<(Vec<Body>, Mat3, bool, bool, usize)>> = Default::default();
+    let costed: std::cell::RefCell<Vec<Costed>> = Default::default();
     let cost = |r: &Robot, p: bool, h: bool| {
         let known = costed
             .borrow()
             .iter()
-            .find(|e| (e.2, e.3) == (p, h) && e.1 == r.base_rot && e.0 == r.bodies)
-            .map(|e| e.4);
+            .find(|e| e.2 == (p, h) && e.1 == r.base_rot && e.0 == r.bodies)
+            .map(|e| e.3);
         known.unwrap_or_else(|| {
             let c = frame_cost(r, symbolic, p, h);
             costed
                 .borrow_mut()
-                .push((r.bodies.clone(), r.base_rot, p, h, c));
+                .push((r.bodies.clone(), r.base_rot, (p, h), c));
             c
         })
     };
@@ -304,7 +307,15 @@ fn christoffel_by_derivative(
 }
 
 /// Every output's customised recursion (what `generate` builds; linear in the number of bodies except C).
-pub fn recursive_all(model: &mut Source, memo: &mut crate::graph::opt::Memo) -> Vec<OutputCode> {
+pub fn recursive_all(model: &mut Source) -> Vec<OutputCode> {
+    recursive_all_memo(model, &mut crate::graph::opt::Memo::for_framings(1))
+}
+
+/// `recursive_all`, each output's graph refactored through `memo` (framings that build the same graph share it).
+pub fn recursive_all_memo(
+    model: &mut Source,
+    memo: &mut crate::graph::opt::Memo,
+) -> Vec<OutputCode> {
     let mut res: Vec<OutputCode> = Vec::new();
     for out in Output::ALL {
         let form = match out {
