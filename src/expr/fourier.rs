@@ -248,6 +248,12 @@ fn collapse_part(
             kept.push((a, s, c));
         }
     }
+    // every shape but the constant takes at most two terms and is a monomial of its own, so this many terms
+    // cannot come back as fewer addends than the part has; unless two angles differ by a constant only, whose
+    // pair may be written over a half angle's known value and meet another shape's monomial
+    if kept.len() >= 2 * addends.len() && !offsets_differ(&kept) {
+        return None;
+    }
     let (shapes, equated) = shapes(kept, symbols);
     if shapes
         .iter()
@@ -278,6 +284,23 @@ fn collapse_part(
     crate::rules::numeric::note(Rule::Cancelled, residue);
     crate::rules::numeric::note(Rule::Equated, equated);
     Some(out)
+}
+
+/// Whether two of the terms' angles have the same joint coefficients and different offsets.
+fn offsets_differ(terms: &[Term]) -> bool {
+    let mut angles: Vec<&Angle> = terms
+        .iter()
+        .map(|t| &t.0)
+        .filter(|a| !a.is_constant())
+        .collect();
+    crate::rules::sort::sort_by(&mut angles, |a, b| {
+        a.terms
+            .partial_cmp(&b.terms)
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    angles
+        .windows(2)
+        .any(|w| w[0].terms == w[1].terms && w[0].offset != w[1].offset)
 }
 
 /// How a product-to-sum term is written back.
