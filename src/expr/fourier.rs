@@ -32,7 +32,7 @@ type Inner = (u32, bool, u32);
 type Taken = (Mono, f64, Vec<Inner>);
 
 /// A product-to-sum sum being formed: (angle's key, sine) -> (angle, coefficient, largest contribution).
-type Sum = FxHashMap<(AngleKey, bool), (Angle, f64, f64)>;
+type Sum<'a> = FxHashMap<&'a (AngleKey, bool), (&'a Angle, f64, f64)>;
 
 /// A product-to-sum term: sin (true) or cos of a canonical angle, and its coefficient.
 type Term = (Angle, bool, f64);
@@ -209,13 +209,19 @@ struct Linearised {
 }
 
 impl Linearised {
-    fn get(&mut self, inner: &[Inner], symbols: &Symbols) -> Option<&[Keyed]> {
+    /// Forms the product-to-sum form of `inner` if it is not known yet; false beyond `FOURIER_MAX_TERMS`.
+    fn fill(&mut self, inner: &[Inner], symbols: &Symbols) -> bool {
         if !self.memo.contains_key(inner) {
             let terms = linearise(1.0, inner, symbols)
                 .map(|t| t.into_iter().map(|t| ((t.0.key(), t.1), t)).collect());
             self.memo.insert(inner.to_vec(), terms);
         }
-        self.memo[inner].as_deref()
+        self.memo[inner].is_some()
+    }
+
+    /// The product-to-sum form of `inner`, filled before.
+    fn terms(&self, inner: &[Inner]) -> &[Keyed] {
+        self.memo[inner].as_deref().unwrap_or_default()
     }
 }
 
@@ -226,22 +232,27 @@ fn collapse_part(
     symbols: &mut Symbols,
     memo: &mut Linearised,
 ) -> Option<Vec<(Mono, f64)>> {
+    for (_, _, inner) in addends {
+        if !memo.fill(inner, symbols) {
+            return None;
+        }
+    }
+    // the sum borrows the memo's terms: most parts do not collapse, and their angles need no copy
+    let memo = &*memo;
     let mut sum: Sum = FxHashMap::default();
     for (_, k, inner) in addends {
-        for (key, (a, _, c)) in memo.get(inner, symbols)? {
+        for (key, (a, _, c)) in memo.terms(inner) {
             let c = k * c;
-            let e = sum
-                .entry(key.clone())
-                .or_insert_with(|| (a.clone(), 0.0, 0.0));
+            let e = sum.entry(key).or_insert((a, 0.0, 0.0));
             e.1 += c;
             e.2 = e.2.max(c.abs());
         }
     }
-    let mut kept: Vec<(Angle, bool, f64)> = Vec::new();
     let mut residue = 0;
     let mut sum: Vec<_> = sum.into_iter().collect();
-    crate::rules::sort::sort_by(&mut sum, |x, y| x.0.cmp(&y.0));
-    for ((_, s), (a, c, big)) in sum {
+    crate::rules::sort::sort_by(&mut sum, |x, y| x.0.cmp(y.0));
+    let mut kept: Vec<(&Angle, bool, f64)> = Vec::new();
+    for (&(_, s), (a, c, big)) in sum {
         if c.abs() <= CANCEL_TOL * big {
             residue += usize::from(c != 0.0);
         } else {
@@ -254,6 +265,10 @@ fn collapse_part(
     if kept.len() >= 2 * addends.len() && !offsets_differ(&kept) {
         return None;
     }
+    let kept: Vec<Term> = kept
+        .into_iter()
+        .map(|(a, s, c)| (a.clone(), s, c))
+        .collect();
     let (shapes, equated) = shapes(kept, symbols);
     if shapes
         .iter()
@@ -287,10 +302,10 @@ fn collapse_part(
 }
 
 /// Whether two of the terms' angles have the same joint coefficients and different offsets.
-fn offsets_differ(terms: &[Term]) -> bool {
+fn offsets_differ(terms: &[(&Angle, bool, f64)]) -> bool {
     let mut angles: Vec<&Angle> = terms
         .iter()
-        .map(|t| &t.0)
+        .map(|t| t.0)
         .filter(|a| !a.is_constant())
         .collect();
     crate::rules::sort::sort_by(&mut angles, |a, b| {
