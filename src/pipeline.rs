@@ -10,7 +10,7 @@ use crate::model::{Frames, Model, Options};
 use crate::recursion::forms::{Output, OutputCode};
 use crate::recursion::newton_euler;
 use crate::recursion::recursive::{recursive_all_memo, Source};
-use crate::robot::Robot;
+use crate::robot::{Body, Mat3, Robot, Vec3};
 use crate::rules::error::{Error, Result};
 use crate::rules::limits::Spent;
 use std::borrow::Cow;
@@ -256,9 +256,15 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         let (sub, framings) = (&c.sub, &c.framings);
         let mut built = Vec::new();
         for robot in framings {
-            if !first_build(&mut built, robot) {
+            let key = if model.options.symbolic {
+                framing_key(robot)
+            } else {
+                base_framing_key(robot)
+            };
+            if built.contains(&key) {
                 continue;
             }
+            built.push(key);
             let mut alt = recursive_all_memo(
                 &mut Source {
                     robot,
@@ -292,6 +298,39 @@ fn framing_key(robot: &Robot) -> String {
         (
             &robot.bodies,
             robot.base_rot,
+            robot.gravity,
+            &robot.floating,
+            &robot.loops
+        )
+    )
+}
+
+/// `framing_key` for the recursions of a numeric model in base parameters, which take their inertial
+/// parameters from the base parameters' values (`Builder::body_inertia`), not from the bodies: the bodies'
+/// own parameters left out, and -0 written as 0 (a graph's constants are alike).
+fn base_framing_key(robot: &Robot) -> String {
+    let signless = |x: f64| x + 0.0;
+    let pose = |(r, p): (Mat3, Vec3)| (r.map(|row| row.map(signless)), p.map(signless));
+    let bodies: Vec<Body> = robot
+        .bodies
+        .iter()
+        .map(|b| {
+            let mut b = b.clone();
+            b.inertia = Default::default();
+            (b.rot, b.pos) = pose((b.rot, b.pos));
+            b.axis = b.axis.map(signless);
+            if let Some(f) = &mut b.frame {
+                f.urdf_inertia = Default::default();
+                (f.rot, f.pos) = pose((f.rot, f.pos));
+            }
+            b
+        })
+        .collect();
+    format!(
+        "{:?}",
+        (
+            &bodies,
+            robot.base_rot.map(|row| row.map(signless)),
             robot.gravity,
             &robot.floating,
             &robot.loops
