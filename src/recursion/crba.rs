@@ -8,6 +8,9 @@ use crate::recursion::base_params::BaseSubstitution;
 use crate::recursion::kinematics::{Builder, V};
 use crate::robot::{JointKind, Robot};
 
+/// The nodes the CRBA is given room for, per body.
+const NODES_PER_BODY: usize = 224;
+
 /// H as graph nodes, row-major n x n over the DOFs (symmetric entries share nodes), after `graph_opt`, in the
 /// cheaper (`rules::cost::cheaper`, ties to R J R^T) of the two ways of turning the composite inertias
 /// (`build_with`). What the rejected form approximated is not counted.
@@ -51,7 +54,8 @@ pub fn build_with(
 ) -> (Graph, Vec<NodeId>) {
     let n = robot.bodies.len();
     let mut b = Builder {
-        g: Graph::new(),
+        // room for what the CRBA builds on the robots measured (at most about 200 nodes a body)
+        g: Graph::with_capacity(NODES_PER_BODY * (n + 1)),
         s: symbols,
         base,
     };

@@ -20,6 +20,9 @@ pub struct NewtonEuler {
     pub param_values: Vec<f64>,
 }
 
+/// The nodes a recursion is given room for, per body.
+const NODES_PER_BODY: usize = 256;
+
 /// Build the recursion for `robot`. `symbolic`: inertial parameters and g are variables. `gravity`: false
 /// leaves gravity out (for the Coriolis vector and the columns of H).
 pub fn build(
@@ -106,7 +109,9 @@ pub fn build_variant(
     let u_form = form.u_form;
     let n = robot.bodies.len();
     let mut b = Builder {
-        g: Graph::new(),
+        // room for what the recursion builds on the robots measured (at most about 250 nodes a body), so that
+        // its table is not grown and rehashed on the way
+        g: Graph::with_capacity(NODES_PER_BODY * (n + 1)),
         s: symbols,
         base,
     };
