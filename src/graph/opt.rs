@@ -296,7 +296,8 @@ fn optimise_rounds(
             old: &best.0,
             uses,
             map: vec![None; best.0.len()],
-            new: Graph::with_capacity(used),
+            // the rule's tries leave nodes beside those used: room for half as many again
+            new: Graph::with_capacity(used + used / 2),
             symbols,
         };
         let outs: Vec<NodeId> = best.1.iter().map(|&o| pass.build(o)).collect();

@@ -292,6 +292,8 @@ fn christoffel_by_derivative(
     let n = model.dof();
     let s = &*model.symbols;
     let (mut g, nodes) = n_graph.clone();
+    // each direction's derivative adds up to about the graph again
+    g.reserve(g.len() * n);
     let half = g.constant(0.5);
     let mut c = vec![half; n * n];
     for j in 0..n {
