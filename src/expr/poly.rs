@@ -70,6 +70,32 @@ impl Mono {
 
     pub fn mul(&self, other: &Mono) -> Mono {
         let (a, b) = (&self.0, &other.0);
+        // merged on the stack and copied once: pushing onto the small vector checks its storage every time
+        const STACK: usize = 24;
+        if a.len() + b.len() <= STACK {
+            let mut buf = [0u32; STACK];
+            let (mut i, mut j, mut n) = (0, 0, 0);
+            while i < a.len() && j < b.len() {
+                let (va, vb) = (a[i] >> 8, b[j] >> 8);
+                buf[n] = if va < vb {
+                    i += 1;
+                    a[i - 1]
+                } else if vb < va {
+                    j += 1;
+                    b[j - 1]
+                } else {
+                    i += 1;
+                    j += 1;
+                    a[i - 1] + (b[j - 1] & 0xff)
+                };
+                n += 1;
+            }
+            for &x in a[i..].iter().chain(&b[j..]) {
+                buf[n] = x;
+                n += 1;
+            }
+            return Mono(Factors::from_slice(&buf[..n]));
+        }
         let mut out = Factors::new();
         let (mut i, mut j) = (0, 0);
         while i < a.len() && j < b.len() {
@@ -93,6 +119,20 @@ impl Mono {
 
     /// self with the degree of `v` lowered by `by`; None when the degree is too small.
     pub fn divide(&self, v: VarId, by: u32) -> Option<Mono> {
+        // the factors before `v` and after it are copied as slices
+        if let Some(k) = self.0.iter().position(|&p| p >> 8 == v) {
+            let d = self.0[k] & 0xff;
+            if d < by {
+                return None;
+            }
+            let mut out = Factors::with_capacity(self.0.len());
+            out.extend_from_slice(&self.0[..k]);
+            if d > by {
+                out.push((v << 8) | (d - by));
+            }
+            out.extend_from_slice(&self.0[k + 1..]);
+            return Some(Mono(out));
+        }
         let mut out = Factors::new();
         let mut found = false;
         for &p in self.0.iter() {
