@@ -43,6 +43,30 @@ pub struct Symbols {
     angle_index: FxHashMap<AngleKey, u32>,
     /// Names of the symbolic parameters (XX1 ... M6, g), in parameter order.
     pub param_names: Vec<String>,
+    #[serde(skip)]
+    trig_counts: TrigCounts,
+}
+
+/// What the sines and cosines of a list of trigonometric variables cost (`Graph::counts`, by the plan of
+/// `graph::trig_plan`), by the list: the candidate forms of one model ask it again and again for the same
+/// lists. A function of the table, which only grows, so an entry stays right; a copy of the table starts
+/// empty (the copies grow apart).
+#[derive(Default)]
+struct TrigCounts(std::sync::Mutex<FxHashMap<Vec<VarId>, crate::rules::cost::OpCounts>>);
+
+/// Lists kept at most; then the memo starts again.
+const TRIG_COUNTS_KEPT: usize = 4096;
+
+impl Clone for TrigCounts {
+    fn clone(&self) -> TrigCounts {
+        TrigCounts::default()
+    }
+}
+
+impl std::fmt::Debug for TrigCounts {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("TrigCounts")
+    }
 }
 
 /// Either a trigonometric variable (with its sign) or a constant, for sin/cos of an angle that may be constant.
@@ -53,6 +77,28 @@ pub enum Trig {
 }
 
 impl Symbols {
+    /// The cost of the sines and cosines of `vars` (in that order), `count()` the first time.
+    pub fn trig_counts(
+        &self,
+        vars: &[VarId],
+        count: impl FnOnce() -> crate::rules::cost::OpCounts,
+    ) -> crate::rules::cost::OpCounts {
+        let mut memo = self
+            .trig_counts
+            .0
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some(&c) = memo.get(vars) {
+            return c;
+        }
+        let c = count();
+        if memo.len() >= TRIG_COUNTS_KEPT {
+            memo.clear();
+        }
+        memo.insert(vars.to_vec(), c);
+        c
+    }
+
     pub fn intern(&mut self, v: Var) -> VarId {
         let k = v;
         if let Some(&id) = self.var_index.get(&k) {

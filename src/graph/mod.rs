@@ -529,7 +529,9 @@ impl Graph {
             }
         }
         // sines and cosines as the code computes them: evaluated, or formed by the sum formulas
-        let t = crate::graph::trig_plan::plan(symbols, &trig).counts();
+        let t = symbols.trig_counts(&trig, || {
+            crate::graph::trig_plan::plan(symbols, &trig).counts()
+        });
         c.mul += t.mul;
         c.add += t.add;
         c.trig = t.trig;
@@ -971,6 +973,48 @@ pub(crate) fn derivative_test_graph(g: &mut Graph, x: &[NodeId], z: NodeId) -> (
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// s0 + c0 + s1 + c1 + sin(q0 + q1): the compound sine formed from the joints' (s0 c1 + c0 s1, 2 mul and
+    /// 1 add, by hand) beside the four evaluated values and the sum's 4 adds; the same when asked again after
+    /// the table has grown (what `Symbols::trig_counts` keeps stays right).
+    #[test]
+    fn trig_counts_stay_right_as_the_table_grows() {
+        let mut symbols = Symbols::default();
+        let angle = |terms: &[(u16, f64)]| crate::expr::Angle {
+            terms: terms.to_vec(),
+            offset: 0.0,
+        };
+        let trig = |symbols: &mut Symbols, a: crate::expr::Angle, sine: bool| {
+            let t = if sine { symbols.sin(a) } else { symbols.cos(a) };
+            match t {
+                crate::expr::symbols::Trig::Var(_, v) => v,
+                crate::expr::symbols::Trig::Const(_) => unreachable!("a joint angle"),
+            }
+        };
+        let vars = [
+            trig(&mut symbols, angle(&[(0, 1.0)]), true),
+            trig(&mut symbols, angle(&[(0, 1.0)]), false),
+            trig(&mut symbols, angle(&[(1, 1.0)]), true),
+            trig(&mut symbols, angle(&[(1, 1.0)]), false),
+            trig(&mut symbols, angle(&[(0, 1.0), (1, 1.0)]), true),
+        ];
+        let mut g = Graph::new();
+        let mut sum = g.constant(0.0);
+        for v in vars {
+            let x = g.var(v, &symbols);
+            sum = g.add(sum, x);
+        }
+        let want = OpCounts {
+            mul: 2,
+            add: 5,
+            trig: 4,
+        };
+        assert_eq!(g.counts(&[sum], &symbols), want);
+        trig(&mut symbols, angle(&[(0, 2.0), (1, -1.0)]), false);
+        trig(&mut symbols, angle(&[(2, 1.0)]), true);
+        assert_eq!(g.counts(&[sum], &symbols), want);
+        assert_eq!(g.counts(&[sum], &symbols.clone()), want);
+    }
 
     /// b - a built after a - b is the negation of a - b (no second subtraction), in either order of the
     /// products that read them, and it keeps its value: (a - b) y + (b - a) z is 2 mul and 2 add, not 3 add.
