@@ -236,7 +236,7 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
         built.extend(c.framings.iter().map(framing_key));
     }
     for robot in &model.frame_alternatives {
-        if !first_build(&mut built, robot) {
+        if !first_build(&mut built, framing_key(robot)) {
             continue;
         }
         keep_cheaper(
@@ -261,10 +261,9 @@ pub fn recursive_forms(model: &mut Model) -> Vec<OutputCode> {
             } else {
                 base_framing_key(robot)
             };
-            if built.contains(&key) {
+            if !first_build(&mut built, key) {
                 continue;
             }
-            built.push(key);
             let mut alt = recursive_all_memo(
                 &mut Source {
                     robot,
@@ -338,9 +337,8 @@ fn base_framing_key(robot: &Robot) -> String {
     )
 }
 
-/// Whether `robot`'s framing is not yet in `built` (then it is added).
-fn first_build(built: &mut Vec<String>, robot: &Robot) -> bool {
-    let key = framing_key(robot);
+/// Whether a framing's `key` is not yet in `built` (then it is added).
+fn first_build(built: &mut Vec<String>, key: String) -> bool {
     if built.contains(&key) {
         return false;
     }

@@ -69,87 +69,39 @@ impl Mono {
     }
 
     pub fn mul(&self, other: &Mono) -> Mono {
-        let (a, b) = (&self.0, &other.0);
-        // merged on the stack and copied once: pushing onto the small vector checks its storage every time
+        let (a, b) = (&self.0[..], &other.0[..]);
+        // merged into a plain buffer and copied once: pushing onto the small vector checks its storage every
+        // time
         const STACK: usize = 24;
         if a.len() + b.len() <= STACK {
             let mut buf = [0u32; STACK];
-            let (mut i, mut j, mut n) = (0, 0, 0);
-            while i < a.len() && j < b.len() {
-                let (va, vb) = (a[i] >> 8, b[j] >> 8);
-                buf[n] = if va < vb {
-                    i += 1;
-                    a[i - 1]
-                } else if vb < va {
-                    j += 1;
-                    b[j - 1]
-                } else {
-                    i += 1;
-                    j += 1;
-                    a[i - 1] + (b[j - 1] & 0xff)
-                };
-                n += 1;
-            }
-            for &x in a[i..].iter().chain(&b[j..]) {
-                buf[n] = x;
-                n += 1;
-            }
-            return Mono(Factors::from_slice(&buf[..n]));
+            let n = merge(a, b, &mut buf);
+            Mono(Factors::from_slice(&buf[..n]))
+        } else {
+            let mut buf = vec![0u32; a.len() + b.len()];
+            let n = merge(a, b, &mut buf);
+            buf.truncate(n);
+            Mono(Factors::from_vec(buf))
         }
-        let mut out = Factors::new();
-        let (mut i, mut j) = (0, 0);
-        while i < a.len() && j < b.len() {
-            let (va, vb) = (a[i] >> 8, b[j] >> 8);
-            if va < vb {
-                out.push(a[i]);
-                i += 1;
-            } else if vb < va {
-                out.push(b[j]);
-                j += 1;
-            } else {
-                out.push(a[i] + (b[j] & 0xff));
-                i += 1;
-                j += 1;
-            }
-        }
-        out.extend_from_slice(&a[i..]);
-        out.extend_from_slice(&b[j..]);
-        Mono(out)
     }
 
     /// self with the degree of `v` lowered by `by`; None when the degree is too small.
     pub fn divide(&self, v: VarId, by: u32) -> Option<Mono> {
+        let Some(k) = self.0.iter().position(|&p| p >> 8 == v) else {
+            return (by == 0).then(|| self.clone());
+        };
+        let d = self.0[k] & 0xff;
+        if d < by {
+            return None;
+        }
         // the factors before `v` and after it are copied as slices
-        if let Some(k) = self.0.iter().position(|&p| p >> 8 == v) {
-            let d = self.0[k] & 0xff;
-            if d < by {
-                return None;
-            }
-            let mut out = Factors::with_capacity(self.0.len());
-            out.extend_from_slice(&self.0[..k]);
-            if d > by {
-                out.push((v << 8) | (d - by));
-            }
-            out.extend_from_slice(&self.0[k + 1..]);
-            return Some(Mono(out));
+        let mut out = Factors::with_capacity(self.0.len());
+        out.extend_from_slice(&self.0[..k]);
+        if d > by {
+            out.push((v << 8) | (d - by));
         }
-        let mut out = Factors::new();
-        let mut found = false;
-        for &p in self.0.iter() {
-            if p >> 8 == v {
-                let d = p & 0xff;
-                if d < by {
-                    return None;
-                }
-                found = true;
-                if d > by {
-                    out.push((v << 8) | (d - by));
-                }
-            } else {
-                out.push(p);
-            }
-        }
-        (found || by == 0).then(|| Mono(out))
+        out.extend_from_slice(&self.0[k + 1..]);
+        Some(Mono(out))
     }
 
     pub fn eval(&self, values: &[f64]) -> f64 {
@@ -157,6 +109,31 @@ impl Mono {
             .map(|(v, d)| values[v as usize].powi(d as i32))
             .product()
     }
+}
+
+/// Two sorted factor lists merged into `out` (degrees of a common variable added); returns the length.
+fn merge(a: &[u32], b: &[u32], out: &mut [u32]) -> usize {
+    let (mut i, mut j, mut n) = (0, 0, 0);
+    while i < a.len() && j < b.len() {
+        let (va, vb) = (a[i] >> 8, b[j] >> 8);
+        out[n] = if va < vb {
+            i += 1;
+            a[i - 1]
+        } else if vb < va {
+            j += 1;
+            b[j - 1]
+        } else {
+            i += 1;
+            j += 1;
+            a[i - 1] + (b[j - 1] & 0xff)
+        };
+        n += 1;
+    }
+    for &x in a[i..].iter().chain(&b[j..]) {
+        out[n] = x;
+        n += 1;
+    }
+    n
 }
 
 /// A polynomial: addends with distinct monomials, sorted by monomial.

@@ -207,17 +207,18 @@ struct MemoKey {
 
 impl MemoKey {
     fn of(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> MemoKey {
-        let pair = |tag: u64, a: NodeId, b: NodeId| tag << 62 | u64::from(a) << 31 | u64::from(b);
+        // each node as its kind and its value or children (two ids in one word)
+        let pair = |a: NodeId, b: NodeId| u64::from(a) << 32 | u64::from(b);
         let mut words = Vec::with_capacity(2 * g.nodes.len() + outputs.len() + 2);
         for node in &g.nodes {
             match *node {
                 Node::Const(c) => words.extend([0, c.to_bits()]),
                 Node::Var(v) => words.extend([1, u64::from(v)]),
-                Node::Add(a, b) => words.extend([2, pair(0, a, b)]),
-                Node::Sub(a, b) => words.extend([2, pair(1, a, b)]),
-                Node::Mul(a, b) => words.extend([2, pair(2, a, b)]),
-                Node::Div(a, b) => words.extend([2, pair(3, a, b)]),
-                Node::Neg(a) => words.extend([3, u64::from(a)]),
+                Node::Add(a, b) => words.extend([2, pair(a, b)]),
+                Node::Sub(a, b) => words.extend([3, pair(a, b)]),
+                Node::Mul(a, b) => words.extend([4, pair(a, b)]),
+                Node::Div(a, b) => words.extend([5, pair(a, b)]),
+                Node::Neg(a) => words.extend([6, u64::from(a)]),
             }
         }
         words.extend(outputs.iter().map(|&o| u64::from(o)));
