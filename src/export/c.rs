@@ -59,14 +59,20 @@ fn signature(model: &Model, prefix: &str, f: &Func) -> String {
 /// function, in the order that keeps few values live with each store right after its value (`order`). Not
 /// where a result has an input's length: a caller may pass one array as both (in place), which only stores
 /// after the last read keep right.
-fn body(model: &Model, f: &Func) -> String {
+fn body(model: &Model, f: &Func, out: &mut String) {
     let results = f.results();
-    let store = |f: &Func, k: usize| {
+    let store = |out: &mut String, f: &Func, k: usize| {
         let (r, range) = results
             .iter()
             .find(|(_, range)| range.contains(&k))
             .expect("every entry is in a result");
-        format!("    {r}[{}] = {};\n", k - range.start, SYNTAX.entry(f, k))
+        out.push_str("    ");
+        out.push_str(r);
+        out.push('[');
+        syntax::push_decimal(out, k - range.start);
+        out.push_str("] = ");
+        SYNTAX.push_operand(out, f, &f.entries[k]);
+        out.push_str(";\n");
     };
     let n = model.dof();
     let lengths: Vec<usize> = f
@@ -80,20 +86,21 @@ fn body(model: &Model, f: &Func) -> String {
         .collect();
     let in_place = lengths.contains(&(f.rows * f.cols));
     let Some(o) = (!in_place).then(|| order::ordered(f)).flatten() else {
-        let mut s = SYNTAX.body_lines(f, "    ", "const double ", ";");
+        SYNTAX.push_body_lines(out, f, "    ", "const double ", ";", |_, _| {});
         for k in 0..f.entries.len() {
-            s.push_str(&store(f, k));
+            store(out, f, k);
         }
-        return s;
+        return;
     };
     let g = &o.func;
-    let mut s = SYNTAX.body_lines_then(g, "    ", "const double ", ";", |k| {
-        o.stored_after[k].iter().map(|&e| store(g, e)).collect()
+    SYNTAX.push_body_lines(out, g, "    ", "const double ", ";", |out, k| {
+        for &e in &o.stored_after[k] {
+            store(out, g, e);
+        }
     });
     for &e in &o.stored_last {
-        s.push_str(&store(g, e));
+        store(out, g, e);
     }
-    s
 }
 
 /// The header file name for a robot: `<prefix>_dynamics.h`.
@@ -216,7 +223,7 @@ pub fn source(model: &Model, funcs: &[Func]) -> String {
             s.push_str(&format!("    (void){};\n", i.name()));
         }
         s.push_str(&trig_lines(&prefix, f));
-        s.push_str(&body(model, f));
+        body(model, f, &mut s);
         s.push_str("}\n");
     }
     s

@@ -24,50 +24,78 @@ pub struct Syntax {
 
 impl Syntax {
     pub fn index(&self, array: &str, i: usize) -> String {
-        format!(
-            "{array}{}{}{}{}",
-            self.open,
-            i + self.base,
-            self.close,
-            self.after_index
-        )
+        let mut s = String::new();
+        self.push_index(&mut s, array, i);
+        s
+    }
+
+    /// `index` written at the end of `out` (the statements are appended, not formatted: most of a large
+    /// export's text).
+    pub fn push_index(&self, out: &mut String, array: &str, i: usize) {
+        out.push_str(array);
+        out.push(self.open);
+        push_decimal(out, i + self.base);
+        out.push(self.close);
+        out.push_str(self.after_index);
     }
 
     pub fn operand(&self, f: &Func, o: &Operand) -> String {
+        let mut s = String::new();
+        self.push_operand(&mut s, f, o);
+        s
+    }
+
+    pub fn push_operand(&self, out: &mut String, f: &Func, o: &Operand) {
         match o {
             Operand::Const(c) => {
                 let s = (self.num)(*c);
                 if *c < 0.0 {
-                    format!("({s})")
+                    out.push('(');
+                    out.push_str(&s);
+                    out.push(')');
                 } else {
-                    s
+                    out.push_str(&s);
                 }
             }
-            Operand::Q(d) => self.index("q", *d),
-            Operand::Dq(d) => self.index("dq", *d),
-            Operand::Ddq(d) => self.index("ddq", *d),
-            Operand::SgnDq(d) => (self.sign)(&self.index("dq", *d)),
-            Operand::Tau(d) => self.index("tau", *d),
-            Operand::Param(p) => self.index("params", *p),
-            Operand::Trig(t) => f.trig[*t].name.clone(),
-            Operand::Formed(k) => f.formed[*k].name.clone(),
-            Operand::Tmp(k) => format!("x{k}"),
+            Operand::Q(d) => self.push_index(out, "q", *d),
+            Operand::Dq(d) => self.push_index(out, "dq", *d),
+            Operand::Ddq(d) => self.push_index(out, "ddq", *d),
+            Operand::SgnDq(d) => out.push_str(&(self.sign)(&self.index("dq", *d))),
+            Operand::Tau(d) => self.push_index(out, "tau", *d),
+            Operand::Param(p) => self.push_index(out, "params", *p),
+            Operand::Trig(t) => out.push_str(&f.trig[*t].name),
+            Operand::Formed(k) => out.push_str(&f.formed[*k].name),
+            Operand::Tmp(k) => {
+                out.push('x');
+                push_decimal(out, *k);
+            }
         }
     }
 
     /// Right-hand side of statement k: `a + b`, `a * b`, `-a` (binary operators spaced, unary minus not).
     pub fn stmt(&self, f: &Func, s: &Stmt) -> String {
+        let mut out = String::new();
+        self.push_stmt(&mut out, f, s);
+        out
+    }
+
+    pub fn push_stmt(&self, out: &mut String, f: &Func, s: &Stmt) {
         match s {
             Stmt::Bin(op, a, b) => {
                 let o = match op {
-                    Op::Add => "+",
-                    Op::Sub => "-",
-                    Op::Mul => "*",
-                    Op::Div => "/",
+                    Op::Add => " + ",
+                    Op::Sub => " - ",
+                    Op::Mul => " * ",
+                    Op::Div => " / ",
                 };
-                format!("{} {o} {}", self.operand(f, a), self.operand(f, b))
+                self.push_operand(out, f, a);
+                out.push_str(o);
+                self.push_operand(out, f, b);
             }
-            Stmt::Neg(a) => format!("-{}", self.operand(f, a)),
+            Stmt::Neg(a) => {
+                out.push('-');
+                self.push_operand(out, f, a);
+            }
         }
     }
 
@@ -152,42 +180,71 @@ impl Syntax {
                 s.push_str(&format!("{indent}{decl}{} = {call}{end}\n", t.name));
             }
         }
-        s + &self.body_lines(f, indent, decl, end)
+        self.push_body_lines(&mut s, f, indent, decl, end, |_, _| {});
+        s
     }
 
     /// The body lines every target shares after its sines and cosines: the sum formulas forming the compound
     /// angles, then one named intermediate per operation node, as `<indent><decl>name = rhs<end>`.
     pub fn body_lines(&self, f: &Func, indent: &str, decl: &str, end: &str) -> String {
-        self.body_lines_then(f, indent, decl, end, |_| String::new())
+        let mut s = String::new();
+        self.push_body_lines(&mut s, f, indent, decl, end, |_, _| {});
+        s
     }
 
-    /// `body_lines` with what `after(k)` gives written right after intermediate k (a store of a result entry).
-    pub fn body_lines_then(
+    /// `body_lines` written at the end of `out`, with what `after(out, k)` writes right after intermediate k
+    /// (a store of a result entry).
+    pub fn push_body_lines(
         &self,
+        out: &mut String,
         f: &Func,
         indent: &str,
         decl: &str,
         end: &str,
-        mut after: impl FnMut(usize) -> String,
-    ) -> String {
-        let mut s = String::new();
+        mut after: impl FnMut(&mut String, usize),
+    ) {
         for l in &f.formed {
-            s.push_str(&format!(
-                "{indent}{decl}{} = {}{end}\n",
-                l.name,
-                self.stmt(f, &l.stmt)
-            ));
+            out.push_str(indent);
+            out.push_str(decl);
+            out.push_str(&l.name);
+            out.push_str(" = ");
+            self.push_stmt(out, f, &l.stmt);
+            out.push_str(end);
+            out.push('\n');
         }
         for (k, st) in f.stmts.iter().enumerate() {
-            s.push_str(&format!("{indent}{decl}x{k} = {}{end}\n", self.stmt(f, st)));
-            s.push_str(&after(k));
+            out.push_str(indent);
+            out.push_str(decl);
+            out.push('x');
+            push_decimal(out, k);
+            out.push_str(" = ");
+            self.push_stmt(out, f, st);
+            out.push_str(end);
+            out.push('\n');
+            after(out, k);
         }
-        s
     }
 
     /// Entry k of a function's result as text.
     pub fn entry(&self, f: &Func, k: usize) -> String {
         self.operand(f, &f.entries[k])
+    }
+}
+
+/// `n` in decimal at the end of `out`, as `{n}` writes it.
+pub fn push_decimal(out: &mut String, mut n: usize) {
+    let mut digits = [0u8; 20];
+    let mut at = digits.len();
+    loop {
+        at -= 1;
+        digits[at] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    for &d in &digits[at..] {
+        out.push(char::from(d));
     }
 }
 
