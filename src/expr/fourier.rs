@@ -117,13 +117,14 @@ fn times(terms: &[Term], b: &Angle, sb: bool) -> Vec<Term> {
 
 /// Like terms united (no cancellation test: that is done once, on the whole sum).
 fn merge(terms: Vec<Term>) -> Vec<Term> {
-    let mut index: FxHashMap<(AngleKey, bool), usize> = FxHashMap::default();
+    let mut index: FxHashMap<(AngleKey, bool), usize> =
+        FxHashMap::with_capacity_and_hasher(terms.len(), Default::default());
     let mut out: Vec<Term> = Vec::with_capacity(terms.len());
     for (a, s, k) in terms {
-        match index.get(&(a.key(), s)) {
-            Some(&i) => out[i].2 += k,
-            None => {
-                index.insert((a.key(), s), out.len());
+        match index.entry((a.key(), s)) {
+            std::collections::hash_map::Entry::Occupied(e) => out[*e.get()].2 += k,
+            std::collections::hash_map::Entry::Vacant(e) => {
+                e.insert(out.len());
                 out.push((a, s, k));
             }
         }

@@ -104,6 +104,32 @@ impl Mono {
         Some(Mono(out))
     }
 
+    /// self divided by the `lower` factors and multiplied by the `raise` ones in one pass, as the chain of
+    /// `divide` and `mul` would give it (a partner probed by its monomial is most often absent: no
+    /// intermediate monomials). None when a degree is too small or a lowered variable is absent.
+    pub fn exchange(&self, lower: &[(VarId, u32)], raise: &[(VarId, u32)]) -> Option<Mono> {
+        let mut f = self.0.clone();
+        for &(v, by) in lower {
+            let k = f.iter().position(|&p| p >> 8 == v)?;
+            let d = f[k] & 0xff;
+            if d < by {
+                return None;
+            }
+            if d == by {
+                f.remove(k);
+            } else {
+                f[k] -= by;
+            }
+        }
+        for &(v, by) in raise {
+            match f.binary_search_by_key(&v, |&p| p >> 8) {
+                Ok(k) => f[k] += by,
+                Err(k) => f.insert(k, (v << 8) | by),
+            }
+        }
+        Some(Mono(f))
+    }
+
     pub fn eval(&self, values: &[f64]) -> f64 {
         self.factors()
             .map(|(v, d)| values[v as usize].powi(d as i32))
@@ -365,5 +391,44 @@ impl Poly {
     /// Number of factors summed over addends (with multiplicity).
     pub fn factor_count(&self) -> usize {
         self.terms.iter().map(|(m, _)| m.degree() as usize).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `exchange` against the chain of `divide` and `mul` it stands for, over small random monomials.
+    #[test]
+    fn exchange_is_divide_then_mul() {
+        let mut s: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = |n: u32| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s % u64::from(n)) as u32
+        };
+        for _ in 0..5000 {
+            let m = Mono::from_factors((0..next(6)).map(|_| (next(8), 1 + next(3))).collect());
+            let lower: Vec<(VarId, u32)> =
+                (0..1 + next(2)).map(|_| (next(8), 1 + next(2))).collect();
+            let raise: Vec<(VarId, u32)> =
+                (0..1 + next(2)).map(|_| (next(8), 1 + next(2))).collect();
+            // distinct lowered variables, as the identities use it
+            if lower.len() == 2 && lower[0].0 == lower[1].0 {
+                continue;
+            }
+            let mut chain = Some(m.clone());
+            for &(v, by) in &lower {
+                chain =
+                    chain.and_then(|c| (c.degree_of(v) >= 1).then(|| c.divide(v, by)).flatten());
+            }
+            let chain = chain.map(|c| raise.iter().fold(c, |c, &(v, by)| c.mul(&Mono::var(v, by))));
+            assert_eq!(
+                m.exchange(&lower, &raise),
+                chain,
+                "{m:?} / {lower:?} * {raise:?}"
+            );
+        }
     }
 }

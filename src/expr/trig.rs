@@ -17,6 +17,7 @@ use crate::expr::symbols::Trig;
 use crate::expr::{Mono, Poly, Symbols, VarId};
 use crate::rules::limits::Limits;
 use crate::rules::numeric::Rule;
+use smallvec::SmallVec;
 use std::collections::VecDeque;
 
 pub use crate::rules::limits::MAX_TRACE;
@@ -84,7 +85,7 @@ struct Work<'a> {
     symbols: &'a mut Symbols,
     applied: usize,
     /// How many addends share each group key (see `group_key`).
-    groups: FxHashMap<Vec<u32>, u32>,
+    groups: FxHashMap<GroupKey, u32>,
     /// Addends to look at in the exact stage.
     queue: VecDeque<Mono>,
     cache: FxHashMap<(u32, bool), VarId>,
@@ -104,11 +105,14 @@ struct Work<'a> {
     unit_in_exact: bool,
 }
 
+/// A group key held inline (it is built for every look-up; a monomial has few factors).
+type GroupKey = SmallVec<[u32; 12]>;
+
 /// The factors an identity leaves alone (non-trigonometric ones) and the angles with their total degree: the
 /// two addends of every identity share it, so an addend alone in its group has no partner.
-fn group_key(m: &Mono, symbols: &Symbols) -> Vec<u32> {
-    let mut base: Vec<u32> = Vec::with_capacity(m.0.len() + 1);
-    let mut angles: Vec<u32> = Vec::new();
+fn group_key(m: &Mono, symbols: &Symbols) -> GroupKey {
+    let mut base = GroupKey::new();
+    let mut angles: SmallVec<[u32; 8]> = SmallVec::new();
     for (v, d) in m.factors() {
         match symbols.trig_of(v) {
             Some((a, _)) => match angles.iter_mut().find(|x| **x >> 8 == a) {
@@ -120,12 +124,12 @@ fn group_key(m: &Mono, symbols: &Symbols) -> Vec<u32> {
     }
     crate::rules::sort::sort(&mut angles);
     base.push(u32::MAX);
-    base.extend(angles);
+    base.extend_from_slice(&angles);
     base
 }
 
 /// A trig factor of a monomial: (var, angle number, is sine).
-fn trig_factors(m: &Mono, symbols: &Symbols) -> Vec<(VarId, u32, bool)> {
+fn trig_factors(m: &Mono, symbols: &Symbols) -> SmallVec<[(VarId, u32, bool); 8]> {
     m.factors()
         .filter_map(|(v, _)| symbols.trig_of(v).map(|(a, s)| (v, a, s)))
         .collect()
@@ -300,20 +304,26 @@ impl Work<'_> {
                 if i == j && m.degree_of(v1) < 2 {
                     continue;
                 }
-                let rest = if i == j {
-                    m.divide(v1, 2)?
-                } else {
-                    m.divide(v1, 1)?.divide(v2, 1)?
+                // the partner is probed without forming the other factors first: most probes miss
+                let (pair, single) = ([(v1, 1), (v2, 1)], [(v1, 2)]);
+                let lower: &[(VarId, u32)] = if i == j { &single } else { &pair };
+                let rest = || {
+                    if i == j {
+                        m.divide(v1, 2)
+                    } else {
+                        m.divide(v1, 1)?.divide(v2, 1)
+                    }
                 };
                 if a1 == a2 {
                     if s1 != s2 {
                         continue; // sin x cos x: no pair identity
                     }
                     let other = self.sin_cos_var(a1, !s1);
-                    let partner = rest.mul(&Mono::var(other, 2));
+                    let partner = m.exchange(lower, &[(other, 2)])?;
                     let Some(&k2) = self.map.get(&partner) else {
                         continue;
                     };
+                    let rest = rest()?;
                     let (ks, kc) = if s1 { (k, k2) } else { (k2, k) };
                     let identity = if same(ks, kc) {
                         "sin^2 + cos^2 = 1"
@@ -337,10 +347,11 @@ impl Work<'_> {
                         let (x, y) = if s1 { (a1, a2) } else { (a2, a1) };
                         let cx = self.sin_cos_var(x, false);
                         let sy = self.sin_cos_var(y, true);
-                        let partner = rest.mul(&Mono::var(cx, 1)).mul(&Mono::var(sy, 1));
+                        let partner = m.exchange(lower, &[(cx, 1), (sy, 1)])?;
                         let Some(&k2) = self.map.get(&partner) else {
                             continue;
                         };
+                        let rest = rest()?;
                         if exact && !(same(k, k2) || same(k, -k2)) {
                             continue;
                         }
@@ -377,10 +388,11 @@ impl Work<'_> {
                             self.sin_cos_var(a1, cos_pair),
                             self.sin_cos_var(a2, cos_pair),
                         );
-                        let partner = rest.mul(&Mono::var(ox, 1)).mul(&Mono::var(oy, 1));
+                        let partner = m.exchange(lower, &[(ox, 1), (oy, 1)])?;
                         let Some(&k2) = self.map.get(&partner) else {
                             continue;
                         };
+                        let rest = rest()?;
                         if exact && !(same(k, k2) || same(k, -k2)) {
                             continue;
                         }
@@ -526,7 +538,7 @@ impl Work<'_> {
     fn new<'s>(p: &Poly, symbols: &'s mut Symbols, limits: &Limits) -> Work<'s> {
         let mut keys: Vec<Mono> = p.terms.iter().map(|t| t.0.clone()).collect();
         crate::rules::sort::sort(&mut keys);
-        let mut groups: FxHashMap<Vec<u32>, u32> = FxHashMap::default();
+        let mut groups: FxHashMap<GroupKey, u32> = FxHashMap::default();
         for m in &keys {
             *groups.entry(group_key(m, symbols)).or_insert(0) += 1;
         }
