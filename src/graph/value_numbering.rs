@@ -65,42 +65,31 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
     }
     let mut v: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
     let mut scale: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
-    // one match per node, the points in an inner loop of their own
-    fn each(f: impl Fn(usize) -> (f64, f64)) -> ([f64; VALUE_POINTS], [f64; VALUE_POINTS]) {
+    for n in &g.nodes {
         let (mut x, mut s) = ([0.0; VALUE_POINTS], [0.0; VALUE_POINTS]);
         for p in 0..VALUE_POINTS {
-            (x[p], s[p]) = f(p);
+            (x[p], s[p]) = match *n {
+                Node::Const(c) => (c, c.abs()),
+                Node::Var(id) => (vars[id as usize][p], vars[id as usize][p].abs()),
+                Node::Add(a, b) => (
+                    v[a as usize][p] + v[b as usize][p],
+                    scale[a as usize][p] + scale[b as usize][p],
+                ),
+                Node::Sub(a, b) => (
+                    v[a as usize][p] - v[b as usize][p],
+                    scale[a as usize][p] + scale[b as usize][p],
+                ),
+                Node::Mul(a, b) => (
+                    v[a as usize][p] * v[b as usize][p],
+                    scale[a as usize][p] * scale[b as usize][p],
+                ),
+                Node::Div(a, b) => (
+                    v[a as usize][p] / v[b as usize][p],
+                    scale[a as usize][p] / v[b as usize][p].abs(),
+                ),
+                Node::Neg(a) => (-v[a as usize][p], scale[a as usize][p]),
+            };
         }
-        (x, s)
-    }
-    for n in &g.nodes {
-        let (x, s) = match *n {
-            Node::Const(c) => ([c; VALUE_POINTS], [c.abs(); VALUE_POINTS]),
-            Node::Var(id) => {
-                let x = vars[id as usize];
-                (x, x.map(f64::abs))
-            }
-            Node::Add(a, b) => {
-                let (a, b) = (a as usize, b as usize);
-                each(|p| (v[a][p] + v[b][p], scale[a][p] + scale[b][p]))
-            }
-            Node::Sub(a, b) => {
-                let (a, b) = (a as usize, b as usize);
-                each(|p| (v[a][p] - v[b][p], scale[a][p] + scale[b][p]))
-            }
-            Node::Mul(a, b) => {
-                let (a, b) = (a as usize, b as usize);
-                each(|p| (v[a][p] * v[b][p], scale[a][p] * scale[b][p]))
-            }
-            Node::Div(a, b) => {
-                let (a, b) = (a as usize, b as usize);
-                each(|p| (v[a][p] / v[b][p], scale[a][p] / v[b][p].abs()))
-            }
-            Node::Neg(a) => {
-                let a = a as usize;
-                each(|p| (-v[a][p], scale[a][p]))
-            }
-        };
         v.push(x);
         scale.push(s);
     }
