@@ -249,6 +249,21 @@ fn collapse_part(
             e.2 = e.2.max(c.abs());
         }
     }
+    // the test of the loop below, as it decides (a NaN survives)
+    let survives = |&(_, c, big): &(&Angle, f64, f64)| {
+        let dropped = c.abs() <= CANCEL_TOL * big;
+        !dropped
+    };
+    // every shape but the constant takes at most two terms and is a monomial of its own, so this many terms
+    // cannot come back as fewer addends than the part has; unless two angles differ by a constant only, whose
+    // pair may be written over a half angle's known value and meet another shape's monomial. Decided before
+    // the terms are sorted: most parts stop here
+    if sum.values().filter(|e| survives(e)).count() >= 2 * addends.len() {
+        let angles: Vec<&Angle> = sum.values().filter(|e| survives(e)).map(|e| e.0).collect();
+        if !offsets_differ(&angles) {
+            return None;
+        }
+    }
     let mut residue = 0;
     let mut sum: Vec<_> = sum.into_iter().collect();
     crate::rules::sort::sort_by(&mut sum, |x, y| x.0.cmp(y.0));
@@ -259,12 +274,6 @@ fn collapse_part(
         } else {
             kept.push((a, s, c));
         }
-    }
-    // every shape but the constant takes at most two terms and is a monomial of its own, so this many terms
-    // cannot come back as fewer addends than the part has; unless two angles differ by a constant only, whose
-    // pair may be written over a half angle's known value and meet another shape's monomial
-    if kept.len() >= 2 * addends.len() && !offsets_differ(&kept) {
-        return None;
     }
     let kept: Vec<Term> = kept
         .into_iter()
@@ -302,11 +311,11 @@ fn collapse_part(
     Some(out)
 }
 
-/// Whether two of the terms' angles have the same joint coefficients and different offsets.
-fn offsets_differ(terms: &[(&Angle, bool, f64)]) -> bool {
-    let mut angles: Vec<&Angle> = terms
+/// Whether two of the angles have the same joint coefficients and different offsets (in any order).
+fn offsets_differ(angles: &[&Angle]) -> bool {
+    let mut angles: Vec<&Angle> = angles
         .iter()
-        .map(|t| t.0)
+        .copied()
         .filter(|a| !a.is_constant())
         .collect();
     crate::rules::sort::sort_by(&mut angles, |a, b| {

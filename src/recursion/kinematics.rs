@@ -80,7 +80,7 @@ impl Builder<'_> {
     }
 
     pub(crate) fn dot(&mut self, a: V, b: V) -> NodeId {
-        let t: Vec<NodeId> = (0..3).map(|i| self.g.mul(a[i], b[i])).collect();
+        let t: [NodeId; 3] = [0, 1, 2].map(|i| self.g.mul(a[i], b[i]));
         self.g.sum(&t)
     }
 
