@@ -43,7 +43,7 @@ pub trait Sum {
 /// The node of the sum `terms`, factored by the rule; `depth` counts the rules already nested around it.
 pub fn horner<S: Sum>(s: &mut S, terms: Vec<S::Term>, depth: usize) -> NodeId {
     // each atom's number of addends: every occurrence, sorted, counted run by run (no map per sum)
-    let mut all: Vec<S::Atom> = Vec::new();
+    let mut all: smallvec::SmallVec<[S::Atom; 32]> = smallvec::SmallVec::new();
     for t in &terms {
         S::atoms(t, |a| all.push(a));
     }

@@ -8,10 +8,14 @@ use crate::expr::Symbols;
 use crate::graph::horner::{horner, Sum};
 use crate::graph::{Graph, Node, NodeId};
 use crate::rules::limits::{OPT_LARGE_NODES, OPT_MAX_DEPTH, OPT_MIN_SAVING, OPT_ROUNDS};
+use smallvec::{smallvec, SmallVec};
 
 /// Up to this many addends a sum's like addends are found by comparing each with those before it (cheaper
 /// than hashing them; the result is the same).
 const UNITE_BY_SCAN: usize = 8;
+
+/// An addend's atoms, inline: most products have a few (allocation was much of a pass's time).
+type Atoms = SmallVec<[NodeId; 6]>;
 
 struct Pass<'a> {
     old: &'a Graph,
@@ -25,7 +29,7 @@ impl Pass<'_> {
     /// The signed addends of the sum at `a`, descending through sums used only here.
     fn addends(&self, a: NodeId) -> Vec<(f64, NodeId)> {
         let mut out = Vec::new();
-        let mut stack = vec![(1.0, a, true)];
+        let mut stack: SmallVec<[(f64, NodeId, bool); 16]> = smallvec![(1.0, a, true)];
         while let Some((sign, x, root)) = stack.pop() {
             let private = root || self.uses[x as usize] == 1;
             match self.old.nodes[x as usize] {
@@ -39,10 +43,10 @@ impl Pass<'_> {
     }
 
     /// An addend as coefficient times atoms, descending through products used only here.
-    fn product(&self, sign: f64, a: NodeId) -> (f64, Vec<NodeId>) {
+    fn product(&self, sign: f64, a: NodeId) -> (f64, Atoms) {
         let mut coef = sign;
-        let mut atoms = Vec::new();
-        let mut stack = vec![(a, true)];
+        let mut atoms = Atoms::new();
+        let mut stack: SmallVec<[(NodeId, bool); 16]> = smallvec![(a, true)];
         while let Some((x, root)) = stack.pop() {
             let private = root || self.uses[x as usize] == 1;
             match self.old.nodes[x as usize] {
@@ -60,14 +64,14 @@ impl Pass<'_> {
     }
 
     fn sum(&mut self, a: NodeId) -> NodeId {
-        let terms: Vec<(f64, Vec<NodeId>)> = self
+        let terms: Vec<(f64, Atoms)> = self
             .addends(a)
             .into_iter()
             .map(|(s, x)| self.product(s, x))
             .collect();
         // like addends united (constants of a chain of sums become one; c x - c x disappears)
         // (in their order: the order of a plain sum decides which partial sums are shared)
-        let mut united: Vec<(f64, Vec<NodeId>)> = Vec::with_capacity(terms.len());
+        let mut united: Vec<(f64, Atoms)> = Vec::with_capacity(terms.len());
         if terms.len() <= UNITE_BY_SCAN {
             for (c, atoms) in terms {
                 match united.iter_mut().find(|u| u.1 == atoms) {
@@ -76,7 +80,7 @@ impl Pass<'_> {
                 }
             }
         } else {
-            let mut first: FxHashMap<Vec<NodeId>, usize> = FxHashMap::default();
+            let mut first: FxHashMap<Atoms, usize> = FxHashMap::default();
             for (c, atoms) in terms {
                 match first.get(&atoms) {
                     Some(&i) => united[i].0 += c,
@@ -111,7 +115,7 @@ impl Pass<'_> {
 
 impl Sum for Pass<'_> {
     type Atom = NodeId;
-    type Term = (f64, Vec<NodeId>);
+    type Term = (f64, Atoms);
 
     fn atoms(t: &Self::Term, mut each: impl FnMut(NodeId)) {
         let mut prev = None;
