@@ -173,8 +173,8 @@ fn candidate_sets(p: &Poly, symbols: &Symbols) -> Vec<Vec<u16>> {
 /// One addend split for the joint set `l`: its outer factors and its inner trigonometric factors
 /// (angle number, sine, degree).
 fn split(m: &Mono, l: &[u16], symbols: &Symbols) -> (Mono, Vec<Inner>) {
-    let mut outer: Vec<(VarId, u32)> = Vec::new();
-    let mut inner = Vec::new();
+    let mut outer: Vec<(VarId, u32)> = Vec::with_capacity(m.0.len());
+    let mut inner = Vec::with_capacity(m.0.len());
     for (v, d) in m.factors() {
         match symbols.trig_of(v) {
             Some((n, s)) if within(symbols.angle(n), l) => inner.push((n, s, d)),

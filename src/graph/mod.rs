@@ -329,11 +329,13 @@ impl Graph {
     }
 
     /// The operands of node `a` (none for a constant or a variable).
-    pub fn children(&self, a: NodeId) -> Vec<NodeId> {
+    pub fn children(&self, a: NodeId) -> smallvec::SmallVec<[NodeId; 2]> {
         match self.nodes[a as usize] {
-            Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) | Node::Div(x, y) => vec![x, y],
-            Node::Neg(x) => vec![x],
-            Node::Const(_) | Node::Var(_) => Vec::new(),
+            Node::Add(x, y) | Node::Sub(x, y) | Node::Mul(x, y) | Node::Div(x, y) => {
+                smallvec::smallvec![x, y]
+            }
+            Node::Neg(x) => smallvec::smallvec![x],
+            Node::Const(_) | Node::Var(_) => smallvec::SmallVec::new(),
         }
     }
 

@@ -112,7 +112,8 @@ fn key(x: f64) -> u64 {
 fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
     let mut same = vec![Same::Itself; g.len()];
     // earlier nodes (the candidates a later one can become), by |value| at the first point
-    let mut earlier: BTreeMap<u64, Vec<NodeId>> = BTreeMap::new();
+    // (most keys hold one node: inline)
+    let mut earlier: BTreeMap<u64, smallvec::SmallVec<[NodeId; 2]>> = BTreeMap::new();
     let near = |a: f64, b: f64, s: f64| (a - b).abs() <= VALUE_EQ_TOL * s;
     // a quotient's rounding is not bounded by its parts' sizes (a small divisor at one random state): what
     // depends on one is left as it is, and is no candidate either
