@@ -249,30 +249,32 @@ fn collapse_part(
             e.2 = e.2.max(c.abs());
         }
     }
-    // the test of the loop below, as it decides (a NaN survives)
-    let survives = |&(_, c, big): &(&Angle, f64, f64)| {
-        let dropped = c.abs() <= CANCEL_TOL * big;
-        !dropped
+    // whether a summed term stays, not cancelled (a NaN stays)
+    let survives = |c: f64, big: f64| {
+        let cancelled = c.abs() <= CANCEL_TOL * big;
+        !cancelled
     };
     // every shape but the constant takes at most two terms and is a monomial of its own, so this many terms
     // cannot come back as fewer addends than the part has; unless two angles differ by a constant only, whose
     // pair may be written over a half angle's known value and meet another shape's monomial. Decided before
     // the terms are sorted: most parts stop here
-    if sum.values().filter(|e| survives(e)).count() >= 2 * addends.len() {
-        let angles: Vec<&Angle> = sum.values().filter(|e| survives(e)).map(|e| e.0).collect();
-        if !offsets_differ(&angles) {
-            return None;
-        }
+    let angles: Vec<&Angle> = sum
+        .values()
+        .filter(|e| survives(e.1, e.2))
+        .map(|e| e.0)
+        .collect();
+    if angles.len() >= 2 * addends.len() && !offsets_differ(&angles) {
+        return None;
     }
     let mut residue = 0;
     let mut sum: Vec<_> = sum.into_iter().collect();
     crate::rules::sort::sort_by(&mut sum, |x, y| x.0.cmp(y.0));
     let mut kept: Vec<(&Angle, bool, f64)> = Vec::new();
     for (&(_, s), (a, c, big)) in sum {
-        if c.abs() <= CANCEL_TOL * big {
-            residue += usize::from(c != 0.0);
-        } else {
+        if survives(c, big) {
             kept.push((a, s, c));
+        } else {
+            residue += usize::from(c != 0.0);
         }
     }
     let kept: Vec<Term> = kept

@@ -307,13 +307,6 @@ impl Work<'_> {
                 // the partner is probed without forming the other factors first: most probes miss
                 let (pair, single) = ([(v1, 1), (v2, 1)], [(v1, 2)]);
                 let lower: &[(VarId, u32)] = if i == j { &single } else { &pair };
-                let rest = || {
-                    if i == j {
-                        m.divide(v1, 2)
-                    } else {
-                        m.divide(v1, 1)?.divide(v2, 1)
-                    }
-                };
                 if a1 == a2 {
                     if s1 != s2 {
                         continue; // sin x cos x: no pair identity
@@ -323,7 +316,7 @@ impl Work<'_> {
                     let Some(&k2) = self.map.get(&partner) else {
                         continue;
                     };
-                    let rest = rest()?;
+                    let rest = m.exchange(lower, &[])?;
                     let (ks, kc) = if s1 { (k, k2) } else { (k2, k) };
                     let identity = if same(ks, kc) {
                         "sin^2 + cos^2 = 1"
@@ -351,7 +344,7 @@ impl Work<'_> {
                         let Some(&k2) = self.map.get(&partner) else {
                             continue;
                         };
-                        let rest = rest()?;
+                        let rest = m.exchange(lower, &[])?;
                         if exact && !(same(k, k2) || same(k, -k2)) {
                             continue;
                         }
@@ -392,7 +385,7 @@ impl Work<'_> {
                         let Some(&k2) = self.map.get(&partner) else {
                             continue;
                         };
-                        let rest = rest()?;
+                        let rest = m.exchange(lower, &[])?;
                         if exact && !(same(k, k2) || same(k, -k2)) {
                             continue;
                         }
