@@ -17,7 +17,8 @@ use crate::model::Model;
 use crate::recursion::forms::Output;
 use crate::rules::error::{Error, Result};
 use crate::rules::limits::{
-    Limits, COMPETITIVE_FACTOR, COMPETITIVE_MIN, COMPETITIVE_WORK, C_TENSOR_DOF,
+    Limits, COMPETITIVE_FACTOR, COMPETITIVE_MIN, COMPETITIVE_SHARE, COMPETITIVE_SHARE_WORK,
+    COMPETITIVE_WORK, C_TENSOR_DOF,
 };
 
 fn kinds_of(o: Output) -> &'static [ExprKind] {
@@ -261,7 +262,8 @@ impl Model {
     /// Develop the expressions of `outputs` whose closed forms could compete with the recursion (what export
     /// does by default): all of an output's expressions together under a budget of `COMPETITIVE_FACTOR` times
     /// the addends-equivalent of the recursion's operation count (a developed sum that large stays more
-    /// expensive after reduction), the proximal ones first. An output is given up at its first failure or as
+    /// expensive after reduction), each expression under `COMPETITIVE_SHARE` times its even share of it, the
+    /// proximal ones first. An output is given up at its first failure or as
     /// soon as what it developed exceeds that budget (its closed form cannot win then), and what it developed
     /// is dropped, so that no later phase works on it.
     pub fn develop_competitive(&mut self, outputs: &[Output], progress: Progress) -> Result<()> {
@@ -302,10 +304,18 @@ impl Model {
                 .total()
                 .saturating_mul(COMPETITIVE_FACTOR)
                 .max(COMPETITIVE_MIN);
-            self.work_cap = Some((budget as u64).saturating_mul(COMPETITIVE_WORK));
             let mut want = self.selected(&Selection::Outputs(vec![out]))?;
             crate::rules::sort::sort_by_key(&mut want, |(_, ix)| std::cmp::Reverse(moved[ix[0]]));
             let total = want.len();
+            // one expression may take a multiple of its even share of the budget, no more
+            let one = budget
+                .div_ceil(total.max(1))
+                .saturating_mul(COMPETITIVE_SHARE);
+            self.work_cap = Some(
+                (budget as u64)
+                    .saturating_mul(COMPETITIVE_WORK)
+                    .min((one as u64).saturating_mul(COMPETITIVE_SHARE_WORK)),
+            );
             let mut used = 0usize;
             let mut fresh = Vec::new();
             let mut given_up = false;
@@ -330,7 +340,7 @@ impl Model {
                     given_up = true;
                     break;
                 }
-                self.options.max_addends = saved.min(budget - used);
+                self.options.max_addends = saved.min(budget - used).min(one);
                 if let Err(e) = self.develop_one(kind, &index, &mut |_, _, _| true) {
                     self.record(name, &e);
                     given_up = true;

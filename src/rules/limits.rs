@@ -100,6 +100,12 @@ pub const COMPETITIVE_FACTOR: usize = 16;
 pub const COMPETITIVE_MIN: usize = 2000;
 /// Term products per addend of that budget (a competing form that needs more work is far from winning).
 pub const COMPETITIVE_WORK: u64 = 4;
+/// Largest developed size of one expression of a competing closed form, in multiples of its even share of the
+/// output's budget: the closed forms that win stay well within it, and on a large tree the first (largest)
+/// expression would otherwise fill the whole budget before the form is given up (docs/benchmarks.md).
+pub const COMPETITIVE_SHARE: usize = 16;
+/// Term products of one such expression per addend it may reach.
+pub const COMPETITIVE_SHARE_WORK: u64 = 64;
 
 /// Most steps a trace of the identities keeps (the elimination goes on; the trace says it was cut).
 pub const MAX_TRACE: usize = 20_000;
