@@ -800,10 +800,23 @@ impl Graph {
     /// Forward-mode derivative of `outputs` with respect to the variable `v`, as new nodes of this graph
     /// (customisation rules applied, so the parts that do not depend on `v` cost nothing).
     pub fn derivative(&mut self, outputs: &[NodeId], v: VarId, symbols: &Symbols) -> Vec<NodeId> {
+        let part = self.reachable(outputs);
+        self.derivative_over(&part, outputs, v, symbols)
+    }
+
+    /// `derivative` with `part = self.reachable(outputs)` given: one part serves every direction of a sweep
+    /// (the nodes the derivatives add are not in it).
+    pub fn derivative_over(
+        &mut self,
+        part: &[bool],
+        outputs: &[NodeId],
+        v: VarId,
+        symbols: &Symbols,
+    ) -> Vec<NodeId> {
         let leaf = self.var(v, symbols);
         let class = self.deps[leaf as usize];
         let one = self.constant(1.0);
-        self.derivative_seeded(outputs, &[(v, one)], class)
+        self.derivative_within(part, outputs, &[(v, one)], class)
     }
 
     /// Forward-mode derivative of `outputs` along a direction: `seeds` give the derivative of each variable
@@ -817,6 +830,17 @@ impl Graph {
         class: u8,
     ) -> Vec<NodeId> {
         let seen = self.reachable(outputs);
+        self.derivative_within(&seen, outputs, seeds, class)
+    }
+
+    /// `derivative_seeded` over the nodes `seen` marks (those `outputs` reach).
+    fn derivative_within(
+        &mut self,
+        seen: &[bool],
+        outputs: &[NodeId],
+        seeds: &[(VarId, NodeId)],
+        class: u8,
+    ) -> Vec<NodeId> {
         let len = seen.len();
         let zero = self.constant(0.0);
         let mut d = vec![zero; len];
@@ -824,17 +848,28 @@ impl Graph {
             if !seen[i] || self.deps[i] & class == 0 {
                 continue;
             }
+            // the rules give 0 for an operation whose operands' derivatives are 0 (and a product's one
+            // term where the other's is 0): such nodes, most of them in one direction, are not formed
             d[i] = match self.nodes[i] {
                 Node::Const(_) => zero,
                 Node::Var(x) => seeds.iter().find(|s| s.0 == x).map_or(zero, |s| s.1),
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b)
+                    if d[a as usize] == zero && d[b as usize] == zero =>
+                {
+                    zero
+                }
+                Node::Neg(a) if d[a as usize] == zero => zero,
                 Node::Add(a, b) => self.add(d[a as usize], d[b as usize]),
                 Node::Sub(a, b) => self.sub(d[a as usize], d[b as usize]),
-                Node::Mul(a, b) => {
-                    let (da, db) = (d[a as usize], d[b as usize]);
-                    let x = self.mul(da, b);
-                    let y = self.mul(a, db);
-                    self.add(x, y)
-                }
+                Node::Mul(a, b) => match (d[a as usize], d[b as usize]) {
+                    (da, db) if db == zero => self.mul(da, b),
+                    (da, db) if da == zero => self.mul(a, db),
+                    (da, db) => {
+                        let x = self.mul(da, b);
+                        let y = self.mul(a, db);
+                        self.add(x, y)
+                    }
+                },
                 Node::Div(a, b) => {
                     // (a / b)' = (a' - (a / b) b') / b
                     let (da, db) = (d[a as usize], d[b as usize]);

@@ -191,8 +191,9 @@ fn regressor_graph(
     let mut entries = vec![zero; n * np];
     match sweep {
         Sweep::Columns => {
+            let part = g.reachable(&ne.tau);
             for (j, &v) in vars.iter().enumerate() {
-                let d = g.derivative(&ne.tau, v, &s);
+                let d = g.derivative_over(&part, &ne.tau, v, &s);
                 for i in 0..n {
                     entries[i * np + j] = d[i];
                 }

@@ -296,11 +296,12 @@ fn christoffel_by_derivative(
     g.reserve(g.len() * n);
     let half = g.constant(0.5);
     let mut c = vec![half; n * n];
+    let part = g.reachable(&nodes);
     for j in 0..n {
         let Some(v) = s.intern_lookup(Var::Dq(j as u16)) else {
             continue;
         };
-        let d = g.derivative(&nodes, v, s);
+        let d = g.derivative_over(&part, &nodes, v, s);
         for i in 0..n {
             c[i * n + j] = g.mul(half, d[i]);
         }
