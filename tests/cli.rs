@@ -744,15 +744,42 @@ fn deep_or_large_xml_and_long_values_are_short_errors() {
     );
 }
 
-/// Warnings (here an rpy angle written 1.5708) go to stderr in every command; stdout holds only the output.
+/// Warnings (here an rpy angle written 1.5708) go to stderr in every command that reads a robot; stdout holds only
+/// the output.
 #[test]
 fn warnings_are_on_stderr_not_stdout() {
     let planar = std::fs::read_to_string(root("robots/planar2r.urdf")).expect("planar2r");
     let text = planar.replacen("rpy=\"1.5707963267948966 0 0\"", "rpy=\"1.5708 0 0\"", 1);
     assert_ne!(text, planar);
     let p = urdf_file("near-right-angle", &text);
-    for cmd in ["generate", "stats", "export"] {
-        let o = run(&[cmd, &p]);
+    let state = state_file(
+        "near-right-angle",
+        &json!({"q": [0.1, 0.2], "dq": [0.3, 0.4], "ddq": [0.5, 0.6]}),
+    );
+    let state = state.to_str().expect("UTF-8 path");
+    // identification reads a recording of the UR5: its URDF with one rpy angle written 1.5708
+    let ur5 = std::fs::read_to_string(root(UR5)).expect("ur5");
+    let ur5_near = ur5.replacen("rpy=\"0.0 1.57079632679 0.0\"", "rpy=\"0.0 1.5708 0.0\"", 1);
+    assert_ne!(ur5_near, ur5);
+    let ur5_near = urdf_file("ur5-near-right-angle", &ur5_near);
+    let data = root("tests/data/identify/ur5_train.csv");
+    let cases: [(&str, Vec<&str>, &str); 7] = [
+        ("generate", vec![&p], "base_joint"),
+        ("stats", vec![&p], "base_joint"),
+        ("export", vec![&p], "base_joint"),
+        ("eval", vec![&p, "--state", state], "base_joint"),
+        ("trace", vec![&p, "H11"], "base_joint"),
+        ("excite", vec![&p], "base_joint"),
+        (
+            "identify",
+            vec![&ur5_near, "--data", &data],
+            "shoulder_lift_joint",
+        ),
+    ];
+    for (cmd, rest, joint) in cases {
+        let mut args = vec![cmd];
+        args.extend(rest);
+        let o = run(&args);
         assert!(
             o.status.success(),
             "{cmd}: {}",
@@ -762,11 +789,12 @@ fn warnings_are_on_stderr_not_stdout() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(
             err.starts_with("symdyn: warning: 1 rpy angles are near a multiple of pi/2")
-                && err.contains("joint \"base_joint\" <origin> rpy[0]: 1.5708"),
+                && err.contains(&format!("joint \"{joint}\" <origin> rpy[")),
             "{cmd}: stderr {err}"
         );
+        // (identify's JSON has a "warnings" field of its own: the poorly identified parameters)
         assert!(
-            !out.contains("warning") && !out.contains("near a multiple"),
+            (cmd == "identify" || !out.contains("warning")) && !out.contains("near a multiple"),
             "{cmd}: stdout {out}"
         );
     }
@@ -953,6 +981,120 @@ struct MotionState {
 #[derive(serde::Deserialize)]
 struct MotionFixture {
     states: Vec<MotionState>,
+}
+
+/// The same on a floating base (Solo-12 with Pinocchio's free-flyer, tests/data/fixtures/motion): `--derivatives`
+/// gives computeRNEADerivatives' dtau/dq and dtau/dv, a state with "tau" gives aba's accelerations.
+#[test]
+fn eval_derivatives_and_forward_dynamics_match_pinocchio_on_a_floating_base() {
+    let fx: MotionFixture = serde_json::from_str(include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/fixtures/motion/solo12_floating.json"
+    )))
+    .expect("fixture parses");
+    let urdf = root("tests/data/reference/urdf/solo12.urdf");
+    assert!(!fx.states.is_empty());
+    for (k, s) in fx.states.iter().enumerate() {
+        let ctx = format!("solo12 floating state {k}");
+        // the base's pose, twist and acceleration under "base", the joints' after them
+        let base = json!({
+            "position": s.q[..3], "quaternion": s.q[3..7],
+            "velocity": s.dq[..6], "acceleration": s.ddq[..6],
+        });
+        let path = state_file(
+            &format!("solo12-motion-{k}"),
+            &json!({"base": base, "q": s.q[7..], "dq": s.dq[6..], "ddq": s.ddq[6..]}),
+        );
+        let out: Value = serde_json::from_str(&ok(&[
+            "eval",
+            &urdf,
+            "--floating-base",
+            "--no-mimic",
+            "--state",
+            path.to_str().expect("path"),
+            "--derivatives",
+        ]))
+        .expect("JSON");
+        common::assert_vec(&format!("{ctx} tau"), &floats(&out["tau"]), &s.tau);
+        common::assert_mat(
+            &format!("{ctx} dtau_dq"),
+            &matrix(&out["dtau_dq"]),
+            &s.dtau_dq,
+        );
+        common::assert_mat(
+            &format!("{ctx} dtau_ddq"),
+            &matrix(&out["dtau_ddq"]),
+            &s.dtau_dv,
+        );
+        // the forward dynamics takes the joints' forces (the base is not driven: Pinocchio's are 0 there)
+        assert!(
+            s.tau_fd[..6].iter().all(|&x| x == 0.0),
+            "{ctx}: an undriven base"
+        );
+        let base = json!({"position": s.q[..3], "quaternion": s.q[3..7], "velocity": s.dq[..6]});
+        let path = state_file(
+            &format!("solo12-fd-{k}"),
+            &json!({"base": base, "q": s.q[7..], "dq": s.dq[6..], "tau": s.tau_fd[6..]}),
+        );
+        let out: Value = serde_json::from_str(&ok(&[
+            "eval",
+            &urdf,
+            "--floating-base",
+            "--no-mimic",
+            "--state",
+            path.to_str().expect("path"),
+        ]))
+        .expect("JSON");
+        common::assert_vec(&format!("{ctx} ddq"), &floats(&out["ddq"]), &s.ddq_fd);
+    }
+}
+
+/// A closed chain's `eval` with "tau" (tests/data/fixtures/loops): from guesses a few degrees off and the driven
+/// joints' torques (the passive joints' entries 1000, which are not read), the closed state and Pinocchio's
+/// constrained accelerations.
+#[test]
+fn eval_of_a_closed_chain_with_tau_gives_pinocchios_accelerations() {
+    for name in ["fourbar", "slider_crank", "spatial", "delta"] {
+        let fx: Value = serde_json::from_str(
+            &std::fs::read_to_string(root(&format!("tests/data/fixtures/loops/{name}.json")))
+                .expect("fixture"),
+        )
+        .expect("JSON");
+        let urdf = root(&format!("tests/data/loops/{name}.urdf"));
+        let passive: Vec<String> = fx["passive"]
+            .as_array()
+            .expect("passive")
+            .iter()
+            .map(|v| v.as_str().unwrap().to_owned())
+            .collect();
+        let states = fx["states"].as_array().expect("states");
+        assert!(!states.is_empty(), "{name}: fixture states");
+        for (k, st) in states.iter().enumerate() {
+            let ctx = format!("{name} state {k}");
+            let mut tau = st["tau_active"].as_object().expect("tau_active").clone();
+            for p in &passive {
+                tau.insert(p.clone(), json!(1000.0));
+            }
+            let state = json!({ "q": st["q_guess"], "dq": st["dq"], "tau": tau });
+            let path = state_file(&format!("loops-fd-{name}-{k}"), &state);
+            let out: Value =
+                serde_json::from_str(&ok(&["eval", &urdf, "--state", path.to_str().unwrap()]))
+                    .expect("eval prints JSON");
+            let names: Vec<String> = out["dof_names"]
+                .as_array()
+                .expect("dof_names")
+                .iter()
+                .map(|v| v.as_str().unwrap().to_owned())
+                .collect();
+            let want: Vec<f64> = names
+                .iter()
+                .map(|j| st["ddq"][j].as_f64().unwrap())
+                .collect();
+            common::assert_vec(&format!("{ctx} ddq"), &floats(&out["ddq"]), &want);
+            let q_closed: Vec<f64> = names.iter().map(|j| st["q"][j].as_f64().unwrap()).collect();
+            common::assert_vec(&format!("{ctx} q"), &floats(&out["q"]), &q_closed);
+        }
+    }
 }
 
 #[test]

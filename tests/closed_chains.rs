@@ -929,3 +929,147 @@ fn a_fixed_loop_joint_gives_six_rows_and_the_welded_trees_dynamics() {
         }
     }
 }
+
+/// The exported forward dynamics and derivatives of a closed chain, compiled with gcc, at every state of every
+/// mechanism: from the closed state and the driven joints' torques (the passive joints' entries set to 1000,
+/// which it must not read) `forward_dynamics` gives Pinocchio's constrained accelerations, and
+/// `inverse_dynamics_derivatives` is the spanning tree's: central differences of the exported
+/// `inverse_dynamics` by q and by q' (the header says so).
+#[test]
+fn exported_closed_chain_forward_dynamics_and_derivatives_match_pinocchio() {
+    use symdyn::recursion::forms::Output;
+    if !common::have_tool("gcc") {
+        return;
+    }
+    for (name, urdf, fx) in all() {
+        let m = generate(urdf, &Options::default()).expect("generates");
+        let n = m.dof();
+        let passive = m.closure.as_ref().unwrap().passive.clone();
+        let states: Vec<State> = fx
+            .states
+            .iter()
+            .map(|st| State {
+                q: by_dof(&m, &st.q),
+                dq: by_dof(&m, &st.dq),
+                ddq: by_dof(&m, &st.ddq),
+            })
+            .collect();
+        let tau: Vec<Vec<f64>> = fx
+            .states
+            .iter()
+            .map(|st| {
+                let mut t = by_dof(&m, &st.tau_active);
+                for &p in &passive {
+                    t[p] = 1000.0;
+                }
+                t
+            })
+            .collect();
+        // the differenced points: for each state and DOF j, q +- h e_j, then q' +- h e_j
+        let mut points: Vec<[Vec<f64>; 3]> = Vec::new();
+        for s in &states {
+            for x in fd_points(&s.q) {
+                points.push([x, s.dq.clone(), s.ddq.clone()]);
+            }
+            for x in fd_points(&s.dq) {
+                points.push([s.q.clone(), x, s.ddq.clone()]);
+            }
+        }
+        let d = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("target/export-tests/loops")
+            .join(format!("{name}-motion"));
+        std::fs::create_dir_all(&d).unwrap();
+        let opts = ExportOptions {
+            outputs: vec![Output::P, Output::DP, Output::FD],
+        };
+        let header = export::export(&m, Target::CHeader, &opts).expect("export");
+        assert!(
+            header.contains("the spanning tree's (the loops cut)")
+                && header.contains("inverse_dynamics_derivatives")
+                && header.contains("forward_dynamics reads tau at the driven joints only"),
+            "{name}: the header says what the functions of a closed chain are:\n{header}"
+        );
+        std::fs::write(d.join(export::c::header_name(&m)), header).unwrap();
+        std::fs::write(
+            d.join("dynamics.c"),
+            export::export(&m, Target::C, &opts).expect("export"),
+        )
+        .unwrap();
+        let p = names::prefix(&m.robot.name);
+        let col = |k: usize| -> Vec<Vec<f64>> { points.iter().map(|x| x[k].clone()).collect() };
+        let (ns, np) = (states.len(), points.len());
+        let main = format!(
+            "#include <stdio.h>\n#include \"{h}\"\nstatic void pr(const char *l, const double *v, int n)\n{{\n  int i;\n  printf(\"%s\", l);\n  for (i = 0; i < n; i++) printf(\" %.17g\", v[i]);\n  printf(\"\\n\");\n}}\nstatic const double Q[{ns}][{n}] = {}, DQ[{ns}][{n}] = {}, DDQ[{ns}][{n}] = {}, TAU[{ns}][{n}] = {};\nstatic const double PQ[{np}][{n}] = {}, PDQ[{np}][{n}] = {}, PDDQ[{np}][{n}] = {};\nint main(void)\n{{\n  int k;\n  for (k = 0; k < {ns}; k++) {{\n    double ddq[{n}], a[{n} * {n}], b[{n} * {n}];\n    {p}_forward_dynamics(Q[k], DQ[k], TAU[k], ddq);\n    {p}_inverse_dynamics_derivatives(Q[k], DQ[k], DDQ[k], a, b);\n    pr(\"ddq\", ddq, {n});\n    pr(\"dtau_dq\", a, {n} * {n});\n    pr(\"dtau_ddq\", b, {n} * {n});\n  }}\n  for (k = 0; k < {np}; k++) {{\n    double tau[{n}];\n    {p}_inverse_dynamics(PQ[k], PDQ[k], PDDQ[k], tau);\n    pr(\"tau\", tau, {n});\n  }}\n  return 0;\n}}\n",
+            rows_of(&states.iter().map(|s| s.q.clone()).collect::<Vec<_>>(), "{", "}"),
+            rows_of(&states.iter().map(|s| s.dq.clone()).collect::<Vec<_>>(), "{", "}"),
+            rows_of(&states.iter().map(|s| s.ddq.clone()).collect::<Vec<_>>(), "{", "}"),
+            rows_of(&tau, "{", "}"),
+            rows_of(&col(0), "{", "}"),
+            rows_of(&col(1), "{", "}"),
+            rows_of(&col(2), "{", "}"),
+            h = export::c::header_name(&m),
+        );
+        std::fs::write(d.join("main.c"), main).unwrap();
+        let run = |cmd: &mut Command| {
+            let o = cmd.current_dir(&d).output().expect("tool runs");
+            assert!(
+                o.status.success(),
+                "{name}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            String::from_utf8_lossy(&o.stdout).into_owned()
+        };
+        run(Command::new("gcc").args(common::C_FLAGS).args([
+            "dynamics.c",
+            "main.c",
+            "-o",
+            "main",
+            "-lm",
+        ]));
+        let out = run(&mut Command::new(d.join("main")));
+        let lines: Vec<Vec<f64>> = out
+            .lines()
+            .map(|l| {
+                l.split_whitespace()
+                    .skip(1)
+                    .map(|x| x.parse().expect("number"))
+                    .collect()
+            })
+            .collect();
+        assert_eq!(lines.len(), 3 * ns + np, "{name}: lines printed");
+        let taus = &lines[3 * ns..];
+        for (k, st) in fx.states.iter().enumerate() {
+            let ctx = format!("{name} state {k}");
+            let (ddq, a, b) = (&lines[3 * k], &lines[3 * k + 1], &lines[3 * k + 2]);
+            let want = by_dof(&m, &st.ddq);
+            let scale = want.iter().fold(0.0f64, |x, y| x.max(y.abs()));
+            for i in 0..n {
+                close(&format!("{ctx} ddq[{i}]"), ddq[i], want[i], scale, 1e-8);
+            }
+            // the central differences of this state's points: 2 n for q, then 2 n for q'
+            let at =
+                |half: usize, j: usize, sign: usize| &taus[k * 4 * n + half * 2 * n + 2 * j + sign];
+            let big = a.iter().chain(b.iter()).fold(0.0f64, |x, y| x.max(y.abs()));
+            for j in 0..n {
+                for i in 0..n {
+                    let dq = (at(0, j, 0)[i] - at(0, j, 1)[i]) / (2.0 * FD_STEP);
+                    let dv = (at(1, j, 0)[i] - at(1, j, 1)[i]) / (2.0 * FD_STEP);
+                    close(
+                        &format!("{ctx} dtau_dq[{i}][{j}]"),
+                        a[i * n + j],
+                        dq,
+                        big,
+                        1e-6,
+                    );
+                    close(
+                        &format!("{ctx} dtau_ddq[{i}][{j}]"),
+                        b[i * n + j],
+                        dv,
+                        big,
+                        1e-6,
+                    );
+                }
+            }
+        }
+    }
+}

@@ -1,8 +1,9 @@
 //! The limits of the rewriting loops (`Limits`): a deadline stops development and reduction with that reason
 //! recorded per expression (never an abort, never a wrong number), and the counted limits (identity rounds,
 //! angle table, phase-4 memo and Horner depth) cut the work short while every value stays Pinocchio's.
-//! No test asserts a time. A deadline of 0 ms has passed at its first look at the clock; the one positive
-//! deadline is far below the Panda arm's full development (seconds) and far above its first expression's.
+//! A deadline of 0 ms has passed at its first look at the clock; the one positive deadline is far below the
+//! Panda arm's full development (seconds) and far above its first expression's, and the one time asserted is a
+//! ratio to that full development in the same run.
 #![cfg(not(target_family = "wasm"))]
 
 mod common;
@@ -80,40 +81,89 @@ fn a_deadline_stops_development_of_a_big_robot_with_that_reason() {
 fn a_deadline_is_looked_at_during_the_development() {
     // a clock looked at only on entry would develop everything or nothing
     let (urdf, fx) = reference!("panda_arm");
+    let all = ReduceOptions {
+        develop: symdyn::develop::Selection::All,
+        ..ReduceOptions::default()
+    };
     let g = generate(urdf, &deadline(300)).expect("generates");
     let fx = fx.reordered(&g.dof_names());
-    let r = reduce(
-        &g,
-        &ReduceOptions {
-            develop: symdyn::develop::Selection::All,
-            ..ReduceOptions::default()
-        },
-    )
-    .expect("a deadline is an outcome, not an error");
+    let start = std::time::Instant::now();
+    let r = reduce(&g, &all).expect("a deadline is an outcome, not an error");
+    let late = start.elapsed();
     assert!(!r.expressions.is_empty(), "the cheap ones are developed");
     assert!(
         r.undeveloped.iter().any(|u| u.reason == "deadline"),
         "the rest is marked: {:?}",
         r.undeveloped.iter().map(|u| u.reason).collect::<Vec<_>>()
     );
-    // what was developed is Pinocchio's, and the graph stands in for the rest
+    // what was developed is Pinocchio's: P_i is tau_i, H and h_G their entries, and a row's C_ijk (the
+    // coefficients of q'_j q'_k in P_i, j <= k) give its Coriolis and centrifugal torque n_i
+    let n = g.dof();
+    let mut checked = [0usize; 4];
     for (k, st) in fx.states.iter().enumerate() {
         let v = r.symbols.values(&st.q, &st.dq, &st.ddq, &[], &[]);
+        let mut rows = vec![(0usize, 0.0f64); n];
         for e in &r.expressions {
-            let (want, of) = match e.kind {
-                symdyn::ExprKind::HG => (st.g[e.index[0]], &st.g),
-                symdyn::ExprKind::H => (st.m[e.index[0]][e.index[1]], &st.m[e.index[0]]),
+            let got = e.best().eval(&v);
+            let (want, of, slot) = match e.kind {
+                symdyn::ExprKind::P => (st.tau[e.index[0]], &st.tau, 0),
+                symdyn::ExprKind::HG => (st.g[e.index[0]], &st.g, 1),
+                symdyn::ExprKind::H => (st.m[e.index[0]][e.index[1]], &st.m[e.index[0]], 2),
+                symdyn::ExprKind::C => {
+                    let (i, j, l) = (e.index[0], e.index[1], e.index[2]);
+                    rows[i].0 += 1;
+                    rows[i].1 += got * st.dq[j] * st.dq[l];
+                    continue;
+                }
                 _ => continue,
             };
-            let got = e.best().eval(&v);
+            checked[slot] += 1;
             assert!(
                 common::close(got, want, common::scale_of(of)),
                 "state {k} {}: {got} against Pinocchio's {want}",
                 e.name
             );
         }
+        for (i, &(count, sum)) in rows.iter().enumerate() {
+            if count == n * (n + 1) / 2 {
+                checked[3] += 1;
+                assert!(
+                    common::close(sum, st.n[i], common::scale_of(&st.n)),
+                    "state {k} row {i}: sum of C_ijk q'_j q'_k {sum} against Pinocchio's n {}",
+                    st.n[i]
+                );
+            }
+        }
+    }
+    assert!(
+        checked.iter().filter(|&&c| c > 0).count() >= 2,
+        "entries of at least two kinds are checked: {checked:?}"
+    );
+    // the reduced graph built past the deadline computes those expressions, and the recursion stands in for the
+    // rest
+    let red = r.reduction.as_ref().expect("reduced");
+    for st in &fx.states {
+        let v = r.symbols.values(&st.q, &st.dq, &st.ddq, &[], &[]);
+        let got = red.graph.eval(&red.nodes, &v);
+        let want: Vec<f64> = r.expressions.iter().map(|e| e.best().eval(&v)).collect();
+        common::assert_vec("panda's reduced graph past its deadline", &got, &want);
     }
     matches_pinocchio("panda past its deadline", &r, &fx, Form::Graph);
+    // returns in time: the same development without a deadline, timed in the same run, takes several times as
+    // long (a ratio, so that the machine's load cancels); past its deadline the reduction builds no
+    // alternatives on what is left unreduced
+    let g_full = generate(urdf, &Options::default()).expect("generates");
+    let start = std::time::Instant::now();
+    let full = reduce(&g_full, &all).expect("reduces");
+    let whole = start.elapsed();
+    assert!(
+        full.expressions.len() > r.expressions.len(),
+        "the whole development develops more"
+    );
+    assert!(
+        late.as_secs_f64() < 0.5 * whole.as_secs_f64(),
+        "past a 300 ms deadline {late:?}, the whole development {whole:?}"
+    );
 }
 
 #[test]

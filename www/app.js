@@ -18,7 +18,7 @@
 //   timings.js      window.symdynTimings;  limits.js  the page's size limits;  dom.js  DOM helpers
 //   classroom.js    the sliders (sliders.js), live numbers (live.js), closed chains (closedchain.js) and the 3D
 //                   view (view3d.js, loaded on demand; view3d_mechanism.js: loops, ground, reach, labels)
-//   letgo.js        the robot let go (simworker.js), its energy plot
+//   letgo.js        the robot let go (simworker.js; potential.js: a pose's potential energy), its energy plot
 //   trajectory.js   a motion's τ(t) and its parts (uPlot);  share.js  the lesson's link;  fitwide.js  wide
 //                   matrices;  eqtools.js  one equation as LaTeX, SVG, PNG, and the picture for print.css
 // A new robot dispatches 'symdyn:robot' on document (loading.js): what is derived from a robot resets there.

@@ -1,24 +1,29 @@
 // symdyn simulation worker ("Let go"): the robot let go from a pose under gravity, integrated with the model's own
-// forward dynamics. The worker generates the robot's numeric model (wasm), exports its forward dynamics, inertia
-// matrix and gravity vector as JavaScript (exportModel 'js', outputs FD, H, hG) and runs that straight-line code:
+// forward dynamics. The worker generates the robot's numeric model (wasm), exports its forward dynamics and inertia
+// matrix as JavaScript (exportModel 'js', outputs FD and H) and runs that straight-line code:
 // RK4 at a fixed step of 1 ms, in real time (each tick advances by the wall time since the last one, at most 50 ms),
-// with viscous damping tau = -b q'. Energies: kinetic (1/2) q'^T H q', potential V = the integral of h_G . q' dt
-// from the release pose (integrated with the state: dV/dt = h_G(q) . q'), total K + V, constant without damping.
+// with viscous damping tau = -b q'. Energies: kinetic (1/2) q'^T H q'; potential V(q) = -sum of m_i g . c_i(q) over
+// the links, from the pose itself (the URDF's joints, masses and centres of mass as Model.tree() gives them,
+// placed by potential.js's own forward kinematics, not by the model's h_G), relative to the release pose; total K + V,
+// constant without damping only if the model's forward dynamics (gravity in it) and H are those of that robot.
 //
 // Protocol:
 //   page -> worker  {op: 'load', urdf, module?}            -> {op: 'ready', dof, exportMs} | {op: 'error', message}
-//                   {op: 'start', q, dq, damping}           starts (or restarts) from (q, q'), V = 0
+//                   {op: 'start', q, dq, damping}           starts (or restarts) from (q, q'), V measured from q
 //                   {op: 'pause'} | {op: 'resume'} | {op: 'damping', value}
 //   worker -> page  {op: 'frame', t, q, samples: [[t, K, V, E], ...], capacity}   about every 16 ms
 //                   capacity: simulated seconds per wall second the integrator achieves (its compute alone)
 
 import init, { generate, exportModel } from './pkg/symdyn.js';
+import { potentialEnergy } from './potential.js';
 
 const DT = 1e-3; // s, the fixed step (1 kHz)
 const MAX_TICK = 0.05; // s of simulation per tick at most (a tab in the background does not pile up steps)
 const SAMPLE_EVERY = 10; // steps between energy samples (100 Hz)
+const GRAVITY = [0, 0, -9.81]; // m/s^2, given to the model and used by the potential energy alike
 
 let dyn = null; // the exported module: forward_dynamics, inertia_matrix, gravity
+let chain = null; // the robot's joints and links (Model.tree()), for the potential energy
 let state = null; // {q, dq, V, t, damping, running, last}
 let ready = null;
 let busyMs = 0;
@@ -31,9 +36,10 @@ function post(m) {
 async function load(urdf, module) {
   await init(module ? { module_or_path: module } : undefined);
   const t0 = performance.now();
-  const model = generate(urdf, { symbolic: false });
+  const model = generate(urdf, { symbolic: false, gravity: GRAVITY });
   try {
-    const code = exportModel(model, 'js', { outputs: ['FD', 'H', 'hG'] });
+    chain = model.tree();
+    const code = exportModel(model, 'js', { outputs: ['FD', 'H'] });
     const url = URL.createObjectURL(new Blob([code], { type: 'text/javascript' }));
     try {
       dyn = await import(url);
@@ -46,29 +52,24 @@ async function load(urdf, module) {
   }
 }
 
-/** d/dt of (q, q', V). */
+/** d/dt of (q, q'). */
 function rates(q, dq, b) {
   const tau = dq.map((v) => -b * v);
-  const ddq = dyn.forward_dynamics(q, dq, tau);
-  const g = dyn.gravity(q);
-  let dv = 0;
-  for (let i = 0; i < q.length; i++) dv += g[i] * dq[i];
-  return [dq, ddq, dv];
+  return [dq, dyn.forward_dynamics(q, dq, tau)];
 }
 
 function rk4(s) {
   const { q, dq, damping: b } = s;
   const n = q.length;
   const add = (x, k, h) => x.map((v, i) => v + h * k[i]);
-  const [k1q, k1v, k1e] = rates(q, dq, b);
-  const [k2q, k2v, k2e] = rates(add(q, k1q, DT / 2), add(dq, k1v, DT / 2), b);
-  const [k3q, k3v, k3e] = rates(add(q, k2q, DT / 2), add(dq, k2v, DT / 2), b);
-  const [k4q, k4v, k4e] = rates(add(q, k3q, DT), add(dq, k3v, DT), b);
+  const [k1q, k1v] = rates(q, dq, b);
+  const [k2q, k2v] = rates(add(q, k1q, DT / 2), add(dq, k1v, DT / 2), b);
+  const [k3q, k3v] = rates(add(q, k2q, DT / 2), add(dq, k2v, DT / 2), b);
+  const [k4q, k4v] = rates(add(q, k3q, DT), add(dq, k3v, DT), b);
   for (let i = 0; i < n; i++) {
     q[i] += (DT / 6) * (k1q[i] + 2 * k2q[i] + 2 * k3q[i] + k4q[i]);
     dq[i] += (DT / 6) * (k1v[i] + 2 * k2v[i] + 2 * k3v[i] + k4v[i]);
   }
-  s.V += (DT / 6) * (k1e + 2 * k2e + 2 * k3e + k4e);
   s.t += DT;
   s.steps++;
 }
@@ -79,7 +80,8 @@ function energy(s) {
   let k = 0;
   for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) k += s.dq[i] * H[i * n + j] * s.dq[j];
   k *= 0.5;
-  return [s.t, k, s.V, k + s.V];
+  const v = potentialEnergy(chain, s.q, GRAVITY) - s.V0;
+  return [s.t, k, v, k + v];
 }
 
 function tick() {
@@ -121,7 +123,7 @@ self.onmessage = async (ev) => {
       if (state?.timer) clearTimeout(state.timer);
       busyMs = 0;
       simulated = 0;
-      state = { q: Array.from(m.q), dq: Array.from(m.dq), V: 0, t: 0, steps: 0, debt: 0, damping: m.damping, running: true, last: performance.now() };
+      state = { q: Array.from(m.q), dq: Array.from(m.dq), V0: potentialEnergy(chain, m.q, GRAVITY), t: 0, steps: 0, debt: 0, damping: m.damping, running: true, last: performance.now() };
       post({ op: 'frame', t: 0, q: state.q.slice(), samples: [energy(state)], capacity: null });
       state.timer = setTimeout(tick, 16);
     } else if (m.op === 'pause' && state) {

@@ -195,7 +195,7 @@ fn cmd_generate(a: &ModelArgs, develop: Selection) -> Result<String> {
     Ok(out)
 }
 
-/// The model's warnings on stderr, as generate, stats and export give them (stdout holds only the command's output).
+/// The model's warnings on stderr, in every command that reads a robot (stdout holds only the command's output).
 fn warn(model: &Model) {
     let mut warning = String::new();
     text::near_right_angles(model, &mut warning);
@@ -211,6 +211,7 @@ fn cmd_eval(a: &ModelArgs, state: &Path, from: Source, derivatives: bool) -> Res
     let text = robot_text(&a.robot)?;
     let opts = options(a);
     let graph = generate_graph(&text, &opts)?;
+    warn(&graph);
     let json = read_file(state)?;
     let tau = state::parse_tau(&json, &graph)?;
     if graph.closure.is_some() {
@@ -328,6 +329,7 @@ fn cmd_identify(
     use crate::identify::estimate;
     let text = robot_text(&a.robot)?;
     let model = generate_graph(&text, &options(a))?;
+    warn(&model);
     let joints = model.dof_names();
     let train = estimate::read_csv(
         &read_text(data)?,
@@ -367,6 +369,7 @@ fn cmd_excite(
     use crate::identify::excitation;
     let text = robot_text(&a.robot)?;
     let model = generate_graph(&text, &options(a))?;
+    warn(&model);
     let id = crate::identify::identify(&model)?;
     let bounds = excitation::Bounds::of(&model.robot, limits);
     let t = excitation::optimise(
@@ -392,6 +395,7 @@ fn cmd_excite(
 fn cmd_trace(a: &ModelArgs, name: &str, json: bool) -> Result<String> {
     let text = robot_text(&a.robot)?;
     let mut model = generate(&text, &options(a))?;
+    warn(&model);
     let t = crate::export::trace::trace(&mut model, name)?;
     if json {
         return Ok(serde_json::to_string_pretty(&t).unwrap_or_default() + "\n");

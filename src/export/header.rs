@@ -49,6 +49,52 @@ fn floating_lines(model: &Model) -> Vec<String> {
 /// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
 /// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
 /// (else each sine and cosine is a library call).
+/// What a closed chain's functions mean: which are the spanning tree's (the loops cut) and what forward
+/// dynamics reads.
+fn closed_chain_lines(
+    model: &Model,
+    c: &crate::recursion::closure::Closure,
+    funcs: &[Func],
+) -> Vec<String> {
+    let passive: Vec<String> = c
+        .passive
+        .iter()
+        .map(|&i| comment_text(&model.robot.dofs[i].joint))
+        .collect();
+    let mut h = vec![format!(
+        "Closed chain: {} loop constraint rows; passive joints {}.",
+        c.rows.len(),
+        passive.join(", ")
+    )];
+    let has = |o: Output| funcs.iter().any(|f| f.output == o);
+    let tree: Vec<&str> = [
+        Output::P,
+        Output::DP,
+        Output::H,
+        Output::N,
+        Output::C,
+        Output::HG,
+        Output::Nle,
+    ]
+    .into_iter()
+    .filter(|&o| has(o))
+    .map(|o| o.function_name())
+    .collect();
+    if !tree.is_empty() {
+        h.push(format!(
+            "  the spanning tree's (the loops cut), in the DOF order above: {}; with the loops closed, P = tau_tree - J^T sigma (0 at the passive joints).",
+            tree.join(", ")
+        ));
+    }
+    if has(Output::FD) {
+        h.push(
+            "  forward_dynamics reads tau at the driven joints only (the passive joints' entries are not read) and gives the accelerations that keep the loops closed."
+                .into(),
+        );
+    }
+    h
+}
+
 pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -> Vec<String> {
     let mut h = Vec::new();
     h.push(format!(
@@ -112,6 +158,9 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
             "Computed through the base parameters ({how}; the same results): {}.",
             in_base.join(", ")
         ));
+    }
+    if let Some(c) = &model.closure {
+        h.extend(closed_chain_lines(model, c, funcs));
     }
     h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
     let formed = |f: &Func| f.formed.iter().filter(|l| !l.name.starts_with('t')).count();

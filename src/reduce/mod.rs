@@ -141,9 +141,12 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
     progress("graph", 0, 1);
     // phase 4: one graph for the reduced expressions and the closed form of every output whose expressions
     // are all developed (their entries are those expressions, or sums of them times rates)
+    // past the deadline phase 4 builds only the graph of the expressions, in the first order and refactored no
+    // further (what is left unreduced is large): no closed form competes, the outputs keep their recursions
+    let late = limits.past_deadline();
     let mut closed: Vec<(Output, Vec<Poly>)> = Vec::new();
     for o in Output::ALL.into_iter().chain(Output::CLOSURE) {
-        if outputs::closed_available(m, o) {
+        if !late && outputs::closed_available(m, o) {
             closed.push((o, outputs::closed_polys(m, o)));
         }
     }
@@ -156,7 +159,7 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         .flat_map(|(_, ps)| ps)
         .map(|p| p.terms.len())
         .sum();
-    let alternatives = closed_addends <= crate::rules::limits::MAX_ALTERNATIVE_ADDENDS;
+    let alternatives = !late && closed_addends <= crate::rules::limits::MAX_ALTERNATIVE_ADDENDS;
     let chain_order = factor::chain_priority(&m.symbols, m.dof());
     for (coefficients_first, chain) in [(false, false), (true, false), (false, true)] {
         if (coefficients_first || chain) && !alternatives {
@@ -172,7 +175,11 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
         for (_, polys) in &closed {
             roots.extend(polys.iter().map(|p| f.build(p)));
         }
-        let (graph, roots) = crate::graph::opt::optimise_candidate(f.graph, roots, &m.symbols);
+        let (graph, roots) = if late {
+            (f.graph, roots)
+        } else {
+            crate::graph::opt::optimise_candidate(f.graph, roots, &m.symbols)
+        };
         let mut at = n_expr;
         let closed_nodes: Vec<(Output, Vec<NodeId>)> = closed
             .iter()
@@ -211,7 +218,11 @@ fn reduce_timed(m: &mut Model, o: &ReduceOptions, progress: Progress) -> Result<
             (c.total(), c.mul)
         })
         .expect("the first order is always built");
-    let (graph, nodes) = crate::graph::opt::optimise(graph, nodes, &m.symbols);
+    let (graph, nodes) = if late {
+        (graph, nodes)
+    } else {
+        crate::graph::opt::optimise(graph, nodes, &m.symbols)
+    };
     let gc = graph.counts(&nodes, &m.symbols);
     let graph_counts = Counts {
         addends: after_identical.addends,

@@ -184,6 +184,16 @@ pub struct TreeJoint {
     pub rpy: Vec3,
     pub axis: Vec3,
     pub dof: Option<usize>,
+    /// The joint this one follows (`<mimic>`, unless mimic joints are independent DOF).
+    pub mimic: Option<TreeMimic>,
+}
+
+/// A mimic joint's drive: its position is `multiplier` times the position of `joint`, plus `offset`.
+#[derive(Clone, Debug, Serialize)]
+pub struct TreeMimic {
+    pub joint: String,
+    pub multiplier: f64,
+    pub offset: f64,
 }
 
 /// A visual primitive of a link, for drawing.
@@ -199,6 +209,10 @@ pub struct Visual {
 pub struct TreeLink {
     pub name: String,
     pub visuals: Vec<Visual>,
+    /// The mass of its `<inertial>` and the centre of mass in the link's frame (what a pose's potential energy
+    /// needs).
+    pub mass: f64,
+    pub com: Vec3,
 }
 
 /// The free 6-DOF joint of a floating base (Pinocchio's free-flyer): the base link's pose in the world is the

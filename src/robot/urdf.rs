@@ -5,8 +5,8 @@
 use super::urdf_elements::{Geometry, JointType, RobotSpec, VisualSpec};
 use super::urdf_text::{check_is_text, check_xml_shape};
 use super::{
-    Anchor, Body, Dof, Drive, Inertia10, JointKind, Loop, Mat3, Robot, TreeJoint, TreeLink, Vec3,
-    Visual,
+    Anchor, Body, Dof, Drive, Inertia10, JointKind, Loop, Mat3, Robot, TreeJoint, TreeLink,
+    TreeMimic, Vec3, Visual,
 };
 use crate::robot::mat3::{mat_mul, mat_vec, rpy_matrix, transpose, IDENTITY};
 use crate::rules::error::{Error, Result};
@@ -294,6 +294,7 @@ pub fn robot_from_urdf_snapped(
                     rpy,
                     axis: [0.0; 3],
                     dof: None,
+                    mimic: None,
                 });
                 continue;
             }
@@ -319,6 +320,7 @@ pub fn robot_from_urdf_snapped(
             };
             let axis_raw = check3(format!("joint \"{}\" <axis>", j.name), "xyz", &j.axis)?;
             let mut dof_of_joint = None;
+            let mut tree_mimic = None;
             match kind {
                 None => {
                     if j.mimic.is_some() && mimic {
@@ -367,6 +369,11 @@ pub fn robot_from_urdf_snapped(
                                 m.offset.unwrap_or(0.0),
                             )?;
                             mimic_of.push((body, m.joint.clone(), mult, off));
+                            tree_mimic = Some(TreeMimic {
+                                joint: m.joint.clone(),
+                                multiplier: mult,
+                                offset: off,
+                            });
                         }
                         None => {
                             drive.dof = dofs.len();
@@ -427,6 +434,7 @@ pub fn robot_from_urdf_snapped(
                 rpy,
                 axis: axis_raw,
                 dof: dof_of_joint,
+                mimic: tree_mimic,
             });
         }
     }
@@ -487,6 +495,8 @@ pub fn robot_from_urdf_snapped(
         links.push(TreeLink {
             name: link.name.clone(),
             visuals: link.visuals.iter().map(visual).collect(),
+            mass: m,
+            com: xyz,
         });
     }
     if dofs.is_empty() && floating_base.is_none() {

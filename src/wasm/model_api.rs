@@ -666,6 +666,7 @@ impl JsModel {
         };
         for (k, l) in robot.links.iter().enumerate() {
             let jl = item(&t, "links", k)?;
+            set_numbers(&jl, "com", &l.com)?;
             for (i, v) in l.visuals.iter().enumerate() {
                 let jv = item(&jl, "visuals", i)?;
                 set_numbers(&jv, "size", &v.size)?;

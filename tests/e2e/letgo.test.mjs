@@ -1,6 +1,7 @@
 // "Let go" in headless Chromium: the planar 2R and the Panda arm released from a slider pose move (the 3D view and
-// the worker's pose), the total energy (kinetic + potential, from the model's H and h_G) stays constant without
-// damping to RK4's accuracy and falls with it, pause stops the clock, reset gives the view back to the sliders,
+// the worker's pose), the total energy (kinetic from the model's H, potential from the pose: the links' masses and
+// centres of mass placed by the worker's own kinematics, so a wrong gravity in the forward dynamics shows) stays
+// constant without damping to RK4's accuracy and falls with it, pause stops the clock, reset gives the view back to the sliders,
 // and the integrator keeps up with real time (simulated seconds per wall second of compute >= 1; measured for the
 // Panda and the G1 in the report).
 // Needs: scripts/build-wasm.sh done (www/pkg, www/vendor), /usr/bin/chromium (or $SYMDYN_CHROMIUM).

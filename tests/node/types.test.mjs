@@ -38,8 +38,10 @@ function checkCounts(what: string, c: Counts): void {
 function checkTree(what: string, tree: RobotTree): number {
   onlyDeclared(what, tree, { links: true, joints: true });
   for (const l of tree.links) {
-    onlyDeclared(\`\${what} link\`, l, { name: true, visuals: true });
+    onlyDeclared(\`\${what} link\`, l, { name: true, visuals: true, mass: true, com: true });
     check(\`\${what} link name\`, typeof l.name === 'string');
+    const mass: number = l.mass;
+    check(\`\${what} link mass and centre of mass\`, Number.isFinite(mass) && mass >= 0 && isF64(l.com) && l.com.length === 3);
     for (const v of l.visuals) {
       onlyDeclared(\`\${what} visual\`, v, { kind: true, size: true, xyz: true, rpy: true });
       check(\`\${what} visual kind \${v.kind}\`, ['box', 'cylinder', 'sphere', 'mesh'].includes(v.kind));
@@ -48,7 +50,11 @@ function checkTree(what: string, tree: RobotTree): number {
   }
   let fixed = 0;
   for (const j of tree.joints) {
-    onlyDeclared(\`\${what} joint\`, j, { name: true, kind: true, parent: true, child: true, xyz: true, rpy: true, axis: true, dof: true });
+    onlyDeclared(\`\${what} joint\`, j, { name: true, kind: true, parent: true, child: true, xyz: true, rpy: true, axis: true, dof: true, mimic: true });
+    if (j.mimic !== null) {
+      onlyDeclared(\`\${what} mimic\`, j.mimic, { joint: true, multiplier: true, offset: true });
+      check(\`\${what} mimic fields\`, typeof j.mimic.joint === 'string' && Number.isFinite(j.mimic.multiplier) && Number.isFinite(j.mimic.offset));
+    }
     check(\`\${what} joint strings\`, [j.name, j.parent, j.child].every((s) => typeof s === 'string'));
     check(\`\${what} joint kind \${j.kind}\`, ['revolute', 'continuous', 'prismatic', 'fixed'].includes(j.kind));
     check(\`\${what} joint numbers\`, [j.xyz, j.rpy, j.axis].every((x) => isF64(x) && x.length === 3));
