@@ -244,9 +244,12 @@ export interface BaseParameters {
 export interface GraphEquation { name: string; latex: string }
 /** The geometry of the robot, for drawing. */
 export interface RobotTree {
-    links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: Float64Array; xyz: Float64Array; rpy: Float64Array }[] }[];
+    links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: Float64Array; xyz: Float64Array; rpy: Float64Array }[];
+    /** The mass of the link's `<inertial>` (kg) and its centre of mass in the link's frame (m). */ mass: number; com: Float64Array }[];
     joints: { name: string; kind: "revolute" | "continuous" | "prismatic" | "fixed"; parent: string; child: string;
-    xyz: Float64Array; rpy: Float64Array; axis: Float64Array; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null }[];
+    xyz: Float64Array; rpy: Float64Array; axis: Float64Array; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null;
+    /** A mimic joint's drive: its position is multiplier * (the position of `joint`) + offset; null otherwise. */
+    mimic: { joint: string; multiplier: number; offset: number } | null }[];
 }
 /** A robot shipped inside the module. */
 export interface BundledRobot { id: string; name: string; urdf: string }
