@@ -1,6 +1,7 @@
 // Closed chains through the npm package: Model.closure() lists the loops; eval completes a state from guesses
 // a few degrees off and returns the driven torques Pinocchio's constrained dynamics used (fixtures of
-// scripts/make_loop_fixtures.py), B, and sigma equal to Pinocchio's multipliers; the `active` option overrides
+// scripts/make_loop_fixtures.py), B equal to -J^T by central differences of the exported closure residual, and
+// sigma equal to Pinocchio's multipliers; the `active` option overrides
 // <transmission>; the closure outputs export; the exported regressor, run, gives Pinocchio's; Model.trace shows
 // the planar 2R's sin^2 + cos^2 = 1 step.
 import test from 'node:test';
@@ -15,7 +16,7 @@ const { mod } = await loadPackage();
 const read = (p) => readFileSync(path.join(ROOT, p), 'utf8');
 
 for (const name of ['fourbar', 'slider_crank', 'spatial', 'delta']) {
-  test(`${name}: eval completes the state and gives Pinocchio's driven torques`, () => {
+  test(`${name}: eval completes the state and gives Pinocchio's driven torques`, async () => {
     const fx = JSON.parse(read(`tests/data/fixtures/loops/${name}.json`));
     const m = mod.generate(read(`tests/data/loops/${name}.urdf`));
     try {
@@ -24,6 +25,8 @@ for (const name of ['fourbar', 'slider_crank', 'spatial', 'delta']) {
       assert.deepEqual(c.rows, fx.constraint_rows);
       const names = m.dofNames;
       assert.ok(fx.states.length >= 1, `${name}: fixture states`);
+      const residual = mod.exportModel(m, 'js', { outputs: ['phi'] });
+      const closure = await import(`data:text/javascript;base64,${Buffer.from(residual).toString('base64')}`);
       for (const st of fx.states) {
         const v = (o) => Float64Array.from(names, (j) => o[j] ?? 0);
         const r = m.eval(v(st.q_guess), v(st.dq), v(st.ddq));
@@ -37,6 +40,21 @@ for (const name of ['fourbar', 'slider_crank', 'spatial', 'delta']) {
         for (const j of c.passive) assert.equal(r.tau[names.indexOf(j)], 0);
         assert.equal(r.B.length, names.length * c.rows.length);
         assert.equal(r.sigma.length, c.rows.length);
+        // B = -J^T, J by central differences of the exported closure residual phi at the closed state
+        const h = 1e-6;
+        const nr = c.rows.length;
+        for (let j = 0; j < names.length; j++) {
+          const up = Float64Array.from(r.q);
+          const down = Float64Array.from(r.q);
+          up[j] += h;
+          down[j] -= h;
+          const [pu, pd] = [closure.closure_residual(up), closure.closure_residual(down)];
+          for (let k = 0; k < nr; k++) {
+            const want = -(pu[k] - pd[k]) / (2 * h);
+            const got = r.B[j * nr + k];
+            assert.ok(Math.abs(got - want) <= 1e-6 * Math.max(1, Math.abs(want)), `${name} B[${j}][${k}] ${got} vs -dphi_${k}/dq_${j} ${want}`);
+          }
+        }
         // sigma is Pinocchio's multiplier in world components, row by row (rows p1 - p2, P = tau_tree - J^T sigma)
         const ls = Math.max(1, ...Object.values(st.lambda_pinocchio_world).map(Math.abs));
         c.rows.forEach((row, k) => {
