@@ -56,7 +56,7 @@ function checkTree(what: string, tree: RobotTree): number {
       check(\`\${what} mimic fields\`, typeof j.mimic.joint === 'string' && Number.isFinite(j.mimic.multiplier) && Number.isFinite(j.mimic.offset));
     }
     check(\`\${what} joint strings\`, [j.name, j.parent, j.child].every((s) => typeof s === 'string'));
-    check(\`\${what} joint kind \${j.kind}\`, ['revolute', 'continuous', 'prismatic', 'fixed'].includes(j.kind));
+    check(\`\${what} joint kind \${j.kind}\`, ['revolute', 'continuous', 'prismatic', 'fixed', 'floating'].includes(j.kind));
     check(\`\${what} joint numbers\`, [j.xyz, j.rpy, j.axis].every((x) => isF64(x) && x.length === 3));
     const dof: number | null = j.dof;
     check(\`\${what} joint \${j.name}: dof is \${String(dof)}, declared number | null\`, dof === null || Number.isInteger(dof));
@@ -117,6 +117,14 @@ let fixedJoints = 0;
   check('a tree\\'s eval has no closed-chain fields', !isClosed(r) && r.q === undefined && r.residual === undefined);
   check('a tree has no closure', red.closure() === null);
   fixedJoints += checkTree('tree', red.tree());
+  // a URDF's own floating joint (the G1's, uncommented) is a joint of kind "floating" with no DOF index
+  {
+    const g1 = read('tests/data/reference/urdf/g1.urdf').replace('<!-- <link name="world"></link>', '<link name="world"></link>').replace('</joint> -->', '</joint>');
+    using f = generate(g1);
+    const t = f.tree();
+    fixedJoints += checkTree('own floating joint', t);
+    check('a URDF floating joint is kind "floating"', f.floatingBase && t.joints.some((j) => j.kind === 'floating' && j.dof === null));
+  }
   for (const e of red.expressions()) {
     const x: ExprInfo = e;
     onlyDeclared('ExprInfo', x, { name: true, kind: true, latexName: true, status: true, developed: true, reduced: true, reason: true, message: true });
