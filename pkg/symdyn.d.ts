@@ -246,7 +246,7 @@ export interface GraphEquation { name: string; latex: string }
 export interface RobotTree {
     links: { name: string; visuals: { kind: "box" | "cylinder" | "sphere" | "mesh"; size: Float64Array; xyz: Float64Array; rpy: Float64Array }[];
     /** The mass of the link's `<inertial>` (kg) and its centre of mass in the link's frame (m). */ mass: number; com: Float64Array }[];
-    joints: { name: string; kind: "revolute" | "continuous" | "prismatic" | "fixed"; parent: string; child: string;
+    joints: { name: string; /** "floating": the URDF's own free joint at the root. */ kind: "revolute" | "continuous" | "prismatic" | "fixed" | "floating"; parent: string; child: string;
     xyz: Float64Array; rpy: Float64Array; axis: Float64Array; /** Its DOF index; null for a fixed joint and a mimic joint. */ dof: number | null;
     /** A mimic joint's drive: its position is multiplier * (the position of `joint`) + offset; null otherwise. */
     mimic: { joint: string; multiplier: number; offset: number } | null }[];
