@@ -143,15 +143,7 @@ fn c_code_agrees(label: &str, m: &Model, fx: &common::Fixture) {
     let o = Command::new(d.join("main")).output().expect("driver runs");
     assert!(o.status.success(), "{label} driver failed");
     let text = String::from_utf8_lossy(&o.stdout);
-    let lines: Vec<Vec<f64>> = text
-        .lines()
-        .map(|l| {
-            l.split_whitespace()
-                .skip(1)
-                .map(|x| x.parse().expect("number"))
-                .collect()
-        })
-        .collect();
+    let lines = common::printed_rows(&text);
     assert_eq!(lines.len(), 6 * s, "{label}: printed lines");
     for (k, st) in fx.states.iter().enumerate() {
         let ctx = format!("{label} C code state {k}");

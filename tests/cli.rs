@@ -983,6 +983,21 @@ struct MotionFixture {
     states: Vec<MotionState>,
 }
 
+/// eval's tau, dtau_dq and dtau_ddq against a motion fixture's (Pinocchio's rnea and computeRNEADerivatives).
+fn assert_tau_and_derivatives(ctx: &str, out: &Value, s: &MotionState) {
+    common::assert_vec(&format!("{ctx} tau"), &floats(&out["tau"]), &s.tau);
+    common::assert_mat(
+        &format!("{ctx} dtau_dq"),
+        &matrix(&out["dtau_dq"]),
+        &s.dtau_dq,
+    );
+    common::assert_mat(
+        &format!("{ctx} dtau_ddq"),
+        &matrix(&out["dtau_ddq"]),
+        &s.dtau_dv,
+    );
+}
+
 /// The same on a floating base (Solo-12 with Pinocchio's free-flyer, tests/data/fixtures/motion): `--derivatives`
 /// gives computeRNEADerivatives' dtau/dq and dtau/dv, a state with "tau" gives aba's accelerations.
 #[test]
@@ -1015,17 +1030,7 @@ fn eval_derivatives_and_forward_dynamics_match_pinocchio_on_a_floating_base() {
             "--derivatives",
         ]))
         .expect("JSON");
-        common::assert_vec(&format!("{ctx} tau"), &floats(&out["tau"]), &s.tau);
-        common::assert_mat(
-            &format!("{ctx} dtau_dq"),
-            &matrix(&out["dtau_dq"]),
-            &s.dtau_dq,
-        );
-        common::assert_mat(
-            &format!("{ctx} dtau_ddq"),
-            &matrix(&out["dtau_ddq"]),
-            &s.dtau_dv,
-        );
+        assert_tau_and_derivatives(&ctx, &out, s);
         // the forward dynamics takes the joints' forces (the base is not driven: Pinocchio's are 0 there)
         assert!(
             s.tau_fd[..6].iter().all(|&x| x == 0.0),
@@ -1123,17 +1128,7 @@ fn eval_derivatives_and_forward_dynamics_match_pinocchio_on_ur5() {
             ]))
             .expect("JSON");
             let ctx = format!("ur5 state {k} --from {from}");
-            common::assert_vec(&format!("{ctx} tau"), &floats(&out["tau"]), &s.tau);
-            common::assert_mat(
-                &format!("{ctx} dtau_dq"),
-                &matrix(&out["dtau_dq"]),
-                &s.dtau_dq,
-            );
-            common::assert_mat(
-                &format!("{ctx} dtau_ddq"),
-                &matrix(&out["dtau_ddq"]),
-                &s.dtau_dv,
-            );
+            assert_tau_and_derivatives(&ctx, &out, s);
             assert!(
                 out.get("ddq").is_none(),
                 "{ctx}: ddq only for a state with tau"

@@ -65,6 +65,18 @@ fn all() -> Vec<(&'static str, &'static str, LoopFixture)> {
     ]
 }
 
+/// The fixture's (closed) states in the model's DOF order.
+fn states_of(m: &Model, fx: &LoopFixture) -> Vec<State> {
+    fx.states
+        .iter()
+        .map(|st| State {
+            q: by_dof(m, &st.q),
+            dq: by_dof(m, &st.dq),
+            ddq: by_dof(m, &st.ddq),
+        })
+        .collect()
+}
+
 fn by_dof(m: &Model, v: &HashMap<String, f64>) -> Vec<f64> {
     m.dof_names()
         .iter()
@@ -598,15 +610,7 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
         let c = m.closure.as_ref().unwrap();
         let rows: Vec<String> = c.rows.iter().map(|r| r.name.clone()).collect();
         let (n, nr) = (m.dof(), rows.len());
-        let states: Vec<State> = fx
-            .states
-            .iter()
-            .map(|st| State {
-                q: by_dof(&m, &st.q),
-                dq: by_dof(&m, &st.dq),
-                ddq: by_dof(&m, &st.ddq),
-            })
-            .collect();
+        let states = states_of(&m, &fx);
         let qp: Vec<Vec<f64>> = states.iter().flat_map(|s| fd_points(&s.q)).collect();
         let mut all_q = qp.clone();
         all_q.extend(states.iter().map(|s| s.q.clone()));
@@ -945,15 +949,7 @@ fn exported_closed_chain_forward_dynamics_and_derivatives_match_pinocchio() {
         let m = generate(urdf, &Options::default()).expect("generates");
         let n = m.dof();
         let passive = m.closure.as_ref().unwrap().passive.clone();
-        let states: Vec<State> = fx
-            .states
-            .iter()
-            .map(|st| State {
-                q: by_dof(&m, &st.q),
-                dq: by_dof(&m, &st.dq),
-                ddq: by_dof(&m, &st.ddq),
-            })
-            .collect();
+        let states = states_of(&m, &fx);
         let tau: Vec<Vec<f64>> = fx
             .states
             .iter()
@@ -1027,15 +1023,7 @@ fn exported_closed_chain_forward_dynamics_and_derivatives_match_pinocchio() {
             "-lm",
         ]));
         let out = run(&mut Command::new(d.join("main")));
-        let lines: Vec<Vec<f64>> = out
-            .lines()
-            .map(|l| {
-                l.split_whitespace()
-                    .skip(1)
-                    .map(|x| x.parse().expect("number"))
-                    .collect()
-            })
-            .collect();
+        let lines = common::printed_rows(&out);
         assert_eq!(lines.len(), 3 * ns + np, "{name}: lines printed");
         let taus = &lines[3 * ns..];
         for (k, st) in fx.states.iter().enumerate() {

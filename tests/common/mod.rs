@@ -394,6 +394,18 @@ pub fn run(cmd: &mut std::process::Command, what: &str) -> String {
 }
 
 /// Numbers as a comma-separated literal list, each exactly (shortest round-trip form).
+/// The numbers of each line a driver printed as "label x1 x2 ...", the label dropped.
+pub fn printed_rows(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .map(|l| {
+            l.split_whitespace()
+                .skip(1)
+                .map(|x| x.parse().expect("number"))
+                .collect()
+        })
+        .collect()
+}
+
 pub fn nums(v: &[f64]) -> String {
     v.iter()
         .map(|x| format!("{x:?}"))

@@ -143,7 +143,7 @@ export async function usage(): Promise<string> {
   const e: EvalResult = r.eval(new Float64Array(6), [0, 0, 0, 0, 0, 0], new Float64Array(6));
   const e2: EvalResult = r.eval(new Float64Array(6), new Float64Array(6), new Float64Array(6), r.parameterValues());
   const tree: RobotTree = r.tree();
-  const kinds: ('revolute' | 'continuous' | 'prismatic' | 'fixed')[] = tree.joints.map((j) => j.kind);
+  const kinds: ('revolute' | 'continuous' | 'prismatic' | 'fixed' | 'floating')[] = tree.joints.map((j) => j.kind);
   const robots = bundledRobots().map((b) => b.id + b.name + b.urdf.length);
   const flags: boolean[] = [r.reduced, r.symbolic];
   const names: string[] = [...r.dofNames, ...r.parameterNames(), r.robotName, r.fileStem, version()];
