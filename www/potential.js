@@ -3,6 +3,7 @@
 // K + V that stays constant), so it does not use the model's gravity vector.
 
 const mat = (a, b) => [0, 1, 2].map((i) => [0, 1, 2].map((j) => a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]));
+const IDENTITY = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 const apply = (r, v) => [0, 1, 2].map((i) => r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2]);
 
 /** The URDF's rotation of an rpy triple: Rz(yaw) Ry(pitch) Rx(roll). */
@@ -43,7 +44,7 @@ export function potentialEnergy(chain, q, gravity) {
     return position.get(j.name);
   };
   const children = new Set(chain.joints.map((j) => j.child));
-  const pose = new Map(chain.links.filter((l) => !children.has(l.name)).map((l) => [l.name, { r: rpyMatrix([0, 0, 0]), p: [0, 0, 0] }]));
+  const pose = new Map(chain.links.filter((l) => !children.has(l.name)).map((l) => [l.name, { r: IDENTITY, p: [0, 0, 0] }]));
   // joints come parent before child (depth-first from the root)
   for (const j of chain.joints) {
     const parent = pose.get(j.parent);

@@ -22,9 +22,9 @@ const MAX_TICK = 0.05; // s of simulation per tick at most (a tab in the backgro
 const SAMPLE_EVERY = 10; // steps between energy samples (100 Hz)
 const GRAVITY = [0, 0, -9.81]; // m/s^2, given to the model and used by the potential energy alike
 
-let dyn = null; // the exported module: forward_dynamics, inertia_matrix, gravity
+let dyn = null; // the exported module: forward_dynamics, inertia_matrix
 let chain = null; // the robot's joints and links (Model.tree()), for the potential energy
-let state = null; // {q, dq, V, t, damping, running, last}
+let state = null; // {q, dq, V0 (the release pose's potential), t, damping, running, last}
 let ready = null;
 let busyMs = 0;
 let simulated = 0;

@@ -46,9 +46,6 @@ fn floating_lines(model: &Model) -> Vec<String> {
     h
 }
 
-/// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
-/// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
-/// (else each sine and cosine is a library call).
 /// What a closed chain's functions mean: which are the spanning tree's (the loops cut) and what forward
 /// dynamics reads.
 fn closed_chain_lines(
@@ -95,6 +92,9 @@ fn closed_chain_lines(
     h
 }
 
+/// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
+/// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
+/// (else each sine and cosine is a library call).
 pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -> Vec<String> {
     let mut h = Vec::new();
     h.push(format!(

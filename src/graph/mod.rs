@@ -861,15 +861,18 @@ impl Graph {
                 Node::Neg(a) if d[a as usize] == zero => zero,
                 Node::Add(a, b) => self.add(d[a as usize], d[b as usize]),
                 Node::Sub(a, b) => self.sub(d[a as usize], d[b as usize]),
-                Node::Mul(a, b) => match (d[a as usize], d[b as usize]) {
-                    (da, db) if db == zero => self.mul(da, b),
-                    (da, db) if da == zero => self.mul(a, db),
-                    (da, db) => {
+                Node::Mul(a, b) => {
+                    let (da, db) = (d[a as usize], d[b as usize]);
+                    if db == zero {
+                        self.mul(da, b)
+                    } else if da == zero {
+                        self.mul(a, db)
+                    } else {
                         let x = self.mul(da, b);
                         let y = self.mul(a, db);
                         self.add(x, y)
                     }
-                },
+                }
                 Node::Div(a, b) => {
                     // (a / b)' = (a' - (a / b) b') / b
                     let (da, db) = (d[a as usize], d[b as usize]);
