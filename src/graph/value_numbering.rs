@@ -10,7 +10,6 @@ use crate::expr::{Symbols, Var};
 use crate::graph::{Graph, Node, NodeId};
 use crate::rules::limits::{VALUE_MAX_CANDIDATES, VALUE_POINTS};
 use crate::rules::numeric::VALUE_EQ_TOL;
-use std::collections::BTreeMap;
 
 /// The values of every node at `VALUE_POINTS` states, and the size of what was summed to reach them (the scale
 /// of their rounding: the same expression evaluated with absolute values).
@@ -19,7 +18,7 @@ struct Values {
     scale: Vec<[f64; VALUE_POINTS]>,
 }
 
-fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
+fn evaluate(g: &Graph, seen: &[bool], symbols: &Symbols) -> Values {
     let mut rng = crate::rules::rng::SplitMix(0x5eed_5eed_5eed);
     // sizes of the state vectors: the highest DOF and parameter any variable names
     let (mut dofs, mut params) = (0, 0);
@@ -65,31 +64,47 @@ fn evaluate(g: &Graph, symbols: &Symbols) -> Values {
     }
     let mut v: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
     let mut scale: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
-    for n in &g.nodes {
+    // nodes the outputs do not reach are never read (a reached node's operands are reached)
+    type Point = [f64; VALUE_POINTS];
+    fn each(f: impl Fn(usize) -> (f64, f64)) -> (Point, Point) {
         let (mut x, mut s) = ([0.0; VALUE_POINTS], [0.0; VALUE_POINTS]);
         for p in 0..VALUE_POINTS {
-            (x[p], s[p]) = match *n {
-                Node::Const(c) => (c, c.abs()),
-                Node::Var(id) => (vars[id as usize][p], vars[id as usize][p].abs()),
-                Node::Add(a, b) => (
-                    v[a as usize][p] + v[b as usize][p],
-                    scale[a as usize][p] + scale[b as usize][p],
-                ),
-                Node::Sub(a, b) => (
-                    v[a as usize][p] - v[b as usize][p],
-                    scale[a as usize][p] + scale[b as usize][p],
-                ),
-                Node::Mul(a, b) => (
-                    v[a as usize][p] * v[b as usize][p],
-                    scale[a as usize][p] * scale[b as usize][p],
-                ),
-                Node::Div(a, b) => (
-                    v[a as usize][p] / v[b as usize][p],
-                    scale[a as usize][p] / v[b as usize][p].abs(),
-                ),
-                Node::Neg(a) => (-v[a as usize][p], scale[a as usize][p]),
-            };
+            (x[p], s[p]) = f(p);
         }
+        (x, s)
+    }
+    for (i, n) in g.nodes.iter().enumerate() {
+        let (x, s) = if !seen[i] {
+            ([0.0; VALUE_POINTS], [0.0; VALUE_POINTS])
+        } else {
+            match *n {
+                Node::Const(c) => each(|_| (c, c.abs())),
+                Node::Var(id) => {
+                    let x = &vars[id as usize];
+                    each(|p| (x[p], x[p].abs()))
+                }
+                Node::Add(a, b) => {
+                    let (a, b) = (a as usize, b as usize);
+                    each(|p| (v[a][p] + v[b][p], scale[a][p] + scale[b][p]))
+                }
+                Node::Sub(a, b) => {
+                    let (a, b) = (a as usize, b as usize);
+                    each(|p| (v[a][p] - v[b][p], scale[a][p] + scale[b][p]))
+                }
+                Node::Mul(a, b) => {
+                    let (a, b) = (a as usize, b as usize);
+                    each(|p| (v[a][p] * v[b][p], scale[a][p] * scale[b][p]))
+                }
+                Node::Div(a, b) => {
+                    let (a, b) = (a as usize, b as usize);
+                    each(|p| (v[a][p] / v[b][p], scale[a][p] / v[b][p].abs()))
+                }
+                Node::Neg(a) => {
+                    let a = a as usize;
+                    each(|p| (-v[a][p], scale[a][p]))
+                }
+            }
+        };
         v.push(x);
         scale.push(s);
     }
@@ -111,9 +126,6 @@ fn key(x: f64) -> u64 {
 
 fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
     let mut same = vec![Same::Itself; g.len()];
-    // earlier nodes (the candidates a later one can become), by |value| at the first point
-    // (most keys hold one node: inline)
-    let mut earlier: BTreeMap<u64, smallvec::SmallVec<[NodeId; 2]>> = BTreeMap::new();
     let near = |a: f64, b: f64, s: f64| (a - b).abs() <= VALUE_EQ_TOL * s;
     // a quotient's rounding is not bounded by its parts' sizes (a small divisor at one random state): what
     // depends on one is left as it is, and is no candidate either
@@ -123,6 +135,17 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
             || g.children(i as NodeId)
                 .iter()
                 .any(|&c| quotient[c as usize]);
+    }
+    // the candidates a node can become: earlier nodes kept as they are, by |value| at the first point and then
+    // by position. Every node that may be kept is sorted in once; one becomes a candidate when it is kept, and
+    // the nodes after the one looked at are not kept yet
+    let mut by_value: Vec<(u64, NodeId)> = (0..g.len())
+        .filter(|&i| seen[i] && !quotient[i])
+        .map(|i| (key(vals.v[i][0]), i as NodeId))
+        .collect();
+    by_value.sort_unstable();
+    let mut kept = vec![false; g.len()];
+    for i in 0..g.len() {
         if !seen[i] || quotient[i] {
             continue;
         }
@@ -137,9 +160,13 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
         if op {
             let (a, width) = (x[0].abs(), VALUE_EQ_TOL * s[0]);
             let from = if a > width { key(a - width) } else { 0 };
-            let found = earlier
-                .range(from..=key(a + width))
-                .flat_map(|(_, ids)| ids.iter().copied())
+            let to = key(a + width);
+            let start = by_value.partition_point(|&(k, _)| k < from);
+            let found = by_value[start..]
+                .iter()
+                .take_while(|&&(k, _)| k <= to)
+                .map(|&(_, j)| j)
+                .filter(|&j| kept[j as usize])
                 .take(VALUE_MAX_CANDIDATES)
                 .find_map(|j| {
                     let (y, t) = (&vals.v[j as usize], &vals.scale[j as usize]);
@@ -157,15 +184,15 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
                 continue;
             }
         }
-        earlier.entry(key(x[0])).or_default().push(i as NodeId);
+        kept[i] = true;
     }
     same
 }
 
 /// The graph computing `outputs` with nodes of equal value made one (see the module's comment).
 pub fn unite(g: &Graph, outputs: &[NodeId], symbols: &Symbols) -> (Graph, Vec<NodeId>) {
-    let vals = evaluate(g, symbols);
     let seen = g.reachable(outputs);
+    let vals = evaluate(g, &seen, symbols);
     let same = classify(g, &seen, &vals);
     let mut new = Graph::new();
     let outs = g.copy_into(&mut new, outputs, |new, i, map| match same[i] {
