@@ -27,6 +27,7 @@ use std::sync::Arc;
 
 pub use crate::recursion::base_params::{BaseParam, BaseSubstitution, Source};
 pub use crate::rules::limits::RANK_STATES;
+use crate::rules::limits::{COMPETE_MIN_STATES, COMPETE_ROWS_PER_COLUMN};
 
 /// The identification model of a robot.
 #[derive(Clone, Debug, Serialize)]
@@ -572,7 +573,7 @@ fn coef_text(k: f64) -> String {
 
 /// The regressor, the base parameters and the base regressor of a model.
 pub fn identify(model: &Model) -> Result<Identification> {
-    let f = found(model, &framings(model), Sweep::Columns)?;
+    let f = found(model, &framings(model), Sweep::Columns, |_| RANK_STATES)?;
     Ok(Identification {
         rank: f.substitution.base.len(),
         grouping: f.grouping,
@@ -604,7 +605,13 @@ fn column_residual(diff: f64, norm: f64, big: f64) -> f64 {
 /// Y - Y_b G), found in the model's own framing only: what a model needs to let its recursions in base
 /// parameters compete (`Model::recursive_forms`), without the regressor's code.
 pub fn base_substitution(model: &Model) -> Result<(BaseSubstitution, f64)> {
-    let f = found(model, &[&model.robot], Sweep::Rows)?;
+    // fewer states than identification's: the substitution's exactness is checked over them alike
+    let count = |np: usize| {
+        (COMPETE_ROWS_PER_COLUMN * np)
+            .div_ceil(model.dof().max(1))
+            .clamp(COMPETE_MIN_STATES, RANK_STATES)
+    };
+    let f = found(model, &[&model.robot], Sweep::Rows, count)?;
     Ok((f.substitution, f.grouping_residual))
 }
 
@@ -620,8 +627,13 @@ struct Found {
 }
 
 /// What identification finds, with Y and Y_b differentiated as `sweep` says (`Sweep::Rows` where their graphs
-/// are only evaluated).
-fn found(model: &Model, framings: &[&Robot], sweep: Sweep) -> Result<Found> {
+/// are only evaluated), over `states(np)` random states for `np` standard parameters.
+fn found(
+    model: &Model,
+    framings: &[&Robot],
+    sweep: Sweep,
+    states_for: impl Fn(usize) -> usize,
+) -> Result<Found> {
     if model.robot.floating.is_some() {
         // the grouping rules and the regressor's parameter list are a fixed base's
         return Err(Error::Argument(format!(
@@ -639,7 +651,7 @@ fn found(model: &Model, framings: &[&Robot], sweep: Sweep) -> Result<Found> {
         .collect();
     let (_, _, names, values) = graphs.first().ok_or_else(internal)?;
     let np = names.len();
-    let sts = states(model.dof(), RANK_STATES);
+    let sts = states(model.dof(), states_for(np));
     let w = stacked(model, &graphs[0], &sts);
     let norms: Vec<f64> = (0..np).map(|j| w.column(j).norm()).collect();
     let big = norms.iter().fold(0.0f64, |a, &b| a.max(b));

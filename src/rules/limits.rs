@@ -152,6 +152,10 @@ pub const BASE_COMPETE_BODIES: usize = 16;
 /// Random states the regressor is stacked over for the rank (`identify`): many more than there are columns,
 /// so columns independent as functions are independent over the stacked states.
 pub const RANK_STATES: usize = 200;
+/// The base-parameter substitution a numeric model's recursions compete through is found over fewer: rows
+/// of the stacked regressor per column (and at least so many states).
+pub const COMPETE_ROWS_PER_COLUMN: usize = 4;
+pub const COMPETE_MIN_STATES: usize = 20;
 
 impl Default for Limits {
     fn default() -> Self {
