@@ -4,6 +4,9 @@
 use super::emit::{EvalAngle, Func, Op, Operand, Stmt};
 use crate::rules::cost::OpCounts;
 
+/// Number literals by their bits, each formatted once.
+type Numbers = crate::expr::fxhash::FxHashMap<u64, String>;
+
 /// Language syntax for the shared statement renderer.
 pub struct Syntax {
     /// `q[0]` (0) or `q(1)` (1).
@@ -46,17 +49,32 @@ impl Syntax {
     }
 
     pub fn push_operand(&self, out: &mut String, f: &Func, o: &Operand) {
+        self.push_operand_with(out, f, o, None);
+    }
+
+    /// A number literal: negative ones in parentheses.
+    fn literal(&self, c: f64) -> String {
+        let s = (self.num)(c);
+        if c < 0.0 {
+            format!("({s})")
+        } else {
+            s
+        }
+    }
+
+    /// `push_operand`, number literals taken from `numbers` when given (each formed once there).
+    fn push_operand_with(
+        &self,
+        out: &mut String,
+        f: &Func,
+        o: &Operand,
+        numbers: Option<&mut Numbers>,
+    ) {
         match o {
-            Operand::Const(c) => {
-                let s = (self.num)(*c);
-                if *c < 0.0 {
-                    out.push('(');
-                    out.push_str(&s);
-                    out.push(')');
-                } else {
-                    out.push_str(&s);
-                }
-            }
+            Operand::Const(c) => match numbers {
+                Some(m) => out.push_str(m.entry(c.to_bits()).or_insert_with(|| self.literal(*c))),
+                None => out.push_str(&self.literal(*c)),
+            },
             Operand::Q(d) => self.push_index(out, "q", *d),
             Operand::Dq(d) => self.push_index(out, "dq", *d),
             Operand::Ddq(d) => self.push_index(out, "ddq", *d),
@@ -80,6 +98,10 @@ impl Syntax {
     }
 
     pub fn push_stmt(&self, out: &mut String, f: &Func, s: &Stmt) {
+        self.push_stmt_with(out, f, s, &mut None);
+    }
+
+    fn push_stmt_with(&self, out: &mut String, f: &Func, s: &Stmt, numbers: &mut Option<Numbers>) {
         match s {
             Stmt::Bin(op, a, b) => {
                 let o = match op {
@@ -88,13 +110,13 @@ impl Syntax {
                     Op::Mul => " * ",
                     Op::Div => " / ",
                 };
-                self.push_operand(out, f, a);
+                self.push_operand_with(out, f, a, numbers.as_mut());
                 out.push_str(o);
-                self.push_operand(out, f, b);
+                self.push_operand_with(out, f, b, numbers.as_mut());
             }
             Stmt::Neg(a) => {
                 out.push('-');
-                self.push_operand(out, f, a);
+                self.push_operand_with(out, f, a, numbers.as_mut());
             }
         }
     }
@@ -203,12 +225,14 @@ impl Syntax {
         end: &str,
         mut after: impl FnMut(&mut String, usize),
     ) {
+        // a large body repeats its numbers: each is formatted once
+        let mut numbers = Some(Numbers::default());
         for l in &f.formed {
             out.push_str(indent);
             out.push_str(decl);
             out.push_str(&l.name);
             out.push_str(" = ");
-            self.push_stmt(out, f, &l.stmt);
+            self.push_stmt_with(out, f, &l.stmt, &mut numbers);
             out.push_str(end);
             out.push('\n');
         }
@@ -218,7 +242,7 @@ impl Syntax {
             out.push('x');
             push_decimal(out, k);
             out.push_str(" = ");
-            self.push_stmt(out, f, st);
+            self.push_stmt_with(out, f, st, &mut numbers);
             out.push_str(end);
             out.push('\n');
             after(out, k);
@@ -243,9 +267,7 @@ pub fn push_decimal(out: &mut String, mut n: usize) {
             break;
         }
     }
-    for &d in &digits[at..] {
-        out.push(char::from(d));
-    }
+    out.push_str(std::str::from_utf8(&digits[at..]).unwrap_or_default());
 }
 
 /// Every header line prefixed by a line-comment marker.
