@@ -547,7 +547,7 @@ fn by_rules(
 }
 
 /// Deterministic states for the rank (`rules::rng::XorShift`).
-fn states(n: usize, count: usize) -> Vec<[Vec<f64>; 3]> {
+fn random_states(n: usize, count: usize) -> Vec<[Vec<f64>; 3]> {
     let mut rng = crate::rules::rng::XorShift(0x2545_f491_4f6c_dd1d);
     let mut next = |a: f64| rng.symmetric(a);
     (0..count)
@@ -573,7 +573,7 @@ fn coef_text(k: f64) -> String {
 
 /// The regressor, the base parameters and the base regressor of a model.
 pub fn identify(model: &Model) -> Result<Identification> {
-    let f = found(model, &framings(model), Sweep::Columns, |_| RANK_STATES)?;
+    let f = found(model, &framings(model), Sweep::Columns, States::Rank)?;
     Ok(Identification {
         rank: f.substitution.base.len(),
         grouping: f.grouping,
@@ -605,13 +605,7 @@ fn column_residual(diff: f64, norm: f64, big: f64) -> f64 {
 /// Y - Y_b G), found in the model's own framing only: what a model needs to let its recursions in base
 /// parameters compete (`Model::recursive_forms`), without the regressor's code.
 pub fn base_substitution(model: &Model) -> Result<(BaseSubstitution, f64)> {
-    // fewer states than identification's: the substitution's exactness is checked over them alike
-    let count = |np: usize| {
-        (COMPETE_ROWS_PER_COLUMN * np)
-            .div_ceil(model.dof().max(1))
-            .clamp(COMPETE_MIN_STATES, RANK_STATES)
-    };
-    let f = found(model, &[&model.robot], Sweep::Rows, count)?;
+    let f = found(model, &[&model.robot], Sweep::Rows, States::Compete)?;
     Ok((f.substitution, f.grouping_residual))
 }
 
@@ -626,14 +620,30 @@ struct Found {
     grouping_residual: f64,
 }
 
+/// How many random states the regressor is stacked over.
+#[derive(Clone, Copy)]
+enum States {
+    /// `RANK_STATES`, identification's.
+    Rank,
+    /// Fewer, for the substitution a model's recursions compete through: its exactness is checked over them
+    /// alike (`COMPETE_ROWS_PER_COLUMN` rows per parameter column).
+    Compete,
+}
+
+impl States {
+    fn count(self, parameters: usize, dof: usize) -> usize {
+        match self {
+            States::Rank => RANK_STATES,
+            States::Compete => (COMPETE_ROWS_PER_COLUMN * parameters)
+                .div_ceil(dof.max(1))
+                .clamp(COMPETE_MIN_STATES, RANK_STATES),
+        }
+    }
+}
+
 /// What identification finds, with Y and Y_b differentiated as `sweep` says (`Sweep::Rows` where their graphs
-/// are only evaluated), over `states(np)` random states for `np` standard parameters.
-fn found(
-    model: &Model,
-    framings: &[&Robot],
-    sweep: Sweep,
-    states_for: impl Fn(usize) -> usize,
-) -> Result<Found> {
+/// are only evaluated), over the random states `states` says.
+fn found(model: &Model, framings: &[&Robot], sweep: Sweep, states: States) -> Result<Found> {
     if model.robot.floating.is_some() {
         // the grouping rules and the regressor's parameter list are a fixed base's
         return Err(Error::Argument(format!(
@@ -651,7 +661,7 @@ fn found(
         .collect();
     let (_, _, names, values) = graphs.first().ok_or_else(internal)?;
     let np = names.len();
-    let sts = states(model.dof(), states_for(np));
+    let sts = random_states(model.dof(), states.count(np, model.dof()));
     let w = stacked(model, &graphs[0], &sts);
     let norms: Vec<f64> = (0..np).map(|j| w.column(j).norm()).collect();
     let big = norms.iter().fold(0.0f64, |a, &b| a.max(b));
