@@ -8,11 +8,12 @@
 
 use crate::expr::{Symbols, Var};
 use crate::graph::{Graph, Node, NodeId};
-use crate::rules::limits::{VALUE_MAX_CANDIDATES, VALUE_POINTS};
+use crate::rules::limits::{VALUE_MAX_CANDIDATES, VALUE_MAX_SCAN, VALUE_POINTS};
 use crate::rules::numeric::VALUE_EQ_TOL;
 
-/// The values of every node at `VALUE_POINTS` states, and the size of what was summed to reach them (the scale
-/// of their rounding: the same expression evaluated with absolute values).
+/// The values of every node the outputs reach at `VALUE_POINTS` states (0 for the others), and the size of
+/// what was summed to reach them (the scale of their rounding: the same expression evaluated with absolute
+/// values).
 struct Values {
     v: Vec<[f64; VALUE_POINTS]>,
     scale: Vec<[f64; VALUE_POINTS]>,
@@ -62,11 +63,10 @@ fn evaluate(g: &Graph, seen: &[bool], symbols: &Symbols) -> Values {
             }
         }
     }
-    let mut v: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
-    let mut scale: Vec<[f64; VALUE_POINTS]> = Vec::with_capacity(g.len());
-    // nodes the outputs do not reach are never read (a reached node's operands are reached)
-    type Point = [f64; VALUE_POINTS];
-    fn each(f: impl Fn(usize) -> (f64, f64)) -> (Point, Point) {
+    type Points = [f64; VALUE_POINTS];
+    let mut v: Vec<Points> = Vec::with_capacity(g.len());
+    let mut scale: Vec<Points> = Vec::with_capacity(g.len());
+    fn each(f: impl Fn(usize) -> (f64, f64)) -> (Points, Points) {
         let (mut x, mut s) = ([0.0; VALUE_POINTS], [0.0; VALUE_POINTS]);
         for p in 0..VALUE_POINTS {
             (x[p], s[p]) = f(p);
@@ -74,6 +74,7 @@ fn evaluate(g: &Graph, seen: &[bool], symbols: &Symbols) -> Values {
         (x, s)
     }
     for (i, n) in g.nodes.iter().enumerate() {
+        // nodes the outputs do not reach are never read (a reached node's operands are reached)
         let (x, s) = if !seen[i] {
             ([0.0; VALUE_POINTS], [0.0; VALUE_POINTS])
         } else {
@@ -143,7 +144,7 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
         .filter(|&i| seen[i] && !quotient[i])
         .map(|i| (key(vals.v[i][0]), i as NodeId))
         .collect();
-    by_value.sort_unstable();
+    crate::rules::sort::sort(&mut by_value);
     let mut kept = vec![false; g.len()];
     for i in 0..g.len() {
         if !seen[i] || quotient[i] {
@@ -164,6 +165,7 @@ fn classify(g: &Graph, seen: &[bool], vals: &Values) -> Vec<Same> {
             let start = by_value.partition_point(|&(k, _)| k < from);
             let found = by_value[start..]
                 .iter()
+                .take(VALUE_MAX_SCAN)
                 .take_while(|&&(k, _)| k <= to)
                 .map(|&(_, j)| j)
                 .filter(|&j| kept[j as usize])

@@ -546,7 +546,8 @@ fn by_rules(
     Ok(Some((base, slots, about)))
 }
 
-/// Deterministic states for the rank (`rules::rng::XorShift`).
+/// Deterministic states for the rank and the base substitution's checks (`rules::rng::XorShift`; fewer
+/// states are the first of more).
 fn random_states(n: usize, count: usize) -> Vec<[Vec<f64>; 3]> {
     let mut rng = crate::rules::rng::XorShift(0x2545_f491_4f6c_dd1d);
     let mut next = |a: f64| rng.symmetric(a);
@@ -605,7 +606,14 @@ fn column_residual(diff: f64, norm: f64, big: f64) -> f64 {
 /// Y - Y_b G), found in the model's own framing only: what a model needs to let its recursions in base
 /// parameters compete (`Model::recursive_forms`), without the regressor's code.
 pub fn base_substitution(model: &Model) -> Result<(BaseSubstitution, f64)> {
-    let f = found(model, &[&model.robot], Sweep::Rows, States::Compete)?;
+    // a symbolic model's code computes its base parameters with these coefficients as they are found, a
+    // numeric model's values are rounded (`frames::snap_parameters`): only the numeric ones take fewer states
+    let states = if model.options.symbolic {
+        States::Rank
+    } else {
+        States::Compete
+    };
+    let f = found(model, &[&model.robot], Sweep::Rows, states)?;
     Ok((f.substitution, f.grouping_residual))
 }
 
@@ -625,8 +633,8 @@ struct Found {
 enum States {
     /// `RANK_STATES`, identification's.
     Rank,
-    /// Fewer, for the substitution a model's recursions compete through: its exactness is checked over them
-    /// alike (`COMPETE_ROWS_PER_COLUMN` rows per parameter column).
+    /// Fewer, for the substitution a numeric model's recursions compete through: its exactness is checked
+    /// over them alike (`COMPETE_ROWS_PER_COLUMN` rows per parameter column).
     Compete,
 }
 

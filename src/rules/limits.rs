@@ -78,8 +78,11 @@ pub const SINK_MAX_REGION: usize = 512;
 /// Random states the nodes of a graph are compared at (`graph::value_numbering`): enough that two different
 /// polynomials agreeing at all of them is not to be expected.
 pub const VALUE_POINTS: usize = 4;
-/// Candidates of nearly the same first value looked at per node (a bound on the work; more are not needed).
+/// Candidates of nearly the same first value looked at per node (more are not needed).
 pub const VALUE_MAX_CANDIDATES: usize = 32;
+/// Nodes of nearly the same first value passed over per node, candidates or not (a bound on the work where
+/// many nodes share a value).
+pub const VALUE_MAX_SCAN: usize = 1024;
 
 /// Addend budget of the symbolic test whether a loop's constraint entry vanishes (`recursion::closure`):
 /// small, since over it the test is numerical at random states instead.
@@ -152,9 +155,11 @@ pub const BASE_COMPETE_BODIES: usize = 16;
 /// Random states the regressor is stacked over for the rank (`identify`): many more than there are columns,
 /// so columns independent as functions are independent over the stacked states.
 pub const RANK_STATES: usize = 200;
-/// The base-parameter substitution a numeric model's recursions compete through is found over fewer: rows
-/// of the stacked regressor per column (and at least so many states).
+/// The base-parameter substitution a numeric model's recursions compete through is found over fewer states:
+/// this many stacked rows of the regressor per parameter column, between `COMPETE_MIN_STATES` and
+/// `RANK_STATES` states.
 pub const COMPETE_ROWS_PER_COLUMN: usize = 4;
+/// The fewest states that substitution is found over.
 pub const COMPETE_MIN_STATES: usize = 20;
 
 impl Default for Limits {

@@ -21,7 +21,8 @@ pub const VALUE_EQ_TOL: f64 = 1e-12;
 pub const LINEAR_COMBINATION_TOL: f64 = 1e-12;
 
 /// A numeric model's recursions in base parameters compete with its own (`Model::recursive_forms`) only when
-/// the grouping is exact to this (the largest relative residual of Y - Y_b G over the rank's states): the
+/// the grouping is exact to this (the largest relative residual of Y - Y_b G over the states it is found
+/// over, `identify::base_substitution`): the
 /// rules' groupings show ~1e-15, rounding; a least-squares grouping near ill-conditioning shows more.
 pub const BASE_EXACT_TOL: f64 = 1e-10;
 
