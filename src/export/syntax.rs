@@ -98,10 +98,16 @@ impl Syntax {
     }
 
     pub fn push_stmt(&self, out: &mut String, f: &Func, s: &Stmt) {
-        self.push_stmt_with(out, f, s, &mut None);
+        self.push_stmt_with(out, f, s, None);
     }
 
-    fn push_stmt_with(&self, out: &mut String, f: &Func, s: &Stmt, numbers: &mut Option<Numbers>) {
+    fn push_stmt_with(
+        &self,
+        out: &mut String,
+        f: &Func,
+        s: &Stmt,
+        mut numbers: Option<&mut Numbers>,
+    ) {
         match s {
             Stmt::Bin(op, a, b) => {
                 let o = match op {
@@ -110,13 +116,13 @@ impl Syntax {
                     Op::Mul => " * ",
                     Op::Div => " / ",
                 };
-                self.push_operand_with(out, f, a, numbers.as_mut());
+                self.push_operand_with(out, f, a, numbers.as_deref_mut());
                 out.push_str(o);
-                self.push_operand_with(out, f, b, numbers.as_mut());
+                self.push_operand_with(out, f, b, numbers.as_deref_mut());
             }
             Stmt::Neg(a) => {
                 out.push('-');
-                self.push_operand_with(out, f, a, numbers.as_mut());
+                self.push_operand_with(out, f, a, numbers);
             }
         }
     }
@@ -226,13 +232,13 @@ impl Syntax {
         mut after: impl FnMut(&mut String, usize),
     ) {
         // a large body repeats its numbers: each is formatted once
-        let mut numbers = Some(Numbers::default());
+        let mut numbers = Numbers::default();
         for l in &f.formed {
             out.push_str(indent);
             out.push_str(decl);
             out.push_str(&l.name);
             out.push_str(" = ");
-            self.push_stmt_with(out, f, &l.stmt, &mut numbers);
+            self.push_stmt_with(out, f, &l.stmt, Some(&mut numbers));
             out.push_str(end);
             out.push('\n');
         }
@@ -242,7 +248,7 @@ impl Syntax {
             out.push('x');
             push_decimal(out, k);
             out.push_str(" = ");
-            self.push_stmt_with(out, f, st, &mut numbers);
+            self.push_stmt_with(out, f, st, Some(&mut numbers));
             out.push_str(end);
             out.push('\n');
             after(out, k);

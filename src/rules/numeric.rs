@@ -22,8 +22,8 @@ pub const LINEAR_COMBINATION_TOL: f64 = 1e-12;
 
 /// A numeric model's recursions in base parameters compete with its own (`Model::recursive_forms`) only when
 /// the grouping is exact to this (the largest relative residual of Y - Y_b G over the states it is found
-/// over, `identify::base_substitution`): the
-/// rules' groupings show ~1e-15, rounding; a least-squares grouping near ill-conditioning shows more.
+/// over, `identify::base_substitution`): the rules' groupings show ~1e-15, rounding; a least-squares grouping
+/// near ill-conditioning shows more.
 pub const BASE_EXACT_TOL: f64 = 1e-10;
 
 /// Numbers a grouping into base parameters computes (sums of products of the URDF's numbers) are rounded to this

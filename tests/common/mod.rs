@@ -393,7 +393,6 @@ pub fn run(cmd: &mut std::process::Command, what: &str) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
-/// Numbers as a comma-separated literal list, each exactly (shortest round-trip form).
 /// The numbers of each line a driver printed as "label x1 x2 ...", the label dropped.
 pub fn printed_rows(text: &str) -> Vec<Vec<f64>> {
     text.lines()
@@ -406,6 +405,7 @@ pub fn printed_rows(text: &str) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// Numbers as a comma-separated literal list, each exactly (shortest round-trip form).
 pub fn nums(v: &[f64]) -> String {
     v.iter()
         .map(|x| format!("{x:?}"))
