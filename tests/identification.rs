@@ -682,6 +682,60 @@ fn base_substitution_is_exact_for_any_parameters() {
     }
 }
 
+/// The substitution a numeric model's recursions compete through is found over fewer random states than
+/// identification's: it is identification's substitution all the same (the same base parameters in the same
+/// slots, coefficients and values to rounding), exact to `BASE_EXACT_TOL`, on every fixture robot and with
+/// either grouping.
+#[test]
+fn the_competing_substitution_over_fewer_states_is_identification_s() {
+    for ((name, urdf, _), grouping) in robots()
+        .into_iter()
+        .flat_map(|r| [(r.clone(), Grouping::Rules), (r, Grouping::Rank)])
+    {
+        let name = format!("{name} ({grouping:?})");
+        let m = generate(
+            urdf,
+            &Options {
+                grouping,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        let id = identify(&m).unwrap();
+        let (sub, residual) = symdyn::identify::base_substitution(&m).unwrap();
+        assert!(
+            residual <= symdyn::rules::numeric::BASE_EXACT_TOL,
+            "{name}: residual {residual:e}"
+        );
+        let want = id.substitution();
+        assert_eq!(sub.slot.len(), want.slot.len(), "{name}: slots");
+        for (k, (a, b)) in sub.slot.iter().zip(&want.slot).enumerate() {
+            assert_eq!(a.map(|s| s.0), b.map(|s| s.0), "{name}: slot {k}");
+        }
+        let names = |s: &symdyn::identify::BaseSubstitution| {
+            s.base.iter().map(|b| b.name.clone()).collect::<Vec<_>>()
+        };
+        assert_eq!(names(&sub), names(&want), "{name}: base parameters");
+        for (a, b) in sub.base.iter().zip(&want.base) {
+            let at =
+                |b: &symdyn::identify::BaseParam| b.terms.iter().map(|t| t.0).collect::<Vec<_>>();
+            assert_eq!(at(a), at(b), "{name} {}: terms", a.name);
+            for (x, y) in a.terms.iter().zip(&b.terms) {
+                close(
+                    &format!("{name} {} coefficient", a.name),
+                    x.1,
+                    y.1,
+                    y.1.abs(),
+                );
+            }
+        }
+        let scale = want.values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for (k, (x, y)) in sub.values.iter().zip(&want.values).enumerate() {
+            close(&format!("{name} value {k}"), *x, *y, scale);
+        }
+    }
+}
+
 /// P in base parameters is cheaper than P in standard parameters (PUMA 560, symbolic); a numeric model lets
 /// its recursions in base parameters compete by default (the grouped parameters' zeros customised away), so
 /// its P is the base-parameter model's or cheaper, and below the standard parameters' own recursion in every
