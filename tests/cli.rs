@@ -253,6 +253,38 @@ fn errors_exit_non_zero_with_the_message_on_stderr() {
     let bad = state_file("bad-name", &json!({"dq": {"joint9": 1.0}}));
     let err = fails(&["eval", "puma560", "--state", bad.to_str().expect("path")]);
     assert!(err.contains("joint9"), "{err}");
+    // a 1 MB key is quoted shortly, with its length (the error's line; the model's warnings come before it)
+    let key = "k".repeat(1 << 20);
+    let error_line = |err: &str| {
+        let line = err
+            .lines()
+            .find(|l| l.contains("state \""))
+            .unwrap_or(err)
+            .to_string();
+        assert!(line.len() < 300, "{}", &line[..line.len().min(400)]);
+        line
+    };
+    let bad = state_file("long-name", &json!({ "dq": { key.as_str(): 1.0 } }));
+    let line = error_line(&fails(&[
+        "eval",
+        "puma560",
+        "--state",
+        bad.to_str().expect("path"),
+    ]));
+    assert!(
+        line.contains(&format!("({} characters)", 1 << 20)),
+        "{line}"
+    );
+    let bad = state_file(
+        "long-base-field",
+        &json!({ "base": { key.as_str(): [0.0] } }),
+    );
+    error_line(&fails(&[
+        "eval",
+        "puma560",
+        "--state",
+        bad.to_str().expect("path"),
+    ]));
     let bad = state_file("bad-value", &json!({"ddq": [1, 2, "x", 4, 5, 6]}));
     let err = fails(&["eval", "puma560", "--state", bad.to_str().expect("path")]);
     assert!(err.contains("ddq"), "{err}");

@@ -882,3 +882,32 @@ fn cli_names_empty_binary_and_truncated_files() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+const FOURBAR: &str = include_str!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/data/loops/fourbar.urdf"
+));
+
+#[test]
+fn closed_chain_errors_quote_long_names_shortly() {
+    // a 1 MB joint name in the <transmission>: not a joint of the robot
+    let name = "j".repeat(1 << 20);
+    let text = FOURBAR.replacen(
+        "<joint name=\"crank\">",
+        &format!("<joint name=\"{name}\">"),
+        1,
+    );
+    assert_ne!(text, FOURBAR);
+    let msg = short_message("1 MB transmission joint", &text);
+    assert!(msg.contains("<transmission> names \"jjj"), "{msg}");
+    assert!(msg.contains(&format!("({} characters)", 1 << 20)), "{msg}");
+    // no transmission, and a 1 MB robot name: nothing driven
+    let start = FOURBAR.find("<transmission").expect("a transmission");
+    let end = FOURBAR.find("</transmission>").expect("its end") + "</transmission>".len();
+    let undriven = format!("{}{}", &FOURBAR[..start], &FOURBAR[end..]);
+    let robot = "r".repeat(1 << 20);
+    let named = undriven.replacen("<robot name=\"", &format!("<robot name=\"{robot}"), 1);
+    assert_ne!(named, undriven);
+    let msg = short_message("1 MB robot name, nothing driven", &named);
+    assert!(msg.contains("no joint is driven"), "{msg}");
+}

@@ -4,7 +4,7 @@
 //! `ddq` asks for the forward dynamics (the joints' forces; a floating base takes none).
 
 use crate::model::{Model, State};
-use crate::rules::error::{Error, Result};
+use crate::rules::error::{quoted_list, Error, Result};
 use serde_json::Value;
 
 pub fn parse(text: &str, model: &Model) -> Result<State> {
@@ -24,7 +24,7 @@ pub fn parse(text: &str, model: &Model) -> Result<State> {
                         "state \"{key}\": {} entries, the model has {} DOF ({})",
                         a.len(),
                         names.len(),
-                        names.join(", ")
+                        quoted_list(&names)
                     )));
                 }
                 a.iter()
@@ -41,7 +41,7 @@ pub fn parse(text: &str, model: &Model) -> Result<State> {
                     if !names.contains(k) {
                         return Err(Error::Argument(format!(
                             "state \"{key}\": no DOF named \"{k}\" (DOFs: {})",
-                            names.join(", ")
+                            quoted_list(&names)
                         )));
                     }
                 }

@@ -13,7 +13,7 @@ use crate::expr::{Symbols, Var};
 use crate::graph::{Graph, NodeId};
 use crate::recursion::kinematics::{Builder, V};
 use crate::robot::{Anchor, JointKind, LoopKind, Robot};
-use crate::rules::error::{Error, Result};
+use crate::rules::error::{quoted_list, Error, Result};
 use crate::rules::limits::{Limits, VANISH_BUDGET, VANISH_STATES};
 use crate::rules::numeric::{CONSTANT_ROW_TOL, VANISH_TOL};
 use serde::Serialize;
@@ -284,16 +284,12 @@ fn driven(robot: &Robot, active: Option<&[String]>) -> Result<Vec<usize>> {
         None => (robot.transmissions.clone(), "<transmission>"),
     };
     if names.is_empty() {
-        let loops: Vec<String> = robot
-            .loops
-            .iter()
-            .map(|l| format!("\"{}\"", l.name))
-            .collect();
+        let loops: Vec<&str> = robot.loops.iter().map(|l| l.name.as_str()).collect();
         return Err(Error::Argument(format!(
             "robot \"{}\" is a closed chain (loops {}) but no joint is driven: name the driven joints with \
              <transmission> elements in the URDF, or with --active NAME,NAME (JS option active: [names])",
             robot.name,
-            loops.join(", ")
+            quoted_list(&loops)
         )));
     }
     let mut out = Vec::new();
@@ -302,7 +298,7 @@ fn driven(robot: &Robot, active: Option<&[String]>) -> Result<Vec<usize>> {
             Error::Argument(format!(
                 "{source} names \"{n}\", which is not a moving joint of robot \"{}\" (DOFs: {})",
                 robot.name,
-                robot.dof_names().join(", ")
+                quoted_list(&robot.dof_names())
             ))
         })?;
         if !out.contains(&i) {
@@ -323,7 +319,7 @@ pub fn build(
         if let Some(a) = active.filter(|a| !a.is_empty()) {
             return Err(Error::Argument(format!(
                 "active joints ({}) are for closed chains, and robot \"{}\" has no loop_joint",
-                a.join(", "),
+                quoted_list(a),
                 robot.name
             )));
         }
@@ -389,7 +385,7 @@ pub fn build(
             n.saturating_sub(m),
             n.saturating_sub(m),
             active.len(),
-            names.join(", ")
+            quoted_list(&names)
         )));
     }
     Ok(Some(Closure {

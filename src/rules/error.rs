@@ -1,6 +1,6 @@
 //! The one error type of symdyn: every failure names what is wrong and where.
 
-use crate::rules::limits::MAX_QUOTED_CHARS;
+use crate::rules::limits::{MAX_LISTED_NAMES, MAX_QUOTED_CHARS};
 use std::borrow::Cow;
 use thiserror::Error;
 
@@ -83,8 +83,8 @@ pub enum Error {
     /// break the triangle inequality).
     #[error("link {} <inertial>: the inertia is not that of a rigid body: {}", quoted(.link), clip(.reason))]
     Inertia { link: String, reason: String },
-    /// A caller passed arguments of the wrong shape.
-    #[error("{0}")]
+    /// A caller passed arguments of the wrong shape (its quoted user values cut as `clip` cuts them).
+    #[error("{}", clip(.0))]
     Argument(String),
     /// No expression with that name.
     #[error("no expression named {}", quoted(.0))]
@@ -119,6 +119,20 @@ pub fn quoted(s: &str) -> String {
             format!("\"{head}…\" ({} characters)", s.chars().count())
         }
     }
+}
+
+/// Names as a message lists them: each quoted (`quoted`), at most `MAX_LISTED_NAMES` of them, then how many
+/// in all: `"a", "b", "c", … (40 in all)`.
+pub fn quoted_list<S: AsRef<str>>(names: &[S]) -> String {
+    let mut out: Vec<String> = names
+        .iter()
+        .take(MAX_LISTED_NAMES)
+        .map(|n| quoted(n.as_ref()))
+        .collect();
+    if names.len() > MAX_LISTED_NAMES {
+        out.push(format!("… ({} in all)", names.len()));
+    }
+    out.join(", ")
 }
 
 /// A message with every double-quoted part (where messages put user values) longer than `MAX_QUOTED_CHARS`

@@ -269,6 +269,8 @@ pub const MAX_XML_DEPTH: usize = 64;
 pub const MAX_XML_ELEMENTS: usize = 250_000;
 /// Most characters of one user value (a name, an attribute) an error message quotes; longer ones are cut.
 pub const MAX_QUOTED_CHARS: usize = 80;
+/// Names a message lists (the DOFs of a robot, driven joints) before it says how many there are in all.
+pub const MAX_LISTED_NAMES: usize = 12;
 
 /// Largest URDF accepted (bytes): real robots are well under 1 MB; this keeps a hostile input from exhausting memory.
 pub const MAX_URDF_BYTES: usize = 16 << 20;

@@ -42,6 +42,10 @@ test('floating base: the toggle, the base sliders and the base wrench', { timeou
     assert.deepEqual(sliders.slice(0, 6), ['base_x', 'base_y', 'base_z', 'base_roll', 'base_pitch', 'base_yaw']);
     const live = await page.$$eval('#live-tau [data-joint]', (els) => els.map((e) => e.dataset.joint));
     assert.deepEqual(live.slice(0, 6), ['base_vx', 'base_vy', 'base_vz', 'base_wx', 'base_wy', 'base_wz']);
+    // Let go refuses a floating base, saying why, and does not start
+    await page.click('#let-go-start');
+    await page.waitForFunction(() => /floating base/.test(document.getElementById('let-go-status').textContent));
+    assert.equal(await page.getAttribute('#let-go', 'data-state'), 'idle', 'no simulation started');
 
     // at rest (the default preset), level: the base force is the weight, upward
     const tau = async () => {
