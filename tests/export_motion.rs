@@ -50,6 +50,8 @@ fn cases() -> &'static [Case] {
                 "panda_arm",
                 false
             ),
+            case!("tests/data/reference/urdf/ur5.urdf", "ur5", false),
+            case!("tests/data/reference/urdf/iiwa.urdf", "iiwa", false),
             case!(
                 "tests/data/reference/urdf/solo12.urdf",
                 "solo12_floating",
