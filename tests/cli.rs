@@ -971,9 +971,14 @@ fn stats_counts_are_at_most_the_documented_figures() {
         let stats: Value = serde_json::from_str(&ok(&a)).expect("stats prints JSON");
         let cells: Vec<&str> = line.split('|').map(str::trim).skip(2).collect();
         for (out, cell) in outputs.iter().zip(&cells) {
-            let Some(bold) = cell.split("**").nth(1) else {
+            // an empty cell is an output the table leaves out; a figure is the chosen one, in bold
+            if cell.is_empty() {
                 continue;
-            };
+            }
+            let bold = cell
+                .split("**")
+                .nth(1)
+                .unwrap_or_else(|| panic!("{row} {out}: no figure in bold in {cell:?}"));
             let (mul, add) = bold.split_once('/').expect("mul/add");
             let doc_cost: u64 =
                 mul.trim().parse::<u64>().unwrap() + add.trim().parse::<u64>().unwrap();
@@ -995,7 +1000,7 @@ fn stats_counts_are_at_most_the_documented_figures() {
             checked += 1;
         }
     }
-    assert!(checked >= 12, "only {checked} documented figures found");
+    assert!(checked >= 16, "only {checked} documented figures found");
 }
 
 #[derive(serde::Deserialize)]

@@ -21,22 +21,6 @@ const LOAD_TIMEOUT = Number(process.env.SYMDYN_E2E_TIMEOUT_MS ?? 300000);
 const LAUNCH_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--no-first-run', '--disable-quic', '--disable-sync'];
 
-const HOSTILE_INLINE = `<?xml version="1.0"?>
-<robot name="&lt;img src=x onerror=&quot;window.__pwned=1&quot;&gt;bot">
-  <link name="base&lt;img src=x onerror=window.__pwned=2&gt;"/>
-  <link name="arm&lt;script&gt;window.__pwned=4&lt;/script&gt;">
-    <inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="1.5"/>
-      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/></inertial>
-  </link>
-  <joint name="j&lt;img src=x onerror=window.__pwned=3&gt;" type="revolute">
-    <parent link="base&lt;img src=x onerror=window.__pwned=2&gt;"/>
-    <child link="arm&lt;script&gt;window.__pwned=4&lt;/script&gt;"/>
-    <origin xyz="0 0 0.2" rpy="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-3" upper="3" effort="10" velocity="3"/>
-  </joint>
-</robot>
-`;
-
 const MALFORMED_INLINE = `<?xml version="1.0"?>
 <robot name="broken">
   <link name="base"/>
@@ -257,9 +241,7 @@ int main(void) {
     });
 
     await t.test('hostile names are shown as text, never as HTML', async () => {
-      const file = existsSync(path.join(ROOT, 'tests/data/hostile_names.urdf'))
-        ? path.join(ROOT, 'tests/data/hostile_names.urdf')
-        : (writeFileSync(path.join(WORK, 'hostile_names.urdf'), HOSTILE_INLINE), path.join(WORK, 'hostile_names.urdf'));
+      const file = path.join(ROOT, 'tests/data/hostile_names.urdf');
       const seqBefore = await page.evaluate(() => document.body.dataset.seq);
       const f0 = await finished();
       await page.setInputFiles('#file-input', file);
@@ -278,8 +260,7 @@ int main(void) {
       if (loaded) {
         const name = await robotName();
         // the URDF's robot name is `</title><script>alert("robot")</script>`: it must show as that text
-        assert.ok(name.includes('<script>') || name.includes('<img'), `name shown as text: ${name}`);
-        if (!existsSync(path.join(ROOT, 'tests/data/hostile_names.urdf'))) assert.equal(name, '<img src=x onerror="window.__pwned=1">bot');
+        assert.equal(name, '</title><script>alert("robot")</script>', 'the name shown as its text');
         const files = await page.locator('#downloads .dl-file').allTextContents();
         for (const f of files) assert.match(f, /^[A-Za-z0-9_]+\.[a-z]+$/, `sanitised file name ${f}`);
       }
