@@ -14,6 +14,7 @@ use std::collections::HashMap;
 use std::path::Path;
 use std::process::Command;
 use symdyn::export::{self, names, ExportOptions, Target};
+use symdyn::recursion::forms::Output;
 use symdyn::{generate, Error, Model, Options, State};
 
 #[derive(Clone, Deserialize)]
@@ -520,7 +521,7 @@ fn rows_of(v: &[Vec<f64>], open: &str, close: &str) -> String {
 
 /// A driver that prints, per state, `P`, `sigma`, `B` (n x rows, row-major) and `J` (rows x n, row-major) lines,
 /// then one `phi` line per point of `qp`.
-fn closure_driver(t: Target, m: &Model, s: &[State], qp: &[Vec<f64>]) -> String {
+fn closure_driver(t: Target, m: &Model, s: &[State], tau: &[Vec<f64>], qp: &[Vec<f64>]) -> String {
     let (n, rows, ns, nk) = (
         m.dof(),
         m.closure.as_ref().unwrap().rows.len(),
@@ -534,35 +535,39 @@ fn closure_driver(t: Target, m: &Model, s: &[State], qp: &[Vec<f64>]) -> String 
         Target::C => {
             let p = names::prefix(&m.robot.name);
             format!(
-                "#include <stdio.h>\n#include \"{h}\"\nstatic void pr(const char *l, const double *v, int n)\n{{\n  int i;\n  printf(\"%s\", l);\n  for (i = 0; i < n; i++) printf(\" %.17g\", v[i]);\n  printf(\"\\n\");\n}}\nstatic const double Q[{ns}][{n}] = {}, DQ[{ns}][{n}] = {}, DDQ[{ns}][{n}] = {}, QP[{nk}][{n}] = {};\nint main(void)\n{{\n  int k;\n  for (k = 0; k < {ns}; k++) {{\n    double P[{n}], sigma[{rows}], B[{n} * {rows}], J[{rows} * {n}];\n    {p}_closed_inverse_dynamics(Q[k], DQ[k], DDQ[k], P, sigma);\n    {p}_closure_matrix(Q[k], B);\n    {p}_closure_jacobian(Q[k], J);\n    pr(\"P\", P, {n});\n    pr(\"sigma\", sigma, {rows});\n    pr(\"B\", B, {n} * {rows});\n    pr(\"J\", J, {rows} * {n});\n  }}\n  for (k = 0; k < {nk}; k++) {{\n    double phi[{rows}];\n    {p}_closure_residual(QP[k], phi);\n    pr(\"phi\", phi, {rows});\n  }}\n  return 0;\n}}\n",
+                "#include <stdio.h>\n#include \"{h}\"\nstatic void pr(const char *l, const double *v, int n)\n{{\n  int i;\n  printf(\"%s\", l);\n  for (i = 0; i < n; i++) printf(\" %.17g\", v[i]);\n  printf(\"\\n\");\n}}\nstatic const double Q[{ns}][{n}] = {}, DQ[{ns}][{n}] = {}, DDQ[{ns}][{n}] = {}, TAU[{ns}][{n}] = {}, QP[{nk}][{n}] = {};\nint main(void)\n{{\n  int k;\n  for (k = 0; k < {ns}; k++) {{\n    double P[{n}], sigma[{rows}], B[{n} * {rows}], J[{rows} * {n}], fd[{n}];\n    {p}_closed_inverse_dynamics(Q[k], DQ[k], DDQ[k], P, sigma);\n    {p}_closure_matrix(Q[k], B);\n    {p}_closure_jacobian(Q[k], J);\n    {p}_forward_dynamics(Q[k], DQ[k], TAU[k], fd);\n    pr(\"P\", P, {n});\n    pr(\"sigma\", sigma, {rows});\n    pr(\"B\", B, {n} * {rows});\n    pr(\"J\", J, {rows} * {n});\n    pr(\"fd\", fd, {n});\n  }}\n  for (k = 0; k < {nk}; k++) {{\n    double phi[{rows}];\n    {p}_closure_residual(QP[k], phi);\n    pr(\"phi\", phi, {rows});\n  }}\n  return 0;\n}}\n",
                 rows_of(&q, "{", "}"),
                 rows_of(&dq, "{", "}"),
                 rows_of(&ddq, "{", "}"),
+                rows_of(tau, "{", "}"),
                 rows_of(qp, "{", "}"),
                 h = export::c::header_name(m),
             )
         }
         Target::Rust => format!(
-            "mod dynamics;\nfn pr(l: &str, v: &[f64]) {{\n    print!(\"{{l}}\");\n    for x in v {{\n        print!(\" {{x:?}}\");\n    }}\n    println!();\n}}\nconst Q: [[f64; {n}]; {ns}] = {};\nconst DQ: [[f64; {n}]; {ns}] = {};\nconst DDQ: [[f64; {n}]; {ns}] = {};\nconst QP: [[f64; {n}]; {nk}] = {};\nfn main() {{\n    for k in 0..{ns} {{\n        let (p, s) = dynamics::closed_inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]);\n        pr(\"P\", &p);\n        pr(\"sigma\", &s);\n        pr(\"B\", &dynamics::closure_matrix(&Q[k]).concat());\n        pr(\"J\", &dynamics::closure_jacobian(&Q[k]).concat());\n    }}\n    for q in &QP {{\n        pr(\"phi\", &dynamics::closure_residual(q));\n    }}\n}}\n",
+            "mod dynamics;\nfn pr(l: &str, v: &[f64]) {{\n    print!(\"{{l}}\");\n    for x in v {{\n        print!(\" {{x:?}}\");\n    }}\n    println!();\n}}\nconst Q: [[f64; {n}]; {ns}] = {};\nconst DQ: [[f64; {n}]; {ns}] = {};\nconst DDQ: [[f64; {n}]; {ns}] = {};\nconst TAU: [[f64; {n}]; {ns}] = {};\nconst QP: [[f64; {n}]; {nk}] = {};\nfn main() {{\n    for k in 0..{ns} {{\n        let (p, s) = dynamics::closed_inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]);\n        pr(\"P\", &p);\n        pr(\"sigma\", &s);\n        pr(\"B\", &dynamics::closure_matrix(&Q[k]).concat());\n        pr(\"J\", &dynamics::closure_jacobian(&Q[k]).concat());\n        pr(\"fd\", &dynamics::forward_dynamics(&Q[k], &DQ[k], &TAU[k]));\n    }}\n    for q in &QP {{\n        pr(\"phi\", &dynamics::closure_residual(q));\n    }}\n}}\n",
             rows_of(&q, "[", "]"),
             rows_of(&dq, "[", "]"),
             rows_of(&ddq, "[", "]"),
+            rows_of(tau, "[", "]"),
             rows_of(qp, "[", "]"),
         ),
         Target::Js => format!(
-            "import * as d from './dynamics.mjs';\nconst pr = (l, v) => {{\n  if (!(v instanceof Float64Array)) throw new Error(`${{l}}: not a Float64Array`);\n  console.log([l, ...Array.from(v, (x) => x.toPrecision(17))].join(' '));\n}};\nconst Q = {}, DQ = {}, DDQ = {}, QP = {};\nfor (let k = 0; k < Q.length; k++) {{\n  const r = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k]);\n  pr('P', r.P);\n  pr('sigma', r.sigma);\n  pr('B', d.closure_matrix(Q[k]));\n  pr('J', d.closure_jacobian(Q[k]));\n}}\nfor (const q of QP) pr('phi', d.closure_residual(q));\n",
+            "import * as d from './dynamics.mjs';\nconst pr = (l, v) => {{\n  if (!(v instanceof Float64Array)) throw new Error(`${{l}}: not a Float64Array`);\n  console.log([l, ...Array.from(v, (x) => x.toPrecision(17))].join(' '));\n}};\nconst Q = {}, DQ = {}, DDQ = {}, TAU = {}, QP = {};\nfor (let k = 0; k < Q.length; k++) {{\n  const r = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k]);\n  pr('P', r.P);\n  pr('sigma', r.sigma);\n  pr('B', d.closure_matrix(Q[k]));\n  pr('J', d.closure_jacobian(Q[k]));\n  pr('fd', d.forward_dynamics(Q[k], DQ[k], TAU[k]));\n}}\nfor (const q of QP) pr('phi', d.closure_residual(q));\n",
             rows_of(&q, "[", "]"),
             rows_of(&dq, "[", "]"),
             rows_of(&ddq, "[", "]"),
+            rows_of(tau, "[", "]"),
             rows_of(qp, "[", "]"),
         ),
         Target::Python | Target::Numpy => {
             let arr = if t == Target::Numpy { "np.array" } else { "" };
             format!(
-                "import sys\nsys.path.insert(0, '.')\nimport numpy as np\nimport dynamics as d\npr = lambda l, v: print(l, *[repr(float(x)) for x in np.asarray(v, dtype=float).ravel()])\nQ, DQ, DDQ, QP = {arr}({}), {arr}({}), {arr}({}), {arr}({})\nfor k in range(len(Q)):\n    P, s = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k])\n    pr('P', P)\n    pr('sigma', s)\n    pr('B', d.closure_matrix(Q[k]))\n    pr('J', d.closure_jacobian(Q[k]))\nfor q in QP:\n    pr('phi', d.closure_residual(q))\n",
+                "import sys\nsys.path.insert(0, '.')\nimport numpy as np\nimport dynamics as d\npr = lambda l, v: print(l, *[repr(float(x)) for x in np.asarray(v, dtype=float).ravel()])\nQ, DQ, DDQ, TAU, QP = {arr}({}), {arr}({}), {arr}({}), {arr}({}), {arr}({})\nfor k in range(len(Q)):\n    P, s = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k])\n    pr('P', P)\n    pr('sigma', s)\n    pr('B', d.closure_matrix(Q[k]))\n    pr('J', d.closure_jacobian(Q[k]))\n    pr('fd', d.forward_dynamics(Q[k], DQ[k], TAU[k]))\nfor q in QP:\n    pr('phi', d.closure_residual(q))\n",
                 rows_of(&q, "[", "]"),
                 rows_of(&dq, "[", "]"),
                 rows_of(&ddq, "[", "]"),
+                rows_of(tau, "[", "]"),
                 rows_of(qp, "[", "]"),
             )
         }
@@ -572,10 +577,11 @@ fn closure_driver(t: Target, m: &Model, s: &[State], qp: &[Vec<f64>]) -> String 
                 format!("[{}]", r.join("; "))
             };
             format!(
-                "1;\nfunction pr(l, v)\n  fprintf('%s', l);\n  fprintf(' %.17g', v);\n  fprintf('\\n');\nend\nd = {f}();\nQ = {};\nDQ = {};\nDDQ = {};\nQP = {};\nfor k = 1:size(Q, 1)\n  q = Q(k, :)'; dq = DQ(k, :)'; ddq = DDQ(k, :)';\n  [P, s] = d.closed_inverse_dynamics(q, dq, ddq);\n  pr('P', P);\n  pr('sigma', s);\n  B = d.closure_matrix(q); pr('B', reshape(B.', 1, []));\n  J = d.closure_jacobian(q); pr('J', reshape(J.', 1, []));\nend\nfor k = 1:size(QP, 1)\n  pr('phi', d.closure_residual(QP(k, :)'));\nend\n",
+                "1;\nfunction pr(l, v)\n  fprintf('%s', l);\n  fprintf(' %.17g', v);\n  fprintf('\\n');\nend\nd = {f}();\nQ = {};\nDQ = {};\nDDQ = {};\nTAU = {};\nQP = {};\nfor k = 1:size(Q, 1)\n  q = Q(k, :)'; dq = DQ(k, :)'; ddq = DDQ(k, :)';\n  [P, s] = d.closed_inverse_dynamics(q, dq, ddq);\n  pr('P', P);\n  pr('sigma', s);\n  B = d.closure_matrix(q); pr('B', reshape(B.', 1, []));\n  J = d.closure_jacobian(q); pr('J', reshape(J.', 1, []));\n  pr('fd', d.forward_dynamics(q, dq, TAU(k, :)'));\nend\nfor k = 1:size(QP, 1)\n  pr('phi', d.closure_residual(QP(k, :)'));\nend\n",
                 mat(&q),
                 mat(&dq),
                 mat(&ddq),
+                mat(tau),
                 mat(qp),
                 f = export::matlab::function_name(m),
             )
@@ -586,7 +592,8 @@ fn closure_driver(t: Target, m: &Model, s: &[State], qp: &[Vec<f64>]) -> String 
 /// The exported closure functions in every language, at every state of every mechanism: the closed-chain
 /// inverse dynamics gives Pinocchio's driven torques (zero at the passive joints) and Pinocchio's multipliers
 /// as sigma; closure_matrix and closure_jacobian are -J^T and J by central differences of the exported
-/// closure_residual, which vanishes at the closed states.
+/// closure_residual, which vanishes at the closed states; forward_dynamics from the driven joints' torques
+/// gives Pinocchio's constrained accelerations.
 #[test]
 fn exported_closure_functions_in_every_language_match_pinocchio() {
     let venv = venv_python();
@@ -614,13 +621,29 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
         let qp: Vec<Vec<f64>> = states.iter().flat_map(|s| fd_points(&s.q)).collect();
         let mut all_q = qp.clone();
         all_q.extend(states.iter().map(|s| s.q.clone()));
+        // the forward dynamics from the driven joints' torques (the passive joints' 1000 must not be read)
+        let tau: Vec<Vec<f64>> = fx
+            .states
+            .iter()
+            .map(|st| {
+                let mut t = by_dof(&m, &st.tau_active);
+                for &p in &c.passive {
+                    t[p] = 1000.0;
+                }
+                t
+            })
+            .collect();
+        let mut outputs = Output::ALL.to_vec();
+        outputs.extend(Output::CLOSURE);
+        outputs.push(Output::FD);
+        let with_fd = ExportOptions { outputs };
         for (tool, t) in &langs {
             let d = Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join("target/export-tests/loops")
                 .join(format!("{name}-{t:?}"));
             std::fs::create_dir_all(&d).unwrap();
-            let code = |t| export::export(&m, t, &ExportOptions::default()).expect("export");
-            let drv = closure_driver(*t, &m, &states, &all_q);
+            let code = |t| export::export(&m, t, &with_fd).expect("export");
+            let drv = closure_driver(*t, &m, &states, &tau, &all_q);
             let run = |cmd: &mut Command| {
                 let o = cmd.current_dir(&d).output().expect("tool runs");
                 assert!(
@@ -686,14 +709,16 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
                     })
                     .collect()
             };
-            let (p, sigma, b, j, phi) = (
+            let (p, sigma, b, j, phi, fd) = (
                 lines("P"),
                 lines("sigma"),
                 lines("B"),
                 lines("J"),
                 lines("phi"),
+                lines("fd"),
             );
             assert_eq!(p.len(), states.len(), "{name} {t:?}: {out}");
+            assert_eq!(fd.len(), states.len(), "{name} {t:?}: fd lines");
             assert_eq!(phi.len(), all_q.len(), "{name} {t:?}: phi lines");
             for (k, st) in fx.states.iter().enumerate() {
                 let ctx = format!("{name} {t:?} state {k}");
@@ -712,6 +737,17 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
                     assert_eq!(p[k][i], 0.0, "{ctx}: passive P");
                 }
                 assert_sigma_is_pinocchios(&ctx, &rows, &sigma[k], st);
+                let want = by_dof(&m, &st.ddq);
+                assert_eq!(fd[k].len(), n, "{ctx}: forward_dynamics's entries");
+                for i in 0..n {
+                    close(
+                        &format!("{ctx} forward_dynamics[{i}]"),
+                        fd[k][i],
+                        want[i],
+                        max_abs(&want),
+                        1e-8,
+                    );
+                }
                 let at_q = &phi[qp.len() + k];
                 assert!(max_abs(at_q) < 1e-12, "{ctx}: residual {at_q:?}");
                 let j_fd = fd_jacobian(&phi[2 * n * k..2 * n * (k + 1)], n, nr);
@@ -941,7 +977,6 @@ fn a_fixed_loop_joint_gives_six_rows_and_the_welded_trees_dynamics() {
 /// `inverse_dynamics` by q and by q' (the header says so).
 #[test]
 fn exported_closed_chain_forward_dynamics_and_derivatives_match_pinocchio() {
-    use symdyn::recursion::forms::Output;
     if !common::have_tool("gcc") {
         return;
     }
