@@ -2,7 +2,8 @@
 // dynamics in a worker of its own (simworker.js: RK4 at 1 kHz, real time), the 3D view following it, a pause and
 // a reset, a damping slider (tau = -b q'), and a live uPlot of the kinetic, potential and total energy (total
 // constant without damping: the students' check that the model is right). Closed chains are not simulated (their
-// pose would have to stay assembled), nor floating bases (their base's pose would have to be integrated too). A slider moved, or another robot loaded, stops the motion.
+// pose would have to stay assembled), nor floating bases (their base's pose would have to be integrated too). A
+// slider moved, or another robot loaded, stops the motion.
 //
 // Elements: #let-go (data-state: idle | loading | running | paused; data-capacity: simulated seconds per wall
 // second of the integrator's compute), #let-go-start, #let-go-pause, #let-go-reset, #let-go-damping (with
