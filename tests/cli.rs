@@ -275,16 +275,23 @@ fn errors_exit_non_zero_with_the_message_on_stderr() {
         line.contains(&format!("({} characters)", 1 << 20)),
         "{line}"
     );
+    // a floating base's state with a 1 MB field name under "base"
     let bad = state_file(
         "long-base-field",
         &json!({ "base": { key.as_str(): [0.0] } }),
     );
-    error_line(&fails(&[
+    let solo = root("tests/data/reference/urdf/solo12.urdf");
+    let line = error_line(&fails(&[
         "eval",
-        "puma560",
+        &solo,
+        "--floating-base",
         "--state",
         bad.to_str().expect("path"),
     ]));
+    assert!(
+        line.contains("unknown field") && line.contains(&format!("({} characters)", 1 << 20)),
+        "{line}"
+    );
     let bad = state_file("bad-value", &json!({"ddq": [1, 2, "x", 4, 5, 6]}));
     let err = fails(&["eval", "puma560", "--state", bad.to_str().expect("path")]);
     assert!(err.contains("ddq"), "{err}");

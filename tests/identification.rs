@@ -693,14 +693,7 @@ fn the_competing_substitution_over_fewer_states_is_identification_s() {
         .flat_map(|r| [(r.clone(), Grouping::Rules), (r, Grouping::Rank)])
     {
         let name = format!("{name} ({grouping:?})");
-        let m = generate(
-            urdf,
-            &Options {
-                grouping,
-                ..Options::default()
-            },
-        )
-        .unwrap();
+        let m = numeric_model(urdf, grouping);
         let id = identify(&m).unwrap();
         let (sub, residual) = symdyn::identify::base_substitution(&m).unwrap();
         assert!(
@@ -1124,14 +1117,7 @@ fn rules_with_prismatic_joints_and_on_a_tree() {
     ));
     for (name, urdf) in [("stanford", stanford), ("panda", panda)] {
         let id_of = |grouping| {
-            let m = generate(
-                urdf,
-                &Options {
-                    grouping,
-                    ..Options::default()
-                },
-            )
-            .unwrap();
+            let m = numeric_model(urdf, grouping);
             let id = identify(&m).unwrap();
             (m, id)
         };
@@ -1414,6 +1400,18 @@ fn base_parameter_recursions_hold_for_every_grouping_and_parameter_frame() {
             }
         }
     }
+}
+
+/// The robot's numeric model, its base parameters found by `grouping`.
+fn numeric_model(urdf: &str, grouping: Grouping) -> symdyn::Model {
+    generate(
+        urdf,
+        &Options {
+            grouping,
+            ..Options::default()
+        },
+    )
+    .unwrap()
 }
 
 /// The robot's symbolic model in `frames`, its base parameters found by `grouping`.
