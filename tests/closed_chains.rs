@@ -519,9 +519,32 @@ fn rows_of(v: &[Vec<f64>], open: &str, close: &str) -> String {
     format!("{open}{}{close}", r.join(", "))
 }
 
-/// A driver that prints, per state, `P`, `sigma`, `B` (n x rows, row-major) and `J` (rows x n, row-major) lines,
-/// then one `phi` line per point of `qp`.
-fn closure_driver(t: Target, m: &Model, s: &[State], tau: &[Vec<f64>], qp: &[Vec<f64>]) -> String {
+/// The points at which the exported inverse dynamics is differenced, for each state: q +- h e_j (q', q'' the
+/// state's), then q' +- h e_j.
+fn motion_points(states: &[State]) -> Vec<[Vec<f64>; 3]> {
+    let mut points = Vec::new();
+    for s in states {
+        for x in fd_points(&s.q) {
+            points.push([x, s.dq.clone(), s.ddq.clone()]);
+        }
+        for x in fd_points(&s.dq) {
+            points.push([s.q.clone(), x, s.ddq.clone()]);
+        }
+    }
+    points
+}
+
+/// A driver that prints, per state, `P`, `sigma`, `B` (n x rows, row-major), `J` (rows x n, row-major), `fd`
+/// (the forward dynamics from `tau`), `dq` and `dv` (dtau/dq and dtau/dq', row-major) lines, then one `phi`
+/// line per point of `qp` and one `tau` line (the spanning tree's inverse dynamics) per point of `pts`.
+fn closure_driver(
+    t: Target,
+    m: &Model,
+    s: &[State],
+    tau: &[Vec<f64>],
+    qp: &[Vec<f64>],
+    pts: &[[Vec<f64>; 3]],
+) -> String {
     let (n, rows, ns, nk) = (
         m.dof(),
         m.closure.as_ref().unwrap().rows.len(),
@@ -531,44 +554,58 @@ fn closure_driver(t: Target, m: &Model, s: &[State], tau: &[Vec<f64>], qp: &[Vec
     let q: Vec<Vec<f64>> = s.iter().map(|x| x.q.clone()).collect();
     let dq: Vec<Vec<f64>> = s.iter().map(|x| x.dq.clone()).collect();
     let ddq: Vec<Vec<f64>> = s.iter().map(|x| x.ddq.clone()).collect();
+    let col = |k: usize| -> Vec<Vec<f64>> { pts.iter().map(|x| x[k].clone()).collect() };
+    let (pq, pdq, pddq, np) = (col(0), col(1), col(2), pts.len());
     match t {
         Target::C => {
             let p = names::prefix(&m.robot.name);
             format!(
-                "#include <stdio.h>\n#include \"{h}\"\nstatic void pr(const char *l, const double *v, int n)\n{{\n  int i;\n  printf(\"%s\", l);\n  for (i = 0; i < n; i++) printf(\" %.17g\", v[i]);\n  printf(\"\\n\");\n}}\nstatic const double Q[{ns}][{n}] = {}, DQ[{ns}][{n}] = {}, DDQ[{ns}][{n}] = {}, TAU[{ns}][{n}] = {}, QP[{nk}][{n}] = {};\nint main(void)\n{{\n  int k;\n  for (k = 0; k < {ns}; k++) {{\n    double P[{n}], sigma[{rows}], B[{n} * {rows}], J[{rows} * {n}], fd[{n}];\n    {p}_closed_inverse_dynamics(Q[k], DQ[k], DDQ[k], P, sigma);\n    {p}_closure_matrix(Q[k], B);\n    {p}_closure_jacobian(Q[k], J);\n    {p}_forward_dynamics(Q[k], DQ[k], TAU[k], fd);\n    pr(\"P\", P, {n});\n    pr(\"sigma\", sigma, {rows});\n    pr(\"B\", B, {n} * {rows});\n    pr(\"J\", J, {rows} * {n});\n    pr(\"fd\", fd, {n});\n  }}\n  for (k = 0; k < {nk}; k++) {{\n    double phi[{rows}];\n    {p}_closure_residual(QP[k], phi);\n    pr(\"phi\", phi, {rows});\n  }}\n  return 0;\n}}\n",
+                "#include <stdio.h>\n#include \"{h}\"\nstatic void pr(const char *l, const double *v, int n)\n{{\n  int i;\n  printf(\"%s\", l);\n  for (i = 0; i < n; i++) printf(\" %.17g\", v[i]);\n  printf(\"\\n\");\n}}\nstatic const double Q[{ns}][{n}] = {}, DQ[{ns}][{n}] = {}, DDQ[{ns}][{n}] = {}, TAU[{ns}][{n}] = {}, QP[{nk}][{n}] = {};\nstatic const double PQ[{np}][{n}] = {}, PDQ[{np}][{n}] = {}, PDDQ[{np}][{n}] = {};\nint main(void)\n{{\n  int k;\n  for (k = 0; k < {ns}; k++) {{\n    double P[{n}], sigma[{rows}], B[{n} * {rows}], J[{rows} * {n}], fd[{n}], a[{n} * {n}], b[{n} * {n}];\n    {p}_closed_inverse_dynamics(Q[k], DQ[k], DDQ[k], P, sigma);\n    {p}_closure_matrix(Q[k], B);\n    {p}_closure_jacobian(Q[k], J);\n    {p}_forward_dynamics(Q[k], DQ[k], TAU[k], fd);\n    {p}_inverse_dynamics_derivatives(Q[k], DQ[k], DDQ[k], a, b);\n    pr(\"P\", P, {n});\n    pr(\"sigma\", sigma, {rows});\n    pr(\"B\", B, {n} * {rows});\n    pr(\"J\", J, {rows} * {n});\n    pr(\"fd\", fd, {n});\n    pr(\"dq\", a, {n} * {n});\n    pr(\"dv\", b, {n} * {n});\n  }}\n  for (k = 0; k < {nk}; k++) {{\n    double phi[{rows}];\n    {p}_closure_residual(QP[k], phi);\n    pr(\"phi\", phi, {rows});\n  }}\n  for (k = 0; k < {np}; k++) {{\n    double tau[{n}];\n    {p}_inverse_dynamics(PQ[k], PDQ[k], PDDQ[k], tau);\n    pr(\"tau\", tau, {n});\n  }}\n  return 0;\n}}\n",
                 rows_of(&q, "{", "}"),
                 rows_of(&dq, "{", "}"),
                 rows_of(&ddq, "{", "}"),
                 rows_of(tau, "{", "}"),
                 rows_of(qp, "{", "}"),
+                rows_of(&pq, "{", "}"),
+                rows_of(&pdq, "{", "}"),
+                rows_of(&pddq, "{", "}"),
                 h = export::c::header_name(m),
             )
         }
         Target::Rust => format!(
-            "mod dynamics;\nfn pr(l: &str, v: &[f64]) {{\n    print!(\"{{l}}\");\n    for x in v {{\n        print!(\" {{x:?}}\");\n    }}\n    println!();\n}}\nconst Q: [[f64; {n}]; {ns}] = {};\nconst DQ: [[f64; {n}]; {ns}] = {};\nconst DDQ: [[f64; {n}]; {ns}] = {};\nconst TAU: [[f64; {n}]; {ns}] = {};\nconst QP: [[f64; {n}]; {nk}] = {};\nfn main() {{\n    for k in 0..{ns} {{\n        let (p, s) = dynamics::closed_inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]);\n        pr(\"P\", &p);\n        pr(\"sigma\", &s);\n        pr(\"B\", &dynamics::closure_matrix(&Q[k]).concat());\n        pr(\"J\", &dynamics::closure_jacobian(&Q[k]).concat());\n        pr(\"fd\", &dynamics::forward_dynamics(&Q[k], &DQ[k], &TAU[k]));\n    }}\n    for q in &QP {{\n        pr(\"phi\", &dynamics::closure_residual(q));\n    }}\n}}\n",
+            "mod dynamics;\nfn pr(l: &str, v: &[f64]) {{\n    print!(\"{{l}}\");\n    for x in v {{\n        print!(\" {{x:?}}\");\n    }}\n    println!();\n}}\nconst Q: [[f64; {n}]; {ns}] = {};\nconst DQ: [[f64; {n}]; {ns}] = {};\nconst DDQ: [[f64; {n}]; {ns}] = {};\nconst TAU: [[f64; {n}]; {ns}] = {};\nconst QP: [[f64; {n}]; {nk}] = {};\nconst PQ: [[f64; {n}]; {np}] = {};\nconst PDQ: [[f64; {n}]; {np}] = {};\nconst PDDQ: [[f64; {n}]; {np}] = {};\nfn main() {{\n    for k in 0..{ns} {{\n        let (p, s) = dynamics::closed_inverse_dynamics(&Q[k], &DQ[k], &DDQ[k]);\n        pr(\"P\", &p);\n        pr(\"sigma\", &s);\n        pr(\"B\", &dynamics::closure_matrix(&Q[k]).concat());\n        pr(\"J\", &dynamics::closure_jacobian(&Q[k]).concat());\n        pr(\"fd\", &dynamics::forward_dynamics(&Q[k], &DQ[k], &TAU[k]));\n        let (a, b) = dynamics::inverse_dynamics_derivatives(&Q[k], &DQ[k], &DDQ[k]);\n        pr(\"dq\", &a.concat());\n        pr(\"dv\", &b.concat());\n    }}\n    for q in &QP {{\n        pr(\"phi\", &dynamics::closure_residual(q));\n    }}\n    for k in 0..{np} {{\n        pr(\"tau\", &dynamics::inverse_dynamics(&PQ[k], &PDQ[k], &PDDQ[k]));\n    }}\n}}\n",
             rows_of(&q, "[", "]"),
             rows_of(&dq, "[", "]"),
             rows_of(&ddq, "[", "]"),
             rows_of(tau, "[", "]"),
             rows_of(qp, "[", "]"),
+            rows_of(&pq, "[", "]"),
+            rows_of(&pdq, "[", "]"),
+            rows_of(&pddq, "[", "]"),
         ),
         Target::Js => format!(
-            "import * as d from './dynamics.mjs';\nconst pr = (l, v) => {{\n  if (!(v instanceof Float64Array)) throw new Error(`${{l}}: not a Float64Array`);\n  console.log([l, ...Array.from(v, (x) => x.toPrecision(17))].join(' '));\n}};\nconst Q = {}, DQ = {}, DDQ = {}, TAU = {}, QP = {};\nfor (let k = 0; k < Q.length; k++) {{\n  const r = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k]);\n  pr('P', r.P);\n  pr('sigma', r.sigma);\n  pr('B', d.closure_matrix(Q[k]));\n  pr('J', d.closure_jacobian(Q[k]));\n  pr('fd', d.forward_dynamics(Q[k], DQ[k], TAU[k]));\n}}\nfor (const q of QP) pr('phi', d.closure_residual(q));\n",
+            "import * as d from './dynamics.mjs';\nconst pr = (l, v) => {{\n  if (!(v instanceof Float64Array)) throw new Error(`${{l}}: not a Float64Array`);\n  console.log([l, ...Array.from(v, (x) => x.toPrecision(17))].join(' '));\n}};\nconst Q = {}, DQ = {}, DDQ = {}, TAU = {}, QP = {};\nconst PQ = {}, PDQ = {}, PDDQ = {};\nfor (let k = 0; k < Q.length; k++) {{\n  const r = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k]);\n  pr('P', r.P);\n  pr('sigma', r.sigma);\n  pr('B', d.closure_matrix(Q[k]));\n  pr('J', d.closure_jacobian(Q[k]));\n  pr('fd', d.forward_dynamics(Q[k], DQ[k], TAU[k]));\n  const g = d.inverse_dynamics_derivatives(Q[k], DQ[k], DDQ[k]);\n  pr('dq', g.dtau_dq);\n  pr('dv', g.dtau_ddq);\n}}\nfor (const q of QP) pr('phi', d.closure_residual(q));\nfor (let k = 0; k < PQ.length; k++) pr('tau', d.inverse_dynamics(PQ[k], PDQ[k], PDDQ[k]));\n",
             rows_of(&q, "[", "]"),
             rows_of(&dq, "[", "]"),
             rows_of(&ddq, "[", "]"),
             rows_of(tau, "[", "]"),
             rows_of(qp, "[", "]"),
+            rows_of(&pq, "[", "]"),
+            rows_of(&pdq, "[", "]"),
+            rows_of(&pddq, "[", "]"),
         ),
         Target::Python | Target::Numpy => {
             let arr = if t == Target::Numpy { "np.array" } else { "" };
             format!(
-                "import sys\nsys.path.insert(0, '.')\nimport numpy as np\nimport dynamics as d\npr = lambda l, v: print(l, *[repr(float(x)) for x in np.asarray(v, dtype=float).ravel()])\nQ, DQ, DDQ, TAU, QP = {arr}({}), {arr}({}), {arr}({}), {arr}({}), {arr}({})\nfor k in range(len(Q)):\n    P, s = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k])\n    pr('P', P)\n    pr('sigma', s)\n    pr('B', d.closure_matrix(Q[k]))\n    pr('J', d.closure_jacobian(Q[k]))\n    pr('fd', d.forward_dynamics(Q[k], DQ[k], TAU[k]))\nfor q in QP:\n    pr('phi', d.closure_residual(q))\n",
+                "import sys\nsys.path.insert(0, '.')\nimport numpy as np\nimport dynamics as d\npr = lambda l, v: print(l, *[repr(float(x)) for x in np.asarray(v, dtype=float).ravel()])\nQ, DQ, DDQ, TAU, QP = {arr}({}), {arr}({}), {arr}({}), {arr}({}), {arr}({})\nPQ, PDQ, PDDQ = {arr}({}), {arr}({}), {arr}({})\nfor k in range(len(Q)):\n    P, s = d.closed_inverse_dynamics(Q[k], DQ[k], DDQ[k])\n    pr('P', P)\n    pr('sigma', s)\n    pr('B', d.closure_matrix(Q[k]))\n    pr('J', d.closure_jacobian(Q[k]))\n    pr('fd', d.forward_dynamics(Q[k], DQ[k], TAU[k]))\n    a, b = d.inverse_dynamics_derivatives(Q[k], DQ[k], DDQ[k])\n    pr('dq', a)\n    pr('dv', b)\nfor q in QP:\n    pr('phi', d.closure_residual(q))\nfor k in range(len(PQ)):\n    pr('tau', d.inverse_dynamics(PQ[k], PDQ[k], PDDQ[k]))\n",
                 rows_of(&q, "[", "]"),
                 rows_of(&dq, "[", "]"),
                 rows_of(&ddq, "[", "]"),
                 rows_of(tau, "[", "]"),
                 rows_of(qp, "[", "]"),
+                rows_of(&pq, "[", "]"),
+                rows_of(&pdq, "[", "]"),
+                rows_of(&pddq, "[", "]"),
             )
         }
         _ => {
@@ -577,12 +614,15 @@ fn closure_driver(t: Target, m: &Model, s: &[State], tau: &[Vec<f64>], qp: &[Vec
                 format!("[{}]", r.join("; "))
             };
             format!(
-                "1;\nfunction pr(l, v)\n  fprintf('%s', l);\n  fprintf(' %.17g', v);\n  fprintf('\\n');\nend\nd = {f}();\nQ = {};\nDQ = {};\nDDQ = {};\nTAU = {};\nQP = {};\nfor k = 1:size(Q, 1)\n  q = Q(k, :)'; dq = DQ(k, :)'; ddq = DDQ(k, :)';\n  [P, s] = d.closed_inverse_dynamics(q, dq, ddq);\n  pr('P', P);\n  pr('sigma', s);\n  B = d.closure_matrix(q); pr('B', reshape(B.', 1, []));\n  J = d.closure_jacobian(q); pr('J', reshape(J.', 1, []));\n  pr('fd', d.forward_dynamics(q, dq, TAU(k, :)'));\nend\nfor k = 1:size(QP, 1)\n  pr('phi', d.closure_residual(QP(k, :)'));\nend\n",
+                "1;\nfunction pr(l, v)\n  fprintf('%s', l);\n  fprintf(' %.17g', v);\n  fprintf('\\n');\nend\nd = {f}();\nQ = {};\nDQ = {};\nDDQ = {};\nTAU = {};\nQP = {};\nPQ = {};\nPDQ = {};\nPDDQ = {};\nfor k = 1:size(Q, 1)\n  q = Q(k, :)'; dq = DQ(k, :)'; ddq = DDQ(k, :)';\n  [P, s] = d.closed_inverse_dynamics(q, dq, ddq);\n  pr('P', P);\n  pr('sigma', s);\n  B = d.closure_matrix(q); pr('B', reshape(B.', 1, []));\n  J = d.closure_jacobian(q); pr('J', reshape(J.', 1, []));\n  pr('fd', d.forward_dynamics(q, dq, TAU(k, :)'));\n  [a, b] = d.inverse_dynamics_derivatives(q, dq, ddq);\n  pr('dq', reshape(a.', 1, []));\n  pr('dv', reshape(b.', 1, []));\nend\nfor k = 1:size(QP, 1)\n  pr('phi', d.closure_residual(QP(k, :)'));\nend\nfor k = 1:size(PQ, 1)\n  pr('tau', d.inverse_dynamics(PQ(k, :)', PDQ(k, :)', PDDQ(k, :)'));\nend\n",
                 mat(&q),
                 mat(&dq),
                 mat(&ddq),
                 mat(tau),
                 mat(qp),
+                mat(&pq),
+                mat(&pdq),
+                mat(&pddq),
                 f = export::matlab::function_name(m),
             )
         }
@@ -593,7 +633,9 @@ fn closure_driver(t: Target, m: &Model, s: &[State], tau: &[Vec<f64>], qp: &[Vec
 /// inverse dynamics gives Pinocchio's driven torques (zero at the passive joints) and Pinocchio's multipliers
 /// as sigma; closure_matrix and closure_jacobian are -J^T and J by central differences of the exported
 /// closure_residual, which vanishes at the closed states; forward_dynamics from the driven joints' torques
-/// gives Pinocchio's constrained accelerations.
+/// (the passive joints' entries set to 1000, which it must not read) gives Pinocchio's constrained
+/// accelerations; inverse_dynamics_derivatives is the spanning tree's, central differences of the exported
+/// inverse_dynamics by q and by q' (the header says so).
 #[test]
 fn exported_closure_functions_in_every_language_match_pinocchio() {
     let venv = venv_python();
@@ -633,17 +675,25 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
                 t
             })
             .collect();
+        let pts = motion_points(&states);
         let mut outputs = Output::ALL.to_vec();
         outputs.extend(Output::CLOSURE);
-        outputs.push(Output::FD);
+        outputs.extend([Output::FD, Output::DP]);
         let with_fd = ExportOptions { outputs };
+        let header = export::export(&m, Target::CHeader, &with_fd).expect("export");
+        assert!(
+            header.contains("the spanning tree's (the loops cut)")
+                && header.contains("inverse_dynamics_derivatives")
+                && header.contains("forward_dynamics reads tau at the driven joints only"),
+            "{name}: the header says what the functions of a closed chain are:\n{header}"
+        );
         for (tool, t) in &langs {
             let d = Path::new(env!("CARGO_MANIFEST_DIR"))
                 .join("target/export-tests/loops")
                 .join(format!("{name}-{t:?}"));
             std::fs::create_dir_all(&d).unwrap();
             let code = |t| export::export(&m, t, &with_fd).expect("export");
-            let drv = closure_driver(*t, &m, &states, &tau, &all_q);
+            let drv = closure_driver(*t, &m, &states, &tau, &all_q, &pts);
             let run = |cmd: &mut Command| {
                 let o = cmd.current_dir(&d).output().expect("tool runs");
                 assert!(
@@ -655,8 +705,7 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
             };
             let out = match t {
                 Target::C => {
-                    std::fs::write(d.join(export::c::header_name(&m)), code(Target::CHeader))
-                        .unwrap();
+                    std::fs::write(d.join(export::c::header_name(&m)), &header).unwrap();
                     std::fs::write(d.join("dynamics.c"), code(Target::C)).unwrap();
                     std::fs::write(d.join("main.c"), drv).unwrap();
                     run(Command::new(tool).args(common::C_FLAGS).args([
@@ -717,9 +766,13 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
                 lines("phi"),
                 lines("fd"),
             );
+            let (dtau_dq, dtau_ddq, taus) = (lines("dq"), lines("dv"), lines("tau"));
             assert_eq!(p.len(), states.len(), "{name} {t:?}: {out}");
             assert_eq!(fd.len(), states.len(), "{name} {t:?}: fd lines");
             assert_eq!(phi.len(), all_q.len(), "{name} {t:?}: phi lines");
+            assert_eq!(dtau_dq.len(), states.len(), "{name} {t:?}: dtau_dq lines");
+            assert_eq!(dtau_ddq.len(), states.len(), "{name} {t:?}: dtau_ddq lines");
+            assert_eq!(taus.len(), pts.len(), "{name} {t:?}: tau lines");
             for (k, st) in fx.states.iter().enumerate() {
                 let ctx = format!("{name} {t:?} state {k}");
                 let tau_a: Vec<f64> = st.tau_active.values().copied().collect();
@@ -747,6 +800,38 @@ fn exported_closure_functions_in_every_language_match_pinocchio() {
                         max_abs(&want),
                         1e-8,
                     );
+                }
+                // inverse_dynamics_derivatives is the spanning tree's: central differences of the exported
+                // inverse_dynamics at this state's points, 2 n for q, then 2 n for q'
+                let at = |half: usize, jj: usize, sign: usize| {
+                    &taus[k * 4 * n + half * 2 * n + 2 * jj + sign]
+                };
+                let (a, bd) = (&dtau_dq[k], &dtau_ddq[k]);
+                assert_eq!(a.len(), n * n, "{ctx}: dtau_dq's entries");
+                assert_eq!(bd.len(), n * n, "{ctx}: dtau_ddq's entries");
+                let big = a
+                    .iter()
+                    .chain(bd.iter())
+                    .fold(0.0f64, |x, y| x.max(y.abs()));
+                for jj in 0..n {
+                    for i in 0..n {
+                        let by_q = (at(0, jj, 0)[i] - at(0, jj, 1)[i]) / (2.0 * FD_STEP);
+                        let by_v = (at(1, jj, 0)[i] - at(1, jj, 1)[i]) / (2.0 * FD_STEP);
+                        close(
+                            &format!("{ctx} dtau_dq[{i}][{jj}]"),
+                            a[i * n + jj],
+                            by_q,
+                            big,
+                            1e-6,
+                        );
+                        close(
+                            &format!("{ctx} dtau_ddq[{i}][{jj}]"),
+                            bd[i * n + jj],
+                            by_v,
+                            big,
+                            1e-6,
+                        );
+                    }
                 }
                 let at_q = &phi[qp.len() + k];
                 assert!(max_abs(at_q) < 1e-12, "{ctx}: residual {at_q:?}");
@@ -965,133 +1050,6 @@ fn a_fixed_loop_joint_gives_six_rows_and_the_welded_trees_dynamics() {
                     max_abs(&want),
                     1e-9,
                 );
-            }
-        }
-    }
-}
-
-/// The exported forward dynamics and derivatives of a closed chain, compiled with gcc, at every state of every
-/// mechanism: from the closed state and the driven joints' torques (the passive joints' entries set to 1000,
-/// which it must not read) `forward_dynamics` gives Pinocchio's constrained accelerations, and
-/// `inverse_dynamics_derivatives` is the spanning tree's: central differences of the exported
-/// `inverse_dynamics` by q and by q' (the header says so).
-#[test]
-fn exported_closed_chain_forward_dynamics_and_derivatives_match_pinocchio() {
-    if !common::have_tool("gcc") {
-        return;
-    }
-    for (name, urdf, fx) in all() {
-        let m = generate(urdf, &Options::default()).expect("generates");
-        let n = m.dof();
-        let passive = m.closure.as_ref().unwrap().passive.clone();
-        let states = states_of(&m, &fx);
-        let tau: Vec<Vec<f64>> = fx
-            .states
-            .iter()
-            .map(|st| {
-                let mut t = by_dof(&m, &st.tau_active);
-                for &p in &passive {
-                    t[p] = 1000.0;
-                }
-                t
-            })
-            .collect();
-        // the differenced points: for each state and DOF j, q +- h e_j, then q' +- h e_j
-        let mut points: Vec<[Vec<f64>; 3]> = Vec::new();
-        for s in &states {
-            for x in fd_points(&s.q) {
-                points.push([x, s.dq.clone(), s.ddq.clone()]);
-            }
-            for x in fd_points(&s.dq) {
-                points.push([s.q.clone(), x, s.ddq.clone()]);
-            }
-        }
-        let d = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("target/export-tests/loops")
-            .join(format!("{name}-motion"));
-        std::fs::create_dir_all(&d).unwrap();
-        let opts = ExportOptions {
-            outputs: vec![Output::P, Output::DP, Output::FD],
-        };
-        let header = export::export(&m, Target::CHeader, &opts).expect("export");
-        assert!(
-            header.contains("the spanning tree's (the loops cut)")
-                && header.contains("inverse_dynamics_derivatives")
-                && header.contains("forward_dynamics reads tau at the driven joints only"),
-            "{name}: the header says what the functions of a closed chain are:\n{header}"
-        );
-        std::fs::write(d.join(export::c::header_name(&m)), header).unwrap();
-        std::fs::write(
-            d.join("dynamics.c"),
-            export::export(&m, Target::C, &opts).expect("export"),
-        )
-        .unwrap();
-        let p = names::prefix(&m.robot.name);
-        let col = |k: usize| -> Vec<Vec<f64>> { points.iter().map(|x| x[k].clone()).collect() };
-        let (ns, np) = (states.len(), points.len());
-        let main = format!(
-            "#include <stdio.h>\n#include \"{h}\"\nstatic void pr(const char *l, const double *v, int n)\n{{\n  int i;\n  printf(\"%s\", l);\n  for (i = 0; i < n; i++) printf(\" %.17g\", v[i]);\n  printf(\"\\n\");\n}}\nstatic const double Q[{ns}][{n}] = {}, DQ[{ns}][{n}] = {}, DDQ[{ns}][{n}] = {}, TAU[{ns}][{n}] = {};\nstatic const double PQ[{np}][{n}] = {}, PDQ[{np}][{n}] = {}, PDDQ[{np}][{n}] = {};\nint main(void)\n{{\n  int k;\n  for (k = 0; k < {ns}; k++) {{\n    double ddq[{n}], a[{n} * {n}], b[{n} * {n}];\n    {p}_forward_dynamics(Q[k], DQ[k], TAU[k], ddq);\n    {p}_inverse_dynamics_derivatives(Q[k], DQ[k], DDQ[k], a, b);\n    pr(\"ddq\", ddq, {n});\n    pr(\"dtau_dq\", a, {n} * {n});\n    pr(\"dtau_ddq\", b, {n} * {n});\n  }}\n  for (k = 0; k < {np}; k++) {{\n    double tau[{n}];\n    {p}_inverse_dynamics(PQ[k], PDQ[k], PDDQ[k], tau);\n    pr(\"tau\", tau, {n});\n  }}\n  return 0;\n}}\n",
-            rows_of(&states.iter().map(|s| s.q.clone()).collect::<Vec<_>>(), "{", "}"),
-            rows_of(&states.iter().map(|s| s.dq.clone()).collect::<Vec<_>>(), "{", "}"),
-            rows_of(&states.iter().map(|s| s.ddq.clone()).collect::<Vec<_>>(), "{", "}"),
-            rows_of(&tau, "{", "}"),
-            rows_of(&col(0), "{", "}"),
-            rows_of(&col(1), "{", "}"),
-            rows_of(&col(2), "{", "}"),
-            h = export::c::header_name(&m),
-        );
-        std::fs::write(d.join("main.c"), main).unwrap();
-        let run = |cmd: &mut Command| {
-            let o = cmd.current_dir(&d).output().expect("tool runs");
-            assert!(
-                o.status.success(),
-                "{name}: {}",
-                String::from_utf8_lossy(&o.stderr)
-            );
-            String::from_utf8_lossy(&o.stdout).into_owned()
-        };
-        run(Command::new("gcc").args(common::C_FLAGS).args([
-            "dynamics.c",
-            "main.c",
-            "-o",
-            "main",
-            "-lm",
-        ]));
-        let out = run(&mut Command::new(d.join("main")));
-        let lines = common::printed_rows(&out);
-        assert_eq!(lines.len(), 3 * ns + np, "{name}: lines printed");
-        let taus = &lines[3 * ns..];
-        for (k, st) in fx.states.iter().enumerate() {
-            let ctx = format!("{name} state {k}");
-            let (ddq, a, b) = (&lines[3 * k], &lines[3 * k + 1], &lines[3 * k + 2]);
-            let want = by_dof(&m, &st.ddq);
-            let scale = want.iter().fold(0.0f64, |x, y| x.max(y.abs()));
-            for i in 0..n {
-                close(&format!("{ctx} ddq[{i}]"), ddq[i], want[i], scale, 1e-8);
-            }
-            // the central differences of this state's points: 2 n for q, then 2 n for q'
-            let at =
-                |half: usize, j: usize, sign: usize| &taus[k * 4 * n + half * 2 * n + 2 * j + sign];
-            let big = a.iter().chain(b.iter()).fold(0.0f64, |x, y| x.max(y.abs()));
-            for j in 0..n {
-                for i in 0..n {
-                    let dq = (at(0, j, 0)[i] - at(0, j, 1)[i]) / (2.0 * FD_STEP);
-                    let dv = (at(1, j, 0)[i] - at(1, j, 1)[i]) / (2.0 * FD_STEP);
-                    close(
-                        &format!("{ctx} dtau_dq[{i}][{j}]"),
-                        a[i * n + j],
-                        dq,
-                        big,
-                        1e-6,
-                    );
-                    close(
-                        &format!("{ctx} dtau_ddq[{i}][{j}]"),
-                        b[i * n + j],
-                        dv,
-                        big,
-                        1e-6,
-                    );
-                }
             }
         }
     }
