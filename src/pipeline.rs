@@ -55,12 +55,22 @@ pub fn generate_graph(urdf: &str, options: &Options) -> Result<Model> {
 
 fn build_graph(urdf: &str, options: &Options) -> Result<Model> {
     if options.max_addends == 0 {
-        return Err(Error::Argument("max_addends must be positive".into()));
+        return Err(Error::Argument(
+            "the addend budget (--max-addends, maxAddends) must be positive".into(),
+        ));
     }
     if !(options.snap_angles.is_finite() && (0.0..=0.1).contains(&options.snap_angles)) {
         return Err(Error::Argument(format!(
-            "snap_angles must be a tolerance from 0 to 0.1 rad, got {}",
+            "the angle snapping tolerance (--snap-angles, snapAngles) must be from 0 to 0.1 rad, got {}",
             options.snap_angles
+        )));
+    }
+    // the model squares gravity's length: one past double precision would make every result NaN
+    let g = options.gravity;
+    if !(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).is_finite() {
+        return Err(Error::Argument(format!(
+            "gravity must be 3 finite numbers of a finite length, got [{:e}, {:e}, {:e}]",
+            g[0], g[1], g[2]
         )));
     }
     let mut robot = crate::robot::urdf::robot_from_urdf_snapped(

@@ -275,6 +275,16 @@ fn errors_exit_non_zero_with_the_message_on_stderr() {
         line.contains(&format!("({} characters)", 1 << 20)),
         "{line}"
     );
+    // a long key with a quote of its own (which shifts what the message takes for quoted) is cut too
+    let quote_key = format!("x\"{}", "A".repeat(100_000));
+    let bad = state_file("quote-name", &json!({ "dq": { quote_key.as_str(): 1.0 } }));
+    let err = fails(&["eval", "puma560", "--state", bad.to_str().expect("path")]);
+    let line = err.lines().find(|l| l.contains("AAAA")).unwrap_or(&err);
+    assert!(
+        line.len() < 1000 && line.contains("characters)"),
+        "{}",
+        &line[..line.len().min(1200)]
+    );
     // a floating base's state with a 1 MB field name under "base"
     let bad = state_file(
         "long-base-field",
@@ -1234,4 +1244,58 @@ fn eval_derivatives_and_forward_dynamics_match_pinocchio_on_ur5() {
     );
     let st = ok(&["stats", "planar2r", "--develop", "dP1/dq2", "--json"]);
     assert!(st.contains("\"name\": \"dP1/dq2\""), "{st}");
+}
+
+/// A state file with the text given (not re-serialised, so that a duplicate key stays in it).
+fn state_text(name: &str, text: &str) -> String {
+    let p = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{name}.json"));
+    std::fs::write(&p, text).expect("writes the state");
+    p.to_str().expect("path").to_owned()
+}
+
+/// States, lists and paths a user can get wrong are refused with a message saying what: a state that is no
+/// object, has an unknown or a repeated key; a result past double precision (JSON would print null); a
+/// friction list with "none" in it or an empty entry, an output list with an empty entry; a C file's path
+/// that is its header's.
+#[test]
+fn malformed_states_lists_and_paths_are_refused_with_what_is_wrong() {
+    for (name, text, said) in [
+        ("array", "[]", "expected an object"),
+        ("typo", r#"{"qq": [1, 0]}"#, "unknown key \"qq\""),
+        (
+            "twice",
+            r#"{"q": [1, 0], "q": [0, 0]}"#,
+            "key \"q\" given twice",
+        ),
+    ] {
+        let err = fails(&["eval", "planar2r", "--state", &state_text(name, text)]);
+        assert!(err.contains(said), "{name}: {err}");
+    }
+    let huge = state_text("overflow", r#"{"dq": [1e200, 1e200]}"#);
+    let err = fails(&["eval", "planar2r", "--state", &huge]);
+    assert!(
+        err.contains("tau[0]") && err.contains("not finite"),
+        "{err}"
+    );
+    let err = fails(&["generate", "planar2r", "--friction", "none,viscous"]);
+    assert!(err.contains("\"none\" stands alone"), "{err}");
+    let err = fails(&["generate", "planar2r", "--friction", ","]);
+    assert!(err.contains("empty friction term"), "{err}");
+    let err = fails(&["export", "planar2r", "--outputs", "P,,H"]);
+    assert!(err.contains("empty output name"), "{err}");
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli-header-path");
+    std::fs::create_dir_all(&d).expect("dir");
+    let h = d.join("foo.h");
+    let err = fails(&[
+        "export",
+        "planar2r",
+        "--lang",
+        "c",
+        "-o",
+        h.to_str().expect("path"),
+    ]);
+    assert!(
+        err.contains("would be the same file") && !h.exists(),
+        "{err}"
+    );
 }

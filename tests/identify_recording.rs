@@ -382,6 +382,10 @@ fn bad_csvs_give_errors_naming_row_and_column() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("no column \"ddq_wrist_2_joint\""), "{e}");
+    // a spreadsheet's byte-order mark before the header is no part of the first column's name
+    let with_bom = read_csv(&format!("\u{feff}{good}"), &joints, "bom.csv", true).expect("reads");
+    let plain = read_csv(&good, &joints, "plain.csv", true).expect("reads");
+    assert_eq!(with_bom.len(), plain.len());
     // empty, header only
     assert!(read_csv("", &joints, "e.csv", true)
         .unwrap_err()
@@ -536,4 +540,31 @@ fn a_symbolic_model_in_base_parameters_has_the_joint_terms_of_its_standard_model
             }
         }
     }
+}
+
+/// What a model cannot be identified as is said before the recording is read: a closed chain (open chains
+/// only) and a floating base (a fixed base only), whatever the file holds.
+#[test]
+fn a_closed_chain_or_a_floating_base_is_refused_before_the_recording_is_read() {
+    let d = common::out_dir("identify", "refused");
+    let p = d.join("not-a-recording.csv");
+    std::fs::write(&p, "this is not a recording\n").unwrap();
+    let err = run_err(&[
+        "identify",
+        &root("tests/data/loops/fourbar.urdf"),
+        "--data",
+        p.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("open chains") && err.contains("loop joints"),
+        "{err}"
+    );
+    let err = run_err(&[
+        "identify",
+        &root("tests/data/reference/urdf/ur5.urdf"),
+        "--floating-base",
+        "--data",
+        p.to_str().unwrap(),
+    ]);
+    assert!(err.contains("fixed base"), "{err}");
 }

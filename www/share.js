@@ -51,9 +51,21 @@ async function deflate(text) {
   return new Uint8Array(await new Response(stream).arrayBuffer());
 }
 
-async function inflate(bytes) {
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate-raw'));
-  return new Response(stream).text();
+/** The text `bytes` inflate to, read no further than `maxChars` UTF-16 units (a link could otherwise carry a
+ * few kB that inflate to gigabytes): null when it is longer. */
+async function inflate(bytes, maxChars) {
+  const reader = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate-raw'))
+    .pipeThrough(new TextDecoderStream()).getReader();
+  let text = '';
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) return text;
+    text += value;
+    if (text.length > maxChars) {
+      await reader.cancel();
+      return null;
+    }
+  }
 }
 
 const S = { linkUrdf: new Map() }; // key -> compressed text for the link (computed once per upload)
@@ -100,11 +112,15 @@ export async function sharedRobot() {
   let name = h.get('name') || 'shared.urdf';
   const z = h.get('urdf');
   if (z) {
+    // a link carries at most LINK_URDF_MAX characters of it, which inflate to the key's length
+    const length = Number(key.split('-')[1]);
+    if (z.length > LINK_URDF_MAX) return { error: `The link's URDF is longer than a link carries (${LINK_URDF_MAX} characters): the link is damaged.` };
     try {
-      text = await inflate(unb64url(z));
+      text = await inflate(unb64url(z), length);
     } catch (e) {
       return { error: `The link's URDF could not be read: ${e.message}` };
     }
+    if (text == null) return { error: "The link's URDF is longer than its key says: the link is damaged." };
   }
   if (text == null) {
     const s = stored(key);

@@ -241,11 +241,10 @@ pub struct ModelArgs {
 pub struct FrictionList(pub crate::robot::JointTerms);
 
 fn friction(s: &str) -> Result<FrictionList, String> {
-    let words: Vec<&str> = s
-        .split(',')
-        .map(str::trim)
-        .filter(|w| !w.is_empty())
-        .collect();
+    if s.trim().is_empty() {
+        return Err("no friction terms (give any of viscous, coulomb, offset, or none)".into());
+    }
+    let words: Vec<&str> = s.split(',').map(str::trim).collect();
     let mut t = crate::robot::JointTerms::default();
     t.set_friction(&words)?;
     Ok(FrictionList(t))
@@ -330,8 +329,10 @@ fn grouping_parser() -> impl TypedValueParser<Value = Grouping> {
 fn outputs(s: &str) -> Result<OutputList, String> {
     s.split(',')
         .map(str::trim)
-        .filter(|s| !s.is_empty())
         .map(|s| {
+            if s.is_empty() {
+                return Err("an empty output name (a list's entries are separated by single commas)".into());
+            }
             Output::parse(s).ok_or_else(|| {
                 format!("unknown output \"{s}\" (P, H, hG, n, C, h, B, phi, J, Pc, Y, Yb, theta, dP, FD)")
             })

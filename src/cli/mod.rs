@@ -268,7 +268,40 @@ fn cmd_eval(a: &ModelArgs, state: &Path, from: Source, derivatives: bool) -> Res
         v["dtau_dq"] = serde_json::json!(dp.dtau_dq);
         v["dtau_ddq"] = serde_json::json!(dp.dtau_ddq);
     }
-    Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
+    finite_json(&v)
+}
+
+/// `eval`'s result as JSON text, refused when a number in it is not finite (JSON would show it as null): the
+/// state's values (or the robot's) overflow double precision there.
+fn finite_json(v: &serde_json::Value) -> Result<String> {
+    fn first_null(v: &serde_json::Value, at: &mut String) -> bool {
+        let mut within = |key: String, x: &serde_json::Value| {
+            let len = at.len();
+            at.push_str(&key);
+            let found = first_null(x, at);
+            if !found {
+                at.truncate(len);
+            }
+            found
+        };
+        match v {
+            serde_json::Value::Null => true,
+            serde_json::Value::Array(xs) => xs
+                .iter()
+                .enumerate()
+                .any(|(i, x)| within(format!("[{i}]"), x)),
+            serde_json::Value::Object(m) => m.iter().any(|(k, x)| within(format!(".{k}"), x)),
+            _ => false,
+        }
+    }
+    let mut at = String::new();
+    if first_null(v, &mut at) {
+        return Err(Error::Argument(format!(
+            "eval: the result {} is not finite: the state's values (or the robot's) overflow double precision",
+            at.trim_start_matches('.')
+        )));
+    }
+    Ok(serde_json::to_string_pretty(v).unwrap_or_default() + "\n")
 }
 
 /// `eval` of a closed chain: the state completed, P at the driven joints, B and sigma, and the tree's model;
@@ -305,7 +338,7 @@ fn eval_closed(
         v["tree_dtau_dq"] = serde_json::json!(dp.dtau_dq);
         v["tree_dtau_ddq"] = serde_json::json!(dp.dtau_ddq);
     }
-    Ok(serde_json::to_string_pretty(&v).unwrap_or_default() + "\n")
+    finite_json(&v)
 }
 
 /// STATE.json's text.
@@ -330,6 +363,9 @@ fn cmd_identify(
     let text = robot_text(&a.robot)?;
     let model = generate_graph(&text, &options(a))?;
     warn(&model);
+    // what the model can be identified as is said before the recordings are read
+    estimate::check_model(&model)?;
+    let id = crate::identify::identify(&model)?;
     let joints = model.dof_names();
     let train = estimate::read_csv(
         &read_text(data)?,
@@ -346,7 +382,6 @@ fn cmd_identify(
         )?),
         None => None,
     };
-    let id = crate::identify::identify(&model)?;
     let e = estimate::estimate(&model, &id, &train, test.as_ref())?;
     for w in &e.warnings {
         eprintln!("symdyn: warning: {w}");
@@ -441,6 +476,14 @@ fn cmd_export(
     path: Option<&Path>,
 ) -> Result<String> {
     use crate::export::{c, print, ExportOptions, Target};
+    // the header goes beside the C file with the extension .h: a path that already ends so would be both
+    if let Some(p) = path.filter(|p| target == Target::C && p.with_extension("h") == *p) {
+        return Err(Error::Argument(format!(
+            "export --lang c -o \"{}\": the C source and its header would be the same file; give the source's \
+             path (foo.c: the header is written beside it as foo.h), or --lang c-header for the header alone",
+            p.display()
+        )));
+    }
     let mut eo = ExportOptions::default();
     if let Some(outputs) = outputs {
         eo.outputs = outputs;

@@ -4,12 +4,61 @@
 //! `ddq` asks for the forward dynamics (the joints' forces; a floating base takes none).
 
 use crate::model::{Model, State};
-use crate::rules::error::{quoted_list, Error, Result};
+use crate::rules::error::{quoted, quoted_list, Error, Result};
 use serde_json::Value;
 
-pub fn parse(text: &str, model: &Model) -> Result<State> {
-    let v: Value =
+/// The keys a state may have.
+const STATE_KEYS: [&str; 5] = ["q", "dq", "ddq", "tau", "base"];
+
+/// The state's JSON: an object of the known keys, each given once (serde_json's map would keep the last of
+/// two silently, and take a misspelt key for a missing one).
+fn document(text: &str) -> Result<Value> {
+    struct Keys(Vec<String>);
+    impl<'de> serde::Deserialize<'de> for Keys {
+        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+            struct V;
+            impl<'de> serde::de::Visitor<'de> for V {
+                type Value = Keys;
+                fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                    f.write_str("an object with q, dq, ddq (or tau) and, for a floating base, base")
+                }
+                fn visit_map<A: serde::de::MapAccess<'de>>(
+                    self,
+                    mut m: A,
+                ) -> std::result::Result<Keys, A::Error> {
+                    let mut keys = Vec::new();
+                    while let Some(k) = m.next_key::<String>()? {
+                        m.next_value::<serde::de::IgnoredAny>()?;
+                        keys.push(k);
+                    }
+                    Ok(Keys(keys))
+                }
+            }
+            d.deserialize_map(V)
+        }
+    }
+    let Keys(keys) =
         serde_json::from_str(text).map_err(|e| Error::Argument(format!("state JSON: {e}")))?;
+    for (i, k) in keys.iter().enumerate() {
+        if !STATE_KEYS.contains(&k.as_str()) {
+            return Err(Error::Argument(format!(
+                "state: unknown key {} (keys: {})",
+                quoted(k),
+                STATE_KEYS.join(", ")
+            )));
+        }
+        if keys[..i].contains(k) {
+            return Err(Error::Argument(format!(
+                "state: key {} given twice",
+                quoted(k)
+            )));
+        }
+    }
+    serde_json::from_str(text).map_err(|e| Error::Argument(format!("state JSON: {e}")))
+}
+
+pub fn parse(text: &str, model: &Model) -> Result<State> {
+    let v = document(text)?;
     let names: Vec<String> = model
         .dof_names()
         .into_iter()
@@ -122,8 +171,7 @@ pub fn parse(text: &str, model: &Model) -> Result<State> {
 /// The state's joint forces `tau` in DOF order, when it gives them instead of `ddq` (the forward dynamics'
 /// input; the entries of a floating base are zero: it is not driven).
 pub fn parse_tau(text: &str, model: &Model) -> Result<Option<Vec<f64>>> {
-    let v: Value =
-        serde_json::from_str(text).map_err(|e| Error::Argument(format!("state JSON: {e}")))?;
+    let v = document(text)?;
     let Some(tau) = v.get("tau") else {
         return Ok(None);
     };

@@ -137,6 +137,17 @@ fn least_squares(a: DMatrix<f64>, b: &DVector<f64>) -> Option<Fit> {
     Some((x, cov, r))
 }
 
+/// Identification from a recording is for open chains: checked before any data is read (a fixed base is
+/// `identify`'s own check).
+pub fn check_model(model: &Model) -> Result<()> {
+    if model.closure.is_some() {
+        return Err(Error::Argument(
+            "identify: identification is for open chains (the model has loop joints)".into(),
+        ));
+    }
+    Ok(())
+}
+
 /// Weighted least squares of the base parameters from `train`, and the prediction on `validate`.
 pub fn estimate(
     model: &Model,
@@ -288,7 +299,9 @@ pub fn read_csv(text: &str, joints: &[String], what: &str, need_tau: bool) -> Re
     let Some((_, header)) = lines.next() else {
         return Err(bad("empty file (expected a header row naming q_<joint>, dq_<joint>, ddq_<joint>, tau_<joint>)".into()));
     };
+    // a spreadsheet's UTF-8 byte-order mark is no part of the first column's name
     let names: Vec<&str> = header
+        .trim_start_matches('\u{feff}')
         .split(',')
         .map(|c| c.trim().trim_matches('"'))
         .collect();
@@ -309,7 +322,7 @@ pub fn read_csv(text: &str, joints: &[String], what: &str, need_tau: bool) -> Re
                     return Err(bad(format!(
                         "no column {} in the header (the robot's joints are {})",
                         quoted(&want),
-                        joints.join(", ")
+                        crate::rules::error::quoted_list(joints)
                     )))
                 }
                 _ => {

@@ -351,11 +351,8 @@ impl Model {
             return Ok(symbols.values(&s.q, &s.dq, &s.ddq, params, &[]));
         }
         let [x, y, z, w] = [s.q[3], s.q[4], s.q[5], s.q[6]];
-        let norm = (x * x + y * y + z * z + w * w).sqrt();
-        if (norm - 1.0).abs() > crate::rules::numeric::UNIT_QUATERNION_TOL {
-            return Err(Error::Argument(format!(
-                "the base quaternion (q[3..7], x y z w) has norm {norm}, not 1"
-            )));
+        if let Some(why) = crate::rules::numeric::quaternion_refusal([x, y, z, w]) {
+            return Err(Error::Argument(why));
         }
         let rot = crate::robot::mat3::quaternion_matrix(x, y, z, w);
         // the joints' positions by DOF (the base's six have none)

@@ -148,6 +148,8 @@ impl JointTerms {
                 "viscous" => &mut self.viscous,
                 "coulomb" => &mut self.coulomb,
                 "offset" => &mut self.offset,
+                "none" => return Err("friction term \"none\" stands alone (no friction), not in a list".into()),
+                "" => return Err("an empty friction term (a list's entries are separated by single commas)".into()),
                 other => {
                     return Err(format!(
                         "unknown friction term \"{}\" (expected any of viscous, coulomb, offset, or none)",

@@ -1,6 +1,6 @@
 //! The one error type of symdyn: every failure names what is wrong and where.
 
-use crate::rules::limits::{MAX_LISTED_NAMES, MAX_QUOTED_CHARS};
+use crate::rules::limits::{MAX_LISTED_NAMES, MAX_QUOTED_CHARS, MAX_UNQUOTED_CHARS};
 use std::borrow::Cow;
 use thiserror::Error;
 
@@ -136,17 +136,25 @@ pub fn quoted_list<S: AsRef<str>>(names: &[S]) -> String {
 }
 
 /// A message with every double-quoted part (where messages put user values) longer than `MAX_QUOTED_CHARS`
-/// cut as `quoted` cuts it; an unclosed quote runs to the end.
+/// cut as `quoted` cuts it; an unclosed quote runs to the end. A user value with a quote of its own shifts
+/// the pairing, so the parts outside quotes are cut too, past `MAX_UNQUOTED_CHARS`.
 pub fn clip(text: &str) -> Cow<'_, str> {
     let parts: Vec<&str> = text.split('"').collect();
-    let long = |p: &&str| cut(p, MAX_QUOTED_CHARS).is_some();
-    if !parts.iter().skip(1).step_by(2).any(long) {
+    let long = |k: usize, p: &str| {
+        let max = if k.is_multiple_of(2) {
+            MAX_UNQUOTED_CHARS
+        } else {
+            MAX_QUOTED_CHARS
+        };
+        cut(p, max).is_some()
+    };
+    if !parts.iter().enumerate().any(|(k, p)| long(k, p)) {
         return Cow::Borrowed(text);
     }
     let mut out = String::new();
     for (k, p) in parts.iter().enumerate() {
         if k % 2 == 0 {
-            out.push_str(p);
+            out.push_str(&shorten(p, MAX_UNQUOTED_CHARS));
         } else if k + 1 == parts.len() {
             // unclosed
             out.push('"');

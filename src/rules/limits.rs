@@ -269,6 +269,9 @@ pub const MAX_XML_DEPTH: usize = 64;
 pub const MAX_XML_ELEMENTS: usize = 250_000;
 /// Most characters of one user value (a name, an attribute) an error message quotes; longer ones are cut.
 pub const MAX_QUOTED_CHARS: usize = 80;
+/// The longest stretch of a message outside quotes shown whole (a message's own words are far shorter; a
+/// user value with a quote of its own can land there).
+pub const MAX_UNQUOTED_CHARS: usize = 400;
 /// Names a message lists (the DOFs of a robot, driven joints) before it says how many there are in all.
 pub const MAX_LISTED_NAMES: usize = 12;
 

@@ -62,6 +62,24 @@ pub const UNIT_AXIS_TOL: f64 = 1e-15;
 /// code forms from it is only a rotation for a unit quaternion).
 pub const UNIT_QUATERNION_TOL: f64 = 1e-6;
 
+/// Why a base quaternion (x, y, z, w) is refused: its norm (scaled, so that large entries do not overflow)
+/// further than `UNIT_QUATERNION_TOL` from 1. None for a unit quaternion.
+pub fn quaternion_refusal(xyzw: [f64; 4]) -> Option<String> {
+    let big = xyzw.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let norm = if big > 0.0 && big.is_finite() {
+        big * xyzw
+            .iter()
+            .map(|v| (v / big) * (v / big))
+            .sum::<f64>()
+            .sqrt()
+    } else {
+        big
+    };
+    ((norm - 1.0).abs() > UNIT_QUATERNION_TOL || !norm.is_finite()).then(|| {
+        format!("the base quaternion (x y z w: q[3..7], the state's base.quaternion) has norm {norm:e}, not 1")
+    })
+}
+
 /// A coefficient this close to +-1 is written without its number (LaTeX of the base parameters' definitions).
 pub const UNIT_COEF_TOL: f64 = 1e-12;
 

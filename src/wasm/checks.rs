@@ -50,7 +50,15 @@ pub(super) fn panic_hook() {
 
 /// A failure of the model itself (URDF errors, limits), prefixed with the function.
 pub(super) fn core_err(func: &str) -> impl Fn(crate::Error) -> JsValue + '_ {
-    move |e| error(format!("{func}: {e}"))
+    // the core's own messages may already start with the function's name
+    move |e| {
+        let msg = e.to_string();
+        if msg.starts_with(&format!("{func}: ")) {
+            error(msg)
+        } else {
+            error(format!("{func}: {msg}"))
+        }
+    }
 }
 
 pub(super) fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {

@@ -48,7 +48,9 @@ const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
 const TARGETS: [&str; 9] = [
     "latex", "c", "c-header", "rust", "js", "ts", "python", "numpy", "matlab",
 ];
-const MAX_ADDENDS_LIMIT: f64 = 1e9;
+/// The largest addend budget in WebAssembly: a development's peak memory is up to about 1 KB per addend of
+/// its budget, and a wasm32 instance has 4 GB, past which it traps and every later call fails.
+const MAX_ADDENDS_LIMIT: f64 = 2e6;
 
 fn output_names() -> Vec<&'static str> {
     Output::ALL
@@ -101,13 +103,13 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
     if let Some(v) = option(o, "maxAddends")? {
         let n = v.as_f64().ok_or_else(|| {
             type_error(format!(
-                "{F}: options.maxAddends must be a number (an integer from 1 to 1e9), got {}",
+                "{F}: options.maxAddends must be a number (an integer from 1 to 2e6), got {}",
                 describe(&v)
             ))
         })?;
         if !(n.fract() == 0.0 && (1.0..=MAX_ADDENDS_LIMIT).contains(&n)) {
             return Err(range_error(format!(
-                "{F}: options.maxAddends must be an integer from 1 to 1e9, got {}",
+                "{F}: options.maxAddends must be an integer from 1 to 2e6 (a budget's development needs up to about 1 KB per addend, and WebAssembly has 4 GB), got {}",
                 number_text(n)
             )));
         }
@@ -134,6 +136,12 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
             return Err(range_error(format!(
                 "{F}: options.gravity must have 3 entries (x, y, z in the root frame), got {}",
                 entries(g.len())
+            )));
+        }
+        if !(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).is_finite() {
+            return Err(range_error(format!(
+                "{F}: options.gravity must have a finite length (its square overflows double precision), got [{:e}, {:e}, {:e}]",
+                g[0], g[1], g[2]
             )));
         }
         opts.gravity = [g[0], g[1], g[2]];
@@ -227,7 +235,7 @@ fn generate_options(o: &Option<Object>) -> Result<Options, JsValue> {
 /// fast for any size). Develop and reduce expressions with `reduce` or `Model.develop`.
 ///
 /// @throws {TypeError} when an argument has the wrong type or `options` has an unknown key.
-/// @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
+/// @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 2e6, `gravity` not 3 finite numbers).
 /// @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
 #[wasm_bindgen]
 pub fn generate(
@@ -463,11 +471,7 @@ pub fn identify(
     const F: &str = "identify";
     let o = options_arg(F, &options, &IDENTIFY_KEYS)?;
     let m = &model.inner;
-    if m.closure.is_some() {
-        return Err(error(format!(
-            "{F}: identification is for open chains (the model has loop joints)"
-        )));
-    }
+    crate::identify::estimate::check_model(m).map_err(core_err(F))?;
     let joints = m.dof_names();
     let train = recording_arg(F, "data", &data, &joints)?;
     let test = match option(&o, "validate")? {

@@ -420,7 +420,7 @@ impl JsModel {
     /// developed, else from the calculating graph; `params` defaults to the URDF's values.
     ///
     /// @throws {TypeError} when a vector is not a Float64Array or an array of numbers.
-    /// @throws {RangeError} when a vector's length is not the DOF (parameters: `parameterNames().length`) or an entry is not finite.
+    /// @throws {RangeError} when a vector's length is not the DOF (parameters: `parameterNames().length`), an entry is not finite, or a floating base's quaternion is not of norm 1.
     #[wasm_bindgen(unchecked_return_type = "EvalResult")]
     pub fn eval(
         &self,
@@ -459,6 +459,11 @@ impl JsModel {
                          quaternion x y z w, then the joints)",
                         entries(x.len())
                     )));
+                }
+                if let Some(why) =
+                    crate::rules::numeric::quaternion_refusal([x[3], x[4], x[5], x[6]])
+                {
+                    return Err(range_error(format!("{F}: {why}")));
                 }
             } else if x.len() != n {
                 return Err(range_error(format!(

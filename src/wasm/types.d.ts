@@ -3,7 +3,7 @@
 export interface GenerateOptions {
   /** The 10 inertial parameters of each moving body and g as symbols (default false: the URDF's numbers). */
   symbolic?: boolean;
-  /** Most addends one developed expression (or intermediate) may reach, an integer from 1 to 1e9 (default 500000); it also sets the work limits of development. */
+  /** Most addends one developed expression (or intermediate) may reach, an integer from 1 to 2e6 (default 500000; a development may need about 1 KB per addend of its budget, and WebAssembly has 4 GB); it also sets the work limits of development. */
   maxAddends?: number;
   /** Gravity in the root frame (default [0, 0, -9.81]). */
   gravity?: [number, number, number] | Float64Array;

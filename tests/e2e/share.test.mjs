@@ -10,6 +10,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
+import { deflateRawSync } from 'node:zlib';
 import path from 'node:path';
 import { startServer } from '../../scripts/serve.mjs';
 import { ROOT, OUT, CHROMIUM, LAUNCH_ARGS_WEBGL, LOAD_TIMEOUT, STEP_TIMEOUT, missingTools, skipMissing, step, pageHelpers, relClose } from './helpers.mjs';
@@ -117,6 +118,20 @@ test('a shared lesson: link, trajectory, one equation, print', { timeout: 12 * 6
       await sp.waitForFunction(() => !document.getElementById('error').hidden, null, { timeout: LOAD_TIMEOUT });
       assert.match(await sp.locator('#error').textContent(), /not stored here/);
       await stranger.close();
+      // a link whose few kB inflate to megabytes is read no further than its key's length; one longer than a
+      // link carries is not inflated at all
+      const b64url = (buf) => buf.toString('base64').replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+      const bomb = b64url(deflateRawSync(Buffer.from('x'.repeat(4 << 20))));
+      assert.ok(bomb.length <= 6000, `the bomb fits a link: ${bomb.length}`);
+      const base = url.split('#')[0];
+      for (const [z, said] of [[bomb, /longer than its key says/], ['A'.repeat(6001), /longer than a link carries/]]) {
+        const c = await browser.newContext();
+        const p = await c.newPage();
+        await p.goto(`${base}#upload=deadbeef-100&urdf=${z}`);
+        await p.waitForFunction(() => !document.getElementById('error').hidden, null, { timeout: LOAD_TIMEOUT });
+        assert.match(await p.locator('#error').textContent(), said);
+        await c.close();
+      }
     }));
 
     await t.test('trajectory: a quintic between two slider poses; the stacked parts sum to tau, tau = symdyn eval', () => step(page, 'trajectory', async () => {

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { pathToFileURL } from 'node:url';
 import path from 'node:path';
-import { loadPackage, thrown, PKG } from './helpers.mjs';
+import { loadPackage, thrown, PKG, ROOT } from './helpers.mjs';
 
 const { mod: sym } = await loadPackage();
 const PUMA = sym.bundledRobots()[0].urdf;
@@ -82,10 +82,10 @@ describe('options', () => {
   });
 
   test('maxAddends: 1.5 is a RangeError, a string a TypeError', () => {
-    for (const v of [1.5, 0, -3, NaN, Infinity, 2e9]) {
+    for (const v of [1.5, 0, -3, NaN, Infinity, 2e6 + 1, 1e9]) {
       const e = thrown(() => sym.generate(PUMA, { maxAddends: v }));
       assert.ok(e instanceof RangeError, `${v}: ${e}`);
-      assertPlain(e, /^generate: options\.maxAddends must be an integer from 1 to 1e9/);
+      assertPlain(e, /^generate: options\.maxAddends must be an integer from 1 to 2e6/);
     }
     assert.ok(thrown(() => sym.generate(PUMA, { maxAddends: '100' })) instanceof TypeError);
     sym.generate(PUMA, { maxAddends: 1000 }).free();
@@ -127,6 +127,7 @@ describe('options', () => {
       [{ gravity: 'down' }, /options\.gravity must be a Float64Array or an array of numbers/],
       [{ gravity: [0, 0] }, /options\.gravity must have 3 entries/],
       [{ gravity: [0, 0, 'g'] }, /options\.gravity\[2\] must be a number/],
+      [{ gravity: [1e308, 1e308, 0] }, /options\.gravity must have a finite length/],
       [5, /options must be an object/],
       [[], /options must be an object/],
       ['symbolic', /options must be an object/],
@@ -420,4 +421,30 @@ const b = initSync();
 console.log(a === b, a.memory instanceof WebAssembly.Memory, bundledRobots()[0].id);`);
     assert.equal(out.trim(), 'true true puma560');
   });
+});
+
+test('a floating base quaternion off norm 1 is a RangeError (its norm not overflowing); a core message names its function once', async () => {
+  const m = sym.generate(PUMA, { floatingBase: true });
+  const [nq, nv] = [m.configNames.length, m.dofNames.length];
+  const zero = () => new Float64Array(nv);
+  const q = new Float64Array(nq);
+  q[6] = 2; // w
+  let e = thrown(() => m.eval(q, zero(), zero()));
+  assert.ok(e instanceof RangeError, `${e}`);
+  assertPlain(e, /^Model\.eval: the base quaternion \(x y z w: q\[3\.\.7\]/, /has norm 2e0, not 1/);
+  q[6] = 1e200;
+  q[3] = 1e200;
+  e = thrown(() => m.eval(q, zero(), zero()));
+  assert.ok(e instanceof RangeError, `${e}`);
+  assertPlain(e, /has norm 1\.41421356\d*e200, not 1/);
+  q[3] = 0;
+  q[6] = 1;
+  assert.ok(Number.isFinite(m.eval(q, zero(), zero()).tau[0]), 'a unit quaternion evaluates');
+  m.free();
+  const { readFile } = await import('node:fs/promises');
+  const loop = sym.generate(await readFile(path.join(ROOT, 'tests/data/loops/fourbar.urdf'), 'utf8'));
+  e = thrown(() => sym.identify(loop, {}));
+  assertPlain(e, /^identify: identification is for open chains/);
+  assert.doesNotMatch(e.message, /identify: identify:/);
+  loop.free();
 });
