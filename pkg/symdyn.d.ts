@@ -6,7 +6,7 @@
 export interface GenerateOptions {
     /** The 10 inertial parameters of each moving body and g as symbols (default false: the URDF's numbers). */
     symbolic?: boolean;
-    /** Most addends one developed expression (or intermediate) may reach, an integer from 1 to 1e9 (default 500000); it also sets the work limits of development. */
+    /** Most addends one developed expression (or intermediate) may reach, an integer from 1 to 2e6 (default 500000; a development may need about 1 KB per addend of its budget, and WebAssembly has 4 GB); it also sets the work limits of development. */
     maxAddends?: number;
     /** Gravity in the root frame (default [0, 0, -9.81]). */
     gravity?: [number, number, number] | Float64Array;
@@ -294,7 +294,7 @@ export class Model {
      * developed, else from the calculating graph; `params` defaults to the URDF's values.
      *
      * @throws {TypeError} when a vector is not a Float64Array or an array of numbers.
-     * @throws {RangeError} when a vector's length is not the DOF (parameters: `parameterNames().length`) or an entry is not finite.
+     * @throws {RangeError} when a vector's length is not the DOF (parameters: `parameterNames().length`), an entry is not finite, or a floating base's quaternion is not of norm 1.
      * @param q - joint positions, in dofNames order
      * @param dq - joint velocities
      * @param ddq - joint accelerations
@@ -431,7 +431,7 @@ export function exportModel(model: Model, target: Target, options?: ExportOption
  * fast for any size). Develop and reduce expressions with `reduce` or `Model.develop`.
  *
  * @throws {TypeError} when an argument has the wrong type or `options` has an unknown key.
- * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
+ * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 2e6, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param urdfText - the URDF XML text
  * @param options - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping, floatingBase

@@ -114,7 +114,7 @@ export class Model {
      * developed, else from the calculating graph; `params` defaults to the URDF's values.
      *
      * @throws {TypeError} when a vector is not a Float64Array or an array of numbers.
-     * @throws {RangeError} when a vector's length is not the DOF (parameters: `parameterNames().length`) or an entry is not finite.
+     * @throws {RangeError} when a vector's length is not the DOF (parameters: `parameterNames().length`), an entry is not finite, or a floating base's quaternion is not of norm 1.
      * @param {Float64Array | number[]} q - joint positions, in dofNames order
      * @param {Float64Array | number[]} dq - joint velocities
      * @param {Float64Array | number[]} ddq - joint accelerations
@@ -376,7 +376,7 @@ export function exportModel(model, target, options) {
  * fast for any size). Develop and reduce expressions with `reduce` or `Model.develop`.
  *
  * @throws {TypeError} when an argument has the wrong type or `options` has an unknown key.
- * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 1e9, `gravity` not 3 finite numbers).
+ * @throws {RangeError} when an option is out of range (`maxAddends` not an integer from 1 to 2e6, `gravity` not 3 finite numbers).
  * @throws {Error} when the URDF is not valid (the message names the link, joint, attribute or line), or `onProgress` cancelled (its exception is rethrown).
  * @param {string} urdfText - the URDF XML text
  * @param {GenerateOptions} [options] - symbolic, maxAddends, gravity, mimic, active, snapAngles, frames, internalParameters, baseParams, deadlineMs, grouping, floatingBase
