@@ -1277,6 +1277,12 @@ fn malformed_states_lists_and_paths_are_refused_with_what_is_wrong() {
         err.contains("tau[0]") && err.contains("not finite"),
         "{err}"
     );
+    let big_tau = state_text("big-tau", r#"{"tau": [1e308, -1e308]}"#);
+    let err = fails(&["eval", "planar2r", "--state", &big_tau]);
+    assert!(
+        err.contains("overflows double precision") && !err.contains("singular"),
+        "{err}"
+    );
     let err = fails(&["generate", "planar2r", "--friction", "none,viscous"]);
     assert!(err.contains("\"none\" stands alone"), "{err}");
     let err = fails(&["generate", "planar2r", "--friction", ","]);

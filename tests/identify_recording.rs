@@ -382,6 +382,18 @@ fn bad_csvs_give_errors_naming_row_and_column() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("no column \"ddq_wrist_2_joint\""), "{e}");
+    // torques past what their squares can hold: said so, not taken for a singular fit
+    let mut cells: Vec<String> = lines[2].split(',').map(String::from).collect();
+    cells[c] = "1e300".into();
+    let mut huge: Vec<String> = good.lines().map(String::from).collect();
+    huge[2] = cells.join(",");
+    let rec = read_csv(&huge.join("\n"), &joints, "huge.csv", true).expect("finite values read");
+    let id = symdyn::identify::identify(&model).unwrap();
+    let e = estimate(&model, &id, &rec, None).unwrap_err().to_string();
+    assert!(
+        e.contains("overflow double precision") && !e.contains("singular"),
+        "{e}"
+    );
     // a spreadsheet's byte-order mark before the header is no part of the first column's name
     let with_bom = read_csv(&format!("\u{feff}{good}"), &joints, "bom.csv", true).expect("reads");
     let plain = read_csv(&good, &joints, "plain.csv", true).expect("reads");

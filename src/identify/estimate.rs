@@ -194,6 +194,14 @@ pub fn estimate(
         let dof = samples.saturating_sub(seen).max(1);
         *sd = (ss / dof as f64).sqrt();
     }
+    if let Some(i) = joint_std.iter().position(|s| !s.is_finite()) {
+        return Err(Error::Argument(format!(
+            "identify: the fit's residuals at joint {} overflow double precision: the recording's values \
+             are too large (largest |tau| {:e})",
+            model.dof_names()[i],
+            y.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+        )));
+    }
     // Gautier's weights; a joint fitted exactly keeps weight 1 relative to the smallest positive std
     let floor = joint_std
         .iter()

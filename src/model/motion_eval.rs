@@ -141,6 +141,20 @@ impl Model {
         let v = self.values_with(&symbols, &s, tau, params)?;
         let ddq = code.graph.eval(&code.nodes, &v);
         if let Some(i) = ddq.iter().position(|x| !x.is_finite()) {
+            // with no forces at all the accelerations are finite: it is tau's size, not the inertia matrix
+            let at_rest = self.values_with(&symbols, &s, &vec![0.0; n], params)?;
+            if code
+                .graph
+                .eval(&code.nodes, &at_rest)
+                .iter()
+                .all(|x| x.is_finite())
+            {
+                return Err(Error::Argument(format!(
+                    "the forward dynamics overflows double precision at this state (ddq[{i}] = {}): tau's \
+                     values are too large",
+                    ddq[i]
+                )));
+            }
             return Err(Error::Argument(format!(
                 "the forward dynamics is not defined at this state (ddq[{i}] = {}): the inertia matrix{} is \
                  singular there",
