@@ -1305,3 +1305,22 @@ fn malformed_states_lists_and_paths_are_refused_with_what_is_wrong() {
         "{err}"
     );
 }
+
+/// A `<mimic>` on a fixed joint has nothing to copy the motion to: it is ignored with a warning, so TALOS (whose
+/// gripper joints are fixed and mimic their gripper's) reads with the mimic joints honoured, as without them.
+#[test]
+fn a_mimic_on_a_fixed_joint_is_ignored_with_a_warning() {
+    let talos = root("tests/data/reference/urdf/talos_reduced.urdf");
+    let o = run(&["generate", &talos]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(
+        err.matches("<mimic> on a fixed joint, which does not move (ignored)")
+            .count(),
+        12,
+        "{err}"
+    );
+    assert!(err.contains("\"gripper_left_inner_double_joint\""), "{err}");
+    let without = ok(&["generate", &talos, "--no-mimic"]);
+    assert_eq!(String::from_utf8_lossy(&o.stdout), without);
+}

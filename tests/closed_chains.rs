@@ -1054,3 +1054,69 @@ fn a_fixed_loop_joint_gives_six_rows_and_the_welded_trees_dynamics() {
         }
     }
 }
+
+/// Where the loops lose a constraint (the Delta-like mechanism at q = 0, its passive joints' Jacobian singular)
+/// the exported closed-chain inverse dynamics gives NaN, in Octave as in C: Octave's backslash would warn and
+/// return finite values there.
+#[test]
+fn a_singular_closure_is_nan_in_octave_as_in_c() {
+    if !(common::have_tool("gcc") && common::have_tool("octave-cli")) {
+        return;
+    }
+    let (_, urdf, _) = mechanism!("delta");
+    let m = generate(urdf, &Options::default()).expect("generates");
+    let (n, rows) = (m.dof(), m.closure.as_ref().unwrap().rows.len());
+    let d = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/export-tests/loops/delta-singular");
+    std::fs::create_dir_all(&d).unwrap();
+    let mut outputs = Output::ALL.to_vec();
+    outputs.extend(Output::CLOSURE);
+    let opts = ExportOptions { outputs };
+    let code = |t| export::export(&m, t, &opts).expect("export");
+    let run = |cmd: &mut Command| {
+        let o = cmd.current_dir(&d).output().expect("tool runs");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    std::fs::write(d.join(export::c::header_name(&m)), code(Target::CHeader)).unwrap();
+    std::fs::write(d.join("dynamics.c"), code(Target::C)).unwrap();
+    let p = names::prefix(&m.robot.name);
+    std::fs::write(
+        d.join("main.c"),
+        format!(
+            "#include <stdio.h>\n#include \"{h}\"\nint main(void)\n{{\n  double q[{n}] = {{0}}, v[{n}] = {{0}}, a[{n}] = {{0}}, P[{n}], s[{rows}];\n  int i;\n  {p}_closed_inverse_dynamics(q, v, a, P, s);\n  for (i = 0; i < {rows}; i++) printf(\"%g\\n\", s[i]);\n  return 0;\n}}\n",
+            h = export::c::header_name(&m)
+        ),
+    )
+    .unwrap();
+    run(Command::new("gcc").args(common::C_FLAGS).args([
+        "dynamics.c",
+        "main.c",
+        "-o",
+        "main",
+        "-lm",
+    ]));
+    let c_sigma = run(&mut Command::new(d.join("main")));
+    let f = export::matlab::function_name(&m);
+    std::fs::write(d.join(format!("{f}.m")), code(Target::Matlab)).unwrap();
+    std::fs::write(
+        d.join("main.m"),
+        format!("1;\nd = {f}();\n[P, s] = d.closed_inverse_dynamics(zeros({n}, 1), zeros({n}, 1), zeros({n}, 1));\nfprintf('%g\\n', s);\n"),
+    )
+    .unwrap();
+    let m_sigma = run(Command::new("octave-cli").args(["--no-gui", "--norc", "--quiet", "main.m"]));
+    let nan = |out: &str| {
+        out.lines()
+            .filter(|l| l.trim().trim_start_matches('-').eq_ignore_ascii_case("nan"))
+            .count()
+    };
+    assert_eq!(
+        nan(&c_sigma),
+        rows,
+        "C's sigma at the singular pose: {c_sigma}"
+    );
+    assert_eq!(
+        nan(&m_sigma),
+        rows,
+        "Octave's sigma at the singular pose: {m_sigma}"
+    );
+}

@@ -211,7 +211,30 @@ fn the_joint_terms_are_motor_inertia_and_friction_by_hand() {
             (sym.m[j][j] - base.m[j][j] - ia).abs() < 1e-9,
             "H_{j}{j} has Ia"
         );
+        // gravity and n are the rigid bodies' alone
+        assert!(
+            (sym.g[j] - base.g[j]).abs() < 1e-9 && (sym.n[j] - base.n[j]).abs() < 1e-9,
+            "g and n without the joint terms at joint {j}"
+        );
     }
+    // and the exported header says which functions have them
+    let header = run_ok(&[
+        "export",
+        &root("tests/data/reference/urdf/panda_arm.urdf"),
+        "--lang",
+        "c-header",
+        "--friction",
+        "viscous,coulomb,offset",
+        "--armature",
+    ]);
+    assert!(
+        header.contains(
+            "Joint terms in each DOF's force: Fv q' (viscous friction) + Fc sign(q') (Coulomb friction) + Fo \
+             (offset) + Ia q'' (motor inertia); in inverse_dynamics; the motor inertia also in inertia_matrix; \
+             not in gravity, coriolis, christoffel, nonlinear_effects."
+        ),
+        "{header}"
+    );
 }
 
 #[test]

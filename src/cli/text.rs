@@ -134,7 +134,12 @@ pub(super) fn summary(model: &Model, out: &mut String) {
 /// Inertias that are only nearly physical, and rpy angles probably meant as right angles, which keep the model
 /// from being the customised one (names cut when long).
 pub(super) fn near_right_angles(model: &Model, out: &mut String) {
-    for w in &model.robot.inertia_warnings {
+    for w in model
+        .robot
+        .inertia_warnings
+        .iter()
+        .chain(&model.robot.ignored)
+    {
         let _ = writeln!(out, "warning: {}", clip(w));
     }
     let near = &model.robot.near_right_angles;

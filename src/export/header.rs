@@ -95,6 +95,47 @@ fn closed_chain_lines(
 /// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
 /// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
 /// (else each sine and cosine is a library call).
+/// Which functions the joint terms (friction, motor inertia) are part of: the DOF forces and what comes from
+/// them, the motor inertia in H too, never the rigid bodies' gravity, coriolis or Christoffel terms.
+fn joint_terms_line(model: &Model, funcs: &[Func]) -> String {
+    let t = &model.robot.joint_terms;
+    let terms: Vec<&str> = [
+        (t.viscous, "Fv q' (viscous friction)"),
+        (t.coulomb, "Fc sign(q') (Coulomb friction)"),
+        (t.offset, "Fo (offset)"),
+        (t.armature, "Ia q'' (motor inertia)"),
+    ]
+    .into_iter()
+    .filter_map(|(on, what)| on.then_some(what))
+    .collect();
+    let with = |outs: &[Output]| -> Vec<&str> {
+        funcs
+            .iter()
+            .filter(|f| outs.contains(&f.output))
+            .map(|f| f.output.function_name())
+            .collect()
+    };
+    let all = with(&[Output::P, Output::DP, Output::FD]);
+    let h = if t.armature {
+        with(&[Output::H])
+    } else {
+        Vec::new()
+    };
+    let without = with(&[Output::HG, Output::N, Output::C, Output::Nle]);
+    let mut line = format!("Joint terms in each DOF's force: {}", terms.join(" + "));
+    if !all.is_empty() {
+        line.push_str(&format!("; in {}", all.join(", ")));
+    }
+    if !h.is_empty() {
+        line.push_str(&format!("; the motor inertia also in {}", h.join(", ")));
+    }
+    if !without.is_empty() {
+        line.push_str(&format!("; not in {}", without.join(", ")));
+    }
+    line.push('.');
+    line
+}
+
 pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -> Vec<String> {
     let mut h = Vec::new();
     h.push(format!(
@@ -161,6 +202,9 @@ pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -
     }
     if let Some(c) = &model.closure {
         h.extend(closed_chain_lines(model, c, funcs));
+    }
+    if !model.robot.joint_terms.is_empty() {
+        h.push(joint_terms_line(model, funcs));
     }
     h.push("Operation counts (mul/add/trig; negation free; each sine and cosine once):".into());
     let formed = |f: &Func| f.formed.iter().filter(|l| !l.name.starts_with('t')).count();

@@ -50,7 +50,7 @@ pub fn file(model: &Model, funcs: &[Func]) -> String {
             let c = emit::ClosedId::of(model);
             let p = c.p();
             s.push_str(&format!(
-                "\nfunction [P, sigma] = closed_inverse_dynamics({})\n  % Closed-chain inverse dynamics: P (zero at the passive joints) and sigma.\n  passive = [{}];\n  P = inverse_dynamics(q, dq, ddq{p});\n  J = closure_jacobian(q{p});\n  sigma = J(:, passive).' \\ P(passive);\n  P = P - J.' * sigma;\n  P(passive) = 0;\nend\n",
+                "\nfunction [P, sigma] = closed_inverse_dynamics({})\n  % Closed-chain inverse dynamics: P (zero at the passive joints) and sigma.\n  passive = [{}];\n  P = inverse_dynamics(q, dq, ddq{p});\n  J = closure_jacobian(q{p});\n  % singular where the loops lose a constraint: NaN, as the other languages' elimination gives (Octave's\n  % backslash would warn and return finite values)\n  A = J(:, passive).';\n  if rcond(A) < eps\n    sigma = NaN(numel(passive), 1);\n  else\n    sigma = A \\ P(passive);\n  end\n  P = P - J.' * sigma;\n  P(passive) = 0;\nend\n",
                 args.join(", "),
                 c.passive_list(1)
             ));

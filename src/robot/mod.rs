@@ -268,6 +268,8 @@ pub struct Robot {
     pub near_right_angles: Vec<NearRightAngle>,
     /// Moving links whose inertia breaks the triangle inequality (kept; reported).
     pub inertia_warnings: Vec<String>,
+    /// What of the URDF has no effect and is ignored (a `<mimic>` on a fixed joint; reported).
+    pub ignored: Vec<String>,
     /// The joint-space terms its DOF forces add (none by default).
     pub joint_terms: JointTerms,
     /// What the algebra of its internal frames took as exact (`frames_snapped`, `frames_rounded`; zero in the

@@ -95,6 +95,7 @@ pub fn robot_from_urdf_snapped(
 ) -> Result<Robot> {
     let mut near: Vec<super::NearRightAngle> = Vec::new();
     let mut inertia_warnings: Vec<String> = Vec::new();
+    let mut ignored: Vec<String> = Vec::new();
     if text.len() > MAX_URDF_BYTES {
         return Err(Error::TooLarge {
             size: text.len(),
@@ -323,11 +324,12 @@ pub fn robot_from_urdf_snapped(
             let mut tree_mimic = None;
             match kind {
                 None => {
+                    // a fixed joint does not move, so the motion its <mimic> would copy has nowhere to go
                     if j.mimic.is_some() && mimic {
-                        return Err(Error::Mimic {
-                            joint: j.name.clone(),
-                            reason: "on a fixed joint".into(),
-                        });
+                        ignored.push(format!(
+                            "joint {}: <mimic> on a fixed joint, which does not move (ignored)",
+                            crate::rules::error::quoted(&j.name)
+                        ));
                     }
                     place[c] = Some(LinkPlace {
                         body: parent_body,
@@ -565,6 +567,7 @@ pub fn robot_from_urdf_snapped(
         transmissions: elements.transmissions,
         near_right_angles: near,
         inertia_warnings,
+        ignored,
         joint_terms: Default::default(),
         frame_approximations: Default::default(),
         floating: floating_base,

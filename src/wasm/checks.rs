@@ -53,6 +53,11 @@ pub(super) fn core_err(func: &str) -> impl Fn(crate::Error) -> JsValue + '_ {
     // the core's own messages may already start with the function's name
     move |e| {
         let msg = e.to_string();
+        // the CLI's name for exportModel
+        let msg = match msg.strip_prefix("export: ") {
+            Some(rest) if func == "exportModel" => rest.to_owned(),
+            _ => msg,
+        };
         if msg.starts_with(&format!("{func}: ")) {
             error(msg)
         } else {

@@ -177,7 +177,7 @@ impl JsModel {
         self.inner.robot.base_model().to_string()
     }
 
-    /// For a fixed base whose root link is not `world`: the note that says so and how to float it (else null).
+    /// For a fixed base whose root link is not `world`: the note that says so and how to float it (else undefined).
     #[wasm_bindgen(getter, js_name = floatingBaseNote)]
     pub fn floating_base_note(&self) -> Option<String> {
         self.inner.robot.floating_base_note()
