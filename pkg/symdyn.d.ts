@@ -385,7 +385,7 @@ export class Model {
      */
     readonly fileStem: string;
     /**
-     * For a fixed base whose root link is not `world`: the note that says so and how to float it (else null).
+     * For a fixed base whose root link is not `world`: the note that says so and how to float it (else undefined).
      */
     readonly floatingBaseNote: string | undefined;
     /**

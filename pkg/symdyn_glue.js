@@ -164,7 +164,7 @@ export class Model {
         }
     }
     /**
-     * For a fixed base whose root link is not `world`: the note that says so and how to float it (else null).
+     * For a fixed base whose root link is not `world`: the note that says so and how to float it (else undefined).
      * @returns {string | undefined}
      */
     get floatingBaseNote() {
