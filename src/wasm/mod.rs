@@ -48,8 +48,9 @@ const EXPORT_KEYS: [&str; 2] = ["outputs", "baseParams"];
 const TARGETS: [&str; 9] = [
     "latex", "c", "c-header", "rust", "js", "ts", "python", "numpy", "matlab",
 ];
-/// The largest addend budget in WebAssembly: a development's peak memory is up to about 1 KB per addend of
-/// its budget, and a wasm32 instance has 4 GB, past which it traps and every later call fails.
+/// The largest addend budget in WebAssembly: a development's peak memory grows with its budget, and past this
+/// one it could outgrow what a wasm32 instance can hold, which traps the instance for every later call
+/// (docs/benchmarks.md, WebAssembly).
 const MAX_ADDENDS_LIMIT: f64 = 2e6;
 
 fn output_names() -> Vec<&'static str> {
