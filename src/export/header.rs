@@ -92,9 +92,6 @@ fn closed_chain_lines(
     h
 }
 
-/// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
-/// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
-/// (else each sine and cosine is a library call).
 /// Which functions the joint terms (friction, motor inertia) are part of: the DOF forces and what comes from
 /// them, the motor inertia in H too, never the rigid bodies' gravity, coriolis or Christoffel terms.
 fn joint_terms_line(model: &Model, funcs: &[Func]) -> String {
@@ -136,6 +133,9 @@ fn joint_terms_line(model: &Model, funcs: &[Func]) -> String {
     line
 }
 
+/// Header lines (without comment markers): robot, DOF order, units, parameters, counts, version. URDF text is
+/// passed through `comment_text`. `kernel`: the name of the sine-and-cosine kernel the code calls, if any
+/// (else each sine and cosine is a library call).
 pub fn header(model: &Model, funcs: &[Func], what: &str, kernel: Option<&str>) -> Vec<String> {
     let mut h = Vec::new();
     h.push(format!(
